@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(cdpr_winch LANGUAGES C CXX ASM)
+
+# One tree, two kinds of build:
+#  - host (x86-64): the firmware code compiled natively, the HAL's host backends, the simulator, all tests;
+#  - cortex-m4f (toolchain/arm-none-eabi-cortex-m4f.cmake): firmware images only, tested under QEMU.
+# Data flows one way: firmware/ -> hal/ interfaces; host_sim/ implements them.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CDPR_BUILD_TESTS "Build the tests" ON)
+option(CDPR_BUILD_BENCHMARKS "Build the benchmarks (host only)" ON)
+option(CDPR_SANITIZE "Build host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Project code is warning-clean; third-party headers (Eigen, gtest) come in as SYSTEM.
+add_library(cdpr_warnings INTERFACE)
+target_compile_options(cdpr_warnings INTERFACE -Wall -Wextra -Werror -Wshadow)
+if(CMAKE_CROSSCOMPILING)
+  # On the single-precision FPU an accidental double is a slow soft-float call.
+  target_compile_options(cdpr_warnings INTERFACE -Wdouble-promotion)
+endif()
+
+# Bit-reproducibility between builds: no fused multiply-add contraction anywhere.
+add_compile_options(-ffp-contract=off)
+
+if(CDPR_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CDPR_BUILD_TESTS)
+  enable_testing()
+endif()
+
+include(cmake/cdpr_testing.cmake)
+
+set(CDPR_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with cogiro.json and camera_robot.json")
+
+add_subdirectory(hal)        # interfaces for both; host backends only on the host
+add_subdirectory(firmware)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(host_sim)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,34 @@
+# Helpers every module uses to declare its tests and benchmarks (host only).
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
+if(CDPR_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(CDPR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# cdpr_add_gtest(<name> SOURCES <files...> LIBS <targets...>): one GoogleTest executable, its cases
+# discovered into CTest.
+function(cdpr_add_gtest name)
+  if(NOT CDPR_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} cdpr_warnings GTest::gtest GTest::gmock GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+# cdpr_add_benchmark(<name> SOURCES <files...> LIBS <targets...>): a Google Benchmark executable (not a test).
+function(cdpr_add_benchmark name)
+  if(NOT CDPR_BUILD_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} cdpr_warnings benchmark::benchmark benchmark::benchmark_main)
+endfunction()

@@ -1,0 +1,14 @@
+add_library(cdpr_cable INTERFACE)
+target_include_directories(cdpr_cable INTERFACE public)
+# errno is never read: without it sqrtf is a single vsqrt.f32 instead of a call with an error branch.
+target_compile_options(cdpr_cable INTERFACE -fno-math-errno)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  cdpr_add_gtest(cable_model_test
+    SOURCES catenary_test.cc forward_model_test.cc
+    LIBS cdpr_cable cdpr_cable_reference)
+  cdpr_add_gtest(cable_accuracy_test
+    SOURCES cable_accuracy_test.cc
+    LIBS cdpr_cable cdpr_cable_reference)
+  cdpr_add_benchmark(cable_benchmark SOURCES cable_benchmark.cc LIBS cdpr_cable)
+endif()

@@ -1,0 +1,1 @@
+# HAL: abstract interfaces (header-only, built for host and target) and, on the host, the backends.

@@ -1,0 +1,2 @@
+# Host simulator: physics (exact elastic catenary, statics), coordinator math, the simulation. Eigen allowed.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)

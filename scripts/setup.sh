@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, everything the build, the tests and the plots need.
+# Idempotent: when every package is already installed it does nothing (no apt-get call at all).
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ make pkg-config
+  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  qemu-system-arm
+  clang libclang-rt-14-dev clang-tidy cppcheck
+  nlohmann-json3-dev
+  python3 python3-can python3-msgpack python3-numpy python3-matplotlib
+  iproute2 util-linux
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing from Debian's packages: ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,4 @@
+# Higher-precision references for the cable model's tests: __float128 math and a long double exact catenary.
+add_library(cdpr_cable_reference INTERFACE)
+target_include_directories(cdpr_cable_reference INTERFACE public)
+target_link_libraries(cdpr_cable_reference INTERFACE cdpr_cable quadmath)
