@@ -10,7 +10,7 @@ packages=(
   qemu-system-arm
   clang libclang-rt-14-dev clang-tidy cppcheck
   nlohmann-json3-dev
-  python3 python3-can python3-msgpack python3-numpy python3-matplotlib
+  python3 python3-can python3-msgpack python3-numpy python3-matplotlib python3-canmatrix
   iproute2 util-linux
 )
 
