@@ -107,7 +107,8 @@ Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CablePr
   if (!AllFinite(e.unstrained_length_m, e.tan_beta_a, e.tan_beta_b, e.vertical_force_b_n, e.max_tension_n)) {
     return Status::kOverflow;
   }
-  if (!(e.unstrained_length_m > T(0))) return Status::kOverflow;  // the series diverged (tbx ~ EA0)
+  // R = tension / EA0 along the cable and (30) expands 1 / (1 + R): beyond R = 1 the series means nothing.
+  if (!(e.eta < T(1))) return Status::kStrainTooLarge;
   *out = e;
   return Status::kOk;
 }

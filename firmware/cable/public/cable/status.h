@@ -15,6 +15,7 @@ enum class Status : std::uint8_t {
   kNotFinite,                   // NaN or infinity in an input
   kTooSlack,                    // nu = w xb / tbx above kMaxNu: the hyperbolic terms would overflow
   kOverflow,                    // a result is not representable in the scalar type
+  kStrainTooLarge,              // eta = max tension / EA0 >= 1: the series (31) in R diverges
   kInvalidOrder,                // series order not 1, 2 or 3
   kTensionNotPositive,          // measured tension magnitude <= 0 (slack cable)
   kLengthNotPositive,           // unstrained length <= 0
@@ -32,6 +33,7 @@ constexpr const char* StatusName(Status status) {
     case Status::kNotFinite: return "not_finite";
     case Status::kTooSlack: return "too_slack";
     case Status::kOverflow: return "overflow";
+    case Status::kStrainTooLarge: return "strain_too_large";
     case Status::kInvalidOrder: return "invalid_order";
     case Status::kTensionNotPositive: return "tension_not_positive";
     case Status::kLengthNotPositive: return "length_not_positive";
