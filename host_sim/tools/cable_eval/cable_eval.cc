@@ -1,0 +1,110 @@
+// cable_eval: the firmware cable model behind a line-oriented pipe, so anyone can check it against their own
+// reference. Reads "tbx xb zb w EA" per line from stdin, writes "L0 tan_beta_B tan_beta_A C1 nu eta" (%.9g)
+// or "error <code-name>" per line, and keeps going.
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "cable/catenary.h"
+
+namespace {
+
+using cdpr::cable::CableEvaluation;
+using cdpr::cable::CableProperties;
+using cdpr::cable::PlaneEndpoint;
+using cdpr::cable::SeriesOrder;
+using cdpr::cable::Status;
+
+void Usage() {
+  std::fprintf(stderr,
+               "usage: cable_eval [--scalar float|double] [--order 1|2|3]\n"
+               "  stdin : one cable per line: tbx_N xb_m zb_m w_N_per_m EA_N\n"
+               "  stdout: L0_m tan_beta_B tan_beta_A C1 nu eta   or   error <code-name>\n");
+}
+
+// Parses exactly five numbers; anything else on the line is a parse error.
+bool ParseLine(const char* line, double values[5]) {
+  const char* p = line;
+  for (int i = 0; i < 5; ++i) {
+    char* end = nullptr;
+    errno = 0;
+    values[i] = std::strtod(p, &end);
+    if (end == p || errno == ERANGE) return false;
+    p = end;
+  }
+  while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n') ++p;
+  return *p == '\0';
+}
+
+template <typename T>
+void EvaluateLine(const double v[5], SeriesOrder order) {
+  const T tbx = T(v[0]);
+  const PlaneEndpoint<T> end{T(v[1]), T(v[2])};
+  const CableProperties<T> cable{T(v[3]), T(v[4])};
+  CableEvaluation<T> e{};
+  Status s = cdpr::cable::Evaluate(tbx, end, cable, order, &e);
+  T c1 = T(0);
+  if (s == Status::kOk) s = cdpr::cable::IntegrationConstantC1(tbx, end, cable.weight_per_length_n_per_m, &c1);
+  if (s != Status::kOk) {
+    std::printf("error %s\n", cdpr::cable::StatusName(s));
+    return;
+  }
+  std::printf("%.9g %.9g %.9g %.9g %.9g %.9g\n", double(e.unstrained_length_m), double(e.tan_beta_b),
+              double(e.tan_beta_a), double(c1), double(e.nu), double(e.eta));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool use_float = true;
+  int order = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--scalar" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      if (v != "float" && v != "double") {
+        std::fprintf(stderr, "cable_eval: bad --scalar '%s' (expected float or double)\n", v.c_str());
+        return 2;
+      }
+      use_float = v == "float";
+    } else if (arg == "--order" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      if (v != "1" && v != "2" && v != "3") {
+        std::fprintf(stderr, "cable_eval: bad --order '%s' (expected 1, 2 or 3)\n", v.c_str());
+        return 2;
+      }
+      order = v[0] - '0';
+    } else if (arg == "--help" || arg == "-h") {
+      Usage();
+      return 0;
+    } else {
+      std::fprintf(stderr, "cable_eval: unknown or incomplete argument '%s'\n", arg.c_str());
+      Usage();
+      return 2;
+    }
+  }
+  char line[4096];
+  while (std::fgets(line, sizeof line, stdin) != nullptr) {
+    if (std::strchr(line, '\n') == nullptr && !std::feof(stdin)) {
+      // An overlong line: drop the rest of it so that one bad line stays one error line.
+      int c;
+      while ((c = std::getchar()) != '\n' && c != EOF) {
+      }
+      std::printf("error line_too_long\n");
+      continue;
+    }
+    double v[5];
+    if (!ParseLine(line, v)) {
+      std::printf("error parse\n");
+      continue;
+    }
+    if (use_float) {
+      EvaluateLine<float>(v, static_cast<SeriesOrder>(order));
+    } else {
+      EvaluateLine<double>(v, static_cast<SeriesOrder>(order));
+    }
+  }
+  return 0;
+}
