@@ -1,3 +1,4 @@
 # Host simulator: physics (exact elastic catenary, statics), coordinator math, the simulation. Eigen allowed.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(tools/cable_eval)
+add_subdirectory(robot)

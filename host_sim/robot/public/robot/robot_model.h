@@ -1,0 +1,60 @@
+// Geometry, masses and cable data of one CDPR, loaded from ../shared/data/<robot>.json (no numbers in code).
+// Conventions: world (base) frame z up; exit points A_i in the world frame; attachment points B_i in the
+// platform frame (origin P). A point-mass robot (camera robot) has every B_i at P and 3 DOF.
+#pragma once
+
+#include <string>
+
+#include "robot/status.h"
+#include "robot/types.h"
+
+namespace cdpr::robot {
+
+struct CableSpec {
+  double linear_density_kg_per_m = 0;
+  double weight_per_length_n_per_m = 0;  // w
+  double young_modulus_pa = 0;           // E; +inf for an inextensible cable (camera robot)
+  double cross_section_m2 = 0;           // A0; 0 when unknown (inextensible)
+  double axial_stiffness_n = 0;          // EA0 = E A0; +inf for an inextensible cable
+  double tension_min_n = 0;              // bounds used by tension distribution
+  double tension_max_n = 0;
+};
+
+struct WinchSpec {
+  bool present = false;
+  double drum_radius_m = 0;
+  double belt_ratio = 0;
+  double inertia_at_drum_axis_kg_m2 = 0;
+  double inertia_at_motor_axis_kg_m2 = 0;
+};
+
+// Mass of a rigid body carried by the cables, centre of mass in the platform frame.
+struct MassProperties {
+  double mass_kg = 0;
+  Vector3 center_of_mass_m = Vector3::Zero();
+  Matrix3 inertia_at_com_kg_m2 = Matrix3::Zero();  // the tensor (products of inertia negated from the JSON)
+};
+
+struct RobotModel {
+  std::string name;
+  int cable_count = 0;
+  bool point_mass = false;  // 3 DOF, all B_i = P
+  Eigen::Matrix<double, 3, kMaxCables> exit_points_m = Eigen::Matrix<double, 3, kMaxCables>::Zero();        // A_i
+  Eigen::Matrix<double, 3, kMaxCables> attachment_points_m = Eigen::Matrix<double, 3, kMaxCables>::Zero();  // B_i
+  MassProperties platform;  // the platform's own mass (CoGiRo: CAD mass; camera robot: end effector mass)
+  CableSpec cable;
+  WinchSpec winch;
+  double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density
+
+  int dof() const { return point_mass ? 3 : 6; }
+  Vector3 exit_point(int i) const { return exit_points_m.col(i); }
+  Vector3 attachment_point(int i) const { return attachment_points_m.col(i); }
+};
+
+// Reads one robot description. On failure `error` names the key or value at fault; `out` is untouched.
+Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string* error);
+
+// <CDPR_SHARED_DATA_DIR>/<file_name>, the directory CMake passes in (top CMakeLists.txt).
+std::string SharedDataPath(const std::string& file_name);
+
+}  // namespace cdpr::robot

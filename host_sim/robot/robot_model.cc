@@ -1,0 +1,195 @@
+#include "robot/robot_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace cdpr::robot {
+namespace {
+
+using Json = nlohmann::json;
+
+struct Reader {
+  std::string* error;
+  Status status = Status::kOk;
+
+  bool Fail(Status s, const std::string& message) {
+    if (status == Status::kOk) {
+      status = s;
+      if (error != nullptr) *error = message;
+    }
+    return false;
+  }
+
+  const Json* Find(const Json& object, const std::string& key, const std::string& where) {
+    if (!object.is_object() || !object.contains(key)) {
+      Fail(Status::kMissingKey, "missing key '" + where + key + "'");
+      return nullptr;
+    }
+    return &object.at(key);
+  }
+
+  bool Number(const Json& object, const std::string& key, const std::string& where, double* out) {
+    const Json* v = Find(object, key, where);
+    if (v == nullptr) return false;
+    if (!v->is_number()) return Fail(Status::kBadValue, "'" + where + key + "' is not a number");
+    const double d = v->get<double>();
+    if (!std::isfinite(d)) return Fail(Status::kBadValue, "'" + where + key + "' is not finite");
+    *out = d;
+    return true;
+  }
+
+  bool Positive(const Json& object, const std::string& key, const std::string& where, double* out) {
+    if (!Number(object, key, where, out)) return false;
+    if (!(*out > 0)) {
+      return Fail(Status::kBadValue, "'" + where + key + "' = " + std::to_string(*out) + " must be > 0");
+    }
+    return true;
+  }
+
+  bool Point(const Json& v, const std::string& name, Vector3* out) {
+    if (!v.is_array() || v.size() != 3) return Fail(Status::kBadValue, "'" + name + "' is not a 3-vector");
+    for (int k = 0; k < 3; ++k) {
+      if (!v[static_cast<std::size_t>(k)].is_number()) {
+        return Fail(Status::kBadValue, "'" + name + "' has a non-number");
+      }
+      (*out)(k) = v[static_cast<std::size_t>(k)].get<double>();
+      if (!std::isfinite((*out)(k))) return Fail(Status::kBadValue, "'" + name + "' is not finite");
+    }
+    return true;
+  }
+
+  bool Points(const Json& object, const std::string& key, int* count, Eigen::Matrix<double, 3, kMaxCables>* out) {
+    const Json* v = Find(object, key, "");
+    if (v == nullptr) return false;
+    if (!v->is_array() || v->empty()) return Fail(Status::kBadValue, "'" + key + "' is not a non-empty array");
+    if (v->size() > static_cast<std::size_t>(kMaxCables)) {
+      return Fail(Status::kTooManyCables, "'" + key + "' has " + std::to_string(v->size()) + " points, more than " +
+                                              std::to_string(kMaxCables));
+    }
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      Vector3 p;
+      if (!Point((*v)[i], key + "[" + std::to_string(i) + "]", &p)) return false;
+      out->col(static_cast<Eigen::Index>(i)) = p;
+    }
+    *count = static_cast<int>(v->size());
+    return true;
+  }
+};
+
+bool ReadPlatform(Reader& r, const Json& j, RobotModel* m) {
+  if (j.contains("platform")) {  // rigid platform (CoGiRo)
+    const Json& p = j.at("platform");
+    if (!r.Positive(p, "mass_cad", "platform.", &m->platform.mass_kg)) return false;
+    const Json* com = r.Find(p, "center_of_mass_in_platform_frame", "platform.");
+    if (com == nullptr || !r.Point(*com, "platform.center_of_mass_in_platform_frame", &m->platform.center_of_mass_m)) {
+      return false;
+    }
+    const Json* inertia = r.Find(p, "inertia_at_com_products_convention", "platform.");
+    if (inertia == nullptr) return false;
+    if (!inertia->is_array() || inertia->size() != 3) {
+      return r.Fail(Status::kBadValue, "'platform.inertia_at_com_products_convention' is not 3x3");
+    }
+    for (int row = 0; row < 3; ++row) {
+      Vector3 line;
+      if (!r.Point((*inertia)[static_cast<std::size_t>(row)], "platform.inertia_at_com_products_convention", &line)) {
+        return false;
+      }
+      for (int col = 0; col < 3; ++col) {
+        // Off-diagonals are products of inertia (+integral of xy dm): the tensor has them negated.
+        m->platform.inertia_at_com_kg_m2(row, col) = row == col ? line(col) : -line(col);
+      }
+    }
+    return true;
+  }
+  if (!r.Positive(j, "end_effector_mass", "", &m->platform.mass_kg)) return false;  // point mass (camera)
+  m->platform.center_of_mass_m.setZero();
+  m->platform.inertia_at_com_kg_m2.setZero();
+  return true;
+}
+
+bool ReadCable(Reader& r, const Json& j, RobotModel* m) {
+  const Json* c = r.Find(j, "cable", "");
+  if (c == nullptr) return false;
+  CableSpec& s = m->cable;
+  if (!r.Positive(*c, "linear_density", "cable.", &s.linear_density_kg_per_m)) return false;
+  if (c->contains("weight_per_length_w")) {
+    if (!r.Positive(*c, "weight_per_length_w", "cable.", &s.weight_per_length_n_per_m)) return false;
+    m->gravity_m_per_s2 = s.weight_per_length_n_per_m / s.linear_density_kg_per_m;
+  } else {
+    if (!r.Positive(*c, "gravity", "cable.", &m->gravity_m_per_s2)) return false;
+    s.weight_per_length_n_per_m = s.linear_density_kg_per_m * m->gravity_m_per_s2;
+  }
+  if (c->contains("young_modulus_E")) {
+    if (!r.Positive(*c, "young_modulus_E", "cable.", &s.young_modulus_pa)) return false;
+    if (!r.Positive(*c, "cross_section_A0", "cable.", &s.cross_section_m2)) return false;
+    s.axial_stiffness_n = s.young_modulus_pa * s.cross_section_m2;
+  } else {  // described as inextensible
+    s.young_modulus_pa = std::numeric_limits<double>::infinity();
+    s.cross_section_m2 = 0;
+    s.axial_stiffness_n = std::numeric_limits<double>::infinity();
+  }
+  // Bounds: CoGiRo keeps them in "cable", the camera robot at the top level.
+  const Json& bounds = c->contains("tension_max") ? *c : j;
+  if (!r.Positive(bounds, "tension_max", bounds.contains("tension_min_used_in_caspr") ? "cable." : "",
+                  &s.tension_max_n)) {
+    return false;
+  }
+  const char* min_key = bounds.contains("tension_min_used_in_caspr") ? "tension_min_used_in_caspr" : "tension_min";
+  if (!r.Positive(bounds, min_key, &bounds == c ? "cable." : "", &s.tension_min_n)) return false;
+  if (!(s.tension_min_n < s.tension_max_n)) return r.Fail(Status::kBadValue, "tension_min >= tension_max");
+  return true;
+}
+
+bool ReadWinch(Reader& r, const Json& j, RobotModel* m) {
+  if (!j.contains("winch")) return true;
+  const Json& w = j.at("winch");
+  WinchSpec& s = m->winch;
+  if (!r.Positive(w, "drum_radius", "winch.", &s.drum_radius_m)) return false;
+  if (!r.Positive(w, "belt_ratio", "winch.", &s.belt_ratio)) return false;
+  if (!r.Positive(w, "inertia_at_drum_axis", "winch.", &s.inertia_at_drum_axis_kg_m2)) return false;
+  if (!r.Positive(w, "inertia_at_motor_axis", "winch.", &s.inertia_at_motor_axis_kg_m2)) return false;
+  s.present = true;
+  return true;
+}
+
+}  // namespace
+
+Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string* error) {
+  std::ifstream in(json_path);
+  if (!in) {
+    if (error != nullptr) *error = "cannot read '" + json_path + "'";
+    return Status::kFileNotReadable;
+  }
+  Json j = Json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) {
+    if (error != nullptr) *error = "'" + json_path + "' is not valid JSON";
+    return Status::kParseError;
+  }
+  Reader r{error};
+  RobotModel m;
+  if (j.contains("name") && j.at("name").is_string()) m.name = j.at("name").get<std::string>();
+  if (!r.Points(j, "exit_points_A", &m.cable_count, &m.exit_points_m)) return r.status;
+  if (j.contains("platform_attachment_points_B")) {
+    int count = 0;
+    if (!r.Points(j, "platform_attachment_points_B", &count, &m.attachment_points_m)) return r.status;
+    if (count != m.cable_count) {
+      r.Fail(Status::kSizeMismatch, "platform_attachment_points_B has " + std::to_string(count) +
+                                        " points, exit_points_A " + std::to_string(m.cable_count));
+      return r.status;
+    }
+    m.point_mass = false;
+  } else {
+    m.point_mass = true;  // every cable ends at the point mass
+  }
+  if (!ReadPlatform(r, j, &m) || !ReadCable(r, j, &m) || !ReadWinch(r, j, &m)) return r.status;
+  *out = m;
+  return Status::kOk;
+}
+
+std::string SharedDataPath(const std::string& file_name) {
+  return std::string(CDPR_SHARED_DATA_DIR) + "/" + file_name;
+}
+
+}  // namespace cdpr::robot

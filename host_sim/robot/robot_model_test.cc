@@ -1,0 +1,86 @@
+#include "robot/robot_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace cdpr::robot {
+namespace {
+
+nlohmann::json ReadRaw(const std::string& file) {
+  std::ifstream in(SharedDataPath(file));
+  return nlohmann::json::parse(in);
+}
+
+TEST(RobotModel, LoadsCogiroAsInTheFile) {
+  RobotModel m;
+  std::string error;
+  ASSERT_EQ(LoadRobotModel(SharedDataPath("cogiro.json"), &m, &error), Status::kOk) << error;
+  const nlohmann::json raw = ReadRaw("cogiro.json");
+  ASSERT_EQ(m.cable_count, static_cast<int>(raw["exit_points_A"].size()));
+  EXPECT_FALSE(m.point_mass);
+  EXPECT_EQ(m.dof(), 6);
+  for (int i = 0; i < m.cable_count; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(m.exit_point(i)(k), raw["exit_points_A"][i][k].get<double>());
+      EXPECT_EQ(m.attachment_point(i)(k), raw["platform_attachment_points_B"][i][k].get<double>());
+    }
+  }
+  const auto& inertia = raw["platform"]["inertia_at_com_products_convention"];
+  EXPECT_EQ(m.platform.inertia_at_com_kg_m2(0, 0), inertia[0][0].get<double>());
+  EXPECT_EQ(m.platform.inertia_at_com_kg_m2(0, 2), -inertia[0][2].get<double>());
+  EXPECT_EQ(m.platform.inertia_at_com_kg_m2(2, 1), -inertia[2][1].get<double>());
+  EXPECT_EQ(m.cable.axial_stiffness_n,
+            raw["cable"]["young_modulus_E"].get<double>() * raw["cable"]["cross_section_A0"].get<double>());
+  EXPECT_EQ(m.cable.weight_per_length_n_per_m, raw["cable"]["weight_per_length_w"].get<double>());
+  EXPECT_NEAR(m.gravity_m_per_s2, 9.81, 1e-9);  // w / linear density in the file
+  EXPECT_EQ(m.cable.tension_max_n, raw["cable"]["tension_max"].get<double>());
+  EXPECT_TRUE(m.winch.present);
+  EXPECT_EQ(m.winch.drum_radius_m, raw["winch"]["drum_radius"].get<double>());
+}
+
+TEST(RobotModel, LoadsCameraRobotAsPointMass) {
+  RobotModel m;
+  std::string error;
+  ASSERT_EQ(LoadRobotModel(SharedDataPath("camera_robot.json"), &m, &error), Status::kOk) << error;
+  const nlohmann::json raw = ReadRaw("camera_robot.json");
+  EXPECT_EQ(m.cable_count, 4);
+  EXPECT_TRUE(m.point_mass);
+  EXPECT_EQ(m.dof(), 3);
+  EXPECT_EQ(m.platform.mass_kg, raw["end_effector_mass"].get<double>());
+  EXPECT_EQ(m.gravity_m_per_s2, raw["cable"]["gravity"].get<double>());
+  EXPECT_NEAR(m.cable.weight_per_length_n_per_m, 0.188 * 9.8, 1e-12);
+  EXPECT_TRUE(std::isinf(m.cable.axial_stiffness_n));
+  EXPECT_EQ(m.cable.tension_min_n, raw["tension_min"].get<double>());
+  EXPECT_FALSE(m.winch.present);
+  EXPECT_EQ(m.exit_point(2)(1), raw["exit_points_A"][2][1].get<double>());
+}
+
+TEST(RobotModel, BadFilesNameTheProblem) {
+  RobotModel m;
+  std::string error;
+  EXPECT_EQ(LoadRobotModel("/nonexistent/robot.json", &m, &error), Status::kFileNotReadable);
+  EXPECT_NE(error.find("/nonexistent/robot.json"), std::string::npos);
+
+  const std::string path = testing::TempDir() + "/bad_robot.json";
+  {
+    std::ofstream(path) << R"({"exit_points_A": [[0,0,1]], "end_effector_mass": -3,
+                               "cable": {"linear_density": 1, "gravity": 9.8}, "tension_min": 1, "tension_max": 2})";
+  }
+  EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kBadValue);
+  EXPECT_NE(error.find("end_effector_mass"), std::string::npos) << error;
+  {
+    std::ofstream(path) << R"({"exit_points_A": [[0,0,1]], "end_effector_mass": 3})";
+  }
+  EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kMissingKey);
+  EXPECT_NE(error.find("cable"), std::string::npos) << error;
+  {
+    std::ofstream(path) << "{ not json";
+  }
+  EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kParseError);
+}
+
+}  // namespace
+}  // namespace cdpr::robot
