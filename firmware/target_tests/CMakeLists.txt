@@ -8,3 +8,31 @@ cdpr_add_target_image(exit_status_test SOURCES exit_status_test.cc NO_RUN)
 add_test(NAME target.exit_status_test
          COMMAND sh -c "\"$0\" --timeout 20 \"$1\"; test $? -eq 42" "${CDPR_QEMU_RUN}" "$<TARGET_FILE:exit_status_test>")
 set_tests_properties(target.exit_status_test PROPERTIES TIMEOUT 30 LABELS qemu)
+
+# The cable model's test vectors, generated at build time by a host tool (tests/target/cable_vectors_gen.cc)
+# from the literal formulas in __float128. Built with the host's C++ compiler: the cross build needs g++
+# and libquadmath (scripts/setup.sh installs g++).
+find_program(CDPR_HOST_CXX NAMES g++ c++ REQUIRED)
+set(CDPR_VECTOR_POINTS_PER_CABLE 5000 CACHE STRING "Sampled envelope points per cable in the on-target vectors")
+set(vectors_gen "${CMAKE_CURRENT_BINARY_DIR}/cable_vectors_gen")
+set(vectors_inc "${CMAKE_CURRENT_BINARY_DIR}/generated/cable_vectors.inc")
+add_custom_command(
+  OUTPUT "${vectors_gen}"
+  COMMAND "${CDPR_HOST_CXX}" -std=c++17 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
+          -I "${PROJECT_SOURCE_DIR}/firmware/cable/public" -I "${PROJECT_SOURCE_DIR}/tests/support/public"
+          -MD -MF "${vectors_gen}.d"
+          "${PROJECT_SOURCE_DIR}/tests/target/cable_vectors_gen.cc" -o "${vectors_gen}" -lquadmath
+  DEPENDS "${PROJECT_SOURCE_DIR}/tests/target/cable_vectors_gen.cc"
+  DEPFILE "${vectors_gen}.d"
+  COMMENT "Building the host generator of the on-target cable vectors"
+  VERBATIM)
+add_custom_command(
+  OUTPUT "${vectors_inc}"
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/generated"
+  COMMAND "${vectors_gen}" ${CDPR_VECTOR_POINTS_PER_CABLE} "${vectors_inc}"
+  DEPENDS "${vectors_gen}"
+  COMMENT "Generating the on-target cable vectors (__float128 literal formulas)"
+  VERBATIM)
+cdpr_add_target_image(cable_vectors_test SOURCES cable_vectors_test.cc "${vectors_inc}" LIBS cdpr_cable TIMEOUT 120)
+target_include_directories(cable_vectors_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated"
+                           "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,212 @@
+// The float cable model on the Cortex-M4F (newlib libm, single-precision FPU) against the generated vectors:
+// L0 at every order within 4 um + 2e-7 L0, tan(beta) at both ends within 2e-6 (1 + |tan|) (issue 2,
+// section 3), nu and eta, the kStrainTooLarge rejections, and bad inputs that must each get their own status.
+// Prints the worst errors beside the host's (glibc) on the same vectors; exits 0 only if every check passes.
+#include <cstdint>
+#include <limits>
+
+#include "board/console.h"
+#include "board/stack_usage.h"
+#include "cable/catenary.h"
+#include "cable/status.h"
+#include "cable_vector.h"
+#include "cable_vectors.inc"
+
+namespace cdpr::target_tests {
+namespace {
+
+using cable::CableEvaluation;
+using cable::CableProperties;
+using cable::PlaneEndpoint;
+using cable::SeriesOrder;
+using cable::Status;
+
+constexpr int kMaxReportedFailures = 10;
+int failures = 0;
+
+double Abs(double x) { return x < 0 ? -x : x; }
+double Max(double a, double b) { return a > b ? a : b; }
+double LengthBound(double length_m) { return 4e-6 + 2e-7 * length_m; }
+double SlopeBound(double tan_beta) { return 2e-6 * (1.0 + Abs(tan_beta)); }
+
+void Fail(const char* what, const CableVector& v, int order, double got, double expected) {
+  if (++failures > kMaxReportedFailures) return;
+  using namespace board;
+  PutString("FAIL ");
+  PutString(what);
+  PutString(" cable=");
+  PutString(kVectorCables[v.cable].name);
+  PutString(" tbx=");
+  PutScientific(static_cast<double>(v.horizontal_force_n), 9);
+  PutString(" xb=");
+  PutScientific(static_cast<double>(v.span_m), 9);
+  PutString(" zb=");
+  PutScientific(static_cast<double>(v.height_m), 9);
+  PutString(" order=");
+  PutSigned(order);
+  PutString(" got=");
+  PutScientific(got, 10);
+  PutString(" expected=");
+  PutScientific(expected, 10);
+  PutString("\n");
+}
+
+struct Worst {
+  double length[3] = {0, 0, 0};
+  double tan_b = 0, tan_a = 0, ratio = 0;
+};
+
+// |got - expected| against its bound; records the worst and fails the vector above the bound.
+double Check(const char* what, const CableVector& v, int order, float got, double expected, double bound,
+             Worst* worst) {
+  const double error = Abs(static_cast<double>(got) - expected);
+  worst->ratio = Max(worst->ratio, error / bound);
+  if (!(error <= bound)) Fail(what, v, order, static_cast<double>(got), expected);
+  return error;
+}
+
+void CheckVector(const CableVector& v, Worst* worst, int* evaluated) {
+  const CableVectorCable& c = kVectorCables[v.cable];
+  const CableProperties<float> props{c.weight_per_length_n_per_m, c.axial_stiffness_n};
+  for (int order = 1; order <= 3; ++order) {
+    CableEvaluation<float> e{};
+    const Status s = cable::Evaluate(v.horizontal_force_n, PlaneEndpoint<float>{v.span_m, v.height_m}, props,
+                                     static_cast<SeriesOrder>(order), &e);
+    if (s != static_cast<Status>(v.expected_status)) {
+      Fail(cable::StatusName(s), v, order, static_cast<double>(s), v.expected_status);
+      continue;
+    }
+    if (s != Status::kOk) continue;
+    ++*evaluated;
+    const double l0 = v.unstrained_length_m[order - 1];
+    worst->length[order - 1] =
+        Max(worst->length[order - 1], Check("L0", v, order, e.unstrained_length_m, l0, LengthBound(l0), worst));
+    if (order != 3) continue;
+    worst->tan_b = Max(worst->tan_b, Check("tan_beta_b", v, order, e.tan_beta_b, v.tan_beta_b,
+                                           SlopeBound(v.tan_beta_b), worst));
+    worst->tan_a = Max(worst->tan_a, Check("tan_beta_a", v, order, e.tan_beta_a, v.tan_beta_a,
+                                           SlopeBound(v.tan_beta_a), worst));
+    // nu is one product and one quotient, eta one square root more: a few float roundings.
+    Check("nu", v, order, e.nu, v.nu, 2e-7 * v.nu, worst);
+    Check("eta", v, order, e.eta, v.eta, 4e-7 * v.eta, worst);
+  }
+}
+
+struct BadInput {
+  const char* what;
+  float tbx, xb, zb, w, ea;
+  int order;
+  Status expected;
+};
+
+// Expected statuses from the specification (issue 2, section 2, and status.h), one per kind of bad input.
+void CheckBadInputs() {
+  constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr float w = 0.62784f, ea = 35e9f * 8.2051e-6f;
+  const BadInput cases[] = {
+      {"xb = 0 (16a)", 1000.0f, 0.0f, 1.0f, w, ea, 3, Status::kSpanNotPositive},
+      {"xb < 0 (16a)", 1000.0f, -2.0f, 1.0f, w, ea, 3, Status::kSpanNotPositive},
+      {"tbx = 0 (16b)", 0.0f, 5.0f, 1.0f, w, ea, 3, Status::kHorizontalForceNotPositive},
+      {"tbx < 0 (16b)", -10.0f, 5.0f, 1.0f, w, ea, 3, Status::kHorizontalForceNotPositive},
+      {"w = 0", 1000.0f, 5.0f, 1.0f, 0.0f, ea, 3, Status::kWeightNotPositive},
+      {"w < 0", 1000.0f, 5.0f, 1.0f, -w, ea, 3, Status::kWeightNotPositive},
+      {"EA = 0", 1000.0f, 5.0f, 1.0f, w, 0.0f, 3, Status::kStiffnessNotPositive},
+      {"tbx NaN", kNan, 5.0f, 1.0f, w, ea, 3, Status::kNotFinite},
+      {"xb inf", 1000.0f, kInf, 1.0f, w, ea, 3, Status::kNotFinite},
+      {"zb -inf", 1000.0f, 5.0f, -kInf, w, ea, 3, Status::kNotFinite},
+      {"w NaN", 1000.0f, 5.0f, 1.0f, kNan, ea, 3, Status::kNotFinite},
+      {"EA inf", 1000.0f, 5.0f, 1.0f, w, kInf, 3, Status::kNotFinite},
+      {"nu = 1.9e4 (very slack)", 1e-3f, 30.0f, 1.0f, w, ea, 3, Status::kTooSlack},
+      {"zb / xb overflows", 1000.0f, 1e-38f, 15.0f, w, ea, 3, Status::kOverflow},
+      {"tension > EA0", 1e6f, 5.0f, 1.0f, w, ea, 3, Status::kStrainTooLarge},
+      {"order 0", 1000.0f, 5.0f, 1.0f, w, ea, 0, Status::kInvalidOrder},
+      {"order 4", 1000.0f, 5.0f, 1.0f, w, ea, 4, Status::kInvalidOrder},
+  };
+  for (const BadInput& b : cases) {
+    CableEvaluation<float> e{};
+    const Status s = cable::Evaluate(b.tbx, PlaneEndpoint<float>{b.xb, b.zb}, CableProperties<float>{b.w, b.ea},
+                                     static_cast<SeriesOrder>(b.order), &e);
+    if (s != b.expected) {
+      ++failures;
+      board::PutString("FAIL bad input ");
+      board::PutString(b.what);
+      board::PutString(": got ");
+      board::PutString(cable::StatusName(s));
+      board::PutString(", expected ");
+      board::PutString(cable::StatusName(b.expected));
+      board::PutString("\n");
+    }
+  }
+  const Status null_out = cable::Evaluate(1000.0f, PlaneEndpoint<float>{5.0f, 1.0f}, CableProperties<float>{w, ea},
+                                          SeriesOrder::kThirdOrder, static_cast<CableEvaluation<float>*>(nullptr));
+  if (null_out != Status::kNullOutput) {
+    ++failures;
+    board::PutString("FAIL null output pointer: got ");
+    board::PutString(cable::StatusName(null_out));
+    board::PutString("\n");
+  }
+  float c1 = 0.0f;
+  const Status c1_span = cable::IntegrationConstantC1(1000.0f, PlaneEndpoint<float>{0.0f, 1.0f}, w, &c1);
+  if (c1_span != Status::kSpanNotPositive) {
+    ++failures;
+    board::PutString("FAIL C1 with xb = 0: got ");
+    board::PutString(cable::StatusName(c1_span));
+    board::PutString("\n");
+  }
+  board::PutString("bad inputs: ");
+  board::PutUnsigned(sizeof(cases) / sizeof(cases[0]) + 2);
+  board::PutString(" cases checked\n");
+}
+
+void PutErrors(const char* who, const double length[3], double tan_b, double tan_a, double ratio) {
+  using namespace board;
+  PutString(who);
+  PutString(" float max |error|: L0 order1 ");
+  PutScientific(length[0], 3);
+  PutString(" order2 ");
+  PutScientific(length[1], 3);
+  PutString(" order3 ");
+  PutScientific(length[2], 3);
+  PutString(" m, tan_beta_b ");
+  PutScientific(tan_b, 3);
+  PutString(", tan_beta_a ");
+  PutScientific(tan_a, 3);
+  PutString(", worst error/bound ");
+  PutScientific(ratio, 3);
+  PutString("\n");
+}
+
+int Run() {
+  Worst worst;
+  int evaluated = 0;
+  int rejected = 0;
+  for (const CableVector& v : kCableVectors) {
+    CheckVector(v, &worst, &evaluated);
+    if (v.expected_status != 0) ++rejected;
+  }
+  board::PutString("cable vectors: ");
+  board::PutUnsigned(sizeof(kCableVectors) / sizeof(kCableVectors[0]));
+  board::PutString(" points x 3 orders, ");
+  board::PutUnsigned(static_cast<std::uint64_t>(evaluated));
+  board::PutString(" evaluations checked, ");
+  board::PutUnsigned(static_cast<std::uint64_t>(rejected));
+  board::PutString(" points with eta >= 1 rejected as expected\n");
+  PutErrors("target", worst.length, worst.tan_b, worst.tan_a, worst.ratio);
+  const HostFloatErrors& h = kHostFloatErrors;
+  PutErrors("host  ", h.unstrained_length_m, h.tan_beta_b, h.tan_beta_a, h.worst_ratio_to_bound);
+  CheckBadInputs();
+  board::PutString("stack high-water mark: ");
+  board::PutUnsigned(board::StackHighWaterBytes());
+  board::PutString(" bytes\n");
+  board::PutString(failures == 0 ? "PASS" : "FAIL");
+  board::PutString(" cable_vectors_test: ");
+  board::PutUnsigned(static_cast<std::uint64_t>(failures));
+  board::PutString(" failures\n");
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace cdpr::target_tests
+
+int main() { return cdpr::target_tests::Run(); }
