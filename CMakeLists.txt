@@ -38,8 +38,8 @@ endif()
 
 include(cmake/cdpr_testing.cmake)
 
-set(CDPR_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder with cogiro.json and camera_robot.json")
+set(CDPR_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/host_sim/data" CACHE PATH
+    "Folder with cogiro.json and camera_robot.json (copies of ../shared/data, see host_sim/data/README.md)")
 
 add_subdirectory(hal)        # interfaces for both; host backends only on the host
 add_subdirectory(firmware)

@@ -1,2 +1,6 @@
 # Cross-module and integration tests, and the support code (references in higher precision) tests share.
 add_subdirectory(support)
+
+# The in-repository robot data must stay identical to the shared originals when those are present.
+add_test(NAME shared_data_matches_copy
+         COMMAND sh -c "d='${CMAKE_SOURCE_DIR}/../shared/data'; if [ ! -d \"$d\" ]; then echo \"SKIPPED: no $d beside the checkout\"; exit 0; fi; cmp \"$d/cogiro.json\" '${CDPR_SHARED_DATA_DIR}/cogiro.json' && cmp \"$d/camera_robot.json\" '${CDPR_SHARED_DATA_DIR}/camera_robot.json'")
