@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CDPR_BUILD_TESTS "Build the tests" ON)
 option(CDPR_BUILD_BENCHMARKS "Build the benchmarks (host only)" ON)
+option(CDPR_FUZZ "Configure for the libFuzzer targets (clang)" OFF)
 option(CDPR_SANITIZE "Build host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Project code is warning-clean; third-party headers (Eigen, gtest) come in as SYSTEM.

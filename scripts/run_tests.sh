@@ -9,4 +9,6 @@ echo "== host: configure, build, test"
 cmake --workflow --preset host
 echo "== cortex-m4f: cross build, images under qemu-system-arm -M mps2-an386"
 cmake --workflow --preset cortex-m4f
+echo "== fuzz: bounded libFuzzer runs (clang, ASan + UBSan)"
+cmake --workflow --preset fuzz
 echo "== all tests passed"

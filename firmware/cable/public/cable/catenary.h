@@ -109,6 +109,8 @@ Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CablePr
   }
   // R = tension / EA0 along the cable and (30) expands 1 / (1 + R): beyond R = 1 the series means nothing.
   if (!(e.eta < T(1))) return Status::kStrainTooLarge;
+  // Below eta = 1 the series stays positive; only a sub-normal span can still round it to zero.
+  if (!(e.unstrained_length_m > T(0))) return Status::kOverflow;
   *out = e;
   return Status::kOk;
 }
@@ -173,7 +175,11 @@ template <typename T>
 Status MasslessLength(const PlaneEndpoint<T>& end, T* length_m) {
   if (length_m == nullptr) return Status::kNullOutput;
   if (Status s = ValidateEndpoint(end); s != Status::kOk) return s;
-  const T chord = ScalarMath<T>::Sqrt(end.span_m * end.span_m + end.height_m * end.height_m);
+  // Scaled by the larger leg so that neither squaring underflows (tiny spans) nor overflows.
+  const T abs_height = end.height_m < T(0) ? -end.height_m : end.height_m;
+  const T larger = end.span_m > abs_height ? end.span_m : abs_height;
+  const T ratio = (end.span_m > abs_height ? abs_height : end.span_m) / larger;
+  const T chord = larger * ScalarMath<T>::Sqrt(T(1) + ratio * ratio);
   if (!ScalarMath<T>::IsFinite(chord)) return Status::kOverflow;
   *length_m = chord;
   return Status::kOk;
@@ -188,7 +194,11 @@ Status ElasticOnlyLength(const PlaneEndpoint<T>& end, T massless_tension_n, T ax
   if (Status s = MasslessLength(end, &chord); s != Status::kOk) return s;
   if (!(massless_tension_n > T(0))) return Status::kTensionNotPositive;
   if (!(axial_stiffness_n > T(0))) return Status::kStiffnessNotPositive;
-  *length_m = chord / (T(1) + massless_tension_n / axial_stiffness_n);
+  const T strain = massless_tension_n / axial_stiffness_n;
+  if (!(strain < T(1))) return Status::kStrainTooLarge;  // a steel cable breaks long before
+  const T value = chord / (T(1) + strain);
+  if (!(value > T(0))) return Status::kOverflow;  // underflow of a sub-normal chord
+  *length_m = value;
   return Status::kOk;
 }
 
