@@ -31,7 +31,8 @@ struct HostFloatErrors {
   double unstrained_length_m[3];  // max |L0_float - L0_ref| per order
   double tan_beta_b;
   double tan_beta_a;
-  double worst_ratio_to_bound;    // max over all checks of |error| / bound
+  double length_ratio;            // max |error| / bound over L0 at every order
+  double tan_ratio;               // max |error| / bound over both slopes
 };
 
 }  // namespace cdpr::target_tests

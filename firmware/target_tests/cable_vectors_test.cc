@@ -8,6 +8,7 @@
 #include "board/console.h"
 #include "board/stack_usage.h"
 #include "cable/catenary.h"
+#include "cable/literal_catenary.h"
 #include "cable/status.h"
 #include "cable_vector.h"
 #include "cable_vectors.inc"
@@ -53,14 +54,15 @@ void Fail(const char* what, const CableVector& v, int order, double got, double 
 
 struct Worst {
   double length[3] = {0, 0, 0};
-  double tan_b = 0, tan_a = 0, ratio = 0;
+  double tan_b = 0, tan_a = 0;
+  double length_ratio = 0, tan_ratio = 0, other_ratio = 0;  // max |error| / bound
 };
 
-// |got - expected| against its bound; records the worst and fails the vector above the bound.
+// |got - expected| against its bound; records the worst ratio and fails the vector above the bound.
 double Check(const char* what, const CableVector& v, int order, float got, double expected, double bound,
-             Worst* worst) {
+             double* worst_ratio) {
   const double error = Abs(static_cast<double>(got) - expected);
-  worst->ratio = Max(worst->ratio, error / bound);
+  *worst_ratio = Max(*worst_ratio, error / bound);
   if (!(error <= bound)) Fail(what, v, order, static_cast<double>(got), expected);
   return error;
 }
@@ -80,15 +82,44 @@ void CheckVector(const CableVector& v, Worst* worst, int* evaluated) {
     ++*evaluated;
     const double l0 = v.unstrained_length_m[order - 1];
     worst->length[order - 1] =
-        Max(worst->length[order - 1], Check("L0", v, order, e.unstrained_length_m, l0, LengthBound(l0), worst));
+        Max(worst->length[order - 1], Check("L0", v, order, e.unstrained_length_m, l0, LengthBound(l0), &worst->length_ratio));
     if (order != 3) continue;
     worst->tan_b = Max(worst->tan_b, Check("tan_beta_b", v, order, e.tan_beta_b, v.tan_beta_b,
-                                           SlopeBound(v.tan_beta_b), worst));
+                                           SlopeBound(v.tan_beta_b), &worst->tan_ratio));
     worst->tan_a = Max(worst->tan_a, Check("tan_beta_a", v, order, e.tan_beta_a, v.tan_beta_a,
-                                           SlopeBound(v.tan_beta_a), worst));
+                                           SlopeBound(v.tan_beta_a), &worst->tan_ratio));
     // nu is one product and one quotient, eta one square root more: a few float roundings.
-    Check("nu", v, order, e.nu, v.nu, 2e-7 * v.nu, worst);
-    Check("eta", v, order, e.eta, v.eta, 4e-7 * v.eta, worst);
+    Check("nu", v, order, e.nu, v.nu, 2e-7 * v.nu, &worst->other_ratio);
+    Check("eta", v, order, e.eta, v.eta, 4e-7 * v.eta, &worst->other_ratio);
+  }
+}
+
+// The control: the literal float transcription must miss the L0 bound on many of the same vectors, or the
+// table and the checks above could not tell a good evaluation from a bad one.
+void CheckLiteralFails() {
+  int checked = 0, outside = 0;
+  double worst_error = 0;
+  for (const CableVector& v : kCableVectors) {
+    if (v.expected_status != 0) continue;
+    const CableVectorCable& c = kVectorCables[v.cable];
+    const auto lit = cable::literal::Evaluate<float>(v.horizontal_force_n, v.span_m, v.height_m,
+                                                     c.weight_per_length_n_per_m, c.axial_stiffness_n,
+                                                     SeriesOrder::kThirdOrder);
+    const double error = Abs(static_cast<double>(lit.unstrained_length_m) - v.unstrained_length_m[2]);
+    ++checked;
+    if (!(error <= LengthBound(v.unstrained_length_m[2]))) ++outside;  // NaN counts as outside
+    if (error > worst_error) worst_error = error;
+  }
+  board::PutString("control: literal float L0 order 3 outside the bound on ");
+  board::PutUnsigned(static_cast<std::uint64_t>(outside));
+  board::PutString(" of ");
+  board::PutUnsigned(static_cast<std::uint64_t>(checked));
+  board::PutString(" vectors, worst finite |error| ");
+  board::PutScientific(worst_error, 3);
+  board::PutString(" m\n");
+  if (outside * 4 < checked) {
+    ++failures;
+    board::PutString("FAIL control: the literal transcription passes too often; the check cannot discriminate\n");
   }
 }
 
@@ -159,7 +190,8 @@ void CheckBadInputs() {
   board::PutString(" cases checked\n");
 }
 
-void PutErrors(const char* who, const double length[3], double tan_b, double tan_a, double ratio) {
+void PutErrors(const char* who, const double length[3], double tan_b, double tan_a, double length_ratio,
+               double tan_ratio) {
   using namespace board;
   PutString(who);
   PutString(" float max |error|: L0 order1 ");
@@ -172,8 +204,10 @@ void PutErrors(const char* who, const double length[3], double tan_b, double tan
   PutScientific(tan_b, 3);
   PutString(", tan_beta_a ");
   PutScientific(tan_a, 3);
-  PutString(", worst error/bound ");
-  PutScientific(ratio, 3);
+  PutString("; worst error/bound: L0 ");
+  PutScientific(length_ratio, 3);
+  PutString(", tan ");
+  PutScientific(tan_ratio, 3);
   PutString("\n");
 }
 
@@ -192,9 +226,13 @@ int Run() {
   board::PutString(" evaluations checked, ");
   board::PutUnsigned(static_cast<std::uint64_t>(rejected));
   board::PutString(" points with eta >= 1 rejected as expected\n");
-  PutErrors("target", worst.length, worst.tan_b, worst.tan_a, worst.ratio);
+  PutErrors("target", worst.length, worst.tan_b, worst.tan_a, worst.length_ratio, worst.tan_ratio);
   const HostFloatErrors& h = kHostFloatErrors;
-  PutErrors("host  ", h.unstrained_length_m, h.tan_beta_b, h.tan_beta_a, h.worst_ratio_to_bound);
+  PutErrors("host  ", h.unstrained_length_m, h.tan_beta_b, h.tan_beta_a, h.length_ratio, h.tan_ratio);
+  board::PutString("target nu/eta worst error/bound ");
+  board::PutScientific(worst.other_ratio, 3);
+  board::PutString("\n");
+  CheckLiteralFails();
   CheckBadInputs();
   board::PutString("stack high-water mark: ");
   board::PutUnsigned(board::StackHighWaterBytes());
