@@ -2,3 +2,5 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(tools/cable_eval)
 add_subdirectory(robot)
+add_subdirectory(coordinator)
+add_subdirectory(tension)
