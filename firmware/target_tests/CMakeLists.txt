@@ -37,6 +37,9 @@ cdpr_add_target_image(cable_vectors_test SOURCES cable_vectors_test.cc "${vector
 target_include_directories(cable_vectors_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated"
                            "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# Footprint of the model in an image of its own (its size is printed at link time).
+cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cdpr_cable TIMEOUT 20)
+
 # Instruction counts per cable evaluation (scripts/insns_benchmark.sh runs it; the test below checks the goal
 # of issue 2 section 5 on the deterministic counts, never on wall-clock time).
 cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable NO_RUN)
@@ -52,3 +55,17 @@ add_test(NAME target.cable_insns_benchmark
          COMMAND "${PROJECT_SOURCE_DIR}/scripts/insns_benchmark.sh" --no-build --build-dir "${CMAKE_BINARY_DIR}"
                  ${insns_goal_args})
 set_tests_properties(target.cable_insns_benchmark PROPERTIES TIMEOUT 90 LABELS "qemu;benchmark")
+
+# No heap, the negative side: images that allocate must fail to link (the toolchain wraps malloc, free,
+# _sbrk, ... to undefined symbols), and check_no_heap.sh must flag an object that references the heap.
+foreach(kind malloc new)
+  cdpr_add_target_image(heap_use_${kind}_image SOURCES heap_use_${kind}.cc EXCLUDE_FROM_ALL)
+  add_test(NAME target.heap_use_${kind}_fails_to_link
+           COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target heap_use_${kind}_image -j 1)
+  set_tests_properties(target.heap_use_${kind}_fails_to_link PROPERTIES
+    PASS_REGULAR_EXPRESSION "undefined reference to `__wrap_malloc'" LABELS "no_heap" TIMEOUT 120)
+endforeach()
+add_library(heap_use_new_object OBJECT heap_use_new.cc)
+add_test(NAME target.check_no_heap_flags_heap_use
+         COMMAND "${CDPR_CHECK_NO_HEAP}" $<TARGET_OBJECTS:heap_use_new_object>)
+set_tests_properties(target.check_no_heap_flags_heap_use PROPERTIES WILL_FAIL TRUE LABELS "no_heap")

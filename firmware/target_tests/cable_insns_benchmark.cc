@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "board/console.h"
+#include "board/stack_usage.h"
 #include "board/systick.h"
 #include "cable/catenary.h"
 #include "cable/literal_catenary.h"
@@ -195,6 +196,9 @@ int Run() {
   board::PutString(", SlopesFromSagTerms + UnstrainedLengthFromSagTerms ");
   PutCenti(CentiInstructionsPerCall(SlopesAndLengthOnly, bench_cogiro));
   board::PutString("; the rest of Evaluate (forces, tensions, nu, eta, output checks) is ours minus these\n");
+  board::PutString("stack high-water mark: ");
+  board::PutUnsigned(board::StackHighWaterBytes());
+  board::PutString(" bytes\n");
   board::PutString("insns_per_eval ours=");
   board::PutUnsigned(Rounded(cogiro.ours));
   board::PutString(" literal=");

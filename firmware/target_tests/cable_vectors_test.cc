@@ -135,7 +135,7 @@ void CheckBadInputs() {
   constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr float w = 0.62784f, ea = 35e9f * 8.2051e-6f;
-  const BadInput cases[] = {
+  static constexpr BadInput cases[] = {
       {"xb = 0 (16a)", 1000.0f, 0.0f, 1.0f, w, ea, 3, Status::kSpanNotPositive},
       {"xb < 0 (16a)", 1000.0f, -2.0f, 1.0f, w, ea, 3, Status::kSpanNotPositive},
       {"tbx = 0 (16b)", 0.0f, 5.0f, 1.0f, w, ea, 3, Status::kHorizontalForceNotPositive},
