@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   }
 
   // The host's float evaluation of the same vectors (glibc libm), for comparison with the target's.
-  double host_length[3] = {0, 0, 0}, host_tan_b = 0, host_tan_a = 0, host_ratio = 0;
+  double host_length[3] = {0, 0, 0}, host_tan_b = 0, host_tan_a = 0, host_length_ratio = 0, host_tan_ratio = 0;
   for (const Row& row : rows) {
     if (row.status != Status::kOk) continue;
     const SteelCable& c = kCables[row.cable];
@@ -140,18 +140,18 @@ int main(int argc, char** argv) {
                                                     PlaneEndpoint<float>{row.p.span_m, row.p.height_m}, props,
                                                     static_cast<SeriesOrder>(order), &e);
       if (s != Status::kOk) {
-        host_ratio = INFINITY;
+        host_length_ratio = INFINITY;
         continue;
       }
       const double el = std::fabs(double(e.unstrained_length_m) - row.length[order - 1]);
       host_length[order - 1] = std::fmax(host_length[order - 1], el);
-      host_ratio = std::fmax(host_ratio, el / LengthBound(row.length[order - 1]));
+      host_length_ratio = std::fmax(host_length_ratio, el / LengthBound(row.length[order - 1]));
       if (order == 3) {
         const double eb = std::fabs(double(e.tan_beta_b) - row.tan_b);
         const double ea = std::fabs(double(e.tan_beta_a) - row.tan_a);
         host_tan_b = std::fmax(host_tan_b, eb);
         host_tan_a = std::fmax(host_tan_a, ea);
-        host_ratio = std::fmax(host_ratio, std::fmax(eb / SlopeBound(row.tan_b), ea / SlopeBound(row.tan_a)));
+        host_tan_ratio = std::fmax(host_tan_ratio, std::fmax(eb / SlopeBound(row.tan_b), ea / SlopeBound(row.tan_a)));
       }
     }
   }
@@ -180,7 +180,9 @@ int main(int argc, char** argv) {
   std::fprintf(f, ", ");
   PrintDouble(f, host_tan_a);
   std::fprintf(f, ", ");
-  PrintDouble(f, host_ratio);
+  PrintDouble(f, host_length_ratio);
+  std::fprintf(f, ", ");
+  PrintDouble(f, host_tan_ratio);
   std::fprintf(f, "};\n\n");
   std::fprintf(f, "inline constexpr CableVector kCableVectors[] = {\n");
   for (const Row& r : rows) {
@@ -205,8 +207,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("cable_vectors_gen: %zu vectors (%d left out near eta = 1); host float max |error|: L0 %.3g %.3g %.3g m "
-              "(orders 1-3), tan_b %.3g, tan_a %.3g, worst error/bound %.3f\n",
+              "(orders 1-3), tan_b %.3g, tan_a %.3g, worst error/bound L0 %.3f tan %.3f\n",
               rows.size(), left_out, host_length[0], host_length[1], host_length[2], host_tan_b, host_tan_a,
-              host_ratio);
+              host_length_ratio, host_tan_ratio);
   return 0;
 }
