@@ -9,6 +9,13 @@ add_test(NAME target.exit_status_test
          COMMAND sh -c "\"$0\" --timeout 20 \"$1\"; test $? -eq 42" "${CDPR_QEMU_RUN}" "$<TARGET_FILE:exit_status_test>")
 set_tests_properties(target.exit_status_test PROPERTIES TIMEOUT 30 LABELS qemu)
 
+# A fault ends the run with the board's kExitFatalException (100) and says so.
+cdpr_add_target_image(fault_exit_test SOURCES fault_exit_test.cc NO_RUN)
+add_test(NAME target.fault_exit_test
+         COMMAND sh -c "out=$(\"$0\" --timeout 20 \"$1\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 100 && echo \"$out\" | grep -q 'board: fatal exception: hardfault'"
+                 "${CDPR_QEMU_RUN}" "$<TARGET_FILE:fault_exit_test>")
+set_tests_properties(target.fault_exit_test PROPERTIES TIMEOUT 30 LABELS qemu)
+
 # The cable model's test vectors, generated at build time by a host tool (tests/target/cable_vectors_gen.cc)
 # from the literal formulas in __float128. Built with the host's C++ compiler: the cross build needs g++
 # and libquadmath (scripts/setup.sh installs g++).
