@@ -1,1 +1,15 @@
 # HAL: abstract interfaces (header-only, built for host and target) and, on the host, the backends.
+add_library(cdpr_hal INTERFACE)
+target_include_directories(cdpr_hal INTERFACE public)
+
+# Test doubles: header-only and heap-free too, so the controller's tests could even run on the target.
+add_library(cdpr_hal_testing INTERFACE)
+target_include_directories(cdpr_hal_testing INTERFACE testing/public)
+target_link_libraries(cdpr_hal_testing INTERFACE cdpr_hal)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  cdpr_add_gtest(hal_test
+    SOURCES testing/fake_can_test.cc testing/manual_clock_test.cc testing/fakes_test.cc
+    LIBS cdpr_hal_testing)
+  add_subdirectory(host)
+endif()

@@ -1,0 +1,98 @@
+// The arithmetic the generated codec (frames.h) is made of: little-endian bit fields in a 64-bit word, and
+// physical <-> raw conversion that rounds to nearest and saturates instead of wrapping.
+// Float only (no double): this runs on a single-precision FPU. Scaled signals are at most 24 bits wide
+// (the generator enforces it), so every raw value and raw limit is exact in a float.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "hal/can_frame.h"
+
+namespace cdpr::protocol::codec {
+
+// Bytes 0..size-1 of the frame as a little-endian word (Intel byte order, DBC "@1").
+inline std::uint64_t LoadWord(const hal::CanFrame& frame, std::uint8_t size) {
+  std::uint64_t word = 0;
+  for (std::uint8_t i = 0; i < size; ++i) word |= std::uint64_t{frame.data[i]} << (8u * i);
+  return word;
+}
+
+inline void StoreWord(std::uint64_t word, std::uint8_t size, hal::CanFrame& frame) {
+  for (std::uint8_t i = 0; i < size; ++i) frame.data[i] = static_cast<std::uint8_t>(word >> (8u * i));
+  for (std::uint8_t i = size; i < frame.data.size(); ++i) frame.data[i] = 0;
+}
+
+constexpr std::uint64_t Mask(unsigned length) {
+  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1u;
+}
+
+constexpr std::uint64_t GetUnsigned(std::uint64_t word, unsigned start, unsigned length) {
+  return (word >> start) & Mask(length);
+}
+
+constexpr std::int64_t GetSigned(std::uint64_t word, unsigned start, unsigned length) {
+  const std::uint64_t raw = GetUnsigned(word, start, length);
+  const std::uint64_t sign = std::uint64_t{1} << (length - 1u);
+  // Two's complement sign extension without relying on implementation-defined shifts.
+  return static_cast<std::int64_t>(raw ^ sign) - static_cast<std::int64_t>(sign);
+}
+
+constexpr void Put(std::uint64_t& word, unsigned start, unsigned length, std::int64_t raw) {
+  word |= (static_cast<std::uint64_t>(raw) & Mask(length)) << start;
+}
+
+// Integer fields (counters, enums, flags): clamp to [lo, hi]. `clamped` is set, never cleared.
+constexpr std::int64_t SaturateInteger(std::int64_t value, std::int64_t lo, std::int64_t hi, bool& clamped) {
+  if (value > hi) {
+    clamped = true;
+    return hi;
+  }
+  if (value < lo) {
+    clamped = true;
+    return lo;
+  }
+  return value;
+}
+
+// x (already in raw steps) to the nearest integer, ties away from zero, clamped to [lo, hi].
+// NaN becomes the in-range value nearest to zero and counts as clamped.
+constexpr std::int64_t RoundSaturate(float x, std::int64_t lo, std::int64_t hi, bool& clamped) {
+  const std::int64_t nearest_zero = lo > 0 ? lo : (hi < 0 ? hi : 0);
+  if (x != x) {
+    clamped = true;
+    return nearest_zero;
+  }
+  if (!(x < static_cast<float>(hi) + 0.5f)) {
+    clamped = true;
+    return hi;
+  }
+  if (!(x > static_cast<float>(lo) - 0.5f)) {
+    clamped = true;
+    return lo;
+  }
+  std::int64_t t = static_cast<std::int64_t>(x);  // toward zero; |x| < 2^25 here
+  const float fraction = x - static_cast<float>(t);
+  if (fraction >= 0.5f) ++t;
+  if (fraction <= -0.5f) --t;
+  // Rounding of the comparisons above can leave t one step outside; that is rounding, not saturation.
+  if (t > hi) t = hi;
+  if (t < lo) t = lo;
+  return t;
+}
+
+// IEEE-754 binary32 signals (DBC SIG_VALTYPE_ 1) travel bit for bit, NaN included.
+inline std::uint32_t FloatBits(float value) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+inline float FloatFromBits(std::uint64_t bits) {
+  const std::uint32_t b32 = static_cast<std::uint32_t>(bits);
+  float value = 0.0f;
+  std::memcpy(&value, &b32, sizeof value);
+  return value;
+}
+
+}  // namespace cdpr::protocol::codec
