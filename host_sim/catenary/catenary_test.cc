@@ -1,0 +1,217 @@
+#include "catenary/catenary.h"
+
+#include <gtest/gtest.h>
+#include <quadmath.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cdpr::catenary {
+namespace {
+
+using Quad = __float128;
+
+// papers/000 (1a), (1b) evaluated literally at s = 0 in 113-bit precision: x(0) and z(0) must be 0.
+// This is independent of profile.h (logarithm form, tension difference as printed).
+struct LiteralResidual {
+  Quad x_m;
+  Quad z_m;
+};
+
+LiteralResidual LiteralAtStart(Quad X, Quad Z, Quad W, double ea, Quad tbx, Quad tbz, Quad L0) {
+  const Quad compliance = std::isinf(ea) ? Quad(0) : Quad(1) / Quad(ea);
+  const Quad tau_b = sqrtq(tbx * tbx + tbz * tbz);                         // (3)
+  const Quad tbz_s = tbz + W * (Quad(0) - L0);                              // tau_bz + w (s - L0) at s = 0
+  const Quad tau_s = sqrtq(tbx * tbx + tbz_s * tbz_s);                      // (2)
+  const Quad x0 = X + tbx * (-L0) * compliance + tbx / W * logq((tau_s + tbz_s) / (tau_b + tbz));  // (1a)
+  const Quad z0 = Z + tbz * (-L0) * compliance + W * L0 * L0 / 2 * compliance + (tau_s - tau_b) / W;  // (1b)
+  return {x0, z0};
+}
+
+// Backward-error check of a double solution (H, FBz, L0): its residual must be within a few times what
+// rounding each of the three numbers to double (one ulp each) can cause, measured on the literal equations,
+// plus one ulp of the span.
+// For well-conditioned cables this is ~1e-16 of the span; near a vertical cable it is larger, because a
+// one-ulp change of FBz moves B by ~eps L0 horizontally.
+void ExpectIrvineSatisfied(double span, double height, double w, double ea, double h, double fbz, double l0,
+                           const std::string& what) {
+  const Quad X = span, Z = height, W = w, H = h, V = -static_cast<Quad>(fbz), L = l0;
+  const LiteralResidual r = LiteralAtStart(X, Z, W, ea, H, V, L);
+  const Quad ulp = Quad(std::numeric_limits<double>::epsilon());
+  // Plus one ulp of the lengths themselves (when a level cable's z residual is insensitive to its outputs).
+  Quad floor_x = ulp * X, floor_z = ulp * (fabsq(Z) + X);
+  for (int k = 0; k < 3; ++k) {
+    const LiteralResidual p = LiteralAtStart(X, Z, W, ea, H * (1 + (k == 0 ? ulp : 0)), V * (1 + (k == 1 ? ulp : 0)),
+                                             L * (1 + (k == 2 ? ulp : 0)));
+    floor_x += fabsq(p.x_m - r.x_m);
+    floor_z += fabsq(p.z_m - r.z_m);
+  }
+  EXPECT_LE(static_cast<double>(fabsq(r.x_m)), static_cast<double>(8 * floor_x)) << what;
+  EXPECT_LE(static_cast<double>(fabsq(r.z_m)), static_cast<double>(8 * floor_z)) << what;
+  // And in absolute terms never worse than 1e-11 of the span (this fixes the nearly vertical cases' budget).
+  EXPECT_LE(static_cast<double>(fabsq(r.x_m)), 1e-11 * span) << what;
+  EXPECT_LE(static_cast<double>(fabsq(r.z_m)), 1e-13 * (std::abs(height) + span)) << what;
+}
+
+struct Case {
+  double span, height, ratio, ea, w;
+};
+
+std::string Describe(const Case& c) {
+  return "X=" + std::to_string(c.span) + " Z=" + std::to_string(c.height) + " L0/chord=" + std::to_string(c.ratio) +
+         " EA=" + std::to_string(c.ea) + " w=" + std::to_string(c.w);
+}
+
+// The promised relative accuracy of the forces: 1e-10, and 1e-7 for the one ill-conditioned ratio 1 + 1e-7
+// (see DoubleAgreesWithLongDoubleTo1e10).
+double Tolerance(const Case& c) { return c.ratio == 1.0 + 1e-7 ? 1e-7 : 1e-10; }
+
+std::vector<Case> WholeRange() {
+  std::vector<Case> cases;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double span : {1e-4, 1e-3, 0.05, 1.0, 7.0, 15.0, 30.0}) {
+    for (double height : {-15.0, -5.0, -0.3, 0.0, 0.3, 5.0, 15.0}) {
+      for (double ratio : {0.9999, 0.99999, 1.0 + 1e-7, 1.0001, 1.001, 1.01, 1.1, 1.5, 2.0, 3.0}) {
+        for (double ea : {2.87e5, 1e8, inf}) {
+          if (std::isinf(ea) && ratio <= 1) continue;  // an inextensible cable cannot be shorter than the chord
+          for (double w : {0.62784, 1.8424}) cases.push_back({span, height, ratio, ea, w});
+        }
+      }
+    }
+  }
+  return cases;
+}
+
+TEST(Catenary, ForwardConvergesOverTheWholeRangeAndSatisfiesIrvine) {
+  int worst_iterations = 0;
+  for (const Case& c : WholeRange()) {
+    const double chord = std::hypot(c.span, c.height);
+    const double l0 = c.ratio * chord;
+    CatenarySolution<double> s;
+    const Status status = SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &s);
+    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << StatusName(status);
+    worst_iterations = std::max(worst_iterations, s.iterations);
+    EXPECT_GT(s.horizontal_force_n, 0) << Describe(c);
+    ExpectIrvineSatisfied(c.span, c.height, c.w, c.ea, s.horizontal_force_n, s.vertical_force_b_n, l0, Describe(c));
+    // Vertical balance of the whole cable: the ends carry its weight.
+    EXPECT_NEAR(s.vertical_force_a_n + s.vertical_force_b_n, -c.w * l0, 1e-12 * c.w * l0 * 10) << Describe(c);
+  }
+  RecordProperty("worst_iterations", worst_iterations);
+}
+
+TEST(Catenary, InverseConvergesAndRoundTrips) {
+  for (const Case& c : WholeRange()) {
+    const double chord = std::hypot(c.span, c.height);
+    const double l0 = c.ratio * chord;
+    CatenarySolution<double> fwd;
+    ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &fwd), Status::kOk) << Describe(c);
+    CatenarySolution<double> inv;
+    const Status status = SolveInverse<double>({c.span, c.height}, fwd.horizontal_force_n, {c.w, c.ea}, nullptr, &inv);
+    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << StatusName(status);
+    ExpectIrvineSatisfied(c.span, c.height, c.w, c.ea, inv.horizontal_force_n, inv.vertical_force_b_n,
+                          inv.unstrained_length_m, Describe(c));
+    // Round trip: the L0 found from H is the L0 that gave H. L0 is well conditioned in H (a relative error of
+    // H changes L0 far less), so this holds to 1e-12 over the whole range.
+    EXPECT_NEAR(inv.unstrained_length_m, l0, 1e-12 * l0) << Describe(c);
+    EXPECT_NEAR(inv.vertical_force_b_n, fwd.vertical_force_b_n, Tolerance(c) * fwd.tension_b_n) << Describe(c);
+  }
+}
+
+TEST(Catenary, DoubleAgreesWithLongDoubleTo1e10) {
+  // Relative accuracy 1e-10 of the forces, except for cables within 1e-7 of the chord: there H depends on
+  // L0 - chord, a relative change of L0 by eps moves H by ~1e7 eps, whatever the algorithm (the long double
+  // solve sees the same double inputs, so the difference is the double solve's own error).
+  for (const Case& c : WholeRange()) {
+    const double chord = std::hypot(c.span, c.height);
+    const double l0 = c.ratio * chord;
+    CatenarySolution<double> d;
+    CatenarySolution<long double> q;
+    ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &d), Status::kOk);
+    ASSERT_EQ(SolveForward<long double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &q), Status::kOk) << Describe(c);
+    const double tol = Tolerance(c);
+    EXPECT_NEAR(d.horizontal_force_n, static_cast<double>(q.horizontal_force_n), tol * d.horizontal_force_n)
+        << Describe(c);
+    EXPECT_NEAR(d.vertical_force_b_n, static_cast<double>(q.vertical_force_b_n), tol * d.tension_b_n) << Describe(c);
+    EXPECT_NEAR(d.vertical_force_a_n, static_cast<double>(q.vertical_force_a_n), tol * d.tension_b_n) << Describe(c);
+  }
+}
+
+TEST(Catenary, InextensibleSymmetricCableMatchesClosedForm) {
+  // Level ends, EA = inf: L0 = (2 H / w) sinh(w X / (2 H)), each end carries half the weight.
+  const double w = 0.62784, span = 12.0, h = 40.0;
+  const double l0 = 2 * h / w * std::sinh(w * span / (2 * h));
+  CatenarySolution<double> s;
+  ASSERT_EQ(SolveInverse<double>({span, 0.0}, h, {w, std::numeric_limits<double>::infinity()}, nullptr, &s),
+            Status::kOk);
+  EXPECT_NEAR(s.unstrained_length_m, l0, 1e-13 * l0);
+  EXPECT_NEAR(s.vertical_force_a_n, -0.5 * w * l0, 1e-12);
+  EXPECT_NEAR(s.vertical_force_b_n, -0.5 * w * l0, 1e-12);
+  ASSERT_EQ(SolveForward<double>({span, 0.0}, l0, {w, std::numeric_limits<double>::infinity()}, nullptr, &s),
+            Status::kOk);
+  EXPECT_NEAR(s.horizontal_force_n, h, 1e-10 * h);
+}
+
+TEST(Catenary, TautStraightLimitIsHookesLaw) {
+  // A very stiff-to-weight ratio cable (w tiny) stretched 1e-4 along a 45 degree chord: T = EA (c / L0 - 1).
+  const double ea = 2.87e5, w = 1e-9, span = 10, height = 10;
+  const double chord = std::hypot(span, height);
+  const double l0 = chord / (1 + 1e-4);
+  CatenarySolution<double> s;
+  ASSERT_EQ(SolveForward<double>({span, height}, l0, {w, ea}, nullptr, &s), Status::kOk);
+  EXPECT_NEAR(s.tension_b_n, ea * 1e-4, 1e-6 * ea * 1e-4);
+  EXPECT_NEAR(s.horizontal_force_n, ea * 1e-4 * span / chord, 1e-6 * ea * 1e-4);
+}
+
+TEST(Catenary, WarmStartTakesFewIterations) {
+  const CableProperties<double> cable{0.62784, 2.87e5};
+  CatenarySolution<double> a, b;
+  ASSERT_EQ(SolveForward<double>({10.0, -4.0}, 10.8, cable, nullptr, &a), Status::kOk);
+  ASSERT_EQ(SolveForward<double>({10.001, -4.0}, 10.8, cable, &a, &b), Status::kOk);
+  EXPECT_LE(b.iterations, 3);
+  ASSERT_EQ(SolveInverse<double>({10.0, -4.0}, 500.0, cable, nullptr, &a), Status::kOk);
+  ASSERT_EQ(SolveInverse<double>({10.001, -4.0}, 500.0, cable, &a, &b), Status::kOk);
+  EXPECT_LE(b.iterations, 3);
+}
+
+TEST(Catenary, EndStiffnessMatchesFiniteDifferences) {
+  const CableProperties<double> cable{0.62784, 2.87e5};
+  const double l0 = 12.5, span = 9.0, height = -7.0, step = 1e-6;
+  CatenarySolution<double> s, px, pz;
+  ASSERT_EQ(SolveForward<double>({span, height}, l0, cable, nullptr, &s), Status::kOk);
+  ASSERT_EQ(SolveForward<double>({span + step, height}, l0, cable, &s, &px), Status::kOk);
+  ASSERT_EQ(SolveForward<double>({span, height + step}, l0, cable, &s, &pz), Status::kOk);
+  const EndStiffness<double> k = ComputeEndStiffness(s, cable);
+  const double scale = std::abs(k.dh_dspan) + std::abs(k.dh_dheight);
+  EXPECT_NEAR(k.dh_dspan, (px.horizontal_force_n - s.horizontal_force_n) / step, 1e-4 * scale);
+  EXPECT_NEAR(k.dh_dheight, (pz.horizontal_force_n - s.horizontal_force_n) / step, 1e-4 * scale);
+  EXPECT_NEAR(k.dfbz_dspan, (px.vertical_force_b_n - s.vertical_force_b_n) / step, 1e-4 * scale);
+  EXPECT_NEAR(k.dfbz_dheight, (pz.vertical_force_b_n - s.vertical_force_b_n) / step, 1e-4 * scale);
+}
+
+TEST(Catenary, BadInputIsRejectedAndOutputUntouched) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const CableProperties<double> cable{0.62784, 2.87e5};
+  CatenarySolution<double> s;
+  s.horizontal_force_n = 123.0;
+  EXPECT_EQ(SolveForward<double>({0.0, 1.0}, 2.0, cable, nullptr, &s), Status::kSpanNotPositive);
+  EXPECT_EQ(SolveForward<double>({-1.0, 1.0}, 2.0, cable, nullptr, &s), Status::kSpanNotPositive);
+  EXPECT_EQ(SolveForward<double>({1.0, nan}, 2.0, cable, nullptr, &s), Status::kNotFinite);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, 0.0, cable, nullptr, &s), Status::kLengthNotPositive);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, inf, cable, nullptr, &s), Status::kNotFinite);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, 2.0, {0.0, 2.87e5}, nullptr, &s), Status::kWeightNotPositive);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, 2.0, {0.6, -1.0}, nullptr, &s), Status::kStiffnessNotPositive);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, 2.0, {0.6, nan}, nullptr, &s), Status::kNotFinite);
+  EXPECT_EQ(SolveForward<double>({3.0, 4.0}, 4.999, {0.6, inf}, nullptr, &s), Status::kNoSolution);
+  EXPECT_EQ(SolveForward<double>({1.0, 1.0}, 2.0, cable, nullptr, nullptr), Status::kNullOutput);
+  EXPECT_EQ(SolveInverse<double>({1.0, 1.0}, 0.0, cable, nullptr, &s), Status::kHorizontalForceNotPositive);
+  EXPECT_EQ(SolveInverse<double>({1.0, 1.0}, -5.0, cable, nullptr, &s), Status::kHorizontalForceNotPositive);
+  EXPECT_EQ(SolveInverse<double>({1.0, 1.0}, nan, cable, nullptr, &s), Status::kNotFinite);
+  EXPECT_EQ(SolveInverse<double>({1000.0, 1.0}, 1e-3, cable, nullptr, &s), Status::kNoSolution);
+  EXPECT_EQ(s.horizontal_force_n, 123.0);
+}
+
+}  // namespace
+}  // namespace cdpr::catenary
