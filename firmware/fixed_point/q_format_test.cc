@@ -20,7 +20,8 @@ TEST(QFormat, RoundsToNearestStep) {
 }
 
 TEST(QFormat, RoundTripWithinHalfAStep) {
-  for (float v = -30000.0f; v < 30000.0f; v += 12.345f) {
+  for (int i = -2430; i < 2430; ++i) {
+    const float v = 12.345f * float(i);
     const float back = Q16_16::FromFloat(v).ToFloat();
     EXPECT_LE(std::fabs(back - v), 0.5f * Q16_16::kResolution + std::fabs(v) * 1e-7f) << v;
   }

@@ -50,10 +50,10 @@ cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cd
 # Instruction counts per cable evaluation (scripts/insns_benchmark.sh runs it; the test below checks the goal
 # of issue 2 section 5 on the deterministic counts, never on wall-clock time).
 cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable NO_RUN)
-set(CDPR_INSNS_MAX_OURS "" CACHE STRING
-    "If set, target.cable_insns_benchmark fails when ours exceeds it (issue 2 goal: 150; measured 198, not met yet)")
-set(CDPR_INSNS_MIN_RATIO "1" CACHE STRING
-    "target.cable_insns_benchmark fails when literal / ours is below it (issue 2 goal: 6; measured 4.8)")
+set(CDPR_INSNS_MAX_OURS "150" CACHE STRING
+    "target.cable_insns_benchmark fails when ours exceeds it (issue 2 goal: 150; measured 148 on CoGiRo inputs)")
+set(CDPR_INSNS_MIN_RATIO "6" CACHE STRING
+    "target.cable_insns_benchmark fails when literal / ours is below it (issue 2 goal: 6; measured 6.44)")
 set(insns_goal_args --min-ratio ${CDPR_INSNS_MIN_RATIO})
 if(CDPR_INSNS_MAX_OURS)
   list(APPEND insns_goal_args --max-ours ${CDPR_INSNS_MAX_OURS})

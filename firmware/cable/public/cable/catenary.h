@@ -84,11 +84,9 @@ Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CablePr
   using M = ScalarMath<T>;
   if (out == nullptr) return Status::kNullOutput;
   if (!IsValidOrder(order)) return Status::kInvalidOrder;
-  T nu;
+  T nu = T(0);
   if (Status s = ValidateShapeInputs(horizontal_force_n, end, cable, &nu); s != Status::kOk) return s;
-  const T height_over_span = end.height_m / end.span_m;
-  if (!M::IsFinite(height_over_span)) return Status::kOverflow;  // a vertical cable: zb / xb overflows
-  const SagTerms<T> terms = ComputeSagTerms(T(0.5) * nu, height_over_span);
+  const SagTerms<T> terms = ComputeSagTerms(T(0.5) * nu, end.height_m / end.span_m);
   const EndSlopes<T> slopes = SlopesFromSagTerms(terms);
   CableEvaluation<T> e{};
   e.unstrained_length_m =
@@ -104,7 +102,8 @@ Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CablePr
                                                   : horizontal_force_n * M::Sqrt(T(1) + steeper * steeper);
   e.nu = nu;
   e.eta = e.max_tension_n / cable.axial_stiffness_n;
-  if (!AllFinite(e.unstrained_length_m, e.tan_beta_a, e.tan_beta_b, e.vertical_force_b_n, e.max_tension_n)) {
+  // Catches an overflowing zb / xb (a near-vertical cable) and any intermediate overflow.
+  if (!AllFiniteFast(e.unstrained_length_m, e.tan_beta_a, e.tan_beta_b, e.vertical_force_b_n, e.max_tension_n)) {
     return Status::kOverflow;
   }
   // R = tension / EA0 along the cable and (30) expands 1 / (1 + R): beyond R = 1 the series means nothing.
@@ -131,7 +130,7 @@ template <typename T>
 Status Slopes(T horizontal_force_n, const PlaneEndpoint<T>& end, T weight_per_length_n_per_m, EndSlopes<T>* out) {
   using M = ScalarMath<T>;
   if (out == nullptr) return Status::kNullOutput;
-  T nu;
+  T nu = T(0);
   // EA does not enter the inextensible shape; 1 stands in so the shared check applies.
   if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)},
                                      &nu);
@@ -153,7 +152,7 @@ Status IntegrationConstantC1(T horizontal_force_n, const PlaneEndpoint<T>& end, 
                              T* c1) {
   using M = ScalarMath<T>;
   if (c1 == nullptr) return Status::kNullOutput;
-  T nu;
+  T nu = T(0);
   if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)},
                                      &nu);
       s != Status::kOk) {

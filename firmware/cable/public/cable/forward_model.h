@@ -50,7 +50,7 @@ Status EstimateCableEnd(T tension_a_n, T tan_slope_a, T unstrained_length_m, con
   if (!AllFinite(tension_a_n, unstrained_length_m, cable.weight_per_length_n_per_m, cable.axial_stiffness_n)) {
     return Status::kNotFinite;
   }
-  if (tan_slope_a != tan_slope_a) return Status::kNotFinite;
+  if (__builtin_isnan(tan_slope_a)) return Status::kNotFinite;
   if (!M::IsFinite(tan_slope_a)) return Status::kSlopeNotBelowVertical;
   if (!(tension_a_n > T(0))) return Status::kTensionNotPositive;
   if (!(unstrained_length_m > T(0))) return Status::kLengthNotPositive;

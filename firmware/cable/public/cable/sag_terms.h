@@ -28,33 +28,41 @@ struct SagTerms {
 
 namespace internal {
 
-// Number of Taylor terms of sinh(h)/h = sum h^(2n) / (2n+1)! used below h = 1: the first omitted term,
-// 1/(2N+1)!, is below the type's epsilon (N = 6: 1.6e-10 for float; N = 11: 3.9e-23 for double and the x87
-// long double).
-template <typename T>
-constexpr int kSinhcTerms = std::numeric_limits<T>::digits <= 24 ? 6 : 11;
-
-template <typename T>
+// Taylor series of sinh(h)/h = sum h^(2n) / (2n+1)!, by Horner from the highest kept term (coefficient of
+// h^(2n) over that of h^(2n-2) is 1 / ((2n)(2n+1))). `Terms` is chosen so that the first omitted term is
+// below the type's epsilon on the interval where the series is used (see ComputeSagTerms).
+template <typename T, int Terms>
 constexpr T SinhcSeries(T h) {
   const T h2 = h * h;
-  // Horner from the highest term: coefficient of h^(2n) relative to h^(2n-2) is 1 / ((2n)(2n+1)).
   T sum = T(1);
-  for (int n = kSinhcTerms<T> - 1; n >= 1; --n) {
+  for (int n = Terms - 1; n >= 1; --n) {
     sum = T(1) + sum * h2 / T((2 * n) * (2 * n + 1));
   }
   return sum;
 }
 
+template <typename T>
+constexpr bool kSinglePrecision = std::numeric_limits<T>::digits <= 24;
+
 }  // namespace internal
 
-// h > 0 and finite, h <= kMaxNu / 2, checked by the caller.
+// h > 0 and finite, h <= kMaxNu / 2, checked by the caller. Inlined: it runs once per cable per control cycle
+// and a call costs the M4 more than the series itself.
 template <typename T>
-SagTerms<T> ComputeSagTerms(T half_nu, T height_over_span) {
+[[gnu::always_inline]] inline SagTerms<T> ComputeSagTerms(T half_nu, T height_over_span) {
   using M = ScalarMath<T>;
   SagTerms<T> t{};
   t.half_nu = half_nu;
   if (half_nu < T(1)) {
-    t.sinhc_half_nu = internal::SinhcSeries(half_nu);
+    if constexpr (internal::kSinglePrecision<T>) {
+      // Float: 4 terms below h = 1/8 (first omitted term h^8 / 9! <= 7.6e-10), 6 terms up to h = 1 (1.6e-10).
+      // Every CoGiRo cable in its workspace is on the short path (nu < 0.05).
+      t.sinhc_half_nu = half_nu < T(0.125) ? internal::SinhcSeries<T, 4>(half_nu)
+                                           : internal::SinhcSeries<T, 6>(half_nu);
+    } else {
+      // Double and long double: 11 terms up to h = 1 (first omitted term 1/23! = 3.9e-23).
+      t.sinhc_half_nu = internal::SinhcSeries<T, 11>(half_nu);
+    }
     t.sinh_half_nu = half_nu * t.sinhc_half_nu;
     t.cosh_half_nu = M::Sqrt(T(1) + t.sinh_half_nu * t.sinh_half_nu);
   } else {
@@ -65,6 +73,7 @@ SagTerms<T> ComputeSagTerms(T half_nu, T height_over_span) {
     t.cosh_half_nu = T(0.5) * (e + inv_e);
     t.sinhc_half_nu = t.sinh_half_nu / half_nu;
   }
+  // An overflowing zb / xb (a vertical cable) propagates to the outputs, which the caller checks.
   t.midspan_slope = height_over_span / t.sinhc_half_nu;
   t.cosh_midspan = M::Sqrt(T(1) + t.midspan_slope * t.midspan_slope);
   return t;

@@ -22,6 +22,13 @@ constexpr bool AllFinite(T a, Rest... rest) {
   return ScalarMath<T>::IsFinite(a) && AllFinite(rest...);
 }
 
+// One test for many outputs: x * 0 is 0 for finite x and NaN for infinity or NaN, so the sum of the products
+// is finite exactly when every operand is (a plain sum could overflow for large finite values).
+template <typename T, typename... Rest>
+constexpr bool AllFiniteFast(T a, Rest... rest) {
+  return ScalarMath<T>::IsFinite(((a * T(0)) + ... + (rest * T(0))));
+}
+
 template <typename T>
 Status ValidateCable(const CableProperties<T>& cable) {
   if (!AllFinite(cable.weight_per_length_n_per_m, cable.axial_stiffness_n)) return Status::kNotFinite;
@@ -37,17 +44,32 @@ Status ValidateEndpoint(const PlaneEndpoint<T>& end) {
   return Status::kOk;
 }
 
-// Checks (16a), (16b), w, EA and finiteness, and computes nu = w xb / tbx (21) when they pass.
+namespace internal {
+
+// Which check a bad input fails, in the one order every entry point uses: non-finite first, then signs.
 template <typename T>
-Status ValidateShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable,
-                           T* nu) {
+Status ClassifyShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable) {
   if (!AllFinite(horizontal_force_n, end.span_m, end.height_m, cable.weight_per_length_n_per_m,
                  cable.axial_stiffness_n)) {
     return Status::kNotFinite;
   }
   if (Status s = ValidateEndpoint(end); s != Status::kOk) return s;
   if (!(horizontal_force_n > T(0))) return Status::kHorizontalForceNotPositive;  // (16b)
-  if (Status s = ValidateCable(cable); s != Status::kOk) return s;
+  return ValidateCable(cable);
+}
+
+}  // namespace internal
+
+// Checks (16a), (16b), w, EA and finiteness, and computes nu = w xb / tbx (21) when they pass.
+// Good inputs take one combined test (this runs every control cycle); only bad ones are classified.
+template <typename T>
+Status ValidateShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable,
+                           T* nu) {
+  const bool plausible = AllFiniteFast(horizontal_force_n, end.span_m, end.height_m, cable.weight_per_length_n_per_m,
+                                       cable.axial_stiffness_n) &&
+                         horizontal_force_n > T(0) && end.span_m > T(0) && cable.weight_per_length_n_per_m > T(0) &&
+                         cable.axial_stiffness_n > T(0);
+  if (!plausible) return internal::ClassifyShapeInputs(horizontal_force_n, end, cable);
   // Compared as w xb > kMaxNu tbx so that a tiny tbx cannot overflow the quotient first.
   if (cable.weight_per_length_n_per_m * end.span_m > kMaxNu<T> * horizontal_force_n) return Status::kTooSlack;
   *nu = cable.weight_per_length_n_per_m * end.span_m / horizontal_force_n;
