@@ -1,0 +1,104 @@
+#include "catenary_solve.h"
+
+#include <cmath>
+
+#include "cable/catenary.h"
+#include "feasible_region.h"
+#include "null_space.h"
+#include "robot/wrench.h"
+#include "violation_message.h"
+
+namespace cdpr::tension {
+
+Status CatenarySlopes(const TensionProblem& p, const CableVector& h, CableVector* tan_beta_b, std::string* error) {
+  return CatenarySlopesAndDerivatives(p, h, tan_beta_b, nullptr, error);
+}
+
+Status CatenarySlopesAndDerivatives(const TensionProblem& p, const CableVector& h, CableVector* tan_beta_b,
+                                    CableVector* d_tan_beta_b, std::string* error) {
+  tan_beta_b->resize(p.cable_count);
+  if (d_tan_beta_b != nullptr) d_tan_beta_b->resize(p.cable_count);
+  for (int i = 0; i < p.cable_count; ++i) {
+    const robot::CableGeometry& g = p.cables[i];
+    cable::EndSlopes<double> s;
+    const cable::Status status =
+        cable::Slopes(h(i), cable::PlaneEndpoint<double>{g.span_m, g.height_m}, p.weight_per_length_n_per_m, &s);
+    if (status != cable::Status::kOk) {
+      if (error != nullptr) {
+        *error = "cable " + std::to_string(i) + ": tbx = " + Num(h(i)) +
+                 " N has no catenary slope (" + cable::StatusName(status) + ")";
+      }
+      return Status::kSlopeUndefined;
+    }
+    (*tan_beta_b)(i) = s.tan_beta_b;
+    if (d_tan_beta_b != nullptr) {
+      const double w = p.weight_per_length_n_per_m;
+      (*d_tan_beta_b)(i) = -w * std::sqrt(1.0 + s.tan_beta_b * s.tan_beta_b) * (g.height_m - g.span_m * s.tan_beta_a) /
+                           (h(i) * h(i) * (s.tan_beta_b - s.tan_beta_a));
+    }
+  }
+  return Status::kOk;
+}
+
+CableVector ChordSlopes(const TensionProblem& p) {
+  CableVector s(p.cable_count);
+  for (int i = 0; i < p.cable_count; ++i) s(i) = p.cables[i].height_m / p.cables[i].span_m;
+  return s;
+}
+
+Status FrozenSlopeSolve(const TensionProblem& p, const CableVector& tan_beta_b, InnerSolve inner,
+                        CableVector* horizontal_force_n, Distribution* out) {
+  const int m = p.cable_count;
+  WrenchMatrix j(p.dof, m);  // papers/001 (4): column i = wrench of the force per unit H_i
+  for (int i = 0; i < m; ++i) {
+    const robot::CableGeometry& g = p.cables[i];
+    j.col(i) = robot::WrenchOfForce(robot::CableForceOnPlatform(g, 1.0, -tan_beta_b(i)), g.attachment_offset_m,
+                                    p.dof);
+  }
+  NullSpaceForm form;
+  if (Status s = DecomposeWrenchEquation(j, p.required_wrench_n, &form, &out->message); s != Status::kOk) return s;
+  if (inner == InnerSolve::kMinimumNormThenOptimize) {  // H = J^+ W: the minimum-norm solution
+    *horizontal_force_n = form.particular;
+    return Status::kOk;
+  }
+  // (7) on T_i = H_i sqrt(1 + tan^2) (6) is a bound on H_i while the slope is frozen.
+  const CableVector secant = (1.0 + tan_beta_b.array().square()).sqrt();
+  const CableVector lower = p.tension_min_n / secant.array();
+  const CableVector upper = p.tension_max_n / secant.array();
+  FeasibleRegion region;
+  if (BuildFeasibleRegion(form, lower, upper, 0.0, &region) != Status::kOk) {
+    out->message = "m - n = " + std::to_string(form.redundancy) + ": the frozen-slope solve handles m - n <= 2";
+    return Status::kUnsupportedRedundancy;
+  }
+  if (region.empty) {
+    FindLeastViolation(form, lower, upper, out);
+    for (int i = 0; i < out->violated_count; ++i) {  // report the excess in tension, the bounded quantity
+      ViolatedBound& v = out->violated[static_cast<std::size_t>(i)];
+      v.excess_n *= secant(v.cable);
+    }
+    return Status::kInfeasible;
+  }
+  // (8): m var(H) = ||P H||^2 with P = I - 1 1^T / m; in lambda: 1/2 l^T (N^T P N) l + (N^T P p)^T l.
+  const int k = form.redundancy;
+  Eigen::Matrix2d g_matrix = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d g_vector = Eigen::Vector2d::Zero();
+  if (k > 0) {
+    NullBasis centred = form.basis;
+    centred.rowwise() -= form.basis.colwise().mean();
+    g_matrix.topLeftCorner(k, k) = form.basis.transpose() * centred;
+    g_vector.head(k) = centred.transpose() * form.particular;
+  }
+  *horizontal_force_n = PointOf(form, MinimizeQuadraticOnRegion(region, form, lower, upper, g_matrix, g_vector));
+  return Status::kOk;
+}
+
+void FillCatenaryForces(const TensionProblem& p, Distribution* out) {
+  CableVector s;
+  out->vertical_force_b_n = CableVector::Constant(p.cable_count, NAN);
+  out->tension_b_n = CableVector::Constant(p.cable_count, NAN);
+  if (CatenarySlopes(p, out->horizontal_force_n, &s, nullptr) != Status::kOk) return;
+  out->vertical_force_b_n = -out->horizontal_force_n.cwiseProduct(s);
+  out->tension_b_n = out->horizontal_force_n.cwiseProduct((1.0 + s.array().square()).sqrt().matrix());
+}
+
+}  // namespace cdpr::tension

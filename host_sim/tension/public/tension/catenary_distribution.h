@@ -1,0 +1,52 @@
+// Tension distribution with catenary cables (the slopes depend on the unknown horizontal forces):
+//  (b) Liu & Qiu's iterative algorithm, papers/001 Section 3, steps 1-8, eqs. (3)-(8);
+//  (c) a Newton solve of the same fixed-point problem.
+//
+// Both solve H = Phi(H), where Phi(H) is the frozen-slope solution of papers/001 (4), J(H) H' = f, with
+// tan(gamma_i) taken at H (papers/001 (2) = papers/000 (17), the inextensible catenary; see
+// tension/problem.h for the conventions), chosen by `inner`:
+//  - kMinimumVariance (default): the minimum-variance solution (8) under the bounds (7) on T at B, i.e.
+//    the optimisation of step 6 is done in every iteration; at the fixed point the result satisfies the
+//    catenary equilibrium, the bounds and (8) for its own slopes.
+//  - kMinimumNormThenOptimize: the paper taken literally: steps 3-5 iterate H = J(H)^+ f (minimum norm,
+//    bounds ignored) and step 6 optimises (8) once in the null space of J(H^(j)). The optimised H_o has
+//    slopes different from those of H^(j), so it does not satisfy the catenary equilibrium exactly (the
+//    paper notes H_o ~ H^(j) only near symmetric poses); CheckDistribution shows the residual.
+// Both start from the massless straight-line solution (step 2: tan(gamma^(0)) = c_i / l_i) and stop when
+// ||H^(j) - H^(j-1)|| <= tolerance_n (step 5), which for (c) is the same test, ||Phi(H) - H||.
+//
+// (b) is a plain fixed-point iteration: it converges only where Phi is a contraction. (c) applies Newton's
+// method to r(H) = Phi(H) - H with a forward-difference Jacobian of Phi (one frozen-slope solve per cable;
+// Phi is piecewise smooth, its pieces being the active sets of the bounds) and a backtracking line search on
+// ||r|| that also keeps every H_i inside the catenary's domain. Its work is counted in `inner_solves`.
+#pragma once
+
+#include "tension/problem.h"
+
+namespace cdpr::tension {
+
+enum class InnerSolve {
+  kMinimumVariance,
+  kMinimumNormThenOptimize,
+};
+
+struct IterationOptions {
+  InnerSolve inner = InnerSolve::kMinimumVariance;
+  double tolerance_n = 1e-7;  // alpha of step 5
+  int max_iterations = 200;
+  // (b): the iteration is declared diverging once a step exceeds this multiple of the first step.
+  double divergence_ratio = 1e3;
+};
+
+// (b). Statuses: kOk (converged), kDiverged, kSlopeUndefined (an iterate left the catenary's domain, which is
+// how the divergence usually shows), kNotConverged (limit reached, steps neither growing nor below the
+// tolerance: oscillation), kIterateInfeasible (the frozen-slope problem of some iterate H^(j-1) has no
+// solution within the bounds, e.g. the massless start carries too little of the cables' weight), kInfeasible
+// (already the massless start, step 2, has none), kSingularWrenchMatrix,
+// kUnsupportedRedundancy, kBadInput. `iterations`, `last_step_n` and `message` always say what happened.
+Status DistributeLiuQiu(const TensionProblem& problem, const IterationOptions& options, Distribution* out);
+
+// (c). Same statuses (kDiverged not used: Newton reports kNotConverged when the line search stalls).
+Status DistributeNewton(const TensionProblem& problem, const IterationOptions& options, Distribution* out);
+
+}  // namespace cdpr::tension

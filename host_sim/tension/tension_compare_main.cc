@@ -1,0 +1,164 @@
+// tension_compare: the three tension-distribution methods side by side, per pose, with the check of each.
+//   tension_compare [--robot cogiro|camera_robot] [--mass KG] [--weight-scale S] [--inner variance|literal]
+//                   [--position X,Y,Z]... [--line X,Y,Z X,Y,Z COUNT]
+// Without positions: CoGiRo's table1_static_poses_com_m (210 kg); the camera robot's line of papers/001
+// Section 4.1 at 11 points. Bad arguments: a message naming the value, exit code 2.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "robot/robot_model.h"
+#include "tension/catenary_distribution.h"
+#include "tension/check.h"
+#include "tension/linearized_distribution.h"
+#include "tension/position_list.h"
+
+namespace {
+
+using cdpr::robot::Vector3;
+using namespace cdpr::tension;
+
+int Usage(const std::string& why) {
+  std::fprintf(stderr, "tension_compare: %s\n", why.c_str());
+  return 2;
+}
+
+bool ParseDouble(const std::string& text, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0';
+}
+
+bool ParseVector(const std::string& text, Vector3* out) {
+  double v[3];
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) return false;
+    if (!ParseDouble(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), &v[i])) {
+      return false;
+    }
+    start = comma + 1;
+  }
+  *out = Vector3(v[0], v[1], v[2]);
+  return true;
+}
+
+void PrintRow(const char* method, const Distribution& d, const DistributionCheck& own,
+              const DistributionCheck* catenary) {
+  std::printf("  %-22s %-16s iter %3d solves %4d  |F| %9.2e N  |M| %9.2e Nm  bound excess %9.3f N", method,
+              StatusName(d.status), d.iterations, d.inner_solves, own.force_residual_n, own.moment_residual_n_m,
+              own.largest_bound_excess_n);
+  if (catenary != nullptr) {
+    std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n,
+                catenary->moment_residual_n_m);
+  }
+  std::printf("\n");
+  if (!d.message.empty()) std::printf("    %s\n", d.message.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_name = "cogiro";
+  double mass_kg = -1, weight_scale = 1;
+  IterationOptions options;
+  std::vector<Vector3> positions;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&](int ahead) -> std::string { return i + ahead < argc ? argv[i + ahead] : ""; };
+    if (arg == "--robot") {
+      robot_name = value(1);
+      ++i;
+    } else if (arg == "--mass") {
+      if (!ParseDouble(value(1), &mass_kg) || !(mass_kg > 0)) return Usage("--mass '" + value(1) + "': want kg > 0");
+      ++i;
+    } else if (arg == "--weight-scale") {
+      if (!ParseDouble(value(1), &weight_scale) || !(weight_scale > 0)) {
+        return Usage("--weight-scale '" + value(1) + "': want a number > 0");
+      }
+      ++i;
+    } else if (arg == "--inner") {
+      if (value(1) == "variance") {
+        options.inner = InnerSolve::kMinimumVariance;
+      } else if (value(1) == "literal") {
+        options.inner = InnerSolve::kMinimumNormThenOptimize;
+      } else {
+        return Usage("--inner '" + value(1) + "': want variance or literal");
+      }
+      ++i;
+    } else if (arg == "--position") {
+      Vector3 p;
+      if (!ParseVector(value(1), &p)) return Usage("--position '" + value(1) + "': want X,Y,Z");
+      positions.push_back(p);
+      ++i;
+    } else if (arg == "--line") {
+      Vector3 a, b;
+      double count = 0;
+      if (!ParseVector(value(1), &a)) return Usage("--line start '" + value(1) + "': want X,Y,Z");
+      if (!ParseVector(value(2), &b)) return Usage("--line end '" + value(2) + "': want X,Y,Z");
+      if (!ParseDouble(value(3), &count) || count < 2 || count > 10000) {
+        return Usage("--line count '" + value(3) + "': want 2..10000");
+      }
+      for (int k = 0; k < static_cast<int>(count); ++k) positions.push_back(a + (b - a) * k / (count - 1));
+      i += 3;
+    } else {
+      return Usage("unknown argument '" + arg + "'");
+    }
+  }
+  if (robot_name != "cogiro" && robot_name != "camera_robot") {
+    return Usage("--robot '" + robot_name + "': want cogiro or camera_robot");
+  }
+  cdpr::robot::RobotModel robot;
+  std::string error;
+  const std::string path = cdpr::robot::SharedDataPath(robot_name + ".json");
+  if (cdpr::robot::LoadRobotModel(path, &robot, &error) != cdpr::robot::Status::kOk) {
+    std::fprintf(stderr, "tension_compare: %s: %s\n", path.c_str(), error.c_str());
+    return 1;
+  }
+  if (mass_kg < 0) mass_kg = robot_name == "cogiro" ? 210.0 : robot.platform.mass_kg;
+  if (positions.empty()) {
+    if (robot_name == "cogiro") {
+      if (!ReadPositionList(path, "table1_static_poses_com_m", &positions, &error)) {
+        std::fprintf(stderr, "tension_compare: %s\n", error.c_str());
+        return 1;
+      }
+    } else {
+      const Vector3 a(25, 25, 5), b(65, 53, 18);  // papers/001 Section 4.1
+      for (int k = 0; k <= 10; ++k) positions.push_back(a + (b - a) * k / 10.0);
+    }
+  }
+  std::printf("%s, %g kg, w = %g N/m (x%g), bounds [%g, %g] N, inner solve %s\n", robot.name.c_str(), mass_kg,
+              robot.cable.weight_per_length_n_per_m * weight_scale, weight_scale, robot.cable.tension_min_n,
+              robot.cable.tension_max_n, options.inner == InnerSolve::kMinimumVariance ? "min-variance" : "literal");
+  int failures = 0;
+  for (const Vector3& position : positions) {
+    TensionProblem problem;
+    if (ProblemAtCenterOfMass(robot, position, mass_kg, &problem, &error) != Status::kOk) {
+      std::printf("Pc = (%g, %g, %g): %s\n", position.x(), position.y(), position.z(), error.c_str());
+      ++failures;
+      continue;
+    }
+    problem.weight_per_length_n_per_m *= weight_scale;
+    std::printf("Pc = (%g, %g, %g)\n", position.x(), position.y(), position.z());
+    Distribution d;
+    if (problem.cable_count - problem.dof <= 2) {
+      DistributeLinearized(problem, PolygonObjective::kCentroid, &d);
+      const DistributionCheck own = CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n);
+      const DistributionCheck cat = CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n);
+      PrintRow("(a) polygon centroid", d, own, &cat);
+      DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);
+      PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
+               nullptr);
+    }
+    DistributeLiuQiu(problem, options, &d);
+    PrintRow("(b) Liu & Qiu fixed pt", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
+             nullptr);
+    failures += d.status != Status::kOk;
+    DistributeNewton(problem, options, &d);
+    PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr);
+    failures += d.status != Status::kOk;
+  }
+  return failures == 0 ? 0 : 1;
+}
