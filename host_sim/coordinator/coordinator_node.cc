@@ -1,0 +1,267 @@
+#include "coordinator/coordinator_node.h"
+
+#include <cmath>
+
+namespace cdpr::coordinator {
+
+using protocol::FaultCode;
+using protocol::WinchState;
+
+const char* PhaseName(CoordinatorPhase phase) {
+  switch (phase) {
+    case CoordinatorPhase::kStarting: return "starting";
+    case CoordinatorPhase::kRunning: return "running";
+    case CoordinatorPhase::kFinished: return "finished";
+    case CoordinatorPhase::kFaulted: return "faulted";
+    case CoordinatorPhase::kRecovered: return "recovered";
+    case CoordinatorPhase::kSilent: return "silent";
+  }
+  return "unknown";
+}
+
+CoordinatorNode::CoordinatorNode(const CoordinatorConfig& config, hal::Can& can, SetpointSource source,
+                                 double trajectory_duration_s)
+    : config_(config), can_(can), source_(std::move(source)), trajectory_duration_s_(trajectory_duration_s) {}
+
+double CoordinatorNode::trajectory_time_s(std::int64_t now_ns) const {
+  if (running_since_ns_ < 0 || now_ns < running_since_ns_) return 0.0;
+  return static_cast<double>(now_ns - running_since_ns_) * 1e-9;
+}
+
+bool CoordinatorNode::Send(const hal::CanFrame& frame) { return can_.Send(frame) == hal::Status::kOk; }
+
+void CoordinatorNode::Step(std::int64_t now_ns) {
+  if (started_ns_ < 0) {
+    started_ns_ = now_ns;
+    next_exchange_ns_ = now_ns;
+    next_heartbeat_ns_ = now_ns;
+  }
+  Receive(now_ns);
+  if (phase_ == CoordinatorPhase::kSilent) return;
+  CheckTimeouts(now_ns);
+
+  const int n = config_.winch_count;
+  if (phase_ == CoordinatorPhase::kStarting) {
+    bool all_ready = true, all_operational = true;
+    for (int i = 0; i < n; ++i) {
+      const WinchView& w = winches_[static_cast<std::size_t>(i)];
+      all_ready = all_ready && w.heard &&
+                  (w.state == WinchState::kPreOperational || w.state == WinchState::kOperational);
+      all_operational = all_operational && w.heard && w.state == WinchState::kOperational;
+    }
+    if (all_operational) {
+      phase_ = CoordinatorPhase::kRunning;
+      running_since_ns_ = now_ns;
+    } else if (all_ready && !operational_requested_) {
+      SendStateCommand(protocol::StateCommandCode::kEnterOperational, 0);
+      operational_requested_ = true;
+      operational_requested_ns_ = now_ns;
+    } else if (operational_requested_ && now_ns - operational_requested_ns_ > config_.exchange_period_ns * 25) {
+      operational_requested_ = false;  // the command may have been lost: ask again
+    }
+  } else if (phase_ == CoordinatorPhase::kRunning && trajectory_time_s(now_ns) > trajectory_duration_s_) {
+    phase_ = CoordinatorPhase::kFinished;
+    hold_repeats_left_ = config_.hold_repeats;
+  } else if (phase_ == CoordinatorPhase::kFaulted && config_.recover_after_fault) {
+    bool all_back = true;
+    for (int i = 0; i < n; ++i) {
+      const WinchView& w = winches_[static_cast<std::size_t>(i)];
+      all_back = all_back && w.heard && now_ns - w.last_heartbeat_ns < config_.heartbeat_period_ns * 2 &&
+                 (w.state == WinchState::kPreOperational || w.state == WinchState::kHold) &&
+                 now_ns - w.last_feedback_ns < config_.feedback_timeout_ns;
+    }
+    if (!all_back) {
+      recover_candidate_ns_ = -1;
+    } else if (recover_candidate_ns_ < 0) {
+      recover_candidate_ns_ = now_ns;
+    } else if (now_ns - recover_candidate_ns_ >= config_.recover_settle_ns) {
+      for (int i = 0; i < n; ++i) {
+        const protocol::WinchFeedback& f = winches_[static_cast<std::size_t>(i)].feedback;
+        hold_length_m_[static_cast<std::size_t>(i)] = f.unstrained_length_m;
+        hold_tension_n_[static_cast<std::size_t>(i)] = f.tension_n * std::cos(f.slope_rad);
+        commanded_now_m_[static_cast<std::size_t>(i)] = f.unstrained_length_m;
+      }
+      SendStateCommand(protocol::StateCommandCode::kEnterOperational, 0);
+      phase_ = CoordinatorPhase::kRecovered;
+    }
+  }
+
+  if (now_ns >= next_heartbeat_ns_) {
+    SendHeartbeat();
+    next_heartbeat_ns_ += config_.heartbeat_period_ns;
+  }
+  if (now_ns >= next_exchange_ns_) {
+    Exchange(now_ns);
+    next_exchange_ns_ += config_.exchange_period_ns;
+  }
+}
+
+void CoordinatorNode::Receive(std::int64_t now_ns) {
+  hal::CanFrame frame;
+  while (can_.Receive(frame) == hal::Status::kOk) {
+    protocol::AnyMessage m;
+    if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
+    if (m.node < 1 || m.node > config_.winch_count) continue;
+    WinchView& w = winches_[static_cast<std::size_t>(m.node - 1)];
+    const bool watching = phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered ||
+                          (phase_ == CoordinatorPhase::kStarting && operational_requested_);
+    switch (m.kind) {
+      case protocol::MessageKind::kWinchHeartbeat: {
+        const protocol::WinchHeartbeat& hb = m.as.winch_heartbeat;
+        w.heard = true;
+        w.last_heartbeat_ns = now_ns;
+        w.state = hb.state;
+        w.fault_code = hb.fault_code;
+        if (watching && (hb.state == WinchState::kHold || hb.state == WinchState::kFault)) {
+          RaiseFault(now_ns, m.node, FaultCode::kWinchFault, hb.fault_code, NAN);
+        }
+        break;
+      }
+      case protocol::MessageKind::kWinchFeedback: {
+        const protocol::WinchFeedback& f = m.as.winch_feedback;
+        w.feedback = f;
+        w.last_feedback_ns = now_ns;
+        ++w.feedback_count;
+        w.state = f.state;
+        if (watching && (f.state == WinchState::kHold || f.state == WinchState::kFault)) {
+          RaiseFault(now_ns, m.node, FaultCode::kWinchFault, w.fault_code, NAN);
+        } else if (phase_ == CoordinatorPhase::kRunning &&
+                   std::fabs(f.unstrained_length_m - commanded_now_m_[static_cast<std::size_t>(m.node - 1)]) >
+                       config_.tracking_error_max_m) {
+          RaiseFault(now_ns, m.node, FaultCode::kTrackingError, FaultCode::kNone,
+                     f.unstrained_length_m - commanded_now_m_[static_cast<std::size_t>(m.node - 1)]);
+        }
+        break;
+      }
+      case protocol::MessageKind::kFaultReport: {
+        const protocol::FaultReport& r = m.as.fault_report;
+        if (r.active) {
+          w.fault_code = r.fault_code;
+          if (watching || phase_ == CoordinatorPhase::kStarting) {
+            RaiseFault(now_ns, m.node, FaultCode::kWinchFault, r.fault_code, r.detail);
+          }
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+}
+
+void CoordinatorNode::CheckTimeouts(std::int64_t now_ns) {
+  if (phase_ == CoordinatorPhase::kFinished) return;
+  for (int i = 0; i < config_.winch_count; ++i) {
+    const WinchView& w = winches_[static_cast<std::size_t>(i)];
+    const int node = i + 1;
+    if (w.heard ? now_ns - w.last_heartbeat_ns > config_.winch_heartbeat_timeout_ns
+                : now_ns - started_ns_ > config_.startup_timeout_ns) {
+      RaiseFault(now_ns, node, FaultCode::kWinchHeartbeatLost, FaultCode::kNone, NAN);
+    }
+    if (phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered) {
+      const std::int64_t since = w.last_feedback_ns > running_since_ns_ ? w.last_feedback_ns : running_since_ns_;
+      if (now_ns - since > config_.feedback_timeout_ns) {
+        RaiseFault(now_ns, node, FaultCode::kFeedbackTimeout, FaultCode::kNone, NAN);
+      }
+    }
+  }
+  if (phase_ == CoordinatorPhase::kStarting && now_ns - started_ns_ > config_.startup_timeout_ns) {
+    RaiseFault(now_ns, 0, FaultCode::kWinchFault, FaultCode::kNone, NAN);
+  }
+}
+
+void CoordinatorNode::RaiseFault(std::int64_t now_ns, int node, FaultCode code, FaultCode winch_code, float detail) {
+  // Once stopped, later symptoms of the same stop (every winch now holding) are not new faults; but a
+  // fault while recovered stops again.
+  if (phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished ||
+      phase_ == CoordinatorPhase::kSilent) {
+    return;
+  }
+  FaultEvent e;
+  e.time_ns = now_ns;
+  e.node = node;
+  e.code = code;
+  e.winch_code = winch_code;
+  e.detail = detail;
+  faults_.push_back(e);
+  phase_ = CoordinatorPhase::kFaulted;
+  recover_candidate_ns_ = -1;
+  hold_repeats_left_ = config_.hold_repeats;
+  SendStateCommand(protocol::StateCommandCode::kHold, 0);  // immediately, not at the next exchange
+  --hold_repeats_left_;
+}
+
+void CoordinatorNode::SendHeartbeat() {
+  protocol::CoordinatorHeartbeat hb;
+  switch (phase_) {
+    case CoordinatorPhase::kStarting: hb.state = protocol::CoordinatorState::kIdle; break;
+    case CoordinatorPhase::kRunning:
+    case CoordinatorPhase::kRecovered: hb.state = protocol::CoordinatorState::kRunning; break;
+    case CoordinatorPhase::kFinished: hb.state = protocol::CoordinatorState::kIdle; break;
+    default: hb.state = protocol::CoordinatorState::kFault; break;
+  }
+  hb.sequence = heartbeat_sequence_;
+  heartbeat_sequence_ = static_cast<std::uint8_t>((heartbeat_sequence_ + 1) & 0x0F);
+  if (!faults_.empty()) {
+    hb.fault_code = faults_.front().code;
+    hb.fault_node = static_cast<std::uint8_t>(faults_.front().node);
+  }
+  hal::CanFrame frame;
+  if (protocol::Encode(hb, frame) == hal::Status::kOk) Send(frame);
+}
+
+void CoordinatorNode::SendStateCommand(protocol::StateCommandCode code, std::uint8_t node) {
+  protocol::StateCommand c;
+  c.command = code;
+  c.target_node = node;
+  c.sequence = command_sequence_++;
+  hal::CanFrame frame;
+  if (protocol::Encode(c, frame) == hal::Status::kOk) Send(frame);
+}
+
+void CoordinatorNode::Exchange(std::int64_t now_ns) {
+  protocol::Sync sync;
+  sync.counter = sync_counter_;
+  hal::CanFrame frame;
+  protocol::Encode(sync, frame);
+  Send(frame);
+  const int n = config_.winch_count;
+  float length[kMaxWinches] = {};
+  float tension[kMaxWinches] = {};
+  bool stream = false;
+  if (phase_ == CoordinatorPhase::kStarting || phase_ == CoordinatorPhase::kRunning) {
+    const double lead_s = static_cast<double>(config_.setpoint_lead_ns) * 1e-9;
+    const double t_now = trajectory_time_s(now_ns);
+    const double t_lead = phase_ == CoordinatorPhase::kRunning ? t_now + lead_s : 0.0;
+    float now_length[kMaxWinches] = {};
+    if (!source_(t_now, n, now_length, tension) || !source_(t_lead, n, length, tension)) {
+      RaiseFault(now_ns, 0, FaultCode::kSetpointOutOfRange, FaultCode::kNone, static_cast<float>(t_lead));
+    } else {
+      for (int i = 0; i < n; ++i) commanded_now_m_[static_cast<std::size_t>(i)] = now_length[i];
+      stream = true;
+    }
+  } else if (phase_ == CoordinatorPhase::kRecovered) {
+    for (int i = 0; i < n; ++i) {
+      length[i] = hold_length_m_[static_cast<std::size_t>(i)];
+      tension[i] = hold_tension_n_[static_cast<std::size_t>(i)];
+    }
+    stream = true;
+  }
+  if (stream) {
+    for (int i = 0; i < n; ++i) {
+      protocol::WinchSetpoint sp;
+      sp.unstrained_length_m = length[i];
+      sp.horizontal_tension_n = tension[i];
+      sp.sequence = sync_counter_;
+      commanded_lead_m_[static_cast<std::size_t>(i)] = length[i];
+      if (protocol::Encode(sp, static_cast<std::uint8_t>(i + 1), frame) != hal::Status::kInvalidArgument) Send(frame);
+    }
+  }
+  if ((phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished) && hold_repeats_left_ > 0) {
+    SendStateCommand(protocol::StateCommandCode::kHold, 0);
+    --hold_repeats_left_;
+  }
+  ++sync_counter_;
+}
+
+}  // namespace cdpr::coordinator

@@ -1,0 +1,127 @@
+// The coordinator on the CAN bus (docs/protocol.md's cycle): every exchange period a Sync k followed by one
+// WinchSetpoint per winch for t_(k+2); a CoordinatorHeartbeat every heartbeat period; StateCommands to bring
+// the winches to operation and to stop them. It watches every winch's heartbeat, feedback and fault reports
+// and stops the motion safely (hold to every winch) on the first fault, remembering which node and why.
+//
+// Driven once per simulation tick with the tick's time (lockstep or real time alike). No threads, no clock of
+// its own: deterministic for a given sequence of received frames.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hal/can.h"
+#include "protocol/frames.h"
+
+namespace cdpr::coordinator {
+
+inline constexpr int kMaxWinches = 8;
+
+struct CoordinatorConfig {
+  int winch_count = 8;
+  std::int64_t exchange_period_ns = 4'000'000;   // Sync / setpoints / feedback (protocol: 4 ms)
+  std::int64_t heartbeat_period_ns = 100'000'000;
+  std::int64_t setpoint_lead_ns = 8'000'000;     // a setpoint sent after Sync k is the target of t_(k+2)
+  // Detection thresholds (the times the fault tests assert against).
+  std::int64_t winch_heartbeat_timeout_ns = 350'000'000;  // 3.5 heartbeat periods
+  std::int64_t feedback_timeout_ns = 30'000'000;          // 7.5 exchange periods without feedback
+  std::int64_t startup_timeout_ns = 2'000'000'000;        // every winch operational within this
+  double tracking_error_max_m = 0.05;  // |fed-back L0 - commanded L0| while running
+  int hold_repeats = 5;                // the hold command is repeated on as many exchanges (loss on the bus)
+  bool recover_after_fault = false;    // once every winch is alive and no longer faulted, restart them in place
+  std::int64_t recover_settle_ns = 500'000'000;
+};
+
+enum class CoordinatorPhase {
+  kStarting,   // waiting for every winch's heartbeat, then commanding operation
+  kRunning,    // streaming the trajectory
+  kFinished,   // trajectory done, winches told to hold
+  kFaulted,    // stopped by a fault; winches told to hold
+  kRecovered,  // after a fault, every winch back in operation holding where it stopped
+  kSilent,     // stopped on purpose (fault injection: the coordinator process is gone)
+};
+
+struct FaultEvent {
+  std::int64_t time_ns = 0;
+  int node = 0;                                              // 1..8, 0 = the coordinator itself
+  protocol::FaultCode code = protocol::FaultCode::kNone;     // what the coordinator concluded
+  protocol::FaultCode winch_code = protocol::FaultCode::kNone;  // what the winch reported, if it did
+  float detail = 0.0f;
+};
+
+// What a winch last told the coordinator.
+struct WinchView {
+  bool heard = false;
+  std::int64_t last_heartbeat_ns = 0;
+  std::int64_t last_feedback_ns = 0;
+  protocol::WinchState state = protocol::WinchState::kBoot;
+  protocol::FaultCode fault_code = protocol::FaultCode::kNone;
+  protocol::WinchFeedback feedback{};
+  std::uint32_t feedback_count = 0;
+};
+
+// Per-winch target at a trajectory time: (L0, planned tbx). false when the trajectory cannot be planned
+// there (the coordinator then stops, fault on node 0).
+using SetpointSource = std::function<bool(double trajectory_time_s, int winch_count, float* unstrained_length_m,
+                                          float* horizontal_tension_n)>;
+
+class CoordinatorNode {
+ public:
+  CoordinatorNode(const CoordinatorConfig& config, hal::Can& can, SetpointSource source, double trajectory_duration_s);
+
+  // One tick at `now_ns`: receive everything pending, check timeouts, send what is due.
+  void Step(std::int64_t now_ns);
+
+  // Fault injection: the coordinator stops sending anything from now on (as if its process died).
+  void GoSilent() { phase_ = CoordinatorPhase::kSilent; }
+
+  CoordinatorPhase phase() const { return phase_; }
+  bool done() const { return phase_ == CoordinatorPhase::kFinished; }
+  const std::vector<FaultEvent>& faults() const { return faults_; }
+  const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
+  double trajectory_time_s(std::int64_t now_ns) const;
+  std::int64_t running_since_ns() const { return running_since_ns_; }
+  // The L0 commanded for `node` at the newest exchange (what the tracking check compares with).
+  float commanded_length_m(int node) const { return commanded_now_m_[static_cast<std::size_t>(node - 1)]; }
+  std::int64_t first_fault_ns() const { return faults_.empty() ? -1 : faults_.front().time_ns; }
+
+ private:
+  void Receive(std::int64_t now_ns);
+  void CheckTimeouts(std::int64_t now_ns);
+  void Exchange(std::int64_t now_ns);
+  void SendHeartbeat();
+  void SendStateCommand(protocol::StateCommandCode code, std::uint8_t node);
+  void RaiseFault(std::int64_t now_ns, int node, protocol::FaultCode code, protocol::FaultCode winch_code,
+                  float detail);
+  bool Send(const hal::CanFrame& frame);
+
+  CoordinatorConfig config_;
+  hal::Can& can_;
+  SetpointSource source_;
+  double trajectory_duration_s_;
+  CoordinatorPhase phase_ = CoordinatorPhase::kStarting;
+  std::array<WinchView, kMaxWinches> winches_{};
+  std::array<float, kMaxWinches> commanded_now_m_{};   // target of the current instant
+  std::array<float, kMaxWinches> commanded_lead_m_{};  // last sent (for t + lead)
+  std::array<float, kMaxWinches> hold_length_m_{};     // recovery: where each winch stopped
+  std::array<float, kMaxWinches> hold_tension_n_{};
+  std::vector<FaultEvent> faults_;
+  std::int64_t next_exchange_ns_ = 0;
+  std::int64_t next_heartbeat_ns_ = 0;
+  std::int64_t started_ns_ = -1;
+  std::int64_t operational_requested_ns_ = -1;
+  std::int64_t running_since_ns_ = -1;
+  std::int64_t recover_candidate_ns_ = -1;
+  int hold_repeats_left_ = 0;
+  std::uint8_t sync_counter_ = 0;
+  std::uint8_t heartbeat_sequence_ = 0;
+  std::uint8_t command_sequence_ = 0;
+  bool operational_requested_ = false;
+};
+
+const char* PhaseName(CoordinatorPhase phase);
+
+}  // namespace cdpr::coordinator

@@ -1,0 +1,91 @@
+#include "coordinator/setpoint_planner.h"
+
+#include <cmath>
+
+#include "cable/catenary.h"
+#include "tension/linearized_distribution.h"
+#include "tension/problem.h"
+
+namespace cdpr::coordinator {
+
+bool ParseLengthModel(const std::string& text, LengthModel* out) {
+  if (text == "massless") *out = LengthModel::kMassless;
+  else if (text == "elastic") *out = LengthModel::kElastic;
+  else if (text == "1" || text == "order-1") *out = LengthModel::kOrder1;
+  else if (text == "2" || text == "order-2") *out = LengthModel::kOrder2;
+  else if (text == "3" || text == "order-3") *out = LengthModel::kOrder3;
+  else return false;
+  return true;
+}
+
+const char* LengthModelName(LengthModel model) {
+  switch (model) {
+    case LengthModel::kMassless: return "massless";
+    case LengthModel::kElastic: return "elastic";
+    case LengthModel::kOrder1: return "order-1";
+    case LengthModel::kOrder2: return "order-2";
+    case LengthModel::kOrder3: return "order-3";
+  }
+  return "unknown";
+}
+
+namespace {
+
+cable::SeriesOrder OrderOf(LengthModel model) {
+  switch (model) {
+    case LengthModel::kOrder1: return cable::SeriesOrder::kMassOnly;
+    case LengthModel::kOrder2: return cable::SeriesOrder::kMassAndElastic;
+    default: return cable::SeriesOrder::kThirdOrder;
+  }
+}
+
+}  // namespace
+
+bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
+                           std::string* error) const {
+  const robot::Pose pose = robot::PoseFromCenterOfMass(center_of_mass_m, rotation, body_.center_of_mass_m);
+  tension::TensionProblem problem;
+  std::string message;
+  if (tension::MakeProblem(robot_, pose, body_, &problem, &message) != tension::Status::kOk) {
+    if (error != nullptr) *error = "tension problem: " + message;
+    return false;
+  }
+  tension::Distribution d;
+  const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);
+  if (s != tension::Status::kOk) {
+    if (error != nullptr) *error = std::string("tension distribution: ") + tension::StatusName(s) + ": " + d.message;
+    return false;
+  }
+  const cable::CableProperties<double> props{robot_.cable.weight_per_length_n_per_m, robot_.cable.axial_stiffness_n};
+  PosePlan plan;
+  plan.pose = pose;
+  plan.cable_count = robot_.cable_count;
+  for (int i = 0; i < robot_.cable_count; ++i) {
+    const robot::CableGeometry& g = problem.cables[i];
+    CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
+    c.span_m = g.span_m;
+    c.height_m = g.height_m;
+    c.horizontal_force_n = d.horizontal_force_n(i);
+    cable::CableEvaluation<double> e{};
+    const cable::Status cs = cable::Evaluate(c.horizontal_force_n, cable::PlaneEndpoint<double>{g.span_m, g.height_m},
+                                             props, OrderOf(model_), &e);
+    if (cs != cable::Status::kOk) {
+      if (error != nullptr) *error = "cable " + std::to_string(i) + ": cable model: " + cable::StatusName(cs);
+      return false;
+    }
+    c.tension_b_n = e.tension_b_n;
+    c.nu = e.nu;
+    c.eta = e.eta;
+    switch (model_) {
+      case LengthModel::kMassless: c.unstrained_length_m = g.chord_m; break;
+      case LengthModel::kElastic: c.unstrained_length_m = g.chord_m / (1 + e.tension_b_n / props.axial_stiffness_n); break;
+      default: c.unstrained_length_m = e.unstrained_length_m; break;
+    }
+    plan.nu_max = std::fmax(plan.nu_max, c.nu);
+    plan.eta_max = std::fmax(plan.eta_max, c.eta);
+  }
+  *out = plan;
+  return true;
+}
+
+}  // namespace cdpr::coordinator

@@ -1,0 +1,109 @@
+// The robot the winches drive: 8 drums (drum_model.h), 8 cables as exact elastic catenaries
+// (host_sim/catenary), the platform either quasi-static (forward statics, host_sim/statics: the pose where
+// the catenary forces balance gravity for the drums' unstrained lengths) or dynamic (rigid body integrated
+// under the catenary forces, gravity and a linear damping, the cables quasi-static), and the sensors at each
+// exit point (encoder, tension and slope of the exact catenary at A, through sensor_model.h).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "catenary/catenary.h"
+#include "robot/inverse_kinematics.h"
+#include "robot/pose.h"
+#include "robot/robot_model.h"
+#include "sim/drum_model.h"
+#include "sim/platform_statics.h"
+#include "sim/sensor_model.h"
+#include "sim/winch_io.h"
+
+namespace cdpr::sim {
+
+inline constexpr int kMaxWinches = 8;
+
+enum class PlatformModel { kQuasiStatic, kDynamic };
+
+struct PlantSensorSpecs {
+  SensorSpec tension{0, 2.0, 0.1, 1'000'000};     // N
+  SensorSpec slope{0, 2e-4, 1e-5, 1'000'000};     // rad
+  double encoder_counts_per_turn = 65536;
+  std::int64_t encoder_sample_period_ns = 1'000'000;
+};
+
+struct PlantConfig {
+  robot::RobotModel robot;
+  robot::MassProperties body;  // platform + payload
+  DrumSpec drum;
+  PlatformModel platform = PlatformModel::kQuasiStatic;
+  double linear_damping_n_s_per_m = 2000;  // dynamic model only
+  double angular_damping_n_m_s = 2000;
+  int dynamic_substeps = 4;
+  PlantSensorSpecs sensors;
+  std::uint64_t seed = 1;
+};
+
+struct CableTruth {
+  robot::CableGeometry geometry;
+  catenary::CatenarySolution<double> solution;  // forces at A and B
+  double slope_a_rad = 0;                       // atan(FAz / H): the cable leaving A towards B
+  double unstrained_length_m = 0;
+};
+
+struct PlantFailure {
+  int winch = 0;  // 1..8
+  enum class Kind { kNone, kDriveFault } kind = Kind::kNone;
+  std::int64_t from_ns = 0;
+};
+
+class Plant {
+ public:
+  // Places the platform at rest at the pose whose centre of mass is `center_of_mass_m` (orientation R) with
+  // the unstrained lengths `initial_lengths_m` (from the coordinator's plan); the drums' zero is there.
+  // false with `error` when forward statics does not converge from there.
+  bool Init(const PlantConfig& config, const robot::Pose& initial_pose, const double* initial_lengths_m,
+            std::string* error);
+
+  // Fills each winch's sensor samples for `now_ns`.
+  void Sense(std::int64_t now_ns, WinchIo* io);
+  // Advances by dt_s with the drive commands in `io` (held over the step). false when the platform has no
+  // equilibrium any more (the message says why); the plant then keeps its last state.
+  bool Step(double dt_s, const WinchIo* io, std::string* error);
+
+  const robot::Pose& pose() const { return pose_; }
+  robot::Vector3 center_of_mass_m() const;
+  const CableTruth& cable(int i) const { return cables_[static_cast<std::size_t>(i)]; }
+  const DrumModel& drum(int i) const { return drums_[static_cast<std::size_t>(i)]; }
+  int cable_count() const { return config_.robot.cable_count; }
+  double length_at_zero_m(int i) const { return zero_length_m_[static_cast<std::size_t>(i)]; }
+  const PlantConfig& config() const { return config_; }
+  int statics_iterations() const { return statics_iterations_; }
+
+  SensorChannel& tension_channel(int i) { return tension_[static_cast<std::size_t>(i)]; }
+  SensorChannel& slope_channel(int i) { return slope_[static_cast<std::size_t>(i)]; }
+  void SetDriveFault(int i, bool fault) { drive_fault_[static_cast<std::size_t>(i)] = fault; }
+  // Offset the encoder by `counts` (a wrong homing).
+  void SetEncoderOffset(int i, std::int64_t counts) { encoder_offset_[static_cast<std::size_t>(i)] = counts; }
+
+ private:
+  bool SolveCables(const robot::Pose& pose, const double* lengths_m, std::array<CableTruth, kMaxWinches>* out,
+                   std::string* error) const;
+  bool StepQuasiStatic(const double* lengths_m, std::string* error);
+  bool StepDynamic(double dt_s, const double* lengths_m, std::string* error);
+
+  PlantConfig config_;
+  std::array<DrumModel, kMaxWinches> drums_;
+  std::array<double, kMaxWinches> zero_length_m_{};
+  std::array<CableTruth, kMaxWinches> cables_{};
+  std::array<SensorChannel, kMaxWinches> tension_;
+  std::array<SensorChannel, kMaxWinches> slope_;
+  std::array<bool, kMaxWinches> drive_fault_{};
+  std::array<std::int64_t, kMaxWinches> encoder_offset_{};
+  std::array<hal::EncoderReading, kMaxWinches> encoder_{};
+  robot::Pose pose_;
+  robot::Vector3 velocity_m_per_s_ = robot::Vector3::Zero();
+  robot::Vector3 angular_velocity_rad_per_s_ = robot::Vector3::Zero();
+  int statics_iterations_ = 0;
+  PlatformStatics statics_;
+};
+
+}  // namespace cdpr::sim

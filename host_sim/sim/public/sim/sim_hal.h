@@ -1,0 +1,90 @@
+// The HAL of one winch, backed by the simulation: sensors read the newest plant sample in a WinchIo, the
+// drive writes its commands into it. The firmware cannot tell these from real drivers.
+#pragma once
+
+#include "hal/cable_sensors.h"
+#include "hal/drum_actuator.h"
+#include "sim/winch_io.h"
+
+namespace cdpr::sim {
+
+class SimDrumActuator final : public hal::DrumActuator {
+ public:
+  explicit SimDrumActuator(WinchIo& io) : io_(io) {}
+
+ private:
+  hal::Status DoEnable(bool enabled) override {
+    io_.out.enabled = enabled;
+    if (!enabled) io_.out.command = 0;
+    return hal::Status::kOk;
+  }
+  hal::Status DoSetBrake(bool engaged) override {
+    io_.out.brake_engaged = engaged;
+    if (engaged) io_.out.command = 0;
+    return hal::Status::kOk;
+  }
+  hal::Status Command(hal::DrumCommandMode mode, float value, float limit) {
+    if (!io_.out.enabled || io_.out.brake_engaged) return hal::Status::kFailedPrecondition;
+    io_.out.mode = mode;
+    hal::Status s = hal::Status::kOk;
+    if (value > limit) value = limit, s = hal::Status::kOutOfRange;
+    if (value < -limit) value = -limit, s = hal::Status::kOutOfRange;
+    io_.out.command = value;
+    return s;
+  }
+  hal::Status DoCommandTorque(float torque_nm) override {
+    return Command(hal::DrumCommandMode::kTorque, torque_nm, io_.in.torque_limit_nm);
+  }
+  hal::Status DoCommandVelocity(float velocity_rad_per_s) override {
+    return Command(hal::DrumCommandMode::kVelocity, velocity_rad_per_s, io_.in.velocity_limit_rad_per_s);
+  }
+  hal::DrumActuatorStatus DoGetStatus() const override {
+    hal::DrumActuatorStatus s;
+    s.enabled = io_.out.enabled;
+    s.brake_engaged = io_.out.brake_engaged;
+    s.drive_fault = io_.in.drive_fault;
+    s.mode = io_.out.mode;
+    s.torque_limit_nm = io_.in.torque_limit_nm;
+    s.velocity_limit_rad_per_s = io_.in.velocity_limit_rad_per_s;
+    return s;
+  }
+  WinchIo& io_;
+};
+
+class SimDrumEncoder final : public hal::DrumEncoder {
+ public:
+  explicit SimDrumEncoder(const WinchIo& io) : io_(io) {}
+
+ private:
+  hal::Status DoRead(hal::EncoderReading& r) override {
+    if (io_.in.encoder_status == hal::Status::kOk) r = io_.in.encoder;
+    return io_.in.encoder_status;
+  }
+  const WinchIo& io_;
+};
+
+class SimTensionSensor final : public hal::TensionSensor {
+ public:
+  explicit SimTensionSensor(const WinchIo& io) : io_(io) {}
+
+ private:
+  hal::Status DoRead(hal::TensionReading& r) override {
+    if (io_.in.tension_status == hal::Status::kOk) r = io_.in.tension;
+    return io_.in.tension_status;
+  }
+  const WinchIo& io_;
+};
+
+class SimSlopeSensor final : public hal::SlopeSensor {
+ public:
+  explicit SimSlopeSensor(const WinchIo& io) : io_(io) {}
+
+ private:
+  hal::Status DoRead(hal::SlopeReading& r) override {
+    if (io_.in.slope_status == hal::Status::kOk) r = io_.in.slope;
+    return io_.in.slope_status;
+  }
+  const WinchIo& io_;
+};
+
+}  // namespace cdpr::sim
