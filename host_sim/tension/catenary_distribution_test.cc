@@ -1,0 +1,168 @@
+#include "tension/catenary_distribution.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "cable/catenary.h"
+#include "catenary_solve.h"
+#include "tension/check.h"
+#include "test_problems.h"
+
+namespace cdpr::tension {
+namespace {
+
+constexpr double kResidualN = 1e-6;
+
+TEST(CatenarySlopes, DerivativeMatchesCentralDifferenceOfTheFirmwareSlopes) {
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  const TensionProblem p = ProblemAt(robot, robot::Vector3(30, 20, 8), 50.0);
+  for (const double h0 : {20.0, 200.0, 2000.0}) {
+    const CableVector h = CableVector::Constant(p.cable_count, h0);
+    CableVector s, ds;
+    ASSERT_EQ(CatenarySlopesAndDerivatives(p, h, &s, &ds, nullptr), Status::kOk);
+    for (int i = 0; i < p.cable_count; ++i) {
+      const cable::PlaneEndpoint<double> end{p.cables[i].span_m, p.cables[i].height_m};
+      cable::EndSlopes<double> up, down;
+      const double step = 1e-4 * h0;
+      ASSERT_EQ(cable::Slopes(h0 + step, end, p.weight_per_length_n_per_m, &up), cable::Status::kOk);
+      ASSERT_EQ(cable::Slopes(h0 - step, end, p.weight_per_length_n_per_m, &down), cable::Status::kOk);
+      const double central = (up.tan_beta_b - down.tan_beta_b) / (2 * step);
+      EXPECT_NEAR(ds(i), central, 1e-6 * std::abs(central)) << "H = " << h0 << " cable " << i;
+    }
+  }
+}
+
+void ExpectBothConvergeAndAgree(const TensionProblem& p, const std::string& where) {
+  Distribution b, c;
+  ASSERT_EQ(DistributeLiuQiu(p, IterationOptions{}, &b), Status::kOk) << where << ": " << b.message;
+  ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kOk) << where << ": " << c.message;
+  for (const Distribution* d : {&b, &c}) {
+    const DistributionCheck k = CheckDistribution(p, CableModel::kCatenary, d->horizontal_force_n);
+    EXPECT_TRUE(Passes(k, kResidualN)) << where << " |F| " << k.force_residual_n << " |M| "
+                                       << k.moment_residual_n_m << " excess " << k.largest_bound_excess_n;
+  }
+  // The same fixed point: (b) stops within its tolerance of it, (c) converges quadratically onto it.
+  EXPECT_LT((b.horizontal_force_n - c.horizontal_force_n).norm(), 1e-5) << where;
+  EXPECT_LT(c.iterations, b.iterations) << where;
+}
+
+TEST(Catenary, CogiroTable1PosesBothMethodsConvergeToTheSameCheckedResult) {
+  const robot::RobotModel robot = LoadRobot("cogiro");
+  for (const robot::Vector3& com : CogiroTable1Positions()) {
+    ExpectBothConvergeAndAgree(ProblemAt(robot, com, 210.0), "CoGiRo Pc = " + std::to_string(com.x()) + "," +
+                                                                 std::to_string(com.y()) + "," +
+                                                                 std::to_string(com.z()));
+  }
+  // A tilted pose and the heavy payload of Fig. 3.
+  robot::MassProperties body = robot.platform;
+  body.mass_kg = 500;
+  TensionProblem p;
+  ASSERT_EQ(MakeProblem(robot,
+                        robot::PoseFromXyzEuler(robot::Vector3(1, -1, 1.5), robot::Vector3(0.05, -0.04, 0.1)),
+                        body, &p, nullptr),
+            Status::kOk);
+  ExpectBothConvergeAndAgree(p, "CoGiRo tilted, 500 kg");
+}
+
+TEST(Catenary, CameraRobotLineBothMethodsConvergeToTheSameCheckedResult) {
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  for (const robot::Vector3& com : CameraLinePositions(6)) {
+    ExpectBothConvergeAndAgree(ProblemAt(robot, com, robot.platform.mass_kg),
+                               "camera Pc z = " + std::to_string(com.z()));
+  }
+}
+
+TEST(Catenary, CameraRobotCentreIsSymmetric) {
+  // At the centre of the rectangle the four cables are mirror images: equal H, and 4 v(H) = m g with the
+  // firmware's slope (17).
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  const TensionProblem p = ProblemAt(robot, robot::Vector3(50, 45, 10), robot.platform.mass_kg);
+  Distribution c;
+  ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kOk) << c.message;
+  const double h = c.horizontal_force_n(0);
+  EXPECT_LT(c.horizontal_force_n.maxCoeff() - c.horizontal_force_n.minCoeff(), 1e-9 * h);
+  cable::EndSlopes<double> s;
+  ASSERT_EQ(cable::Slopes(h, {p.cables[0].span_m, p.cables[0].height_m}, p.weight_per_length_n_per_m, &s),
+            cable::Status::kOk);
+  EXPECT_NEAR(4 * (-h * s.tan_beta_b), robot.platform.mass_kg * robot.gravity_m_per_s2, 1e-8);
+}
+
+TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
+  // The camera robot's cables made heavier: the fixed-point map of (b) contracts ever more weakly, then not
+  // at all; (c) converges every time and its result passes the check.
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  const robot::Vector3 start(25, 25, 5);
+  std::printf("camera robot at (25, 25, 5): weight x | (b) status, iterations | (c) status, iterations\n");
+  int previous_b_iterations = 0;
+  for (const double scale : {1.0, 1.3, 1.6, 1.7, 2.0}) {
+    TensionProblem p = ProblemAt(robot, start, robot.platform.mass_kg);
+    p.weight_per_length_n_per_m *= scale;
+    Distribution b, c;
+    DistributeLiuQiu(p, IterationOptions{}, &b);
+    DistributeNewton(p, IterationOptions{}, &c);
+    std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, StatusName(b.status), b.iterations, StatusName(c.status),
+                c.iterations);
+    ASSERT_EQ(c.status, Status::kOk) << scale << ": " << c.message;
+    EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN)) << scale;
+    EXPECT_LT(c.iterations, 15) << scale;
+    if (scale <= 1.6) {
+      ASSERT_EQ(b.status, Status::kOk) << scale << ": " << b.message;
+      EXPECT_GT(b.iterations, previous_b_iterations) << scale;
+      previous_b_iterations = b.iterations;
+    } else {
+      EXPECT_NE(b.status, Status::kOk) << scale;
+      EXPECT_FALSE(b.message.empty());
+    }
+  }
+}
+
+TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  for (const robot::Vector3& com : CameraLinePositions(6)) {
+    TensionProblem p = ProblemAt(robot, com, robot.platform.mass_kg);
+    p.weight_per_length_n_per_m *= 2;
+    for (const InnerSolve inner : {InnerSolve::kMinimumVariance, InnerSolve::kMinimumNormThenOptimize}) {
+      IterationOptions options;
+      options.inner = inner;
+      Distribution b;
+      DistributeLiuQiu(p, options, &b);
+      // The iteration stops on the way: a frozen-slope problem without a bounded solution (min-variance) or a
+      // negative horizontal force (literal minimum-norm iteration, whose J^+ f ignores the bounds).
+      EXPECT_EQ(b.status, inner == InnerSolve::kMinimumVariance ? Status::kIterateInfeasible
+                                                                : Status::kSlopeUndefined)
+          << com.transpose() << ": " << StatusName(b.status) << " " << b.message;
+      EXPECT_LE(b.iterations, 3);
+    }
+    Distribution c;
+    ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kOk) << com.transpose() << ": " << c.message;
+    EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN));
+  }
+}
+
+TEST(Catenary, LiteralStepSixLeavesAnEquilibriumResidualAwayFromSymmetry) {
+  // papers/001 step 6 optimises once with the slopes of the minimum-norm fixed point; its H_o has other
+  // slopes, so the catenary equilibrium is off by a little (the paper: H_o ~ H^(j) near symmetric poses).
+  const robot::RobotModel robot = LoadRobot("cogiro");
+  IterationOptions literal;
+  literal.inner = InnerSolve::kMinimumNormThenOptimize;
+  const TensionProblem p = ProblemAt(robot, robot::Vector3(5.0, 3.5, 0.5), 210.0);
+  Distribution b;
+  ASSERT_EQ(DistributeLiuQiu(p, literal, &b), Status::kOk) << b.message;
+  const DistributionCheck k = CheckDistribution(p, CableModel::kCatenary, b.horizontal_force_n);
+  EXPECT_GT(k.force_residual_n + k.moment_residual_n_m, 1e-3);
+  EXPECT_EQ(k.violated_count, 0);
+}
+
+TEST(Catenary, TooLowTensionLimitIsInfeasible) {
+  const robot::RobotModel robot = LoadRobot("cogiro");
+  TensionProblem p = ProblemAt(robot, robot::Vector3(0, 0, 1), 210.0);
+  p.tension_max_n = 200;
+  Distribution b, c;
+  EXPECT_EQ(DistributeLiuQiu(p, IterationOptions{}, &b), Status::kInfeasible);
+  EXPECT_NE(b.message.find("upper bound"), std::string::npos) << b.message;
+  EXPECT_NE(DistributeNewton(p, IterationOptions{}, &c), Status::kOk);
+}
+
+}  // namespace
+}  // namespace cdpr::tension

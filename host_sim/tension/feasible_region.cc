@@ -109,9 +109,21 @@ Status BuildFeasibleRegion(const NullSpaceForm& form, const CableVector& lower, 
     Clip(-row, p - lo(i), *current, next);  // p + row . l >= lo
     std::swap(current, next);
   }
-  out->vertex_count = current->count;
-  out->vertices = current->v;
-  out->empty = current->count == 0;
+  // A vertex on several bounding lines at once comes out of the clips repeated; keep one copy.
+  const double same = 1e-12 * radius;
+  out->vertex_count = 0;
+  for (int i = 0; i < current->count; ++i) {
+    const Eigen::Vector2d& v = current->v[static_cast<std::size_t>(i)];
+    if (out->vertex_count > 0 && (v - out->vertices[static_cast<std::size_t>(out->vertex_count - 1)]).norm() <= same) {
+      continue;
+    }
+    out->vertices[static_cast<std::size_t>(out->vertex_count++)] = v;
+  }
+  while (out->vertex_count > 1 &&
+         (out->vertices[static_cast<std::size_t>(out->vertex_count - 1)] - out->vertices[0]).norm() <= same) {
+    --out->vertex_count;
+  }
+  out->empty = out->vertex_count == 0;
   return Status::kOk;
 }
 

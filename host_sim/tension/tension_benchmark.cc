@@ -1,0 +1,120 @@
+// Tension distribution per pose, side by side: (a) feasible-polygon centroid of the linearized model (20),
+// (b) Liu & Qiu's fixed-point iteration, (c) Newton, on CoGiRo's 12 table1_static_poses_com_m (210 kg), the
+// argument being the pose index; and the camera robot at the start of its line. The problem (inverse
+// kinematics and wrench) is built once outside the timed loop. Goal: (a) <= 10 us for 8 cables.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "robot/robot_model.h"
+#include "tension/catenary_distribution.h"
+#include "tension/linearized_distribution.h"
+#include "tension/position_list.h"
+
+namespace cdpr::tension {
+namespace {
+
+const robot::RobotModel& Robot(const std::string& name) {
+  static robot::RobotModel cogiro, camera;
+  static bool loaded = false;
+  if (!loaded) {
+    std::string error;
+    robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &cogiro, &error);
+    robot::LoadRobotModel(robot::SharedDataPath("camera_robot.json"), &camera, &error);
+    loaded = true;
+  }
+  return name == "cogiro" ? cogiro : camera;
+}
+
+bool CogiroProblem(benchmark::State& state, TensionProblem* p) {
+  std::vector<robot::Vector3> poses;
+  std::string error;
+  if (!ReadPositionList(robot::SharedDataPath("cogiro.json"), "table1_static_poses_com_m", &poses, &error) ||
+      ProblemAtCenterOfMass(Robot("cogiro"), poses.at(static_cast<std::size_t>(state.range(0))), 210.0, p,
+                            &error) != Status::kOk) {
+    state.SkipWithError(error.c_str());
+    return false;
+  }
+  return true;
+}
+
+void Report(benchmark::State& state, const Distribution& d) {
+  if (d.status != Status::kOk) state.SkipWithError(d.message.c_str());
+  state.counters["iterations"] = d.iterations;
+}
+
+void BM_A_PolygonCentroid_Cogiro(benchmark::State& state) {
+  TensionProblem p;
+  if (!CogiroProblem(state, &p)) return;
+  Distribution d;
+  for (auto _ : state) {
+    DistributeLinearized(p, PolygonObjective::kCentroid, &d);
+    benchmark::DoNotOptimize(d.horizontal_force_n.data());
+  }
+  Report(state, d);
+}
+
+void BM_A_PolygonMinimumNorm_Cogiro(benchmark::State& state) {
+  TensionProblem p;
+  if (!CogiroProblem(state, &p)) return;
+  Distribution d;
+  for (auto _ : state) {
+    DistributeLinearized(p, PolygonObjective::kMinimumNorm, &d);
+    benchmark::DoNotOptimize(d.horizontal_force_n.data());
+  }
+  Report(state, d);
+}
+
+void BM_B_LiuQiu_Cogiro(benchmark::State& state) {
+  TensionProblem p;
+  if (!CogiroProblem(state, &p)) return;
+  Distribution d;
+  for (auto _ : state) {
+    DistributeLiuQiu(p, IterationOptions{}, &d);
+    benchmark::DoNotOptimize(d.horizontal_force_n.data());
+  }
+  Report(state, d);
+}
+
+void BM_C_Newton_Cogiro(benchmark::State& state) {
+  TensionProblem p;
+  if (!CogiroProblem(state, &p)) return;
+  Distribution d;
+  for (auto _ : state) {
+    DistributeNewton(p, IterationOptions{}, &d);
+    benchmark::DoNotOptimize(d.horizontal_force_n.data());
+  }
+  Report(state, d);
+}
+
+void CameraCase(benchmark::State& state, int method) {
+  TensionProblem p;
+  std::string error;
+  if (ProblemAtCenterOfMass(Robot("camera"), robot::Vector3(25, 25, 5), 50.0, &p, &error) != Status::kOk) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  Distribution d;
+  for (auto _ : state) {
+    if (method == 0) DistributeLinearized(p, PolygonObjective::kCentroid, &d);
+    if (method == 1) DistributeLiuQiu(p, IterationOptions{}, &d);
+    if (method == 2) DistributeNewton(p, IterationOptions{}, &d);
+    benchmark::DoNotOptimize(d.horizontal_force_n.data());
+  }
+  Report(state, d);
+}
+void BM_A_PolygonCentroid_Camera(benchmark::State& state) { CameraCase(state, 0); }
+void BM_B_LiuQiu_Camera(benchmark::State& state) { CameraCase(state, 1); }
+void BM_C_Newton_Camera(benchmark::State& state) { CameraCase(state, 2); }
+
+BENCHMARK(BM_A_PolygonCentroid_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_A_PolygonMinimumNorm_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_B_LiuQiu_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_C_Newton_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_A_PolygonCentroid_Camera)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_B_LiuQiu_Camera)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_C_Newton_Camera)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace cdpr::tension

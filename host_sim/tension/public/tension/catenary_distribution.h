@@ -15,10 +15,14 @@
 // Both start from the massless straight-line solution (step 2: tan(gamma^(0)) = c_i / l_i) and stop when
 // ||H^(j) - H^(j-1)|| <= tolerance_n (step 5), which for (c) is the same test, ||Phi(H) - H||.
 //
-// (b) is a plain fixed-point iteration: it converges only where Phi is a contraction. (c) applies Newton's
-// method to r(H) = Phi(H) - H with a forward-difference Jacobian of Phi (one frozen-slope solve per cable;
-// Phi is piecewise smooth, its pieces being the active sets of the bounds) and a backtracking line search on
-// ||r|| that also keeps every H_i inside the catenary's domain. Its work is counted in `inner_solves`.
+// (b) is a plain fixed-point iteration: it converges only where Phi is a contraction, and it stops when the
+// frozen-slope problem of an iterate has no bounded solution. (c) applies Newton's method to the optimality
+// conditions of that fixed point (stationarity of (8) with multipliers, the catenary equilibrium, the active
+// bounds), with the analytic Jacobian from d tan(beta) / d tbx, a primal-dual active-set update and a
+// backtracking line search that keeps every tbx in the catenary's domain (newton_distribution.cc). It never
+// solves a frozen-slope problem on the way, and ends with (b)'s own test ||Phi(H) - H|| <= tolerance.
+// `inner_solves` counts frozen-slope solves only: (c) makes 2 (start and final test), its work is in its
+// (m + n)-square Newton systems, one per iteration.
 #pragma once
 
 #include "tension/problem.h"
