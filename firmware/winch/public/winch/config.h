@@ -1,0 +1,108 @@
+// The winch's configuration: what it knows about its drum, its cable and its limits. Every field is one
+// parameter (a key and a float32 value, as in parameter storage and the protocol's ParameterRequest),
+// validated against its range and then as a whole.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "cable/cable_types.h"
+#include "protocol/frames.h"
+
+namespace cdpr::winch {
+
+using protocol::ParameterKey;
+using protocol::ParameterStatus;
+
+// Which horizontal force tbx the unstrained length (31) is evaluated at.
+enum class FeedbackUse : std::uint8_t {
+  kPlannedTension = 0,   // the coordinator's tension distribution (setpoint)
+  kMeasuredTension = 1,  // the forward model's tbx from the tension and slope sensors
+  kBlend = 2,            // (1 - feedback_blend) planned + feedback_blend measured
+};
+
+struct WinchConfig {
+  float node_id = 1.0f;  // 1..8; a float because every parameter is one
+  float control_rate_hz = 1000.0f;
+  float exchange_rate_hz = 250.0f;  // Sync / setpoint rate (protocol default cycle 4 ms)
+  // Exit point A in the robot's base frame; the controller works in the cable plane with A at the origin.
+  float exit_point_x_m = 0.0f;
+  float exit_point_y_m = 0.0f;
+  float exit_point_z_m = 0.0f;
+  // Drum: unstrained length = length_at_zero_count_m + counts * 2 pi drum_radius_m / encoder_counts_per_turn.
+  float drum_radius_m = 0.0675f;  // CoGiRo (cogiro.json)
+  float encoder_counts_per_turn = 65536.0f;
+  float drum_inertia_kg_m2 = 0.27f;  // stored for torque-mode ports; the velocity loop does not use it
+  float length_at_zero_count_m = 0.0f;  // L0 between A and B when the encoder reads 0 (set at homing)
+  // Cable (papers/000 Section VI values for CoGiRo).
+  float weight_per_length_n_per_m = 0.62784f;  // w
+  float axial_stiffness_n = 287178.5f;         // EA0 = 35 GPa * 8.2051e-6 m^2
+  float model_order = 3.0f;                    // series order of (31): 1, 2 or 3
+  // Limits.
+  float tension_min_n = 100.0f;         // below: slack cable (hold)
+  float tension_max_n = 5000.0f;        // above: over-tension (hold)
+  float tension_sensor_max_n = 10000.0f;  // a reading outside [0, this] is a broken sensor (fault)
+  float slope_min_rad = -1.5f;          // a slope outside [min, max] is a broken sensor (fault)
+  float slope_max_rad = 1.5f;
+  float length_min_m = 0.1f;            // setpoints and measured lengths outside [min, max] are refused
+  float length_max_m = 30.0f;
+  float velocity_limit_m_per_s = 2.0f;  // of the length reference
+  float acceleration_limit_m_per_s2 = 5.0f;
+  float position_gain_per_s = 50.0f;    // drum speed (m/s) per metre of length error
+  float following_error_max_m = 0.05f;  // |reference - measured| above: fault
+  // Timing.
+  float setpoint_timeout_s = 0.02f;     // 5 exchange periods
+  float heartbeat_timeout_s = 0.3f;     // 3 coordinator heartbeats
+  float sensor_timeout_s = 0.005f;      // a sensor that delivers nothing new for this long is faulty
+  // Model use.
+  float feedback_use = 1.0f;            // FeedbackUse
+  float feedback_blend = 0.5f;          // weight of the measured tbx for kBlend
+  float nu_limit = 0.1f;                // model_valid false above (papers/000 asks nu << 1)
+  float eta_limit = 0.01f;              // and above this eta (eta << 1)
+};
+
+// Keys the DBC does not define yet (docs/winch_firmware.md lists them for the protocol's owner); chosen in
+// a range the DBC leaves free. The codec carries any key below 256.
+namespace extra_key {
+inline constexpr auto kLengthAtZeroCountM = static_cast<ParameterKey>(96);
+inline constexpr auto kTensionSensorMaxN = static_cast<ParameterKey>(97);
+inline constexpr auto kLengthMinM = static_cast<ParameterKey>(98);
+inline constexpr auto kLengthMaxM = static_cast<ParameterKey>(99);
+inline constexpr auto kSensorTimeoutS = static_cast<ParameterKey>(100);
+inline constexpr auto kNuLimit = static_cast<ParameterKey>(101);
+inline constexpr auto kEtaLimit = static_cast<ParameterKey>(102);
+}  // namespace extra_key
+
+struct ParameterSpec {
+  ParameterKey key;
+  float WinchConfig::*field;
+  float minimum;
+  float maximum;
+  bool integer;
+};
+
+// The table every parameter goes through (config.cc).
+const ParameterSpec* ParameterTable(std::size_t& count);
+const ParameterSpec* FindParameter(ParameterKey key);  // nullptr for an unknown key
+
+// Range check of one value for one key: kUnknownKey, kNotFinite, kOutOfRange (also for a non-integer
+// value of an integer parameter).
+ParameterStatus ValidateParameter(ParameterKey key, float value);
+// Every field's range, then the relations between fields (kOutOfRange naming the field in `bad_key`).
+ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
+// Sets one field when the value and the whole configuration with it both validate; else no change.
+ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
+ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
+
+inline cable::SeriesOrder ModelOrder(const WinchConfig& c) {
+  return static_cast<cable::SeriesOrder>(static_cast<int>(c.model_order));
+}
+inline FeedbackUse FeedbackUseOf(const WinchConfig& c) {
+  return static_cast<FeedbackUse>(static_cast<int>(c.feedback_use));
+}
+inline std::uint8_t NodeId(const WinchConfig& c) { return static_cast<std::uint8_t>(c.node_id); }
+// Nanoseconds per control cycle and per exchange cycle, rounded.
+std::int64_t ControlPeriodNs(const WinchConfig& c);
+std::int64_t ExchangePeriodNs(const WinchConfig& c);
+
+}  // namespace cdpr::winch

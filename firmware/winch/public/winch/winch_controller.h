@@ -1,0 +1,161 @@
+// The per-winch controller: one object, one Step() per control tick, every dependency a HAL interface.
+//
+//   cdpr::winch::WinchHal hal{clock, can, drum, encoder, tension, slope, storage, &watchdog};
+//   cdpr::winch::WinchController controller(hal, cdpr::winch::WinchConfig{});
+//   tick.Start(controller.control_period_ns());
+//   while (tick.Wait(t) == cdpr::hal::Status::kOk) controller.Step(t);
+//
+// Per cycle: read the encoder, tension and slope sensors; run the forward model (cable end and tbx from
+// the measurements); take the frames of the cycle (state commands, Sync, setpoint, parameters,
+// coordinator heartbeat); supervise; in operation interpolate the setpoints, correct the target length
+// for the feedback tension with the cable model, limit it in speed and acceleration and command the drum
+// speed; answer each Sync with feedback, send heartbeats and fault reports. docs/winch_firmware.md.
+#pragma once
+
+#include <cstdint>
+
+#include "cable/cable_types.h"
+#include "cable/status.h"
+#include "hal/can.h"
+#include "hal/cable_sensors.h"
+#include "hal/clock.h"
+#include "hal/drum_actuator.h"
+#include "hal/parameter_storage.h"
+#include "hal/watchdog.h"
+#include "protocol/frames.h"
+#include "protocol/sequence.h"
+#include "winch/config.h"
+#include "winch/fault.h"
+#include "winch/length_reference.h"
+#include "winch/setpoint.h"
+
+namespace cdpr::winch {
+
+using protocol::WinchState;
+
+// The HAL implementations the controller runs on (injected; the controller owns none of them).
+struct WinchHal {
+  hal::Clock& clock;
+  hal::Can& can;
+  hal::DrumActuator& drum;
+  hal::DrumEncoder& encoder;
+  hal::TensionSensor& tension;
+  hal::SlopeSensor& slope;
+  hal::ParameterStorage& storage;
+  hal::Watchdog* watchdog = nullptr;  // optional: started at boot, fed every cycle
+};
+
+// What the last cycle measured and commanded (for the simulator's log, the tests and the MCU image).
+struct CycleRecord {
+  std::int64_t time_ns = 0;
+  float measured_length_m = 0.0f;     // unstrained length from the encoder
+  float tension_n = 0.0f;             // at the exit point
+  float slope_rad = 0.0f;
+  bool measurements_valid = false;    // encoder, tension and slope all read and in range this cycle
+  bool estimate_valid = false;        // the forward model's result below is this cycle's
+  float horizontal_force_n = 0.0f;    // measured tbx (forward model)
+  cable::PlaneEndpoint<float> estimated_end{0.0f, 0.0f};  // B in the cable plane (forward model)
+  cable::Status model_status = cable::Status::kOk;        // of the last failing model call
+  float setpoint_length_m = 0.0f;     // interpolated coordinator target
+  float target_length_m = 0.0f;       // after the feedback-tension correction
+  float reference_length_m = 0.0f;    // speed/acceleration limited
+  float reference_velocity_m_per_s = 0.0f;
+  float drum_velocity_rad_per_s = 0.0f;  // commanded (0 when not operational)
+  float nu = 0.0f;
+  float eta = 0.0f;
+  std::uint8_t warnings = 0;          // warning:: bits of this cycle
+};
+
+struct WinchCounters {
+  std::uint32_t cycles = 0;
+  std::uint32_t deadline_misses = 0;      // ticks the caller reported missed (Step(const Tick&))
+  std::uint32_t setpoints_accepted = 0;
+  std::uint32_t setpoints_ignored = 0;    // not operational
+  std::uint32_t setpoints_lost = 0;       // sequence gaps
+  std::uint32_t setpoints_duplicated = 0;
+  std::uint32_t commands_rejected = 0;    // not allowed in the current state, or unknown
+  std::uint32_t heartbeats_lost = 0;      // coordinator heartbeat sequence gaps
+  std::uint32_t frames_undecodable = 0;   // accepted by the filters but not a valid protocol frame
+  std::uint32_t send_failures = 0;
+  std::uint32_t parameter_writes_rejected = 0;
+  std::uint32_t warning_cycles = 0;       // cycles with any model-validity warning
+};
+
+class WinchController {
+ public:
+  // `defaults` is the configuration for every parameter parameter storage does not hold.
+  WinchController(const WinchHal& hal, const WinchConfig& defaults);
+
+  WinchController(const WinchController&) = delete;
+  WinchController& operator=(const WinchController&) = delete;
+
+  // One control cycle at the HAL clock's time.
+  void Step();
+  // The same, counting the ticks the caller's ControlTick reports missed.
+  void Step(const hal::Tick& tick);
+
+  WinchState state() const { return state_; }
+  FaultCode fault() const { return fault_; }  // kNone unless in hold or fault because of one
+  const WinchConfig& config() const { return config_; }
+  const CycleRecord& last_cycle() const { return record_; }
+  const WinchCounters& counters() const { return counters_; }
+  const FaultCounters& fault_counters() const { return fault_counters_; }
+  std::uint8_t node_id() const { return node_id_; }
+  // The period Step() must be called at (from the configuration loaded at boot).
+  std::int64_t control_period_ns() const { return control_period_ns_; }
+
+ private:
+  void Boot(std::int64_t now_ns);
+  void Measure(std::int64_t now_ns);
+  void ReceiveFrames(std::int64_t now_ns);
+  void HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns);
+  void HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns);
+  void HandleParameterRequest(const protocol::ParameterRequest& request);
+  void Supervise(std::int64_t now_ns);
+  void Control(std::int64_t now_ns);
+  void Publish(std::int64_t now_ns);
+
+  void EnterPreOperational();
+  void EnterOperational(std::int64_t now_ns);
+  void EnterHold(FaultCode code, float detail);
+  void EnterFault(FaultCode code, float detail);
+  // Hold or fault by the code's class, unless the winch already stopped for as much.
+  void Raise(FaultCode code, float detail);
+  void ReportFault(FaultCode code, bool active, float detail);
+  void Send(const hal::CanFrame& frame);
+  bool ModelValidSinceFeedback() const { return (warnings_since_feedback_ & warning::kModelInvalidMask) == 0; }
+
+  WinchHal hal_;
+  WinchConfig config_;
+  WinchState state_ = WinchState::kBoot;
+  FaultCode fault_ = FaultCode::kNone;
+  std::uint8_t node_id_;
+  std::int64_t control_period_ns_;
+  std::int64_t exchange_period_ns_;
+  float meters_per_count_ = 0.0f;
+
+  CycleRecord record_;
+  WinchCounters counters_;
+  FaultCounters fault_counters_;
+  SetpointInterpolator interpolator_;
+  LengthReference reference_;
+  protocol::SequenceTracker<8> setpoint_sequence_;
+  protocol::SequenceTracker<4> heartbeat_sequence_;
+
+  std::int64_t last_setpoint_ns_ = 0;
+  std::int64_t last_heartbeat_ns_ = 0;
+  std::int64_t last_tension_ns_ = 0;
+  std::int64_t last_slope_ns_ = 0;
+  std::int64_t next_heartbeat_ns_ = 0;
+  std::int64_t last_sync_ns_ = 0;
+  float previous_target_length_m_ = 0.0f;
+  bool previous_target_valid_ = false;
+  bool have_sync_ = false;
+  bool feedback_due_ = false;
+  std::uint8_t last_sync_counter_ = 0;
+  std::uint8_t warnings_since_feedback_ = 0;
+  std::uint8_t heartbeat_tx_sequence_ = 0;
+  std::uint8_t fault_report_sequence_ = 0;
+};
+
+}  // namespace cdpr::winch

@@ -1,0 +1,129 @@
+// The controller on the HAL test doubles, with a drum that integrates its speed command and a coordinator
+// that speaks the protocol: what every controller test drives.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "hal/testing/fake_cable_sensors.h"
+#include "hal/testing/fake_can.h"
+#include "hal/testing/fake_drum.h"
+#include "hal/testing/fake_parameter_storage.h"
+#include "hal/testing/fake_watchdog.h"
+#include "hal/testing/manual_clock.h"
+#include "protocol/frames.h"
+#include "winch/winch_controller.h"
+
+namespace cdpr::winch::testing {
+
+inline constexpr double kTwoPi = 6.283185307179586;
+
+// The plant side: a drum that follows its speed command exactly, and sensors the test sets.
+struct Plant {
+  hal::testing::ManualClock clock{1'000'000'000};  // 1 s: no time stamp is 0
+  hal::testing::FakeCan can;
+  hal::testing::FakeDrumActuator drum{100.0f, 1000.0f};
+  hal::testing::FakeDrumEncoder encoder;
+  hal::testing::FakeTensionSensor tension;
+  hal::testing::FakeSlopeSensor slope;
+  hal::testing::FakeParameterStorage<> storage;
+  hal::testing::FakeWatchdog watchdog{clock};
+  double drum_angle_rad = 0.0;
+  bool drum_frozen = false;  // the drum ignores its command (a jammed drive)
+
+  WinchHal Hal() { return WinchHal{clock, can, drum, encoder, tension, slope, storage, &watchdog}; }
+
+  static double MetersPerCount(const WinchConfig& c) {
+    return kTwoPi * c.drum_radius_m / c.encoder_counts_per_turn;
+  }
+  void SetLength(double length_m, const WinchConfig& c) {
+    drum_angle_rad = (length_m - c.length_at_zero_count_m) / c.drum_radius_m;
+    UpdateEncoder(c);
+  }
+  double Length(const WinchConfig& c) const { return c.length_at_zero_count_m + drum_angle_rad * c.drum_radius_m; }
+  void UpdateEncoder(const WinchConfig& c) {
+    encoder.Set(static_cast<std::int64_t>(std::llround(drum_angle_rad / kTwoPi * c.encoder_counts_per_turn)),
+                clock.NowNs());
+  }
+  // One period of the drum turning at the speed it was last commanded.
+  void Advance(std::int64_t dt_ns, const WinchConfig& c) {
+    if (!drum_frozen) drum_angle_rad += double{drum.last_velocity_rad_per_s()} * static_cast<double>(dt_ns) * 1e-9;
+    clock.AdvanceNs(dt_ns);
+    UpdateEncoder(c);
+  }
+};
+
+// Coordinator frames.
+inline hal::CanFrame CommandFrame(protocol::StateCommandCode code, std::uint8_t node = 0, std::uint8_t sequence = 0) {
+  protocol::StateCommand m;
+  m.command = code;
+  m.target_node = node;
+  m.sequence = sequence;
+  hal::CanFrame f;
+  protocol::Encode(m, f);
+  return f;
+}
+inline hal::CanFrame SyncFrame(std::uint8_t counter) {
+  protocol::Sync m;
+  m.counter = counter;
+  hal::CanFrame f;
+  protocol::Encode(m, f);
+  return f;
+}
+inline hal::CanFrame SetpointFrame(std::uint8_t node, float length_m, float horizontal_n, std::uint8_t sequence) {
+  protocol::WinchSetpoint m;
+  m.unstrained_length_m = length_m;
+  m.horizontal_tension_n = horizontal_n;
+  m.sequence = sequence;
+  hal::CanFrame f;
+  protocol::Encode(m, node, f);
+  return f;
+}
+inline hal::CanFrame HeartbeatFrame(std::uint8_t sequence) {
+  protocol::CoordinatorHeartbeat m;
+  m.state = protocol::CoordinatorState::kRunning;
+  m.sequence = sequence;
+  hal::CanFrame f;
+  protocol::Encode(m, f);
+  return f;
+}
+inline hal::CanFrame ParameterFrame(std::uint8_t node, protocol::ParameterCommand command, protocol::ParameterKey key,
+                                    float value, std::uint8_t sequence = 0) {
+  protocol::ParameterRequest m;
+  m.command = command;
+  m.key = key;
+  m.value = value;
+  m.sequence = sequence;
+  hal::CanFrame f;
+  protocol::Encode(m, node, f);
+  return f;
+}
+
+// Decodes every frame the controller sent since the last call and keeps the newest of each kind.
+struct SentFrames {
+  int feedback = 0, heartbeats = 0, fault_reports = 0, parameter_responses = 0;
+  protocol::WinchFeedback last_feedback;
+  protocol::WinchHeartbeat last_heartbeat;
+  protocol::FaultReport last_fault_report;
+  protocol::ParameterResponse last_parameter_response;
+
+  void Drain(hal::testing::FakeCan& can) {
+    hal::CanFrame frame;
+    protocol::AnyMessage m;
+    while (can.sent().Pop(frame)) {
+      if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
+      switch (m.kind) {
+        case protocol::MessageKind::kWinchFeedback: ++feedback; last_feedback = m.as.winch_feedback; break;
+        case protocol::MessageKind::kWinchHeartbeat: ++heartbeats; last_heartbeat = m.as.winch_heartbeat; break;
+        case protocol::MessageKind::kFaultReport: ++fault_reports; last_fault_report = m.as.fault_report; break;
+        case protocol::MessageKind::kParameterResponse:
+          ++parameter_responses;
+          last_parameter_response = m.as.parameter_response;
+          break;
+        default: break;
+      }
+    }
+  }
+};
+
+}  // namespace cdpr::winch::testing

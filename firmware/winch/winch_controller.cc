@@ -1,0 +1,560 @@
+#include "winch/winch_controller.h"
+
+#include <cmath>
+
+#include "cable/catenary.h"
+#include "cable/forward_model.h"
+#include "hal/finite.h"
+
+namespace cdpr::winch {
+namespace {
+
+using hal::Status;
+using protocol::StateCommandCode;
+
+constexpr float kTwoPi = 6.28318530718f;
+constexpr std::uint32_t kWatchdogTimeoutMs = 100;
+constexpr std::int64_t kHeartbeatPeriodNs = std::int64_t{protocol::WinchHeartbeat::kCycleTimeMs} * 1000000;
+constexpr float kNanosecondsToSeconds = 1e-9f;
+constexpr float kNoDetail = __builtin_nanf("");
+
+float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+bool IsStopped(WinchState s) { return s == WinchState::kHold || s == WinchState::kFault; }
+
+float Seconds(std::int64_t ns) { return static_cast<float>(ns) * kNanosecondsToSeconds; }
+
+cable::CableProperties<float> CableOf(const WinchConfig& c) {
+  return cable::CableProperties<float>{c.weight_per_length_n_per_m, c.axial_stiffness_n};
+}
+
+}  // namespace
+
+WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
+    : hal_(hal),
+      config_(defaults),
+      node_id_(NodeId(defaults)),
+      control_period_ns_(ControlPeriodNs(defaults)),
+      exchange_period_ns_(ExchangePeriodNs(defaults)) {}
+
+void WinchController::Step(const hal::Tick& tick) {
+  counters_.deadline_misses += tick.missed;
+  Step();
+}
+
+void WinchController::Step() {
+  const std::int64_t now_ns = hal_.clock.NowNs();
+  if (hal_.watchdog != nullptr) hal_.watchdog->Feed();
+  ++counters_.cycles;
+  record_.time_ns = now_ns;
+  record_.warnings = 0;
+  record_.drum_velocity_rad_per_s = 0.0f;
+  if (state_ == WinchState::kBoot) Boot(now_ns);
+  Measure(now_ns);
+  ReceiveFrames(now_ns);
+  Supervise(now_ns);
+  Control(now_ns);
+  Publish(now_ns);
+}
+
+void WinchController::Boot(std::int64_t now_ns) {
+  bool storage_ok = true;
+  std::size_t count = 0;
+  const ParameterSpec* table = ParameterTable(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    float value = 0.0f;
+    const Status s = hal_.storage.Read(static_cast<std::uint16_t>(table[i].key), value);
+    if (s == Status::kOk) {
+      config_.*table[i].field = value;
+    } else if (s != Status::kNotFound) {
+      storage_ok = false;
+    }
+  }
+  ParameterKey bad_key = ParameterKey::kNone;
+  const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
+  // The frame ids need a node id in 1..8: a broken one keeps the default's.
+  if (ValidateParameter(ParameterKey::kNodeId, config_.node_id) == ParameterStatus::kOk) node_id_ = NodeId(config_);
+  if (config_ok) {
+    control_period_ns_ = ControlPeriodNs(config_);
+    exchange_period_ns_ = ExchangePeriodNs(config_);
+  }
+  meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+
+  const hal::CanFilter filters[] = {
+      {protocol::StateCommand::kId, 0x7FF, false},
+      {protocol::Sync::kId, 0x7FF, false},
+      {protocol::WinchSetpoint::IdOf(node_id_), 0x7FF, false},
+      {protocol::ParameterRequest::IdOf(node_id_), 0x7FF, false},
+      {protocol::CoordinatorHeartbeat::kId, 0x7FF, false},
+  };
+  hal_.can.SetFilters(filters, sizeof(filters) / sizeof(filters[0]));
+
+  if (hal_.watchdog != nullptr) {
+    if (hal_.watchdog->LastResetWasWatchdog()) {
+      fault_counters_.Count(FaultCode::kWatchdogReset);
+      ReportFault(FaultCode::kWatchdogReset, false, kNoDetail);
+    }
+    hal_.watchdog->Start(kWatchdogTimeoutMs);  // kFailedPrecondition after a reset command: still running
+  }
+  next_heartbeat_ns_ = now_ns;
+  setpoint_sequence_.Reset();
+  heartbeat_sequence_.Reset();
+  EnterPreOperational();
+  if (!config_ok) EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+}
+
+void WinchController::Measure(std::int64_t now_ns) {
+  bool valid = true;
+  hal::EncoderReading encoder{};
+  if (hal_.encoder.Read(encoder) == Status::kOk) {
+    record_.measured_length_m = config_.length_at_zero_count_m + static_cast<float>(encoder.counts) * meters_per_count_;
+  } else {
+    valid = false;
+    Raise(FaultCode::kEncoderFault, kNoDetail);
+  }
+
+  hal::TensionReading tension{};
+  const Status ts = hal_.tension.Read(tension);
+  if (ts == Status::kOk) {
+    if (!hal::IsFinite(tension.tension_n)) {
+      valid = false;
+      Raise(FaultCode::kTensionNotFinite, tension.tension_n);
+    } else if (tension.tension_n < 0.0f || tension.tension_n > config_.tension_sensor_max_n) {
+      valid = false;
+      Raise(FaultCode::kTensionOutOfRange, tension.tension_n);
+    } else {
+      record_.tension_n = tension.tension_n;
+      last_tension_ns_ = now_ns;
+    }
+  } else if (ts == Status::kUnavailable) {
+    valid = valid && last_tension_ns_ != 0;
+  } else {
+    valid = false;
+    Raise(FaultCode::kTensionSensorFault, kNoDetail);
+  }
+
+  hal::SlopeReading slope{};
+  const Status ss = hal_.slope.Read(slope);
+  if (ss == Status::kOk) {
+    if (!hal::IsFinite(slope.slope_rad)) {
+      valid = false;
+      Raise(FaultCode::kSlopeNotFinite, slope.slope_rad);
+    } else if (slope.slope_rad < config_.slope_min_rad || slope.slope_rad > config_.slope_max_rad) {
+      valid = false;
+      Raise(FaultCode::kSlopeOutOfRange, slope.slope_rad);
+    } else {
+      record_.slope_rad = slope.slope_rad;
+      last_slope_ns_ = now_ns;
+    }
+  } else if (ss == Status::kUnavailable) {
+    valid = valid && last_slope_ns_ != 0;
+  } else {
+    valid = false;
+    Raise(FaultCode::kSlopeSensorFault, kNoDetail);
+  }
+
+  // A sensor that stopped delivering is as bad as a broken one once the winch relies on it.
+  if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
+    const std::int64_t timeout_ns = static_cast<std::int64_t>(config_.sensor_timeout_s * 1e9f);
+    if (now_ns - last_tension_ns_ > timeout_ns) {
+      valid = false;
+      Raise(FaultCode::kTensionSensorFault, Seconds(now_ns - last_tension_ns_));
+    }
+    if (now_ns - last_slope_ns_ > timeout_ns) {
+      valid = false;
+      Raise(FaultCode::kSlopeSensorFault, Seconds(now_ns - last_slope_ns_));
+    }
+  }
+  record_.measurements_valid = valid;
+
+  // Forward model: papers/000 (1a)/(1b) at s = 0 solved for B, from |tau_A|, tan(slope at A) and L0.
+  record_.estimate_valid = false;
+  if (valid) {
+    cable::CableEndEstimate<float> estimate{};
+    const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, std::tan(record_.slope_rad),
+                                                     record_.measured_length_m, CableOf(config_), &estimate);
+    if (ms == cable::Status::kOk) {
+      record_.estimate_valid = true;
+      record_.horizontal_force_n = estimate.horizontal_force_n;
+      record_.estimated_end = estimate.end;
+    } else {
+      record_.model_status = ms;
+    }
+  }
+  if (!record_.estimate_valid) record_.warnings |= warning::kEstimateInvalid;
+}
+
+void WinchController::ReceiveFrames(std::int64_t now_ns) {
+  hal::CanFrame frame;
+  protocol::AnyMessage message;
+  while (hal_.can.Receive(frame) == Status::kOk) {
+    if (protocol::DecodeAny(frame, message) != Status::kOk) {
+      ++counters_.frames_undecodable;
+      continue;
+    }
+    switch (message.kind) {
+      case protocol::MessageKind::kStateCommand:
+        HandleStateCommand(message.as.state_command, now_ns);
+        break;
+      case protocol::MessageKind::kSync:
+        // The instant t_k of exchange cycle k: setpoints sent after it are for t_(k+2).
+        last_sync_counter_ = message.as.sync.counter;
+        last_sync_ns_ = now_ns;
+        have_sync_ = true;
+        feedback_due_ = true;
+        break;
+      case protocol::MessageKind::kWinchSetpoint:
+        if (message.node == node_id_) HandleSetpoint(message.as.winch_setpoint, now_ns);
+        break;
+      case protocol::MessageKind::kParameterRequest:
+        if (message.node == node_id_) HandleParameterRequest(message.as.parameter_request);
+        break;
+      case protocol::MessageKind::kCoordinatorHeartbeat: {
+        std::uint32_t lost = 0;
+        heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
+        counters_.heartbeats_lost += lost;
+        last_heartbeat_ns_ = now_ns;
+        break;
+      }
+      default:
+        break;  // other nodes' frames that passed a wide hardware filter
+    }
+  }
+}
+
+void WinchController::HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns) {
+  if (command.target_node != 0 && command.target_node != node_id_) return;
+  const WinchState s = state_;
+  switch (command.command) {
+    case StateCommandCode::kEnterOperational:
+      // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
+      if ((s == WinchState::kPreOperational || s == WinchState::kHold) && record_.measurements_valid &&
+          last_heartbeat_ns_ != 0 &&
+          now_ns - last_heartbeat_ns_ <= static_cast<std::int64_t>(config_.heartbeat_timeout_s * 1e9f)) {
+        EnterOperational(now_ns);
+        return;
+      }
+      break;
+    case StateCommandCode::kEnterPreOperational:
+      if (s == WinchState::kOperational || s == WinchState::kHold) {
+        if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
+        EnterPreOperational();
+        return;
+      }
+      break;
+    case StateCommandCode::kHold:
+      if (s == WinchState::kOperational) {
+        EnterHold(FaultCode::kNone, kNoDetail);
+        return;
+      }
+      break;
+    case StateCommandCode::kResetFault:
+      if (s == WinchState::kFault) {
+        ParameterKey bad_key = ParameterKey::kNone;
+        if (fault_ == FaultCode::kParameterInvalid && ValidateConfig(config_, bad_key) != ParameterStatus::kOk) break;
+        if (fault_ == FaultCode::kParameterInvalid) {
+          control_period_ns_ = ControlPeriodNs(config_);
+          exchange_period_ns_ = ExchangePeriodNs(config_);
+          meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+        }
+        ReportFault(fault_, false, kNoDetail);
+        EnterPreOperational();
+        return;
+      }
+      break;
+    case StateCommandCode::kResetNode:
+      if (s != WinchState::kOperational) {
+        EnterPreOperational();
+        state_ = WinchState::kBoot;  // the next Step reloads the configuration
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  ++counters_.commands_rejected;
+}
+
+void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns) {
+  if (state_ != WinchState::kOperational) {
+    ++counters_.setpoints_ignored;
+    return;
+  }
+  std::uint32_t lost = 0;
+  const protocol::SequenceResult order = setpoint_sequence_.Observe(setpoint.sequence, &lost);
+  if (order == protocol::SequenceResult::kDuplicate) {
+    ++counters_.setpoints_duplicated;
+    return;
+  }
+  counters_.setpoints_lost += lost;
+  if (!(setpoint.unstrained_length_m >= config_.length_min_m && setpoint.unstrained_length_m <= config_.length_max_m)) {
+    EnterHold(FaultCode::kSetpointOutOfRange, setpoint.unstrained_length_m);
+    return;
+  }
+  if (!(setpoint.horizontal_tension_n > 0.0f && setpoint.horizontal_tension_n <= config_.tension_max_n)) {
+    EnterHold(FaultCode::kSetpointOutOfRange, setpoint.horizontal_tension_n);
+    return;
+  }
+  // For t_(k+2): two exchange periods after the Sync it names (counted from the newest Sync seen).
+  std::int64_t target_ns = now_ns + 2 * exchange_period_ns_;
+  if (have_sync_) {
+    const auto cycles_after_sync = static_cast<std::int8_t>(setpoint.sequence - last_sync_counter_);
+    target_ns = last_sync_ns_ + (std::int64_t{cycles_after_sync} + 2) * exchange_period_ns_;
+  }
+  interpolator_.Push(CableSetpoint{setpoint.unstrained_length_m, setpoint.horizontal_tension_n}, target_ns, now_ns);
+  last_setpoint_ns_ = now_ns;
+  ++counters_.setpoints_accepted;
+}
+
+void WinchController::HandleParameterRequest(const protocol::ParameterRequest& request) {
+  protocol::ParameterResponse response;
+  response.command = request.command;
+  response.sequence = request.sequence;
+  response.key = request.key;
+  response.value = kNoDetail;
+  // A winch stopped for a bad stored configuration takes writes one field at a time (range only), so it
+  // can be repaired over the bus; the reset command then checks the whole.
+  const bool repairing = state_ == WinchState::kFault && fault_ == FaultCode::kParameterInvalid;
+  const bool writable = state_ == WinchState::kPreOperational || repairing;
+  switch (request.command) {
+    case protocol::ParameterCommand::kRead:
+      response.status = GetParameter(config_, request.key, response.value);
+      break;
+    case protocol::ParameterCommand::kWrite: {
+      if (!writable) {
+        response.status = ParameterStatus::kWrongState;
+        break;
+      }
+      WinchConfig candidate = config_;
+      if (repairing) {
+        response.status = ValidateParameter(request.key, request.value);
+        if (response.status == ParameterStatus::kOk) candidate.*FindParameter(request.key)->field = request.value;
+      } else {
+        response.status = SetParameter(candidate, request.key, request.value);
+      }
+      if (response.status == ParameterStatus::kOk &&
+          hal_.storage.Write(static_cast<std::uint16_t>(request.key), request.value) != Status::kOk) {
+        response.status = ParameterStatus::kStorageError;
+      }
+      if (response.status == ParameterStatus::kOk) {
+        // Node id, rates and drum scaling take effect at the next boot (kResetNode): they change frame
+        // ids, the tick and the length scale under a running loop.
+        config_ = candidate;
+      }
+      GetParameter(config_, request.key, response.value);
+      break;
+    }
+    case protocol::ParameterCommand::kCommit:
+      if (!writable) {
+        response.status = ParameterStatus::kWrongState;
+      } else {
+        response.status = hal_.storage.Commit() == Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
+      }
+      break;
+    default:
+      response.status = ParameterStatus::kBadCommand;
+      break;
+  }
+  if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
+  hal::CanFrame frame;
+  if (protocol::Encode(response, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+}
+
+void WinchController::Supervise(std::int64_t now_ns) {
+  if (state_ == WinchState::kBoot) return;
+  if (state_ != WinchState::kFault && hal_.drum.GetStatus().drive_fault) Raise(FaultCode::kDriveFault, kNoDetail);
+  if (state_ != WinchState::kOperational) return;
+  if (hal_.can.GetBusStatus().state == hal::CanBusState::kBusOff) {
+    Raise(FaultCode::kBusOff, kNoDetail);
+    return;
+  }
+  const auto seconds_to_ns = [](float s) { return static_cast<std::int64_t>(s * 1e9f); };
+  if (now_ns - last_heartbeat_ns_ > seconds_to_ns(config_.heartbeat_timeout_s)) {
+    Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - last_heartbeat_ns_));
+  } else if (now_ns - last_setpoint_ns_ > seconds_to_ns(config_.setpoint_timeout_s)) {
+    Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - last_setpoint_ns_));
+  } else if (record_.measurements_valid && record_.tension_n < config_.tension_min_n) {
+    Raise(FaultCode::kSlackCable, record_.tension_n);
+  } else if (record_.measurements_valid && record_.tension_n > config_.tension_max_n) {
+    Raise(FaultCode::kOverTension, record_.tension_n);
+  } else if (record_.measurements_valid && !record_.estimate_valid) {
+    Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(record_.model_status)));
+  } else if (record_.measurements_valid && (record_.measured_length_m < config_.length_min_m ||
+                                            record_.measured_length_m > config_.length_max_m)) {
+    Raise(FaultCode::kEncoderFault, record_.measured_length_m);
+  }
+}
+
+void WinchController::Control(std::int64_t now_ns) {
+  if (state_ != WinchState::kOperational) {
+    previous_target_valid_ = false;
+    return;
+  }
+  const float dt_s = Seconds(control_period_ns_);
+  CableSetpoint setpoint{reference_.length_m(), 0.0f};
+  bool stale = false;
+  const bool have_setpoint = interpolator_.Sample(now_ns, setpoint, stale);
+  if (stale) record_.warnings |= warning::kSetpointStale;
+  record_.setpoint_length_m = setpoint.unstrained_length_m;
+
+  // The coordinator computed its length at the planned tbx. The feedback use re-evaluates (31) at the
+  // geometry the forward model sees (B estimated from the measurements) for the planned and the used tbx;
+  // their difference corrects the setpoint for the tension the cable really carries.
+  float target = setpoint.unstrained_length_m;
+  if (have_setpoint) {
+    const cable::CableProperties<float> cable_properties = CableOf(config_);
+    const cable::SeriesOrder order = ModelOrder(config_);
+    const float planned = setpoint.planned_horizontal_force_n;
+    const float measured = record_.horizontal_force_n;
+    const FeedbackUse use = FeedbackUseOf(config_);
+    const float used = use == FeedbackUse::kPlannedTension ? planned
+                       : use == FeedbackUse::kMeasuredTension
+                           ? measured
+                           : planned + config_.feedback_blend * (measured - planned);
+    cable::CableEvaluation<float> at_used{};
+    cable::Status ms = cable::Evaluate(used, record_.estimated_end, cable_properties, order, &at_used);
+    if (ms == cable::Status::kOk && use != FeedbackUse::kPlannedTension) {
+      cable::CableEvaluation<float> at_planned{};
+      ms = cable::Evaluate(planned, record_.estimated_end, cable_properties, order, &at_planned);
+      target += at_used.unstrained_length_m - at_planned.unstrained_length_m;
+    }
+    if (ms != cable::Status::kOk) {
+      record_.model_status = ms;
+      Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(ms)));
+      return;
+    }
+    record_.nu = at_used.nu;
+    record_.eta = at_used.eta;
+    if (at_used.nu > config_.nu_limit) record_.warnings |= warning::kNuAboveLimit;
+    if (at_used.eta > config_.eta_limit) record_.warnings |= warning::kEtaAboveLimit;
+    target = Clamp(target, config_.length_min_m, config_.length_max_m);
+  }
+  record_.target_length_m = target;
+
+  const float target_velocity = previous_target_valid_ ? (target - previous_target_length_m_) / dt_s : 0.0f;
+  previous_target_length_m_ = target;
+  previous_target_valid_ = true;
+  const MotionLimits limits{config_.velocity_limit_m_per_s, config_.acceleration_limit_m_per_s2};
+  if (reference_.Step(target, target_velocity, limits, dt_s)) record_.warnings |= warning::kMotionLimited;
+  record_.reference_length_m = reference_.length_m();
+  record_.reference_velocity_m_per_s = reference_.velocity_m_per_s();
+
+  const float following_error_m = reference_.length_m() - record_.measured_length_m;
+  if (following_error_m > config_.following_error_max_m || following_error_m < -config_.following_error_max_m) {
+    Raise(FaultCode::kFollowingError, following_error_m);
+    return;
+  }
+  // Position loop with velocity feedforward, at the drum: paying out (L0 growing) is positive.
+  const float velocity_m_per_s = reference_.velocity_m_per_s() + config_.position_gain_per_s * following_error_m;
+  const float drum_velocity = velocity_m_per_s / config_.drum_radius_m;
+  record_.drum_velocity_rad_per_s = drum_velocity;
+  const Status ds = hal_.drum.CommandVelocity(drum_velocity);
+  if (ds != Status::kOk && ds != Status::kOutOfRange) Raise(FaultCode::kDriveFault, drum_velocity);
+}
+
+void WinchController::Publish(std::int64_t now_ns) {
+  if (record_.warnings & warning::kModelInvalidMask) ++counters_.warning_cycles;
+  warnings_since_feedback_ |= record_.warnings;
+  hal::CanFrame frame;
+  if (feedback_due_) {
+    feedback_due_ = false;
+    protocol::WinchFeedback feedback;
+    feedback.unstrained_length_m = record_.measured_length_m;
+    feedback.tension_n = record_.tension_n;
+    feedback.slope_rad = record_.slope_rad;
+    feedback.state = state_;
+    feedback.sequence = static_cast<std::uint8_t>(last_sync_counter_ & 0x0F);
+    feedback.fault_active = fault_ != FaultCode::kNone;
+    feedback.model_valid = ModelValidSinceFeedback();
+    if (protocol::Encode(feedback, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+    warnings_since_feedback_ = record_.warnings;  // the next feedback covers from this cycle on
+  }
+  if (now_ns >= next_heartbeat_ns_) {
+    next_heartbeat_ns_ = now_ns + kHeartbeatPeriodNs;
+    const hal::DrumActuatorStatus drum = hal_.drum.GetStatus();
+    protocol::WinchHeartbeat heartbeat;
+    heartbeat.state = state_;
+    heartbeat.sequence = heartbeat_tx_sequence_;
+    heartbeat_tx_sequence_ = protocol::NextSequence<4>(heartbeat_tx_sequence_);
+    heartbeat.fault_code = fault_;
+    heartbeat.model_valid = (record_.warnings & warning::kModelInvalidMask) == 0;
+    heartbeat.brake_engaged = drum.brake_engaged;
+    heartbeat.drive_enabled = drum.enabled;
+    if (protocol::Encode(heartbeat, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+  }
+}
+
+void WinchController::EnterPreOperational() {
+  hal_.drum.CommandVelocity(0.0f);
+  hal_.drum.SetBrake(true);
+  hal_.drum.Enable(false);
+  state_ = WinchState::kPreOperational;
+  fault_ = FaultCode::kNone;
+}
+
+void WinchController::EnterOperational(std::int64_t now_ns) {
+  if (hal_.drum.Enable(true) != Status::kOk || hal_.drum.SetBrake(false) != Status::kOk) {
+    EnterFault(FaultCode::kDriveFault, kNoDetail);
+    return;
+  }
+  if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
+  // Resynchronisation: the reference starts where the drum is, at rest, whatever was commanded before a
+  // hold or a restart; the first setpoint is approached within the speed and acceleration limits.
+  reference_.Reset(record_.measured_length_m);
+  interpolator_.Reset();
+  setpoint_sequence_.Reset();
+  previous_target_valid_ = false;
+  last_setpoint_ns_ = now_ns;
+  state_ = WinchState::kOperational;
+  fault_ = FaultCode::kNone;
+}
+
+void WinchController::EnterHold(FaultCode code, float detail) {
+  hal_.drum.CommandVelocity(0.0f);
+  hal_.drum.SetBrake(true);
+  state_ = WinchState::kHold;
+  fault_ = code;
+  if (code != FaultCode::kNone) {
+    fault_counters_.Count(code);
+    ReportFault(code, true, detail);
+  }
+}
+
+void WinchController::EnterFault(FaultCode code, float detail) {
+  hal_.drum.CommandVelocity(0.0f);
+  hal_.drum.SetBrake(true);
+  hal_.drum.Enable(false);
+  state_ = WinchState::kFault;
+  fault_ = code;
+  fault_counters_.Count(code);
+  ReportFault(code, true, detail);
+}
+
+void WinchController::Raise(FaultCode code, float detail) {
+  if (state_ == WinchState::kFault || state_ == WinchState::kBoot) return;
+  const bool hold = IsHoldFault(code);
+  if (hold && IsStopped(state_)) return;  // already braked; the first cause stays the reported one
+  if (hold) {
+    EnterHold(code, detail);
+  } else {
+    EnterFault(code, detail);
+  }
+}
+
+void WinchController::ReportFault(FaultCode code, bool active, float detail) {
+  protocol::FaultReport report;
+  report.fault_code = code;
+  report.state = state_;
+  report.active = active;
+  report.sequence = fault_report_sequence_;
+  fault_report_sequence_ = protocol::NextSequence<4>(fault_report_sequence_);
+  report.detail = detail;
+  hal::CanFrame frame;
+  if (protocol::Encode(report, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+}
+
+void WinchController::Send(const hal::CanFrame& frame) {
+  if (hal_.can.Send(frame) != Status::kOk) ++counters_.send_failures;
+}
+
+}  // namespace cdpr::winch
