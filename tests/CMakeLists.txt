@@ -7,3 +7,4 @@ add_test(NAME shared_data_matches_copy
 set_tests_properties(shared_data_matches_copy PROPERTIES SKIP_RETURN_CODE 77)
 add_subdirectory(fuzz)
 add_subdirectory(sim)
+add_subdirectory(bus)
