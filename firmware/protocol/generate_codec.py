@@ -253,8 +253,8 @@ def int_type(sig):
 
 
 def field_type(sig):
-    return {"float": "float", "scaled": "float", "bool": "bool", "enum": camel(sig["values"]) if False else
-            sig["values"], "int": int_type(sig)}[sig["kind"]]
+    return {"float": "float", "scaled": "float", "bool": "bool", "enum": sig["values"],
+            "int": int_type(sig)}[sig["kind"]]
 
 
 def default_value(sig, tables):
@@ -366,7 +366,7 @@ def gen_frames(families, tables):
         for sig in msg["signals"].values():
             comment = sig["comment"]
             if sig["kind"] == "scaled":
-                comment = (f"[{sig['min']:g}, {sig['max']:g}] {sig['unit']}, step {sig['scale']:g}; " + comment)
+                comment = (f"[{sig['min']!r}, {sig['max']!r}] {sig['unit']}, step {sig['scale']!r}; " + comment)
             elif sig["kind"] in ("int",) and (sig["raw_min"], sig["raw_max"]) != raw_range(sig):
                 comment = f"[{sig['raw_min']}, {sig['raw_max']}]; " + comment
             comment = comment.strip().rstrip(";")
@@ -502,7 +502,7 @@ def gen_catalog(families, tables):
     for fam in families:
         lo, hi = fam["nodes"] or (0, 0)
         out.append(f'    {{"{fam["name"]}", MessageKind::k{fam["name"]}, {fam["base_id"]:#05x}, {lo}, {hi}, '
-                   f'{fam["msg"]["size"]}, {fam["msg"]["cycle_time_ms"] if False else fam["msg"]["cycle_ms"]}, '
+                   f'{fam["msg"]["size"]}, {fam["msg"]["cycle_ms"]}, '
                    f'k{fam["name"]}Signals, {len(fam["msg"]["signals"])}}},')
     out.append("};\n")
     # Generic setters/getters, so a host tool can drive every message from a table of doubles.

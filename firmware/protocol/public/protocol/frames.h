@@ -494,8 +494,8 @@ struct WinchFeedback {
   static constexpr std::uint8_t kSize = 8;
   static constexpr std::uint16_t kCycleTimeMs = 4;  // 0: on event
 
-  float unstrained_length_m = 0.0f;  // [0, 167.772] m, step 1e-05; unstrained length paid out, from the drum encoder
-  float tension_n = 0.0f;  // [0, 13107.1] N, step 0.1; measured tension magnitude at the exit point
+  float unstrained_length_m = 0.0f;  // [0.0, 167.77215] m, step 1e-05; unstrained length paid out, from the drum encoder
+  float tension_n = 0.0f;  // [0.0, 13107.1] N, step 0.1; measured tension magnitude at the exit point
   float slope_rad = 0.0f;  // [-1.6384, 1.6382] rad, step 0.0002; measured cable slope atan(dz/dx) at the exit point
   WinchState state = WinchState::kBoot;
   std::uint8_t sequence = 0;  // low 4 bits of the Sync counter this feedback answers
@@ -550,8 +550,8 @@ struct WinchSetpoint {
   static constexpr std::uint8_t kSize = 7;
   static constexpr std::uint16_t kCycleTimeMs = 4;  // 0: on event
 
-  float unstrained_length_m = 0.0f;  // [0, 167.772] m, step 1e-05; target unstrained length at t_(k+2)
-  float horizontal_tension_n = 0.0f;  // [0, 13107.1] N, step 0.1; planned horizontal tension at t_(k+2)
+  float unstrained_length_m = 0.0f;  // [0.0, 167.77215] m, step 1e-05; target unstrained length at t_(k+2)
+  float horizontal_tension_n = 0.0f;  // [0.0, 13107.1] N, step 0.1; planned horizontal tension at t_(k+2)
   std::uint8_t sequence = 0;  // the Sync counter k this setpoint was sent after
 };
 
