@@ -215,3 +215,39 @@ TEST(Catenary, BadInputIsRejectedAndOutputUntouched) {
 
 }  // namespace
 }  // namespace cdpr::catenary
+
+#include "catenary/inverse_from_tension.h"
+
+namespace cdpr::catenary {
+namespace {
+
+TEST(CatenaryFromTension, RecoversTheTautCableFromEitherEnd) {
+  const CableProperties<double> cable{0.62784, 2.87e5};
+  for (const Case& c : {Case{9.0, -4.4, 1.001, 2.87e5, 0.62784}, Case{12.0, 3.0, 1.01, 2.87e5, 0.62784},
+                        Case{0.01, -5.0, 0.9999, 2.87e5, 0.62784}, Case{30.0, 0.0, 1.0001, 2.87e5, 0.62784}}) {
+    const double l0 = c.ratio * std::hypot(c.span, c.height);
+    CatenarySolution<double> fwd, back;
+    ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, cable, nullptr, &fwd), Status::kOk) << Describe(c);
+    for (CableEnd which : {CableEnd::kA, CableEnd::kB}) {
+      const double t = which == CableEnd::kA ? fwd.tension_a_n : fwd.tension_b_n;
+      ASSERT_EQ(SolveInverseFromTension<double>({c.span, c.height}, t, which, cable, &back), Status::kOk)
+          << Describe(c);
+      EXPECT_NEAR(back.unstrained_length_m, l0, 1e-10 * l0) << Describe(c);
+      EXPECT_NEAR(back.horizontal_force_n, fwd.horizontal_force_n, 1e-8 * fwd.tension_b_n) << Describe(c);
+    }
+  }
+}
+
+TEST(CatenaryFromTension, TensionBelowTheLeastPossibleHasNoSolution) {
+  // A 10 m level span of inextensible cable with w = 1: every catenary there has end tension >= ~ w X / 1.33
+  // (the minimum over H of H cosh(w X / 2H)); 1 N is far below it.
+  CatenarySolution<double> s;
+  EXPECT_EQ(SolveInverseFromTension<double>({10.0, 0.0}, 1.0, CableEnd::kB,
+                                            {1.0, std::numeric_limits<double>::infinity()}, &s),
+            Status::kNoSolution);
+  EXPECT_EQ(SolveInverseFromTension<double>({10.0, 0.0}, -1.0, CableEnd::kB, {1.0, 2.87e5}, &s),
+            Status::kTensionNotPositive);
+}
+
+}  // namespace
+}  // namespace cdpr::catenary

@@ -146,7 +146,9 @@ Status SolveForward(const PlaneEndpoint<T>& end, T unstrained_length_m, const Ca
   if (Status s = internal::DampedNewton<T>(internal::Variant::kConvex, eval, tolerance, kMaxIterations, &h,
                                            &v_lower, &iterations);
       s != Status::kOk) {
-    return s;
+    // A warm start far from the answer can be worse than the cold estimate: retry from that once.
+    if (warm_start == nullptr) return s;
+    return SolveForward<T>(end, unstrained_length_m, cable, nullptr, out);
   }
   const CatenarySolution<T> solution = internal::MakeSolution(h, v_lower, lower_is_a, l0, w, iterations);
   if (!internal::AllFinite(solution)) return Status::kNotConverged;
@@ -204,7 +206,9 @@ Status SolveInverse(const PlaneEndpoint<T>& end, T horizontal_force_n, const Cab
   if (Status s = internal::DampedNewton<T>(internal::Variant::kLogFirst, eval, tolerance, kMaxIterations, &l0,
                                            &v_lower, &iterations);
       s != Status::kOk) {
-    return s;
+    // A warm start far from the answer can be worse than the cold estimate: retry from that once.
+    if (warm_start == nullptr) return s;
+    return SolveInverse<T>(end, horizontal_force_n, cable, nullptr, out);
   }
   const CatenarySolution<T> solution = internal::MakeSolution(h, v_lower, lower_is_a, l0, w, iterations);
   if (!internal::AllFinite(solution)) return Status::kNotConverged;
