@@ -10,7 +10,7 @@ namespace cdpr::tension {
 Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
   Distribution& d = *out;
   d = Distribution{};
-  if ((d.status = ValidateProblem(p, &d.message)) != Status::kOk) return d.status;
+  if ((d.status = ValidateCatenaryProblem(p, &d.message)) != Status::kOk) return d.status;
   const auto fail = [&](Status s, const std::string& what) {
     d.status = s;
     d.message = "iteration " + std::to_string(d.iterations) + ": " + what;

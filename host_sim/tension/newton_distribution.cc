@@ -123,7 +123,7 @@ class KktNewton {
 Status DistributeNewton(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
   Distribution& d = *out;
   d = Distribution{};
-  if ((d.status = ValidateProblem(p, &d.message)) != Status::kOk) return d.status;
+  if ((d.status = ValidateCatenaryProblem(p, &d.message)) != Status::kOk) return d.status;
   const int m = p.cable_count, n = p.dof;
   const auto fail = [&](Status s, const std::string& what) {
     d.status = s;

@@ -25,6 +25,18 @@ Status MakeProblem(const robot::RobotModel& robot, const robot::Pose& pose, cons
   return Status::kOk;
 }
 
+Status ValidateCatenaryProblem(const TensionProblem& p, std::string* error) {
+  if (Status s = ValidateProblem(p, error); s != Status::kOk) return s;
+  if (!(p.weight_per_length_n_per_m > 0)) {
+    if (error != nullptr) {
+      *error = "weight_per_length_n_per_m = " + std::to_string(p.weight_per_length_n_per_m) +
+               ": the catenary methods need cables with weight (use (a) for massless cables)";
+    }
+    return Status::kBadInput;
+  }
+  return Status::kOk;
+}
+
 Status ValidateProblem(const TensionProblem& p, std::string* error) {
   const auto fail = [error](const std::string& message) {
     if (error != nullptr) *error = message;
@@ -40,8 +52,9 @@ Status ValidateProblem(const TensionProblem& p, std::string* error) {
     return fail("required_wrench_n has size " + std::to_string(p.required_wrench_n.size()) +
                 " or a non-finite entry");
   }
-  if (!(std::isfinite(p.weight_per_length_n_per_m) && p.weight_per_length_n_per_m > 0)) {
-    return fail("weight_per_length_n_per_m = " + std::to_string(p.weight_per_length_n_per_m) + ", expected > 0");
+  // w = 0 is the massless model: (a) is then the massless method of papers/000 [20]; (b), (c) need w > 0.
+  if (!(std::isfinite(p.weight_per_length_n_per_m) && p.weight_per_length_n_per_m >= 0)) {
+    return fail("weight_per_length_n_per_m = " + std::to_string(p.weight_per_length_n_per_m) + ", expected >= 0");
   }
   if (!(std::isfinite(p.tension_max_n) && p.tension_min_n > 0 && p.tension_min_n < p.tension_max_n)) {
     return fail("bounds [" + std::to_string(p.tension_min_n) + ", " + std::to_string(p.tension_max_n) +

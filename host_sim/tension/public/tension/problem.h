@@ -51,8 +51,10 @@ struct TensionProblem {
 Status MakeProblem(const robot::RobotModel& robot, const robot::Pose& pose, const robot::MassProperties& body,
                    TensionProblem* out, std::string* error);
 
-// Checks of a problem's fields shared by every method (sizes, finiteness, bounds order, spans > 0).
+// Checks of a problem's fields shared by every method (sizes, finiteness, bounds order, spans > 0, w >= 0).
 Status ValidateProblem(const TensionProblem& problem, std::string* error);
+// The same plus w > 0, for the catenary methods (b) and (c).
+Status ValidateCatenaryProblem(const TensionProblem& problem, std::string* error);
 
 // One bound a result fails: the cable, which side, and by how much (N, > 0).
 struct ViolatedBound {

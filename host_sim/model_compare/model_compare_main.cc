@@ -1,0 +1,198 @@
+// model_compare: papers/000 Section VI from the command line. For each target position of the centre of mass,
+// each cable model's lengths are sent to the plant (exact elastic catenaries) and the reached position is
+// reported with dL (33), dX (34), nu_max (35), eta_max (36).
+//
+//   model_compare [--robot FILE] --mass KG [--model massless|elastic|r1|r2|r3|all]
+//                 (--pose X,Y,Z ... | --table1 | --mass-sweep FROM:TO:STEP --pose X,Y,Z) [--json] [--csv FILE]
+// --json prints one object per model: {"model":..,"mass":..,"poses":[{"target":[x,y,z],"reached":[x,y,z],
+// "dX_m":..,"dL_m":..,"nu_max":..,"eta_max":..}]}. Bad arguments: a message naming the value, exit code 2.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "model_compare/model_comparison.h"
+#include "robot/robot_model.h"
+#include "tension/position_list.h"
+
+namespace {
+
+using cdpr::model_compare::CableModelKind;
+using cdpr::robot::Vector3;
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "model_compare: %s\n", message.c_str());
+  return 2;
+}
+
+bool ParseNumber(const std::string& text, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && std::isfinite(*out);
+}
+
+bool ParseTriple(const std::string& text, char separator, double v[3]) {
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t stop = i < 2 ? text.find(separator, start) : text.size();
+    if (stop == std::string::npos || !ParseNumber(text.substr(start, stop - start), &v[i])) return false;
+    start = stop + 1;
+  }
+  return true;
+}
+
+struct Row {
+  double mass_kg;
+  cdpr::model_compare::PoseComparison result;
+};
+
+void PrintJson(CableModelKind model, const std::vector<Row>& rows) {
+  std::printf("{\"model\":\"%s\",\"mass\":", cdpr::model_compare::ModelName(model));
+  if (rows.size() > 1 && rows.front().mass_kg != rows.back().mass_kg) {
+    std::printf("[");
+    for (std::size_t i = 0; i < rows.size(); ++i) std::printf("%s%.17g", i ? "," : "", rows[i].mass_kg);
+    std::printf("]");
+  } else {
+    std::printf("%.17g", rows.empty() ? 0.0 : rows.front().mass_kg);
+  }
+  std::printf(",\"poses\":[");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i].result;
+    std::printf("%s{\"target\":[%.17g,%.17g,%.17g],\"reached\":[%.17g,%.17g,%.17g],\"dX_m\":%.17g,\"dL_m\":%.17g,"
+                "\"nu_max\":%.17g,\"eta_max\":%.17g}",
+                i ? "," : "", r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
+                r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.eta_max);
+  }
+  std::printf("]}\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_path = cdpr::robot::SharedDataPath("cogiro.json");
+  double mass_kg = -1;
+  std::vector<CableModelKind> models(std::begin(cdpr::model_compare::kAllModels),
+                                     std::end(cdpr::model_compare::kAllModels));
+  std::vector<Vector3> targets;
+  bool table1 = false, json = false;
+  double sweep[3] = {0, 0, 0};
+  bool have_sweep = false;
+  std::string csv_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* what) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)what;
+      return argv[++i];
+    };
+    if (arg == "--robot") {
+      const char* v = value("file");
+      if (v == nullptr) return Fail("--robot needs a file");
+      robot_path = v;
+    } else if (arg == "--mass") {
+      const char* v = value("kg");
+      if (v == nullptr || !ParseNumber(v, &mass_kg) || !(mass_kg > 0)) {
+        return Fail(std::string("bad --mass '") + (v ? v : "") + "' (expected kg > 0)");
+      }
+    } else if (arg == "--model") {
+      const char* v = value("name");
+      if (v == nullptr) return Fail("--model needs a name");
+      if (std::string(v) != "all") {
+        CableModelKind m;
+        if (!cdpr::model_compare::ParseModel(v, &m)) {
+          return Fail(std::string("bad --model '") + v + "' (expected massless, elastic, r1, r2, r3 or all)");
+        }
+        models.assign(1, m);
+      }
+    } else if (arg == "--pose") {
+      const char* v = value("x,y,z");
+      double p[3];
+      if (v == nullptr || !ParseTriple(v, ',', p)) {
+        return Fail(std::string("bad --pose '") + (v ? v : "") + "' (expected X,Y,Z in m)");
+      }
+      targets.emplace_back(p[0], p[1], p[2]);
+    } else if (arg == "--table1") {
+      table1 = true;
+    } else if (arg == "--mass-sweep") {
+      const char* v = value("from:to:step");
+      if (v == nullptr || !ParseTriple(v, ':', sweep) || !(sweep[0] > 0) || !(sweep[2] > 0) ||
+          sweep[1] < sweep[0]) {
+        return Fail(std::string("bad --mass-sweep '") + (v ? v : "") + "' (expected FROM:TO:STEP kg, 0 < FROM <= TO)");
+      }
+      have_sweep = true;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--csv") {
+      const char* v = value("file");
+      if (v == nullptr) return Fail("--csv needs a file");
+      csv_path = v;
+    } else {
+      return Fail("unknown argument '" + arg + "'");
+    }
+  }
+  if (mass_kg <= 0 && !have_sweep) return Fail("--mass KG is required (or --mass-sweep)");
+  cdpr::robot::RobotModel robot;
+  std::string error;
+  if (cdpr::robot::LoadRobotModel(robot_path, &robot, &error) != cdpr::robot::Status::kOk) {
+    return Fail("robot '" + robot_path + "': " + error);
+  }
+  if (table1 && !cdpr::tension::ReadPositionList(robot_path, "table1_static_poses_com_m", &targets, &error)) {
+    return Fail("table1 poses: " + error);
+  }
+  if (targets.empty()) return Fail("no target: give --pose X,Y,Z or --table1");
+  if (have_sweep && targets.size() != 1) return Fail("--mass-sweep takes exactly one --pose");
+
+  std::vector<double> masses;
+  if (have_sweep) {
+    for (double m = sweep[0]; m <= sweep[1] + 1e-9; m += sweep[2]) masses.push_back(m);
+  } else {
+    masses.push_back(mass_kg);
+  }
+
+  std::FILE* csv = nullptr;
+  if (!csv_path.empty()) {
+    csv = std::fopen(csv_path.c_str(), "w");
+    if (csv == nullptr) return Fail("cannot write --csv '" + csv_path + "'");
+    std::fprintf(csv, "model,mass_kg,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max\n");
+  }
+  int failures = 0;
+  for (CableModelKind model : models) {
+    std::vector<Row> rows;
+    for (double m : masses) {
+      const cdpr::model_compare::ComparisonInput input{&robot, cdpr::model_compare::BodyWithMass(robot, m)};
+      cdpr::statics::Equilibrium warm;
+      for (const Vector3& target : targets) {
+        Row row{m, {}};
+        if (!cdpr::model_compare::ComparePose(input, target, model, &warm, &row.result, &error)) {
+          std::fprintf(stderr, "model_compare: %s at (%g, %g, %g), %g kg: %s\n", cdpr::model_compare::ModelName(model),
+                       target.x(), target.y(), target.z(), m, error.c_str());
+          ++failures;
+          continue;
+        }
+        rows.push_back(row);
+        if (csv != nullptr) {
+          const auto& r = row.result;
+          std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                       cdpr::model_compare::ModelName(model), m, target.x(), target.y(), target.z(),
+                       r.reached_com_m.x(), r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max,
+                       r.eta_max);
+        }
+      }
+    }
+    if (json) {
+      PrintJson(model, rows);
+    } else {
+      std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s\n", cdpr::model_compare::ModelName(model), "mass",
+                  "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max");
+      for (const Row& row : rows) {
+        const auto& r = row.result;
+        std::printf("  %7.1f (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %9.3f %9.3f %7.4f %7.4f\n", row.mass_kg,
+                    r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
+                    r.reached_com_m.y(), r.reached_com_m.z(), 100 * r.dx_m, 100 * r.dl_m, r.nu_max, r.eta_max);
+      }
+    }
+  }
+  if (csv != nullptr) std::fclose(csv);
+  return failures == 0 ? 0 : 1;
+}
