@@ -3,3 +3,15 @@
 add_library(cdpr_sim_plant STATIC drum_model.cc platform_statics.cc plant.cc)
 target_include_directories(cdpr_sim_plant PUBLIC public)
 target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_hal Eigen3::Eigen PRIVATE cdpr_warnings)
+
+find_package(nlohmann_json 3 REQUIRED)
+add_library(cdpr_sim_lib STATIC winch_node.cc winch_pool.cc scenario.cc simulation.cc summary.cc)
+target_include_directories(cdpr_sim_lib PUBLIC public)
+target_link_libraries(cdpr_sim_lib
+  PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_winch
+         cdpr_hal_host cdpr_hal_testing cdpr_protocol
+  PRIVATE nlohmann_json::nlohmann_json cdpr_warnings)
+target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+add_executable(cdpr_sim cdpr_sim_main.cc)
+target_link_libraries(cdpr_sim PRIVATE cdpr_sim_lib cdpr_warnings)

@@ -28,6 +28,7 @@ bool Plant::Init(const PlantConfig& config, const robot::Pose& initial_pose, con
     slope_[k] = SensorChannel(config_.sensors.slope, StreamSeed(config_.seed, k + 1, 2));
     drive_fault_[k] = false;
     encoder_offset_[k] = 0;
+    slip_left_m_[k] = 0;
     encoder_[k] = hal::EncoderReading{};
   }
   // Where the platform really settles with these lengths (the plan's pose balances the linearized model).
@@ -154,6 +155,11 @@ bool Plant::Step(double dt_s, const WinchIo* io, std::string* error) {
     const WinchToPlant& out = io[i].out;
     const bool enabled = out.enabled && !drive_fault_[k];
     drums_[k].Step(dt_s, enabled, out.brake_engaged, out.mode, out.command, cables_[k].solution.tension_a_n);
+    if (slip_left_m_[k] > 0 && !out.brake_engaged) {
+      const double slip = std::fmin(slip_left_m_[k], slip_speed_m_per_s_[k] * dt_s);
+      drums_[k].Slip(slip);
+      slip_left_m_[k] -= slip;
+    }
     lengths[i] = drums_[k].unstrained_length_m();
   }
   return config_.platform == PlatformModel::kQuasiStatic ? StepQuasiStatic(lengths, error)

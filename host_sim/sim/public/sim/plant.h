@@ -81,6 +81,13 @@ class Plant {
   SensorChannel& tension_channel(int i) { return tension_[static_cast<std::size_t>(i)]; }
   SensorChannel& slope_channel(int i) { return slope_[static_cast<std::size_t>(i)]; }
   void SetDriveFault(int i, bool fault) { drive_fault_[static_cast<std::size_t>(i)] = fault; }
+  // Fault injection: cable `i` slips on its drum at `speed` until `length_m` is out, while its brake is off.
+  void StartSlip(int i, double length_m, double speed_m_per_s) {
+    slip_left_m_[static_cast<std::size_t>(i)] = length_m;
+    slip_speed_m_per_s_[static_cast<std::size_t>(i)] = speed_m_per_s;
+  }
+  // Fault injection: the carried mass changes (a load caught by the platform).
+  void SetMass(double mass_kg) { config_.body.mass_kg = mass_kg; }
   // Offset the encoder by `counts` (a wrong homing).
   void SetEncoderOffset(int i, std::int64_t counts) { encoder_offset_[static_cast<std::size_t>(i)] = counts; }
 
@@ -98,6 +105,8 @@ class Plant {
   std::array<SensorChannel, kMaxWinches> slope_;
   std::array<bool, kMaxWinches> drive_fault_{};
   std::array<std::int64_t, kMaxWinches> encoder_offset_{};
+  std::array<double, kMaxWinches> slip_left_m_{};
+  std::array<double, kMaxWinches> slip_speed_m_per_s_{};
   std::array<hal::EncoderReading, kMaxWinches> encoder_{};
   robot::Pose pose_;
   robot::Vector3 velocity_m_per_s_ = robot::Vector3::Zero();

@@ -1,0 +1,269 @@
+// cdpr_sim: the whole 8-winch CoGiRo robot in lockstep simulation (docs/simulation.md).
+//   cdpr_sim [--scenario NAME|FILE] [--model massless|elastic|1|2|3] [--feedback planned|measured|blend]
+//            [--bus inproc:|udp:GROUP:PORT|socketcan:IF] [--processes|--in-process] [--rate HZ]
+//            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--json]
+//            [--realtime] [--quiet] [fault options, see --help]
+// Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments or a run that failed.
+#include <net/if.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace {
+
+using cdpr::sim::Scenario;
+
+constexpr const char* kHelp = R"(usage: cdpr_sim [options]
+  --scenario NAME|FILE   cogiro-trajectory (default), cogiro-table1, cogiro-payload-sweep, camera-robot, or a JSON file
+  --model M              massless | elastic | 1 | 2 | 3 (default: the scenario's, 3)
+  --feedback F           planned | measured | blend (default: the scenario's, measured)
+  --bus URI              inproc: (default) | udp:239.74.163.2:43113 | socketcan:vcan0
+  --processes            each winch its own process (default for udp: and socketcan:)
+  --in-process           the 8 winch controllers in this process (default for inproc:)
+  --rate HZ              setpoint/feedback exchange rate (default 250, the protocol's 4 ms cycle)
+  --control-rate HZ      winch control rate (default 1000)
+  --platform P           quasi-static (default) | dynamic
+  --seed N               sensor noise and fault-injection seed (default 1)
+  --out DIR              output folder (default out/sim/<scenario>)
+  --json                 print the summary as JSON
+  --realtime             pace the run to the wall clock
+  --quiet                no progress line
+faults (times in s of simulated time, nodes 1..8):
+  --loss PCT             random frame loss on every sender
+  --burst T:LEN          every frame lost from T for LEN s
+  --delay MS --jitter MS every frame delayed, plus uniform jitter
+  --duplicate PCT        frames sent twice
+  --fault-node N         apply the bus faults above to winch N's frames only
+  --kill-winch N@T[:R]   winch N's process killed at T (restarted R s later)
+  --stop-coordinator T   the coordinator goes silent at T
+  --sensor-stuck N:tension|slope@T, --sensor-nan N:tension|slope@T, --sensor-noisy N:tension|slope@T:SIGMA,
+  --sensor-fault N:tension|slope@T (the sensor reports a fault)
+  --slack N@T            cable N slips 0.3 m on its drum from T (slack cable)
+  --overload KG@T        KG more hang on the platform from T (over-tension)
+)";
+
+bool ParseDouble(const std::string& s, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == 0 && std::isfinite(*out);
+}
+
+std::int64_t Ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+// "N@T" or "N:channel@T[:X]"
+bool ParseNodeAt(const std::string& v, int* node, std::string* channel, double* t, double* extra) {
+  const std::size_t at = v.find('@');
+  if (at == std::string::npos) return false;
+  std::string head = v.substr(0, at), tail = v.substr(at + 1);
+  const std::size_t colon = head.find(':');
+  if (colon != std::string::npos) {
+    if (channel == nullptr) return false;
+    *channel = head.substr(colon + 1);
+    head = head.substr(0, colon);
+  }
+  const std::size_t c2 = tail.find(':');
+  if (c2 != std::string::npos) {
+    if (extra == nullptr || !ParseDouble(tail.substr(c2 + 1), extra)) return false;
+    tail = tail.substr(0, c2);
+  }
+  double n;
+  if (!ParseDouble(head, &n) || n < 1 || n > 8 || n != std::floor(n)) return false;
+  *node = static_cast<int>(n);
+  return ParseDouble(tail, t) && *t >= 0;
+}
+
+// Multicast may only leave this process inside a namespace that has nothing but lo (platform-facts).
+bool OnlyLoopback(std::string* others) {
+  struct if_nameindex* list = if_nameindex();
+  if (list == nullptr) return false;
+  bool only = true;
+  for (struct if_nameindex* i = list; i->if_index != 0; ++i) {
+    if (std::strcmp(i->if_name, "lo") != 0) {
+      only = false;
+      *others += std::string(" ") + i->if_name;
+    }
+  }
+  if_freenameindex(list);
+  return only;
+}
+
+int Usage(const std::string& message) {
+  std::fprintf(stderr, "cdpr_sim: %s\n(see cdpr_sim --help)\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--winch-process") == 0) return cdpr::sim::RunWinchProcess(std::atoi(argv[2]));
+
+  std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform;
+  int processes = -1;
+  bool json = false, realtime = false, quiet = false;
+  double rate = 0, control_rate = 0, seed = -1;
+  cdpr::sim::FaultPlan faults;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* v) {
+      if (i + 1 >= argc) return false;
+      *v = argv[++i];
+      return true;
+    };
+    std::string v;
+    double d = 0, t = 0, x = 0;
+    int node = 0;
+    std::string channel;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--realtime") {
+      realtime = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--processes") {
+      processes = 1;
+    } else if (a == "--in-process") {
+      processes = 0;
+    } else if (!value(&v)) {
+      return Usage("unknown option or missing value: '" + a + "'");
+    } else if (a == "--scenario") {
+      scenario_name = v;
+    } else if (a == "--model") {
+      model = v;
+    } else if (a == "--feedback") {
+      feedback = v;
+    } else if (a == "--bus") {
+      bus = v;
+    } else if (a == "--out") {
+      out = v;
+    } else if (a == "--platform") {
+      platform = v;
+    } else if (a == "--rate") {
+      if (!ParseDouble(v, &rate) || rate <= 0 || rate > 1000) return Usage("--rate '" + v + "': expected 1..1000 Hz");
+    } else if (a == "--control-rate") {
+      if (!ParseDouble(v, &control_rate) || control_rate < 100 || control_rate > 10000) {
+        return Usage("--control-rate '" + v + "': expected 100..10000 Hz");
+      }
+    } else if (a == "--seed") {
+      if (!ParseDouble(v, &seed) || seed < 0 || seed != std::floor(seed)) return Usage("--seed '" + v + "': expected an integer >= 0");
+    } else if (a == "--loss" || a == "--duplicate") {
+      if (!ParseDouble(v, &d) || d < 0 || d > 100) return Usage(a + " '" + v + "': expected a percentage 0..100");
+      (a == "--loss" ? faults.bus.loss_probability : faults.bus.duplicate_probability) = d / 100.0;
+    } else if (a == "--burst") {
+      const std::size_t c = v.find(':');
+      if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 || x <= 0) {
+        return Usage("--burst '" + v + "': expected T:LENGTH in s");
+      }
+      faults.bus.burst_from_ns = Ns(t);
+      faults.bus.burst_length_ns = Ns(x);
+    } else if (a == "--delay" || a == "--jitter") {
+      if (!ParseDouble(v, &d) || d < 0 || d > 1000) return Usage(a + " '" + v + "': expected 0..1000 ms");
+      (a == "--delay" ? faults.bus.delay_ns : faults.bus.jitter_ns) = Ns(d * 1e-3);
+    } else if (a == "--fault-node") {
+      if (!ParseDouble(v, &d) || d < 1 || d > 8) return Usage("--fault-node '" + v + "': expected 1..8");
+      faults.bus_node = static_cast<int>(d);
+    } else if (a == "--kill-winch") {
+      x = -1;
+      if (!ParseNodeAt(v, &node, nullptr, &t, &x)) return Usage("--kill-winch '" + v + "': expected N@T or N@T:R");
+      faults.kill_node = node;
+      faults.kill_at_ns = Ns(t);
+      faults.restart_after_ns = x >= 0 ? Ns(x) : -1;
+    } else if (a == "--stop-coordinator") {
+      if (!ParseDouble(v, &t) || t < 0) return Usage("--stop-coordinator '" + v + "': expected a time in s");
+      faults.coordinator_stop_ns = Ns(t);
+    } else if (a == "--sensor-stuck" || a == "--sensor-nan" || a == "--sensor-noisy" || a == "--sensor-fault") {
+      if (!ParseNodeAt(v, &node, &channel, &t, &x) || (channel != "tension" && channel != "slope") ||
+          (a == "--sensor-noisy" && !(x > 0))) {
+        return Usage(a + " '" + v + "': expected N:tension|slope@T" + (a == "--sensor-noisy" ? ":SIGMA" : ""));
+      }
+      cdpr::sim::SensorFault f;
+      f.node = node;
+      f.channel = channel == "tension" ? cdpr::sim::SensorFault::Channel::kTension : cdpr::sim::SensorFault::Channel::kSlope;
+      f.failure.from_ns = Ns(t);
+      f.failure.kind = a == "--sensor-stuck"  ? cdpr::sim::SensorFailure::kStuck
+                       : a == "--sensor-nan"  ? cdpr::sim::SensorFailure::kNotANumber
+                       : a == "--sensor-noisy" ? cdpr::sim::SensorFailure::kNoisy
+                                              : cdpr::sim::SensorFailure::kReportsFault;
+      f.failure.noisy_stddev = x;
+      faults.sensors.push_back(f);
+    } else if (a == "--slack") {
+      if (!ParseNodeAt(v, &node, nullptr, &t, nullptr)) return Usage("--slack '" + v + "': expected N@T");
+      faults.slack_node = node;
+      faults.slack_at_ns = Ns(t);
+    } else if (a == "--overload") {
+      const std::size_t at = v.find('@');
+      if (at == std::string::npos || !ParseDouble(v.substr(0, at), &x) || !ParseDouble(v.substr(at + 1), &t) || x <= 0) {
+        return Usage("--overload '" + v + "': expected KG@T");
+      }
+      faults.overload_kg = x;
+      faults.overload_at_ns = Ns(t);
+    } else {
+      return Usage("unknown option '" + a + "'");
+    }
+  }
+
+  Scenario scenario;
+  std::string error;
+  if (scenario_name == "camera-robot") {
+    return Usage("scenario camera-robot: the point-mass 4-cable camera robot (papers/001) has inextensible cables "
+                 "and no winch data; the simulator's firmware winches need EA and a drum. Its tension results are "
+                 "reproduced by host_sim/tension's tension_compare instead");
+  }
+  std::string path = cdpr::sim::BuiltInScenarioPath(scenario_name);
+  if (path.empty()) path = scenario_name;
+  if (!cdpr::sim::LoadScenario(path, &scenario, &error)) {
+    return Usage("--scenario '" + scenario_name + "': not a built-in scenario, and as a file: " + error);
+  }
+  if (!model.empty() && !cdpr::coordinator::ParseLengthModel(model, &scenario.model)) {
+    return Usage("--model '" + model + "': expected massless, elastic, 1, 2 or 3");
+  }
+  if (!feedback.empty()) {
+    if (feedback == "planned") scenario.feedback = cdpr::winch::FeedbackUse::kPlannedTension;
+    else if (feedback == "measured") scenario.feedback = cdpr::winch::FeedbackUse::kMeasuredTension;
+    else if (feedback == "blend") scenario.feedback = cdpr::winch::FeedbackUse::kBlend;
+    else return Usage("--feedback '" + feedback + "': expected planned, measured or blend");
+  }
+  if (!platform.empty()) {
+    if (platform == "quasi-static") scenario.platform = cdpr::sim::PlatformModel::kQuasiStatic;
+    else if (platform == "dynamic") scenario.platform = cdpr::sim::PlatformModel::kDynamic;
+    else return Usage("--platform '" + platform + "': expected quasi-static or dynamic");
+  }
+  if (rate > 0) scenario.exchange_rate_hz = rate;
+  if (control_rate > 0) scenario.control_rate_hz = control_rate;
+  if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+  scenario.faults = faults;
+
+  cdpr::sim::RunOptions options;
+  options.bus_uri = bus;
+  options.winch_processes = processes >= 0 ? processes == 1 : bus.rfind("inproc", 0) != 0;
+  options.realtime = realtime;
+  options.progress = !quiet && !json;
+  options.out_dir = out.empty() ? "out/sim/" + scenario.name : out;
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) return Usage("cannot find this executable for the winch processes");
+  exe[n] = 0;
+  options.winch_executable = exe;
+  if (bus.rfind("udp", 0) == 0) {
+    std::string others;
+    if (!OnlyLoopback(&others)) {
+      return Usage("--bus " + bus + ": refusing to send UDP multicast in a network namespace with interfaces besides "
+                   "lo (" + others + " ); run it through scripts/run_simulation.sh, which creates a private namespace");
+    }
+  }
+
+  cdpr::sim::Summary summary;
+  const int rc = cdpr::sim::RunSimulation(scenario, options, &summary);
+  std::fputs((json ? cdpr::sim::SummaryJson(summary) + "\n" : cdpr::sim::SummaryText(summary)).c_str(), stdout);
+  if (!json && !options.out_dir.empty()) std::printf("log: %s/log.csv\n", options.out_dir.c_str());
+  return rc;
+}

@@ -1,0 +1,71 @@
+// A simulation scenario: the robot, the load, the motion, the models and the faults to inject. Built-in
+// scenarios are JSON files in host_sim/sim/scenarios/ (cogiro-trajectory, cogiro-table1,
+// cogiro-payload-sweep); any file of the same form can be given instead (docs/simulation.md lists the keys).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "coordinator/setpoint_planner.h"
+#include "coordinator/trajectory.h"
+#include "sim/fault_bus.h"
+#include "sim/plant.h"
+#include "sim/sensor_model.h"
+#include "winch/config.h"
+
+namespace cdpr::sim {
+
+inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+struct SensorFault {
+  int node = 0;                      // 1..8
+  enum class Channel { kTension, kSlope } channel = Channel::kTension;
+  SensorFailureSpec failure;
+};
+
+struct FaultPlan {
+  BusFaultSpec bus;                 // on every node's sends (or only on bus_node's when > 0)
+  int bus_node = 0;                 // 0: all nodes incl. the coordinator; 1..8: that winch only
+  int kill_node = 0;                // a winch killed (its process, or its controller in-process) ...
+  std::int64_t kill_at_ns = kNever;
+  std::int64_t restart_after_ns = -1;  // ... and restarted after this long (< 0: never)
+  std::int64_t coordinator_stop_ns = kNever;
+  std::vector<SensorFault> sensors;
+  int slack_node = 0;               // this drum's coupling slips: pays out slip_length_m at slip speed
+  std::int64_t slack_at_ns = kNever;
+  double slip_length_m = 0.3;
+  std::int64_t overload_at_ns = kNever;  // an extra load hangs on the platform from then on
+  double overload_kg = 0;
+
+  bool any() const;
+};
+
+struct Scenario {
+  std::string name;
+  std::string robot_file = "cogiro.json";  // in CDPR_SHARED_DATA_DIR unless a path
+  double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
+  std::vector<robot::Vector3> waypoints_com_m;
+  coordinator::ProfileLimits limits;
+  double dwell_s = 0, start_hold_s = 0.5, end_hold_s = 1.0;
+  // Payload sweep: the mass steps through these values, one per waypoint-free hold of sweep_step_s.
+  std::vector<double> mass_sweep_kg;
+  double sweep_step_s = 3.0;
+  coordinator::LengthModel model = coordinator::LengthModel::kOrder3;
+  winch::FeedbackUse feedback = winch::FeedbackUse::kMeasuredTension;
+  double control_rate_hz = 1000;
+  double exchange_rate_hz = 250;
+  PlatformModel platform = PlatformModel::kQuasiStatic;
+  PlantSensorSpecs sensors;
+  double log_period_s = 0.01;
+  std::uint64_t seed = 1;
+  FaultPlan faults;
+};
+
+// Loads a scenario JSON file. false with `error` naming the key or value at fault.
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error);
+// The path of a built-in scenario by name ("" when there is none).
+std::string BuiltInScenarioPath(const std::string& name);
+
+}  // namespace cdpr::sim

@@ -1,0 +1,65 @@
+// One simulation run in lockstep: the plant, the coordinator and 8 winch controllers (in this process or
+// each in its own process), all on one bus, every node's clock driven by the simulation. Same scenario, seed
+// and options -> byte-identical CSV log.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace cdpr::sim {
+
+struct RunOptions {
+  std::string bus_uri = "inproc:sim";
+  bool winch_processes = false;  // each winch its own process (the cdpr_sim binary in winch mode)
+  std::string winch_executable;  // the binary to start for a winch process
+  bool realtime = false;         // pace to the wall clock
+  std::string out_dir;           // CSV log there ("" : none)
+  bool progress = false;         // a progress line on stderr
+};
+
+struct FaultRecord {
+  double time_s = 0;
+  int node = 0;
+  std::string code;        // the coordinator's conclusion
+  std::string winch_code;  // what the winch reported ("" if nothing)
+  double detail = 0;
+};
+
+struct Summary {
+  std::string scenario, model, feedback, bus, mode, platform;
+  double mass_kg = 0;
+  double simulated_s = 0, wall_s = 0, realtime_factor = 0;
+  bool completed = false;  // the trajectory ran to its end without a fault
+  double tracking_max_mm = 0, tracking_rms_mm = 0, final_dx_mm = 0;
+  int cable_count = 0;
+  std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
+  double tension_bound_min_n = 0, tension_bound_max_n = 0;
+  double nu_max = 0, eta_max = 0;
+  double bus_load_percent = 0;
+  std::uint64_t bus_frames = 0, bus_dropped = 0, bus_duplicated = 0;
+  std::uint64_t deadline_misses = 0;
+  std::vector<FaultRecord> faults;
+  double injected_at_s = -1;          // the first injected fault (-1: none)
+  double detection_latency_s = -1;    // first fault reported - injected
+  double motion_after_detection_mm = -1;  // max |Pc(t) - Pc(detection)| afterwards
+  std::vector<int> final_winch_states;    // protocol::WinchState per node at the end (-1: no process)
+  std::vector<std::string> final_winch_faults;  // winch::FaultName per node at the end
+  double restart_length_jump_mm = -1;     // |reference at restart - measured| of the restarted winch
+  double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
+  std::string error;  // a run that could not go on (plant without equilibrium, bus failure)
+};
+
+// 0: completed without faults; 1: faults (the summary says which); 2: the run could not be set up or went
+// wrong (error says why).
+int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary);
+
+std::string SummaryText(const Summary& s);
+std::string SummaryJson(const Summary& s);
+
+// The winch-process side (cdpr_sim --winch-process <fd>): serves one winch over the pipe until told to stop.
+int RunWinchProcess(int fd);
+
+}  // namespace cdpr::sim

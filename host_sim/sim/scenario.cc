@@ -1,0 +1,136 @@
+#include "sim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "robot/robot_model.h"
+
+namespace cdpr::sim {
+
+bool FaultPlan::any() const {
+  return bus.any() || kill_node > 0 || coordinator_stop_ns != kNever || !sensors.empty() || slack_node > 0 ||
+         overload_at_ns != kNever;
+}
+
+std::string BuiltInScenarioPath(const std::string& name) {
+  const std::string path = std::string(CDPR_SIM_SCENARIO_DIR) + "/" + name + ".json";
+  std::ifstream f(path);
+  return f.good() ? path : std::string();
+}
+
+namespace {
+
+using Json = nlohmann::json;
+
+bool Number(const Json& j, const char* key, double* out, std::string* error, bool positive = false) {
+  if (!j.contains(key)) return true;  // optional: keep the default
+  if (!j.at(key).is_number()) {
+    *error = std::string("scenario: '") + key + "' is not a number";
+    return false;
+  }
+  const double v = j.at(key).get<double>();
+  if (!std::isfinite(v) || (positive && !(v > 0)) || v < 0) {
+    *error = std::string("scenario: '") + key + "' = " + std::to_string(v) + (positive ? " must be > 0" : " must be >= 0");
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>* out, std::string* error) {
+  if (!j.is_array() || j.empty()) {
+    *error = "scenario: '" + name + "' must be a non-empty list of [x, y, z]";
+    return false;
+  }
+  out->clear();
+  for (const Json& p : j) {
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+      *error = "scenario: '" + name + "' has an entry that is not [x, y, z]";
+      return false;
+    }
+    out->emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  }
+  return true;
+}
+
+}  // namespace
+
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+  std::ifstream f(path);
+  if (!f.good()) {
+    *error = "scenario: cannot read '" + path + "'";
+    return false;
+  }
+  Json j;
+  try {
+    j = Json::parse(f);
+  } catch (const std::exception& e) {
+    *error = "scenario: '" + path + "' is not JSON: " + e.what();
+    return false;
+  }
+  Scenario s;
+  s.name = j.value("name", path);
+  s.robot_file = j.value("robot", s.robot_file);
+  if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
+  if (j.contains("waypoints_com_m")) {
+    if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
+  } else if (j.contains("waypoints_from_robot")) {
+    // A list of poses stored in the robot's own JSON (e.g. Table I's).
+    const std::string robot_path =
+        s.robot_file.find('/') == std::string::npos ? robot::SharedDataPath(s.robot_file) : s.robot_file;
+    std::ifstream rf(robot_path);
+    Json rj;
+    try {
+      rj = Json::parse(rf);
+    } catch (const std::exception& e) {
+      *error = "scenario: robot file '" + robot_path + "': " + e.what();
+      return false;
+    }
+    const std::string key = j.at("waypoints_from_robot").get<std::string>();
+    if (!rj.contains(key)) {
+      *error = "scenario: robot file has no '" + key + "'";
+      return false;
+    }
+    if (!Points(rj.at(key), key, &s.waypoints_com_m, error)) return false;
+  } else {
+    *error = "scenario: missing 'waypoints_com_m'";
+    return false;
+  }
+  if (!Number(j, "velocity_max_m_per_s", &s.limits.velocity_max_m_per_s, error, true)) return false;
+  if (!Number(j, "acceleration_max_m_per_s2", &s.limits.acceleration_max_m_per_s2, error, true)) return false;
+  if (!Number(j, "smoothing_s", &s.limits.smoothing_s, error)) return false;
+  if (!Number(j, "dwell_s", &s.dwell_s, error)) return false;
+  if (!Number(j, "start_hold_s", &s.start_hold_s, error)) return false;
+  if (!Number(j, "end_hold_s", &s.end_hold_s, error)) return false;
+  if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
+  if (j.contains("mass_sweep_kg")) {
+    for (const Json& m : j.at("mass_sweep_kg")) {
+      if (!m.is_number() || !(m.get<double>() > 0)) {
+        *error = "scenario: 'mass_sweep_kg' entries must be numbers > 0";
+        return false;
+      }
+      s.mass_sweep_kg.push_back(m.get<double>());
+    }
+  }
+  if (j.contains("model") && !coordinator::ParseLengthModel(j.at("model").get<std::string>(), &s.model)) {
+    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() +
+             "', expected massless, elastic, 1, 2 or 3";
+    return false;
+  }
+  if (j.contains("feedback")) {
+    const std::string fb = j.at("feedback").get<std::string>();
+    if (fb == "planned") s.feedback = winch::FeedbackUse::kPlannedTension;
+    else if (fb == "measured") s.feedback = winch::FeedbackUse::kMeasuredTension;
+    else if (fb == "blend") s.feedback = winch::FeedbackUse::kBlend;
+    else {
+      *error = "scenario: 'feedback' = '" + fb + "', expected planned, measured or blend";
+      return false;
+    }
+  }
+  *out = s;
+  return true;
+}
+
+}  // namespace cdpr::sim

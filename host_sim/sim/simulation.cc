@@ -1,0 +1,447 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "coordinator/coordinator_node.h"
+#include "coordinator/setpoint_planner.h"
+#include "coordinator/trajectory.h"
+#include "hal/host/bus.h"
+#include "hal/testing/manual_clock.h"
+#include "protocol/frames.h"
+#include "robot/robot_model.h"
+#include "sim/fault_bus.h"
+#include "sim/lockstep_can.h"
+#include "sim/plant.h"
+#include "sim/winch_pool.h"
+
+namespace cdpr::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using robot::Vector3;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+std::int64_t Ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+const char* FeedbackName(winch::FeedbackUse f) {
+  switch (f) {
+    case winch::FeedbackUse::kPlannedTension: return "planned";
+    case winch::FeedbackUse::kMeasuredTension: return "measured";
+    case winch::FeedbackUse::kBlend: return "blend";
+  }
+  return "unknown";
+}
+
+// The coordinator's knowledge of the load: the scenario's mass, or the sweep's step at time t.
+struct MassSchedule {
+  double base_kg = 0;
+  std::vector<double> sweep_kg;
+  double start_s = 0, step_s = 1;
+  double At(double t_s) const {
+    if (sweep_kg.empty()) return base_kg;
+    const double k = std::floor((t_s - start_s) / step_s);
+    const int i = static_cast<int>(std::fmax(0.0, std::fmin(k, static_cast<double>(sweep_kg.size() - 1))));
+    return sweep_kg[static_cast<std::size_t>(i)];
+  }
+};
+
+winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& s, const Plant& plant) {
+  winch::WinchConfig c;
+  c.node_id = static_cast<float>(i + 1);
+  c.control_rate_hz = static_cast<float>(s.control_rate_hz);
+  c.exchange_rate_hz = static_cast<float>(s.exchange_rate_hz);
+  c.exit_point_x_m = static_cast<float>(robot.exit_point(i).x());
+  c.exit_point_y_m = static_cast<float>(robot.exit_point(i).y());
+  c.exit_point_z_m = static_cast<float>(robot.exit_point(i).z());
+  c.drum_radius_m = static_cast<float>(plant.config().drum.radius_m);
+  c.encoder_counts_per_turn = static_cast<float>(plant.config().sensors.encoder_counts_per_turn);
+  c.length_at_zero_count_m = static_cast<float>(plant.length_at_zero_m(i));
+  c.weight_per_length_n_per_m = static_cast<float>(robot.cable.weight_per_length_n_per_m);
+  c.axial_stiffness_n = static_cast<float>(robot.cable.axial_stiffness_n);
+  c.tension_min_n = static_cast<float>(robot.cable.tension_min_n);
+  c.tension_max_n = static_cast<float>(robot.cable.tension_max_n);
+  switch (s.model) {
+    case coordinator::LengthModel::kOrder1: c.model_order = 1; break;
+    case coordinator::LengthModel::kOrder2: c.model_order = 2; break;
+    default: c.model_order = 3; break;
+  }
+  c.feedback_use = static_cast<float>(static_cast<int>(s.feedback));
+  return c;
+}
+
+class CsvLog {
+ public:
+  bool Open(const std::string& path, int cables) {
+    f_ = std::fopen(path.c_str(), "w");
+    if (f_ == nullptr) return false;
+    std::fprintf(f_, "time_s,target_x_m,target_y_m,target_z_m,reached_x_m,reached_y_m,reached_z_m,error_mm,bus_load_percent");
+    for (int i = 1; i <= cables; ++i) {
+      std::fprintf(f_, ",l0_command_%d_m,drum_length_%d_m,tension_%d_n,slope_%d_rad,state_%d", i, i, i, i, i);
+    }
+    std::fprintf(f_, "\n");
+    return true;
+  }
+  ~CsvLog() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  std::FILE* file() { return f_; }
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace
+
+int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary) {
+  Summary& sum = *summary;
+  sum = Summary{};
+  sum.scenario = scenario.name;
+  sum.model = coordinator::LengthModelName(scenario.model);
+  sum.feedback = FeedbackName(scenario.feedback);
+  sum.bus = options.bus_uri;
+  sum.mode = options.winch_processes ? "processes" : "in-process";
+  sum.platform = scenario.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
+  sum.mass_kg = scenario.mass_kg;
+  const auto fail = [&](const std::string& message) {
+    sum.error = message;
+    return 2;
+  };
+
+  robot::RobotModel robot;
+  std::string error;
+  const std::string robot_path = scenario.robot_file.find('/') == std::string::npos
+                                     ? robot::SharedDataPath(scenario.robot_file)
+                                     : scenario.robot_file;
+  if (robot::LoadRobotModel(robot_path, &robot, &error) != robot::Status::kOk) return fail(error);
+  if (robot.point_mass || robot.cable_count != 8) {
+    return fail("robot '" + robot.name + "': the simulator runs 8-cable 6-DOF robots (CoGiRo); the " +
+                std::to_string(robot.cable_count) + "-cable point-mass camera robot has no winch firmware config");
+  }
+  const int m = robot.cable_count;
+
+  // Motion and load.
+  coordinator::Trajectory trajectory;
+  double end_hold_s = scenario.end_hold_s;
+  MassSchedule masses{scenario.mass_kg, scenario.mass_sweep_kg, scenario.start_hold_s, scenario.sweep_step_s};
+  if (!scenario.mass_sweep_kg.empty()) {
+    end_hold_s += scenario.sweep_step_s * static_cast<double>(scenario.mass_sweep_kg.size());
+  }
+  if (!trajectory.Build(scenario.waypoints_com_m, scenario.limits, scenario.dwell_s, scenario.start_hold_s, end_hold_s,
+                        &error)) {
+    return fail(error);
+  }
+  std::map<double, std::unique_ptr<coordinator::SetpointPlanner>> planners;
+  auto planner_at = [&](double t_s) -> const coordinator::SetpointPlanner& {
+    const double mass = masses.At(t_s);
+    auto& p = planners[mass];
+    if (!p) {
+      robot::MassProperties body = robot.platform;
+      body.mass_kg = mass;
+      p = std::make_unique<coordinator::SetpointPlanner>(robot, body, scenario.model);
+    }
+    return *p;
+  };
+
+  // The plant starts at rest where the first plan puts it.
+  coordinator::PosePlan plan0;
+  if (!planner_at(0).Plan(trajectory.Sample(0).position_m, robot::Matrix3::Identity(), &plan0, &error)) {
+    return fail("initial pose: " + error);
+  }
+  PlantConfig plant_config;
+  plant_config.robot = robot;
+  plant_config.body = robot.platform;
+  plant_config.body.mass_kg = masses.At(0);
+  plant_config.platform = scenario.platform;
+  plant_config.sensors = scenario.sensors;
+  plant_config.seed = scenario.seed;
+  plant_config.drum.inertia_kg_m2 = robot.winch.present ? robot.winch.inertia_at_drum_axis_kg_m2 : 0.27;
+  if (robot.winch.present) plant_config.drum.radius_m = robot.winch.drum_radius_m;
+  double lengths0[8];
+  for (int i = 0; i < m; ++i) lengths0[i] = plan0.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  Plant plant;
+  if (!plant.Init(plant_config, plan0.pose, lengths0, &error)) return fail(error);
+  for (const SensorFault& f : scenario.faults.sensors) {
+    if (f.node < 1 || f.node > m) return fail("sensor fault on node " + std::to_string(f.node) + ": no such winch");
+    (f.channel == SensorFault::Channel::kTension ? plant.tension_channel(f.node - 1) : plant.slope_channel(f.node - 1))
+        .SetFailure(f.failure);
+  }
+
+  // The coordinator's bus endpoint: lockstep delivery of the winches' frames, its own send faults.
+  hal::testing::ManualClock coordinator_clock;
+  hal::host::BusOptions bus_options;
+  bus_options.clock = &coordinator_clock;
+  std::unique_ptr<hal::host::HostCan> endpoint = hal::host::OpenBus(options.bus_uri, error, bus_options);
+  if (!endpoint) return fail(error);
+  LockstepCan coordinator_lockstep(*endpoint, &IsWinchFrame);
+  const FaultPlan& faults = scenario.faults;
+  FaultyCan coordinator_can(coordinator_lockstep, coordinator_clock,
+                            faults.bus_node == 0 ? faults.bus : BusFaultSpec{}, StreamSeed(scenario.seed, 0, 3));
+  coordinator::CoordinatorConfig cc;
+  cc.winch_count = m;
+  cc.exchange_period_ns = Ns(1.0 / scenario.exchange_rate_hz);
+  cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;
+  cc.recover_after_fault = faults.kill_node > 0 && faults.restart_after_ns >= 0;
+  double plan_nu_max = 0, plan_eta_max = 0;
+  std::string plan_error;
+  auto source = [&](double t_s, int n, float* length, float* tension) {
+    coordinator::PosePlan plan;
+    if (!planner_at(t_s).Plan(trajectory.Sample(t_s).position_m, robot::Matrix3::Identity(), &plan, &plan_error)) {
+      return false;
+    }
+    for (int i = 0; i < n; ++i) {
+      length[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].unstrained_length_m);
+      tension[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].horizontal_force_n);
+    }
+    plan_nu_max = std::fmax(plan_nu_max, plan.nu_max);
+    plan_eta_max = std::fmax(plan_eta_max, plan.eta_max);
+    return true;
+  };
+  coordinator::CoordinatorNode coordinator(cc, coordinator_can, source, trajectory.duration_s());
+
+  // The winches.
+  std::unique_ptr<WinchPool> pool =
+      options.winch_processes ? MakeProcessPool(options.winch_executable) : MakeInProcessPool();
+  std::array<WinchStart, 8> starts{};
+  std::array<std::uint64_t, 8> coordinator_frames_at_start{};
+  std::array<std::uint64_t, 8> winch_frames_base{};
+  std::array<WinchReport, 8> reports{};
+  std::array<WinchIo, 8> io{};
+  for (int i = 0; i < m; ++i) {
+    WinchStart& s = starts[static_cast<std::size_t>(i)];
+    s.config = MakeWinchConfig(robot, i, scenario, plant);
+    s.faults = (faults.bus_node == 0 || faults.bus_node == i + 1) ? faults.bus : BusFaultSpec{};
+    s.seed = StreamSeed(scenario.seed, static_cast<std::uint64_t>(i + 1), 3);
+    std::snprintf(s.bus_uri, sizeof s.bus_uri, "%s", options.bus_uri.c_str());
+    if (!pool->Start(i + 1, s, &error)) return fail(error);
+  }
+
+  // Output.
+  std::unique_ptr<CsvLog> log;
+  if (!options.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.out_dir, ec);
+    log = std::make_unique<CsvLog>();
+    if (!log->Open(options.out_dir + "/log.csv", m)) return fail("cannot write " + options.out_dir + "/log.csv");
+  }
+
+  const std::int64_t dt_ns = Ns(1.0 / scenario.control_rate_hz);
+  const double dt_s = static_cast<double>(dt_ns) * 1e-9;
+  const std::int64_t log_every = std::max<std::int64_t>(1, Ns(scenario.log_period_s) / dt_ns);
+  const std::int64_t limit_ns = Ns(trajectory.duration_s() + 10.0);
+  sum.cable_count = m;
+  sum.tension_min_n.assign(static_cast<std::size_t>(m), 1e300);
+  sum.tension_max_n.assign(static_cast<std::size_t>(m), 0.0);
+  sum.tension_bound_min_n = robot.cable.tension_min_n;
+  sum.tension_bound_max_n = robot.cable.tension_max_n;
+
+  double err_sq_sum = 0;
+  std::int64_t err_count = 0;
+  std::int64_t injected_ns = -1;
+  std::int64_t finished_ns = -1;
+  std::int64_t restart_ns = -1;
+  Vector3 detection_com = Vector3::Zero();
+  std::uint64_t bits_last_log = 0;
+  const Clock::time_point wall_start = Clock::now();
+  Clock::duration plant_time{}, coordinator_time{}, winch_time{};
+  auto note_injection = [&](std::int64_t t) {
+    if (injected_ns < 0 || t < injected_ns) injected_ns = t;
+  };
+  for (const SensorFault& f : faults.sensors) note_injection(f.failure.from_ns);
+  if (faults.bus.burst_length_ns > 0) note_injection(faults.bus.burst_from_ns);
+
+  std::int64_t t = 0;
+  int last_progress = -1;
+  for (std::int64_t k = 0;; ++k) {
+    t = k * dt_ns;
+    // Scheduled faults.
+    if (faults.kill_node > 0 && t == faults.kill_at_ns) {
+      pool->Kill(faults.kill_node);
+      note_injection(t);
+    }
+    if (faults.kill_node > 0 && faults.restart_after_ns >= 0 && t == faults.kill_at_ns + faults.restart_after_ns) {
+      const std::size_t n = static_cast<std::size_t>(faults.kill_node - 1);
+      winch_frames_base[n] += reports[n].wire_frames;
+      reports[n] = WinchReport{};
+      coordinator_frames_at_start[n] = coordinator_can.meter().frames;
+      if (!pool->Start(faults.kill_node, starts[n], &error)) return fail("restart: " + error);
+      restart_ns = t;
+    }
+    if (t == faults.coordinator_stop_ns) {
+      coordinator.GoSilent();
+      note_injection(t);
+    }
+    if (faults.slack_node > 0 && t == faults.slack_at_ns) {
+      plant.StartSlip(faults.slack_node - 1, faults.slip_length_m, 0.5);
+      note_injection(t);
+    }
+    if (t == faults.overload_at_ns) {
+      plant.SetMass(plant.config().body.mass_kg + faults.overload_kg);
+      note_injection(t);
+    }
+    if (!scenario.mass_sweep_kg.empty() && coordinator.running_since_ns() >= 0) {
+      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)));
+    }
+
+    Clock::time_point c0 = Clock::now();
+    plant.Sense(t, io.data());
+    Clock::time_point c1 = Clock::now();
+    coordinator_clock.SetNowNs(t);
+    coordinator_can.Flush();
+    std::uint64_t expected_winch_frames = 0;
+    for (int i = 0; i < m; ++i) {
+      expected_winch_frames += winch_frames_base[static_cast<std::size_t>(i)] + reports[static_cast<std::size_t>(i)].wire_frames;
+    }
+    if (!coordinator_lockstep.SyncTo(expected_winch_frames, 2'000'000'000)) {
+      return fail("the coordinator did not receive the winches' frames of the last tick on " + options.bus_uri);
+    }
+    coordinator.Step(t);
+    Clock::time_point c2 = Clock::now();
+    std::uint64_t since_start[8];
+    for (int i = 0; i < m; ++i) {
+      since_start[i] = coordinator_can.meter().frames - coordinator_frames_at_start[static_cast<std::size_t>(i)];
+    }
+    if (!pool->StepAll(m, io.data(), since_start, reports.data(), &error)) return fail(error);
+    Clock::time_point c3 = Clock::now();
+    if (!plant.Step(dt_s, io.data(), &error)) {
+      sum.error = error;
+      break;
+    }
+    Clock::time_point c4 = Clock::now();
+    plant_time += (c1 - c0) + (c4 - c3);
+    coordinator_time += c2 - c1;
+    winch_time += c3 - c2;
+
+    // Metrics.
+    const bool running = coordinator.phase() == coordinator::CoordinatorPhase::kRunning;
+    const double traj_t = coordinator.trajectory_time_s(t);
+    const Vector3 target = trajectory.Sample(traj_t).position_m;
+    const Vector3 reached = plant.center_of_mass_m();
+    const double e = (reached - target).norm();
+    if (running) {
+      sum.tracking_max_mm = std::fmax(sum.tracking_max_mm, e * 1e3);
+      err_sq_sum += e * e;
+      ++err_count;
+    }
+    for (int i = 0; i < m; ++i) {
+      const double tension = plant.cable(i).solution.tension_a_n;
+      sum.tension_min_n[static_cast<std::size_t>(i)] = std::fmin(sum.tension_min_n[static_cast<std::size_t>(i)], tension);
+      sum.tension_max_n[static_cast<std::size_t>(i)] = std::fmax(sum.tension_max_n[static_cast<std::size_t>(i)], tension);
+    }
+    const std::int64_t first_fault = coordinator.first_fault_ns();
+    if (first_fault >= 0) {
+      if (sum.motion_after_detection_mm < 0) {
+        detection_com = reached;
+        sum.motion_after_detection_mm = 0;
+      }
+      sum.motion_after_detection_mm = std::fmax(sum.motion_after_detection_mm, (reached - detection_com).norm() * 1e3);
+    }
+    if (restart_ns >= 0 && sum.restart_length_jump_mm < 0 && pool->alive(faults.kill_node)) {
+      const WinchReport& r = reports[static_cast<std::size_t>(faults.kill_node - 1)];
+      if (r.state == static_cast<std::uint8_t>(protocol::WinchState::kOperational)) {
+        sum.restart_length_jump_mm =
+            std::fabs(r.reference_length_m - plant.drum(faults.kill_node - 1).unstrained_length_m()) * 1e3;
+      }
+    }
+    std::uint64_t bits = coordinator_can.meter().nominal_bits;
+    for (int i = 0; i < m; ++i) bits += reports[static_cast<std::size_t>(i)].wire_bits;
+    if (log && k % log_every == 0) {
+      const double window_s = static_cast<double>(log_every) * dt_s;
+      const double load = k == 0 ? 0.0 : static_cast<double>(bits - bits_last_log) / window_s / 1e6 * 100.0;
+      bits_last_log = bits;
+      std::FILE* f = log->file();
+      std::fprintf(f, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.2f", static_cast<double>(t) * 1e-9, target.x(),
+                   target.y(), target.z(), reached.x(), reached.y(), reached.z(), e * 1e3, load);
+      for (int i = 0; i < m; ++i) {
+        const WinchReport& r = reports[static_cast<std::size_t>(i)];
+        std::fprintf(f, ",%.6f,%.6f,%.2f,%.6f,%d", static_cast<double>(r.target_length_m),
+                     plant.drum(i).unstrained_length_m(), plant.cable(i).solution.tension_a_n,
+                     plant.cable(i).slope_a_rad, pool->alive(i + 1) ? r.state : -1);
+      }
+      std::fprintf(f, "\n");
+    }
+    if (options.progress) {
+      const int pct = static_cast<int>(100.0 * static_cast<double>(t) / (trajectory.duration_s() * 1e9));
+      if (pct != last_progress && pct % 5 == 0) {
+        last_progress = pct;
+        std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario.name.c_str(),
+                     static_cast<double>(t) * 1e-9, trajectory.duration_s(), coordinator::PhaseName(coordinator.phase()),
+                     e * 1e3);
+      }
+    }
+    if (options.realtime) std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t + dt_ns));
+
+    // The end: trajectory done, or a while after a fault (longer when a restart is scheduled).
+    if (coordinator.done() && finished_ns < 0) finished_ns = t;
+    if (finished_ns >= 0 && t - finished_ns >= Ns(0.2)) break;
+    if (first_fault >= 0) {
+      std::int64_t settle = first_fault + Ns(1.0);
+      if (cc.recover_after_fault) settle = std::max(settle, faults.kill_at_ns + faults.restart_after_ns + Ns(2.0));
+      if (faults.coordinator_stop_ns != kNever) settle = std::max(settle, faults.coordinator_stop_ns + Ns(1.0));
+      if (t >= settle) break;
+    } else if (faults.coordinator_stop_ns != kNever && t >= faults.coordinator_stop_ns + Ns(1.0)) {
+      break;  // a silent coordinator reports nothing; the winches' states tell
+    }
+    if (t >= limit_ns) {
+      sum.error = "the run did not finish within the trajectory's duration + 10 s";
+      break;
+    }
+  }
+  if (options.progress) std::fprintf(stderr, "\n");
+  const double wall = Seconds(Clock::now() - wall_start);
+  for (int i = 0; i < m; ++i) {
+    const WinchReport& r = reports[static_cast<std::size_t>(i)];
+    sum.final_winch_states.push_back(pool->alive(i + 1) ? r.state : -1);
+    sum.final_winch_faults.push_back(protocol::ToString(static_cast<protocol::FaultCode>(r.fault)));
+  }
+  pool->StopAll();
+
+  sum.simulated_s = static_cast<double>(t + dt_ns) * 1e-9;
+  sum.wall_s = wall;
+  sum.realtime_factor = wall > 0 ? sum.simulated_s / wall : 0;
+  sum.completed = coordinator.done();
+  sum.tracking_rms_mm = err_count > 0 ? std::sqrt(err_sq_sum / static_cast<double>(err_count)) * 1e3 : 0;
+  sum.final_dx_mm = (plant.center_of_mass_m() - scenario.waypoints_com_m.back()).norm() * 1e3;
+  sum.nu_max = plan_nu_max;
+  sum.eta_max = plan_eta_max;
+  std::uint64_t bits = coordinator_can.meter().nominal_bits;
+  sum.bus_frames = coordinator_can.meter().frames;
+  sum.bus_dropped = coordinator_can.meter().dropped;
+  sum.bus_duplicated = coordinator_can.meter().duplicated;
+  for (int i = 0; i < m; ++i) {
+    const WinchReport& r = reports[static_cast<std::size_t>(i)];
+    bits += r.wire_bits;
+    sum.bus_frames += winch_frames_base[static_cast<std::size_t>(i)] + r.wire_frames;
+    sum.deadline_misses += r.deadline_misses;
+  }
+  sum.bus_load_percent = static_cast<double>(bits) / sum.simulated_s / 1e6 * 100.0;
+  for (const coordinator::FaultEvent& f : coordinator.faults()) {
+    FaultRecord r;
+    r.time_s = static_cast<double>(f.time_ns) * 1e-9;
+    r.node = f.node;
+    r.code = protocol::ToString(f.code);
+    r.winch_code = f.winch_code == protocol::FaultCode::kNone ? "" : protocol::ToString(f.winch_code);
+    r.detail = static_cast<double>(f.detail);
+    sum.faults.push_back(r);
+  }
+  if (!plan_error.empty() && sum.error.empty() && !coordinator.faults().empty() &&
+      coordinator.faults().front().code == protocol::FaultCode::kSetpointOutOfRange) {
+    sum.error = "planning: " + plan_error;
+  }
+  sum.injected_at_s = injected_ns >= 0 ? static_cast<double>(injected_ns) * 1e-9 : -1;
+  if (injected_ns >= 0 && !sum.faults.empty()) sum.detection_latency_s = sum.faults.front().time_s - sum.injected_at_s;
+  sum.plant_s = Seconds(plant_time);
+  sum.coordinator_s = Seconds(coordinator_time);
+  sum.winches_s = Seconds(winch_time);
+  if (!sum.error.empty()) return 2;
+  if (!sum.faults.empty() || faults.coordinator_stop_ns != kNever || !sum.completed) return 1;
+  return 0;
+}
+
+}  // namespace cdpr::sim

@@ -1,0 +1,128 @@
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "protocol/frames.h"
+#include "sim/simulation.h"
+
+namespace cdpr::sim {
+namespace {
+
+std::string Format(const char* fmt, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+const char* StateName(int s) {
+  if (s < 0) return "dead";
+  return protocol::ToString(static_cast<protocol::WinchState>(s));
+}
+
+}  // namespace
+
+std::string SummaryText(const Summary& s) {
+  std::ostringstream o;
+  o << "scenario " << s.scenario << " (" << s.mass_kg << " kg, model " << s.model << ", feedback " << s.feedback
+    << ", platform " << s.platform << ")\n";
+  o << "bus " << s.bus << ", winches " << s.mode << ": " << Format("%.2f", s.simulated_s) << " s simulated in "
+    << Format("%.2f", s.wall_s) << " s (" << Format("%.1f", s.realtime_factor) << "x real time)\n";
+  o << "trajectory " << (s.completed ? "completed" : "NOT completed") << "\n";
+  o << "tracking error of Pc: max " << Format("%.3f", s.tracking_max_mm) << " mm, rms "
+    << Format("%.3f", s.tracking_rms_mm) << " mm; dX at the end " << Format("%.3f", s.final_dx_mm) << " mm\n";
+  o << "tensions at the exit points (bounds " << Format("%.0f", s.tension_bound_min_n) << ".."
+    << Format("%.0f", s.tension_bound_max_n) << " N):\n";
+  for (int i = 0; i < s.cable_count; ++i) {
+    const double lo = s.tension_min_n[static_cast<std::size_t>(i)], hi = s.tension_max_n[static_cast<std::size_t>(i)];
+    o << "  cable " << i + 1 << ": " << Format("%8.1f", lo) << " .. " << Format("%8.1f", hi) << " N"
+      << ((lo < s.tension_bound_min_n || hi > s.tension_bound_max_n) ? "  OUT OF BOUNDS" : "") << "\n";
+  }
+  o << "nu_max " << Format("%.5f", s.nu_max) << ", eta_max " << Format("%.6f", s.eta_max) << "\n";
+  o << "bus load " << Format("%.1f", s.bus_load_percent) << " % of 1 Mbit/s (" << s.bus_frames << " frames, "
+    << s.bus_dropped << " dropped, " << s.bus_duplicated << " duplicated by fault injection)\n";
+  o << "control deadline misses " << s.deadline_misses << "\n";
+  if (s.faults.empty()) {
+    o << "faults: none\n";
+  } else {
+    o << "faults:\n";
+    for (const FaultRecord& f : s.faults) {
+      o << "  t = " << Format("%.3f", f.time_s) << " s: node " << f.node << ": " << f.code;
+      if (!f.winch_code.empty()) o << " (winch reports " << f.winch_code << ")";
+      o << "\n";
+    }
+  }
+  if (s.injected_at_s >= 0) {
+    o << "injected fault at " << Format("%.3f", s.injected_at_s) << " s; detected after "
+      << (s.detection_latency_s >= 0 ? Format("%.3f", s.detection_latency_s) + " s" : std::string("(not detected)"))
+      << "; platform motion after detection " << Format("%.3f", s.motion_after_detection_mm) << " mm\n";
+  }
+  if (s.restart_length_jump_mm >= 0) {
+    o << "restarted winch resynchronised: |reference - measured length| " << Format("%.4f", s.restart_length_jump_mm)
+      << " mm\n";
+  }
+  o << "winch states at the end:";
+  for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
+    o << " " << i + 1 << "=" << StateName(s.final_winch_states[i]);
+    if (i < s.final_winch_faults.size() && s.final_winch_faults[i] != "none") o << "(" << s.final_winch_faults[i] << ")";
+  }
+  o << "\n";
+  o << "wall time: plant " << Format("%.2f", s.plant_s) << " s, coordinator + bus " << Format("%.2f", s.coordinator_s)
+    << " s, winches " << Format("%.2f", s.winches_s) << " s\n";
+  if (!s.error.empty()) o << "ERROR: " << s.error << "\n";
+  return o.str();
+}
+
+std::string SummaryJson(const Summary& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["mass_kg"] = s.mass_kg;
+  j["model"] = s.model;
+  j["feedback"] = s.feedback;
+  j["platform"] = s.platform;
+  j["bus"] = s.bus;
+  j["winches"] = s.mode;
+  j["simulated_s"] = s.simulated_s;
+  j["wall_s"] = s.wall_s;
+  j["realtime_factor"] = s.realtime_factor;
+  j["completed"] = s.completed;
+  j["tracking_error_max_mm"] = s.tracking_max_mm;
+  j["tracking_error_rms_mm"] = s.tracking_rms_mm;
+  j["dX_end_mm"] = s.final_dx_mm;
+  j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
+  nlohmann::ordered_json cables = nlohmann::ordered_json::array();
+  for (int i = 0; i < s.cable_count; ++i) {
+    cables.push_back({{"cable", i + 1},
+                      {"min_n", s.tension_min_n[static_cast<std::size_t>(i)]},
+                      {"max_n", s.tension_max_n[static_cast<std::size_t>(i)]}});
+  }
+  j["tensions"] = cables;
+  j["nu_max"] = s.nu_max;
+  j["eta_max"] = s.eta_max;
+  j["bus_load_percent"] = s.bus_load_percent;
+  j["bus_frames"] = s.bus_frames;
+  j["bus_dropped"] = s.bus_dropped;
+  j["bus_duplicated"] = s.bus_duplicated;
+  j["deadline_misses"] = s.deadline_misses;
+  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
+  for (const FaultRecord& f : s.faults) {
+    faults.push_back({{"time_s", f.time_s}, {"node", f.node}, {"code", f.code}, {"winch_code", f.winch_code}});
+  }
+  j["faults"] = faults;
+  j["injected_at_s"] = s.injected_at_s;
+  j["detection_latency_s"] = s.detection_latency_s;
+  j["motion_after_detection_mm"] = s.motion_after_detection_mm;
+  j["restart_length_jump_mm"] = s.restart_length_jump_mm;
+  nlohmann::ordered_json states = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
+    states.push_back({{"node", i + 1},
+                      {"state", StateName(s.final_winch_states[i])},
+                      {"fault", i < s.final_winch_faults.size() ? s.final_winch_faults[i] : ""}});
+  }
+  j["final_winch_states"] = states;
+  j["time_split_s"] = {{"plant", s.plant_s}, {"coordinator_and_bus", s.coordinator_s}, {"winches", s.winches_s}};
+  j["error"] = s.error;
+  return j.dump(2);
+}
+
+}  // namespace cdpr::sim
