@@ -1,5 +1,7 @@
 #include "winch/setpoint.h"
 
+#include <cstdint>
+
 namespace cdpr::winch {
 namespace {
 
@@ -65,7 +67,11 @@ bool SetpointInterpolator::Sample(std::int64_t now_ns, CableSetpoint& target, bo
   while (points_[i].time_ns < now_ns) ++i;  // points_[i - 1].time < now <= points_[i].time
   const Point& a = points_[i - 1];
   const Point& b = points_[i];
-  const float fraction = static_cast<float>(now_ns - a.time_ns) / static_cast<float>(b.time_ns - a.time_ns);
+  // Segments are a few exchange periods long: the int32 conversions are exact and cheap on the M4.
+  const std::int64_t span_ns = b.time_ns - a.time_ns;
+  const float fraction = span_ns <= INT32_MAX ? static_cast<float>(static_cast<std::int32_t>(now_ns - a.time_ns)) /
+                                                    static_cast<float>(static_cast<std::int32_t>(span_ns))
+                                              : static_cast<float>(now_ns - a.time_ns) / static_cast<float>(span_ns);
   target.unstrained_length_m = Lerp(a.value.unstrained_length_m, b.value.unstrained_length_m, fraction);
   target.planned_horizontal_force_n =
       Lerp(a.value.planned_horizontal_force_n, b.value.planned_horizontal_force_n, fraction);

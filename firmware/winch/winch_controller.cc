@@ -1,6 +1,7 @@
 #include "winch/winch_controller.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
@@ -22,7 +23,13 @@ float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x
 
 bool IsStopped(WinchState s) { return s == WinchState::kHold || s == WinchState::kFault; }
 
-float Seconds(std::int64_t ns) { return static_cast<float>(ns) * kNanosecondsToSeconds; }
+// int64 to float is a library call on the M4 (about 40 instructions); values that fit take the int32 path.
+float ToFloat(std::int64_t x) {
+  if (x >= INT32_MIN && x <= INT32_MAX) return static_cast<float>(static_cast<std::int32_t>(x));
+  return static_cast<float>(x);
+}
+
+float Seconds(std::int64_t ns) { return ToFloat(ns) * kNanosecondsToSeconds; }
 
 cable::CableProperties<float> CableOf(const WinchConfig& c) {
   return cable::CableProperties<float>{c.weight_per_length_n_per_m, c.axial_stiffness_n};
@@ -31,11 +38,22 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal),
-      config_(defaults),
-      node_id_(NodeId(defaults)),
-      control_period_ns_(ControlPeriodNs(defaults)),
-      exchange_period_ns_(ExchangePeriodNs(defaults)) {}
+    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)) {
+  ApplyTiming();
+}
+
+// Float seconds to int64 nanoseconds costs a soft-float conversion on the M4 (about 150 instructions):
+// done here, when the configuration changes, not every cycle.
+void WinchController::ApplyTiming() {
+  const auto to_ns = [](float s) { return static_cast<std::int64_t>(s * 1e9f); };
+  control_period_ns_ = ControlPeriodNs(config_);
+  exchange_period_ns_ = ExchangePeriodNs(config_);
+  dt_s_ = 1.0f / config_.control_rate_hz;
+  setpoint_timeout_ns_ = to_ns(config_.setpoint_timeout_s);
+  heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
+  sensor_timeout_ns_ = to_ns(config_.sensor_timeout_s);
+  meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+}
 
 void WinchController::Step(const hal::Tick& tick) {
   counters_.deadline_misses += tick.missed;
@@ -74,11 +92,7 @@ void WinchController::Boot(std::int64_t now_ns) {
   const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
   // The frame ids need a node id in 1..8: a broken one keeps the default's.
   if (ValidateParameter(ParameterKey::kNodeId, config_.node_id) == ParameterStatus::kOk) node_id_ = NodeId(config_);
-  if (config_ok) {
-    control_period_ns_ = ControlPeriodNs(config_);
-    exchange_period_ns_ = ExchangePeriodNs(config_);
-  }
-  meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+  if (config_ok) ApplyTiming();
 
   const hal::CanFilter filters[] = {
       {protocol::StateCommand::kId, 0x7FF, false},
@@ -107,7 +121,7 @@ void WinchController::Measure(std::int64_t now_ns) {
   bool valid = true;
   hal::EncoderReading encoder{};
   if (hal_.encoder.Read(encoder) == Status::kOk) {
-    record_.measured_length_m = config_.length_at_zero_count_m + static_cast<float>(encoder.counts) * meters_per_count_;
+    record_.measured_length_m = config_.length_at_zero_count_m + ToFloat(encoder.counts) * meters_per_count_;
   } else {
     valid = false;
     Raise(FaultCode::kEncoderFault, kNoDetail);
@@ -155,12 +169,11 @@ void WinchController::Measure(std::int64_t now_ns) {
 
   // A sensor that stopped delivering is as bad as a broken one once the winch relies on it.
   if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
-    const std::int64_t timeout_ns = static_cast<std::int64_t>(config_.sensor_timeout_s * 1e9f);
-    if (now_ns - last_tension_ns_ > timeout_ns) {
+    if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
       valid = false;
       Raise(FaultCode::kTensionSensorFault, Seconds(now_ns - last_tension_ns_));
     }
-    if (now_ns - last_slope_ns_ > timeout_ns) {
+    if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
       valid = false;
       Raise(FaultCode::kSlopeSensorFault, Seconds(now_ns - last_slope_ns_));
     }
@@ -170,7 +183,7 @@ void WinchController::Measure(std::int64_t now_ns) {
   // Forward model: papers/000 (1a)/(1b) at s = 0 solved for B, from |tau_A|, tan(slope at A) and L0.
   record_.estimate_valid = false;
   if (valid) {
-    cable::CableEndEstimate<float> estimate{};
+    cable::CableEndEstimate<float> estimate;  // written on kOk only (no memset per cycle)
     const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, std::tan(record_.slope_rad),
                                                      record_.measured_length_m, CableOf(config_), &estimate);
     if (ms == cable::Status::kOk) {
@@ -185,10 +198,9 @@ void WinchController::Measure(std::int64_t now_ns) {
 }
 
 void WinchController::ReceiveFrames(std::int64_t now_ns) {
-  hal::CanFrame frame;
   protocol::AnyMessage message;
-  while (hal_.can.Receive(frame) == Status::kOk) {
-    if (protocol::DecodeAny(frame, message) != Status::kOk) {
+  while (hal_.can.Receive(rx_frame_) == Status::kOk) {
+    if (protocol::DecodeAny(rx_frame_, message) != Status::kOk) {
       ++counters_.frames_undecodable;
       continue;
     }
@@ -229,8 +241,7 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command, 
     case StateCommandCode::kEnterOperational:
       // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
       if ((s == WinchState::kPreOperational || s == WinchState::kHold) && record_.measurements_valid &&
-          last_heartbeat_ns_ != 0 &&
-          now_ns - last_heartbeat_ns_ <= static_cast<std::int64_t>(config_.heartbeat_timeout_s * 1e9f)) {
+          last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
         EnterOperational(now_ns);
         return;
       }
@@ -252,11 +263,7 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command, 
       if (s == WinchState::kFault) {
         ParameterKey bad_key = ParameterKey::kNone;
         if (fault_ == FaultCode::kParameterInvalid && ValidateConfig(config_, bad_key) != ParameterStatus::kOk) break;
-        if (fault_ == FaultCode::kParameterInvalid) {
-          control_period_ns_ = ControlPeriodNs(config_);
-          exchange_period_ns_ = ExchangePeriodNs(config_);
-          meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
-        }
+        if (fault_ == FaultCode::kParameterInvalid) ApplyTiming();
         ReportFault(fault_, false, kNoDetail);
         EnterPreOperational();
         return;
@@ -337,9 +344,10 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
         response.status = ParameterStatus::kStorageError;
       }
       if (response.status == ParameterStatus::kOk) {
-        // Node id, rates and drum scaling take effect at the next boot (kResetNode): they change frame
-        // ids, the tick and the length scale under a running loop.
+        // The node id takes effect at the next boot (kResetNode): it changes the frame ids and filters.
+        // The rest applies at once; writes are only taken while the drum is not moving.
         config_ = candidate;
+        ApplyTiming();
       }
       GetParameter(config_, request.key, response.value);
       break;
@@ -368,10 +376,9 @@ void WinchController::Supervise(std::int64_t now_ns) {
     Raise(FaultCode::kBusOff, kNoDetail);
     return;
   }
-  const auto seconds_to_ns = [](float s) { return static_cast<std::int64_t>(s * 1e9f); };
-  if (now_ns - last_heartbeat_ns_ > seconds_to_ns(config_.heartbeat_timeout_s)) {
+  if (now_ns - last_heartbeat_ns_ > heartbeat_timeout_ns_) {
     Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - last_heartbeat_ns_));
-  } else if (now_ns - last_setpoint_ns_ > seconds_to_ns(config_.setpoint_timeout_s)) {
+  } else if (now_ns - last_setpoint_ns_ > setpoint_timeout_ns_) {
     Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - last_setpoint_ns_));
   } else if (record_.measurements_valid && record_.tension_n < config_.tension_min_n) {
     Raise(FaultCode::kSlackCable, record_.tension_n);
@@ -390,10 +397,12 @@ void WinchController::Control(std::int64_t now_ns) {
     previous_target_valid_ = false;
     return;
   }
-  const float dt_s = Seconds(control_period_ns_);
+  const float dt_s = dt_s_;
+  // The drum command acts over the coming period, so the reference is taken one period ahead: the drum
+  // is told to be at target(t + dt) at t + dt (the setpoints are known 1-2 exchange periods ahead).
   CableSetpoint setpoint{reference_.length_m(), 0.0f};
   bool stale = false;
-  const bool have_setpoint = interpolator_.Sample(now_ns, setpoint, stale);
+  const bool have_setpoint = interpolator_.Sample(now_ns + control_period_ns_, setpoint, stale);
   if (stale) record_.warnings |= warning::kSetpointStale;
   record_.setpoint_length_m = setpoint.unstrained_length_m;
 
@@ -411,10 +420,10 @@ void WinchController::Control(std::int64_t now_ns) {
                        : use == FeedbackUse::kMeasuredTension
                            ? measured
                            : planned + config_.feedback_blend * (measured - planned);
-    cable::CableEvaluation<float> at_used{};
+    cable::CableEvaluation<float> at_used;  // written on kOk only
     cable::Status ms = cable::Evaluate(used, record_.estimated_end, cable_properties, order, &at_used);
     if (ms == cable::Status::kOk && use != FeedbackUse::kPlannedTension) {
-      cable::CableEvaluation<float> at_planned{};
+      cable::CableEvaluation<float> at_planned;
       ms = cable::Evaluate(planned, record_.estimated_end, cable_properties, order, &at_planned);
       target += at_used.unstrained_length_m - at_planned.unstrained_length_m;
     }
@@ -434,12 +443,13 @@ void WinchController::Control(std::int64_t now_ns) {
   const float target_velocity = previous_target_valid_ ? (target - previous_target_length_m_) / dt_s : 0.0f;
   previous_target_length_m_ = target;
   previous_target_valid_ = true;
+  // Where the drum should be now (the reference of the previous cycle) against where it is.
+  const float following_error_m = reference_.length_m() - record_.measured_length_m;
   const MotionLimits limits{config_.velocity_limit_m_per_s, config_.acceleration_limit_m_per_s2};
   if (reference_.Step(target, target_velocity, limits, dt_s)) record_.warnings |= warning::kMotionLimited;
   record_.reference_length_m = reference_.length_m();
   record_.reference_velocity_m_per_s = reference_.velocity_m_per_s();
 
-  const float following_error_m = reference_.length_m() - record_.measured_length_m;
   if (following_error_m > config_.following_error_max_m || following_error_m < -config_.following_error_max_m) {
     Raise(FaultCode::kFollowingError, following_error_m);
     return;
@@ -455,8 +465,8 @@ void WinchController::Control(std::int64_t now_ns) {
 void WinchController::Publish(std::int64_t now_ns) {
   if (record_.warnings & warning::kModelInvalidMask) ++counters_.warning_cycles;
   warnings_since_feedback_ |= record_.warnings;
-  hal::CanFrame frame;
   if (feedback_due_) {
+    hal::CanFrame frame;
     feedback_due_ = false;
     protocol::WinchFeedback feedback;
     feedback.unstrained_length_m = record_.measured_length_m;
@@ -471,6 +481,7 @@ void WinchController::Publish(std::int64_t now_ns) {
   }
   if (now_ns >= next_heartbeat_ns_) {
     next_heartbeat_ns_ = now_ns + kHeartbeatPeriodNs;
+    hal::CanFrame frame;
     const hal::DrumActuatorStatus drum = hal_.drum.GetStatus();
     protocol::WinchHeartbeat heartbeat;
     heartbeat.state = state_;

@@ -56,9 +56,9 @@ struct CycleRecord {
   float horizontal_force_n = 0.0f;    // measured tbx (forward model)
   cable::PlaneEndpoint<float> estimated_end{0.0f, 0.0f};  // B in the cable plane (forward model)
   cable::Status model_status = cable::Status::kOk;        // of the last failing model call
-  float setpoint_length_m = 0.0f;     // interpolated coordinator target
+  float setpoint_length_m = 0.0f;     // interpolated coordinator target at the end of this period
   float target_length_m = 0.0f;       // after the feedback-tension correction
-  float reference_length_m = 0.0f;    // speed/acceleration limited
+  float reference_length_m = 0.0f;    // speed/acceleration limited, for the end of this period
   float reference_velocity_m_per_s = 0.0f;
   float drum_velocity_rad_per_s = 0.0f;  // commanded (0 when not operational)
   float nu = 0.0f;
@@ -105,6 +105,7 @@ class WinchController {
   std::int64_t control_period_ns() const { return control_period_ns_; }
 
  private:
+  void ApplyTiming();
   void Boot(std::int64_t now_ns);
   void Measure(std::int64_t now_ns);
   void ReceiveFrames(std::int64_t now_ns);
@@ -130,9 +131,14 @@ class WinchController {
   WinchState state_ = WinchState::kBoot;
   FaultCode fault_ = FaultCode::kNone;
   std::uint8_t node_id_;
-  std::int64_t control_period_ns_;
-  std::int64_t exchange_period_ns_;
+  std::int64_t control_period_ns_ = 0;
+  std::int64_t exchange_period_ns_ = 0;
+  std::int64_t setpoint_timeout_ns_ = 0;
+  std::int64_t heartbeat_timeout_ns_ = 0;
+  std::int64_t sensor_timeout_ns_ = 0;
+  float dt_s_ = 0.0f;
   float meters_per_count_ = 0.0f;
+  hal::CanFrame rx_frame_;  // reused: constructing one zeroes 88 bytes, a byte loop in newlib-nano's memset
 
   CycleRecord record_;
   WinchCounters counters_;

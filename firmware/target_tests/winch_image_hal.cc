@@ -1,0 +1,143 @@
+#include "winch_image_hal.h"
+
+#include "board/console.h"
+#include "board/exit.h"
+
+namespace cdpr::target_tests {
+namespace {
+
+// ARMv7-M System Timer (ARM DDI 0403, B3.3).
+struct SysTickRegisters {
+  volatile std::uint32_t csr;
+  volatile std::uint32_t rvr;
+  volatile std::uint32_t cvr;
+  volatile std::uint32_t calib;
+};
+SysTickRegisters& SysTick() { return *reinterpret_cast<SysTickRegisters*>(0xE000E010u); }
+constexpr std::uint32_t kEnable = 1u << 0;
+constexpr std::uint32_t kInterrupt = 1u << 1;
+constexpr std::uint32_t kProcessorClock = 1u << 2;
+constexpr std::int64_t kCoreHz = 25'000'000;
+constexpr std::int64_t kNsPerCount = 1'000'000'000 / kCoreHz;
+
+volatile std::uint32_t g_interrupts = 0;
+
+}  // namespace
+}  // namespace cdpr::target_tests
+
+extern "C" void SysTick_Handler() { cdpr::target_tests::g_interrupts = cdpr::target_tests::g_interrupts + 1; }
+
+namespace cdpr::target_tests {
+
+std::uint32_t SysTickControlTick::CounterNow() { return SysTick().cvr; }
+std::uint32_t SysTickControlTick::Interrupts() { return g_interrupts; }
+
+hal::Status SysTickControlTick::DoStart(std::int64_t period_ns) {
+  const std::int64_t counts = period_ns / kNsPerCount;
+  if (counts < 2 || counts > 0x00FFFFFF) return hal::Status::kOutOfRange;
+  period_ns_ = period_ns;
+  reload_ = static_cast<std::uint32_t>(counts - 1);
+  SysTick().csr = 0;
+  SysTick().rvr = reload_;
+  SysTick().cvr = 0;
+  g_interrupts = 0;
+  next_index_ = 0;
+  SysTick().csr = kEnable | kInterrupt | kProcessorClock;
+  return hal::Status::kOk;
+}
+
+hal::Status SysTickControlTick::DoWait(hal::Tick& tick) {
+  if (reload_ == 0) return hal::Status::kFailedPrecondition;
+  while (g_interrupts < next_index_ + 1) __asm volatile("wfi");
+  const std::uint32_t index = g_interrupts - 1;  // the tick that just came
+  tick.missed = index - next_index_;
+  tick.index = index;
+  tick.time_ns = static_cast<std::int64_t>(index + 1) * period_ns_;
+  next_index_ = index + 1;
+  return hal::Status::kOk;
+}
+
+std::int64_t SysTickControlTick::DoNowNs() const {
+  // Interrupt count and counter read consistently: retry when a tick came in between.
+  std::uint32_t before = 0;
+  std::uint32_t counter = 0;
+  do {
+    before = g_interrupts;
+    counter = SysTick().cvr;
+  } while (before != g_interrupts);
+  return static_cast<std::int64_t>(before) * period_ns_ + static_cast<std::int64_t>(reload_ - counter) * kNsPerCount;
+}
+
+bool LoopbackCan::Queue::Push(const hal::CanFrame& f) {
+  if (count == kCapacity) return false;
+  frames[(head + count) % kCapacity] = f;
+  ++count;
+  return true;
+}
+
+bool LoopbackCan::Queue::Pop(hal::CanFrame& f) {
+  if (count == 0) return false;
+  f = frames[head];
+  head = (head + 1) % kCapacity;
+  --count;
+  return true;
+}
+
+bool LoopbackCan::Inject(const hal::CanFrame& frame) {
+  if (!hal::FilterAccepts(filters_, filter_count_, frame)) return false;
+  if (!rx_.Push(frame)) {
+    ++dropped_;
+    return false;
+  }
+  return true;
+}
+
+bool LoopbackCan::TakeSent(hal::CanFrame& frame) { return tx_.Pop(frame); }
+
+hal::Status LoopbackCan::DoSend(const hal::CanFrame& frame) {
+  if (!tx_.Push(frame)) {
+    ++dropped_;
+    return hal::Status::kResourceExhausted;
+  }
+  return hal::Status::kOk;
+}
+
+hal::Status LoopbackCan::DoReceive(hal::CanFrame& frame) {
+  return rx_.Pop(frame) ? hal::Status::kOk : hal::Status::kUnavailable;
+}
+
+hal::Status LoopbackCan::DoSetFilters(const hal::CanFilter* filters, std::size_t count) {
+  if (count > sizeof(filters_) / sizeof(filters_[0])) return hal::Status::kResourceExhausted;
+  for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
+  filter_count_ = count;
+  return hal::Status::kOk;
+}
+
+hal::CanBusStatus LoopbackCan::DoGetBusStatus() const {
+  hal::CanBusStatus s;
+  s.state = hal::CanBusState::kErrorActive;
+  s.tx_dropped_count = dropped_;
+  return s;
+}
+
+void DrumPlant::Advance(const hal::testing::FakeDrumActuator& drum, float dt_s) {
+  const float command = drum.GetStatus().brake_engaged ? 0.0f : drum.last_velocity_rad_per_s();
+  speed_rad_per_s_ += (command - speed_rad_per_s_) * (dt_s / (lag_s_ + dt_s));
+  if (drum.GetStatus().brake_engaged) speed_rad_per_s_ = 0.0f;
+  fraction_ += speed_rad_per_s_ * dt_s * counts_per_rad_;
+  const auto whole = static_cast<std::int32_t>(fraction_);
+  counts_ += whole;
+  fraction_ -= static_cast<float>(whole);
+}
+
+}  // namespace cdpr::target_tests
+
+// The HAL interfaces have public virtual destructors, so every vtable holds a deleting destructor that
+// references sized operator delete, although no object in a firmware image is ever deleted (none is
+// allocated). The image links with -Wl,--wrap=_ZdlPvj: that reference resolves to this trap instead of
+// libstdc++'s operator delete, which would pull in free(). Reaching it is a bug, reported like a fault.
+// (A HAL with protected non-virtual destructors would need none of this: docs/winch_firmware.md.)
+extern "C" [[noreturn]] void __wrap__ZdlPvj(void*, unsigned) {
+  cdpr::board::PutString("winch_image: deleting destructor called\n");
+  cdpr::board::Exit(cdpr::board::kExitFatalException);
+}

@@ -1,0 +1,84 @@
+// What the winch image runs the controller on inside QEMU mps2-an386: SysTick as the 1 kHz control tick and
+// the clock, a loopback CAN the image's scripted coordinator talks through, and a drum that turns at the
+// speed the controller commands. Sensors, storage and watchdog are the HAL's heap-free test doubles.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/can.h"
+#include "hal/clock.h"
+#include "hal/testing/fake_drum.h"
+
+namespace cdpr::target_tests {
+
+// SysTick interrupting once per period (25 MHz core clock on mps2-an386); Wait() sleeps in WFI, which
+// QEMU with -icount ...,sleep=off skips in virtual time, so the run is fast and deterministic.
+class SysTickControlTick final : public hal::ControlTick, public hal::Clock {
+ public:
+  // SysTick counts down from the reload value; in instructions under -icount shift=0, 40 per count.
+  static std::uint32_t CounterNow();
+  std::uint32_t reload() const { return reload_; }
+  // Interrupts so far (the ISR increments it).
+  static std::uint32_t Interrupts();
+
+ private:
+  hal::Status DoStart(std::int64_t period_ns) override;
+  hal::Status DoWait(hal::Tick& tick) override;
+  std::int64_t DoPeriodNs() const override { return period_ns_; }
+  std::int64_t DoNowNs() const override;
+
+  std::int64_t period_ns_ = 0;
+  std::uint32_t reload_ = 0;
+  std::uint32_t next_index_ = 0;
+};
+
+// Frames the controller sends go to `sent`; frames the coordinator script injects come out of Receive().
+class LoopbackCan final : public hal::Can {
+ public:
+  static constexpr std::size_t kCapacity = 16;
+  bool Inject(const hal::CanFrame& frame);
+  bool TakeSent(hal::CanFrame& frame);
+  std::uint32_t dropped() const { return dropped_; }
+
+ private:
+  struct Queue {
+    hal::CanFrame frames[kCapacity];
+    std::size_t head = 0;
+    std::size_t count = 0;
+    bool Push(const hal::CanFrame& f);
+    bool Pop(hal::CanFrame& f);
+  };
+  hal::Status DoSend(const hal::CanFrame& frame) override;
+  hal::Status DoReceive(hal::CanFrame& frame) override;
+  hal::Status DoPoll(std::int64_t) override { return rx_.count > 0 ? hal::Status::kOk : hal::Status::kDeadlineExceeded; }
+  hal::Status DoSetFilters(const hal::CanFilter* filters, std::size_t count) override;
+  hal::CanBusStatus DoGetBusStatus() const override;
+  bool DoSupportsFd() const override { return false; }
+
+  Queue rx_;
+  Queue tx_;
+  hal::CanFilter filters_[8] = {};
+  std::size_t filter_count_ = 0;
+  std::uint32_t dropped_ = 0;
+};
+
+// The drum: its speed follows the command with a first-order lag (the drive's speed loop), its position is
+// what the encoder reads. Float counts plus an integer part keep micrometre resolution over many turns.
+class DrumPlant {
+ public:
+  DrumPlant(float counts_per_rad, float lag_s) : counts_per_rad_(counts_per_rad), lag_s_(lag_s) {}
+  void SetCounts(std::int64_t counts) { counts_ = counts; }
+  // Advances by dt_s under the actuator's present command.
+  void Advance(const hal::testing::FakeDrumActuator& drum, float dt_s);
+  std::int64_t counts() const { return counts_; }
+
+ private:
+  float counts_per_rad_;
+  float lag_s_;
+  float speed_rad_per_s_ = 0.0f;
+  float fraction_ = 0.0f;  // counts not yet whole
+  std::int64_t counts_ = 0;
+};
+
+}  // namespace cdpr::target_tests

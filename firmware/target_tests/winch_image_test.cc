@@ -1,0 +1,274 @@
+// The winch controller on the Cortex-M4F under QEMU (issue 4 section 5): SysTick runs the 1 kHz control
+// tick; a coordinator script in the image sends heartbeats, a start command, then Sync + setpoint frames
+// at 250 Hz for a smooth 1 m length profile, then stops sending setpoints. A drum model turns at the
+// commanded speed (1 ms speed-loop lag) and the sensors read a fixed tension and slope.
+// Passes (exit 0) when the controller boots, reaches operational, tracks the profile within
+// kToleranceM, answers every Sync with feedback, and holds with kSetpointTimeout (reported in a fault
+// report frame) within the timeout after the last setpoint. It prints the tracking error, the
+// instructions per control cycle (-icount shift=0: SysTick counts x 40) and the stack high-water mark.
+#include <cmath>
+#include <cstdint>
+
+#include "board/console.h"
+#include "board/stack_usage.h"
+#include "hal/testing/fake_cable_sensors.h"
+#include "hal/testing/fake_drum.h"
+#include "hal/testing/fake_parameter_storage.h"
+#include "hal/testing/fake_watchdog.h"
+#include "cable/catenary.h"
+#include "cable/forward_model.h"
+#include "protocol/frames.h"
+#include "winch/winch_controller.h"
+#include "winch_image_hal.h"
+
+namespace cdpr::target_tests {
+namespace {
+
+using protocol::StateCommandCode;
+using winch::FaultCode;
+using winch::WinchState;
+
+constexpr std::uint8_t kNode = 1;
+constexpr float kTwoPi = 6.28318530718f;
+constexpr float kToleranceM = 2e-3f;  // |measured L0 - profile|: 0.79 m/s x the 1 ms drive lag, twice
+constexpr int kStartCycle = 10;             // the coordinator's start command
+constexpr int kMotionStart = 12;            // first setpoint
+constexpr int kMotionCycles = 2000;         // 2 s profile
+constexpr int kLastSetpointCycle = kMotionStart + kMotionCycles;
+constexpr int kEndCycle = kLastSetpointCycle + 100;
+constexpr int kTrackFrom = kMotionStart + 40;  // after the start transient
+constexpr float kTension = 1500.0f;
+constexpr float kSlope = -0.45f;
+
+// 10 m + 0.5 (1 - cos(pi t)) m over 2 s: up to 0.79 m/s and 2.5 m/s^2 (limits 2 m/s, 5 m/s^2).
+float ProfileLength(int cycle) {
+  if (cycle < kMotionStart) return 10.0f;
+  if (cycle > kLastSetpointCycle) cycle = kLastSetpointCycle;
+  const float t_s = static_cast<float>(cycle - kMotionStart) * 1e-3f;
+  return 10.0f + 0.5f * (1.0f - std::cos(kTwoPi * 0.5f * t_s));
+}
+
+winch::WinchConfig ImageConfig() {
+  winch::WinchConfig c;
+  c.node_id = kNode;
+  return c;
+}
+
+// Everything static: the RAM the image reports is the whole state (no heap, no stack-allocated objects).
+SysTickControlTick g_tick;
+LoopbackCan g_can;
+hal::testing::FakeDrumActuator g_drum{100.0f, 200.0f};
+hal::testing::FakeDrumEncoder g_encoder;
+hal::testing::FakeTensionSensor g_tension;
+hal::testing::FakeSlopeSensor g_slope;
+hal::testing::FakeParameterStorage<8> g_storage;
+hal::testing::FakeWatchdog g_watchdog{g_tick};
+const winch::WinchConfig g_config = ImageConfig();
+const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
+DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
+winch::WinchController g_controller{
+    winch::WinchHal{g_tick, g_can, g_drum, g_encoder, g_tension, g_slope, g_storage, &g_watchdog}, g_config};
+
+struct Results {
+  bool reached_operational = false;
+  float max_error_m = 0.0f;
+  int feedback_frames = 0;
+  int syncs_sent = 0;
+  int hold_cycle = -1;
+  bool fault_report_seen = false;
+  std::uint64_t insns_sum = 0;
+  std::uint32_t insns_max = 0;
+  std::uint32_t insns_max_no_frames = 0;
+  std::uint32_t insns_cycles = 0;
+  std::uint32_t deadline_misses = 0;
+};
+Results g_results;
+
+void Send(const hal::CanFrame& frame) { g_can.Inject(frame); }
+
+void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_sequence) {
+  hal::CanFrame frame;
+  if (cycle % 100 == 1) {
+    protocol::CoordinatorHeartbeat hb;
+    hb.state = protocol::CoordinatorState::kRunning;
+    hb.sequence = heartbeat_sequence;
+    heartbeat_sequence = protocol::NextSequence<4>(heartbeat_sequence);
+    protocol::Encode(hb, frame);
+    Send(frame);
+  }
+  if (cycle == kStartCycle) {
+    protocol::StateCommand command;
+    command.command = StateCommandCode::kEnterOperational;
+    command.target_node = kNode;
+    protocol::Encode(command, frame);
+    Send(frame);
+  }
+  if (cycle >= kMotionStart && cycle <= kLastSetpointCycle && (cycle - kMotionStart) % 4 == 0) {
+    protocol::Sync sync;
+    sync.counter = sync_counter;
+    protocol::Encode(sync, frame);
+    Send(frame);
+    protocol::WinchSetpoint setpoint;
+    setpoint.unstrained_length_m = ProfileLength(cycle + 8);  // for t_(k+2), two exchange periods ahead
+    setpoint.horizontal_tension_n = kTension * std::cos(kSlope);
+    setpoint.sequence = sync_counter;
+    protocol::Encode(setpoint, kNode, frame);
+    Send(frame);
+    sync_counter = static_cast<std::uint8_t>(sync_counter + 1);
+    ++g_results.syncs_sent;
+  }
+}
+
+void DrainSent() {
+  hal::CanFrame frame;
+  protocol::AnyMessage m;
+  while (g_can.TakeSent(frame)) {
+    if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
+    if (m.kind == protocol::MessageKind::kWinchFeedback) ++g_results.feedback_frames;
+    if (m.kind == protocol::MessageKind::kFaultReport && m.as.fault_report.active &&
+        m.as.fault_report.fault_code == FaultCode::kSetpointTimeout) {
+      g_results.fault_report_seen = true;
+    }
+  }
+}
+
+void PutMicrometres(float metres) {
+  board::PutUnsigned(static_cast<std::uint64_t>(metres * 1e6f + 0.5f));
+}
+
+// Instructions of the model calls one cycle makes, for the breakdown line (each timed over kCalls calls on
+// volatile inputs, so none is folded away).
+volatile float g_in_tension = kTension;
+volatile float g_in_slope = kSlope;
+volatile float g_in_length = 10.0f;
+volatile float g_sink = 0.0f;
+volatile std::int64_t g_in_ns = 123456789;
+
+template <typename F>
+std::uint32_t InsnsPerCall(F f) {
+  constexpr std::uint32_t kCalls = 64;
+  const std::uint32_t i0 = SysTickControlTick::Interrupts();
+  const std::uint32_t c0 = SysTickControlTick::CounterNow();
+  for (std::uint32_t i = 0; i < kCalls; ++i) f();
+  const std::uint32_t c1 = SysTickControlTick::CounterNow();
+  const std::uint32_t i1 = SysTickControlTick::Interrupts();
+  return ((i1 - i0) * (g_tick.reload() + 1) + c0 - c1) * 40 / kCalls;
+}
+
+void PrintBreakdown() {
+  const cable::CableProperties<float> props{g_config.weight_per_length_n_per_m, g_config.axial_stiffness_n};
+  const std::uint32_t tan_insns = InsnsPerCall([] { g_sink = std::tan(g_in_slope); });
+  cable::CableEndEstimate<float> est{};
+  const std::uint32_t forward_insns = InsnsPerCall([&] {
+    cable::EstimateCableEnd<float>(g_in_tension, -0.48f, g_in_length, props, &est);
+    g_sink = est.end.span_m;
+  });
+  cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
+  const std::uint32_t evaluate_insns = InsnsPerCall([&] {
+    cable::CableEvaluation<float> e{};
+    cable::Evaluate<float>(g_in_tension, est.end, props, cable::SeriesOrder::kThirdOrder, &e);
+    g_sink = e.unstrained_length_m;
+  });
+  const std::uint32_t l2f_insns = InsnsPerCall([] { g_sink = static_cast<float>(g_in_ns); });
+  board::PutString("insns_breakdown tan=");
+  board::PutUnsigned(tan_insns);
+  board::PutString(" forward_model=");
+  board::PutUnsigned(forward_insns);
+  board::PutString(" evaluate=");
+  board::PutUnsigned(evaluate_insns);
+  board::PutString(" int64_to_float=");
+  board::PutUnsigned(l2f_insns);
+  board::PutString(" (each including its loop)\n");
+}
+
+int Run() {
+  const float dt_s = static_cast<float>(g_controller.control_period_ns()) * 1e-9f;
+  g_plant.SetCounts(static_cast<std::int64_t>(10.0f / g_meters_per_count));
+  g_tension.Set(kTension);
+  g_slope.Set(kSlope);
+  if (g_tick.Start(g_controller.control_period_ns()) != hal::Status::kOk) return 10;
+  std::uint8_t sync_counter = 0;
+  std::uint8_t heartbeat_sequence = 0;
+  hal::Tick tick;
+  for (int cycle = 0; cycle <= kEndCycle; ++cycle) {
+    if (g_tick.Wait(tick) != hal::Status::kOk) return 11;
+    g_plant.Advance(g_drum, dt_s);
+    g_encoder.Set(g_plant.counts(), g_tick.NowNs());
+    g_tension.Set(kTension, g_tick.NowNs());
+    g_slope.Set(kSlope, g_tick.NowNs());
+    Coordinator(cycle, sync_counter, heartbeat_sequence);
+
+    const std::uint32_t interrupts_before = SysTickControlTick::Interrupts();
+    const std::uint32_t counter_before = SysTickControlTick::CounterNow();
+    g_controller.Step(tick);
+    const std::uint32_t counter_after = SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_after = SysTickControlTick::Interrupts();
+    const std::uint32_t counts =
+        (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
+    const std::uint32_t insns = counts * 40;  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
+
+    DrainSent();
+    const WinchState state = g_controller.state();
+    if (state == WinchState::kOperational) g_results.reached_operational = true;
+    if (cycle >= kTrackFrom && cycle <= kLastSetpointCycle) {
+      if (state != WinchState::kOperational) return 2;
+      const float measured = g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
+      const float error = std::fabs(measured - ProfileLength(cycle));
+      if (error > g_results.max_error_m) g_results.max_error_m = error;
+      g_results.insns_sum += insns;
+      ++g_results.insns_cycles;
+      if (insns > g_results.insns_max) g_results.insns_max = insns;
+      if ((cycle - kMotionStart) % 4 != 0 && insns > g_results.insns_max_no_frames) {
+        g_results.insns_max_no_frames = insns;
+      }
+    }
+    if (cycle > kLastSetpointCycle && g_results.hold_cycle < 0 && state == WinchState::kHold) {
+      g_results.hold_cycle = cycle;
+    }
+  }
+  g_results.deadline_misses = g_controller.counters().deadline_misses;
+
+  board::PutString("winch_image: max_tracking_error_um=");
+  PutMicrometres(g_results.max_error_m);
+  board::PutString(" tolerance_um=");
+  PutMicrometres(kToleranceM);
+  board::PutString("\nwinch_image: feedback_frames=");
+  board::PutUnsigned(static_cast<std::uint64_t>(g_results.feedback_frames));
+  board::PutString(" syncs=");
+  board::PutUnsigned(static_cast<std::uint64_t>(g_results.syncs_sent));
+  board::PutString(" hold_after_last_setpoint_ms=");
+  board::PutSigned(g_results.hold_cycle < 0 ? -1 : g_results.hold_cycle - kLastSetpointCycle);
+  board::PutString(" fault=");
+  board::PutString(protocol::ToString(g_controller.fault()));
+  board::PutString(" deadline_misses=");
+  board::PutUnsigned(g_results.deadline_misses);
+  board::PutString("\ninsns_per_cycle mean=");
+  board::PutUnsigned(g_results.insns_sum / (g_results.insns_cycles == 0 ? 1 : g_results.insns_cycles));
+  board::PutString(" max=");
+  board::PutUnsigned(g_results.insns_max);
+  board::PutString(" max_without_frames=");
+  board::PutUnsigned(g_results.insns_max_no_frames);
+  board::PutString(" (resolution 40)\nsizeof_controller=");
+  board::PutUnsigned(sizeof(winch::WinchController));
+  board::PutString(" stack_high_water=");
+  board::PutUnsigned(board::StackHighWaterBytes());
+  board::PutString(" of ");
+  board::PutUnsigned(board::StackReserveBytes());
+  board::PutString("\n");
+
+  PrintBreakdown();
+  if (!g_results.reached_operational) return 1;
+  if (g_results.max_error_m > kToleranceM) return 3;
+  if (g_results.feedback_frames != g_results.syncs_sent) return 4;
+  // 20 ms timeout after the newest setpoint: the hold comes on the first cycle past it.
+  if (g_results.hold_cycle < 0 || g_results.hold_cycle - kLastSetpointCycle > 22) return 5;
+  if (g_controller.fault() != FaultCode::kSetpointTimeout) return 6;
+  if (!g_results.fault_report_seen) return 7;
+  if (!g_drum.GetStatus().brake_engaged) return 8;
+  return 0;
+}
+
+}  // namespace
+}  // namespace cdpr::target_tests
+
+int main() { return cdpr::target_tests::Run(); }
