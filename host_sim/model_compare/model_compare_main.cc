@@ -4,8 +4,13 @@
 //
 //   model_compare [--robot FILE] --mass KG [--model massless|elastic|r1|r2|r3|all]
 //                 (--pose X,Y,Z ... | --table1 | --mass-sweep FROM:TO:STEP --pose X,Y,Z) [--json] [--csv FILE]
+//                 [--tension-min N] [--tension-max N]   (bounds of the tension distribution; default: the JSON's)
+//                 [--trajectory "X,Y,Z;X,Y,Z;..." --vmax M_PER_S --amax M_PER_S2 --smoothing S --sample-period S]
+// --trajectory samples straight moves between the waypoints, timed with the smoothed trapezoidal velocity
+// profile of the coordinator (papers/000 ref. [22]); each sample is one target, warm-started from the last.
 // --json prints one object per model: {"model":..,"mass":..,"poses":[{"target":[x,y,z],"reached":[x,y,z],
 // "dX_m":..,"dL_m":..,"nu_max":..,"eta_max":..}]}. Bad arguments: a message naming the value, exit code 2.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +18,7 @@
 #include <vector>
 
 #include "model_compare/model_comparison.h"
+#include "coordinator/trajectory.h"
 #include "robot/robot_model.h"
 #include "tension/position_list.h"
 
@@ -79,6 +85,10 @@ int main(int argc, char** argv) {
   double sweep[3] = {0, 0, 0};
   bool have_sweep = false;
   std::string csv_path;
+  double tension_min_n = -1, tension_max_n = -1;
+  std::string trajectory_text;
+  cdpr::coordinator::ProfileLimits limits;
+  double sample_period_s = 0.1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char* what) -> const char* {
@@ -121,6 +131,27 @@ int main(int argc, char** argv) {
         return Fail(std::string("bad --mass-sweep '") + (v ? v : "") + "' (expected FROM:TO:STEP kg, 0 < FROM <= TO)");
       }
       have_sweep = true;
+    } else if (arg == "--tension-min" || arg == "--tension-max") {
+      const char* v = value("N");
+      double t = 0;
+      if (v == nullptr || !ParseNumber(v, &t) || !(t > 0)) {
+        return Fail("bad " + arg + " '" + (v ? v : "") + "' (expected N > 0)");
+      }
+      (arg == "--tension-min" ? tension_min_n : tension_max_n) = t;
+    } else if (arg == "--trajectory") {
+      const char* v = value("waypoints");
+      if (v == nullptr) return Fail("--trajectory needs waypoints X,Y,Z;X,Y,Z;...");
+      trajectory_text = v;
+    } else if (arg == "--vmax" || arg == "--amax" || arg == "--smoothing" || arg == "--sample-period") {
+      const char* v = value("number");
+      double x = 0;
+      if (v == nullptr || !ParseNumber(v, &x) || x < 0 || (x == 0 && arg != "--smoothing")) {
+        return Fail("bad " + arg + " '" + (v ? v : "") + "' (expected a positive number)");
+      }
+      if (arg == "--vmax") limits.velocity_max_m_per_s = x;
+      if (arg == "--amax") limits.acceleration_max_m_per_s2 = x;
+      if (arg == "--smoothing") limits.smoothing_s = x;
+      if (arg == "--sample-period") sample_period_s = x;
     } else if (arg == "--json") {
       json = true;
     } else if (arg == "--csv") {
@@ -137,10 +168,35 @@ int main(int argc, char** argv) {
   if (cdpr::robot::LoadRobotModel(robot_path, &robot, &error) != cdpr::robot::Status::kOk) {
     return Fail("robot '" + robot_path + "': " + error);
   }
+  if (tension_min_n > 0) robot.cable.tension_min_n = tension_min_n;
+  if (tension_max_n > 0) robot.cable.tension_max_n = tension_max_n;
+  if (!(robot.cable.tension_min_n < robot.cable.tension_max_n)) {
+    return Fail("tension bounds [" + std::to_string(robot.cable.tension_min_n) + ", " +
+                std::to_string(robot.cable.tension_max_n) + "] N are empty");
+  }
   if (table1 && !cdpr::tension::ReadPositionList(robot_path, "table1_static_poses_com_m", &targets, &error)) {
     return Fail("table1 poses: " + error);
   }
-  if (targets.empty()) return Fail("no target: give --pose X,Y,Z or --table1");
+  std::vector<double> times_s;
+  if (!trajectory_text.empty()) {
+    std::vector<Vector3> waypoints;
+    std::size_t start = 0;
+    while (start <= trajectory_text.size()) {
+      const std::size_t stop = std::min(trajectory_text.find(';', start), trajectory_text.size());
+      double p[3];
+      const std::string item = trajectory_text.substr(start, stop - start);
+      if (!ParseTriple(item, ',', p)) return Fail("bad --trajectory waypoint '" + item + "' (expected X,Y,Z)");
+      waypoints.emplace_back(p[0], p[1], p[2]);
+      start = stop + 1;
+    }
+    cdpr::coordinator::Trajectory trajectory;
+    if (!trajectory.Build(waypoints, limits, 0.0, 0.0, 0.0, &error)) return Fail("--trajectory: " + error);
+    for (double t = 0; t <= trajectory.duration_s() + 1e-9; t += sample_period_s) {
+      times_s.push_back(t);
+      targets.push_back(trajectory.Sample(t).position_m);
+    }
+  }
+  if (targets.empty()) return Fail("no target: give --pose X,Y,Z, --table1 or --trajectory");
   if (have_sweep && targets.size() != 1) return Fail("--mass-sweep takes exactly one --pose");
 
   std::vector<double> masses;
@@ -154,7 +210,7 @@ int main(int argc, char** argv) {
   if (!csv_path.empty()) {
     csv = std::fopen(csv_path.c_str(), "w");
     if (csv == nullptr) return Fail("cannot write --csv '" + csv_path + "'");
-    std::fprintf(csv, "model,mass_kg,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max\n");
+    std::fprintf(csv, "model,mass_kg,time_s,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max\n");
   }
   int failures = 0;
   for (CableModelKind model : models) {
@@ -162,7 +218,8 @@ int main(int argc, char** argv) {
     for (double m : masses) {
       const cdpr::model_compare::ComparisonInput input{&robot, cdpr::model_compare::BodyWithMass(robot, m)};
       cdpr::statics::Equilibrium warm;
-      for (const Vector3& target : targets) {
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        const Vector3& target = targets[k];
         Row row{m, {}};
         if (!cdpr::model_compare::ComparePose(input, target, model, &warm, &row.result, &error)) {
           std::fprintf(stderr, "model_compare: %s at (%g, %g, %g), %g kg: %s\n", cdpr::model_compare::ModelName(model),
@@ -173,8 +230,8 @@ int main(int argc, char** argv) {
         rows.push_back(row);
         if (csv != nullptr) {
           const auto& r = row.result;
-          std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                       cdpr::model_compare::ModelName(model), m, target.x(), target.y(), target.z(),
+          std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                       cdpr::model_compare::ModelName(model), m, k < times_s.size() ? times_s[k] : 0.0, target.x(), target.y(), target.z(),
                        r.reached_com_m.x(), r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max,
                        r.eta_max);
         }

@@ -6,7 +6,6 @@
 #include "cable/catenary.h"
 #include "catenary/catenary.h"
 #include "robot/pose.h"
-#include "tension/catenary_distribution.h"
 #include "tension/linearized_distribution.h"
 #include "tension/problem.h"
 
@@ -29,23 +28,16 @@ bool Distribute(const robot::RobotModel& robot, const robot::Pose& pose, const r
   return true;
 }
 
-// L0 of the exact elastic catenary at the catenary tension distribution (c): the reference of dL.
-bool CatenaryReferenceLengths(const robot::RobotModel& robot, const robot::Pose& pose,
-                              const robot::MassProperties& body, const robot::CableGeometries& g, CableVector* out,
-                              std::string* error) {
-  tension::TensionProblem problem;
-  if (tension::MakeProblem(robot, pose, body, &problem, error) != tension::Status::kOk) return false;
-  tension::Distribution d;
-  if (tension::DistributeNewton(problem, tension::IterationOptions{}, &d) != tension::Status::kOk) {
-    *error = "catenary tension distribution (c): " + d.message;
-    return false;
-  }
+// L0 of the exact elastic catenary (host_sim/catenary) of each cable at the horizontal forces of the
+// simplified static analysis: the reference of dL, so that dL isolates each model's length error.
+bool CatenaryReferenceLengths(const robot::RobotModel& robot, const robot::CableGeometries& g,
+                              const CableVector& horizontal_force_n, CableVector* out, std::string* error) {
   out->resize(robot.cable_count);
   const cable::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
   for (int i = 0; i < robot.cable_count; ++i) {
     catenary::CatenarySolution<double> s;
     const auto status = catenary::SolveInverse<double>(cable::PlaneEndpoint<double>{g[i].span_m, g[i].height_m},
-                                               d.horizontal_force_n(i), props, nullptr, &s);
+                                                       horizontal_force_n(i), props, nullptr, &s);
     if (status != catenary::Status::kOk) {
       *error = "exact catenary of cable " + std::to_string(i + 1) + ": " + catenary::StatusName(status);
       return false;
@@ -54,6 +46,9 @@ bool CatenaryReferenceLengths(const robot::RobotModel& robot, const robot::Pose&
   }
   return true;
 }
+
+// A previous equilibrium helps Newton only when it is near; from far away it can lead it to another root.
+constexpr double kWarmStartRadiusM = 0.05;
 
 }  // namespace
 
@@ -134,12 +129,17 @@ bool ComparePose(const ComparisonInput& input, const Vector3& target_com_m, Cabl
     r.nu_max = std::max(r.nu_max, w * g[i].span_m / tbx);
     r.eta_max = std::max(r.eta_max, max_tension / ea);
   }
-  if (!CatenaryReferenceLengths(robot, pose, input.body, g, &r.catenary_unstrained_length_m, error)) return false;
+  tension::Distribution hefty = d;
+  if (massless_distribution && !Distribute(robot, pose, input.body, w, &hefty, error)) return false;
+  if (!CatenaryReferenceLengths(robot, g, hefty.horizontal_force_n, &r.catenary_unstrained_length_m, error)) {
+    return false;
+  }
   r.dl_m = (r.unstrained_length_m - r.catenary_unstrained_length_m).cwiseAbs().maxCoeff();
 
   statics::Equilibrium eq;
   std::string statics_error;
-  const bool have_warm = warm != nullptr && warm->geometry.count == m;
+  const bool have_warm = warm != nullptr && warm->geometry.count == m &&
+                         (warm->pose.position_m - pose.position_m).norm() < kWarmStartRadiusM;
   if (statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, pose, have_warm ? warm : nullptr, &eq,
                                    &statics_error) != statics::Status::kOk) {
     *error = "plant (forward statics): " + statics_error;

@@ -59,8 +59,8 @@ TEST(ModelComparison, HeftyModelsBeatTheMasslessOneAtTableIPoseP1) {
 }
 
 TEST(ModelComparison, CatenaryReferenceLengthsPutThePlatformOnTarget) {
-  // The reference of dL, fed to the plant, lands within the gap between the inextensible catenary of the
-  // tension distribution and the elastic plant: far closer than any model. Checks plant and reference at once.
+  // The reference of dL (exact catenaries at the forces of the linearized distribution), fed to the plant,
+  // lands the platform within the linearization error of (20): millimetres at most. Checks plant and reference.
   const robot::RobotModel robot = Cogiro();
   const ComparisonInput input{&robot, BodyWithMass(robot, 500)};
   PoseComparison r3;

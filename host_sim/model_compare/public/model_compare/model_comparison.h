@@ -12,7 +12,7 @@
 //  - tension distribution: the centroid of the feasible polygon (papers/000 [20]) with the massless model for
 //    "massless" and "elastic", with (20) for the series models; bounds on tbx from the robot's JSON;
 //  - L0_catenary, the reference of dL: the exact elastic catenary (host_sim/catenary SolveInverse) at the
-//    horizontal forces of the catenary tension distribution (c) (Newton, papers/001 conditions);
+//    horizontal forces of the simplified static analysis, so that dL is each model's own length error;
 //  - eta uses the largest tension along each cable (the massless tension for massless and elastic).
 #pragma once
 

@@ -53,4 +53,8 @@ Status DistributeLiuQiu(const TensionProblem& problem, const IterationOptions& o
 // (c). Same statuses (kDiverged not used: Newton reports kNotConverged when the line search stalls).
 Status DistributeNewton(const TensionProblem& problem, const IterationOptions& options, Distribution* out);
 
+// The massless straight-line model with the same objective (8) and bounds (7) on T: papers/001's T^s, and the
+// start (step 2) of (b). w is ignored (may be 0).
+Status DistributeStraightLine(const TensionProblem& problem, Distribution* out);
+
 }  // namespace cdpr::tension

@@ -1,0 +1,149 @@
+// camera_robot_line: papers/001 Section 4 reproduced. Along the camera robot's straight line (camera_robot.json
+// "trajectory"), the tension at B of each cable with the straight-line model (T^s) and with the inextensible
+// catenary (T^c), the maximum tension along each cable (9), and the relative differences epsilon (10) and
+// omega (11). Both distributions use the minimum-variance objective (8) under the bounds (7) of the paper.
+//
+//   camera_robot_line [--samples N] [--csv FILE] [--weight-scale S] [--method b|c]
+// The catenary distribution is (b), Liu & Qiu's iteration, by default; (c), the Newton solve, on request or
+// when (b) fails (the summary says which). Exit 2 on bad arguments, 1 if some sample has no solution.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "cable/catenary.h"
+#include "catenary/catenary.h"
+#include "robot/pose.h"
+#include "robot/robot_model.h"
+#include "tension/catenary_distribution.h"
+#include "tension/problem.h"
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "camera_robot_line: %s\n", message.c_str());
+  return 2;
+}
+
+bool ParsePositive(const char* text, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(*out) && *out > 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int samples = 101;
+  std::string csv_path;
+  double weight_scale = 1.0;
+  bool newton_only = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    double x = 0;
+    if (arg == "--samples" && v != nullptr && ParsePositive(v, &x) && x >= 2 && x == std::floor(x)) {
+      samples = int(x);
+    } else if (arg == "--csv" && v != nullptr) {
+      csv_path = v;
+    } else if (arg == "--weight-scale" && v != nullptr && ParsePositive(v, &x)) {
+      weight_scale = x;
+    } else if (arg == "--method" && v != nullptr && (std::string(v) == "b" || std::string(v) == "c")) {
+      newton_only = std::string(v) == "c";
+    } else {
+      return Fail("bad argument '" + arg + (v ? std::string(" ") + v : std::string()) + "'");
+    }
+    ++i;
+  }
+  cdpr::robot::RobotModel robot;
+  std::string error;
+  const std::string path = cdpr::robot::SharedDataPath("camera_robot.json");
+  if (cdpr::robot::LoadRobotModel(path, &robot, &error) != cdpr::robot::Status::kOk) return Fail(error);
+  // The line's end points are the file's "trajectory" start and end.
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (f == nullptr) return Fail("cannot read " + path);
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  std::fclose(f);
+  double line[6];
+  {
+    const std::size_t s = text.find("\"start\""), e = text.find("\"end\"");
+    if (s == std::string::npos || e == std::string::npos ||
+        std::sscanf(text.c_str() + text.find('[', s), "[%lf , %lf , %lf]", &line[0], &line[1], &line[2]) != 3 ||
+        std::sscanf(text.c_str() + text.find('[', e), "[%lf , %lf , %lf]", &line[3], &line[4], &line[5]) != 3) {
+      return Fail(path + ": trajectory.start / trajectory.end not found");
+    }
+  }
+  const cdpr::robot::Vector3 start(line[0], line[1], line[2]), end(line[3], line[4], line[5]);
+  const double w = robot.cable.weight_per_length_n_per_m * weight_scale;
+  std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
+  if (!csv_path.empty() && csv == nullptr) return Fail("cannot write --csv '" + csv_path + "'");
+  if (csv != nullptr) {
+    std::fprintf(csv, "s,x,y,z,method");
+    for (int c = 1; c <= robot.cable_count; ++c) {
+      std::fprintf(csv, ",Ts%d,Tc%d,Tmax%d,epsilon%d,omega%d", c, c, c, c, c);
+    }
+    std::fprintf(csv, "\n");
+  }
+  double max_ratio = 0, max_epsilon = 0, max_omega = 0, sum_epsilon = 0;
+  int counted = 0, failures = 0, used_newton = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double s = double(k) / (samples - 1);
+    const cdpr::robot::Vector3 p = start + s * (end - start);
+    cdpr::tension::TensionProblem problem;
+    if (cdpr::tension::MakeProblem(robot, cdpr::robot::Pose{p, cdpr::robot::Matrix3::Identity()}, robot.platform,
+                                   &problem, &error) != cdpr::tension::Status::kOk) {
+      return Fail(error);
+    }
+    problem.weight_per_length_n_per_m = w;
+    cdpr::tension::Distribution straight, hefty;
+    if (cdpr::tension::DistributeStraightLine(problem, &straight) != cdpr::tension::Status::kOk) {
+      std::fprintf(stderr, "camera_robot_line: s = %.3f straight line: %s\n", s, straight.message.c_str());
+      ++failures;
+      continue;
+    }
+    const char* method = "b";
+    cdpr::tension::Status st = cdpr::tension::Status::kBadInput;
+    if (!newton_only) st = cdpr::tension::DistributeLiuQiu(problem, cdpr::tension::IterationOptions{}, &hefty);
+    if (st != cdpr::tension::Status::kOk) {
+      method = "c";
+      ++used_newton;
+      st = cdpr::tension::DistributeNewton(problem, cdpr::tension::IterationOptions{}, &hefty);
+    }
+    if (st != cdpr::tension::Status::kOk) {
+      std::fprintf(stderr, "camera_robot_line: s = %.3f catenary: %s\n", s, hefty.message.c_str());
+      ++failures;
+      continue;
+    }
+    if (csv != nullptr) std::fprintf(csv, "%.6f,%.9g,%.9g,%.9g,%s", s, p.x(), p.y(), p.z(), method);
+    for (int c = 0; c < robot.cable_count; ++c) {
+      const auto& g = problem.cables[c];
+      // The inextensible catenary at this H: the tension at both ends, (9) being the larger one.
+      cdpr::catenary::CatenarySolution<double> sol;
+      const cdpr::cable::CableProperties<double> cable{w, robot.cable.axial_stiffness_n};
+      if (cdpr::catenary::SolveInverse<double>({g.span_m, g.height_m}, hefty.horizontal_force_n(c), cable, nullptr,
+                                               &sol) != cdpr::catenary::Status::kOk) {
+        return Fail("exact catenary failed for cable " + std::to_string(c + 1));
+      }
+      const double ts = straight.tension_b_n(c), tc = hefty.tension_b_n(c);
+      const double tmax = std::max(sol.tension_a_n, sol.tension_b_n);
+      const double epsilon = (tc - ts) / ts * 100;   // (10)
+      const double omega = (tmax - tc) / tc * 100;   // (11)
+      max_ratio = std::max(max_ratio, tc / ts);
+      max_epsilon = std::max(max_epsilon, epsilon);
+      max_omega = std::max(max_omega, omega);
+      sum_epsilon += epsilon;
+      ++counted;
+      if (csv != nullptr) std::fprintf(csv, ",%.9g,%.9g,%.9g,%.9g,%.9g", ts, tc, tmax, epsilon, omega);
+    }
+    if (csv != nullptr) std::fprintf(csv, "\n");
+  }
+  if (csv != nullptr) std::fclose(csv);
+  std::printf("{\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,\"max_ratio_Tc_Ts\":%.6g,"
+              "\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,\"mean_epsilon_percent\":%.6g}\n",
+              samples, failures, used_newton, max_ratio, max_epsilon, max_omega,
+              counted ? sum_epsilon / counted : 0.0);
+  return failures == 0 ? 0 : 1;
+}

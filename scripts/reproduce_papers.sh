@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Reproduces the papers' results with the project's models and plant (issue 3, section 4):
+#   papers/000 Fig. 3 (trajectory, 500 kg), Fig. 4 (payload 100-800 kg at Pc = 0), Table I (12 poses, 210 kg),
+#   papers/001 Section 4 (camera robot along its line).
+# Writes CSV + JSON to docs/results/ and the PNG plots beside them (scripts/plot_papers.py).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+cmake --preset host >/dev/null
+cmake --build --preset host --target model_compare camera_robot_line >/dev/null
+bin=build/host/host_sim/model_compare
+out=docs/results
+mkdir -p "$out"
+
+# Fig. 3: the waypoints and velocity limits of the simulator's cogiro-trajectory scenario.
+read -r waypoints vmax amax smoothing < <(/usr/bin/python3 - <<'PY'
+import json
+s = json.load(open("host_sim/sim/scenarios/cogiro-trajectory.json"))
+print(";".join(",".join(repr(c) for c in p) for p in s["waypoints_com_m"]),
+      s["velocity_max_m_per_s"], s["acceleration_max_m_per_s2"], s["smoothing_s"])
+PY
+)
+"$bin/model_compare" --mass 500 --trajectory "$waypoints" --vmax "$vmax" --amax "$amax" --smoothing "$smoothing" \
+  --sample-period 0.1 --csv "$out/fig3_trajectory.csv" --json > "$out/fig3_trajectory.json"
+"$bin/model_compare" --pose 0,0,0 --mass-sweep 100:800:25 --csv "$out/fig4_payload.csv" --json > "$out/fig4_payload.json"
+"$bin/model_compare" --mass 210 --table1 --csv "$out/table1.csv" --json > "$out/table1.json"
+"$bin/camera_robot_line" --samples 101 --csv "$out/camera_robot_line.csv" > "$out/camera_robot_line.json"
+# Sensitivity: the cable weight at which the paper's reported differences are matched (see the report).
+for scale in 2 3; do
+  "$bin/camera_robot_line" --samples 101 --weight-scale "$scale" > "$out/camera_robot_line_weight_x$scale.json"
+done
+/usr/bin/python3 scripts/plot_papers.py "$out"
+echo "reproduce_papers: results in $out/ (report: docs/paper_reproductions.md)"
