@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <Eigen/SVD>
+
 #include "cable/catenary.h"
+#include "robot/wrench.h"
 #include "tension/linearized_distribution.h"
 #include "tension/problem.h"
 
@@ -40,6 +43,36 @@ cable::SeriesOrder OrderOf(LengthModel model) {
 }
 
 }  // namespace
+
+bool NullSpaceLengthCorrection(const robot::RobotModel& robot, const PosePlan& plan, LengthModel model,
+                               const double* measured_horizontal_force_n, double gain, double* length_delta_m) {
+  const int m = plan.cable_count;
+  robot::CableGeometries g;
+  if (robot::InverseKinematics(robot, plan.pose, &g) != robot::Status::kOk) return false;
+  const robot::WrenchMatrix w = robot::HorizontalForceWrenchMatrix(robot, g);
+  if (w.cols() <= w.rows()) return false;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(w), Eigen::ComputeFullV);
+  const Eigen::MatrixXd basis = svd.matrixV().rightCols(w.cols() - w.rows());
+  Eigen::VectorXd e(m);
+  for (int i = 0; i < m; ++i) {
+    e(i) = measured_horizontal_force_n[i] - plan.cable[static_cast<std::size_t>(i)].horizontal_force_n;
+  }
+  const Eigen::VectorXd e_null = basis * (basis.transpose() * e);
+  const cable::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
+  const cable::SeriesOrder order = OrderOf(model);
+  for (int i = 0; i < m; ++i) {
+    const CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
+    const cable::PlaneEndpoint<double> end{c.span_m, c.height_m};
+    double lo = 0, hi = 0;
+    const double step = 1.0;  // N: (31) is smooth in tbx, so a central difference over 2 N is exact to 1e-12 m/N
+    if (cable::UnstrainedLength(c.horizontal_force_n - step, end, props, order, &lo) != cable::Status::kOk ||
+        cable::UnstrainedLength(c.horizontal_force_n + step, end, props, order, &hi) != cable::Status::kOk) {
+      return false;
+    }
+    length_delta_m[i] = -gain * (hi - lo) / (2 * step) * e_null(i);
+  }
+  return true;
+}
 
 bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
                            std::string* error) const {

@@ -104,6 +104,7 @@ bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
   if (!Number(j, "dwell_s", &s.dwell_s, error)) return false;
   if (!Number(j, "start_hold_s", &s.start_hold_s, error)) return false;
   if (!Number(j, "end_hold_s", &s.end_hold_s, error)) return false;
+  if (!Number(j, "internal_force_gain", &s.internal_force_gain, error)) return false;
   if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
   if (j.contains("mass_sweep_kg")) {
     for (const Json& m : j.at("mass_sweep_kg")) {

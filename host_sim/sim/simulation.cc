@@ -189,14 +189,32 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;
   cc.recover_after_fault = faults.kill_node > 0 && faults.restart_after_ns >= 0;
   double plan_nu_max = 0, plan_eta_max = 0;
+  // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h).
+  const bool regulate_internal_forces = scenario.feedback != winch::FeedbackUse::kPlannedTension;
+  const double internal_force_gain =
+      scenario.internal_force_gain * (scenario.feedback == winch::FeedbackUse::kBlend ? 0.5 : 1.0);
+  coordinator::CoordinatorNode* coordinator_ptr = nullptr;
   std::string plan_error;
   auto source = [&](double t_s, int n, float* length, float* tension) {
     coordinator::PosePlan plan;
     if (!planner_at(t_s).Plan(trajectory.Sample(t_s).position_m, robot::Matrix3::Identity(), &plan, &plan_error)) {
       return false;
     }
+    double correction[8] = {};
+    if (regulate_internal_forces && coordinator_ptr != nullptr &&
+        coordinator_ptr->phase() == coordinator::CoordinatorPhase::kRunning) {
+      double measured[8];
+      for (int i = 0; i < n; ++i) {
+        const protocol::WinchFeedback& f = coordinator_ptr->winch(i + 1).feedback;
+        measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
+      }
+      if (!coordinator::NullSpaceLengthCorrection(robot, plan, scenario.model, measured, internal_force_gain,
+                                                  correction)) {
+        for (double& c : correction) c = 0;
+      }
+    }
     for (int i = 0; i < n; ++i) {
-      length[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].unstrained_length_m);
+      length[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].unstrained_length_m + correction[i]);
       tension[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].horizontal_force_n);
     }
     plan_nu_max = std::fmax(plan_nu_max, plan.nu_max);
@@ -204,6 +222,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     return true;
   };
   coordinator::CoordinatorNode coordinator(cc, coordinator_can, source, trajectory.duration_s());
+  coordinator_ptr = &coordinator;
 
   // The winches.
   std::unique_ptr<WinchPool> pool =

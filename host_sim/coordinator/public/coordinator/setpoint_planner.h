@@ -44,6 +44,17 @@ struct PosePlan {
   double eta_max = 0;
 };
 
+// With measured-tension feedback each winch evaluates (31) at the horizontal force it measures. For a
+// redundant robot (CoGiRo: m = n + 2) that leaves the internal forces, the null space of W in (23),
+// undetermined: any internal force is consistent with the lengths it produces, so they drift (in the
+// simulation cable tensions walked to the slack bound within a second). The coordinator closes that loop:
+// it adds to each length the null-space share of the tension error, e = tbx_measured - tbx_planned,
+//   dL0 = -gain * (dL0/dtbx)_i * (N N^T e)_i,   N an orthonormal basis of ker W,
+// so the winch's own correction (dL0/dtbx) e is cancelled by `gain` in the null space and kept in the range
+// space (where it compensates an unmodelled load). false when the wrench matrix has no such null space.
+bool NullSpaceLengthCorrection(const robot::RobotModel& robot, const PosePlan& plan, LengthModel model,
+                               const double* measured_horizontal_force_n, double gain, double* length_delta_m);
+
 class SetpointPlanner {
  public:
   SetpointPlanner(const robot::RobotModel& robot, const robot::MassProperties& body, LengthModel model)
