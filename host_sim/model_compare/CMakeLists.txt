@@ -6,7 +6,8 @@ target_link_libraries(cdpr_model_compare PUBLIC cdpr_robot cdpr_statics PRIVATE 
 add_executable(model_compare model_compare_main.cc)
 target_link_libraries(model_compare PRIVATE cdpr_model_compare cdpr_tension_positions cdpr_coordinator_trajectory cdpr_warnings)
 
-cdpr_add_gtest(model_compare_test SOURCES model_comparison_test.cc LIBS cdpr_model_compare cdpr_tension)
+cdpr_add_gtest(model_compare_test SOURCES model_comparison_test.cc series_model_error_test.cc
+  LIBS cdpr_model_compare cdpr_tension cdpr_tension_positions cdpr_catenary cdpr_cable)
 
 add_test(NAME model_compare_cli_bad_model COMMAND model_compare --mass 210 --model nope --pose 0,0,1)
 set_tests_properties(model_compare_cli_bad_model PROPERTIES PASS_REGULAR_EXPRESSION "bad --model 'nope'")
