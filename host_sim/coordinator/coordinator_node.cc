@@ -184,6 +184,7 @@ void CoordinatorNode::RaiseFault(std::int64_t now_ns, int node, FaultCode code, 
   e.winch_code = winch_code;
   e.detail = detail;
   faults_.push_back(e);
+  if (phase_ == CoordinatorPhase::kRunning) stopped_at_ns_ = now_ns;
   phase_ = CoordinatorPhase::kFaulted;
   recover_candidate_ns_ = -1;
   hold_repeats_left_ = config_.hold_repeats;
@@ -241,11 +242,18 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
       stream = true;
     }
   } else if (phase_ == CoordinatorPhase::kRecovered) {
-    for (int i = 0; i < n; ++i) {
-      length[i] = hold_length_m_[static_cast<std::size_t>(i)];
-      tension[i] = hold_tension_n_[static_cast<std::size_t>(i)];
+    // Hold where the trajectory was stopped: the plan of that instant (the measured lengths alone would leave
+    // the internal forces to drift under measured-tension feedback, see setpoint_planner.h).
+    const double t_stop = static_cast<double>(stopped_at_ns_ - running_since_ns_) * 1e-9;
+    if (source_(t_stop, n, length, tension)) {
+      stream = true;
+    } else {
+      for (int i = 0; i < n; ++i) {
+        length[i] = hold_length_m_[static_cast<std::size_t>(i)];
+        tension[i] = hold_tension_n_[static_cast<std::size_t>(i)];
+      }
+      stream = true;
     }
-    stream = true;
   }
   if (stream) {
     for (int i = 0; i < n; ++i) {

@@ -202,7 +202,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     }
     double correction[8] = {};
     if (regulate_internal_forces && coordinator_ptr != nullptr &&
-        coordinator_ptr->phase() == coordinator::CoordinatorPhase::kRunning) {
+        coordinator_ptr->streaming()) {
       double measured[8];
       for (int i = 0; i < n; ++i) {
         const protocol::WinchFeedback& f = coordinator_ptr->winch(i + 1).feedback;
@@ -266,6 +266,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   std::int64_t finished_ns = -1;
   std::int64_t restart_ns = -1;
   Vector3 detection_com = Vector3::Zero();
+  Vector3 previous_com = plant.center_of_mass_m(), previous_com_next = previous_com;
   std::uint64_t bits_last_log = 0;
   const Clock::time_point wall_start = Clock::now();
   Clock::duration plant_time{}, coordinator_time{}, winch_time{};
@@ -348,16 +349,33 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       err_sq_sum += e * e;
       ++err_count;
     }
+    previous_com_next = reached;
     for (int i = 0; i < m; ++i) {
       const double tension = plant.cable(i).solution.tension_a_n;
       sum.tension_min_n[static_cast<std::size_t>(i)] = std::fmin(sum.tension_min_n[static_cast<std::size_t>(i)], tension);
       sum.tension_max_n[static_cast<std::size_t>(i)] = std::fmax(sum.tension_max_n[static_cast<std::size_t>(i)], tension);
+    }
+    if (injected_ns >= 0 && t >= injected_ns && sum.all_hold_latency_s < 0) {
+      int stopped = 0, live = 0;
+      for (int i = 0; i < m; ++i) {
+        if (!pool->alive(i + 1)) continue;
+        ++live;
+        const std::uint8_t st = reports[static_cast<std::size_t>(i)].state;
+        if (st == static_cast<std::uint8_t>(protocol::WinchState::kHold) ||
+            st == static_cast<std::uint8_t>(protocol::WinchState::kFault)) {
+          ++stopped;
+        }
+      }
+      const double since = static_cast<double>(t - injected_ns) * 1e-9;
+      if (stopped > 0 && sum.first_hold_latency_s < 0) sum.first_hold_latency_s = since;
+      if (live > 0 && stopped == live) sum.all_hold_latency_s = since;
     }
     const std::int64_t first_fault = coordinator.first_fault_ns();
     if (first_fault >= 0) {
       if (sum.motion_after_detection_mm < 0) {
         detection_com = reached;
         sum.motion_after_detection_mm = 0;
+        sum.speed_at_detection_m_per_s = (reached - previous_com).norm() / dt_s;
       }
       sum.motion_after_detection_mm = std::fmax(sum.motion_after_detection_mm, (reached - detection_com).norm() * 1e3);
     }
@@ -394,6 +412,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
                      e * 1e3);
       }
     }
+    previous_com = previous_com_next;
     if (options.realtime) std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t + dt_ns));
 
     // The end: trajectory done, or a while after a fault (longer when a restart is scheduled).

@@ -56,6 +56,8 @@ std::string SummaryText(const Summary& s) {
     o << "injected fault at " << Format("%.3f", s.injected_at_s) << " s; detected after "
       << (s.detection_latency_s >= 0 ? Format("%.3f", s.detection_latency_s) + " s" : std::string("(not detected)"))
       << "; platform motion after detection " << Format("%.3f", s.motion_after_detection_mm) << " mm\n";
+    o << "first winch in hold/fault after " << Format("%.3f", s.first_hold_latency_s) << " s, all after "
+      << Format("%.3f", s.all_hold_latency_s) << " s\n";
   }
   if (s.restart_length_jump_mm >= 0) {
     o << "restarted winch resynchronised: |reference - measured length| " << Format("%.4f", s.restart_length_jump_mm)
@@ -112,6 +114,9 @@ std::string SummaryJson(const Summary& s) {
   j["injected_at_s"] = s.injected_at_s;
   j["detection_latency_s"] = s.detection_latency_s;
   j["motion_after_detection_mm"] = s.motion_after_detection_mm;
+  j["speed_at_detection_m_per_s"] = s.speed_at_detection_m_per_s;
+  j["first_hold_latency_s"] = s.first_hold_latency_s;
+  j["all_hold_latency_s"] = s.all_hold_latency_s;
   j["restart_length_jump_mm"] = s.restart_length_jump_mm;
   nlohmann::ordered_json states = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {

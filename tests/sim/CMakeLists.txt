@@ -1,3 +1,13 @@
-# Simulator tests: the plant, lockstep runs in-process and over UDP in a private network namespace, and the
-# fault-injection outcomes of issue 5 section 4.
+# Simulator tests: the plant, whole-robot lockstep runs in-process and over UDP in a private network namespace,
+# and the fault-injection outcomes of issue 5 section 4. Short scenarios only (tests/sim/scenarios/).
 cdpr_add_gtest(sim_plant_test SOURCES plant_test.cc LIBS cdpr_sim_plant cdpr_coordinator_planner)
+
+cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc LIBS cdpr_sim_lib)
+target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+# 8 winch processes over UDP multicast in a private lo-only namespace, with a real process kill and restart:
+# the same log bytes as the in-process run.
+add_test(NAME sim_udp_processes_match_in_process
+  COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bus/run_in_netns.sh
+          sh ${CMAKE_CURRENT_SOURCE_DIR}/udp_lockstep_test.sh $<TARGET_FILE:cdpr_sim>
+             ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/udp_lockstep)

@@ -80,6 +80,8 @@ class CoordinatorNode {
 
   CoordinatorPhase phase() const { return phase_; }
   bool done() const { return phase_ == CoordinatorPhase::kFinished; }
+  // Streaming setpoints (running, or holding in place after a recovery).
+  bool streaming() const { return phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered; }
   const std::vector<FaultEvent>& faults() const { return faults_; }
   const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
   double trajectory_time_s(std::int64_t now_ns) const;
@@ -115,6 +117,7 @@ class CoordinatorNode {
   std::int64_t operational_requested_ns_ = -1;
   std::int64_t running_since_ns_ = -1;
   std::int64_t recover_candidate_ns_ = -1;
+  std::int64_t stopped_at_ns_ = 0;
   int hold_repeats_left_ = 0;
   std::uint8_t sync_counter_ = 0;
   std::uint8_t heartbeat_sequence_ = 0;

@@ -37,10 +37,9 @@ class SensorChannel {
     const bool failed = now_ns >= failure_.from_ns;
     if (failed && failure_.kind == SensorFailure::kReportsFault) return false;
     if (has_sample_ && now_ns - sample_time_ns_ < spec_.sample_period_ns) return true;
-    if (failed && failure_.kind == SensorFailure::kStuck && has_sample_) {
-      sample_time_ns_ = now_ns;  // a stuck sensor keeps delivering fresh-looking samples of the old value
-      return true;
-    }
+    // A stuck sensor (frozen converter, dead bus to the gauge) delivers no new sample: the driver keeps
+    // returning the last one, with its old timestamp.
+    if (failed && failure_.kind == SensorFailure::kStuck && has_sample_) return true;
     double v = true_value + spec_.offset;
     if (spec_.noise_stddev > 0) v += spec_.noise_stddev * random_.Normal();
     if (failed && failure_.kind == SensorFailure::kNoisy) v += failure_.noisy_stddev * random_.Normal();

@@ -2,6 +2,8 @@
 // drive writes its commands into it. The firmware cannot tell these from real drivers.
 #pragma once
 
+#include <cstdint>
+
 #include "hal/cable_sensors.h"
 #include "hal/drum_actuator.h"
 #include "sim/winch_io.h"
@@ -68,11 +70,18 @@ class SimTensionSensor final : public hal::TensionSensor {
   explicit SimTensionSensor(const WinchIo& io) : io_(io) {}
 
  private:
+  // kUnavailable for a sample already returned (HAL: "no new sample"), so a stuck gauge goes stale.
   hal::Status DoRead(hal::TensionReading& r) override {
-    if (io_.in.tension_status == hal::Status::kOk) r = io_.in.tension;
-    return io_.in.tension_status;
+    if (io_.in.tension_status != hal::Status::kOk) return io_.in.tension_status;
+    if (returned_ && io_.in.tension.timestamp_ns == last_timestamp_ns_) return hal::Status::kUnavailable;
+    r = io_.in.tension;
+    last_timestamp_ns_ = r.timestamp_ns;
+    returned_ = true;
+    return hal::Status::kOk;
   }
   const WinchIo& io_;
+  std::int64_t last_timestamp_ns_ = 0;
+  bool returned_ = false;
 };
 
 class SimSlopeSensor final : public hal::SlopeSensor {
@@ -80,11 +89,18 @@ class SimSlopeSensor final : public hal::SlopeSensor {
   explicit SimSlopeSensor(const WinchIo& io) : io_(io) {}
 
  private:
+  // kUnavailable for a sample already returned (HAL: "no new sample"), so a stuck gauge goes stale.
   hal::Status DoRead(hal::SlopeReading& r) override {
-    if (io_.in.slope_status == hal::Status::kOk) r = io_.in.slope;
-    return io_.in.slope_status;
+    if (io_.in.slope_status != hal::Status::kOk) return io_.in.slope_status;
+    if (returned_ && io_.in.slope.timestamp_ns == last_timestamp_ns_) return hal::Status::kUnavailable;
+    r = io_.in.slope;
+    last_timestamp_ns_ = r.timestamp_ns;
+    returned_ = true;
+    return hal::Status::kOk;
   }
   const WinchIo& io_;
+  std::int64_t last_timestamp_ns_ = 0;
+  bool returned_ = false;
 };
 
 }  // namespace cdpr::sim

@@ -45,6 +45,9 @@ struct Summary {
   double injected_at_s = -1;          // the first injected fault (-1: none)
   double detection_latency_s = -1;    // first fault reported - injected
   double motion_after_detection_mm = -1;  // max |Pc(t) - Pc(detection)| afterwards
+  double first_hold_latency_s = -1;   // injected -> the first winch in hold or fault
+  double all_hold_latency_s = -1;     // injected -> every live winch in hold or fault
+  double speed_at_detection_m_per_s = -1;  // |dPc/dt| of the plant when the fault was reported
   std::vector<int> final_winch_states;    // protocol::WinchState per node at the end (-1: no process)
   std::vector<std::string> final_winch_faults;  // winch::FaultName per node at the end
   double restart_length_jump_mm = -1;     // |reference at restart - measured| of the restarted winch

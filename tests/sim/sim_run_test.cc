@@ -1,0 +1,253 @@
+// Whole-robot lockstep runs in-process (coordinator + 8 firmware winches + plant) on a short move, and the
+// fault-injection outcomes of issue 5 section 4. Every expected bound is stated here with its reason; none is
+// taken from the code under test.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace cdpr::sim {
+namespace {
+
+constexpr double kExchangeS = 0.004;     // protocol: Sync / setpoints / feedback every 4 ms
+constexpr double kControlS = 0.001;      // winch control period
+constexpr double kFeedbackTimeoutS = 0.030;  // coordinator: no feedback for 30 ms
+constexpr double kSensorTimeoutS = 0.005;    // winch: no new sensor sample for 5 ms
+constexpr double kSetpointTimeoutS = 0.020;  // winch: no setpoint for 20 ms
+
+Scenario ShortMove() {
+  Scenario s;
+  std::string error;
+  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/short-move.json", &s, &error)) << error;
+  return s;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string OutDir(const std::string& name) {
+  return std::string(::testing::TempDir()) + "/cdpr_sim_test_" + name;
+}
+
+Summary RunSim(const Scenario& s, int expected_rc, const std::string& out = "") {
+  RunOptions o;
+  o.bus_uri = "inproc:test";
+  o.out_dir = out;
+  Summary sum;
+  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum);
+  EXPECT_TRUE(sum.error.empty()) << sum.error;
+  return sum;
+}
+
+void ExpectEveryWinchStopped(const Summary& sum) {
+  ASSERT_EQ(sum.final_winch_states.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    const int st = sum.final_winch_states[i];
+    EXPECT_TRUE(st == 3 || st == 4) << "winch " << i + 1 << " state " << st << " (3 hold, 4 fault)";
+  }
+}
+
+// After the coordinator's hold (sent at detection) reaches every winch (next tick), brakes stop the drums;
+// the quasi-static platform can then only move by what happened during that tick at the detection speed,
+// plus the re-equilibration of the statics (sub-micrometre). 0.1 mm margin.
+void ExpectMotionAfterDetectionBounded(const Summary& sum) {
+  ASSERT_GE(sum.motion_after_detection_mm, 0.0);
+  const double bound_mm = sum.speed_at_detection_m_per_s * 1e3 * (2 * kControlS + kExchangeS) + 0.1;
+  EXPECT_LE(sum.motion_after_detection_mm, bound_mm);
+}
+
+TEST(SimRun, ShortMoveTracksWithinMillimetresAndStaysInBounds) {
+  const Summary sum = RunSim(ShortMove(), 0);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_TRUE(sum.faults.empty());
+  // papers/000 Fig. 3: the order-2/3 models place the platform within about a millimetre.
+  EXPECT_LT(sum.tracking_max_mm, 3.0);
+  EXPECT_LT(sum.final_dx_mm, 1.0);
+  for (int i = 0; i < sum.cable_count; ++i) {
+    EXPECT_GE(sum.tension_min_n[static_cast<std::size_t>(i)], sum.tension_bound_min_n);
+    EXPECT_LE(sum.tension_max_n[static_cast<std::size_t>(i)], sum.tension_bound_max_n);
+  }
+  // docs/protocol.md budget: Sync + 8 setpoints + 8 feedbacks per 4 ms = 54.4 %, heartbeats on top.
+  EXPECT_GT(sum.bus_load_percent, 50.0);
+  EXPECT_LT(sum.bus_load_percent, 60.0);
+  EXPECT_EQ(sum.deadline_misses, 0u);
+  ExpectEveryWinchStopped(sum);  // the coordinator holds them at the end
+}
+
+TEST(SimRun, SameSeedGivesByteIdenticalLogsAndAnotherSeedDoesNot) {
+  Scenario s = ShortMove();
+  RunSim(s, 0, OutDir("seed_a"));
+  RunSim(s, 0, OutDir("seed_b"));
+  s.seed = 2;
+  RunSim(s, 0, OutDir("seed_c"));
+  const std::string a = ReadFile(OutDir("seed_a") + "/log.csv");
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, ReadFile(OutDir("seed_b") + "/log.csv"));
+  EXPECT_NE(a, ReadFile(OutDir("seed_c") + "/log.csv"));  // sensor noise differs
+}
+
+TEST(SimFaults, RandomFrameLossOfFivePercentIsRiddenThrough) {
+  Scenario s = ShortMove();
+  s.faults.bus.loss_probability = 0.05;
+  const Summary sum = RunSim(s, 0);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_GT(sum.bus_dropped, 0u);
+  EXPECT_LT(sum.tracking_max_mm, 3.0);
+}
+
+TEST(SimFaults, LossBurstStopsEveryWinchWithinTheTimeouts) {
+  Scenario s = ShortMove();
+  s.faults.bus.burst_from_ns = 1'500'000'000;
+  s.faults.bus.burst_length_ns = 100'000'000;
+  const Summary sum = RunSim(s, 1);
+  ASSERT_FALSE(sum.faults.empty());
+  EXPECT_EQ(sum.faults.front().code, "feedback_timeout");
+  EXPECT_LE(sum.detection_latency_s, kFeedbackTimeoutS + kExchangeS);
+  // The winches hear nothing either: each holds on its own setpoint timeout.
+  EXPECT_LE(sum.all_hold_latency_s, kSetpointTimeoutS + kExchangeS + kControlS);
+  for (const std::string& f : sum.final_winch_faults) EXPECT_EQ(f, "setpoint_timeout");
+  ExpectEveryWinchStopped(sum);
+  ExpectMotionAfterDetectionBounded(sum);
+}
+
+TEST(SimFaults, DelayAndJitterAreRiddenThrough) {
+  Scenario s = ShortMove();
+  s.faults.bus.delay_ns = 2'000'000;
+  s.faults.bus.jitter_ns = 1'000'000;
+  const Summary sum = RunSim(s, 0);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_LT(sum.tracking_max_mm, 3.0);
+}
+
+TEST(SimFaults, DuplicatedFramesAreIgnored) {
+  Scenario s = ShortMove();
+  const Summary clean = RunSim(s, 0);
+  s.faults.bus.duplicate_probability = 0.1;
+  const Summary sum = RunSim(s, 0);
+  EXPECT_GT(sum.bus_duplicated, 0u);
+  EXPECT_TRUE(sum.completed);
+  // Sequence counters make a duplicate a no-op: the motion is the same as without duplicates.
+  EXPECT_NEAR(sum.tracking_max_mm, clean.tracking_max_mm, 1e-9);
+  EXPECT_NEAR(sum.final_dx_mm, clean.final_dx_mm, 1e-9);
+}
+
+TEST(SimFaults, KilledWinchIsReportedAllHoldAndTheRestartResynchronisesWithoutAJump) {
+  Scenario s = ShortMove();
+  s.faults.kill_node = 3;
+  s.faults.kill_at_ns = 1'500'000'000;
+  s.faults.restart_after_ns = 500'000'000;
+  const Summary sum = RunSim(s, 1);
+  ASSERT_FALSE(sum.faults.empty());
+  EXPECT_EQ(sum.faults.front().node, 3);
+  EXPECT_EQ(sum.faults.front().code, "feedback_timeout");
+  EXPECT_LE(sum.detection_latency_s, kFeedbackTimeoutS + kExchangeS);
+  EXPECT_LE(sum.all_hold_latency_s, sum.detection_latency_s + 2 * kControlS);
+  // Resynchronised: its reference starts at the measured length (1 encoder count is 6.5 um).
+  ASSERT_GE(sum.restart_length_jump_mm, 0.0);
+  EXPECT_LT(sum.restart_length_jump_mm, 0.01);
+  // Back in operation, holding where the trajectory stopped (plan of that instant, within 2 mm).
+  for (int st : sum.final_winch_states) EXPECT_EQ(st, 2);
+  EXPECT_LT(sum.motion_after_detection_mm, 2.0);
+}
+
+TEST(SimFaults, StoppedCoordinatorMakesEveryWinchHold) {
+  Scenario s = ShortMove();
+  s.faults.coordinator_stop_ns = 1'500'000'000;
+  const Summary sum = RunSim(s, 1);
+  EXPECT_FALSE(sum.completed);
+  EXPECT_LE(sum.first_hold_latency_s, kSetpointTimeoutS + kExchangeS);
+  EXPECT_LE(sum.all_hold_latency_s, kSetpointTimeoutS + kExchangeS);
+  for (const std::string& f : sum.final_winch_faults) EXPECT_EQ(f, "setpoint_timeout");
+  ExpectEveryWinchStopped(sum);
+}
+
+struct SensorCase {
+  const char* name;
+  SensorFault::Channel channel;
+  SensorFailure kind;
+  double noisy_stddev;
+  const char* winch_code;
+  double latency_bound_s;
+};
+
+void PrintTo(const SensorCase& c, std::ostream* os) { *os << c.name; }
+
+class SimSensorFaults : public ::testing::TestWithParam<SensorCase> {};
+
+TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
+  const SensorCase& c = GetParam();
+  Scenario s = ShortMove();
+  SensorFault f;
+  f.node = 2;
+  f.channel = c.channel;
+  f.failure.kind = c.kind;
+  f.failure.from_ns = 1'500'000'000;
+  f.failure.noisy_stddev = c.noisy_stddev;
+  s.faults.sensors.push_back(f);
+  const Summary sum = RunSim(s, 1);
+  ASSERT_FALSE(sum.faults.empty());
+  EXPECT_EQ(sum.faults.front().node, 2);
+  EXPECT_EQ(sum.faults.front().code, "winch_fault");
+  EXPECT_EQ(sum.faults.front().winch_code, c.winch_code);
+  EXPECT_LE(sum.detection_latency_s, c.latency_bound_s);
+  EXPECT_LE(sum.all_hold_latency_s, sum.detection_latency_s + 2 * kControlS);
+  EXPECT_EQ(sum.final_winch_states[1], 4);  // the faulty winch: fault (drive off, brake on)
+  ExpectEveryWinchStopped(sum);
+  ExpectMotionAfterDetectionBounded(sum);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue5, SimSensorFaults,
+    ::testing::Values(
+        // Stuck: no new sample; found when the sensor timeout runs out (+ one tick to see it).
+        SensorCase{"stuck_tension", SensorFault::Channel::kTension, SensorFailure::kStuck, 0, "tension_sensor_fault",
+                   kSensorTimeoutS + 2 * kControlS},
+        // NaN: the first sample after the failure, in the next tick.
+        SensorCase{"nan_slope", SensorFault::Channel::kSlope, SensorFailure::kNotANumber, 0, "slope_not_finite",
+                   2 * kControlS},
+        // Noisy (sigma 5000 N around ~1500 N): a reading below 0 N within a few samples (P = 0.38 each).
+        SensorCase{"noisy_tension", SensorFault::Channel::kTension, SensorFailure::kNoisy, 5000,
+                   "tension_out_of_range", 20 * kControlS},
+        SensorCase{"reports_fault", SensorFault::Channel::kTension, SensorFailure::kReportsFault, 0,
+                   "tension_sensor_fault", 2 * kControlS}),
+    [](const ::testing::TestParamInfo<SensorCase>& i) { return std::string(i.param.name); });
+
+TEST(SimFaults, SlackCableIsReportedAndEveryWinchHolds) {
+  Scenario s = ShortMove();
+  s.faults.slack_node = 4;
+  s.faults.slack_at_ns = 1'500'000'000;
+  const Summary sum = RunSim(s, 1);
+  ASSERT_FALSE(sum.faults.empty());
+  EXPECT_EQ(sum.faults.front().node, 4);
+  EXPECT_EQ(sum.faults.front().winch_code, "slack_cable");
+  // The cable slips at 0.5 m/s; its tension (~1500 N, stiffness EA/L ~ 3e4 N/m) falls below 100 N after
+  // ~5 cm if it carried the load alone; the platform's redistribution makes it longer: stated 0.3 s.
+  EXPECT_LE(sum.detection_latency_s, 0.3);
+  EXPECT_EQ(sum.final_winch_faults[3], "slack_cable");
+  ExpectEveryWinchStopped(sum);
+  ExpectMotionAfterDetectionBounded(sum);
+}
+
+TEST(SimFaults, OverTensionIsReportedAndEveryWinchHolds) {
+  Scenario s = ShortMove();
+  s.faults.overload_at_ns = 1'500'000'000;
+  s.faults.overload_kg = 1500;  // 2000 kg in all: tensions ~4x, above the 5000 N bound, below the sensor's 10 kN
+  const Summary sum = RunSim(s, 1);
+  ASSERT_FALSE(sum.faults.empty());
+  EXPECT_EQ(sum.faults.front().winch_code, "over_tension");
+  EXPECT_LE(sum.detection_latency_s, 3 * kControlS);
+  ExpectEveryWinchStopped(sum);
+  ExpectMotionAfterDetectionBounded(sum);
+}
+
+}  // namespace
+}  // namespace cdpr::sim
