@@ -74,10 +74,19 @@ bool Plant::StepQuasiStatic(const double* lengths_m, std::string* error) {
   robot::Pose solved = pose_;
   int iterations = 0;
   if (!statics_.Solve(config_.robot, config_.body, lengths_m, pose_, &solved, &iterations, error)) return false;
-  std::array<CableTruth, kMaxWinches> cables;
-  if (!SolveCables(solved, lengths_m, &cables, error)) return false;
+  robot::CableGeometries g;
+  if (robot::InverseKinematics(config_.robot, solved, &g) != robot::Status::kOk) {
+    if (error != nullptr) *error = "plant: inverse kinematics failed at the statics' pose";
+    return false;
+  }
+  for (int i = 0; i < config_.robot.cable_count; ++i) {
+    CableTruth& c = cables_[static_cast<std::size_t>(i)];
+    c.geometry = g[i];
+    c.solution = statics_.solution(i);
+    c.slope_a_rad = std::atan2(c.solution.vertical_force_a_n, c.solution.horizontal_force_n);
+    c.unstrained_length_m = lengths_m[i];
+  }
   pose_ = solved;
-  cables_ = cables;
   statics_iterations_ = iterations;
   return true;
 }

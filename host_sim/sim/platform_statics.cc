@@ -76,6 +76,7 @@ bool PlatformStatics::Solve(const robot::RobotModel& robot, const robot::MassPro
   robot::Pose pose = start;
   Vector6 r;
   if (!Residual(robot, body, lengths_m, pose, &r, error)) return false;
+  accepted_ = warm_;
   if (!have_jacobian_ && !RefreshJacobian(robot, body, lengths_m, pose, error)) return false;
   int it = 0;
   double previous_norm = r.norm();
@@ -98,6 +99,7 @@ bool PlatformStatics::Solve(const robot::RobotModel& robot, const robot::MassPro
     }
     pose = next;
     r = rn;
+    accepted_ = warm_;
     previous_norm = rn.norm();
   }
   if (error != nullptr) {

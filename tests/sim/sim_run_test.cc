@@ -177,6 +177,7 @@ struct SensorCase {
   double noisy_stddev;
   const char* winch_code;
   double latency_bound_s;
+  const char* alternative_code = "";  // the protocol also names the stale case on its own (newer DBC)
 };
 
 void PrintTo(const SensorCase& c, std::ostream* os) { *os << c.name; }
@@ -197,7 +198,8 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, 2);
   EXPECT_EQ(sum.faults.front().code, "winch_fault");
-  EXPECT_EQ(sum.faults.front().winch_code, c.winch_code);
+  const std::string& code = sum.faults.front().winch_code;
+  EXPECT_TRUE(code == c.winch_code || code == c.alternative_code) << code;
   EXPECT_LE(sum.detection_latency_s, c.latency_bound_s);
   EXPECT_LE(sum.all_hold_latency_s, sum.detection_latency_s + 2 * kControlS);
   EXPECT_EQ(sum.final_winch_states[1], 4);  // the faulty winch: fault (drive off, brake on)
@@ -210,7 +212,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // Stuck: no new sample; found when the sensor timeout runs out (+ one tick to see it).
         SensorCase{"stuck_tension", SensorFault::Channel::kTension, SensorFailure::kStuck, 0, "tension_sensor_fault",
-                   kSensorTimeoutS + 2 * kControlS},
+                   kSensorTimeoutS + 2 * kControlS, "tension_sensor_stale"},
         // NaN: the first sample after the failure, in the next tick.
         SensorCase{"nan_slope", SensorFault::Channel::kSlope, SensorFailure::kNotANumber, 0, "slope_not_finite",
                    2 * kControlS},

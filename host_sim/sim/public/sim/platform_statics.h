@@ -26,8 +26,12 @@ class PlatformStatics {
   bool Solve(const robot::RobotModel& robot, const robot::MassProperties& body, const double* lengths_m,
              const robot::Pose& start, robot::Pose* out, int* iterations, std::string* error);
 
-  // Force tolerance (N); the moment tolerance is the same number in N m.
-  double tolerance_n = 1e-6;
+  // The cable solutions at the pose Solve returned (so the caller need not solve them again).
+  const catenary::CatenarySolution<double>& solution(int i) const { return accepted_[static_cast<std::size_t>(i)]; }
+
+  // Force tolerance (N); the moment tolerance is the same number in N m (the platform's stiffness, ~1e5 N/m,
+  // turns it into 1e-10 m).
+  double tolerance_n = 1e-5;
 
  private:
   using Vector6 = Eigen::Matrix<double, 6, 1>;
@@ -41,6 +45,7 @@ class PlatformStatics {
   Eigen::FullPivLU<Matrix6> lu_;
   bool have_jacobian_ = false;
   std::array<catenary::CatenarySolution<double>, 12> warm_{};
+  std::array<catenary::CatenarySolution<double>, 12> accepted_{};
 };
 
 robot::Pose Perturb(const robot::Pose& pose, const Eigen::Matrix<double, 6, 1>& delta);
