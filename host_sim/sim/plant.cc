@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "robot/wrench.h"
-#include "sim/platform_statics.h"
 
 namespace cdpr::sim {
 
@@ -13,6 +12,7 @@ bool Plant::Init(const PlantConfig& config, const robot::Pose& initial_pose, con
                  std::string* error) {
   config_ = config;
   pose_ = initial_pose;
+  have_equilibrium_ = false;
   velocity_m_per_s_.setZero();
   angular_velocity_rad_per_s_.setZero();
   const int m = config_.robot.cable_count;
@@ -71,23 +71,28 @@ bool Plant::SolveCables(const robot::Pose& pose, const double* lengths_m, std::a
 }
 
 bool Plant::StepQuasiStatic(const double* lengths_m, std::string* error) {
-  robot::Pose solved = pose_;
-  int iterations = 0;
-  if (!statics_.Solve(config_.robot, config_.body, lengths_m, pose_, &solved, &iterations, error)) return false;
-  robot::CableGeometries g;
-  if (robot::InverseKinematics(config_.robot, solved, &g) != robot::Status::kOk) {
-    if (error != nullptr) *error = "plant: inverse kinematics failed at the statics' pose";
+  // host_sim/statics: Newton with the analytic Jacobian, warm-started from the previous tick's equilibrium.
+  robot::CableVector lengths(config_.robot.cable_count);
+  for (int i = 0; i < config_.robot.cable_count; ++i) lengths(i) = lengths_m[i];
+  statics::Equilibrium next;
+  std::string message;
+  const statics::Status s = statics::SolveForwardStatics(config_.robot, lengths, config_.body, pose_,
+                                                         have_equilibrium_ ? &equilibrium_ : nullptr, &next, &message);
+  if (s != statics::Status::kOk) {
+    if (error != nullptr) *error = std::string("plant: forward statics: ") + statics::StatusName(s) + ": " + message;
     return false;
   }
+  equilibrium_ = next;
+  have_equilibrium_ = true;
   for (int i = 0; i < config_.robot.cable_count; ++i) {
     CableTruth& c = cables_[static_cast<std::size_t>(i)];
-    c.geometry = g[i];
-    c.solution = statics_.solution(i);
+    c.geometry = next.geometry[i];
+    c.solution = next.cable[static_cast<std::size_t>(i)];
     c.slope_a_rad = std::atan2(c.solution.vertical_force_a_n, c.solution.horizontal_force_n);
     c.unstrained_length_m = lengths_m[i];
   }
-  pose_ = solved;
-  statics_iterations_ = iterations;
+  pose_ = next.pose;
+  statics_iterations_ = next.iterations;
   return true;
 }
 

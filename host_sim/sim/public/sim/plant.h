@@ -13,7 +13,7 @@
 #include "robot/pose.h"
 #include "robot/robot_model.h"
 #include "sim/drum_model.h"
-#include "sim/platform_statics.h"
+#include "statics/forward_statics.h"
 #include "sim/sensor_model.h"
 #include "sim/winch_io.h"
 
@@ -112,7 +112,8 @@ class Plant {
   robot::Vector3 velocity_m_per_s_ = robot::Vector3::Zero();
   robot::Vector3 angular_velocity_rad_per_s_ = robot::Vector3::Zero();
   int statics_iterations_ = 0;
-  PlatformStatics statics_;
+  statics::Equilibrium equilibrium_;  // the last one: the warm start of the next tick
+  bool have_equilibrium_ = false;
 };
 
 }  // namespace cdpr::sim
