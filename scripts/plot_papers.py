@@ -29,45 +29,32 @@ def by_model(rows):
     return groups
 
 
-# papers/000 Fig. 3: dX and dL along the trajectory, nu_max and eta_max.
-rows = by_model(read("fig3_trajectory.csv"))
-fig, ax = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
-for m in MODELS:
-    t = [float(r["time_s"]) for r in rows[m]]
-    ax[0].semilogy(t, [max(float(r["dX_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
-    ax[1].semilogy(t, [max(float(r["dL_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
-t = [float(r["time_s"]) for r in rows["r2"]]
-ax[2].plot(t, [float(r["nu_max"]) for r in rows["r2"]], label="nu_max (35)")
-ax[2].plot(t, [float(r["eta_max"]) for r in rows["r2"]], label="eta_max (36)")
-ax[0].set_ylabel("dX (34), cm")
-ax[1].set_ylabel("dL (33), cm")
-ax[2].set_ylabel("validity")
-ax[2].set_xlabel("time, s")
-ax[0].legend(fontsize=8)
-ax[2].legend(fontsize=8)
-ax[0].set_title("papers/000 Fig. 3: CoGiRo, 500 kg, smoothed trapezoidal trajectory")
-fig.tight_layout()
-fig.savefig(f"{out}/fig3_trajectory.png", dpi=110)
+def plot_models(csv_name, x_key, x_label, x_scale, title, png_name):
+    """dX and dL of every model, and nu_max / eta_max of R2, against one variable (time or payload)."""
+    rows = by_model(read(csv_name))
+    fig, ax = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    for m in MODELS:
+        x = [float(r[x_key]) * x_scale for r in rows[m]]
+        ax[0].semilogy(x, [max(float(r["dX_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
+        ax[1].semilogy(x, [max(float(r["dL_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
+    x = [float(r[x_key]) * x_scale for r in rows["r2"]]
+    ax[2].plot(x, [float(r["nu_max"]) for r in rows["r2"]], label="nu_max (35)")
+    ax[2].plot(x, [float(r["eta_max"]) for r in rows["r2"]], label="eta_max (36)")
+    ax[0].set_ylabel("dX (34), cm")
+    ax[1].set_ylabel("dL (33), cm")
+    ax[2].set_ylabel("validity")
+    ax[2].set_xlabel(x_label)
+    ax[0].legend(fontsize=8)
+    ax[2].legend(fontsize=8)
+    ax[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(f"{out}/{png_name}", dpi=110)
 
-# papers/000 Fig. 4: payload sweep at Pc = (0, 0, 0).
-rows = by_model(read("fig4_payload.csv"))
-fig, ax = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
-for m in MODELS:
-    mass = [float(r["mass_kg"]) for r in rows[m]]
-    ax[0].semilogy(mass, [max(float(r["dX_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
-    ax[1].semilogy(mass, [max(float(r["dL_m"]) * 100, 1e-6) for r in rows[m]], label=LABELS[m])
-mass = [float(r["mass_kg"]) for r in rows["r2"]]
-ax[2].plot(mass, [float(r["nu_max"]) for r in rows["r2"]], label="nu_max (35)")
-ax[2].plot(mass, [float(r["eta_max"]) for r in rows["r2"]], label="eta_max (36)")
-ax[0].set_ylabel("dX (34), cm")
-ax[1].set_ylabel("dL (33), cm")
-ax[2].set_ylabel("validity")
-ax[2].set_xlabel("payload, kg")
-ax[0].legend(fontsize=8)
-ax[2].legend(fontsize=8)
-ax[0].set_title("papers/000 Fig. 4: CoGiRo, Pc = (0, 0, 0), payload 100-800 kg")
-fig.tight_layout()
-fig.savefig(f"{out}/fig4_payload.png", dpi=110)
+
+plot_models("fig3_trajectory.csv", "time_s", "time, s", 1.0,
+            "papers/000 Fig. 3: CoGiRo, 500 kg, smoothed trapezoidal trajectory", "fig3_trajectory.png")
+plot_models("fig4_payload.csv", "mass_kg", "payload, kg", 1.0,
+            "papers/000 Fig. 4: CoGiRo, Pc = (0, 0, 0), payload 100-800 kg", "fig4_payload.png")
 
 # papers/000 Table I beside the paper's measured dX (cm), models L, R1, E, R2.
 PAPER = [(11.89, 11.83, 2.08, 0.32), (13.91, 13.90, 2.61, 0.93), (5.86, 5.76, 1.66, 1.72), (5.65, 5.28, 2.71, 2.33),
