@@ -14,3 +14,5 @@ target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable PRIV
 add_library(cdpr_coordinator_node STATIC coordinator_node.cc)
 target_include_directories(cdpr_coordinator_node PUBLIC public)
 target_link_libraries(cdpr_coordinator_node PUBLIC cdpr_protocol cdpr_hal PRIVATE cdpr_warnings)
+
+cdpr_add_gtest(coordinator_node_test SOURCES coordinator_node_test.cc LIBS cdpr_coordinator_node cdpr_hal_testing)

@@ -29,7 +29,8 @@ struct CoordinatorConfig {
   std::int64_t winch_heartbeat_timeout_ns = 350'000'000;  // 3.5 heartbeat periods
   std::int64_t feedback_timeout_ns = 30'000'000;          // 7.5 exchange periods without feedback
   std::int64_t startup_timeout_ns = 2'000'000'000;        // every winch operational within this
-  double tracking_error_max_m = 0.05;  // |fed-back L0 - commanded L0| while running
+  double tracking_error_max_m = 0.25;  // |fed-back L0 - commanded L0| while running: a drum not following (the
+                                       // winch's own feedback correction is legitimately a few cm)
   int hold_repeats = 5;                // the hold command is repeated on as many exchanges (loss on the bus)
   bool recover_after_fault = false;    // once every winch is alive and no longer faulted, restart them in place
   std::int64_t recover_settle_ns = 500'000'000;
