@@ -16,7 +16,37 @@ template <std::size_t N>
 void ExpectBytes(const hal::CanFrame& frame, const std::array<std::uint8_t, N>& expected) {
   ASSERT_EQ(frame.size, N);
   for (std::size_t i = 0; i < N; ++i) EXPECT_EQ(frame.data[i], expected[i]) << "byte " << i;
-  for (std::size_t i = N; i < frame.data.size(); ++i) ASSERT_EQ(frame.data[i], 0) << "padding byte " << i;
+  for (std::size_t i = N; i < hal::kMaxClassicDataBytes; ++i) ASSERT_EQ(frame.data[i], 0) << "padding byte " << i;
+}
+
+// Encode writes every header field and the whole classic payload over whatever the frame held before
+// (it does not zero the 88-byte frame: that is a byte-wise memset on the MCU).
+TEST(Codec, EncodeOverwritesADirtyFrame) {
+  hal::CanFrame f;
+  f.id = 0x1ABCDEF;
+  f.size = 64;
+  f.extended = true;
+  f.fd = true;
+  f.bitrate_switch = true;
+  f.error_state_indicator = true;
+  f.remote = true;
+  f.timestamp_ns = 123;
+  f.data.fill(0xEE);
+  Sync sync;
+  sync.counter = 0x11;
+  ASSERT_EQ(Encode(sync, f), hal::Status::kOk);
+  EXPECT_EQ(f.id, Sync::kId);
+  EXPECT_FALSE(f.extended);
+  EXPECT_FALSE(f.fd);
+  EXPECT_FALSE(f.bitrate_switch);
+  EXPECT_FALSE(f.error_state_indicator);
+  EXPECT_FALSE(f.remote);
+  EXPECT_EQ(f.timestamp_ns, 0);
+  EXPECT_TRUE(hal::IsWellFormed(f));
+  ExpectBytes(f, std::array<std::uint8_t, 1>{0x11});
+  Sync back;
+  ASSERT_EQ(Decode(f, back), hal::Status::kOk);
+  EXPECT_EQ(back.counter, 0x11);
 }
 
 TEST(Codec, SyncLayout) {
@@ -219,6 +249,34 @@ TEST(Enums, NamesComeFromTheDbc) {
   EXPECT_TRUE(IsKnown(FaultCode::kTrackingError));
   EXPECT_FALSE(IsKnown(static_cast<WinchState>(7)));
   EXPECT_STREQ(ToString(static_cast<WinchState>(7)), "unknown");
+}
+
+// The keys, statuses and fault codes the winch firmware needs beyond the first protocol version, with the
+// numbers docs/cdpr.dbc gives them (each in its group of the key space).
+TEST(Enums, WinchParameterKeysStatusesAndStalenessCodes) {
+  const struct {
+    ParameterKey key;
+    int number;
+    const char* name;
+  } keys[] = {
+      {ParameterKey::kLengthAtZeroCountM, 35, "length_at_zero_count_m"},
+      {ParameterKey::kNuLimit, 51, "nu_limit"},
+      {ParameterKey::kEtaLimit, 52, "eta_limit"},
+      {ParameterKey::kTensionSensorMaxN, 76, "tension_sensor_max_n"},
+      {ParameterKey::kLengthMinM, 77, "length_min_m"},
+      {ParameterKey::kLengthMaxM, 78, "length_max_m"},
+      {ParameterKey::kSensorTimeoutS, 79, "sensor_timeout_s"},
+  };
+  for (const auto& k : keys) {
+    EXPECT_EQ(static_cast<int>(k.key), k.number) << k.name;
+    EXPECT_STREQ(ToString(k.key), k.name);
+  }
+  EXPECT_EQ(static_cast<int>(ParameterStatus::kInconsistent), 8);
+  EXPECT_STREQ(ToString(ParameterStatus::kNotInteger), "not_integer");
+  EXPECT_EQ(static_cast<int>(ParameterStatus::kNotInteger), 9);
+  EXPECT_STREQ(ToString(FaultCode::kTensionSensorStale), "tension_sensor_stale");
+  EXPECT_EQ(static_cast<int>(FaultCode::kTensionSensorStale), 21);
+  EXPECT_EQ(static_cast<int>(FaultCode::kSlopeSensorStale), 22);
 }
 
 }  // namespace

@@ -374,7 +374,8 @@ def gen_frames(families, tables):
                        + (f"  // {comment}" if comment else ""))
         out.append("};\n")
         node_param = ", std::uint8_t node" if fam["nodes"] else ""
-        out.append("// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);")
+        out.append("// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid")
+        out.append("// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.")
         out.append("// kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).")
         out.append(f"inline hal::Status Encode(const {name}& message{node_param}, hal::CanFrame& frame) {{")
         if fam["nodes"]:
@@ -384,9 +385,8 @@ def gen_frames(families, tables):
         out.append("  std::uint64_t word = 0;")
         for sig in msg["signals"].values():
             gen_encode_signal(sig, out)
-        out.append("  frame = hal::CanFrame{};")
-        out.append(f"  frame.id = {name + '::IdOf(node)' if fam['nodes'] else name + '::kId'};")
-        out.append(f"  frame.size = {name}::kSize;")
+        frame_id = name + "::IdOf(node)" if fam["nodes"] else name + "::kId"
+        out.append(f"  codec::SetClassicHeader({frame_id}, {name}::kSize, frame);")
         out.append(f"  codec::StoreWord(word, {name}::kSize, frame);")
         out.append("  return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;")
         out.append("}\n")

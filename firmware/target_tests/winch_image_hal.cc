@@ -1,8 +1,5 @@
 #include "winch_image_hal.h"
 
-#include "board/console.h"
-#include "board/exit.h"
-
 namespace cdpr::target_tests {
 namespace {
 
@@ -68,16 +65,34 @@ std::int64_t SysTickControlTick::DoNowNs() const {
   return static_cast<std::int64_t>(before) * period_ns_ + static_cast<std::int64_t>(reload_ - counter) * kNsPerCount;
 }
 
+namespace {
+
+// A frame's header and its `size` data bytes, as a CAN controller's mailbox holds it: a whole-struct copy
+// is an 88-byte memcpy, one byte at a time in newlib-nano, for at most 8 bytes of payload.
+void CopyFrame(const hal::CanFrame& from, hal::CanFrame& to) {
+  to.id = from.id;
+  to.size = from.size;
+  to.extended = from.extended;
+  to.fd = from.fd;
+  to.bitrate_switch = from.bitrate_switch;
+  to.error_state_indicator = from.error_state_indicator;
+  to.remote = from.remote;
+  to.timestamp_ns = from.timestamp_ns;
+  for (std::size_t i = 0; i < from.size && i < to.data.size(); ++i) to.data[i] = from.data[i];
+}
+
+}  // namespace
+
 bool LoopbackCan::Queue::Push(const hal::CanFrame& f) {
   if (count == kCapacity) return false;
-  frames[(head + count) % kCapacity] = f;
+  CopyFrame(f, frames[(head + count) % kCapacity]);
   ++count;
   return true;
 }
 
 bool LoopbackCan::Queue::Pop(hal::CanFrame& f) {
   if (count == 0) return false;
-  f = frames[head];
+  CopyFrame(frames[head], f);
   head = (head + 1) % kCapacity;
   --count;
   return true;
@@ -131,13 +146,3 @@ void DrumPlant::Advance(const hal::testing::FakeDrumActuator& drum, float dt_s) 
 }
 
 }  // namespace cdpr::target_tests
-
-// The HAL interfaces have public virtual destructors, so every vtable holds a deleting destructor that
-// references sized operator delete, although no object in a firmware image is ever deleted (none is
-// allocated). The image links with -Wl,--wrap=_ZdlPvj: that reference resolves to this trap instead of
-// libstdc++'s operator delete, which would pull in free(). Reaching it is a bug, reported like a fault.
-// (A HAL with protected non-virtual destructors would need none of this: docs/winch_firmware.md.)
-extern "C" [[noreturn]] void __wrap__ZdlPvj(void*, unsigned) {
-  cdpr::board::PutString("winch_image: deleting destructor called\n");
-  cdpr::board::Exit(cdpr::board::kExitFatalException);
-}

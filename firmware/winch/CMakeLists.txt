@@ -31,8 +31,6 @@ if(CMAKE_CROSSCOMPILING)
     LIBS cdpr_hal_testing cdpr_cable cdpr_protocol
     TIMEOUT 60)
   target_include_directories(winch_image_test PRIVATE public "${winch_image_dir}")
-  # See winch_image_hal.cc: the vtables' deleting destructors must not pull in libstdc++'s operator delete.
-  target_link_options(winch_image_test PRIVATE "-Wl,--wrap=_ZdlPvj")
   # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.
   set_tests_properties(target.winch_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")

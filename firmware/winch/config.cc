@@ -19,28 +19,28 @@ constexpr ParameterSpec kTable[] = {
     {K::kDrumRadiusM, &WinchConfig::drum_radius_m, 0.005f, 2.0f, false},
     {K::kEncoderCountsPerTurn, &WinchConfig::encoder_counts_per_turn, 1.0f, 16777216.0f, true},
     {K::kDrumInertiaKgM2, &WinchConfig::drum_inertia_kg_m2, 0.0f, 1000.0f, false},
-    {extra_key::kLengthAtZeroCountM, &WinchConfig::length_at_zero_count_m, -1000.0f, 1000.0f, false},
+    {K::kLengthAtZeroCountM, &WinchConfig::length_at_zero_count_m, -1000.0f, 1000.0f, false},
     {K::kCableWeightPerLengthNPerM, &WinchConfig::weight_per_length_n_per_m, 1e-4f, 1000.0f, false},
     {K::kCableAxialStiffnessN, &WinchConfig::axial_stiffness_n, 1.0f, 1e10f, false},
     {K::kModelOrder, &WinchConfig::model_order, 1.0f, 3.0f, true},
     {K::kTensionMinN, &WinchConfig::tension_min_n, 0.0f, 1e6f, false},
     {K::kTensionMaxN, &WinchConfig::tension_max_n, 1.0f, 1e6f, false},
-    {extra_key::kTensionSensorMaxN, &WinchConfig::tension_sensor_max_n, 1.0f, 1e6f, false},
+    {K::kTensionSensorMaxN, &WinchConfig::tension_sensor_max_n, 1.0f, 1e6f, false},
     {K::kSlopeMinRad, &WinchConfig::slope_min_rad, -1.57f, 1.57f, false},
     {K::kSlopeMaxRad, &WinchConfig::slope_max_rad, -1.57f, 1.57f, false},
-    {extra_key::kLengthMinM, &WinchConfig::length_min_m, 0.01f, 1000.0f, false},
-    {extra_key::kLengthMaxM, &WinchConfig::length_max_m, 0.02f, 1000.0f, false},
+    {K::kLengthMinM, &WinchConfig::length_min_m, 0.01f, 1000.0f, false},
+    {K::kLengthMaxM, &WinchConfig::length_max_m, 0.02f, 1000.0f, false},
     {K::kVelocityLimitMPerS, &WinchConfig::velocity_limit_m_per_s, 0.001f, 20.0f, false},
     {K::kAccelerationLimitMPerS2, &WinchConfig::acceleration_limit_m_per_s2, 0.001f, 100.0f, false},
     {K::kPositionGainPerS, &WinchConfig::position_gain_per_s, 0.0f, 1000.0f, false},
     {K::kFollowingErrorMaxM, &WinchConfig::following_error_max_m, 1e-5f, 100.0f, false},
     {K::kSetpointTimeoutS, &WinchConfig::setpoint_timeout_s, 1e-4f, 10.0f, false},
     {K::kHeartbeatTimeoutS, &WinchConfig::heartbeat_timeout_s, 1e-4f, 10.0f, false},
-    {extra_key::kSensorTimeoutS, &WinchConfig::sensor_timeout_s, 1e-4f, 10.0f, false},
+    {K::kSensorTimeoutS, &WinchConfig::sensor_timeout_s, 1e-4f, 10.0f, false},
     {K::kFeedbackUse, &WinchConfig::feedback_use, 0.0f, 2.0f, true},
     {K::kFeedbackBlend, &WinchConfig::feedback_blend, 0.0f, 1.0f, false},
-    {extra_key::kNuLimit, &WinchConfig::nu_limit, 1e-6f, 50.0f, false},
-    {extra_key::kEtaLimit, &WinchConfig::eta_limit, 1e-6f, 1.0f, false},
+    {K::kNuLimit, &WinchConfig::nu_limit, 1e-6f, 50.0f, false},
+    {K::kEtaLimit, &WinchConfig::eta_limit, 1e-6f, 1.0f, false},
 };
 constexpr std::size_t kTableSize = sizeof(kTable) / sizeof(kTable[0]);
 
@@ -52,7 +52,7 @@ bool IsInteger(float value) {
 ParameterStatus CheckRange(const ParameterSpec& spec, float value) {
   if (!hal::IsFinite(value)) return ParameterStatus::kNotFinite;
   if (value < spec.minimum || value > spec.maximum) return ParameterStatus::kOutOfRange;
-  if (spec.integer && !IsInteger(value)) return ParameterStatus::kOutOfRange;
+  if (spec.integer && !IsInteger(value)) return ParameterStatus::kNotInteger;
   return ParameterStatus::kOk;
 }
 
@@ -66,16 +66,16 @@ ParameterStatus CheckRelations(const WinchConfig& c, ParameterKey& bad_key) {
       {c.tension_min_n < c.tension_max_n, K::kTensionMinN},
       {c.tension_max_n <= c.tension_sensor_max_n, K::kTensionMaxN},
       {c.slope_min_rad < c.slope_max_rad, K::kSlopeMinRad},
-      {c.length_min_m < c.length_max_m, extra_key::kLengthMinM},
+      {c.length_min_m < c.length_max_m, K::kLengthMinM},
       {c.exchange_rate_hz <= c.control_rate_hz, K::kExchangeRateHz},
       {c.setpoint_timeout_s * c.exchange_rate_hz > 1.0f, K::kSetpointTimeoutS},
       {c.heartbeat_timeout_s * c.control_rate_hz > 1.0f, K::kHeartbeatTimeoutS},
-      {c.sensor_timeout_s * c.control_rate_hz >= 1.0f, extra_key::kSensorTimeoutS},
+      {c.sensor_timeout_s * c.control_rate_hz >= 1.0f, K::kSensorTimeoutS},
   };
   for (const Relation& r : relations) {
     if (!r.holds) {
       bad_key = r.key;
-      return ParameterStatus::kOutOfRange;
+      return ParameterStatus::kInconsistent;
     }
   }
   return ParameterStatus::kOk;

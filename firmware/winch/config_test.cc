@@ -35,7 +35,7 @@ TEST(WinchConfigTest, RangeChecksNameTheProblem) {
   EXPECT_EQ(ValidateParameter(ParameterKey::kDrumRadiusM, std::nanf("")), ParameterStatus::kNotFinite);
   EXPECT_EQ(ValidateParameter(ParameterKey::kDrumRadiusM, INFINITY), ParameterStatus::kNotFinite);
   EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 9.0f), ParameterStatus::kOutOfRange);
-  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 2.5f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 2.5f), ParameterStatus::kNotInteger);
   EXPECT_EQ(ValidateParameter(ParameterKey::kFeedbackUse, 2.0f), ParameterStatus::kOk);
   EXPECT_EQ(ValidateParameter(ParameterKey::kNone, 1.0f), ParameterStatus::kUnknownKey);
 }
@@ -44,27 +44,64 @@ TEST(WinchConfigTest, RelationsBetweenFieldsAreChecked) {
   WinchConfig c;
   ParameterKey bad = ParameterKey::kNone;
   c.tension_min_n = c.tension_max_n;
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
   EXPECT_EQ(bad, ParameterKey::kTensionMinN);
   c = WinchConfig{};
   c.exchange_rate_hz = 2000.0f;  // faster than the 1 kHz control
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
   EXPECT_EQ(bad, ParameterKey::kExchangeRateHz);
   c = WinchConfig{};
   c.setpoint_timeout_s = 0.004f;  // a single exchange period
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
   EXPECT_EQ(bad, ParameterKey::kSetpointTimeoutS);
+  c = WinchConfig{};
+  c.length_max_m = c.length_min_m;
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
+  EXPECT_EQ(bad, ParameterKey::kLengthMinM);
+  c = WinchConfig{};
+  c.tension_sensor_max_n = c.tension_max_n - 1.0f;  // the sensor could not see an over-tension
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
+  EXPECT_EQ(bad, ParameterKey::kTensionMaxN);
+  c = WinchConfig{};
+  c.sensor_timeout_s = 0.0005f;  // shorter than one control period
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
+  EXPECT_EQ(bad, ParameterKey::kSensorTimeoutS);
 }
 
 TEST(WinchConfigTest, SetParameterLeavesTheConfigUnchangedOnRejection) {
   WinchConfig c;
-  EXPECT_EQ(SetParameter(c, ParameterKey::kTensionMaxN, 50.0f), ParameterStatus::kOutOfRange);  // below min
+  EXPECT_EQ(SetParameter(c, ParameterKey::kTensionMaxN, 50.0f), ParameterStatus::kInconsistent);  // below min
+  EXPECT_EQ(SetParameter(c, ParameterKey::kTensionMaxN, 0.5f), ParameterStatus::kOutOfRange);
   EXPECT_EQ(c.tension_max_n, 5000.0f);
   EXPECT_EQ(SetParameter(c, ParameterKey::kTensionMaxN, 3000.0f), ParameterStatus::kOk);
   EXPECT_EQ(c.tension_max_n, 3000.0f);
   float v = 0.0f;
   EXPECT_EQ(GetParameter(c, ParameterKey::kTensionMaxN, v), ParameterStatus::kOk);
   EXPECT_EQ(v, 3000.0f);
+}
+
+// The seven fields the first protocol version had no keys for are parameters under the DBC's keys.
+TEST(WinchConfigTest, FieldsOnceWithoutDbcKeysHaveThem) {
+  const struct {
+    ParameterKey key;
+    float WinchConfig::*field;
+  } expected[] = {
+      {ParameterKey::kLengthAtZeroCountM, &WinchConfig::length_at_zero_count_m},
+      {ParameterKey::kTensionSensorMaxN, &WinchConfig::tension_sensor_max_n},
+      {ParameterKey::kLengthMinM, &WinchConfig::length_min_m},
+      {ParameterKey::kLengthMaxM, &WinchConfig::length_max_m},
+      {ParameterKey::kSensorTimeoutS, &WinchConfig::sensor_timeout_s},
+      {ParameterKey::kNuLimit, &WinchConfig::nu_limit},
+      {ParameterKey::kEtaLimit, &WinchConfig::eta_limit},
+  };
+  for (const auto& e : expected) {
+    const ParameterSpec* spec = FindParameter(e.key);
+    ASSERT_NE(spec, nullptr) << protocol::ToString(e.key);
+    EXPECT_TRUE(spec->field == e.field) << protocol::ToString(e.key);
+  }
+  WinchConfig c;
+  EXPECT_EQ(SetParameter(c, ParameterKey::kNuLimit, 0.2f), ParameterStatus::kOk);
+  EXPECT_EQ(c.nu_limit, 0.2f);
 }
 
 TEST(WinchConfigTest, PeriodsFromRates) {

@@ -171,11 +171,11 @@ void WinchController::Measure(std::int64_t now_ns) {
   if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
     if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
       valid = false;
-      Raise(FaultCode::kTensionSensorFault, Seconds(now_ns - last_tension_ns_));
+      Raise(FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
     }
     if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
       valid = false;
-      Raise(FaultCode::kSlopeSensorFault, Seconds(now_ns - last_slope_ns_));
+      Raise(FaultCode::kSlopeSensorStale, Seconds(now_ns - last_slope_ns_));
     }
   }
   record_.measurements_valid = valid;
@@ -364,8 +364,7 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
       break;
   }
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
-  hal::CanFrame frame;
-  if (protocol::Encode(response, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+  if (protocol::Encode(response, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
 }
 
 void WinchController::Supervise(std::int64_t now_ns) {
@@ -466,7 +465,6 @@ void WinchController::Publish(std::int64_t now_ns) {
   if (record_.warnings & warning::kModelInvalidMask) ++counters_.warning_cycles;
   warnings_since_feedback_ |= record_.warnings;
   if (feedback_due_) {
-    hal::CanFrame frame;
     feedback_due_ = false;
     protocol::WinchFeedback feedback;
     feedback.unstrained_length_m = record_.measured_length_m;
@@ -476,12 +474,11 @@ void WinchController::Publish(std::int64_t now_ns) {
     feedback.sequence = static_cast<std::uint8_t>(last_sync_counter_ & 0x0F);
     feedback.fault_active = fault_ != FaultCode::kNone;
     feedback.model_valid = ModelValidSinceFeedback();
-    if (protocol::Encode(feedback, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+    if (protocol::Encode(feedback, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
     warnings_since_feedback_ = record_.warnings;  // the next feedback covers from this cycle on
   }
   if (now_ns >= next_heartbeat_ns_) {
     next_heartbeat_ns_ = now_ns + kHeartbeatPeriodNs;
-    hal::CanFrame frame;
     const hal::DrumActuatorStatus drum = hal_.drum.GetStatus();
     protocol::WinchHeartbeat heartbeat;
     heartbeat.state = state_;
@@ -491,7 +488,7 @@ void WinchController::Publish(std::int64_t now_ns) {
     heartbeat.model_valid = (record_.warnings & warning::kModelInvalidMask) == 0;
     heartbeat.brake_engaged = drum.brake_engaged;
     heartbeat.drive_enabled = drum.enabled;
-    if (protocol::Encode(heartbeat, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+    if (protocol::Encode(heartbeat, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
   }
 }
 
@@ -560,8 +557,7 @@ void WinchController::ReportFault(FaultCode code, bool active, float detail) {
   report.sequence = fault_report_sequence_;
   fault_report_sequence_ = protocol::NextSequence<4>(fault_report_sequence_);
   report.detail = detail;
-  hal::CanFrame frame;
-  if (protocol::Encode(report, node_id_, frame) != Status::kInvalidArgument) Send(frame);
+  if (protocol::Encode(report, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
 }
 
 void WinchController::Send(const hal::CanFrame& frame) {

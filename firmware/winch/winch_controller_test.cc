@@ -308,7 +308,16 @@ TEST_F(WinchControllerTest, TensionSensorThatStopsDeliveringFaults) {
   Cycles(5);  // 5 ms sensor timeout
   EXPECT_EQ(controller_->state(), WinchState::kOperational);
   Cycles(2);
-  ExpectStoppedFor(WinchState::kFault, FaultCode::kTensionSensorFault);
+  ExpectStoppedFor(WinchState::kFault, FaultCode::kTensionSensorStale);
+}
+
+TEST_F(WinchControllerTest, SlopeSensorThatStopsDeliveringFaults) {
+  BootToOperational();
+  plant_.slope.SetResult(hal::Status::kUnavailable);
+  Cycles(5);  // 5 ms sensor timeout
+  EXPECT_EQ(controller_->state(), WinchState::kOperational);
+  Cycles(2);
+  ExpectStoppedFor(WinchState::kFault, FaultCode::kSlopeSensorStale);
 }
 
 TEST_F(WinchControllerTest, NonFiniteSlopeFaults) {
@@ -666,8 +675,8 @@ TEST_F(WinchControllerTest, BadParameterValuesAreRejectedWithACode) {
   const Case cases[] = {
       {ParameterKey::kDrumRadiusM, -0.1f, protocol::ParameterStatus::kOutOfRange},
       {ParameterKey::kModelOrder, 4.0f, protocol::ParameterStatus::kOutOfRange},
-      {ParameterKey::kModelOrder, 2.5f, protocol::ParameterStatus::kOutOfRange},
-      {ParameterKey::kTensionMinN, 5000.0f, protocol::ParameterStatus::kOutOfRange},  // not below max
+      {ParameterKey::kModelOrder, 2.5f, protocol::ParameterStatus::kNotInteger},
+      {ParameterKey::kTensionMinN, 5000.0f, protocol::ParameterStatus::kInconsistent},  // not below max
       {ParameterKey::kCableAxialStiffnessN, std::nanf(""), protocol::ParameterStatus::kNotFinite},
       {static_cast<ParameterKey>(200), 1.0f, protocol::ParameterStatus::kUnknownKey},
   };

@@ -27,8 +27,11 @@ struct SlopeReading {
 // gauge); checking it is the controller's job, not the driver's.
 class TensionSensor {
  public:
-  virtual ~TensionSensor() = default;
   Status Read(TensionReading& reading) { return DoRead(reading); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~TensionSensor() = default;
 
  private:
   virtual Status DoRead(TensionReading& reading) = 0;
@@ -36,8 +39,11 @@ class TensionSensor {
 
 class SlopeSensor {
  public:
-  virtual ~SlopeSensor() = default;
   Status Read(SlopeReading& reading) { return DoRead(reading); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~SlopeSensor() = default;
 
  private:
   virtual Status DoRead(SlopeReading& reading) = 0;

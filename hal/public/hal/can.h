@@ -39,8 +39,6 @@ struct CanBusStatus {
 
 class Can {
  public:
-  virtual ~Can() = default;
-
   // Queues one frame for transmission. kInvalidArgument for a malformed frame (see IsWellFormed),
   // kUnimplemented for an FD frame on a classic-only bus, kResourceExhausted when the transmit queue is full,
   // kFailedPrecondition when bus off or stopped.
@@ -65,6 +63,10 @@ class Can {
 
   CanBusStatus GetBusStatus() const { return DoGetBusStatus(); }
   bool SupportsFd() const { return DoSupportsFd(); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~Can() = default;
 
  private:
   virtual Status DoSend(const CanFrame& frame) = 0;

@@ -12,8 +12,11 @@ namespace cdpr::hal {
 
 class Clock {
  public:
-  virtual ~Clock() = default;
   std::int64_t NowNs() const { return DoNowNs(); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~Clock() = default;
 
  private:
   virtual std::int64_t DoNowNs() const = 0;
@@ -28,8 +31,6 @@ struct Tick {
 // The control loop's heartbeat: `while (tick.Wait(t) == Status::kOk) controller.Step(t);`.
 class ControlTick {
  public:
-  virtual ~ControlTick() = default;
-
   // Sets the period and starts counting from now. kInvalidArgument for period_ns <= 0.
   Status Start(std::int64_t period_ns) {
     if (period_ns <= 0) return Status::kInvalidArgument;
@@ -42,6 +43,10 @@ class ControlTick {
   Status Wait(Tick& tick) { return DoWait(tick); }
 
   std::int64_t period_ns() const { return DoPeriodNs(); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~ControlTick() = default;
 
  private:
   virtual Status DoStart(std::int64_t period_ns) = 0;

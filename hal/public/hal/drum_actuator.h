@@ -25,8 +25,6 @@ struct DrumActuatorStatus {
 
 class DrumActuator {
  public:
-  virtual ~DrumActuator() = default;
-
   // Power stage on/off. Disabling drops any command; the brake is independent (see SetBrake).
   Status Enable(bool enabled) { return DoEnable(enabled); }
 
@@ -46,6 +44,10 @@ class DrumActuator {
 
   DrumActuatorStatus GetStatus() const { return DoGetStatus(); }
 
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~DrumActuator() = default;
+
  private:
   virtual Status DoEnable(bool enabled) = 0;
   virtual Status DoSetBrake(bool engaged) = 0;
@@ -61,9 +63,12 @@ struct EncoderReading {
 
 class DrumEncoder {
  public:
-  virtual ~DrumEncoder() = default;
   // kDataLoss when the encoder reports a fault (lost track, communication error).
   Status Read(EncoderReading& reading) { return DoRead(reading); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~DrumEncoder() = default;
 
  private:
   virtual Status DoRead(EncoderReading& reading) = 0;

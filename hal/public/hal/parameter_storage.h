@@ -12,8 +12,6 @@ namespace cdpr::hal {
 
 class ParameterStorage {
  public:
-  virtual ~ParameterStorage() = default;
-
   // kNotFound when the key has never been written; kDataLoss when the stored copy is corrupt.
   Status Read(std::uint16_t key, float& value) const { return DoRead(key, value); }
   // kResourceExhausted when the store is full, kInvalidArgument for a non-finite value.
@@ -23,6 +21,10 @@ class ParameterStorage {
   }
   // Makes every staged write persistent. kInternal when the medium failed (the old copy is kept).
   Status Commit() { return DoCommit(); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~ParameterStorage() = default;
 
  private:
   virtual Status DoRead(std::uint16_t key, float& value) const = 0;

@@ -9,7 +9,6 @@ namespace cdpr::hal {
 
 class Watchdog {
  public:
-  virtual ~Watchdog() = default;
   // Starts with the given timeout; a started watchdog cannot be stopped (as on real hardware).
   // kInvalidArgument for 0, kOutOfRange when the hardware cannot time that long.
   Status Start(std::uint32_t timeout_ms) {
@@ -20,6 +19,10 @@ class Watchdog {
   Status Feed() { return DoFeed(); }
   // True when the last reset was caused by this watchdog expiring.
   bool LastResetWasWatchdog() const { return DoLastResetWasWatchdog(); }
+
+ protected:
+  // Never deleted through the interface (no heap): non-virtual, so no vtable references operator delete.
+  ~Watchdog() = default;
 
  private:
   virtual Status DoStart(std::uint32_t timeout_ms) = 0;

@@ -18,9 +18,26 @@ inline std::uint64_t LoadWord(const hal::CanFrame& frame, std::uint8_t size) {
   return word;
 }
 
+// Every header field of a classic data frame with an 11-bit id. Field by field on purpose: `frame =
+// hal::CanFrame{}` zeroes all 88 bytes, which newlib-nano's memset does one byte at a time (about 350
+// instructions on the M4, per frame sent).
+inline void SetClassicHeader(std::uint32_t id, std::uint8_t size, hal::CanFrame& frame) {
+  frame.id = id;
+  frame.size = size;
+  frame.extended = false;
+  frame.fd = false;
+  frame.bitrate_switch = false;
+  frame.error_state_indicator = false;
+  frame.remote = false;
+  frame.timestamp_ns = 0;
+}
+
+// Bytes 0..size-1 from the word, size..7 zero: the whole classic payload. The FD-only bytes 8..63 are not
+// part of a classic frame (every backend sends `size` bytes) and are not touched.
 inline void StoreWord(std::uint64_t word, std::uint8_t size, hal::CanFrame& frame) {
-  for (std::uint8_t i = 0; i < size; ++i) frame.data[i] = static_cast<std::uint8_t>(word >> (8u * i));
-  for (std::uint8_t i = size; i < frame.data.size(); ++i) frame.data[i] = 0;
+  for (std::uint8_t i = 0; i < hal::kMaxClassicDataBytes; ++i) {
+    frame.data[i] = i < size ? static_cast<std::uint8_t>(word >> (8u * i)) : std::uint8_t{0};
+  }
 }
 
 constexpr std::uint64_t Mask(unsigned length) {
@@ -71,14 +88,17 @@ constexpr std::int64_t RoundSaturate(float x, std::int64_t lo, std::int64_t hi, 
     clamped = true;
     return lo;
   }
-  std::int64_t t = static_cast<std::int64_t>(x);  // toward zero; |x| < 2^25 here
+  // Toward zero. |x| < 2^24 + 1 here (scaled signals are at most 24 bits), so the int32 conversion is exact
+  // and one instruction on the M4; an int64 one is a libgcc call that goes through double (~100).
+  std::int32_t t = static_cast<std::int32_t>(x);
   const float fraction = x - static_cast<float>(t);
   if (fraction >= 0.5f) ++t;
   if (fraction <= -0.5f) --t;
   // Rounding of the comparisons above can leave t one step outside; that is rounding, not saturation.
-  if (t > hi) t = hi;
-  if (t < lo) t = lo;
-  return t;
+  const std::int64_t rounded = t;
+  if (rounded > hi) return hi;
+  if (rounded < lo) return lo;
+  return rounded;
 }
 
 // IEEE-754 binary32 signals (DBC SIG_VALTYPE_ 1) travel bit for bit, NaN included.

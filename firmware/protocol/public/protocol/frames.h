@@ -131,6 +131,8 @@ enum class FaultCode : std::uint8_t {
   kDeadlineMiss = 18,
   kBusOff = 19,
   kFollowingError = 20,
+  kTensionSensorStale = 21,
+  kSlopeSensorStale = 22,
   kWinchFault = 32,
   kWinchHeartbeatLost = 33,
   kFeedbackTimeout = 34,
@@ -161,6 +163,8 @@ constexpr bool IsKnown(FaultCode value) {
     case FaultCode::kDeadlineMiss:
     case FaultCode::kBusOff:
     case FaultCode::kFollowingError:
+    case FaultCode::kTensionSensorStale:
+    case FaultCode::kSlopeSensorStale:
     case FaultCode::kWinchFault:
     case FaultCode::kWinchHeartbeatLost:
     case FaultCode::kFeedbackTimeout:
@@ -194,6 +198,8 @@ constexpr const char* ToString(FaultCode value) {
     case FaultCode::kDeadlineMiss: return "deadline_miss";
     case FaultCode::kBusOff: return "bus_off";
     case FaultCode::kFollowingError: return "following_error";
+    case FaultCode::kTensionSensorStale: return "tension_sensor_stale";
+    case FaultCode::kSlopeSensorStale: return "slope_sensor_stale";
     case FaultCode::kWinchFault: return "winch_fault";
     case FaultCode::kWinchHeartbeatLost: return "winch_heartbeat_lost";
     case FaultCode::kFeedbackTimeout: return "feedback_timeout";
@@ -240,6 +246,8 @@ enum class ParameterStatus : std::uint8_t {
   kStorageError = 5,
   kNotFinite = 6,
   kBadCommand = 7,
+  kInconsistent = 8,
+  kNotInteger = 9,
 };
 
 constexpr bool IsKnown(ParameterStatus value) {
@@ -252,6 +260,8 @@ constexpr bool IsKnown(ParameterStatus value) {
     case ParameterStatus::kStorageError:
     case ParameterStatus::kNotFinite:
     case ParameterStatus::kBadCommand:
+    case ParameterStatus::kInconsistent:
+    case ParameterStatus::kNotInteger:
       return true;
   }
   return false;
@@ -267,6 +277,8 @@ constexpr const char* ToString(ParameterStatus value) {
     case ParameterStatus::kStorageError: return "storage_error";
     case ParameterStatus::kNotFinite: return "not_finite";
     case ParameterStatus::kBadCommand: return "bad_command";
+    case ParameterStatus::kInconsistent: return "inconsistent";
+    case ParameterStatus::kNotInteger: return "not_integer";
   }
   return "unknown";
 }
@@ -282,9 +294,12 @@ enum class ParameterKey : std::uint8_t {
   kDrumRadiusM = 32,
   kEncoderCountsPerTurn = 33,
   kDrumInertiaKgM2 = 34,
+  kLengthAtZeroCountM = 35,
   kCableWeightPerLengthNPerM = 48,
   kCableAxialStiffnessN = 49,
   kModelOrder = 50,
+  kNuLimit = 51,
+  kEtaLimit = 52,
   kTensionMinN = 64,
   kTensionMaxN = 65,
   kVelocityLimitMPerS = 66,
@@ -297,6 +312,10 @@ enum class ParameterKey : std::uint8_t {
   kSlopeMinRad = 73,
   kSlopeMaxRad = 74,
   kFollowingErrorMaxM = 75,
+  kTensionSensorMaxN = 76,
+  kLengthMinM = 77,
+  kLengthMaxM = 78,
+  kSensorTimeoutS = 79,
 };
 
 constexpr bool IsKnown(ParameterKey value) {
@@ -311,9 +330,12 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kDrumRadiusM:
     case ParameterKey::kEncoderCountsPerTurn:
     case ParameterKey::kDrumInertiaKgM2:
+    case ParameterKey::kLengthAtZeroCountM:
     case ParameterKey::kCableWeightPerLengthNPerM:
     case ParameterKey::kCableAxialStiffnessN:
     case ParameterKey::kModelOrder:
+    case ParameterKey::kNuLimit:
+    case ParameterKey::kEtaLimit:
     case ParameterKey::kTensionMinN:
     case ParameterKey::kTensionMaxN:
     case ParameterKey::kVelocityLimitMPerS:
@@ -326,6 +348,10 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kSlopeMinRad:
     case ParameterKey::kSlopeMaxRad:
     case ParameterKey::kFollowingErrorMaxM:
+    case ParameterKey::kTensionSensorMaxN:
+    case ParameterKey::kLengthMinM:
+    case ParameterKey::kLengthMaxM:
+    case ParameterKey::kSensorTimeoutS:
       return true;
   }
   return false;
@@ -343,9 +369,12 @@ constexpr const char* ToString(ParameterKey value) {
     case ParameterKey::kDrumRadiusM: return "drum_radius_m";
     case ParameterKey::kEncoderCountsPerTurn: return "encoder_counts_per_turn";
     case ParameterKey::kDrumInertiaKgM2: return "drum_inertia_kg_m2";
+    case ParameterKey::kLengthAtZeroCountM: return "length_at_zero_count_m";
     case ParameterKey::kCableWeightPerLengthNPerM: return "cable_weight_per_length_n_per_m";
     case ParameterKey::kCableAxialStiffnessN: return "cable_axial_stiffness_n";
     case ParameterKey::kModelOrder: return "model_order";
+    case ParameterKey::kNuLimit: return "nu_limit";
+    case ParameterKey::kEtaLimit: return "eta_limit";
     case ParameterKey::kTensionMinN: return "tension_min_n";
     case ParameterKey::kTensionMaxN: return "tension_max_n";
     case ParameterKey::kVelocityLimitMPerS: return "velocity_limit_m_per_s";
@@ -358,6 +387,10 @@ constexpr const char* ToString(ParameterKey value) {
     case ParameterKey::kSlopeMinRad: return "slope_min_rad";
     case ParameterKey::kSlopeMaxRad: return "slope_max_rad";
     case ParameterKey::kFollowingErrorMaxM: return "following_error_max_m";
+    case ParameterKey::kTensionSensorMaxN: return "tension_sensor_max_n";
+    case ParameterKey::kLengthMinM: return "length_min_m";
+    case ParameterKey::kLengthMaxM: return "length_max_m";
+    case ParameterKey::kSensorTimeoutS: return "sensor_timeout_s";
   }
   return "unknown";
 }
@@ -374,7 +407,8 @@ struct StateCommand {
   std::uint8_t sequence = 0;  // incremented by the coordinator for every state command (mod 256)
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const StateCommand& message, hal::CanFrame& frame) {
   bool clamped = false;
@@ -382,9 +416,7 @@ inline hal::Status Encode(const StateCommand& message, hal::CanFrame& frame) {
   codec::Put(word, 0, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.command), 0, 255, clamped));
   codec::Put(word, 8, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.target_node), 0, 255, clamped));
   codec::Put(word, 16, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 255, clamped));
-  frame = hal::CanFrame{};
-  frame.id = StateCommand::kId;
-  frame.size = StateCommand::kSize;
+  codec::SetClassicHeader(StateCommand::kId, StateCommand::kSize, frame);
   codec::StoreWord(word, StateCommand::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -411,15 +443,14 @@ struct Sync {
   std::uint8_t counter = 0;  // cycle counter k (mod 256); the instant t_k of the exchange
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const Sync& message, hal::CanFrame& frame) {
   bool clamped = false;
   std::uint64_t word = 0;
   codec::Put(word, 0, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.counter), 0, 255, clamped));
-  frame = hal::CanFrame{};
-  frame.id = Sync::kId;
-  frame.size = Sync::kSize;
+  codec::SetClassicHeader(Sync::kId, Sync::kSize, frame);
   codec::StoreWord(word, Sync::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -451,7 +482,8 @@ struct FaultReport {
   float detail = 0.0f;  // the offending value (e.g. the tension in N), NaN when there is none
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const FaultReport& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < FaultReport::kFirstNode || node > FaultReport::kLastNode) return hal::Status::kInvalidArgument;
@@ -462,9 +494,7 @@ inline hal::Status Encode(const FaultReport& message, std::uint8_t node, hal::Ca
   codec::Put(word, 11, 1, message.active ? 1 : 0);
   codec::Put(word, 12, 4, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 15, clamped));
   codec::Put(word, 16, 32, codec::FloatBits(message.detail));
-  frame = hal::CanFrame{};
-  frame.id = FaultReport::IdOf(node);
-  frame.size = FaultReport::kSize;
+  codec::SetClassicHeader(FaultReport::IdOf(node), FaultReport::kSize, frame);
   codec::StoreWord(word, FaultReport::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -503,7 +533,8 @@ struct WinchFeedback {
   bool model_valid = false;  // 1 when nu and eta are within the model's validity limits this cycle
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const WinchFeedback& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < WinchFeedback::kFirstNode || node > WinchFeedback::kLastNode) return hal::Status::kInvalidArgument;
@@ -516,9 +547,7 @@ inline hal::Status Encode(const WinchFeedback& message, std::uint8_t node, hal::
   codec::Put(word, 58, 4, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 15, clamped));
   codec::Put(word, 62, 1, message.fault_active ? 1 : 0);
   codec::Put(word, 63, 1, message.model_valid ? 1 : 0);
-  frame = hal::CanFrame{};
-  frame.id = WinchFeedback::IdOf(node);
-  frame.size = WinchFeedback::kSize;
+  codec::SetClassicHeader(WinchFeedback::IdOf(node), WinchFeedback::kSize, frame);
   codec::StoreWord(word, WinchFeedback::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -555,7 +584,8 @@ struct WinchSetpoint {
   std::uint8_t sequence = 0;  // the Sync counter k this setpoint was sent after
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const WinchSetpoint& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < WinchSetpoint::kFirstNode || node > WinchSetpoint::kLastNode) return hal::Status::kInvalidArgument;
@@ -564,9 +594,7 @@ inline hal::Status Encode(const WinchSetpoint& message, std::uint8_t node, hal::
   codec::Put(word, 0, 24, codec::RoundSaturate(message.unstrained_length_m * 100000.0f, 0, 16777215, clamped));
   codec::Put(word, 24, 17, codec::RoundSaturate(message.horizontal_tension_n * 10.0f, 0, 131071, clamped));
   codec::Put(word, 48, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 255, clamped));
-  frame = hal::CanFrame{};
-  frame.id = WinchSetpoint::IdOf(node);
-  frame.size = WinchSetpoint::kSize;
+  codec::SetClassicHeader(WinchSetpoint::IdOf(node), WinchSetpoint::kSize, frame);
   codec::StoreWord(word, WinchSetpoint::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -601,7 +629,8 @@ struct ParameterResponse {
   ParameterStatus status = ParameterStatus::kOk;
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const ParameterResponse& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < ParameterResponse::kFirstNode || node > ParameterResponse::kLastNode) return hal::Status::kInvalidArgument;
@@ -612,9 +641,7 @@ inline hal::Status Encode(const ParameterResponse& message, std::uint8_t node, h
   codec::Put(word, 8, 16, codec::SaturateInteger(static_cast<std::int64_t>(message.key), 0, 65535, clamped));
   codec::Put(word, 24, 32, codec::FloatBits(message.value));
   codec::Put(word, 56, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.status), 0, 255, clamped));
-  frame = hal::CanFrame{};
-  frame.id = ParameterResponse::IdOf(node);
-  frame.size = ParameterResponse::kSize;
+  codec::SetClassicHeader(ParameterResponse::IdOf(node), ParameterResponse::kSize, frame);
   codec::StoreWord(word, ParameterResponse::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -650,7 +677,8 @@ struct ParameterRequest {
   float value = 0.0f;  // the value to write (ignored by read and commit)
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const ParameterRequest& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < ParameterRequest::kFirstNode || node > ParameterRequest::kLastNode) return hal::Status::kInvalidArgument;
@@ -660,9 +688,7 @@ inline hal::Status Encode(const ParameterRequest& message, std::uint8_t node, ha
   codec::Put(word, 4, 4, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 15, clamped));
   codec::Put(word, 8, 16, codec::SaturateInteger(static_cast<std::int64_t>(message.key), 0, 65535, clamped));
   codec::Put(word, 24, 32, codec::FloatBits(message.value));
-  frame = hal::CanFrame{};
-  frame.id = ParameterRequest::IdOf(node);
-  frame.size = ParameterRequest::kSize;
+  codec::SetClassicHeader(ParameterRequest::IdOf(node), ParameterRequest::kSize, frame);
   codec::StoreWord(word, ParameterRequest::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -694,7 +720,8 @@ struct CoordinatorHeartbeat {
   std::uint8_t fault_node = 0;  // the node that caused fault_code, 0 for the coordinator itself
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const CoordinatorHeartbeat& message, hal::CanFrame& frame) {
   bool clamped = false;
@@ -703,9 +730,7 @@ inline hal::Status Encode(const CoordinatorHeartbeat& message, hal::CanFrame& fr
   codec::Put(word, 4, 4, codec::SaturateInteger(static_cast<std::int64_t>(message.sequence), 0, 15, clamped));
   codec::Put(word, 8, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.fault_code), 0, 255, clamped));
   codec::Put(word, 16, 8, codec::SaturateInteger(static_cast<std::int64_t>(message.fault_node), 0, 255, clamped));
-  frame = hal::CanFrame{};
-  frame.id = CoordinatorHeartbeat::kId;
-  frame.size = CoordinatorHeartbeat::kSize;
+  codec::SetClassicHeader(CoordinatorHeartbeat::kId, CoordinatorHeartbeat::kSize, frame);
   codec::StoreWord(word, CoordinatorHeartbeat::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }
@@ -741,7 +766,8 @@ struct WinchHeartbeat {
   bool drive_enabled = false;
 };
 
-// Always writes a complete frame unless the node is invalid (kInvalidArgument, frame untouched);
+// Always writes a complete frame (every header field, data bytes 0..7) unless the node is invalid
+// (kInvalidArgument, frame untouched); the FD-only bytes 8..63 are left as they were.
 // kOutOfRange when a value was clamped to its signal's range (NaN: to the value nearest zero).
 inline hal::Status Encode(const WinchHeartbeat& message, std::uint8_t node, hal::CanFrame& frame) {
   if (node < WinchHeartbeat::kFirstNode || node > WinchHeartbeat::kLastNode) return hal::Status::kInvalidArgument;
@@ -753,9 +779,7 @@ inline hal::Status Encode(const WinchHeartbeat& message, std::uint8_t node, hal:
   codec::Put(word, 16, 1, message.model_valid ? 1 : 0);
   codec::Put(word, 17, 1, message.brake_engaged ? 1 : 0);
   codec::Put(word, 18, 1, message.drive_enabled ? 1 : 0);
-  frame = hal::CanFrame{};
-  frame.id = WinchHeartbeat::IdOf(node);
-  frame.size = WinchHeartbeat::kSize;
+  codec::SetClassicHeader(WinchHeartbeat::IdOf(node), WinchHeartbeat::kSize, frame);
   codec::StoreWord(word, WinchHeartbeat::kSize, frame);
   return clamped ? hal::Status::kOutOfRange : hal::Status::kOk;
 }

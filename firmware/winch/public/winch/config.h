@@ -61,16 +61,16 @@ struct WinchConfig {
   float eta_limit = 0.01f;              // and above this eta (eta << 1)
 };
 
-// Keys the DBC does not define yet (docs/winch_firmware.md lists them for the protocol's owner); chosen in
-// a range the DBC leaves free. The codec carries any key below 256.
+// The seven keys the first protocol version lacked, under their old provisional names (numbers 96..102
+// then); docs/cdpr.dbc now defines them (ParameterKey::kLengthAtZeroCountM ...). Kept so older code builds.
 namespace extra_key {
-inline constexpr auto kLengthAtZeroCountM = static_cast<ParameterKey>(96);
-inline constexpr auto kTensionSensorMaxN = static_cast<ParameterKey>(97);
-inline constexpr auto kLengthMinM = static_cast<ParameterKey>(98);
-inline constexpr auto kLengthMaxM = static_cast<ParameterKey>(99);
-inline constexpr auto kSensorTimeoutS = static_cast<ParameterKey>(100);
-inline constexpr auto kNuLimit = static_cast<ParameterKey>(101);
-inline constexpr auto kEtaLimit = static_cast<ParameterKey>(102);
+inline constexpr auto kLengthAtZeroCountM = ParameterKey::kLengthAtZeroCountM;
+inline constexpr auto kTensionSensorMaxN = ParameterKey::kTensionSensorMaxN;
+inline constexpr auto kLengthMinM = ParameterKey::kLengthMinM;
+inline constexpr auto kLengthMaxM = ParameterKey::kLengthMaxM;
+inline constexpr auto kSensorTimeoutS = ParameterKey::kSensorTimeoutS;
+inline constexpr auto kNuLimit = ParameterKey::kNuLimit;
+inline constexpr auto kEtaLimit = ParameterKey::kEtaLimit;
 }  // namespace extra_key
 
 struct ParameterSpec {
@@ -85,10 +85,11 @@ struct ParameterSpec {
 const ParameterSpec* ParameterTable(std::size_t& count);
 const ParameterSpec* FindParameter(ParameterKey key);  // nullptr for an unknown key
 
-// Range check of one value for one key: kUnknownKey, kNotFinite, kOutOfRange (also for a non-integer
-// value of an integer parameter).
+// Range check of one value for one key: kUnknownKey, kNotFinite, kOutOfRange, kNotInteger (a fraction
+// for an integer parameter).
 ParameterStatus ValidateParameter(ParameterKey key, float value);
-// Every field's range, then the relations between fields (kOutOfRange naming the field in `bad_key`).
+// Every field's range, then the relations between fields (kInconsistent naming in `bad_key` the field a
+// fix would most likely change).
 ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
 // Sets one field when the value and the whole configuration with it both validate; else no change.
 ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);

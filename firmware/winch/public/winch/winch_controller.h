@@ -138,7 +138,10 @@ class WinchController {
   std::int64_t sensor_timeout_ns_ = 0;
   float dt_s_ = 0.0f;
   float meters_per_count_ = 0.0f;
-  hal::CanFrame rx_frame_;  // reused: constructing one zeroes 88 bytes, a byte loop in newlib-nano's memset
+  // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
+  // Encode writes only the header and the classic payload.
+  hal::CanFrame rx_frame_;
+  hal::CanFrame tx_frame_;
 
   CycleRecord record_;
   WinchCounters counters_;

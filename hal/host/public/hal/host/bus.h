@@ -27,6 +27,9 @@ struct BusOptions {
 // A host bus: a hal::Can that knows its URI and can be waited on from a poll() loop.
 class HostCan : public Can {
  public:
+  // Host buses are owned through unique_ptr<HostCan> (OpenBus); hal::Can itself is never deleted.
+  virtual ~HostCan() = default;
+
   const std::string& uri() const { return uri_; }
   // A file descriptor that is readable when Poll would return kOk (-1 when there is none).
   virtual int fd() const = 0;
