@@ -263,7 +263,11 @@ int main(int argc, char** argv) {
 
   cdpr::sim::Summary summary;
   const int rc = cdpr::sim::RunSimulation(scenario, options, &summary);
+  if (rc == 2 && summary.simulated_s == 0 && !json) {  // nothing ran: the reason alone
+    std::fprintf(stderr, "cdpr_sim: %s\n", summary.error.c_str());
+    return rc;
+  }
   std::fputs((json ? cdpr::sim::SummaryJson(summary) + "\n" : cdpr::sim::SummaryText(summary)).c_str(), stdout);
-  if (!json && !options.out_dir.empty()) std::printf("log: %s/log.csv\n", options.out_dir.c_str());
+  if (!json && summary.simulated_s > 0) std::printf("log: %s/log.csv\n", options.out_dir.c_str());
   return rc;
 }
