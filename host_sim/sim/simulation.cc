@@ -278,6 +278,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
 
   std::int64_t t = 0;
   int last_progress = -1;
+  std::uint64_t realtime_misses = 0;
   for (std::int64_t k = 0;; ++k) {
     t = k * dt_ns;
     // Scheduled faults.
@@ -413,7 +414,12 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       }
     }
     previous_com = previous_com_next;
-    if (options.realtime) std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t + dt_ns));
+    if (options.realtime) {
+      // A tick whose work ended after its period is a missed control deadline of the simulated system.
+      const Clock::time_point deadline = wall_start + std::chrono::nanoseconds(t + dt_ns);
+      if (Clock::now() > deadline) ++realtime_misses;
+      std::this_thread::sleep_until(deadline);
+    }
 
     // The end: trajectory done, or a while after a fault (longer when a restart is scheduled).
     if (coordinator.done() && finished_ns < 0) finished_ns = t;
@@ -458,6 +464,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     sum.bus_frames += winch_frames_base[static_cast<std::size_t>(i)] + r.wire_frames;
     sum.deadline_misses += r.deadline_misses;
   }
+  sum.deadline_misses += realtime_misses;
   sum.bus_load_percent = static_cast<double>(bits) / sum.simulated_s / 1e6 * 100.0;
   for (const coordinator::FaultEvent& f : coordinator.faults()) {
     FaultRecord r;
