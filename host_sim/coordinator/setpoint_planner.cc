@@ -58,19 +58,25 @@ bool NullSpaceLengthCorrection(const robot::RobotModel& robot, const PosePlan& p
     e(i) = measured_horizontal_force_n[i] - plan.cable[static_cast<std::size_t>(i)].horizontal_force_n;
   }
   const Eigen::VectorXd e_null = basis * (basis.transpose() * e);
-  const cable::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
-  const cable::SeriesOrder order = OrderOf(model);
   for (int i = 0; i < m; ++i) {
-    const CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
-    const cable::PlaneEndpoint<double> end{c.span_m, c.height_m};
-    double lo = 0, hi = 0;
-    const double step = 1.0;  // N: (31) is smooth in tbx, so a central difference over 2 N is exact to 1e-12 m/N
-    if (cable::UnstrainedLength(c.horizontal_force_n - step, end, props, order, &lo) != cable::Status::kOk ||
-        cable::UnstrainedLength(c.horizontal_force_n + step, end, props, order, &hi) != cable::Status::kOk) {
-      return false;
-    }
-    length_delta_m[i] = -gain * (hi - lo) / (2 * step) * e_null(i);
+    double slope = 0;
+    if (!UnstrainedLengthPerForce(robot, plan.cable[static_cast<std::size_t>(i)], model, &slope)) return false;
+    length_delta_m[i] = -gain * slope * e_null(i);
   }
+  return true;
+}
+
+bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpointPlan& c, LengthModel model,
+                              double* m_per_n) {
+  const cable::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
+  const cable::PlaneEndpoint<double> end{c.span_m, c.height_m};
+  double lo = 0, hi = 0;
+  const double step = 1.0;  // N: (31) is smooth in tbx, so a central difference over 2 N is exact to 1e-12 m/N
+  if (cable::UnstrainedLength(c.horizontal_force_n - step, end, props, OrderOf(model), &lo) != cable::Status::kOk ||
+      cable::UnstrainedLength(c.horizontal_force_n + step, end, props, OrderOf(model), &hi) != cable::Status::kOk) {
+    return false;
+  }
+  *m_per_n = (hi - lo) / (2 * step);
   return true;
 }
 

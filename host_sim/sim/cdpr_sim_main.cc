@@ -213,11 +213,6 @@ int main(int argc, char** argv) {
 
   Scenario scenario;
   std::string error;
-  if (scenario_name == "camera-robot") {
-    return Usage("scenario camera-robot: the point-mass 4-cable camera robot (papers/001) has inextensible cables "
-                 "and no winch data; the simulator's firmware winches need EA and a drum. Its tension results are "
-                 "reproduced by host_sim/tension's tension_compare instead");
-  }
   std::string path = cdpr::sim::BuiltInScenarioPath(scenario_name);
   if (path.empty()) path = scenario_name;
   if (!cdpr::sim::LoadScenario(path, &scenario, &error)) {

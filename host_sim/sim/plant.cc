@@ -117,11 +117,13 @@ bool Plant::StepDynamic(double dt_s, const double* lengths_m, std::string* error
     const Vector3 com_velocity = velocity_m_per_s_;
     force -= config_.linear_damping_n_s_per_m * com_velocity;
     moment -= config_.angular_damping_n_m_s * angular_velocity_rad_per_s_;
-    const robot::Matrix3 inertia_world = pose_.rotation * body.inertia_at_com_kg_m2 * pose_.rotation.transpose();
-    const Vector3 gyro = angular_velocity_rad_per_s_.cross(inertia_world * angular_velocity_rad_per_s_);
-    // Semi-implicit Euler on the centre of mass and the rotation.
+    // Semi-implicit Euler on the centre of mass and the rotation (a point mass has no rotation).
     velocity_m_per_s_ += force / body.mass_kg * h;
-    angular_velocity_rad_per_s_ += inertia_world.ldlt().solve(moment - gyro) * h;
+    if (!config_.robot.point_mass) {
+      const robot::Matrix3 inertia_world = pose_.rotation * body.inertia_at_com_kg_m2 * pose_.rotation.transpose();
+      const Vector3 gyro = angular_velocity_rad_per_s_.cross(inertia_world * angular_velocity_rad_per_s_);
+      angular_velocity_rad_per_s_ += inertia_world.ldlt().solve(moment - gyro) * h;
+    }
     const Vector3 com = pose_.position_m + com_offset + velocity_m_per_s_ * h;
     const double angle = angular_velocity_rad_per_s_.norm() * h;
     if (angle > 0) {

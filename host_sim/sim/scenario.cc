@@ -73,6 +73,22 @@ bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
   Scenario s;
   s.name = j.value("name", path);
   s.robot_file = j.value("robot", s.robot_file);
+  s.winch_robot_file = j.value("winch_from_robot", s.winch_robot_file);
+  if (!Number(j, "axial_stiffness_n", &s.axial_stiffness_n, error, true)) return false;
+  if (j.contains("winch_parameters")) {
+    const Json& wp = j.at("winch_parameters");
+    if (!wp.is_object()) {
+      *error = "scenario: 'winch_parameters' must be an object of firmware parameter names and numbers";
+      return false;
+    }
+    for (auto it = wp.begin(); it != wp.end(); ++it) {
+      if (!it.value().is_number()) {
+        *error = "scenario: winch_parameters '" + it.key() + "' is not a number";
+        return false;
+      }
+      s.winch_parameters.emplace_back(it.key(), it.value().get<double>());
+    }
+  }
   if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
   if (j.contains("waypoints_com_m")) {
     if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
@@ -106,6 +122,12 @@ bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
   if (!Number(j, "end_hold_s", &s.end_hold_s, error)) return false;
   if (!Number(j, "internal_force_gain", &s.internal_force_gain, error)) return false;
   if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
+  if (j.contains("sensors")) {
+    // Noise of the tension and slope sensors (plant.h's defaults otherwise).
+    const Json& sj = j.at("sensors");
+    if (!Number(sj, "tension_noise_n", &s.sensors.tension.noise_stddev, error)) return false;
+    if (!Number(sj, "slope_noise_rad", &s.sensors.slope.noise_stddev, error)) return false;
+  }
   if (j.contains("mass_sweep_kg")) {
     for (const Json& m : j.at("mass_sweep_kg")) {
       if (!m.is_number() || !(m.get<double>() > 0)) {

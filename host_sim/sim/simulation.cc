@@ -19,6 +19,7 @@
 #include "sim/fault_bus.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
+#include "sim/scenario_robot.h"
 #include "sim/winch_pool.h"
 
 namespace cdpr::sim {
@@ -76,6 +77,38 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   return c;
 }
 
+// Measured-tension feedback puts the tension sensor's noise into every length target, scaled by the
+// model's dL0/dtbx. Above kMaxLengthNoiseM per sample the winch's length reference (which follows the
+// target's differences as a velocity) spends its time at the acceleration limit and lags behind.
+constexpr double kMaxLengthNoiseM = 0.5e-3;
+
+std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
+                                      const Scenario& s, const winch::WinchConfig& config) {
+  const double share = s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0;
+  double worst_m = 0, worst_slope = 0;
+  int worst = -1;
+  for (int i = 0; i < plan.cable_count; ++i) {
+    double slope = 0;
+    if (!coordinator::UnstrainedLengthPerForce(robot, plan.cable[static_cast<std::size_t>(i)], s.model, &slope)) continue;
+    const double noise_m = std::fabs(slope) * s.sensors.tension.noise_stddev * share;
+    if (noise_m > worst_m) {
+      worst_m = noise_m;
+      worst_slope = slope;
+      worst = i;
+    }
+  }
+  if (worst < 0 || worst_m <= kMaxLengthNoiseM) return "";
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "feedback %s: cable %d's dL0/dtbx is %.3f mm/N at the start, so the %.2f N tension-sensor noise "
+                "becomes %.2f mm of length-target noise per sample (more than %.1f mm); the winches' length "
+                "references may saturate and lag into a tracking_error fault. Use --feedback planned, a smaller "
+                "feedback_blend, or less sensor noise (docs/simulation.md)",
+                s.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured", worst + 1, worst_slope * 1e3,
+                s.sensors.tension.noise_stddev, worst_m * 1e3, kMaxLengthNoiseM * 1e3);
+  return text;
+}
+
 class CsvLog {
  public:
   bool Open(const std::string& path, int cables) {
@@ -116,14 +149,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
 
   robot::RobotModel robot;
   std::string error;
-  const std::string robot_path = scenario.robot_file.find('/') == std::string::npos
-                                     ? robot::SharedDataPath(scenario.robot_file)
-                                     : scenario.robot_file;
-  if (robot::LoadRobotModel(robot_path, &robot, &error) != robot::Status::kOk) return fail(error);
-  if (robot.point_mass || robot.cable_count != 8) {
-    return fail("robot '" + robot.name + "': the simulator runs 8-cable 6-DOF robots (CoGiRo); the " +
-                std::to_string(robot.cable_count) + "-cable point-mass camera robot has no winch firmware config");
-  }
+  if (!LoadScenarioRobot(scenario, &robot, &error)) return fail(error);
   const int m = robot.cable_count;
 
   // Motion and load.
@@ -161,8 +187,8 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   plant_config.platform = scenario.platform;
   plant_config.sensors = scenario.sensors;
   plant_config.seed = scenario.seed;
-  plant_config.drum.inertia_kg_m2 = robot.winch.present ? robot.winch.inertia_at_drum_axis_kg_m2 : 0.27;
-  if (robot.winch.present) plant_config.drum.radius_m = robot.winch.drum_radius_m;
+  plant_config.drum.inertia_kg_m2 = robot.winch.inertia_at_drum_axis_kg_m2;
+  plant_config.drum.radius_m = robot.winch.drum_radius_m;
   double lengths0[8];
   for (int i = 0; i < m; ++i) lengths0[i] = plan0.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   Plant plant;
@@ -191,8 +217,19 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   double plan_nu_max = 0, plan_eta_max = 0;
   // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h).
   const bool regulate_internal_forces = scenario.feedback != winch::FeedbackUse::kPlannedTension;
+  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
+  winch::WinchConfig shared_config;
+  if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
+  if (scenario.feedback != winch::FeedbackUse::kPlannedTension) {
+    const std::string w = NoiseAmplificationWarning(robot, plan0, scenario, shared_config);
+    if (!w.empty()) {
+      sum.warnings.push_back(w);
+      if (options.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
+    }
+  }
   const double internal_force_gain =
-      scenario.internal_force_gain * (scenario.feedback == winch::FeedbackUse::kBlend ? 0.5 : 1.0);
+      scenario.internal_force_gain *
+      (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
   coordinator::CoordinatorNode* coordinator_ptr = nullptr;
   std::string plan_error;
   auto source = [&](double t_s, int n, float* length, float* tension) {
@@ -235,6 +272,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   for (int i = 0; i < m; ++i) {
     WinchStart& s = starts[static_cast<std::size_t>(i)];
     s.config = MakeWinchConfig(robot, i, scenario, plant);
+    if (!ApplyWinchParameters(scenario, &s.config, &error)) return fail(error);
     s.faults = (faults.bus_node == 0 || faults.bus_node == i + 1) ? faults.bus : BusFaultSpec{};
     s.seed = StreamSeed(scenario.seed, static_cast<std::uint64_t>(i + 1), 3);
     std::snprintf(s.bus_uri, sizeof s.bus_uri, "%s", options.bus_uri.c_str());

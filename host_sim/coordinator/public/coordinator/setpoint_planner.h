@@ -55,6 +55,11 @@ struct PosePlan {
 bool NullSpaceLengthCorrection(const robot::RobotModel& robot, const PosePlan& plan, LengthModel model,
                                const double* measured_horizontal_force_n, double gain, double* length_delta_m);
 
+// dL0/dtbx of `model` at the cable's planned tbx and span (m/N, negative: a tighter cable is shorter), by a
+// central difference. false when the model cannot be evaluated there.
+bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpointPlan& cable, LengthModel model,
+                              double* m_per_n);
+
 class SetpointPlanner {
  public:
   SetpointPlanner(const robot::RobotModel& robot, const robot::MassProperties& body, LengthModel model)

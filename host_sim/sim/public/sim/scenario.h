@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coordinator/setpoint_planner.h"
@@ -45,6 +46,11 @@ struct FaultPlan {
 struct Scenario {
   std::string name;
   std::string robot_file = "cogiro.json";  // in CDPR_SHARED_DATA_DIR unless a path
+  // Data the robot file lacks, stated by the scenario (the camera robot: inextensible cables, no winch).
+  double axial_stiffness_n = 0;      // > 0: the cables' EA0 used by the firmware and the plant instead
+  std::string winch_robot_file;      // non-empty: drum data from this robot file's "winch"
+  // Firmware parameters (winch/config.h field names = protocol ParameterKey names) set for every winch.
+  std::vector<std::pair<std::string, double>> winch_parameters;
   double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
   std::vector<robot::Vector3> waypoints_com_m;
   coordinator::ProfileLimits limits;

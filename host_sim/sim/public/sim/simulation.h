@@ -52,6 +52,7 @@ struct Summary {
   std::vector<std::string> final_winch_faults;  // winch::FaultName per node at the end
   double restart_length_jump_mm = -1;     // |reference at restart - measured| of the restarted winch
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
+  std::vector<std::string> warnings;  // configurations known to go wrong (found before the run)
   std::string error;  // a run that could not go on (plant without equilibrium, bus failure)
 };
 
