@@ -73,17 +73,29 @@ void Tolerances(const PlaneEndpoint<T>& end, T tolerance[2]) {
   tolerance[1] = T(4) * eps * (Abs(end.height_m) + end.span_m);
 }
 
+// |(a, b)|: the plain formula, unless a^2 + b^2 under- or overflows (forces near the ends of the exponent
+// range, found by tests/fuzz/catenary_fuzz.cc); then scaled, so that the result is never below max(|a|, |b|).
+template <typename T>
+T Magnitude(T a, T b) {
+  using M = cable::ScalarMath<T>;
+  const T big = Abs(a) > Abs(b) ? Abs(a) : Abs(b);
+  const T plain = M::Sqrt(a * a + b * b);
+  if (plain >= big && M::IsFinite(plain)) return plain;
+  if (!(big > T(0)) || !M::IsFinite(big)) return plain;
+  const T ra = a / big, rb = b / big;
+  return big * M::Sqrt(ra * ra + rb * rb);
+}
+
 template <typename T>
 CatenarySolution<T> MakeSolution(T h, T v_lower, bool lower_is_a, T l0, T w, int iterations) {
-  using M = cable::ScalarMath<T>;
   const T vb = lower_is_a ? v_lower + w * l0 : v_lower;
   CatenarySolution<T> s;
   s.horizontal_force_n = h;
   s.vertical_force_b_n = -vb;
   s.vertical_force_a_n = lower_is_a ? v_lower : v_lower - w * l0;
   s.unstrained_length_m = l0;
-  s.tension_b_n = M::Sqrt(h * h + vb * vb);
-  s.tension_a_n = M::Sqrt(h * h + s.vertical_force_a_n * s.vertical_force_a_n);
+  s.tension_b_n = Magnitude(h, vb);
+  s.tension_a_n = Magnitude(h, s.vertical_force_a_n);
   s.iterations = iterations;
   return s;
 }

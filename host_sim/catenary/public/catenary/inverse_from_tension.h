@@ -13,6 +13,17 @@ namespace cdpr::catenary {
 
 enum class CableEnd { kA, kB };
 
+namespace internal {
+// sqrt(lo hi), also where the product under- or overflows.
+template <typename T>
+T GeometricMean(T lo, T hi) {
+  using M = cable::ScalarMath<T>;
+  const T product = lo * hi;
+  if (product > T(0) && M::IsFinite(product)) return M::Sqrt(product);
+  return M::Sqrt(lo) * M::Sqrt(hi);
+}
+}  // namespace internal
+
 template <typename T>
 Status SolveInverseFromTension(const PlaneEndpoint<T>& end, T tension_n, CableEnd which,
                                const CableProperties<T>& cable, CatenarySolution<T>* out) {
@@ -31,11 +42,14 @@ Status SolveInverseFromTension(const PlaneEndpoint<T>& end, T tension_n, CableEn
   CatenarySolution<T> s, prev;
   bool have_prev = false;
   for (int it = 0; it < 200; ++it) {
+    // Extreme inputs (spans or tensions near the ends of the exponent range) can drive H to 0 or infinity;
+    // the inner solve would then report a bad H the caller never gave.
+    if (!(h > T(0)) || !M::IsFinite(h)) return Status::kNotConverged;
     Status st = SolveInverse<T>(end, h, cable, have_prev ? &prev : nullptr, &s);
     if (st == Status::kNotConverged && have_prev) st = SolveInverse<T>(end, h, cable, nullptr, &s);  // far jump
     if (st == Status::kNoSolution) {  // far too slack: go up
       lo = h;
-      h = hi > T(0) ? M::Sqrt(lo * hi) : T(4) * h;
+      h = hi > T(0) ? internal::GeometricMean(lo, hi) : T(4) * h;
       continue;
     }
     if (st != Status::kOk) return st;
@@ -78,7 +92,7 @@ Status SolveInverseFromTension(const PlaneEndpoint<T>& end, T tension_n, CableEn
     }
     T next = slope > T(0) ? h - error / slope : T(-1);
     const bool inside = next > lo && (hi < T(0) || next < hi) && next < T(16) * h && next > h / T(16);
-    if (!inside) next = hi > T(0) ? (lo > T(0) ? M::Sqrt(lo * hi) : T(0.5) * hi) : T(4) * h;
+    if (!inside) next = hi > T(0) ? (lo > T(0) ? internal::GeometricMean(lo, hi) : T(0.5) * hi) : T(4) * h;
     h = next;
   }
   return Status::kNotConverged;
