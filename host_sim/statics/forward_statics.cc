@@ -223,7 +223,11 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
     eq.iterations = it + 1;
     if (stalled >= 4 && norm2 <= 1e6 * tolerance2) break;
   }
-  // Accept the rounding floor within 1000 x the tolerance (1e-10 of the forces), never worse.
+  // Accept the rounding floor within 1000 x the tolerance (1e-10 of the forces), never worse. The iterations
+  // measure the residual against the start pose's forces; the answer is judged against its own, which can be
+  // far smaller (a start where some cable is extremely taut; found by tests/fuzz/forward_statics_fuzz.cc).
+  const double final_norm2 = ResidualNorm2(eq.residual, force_scale(eq), dof);
+  if (!(final_norm2 <= norm2)) norm2 = final_norm2;  // NaN included
   if (!(norm2 <= 1e6 * tolerance2)) {
     return fail(Status::kNotConverged, "forward statics did not converge: relative residual " +
                                            std::to_string(std::sqrt(norm2)) + " after " +
