@@ -125,10 +125,19 @@ bool ReadCable(Reader& r, const Json& j, RobotModel* m) {
     if (!r.Positive(*c, "young_modulus_E", "cable.", &s.young_modulus_pa)) return false;
     if (!r.Positive(*c, "cross_section_A0", "cable.", &s.cross_section_m2)) return false;
     s.axial_stiffness_n = s.young_modulus_pa * s.cross_section_m2;
+    if (!std::isfinite(s.axial_stiffness_n)) {
+      return r.Fail(Status::kBadValue, "cable.young_modulus_E * cable.cross_section_A0 overflows");
+    }
   } else {  // described as inextensible
     s.young_modulus_pa = std::numeric_limits<double>::infinity();
     s.cross_section_m2 = 0;
     s.axial_stiffness_n = std::numeric_limits<double>::infinity();
+  }
+  // A quotient or product of two finite positive numbers can still overflow (or underflow to 0).
+  if (!std::isfinite(m->gravity_m_per_s2) || !(m->gravity_m_per_s2 > 0) ||
+      !std::isfinite(s.weight_per_length_n_per_m) || !(s.weight_per_length_n_per_m > 0)) {
+    return r.Fail(Status::kBadValue, "cable weight per length / linear density (the gravity) = " +
+                                         std::to_string(m->gravity_m_per_s2) + " is not a finite positive number");
   }
   // Bounds: CoGiRo keeps them in "cable", the camera robot at the top level.
   const Json& bounds = c->contains("tension_max") ? *c : j;
