@@ -81,13 +81,18 @@ bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpoin
 }
 
 bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
-                           std::string* error) const {
+                           std::string* error, const robot::Vector3& acceleration_m_per_s2) const {
   const robot::Pose pose = robot::PoseFromCenterOfMass(center_of_mass_m, rotation, body_.center_of_mass_m);
   tension::TensionProblem problem;
   std::string message;
   if (tension::MakeProblem(robot_, pose, body_, &problem, &message) != tension::Status::kOk) {
     if (error != nullptr) *error = "tension problem: " + message;
     return false;
+  }
+  if (!acceleration_m_per_s2.isZero(0)) {
+    // Newton: the cables supply m a on top of carrying the weight, through Pc.
+    problem.required_wrench_n += robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2,
+                                                      rotation * body_.center_of_mass_m, robot_.dof());
   }
   tension::Distribution d;
   const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -122,6 +123,15 @@ bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
   if (!Number(j, "end_hold_s", &s.end_hold_s, error)) return false;
   if (!Number(j, "internal_force_gain", &s.internal_force_gain, error)) return false;
   if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
+  for (auto [key, flag] : {std::pair<const char*, bool*>{"plan_inertial_force", &s.plan_inertial_force},
+                            std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback}}) {
+    if (!j.contains(key)) continue;
+    if (!j.at(key).is_boolean()) {
+      *error = std::string("scenario: '") + key + "' must be true or false";
+      return false;
+    }
+    *flag = j.at(key).get<bool>();
+  }
   if (j.contains("sensors")) {
     // Noise of the tension and slope sensors (plant.h's defaults otherwise).
     const Json& sj = j.at("sensors");

@@ -220,6 +220,22 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   winch::WinchConfig shared_config;
   if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
+  const double measured_share = scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0
+                                : scenario.feedback == winch::FeedbackUse::kBlend
+                                    ? static_cast<double>(shared_config.feedback_blend)
+                                    : 1.0;
+  if (scenario.platform == PlatformModel::kDynamic && measured_share > kMaxDynamicMeasuredShare &&
+      !scenario.allow_unstable_feedback) {
+    char text[640];
+    std::snprintf(text, sizeof text,
+                  "--platform dynamic with feedback %s (measured share %.2f) is unstable: each winch's measured-tension "
+                  "correction integrates its cable's stretch through the winch's position loop, which undamps the "
+                  "platform's oscillation (about 2 Hz for CoGiRo) until a cable goes slack within about a second "
+                  "(docs/simulation.md). Use --feedback blend with feedback_blend <= %.1f (the firmware default, 0.5) "
+                  "or --feedback planned",
+                  FeedbackName(scenario.feedback), measured_share, kMaxDynamicMeasuredShare);
+    return fail(text);
+  }
   if (scenario.feedback != winch::FeedbackUse::kPlannedTension) {
     const std::string w = NoiseAmplificationWarning(robot, plan0, scenario, shared_config);
     if (!w.empty()) {
@@ -230,11 +246,14 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   const double internal_force_gain =
       scenario.internal_force_gain *
       (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
+  const bool plan_inertia = scenario.platform == PlatformModel::kDynamic && scenario.plan_inertial_force;
   coordinator::CoordinatorNode* coordinator_ptr = nullptr;
   std::string plan_error;
   auto source = [&](double t_s, int n, float* length, float* tension) {
     coordinator::PosePlan plan;
-    if (!planner_at(t_s).Plan(trajectory.Sample(t_s).position_m, robot::Matrix3::Identity(), &plan, &plan_error)) {
+    const coordinator::TrajectorySample target = trajectory.Sample(t_s);
+    const Vector3 acceleration = plan_inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
+    if (!planner_at(t_s).Plan(target.position_m, robot::Matrix3::Identity(), &plan, &plan_error, acceleration)) {
       return false;
     }
     double correction[8] = {};

@@ -67,8 +67,10 @@ class SetpointPlanner {
 
   // `center_of_mass_m` is Pc in the world frame (orientation `rotation`). false with `error` naming the
   // cause (IK, infeasible tension distribution with its violated bounds, cable model status).
+  // `acceleration_m_per_s2` (of Pc; the orientation is constant) adds the inertial force m a, applied at Pc,
+  // to the wrench the cables must supply: the dynamic tensions of a platform that really accelerates.
   bool Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
-            std::string* error) const;
+            std::string* error, const robot::Vector3& acceleration_m_per_s2 = robot::Vector3::Zero()) const;
 
   const robot::RobotModel& robot() const { return robot_; }
   const robot::MassProperties& body() const { return body_; }
