@@ -1,0 +1,41 @@
+// Fuzzes the simulation scenario loader (host_sim/sim LoadScenario) with any bytes as the JSON file.
+// Properties: no crash, no UB, no exception out of the loader (a wrong JSON type is a bad value like any
+// other); false comes with a message naming the problem; a loaded scenario has a positive finite mass, at
+// least one finite waypoint, positive finite speed and acceleration limits, finite non-negative times and
+// gains, and positive finite sweep masses.
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_input.h"
+#include "json_file.h"
+#include "sim/scenario.h"
+
+namespace {
+
+bool NonNegativeFinite(double v) { return std::isfinite(v) && v >= 0; }
+bool PositiveFinite(double v) { return std::isfinite(v) && v > 0; }
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string& path = cdpr::fuzz::WriteScratchFile(data, size);
+  cdpr::sim::Scenario scenario;
+  scenario.name = "untouched";
+  std::string error;
+  if (!cdpr::sim::LoadScenario(path, &scenario, &error)) {
+    CDPR_FUZZ_REQUIRE(!error.empty());
+    CDPR_FUZZ_REQUIRE(scenario.name == "untouched");
+    return 0;
+  }
+  CDPR_FUZZ_REQUIRE(PositiveFinite(scenario.mass_kg));
+  CDPR_FUZZ_REQUIRE(!scenario.waypoints_com_m.empty());
+  for (const auto& p : scenario.waypoints_com_m) CDPR_FUZZ_REQUIRE(p.allFinite());
+  CDPR_FUZZ_REQUIRE(PositiveFinite(scenario.limits.velocity_max_m_per_s) &&
+                    PositiveFinite(scenario.limits.acceleration_max_m_per_s2));
+  CDPR_FUZZ_REQUIRE(NonNegativeFinite(scenario.limits.smoothing_s) && NonNegativeFinite(scenario.dwell_s) &&
+                    NonNegativeFinite(scenario.start_hold_s) && NonNegativeFinite(scenario.end_hold_s) &&
+                    NonNegativeFinite(scenario.internal_force_gain) && PositiveFinite(scenario.sweep_step_s));
+  for (double m : scenario.mass_sweep_kg) CDPR_FUZZ_REQUIRE(PositiveFinite(m));
+  return 0;
+}
