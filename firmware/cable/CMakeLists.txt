@@ -10,5 +10,8 @@ if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(cable_accuracy_test
     SOURCES cable_accuracy_test.cc
     LIBS cdpr_cable cdpr_cable_reference)
+  cdpr_add_gtest(cable_length_sensitivity_test
+    SOURCES length_sensitivity_test.cc
+    LIBS cdpr_cable cdpr_cable_reference)
   cdpr_add_benchmark(cable_benchmark SOURCES cable_benchmark.cc LIBS cdpr_cable)
 endif()

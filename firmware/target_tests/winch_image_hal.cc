@@ -65,6 +65,22 @@ std::int64_t SysTickControlTick::DoNowNs() const {
   return static_cast<std::int64_t>(before) * period_ns_ + static_cast<std::int64_t>(reload_ - counter) * kNsPerCount;
 }
 
+hal::Status TickWatchdog::DoStart(std::uint32_t timeout_ms) {
+  if (started_) return hal::Status::kFailedPrecondition;
+  timeout_ticks_ = timeout_ms;  // SysTick at the 1 kHz control rate: one tick per millisecond
+  fed_at_tick_ = g_interrupts;
+  started_ = true;
+  return hal::Status::kOk;
+}
+
+hal::Status TickWatchdog::DoFeed() {
+  if (!started_) return hal::Status::kFailedPrecondition;
+  fed_at_tick_ = g_interrupts;
+  return hal::Status::kOk;
+}
+
+bool TickWatchdog::Expired() const { return started_ && g_interrupts - fed_at_tick_ > timeout_ticks_; }
+
 namespace {
 
 // A frame's header and its `size` data bytes, as a CAN controller's mailbox holds it: a whole-struct copy

@@ -1,6 +1,7 @@
 // What the winch image runs the controller on inside QEMU mps2-an386: SysTick as the 1 kHz control tick and
 // the clock, a loopback CAN the image's scripted coordinator talks through, and a drum that turns at the
-// speed the controller commands. Sensors, storage and watchdog are the HAL's heap-free test doubles.
+// speed the controller commands, and an IWDG-like watchdog. Sensors and storage are the HAL's heap-free test
+// doubles.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include "hal/can.h"
 #include "hal/clock.h"
 #include "hal/testing/fake_drum.h"
+#include "hal/watchdog.h"
 
 namespace cdpr::target_tests {
 
@@ -31,6 +33,23 @@ class SysTickControlTick final : public hal::ControlTick, public hal::Clock {
   std::int64_t period_ns_ = 0;
   std::uint32_t reload_ = 0;
   std::uint32_t next_index_ = 0;
+};
+
+// The independent watchdog as an STM32 IWDG behaves: Feed() is one register write (here: the tick count
+// of the feed), the count-down runs on its own clock (here: checked against SysTick interrupts).
+class TickWatchdog final : public hal::Watchdog {
+ public:
+  // More than the timeout (in control ticks of 1 ms) since the last feed: a real one would have reset.
+  bool Expired() const;
+
+ private:
+  hal::Status DoStart(std::uint32_t timeout_ms) override;
+  hal::Status DoFeed() override;
+  bool DoLastResetWasWatchdog() const override { return false; }
+
+  bool started_ = false;
+  std::uint32_t timeout_ticks_ = 0;
+  std::uint32_t fed_at_tick_ = 0;
 };
 
 // Frames the controller sends go to `sent`; frames the coordinator script injects come out of Receive().

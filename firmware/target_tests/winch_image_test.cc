@@ -14,7 +14,6 @@
 #include "hal/testing/fake_cable_sensors.h"
 #include "hal/testing/fake_drum.h"
 #include "hal/testing/fake_parameter_storage.h"
-#include "hal/testing/fake_watchdog.h"
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
 #include "protocol/frames.h"
@@ -62,7 +61,7 @@ hal::testing::FakeDrumEncoder g_encoder;
 hal::testing::FakeTensionSensor g_tension;
 hal::testing::FakeSlopeSensor g_slope;
 hal::testing::FakeParameterStorage<8> g_storage;
-hal::testing::FakeWatchdog g_watchdog{g_tick};
+TickWatchdog g_watchdog;
 const winch::WinchConfig g_config = ImageConfig();
 const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
 DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
@@ -81,6 +80,7 @@ struct Results {
   std::uint32_t insns_max_no_frames = 0;
   std::uint32_t insns_cycles = 0;
   std::uint32_t deadline_misses = 0;
+  bool watchdog_expired = false;
 };
 Results g_results;
 
@@ -208,6 +208,7 @@ int Run() {
     const std::uint32_t insns = counts * 40;  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
 
     DrainSent();
+    if (g_watchdog.Expired()) g_results.watchdog_expired = true;
     const WinchState state = g_controller.state();
     if (state == WinchState::kOperational) g_results.reached_operational = true;
     if (cycle >= kTrackFrom && cycle <= kLastSetpointCycle) {
@@ -265,6 +266,7 @@ int Run() {
   if (g_controller.fault() != FaultCode::kSetpointTimeout) return 6;
   if (!g_results.fault_report_seen) return 7;
   if (!g_drum.GetStatus().brake_engaged) return 8;
+  if (g_results.watchdog_expired) return 9;
   return 0;
 }
 

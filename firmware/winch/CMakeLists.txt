@@ -14,6 +14,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       config_test.cc
       length_reference_test.cc
       setpoint_interpolator_test.cc
+      slope_tangent_test.cc
       winch_controller_test.cc
     LIBS cdpr_winch cdpr_hal_testing)
 endif()

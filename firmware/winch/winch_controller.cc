@@ -5,7 +5,9 @@
 
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
+#include "cable/length_sensitivity.h"
 #include "hal/finite.h"
+#include "winch/slope_tangent.h"
 
 namespace cdpr::winch {
 namespace {
@@ -18,6 +20,9 @@ constexpr std::uint32_t kWatchdogTimeoutMs = 100;
 constexpr std::int64_t kHeartbeatPeriodNs = std::int64_t{protocol::WinchHeartbeat::kCycleTimeMs} * 1000000;
 constexpr float kNanosecondsToSeconds = 1e-9f;
 constexpr float kNoDetail = __builtin_nanf("");
+// Error allowed in the feedback-tension correction from dL0/dtbx: a tenth of the protocol's length step,
+// and below the float rounding of the difference of two lengths of tens of metres it replaces.
+constexpr float kCorrectionToleranceM = 1e-6f;
 
 float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
@@ -53,6 +58,13 @@ void WinchController::ApplyTiming() {
   heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
   sensor_timeout_ns_ = to_ns(config_.sensor_timeout_s);
   meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+  ApplyModel();
+}
+
+void WinchController::ApplyModel() {
+  cable_ = CableOf(config_);
+  model_order_ = ModelOrder(config_);
+  feedback_use_ = FeedbackUseOf(config_);
 }
 
 void WinchController::Step(const hal::Tick& tick) {
@@ -60,7 +72,10 @@ void WinchController::Step(const hal::Tick& tick) {
   Step();
 }
 
-void WinchController::Step() {
+// Flattened: the cycle's stages and the cable-model calls inlined into one function leave out ~90
+// instructions of calls, prologues and register saves per cycle on the M4 (5.5 KB more code, 200 B more
+// stack); the HAL's virtual calls stay calls.
+[[gnu::flatten]] void WinchController::Step() {
   const std::int64_t now_ns = hal_.clock.NowNs();
   if (hal_.watchdog != nullptr) hal_.watchdog->Feed();
   ++counters_.cycles;
@@ -92,7 +107,11 @@ void WinchController::Boot(std::int64_t now_ns) {
   const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
   // The frame ids need a node id in 1..8: a broken one keeps the default's.
   if (ValidateParameter(ParameterKey::kNodeId, config_.node_id) == ParameterStatus::kOk) node_id_ = NodeId(config_);
-  if (config_ok) ApplyTiming();
+  if (config_ok) {
+    ApplyTiming();
+  } else {
+    ApplyModel();  // the forward model still runs (and says what it thinks of the stored cable)
+  }
 
   const hal::CanFilter filters[] = {
       {protocol::StateCommand::kId, 0x7FF, false},
@@ -184,12 +203,13 @@ void WinchController::Measure(std::int64_t now_ns) {
   record_.estimate_valid = false;
   if (valid) {
     cable::CableEndEstimate<float> estimate;  // written on kOk only (no memset per cycle)
-    const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, std::tan(record_.slope_rad),
-                                                     record_.measured_length_m, CableOf(config_), &estimate);
+    const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, TangentOfSlope(record_.slope_rad),
+                                                     record_.measured_length_m, cable_, &estimate);
     if (ms == cable::Status::kOk) {
       record_.estimate_valid = true;
       record_.horizontal_force_n = estimate.horizontal_force_n;
       record_.estimated_end = estimate.end;
+      tension_b_n_ = estimate.tension_b_n;
     } else {
       record_.model_status = ms;
     }
@@ -405,36 +425,51 @@ void WinchController::Control(std::int64_t now_ns) {
   if (stale) record_.warnings |= warning::kSetpointStale;
   record_.setpoint_length_m = setpoint.unstrained_length_m;
 
-  // The coordinator computed its length at the planned tbx. The feedback use re-evaluates (31) at the
-  // geometry the forward model sees (B estimated from the measurements) for the planned and the used tbx;
-  // their difference corrects the setpoint for the tension the cable really carries.
+  // The coordinator computed its length at the planned tbx. The feedback use corrects it for the tension
+  // the cable really carries: L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry
+  // the forward model sees. The difference comes from dL0/dtbx at the midpoint (one evaluation,
+  // cable/length_sensitivity.h); where its error estimate exceeds kCorrectionToleranceM (a sagging cable
+  // far from its planned tension), from two full evaluations.
   float target = setpoint.unstrained_length_m;
   if (have_setpoint) {
-    const cable::CableProperties<float> cable_properties = CableOf(config_);
-    const cable::SeriesOrder order = ModelOrder(config_);
     const float planned = setpoint.planned_horizontal_force_n;
     const float measured = record_.horizontal_force_n;
-    const FeedbackUse use = FeedbackUseOf(config_);
+    const FeedbackUse use = feedback_use_;
     const float used = use == FeedbackUse::kPlannedTension ? planned
                        : use == FeedbackUse::kMeasuredTension
                            ? measured
                            : planned + config_.feedback_blend * (measured - planned);
-    cable::CableEvaluation<float> at_used;  // written on kOk only
-    cable::Status ms = cable::Evaluate(used, record_.estimated_end, cable_properties, order, &at_used);
+    cable::Status ms = cable::Status::kOk;
+    if (use == FeedbackUse::kMeasuredTension) {
+      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A,
+      // forward model at B): what Evaluate at (tbx_measured, B^) would give, without evaluating.
+      record_.nu = config_.weight_per_length_n_per_m * record_.estimated_end.span_m / measured;
+      const float max_tension = tension_b_n_ > record_.tension_n ? tension_b_n_ : record_.tension_n;
+      record_.eta = max_tension / config_.axial_stiffness_n;
+    } else {
+      cable::CableEvaluation<float> at_used;  // written on kOk only
+      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
+      if (ms == cable::Status::kOk) {
+        record_.nu = at_used.nu;
+        record_.eta = at_used.eta;
+      }
+    }
     if (ms == cable::Status::kOk && use != FeedbackUse::kPlannedTension) {
-      cable::CableEvaluation<float> at_planned;
-      ms = cable::Evaluate(planned, record_.estimated_end, cable_properties, order, &at_planned);
-      target += at_used.unstrained_length_m - at_planned.unstrained_length_m;
+      cable::LengthChange<float> change{0.0f, 0.0f};
+      ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
+      if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
+        target += change.change_m;
+      } else if (ms == cable::Status::kOk) {
+        ms = ExactLengthChange(planned, used, target);
+      }
     }
     if (ms != cable::Status::kOk) {
       record_.model_status = ms;
       Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(ms)));
       return;
     }
-    record_.nu = at_used.nu;
-    record_.eta = at_used.eta;
-    if (at_used.nu > config_.nu_limit) record_.warnings |= warning::kNuAboveLimit;
-    if (at_used.eta > config_.eta_limit) record_.warnings |= warning::kEtaAboveLimit;
+    if (record_.nu > config_.nu_limit) record_.warnings |= warning::kNuAboveLimit;
+    if (record_.eta > config_.eta_limit) record_.warnings |= warning::kEtaAboveLimit;
     target = Clamp(target, config_.length_min_m, config_.length_max_m);
   }
   record_.target_length_m = target;
@@ -459,6 +494,15 @@ void WinchController::Control(std::int64_t now_ns) {
   record_.drum_velocity_rad_per_s = drum_velocity;
   const Status ds = hal_.drum.CommandVelocity(drum_velocity);
   if (ds != Status::kOk && ds != Status::kOutOfRange) Raise(FaultCode::kDriveFault, drum_velocity);
+}
+
+cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
+  cable::CableEvaluation<float> at_used;  // written on kOk only
+  cable::CableEvaluation<float> at_planned;
+  cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, cable_, model_order_, &at_used);
+  if (ms == cable::Status::kOk) ms = cable::Evaluate(planned_n, record_.estimated_end, cable_, model_order_, &at_planned);
+  if (ms == cable::Status::kOk) target_m += at_used.unstrained_length_m - at_planned.unstrained_length_m;
+  return ms;
 }
 
 void WinchController::Publish(std::int64_t now_ns) {

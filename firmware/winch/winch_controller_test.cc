@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "cable/catenary.h"
 #include "winch_bench_test.h"
 
 namespace cdpr::winch {
@@ -642,6 +643,59 @@ TEST_F(FeedbackUseTest, BlendWeighsTheMeasuredTension) {
   SetUpBar(FeedbackUse::kBlend);
   const CycleRecord& r = controller_->last_cycle();
   EXPECT_NEAR(r.target_length_m - r.setpoint_length_m, Correction(900.0 + 0.25 * 100.0), 2e-5);
+}
+
+// The correction against its definition, L0(tbx_used, B^) - L0(tbx_planned, B^) from two Evaluate calls at
+// the cable end the controller estimated: through dL0/dtbx where the cable is taut and the tensions close,
+// through the two evaluations where its error estimate is above a micrometre.
+class FeedbackCorrectionTest : public WinchControllerTest {
+ protected:
+  double Expected() const {
+    const CycleRecord& r = controller_->last_cycle();
+    const cable::CableProperties<float> cable{config_.weight_per_length_n_per_m, config_.axial_stiffness_n};
+    cable::CableEvaluation<float> used{};
+    cable::CableEvaluation<float> planned{};
+    EXPECT_EQ(cable::Evaluate(r.horizontal_force_n, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &used),
+              cable::Status::kOk);
+    EXPECT_EQ(cable::Evaluate(setpoint_tbx_n_, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &planned),
+              cable::Status::kOk);
+    return double(used.unstrained_length_m) - double(planned.unstrained_length_m);
+  }
+};
+
+TEST_F(FeedbackCorrectionTest, CloseTensionsOnATautCableTakeTheDerivative) {
+  setpoint_tbx_n_ = 960.0f;  // 1000 N at -0.3 rad is 955.3 N of tbx
+  BootToOperational();
+  Cycles(20);
+  const CycleRecord& r = controller_->last_cycle();
+  // Both sides are float sums near 10 m (0.95 um steps): the derivative's own error is below 1 um.
+  EXPECT_NEAR(double(r.target_length_m) - double(r.setpoint_length_m), Expected(), 3e-6);
+  EXPECT_NE(r.target_length_m, r.setpoint_length_m);
+}
+
+TEST_F(FeedbackCorrectionTest, FarTensionsOnASaggingCableTakeTwoEvaluations) {
+  config_.weight_per_length_n_per_m = 15.0f;  // nu = 15 * 9.5 / 190 = 0.75
+  config_.tension_min_n = 50.0f;
+  plant_.tension.Set(200.0f);
+  setpoint_tbx_n_ = 120.0f;  // r = 70 / 155: the midpoint rule would be off by millimetres
+  BootToOperational();
+  Cycles(20);
+  const CycleRecord& r = controller_->last_cycle();
+  ASSERT_EQ(controller_->state(), WinchState::kOperational);
+  EXPECT_NEAR(double(r.target_length_m) - double(r.setpoint_length_m), Expected(), 3e-6);
+  EXPECT_LT(r.target_length_m - r.setpoint_length_m, -0.01f);  // the measured cable is tighter: shorter
+}
+
+TEST_F(FeedbackCorrectionTest, MeasuredNuAndEtaAreThoseOfTheMeasuredCable) {
+  BootToOperational();
+  Cycles(4);
+  const CycleRecord& r = controller_->last_cycle();
+  const cable::CableProperties<float> cable{config_.weight_per_length_n_per_m, config_.axial_stiffness_n};
+  cable::CableEvaluation<float> e{};
+  ASSERT_EQ(cable::Evaluate(r.horizontal_force_n, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &e),
+            cable::Status::kOk);
+  EXPECT_FLOAT_EQ(r.nu, e.nu);
+  EXPECT_NEAR(r.eta, e.eta, 1e-3 * e.eta);  // end tensions of the elastic catenary, not the inextensible one
 }
 
 // --- Parameters over the bus ------------------------------------------------------------------------------

@@ -11,11 +11,23 @@
 
 namespace cdpr::protocol::codec {
 
-// Bytes 0..size-1 of the frame as a little-endian word (Intel byte order, DBC "@1").
+constexpr std::uint64_t Mask(unsigned length) {
+  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1u;
+}
+
+// Bytes 0..size-1 (size <= 8) of the frame as a little-endian word (Intel byte order, DBC "@1"). On a
+// little-endian machine that is one 8-byte copy and a mask (the M4 and x86-64: a byte loop of 64-bit
+// shifts costs the M4 about 40 instructions per frame).
 inline std::uint64_t LoadWord(const hal::CanFrame& frame, std::uint8_t size) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  std::uint64_t word = 0;
+  std::memcpy(&word, frame.data.data(), sizeof word);
+  return word & Mask(8u * size);
+#else
   std::uint64_t word = 0;
   for (std::uint8_t i = 0; i < size; ++i) word |= std::uint64_t{frame.data[i]} << (8u * i);
   return word;
+#endif
 }
 
 // Every header field of a classic data frame with an 11-bit id. Field by field on purpose: `frame =
@@ -35,13 +47,14 @@ inline void SetClassicHeader(std::uint32_t id, std::uint8_t size, hal::CanFrame&
 // Bytes 0..size-1 from the word, size..7 zero: the whole classic payload. The FD-only bytes 8..63 are not
 // part of a classic frame (every backend sends `size` bytes) and are not touched.
 inline void StoreWord(std::uint64_t word, std::uint8_t size, hal::CanFrame& frame) {
+  word &= Mask(8u * size);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  std::memcpy(frame.data.data(), &word, sizeof word);
+#else
   for (std::uint8_t i = 0; i < hal::kMaxClassicDataBytes; ++i) {
-    frame.data[i] = i < size ? static_cast<std::uint8_t>(word >> (8u * i)) : std::uint8_t{0};
+    frame.data[i] = static_cast<std::uint8_t>(word >> (8u * i));
   }
-}
-
-constexpr std::uint64_t Mask(unsigned length) {
-  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1u;
+#endif
 }
 
 constexpr std::uint64_t GetUnsigned(std::uint64_t word, unsigned start, unsigned length) {

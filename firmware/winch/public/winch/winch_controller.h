@@ -106,6 +106,7 @@ class WinchController {
 
  private:
   void ApplyTiming();
+  void ApplyModel();
   void Boot(std::int64_t now_ns);
   void Measure(std::int64_t now_ns);
   void ReceiveFrames(std::int64_t now_ns);
@@ -124,6 +125,8 @@ class WinchController {
   void Raise(FaultCode code, float detail);
   void ReportFault(FaultCode code, bool active, float detail);
   void Send(const hal::CanFrame& frame);
+  // target_m += L0(used_n, B^) - L0(planned_n, B^) from two evaluations of (31).
+  cable::Status ExactLengthChange(float planned_n, float used_n, float& target_m) const;
   bool ModelValidSinceFeedback() const { return (warnings_since_feedback_ & warning::kModelInvalidMask) == 0; }
 
   WinchHal hal_;
@@ -138,6 +141,11 @@ class WinchController {
   std::int64_t sensor_timeout_ns_ = 0;
   float dt_s_ = 0.0f;
   float meters_per_count_ = 0.0f;
+  // Derived from config_ by ApplyTiming (float-to-enum conversions and copies out of the cycle).
+  cable::CableProperties<float> cable_{0.0f, 0.0f};
+  cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
+  FeedbackUse feedback_use_ = FeedbackUse::kMeasuredTension;
+  float tension_b_n_ = 0.0f;  // |tau_b| of the forward model, for eta
   // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
   // Encode writes only the header and the classic payload.
   hal::CanFrame rx_frame_;

@@ -40,7 +40,7 @@ class FakeDrumActuator final : public DrumActuator {
     return v > limit ? limit : (v < -limit ? -limit : v);
   }
   Status DoCommandTorque(float torque_nm) override {
-    if (Ready() != Status::kOk) return Ready();
+    if (const Status ready = Ready(); ready != Status::kOk) return ready;
     bool clamped = false;
     torque_nm_ = Clamp(torque_nm, status_.torque_limit_nm, clamped);
     status_.mode = DrumCommandMode::kTorque;
@@ -48,7 +48,7 @@ class FakeDrumActuator final : public DrumActuator {
     return clamped ? Status::kOutOfRange : Status::kOk;
   }
   Status DoCommandVelocity(float velocity_rad_per_s) override {
-    if (Ready() != Status::kOk) return Ready();
+    if (const Status ready = Ready(); ready != Status::kOk) return ready;
     bool clamped = false;
     velocity_rad_per_s_ = Clamp(velocity_rad_per_s, status_.velocity_limit_rad_per_s, clamped);
     status_.mode = DrumCommandMode::kVelocity;
