@@ -6,36 +6,55 @@
 # codec and the wait for the winches' frames; winches = the controllers' cycles, plus for processes the
 # tick round trips and the UDP deliveries).
 #   ./scripts/sim_benchmark.sh [cdpr_sim options...]   (default: the main scenario; build/host is used)
+#   CDPR_SIM_BUILD_DIR=build/mine ./scripts/sim_benchmark.sh   (an already configured build directory)
+#   CDPR_SIM_BENCH_RUNS=3 ...   (runs per mode, best and median shown: the machine's load varies)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-./scripts/setup.sh
-cmake --preset host >/dev/null
-cmake --build --preset host --target cdpr_sim -- -j2 >/dev/null
-sim="$root/build/host/host_sim/sim/cdpr_sim"
+if [ -n "${CDPR_SIM_BUILD_DIR:-}" ]; then
+  build=$(cd "$CDPR_SIM_BUILD_DIR" && pwd)
+  cmake --build "$build" --target cdpr_sim -- -j2 >/dev/null
+else
+  ./scripts/setup.sh
+  cmake --preset host >/dev/null
+  cmake --build --preset host --target cdpr_sim -- -j2 >/dev/null
+  build="$root/build/host"
+fi
+sim="$build/host_sim/sim/cdpr_sim"
+runs=${CDPR_SIM_BENCH_RUNS:-1}
 tmp=$(mktemp -d -t cdpr-sim-bench.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 
-"$sim" --json --bus inproc: --in-process --out "$tmp/inproc" "$@" >"$tmp/inproc.json" || true
-sh "$root/tests/bus/run_in_netns.sh" "$sim" --json --bus udp:239.74.163.2:43113 --processes \
-  --out "$tmp/udp" "$@" >"$tmp/udp.json" || true
+for i in $(seq "$runs"); do  # interleaved, so both modes see the same load
+  "$sim" --json --bus inproc: --in-process --out "$tmp/inproc" "$@" >"$tmp/inproc.$i.json" || true
+  sh "$root/tests/bus/run_in_netns.sh" "$sim" --json --bus udp:239.74.163.2:43113 --processes \
+    --out "$tmp/udp" "$@" >"$tmp/udp.$i.json" || true
+done
 
-/usr/bin/python3 - "$tmp" <<'PY'
-import json, os, sys
-tmp = sys.argv[1]
-rows = [("in-process winches, inproc: bus", "inproc.json"),
-        ("8 winch processes, UDP multicast", "udp.json")]
-print(f"{'mode':36} {'sim s':>7} {'wall s':>7} {'x real time':>11} {'plant s':>8} {'coord+bus s':>11} {'winches s':>9}")
+/usr/bin/python3 - "$tmp" "$runs" <<'PY'
+import json, os, statistics, sys
+tmp, runs = sys.argv[1], int(sys.argv[2])
+rows = [("in-process winches, inproc: bus", "inproc"),
+        ("8 winch processes, UDP multicast", "udp")]
+print(f"{'mode':36} {'sim s':>7} {'wall s':>7} {'x real time':>11} {'plant s':>8} {'coord+bus s':>11} {'winches s':>9}"
+      + ("  x real time of the runs" if runs > 1 else ""))
 for label, name in rows:
-    path = os.path.join(tmp, name)
-    try:
-        d = json.load(open(path))
-    except Exception as e:  # a failed run prints its own error
-        print(f"{label:36} (no result: {e})")
+    results = []
+    for i in range(1, runs + 1):
+        try:
+            results.append(json.load(open(os.path.join(tmp, f"{name}.{i}.json"))))
+        except Exception as e:  # a failed run prints its own error
+            print(f"{label:36} (run {i}: no result: {e})")
+    if not results:
         continue
+    results.sort(key=lambda d: d["realtime_factor"])
+    d = results[len(results) // 2]  # the median run
     t = d["time_split_s"]
-    print(f"{label:36} {d['simulated_s']:7.2f} {d['wall_s']:7.2f} {d['realtime_factor']:11.1f} "
-          f"{t['plant']:8.2f} {t['coordinator_and_bus']:11.2f} {t['winches']:9.2f}")
+    line = (f"{label:36} {d['simulated_s']:7.2f} {d['wall_s']:7.2f} {d['realtime_factor']:11.1f} "
+            f"{t['plant']:8.2f} {t['coordinator_and_bus']:11.2f} {t['winches']:9.2f}")
+    if runs > 1:
+        line += "  " + " ".join(f"{r['realtime_factor']:.1f}" for r in results)
+    print(line)
     if d.get("error"):
         print("   error:", d["error"])
 PY

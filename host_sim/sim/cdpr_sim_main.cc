@@ -102,7 +102,9 @@ int Usage(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::strcmp(argv[1], "--winch-process") == 0) return cdpr::sim::RunWinchProcess(std::atoi(argv[2]));
+  if (argc == 5 && std::strcmp(argv[1], "--winch-process") == 0) {
+    return cdpr::sim::RunWinchProcess(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
+  }
 
   std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform;
   int processes = -1;

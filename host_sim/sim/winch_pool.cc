@@ -1,6 +1,8 @@
 #include "sim/winch_pool.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -11,22 +13,19 @@
 #include <cstring>
 
 #include "sim/simulation.h"
+#include "sim/tick_board.h"
 
 namespace cdpr::sim {
 namespace {
 
-struct TickMessage {
-  PlantToWinch in;
-  std::uint64_t coordinator_frames = 0;
-  std::uint8_t quit = 0;
-};
-
-struct ReplyMessage {
-  WinchToPlant out;
-  WinchReport report;
-  std::uint8_t synced = 0;
+// The start handshake over the socket pair: the process's answer to its WinchStart.
+struct ReadyMessage {
+  std::uint8_t ok = 0;
   char error[200] = {};
 };
+
+constexpr std::int64_t kTickTimeoutNs = 2'000'000'000;  // a winch process silent this long is gone
+constexpr std::int64_t kWaitSliceNs = 50'000'000;       // re-check the processes' liveness this often
 
 void HoldDrive(WinchIo& io) {
   io.out.enabled = false;
@@ -89,34 +88,52 @@ bool ReadMessage(int fd, void* data, std::size_t size) {
 
 class ProcessPool final : public WinchPool {
  public:
-  explicit ProcessPool(std::string executable) : executable_(std::move(executable)) {}
-  ~ProcessPool() override { StopAll(); }
+  explicit ProcessPool(std::string executable) : executable_(std::move(executable)) {
+    board_ = CreateTickBoard(&board_fd_);
+  }
+  ~ProcessPool() override {
+    StopAll();
+    if (board_ != nullptr) ::munmap(board_, sizeof(TickBoard));
+    if (board_fd_ >= 0) ::close(board_fd_);
+  }
 
   bool Start(int node, const WinchStart& start, std::string* error) override {
     Kill(node);
+    if (board_ == nullptr) {
+      *error = std::string("winch process: shared tick board: ") + std::strerror(errno);
+      return false;
+    }
     int fds[2];
     if (::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, fds) != 0) {
       *error = std::string("winch process: socketpair: ") + std::strerror(errno);
       return false;
     }
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
       *error = std::string("winch process: fork: ") + std::strerror(errno);
       return false;
     }
     if (pid == 0) {
+      // A winch process waits on the board between ticks: it must not outlive the simulation.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) _exit(127);
       ::close(fds[0]);
       ::fcntl(fds[1], F_SETFD, 0);
+      ::fcntl(board_fd_, F_SETFD, 0);
       const std::string fd_text = std::to_string(fds[1]);
-      ::execl(executable_.c_str(), executable_.c_str(), "--winch-process", fd_text.c_str(), static_cast<char*>(nullptr));
+      const std::string board_text = std::to_string(board_fd_);
+      const std::string slot_text = std::to_string(node - 1);
+      ::execl(executable_.c_str(), executable_.c_str(), "--winch-process", fd_text.c_str(), board_text.c_str(),
+              slot_text.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
     ::close(fds[1]);
     Proc& p = procs_[static_cast<std::size_t>(node - 1)];
     p.pid = pid;
     p.fd = fds[0];
-    ReplyMessage ready;
-    if (!WriteAll(p.fd, &start, sizeof start) || !ReadMessage(p.fd, &ready, sizeof ready) || !ready.synced) {
+    ReadyMessage ready;
+    if (!WriteAll(p.fd, &start, sizeof start) || !ReadMessage(p.fd, &ready, sizeof ready) || !ready.ok) {
       *error = "winch process " + std::to_string(node) + " did not start" +
                (ready.error[0] != 0 ? std::string(": ") + ready.error : std::string(" (") + executable_ + ")");
       Kill(node);
@@ -137,48 +154,66 @@ class ProcessPool final : public WinchPool {
   bool alive(int node) const override { return procs_[static_cast<std::size_t>(node - 1)].pid > 0; }
 
   void StopAll() override {
-    for (std::size_t i = 0; i < procs_.size(); ++i) {
-      Proc& p = procs_[i];
+    if (board_ != nullptr) {
+      board_->quit.store(1, std::memory_order_relaxed);
+      board_->tick.fetch_add(1, std::memory_order_release);
+      FutexWakeAll(&board_->tick);
+    }
+    for (Proc& p : procs_) {
       if (p.pid <= 0) continue;
-      TickMessage quit;
-      quit.quit = 1;
-      WriteAll(p.fd, &quit, sizeof quit);
       ::close(p.fd);
       ::waitpid(p.pid, nullptr, 0);
       p = Proc{};
     }
+    if (board_ != nullptr) board_->quit.store(0, std::memory_order_relaxed);
   }
 
   bool StepAll(int count, WinchIo* io, const std::uint64_t* coordinator_frames, WinchReport* reports,
                std::string* error) override {
+    std::uint32_t live = 0;
     for (int i = 0; i < count; ++i) {
-      Proc& p = procs_[static_cast<std::size_t>(i)];
-      if (p.pid <= 0) continue;
-      TickMessage t;
-      t.in = io[i].in;
-      t.coordinator_frames = coordinator_frames[i];
-      if (!WriteAll(p.fd, &t, sizeof t)) {
-        *error = "winch process " + std::to_string(i + 1) + " is gone";
+      if (procs_[static_cast<std::size_t>(i)].pid <= 0) continue;
+      TickSlot& slot = board_->slot[i];
+      slot.in = io[i].in;
+      slot.coordinator_frames = coordinator_frames[i];
+      ++live;
+    }
+    board_->done.store(0, std::memory_order_relaxed);
+    board_->expected.store(live, std::memory_order_relaxed);
+    board_->tick.fetch_add(1, std::memory_order_release);  // publishes the slots and the counts
+    FutexWakeAll(&board_->tick);
+    std::int64_t waited_ns = 0;
+    for (;;) {
+      const std::uint32_t done = board_->done.load(std::memory_order_acquire);
+      if (done >= live) break;
+      FutexWait(&board_->done, done, kWaitSliceNs);
+      if (board_->done.load(std::memory_order_acquire) > done) continue;
+      waited_ns += kWaitSliceNs;  // an upper bound: spurious wake-ups only make the limit later
+      for (int i = 0; i < count; ++i) {
+        const Proc& p = procs_[static_cast<std::size_t>(i)];
+        if (p.pid > 0 && ::waitpid(p.pid, nullptr, WNOHANG) == p.pid) {
+          procs_[static_cast<std::size_t>(i)].pid = -1;
+          *error = "winch process " + std::to_string(i + 1) + " is gone";
+          return false;
+        }
+      }
+      if (waited_ns >= kTickTimeoutNs) {
+        *error = "a winch process did not answer its tick";
         return false;
       }
     }
     for (int i = 0; i < count; ++i) {
-      Proc& p = procs_[static_cast<std::size_t>(i)];
-      if (p.pid <= 0) {
+      if (procs_[static_cast<std::size_t>(i)].pid <= 0) {
         HoldDrive(io[i]);
         continue;
       }
-      ReplyMessage r;
-      if (!ReadMessage(p.fd, &r, sizeof r)) {
-        *error = "winch process " + std::to_string(i + 1) + " did not answer its tick";
-        return false;
-      }
-      if (!r.synced) {
+      const TickSlot& slot = board_->slot[i];
+      if (!slot.synced) {
         *error = "winch process " + std::to_string(i + 1) + ": the coordinator's frames did not arrive";
         return false;
       }
-      io[i].out = r.out;
-      reports[i] = r.report;
+      io[i].out = slot.out;
+      reports[i] = slot.report;
     }
     return true;
   }
@@ -190,6 +225,8 @@ class ProcessPool final : public WinchPool {
   };
   std::string executable_;
   std::array<Proc, 8> procs_{};
+  TickBoard* board_ = nullptr;
+  int board_fd_ = -1;
 };
 
 }  // namespace
@@ -199,9 +236,11 @@ std::unique_ptr<WinchPool> MakeProcessPool(const std::string& executable) {
   return std::make_unique<ProcessPool>(executable);
 }
 
-int RunWinchProcess(int fd) {
+int RunWinchProcess(int fd, int board_fd, int slot) {
   WinchStart start;
-  ReplyMessage ready;
+  ReadyMessage ready;
+  TickBoard* board = slot >= 0 && slot < 8 ? MapTickBoard(board_fd) : nullptr;
+  if (board == nullptr) return 2;
   if (!ReadMessage(fd, &start, sizeof start)) return 2;
   start.bus_uri[sizeof start.bus_uri - 1] = 0;
   WinchNode node;
@@ -211,14 +250,22 @@ int RunWinchProcess(int fd) {
     WriteAll(fd, &ready, sizeof ready);
     return 2;
   }
-  ready.synced = 1;
+  // Started between two ticks: the next advance of the counter is this process's first tick.
+  std::uint32_t seen = board->tick.load(std::memory_order_acquire);
+  ready.ok = 1;
   if (!WriteAll(fd, &ready, sizeof ready)) return 2;
+  TickSlot& mine = board->slot[slot];
   for (;;) {
-    TickMessage t;
-    if (!ReadMessage(fd, &t, sizeof t) || t.quit) return 0;
-    ReplyMessage r;
-    r.synced = node.Step(t.in, t.coordinator_frames, &r.out, &r.report) ? 1 : 0;
-    if (!WriteAll(fd, &r, sizeof r)) return 2;
+    const std::uint32_t tick = board->tick.load(std::memory_order_acquire);
+    if (tick == seen) {
+      FutexWait(&board->tick, seen, kWaitSliceNs);
+      continue;
+    }
+    seen = tick;
+    if (board->quit.load(std::memory_order_relaxed)) return 0;
+    mine.synced = node.Step(mine.in, mine.coordinator_frames, &mine.out, &mine.report) ? 1 : 0;
+    const std::uint32_t done = board->done.fetch_add(1, std::memory_order_acq_rel) + 1;
+    if (done == board->expected.load(std::memory_order_relaxed)) FutexWakeOne(&board->done);
   }
 }
 

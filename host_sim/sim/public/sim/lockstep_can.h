@@ -23,6 +23,10 @@ class LockstepCan final : public hal::Can {
   // Drains the endpoint until `expected_total` wanted frames have arrived since the start (or, with
   // timeout_ns 0, whatever is there). false on timeout.
   bool SyncTo(std::uint64_t expected_total, std::int64_t timeout_ns) {
+    // Every wanted frame sent so far has been counted in: nothing new can be there for this node, and what
+    // else waits in the endpoint (frames it does not want) can wait for the next drain. Most ticks (3 of
+    // 4 at 1 kHz control, 250 Hz exchange) then cost no system call.
+    if (timeout_ns != 0 && received_total_ >= expected_total) return true;
     std::vector<hal::CanFrame> batch;
     bool ok = true;
     for (;;) {

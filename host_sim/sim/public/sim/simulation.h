@@ -63,7 +63,8 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
 std::string SummaryText(const Summary& s);
 std::string SummaryJson(const Summary& s);
 
-// The winch-process side (cdpr_sim --winch-process <fd>): serves one winch over the pipe until told to stop.
-int RunWinchProcess(int fd);
+// The winch-process side (cdpr_sim --winch-process <fd> <board fd> <slot>): the start handshake on the
+// socket `fd`, then one tick per advance of the shared tick board (tick_board.h) until told to quit.
+int RunWinchProcess(int fd, int board_fd, int slot);
 
 }  // namespace cdpr::sim
