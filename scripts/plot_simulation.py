@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """PNG plots of a cdpr_sim CSV log (docs/simulation.md): pose error over time, cable tensions, bus load.
 
-usage: /usr/bin/python3 scripts/plot_simulation.py out/sim/<scenario>/log.csv [output-folder]
+usage: /usr/bin/python3 scripts/plot_simulation.py out/sim/<scenario>[/log.csv] [output-folder]
 Uses Debian's python3-matplotlib and python3-numpy only.
 """
 import csv
@@ -29,6 +29,10 @@ def main():
     if len(sys.argv) < 2:
         raise SystemExit(__doc__)
     log = sys.argv[1]
+    if os.path.isdir(log):  # the output folder itself
+        log = os.path.join(log, "log.csv")
+    if not os.path.isfile(log):
+        raise SystemExit(f"plot_simulation: no log file '{log}' (expected a cdpr_sim log.csv or its folder)")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.dirname(log) or "."
     c = load(log)
     t = c["time_s"]
