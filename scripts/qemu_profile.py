@@ -83,6 +83,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--window", help="count only inside calls of this (demangled) function")
     p.add_argument("--top", type=int, default=40)
+    p.add_argument("--min-call", type=int, default=0,
+                   help="with --window: count only calls of at least this many instructions (e.g. frame cycles)")
     p.add_argument("--annotate", action="append", default=[],
                    help="print this function's disassembly with the executions of each instruction")
     p.add_argument("--by-source", action="store_true",
@@ -119,6 +121,7 @@ def main():
     pcs = Counter()
     per_call = []
     inside = entry is None
+    call_pcs, call_sites_now = pcs, call_sites
     return_pc = None
     count = 0
     previous = None
@@ -132,13 +135,19 @@ def main():
             if entry is not None:
                 if not inside and pc == entry and previous is not None:
                     inside, return_pc, count = True, previous + 4, 0
+                    call_pcs, call_sites_now = Counter(), Counter()
                 elif inside and pc == return_pc:
                     inside = False
-                    per_call.append(count)
+                    if count >= args.min_call:
+                        per_call.append(count)
+                        pcs.update(call_pcs)
+                        call_sites.update(call_sites_now)
+            else:
+                call_pcs, call_sites_now = pcs, call_sites
             if inside:
                 if pc == callee and previous is not None:
-                    call_sites[previous] += 1
-                pcs[pc] += 1
+                    call_sites_now[previous] += 1
+                call_pcs[pc] += 1
                 count += 1
             previous = pc
     qemu.wait()

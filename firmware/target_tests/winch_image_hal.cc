@@ -1,5 +1,8 @@
 #include "winch_image_hal.h"
 
+#include <cstddef>
+#include <cstring>
+
 namespace cdpr::target_tests {
 namespace {
 
@@ -84,17 +87,16 @@ bool TickWatchdog::Expired() const { return started_ && g_interrupts - fed_at_ti
 namespace {
 
 // A frame's header and its `size` data bytes, as a CAN controller's mailbox holds it: a whole-struct copy
-// is an 88-byte memcpy, one byte at a time in newlib-nano, for at most 8 bytes of payload.
+// is an 88-byte memcpy, one byte at a time in newlib-nano, for at most 8 bytes of payload. A classic
+// frame is the first 32 bytes of the struct (header, timestamp, 8 data bytes): one inlined block copy.
 void CopyFrame(const hal::CanFrame& from, hal::CanFrame& to) {
-  to.id = from.id;
-  to.size = from.size;
-  to.extended = from.extended;
-  to.fd = from.fd;
-  to.bitrate_switch = from.bitrate_switch;
-  to.error_state_indicator = from.error_state_indicator;
-  to.remote = from.remote;
-  to.timestamp_ns = from.timestamp_ns;
-  for (std::size_t i = 0; i < from.size && i < to.data.size(); ++i) to.data[i] = from.data[i];
+  constexpr std::size_t kClassicPart = offsetof(hal::CanFrame, data) + hal::kMaxClassicDataBytes;
+  if (from.size <= hal::kMaxClassicDataBytes) {
+    std::memcpy(static_cast<void*>(&to), &from, kClassicPart);  // trivially copyable: a byte copy is a copy
+  } else {
+    std::memcpy(static_cast<void*>(&to), &from, offsetof(hal::CanFrame, data));
+    for (std::size_t i = 0; i < from.size && i < to.data.size(); ++i) to.data[i] = from.data[i];
+  }
 }
 
 }  // namespace

@@ -16,7 +16,9 @@
 #include "hal/testing/fake_parameter_storage.h"
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
+#include "cable/length_sensitivity.h"
 #include "protocol/frames.h"
+#include "winch/slope_tangent.h"
 #include "winch/winch_controller.h"
 #include "winch_image_hal.h"
 
@@ -68,6 +70,19 @@ DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
 winch::WinchController g_controller{
     winch::WinchHal{g_tick, g_can, g_drum, g_encoder, g_tension, g_slope, g_storage, &g_watchdog}, g_config};
 
+// Instructions per Step() over a class of cycles.
+struct CycleInsns {
+  std::uint64_t sum = 0;
+  std::uint32_t count = 0;
+  std::uint32_t max = 0;
+  void Add(std::uint32_t insns) {
+    sum += insns;
+    ++count;
+    if (insns > max) max = insns;
+  }
+  std::uint64_t mean() const { return count == 0 ? 0 : (sum + count / 2) / count; }
+};
+
 struct Results {
   bool reached_operational = false;
   float max_error_m = 0.0f;
@@ -75,10 +90,9 @@ struct Results {
   int syncs_sent = 0;
   int hold_cycle = -1;
   bool fault_report_seen = false;
-  std::uint64_t insns_sum = 0;
-  std::uint32_t insns_max = 0;
-  std::uint32_t insns_max_no_frames = 0;
-  std::uint32_t insns_cycles = 0;
+  CycleInsns all;       // every tracked cycle
+  CycleInsns plain;     // no frame received or sent
+  CycleInsns exchange;  // Sync + setpoint received, feedback sent
   std::uint32_t deadline_misses = 0;
   bool watchdog_expired = false;
 };
@@ -86,8 +100,10 @@ Results g_results;
 
 void Send(const hal::CanFrame& frame) { g_can.Inject(frame); }
 
-void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_sequence) {
+// Returns the number of frames sent to the winch this cycle.
+int Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_sequence) {
   hal::CanFrame frame;
+  int frames = 0;
   if (cycle % 100 == 1) {
     protocol::CoordinatorHeartbeat hb;
     hb.state = protocol::CoordinatorState::kRunning;
@@ -95,6 +111,7 @@ void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_
     heartbeat_sequence = protocol::NextSequence<4>(heartbeat_sequence);
     protocol::Encode(hb, frame);
     Send(frame);
+    ++frames;
   }
   if (cycle == kStartCycle) {
     protocol::StateCommand command;
@@ -102,6 +119,7 @@ void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_
     command.target_node = kNode;
     protocol::Encode(command, frame);
     Send(frame);
+    ++frames;
   }
   if (cycle >= kMotionStart && cycle <= kLastSetpointCycle && (cycle - kMotionStart) % 4 == 0) {
     protocol::Sync sync;
@@ -116,13 +134,18 @@ void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_
     Send(frame);
     sync_counter = static_cast<std::uint8_t>(sync_counter + 1);
     ++g_results.syncs_sent;
+    frames += 2;
   }
+  return frames;
 }
 
-void DrainSent() {
+// Returns the number of frames the winch sent.
+int DrainSent() {
   hal::CanFrame frame;
   protocol::AnyMessage m;
+  int frames = 0;
   while (g_can.TakeSent(frame)) {
+    ++frames;
     if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
     if (m.kind == protocol::MessageKind::kWinchFeedback) ++g_results.feedback_frames;
     if (m.kind == protocol::MessageKind::kFaultReport && m.as.fault_report.active &&
@@ -130,6 +153,7 @@ void DrainSent() {
       g_results.fault_report_seen = true;
     }
   }
+  return frames;
 }
 
 void PutMicrometres(float metres) {
@@ -142,7 +166,6 @@ volatile float g_in_tension = kTension;
 volatile float g_in_slope = kSlope;
 volatile float g_in_length = 10.0f;
 volatile float g_sink = 0.0f;
-volatile std::int64_t g_in_ns = 123456789;
 
 template <typename F>
 std::uint32_t InsnsPerCall(F f) {
@@ -157,28 +180,32 @@ std::uint32_t InsnsPerCall(F f) {
 
 void PrintBreakdown() {
   const cable::CableProperties<float> props{g_config.weight_per_length_n_per_m, g_config.axial_stiffness_n};
-  const std::uint32_t tan_insns = InsnsPerCall([] { g_sink = std::tan(g_in_slope); });
+  const std::uint32_t tan_insns = InsnsPerCall([] { g_sink = winch::TangentOfSlope(g_in_slope); });
   cable::CableEndEstimate<float> est{};
   const std::uint32_t forward_insns = InsnsPerCall([&] {
     cable::EstimateCableEnd<float>(g_in_tension, -0.48f, g_in_length, props, &est);
     g_sink = est.end.span_m;
   });
   cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
+  const std::uint32_t change_insns = InsnsPerCall([&] {
+    cable::LengthChange<float> c{};
+    cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder, &c);
+    g_sink = c.change_m;
+  });
   const std::uint32_t evaluate_insns = InsnsPerCall([&] {
     cable::CableEvaluation<float> e{};
     cable::Evaluate<float>(g_in_tension, est.end, props, cable::SeriesOrder::kThirdOrder, &e);
     g_sink = e.unstrained_length_m;
   });
-  const std::uint32_t l2f_insns = InsnsPerCall([] { g_sink = static_cast<float>(g_in_ns); });
-  board::PutString("insns_breakdown tan=");
+  board::PutString("insns_breakdown tangent=");
   board::PutUnsigned(tan_insns);
   board::PutString(" forward_model=");
   board::PutUnsigned(forward_insns);
+  board::PutString(" length_change=");
+  board::PutUnsigned(change_insns);
   board::PutString(" evaluate=");
   board::PutUnsigned(evaluate_insns);
-  board::PutString(" int64_to_float=");
-  board::PutUnsigned(l2f_insns);
-  board::PutString(" (each including its loop)\n");
+  board::PutString(" (out of line, each including its loop; evaluate: twice on the exact fallback)\n");
 }
 
 int Run() {
@@ -196,7 +223,7 @@ int Run() {
     g_encoder.Set(g_plant.counts(), g_tick.NowNs());
     g_tension.Set(kTension, g_tick.NowNs());
     g_slope.Set(kSlope, g_tick.NowNs());
-    Coordinator(cycle, sync_counter, heartbeat_sequence);
+    const int frames_in = Coordinator(cycle, sync_counter, heartbeat_sequence);
 
     const std::uint32_t interrupts_before = SysTickControlTick::Interrupts();
     const std::uint32_t counter_before = SysTickControlTick::CounterNow();
@@ -207,7 +234,7 @@ int Run() {
         (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
     const std::uint32_t insns = counts * 40;  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
 
-    DrainSent();
+    const int frames_out = DrainSent();
     if (g_watchdog.Expired()) g_results.watchdog_expired = true;
     const WinchState state = g_controller.state();
     if (state == WinchState::kOperational) g_results.reached_operational = true;
@@ -216,12 +243,9 @@ int Run() {
       const float measured = g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
       const float error = std::fabs(measured - ProfileLength(cycle));
       if (error > g_results.max_error_m) g_results.max_error_m = error;
-      g_results.insns_sum += insns;
-      ++g_results.insns_cycles;
-      if (insns > g_results.insns_max) g_results.insns_max = insns;
-      if ((cycle - kMotionStart) % 4 != 0 && insns > g_results.insns_max_no_frames) {
-        g_results.insns_max_no_frames = insns;
-      }
+      g_results.all.Add(insns);
+      if (frames_in == 0 && frames_out == 0) g_results.plain.Add(insns);
+      if ((cycle - kMotionStart) % 4 == 0) g_results.exchange.Add(insns);
     }
     if (cycle > kLastSetpointCycle && g_results.hold_cycle < 0 && state == WinchState::kHold) {
       g_results.hold_cycle = cycle;
@@ -244,11 +268,19 @@ int Run() {
   board::PutString(" deadline_misses=");
   board::PutUnsigned(g_results.deadline_misses);
   board::PutString("\ninsns_per_cycle mean=");
-  board::PutUnsigned(g_results.insns_sum / (g_results.insns_cycles == 0 ? 1 : g_results.insns_cycles));
+  board::PutUnsigned(g_results.all.mean());
   board::PutString(" max=");
-  board::PutUnsigned(g_results.insns_max);
-  board::PutString(" max_without_frames=");
-  board::PutUnsigned(g_results.insns_max_no_frames);
+  board::PutUnsigned(g_results.all.max);
+  board::PutString(" plain_mean=");
+  board::PutUnsigned(g_results.plain.mean());
+  board::PutString(" plain_max=");
+  board::PutUnsigned(g_results.plain.max);
+  board::PutString(" exchange_mean=");
+  board::PutUnsigned(g_results.exchange.mean());
+  board::PutString(" exchange_max=");
+  board::PutUnsigned(g_results.exchange.max);
+  board::PutString(" cycles=");
+  board::PutUnsigned(g_results.all.count);
   board::PutString(" (resolution 40)\nsizeof_controller=");
   board::PutUnsigned(sizeof(winch::WinchController));
   board::PutString(" stack_high_water=");

@@ -1,7 +1,6 @@
 # The per-winch controller firmware: the same sources for the host (tests, simulator) and the Cortex-M4F.
 add_library(cdpr_winch STATIC
   config.cc
-  length_reference.cc
   setpoint_interpolator.cc
   winch_controller.cc
 )
@@ -28,7 +27,7 @@ if(CMAKE_CROSSCOMPILING)
     SOURCES
       "${winch_image_dir}/winch_image_test.cc"
       "${winch_image_dir}/winch_image_hal.cc"
-      config.cc length_reference.cc setpoint_interpolator.cc winch_controller.cc
+      config.cc setpoint_interpolator.cc winch_controller.cc
     LIBS cdpr_hal_testing cdpr_cable cdpr_protocol
     TIMEOUT 60)
   target_include_directories(winch_image_test PRIVATE public "${winch_image_dir}")

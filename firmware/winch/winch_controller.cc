@@ -57,6 +57,8 @@ void WinchController::ApplyTiming() {
   setpoint_timeout_ns_ = to_ns(config_.setpoint_timeout_s);
   heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
   sensor_timeout_ns_ = to_ns(config_.sensor_timeout_s);
+  heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
+  setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
   meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
   ApplyModel();
 }
@@ -186,8 +188,10 @@ void WinchController::Measure(std::int64_t now_ns) {
     Raise(FaultCode::kSlopeSensorFault, kNoDetail);
   }
 
-  // A sensor that stopped delivering is as bad as a broken one once the winch relies on it.
-  if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
+  // A sensor that stopped delivering is as bad as a broken one once the winch relies on it (a sample read
+  // this cycle is fresh: only a cycle without one can find it stale).
+  if ((ts != Status::kOk || ss != Status::kOk) &&
+      (state_ == WinchState::kOperational || state_ == WinchState::kHold)) {
     if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
       valid = false;
       Raise(FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
@@ -246,6 +250,7 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
         heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
         counters_.heartbeats_lost += lost;
         last_heartbeat_ns_ = now_ns;
+        heartbeat_deadline_ns_ = now_ns + heartbeat_timeout_ns_;
         break;
       }
       default:
@@ -330,6 +335,7 @@ void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, st
   }
   interpolator_.Push(CableSetpoint{setpoint.unstrained_length_m, setpoint.horizontal_tension_n}, target_ns, now_ns);
   last_setpoint_ns_ = now_ns;
+  setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   ++counters_.setpoints_accepted;
 }
 
@@ -395,9 +401,9 @@ void WinchController::Supervise(std::int64_t now_ns) {
     Raise(FaultCode::kBusOff, kNoDetail);
     return;
   }
-  if (now_ns - last_heartbeat_ns_ > heartbeat_timeout_ns_) {
+  if (now_ns > heartbeat_deadline_ns_) {
     Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - last_heartbeat_ns_));
-  } else if (now_ns - last_setpoint_ns_ > setpoint_timeout_ns_) {
+  } else if (now_ns > setpoint_deadline_ns_) {
     Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - last_setpoint_ns_));
   } else if (record_.measurements_valid && record_.tension_n < config_.tension_min_n) {
     Raise(FaultCode::kSlackCable, record_.tension_n);
@@ -557,6 +563,7 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   setpoint_sequence_.Reset();
   previous_target_valid_ = false;
   last_setpoint_ns_ = now_ns;
+  setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   state_ = WinchState::kOperational;
   fault_ = FaultCode::kNone;
 }

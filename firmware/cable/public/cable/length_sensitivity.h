@@ -10,8 +10,8 @@
 //   d/dtbx [xb q sigma]                             = -xb D u / q
 //   d/dtbx [s (xb/2)(1 + (1 + 2k^2) C sigma)]       =  s u xb (q^2 - C D)
 //   d/dtbx [s^2 xb q sigma P], P = q^2 + S^2 (1 + 4k^2) / 3
-//                                                   =  s^2 u xb [2 q sigma P - D P / q
-//                                                        + q sigma (2 k^2 D / sigma + (2 S h / 3)(4 k^2 D - C (1 + 4k^2)))]
+//                                                   =  s^2 u xb [P (2 q sigma - D / q)
+//                                                        + 2 q k^2 D + (2/3) q S^2 (4 k^2 D - C (1 + 4k^2))]
 // and the largest tension along the cable is tbx cosh(m + h) or tbx cosh(m - h), i.e. tbx (q C + |k| S).
 #pragma once
 
@@ -74,12 +74,15 @@ LengthSensitivity<T> LengthSensitivityOfValid(T horizontal_force_n, T u, T nu, c
     slope = slope - strain * xb_u * (q2 - t.cosh_half_nu * d);
   }
   if (order == SeriesOrder::kThirdOrder) {
-    const T q_sigma = t.cosh_midspan * t.sinhc_half_nu;
+    // q sigma P' / u = 2 q k^2 D + (2/3) q S^2 (4 k^2 D - C (1 + 4k^2)), with sigma h = S.
+    const T q = t.cosh_midspan;
+    const T s2 = t.sinh_half_nu * t.sinh_half_nu;
     const T four_k2 = T(4) * k2;
-    const T p = q2 + t.sinh_half_nu * t.sinh_half_nu * (T(1) + four_k2) * (T(1) / T(3));
-    const T p_slope = T(2) * k2 * d / t.sinhc_half_nu +
-                      T(2) / T(3) * t.sinh_half_nu * t.half_nu * (four_k2 * d - t.cosh_half_nu * (T(1) + four_k2));
-    slope = slope + strain * strain * xb_u * (T(2) * q_sigma * p - d * p * inv_q + q_sigma * p_slope);
+    const T one_four_k2 = T(1) + four_k2;
+    const T p = q2 + s2 * one_four_k2 * (T(1) / T(3));
+    const T q_sigma_p_slope =
+        q * (T(2) * k2 * d + T(2) / T(3) * s2 * (four_k2 * d - t.cosh_half_nu * one_four_k2));
+    slope = slope + strain * strain * xb_u * (p * (T(2) * q * t.sinhc_half_nu - d * inv_q) + q_sigma_p_slope);
   }
   const T abs_k = t.midspan_slope < T(0) ? -t.midspan_slope : t.midspan_slope;
   const T eta = strain * (t.cosh_midspan * t.cosh_half_nu + abs_k * t.sinh_half_nu);
@@ -124,32 +127,33 @@ Status UnstrainedLengthChange(T from_tbx_n, T to_tbx_n, const PlaneEndpoint<T>& 
                               SeriesOrder order, LengthChange<T>* out) {
   if (out == nullptr) return Status::kNullOutput;
   if (!IsValidOrder(order)) return Status::kInvalidOrder;
-  if (!AllFiniteFast(from_tbx_n, to_tbx_n)) return Status::kNotFinite;
   const T lower = from_tbx_n < to_tbx_n ? from_tbx_n : to_tbx_n;
   const T upper = from_tbx_n < to_tbx_n ? to_tbx_n : from_tbx_n;
-  // ValidateShapeInputs at the slacker force, without its nu (the midpoint's is the one used).
-  const bool plausible = AllFiniteFast(lower, end.span_m, end.height_m, cable.weight_per_length_n_per_m,
-                                       cable.axial_stiffness_n) &&
+  // ValidateShapeInputs at the slacker force, both forces finite, without its nu (the midpoint's is used).
+  const bool plausible = AllFiniteFast(from_tbx_n, to_tbx_n, end.span_m, end.height_m,
+                                       cable.weight_per_length_n_per_m, cable.axial_stiffness_n) &&
                          lower > T(0) && end.span_m > T(0) && cable.weight_per_length_n_per_m > T(0) &&
                          cable.axial_stiffness_n > T(0);
-  if (!plausible) return internal::ClassifyShapeInputs(lower, end, cable);
+  if (!plausible) {
+    return AllFinite(from_tbx_n, to_tbx_n) ? internal::ClassifyShapeInputs(lower, end, cable) : Status::kNotFinite;
+  }
   if (cable.weight_per_length_n_per_m * end.span_m > kMaxNu<T> * lower) return Status::kTooSlack;
   // The midpoint is finite and at least the lower force: it passes every check the lower one passed.
   const T mid = T(0.5) * (from_tbx_n + to_tbx_n);
   const T u = T(1) / mid;
   const LengthSensitivity<T> at_mid = internal::LengthSensitivityOfValid(
       mid, u, cable.weight_per_length_n_per_m * end.span_m * u, end, cable, order);
-  if (!AllFiniteFast(at_mid.length_per_force_m_per_n, at_mid.eta)) return Status::kOverflow;
-  if (!(at_mid.eta * upper < mid)) return Status::kStrainTooLarge;
   const T delta = to_tbx_n - from_tbx_n;
+  const T change = at_mid.length_per_force_m_per_n * delta;
+  // An infinite slope makes the change infinite, or NaN for delta = 0: one test for both.
+  if (!AllFiniteFast(change, at_mid.eta)) return Status::kOverflow;
+  if (!(at_mid.eta * upper < mid)) return Status::kStrainTooLarge;
   const T r = delta * u;
   const T abs_r = r < T(0) ? -r : r;
-  const T change = at_mid.length_per_force_m_per_n * delta;
   // The leading term's h^2 / 6 stands for sigma - 1 only while h = nu / 2 is small: beyond nu = 1 no
   // estimate is given (infinity), and a caller with any tolerance takes the exact difference.
   const T estimate = at_mid.nu <= T(1) ? end.span_m * at_mid.nu * at_mid.nu * abs_r * abs_r * abs_r * (T(1) / T(12))
                                        : std::numeric_limits<T>::infinity();
-  if (!AllFinite(change)) return Status::kOverflow;
   *out = LengthChange<T>{change, estimate};
   return Status::kOk;
 }

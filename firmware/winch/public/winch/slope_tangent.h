@@ -11,8 +11,7 @@ namespace cdpr::winch {
 // |slope_rad| < pi/2; outside, the result is the tangent of the angle reduced by pi/2 once (meaningless).
 inline float TangentOfSlope(float slope_rad) {
   const float x = slope_rad < 0.0f ? -slope_rad : slope_rad;
-  constexpr float kFourOverPi = 1.27323954473516f;
-  const bool reduce = x * kFourOverPi >= 1.0f;  // x >= pi/4 (the polynomial's interval is [-pi/4, pi/4])
+  const bool reduce = x >= 0.785398163f;  // pi/4, the end of the polynomial's interval
   // z = x - pi/2 in three parts (Cody-Waite): the first two subtractions are exact, so z keeps its
   // relative precision next to pi/2, where tan is -1/z.
   const float z = reduce ? ((x - 2.0f * 0.78515625f) - 2.0f * 2.4187564849853515625e-4f) -

@@ -161,6 +161,9 @@ class WinchController {
 
   std::int64_t last_setpoint_ns_ = 0;
   std::int64_t last_heartbeat_ns_ = 0;
+  // last_*_ns_ + the timeouts (kept with them: one 64-bit compare per cycle instead of a subtraction too).
+  std::int64_t setpoint_deadline_ns_ = 0;
+  std::int64_t heartbeat_deadline_ns_ = 0;
   std::int64_t last_tension_ns_ = 0;
   std::int64_t last_slope_ns_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
