@@ -34,4 +34,16 @@ if(CMAKE_CROSSCOMPILING)
   # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.
   set_tests_properties(target.winch_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")
+
+  # Instructions per control cycle against issue 4 section 5's goal (mean <= 1000), on the deterministic
+  # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.
+  set(CDPR_WINCH_INSNS_MAX_MEAN "1000" CACHE STRING
+      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 987, plain cycles 850)")
+  set(CDPR_WINCH_INSNS_MAX_EXCHANGE "1600" CACHE STRING
+      "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (measured 1520)")
+  add_test(NAME target.winch_insns_per_cycle
+           COMMAND "${PROJECT_SOURCE_DIR}/scripts/winch_insns_check.sh"
+                   --max-mean ${CDPR_WINCH_INSNS_MAX_MEAN} --max-plain-mean ${CDPR_WINCH_INSNS_MAX_MEAN}
+                   --max-exchange ${CDPR_WINCH_INSNS_MAX_EXCHANGE} "$<TARGET_FILE:winch_image_test>")
+  set_tests_properties(target.winch_insns_per_cycle PROPERTIES TIMEOUT 90 LABELS "qemu;benchmark")
 endif()

@@ -49,7 +49,7 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
 
 // Float seconds to int64 nanoseconds costs a soft-float conversion on the M4 (about 150 instructions):
 // done here, when the configuration changes, not every cycle.
-void WinchController::ApplyTiming() {
+[[gnu::noinline]] void WinchController::ApplyTiming() {
   const auto to_ns = [](float s) { return static_cast<std::int64_t>(s * 1e9f); };
   control_period_ns_ = ControlPeriodNs(config_);
   exchange_period_ns_ = ExchangePeriodNs(config_);
@@ -63,7 +63,7 @@ void WinchController::ApplyTiming() {
   ApplyModel();
 }
 
-void WinchController::ApplyModel() {
+[[gnu::noinline]] void WinchController::ApplyModel() {
   cable_ = CableOf(config_);
   model_order_ = ModelOrder(config_);
   feedback_use_ = FeedbackUseOf(config_);
@@ -75,8 +75,9 @@ void WinchController::Step(const hal::Tick& tick) {
 }
 
 // Flattened: the cycle's stages and the cable-model calls inlined into one function leave out ~90
-// instructions of calls, prologues and register saves per cycle on the M4 (5.5 KB more code, 200 B more
-// stack); the HAL's virtual calls stay calls.
+// instructions of calls, prologues and register saves per cycle on the M4; the HAL's virtual calls and the
+// boot and the configuration updates ([[gnu::noinline]]) stay calls. Which calls stay matters: keeping
+// the state-command and parameter handlers out of line costs the cycle ~17 instructions of spills.
 [[gnu::flatten]] void WinchController::Step() {
   const std::int64_t now_ns = hal_.clock.NowNs();
   if (hal_.watchdog != nullptr) hal_.watchdog->Feed();
@@ -92,7 +93,7 @@ void WinchController::Step(const hal::Tick& tick) {
   Publish(now_ns);
 }
 
-void WinchController::Boot(std::int64_t now_ns) {
+[[gnu::noinline]] void WinchController::Boot(std::int64_t now_ns) {
   bool storage_ok = true;
   std::size_t count = 0;
   const ParameterSpec* table = ParameterTable(count);
