@@ -1,0 +1,392 @@
+// One million random CAN frames into the winch firmware (WinchController on the HAL test doubles, the
+// drum following its speed command exactly, sensors steady and valid), one frame per 1 ms control cycle:
+//  - random ids (standard and extended, any size and flags);
+//  - the ids the winch listens to with fully random payloads, and with wrong sizes or flags;
+//  - the same ids with payloads drawn from the fields' meaningful ranges (commands, setpoints near the
+//    drum's length, sequences that mostly advance), so the state machine is driven through every state.
+// After every cycle the test checks, from its own reading of docs/winch_firmware.md and docs/cdpr.dbc (not
+// from the controller's code):
+//  1. the state is one of boot, pre-operational, operational, hold, fault, and the step was a legal
+//     transition (fault never straight to operational; operational only on a start command, a live
+//     coordinator heartbeat and valid measurements);
+//  2. the drum moves only in operational, with the drive enabled and the brake released, after a setpoint
+//     that was in range was accepted since operation began; outside operational the brake is on (and in
+//     pre-operational and fault the drive is off);
+//  3. every frame the winch had to reject is counted: undecodable frames (frames_undecodable), refused
+//     state commands (commands_rejected), setpoints while not operational (setpoints_ignored), setpoints in
+//     operation (accepted, duplicated, or out of range -> hold setpoint_out_of_range: exactly one of them),
+//     parameter requests (one response each; parameter_writes_rejected counts the non-ok ones). The
+//     acceptance filter lets through exactly the five (id, standard) pairs of the winch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <random>
+
+#include "protocol/frames.h"
+#include "winch/config.h"
+#include "winch/winch_controller.h"
+#include "winch_bench_test.h"
+
+namespace cdpr::winch {
+namespace {
+
+using protocol::ParameterCommand;
+using protocol::StateCommandCode;
+
+constexpr std::int64_t kPeriodNs = 1'000'000;
+constexpr std::uint64_t kFrames = 1'000'000;
+constexpr std::uint32_t kStateCommandId = 0x000, kSyncId = 0x080, kSetpointBase = 0x200, kRequestBase = 0x600,
+                        kResponseBase = 0x580, kHeartbeatId = 0x700;
+
+// docs/cdpr.dbc: the sizes of the five messages the winch receives.
+int ExpectedSize(std::uint32_t id, std::uint8_t node) {
+  if (id == kStateCommandId) return 3;
+  if (id == kSyncId) return 1;
+  if (id == kSetpointBase + node) return 7;
+  if (id == kRequestBase + node) return 7;
+  if (id == kHeartbeatId) return 3;
+  return -1;
+}
+
+std::uint64_t Word(const hal::CanFrame& f, int size) {
+  std::uint64_t w = 0;
+  for (int i = 0; i < size; ++i) w |= std::uint64_t{f.data[static_cast<std::size_t>(i)]} << (8 * i);
+  return w;
+}
+void PutWord(std::uint64_t w, int size, hal::CanFrame& f) {
+  for (int i = 0; i < size; ++i) f.data[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(w >> (8 * i));
+}
+
+class Generator {
+ public:
+  explicit Generator(std::uint64_t seed) : rng_(seed) {}
+  std::uint32_t Bits(int n) { return static_cast<std::uint32_t>(rng_() & ((std::uint64_t{1} << n) - 1)); }
+  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  bool Chance(double p) { return Uniform(0, 1) < p; }
+
+  hal::CanFrame Next(std::uint8_t node, float length_m) {
+    hal::CanFrame f;
+    const double r = Uniform(0, 1);
+    if (r < 0.25) return RandomId();
+    const std::uint32_t ids[5] = {kStateCommandId, kSyncId, kSetpointBase + node, kRequestBase + node, kHeartbeatId};
+    f.id = ids[Bits(8) % 5];
+    f.size = static_cast<std::uint8_t>(ExpectedSize(f.id, node));
+    if (r < 0.50) {  // listened-to id, random payload
+      for (auto& b : f.data) b = static_cast<std::uint8_t>(Bits(8));
+      return f;
+    }
+    if (r < 0.60) {  // listened-to id, wrong size or flags
+      for (auto& b : f.data) b = static_cast<std::uint8_t>(Bits(8));
+      switch (Bits(2)) {
+        case 0: f.size = static_cast<std::uint8_t>((f.size + 1 + Bits(3)) % 9); break;
+        case 1: f.fd = true; f.size = Chance(0.5) ? 64 : f.size; break;
+        case 2: f.remote = true; break;
+        default: f.extended = true; break;
+      }
+      return f;
+    }
+    return Structured(node, length_m);
+  }
+
+ private:
+  hal::CanFrame RandomId() {
+    hal::CanFrame f;
+    f.extended = Chance(0.5);
+    f.id = f.extended ? Bits(29) : Bits(11);
+    f.fd = Chance(0.1);
+    f.remote = !f.fd && Chance(0.05);
+    static constexpr std::uint8_t kFdSizes[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
+    f.size = f.fd ? kFdSizes[Bits(4)] : static_cast<std::uint8_t>(Bits(4) % 9);
+    for (auto& b : f.data) b = static_cast<std::uint8_t>(Bits(8));
+    return f;
+  }
+
+  hal::CanFrame Structured(std::uint8_t node, float length_m) {
+    hal::CanFrame f;
+    const double r = Uniform(0, 1);
+    std::uint64_t w = 0;
+    if (r < 0.10) {  // state command
+      static constexpr std::uint8_t kCodes[] = {1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 2, 2, 4, 4, 4, 5, 0, 6, 7, 200};
+      const std::uint8_t code = kCodes[Bits(8) % 20];
+      const std::uint8_t target = Chance(0.6) ? 0 : (Chance(0.7) ? node : static_cast<std::uint8_t>(Bits(8)));
+      w = code | (std::uint64_t{target} << 8) | (std::uint64_t{Bits(8)} << 16);
+      f.id = kStateCommandId;
+      f.size = 3;
+    } else if (r < 0.35) {  // sync
+      sync_ = Chance(0.95) ? static_cast<std::uint8_t>(sync_ + 1) : static_cast<std::uint8_t>(Bits(8));
+      w = sync_;
+      f.id = kSyncId;
+      f.size = 1;
+    } else if (r < 0.65) {  // setpoint near the drum's length, or anywhere in the field's range
+      const double length = Chance(0.9) ? length_m + Uniform(-0.002, 0.002) : Uniform(-1, 170);
+      const double tension = Chance(0.9) ? Uniform(500, 1500) : Uniform(-10, 14000);
+      const auto raw_length = static_cast<std::uint64_t>(std::llround(std::fmin(std::fmax(length, 0), 167.77215) * 1e5));
+      const auto raw_tension = static_cast<std::uint64_t>(std::llround(std::fmin(std::fmax(tension, 0), 13107.1) * 10));
+      const std::uint8_t sequence = Chance(0.9) ? sync_ : static_cast<std::uint8_t>(Bits(8));
+      w = raw_length | (raw_tension << 24) | (std::uint64_t{sequence} << 48);
+      f.id = kSetpointBase + node;
+      f.size = 7;
+    } else if (r < 0.90) {  // coordinator heartbeat
+      heartbeat_ = Chance(0.95) ? static_cast<std::uint8_t>((heartbeat_ + 1) & 0x0F) : static_cast<std::uint8_t>(Bits(4));
+      w = 2u | (std::uint64_t{heartbeat_} << 4);
+      f.id = kHeartbeatId;
+      f.size = 3;
+    } else {  // parameter request: mostly reads and writes of random bits; now and then a plausible write
+      std::size_t count = 0;
+      const ParameterSpec* table = ParameterTable(count);
+      std::uint32_t key = Bits(16);
+      if (Chance(0.7)) {
+        // A known key, but none that could make the steady sensor readings invalid: a slope range that
+        // excludes the cable's slope, say, faults the winch again in the first cycle after every reset
+        // (sensors are read before frames), so one such write would end the run's coverage.
+        ParameterKey k = ParameterKey::kNone;
+        do {
+          k = table[Bits(16) % count].key;
+        } while (k == ParameterKey::kSlopeMinRad || k == ParameterKey::kSlopeMaxRad ||
+                 k == ParameterKey::kTensionSensorMaxN || k == ParameterKey::kLengthMinM ||
+                 k == ParameterKey::kLengthMaxM || k == ParameterKey::kLengthAtZeroCountM ||
+                 k == ParameterKey::kDrumRadiusM || k == ParameterKey::kEncoderCountsPerTurn);
+        key = static_cast<std::uint32_t>(k);
+      }
+      const double c = Uniform(0, 1);
+      // 1 read, 2 write, 3 commit (docs/cdpr.dbc); other codes are bad commands.
+      const std::uint32_t command = c < 0.55 ? 1 : c < 0.9 ? 2 : c < 0.92 ? 3 : Bits(4);
+      std::uint32_t value_bits = Bits(32);
+      if (command == 2 && Chance(0.1)) {
+        // Plausible values of the tuning keys: they are taken, and change the winch's behaviour without making
+        // its (steady) sensors invalid, which would keep it in fault for the rest of the run.
+        static constexpr ParameterKey kTuning[] = {
+            ParameterKey::kVelocityLimitMPerS, ParameterKey::kAccelerationLimitMPerS2,
+            ParameterKey::kPositionGainPerS,   ParameterKey::kFeedbackBlend,
+            ParameterKey::kFeedbackUse,        ParameterKey::kModelOrder,
+            ParameterKey::kNuLimit,            ParameterKey::kEtaLimit};
+        key = static_cast<std::uint32_t>(kTuning[Bits(8) % 8]);
+        const float value = static_cast<float>(Uniform(0.5, 2.0) * (1 + Bits(2)));
+        std::memcpy(&value_bits, &value, sizeof value);
+      }
+      w = command | (std::uint64_t{Bits(4)} << 4) | (std::uint64_t{key} << 8) | (std::uint64_t{value_bits} << 24);
+      f.id = kRequestBase + node;
+      f.size = 7;
+    }
+    PutWord(w, f.size, f);
+    return f;
+  }
+
+  std::mt19937_64 rng_;
+  std::uint8_t sync_ = 0;
+  std::uint8_t heartbeat_ = 0;
+};
+
+bool IsLegalState(WinchState s) {
+  return s == WinchState::kBoot || s == WinchState::kPreOperational || s == WinchState::kOperational ||
+         s == WinchState::kHold || s == WinchState::kFault;
+}
+
+// docs/winch_firmware.md, "States": whether a state command addressed to the winch is carried out.
+bool CommandAllowed(std::uint8_t code, WinchState s, bool heartbeat_live, bool measurements_valid, FaultCode fault,
+                    const WinchConfig& config) {
+  switch (code) {
+    case 1: return (s == WinchState::kPreOperational || s == WinchState::kHold) && heartbeat_live && measurements_valid;
+    case 2: return s == WinchState::kOperational || s == WinchState::kHold;
+    case 3: return s == WinchState::kOperational;
+    case 4: {
+      if (s != WinchState::kFault) return false;
+      ParameterKey bad = ParameterKey::kNone;
+      return fault != FaultCode::kParameterInvalid || ValidateConfig(config, bad) == ParameterStatus::kOk;
+    }
+    case 5: return s != WinchState::kOperational;
+    default: return false;  // none and unknown codes
+  }
+}
+
+TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEveryRejectedFrame) {
+  const std::uint64_t seed = 20261212;
+  std::printf("seed %llu, %llu frames\n", static_cast<unsigned long long>(seed),
+              static_cast<unsigned long long>(kFrames));
+  WinchConfig defaults;
+  defaults.node_id = 3;
+  testing::Plant plant;
+  plant.SetLength(10.0, defaults);
+  plant.tension.Set(1000.0f);
+  plant.slope.Set(-0.3f);
+  WinchController controller(plant.Hal(), defaults);
+  Generator gen(seed);
+
+  std::uint64_t injected = 0, filtered = 0, cycles = 0;
+  std::uint64_t expected_undecodable = 0, expected_rejected_commands = 0, expected_ignored_setpoints = 0;
+  std::uint64_t parameter_requests = 0, parameter_responses = 0, parameter_non_ok = 0;
+  std::uint64_t moving_cycles = 0, operational_entries = 0, accepted_setpoints = 0;
+  std::int64_t last_heartbeat_ns = 0;
+  bool valid_setpoint_since_start = false;
+  std::uint64_t visits[5] = {};
+
+  while (injected < kFrames) {
+    plant.Advance(kPeriodNs, controller.config());
+    const std::int64_t now_ns = plant.clock.NowNs();
+    const WinchState before = controller.state();
+    const FaultCode fault_before = controller.fault();
+    const WinchConfig config_before = controller.config();
+    const WinchCounters counters_before = controller.counters();
+    const std::uint16_t out_of_range_before = controller.fault_counters().count(FaultCode::kSetpointOutOfRange);
+    const std::uint8_t node = controller.node_id();
+
+    // The boot cycle installs new filters (the node id may have changed): no frame in that one.
+    bool accepted_by_filter = false, decodable = false;
+    hal::CanFrame frame;
+    if (before != WinchState::kBoot) {
+      frame = gen.Next(node, static_cast<float>(plant.Length(controller.config())));
+      ++injected;
+      accepted_by_filter = plant.can.InjectReceive(frame);
+      const int expected_size = ExpectedSize(frame.id, node);
+      // The acceptance filter: exactly the five standard ids of this winch, whatever the size and flags.
+      ASSERT_EQ(accepted_by_filter, !frame.extended && expected_size >= 0) << "id " << frame.id;
+      if (!accepted_by_filter) {
+        ++filtered;
+      } else {
+        decodable = !frame.fd && !frame.remote && frame.size == expected_size;
+        if (!decodable) ++expected_undecodable;
+      }
+    }
+
+    controller.Step();
+    ++cycles;
+    const WinchState after = controller.state();
+    const WinchCounters& counters = controller.counters();
+
+    // 1. Legal states and transitions.
+    ASSERT_TRUE(IsLegalState(after)) << "state " << static_cast<int>(after) << " at cycle " << cycles;
+    visits[static_cast<int>(after)]++;
+    ASSERT_FALSE(before == WinchState::kFault && after == WinchState::kOperational) << "cycle " << cycles;
+    ASSERT_FALSE(before == WinchState::kBoot && after == WinchState::kOperational) << "cycle " << cycles;
+    const bool heartbeat_live =
+        last_heartbeat_ns != 0 &&
+        now_ns - last_heartbeat_ns <= static_cast<std::int64_t>(config_before.heartbeat_timeout_s * 1e9f);
+    // docs/winch_firmware.md, "One cycle": the sensors are read before the frames are taken, and a bad
+    // reading (here: outside ranges a parameter write changed) stops the winch in fault at once. The frame
+    // meets the state after that.
+    const bool measurements_valid = controller.last_cycle().measurements_valid;
+    const bool sensor_fault = !measurements_valid && before != WinchState::kBoot && before != WinchState::kFault;
+    const WinchState at_receive = sensor_fault ? WinchState::kFault : before;
+    const FaultCode fault_at_receive = sensor_fault ? FaultCode::kTensionOutOfRange : fault_before;
+    const std::uint64_t word = decodable ? Word(frame, frame.size) : 0;
+    const bool is_command = decodable && frame.id == kStateCommandId;
+    const std::uint8_t code = static_cast<std::uint8_t>(word & 0xFF);
+    const std::uint8_t target = static_cast<std::uint8_t>((word >> 8) & 0xFF);
+    const bool command_for_us = is_command && (target == 0 || target == node);
+    if (after == WinchState::kOperational && before != WinchState::kOperational) {
+      ASSERT_TRUE(command_for_us && code == 1) << "operational without a start command, cycle " << cycles;
+      ASSERT_TRUE(heartbeat_live) << "operational without a live coordinator heartbeat, cycle " << cycles;
+      ASSERT_TRUE(controller.last_cycle().measurements_valid);
+      ++operational_entries;
+      valid_setpoint_since_start = false;
+    }
+
+    // 3. Counting: commands, setpoints, parameter requests, undecodable frames.
+    if (command_for_us &&
+        !CommandAllowed(code, at_receive, heartbeat_live, measurements_valid, fault_at_receive, config_before)) {
+      ++expected_rejected_commands;
+    }
+    if (decodable && frame.id == kHeartbeatId) last_heartbeat_ns = now_ns;
+    if (decodable && frame.id == kSetpointBase + node) {
+      const float length = static_cast<float>(word & 0xFFFFFF) / 100000.0f;
+      const float tension = static_cast<float>((word >> 24) & 0x1FFFF) / 10.0f;
+      const bool in_range = length >= config_before.length_min_m && length <= config_before.length_max_m &&
+                            tension > 0.0f && tension <= config_before.tension_max_n;
+      if (at_receive != WinchState::kOperational) {
+        ++expected_ignored_setpoints;
+      } else {
+        const std::uint32_t accepted = counters.setpoints_accepted - counters_before.setpoints_accepted;
+        const std::uint32_t duplicated = counters.setpoints_duplicated - counters_before.setpoints_duplicated;
+        const std::uint32_t refused =
+            controller.fault_counters().count(FaultCode::kSetpointOutOfRange) - out_of_range_before;
+        if (out_of_range_before != 0xFFFF) {  // the fault counter saturates
+          ASSERT_EQ(accepted + duplicated + refused, 1u) << "cycle " << cycles;
+        }
+        if (accepted == 1) {
+          ASSERT_TRUE(in_range) << "accepted a setpoint of " << length << " m, " << tension << " N";
+          valid_setpoint_since_start = true;
+          ++accepted_setpoints;
+        }
+        if (refused == 1) {
+          ASSERT_FALSE(in_range);
+          ASSERT_EQ(after, WinchState::kHold);
+          ASSERT_EQ(controller.fault(), FaultCode::kSetpointOutOfRange);
+        }
+      }
+    } else {
+      ASSERT_EQ(counters.setpoints_accepted, counters_before.setpoints_accepted) << "cycle " << cycles;
+    }
+    const bool request = decodable && frame.id == kRequestBase + node;
+    if (request) ++parameter_requests;
+    hal::CanFrame sent;
+    while (plant.can.sent().Pop(sent)) {
+      if (sent.id != kResponseBase + node) continue;
+      ASSERT_TRUE(request) << "a parameter response without a request, cycle " << cycles;
+      ASSERT_EQ(sent.size, 8);
+      ++parameter_responses;
+      if (sent.data[7] != 0) ++parameter_non_ok;  // status byte: 0 = ok (docs/cdpr.dbc)
+    }
+    ASSERT_EQ(parameter_responses, parameter_requests) << "every request answered, cycle " << cycles;
+    ASSERT_EQ(counters.parameter_writes_rejected, parameter_non_ok) << "cycle " << cycles;
+    ASSERT_EQ(counters.frames_undecodable, expected_undecodable) << "cycle " << cycles;
+    ASSERT_EQ(counters.commands_rejected, expected_rejected_commands)
+        << "cycle " << cycles << ": command " << int{code} << " for " << int{target} << " in "
+        << protocol::ToString(at_receive) << " (" << protocol::ToString(fault_at_receive) << ") -> "
+        << protocol::ToString(after) << ", heartbeat " << (heartbeat_live ? "live" : "lost") << ", measurements "
+        << (measurements_valid ? "valid" : "invalid");
+    ASSERT_EQ(counters.setpoints_ignored, expected_ignored_setpoints) << "cycle " << cycles;
+
+    // 2. Motion only in operation, after a valid setpoint.
+    const hal::DrumActuatorStatus drum = plant.drum.GetStatus();
+    const float velocity = plant.drum.last_velocity_rad_per_s();
+    if (velocity != 0.0f) {
+      ++moving_cycles;
+      ASSERT_EQ(after, WinchState::kOperational) << "cycle " << cycles;
+      ASSERT_TRUE(drum.enabled && !drum.brake_engaged);
+      ASSERT_TRUE(valid_setpoint_since_start) << "drum moving without a valid setpoint, cycle " << cycles;
+    }
+    if (after != WinchState::kOperational) {
+      ASSERT_TRUE(drum.brake_engaged) << "state " << protocol::ToString(after) << ", cycle " << cycles;
+      if (after == WinchState::kPreOperational || after == WinchState::kFault) {
+        ASSERT_FALSE(drum.enabled);
+      }
+    }
+  }
+
+  std::printf("cycles %llu, frames %llu: filtered out %llu, undecodable %u, commands refused %u, setpoints "
+              "ignored %u / accepted %llu / duplicated %u / out of range %u, parameter requests %llu (not ok %llu)\n",
+              static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(injected),
+              static_cast<unsigned long long>(filtered), controller.counters().frames_undecodable,
+              controller.counters().commands_rejected, controller.counters().setpoints_ignored,
+              static_cast<unsigned long long>(accepted_setpoints), controller.counters().setpoints_duplicated,
+              controller.fault_counters().count(FaultCode::kSetpointOutOfRange),
+              static_cast<unsigned long long>(parameter_requests), static_cast<unsigned long long>(parameter_non_ok));
+  std::printf("cycles per state: boot %llu, pre-operational %llu, operational %llu, hold %llu, fault %llu; "
+              "%llu starts, %llu cycles with the drum moving\n",
+              static_cast<unsigned long long>(visits[0]), static_cast<unsigned long long>(visits[1]),
+              static_cast<unsigned long long>(visits[2]), static_cast<unsigned long long>(visits[3]),
+              static_cast<unsigned long long>(visits[4]), static_cast<unsigned long long>(operational_entries),
+              static_cast<unsigned long long>(moving_cycles));
+  std::printf("faults raised:");
+  for (int code = 1; code < 64; ++code) {
+    const auto c = static_cast<FaultCode>(code);
+    if (controller.fault_counters().count(c) != 0) {
+      std::printf(" %s %u", protocol::ToString(c), unsigned{controller.fault_counters().count(c)});
+    }
+  }
+  std::printf("\n");
+  // The run must have exercised what it checks (else it could not fail).
+  EXPECT_GT(visits[static_cast<int>(WinchState::kOperational)], 10000u);
+  EXPECT_GT(visits[static_cast<int>(WinchState::kHold)], 1000u);
+  EXPECT_GT(operational_entries, 100u);
+  EXPECT_GT(moving_cycles, 1000u);
+  EXPECT_GT(accepted_setpoints, 1000u);
+  EXPECT_GT(expected_rejected_commands, 1000u);
+  EXPECT_GT(expected_undecodable, 10000u);
+}
+
+}  // namespace
+}  // namespace cdpr::winch
