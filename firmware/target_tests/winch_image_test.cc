@@ -4,8 +4,9 @@
 // commanded speed (1 ms speed-loop lag) and the sensors read a fixed tension and slope.
 // Passes (exit 0) when the controller boots, reaches operational, tracks the profile within
 // kToleranceM, answers every Sync with feedback, and holds with kSetpointTimeout (reported in a fault
-// report frame) within the timeout after the last setpoint. It prints the tracking error, the
-// instructions per control cycle (-icount shift=0: SysTick counts x 40) and the stack high-water mark.
+// report frame) within the timeout after the last setpoint, feeding the watchdog every cycle. It prints
+// the tracking error, the instructions per control cycle (-icount shift=0: SysTick counts x 40; all,
+// plain and exchange cycles) and the stack high-water mark.
 #include <cmath>
 #include <cstdint>
 
@@ -186,6 +187,11 @@ void PrintBreakdown() {
     cable::EstimateCableEnd<float>(g_in_tension, -0.48f, g_in_length, props, &est);
     g_sink = est.end.span_m;
   });
+  // A long, lightly loaded cable takes the forward model's log1p path (d >= 1e-2) instead of its series.
+  const std::uint32_t forward_long_insns = InsnsPerCall([&] {
+    cable::EstimateCableEnd<float>(g_in_tension * 0.2f, -0.48f, g_in_length * 3.0f, props, &est);
+    g_sink = est.end.span_m;
+  });
   cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
   const std::uint32_t change_insns = InsnsPerCall([&] {
     cable::LengthChange<float> c{};
@@ -201,6 +207,8 @@ void PrintBreakdown() {
   board::PutUnsigned(tan_insns);
   board::PutString(" forward_model=");
   board::PutUnsigned(forward_insns);
+  board::PutString(" forward_model_log1p=");
+  board::PutUnsigned(forward_long_insns);
   board::PutString(" length_change=");
   board::PutUnsigned(change_insns);
   board::PutString(" evaluate=");
