@@ -41,8 +41,9 @@ constexpr T SinhcSeries(T h) {
   return sum;
 }
 
+// A type numeric_limits does not describe (__float128 under -std=c++17) takes the longer series.
 template <typename T>
-constexpr bool kSinglePrecision = std::numeric_limits<T>::digits <= 24;
+constexpr bool kSinglePrecision = std::numeric_limits<T>::is_specialized && std::numeric_limits<T>::digits <= 24;
 
 }  // namespace internal
 
