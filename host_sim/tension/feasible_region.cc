@@ -139,7 +139,7 @@ Eigen::Vector2d RegionCentroid(const FeasibleRegion& region) {
     mean += region.vertices[static_cast<std::size_t>(i)];
     if (i + 1 >= region.vertex_count) continue;
     const Eigen::Vector2d p = region.vertices[static_cast<std::size_t>(i)] - o;
-    const Eigen::Vector2d q = region.vertices[static_cast<std::size_t>(i + 1)] - o;
+    const Eigen::Vector2d q = region.vertices[static_cast<std::size_t>(i) + 1] - o;
     const double cross = p.x() * q.y() - p.y() * q.x();
     area2 += cross;
     weighted += cross * (p + q) / 3.0;

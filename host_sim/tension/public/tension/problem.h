@@ -73,7 +73,7 @@ struct Distribution {
   int inner_solves = 0;               // frozen-slope solves performed (the unit of work of (b) and (c))
   double last_step_n = 0;             // (b), (c): ||H(j) - H(j-1)|| of the last iteration
   int violated_count = 0;             // kInfeasible: bounds violated at the least-violating point
-  std::array<ViolatedBound, 2 * kMaxCables> violated{};
+  std::array<ViolatedBound, 2 * static_cast<std::size_t>(kMaxCables)> violated{};
 };
 
 }  // namespace cdpr::tension
