@@ -22,7 +22,7 @@ TEST(SmoothedTrapezoid, ShortMoveIsATriangleBelowTheVelocityLimit) {
   const SmoothedTrapezoid p(0.25, kLimits);
   EXPECT_NEAR(p.duration_s(), 2.4, 1e-12);
   double vmax = 0;
-  for (double t = 0; t <= p.duration_s(); t += 1e-3) vmax = std::fmax(vmax, p.Velocity(t));
+  for (int i = 0; i * 1e-3 <= p.duration_s(); ++i) vmax = std::fmax(vmax, p.Velocity(i * 1e-3));
   EXPECT_LT(vmax, 0.25 + 1e-12);
   EXPECT_GT(vmax, 0.2);
 }
@@ -31,7 +31,8 @@ TEST(SmoothedTrapezoid, LimitsHoldAndDerivativesMatchFiniteDifferences) {
   const SmoothedTrapezoid p(4.0, kLimits);
   const double h = 1e-4;
   double previous_a = 0;
-  for (double t = h; t < p.duration_s() - h; t += 0.01) {
+  for (int i = 0; h + i * 0.01 < p.duration_s() - h; ++i) {
+    const double t = h + i * 0.01;
     const double v = p.Velocity(t), a = p.Acceleration(t);
     EXPECT_LE(v, kLimits.velocity_max_m_per_s + 1e-12);
     EXPECT_GE(v, 0.0);
