@@ -98,7 +98,7 @@ bool ReadValue(Reader& r, Value& v) {
   }
   if (tag >= 0xE0) {
     v.kind = Value::kInt;
-    v.i = static_cast<std::int8_t>(tag);
+    v.i = static_cast<std::int64_t>(tag) - 0x100;  // negative fixint: 0xE0..0xFF is -32..-1
     return true;
   }
   if ((tag & 0xE0) == 0xA0) {
