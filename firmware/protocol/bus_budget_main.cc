@@ -33,7 +33,12 @@ double BitsPerSecond(double exchange_hz, unsigned exchange_cycle_ms, bool print)
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double bitrate = argc > 1 ? std::atof(argv[1]) : 1e6;
+  char* end = nullptr;
+  const double bitrate = argc > 1 ? std::strtod(argv[1], &end) : 1e6;
+  if (argc > 1 && (end == argv[1] || *end != '\0' || !(bitrate > 0))) {
+    std::fprintf(stderr, "protocol_bus_budget: bit rate '%s' is not a positive number (bit/s)\n", argv[1]);
+    return 2;
+  }
   unsigned exchange_ms = 0;
   for (const auto& m : kMessages) {
     if (m.cycle_time_ms != 0 && (exchange_ms == 0 || m.cycle_time_ms < exchange_ms)) exchange_ms = m.cycle_time_ms;
