@@ -72,7 +72,7 @@ TEST(SetpointInterpolatorTest, IsContinuousAtEveryArrival) {
   SetpointInterpolator s;
   float last = 0.0f;
   for (int k = 0; k < 50; ++k) {
-    const std::int64_t now = k * 4 * kMs;
+    const std::int64_t now = std::int64_t{k} * 4 * kMs;
     const float before = k == 0 ? 0.0f : LengthAt(s, now);
     s.Push({static_cast<float>(k * k), 1.0f}, now + 8 * kMs, now);
     if (k > 0) {
