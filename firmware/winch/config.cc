@@ -1,5 +1,7 @@
 #include "winch/config.h"
 
+#include <cmath>
+
 #include "hal/finite.h"
 
 namespace cdpr::winch {
@@ -81,7 +83,7 @@ ParameterStatus CheckRelations(const WinchConfig& c, ParameterKey& bad_key) {
   return ParameterStatus::kOk;
 }
 
-std::int64_t PeriodNs(float rate_hz) { return static_cast<std::int64_t>(1e9f / rate_hz + 0.5f); }
+std::int64_t PeriodNs(float rate_hz) { return static_cast<std::int64_t>(std::llround(1e9f / rate_hz)); }
 
 }  // namespace
 
