@@ -11,9 +11,12 @@ set(CMAKE_NM arm-none-eabi-nm CACHE FILEPATH "")
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 set(CDPR_MCU_FLAGS "-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb")
-set(CMAKE_C_FLAGS_INIT "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections -fstack-usage")
+# -Wstack-usage: no function frame above 512 bytes (an error in project code, which has -Werror); the images'
+# whole-stack bounds are checked by tests/hardening/firmware_budgets.sh (docs/reliability.md).
+set(CDPR_STACK_FLAGS "-fstack-usage -Wstack-usage=512")
+set(CMAKE_C_FLAGS_INIT "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections ${CDPR_STACK_FLAGS}")
 set(CMAKE_CXX_FLAGS_INIT
-    "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections -fstack-usage -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
+    "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections ${CDPR_STACK_FLAGS} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 set(CMAKE_ASM_FLAGS_INIT "${CDPR_MCU_FLAGS}")
 # Any use of the heap fails the link: the wrapped symbols are never defined.
 set(CMAKE_EXE_LINKER_FLAGS_INIT
