@@ -162,7 +162,7 @@ Eigen::Vector2d MinimizeQuadraticOnRegion(const FeasibleRegion& region, const Nu
     const double free_min = -g_vector(0) / g_matrix(0, 0);
     return {std::clamp(free_min, region.interval_lo, region.interval_hi), 0};
   }
-  const Eigen::Vector2d free_min = -g_matrix.ldlt().solve(g_vector);
+  Eigen::Vector2d free_min = -g_matrix.ldlt().solve(g_vector);  // not const: returned by move
   if (WithinBounds(form, lower, upper, free_min)) return free_min;
   // Outside: a convex quadratic's minimum over a convex polygon lies on its boundary; take the best edge.
   const auto value = [&](const Eigen::Vector2d& l) { return 0.5 * l.dot(g_matrix * l) + g_vector.dot(l); };

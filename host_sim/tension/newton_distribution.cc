@@ -160,7 +160,8 @@ Status DistributeNewton(const TensionProblem& p, const IterationOptions& options
     CableVector trial_h;
     Wrench trial_nu;
     int backtracks = 0;
-    for (; backtracks < kMaxBacktracks; ++backtracks, length *= 0.5) {
+    for (; backtracks < kMaxBacktracks; ++backtracks) {
+      length = std::ldexp(1.0, -backtracks);  // halved per backtrack, exactly (no float loop counter)
       trial_h = h + length * step.head(m);
       trial_nu = nu + length * step.tail(n);
       trial = newton.Evaluate(trial_h, trial_nu, side, false);
