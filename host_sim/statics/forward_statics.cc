@@ -191,11 +191,11 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
     const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, robot::kMaxDof, 1> step =
         jac.partialPivLu().solve(-eq.residual);
     if (!step.allFinite()) break;
-    double alpha = 1;
     bool accepted = false;
     Equilibrium trial = eq;
     StaticsJacobian trial_jac;
-    for (int halving = 0; halving < 30; ++halving, alpha *= 0.5) {
+    for (int halving = 0; halving < 30; ++halving) {
+      const double alpha = std::ldexp(1.0, -halving);  // 1, 1/2, 1/4, ... exactly
       trial.pose.position_m = eq.pose.position_m + alpha * step.head<3>();
       if (dof == 6) {
         const Vector3 dtheta = alpha * step.tail<3>();
