@@ -293,7 +293,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     s.config = MakeWinchConfig(robot, i, scenario, plant);
     if (!ApplyWinchParameters(scenario, &s.config, &error)) return fail(error);
     s.faults = (faults.bus_node == 0 || faults.bus_node == i + 1) ? faults.bus : BusFaultSpec{};
-    s.seed = StreamSeed(scenario.seed, static_cast<std::uint64_t>(i + 1), 3);
+    s.seed = StreamSeed(scenario.seed, static_cast<std::uint64_t>(i) + 1, 3);
     std::snprintf(s.bus_uri, sizeof s.bus_uri, "%s", options.bus_uri.c_str());
     if (!pool->Start(i + 1, s, &error)) return fail(error);
   }
