@@ -191,7 +191,8 @@ int main(int argc, char** argv) {
     }
     cdpr::coordinator::Trajectory trajectory;
     if (!trajectory.Build(waypoints, limits, 0.0, 0.0, 0.0, &error)) return Fail("--trajectory: " + error);
-    for (double t = 0; t <= trajectory.duration_s() + 1e-9; t += sample_period_s) {
+    for (int k = 0; k * sample_period_s <= trajectory.duration_s() + 1e-9; ++k) {
+      const double t = k * sample_period_s;  // not accumulated: no drift, no float loop counter
       times_s.push_back(t);
       targets.push_back(trajectory.Sample(t).position_m);
     }
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> masses;
   if (have_sweep) {
-    for (double m = sweep[0]; m <= sweep[1] + 1e-9; m += sweep[2]) masses.push_back(m);
+    for (int k = 0; sweep[0] + k * sweep[2] <= sweep[1] + 1e-9; ++k) masses.push_back(sweep[0] + k * sweep[2]);
   } else {
     masses.push_back(mass_kg);
   }

@@ -113,7 +113,7 @@ bool ComparePose(const ComparisonInput& input, const Vector3& target_com_m, Cabl
       case CableModelKind::kMassless: s = cable::MasslessLength(end, &length); break;
       case CableModelKind::kElastic: s = cable::ElasticOnlyLength(end, d.tension_b_n(i), ea, &length); break;
       default: {
-        cable::CableEvaluation<double> e;
+        cable::CableEvaluation<double> e{};  // untouched when Evaluate fails: read below either way
         const auto order = static_cast<cable::SeriesOrder>(static_cast<int>(model) - 1);
         s = cable::Evaluate(tbx, end, props, order, &e);
         length = e.unstrained_length_m;
