@@ -58,7 +58,9 @@ bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>*
 
 }  // namespace
 
-bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+namespace {
+
+bool ReadScenario(const std::string& path, Scenario* out, std::string* error) {
   std::ifstream f(path);
   if (!f.good()) {
     *error = "scenario: cannot read '" + path + "'";
@@ -164,6 +166,19 @@ bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
   }
   *out = s;
   return true;
+}
+
+}  // namespace
+
+// nlohmann's typed reads (value(), get<std::string>()) throw type_error for a value of another JSON type, e.g.
+// "name": 5 or a file that is just a number (found by tests/fuzz/scenario_fuzz.cc): a bad value like any other.
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+  try {
+    return ReadScenario(path, out, error);
+  } catch (const nlohmann::json::exception& e) {
+    *error = "scenario: '" + path + "': a value of the wrong JSON type: " + e.what();
+    return false;
+  }
 }
 
 }  // namespace cdpr::sim
