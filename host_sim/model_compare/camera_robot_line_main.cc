@@ -32,6 +32,22 @@ bool ParsePositive(const char* text, double* out) {
   return end != text && *end == '\0' && std::isfinite(*out) && *out > 0;
 }
 
+// "[x, y, z]" at s: three finite numbers (strtod says where a number ends, unlike sscanf).
+bool ParseTriple(const char* s, double* v) {
+  if (*s != '[') return false;
+  ++s;
+  for (int k = 0; k < 3; ++k) {
+    char* end = nullptr;
+    v[k] = std::strtod(s, &end);
+    if (end == s || !std::isfinite(v[k])) return false;
+    s = end;
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') ++s;
+    if (*s != (k < 2 ? ',' : ']')) return false;
+    ++s;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,9 +86,10 @@ int main(int argc, char** argv) {
   double line[6];
   {
     const std::size_t s = text.find("\"start\""), e = text.find("\"end\"");
-    if (s == std::string::npos || e == std::string::npos ||
-        std::sscanf(text.c_str() + text.find('[', s), "[%lf , %lf , %lf]", &line[0], &line[1], &line[2]) != 3 ||
-        std::sscanf(text.c_str() + text.find('[', e), "[%lf , %lf , %lf]", &line[3], &line[4], &line[5]) != 3) {
+    const std::size_t s_open = s == std::string::npos ? s : text.find('[', s);
+    const std::size_t e_open = e == std::string::npos ? e : text.find('[', e);
+    if (s_open == std::string::npos || e_open == std::string::npos || !ParseTriple(text.c_str() + s_open, &line[0]) ||
+        !ParseTriple(text.c_str() + e_open, &line[3])) {
       return Fail(path + ": trajectory.start / trajectory.end not found");
     }
   }
