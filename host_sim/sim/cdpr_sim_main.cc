@@ -7,6 +7,7 @@
 #include <net/if.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,14 @@ bool ParseDouble(const std::string& s, double* out) {
   char* end = nullptr;
   *out = std::strtod(s.c_str(), &end);
   return end != s.c_str() && *end == 0 && std::isfinite(*out);
+}
+
+bool ParseInt(const char* s, int* out) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != 0 || v < INT_MIN || v > INT_MAX) return false;
+  *out = static_cast<int>(v);
+  return true;
 }
 
 std::int64_t Ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -103,7 +112,13 @@ int Usage(const std::string& message) {
 
 int main(int argc, char** argv) {
   if (argc == 5 && std::strcmp(argv[1], "--winch-process") == 0) {
-    return cdpr::sim::RunWinchProcess(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
+    int fd = 0, board_fd = 0, slot = 0;
+    if (!ParseInt(argv[2], &fd) || !ParseInt(argv[3], &board_fd) || !ParseInt(argv[4], &slot)) {
+      std::fprintf(stderr, "cdpr_sim --winch-process: '%s %s %s' are not three integers (fd, board fd, slot)\n",
+                   argv[2], argv[3], argv[4]);
+      return 2;
+    }
+    return cdpr::sim::RunWinchProcess(fd, board_fd, slot);
   }
 
   std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform;
