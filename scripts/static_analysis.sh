@@ -1,38 +1,58 @@
 #!/usr/bin/env bash
-# clang-tidy (checks in .clang-tidy) and cppcheck over the project's own sources, using the host build's
-# compile_commands.json. Any finding fails. Usage: scripts/static_analysis.sh [build-dir]
+# clang-tidy (checks in .clang-tidy, each explained there and in docs/reliability.md) and cppcheck over the
+# project's own sources, using a host build's compile_commands.json. Any finding in project code fails.
+# Usage: scripts/static_analysis.sh [build-dir]     (default build/host; configure it first)
+# clang-tidy covers the product code (libraries, firmware, tools); STATIC_ANALYSIS_TESTS=1 adds the test sources
+# (twice the time: gtest- and Eigen-heavy). cppcheck always covers both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/host}
 [ -f "$build/compile_commands.json" ] || { echo "static_analysis: no $build/compile_commands.json; configure first" >&2; exit 2; }
+jobs=${STATIC_ANALYSIS_JOBS:-2}
 
-# Project translation units of this build (target-only files are checked by the cross build's warnings).
+# Project translation units of this build that still exist (a stale database may name removed files).
+# tests/fuzz is built by clang only (fuzz preset) and is not in a host database.
+export STATIC_ANALYSIS_TESTS=${STATIC_ANALYSIS_TESTS:-0}
 mapfile -t sources < <(/usr/bin/python3 - "$build/compile_commands.json" "$(pwd)" <<'PY'
 import json, os, sys
 root = sys.argv[2]
 seen = set()
 for entry in json.load(open(sys.argv[1])):
     f = os.path.realpath(os.path.join(entry["directory"], entry["file"]))
-    if f.startswith(root + "/") and "/build/" not in f and "/tests/fuzz/" not in f and f not in seen:
+    is_test = f.endswith("_test.cc") or f.startswith(root + "/tests/")
+    if is_test and os.environ.get("STATIC_ANALYSIS_TESTS") != "1":
+        continue
+    if f.startswith(root + "/") and "/build/" not in f and os.path.exists(f) and f not in seen:
         seen.add(f)
         print(f)
 PY
 )
 
-echo "== clang-tidy on ${#sources[@]} files"
+echo "== clang-tidy on ${#sources[@]} files ($jobs at a time)"
 # Header filter: this checkout, whatever its path.
 header_filter="^$(pwd)/(firmware|hal|host_sim|tests)/"
-printf '%s\n' "${sources[@]}" | xargs -P 2 -n 8 clang-tidy -p "$build" --quiet --header-filter="$header_filter" \
-    --extra-arg-before=-idirafter/usr/lib/gcc/x86_64-linux-gnu/12/include 2>&1 \
-  | grep -v -E '^[0-9]+ warnings? generated|^Suppressed [0-9]+ warnings|^Use -header-filter|^$' | tee "$build/clang-tidy.log"
-if grep -q -E 'warning:|error:' "$build/clang-tidy.log"; then
-  echo "static_analysis: clang-tidy findings above" >&2
+log="$build/clang-tidy.log"
+printf '%s\n' "${sources[@]}" | xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --header-filter="$header_filter" \
+    --extra-arg-before=-idirafter/usr/lib/gcc/x86_64-linux-gnu/12/include >"$log" 2>&1 || true
+# A finding counts when it is located in project code, or has no location (a file clang-tidy could not
+# compile). Findings located in system headers (Eigen) are shown but not counted; .clang-tidy says why.
+project_findings=$(grep -E "^($(pwd)/(firmware|hal|host_sim|tests)/[^:]+:[0-9]+:[0-9]+: |error: )" "$log" |
+                   grep -E '(warning|error): ' || true)
+other=$(grep -E '^/[^:]+:[0-9]+:[0-9]+: (warning|error): ' "$log" | grep -v -E "^$(pwd)/" || true)
+if [ -n "$other" ]; then
+  echo "-- not counted (outside the project's code):"
+  echo "$other" | sort -u
+fi
+if [ -n "$project_findings" ]; then
+  grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated|^Suppressed [0-9]+ warnings|^Use -header-filter|^$' "$log"
+  echo "static_analysis: $(echo "$project_findings" | wc -l) clang-tidy findings in project code (full log: $log)" >&2
   exit 1
 fi
+echo "clang-tidy: no findings"
 
 echo "== cppcheck"
 cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
   --std=c++17 --language=c++ -I firmware/cable/public -I firmware/fixed_point/public -I hal/public \
   --suppress=missingIncludeSystem --suppress=unmatchedSuppression \
-  firmware hal host_sim tests/support
+  firmware hal host_sim tests/support tests/hardening tests/fuzz
 echo "== static analysis clean"
