@@ -20,7 +20,10 @@ std::uint32_t StackReserveBytes() {
 std::uint32_t StackHighWaterBytes() {
   const volatile std::uint32_t* word = &__stack_limit;
   const volatile std::uint32_t* const top = &__stack_top;
-  while (word < top && *word == kStackPaint) ++word;
+  // Addresses compared as integers: the two linker symbols are different objects to the language.
+  while (reinterpret_cast<std::uintptr_t>(word) < reinterpret_cast<std::uintptr_t>(top) && *word == kStackPaint) {
+    ++word;
+  }
   return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(top) - reinterpret_cast<std::uintptr_t>(word));
 }
 
