@@ -75,12 +75,12 @@ bool ParseNodeAt(const std::string& v, int* node, std::string* channel, double* 
   if (colon != std::string::npos) {
     if (channel == nullptr) return false;
     *channel = head.substr(colon + 1);
-    head = head.substr(0, colon);
+    head.resize(colon);
   }
   const std::size_t c2 = tail.find(':');
   if (c2 != std::string::npos) {
     if (extra == nullptr || !ParseDouble(tail.substr(c2 + 1), extra)) return false;
-    tail = tail.substr(0, c2);
+    tail.resize(c2);
   }
   double n;
   if (!ParseDouble(head, &n) || n < 1 || n > 8 || n != std::floor(n)) return false;
