@@ -50,9 +50,13 @@ if [ -n "$project_findings" ]; then
 fi
 echo "clang-tidy: no findings"
 
+# The one suppression: the controller reads a cable::CableEvaluation only when Evaluate returned kOk, which
+# writes every member; it is deliberately not zeroed every cycle (docs/reliability.md).
 echo "== cppcheck"
 cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
-  --std=c++17 --language=c++ -I firmware/cable/public -I firmware/fixed_point/public -I hal/public \
+  --std=c++17 --language=c++ --library=googletest \
+  -I firmware/cable/public -I firmware/fixed_point/public -I hal/public \
   --suppress=missingIncludeSystem --suppress=unmatchedSuppression \
+  --suppress=uninitStructMember:firmware/winch/winch_controller.cc \
   firmware hal host_sim tests/support tests/hardening tests/fuzz
 echo "== static analysis clean"
