@@ -265,8 +265,25 @@ def default_value(sig, tables):
     return {"float": "0.0f", "scaled": "0.0f", "bool": "false", "int": "0"}[sig["kind"]]
 
 
-def gen_enum(name, values, out):
-    underlying = "std::uint8_t" if max(values) <= 0xFF else "std::uint16_t"
+def enum_underlying(values, field_bits):
+    """The enum's storage: wide enough for its largest value AND for every raw value of the widest signal that
+    carries it, so that an unknown raw value decodes to itself (not to a known one modulo 256)."""
+    need = max(max(values).bit_length(), field_bits)
+    return "std::uint8_t" if need <= 8 else ("std::uint16_t" if need <= 16 else "std::uint32_t")
+
+
+def enum_field_bits(families):
+    """Widest signal per value table."""
+    bits = {}
+    for fam in families:
+        for sig in fam["msg"]["signals"].values():
+            if sig["kind"] == "enum":
+                bits[sig["values"]] = max(bits.get(sig["values"], 0), sig["length"])
+    return bits
+
+
+def gen_enum(name, values, out, field_bits):
+    underlying = enum_underlying(values, field_bits)
     out.append(f"enum class {name} : {underlying} {{")
     for v, n in values.items():
         out.append(f"  {enumerator(n)} = {v},")
@@ -340,8 +357,9 @@ def gen_frames(families, tables):
     out.append('#include "hal/status.h"')
     out.append('#include "protocol/codec_support.h"\n')
     out.append("namespace cdpr::protocol {\n")
+    field_bits = enum_field_bits(families)
     for name, values in tables.items():
-        gen_enum(name, values, out)
+        gen_enum(name, values, out, field_bits.get(name, 0))
     for fam in families:
         msg = fam["msg"]
         name = fam["name"]
@@ -531,7 +549,7 @@ def gen_catalog(families, tables):
             elif sig["kind"] == "bool":
                 out.append(f"      {target} = values[{i}] != 0.0;")
             elif sig["kind"] == "enum":
-                under = "std::uint8_t" if max(tables[sig["values"]]) <= 0xFF else "std::uint16_t"
+                under = enum_underlying(tables[sig["values"]], enum_field_bits(families).get(sig["values"], 0))
                 out.append(f"      {target} = static_cast<{sig['values']}>(internal::ClampTo<{under}>(values[{i}]));")
             else:
                 out.append(f"      {target} = internal::ClampTo<{int_type(sig)}>(values[{i}]);")

@@ -165,7 +165,7 @@ inline void SetSignals(AnyMessage& message, const double* values) {
       message.as.parameter_response = ParameterResponse{};
       message.as.parameter_response.command = static_cast<ParameterCommand>(internal::ClampTo<std::uint8_t>(values[0]));
       message.as.parameter_response.sequence = internal::ClampTo<std::uint8_t>(values[1]);
-      message.as.parameter_response.key = static_cast<ParameterKey>(internal::ClampTo<std::uint8_t>(values[2]));
+      message.as.parameter_response.key = static_cast<ParameterKey>(internal::ClampTo<std::uint16_t>(values[2]));
       message.as.parameter_response.value = static_cast<float>(values[3]);
       message.as.parameter_response.status = static_cast<ParameterStatus>(internal::ClampTo<std::uint8_t>(values[4]));
       return;
@@ -174,7 +174,7 @@ inline void SetSignals(AnyMessage& message, const double* values) {
       message.as.parameter_request = ParameterRequest{};
       message.as.parameter_request.command = static_cast<ParameterCommand>(internal::ClampTo<std::uint8_t>(values[0]));
       message.as.parameter_request.sequence = internal::ClampTo<std::uint8_t>(values[1]);
-      message.as.parameter_request.key = static_cast<ParameterKey>(internal::ClampTo<std::uint8_t>(values[2]));
+      message.as.parameter_request.key = static_cast<ParameterKey>(internal::ClampTo<std::uint16_t>(values[2]));
       message.as.parameter_request.value = static_cast<float>(values[3]);
       return;
     }

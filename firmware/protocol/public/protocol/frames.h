@@ -283,7 +283,7 @@ constexpr const char* ToString(ParameterStatus value) {
   return "unknown";
 }
 
-enum class ParameterKey : std::uint8_t {
+enum class ParameterKey : std::uint16_t {
   kNone = 0,
   kNodeId = 1,
   kControlRateHz = 2,
