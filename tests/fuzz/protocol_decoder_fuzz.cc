@@ -46,11 +46,6 @@ std::int64_t RawSteps(std::uint64_t field, const catalog::SignalInfo& s) {
   return static_cast<std::int64_t>(field ^ sign) - static_cast<std::int64_t>(sign);
 }
 
-// The ParameterKey signal when the generated enum cannot hold every value of its 16-bit field.
-bool KeyNarrowerThanItsField(const catalog::SignalInfo& s) {
-  return std::strcmp(s.field, "key") == 0 && sizeof(ParameterKey) * 8 < s.length;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -123,10 +118,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (scaled && magnitude >= (std::int64_t{1} << 22)) {
       float_rounding_possible = true;
       CDPR_FUZZ_REQUIRE(raw_again - raw <= 1 && raw - raw_again <= 1);
-    } else if (KeyNarrowerThanItsField(s)) {
-      // Known finding F1 (docs/reliability.md): the 16-bit key is decoded into an 8-bit enum, so key 0x0101
-      // aliases key 0x01. Checked as it is until the codec is fixed; then the exact check applies by itself.
-      CDPR_FUZZ_REQUIRE(raw_again == (raw & 0xFF));
     } else {
       CDPR_FUZZ_REQUIRE(raw_again == raw);
     }
