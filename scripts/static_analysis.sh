@@ -2,7 +2,8 @@
 # clang-tidy (checks in .clang-tidy, each explained there and in docs/reliability.md) and cppcheck over the
 # project's own sources, using a host build's compile_commands.json. Any finding in project code fails.
 # Usage: scripts/static_analysis.sh [build-dir]     (default build/host; configure it first)
-# clang-tidy covers the product code (libraries, firmware, tools); STATIC_ANALYSIS_TESTS=1 adds the test sources
+# clang-tidy covers the product code (libraries, firmware, tools); STATIC_ANALYSIS_TESTS=1 adds the test and
+# benchmark sources
 # (twice the time: gtest- and Eigen-heavy). cppcheck always covers both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +20,9 @@ root = sys.argv[2]
 seen = set()
 for entry in json.load(open(sys.argv[1])):
     f = os.path.realpath(os.path.join(entry["directory"], entry["file"]))
-    is_test = f.endswith("_test.cc") or f.startswith(root + "/tests/")
+    # Benchmarks count as tests: measurement code, and Google Benchmark's `for (auto _ : state)` idiom is a
+    # dead store to clang-analyzer.
+    is_test = f.endswith("_test.cc") or f.endswith("_benchmark.cc") or f.startswith(root + "/tests/")
     if is_test and os.environ.get("STATIC_ANALYSIS_TESTS") != "1":
         continue
     if f.startswith(root + "/") and "/build/" not in f and os.path.exists(f) and f not in seen:
