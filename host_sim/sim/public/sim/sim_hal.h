@@ -65,23 +65,33 @@ class SimDrumEncoder final : public hal::DrumEncoder {
   const WinchIo& io_;
 };
 
+// Passes each timestamped sample on once: kUnavailable for a sample already returned (HAL: "no new sample"),
+// so a stuck gauge goes stale. Shared by the tension and slope sensors.
+class FreshSampleGate {
+ public:
+  template <typename Reading>
+  hal::Status Take(hal::Status status, const Reading& sample, Reading& out) {
+    if (status != hal::Status::kOk) return status;
+    if (returned_ && sample.timestamp_ns == last_timestamp_ns_) return hal::Status::kUnavailable;
+    out = sample;
+    last_timestamp_ns_ = sample.timestamp_ns;
+    returned_ = true;
+    return hal::Status::kOk;
+  }
+
+ private:
+  std::int64_t last_timestamp_ns_ = 0;
+  bool returned_ = false;
+};
+
 class SimTensionSensor final : public hal::TensionSensor {
  public:
   explicit SimTensionSensor(const WinchIo& io) : io_(io) {}
 
  private:
-  // kUnavailable for a sample already returned (HAL: "no new sample"), so a stuck gauge goes stale.
-  hal::Status DoRead(hal::TensionReading& r) override {
-    if (io_.in.tension_status != hal::Status::kOk) return io_.in.tension_status;
-    if (returned_ && io_.in.tension.timestamp_ns == last_timestamp_ns_) return hal::Status::kUnavailable;
-    r = io_.in.tension;
-    last_timestamp_ns_ = r.timestamp_ns;
-    returned_ = true;
-    return hal::Status::kOk;
-  }
+  hal::Status DoRead(hal::TensionReading& r) override { return gate_.Take(io_.in.tension_status, io_.in.tension, r); }
   const WinchIo& io_;
-  std::int64_t last_timestamp_ns_ = 0;
-  bool returned_ = false;
+  FreshSampleGate gate_;
 };
 
 class SimSlopeSensor final : public hal::SlopeSensor {
@@ -89,18 +99,9 @@ class SimSlopeSensor final : public hal::SlopeSensor {
   explicit SimSlopeSensor(const WinchIo& io) : io_(io) {}
 
  private:
-  // kUnavailable for a sample already returned (HAL: "no new sample"), so a stuck gauge goes stale.
-  hal::Status DoRead(hal::SlopeReading& r) override {
-    if (io_.in.slope_status != hal::Status::kOk) return io_.in.slope_status;
-    if (returned_ && io_.in.slope.timestamp_ns == last_timestamp_ns_) return hal::Status::kUnavailable;
-    r = io_.in.slope;
-    last_timestamp_ns_ = r.timestamp_ns;
-    returned_ = true;
-    return hal::Status::kOk;
-  }
+  hal::Status DoRead(hal::SlopeReading& r) override { return gate_.Take(io_.in.slope_status, io_.in.slope, r); }
   const WinchIo& io_;
-  std::int64_t last_timestamp_ns_ = 0;
-  bool returned_ = false;
+  FreshSampleGate gate_;
 };
 
 }  // namespace cdpr::sim
