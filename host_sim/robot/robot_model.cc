@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <string_view>
 #include <nlohmann/json.hpp>
 
 namespace cdpr::robot {
@@ -166,14 +168,20 @@ bool ReadWinch(Reader& r, const Json& j, RobotModel* m) {
 }  // namespace
 
 Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string* error) {
-  std::ifstream in(json_path);
-  if (!in) {
+  std::ifstream in(json_path, std::ios::binary);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf())) {
     if (error != nullptr) *error = "cannot read '" + json_path + "'";
     return Status::kFileNotReadable;
   }
-  Json j = Json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return ParseRobotModel(text.str(), "'" + json_path + "'", out, error);
+}
+
+Status ParseRobotModel(std::string_view json_text, const std::string& source_name, RobotModel* out,
+                       std::string* error) {
+  Json j = Json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
-    if (error != nullptr) *error = "'" + json_path + "' is not valid JSON";
+    if (error != nullptr) *error = source_name + " is not valid JSON";
     return Status::kParseError;
   }
   Reader r{error};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 namespace cdpr::robot {
@@ -80,6 +81,29 @@ TEST(RobotModel, BadFilesNameTheProblem) {
     std::ofstream(path) << "{ not json";
   }
   EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kParseError);
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+}
+
+// The fuzzer drives ParseRobotModel; the file loader must be nothing more than reading the file into it.
+TEST(RobotModel, ParsingTheFileTextGivesWhatLoadingTheFileGives) {
+  const std::string path = SharedDataPath("cogiro.json");
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  RobotModel loaded, parsed;
+  std::string error;
+  ASSERT_EQ(LoadRobotModel(path, &loaded, &error), Status::kOk) << error;
+  ASSERT_EQ(ParseRobotModel(text, "'cogiro text'", &parsed, &error), Status::kOk) << error;
+  EXPECT_EQ(parsed.name, loaded.name);
+  EXPECT_EQ(parsed.cable_count, loaded.cable_count);
+  EXPECT_EQ(parsed.exit_points_m, loaded.exit_points_m);
+  EXPECT_EQ(parsed.attachment_points_m, loaded.attachment_points_m);
+  EXPECT_EQ(parsed.cable.axial_stiffness_n, loaded.cable.axial_stiffness_n);
+  EXPECT_EQ(parsed.platform.mass_kg, loaded.platform.mass_kg);
+
+  EXPECT_EQ(ParseRobotModel(text.substr(0, text.size() / 2), "'half of cogiro'", &parsed, &error),
+            Status::kParseError);
+  EXPECT_NE(error.find("'half of cogiro'"), std::string::npos) << error;
+  EXPECT_EQ(parsed.name, loaded.name);  // untouched by the failure
 }
 
 }  // namespace

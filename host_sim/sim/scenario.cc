@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -60,15 +62,10 @@ bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>*
 
 namespace {
 
-bool ReadScenario(const std::string& path, Scenario* out, std::string* error) {
-  std::ifstream f(path);
-  if (!f.good()) {
-    *error = "scenario: cannot read '" + path + "'";
-    return false;
-  }
+bool ReadScenario(std::string_view text, const std::string& path, Scenario* out, std::string* error) {
   Json j;
   try {
-    j = Json::parse(f);
+    j = Json::parse(text);
   } catch (const std::exception& e) {
     *error = "scenario: '" + path + "' is not JSON: " + e.what();
     return false;
@@ -172,13 +169,23 @@ bool ReadScenario(const std::string& path, Scenario* out, std::string* error) {
 
 // nlohmann's typed reads (value(), get<std::string>()) throw type_error for a value of another JSON type, e.g.
 // "name": 5 or a file that is just a number (found by tests/fuzz/scenario_fuzz.cc): a bad value like any other.
-bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+bool ParseScenario(std::string_view json_text, const std::string& source_name, Scenario* out, std::string* error) {
   try {
-    return ReadScenario(path, out, error);
+    return ReadScenario(json_text, source_name, out, error);
   } catch (const nlohmann::json::exception& e) {
-    *error = "scenario: '" + path + "': a value of the wrong JSON type: " + e.what();
+    *error = "scenario: '" + source_name + "': a value of the wrong JSON type: " + e.what();
     return false;
   }
+}
+
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream text;
+  if (!f.good() || !(text << f.rdbuf())) {
+    *error = "scenario: cannot read '" + path + "'";
+    return false;
+  }
+  return ParseScenario(text.str(), path, out, error);
 }
 
 }  // namespace cdpr::sim

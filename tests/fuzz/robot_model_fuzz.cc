@@ -1,13 +1,14 @@
-// Fuzzes the robot description loader (host_sim/robot LoadRobotModel) with any bytes as the JSON file.
+// Fuzzes the robot description loader (host_sim/robot ParseRobotModel, the text half of LoadRobotModel) with
+// any bytes as the JSON file.
 // Properties: no crash, no UB, no exception out of the loader; a failure has a message and leaves the model
 // untouched; a loaded model has 1..kMaxCables cables, finite points, a positive finite mass, cable weight,
 // density, gravity and tension bounds with min < max, and an axial stiffness > 0 (+inf: inextensible).
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "fuzz_input.h"
-#include "json_file.h"
 #include "robot/robot_model.h"
 
 namespace {
@@ -19,12 +20,12 @@ bool PositiveFinite(double v) { return std::isfinite(v) && v > 0; }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string& path = cdpr::fuzz::WriteScratchFile(data, size);
   RobotModel model;
   model.name = "untouched";
   model.cable_count = -1;
   std::string error;
-  const Status s = LoadRobotModel(path, &model, &error);
+  const Status s = ParseRobotModel(std::string_view(reinterpret_cast<const char*>(data), size), "'fuzz input'",
+                                   &model, &error);
   if (s != Status::kOk) {
     CDPR_FUZZ_REQUIRE(!error.empty());
     CDPR_FUZZ_REQUIRE(model.name == "untouched" && model.cable_count == -1);

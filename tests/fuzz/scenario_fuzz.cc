@@ -1,4 +1,5 @@
-// Fuzzes the simulation scenario loader (host_sim/sim LoadScenario) with any bytes as the JSON file.
+// Fuzzes the simulation scenario loader (host_sim/sim ParseScenario, the text half of LoadScenario) with any
+// bytes as the JSON file.
 // Properties: no crash, no UB, no exception out of the loader (a wrong JSON type is a bad value like any
 // other); false comes with a message naming the problem; a loaded scenario has a positive finite mass, at
 // least one finite waypoint, positive finite speed and acceleration limits, finite non-negative times and
@@ -6,9 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "fuzz_input.h"
-#include "json_file.h"
 #include "sim/scenario.h"
 
 namespace {
@@ -19,11 +20,11 @@ bool PositiveFinite(double v) { return std::isfinite(v) && v > 0; }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string& path = cdpr::fuzz::WriteScratchFile(data, size);
   cdpr::sim::Scenario scenario;
   scenario.name = "untouched";
   std::string error;
-  if (!cdpr::sim::LoadScenario(path, &scenario, &error)) {
+  if (!cdpr::sim::ParseScenario(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz input",
+                                &scenario, &error)) {
     CDPR_FUZZ_REQUIRE(!error.empty());
     CDPR_FUZZ_REQUIRE(scenario.name == "untouched");
     return 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -82,6 +83,8 @@ inline constexpr double kMaxDynamicMeasuredShare = 0.5;
 
 // Loads a scenario JSON file. false with `error` naming the key or value at fault.
 bool LoadScenario(const std::string& path, Scenario* out, std::string* error);
+// The same from the file's text; `source_name` (the path) is the default name and starts every message.
+bool ParseScenario(std::string_view json_text, const std::string& source_name, Scenario* out, std::string* error);
 // The path of a built-in scenario by name ("" when there is none).
 std::string BuiltInScenarioPath(const std::string& name);
 

@@ -1,0 +1,55 @@
+// The scenario loader: a file is read into ParseScenario (which the scenario_loader fuzzer drives), and every
+// bad file gets false with a message naming the file and the key at fault, never an exception.
+#include "sim/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace cdpr::sim {
+namespace {
+
+const std::string kShortMove = std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/short-move.json";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(ScenarioLoader, ParsingTheFileTextGivesWhatLoadingTheFileGives) {
+  Scenario loaded, parsed;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(kShortMove, &loaded, &error)) << error;
+  ASSERT_TRUE(ParseScenario(ReadFile(kShortMove), kShortMove, &parsed, &error)) << error;
+  EXPECT_EQ(parsed.name, loaded.name);
+  EXPECT_EQ(parsed.mass_kg, loaded.mass_kg);
+  ASSERT_EQ(parsed.waypoints_com_m.size(), loaded.waypoints_com_m.size());
+  for (std::size_t i = 0; i < parsed.waypoints_com_m.size(); ++i) {
+    EXPECT_EQ(parsed.waypoints_com_m[i], loaded.waypoints_com_m[i]);
+  }
+  EXPECT_EQ(parsed.limits.velocity_max_m_per_s, loaded.limits.velocity_max_m_per_s);
+}
+
+TEST(ScenarioLoader, BadFilesAreRefusedNamingTheFileAndTheKey) {
+  Scenario s;
+  s.name = "untouched";
+  std::string error;
+  EXPECT_FALSE(LoadScenario("/nonexistent/scenario.json", &s, &error));
+  EXPECT_NE(error.find("/nonexistent/scenario.json"), std::string::npos) << error;
+  EXPECT_FALSE(ParseScenario("{ not json", "broken.json", &s, &error));
+  EXPECT_NE(error.find("broken.json"), std::string::npos) << error;
+  EXPECT_FALSE(ParseScenario("5", "number.json", &s, &error));  // fuzz finding F7: threw out of the loader
+  EXPECT_NE(error.find("number.json"), std::string::npos) << error;
+  EXPECT_FALSE(ParseScenario(R"({"waypoints_com_m": [[0, 0, 1]], "mass_kg": -1})", "mass.json", &s, &error));
+  EXPECT_NE(error.find("mass_kg"), std::string::npos) << error;
+  EXPECT_FALSE(ParseScenario(R"({"waypoints_com_m": [[0, 0]]})", "points.json", &s, &error));
+  EXPECT_NE(error.find("waypoints_com_m"), std::string::npos) << error;
+  EXPECT_EQ(s.name, "untouched");
+}
+
+}  // namespace
+}  // namespace cdpr::sim
