@@ -4,17 +4,19 @@
 # written). A target stops early at its first finding (saved as build/fuzz/long/<target>/crash-* etc.) or at
 # FUZZ_MAX_SECONDS (default: no limit). Prints one line per target and writes it to build/fuzz/long/summary.txt.
 #   scripts/fuzz_long.sh [target...]        (default: every target of the fuzz build preset)
-#   FUZZ_RUNS=10000000 FUZZ_MAX_SECONDS=0 FUZZ_JOBS=1 FUZZ_FORK=0
+#   FUZZ_RUNS=10000000 FUZZ_MAX_SECONDS=0 FUZZ_JOBS=1 FUZZ_WORKERS=1
 # FUZZ_JOBS > 1 runs that many targets at once (the machine has 2 cores shared with everything else).
-# FUZZ_FORK=N runs each target in libFuzzer's fork mode with N worker processes (-fork=N): FUZZ_RUNS then counts
-# the executions of all workers together, as libFuzzer's own "#N" count does.
+# FUZZ_WORKERS=N runs N libFuzzer processes per target on the same corpus folder (each with its own seed,
+# FUZZ_RUNS / N executions, picking up the others' new inputs as libFuzzer reloads the folder); the executions
+# reported are the sum of the workers' own final counts. (Fork mode, -fork=N, restarts its workers every few
+# seconds and re-runs their corpus each time: about 0.6 of the throughput for forward_statics.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 runs=${FUZZ_RUNS:-10000000}
 max_seconds=${FUZZ_MAX_SECONDS:-0}
 jobs=${FUZZ_JOBS:-1}
-fork=${FUZZ_FORK:-0}
+workers=${FUZZ_WORKERS:-1}
 build=build/fuzz
 out="$build/long"
 
@@ -39,38 +41,33 @@ run_one() {
   mkdir -p "$dir/corpus"
   rm -f "$dir"/crash-* "$dir"/timeout-* "$dir"/oom-* "$dir"/leak-*
   case "$t" in robot_model_loader|scenario_loader) dict=(-dict="$root/tests/fuzz/json.dict") ;; esac
-  local mode=()
-  [ "$fork" -gt 0 ] && mode=(-fork="$fork")
-  local start=$SECONDS
-  set +e
-  (cd "$dir" && "$root/$exe" -runs="$runs" -max_total_time="$max_seconds" -timeout=10 -print_final_stats=1 \
-      "${mode[@]}" "${dict[@]}" -artifact_prefix="$root/$dir/" corpus "$root/tests/fuzz/corpus/$t") \
-      >"$dir/log.txt" 2>&1
-  rc=$?
-  set -e
+  local start=$SECONDS w pids=()
+  rm -f "$dir"/log*.txt
+  for ((w = 0; w < workers; w++)); do
+    (cd "$dir" && exec "$root/$exe" -runs=$(((runs + workers - 1) / workers)) -seed=$((w + 1)) \
+        -max_total_time="$max_seconds" -timeout=10 -print_final_stats=1 "${dict[@]}" -artifact_prefix="$root/$dir/" \
+        corpus "$root/tests/fuzz/corpus/$t") >"$dir/log.$w.txt" 2>&1 &
+    pids+=($!)
+  done
+  rc=0
+  for w in "${pids[@]}"; do wait "$w" || rc=$?; done
   local execs rate units findings seconds=$((SECONDS - start))
-  if [ "$fork" -gt 0 ]; then
-    # The fork-mode parent prints no final stats: its last "#<executions>: cov: ..." line is the total.
-    execs=$(grep -E '^#[0-9]+: cov:' "$dir/log.txt" | tail -1 | sed -E 's/^#([0-9]+):.*/\1/')
-    rate=$(( ${execs:-0} / (seconds > 0 ? seconds : 1) ))
-  else
-    execs=$(grep -E '^stat::number_of_executed_units' "$dir/log.txt" | awk '{print $2}')
-    rate=$(grep -E '^stat::average_exec_per_sec' "$dir/log.txt" | awk '{print $2}')
-  fi
+  execs=$(cat "$dir"/log.*.txt | awk '/^stat::number_of_executed_units/ {n += $2; k++} END {if (k) print n}')
+  rate=$(( ${execs:-0} / (seconds > 0 ? seconds : 1) ))
   units=$(ls "$dir/corpus" | wc -l)
   findings=$(ls "$dir" | grep -c -E '^(crash|timeout|oom|leak)-' || true)
   printf '%-20s executions %-10s exec/s %-7s seconds %-6s corpus %-6s findings %s (exit %s)\n' \
     "$t" "${execs:-?}" "${rate:-?}" "$seconds" "$units" "$findings" "$rc" | tee -a "$out/summary.txt"
-  if [ "$findings" != 0 ]; then grep -E 'property violated|runtime error|ERROR:|what\(\)' "$dir/log.txt" | head -3; fi
+  if [ "$findings" != 0 ]; then cat "$dir"/log.*.txt | grep -E 'property violated|runtime error|ERROR:|what\(\)' | head -3; fi
 }
 
-echo "== $(date -u +%FT%TZ) runs=$runs max_seconds=$max_seconds jobs=$jobs fork=$fork $(git rev-parse --short HEAD)" | tee -a "$out/summary.txt"
+echo "== $(date -u +%FT%TZ) runs=$runs max_seconds=$max_seconds jobs=$jobs workers=$workers $(git rev-parse --short HEAD)" | tee -a "$out/summary.txt"
 status=0
 if [ "$jobs" -le 1 ]; then
   for t in "${targets[@]}"; do run_one "$t" || status=1; done
 else
   export -f run_one
-  export out build root runs max_seconds fork
+  export out build root runs max_seconds workers
   printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || status=1
 fi
 grep -q -E 'findings [1-9]' <(tail -n "${#targets[@]}" "$out/summary.txt") && status=1

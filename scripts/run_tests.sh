@@ -23,13 +23,16 @@ step "firmware budgets: largest frame, static stack bound, .data + .bss of every
 ./tests/hardening/firmware_budgets.sh build/cortex-m4f
 step "fuzz: bounded libFuzzer runs (clang, ASan + UBSan)"
 cmake --workflow --preset fuzz
-step "host-asan: the host suite under AddressSanitizer + UndefinedBehaviorSanitizer"
-# Everything is built with the sanitizers; the end-to-end simulator runs (about 430 s of the suite's 465 s under
-# ASan, and run unsanitized by the host step above) are left out here: docs/reliability.md. All of them:
-#   cmake --workflow --preset host-asan
+step "host-asan: the whole host suite under AddressSanitizer + UndefinedBehaviorSanitizer"
+# CDPR_ASAN_EXCLUDE=<ctest regex> leaves tests out of this step (say the simulator's end-to-end runs, about
+# 430 s of test time under ASan, when iterating locally); CI runs all of them.
 cmake --preset host-asan
 cmake --build --preset host-asan
-ctest --preset host-asan -E "${CDPR_ASAN_EXCLUDE:-^(SimRun|SimFaults|CameraRobot|DynamicPlatform|Issue5/SimSensorFaults)[./]|^sim_udp_}"
+if [ -n "${CDPR_ASAN_EXCLUDE:-}" ]; then
+  ctest --preset host-asan -E "$CDPR_ASAN_EXCLUDE"
+else
+  ctest --preset host-asan
+fi
 step "static analysis: clang-tidy and cppcheck over the project's code"
 ./scripts/static_analysis.sh build/host
 step "done"

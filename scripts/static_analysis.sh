@@ -2,9 +2,8 @@
 # clang-tidy (checks in .clang-tidy, each explained there and in docs/reliability.md) and cppcheck over the
 # project's own sources, using a host build's compile_commands.json. Any finding in project code fails.
 # Usage: scripts/static_analysis.sh [build-dir]     (default build/host; configure it first)
-# clang-tidy covers the product code (libraries, firmware, tools); STATIC_ANALYSIS_TESTS=1 adds the test and
-# benchmark sources
-# (twice the time: gtest- and Eigen-heavy). cppcheck always covers both.
+# Both tools cover all of it: libraries, firmware, tools, tests and benchmarks. STATIC_ANALYSIS_TESTS=0 leaves
+# the test and benchmark sources out of clang-tidy (half the time; gtest- and Eigen-heavy) when iterating locally.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/host}
@@ -13,17 +12,17 @@ jobs=${STATIC_ANALYSIS_JOBS:-2}
 
 # Project translation units of this build that still exist (a stale database may name removed files).
 # tests/fuzz is built by clang only (fuzz preset) and is not in a host database.
-export STATIC_ANALYSIS_TESTS=${STATIC_ANALYSIS_TESTS:-0}
+export STATIC_ANALYSIS_TESTS=${STATIC_ANALYSIS_TESTS:-1}
 mapfile -t sources < <(/usr/bin/python3 - "$build/compile_commands.json" "$(pwd)" <<'PY'
 import json, os, sys
 root = sys.argv[2]
 seen = set()
 for entry in json.load(open(sys.argv[1])):
     f = os.path.realpath(os.path.join(entry["directory"], entry["file"]))
-    # Benchmarks count as tests: measurement code, and Google Benchmark's `for (auto _ : state)` idiom is a
-    # dead store to clang-analyzer.
+    # Benchmarks count as tests (measurement code). Google Benchmark's `for (auto _ : state)` is a dead store
+    # to clang-analyzer: each such loop carries a NOLINT for that one check.
     is_test = f.endswith("_test.cc") or f.endswith("_benchmark.cc") or f.startswith(root + "/tests/")
-    if is_test and os.environ.get("STATIC_ANALYSIS_TESTS") != "1":
+    if is_test and os.environ.get("STATIC_ANALYSIS_TESTS") == "0":
         continue
     if f.startswith(root + "/") and "/build/" not in f and os.path.exists(f) and f not in seen:
         seen.add(f)

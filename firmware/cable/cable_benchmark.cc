@@ -28,7 +28,7 @@ void BM_Evaluate(benchmark::State& state) {
   const auto in = Inputs<T>();
   const CableProperties<T> cable{T(0.62784), T(35e9 * 8.2051e-6)};
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     const auto& p = in[i++ & 63];
     CableEvaluation<T> e;
     benchmark::DoNotOptimize(Evaluate(p.tbx, PlaneEndpoint<T>{p.xb, p.zb}, cable, SeriesOrder::kThirdOrder, &e));
@@ -40,7 +40,7 @@ template <typename T>
 void BM_Literal(benchmark::State& state) {
   const auto in = Inputs<T>();
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     const auto& p = in[i++ & 63];
     auto r = literal::Evaluate<T>(p.tbx, p.xb, p.zb, T(0.62784), T(35e9 * 8.2051e-6), SeriesOrder::kThirdOrder);
     benchmark::DoNotOptimize(r);

@@ -515,7 +515,8 @@ TEST_F(WinchControllerTest, InterpolatesLinearlyBetweenExchanges) {
   }
   float previous = controller_->last_cycle().setpoint_length_m;
   for (int i = 0; i < 8; ++i) {
-    setpoint_length_m_ = base + 0.004f * static_cast<float>(12 + i / 4);
+    const int exchange = 12 + i / 4;  // a new setpoint every 4 control cycles
+    setpoint_length_m_ = base + 0.004f * static_cast<float>(exchange);
     Cycle();
     const float now = controller_->last_cycle().setpoint_length_m;
     EXPECT_NEAR(now - previous, 0.001f, 2e-5f) << "cycle " << i;

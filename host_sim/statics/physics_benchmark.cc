@@ -28,7 +28,7 @@ double Jitter(int64_t i) { return 1e-4 * static_cast<double>(i % 16); }
 
 void BM_CatenaryInverseCold(benchmark::State& state) {
   int64_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
     benchmark::DoNotOptimize(
         cdpr::catenary::SolveInverse<double>({kSpan + Jitter(i++), kHeight}, kH, kCable, nullptr, &s));
@@ -41,7 +41,7 @@ void BM_CatenaryInverseWarm(benchmark::State& state) {
   CatenarySolution<double> prev;
   cdpr::catenary::SolveInverse<double>({kSpan, kHeight}, kH, kCable, nullptr, &prev);
   int64_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
     benchmark::DoNotOptimize(
         cdpr::catenary::SolveInverse<double>({kSpan + Jitter(i++), kHeight}, kH, kCable, &prev, &s));
@@ -53,7 +53,7 @@ BENCHMARK(BM_CatenaryInverseWarm);
 void BM_CatenaryForwardCold(benchmark::State& state) {
   const double l0 = ReferenceLength();
   int64_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
     benchmark::DoNotOptimize(
         cdpr::catenary::SolveForward<double>({kSpan + Jitter(i++), kHeight}, l0, kCable, nullptr, &s));
@@ -67,7 +67,7 @@ void BM_CatenaryForwardWarm(benchmark::State& state) {
   CatenarySolution<double> prev;
   cdpr::catenary::SolveForward<double>({kSpan, kHeight}, l0, kCable, nullptr, &prev);
   int64_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
     benchmark::DoNotOptimize(
         cdpr::catenary::SolveForward<double>({kSpan + Jitter(i++), kHeight}, l0, kCable, &prev, &s));
@@ -80,7 +80,7 @@ BENCHMARK(BM_CatenaryForwardWarm);
 // figure the issue asks for.
 void BM_FirmwareClosedFormOrder3(benchmark::State& state) {
   int64_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     cdpr::cable::CableEvaluation<double> e;
     benchmark::DoNotOptimize(cdpr::cable::Evaluate<double>(kH, {kSpan + Jitter(i++), kHeight}, {kW, kEa},
                                                            cdpr::cable::SeriesOrder::kThirdOrder, &e));
@@ -113,7 +113,7 @@ void BM_ForwardStaticsCogiroWarm(benchmark::State& state) {
   }
   int64_t i = 0;
   int64_t iterations = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     cdpr::robot::CableVector l = l0;
     l(0) += Jitter(i++);
     cdpr::statics::Equilibrium next;
@@ -141,7 +141,7 @@ void BM_ForwardStaticsCogiroCold(benchmark::State& state) {
   for (int i = 0; i < m.cable_count; ++i) l0(i) = g[i].chord_m * (1 - 8e-3);
   cdpr::robot::MassProperties body;
   body.mass_kg = 500;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     cdpr::statics::Equilibrium eq;
     benchmark::DoNotOptimize(cdpr::statics::SolveForwardStatics(m, l0, body, pose, nullptr, &eq));
     benchmark::DoNotOptimize(eq);

@@ -48,7 +48,7 @@ void BM_A_PolygonCentroid_Cogiro(benchmark::State& state) {
   TensionProblem p;
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     DistributeLinearized(p, PolygonObjective::kCentroid, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
@@ -59,7 +59,7 @@ void BM_A_PolygonMinimumNorm_Cogiro(benchmark::State& state) {
   TensionProblem p;
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     DistributeLinearized(p, PolygonObjective::kMinimumNorm, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
@@ -70,7 +70,7 @@ void BM_B_LiuQiu_Cogiro(benchmark::State& state) {
   TensionProblem p;
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     DistributeLiuQiu(p, IterationOptions{}, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
@@ -81,7 +81,7 @@ void BM_C_Newton_Cogiro(benchmark::State& state) {
   TensionProblem p;
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     DistributeNewton(p, IterationOptions{}, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
@@ -96,7 +96,7 @@ void CameraCase(benchmark::State& state, int method) {
     return;
   }
   Distribution d;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     if (method == 0) DistributeLinearized(p, PolygonObjective::kCentroid, &d);
     if (method == 1) DistributeLiuQiu(p, IterationOptions{}, &d);
     if (method == 2) DistributeNewton(p, IterationOptions{}, &d);

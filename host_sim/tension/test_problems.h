@@ -32,6 +32,7 @@ inline std::vector<robot::Vector3> CogiroTable1Positions() {
 
 inline std::vector<robot::Vector3> CameraLinePositions(int count) {
   std::vector<robot::Vector3> list;
+  list.reserve(count > 0 ? static_cast<std::size_t>(count) : 0);
   const robot::Vector3 a(25, 25, 5), b(65, 53, 18);  // papers/001 Section 4.1
   for (int k = 0; k < count; ++k) list.push_back(a + (b - a) * k / (count - 1.0));
   return list;

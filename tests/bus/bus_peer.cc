@@ -5,6 +5,7 @@
 //   bus_peer <uri> interop                python-can interop: announce with a heartbeat, send the scripted
 //                                         frames on request, print every protocol frame received as JSON
 // Refuses UDP buses outside a namespace that has only lo.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +22,19 @@ namespace {
 
 using namespace cdpr;
 using namespace cdpr::protocol;
+
+// A whole decimal argument in [min, max], else false (atoi would take "12x" as 12 and "x" as 0).
+bool ParseArgument(const char* text, long min, long max, int* out) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text, &end, 10);
+  if (errno != 0 || end == text || *end != '\0' || v < min || v > max) {
+    std::fprintf(stderr, "bus_peer: '%s' is not a whole number in [%ld, %ld]\n", text, min, max);
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
 
 bool SendOrComplain(hal::Can& bus, const hal::CanFrame& frame) {
   const hal::Status s = bus.Send(frame);
@@ -167,8 +181,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bus_peer: %s\n", error.c_str());
     return 4;
   }
-  if (role == "winch" && argc == 5) return Winch(*bus, static_cast<std::uint8_t>(std::atoi(argv[3])), std::atoi(argv[4]));
-  if (role == "count" && argc == 5) return Count(*bus, std::atoi(argv[3]), std::atoi(argv[4]));
+  int a = 0, b = 0;
+  if (role == "winch" && argc == 5) {
+    if (!ParseArgument(argv[3], 1, 8, &a) || !ParseArgument(argv[4], 0, 1 << 30, &b)) return 2;
+    return Winch(*bus, static_cast<std::uint8_t>(a), b);
+  }
+  if (role == "count" && argc == 5) {
+    if (!ParseArgument(argv[3], 0, 1 << 30, &a) || !ParseArgument(argv[4], 0, 1 << 30, &b)) return 2;
+    return Count(*bus, a, b);
+  }
   if (role == "interop") return Interop(*bus);
   std::fprintf(stderr, "bus_peer: bad role or arguments\n");
   return 2;

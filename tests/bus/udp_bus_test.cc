@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "hal/host/bus.h"
 #include "private_netns.h"
@@ -31,6 +33,7 @@ class Peer {
     posix_spawn_file_actions_addclose(&actions, out[0]);
     args.insert(args.begin(), CDPR_BUS_PEER);
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     if (posix_spawn(&pid_, CDPR_BUS_PEER, &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
@@ -135,9 +138,10 @@ TEST_F(UdpBusTest, UnpacedBurstIsCountedBySequenceNumbers) {
   const std::string report = peer.ReadLine();
   EXPECT_EQ(peer.Wait(), 0);
   int received = -1, lost = -1, duplicated = -1, overflow = -1;
-  ASSERT_EQ(std::sscanf(report.c_str(), "received %d lost %d duplicated %d overflow %d", &received, &lost,
-                        &duplicated, &overflow), 4)
-      << report;
+  std::istringstream fields(report);
+  std::string w[4];
+  ASSERT_TRUE(fields >> w[0] >> received >> w[1] >> lost >> w[2] >> duplicated >> w[3] >> overflow) << report;
+  ASSERT_TRUE(w[0] == "received" && w[1] == "lost" && w[2] == "duplicated" && w[3] == "overflow") << report;
   std::printf("burst of %d frames: received %d, lost %d (counted by sequence numbers)\n", kFrames, received, lost);
   EXPECT_GT(received, 0);
   EXPECT_EQ(duplicated, 0);
