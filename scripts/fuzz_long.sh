@@ -8,8 +8,9 @@
 # FUZZ_JOBS > 1 runs that many targets at once (the machine has 2 cores shared with everything else).
 # FUZZ_WORKERS=N runs N libFuzzer processes per target on the same corpus folder (each with its own seed,
 # FUZZ_RUNS / N executions, picking up the others' new inputs as libFuzzer reloads the folder); the executions
-# reported are the sum of the workers' own final counts. (Fork mode, -fork=N, restarts its workers every few
-# seconds and re-runs their corpus each time: about 0.6 of the throughput for forward_statics.)
+# reported are the sum of the workers' own final counts. (Not fork mode, -fork=N: it restarts its workers every
+# few seconds and each re-runs its share of the corpus; forward_statics made 1 703 executions/s with -fork=2
+# over its first 309 s, 2 245/s with two workers over their first 90 s, same idle machine.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
