@@ -287,9 +287,17 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command, 
       break;
     case StateCommandCode::kResetFault:
       if (s == WinchState::kFault) {
+        // Writes in fault are range-checked one field at a time, so the whole is checked here. A configuration
+        // that breaks a relation refuses the reset and becomes the fault, naming the key.
         ParameterKey bad_key = ParameterKey::kNone;
-        if (fault_ == FaultCode::kParameterInvalid && ValidateConfig(config_, bad_key) != ParameterStatus::kOk) break;
-        if (fault_ == FaultCode::kParameterInvalid) ApplyTiming();
+        if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
+          if (fault_ != FaultCode::kParameterInvalid) {
+            ReportFault(fault_, false, kNoDetail);
+            EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+          }
+          break;
+        }
+        ApplyTiming();
         ReportFault(fault_, false, kNoDetail);
         EnterPreOperational();
         return;
@@ -346,9 +354,11 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
   response.sequence = request.sequence;
   response.key = request.key;
   response.value = kNoDetail;
-  // A winch stopped for a bad stored configuration takes writes one field at a time (range only), so it
-  // can be repaired over the bus; the reset command then checks the whole.
-  const bool repairing = state_ == WinchState::kFault && fault_ == FaultCode::kParameterInvalid;
+  // A winch in fault (drive off, brake on) takes writes one field at a time (range only), so it can be
+  // repaired over the bus, whatever stopped it: a bad stored configuration, or a written range that the
+  // cable's own readings fall outside of (those fault again in the first cycle after a reset, before any
+  // frame is taken). The reset command then checks the whole.
+  const bool repairing = state_ == WinchState::kFault;
   const bool writable = state_ == WinchState::kPreOperational || repairing;
   switch (request.command) {
     case protocol::ParameterCommand::kRead:

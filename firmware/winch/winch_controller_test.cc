@@ -408,6 +408,57 @@ TEST_F(WinchControllerTest, BadConfigurationCanBeRepairedOverTheBusThenReset) {
   EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
 }
 
+// A written range that the cable's own slope falls outside of faults the winch, and again in the first
+// cycle after every reset (sensors are read before frames): the repair has to be possible in fault.
+TEST_F(WinchControllerTest, RangeWriteThatExcludesTheReadingsCanBeRepairedInFault) {
+  Boot();
+  Inject(ParameterFrame(kNode, ParameterCommand::kWrite, ParameterKey::kSlopeMaxRad, -0.5f));  // slope is -0.3
+  Cycle();
+  ASSERT_EQ(sent_.last_parameter_response.status, protocol::ParameterStatus::kOk);
+  Cycle();
+  ExpectStoppedFor(WinchState::kFault, FaultCode::kSlopeOutOfRange);
+  Command(StateCommandCode::kResetFault);
+  Cycle();
+  EXPECT_EQ(controller_->state(), WinchState::kFault);  // the cause is still there
+  EXPECT_EQ(controller_->fault(), FaultCode::kSlopeOutOfRange);
+
+  Inject(ParameterFrame(kNode, ParameterCommand::kWrite, ParameterKey::kSlopeMaxRad, 1.5f));
+  Cycle();
+  EXPECT_EQ(sent_.last_parameter_response.status, protocol::ParameterStatus::kOk);
+  EXPECT_EQ(controller_->config().slope_max_rad, 1.5f);
+  Command(StateCommandCode::kResetFault);
+  Cycles(5);
+  EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
+  EXPECT_EQ(controller_->fault(), FaultCode::kNone);
+}
+
+// Writes in fault are range-checked one at a time (a relation may be broken on the way); the reset checks
+// the whole, refuses, and says which key.
+TEST_F(WinchControllerTest, ResetAfterWritesThatBreakARelationIsRefusedNamingTheKey) {
+  Boot();
+  plant_.tension.Set(std::nanf(""));
+  Cycle();
+  ASSERT_EQ(controller_->fault(), FaultCode::kTensionNotFinite);
+  plant_.tension.Set(kTension);
+  Inject(ParameterFrame(kNode, ParameterCommand::kWrite, ParameterKey::kTensionMinN, 6000.0f));  // max is 5000
+  Cycle();
+  EXPECT_EQ(sent_.last_parameter_response.status, protocol::ParameterStatus::kOk);
+  const std::uint32_t rejected = controller_->counters().commands_rejected;
+  Command(StateCommandCode::kResetFault);
+  EXPECT_EQ(controller_->state(), WinchState::kFault);
+  EXPECT_EQ(controller_->counters().commands_rejected, rejected + 1);
+  EXPECT_EQ(controller_->fault(), FaultCode::kParameterInvalid);
+  EXPECT_TRUE(sent_.last_fault_report.active);
+  EXPECT_EQ(sent_.last_fault_report.fault_code, FaultCode::kParameterInvalid);
+  EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kTensionMinN)));
+  EXPECT_EQ(controller_->fault_counters().count(FaultCode::kParameterInvalid), 1);
+
+  Inject(ParameterFrame(kNode, ParameterCommand::kWrite, ParameterKey::kTensionMinN, 120.0f));
+  Cycle();
+  Command(StateCommandCode::kResetFault);
+  EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
+}
+
 TEST_F(WinchControllerTest, WatchdogResetIsReportedAtBoot) {
   plant_.watchdog.~FakeWatchdog();
   new (&plant_.watchdog) hal::testing::FakeWatchdog(plant_.clock, /*last_reset_was_watchdog=*/true);

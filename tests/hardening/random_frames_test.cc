@@ -62,12 +62,13 @@ void PutWord(std::uint64_t w, int size, hal::CanFrame& f) {
 
 class Generator {
  public:
-  explicit Generator(std::uint64_t seed) : rng_(seed) {}
+  Generator(std::uint64_t seed, const WinchConfig& defaults) : rng_(seed), defaults_(defaults) {}
   std::uint32_t Bits(int n) { return static_cast<std::uint32_t>(rng_() & ((std::uint64_t{1} << n) - 1)); }
   double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
   bool Chance(double p) { return Uniform(0, 1) < p; }
 
-  hal::CanFrame Next(std::uint8_t node, float length_m) {
+  // `config` and `state` are what the coordinator would read back from the winch before repairing it.
+  hal::CanFrame Next(std::uint8_t node, float length_m, const WinchConfig& config, WinchState state) {
     hal::CanFrame f;
     const double r = Uniform(0, 1);
     if (r < 0.25) return RandomId();
@@ -88,7 +89,7 @@ class Generator {
       }
       return f;
     }
-    return Structured(node, length_m);
+    return Structured(node, length_m, config, state);
   }
 
  private:
@@ -104,7 +105,7 @@ class Generator {
     return f;
   }
 
-  hal::CanFrame Structured(std::uint8_t node, float length_m) {
+  hal::CanFrame Structured(std::uint8_t node, float length_m, const WinchConfig& config, WinchState state) {
     hal::CanFrame f;
     const double r = Uniform(0, 1);
     std::uint64_t w = 0;
@@ -138,26 +139,22 @@ class Generator {
       std::size_t count = 0;
       const ParameterSpec* table = ParameterTable(count);
       std::uint32_t key = Bits(16);
-      if (Chance(0.7)) {
-        // A known key, but none that could make the steady sensor readings invalid: a slope range that
-        // excludes the cable's slope, say, faults the winch again in the first cycle after every reset
-        // (sensors are read before frames), so one such write would end the run's coverage.
-        ParameterKey k = ParameterKey::kNone;
-        do {
-          k = table[Bits(16) % count].key;
-        } while (k == ParameterKey::kSlopeMinRad || k == ParameterKey::kSlopeMaxRad ||
-                 k == ParameterKey::kTensionSensorMaxN || k == ParameterKey::kLengthMinM ||
-                 k == ParameterKey::kLengthMaxM || k == ParameterKey::kLengthAtZeroCountM ||
-                 k == ParameterKey::kDrumRadiusM || k == ParameterKey::kEncoderCountsPerTurn);
-        key = static_cast<std::uint32_t>(k);
-      }
+      if (Chance(0.7)) key = static_cast<std::uint32_t>(table[Bits(16) % count].key);  // any known key
       const double c = Uniform(0, 1);
       // 1 read, 2 write, 3 commit (docs/cdpr.dbc); other codes are bad commands.
       const std::uint32_t command = c < 0.55 ? 1 : c < 0.9 ? 2 : c < 0.92 ? 3 : Bits(4);
       std::uint32_t value_bits = Bits(32);
-      if (command == 2 && Chance(0.1)) {
-        // Plausible values of the tuning keys: they are taken, and change the winch's behaviour without making
-        // its (steady) sensors invalid, which would keep it in fault for the rest of the run.
+      const ParameterSpec* changed = command == 2 && state == WinchState::kFault && Chance(0.5)
+                                         ? ChangedParameter(table, count, config) : nullptr;
+      if (changed != nullptr) {
+        // The coordinator repairing a winch in fault: one changed field back to its default. Random writes
+        // in range are taken in fault too, and some (a slope range that excludes the cable's slope, say)
+        // fault the winch again after every reset until they are undone.
+        key = static_cast<std::uint32_t>(changed->key);
+        const float value = defaults_.*changed->field;
+        std::memcpy(&value_bits, &value, sizeof value);
+      } else if (command == 2 && Chance(0.1)) {
+        // Plausible values of the tuning keys: taken, and changing the winch's behaviour.
         static constexpr ParameterKey kTuning[] = {
             ParameterKey::kVelocityLimitMPerS, ParameterKey::kAccelerationLimitMPerS2,
             ParameterKey::kPositionGainPerS,   ParameterKey::kFeedbackBlend,
@@ -175,7 +172,17 @@ class Generator {
     return f;
   }
 
+  const ParameterSpec* ChangedParameter(const ParameterSpec* table, std::size_t count, const WinchConfig& config) {
+    const std::size_t start = Bits(16) % count;
+    for (std::size_t i = 0; i < count; ++i) {
+      const ParameterSpec& p = table[(start + i) % count];
+      if (config.*p.field != defaults_.*p.field) return &p;
+    }
+    return nullptr;
+  }
+
   std::mt19937_64 rng_;
+  const WinchConfig defaults_;
   std::uint8_t sync_ = 0;
   std::uint8_t heartbeat_ = 0;
 };
@@ -186,16 +193,15 @@ bool IsLegalState(WinchState s) {
 }
 
 // docs/winch_firmware.md, "States": whether a state command addressed to the winch is carried out.
-bool CommandAllowed(std::uint8_t code, WinchState s, bool heartbeat_live, bool measurements_valid, FaultCode fault,
+bool CommandAllowed(std::uint8_t code, WinchState s, bool heartbeat_live, bool measurements_valid,
                     const WinchConfig& config) {
   switch (code) {
     case 1: return (s == WinchState::kPreOperational || s == WinchState::kHold) && heartbeat_live && measurements_valid;
     case 2: return s == WinchState::kOperational || s == WinchState::kHold;
     case 3: return s == WinchState::kOperational;
-    case 4: {
-      if (s != WinchState::kFault) return false;
+    case 4: {  // in fault, and the whole configuration validates (writes in fault are checked one at a time)
       ParameterKey bad = ParameterKey::kNone;
-      return fault != FaultCode::kParameterInvalid || ValidateConfig(config, bad) == ParameterStatus::kOk;
+      return s == WinchState::kFault && ValidateConfig(config, bad) == ParameterStatus::kOk;
     }
     case 5: return s != WinchState::kOperational;
     default: return false;  // none and unknown codes
@@ -213,12 +219,15 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
   plant.tension.Set(1000.0f);
   plant.slope.Set(-0.3f);
   WinchController controller(plant.Hal(), defaults);
-  Generator gen(seed);
+  Generator gen(seed, defaults);
 
   std::uint64_t injected = 0, filtered = 0, cycles = 0;
   std::uint64_t expected_undecodable = 0, expected_rejected_commands = 0, expected_ignored_setpoints = 0;
   std::uint64_t parameter_requests = 0, parameter_responses = 0, parameter_non_ok = 0;
   std::uint64_t moving_cycles = 0, operational_entries = 0, accepted_setpoints = 0;
+  // A written range that the steady readings fall outside of faults the winch until a write in fault undoes it.
+  std::uint64_t writes_taken_in_fault = 0, restarts_after_a_range_fault = 0;
+  bool range_fault_since_start = false;
   std::int64_t last_heartbeat_ns = 0;
   bool valid_setpoint_since_start = false;
   std::uint64_t visits[5] = {};
@@ -237,7 +246,7 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
     bool accepted_by_filter = false, decodable = false;
     hal::CanFrame frame;
     if (before != WinchState::kBoot) {
-      frame = gen.Next(node, static_cast<float>(plant.Length(controller.config())));
+      frame = gen.Next(node, static_cast<float>(plant.Length(controller.config())), controller.config(), before);
       ++injected;
       accepted_by_filter = plant.can.InjectReceive(frame);
       const int expected_size = ExpectedSize(frame.id, node);
@@ -282,11 +291,18 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
       ASSERT_TRUE(controller.last_cycle().measurements_valid);
       ++operational_entries;
       valid_setpoint_since_start = false;
+      if (range_fault_since_start) ++restarts_after_a_range_fault;
+      range_fault_since_start = false;
+    }
+    if (after == WinchState::kFault && (controller.fault() == FaultCode::kSlopeOutOfRange ||
+                                        controller.fault() == FaultCode::kTensionOutOfRange ||
+                                        controller.fault() == FaultCode::kEncoderFault)) {
+      range_fault_since_start = true;
     }
 
     // 3. Counting: commands, setpoints, parameter requests, undecodable frames.
     if (command_for_us &&
-        !CommandAllowed(code, at_receive, heartbeat_live, measurements_valid, fault_at_receive, config_before)) {
+        !CommandAllowed(code, at_receive, heartbeat_live, measurements_valid, config_before)) {
       ++expected_rejected_commands;
     }
     if (decodable && frame.id == kHeartbeatId) last_heartbeat_ns = now_ns;
@@ -328,6 +344,7 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
       ASSERT_EQ(sent.size, 8);
       ++parameter_responses;
       if (sent.data[7] != 0) ++parameter_non_ok;  // status byte: 0 = ok (docs/cdpr.dbc)
+      if (sent.data[7] == 0 && (word & 0x0F) == 2 && at_receive == WinchState::kFault) ++writes_taken_in_fault;
     }
     ASSERT_EQ(parameter_responses, parameter_requests) << "every request answered, cycle " << cycles;
     ASSERT_EQ(counters.parameter_writes_rejected, parameter_non_ok) << "cycle " << cycles;
@@ -370,6 +387,9 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
               static_cast<unsigned long long>(visits[2]), static_cast<unsigned long long>(visits[3]),
               static_cast<unsigned long long>(visits[4]), static_cast<unsigned long long>(operational_entries),
               static_cast<unsigned long long>(moving_cycles));
+  std::printf("parameter writes taken in fault %llu, restarts after a range fault %llu\n",
+              static_cast<unsigned long long>(writes_taken_in_fault),
+              static_cast<unsigned long long>(restarts_after_a_range_fault));
   std::printf("faults raised:");
   for (int code = 1; code < 64; ++code) {
     const auto c = static_cast<FaultCode>(code);
@@ -382,6 +402,8 @@ TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEver
   EXPECT_GT(visits[static_cast<int>(WinchState::kOperational)], 10000u);
   EXPECT_GT(visits[static_cast<int>(WinchState::kHold)], 1000u);
   EXPECT_GT(operational_entries, 100u);
+  EXPECT_GT(writes_taken_in_fault, 100u);
+  EXPECT_GT(restarts_after_a_range_fault, 10u);
   EXPECT_GT(moving_cycles, 1000u);
   EXPECT_GT(accepted_setpoints, 1000u);
   EXPECT_GT(expected_rejected_commands, 1000u);
