@@ -10,6 +10,8 @@ add_library(cdpr_coordinator_planner STATIC setpoint_planner.cc)
 target_include_directories(cdpr_coordinator_planner PUBLIC public)
 target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable PRIVATE cdpr_tension cdpr_warnings)
 
+cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc LIBS cdpr_coordinator_planner)
+
 # The coordinator's CAN node (firmware/protocol codec on a hal::Can).
 add_library(cdpr_coordinator_node STATIC coordinator_node.cc)
 target_include_directories(cdpr_coordinator_node PUBLIC public)

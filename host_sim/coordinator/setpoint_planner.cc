@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 
 #include "cable/catenary.h"
+#include "cable/length_sensitivity.h"
 #include "robot/wrench.h"
 #include "tension/linearized_distribution.h"
 #include "tension/problem.h"
@@ -70,13 +71,13 @@ bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpoin
                               double* m_per_n) {
   const cable::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
   const cable::PlaneEndpoint<double> end{c.span_m, c.height_m};
-  double lo = 0, hi = 0;
-  const double step = 1.0;  // N: (31) is smooth in tbx, so a central difference over 2 N is exact to 1e-12 m/N
-  if (cable::UnstrainedLength(c.horizontal_force_n - step, end, props, OrderOf(model), &lo) != cable::Status::kOk ||
-      cable::UnstrainedLength(c.horizontal_force_n + step, end, props, OrderOf(model), &hi) != cable::Status::kOk) {
+  // The closed-form derivative of (31) the winches use too (cable/length_sensitivity.h).
+  cable::LengthSensitivity<double> sensitivity{};
+  if (cable::EvaluateLengthSensitivity(c.horizontal_force_n, end, props, OrderOf(model), &sensitivity) !=
+      cable::Status::kOk) {
     return false;
   }
-  *m_per_n = (hi - lo) / (2 * step);
+  *m_per_n = sensitivity.length_per_force_m_per_n;
   return true;
 }
 

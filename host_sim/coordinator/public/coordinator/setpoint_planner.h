@@ -55,8 +55,8 @@ struct PosePlan {
 bool NullSpaceLengthCorrection(const robot::RobotModel& robot, const PosePlan& plan, LengthModel model,
                                const double* measured_horizontal_force_n, double gain, double* length_delta_m);
 
-// dL0/dtbx of `model` at the cable's planned tbx and span (m/N, negative: a tighter cable is shorter), by a
-// central difference. false when the model cannot be evaluated there.
+// dL0/dtbx of `model` at the cable's planned tbx and span (m/N, negative: a tighter cable is shorter), in
+// closed form (the massless and elastic models take (31) to order 3). false when it cannot be evaluated there.
 bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpointPlan& cable, LengthModel model,
                               double* m_per_n);
 
