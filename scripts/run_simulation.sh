@@ -3,20 +3,26 @@
 # Installs what is missing (scripts/setup.sh), builds the host preset's cdpr_sim, and runs the CoGiRo
 # trajectory (papers/000 Fig. 3-like, 500 kg, order-3 model, measured-tension feedback) with every winch its
 # own process on the embedded default bus, UDP multicast, inside a private network namespace that has only
-# lo (created here with `unshare -rn`; the multicast never reaches a real network). Then it draws the plots.
+# lo (scripts/run_in_netns.sh; the multicast never reaches a real network), or on the in-process bus where
+# no such namespace can be made. Then it draws the plots.
 #
 #   ./scripts/run_simulation.sh [cdpr_sim options...]     e.g. --scenario cogiro-table1 --json
 #   CDPR_SIM_BUS=inproc: ./scripts/run_simulation.sh      the same run with in-process winches
+#   CDPR_SIM_BINARY=PATH                                   run that cdpr_sim, without setup and build
 # Output: out/sim/<scenario>/log.csv, pose_error.png, tensions.png, bus_load.png. Exit code: cdpr_sim's
 # (0 ok, 1 faults, 2 error).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-./scripts/setup.sh
 
-cmake --preset host >/dev/null
-cmake --build --preset host --target cdpr_sim -- -j2
-sim="$root/build/host/host_sim/sim/cdpr_sim"
+if [ -n "${CDPR_SIM_BINARY:-}" ]; then  # a cdpr_sim already built (the tests of this script)
+  sim=$CDPR_SIM_BINARY
+else
+  ./scripts/setup.sh
+  cmake --preset host >/dev/null
+  cmake --build --preset host --target cdpr_sim -- -j2
+  sim="$root/build/host/host_sim/sim/cdpr_sim"
+fi
 bus="${CDPR_SIM_BUS:-udp:239.74.163.2:43113}"
 
 # The scenario name decides the output folder (cdpr_sim's default out/sim/<scenario>).
@@ -36,23 +42,17 @@ if [ -z "$out" ]; then
 fi
 mkdir -p "$out"
 
+# The UDP bus runs only inside a private lo-only namespace (scripts/run_in_netns.sh). Where none can be made
+# (a container that refuses unshare), the same scenario runs on the in-process bus, which gives the same log
+# (lockstep, docs/simulation.md), and one line says why.
+if [ "${bus%%:*}" = udp ] && ! why=$(sh "$root/scripts/run_in_netns.sh" --probe 2>&1); then
+  echo "run_simulation: ${why#run_in_netns: }: using the in-process bus instead of $bus"
+  bus=inproc:
+fi
 rc=0
 case "$bus" in
-  udp:*)
-    # lo only, with the multicast routes on it (platform-facts); refuse anything else.
-    # shellcheck disable=SC2016
-    unshare -rn sh -c '
-      set -e
-      others=$(ip -o link show | awk -F": " "{print \$2}" | sed "s/@.*//" | grep -v "^lo$" || true)
-      if [ -n "$others" ]; then echo "run_simulation: refusing: this namespace has interfaces besides lo: $others" >&2; exit 2; fi
-      ip link set lo up
-      ip route replace 224.0.0.0/4 dev lo
-      ip -6 route replace local ff00::/8 dev lo table local 2>/dev/null || true  # IPv6 may be off; the bus is IPv4
-      exec "$0" "$@"' "$sim" --bus "$bus" "${args[@]}" || rc=$?
-    ;;
-  *)
-    "$sim" --bus "$bus" "${args[@]}" || rc=$?
-    ;;
+  udp:*) sh "$root/scripts/run_in_netns.sh" "$sim" --bus "$bus" "${args[@]}" || rc=$? ;;
+  *) "$sim" --bus "$bus" "${args[@]}" || rc=$? ;;
 esac
 
 if [ -f "$out/log.csv" ] && [ "$rc" -le 1 ]; then

@@ -15,8 +15,13 @@ step() {
   echo "== $1"
 }
 
+# CTest's console output, kept so that every skipped test's reason is printed (scripts/skip_reasons.py).
+ctest_log=$(mktemp -t cdpr-ctest.XXXXXX)
+trap 'rm -f "$ctest_log"' EXIT
+
 step "host: configure, build, test"
-cmake --workflow --preset host
+cmake --workflow --preset host 2>&1 | tee "$ctest_log"
+/usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host
 step "cortex-m4f: cross build, images under qemu-system-arm -M mps2-an386"
 cmake --workflow --preset cortex-m4f
 step "firmware budgets: largest frame, static stack bound, .data + .bss of every image"
@@ -29,10 +34,11 @@ step "host-asan: the whole host suite under AddressSanitizer + UndefinedBehavior
 cmake --preset host-asan
 cmake --build --preset host-asan
 if [ -n "${CDPR_ASAN_EXCLUDE:-}" ]; then
-  ctest --preset host-asan -E "$CDPR_ASAN_EXCLUDE"
+  ctest --preset host-asan -E "$CDPR_ASAN_EXCLUDE" 2>&1 | tee "$ctest_log"
 else
-  ctest --preset host-asan
+  ctest --preset host-asan 2>&1 | tee "$ctest_log"
 fi
+/usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host-asan
 step "static analysis: clang-tidy and cppcheck over the project's code"
 ./scripts/static_analysis.sh build/host
 step "done"

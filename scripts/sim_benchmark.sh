@@ -27,7 +27,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 for i in $(seq "$runs"); do  # interleaved, so both modes see the same load
   "$sim" --json --bus inproc: --in-process --out "$tmp/inproc" "$@" >"$tmp/inproc.$i.json" || true
-  sh "$root/tests/bus/run_in_netns.sh" "$sim" --json --bus udp:239.74.163.2:43113 --processes \
+  sh "$root/scripts/run_in_netns.sh" "$sim" --json --bus udp:239.74.163.2:43113 --processes \
     --out "$tmp/udp" "$@" >"$tmp/udp.$i.json" || true
 done
 

@@ -1,7 +1,8 @@
 # Bus tests across processes and against independent tools:
 #  - protocol_dbc_consistency: the C++ codec vs the DBC as python3-canmatrix reads it;
 #  - bus_udp_two_process: the UDP multicast backend between two processes, inside a private network
-#    namespace (run_in_netns.sh: unshare -rn, only lo);
+#    namespace (scripts/run_in_netns.sh: only lo; skipped with the reason where no
+#    private namespace can be made);
 #  - bus_python_can_interop: an unmodified python-can (Debian's /usr/bin/python3 with python3-can) decodes
 #    our frames and sends frames we decode, in the same kind of namespace.
 # They need Debian's own python3 (the one with python3-can and python3-canmatrix), not a python on PATH.
@@ -21,8 +22,9 @@ target_compile_definitions(udp_bus_test PRIVATE CDPR_BUS_PEER="$<TARGET_FILE:bus
 add_dependencies(udp_bus_test bus_peer)
 
 add_test(NAME bus_udp_two_process
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh $<TARGET_FILE:udp_bus_test>)
+  COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/run_in_netns.sh $<TARGET_FILE:udp_bus_test>)
 add_test(NAME bus_python_can_interop
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh ${CDPR_SYSTEM_PYTHON}
+  COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/run_in_netns.sh ${CDPR_SYSTEM_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR}/python_can_interop.py ${CDPR_PROTOCOL_DBC} $<TARGET_FILE:bus_peer>)
-set_tests_properties(bus_udp_two_process bus_python_can_interop PROPERTIES TIMEOUT 120 LABELS "bus;netns")
+set_tests_properties(bus_udp_two_process bus_python_can_interop PROPERTIES TIMEOUT 120 LABELS "bus;netns"
+                     SKIP_RETURN_CODE 77)  # run_in_netns.sh: no private namespace can be made here

@@ -1,5 +1,5 @@
 // Guard of every test that sends UDP multicast: it must run in a network namespace whose only interface is
-// lo (run_in_netns.sh sets that up), never in the host's, where multicast would leave through eth0.
+// lo (scripts/run_in_netns.sh sets that up), never in the host's, where multicast would leave through eth0.
 #pragma once
 
 #include <net/if.h>

@@ -2,7 +2,7 @@
 """An unmodified python-can (Debian's python3-can, interface udp_multicast) on the same bus as our C++ UDP
 backend (tests/bus/bus_peer interop). python-can receives the C++ frames and decodes them with the DBC
 (python3-canmatrix), then sends frames encoded from the DBC that the C++ codec must decode to the same
-values. Runs only in a network namespace whose only interface is lo (see run_in_netns.sh).
+values. Runs only in a network namespace whose only interface is lo (see scripts/run_in_netns.sh).
 
 Usage: python_can_interop.py <cdpr.dbc> <bus_peer>
 """
@@ -82,7 +82,7 @@ def main():
     dbc, peer_exe = sys.argv[1], sys.argv[2]
     others = [name for _, name in socket.if_nameindex() if name != "lo"]
     if others:
-        print(f"refusing to send multicast: this namespace has {others}; run through run_in_netns.sh")
+        print(f"refusing to send multicast: this namespace has {others}; run through scripts/run_in_netns.sh")
         return 1
     db = canmatrix.formats.loadp_flat(dbc)
     bus = can.Bus(interface="udp_multicast", channel=GROUP, port=PORT)

@@ -68,7 +68,7 @@ class UdpBusTest : public ::testing::Test {
   void SetUp() override {
     const std::string others = bus_test::InterfacesBesidesLoopback();
     ASSERT_TRUE(others.empty()) << "refusing to send multicast: this namespace has " << others
-                                << "; run through tests/bus/run_in_netns.sh";
+                                << "; run through scripts/run_in_netns.sh";
   }
   std::unique_ptr<hal::host::HostCan> Open(const std::string& uri) {
     std::string error;

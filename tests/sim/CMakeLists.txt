@@ -9,6 +9,14 @@ target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CM
 # 8 winch processes over UDP multicast in a private lo-only namespace, with a real process kill and restart:
 # the same log bytes as the in-process run.
 add_test(NAME sim_udp_processes_match_in_process
-  COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bus/run_in_netns.sh
+  COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/run_in_netns.sh
           sh ${CMAKE_CURRENT_SOURCE_DIR}/udp_lockstep_test.sh $<TARGET_FILE:cdpr_sim>
              ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/udp_lockstep)
+set_tests_properties(sim_udp_processes_match_in_process PROPERTIES
+  SKIP_RETURN_CODE 77)  # run_in_netns.sh: no private namespace can be made here
+
+# The main command picks the UDP bus in a private namespace or falls back to in-process, saying why.
+add_test(NAME sim_main_command_bus_fallback
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/main_command_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:cdpr_sim>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/main_command)
+set_tests_properties(sim_main_command_bus_fallback PROPERTIES TIMEOUT 300 LABELS "sim;netns")

@@ -2,7 +2,7 @@
 # Runs the short move twice with a winch killed at 1.5 s and restarted 0.5 s later: once in-process, once
 # with 8 winch processes on UDP multicast (the process really gets SIGKILL). Lockstep makes both logs byte
 # identical; the summary must name node 3 and feedback_timeout, and cdpr_sim must exit 1 (faults).
-# Run only inside a private lo-only namespace (tests/bus/run_in_netns.sh).
+# Run only inside a private lo-only namespace (scripts/run_in_netns.sh).
 set -u
 sim=$1 scenario=$2 out=$3
 mkdir -p "$out"
