@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(cdpr_winch LANGUAGES C CXX ASM)
+project(cdpr_winch VERSION 1.0.0 LANGUAGES C CXX ASM)
 
 # One tree, two kinds of build:
 #  - host (x86-64): the firmware code compiled natively, the HAL's host backends, the simulator, all tests;
@@ -38,12 +38,14 @@ if(CDPR_BUILD_TESTS)
 endif()
 
 include(cmake/cdpr_testing.cmake)
+include(GNUInstallDirs)  # before the targets: their install include directory
 
 set(CDPR_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/host_sim/data" CACHE PATH
     "Folder with cogiro.json and camera_robot.json (copies of ../shared/data, see host_sim/data/README.md)")
 
 add_subdirectory(hal)        # interfaces for both; host backends only on the host
 add_subdirectory(firmware)
+include(cmake/cdpr_package.cmake)  # find_package(cdpr): cdpr::cable, cdpr::hal, cdpr::protocol
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host_sim)
   add_subdirectory(tests)

@@ -1,6 +1,7 @@
 # HAL: abstract interfaces (header-only, built for host and target) and, on the host, the backends.
 add_library(cdpr_hal INTERFACE)
-target_include_directories(cdpr_hal INTERFACE public)
+target_include_directories(cdpr_hal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # Test doubles: header-only and heap-free too, so the controller's tests could even run on the target.
 add_library(cdpr_hal_testing INTERFACE)

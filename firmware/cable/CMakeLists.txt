@@ -1,7 +1,9 @@
 add_library(cdpr_cable INTERFACE)
-target_include_directories(cdpr_cable INTERFACE public)
+target_include_directories(cdpr_cable INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # errno is never read: without it sqrtf is a single vsqrt.f32 instead of a call with an error branch.
-target_compile_options(cdpr_cable INTERFACE -fno-math-errno)
+# -ffp-contract=off (as in the whole project): the same bits from every consumer's build.
+target_compile_options(cdpr_cable INTERFACE -fno-math-errno -ffp-contract=off)
 
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(cable_model_test

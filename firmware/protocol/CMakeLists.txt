@@ -1,7 +1,8 @@
 # The CAN protocol's codec: frames.h and frame_catalog.h are generated from docs/cdpr.dbc by
 # generate_codec.py and committed; protocol_codec_up_to_date fails when they differ from a fresh generation.
 add_library(cdpr_protocol INTERFACE)
-target_include_directories(cdpr_protocol INTERFACE public)
+target_include_directories(cdpr_protocol INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cdpr_protocol INTERFACE cdpr_hal)
 
 set(CDPR_PROTOCOL_DBC "${CMAKE_SOURCE_DIR}/docs/cdpr.dbc" CACHE INTERNAL "The protocol's one DBC file")
