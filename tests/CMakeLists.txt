@@ -1,4 +1,8 @@
 # Cross-module and integration tests, and the support code (references in higher precision) tests share.
+# The bus and log tests need Debian's own python3 (the one with python3-can and python3-canmatrix), not a
+# python on PATH.
+set(CDPR_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian's python3 with python3-can and python3-canmatrix")
+
 add_subdirectory(support)
 
 # The in-repository robot data must stay identical to the shared originals when those are present.

@@ -1,7 +1,7 @@
 // cdpr_sim: the whole 8-winch CoGiRo robot in lockstep simulation (docs/simulation.md).
 //   cdpr_sim [--scenario NAME|FILE] [--model massless|elastic|1|2|3] [--feedback planned|measured|blend]
 //            [--bus inproc:|udp:GROUP:PORT|socketcan:IF] [--processes|--in-process] [--rate HZ]
-//            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--json]
+//            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--can-log FILE] [--json]
 //            [--realtime] [--quiet] [fault options, see --help]
 // Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments or a run that failed.
 #include <net/if.h>
@@ -33,6 +33,7 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --platform P           quasi-static (default) | dynamic
   --seed N               sensor noise and fault-injection seed (default 1)
   --out DIR              output folder (default out/sim/<scenario>)
+  --can-log FILE         every frame on the bus, in candump -l format (simulated time, interface can0)
   --json                 print the summary as JSON
   --realtime             pace the run to the wall clock
   --quiet                no progress line
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
     return cdpr::sim::RunWinchProcess(fd, board_fd, slot);
   }
 
-  std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform;
+  std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform, can_log;
   int processes = -1;
   bool json = false, realtime = false, quiet = false;
   double rate = 0, control_rate = 0, seed = -1;
@@ -162,6 +163,8 @@ int main(int argc, char** argv) {
       bus = v;
     } else if (a == "--out") {
       out = v;
+    } else if (a == "--can-log") {
+      can_log = v;
     } else if (a == "--platform") {
       platform = v;
     } else if (a == "--rate") {
@@ -260,6 +263,7 @@ int main(int argc, char** argv) {
   options.realtime = realtime;
   options.progress = !quiet && !json;
   options.out_dir = out.empty() ? "out/sim/" + scenario.name : out;
+  options.can_log_path = can_log;
   char exe[4096];
   const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) return Usage("cannot find this executable for the winch processes");
@@ -281,5 +285,9 @@ int main(int argc, char** argv) {
   }
   std::fputs((json ? cdpr::sim::SummaryJson(summary) + "\n" : cdpr::sim::SummaryText(summary)).c_str(), stdout);
   if (!json && summary.simulated_s > 0) std::printf("log: %s/log.csv\n", options.out_dir.c_str());
+  if (!json && !can_log.empty()) {
+    std::printf("CAN log: %s (%llu frames, candump format)\n", can_log.c_str(),
+                static_cast<unsigned long long>(summary.can_log_frames));
+  }
   return rc;
 }

@@ -16,6 +16,7 @@
 #include "hal/testing/manual_clock.h"
 #include "protocol/frames.h"
 #include "robot/robot_model.h"
+#include "sim/can_log.h"
 #include "sim/fault_bus.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
@@ -206,8 +207,11 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   std::unique_ptr<hal::host::HostCan> endpoint = hal::host::OpenBus(options.bus_uri, error, bus_options);
   if (!endpoint) return fail(error);
   LockstepCan coordinator_lockstep(*endpoint, &IsWinchFrame);
+  // Above the lockstep layer and below the coordinator's send faults: every frame that is on the bus.
+  CanLogTap coordinator_tap(coordinator_lockstep, coordinator_clock);
+  if (!options.can_log_path.empty() && !coordinator_tap.Open(options.can_log_path, "can0", &error)) return fail(error);
   const FaultPlan& faults = scenario.faults;
-  FaultyCan coordinator_can(coordinator_lockstep, coordinator_clock,
+  FaultyCan coordinator_can(coordinator_tap, coordinator_clock,
                             faults.bus_node == 0 ? faults.bus : BusFaultSpec{}, StreamSeed(scenario.seed, 0, 3));
   coordinator::CoordinatorConfig cc;
   cc.winch_count = m;
@@ -500,6 +504,21 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     const WinchReport& r = reports[static_cast<std::size_t>(i)];
     sum.final_winch_states.push_back(pool->alive(i + 1) ? r.state : -1);
     sum.final_winch_faults.push_back(protocol::ToString(static_cast<protocol::FaultCode>(r.fault)));
+  }
+  if (!options.can_log_path.empty()) {
+    // The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.
+    std::uint64_t expected_winch_frames = 0;
+    for (int i = 0; i < m; ++i) {
+      expected_winch_frames += winch_frames_base[static_cast<std::size_t>(i)] + reports[static_cast<std::size_t>(i)].wire_frames;
+    }
+    coordinator_clock.SetNowNs(t);
+    const bool drained = coordinator_lockstep.SyncTo(expected_winch_frames, 2'000'000'000);
+    hal::CanFrame frame;
+    while (coordinator_tap.Receive(frame) == hal::Status::kOk) {
+    }
+    if (!drained) sum.warnings.push_back("CAN log: the winches' frames of the last tick did not all arrive");
+    if (!coordinator_tap.Close(&error)) sum.warnings.push_back(error);
+    sum.can_log_frames = coordinator_tap.frames_logged();
   }
   pool->StopAll();
 

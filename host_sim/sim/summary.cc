@@ -104,6 +104,7 @@ std::string SummaryJson(const Summary& s) {
   j["eta_max"] = s.eta_max;
   j["bus_load_percent"] = s.bus_load_percent;
   j["bus_frames"] = s.bus_frames;
+  j["can_log_frames"] = s.can_log_frames;
   j["bus_dropped"] = s.bus_dropped;
   j["bus_duplicated"] = s.bus_duplicated;
   j["deadline_misses"] = s.deadline_misses;

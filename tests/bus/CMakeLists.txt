@@ -6,7 +6,6 @@
 #  - bus_python_can_interop: an unmodified python-can (Debian's /usr/bin/python3 with python3-can) decodes
 #    our frames and sends frames we decode, in the same kind of namespace.
 # They need Debian's own python3 (the one with python3-can and python3-canmatrix), not a python on PATH.
-set(CDPR_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian's python3 with python3-can and python3-canmatrix")
 
 add_test(NAME protocol_dbc_consistency
   COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dbc_consistency.py ${CDPR_PROTOCOL_DBC}

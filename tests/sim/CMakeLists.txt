@@ -20,3 +20,11 @@ add_test(NAME sim_main_command_bus_fallback
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/main_command_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:cdpr_sim>
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/main_command)
 set_tests_properties(sim_main_command_bus_fallback PROPERTIES TIMEOUT 300 LABELS "sim;netns")
+
+# cdpr_sim --can-log read back by python-can and decoded with the DBC (canmatrix), against the run's summary
+# and CSV log; scripts/decode_can_log.py on the same log.
+add_test(NAME sim_can_log_python_can
+  COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/can_log_test.py $<TARGET_FILE:cdpr_sim>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/can_log
+          ${CDPR_PROTOCOL_DBC} ${CMAKE_SOURCE_DIR}/scripts/decode_can_log.py)
+set_tests_properties(sim_can_log_python_can PROPERTIES TIMEOUT 300 LABELS "sim")

@@ -17,6 +17,7 @@ struct RunOptions {
   std::string winch_executable;  // the binary to start for a winch process
   bool realtime = false;         // pace to the wall clock
   std::string out_dir;           // CSV log there ("" : none)
+  std::string can_log_path;      // every frame on the bus as a candump log (sim/can_log.h) ("" : none)
   bool progress = false;         // a progress line on stderr
 };
 
@@ -41,6 +42,7 @@ struct Summary {
   double bus_load_percent = 0;
   std::uint64_t bus_frames = 0, bus_dropped = 0, bus_duplicated = 0;
   std::uint64_t deadline_misses = 0;
+  std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
   double injected_at_s = -1;          // the first injected fault (-1: none)
   double detection_latency_s = -1;    // first fault reported - injected
