@@ -1,14 +1,15 @@
 # Coordinator: trajectories, setpoints from IK + tension distribution + the firmware cable model, and the CAN
 # node that streams them and watches the winches.
-add_library(cdpr_coordinator_trajectory STATIC trajectory.cc)
+add_library(cdpr_coordinator_trajectory STATIC trajectory.cc cubic_spline.cc pose_csv.cc)
 target_include_directories(cdpr_coordinator_trajectory PUBLIC public)
 target_link_libraries(cdpr_coordinator_trajectory PUBLIC cdpr_robot PRIVATE cdpr_warnings)
 
-cdpr_add_gtest(coordinator_trajectory_test SOURCES trajectory_test.cc LIBS cdpr_coordinator_trajectory)
+cdpr_add_gtest(coordinator_trajectory_test SOURCES trajectory_test.cc pose_trajectory_test.cc LIBS cdpr_coordinator_trajectory)
 
-add_library(cdpr_coordinator_planner STATIC setpoint_planner.cc)
+add_library(cdpr_coordinator_planner STATIC setpoint_planner.cc trajectory_check.cc)
 target_include_directories(cdpr_coordinator_planner PUBLIC public)
-target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable PRIVATE cdpr_tension cdpr_warnings)
+target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable cdpr_coordinator_trajectory
+                      PRIVATE cdpr_tension cdpr_warnings)
 
 cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc LIBS cdpr_coordinator_planner)
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot/pose.h"
+
 namespace cdpr::coordinator {
 
 SmoothedTrapezoid::SmoothedTrapezoid(double distance_m, const ProfileLimits& limits)
@@ -118,8 +120,82 @@ bool Trajectory::Build(const std::vector<Vector3>& waypoints_m, const ProfileLim
   return true;
 }
 
+bool Trajectory::BuildFromPoses(const std::vector<PoseSample>& poses, const Vector3& center_of_mass_platform_m,
+                                double start_hold_s, double end_hold_s, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error != nullptr) *error = m;
+    return false;
+  };
+  if (poses.size() < 2) return fail("trajectory: " + std::to_string(poses.size()) + " poses, at least 2 needed");
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const PoseSample& p = poses[i];
+    if (!std::isfinite(p.time_s) || !p.position_m.allFinite() || !p.xyz_euler_rad.allFinite()) {
+      return fail("trajectory: pose at line " + std::to_string(p.line) + " is not finite");
+    }
+    if (i > 0 && !(p.time_s > poses[i - 1].time_s)) {
+      return fail("trajectory: time at line " + std::to_string(p.line) + " does not increase");
+    }
+  }
+  if (!center_of_mass_platform_m.allFinite()) return fail("trajectory: centre of mass not finite");
+  if (!(start_hold_s >= 0) || !(end_hold_s >= 0)) return fail("trajectory: hold times must be >= 0");
+  poses_ = poses;
+  center_of_mass_platform_m_ = center_of_mass_platform_m;
+  moves_.clear();
+  std::vector<double> times;
+  for (const PoseSample& p : poses_) times.push_back(p.time_s - poses_.front().time_s);
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> values;
+    for (const PoseSample& p : poses_) values.push_back(k < 3 ? p.position_m[k] : p.xyz_euler_rad[k - 3]);
+    pose_splines_[static_cast<std::size_t>(k)].Build(times, values);
+  }
+  waypoints_.clear();
+  for (const PoseSample& p : poses_) {
+    waypoints_.push_back(p.position_m + robot::RotationFromXyzEuler(p.xyz_euler_rad) * center_of_mass_platform_m);
+  }
+  start_hold_s_ = start_hold_s;
+  duration_s_ = start_hold_s + times.back() + end_hold_s;
+  return true;
+}
+
+int Trajectory::PoseLine(int segment) const {
+  if (poses_.empty() || segment < 0) return 0;
+  return poses_[std::min(static_cast<std::size_t>(segment), poses_.size() - 1)].line;
+}
+
+Vector3 Trajectory::PoseCenterOfMass(double u, Matrix3* rotation, Vector3* euler) const {
+  Vector3 position, angles;
+  for (int k = 0; k < 3; ++k) {
+    position[k] = pose_splines_[static_cast<std::size_t>(k)].Value(u);
+    angles[k] = pose_splines_[static_cast<std::size_t>(k + 3)].Value(u);
+  }
+  const Matrix3 r = robot::RotationFromXyzEuler(angles);
+  if (rotation != nullptr) *rotation = r;
+  if (euler != nullptr) *euler = angles;
+  return position + r * center_of_mass_platform_m_;
+}
+
 TrajectorySample Trajectory::Sample(double t_s) const {
   TrajectorySample s;
+  if (!poses_.empty()) {
+    const double u = t_s - start_hold_s_;
+    const double end = poses_.back().time_s - poses_.front().time_s;
+    s.position_m = PoseCenterOfMass(u, &s.rotation, &s.xyz_euler_rad);
+    // Velocity and acceleration of Pc = P + R c by central differences of the held motion (constant
+    // before the first and after the last row). Truncation ~h^2 |d3Pc/du3| / 6, rounding ~1e-16 |Pc| / h
+    // (velocity) and / h^2 (acceleration): h = 10 us and 100 us keep both near 1e-9.
+    if (u > -1e-3 && u < end + 1e-3) {
+      constexpr double hv = 1e-5, ha = 1e-4;
+      s.velocity_m_per_s =
+          (PoseCenterOfMass(u + hv, nullptr, nullptr) - PoseCenterOfMass(u - hv, nullptr, nullptr)) / (2 * hv);
+      s.acceleration_m_per_s2 = (PoseCenterOfMass(u + ha, nullptr, nullptr) - 2 * s.position_m +
+                                 PoseCenterOfMass(u - ha, nullptr, nullptr)) / (ha * ha);
+    }
+    for (std::size_t i = 0; i + 1 < poses_.size(); ++i) {
+      if (u >= poses_[i].time_s - poses_.front().time_s) s.segment = static_cast<int>(i);
+    }
+    return s;
+  }
+  s.position_m = waypoints_.empty() ? Vector3::Zero() : waypoints_.front();
   s.position_m = waypoints_.empty() ? Vector3::Zero() : waypoints_.front();
   for (std::size_t i = 0; i < moves_.size(); ++i) {
     const Move& m = moves_[i];

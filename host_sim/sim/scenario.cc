@@ -110,8 +110,20 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
       return false;
     }
     if (!Points(rj.at(key), key, &s.waypoints_com_m, error)) return false;
+  } else if (j.contains("trajectory_csv")) {
+    // The user's time-stamped poses (coordinator/pose_csv.h), relative to the scenario file's folder.
+    std::string csv = j.at("trajectory_csv").get<std::string>();
+    if (!csv.empty() && csv.front() != '/') {
+      const std::size_t slash = path.rfind('/');
+      if (slash != std::string::npos) csv = path.substr(0, slash + 1) + csv;
+    }
+    if (!coordinator::LoadPoseCsv(csv, &s.poses, error)) {
+      *error = "scenario: trajectory_csv: " + *error;
+      return false;
+    }
+    s.trajectory_csv = csv;
   } else {
-    *error = "scenario: missing 'waypoints_com_m'";
+    *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv')";
     return false;
   }
   if (!Number(j, "velocity_max_m_per_s", &s.limits.velocity_max_m_per_s, error, true)) return false;

@@ -12,6 +12,7 @@
 #include "coordinator/coordinator_node.h"
 #include "coordinator/setpoint_planner.h"
 #include "coordinator/trajectory.h"
+#include "coordinator/trajectory_check.h"
 #include "hal/host/bus.h"
 #include "hal/testing/manual_clock.h"
 #include "protocol/frames.h"
@@ -160,10 +161,12 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   if (!scenario.mass_sweep_kg.empty()) {
     end_hold_s += scenario.sweep_step_s * static_cast<double>(scenario.mass_sweep_kg.size());
   }
-  if (!trajectory.Build(scenario.waypoints_com_m, scenario.limits, scenario.dwell_s, scenario.start_hold_s, end_hold_s,
-                        &error)) {
-    return fail(error);
-  }
+  const bool built = scenario.poses.empty()
+                         ? trajectory.Build(scenario.waypoints_com_m, scenario.limits, scenario.dwell_s,
+                                            scenario.start_hold_s, end_hold_s, &error)
+                         : trajectory.BuildFromPoses(scenario.poses, robot.platform.center_of_mass_m,
+                                                     scenario.start_hold_s, end_hold_s, &error);
+  if (!built) return fail(error);
   std::map<double, std::unique_ptr<coordinator::SetpointPlanner>> planners;
   auto planner_at = [&](double t_s) -> const coordinator::SetpointPlanner& {
     const double mass = masses.At(t_s);
@@ -176,9 +179,19 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     return *p;
   };
 
+  // A user's trajectory is checked whole before anything moves (every 10 ms and every row).
+  if (trajectory.has_orientation()) {
+    const std::vector<coordinator::TrajectoryProblem> problems = coordinator::CheckTrajectory(
+        trajectory, planner_at(0), scenario.limits, 0.01,
+        scenario.platform == PlatformModel::kDynamic && scenario.plan_inertial_force);
+    if (!problems.empty()) {
+      return fail("trajectory_csv '" + scenario.trajectory_csv + "': " + coordinator::DescribeProblems(problems, 8));
+    }
+  }
+
   // The plant starts at rest where the first plan puts it.
   coordinator::PosePlan plan0;
-  if (!planner_at(0).Plan(trajectory.Sample(0).position_m, robot::Matrix3::Identity(), &plan0, &error)) {
+  if (!planner_at(0).Plan(trajectory.Sample(0).position_m, trajectory.Sample(0).rotation, &plan0, &error)) {
     return fail("initial pose: " + error);
   }
   PlantConfig plant_config;
@@ -257,7 +270,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     coordinator::PosePlan plan;
     const coordinator::TrajectorySample target = trajectory.Sample(t_s);
     const Vector3 acceleration = plan_inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
-    if (!planner_at(t_s).Plan(target.position_m, robot::Matrix3::Identity(), &plan, &plan_error, acceleration)) {
+    if (!planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error, acceleration)) {
       return false;
     }
     double correction[8] = {};
@@ -321,7 +334,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.tension_bound_min_n = robot.cable.tension_min_n;
   sum.tension_bound_max_n = robot.cable.tension_max_n;
 
-  double err_sq_sum = 0;
+  double err_sq_sum = 0, angle_sq_sum = 0;
   std::int64_t err_count = 0;
   std::int64_t injected_ns = -1;
   std::int64_t finished_ns = -1;
@@ -403,12 +416,17 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     // Metrics.
     const bool running = coordinator.phase() == coordinator::CoordinatorPhase::kRunning;
     const double traj_t = coordinator.trajectory_time_s(t);
-    const Vector3 target = trajectory.Sample(traj_t).position_m;
+    const coordinator::TrajectorySample target_sample = trajectory.Sample(traj_t);
+    const Vector3 target = target_sample.position_m;
     const Vector3 reached = plant.center_of_mass_m();
     const double e = (reached - target).norm();
     if (running) {
+      const double angle_deg =
+          Eigen::AngleAxisd(target_sample.rotation.transpose() * plant.pose().rotation).angle() * (180.0 / M_PI);
       sum.tracking_max_mm = std::fmax(sum.tracking_max_mm, e * 1e3);
+      sum.orientation_max_deg = std::fmax(sum.orientation_max_deg, angle_deg);
       err_sq_sum += e * e;
+      angle_sq_sum += angle_deg * angle_deg;
       ++err_count;
     }
     previous_com_next = reached;
@@ -527,7 +545,9 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.realtime_factor = wall > 0 ? sum.simulated_s / wall : 0;
   sum.completed = coordinator.done();
   sum.tracking_rms_mm = err_count > 0 ? std::sqrt(err_sq_sum / static_cast<double>(err_count)) * 1e3 : 0;
-  sum.final_dx_mm = (plant.center_of_mass_m() - scenario.waypoints_com_m.back()).norm() * 1e3;
+  sum.orientation_rms_deg = err_count > 0 ? std::sqrt(angle_sq_sum / static_cast<double>(err_count)) : 0;
+  sum.has_orientation = trajectory.has_orientation();
+  sum.final_dx_mm = (plant.center_of_mass_m() - trajectory.waypoints().back()).norm() * 1e3;
   sum.nu_max = plan_nu_max;
   sum.eta_max = plan_eta_max;
   std::uint64_t bits = coordinator_can.meter().nominal_bits;

@@ -32,6 +32,10 @@ std::string SummaryText(const Summary& s) {
   o << "trajectory " << (s.completed ? "completed" : "NOT completed") << "\n";
   o << "tracking error of Pc: max " << Format("%.3f", s.tracking_max_mm) << " mm, rms "
     << Format("%.3f", s.tracking_rms_mm) << " mm; dX at the end " << Format("%.3f", s.final_dx_mm) << " mm\n";
+  if (s.has_orientation) {
+    o << "tracking error of the orientation: max " << Format("%.4f", s.orientation_max_deg) << " deg, rms "
+      << Format("%.4f", s.orientation_rms_deg) << " deg\n";
+  }
   o << "tensions at the exit points (bounds " << Format("%.0f", s.tension_bound_min_n) << ".."
     << Format("%.0f", s.tension_bound_max_n) << " N):\n";
   for (int i = 0; i < s.cable_count; ++i) {
@@ -91,6 +95,8 @@ std::string SummaryJson(const Summary& s) {
   j["completed"] = s.completed;
   j["tracking_error_max_mm"] = s.tracking_max_mm;
   j["tracking_error_rms_mm"] = s.tracking_rms_mm;
+  j["orientation_error_max_deg"] = s.orientation_max_deg;
+  j["orientation_error_rms_deg"] = s.orientation_rms_deg;
   j["dX_end_mm"] = s.final_dx_mm;
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();

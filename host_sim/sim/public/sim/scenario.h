@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "coordinator/pose_csv.h"
 #include "coordinator/setpoint_planner.h"
 #include "coordinator/trajectory.h"
 #include "sim/fault_bus.h"
@@ -54,6 +55,10 @@ struct Scenario {
   std::vector<std::pair<std::string, double>> winch_parameters;
   double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
   std::vector<robot::Vector3> waypoints_com_m;
+  // trajectory_csv: the user's poses of P with orientation (coordinator/pose_csv.h), played instead of
+  // waypoints, after a feasibility check of the whole trajectory (coordinator/trajectory_check.h).
+  std::string trajectory_csv;
+  std::vector<coordinator::PoseSample> poses;
   coordinator::ProfileLimits limits;
   double dwell_s = 0, start_hold_s = 0.5, end_hold_s = 1.0;
   // Payload sweep: the mass steps through these values, one per waypoint-free hold of sweep_step_s.

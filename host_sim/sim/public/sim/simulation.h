@@ -35,6 +35,8 @@ struct Summary {
   double simulated_s = 0, wall_s = 0, realtime_factor = 0;
   bool completed = false;  // the trajectory ran to its end without a fault
   double tracking_max_mm = 0, tracking_rms_mm = 0, final_dx_mm = 0;
+  bool has_orientation = false;  // a pose trajectory (trajectory_csv): orientation is tracked too
+  double orientation_max_deg = 0, orientation_rms_deg = 0;  // angle of R_target^T R_plant while running
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;
