@@ -8,6 +8,8 @@ from collections import defaultdict
 
 import matplotlib
 
+from paper_values import PAPER, PAPER_NU_ETA
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -57,26 +59,34 @@ plot_models("fig4_payload.csv", "mass_kg", "payload, kg", 1.0,
             "papers/000 Fig. 4: CoGiRo, Pc = (0, 0, 0), payload 100-800 kg", "fig4_payload.png")
 
 # papers/000 Table I beside the paper's measured dX (cm), models L, R1, E, R2.
-PAPER = [(11.89, 11.83, 2.08, 0.32), (13.91, 13.90, 2.61, 0.93), (5.86, 5.76, 1.66, 1.72), (5.65, 5.28, 2.71, 2.33),
-         (9.05, 8.38, 3.03, 2.49), (9.37, 8.98, 4.25, 3.96), (6.85, 7.35, 3.12, 2.85), (5.63, 5.48, 2.73, 2.65),
-         (8.61, 7.82, 1.01, 1.08), (10.40, 10.07, 2.70, 2.05), (9.55, 9.43, 2.21, 1.91), (8.25, 7.95, 1.98, 2.01)]
-PAPER_NU_ETA = [(0.004, 0.006), (0.006, 0.008), (0.013, 0.005), (0.020, 0.005), (0.011, 0.005), (0.015, 0.007),
-                (0.013, 0.006), (0.013, 0.006), (0.018, 0.008), (0.007, 0.007), (0.007, 0.005), (0.008, 0.005)]
-rows = by_model(read("table1.csv"))
-lines = ["| pose | target (m) | dX_L | dX_R1 | dX_E | dX_R2 | dX_R3 | nu_max | eta_max |",
-         "|---|---|---|---|---|---|---|---|---|"]
-for i in range(len(rows["r2"])):
-    r = {m: rows[m][i] for m in MODELS}
-    target = f"({float(r['r2']['target_x']):.1f}, {float(r['r2']['target_y']):.1f}, {float(r['r2']['target_z']):.1f})"
-    ours = [float(r[m]["dX_m"]) * 100 for m in ("massless", "r1", "elastic", "r2", "r3")]
-    paper = PAPER[i]
-    cells = [f"{ours[k]:.2f} ({paper[k]:.2f})" for k in range(4)] + [f"{ours[4]:.4f}"]
-    nu, eta = float(r["r2"]["nu_max"]), float(r["r2"]["eta_max"])
-    lines.append(f"| P{i + 1} | {target} | " + " | ".join(cells) +
-                 f" | {nu:.3f} ({PAPER_NU_ETA[i][0]:.3f}) | {eta:.4f} ({PAPER_NU_ETA[i][1]:.3f}) |")
-with open(f"{out}/table1.md", "w") as f:
-    f.write("dX in cm, ours (the paper's measured value); nu_max, eta_max of the R2 model, ours (paper's).\n\n")
-    f.write("\n".join(lines) + "\n")
+
+
+def table1_markdown(csv_name, md_name, mass_text):
+    """Table I at one mass beside the paper's values; nu_bound is the vertical-balance bound (tension/nu_bound.h)."""
+    rows = by_model(read(csv_name))
+    lines = ["| pose | target (m) | dX_L | dX_R1 | dX_E | dX_R2 | dX_R3 | nu_max | nu_bound | eta_max |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for i in range(len(rows["r2"])):
+        r = {m: rows[m][i] for m in MODELS}
+        target = (f"({float(r['r2']['target_x']):.1f}, {float(r['r2']['target_y']):.1f}, "
+                  f"{float(r['r2']['target_z']):.1f})")
+        ours = [float(r[m]["dX_m"]) * 100 for m in ("massless", "r1", "elastic", "r2", "r3")]
+        paper = PAPER[i]
+        cells = [f"{ours[k]:.2f} ({paper[k]:.2f})" for k in range(4)] + [f"{ours[4]:.4f}"]
+        nu, eta = float(r["r2"]["nu_max"]), float(r["r2"]["eta_max"])
+        bound = float(r["r2"]["nu_max_lower_bound"])
+        lines.append(f"| P{i + 1} | {target} | " + " | ".join(cells) +
+                     f" | {nu:.4f} ({PAPER_NU_ETA[i][0]:.3f}) | {bound:.4f} | {eta:.4f} ({PAPER_NU_ETA[i][1]:.3f}) |")
+    with open(f"{out}/{md_name}", "w") as f:
+        f.write(f"papers/000 Table I at {mass_text}. dX in cm, ours (the paper's measured value); nu_max, eta_max of\n"
+                "the R2 model, ours (paper's); nu_bound: no tension distribution of this pose and mass has a smaller\n"
+                "nu_max (vertical balance, host_sim/tension/public/tension/nu_bound.h).\n\n")
+        f.write("\n".join(lines) + "\n")
+    return rows
+
+
+table1_markdown("table1_475kg.csv", "table1_475kg.md", "475 kg (the mass that fits, scripts/table1_mass_fit.py)")
+rows = table1_markdown("table1.csv", "table1.md", "210 kg (the paper's stated mass)")
 
 fig, ax = plt.subplots(figsize=(9, 4.5))
 width = 0.15
@@ -110,4 +120,4 @@ ax[0].legend(fontsize=7, ncol=2)
 ax[0].set_title("papers/001 Fig. 3-4: camera robot, 50 kg, (25,25,5) -> (65,53,18)")
 fig.tight_layout()
 fig.savefig(f"{out}/camera_robot_line.png", dpi=110)
-print(f"plot_papers: wrote PNGs and table1.md in {out}")
+print(f"plot_papers: wrote PNGs, table1.md and table1_475kg.md in {out}")

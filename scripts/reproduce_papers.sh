@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the papers' results with the project's models and plant (issue 3, section 4):
-#   papers/000 Fig. 3 (trajectory, 500 kg), Fig. 4 (payload 100-800 kg at Pc = 0), Table I (12 poses, 210 kg),
+#   papers/000 Fig. 3 (trajectory, 500 kg), Fig. 4 (payload 100-800 kg at Pc = 0), Table I (12 poses, 210 kg, and
+#   475 kg, the mass that fits the paper's nu_max / eta_max / dX: scripts/table1_mass_fit.py),
 #   papers/001 Section 4 (camera robot along its line).
 # Writes CSV + JSON to docs/results/ and the PNG plots beside them (scripts/plot_papers.py).
 set -euo pipefail
@@ -24,6 +25,11 @@ PY
   --sample-period 0.1 --csv "$out/fig3_trajectory.csv" --json > "$out/fig3_trajectory.json"
 "$bin/model_compare" --pose 0,0,0 --mass-sweep 100:800:25 --csv "$out/fig4_payload.csv" --json > "$out/fig4_payload.json"
 "$bin/model_compare" --mass 210 --table1 --csv "$out/table1.csv" --json > "$out/table1.json"
+/usr/bin/python3 scripts/table1_mass_fit.py "$bin/model_compare" > "$out/table1_mass_fit.json"
+fit_kg=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["fit"]["mass_kg"])' \
+  "$out/table1_mass_fit.json")
+[ "$fit_kg" = 475 ] || { echo "reproduce_papers: the Table I fit moved to $fit_kg kg; update the docs" >&2; exit 1; }
+"$bin/model_compare" --mass 475 --table1 --csv "$out/table1_475kg.csv" --json > "$out/table1_475kg.json"
 "$bin/camera_robot_line" --samples 101 --csv "$out/camera_robot_line.csv" > "$out/camera_robot_line.json"
 # Sensitivity: the cable weight at which the paper's reported differences are matched (see the report).
 for scale in 2 3; do

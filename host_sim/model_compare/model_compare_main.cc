@@ -5,11 +5,14 @@
 //   model_compare [--robot FILE] --mass KG [--model massless|elastic|r1|r2|r3|all]
 //                 (--pose X,Y,Z ... | --table1 | --mass-sweep FROM:TO:STEP --pose X,Y,Z) [--json] [--csv FILE]
 //                 [--tension-min N] [--tension-max N]   (bounds of the tension distribution; default: the JSON's)
+//                 [--plant-ea-scale S]   (the plant's EA0 = S x the models' EA0; default 1)
 //                 [--trajectory "X,Y,Z;X,Y,Z;..." --vmax M_PER_S --amax M_PER_S2 --smoothing S --sample-period S]
 // --trajectory samples straight moves between the waypoints, timed with the smoothed trapezoidal velocity
 // profile of the coordinator (papers/000 ref. [22]); each sample is one target, warm-started from the last.
 // --json prints one object per model: {"model":..,"mass":..,"poses":[{"target":[x,y,z],"reached":[x,y,z],
-// "dX_m":..,"dL_m":..,"nu_max":..,"eta_max":..}]}. Bad arguments: a message naming the value, exit code 2.
+// "dX_m":..,"dL_m":..,"nu_max":..,"nu_max_lower_bound":..,"eta_max":..}]}; nu_max_lower_bound is the smallest
+// nu_max any distribution of the pose and mass can have (tension/nu_bound.h, the vertical balance), 0 where the
+// bound does not apply. Bad arguments: a message naming the value, exit code 2.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -66,9 +69,9 @@ void PrintJson(CableModelKind model, const std::vector<Row>& rows) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i].result;
     std::printf("%s{\"target\":[%.17g,%.17g,%.17g],\"reached\":[%.17g,%.17g,%.17g],\"dX_m\":%.17g,\"dL_m\":%.17g,"
-                "\"nu_max\":%.17g,\"eta_max\":%.17g}",
+                "\"nu_max\":%.17g,\"nu_max_lower_bound\":%.17g,\"eta_max\":%.17g}",
                 i ? "," : "", r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
-                r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.eta_max);
+                r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.nu_max_lower_bound, r.eta_max);
   }
   std::printf("]}\n");
 }
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
   bool have_sweep = false;
   std::string csv_path;
   double tension_min_n = -1, tension_max_n = -1;
+  double plant_ea_scale = 1.0;
   std::string trajectory_text;
   cdpr::coordinator::ProfileLimits limits;
   double sample_period_s = 0.1;
@@ -138,6 +142,11 @@ int main(int argc, char** argv) {
         return Fail("bad " + arg + " '" + (v ? v : "") + "' (expected N > 0)");
       }
       (arg == "--tension-min" ? tension_min_n : tension_max_n) = t;
+    } else if (arg == "--plant-ea-scale") {
+      const char* v = value("S");
+      if (v == nullptr || !ParseNumber(v, &plant_ea_scale) || !(plant_ea_scale > 0)) {
+        return Fail(std::string("bad --plant-ea-scale '") + (v ? v : "") + "' (expected a number > 0)");
+      }
     } else if (arg == "--trajectory") {
       const char* v = value("waypoints");
       if (v == nullptr) return Fail("--trajectory needs waypoints X,Y,Z;X,Y,Z;...");
@@ -211,13 +220,14 @@ int main(int argc, char** argv) {
   if (!csv_path.empty()) {
     csv = std::fopen(csv_path.c_str(), "w");
     if (csv == nullptr) return Fail("cannot write --csv '" + csv_path + "'");
-    std::fprintf(csv, "model,mass_kg,time_s,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max\n");
+    std::fprintf(csv, "model,mass_kg,time_s,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max,nu_max_lower_bound\n");
   }
   int failures = 0;
   for (CableModelKind model : models) {
     std::vector<Row> rows;
     for (double m : masses) {
-      const cdpr::model_compare::ComparisonInput input{&robot, cdpr::model_compare::BodyWithMass(robot, m)};
+      const cdpr::model_compare::ComparisonInput input{&robot, cdpr::model_compare::BodyWithMass(robot, m),
+                                                       plant_ea_scale};
       cdpr::statics::Equilibrium warm;
       for (std::size_t k = 0; k < targets.size(); ++k) {
         const Vector3& target = targets[k];
@@ -231,23 +241,24 @@ int main(int argc, char** argv) {
         rows.push_back(row);
         if (csv != nullptr) {
           const auto& r = row.result;
-          std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+          std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                        cdpr::model_compare::ModelName(model), m, k < times_s.size() ? times_s[k] : 0.0, target.x(), target.y(), target.z(),
                        r.reached_com_m.x(), r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max,
-                       r.eta_max);
+                       r.eta_max, r.nu_max_lower_bound);
         }
       }
     }
     if (json) {
       PrintJson(model, rows);
     } else {
-      std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s\n", cdpr::model_compare::ModelName(model), "mass",
-                  "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max");
+      std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s %8s\n", cdpr::model_compare::ModelName(model),
+                  "mass", "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max", "nu_bound");
       for (const Row& row : rows) {
         const auto& r = row.result;
-        std::printf("  %7.1f (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %9.3f %9.3f %7.4f %7.4f\n", row.mass_kg,
-                    r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
-                    r.reached_com_m.y(), r.reached_com_m.z(), 100 * r.dx_m, 100 * r.dl_m, r.nu_max, r.eta_max);
+        std::printf("  %7.1f (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %9.3f %9.3f %7.4f %7.4f %8.4f\n",
+                    row.mass_kg, r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
+                    r.reached_com_m.y(), r.reached_com_m.z(), 100 * r.dx_m, 100 * r.dl_m, r.nu_max, r.eta_max,
+                    r.nu_max_lower_bound);
       }
     }
   }

@@ -7,6 +7,7 @@
 #include "catenary/catenary.h"
 #include "robot/pose.h"
 #include "tension/linearized_distribution.h"
+#include "tension/nu_bound.h"
 #include "tension/problem.h"
 
 namespace cdpr::model_compare {
@@ -16,9 +17,12 @@ using robot::CableVector;
 using robot::Vector3;
 
 bool Distribute(const robot::RobotModel& robot, const robot::Pose& pose, const robot::MassProperties& body,
-                double weight_per_length, tension::Distribution* d, std::string* error) {
+                double weight_per_length, tension::Distribution* d, std::string* error,
+                tension::NuBound* bound = nullptr) {
   tension::TensionProblem problem;
   if (tension::MakeProblem(robot, pose, body, &problem, error) != tension::Status::kOk) return false;
+  // The bound of the cables as they are (weight w), whichever model the distribution uses.
+  if (bound != nullptr) *bound = tension::NuMaxLowerBoundOfChords(problem);
   problem.weight_per_length_n_per_m = weight_per_length;
   if (tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, d) != tension::Status::kOk) {
     *error = std::string("tension distribution (a), ") + (weight_per_length > 0 ? "(20)" : "massless") + ": " +
@@ -94,12 +98,14 @@ bool ComparePose(const ComparisonInput& input, const Vector3& target_com_m, Cabl
   }
   const bool massless_distribution = model == CableModelKind::kMassless || model == CableModelKind::kElastic;
   tension::Distribution d;
+  tension::NuBound bound;
   if (!Distribute(robot, pose, input.body, massless_distribution ? 0.0 : robot.cable.weight_per_length_n_per_m, &d,
-                  error)) {
+                  error, &bound)) {
     return false;
   }
   PoseComparison r;
   r.target_com_m = target_com_m;
+  r.nu_max_lower_bound = bound.applies ? bound.nu_max_lower : 0.0;
   r.unstrained_length_m.resize(m);
   r.horizontal_force_n = d.horizontal_force_n;
   const double w = robot.cable.weight_per_length_n_per_m, ea = robot.cable.axial_stiffness_n;
@@ -140,7 +146,9 @@ bool ComparePose(const ComparisonInput& input, const Vector3& target_com_m, Cabl
   std::string statics_error;
   const bool have_warm = warm != nullptr && warm->geometry.count == m &&
                          (warm->pose.position_m - pose.position_m).norm() < kWarmStartRadiusM;
-  if (statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, pose, have_warm ? warm : nullptr, &eq,
+  robot::RobotModel plant = robot;
+  plant.cable.axial_stiffness_n *= input.plant_axial_stiffness_scale;
+  if (statics::SolveForwardStatics(plant, r.unstrained_length_m, input.body, pose, have_warm ? warm : nullptr, &eq,
                                    &statics_error) != statics::Status::kOk) {
     *error = "plant (forward statics): " + statics_error;
     return false;

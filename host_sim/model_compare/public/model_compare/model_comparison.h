@@ -42,6 +42,8 @@ struct PoseComparison {
   double dl_m = 0;         // (33)
   double nu_max = 0;       // (35)
   double eta_max = 0;      // (36)
+  // Lower bound on nu_max of any distribution at this pose and mass (tension/nu_bound.h, chords); 0 if none.
+  double nu_max_lower_bound = 0;
   robot::CableVector unstrained_length_m;            // commanded, per cable
   robot::CableVector catenary_unstrained_length_m;   // the reference of dL
   robot::CableVector horizontal_force_n;             // tbx the model was evaluated with
@@ -53,6 +55,9 @@ struct PoseComparison {
 struct ComparisonInput {
   const robot::RobotModel* robot = nullptr;
   robot::MassProperties body;  // everything the cables carry
+  // The plant's EA0 as a multiple of the model's (1: the same cable in model and plant). Another value stands
+  // for an E of the real cable different from the one the models assume (cogiro.json gives 17-120 GPa).
+  double plant_axial_stiffness_scale = 1.0;
 };
 
 // The body carrying `mass_kg` at the robot's CAD centre of mass (the assumption above).
