@@ -11,6 +11,8 @@ cdpr_add_gtest(model_compare_test SOURCES model_comparison_test.cc series_model_
 
 add_test(NAME model_compare_cli_bad_model COMMAND model_compare --mass 210 --model nope --pose 0,0,1)
 set_tests_properties(model_compare_cli_bad_model PROPERTIES PASS_REGULAR_EXPRESSION "bad --model 'nope'")
+add_test(NAME model_compare_cli_bad_plant_ea COMMAND model_compare --mass 210 --plant-ea-scale 0 --pose 0,0,1)
+set_tests_properties(model_compare_cli_bad_plant_ea PROPERTIES PASS_REGULAR_EXPRESSION "bad --plant-ea-scale '0'")
 
 add_executable(camera_robot_line camera_robot_line_main.cc)
 target_link_libraries(camera_robot_line PRIVATE cdpr_tension cdpr_robot cdpr_catenary cdpr_cable cdpr_warnings)

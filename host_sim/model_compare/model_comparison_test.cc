@@ -1,12 +1,15 @@
 #include "model_compare/model_comparison.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "robot/pose.h"
 #include "robot/wrench.h"
 #include "tension/linearized_distribution.h"
+#include "tension/position_list.h"
 #include "tension/problem.h"
 
 namespace cdpr::model_compare {
@@ -78,6 +81,62 @@ TEST(ModelComparison, CatenaryReferenceLengthsPutThePlatformOnTarget) {
   std::printf("catenary reference lengths: dX %.6f m (r3: %.6f m)\n", dx, r3.dx_m);
   EXPECT_LT(dx, 0.002);
   EXPECT_LE(r3.dl_m, 0.01);
+}
+
+// The vertical balance bounds nu_max from below for any equilibrium whose cables lift the platform
+// (tension/nu_bound.h): nu_max >= w sum |zb_i| / (m g + sum_i w L0_i / 2). Checked here on the plant (exact
+// elastic catenaries, forward statics) and on the distributions model_compare evaluates, over CoGiRo's Table I
+// poses at 100-800 kg; the bound is recomputed from the plant's own geometry and lengths.
+TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800Kg) {
+  const robot::RobotModel robot = Cogiro();
+  std::vector<robot::Vector3> poses;
+  std::string error;
+  ASSERT_TRUE(tension::ReadPositionList(robot::SharedDataPath("cogiro.json"), "table1_static_poses_com_m", &poses,
+                                        &error))
+      << error;
+  const double w = robot.cable.weight_per_length_n_per_m, g = robot.gravity_m_per_s2;
+  int plants = 0;
+  for (double mass = 100; mass <= 800; mass += 100) {
+    const ComparisonInput input{&robot, BodyWithMass(robot, mass)};
+    for (const robot::Vector3& com : poses) {
+      for (const CableModelKind model : {CableModelKind::kMassless, CableModelKind::kSeriesOrder2}) {
+        PoseComparison r;
+        if (!ComparePose(input, com, model, nullptr, &r, &error)) {
+          EXPECT_EQ(mass, 100) << error;  // only the lightest load is infeasible anywhere (P4, tau_min)
+          continue;
+        }
+        const robot::Pose target =
+            robot::PoseFromCenterOfMass(com, robot::Matrix3::Identity(), input.body.center_of_mass_m);
+        // The model's own distribution: the printed bound is the chord bound of the target pose.
+        robot::CableGeometries at_target;
+        ASSERT_EQ(robot::InverseKinematics(robot, target, &at_target), robot::Status::kOk);
+        long double drop = 0, chords = 0;
+        for (int i = 0; i < robot.cable_count; ++i) {
+          drop += -at_target[i].height_m;
+          chords += at_target[i].chord_m;
+        }
+        const long double chord_bound = w * drop / (mass * g + w * chords / 2);
+        EXPECT_NEAR(r.nu_max_lower_bound, static_cast<double>(chord_bound), 1e-15);
+        EXPECT_GE(r.nu_max, r.nu_max_lower_bound * (1 - 1e-12)) << ModelName(model) << " " << mass;
+        // The plant at the model's lengths.
+        statics::Equilibrium eq;
+        ASSERT_EQ(statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, target, nullptr, &eq,
+                                               &error),
+                  statics::Status::kOk)
+            << error;
+        ++plants;
+        long double plant_drop = 0, weight = 0, nu = 0;
+        for (int i = 0; i < robot.cable_count; ++i) {
+          EXPECT_GT(eq.vertical_force_b_n(i), 0) << "cable " << i << " pulls the platform down";
+          plant_drop += -eq.geometry[i].height_m;
+          weight += w * r.unstrained_length_m(i);
+          nu = std::max(nu, static_cast<long double>(w) * eq.geometry[i].span_m / eq.horizontal_force_n(i));
+        }
+        EXPECT_GE(nu, w * plant_drop / (mass * g + weight / 2) * (1 - 1e-12L)) << ModelName(model) << " " << mass;
+      }
+    }
+  }
+  EXPECT_EQ(plants, 8 * 12 * 2 - 2);  // all but P4 at 100 kg, for both models
 }
 
 TEST(ModelComparison, InfeasiblePoseNamesTheBounds) {
