@@ -3,9 +3,15 @@
 // catenary (T^c), the maximum tension along each cable (9), and the relative differences epsilon (10) and
 // omega (11). Both distributions use the minimum-variance objective (8) under the bounds (7) of the paper.
 //
-//   camera_robot_line [--samples N] [--csv FILE] [--weight-scale S] [--method b|c]
+//   camera_robot_line [--samples N] [--csv FILE] [--weight-scale S] [--method b|c] [--branch main|direct]
 // The catenary distribution is (b), Liu & Qiu's iteration, by default; (c), the Newton solve, on request or
-// when (b) fails (the summary says which). Exit 2 on bad arguments, 1 if some sample has no solution.
+// when (b) fails (the summary says which). --branch main (default): the equilibrium continued from the
+// straight-line solution (tension/catenary_distribution.h, BranchSearch); --branch direct: each method run
+// once from its straight-line start, whatever equilibrium it reaches (the figures then mix branches).
+// Either way the summary's "direct" says, per method, at how many samples the direct run converged and on
+// which branch (main, secondary, unchecked), and "sagging" how many cables of the reported distributions
+// hang below their attachment (lowest point strictly between the ends).
+// Exit 2 on bad arguments, 1 if some sample has no solution.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +61,7 @@ int main(int argc, char** argv) {
   std::string csv_path;
   double weight_scale = 1.0;
   bool newton_only = false;
+  cdpr::tension::BranchSearch branch = cdpr::tension::BranchSearch::kContinueFromStraightLine;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -67,6 +74,9 @@ int main(int argc, char** argv) {
       weight_scale = x;
     } else if (arg == "--method" && v != nullptr && (std::string(v) == "b" || std::string(v) == "c")) {
       newton_only = std::string(v) == "c";
+    } else if (arg == "--branch" && v != nullptr && (std::string(v) == "main" || std::string(v) == "direct")) {
+      branch = std::string(v) == "main" ? cdpr::tension::BranchSearch::kContinueFromStraightLine
+                                        : cdpr::tension::BranchSearch::kDirect;
     } else {
       return Fail("bad argument '" + arg + (v ? std::string(" ") + v : std::string()) + "'");
     }
@@ -102,8 +112,13 @@ int main(int argc, char** argv) {
     for (int c = 1; c <= robot.cable_count; ++c) {
       std::fprintf(csv, ",Ts%d,Tc%d,Tmax%d,epsilon%d,omega%d", c, c, c, c, c);
     }
-    std::fprintf(csv, "\n");
+    std::fprintf(csv, ",branch,sagging_cables\n");
   }
+  // Per method (b), (c): direct runs converged, and on which branch.
+  struct DirectCount {
+    int converged = 0, main = 0, secondary = 0, unchecked = 0;
+  } direct[2];
+  int sagging_samples = 0, sagging_max = 0;
   double max_ratio = 0, max_epsilon = 0, max_omega = 0, sum_epsilon = 0;
   int counted = 0, failures = 0, used_newton = 0;
   for (int k = 0; k < samples; ++k) {
@@ -121,13 +136,27 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
+    cdpr::tension::IterationOptions options;
+    options.branch = cdpr::tension::BranchSearch::kDirect;
+    for (int m = 0; m < 2; ++m) {
+      cdpr::tension::Distribution d;
+      if ((m == 0 ? cdpr::tension::DistributeLiuQiu(problem, options, &d)
+                  : cdpr::tension::DistributeNewton(problem, options, &d)) != cdpr::tension::Status::kOk) {
+        continue;
+      }
+      ++direct[m].converged;
+      if (d.branch == cdpr::tension::Branch::kContinuedFromStraightLine) ++direct[m].main;
+      if (d.branch == cdpr::tension::Branch::kSecondary) ++direct[m].secondary;
+      if (d.branch == cdpr::tension::Branch::kUnchecked) ++direct[m].unchecked;
+    }
+    options.branch = branch;
     const char* method = "b";
     cdpr::tension::Status st = cdpr::tension::Status::kBadInput;
-    if (!newton_only) st = cdpr::tension::DistributeLiuQiu(problem, cdpr::tension::IterationOptions{}, &hefty);
+    if (!newton_only) st = cdpr::tension::DistributeLiuQiu(problem, options, &hefty);
     if (st != cdpr::tension::Status::kOk) {
       method = "c";
       ++used_newton;
-      st = cdpr::tension::DistributeNewton(problem, cdpr::tension::IterationOptions{}, &hefty);
+      st = cdpr::tension::DistributeNewton(problem, options, &hefty);
     }
     if (st != cdpr::tension::Status::kOk) {
       std::fprintf(stderr, "camera_robot_line: s = %.3f catenary: %s\n", s, hefty.message.c_str());
@@ -155,12 +184,27 @@ int main(int argc, char** argv) {
       ++counted;
       if (csv != nullptr) std::fprintf(csv, ",%.9g,%.9g,%.9g,%.9g,%.9g", ts, tc, tmax, epsilon, omega);
     }
-    if (csv != nullptr) std::fprintf(csv, "\n");
+    sagging_samples += hefty.sagging_count > 0;
+    sagging_max = std::max(sagging_max, hefty.sagging_count);
+    if (csv != nullptr) {
+      std::fprintf(csv, ",%s,", cdpr::tension::BranchName(hefty.branch));
+      for (int j = 0; j < hefty.sagging_count; ++j) {
+        std::fprintf(csv, "%s%d", j ? " " : "", hefty.sagging_cables[static_cast<std::size_t>(j)] + 1);
+      }
+      std::fprintf(csv, "\n");
+    }
   }
   if (csv != nullptr) std::fclose(csv);
-  std::printf("{\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,\"max_ratio_Tc_Ts\":%.6g,"
-              "\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,\"mean_epsilon_percent\":%.6g}\n",
-              samples, failures, used_newton, max_ratio, max_epsilon, max_omega,
-              counted ? sum_epsilon / counted : 0.0);
+  std::printf("{\"weight_scale\":%g,\"branch\":\"%s\",\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,"
+              "\"max_ratio_Tc_Ts\":%.6g,\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,"
+              "\"mean_epsilon_percent\":%.6g,\"sagging\":{\"samples\":%d,\"max_cables\":%d},\"direct\":{",
+              weight_scale, branch == cdpr::tension::BranchSearch::kDirect ? "direct" : "main", samples, failures,
+              used_newton, max_ratio, max_epsilon, max_omega, counted ? sum_epsilon / counted : 0.0,
+              sagging_samples, sagging_max);
+  for (int m = 0; m < 2; ++m) {
+    std::printf("%s\"%c\":{\"converged\":%d,\"main\":%d,\"secondary\":%d,\"unchecked\":%d}", m ? "," : "",
+                "bc"[m], direct[m].converged, direct[m].main, direct[m].secondary, direct[m].unchecked);
+  }
+  std::printf("}}\n");
   return failures == 0 ? 0 : 1;
 }

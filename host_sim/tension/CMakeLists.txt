@@ -3,7 +3,8 @@
 # any result (wrench residual and bounds).
 add_library(cdpr_tension STATIC
   problem.cc check.cc null_space.cc feasible_region.cc linearized_distribution.cc
-  catenary_solve.cc liu_qiu_iteration.cc newton_distribution.cc straight_line_distribution.cc nu_bound.cc)
+  catenary_solve.cc liu_qiu_iteration.cc newton_distribution.cc straight_line_distribution.cc nu_bound.cc
+  branch_search.cc)
 target_include_directories(cdpr_tension PUBLIC public PRIVATE .)
 target_link_libraries(cdpr_tension PUBLIC cdpr_robot Eigen3::Eigen cdpr_cable PRIVATE cdpr_warnings)
 

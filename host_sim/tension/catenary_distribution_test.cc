@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "cable/catenary.h"
 #include "catenary_solve.h"
@@ -13,6 +14,14 @@ namespace cdpr::tension {
 namespace {
 
 constexpr double kResidualN = 1e-6;
+
+// The methods run once from their straight-line start (papers/001 step 2), no continuation: the tests of the
+// iterations' own behaviour.
+IterationOptions Direct() {
+  IterationOptions o;
+  o.branch = BranchSearch::kDirect;
+  return o;
+}
 
 TEST(CatenarySlopes, DerivativeMatchesCentralDifferenceOfTheFirmwareSlopes) {
   const robot::RobotModel robot = LoadRobot("camera_robot");
@@ -42,9 +51,19 @@ void ExpectBothConvergeAndAgree(const TensionProblem& p, const std::string& wher
     EXPECT_TRUE(Passes(k, kResidualN)) << where << " |F| " << k.force_residual_n << " |M| "
                                        << k.moment_residual_n_m << " excess " << k.largest_bound_excess_n;
   }
-  // The same fixed point: (b) stops within its tolerance of it, (c) converges quadratically onto it.
+  // The same fixed point: (b) stops within its tolerance of it, (c) converges quadratically onto it; both on
+  // the branch continued from the straight-line solution, and so are the direct runs from the paper's start.
   EXPECT_LT((b.horizontal_force_n - c.horizontal_force_n).norm(), 1e-5) << where;
   EXPECT_LT(c.iterations, b.iterations) << where;
+  EXPECT_EQ(b.branch, Branch::kContinuedFromStraightLine) << where;
+  EXPECT_EQ(c.branch, Branch::kContinuedFromStraightLine) << where;
+  Distribution b_direct, c_direct;
+  ASSERT_EQ(DistributeLiuQiu(p, Direct(), &b_direct), Status::kOk) << where << ": " << b_direct.message;
+  ASSERT_EQ(DistributeNewton(p, Direct(), &c_direct), Status::kOk) << where << ": " << c_direct.message;
+  EXPECT_EQ(b_direct.branch, Branch::kContinuedFromStraightLine) << where;
+  EXPECT_EQ(c_direct.branch, Branch::kContinuedFromStraightLine) << where;
+  EXPECT_LT((b_direct.horizontal_force_n - c.horizontal_force_n).norm(), 1e-5) << where;
+  EXPECT_LT(c_direct.iterations, b_direct.iterations) << where;
 }
 
 TEST(Catenary, CogiroTable1PosesBothMethodsConvergeToTheSameCheckedResult) {
@@ -99,8 +118,8 @@ TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
     TensionProblem p = ProblemAt(robot, start, robot.platform.mass_kg);
     p.weight_per_length_n_per_m *= scale;
     Distribution b, c;
-    DistributeLiuQiu(p, IterationOptions{}, &b);
-    DistributeNewton(p, IterationOptions{}, &c);
+    DistributeLiuQiu(p, Direct(), &b);
+    DistributeNewton(p, Direct(), &c);
     std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, StatusName(b.status), b.iterations, StatusName(c.status),
                 c.iterations);
     ASSERT_EQ(c.status, Status::kOk) << scale << ": " << c.message;
@@ -123,7 +142,7 @@ TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
     TensionProblem p = ProblemAt(robot, com, robot.platform.mass_kg);
     p.weight_per_length_n_per_m *= 2;
     for (const InnerSolve inner : {InnerSolve::kMinimumVariance, InnerSolve::kMinimumNormThenOptimize}) {
-      IterationOptions options;
+      IterationOptions options = Direct();
       options.inner = inner;
       Distribution b;
       DistributeLiuQiu(p, options, &b);
@@ -135,7 +154,7 @@ TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
       EXPECT_LE(b.iterations, 3);
     }
     Distribution c;
-    ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kOk) << com.transpose() << ": " << c.message;
+    ASSERT_EQ(DistributeNewton(p, Direct(), &c), Status::kOk) << com.transpose() << ": " << c.message;
     EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN));
   }
 }
@@ -152,6 +171,56 @@ TEST(Catenary, LiteralStepSixLeavesAnEquilibriumResidualAwayFromSymmetry) {
   const DistributionCheck k = CheckDistribution(p, CableModel::kCatenary, b.horizontal_force_n);
   EXPECT_GT(k.force_residual_n + k.moment_residual_n_m, 1e-3);
   EXPECT_EQ(k.violated_count, 0);
+}
+
+// Along the camera robot's line with twice the cable weight, the equilibrium continued from the straight-line
+// solution moves continuously with the pose; Newton run once from the straight-line start lands on another
+// equilibrium at a few samples (papers/001's figures computed that way mix branches). The oracle of "main" is
+// continuity in the pose, which the continuation in the weight does not look at, and of "equilibrium" the
+// check recomputed from H alone.
+TEST(Catenary, DoubledWeightLineDefaultIsContinuousInThePoseDirectRunsLabelTheirJumps) {
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  const std::vector<robot::Vector3> line = CameraLinePositions(101);
+  CableVector previous_main, previous_direct;
+  int jumps_main = 0, jumps_direct = 0, secondary = 0, secondary_at_jumps = 0;
+  bool previous_was_secondary = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    TensionProblem p = ProblemAt(robot, line[k], robot.platform.mass_kg);
+    p.weight_per_length_n_per_m *= 2;
+    Distribution main, direct;
+    ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &main), Status::kOk) << k << ": " << main.message;
+    ASSERT_EQ(DistributeNewton(p, Direct(), &direct), Status::kOk) << k << ": " << direct.message;
+    EXPECT_EQ(main.branch, Branch::kContinuedFromStraightLine) << k;
+    ASSERT_NE(direct.branch, Branch::kUnchecked) << k;
+    for (const Distribution* d : {&main, &direct}) {
+      EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, d->horizontal_force_n), kResidualN)) << k;
+    }
+    const bool is_secondary = direct.branch == Branch::kSecondary;
+    secondary += is_secondary;
+    if (is_secondary) {
+      EXPECT_GT((direct.horizontal_force_n - main.horizontal_force_n).cwiseAbs().maxCoeff(), 100.0) << k;
+    } else {
+      EXPECT_LT((direct.horizontal_force_n - main.horizontal_force_n).cwiseAbs().maxCoeff(), 1e-3) << k;
+    }
+    if (k > 0) {
+      // 0.4 m between samples: H moves by a few % on one branch, by tens of % when the branch changes.
+      const auto jump = [](const CableVector& a, const CableVector& b) {
+        return (a - b).cwiseAbs().maxCoeff() > 0.2 * b.cwiseAbs().maxCoeff();
+      };
+      jumps_main += jump(main.horizontal_force_n, previous_main);
+      const bool direct_jump = jump(direct.horizontal_force_n, previous_direct);
+      jumps_direct += direct_jump;
+      secondary_at_jumps += direct_jump && (is_secondary || previous_was_secondary);
+    }
+    previous_main = main.horizontal_force_n;
+    previous_direct = direct.horizontal_force_n;
+    previous_was_secondary = is_secondary;
+  }
+  std::printf("camera line, weight x2: direct Newton on a secondary equilibrium at %d of 101 samples, %d jumps "
+              "(continued: %d)\n", secondary, jumps_direct, jumps_main);
+  EXPECT_EQ(jumps_main, 0);
+  EXPECT_GT(secondary, 0);
+  EXPECT_EQ(secondary_at_jumps, jumps_direct);  // every jump of the direct runs is onto or off a labelled one
 }
 
 TEST(Catenary, TooLowTensionLimitIsInfeasible) {

@@ -96,9 +96,19 @@ void FillCatenaryForces(const TensionProblem& p, Distribution* out) {
   CableVector s;
   out->vertical_force_b_n = CableVector::Constant(p.cable_count, NAN);
   out->tension_b_n = CableVector::Constant(p.cable_count, NAN);
+  out->sagging_count = 0;
   if (CatenarySlopes(p, out->horizontal_force_n, &s, nullptr) != Status::kOk) return;
   out->vertical_force_b_n = -out->horizontal_force_n.cwiseProduct(s);
   out->tension_b_n = out->horizontal_force_n.cwiseProduct((1.0 + s.array().square()).sqrt().matrix());
+  for (int i = 0; i < p.cable_count; ++i) {
+    const robot::CableGeometry& g = p.cables[i];
+    cable::EndSlopes<double> e;
+    if (cable::Slopes(out->horizontal_force_n(i), cable::PlaneEndpoint<double>{g.span_m, g.height_m},
+                      p.weight_per_length_n_per_m, &e) == cable::Status::kOk &&
+        e.tan_beta_a < 0 && e.tan_beta_b > 0) {
+      out->sagging_cables[static_cast<std::size_t>(out->sagging_count++)] = i;
+    }
+  }
 }
 
 }  // namespace cdpr::tension

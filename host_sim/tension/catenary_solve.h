@@ -28,7 +28,20 @@ CableVector ChordSlopes(const TensionProblem& p);
 Status FrozenSlopeSolve(const TensionProblem& p, const CableVector& tan_beta_b, InnerSolve inner,
                         CableVector* horizontal_force_n, Distribution* out);
 
-// Fills vertical_force_b_n and tension_b_n of `out` from its horizontal forces with the catenary slopes.
+// Fills vertical_force_b_n, tension_b_n and the sagging cables of `out` from its horizontal forces with the
+// catenary slopes.
 void FillCatenaryForces(const TensionProblem& p, Distribution* out);
+
+// One run of (b) or (c) at the problem's weight; `start` (optional) replaces the straight-line start.
+using SolveFrom = Status (*)(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                             Distribution* out);
+Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                  Distribution* out);
+Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                  Distribution* out);
+
+// options.branch applied to `solve` (branch_search.cc).
+Status DistributeOnBranch(const TensionProblem& p, const IterationOptions& options, SolveFrom solve,
+                          Distribution* out);
 
 }  // namespace cdpr::tension

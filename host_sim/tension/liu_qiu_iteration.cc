@@ -8,6 +8,11 @@
 namespace cdpr::tension {
 
 Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
+  return DistributeOnBranch(p, options, &LiuQiuFrom, out);
+}
+
+Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                  Distribution* out) {
   Distribution& d = *out;
   d = Distribution{};
   if ((d.status = ValidateCatenaryProblem(p, &d.message)) != Status::kOk) return d.status;
@@ -17,13 +22,17 @@ Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options
     FillCatenaryForces(p, &d);
     return s;
   };
-  // Step 2: massless straight-line slopes tan(gamma^(0)) = c_i / l_i, H^(0) = Phi(J^(0)).
+  // Step 2 (unless started elsewhere): massless straight-line slopes tan(gamma^(0)) = c_i / l_i, H^(0) = Phi(J^(0)).
   CableVector h;
-  ++d.inner_solves;
-  if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d); s != Status::kOk) {
-    if (s == Status::kInfeasible) d.message = ViolationMessage(p, d, "tension T");
-    d.status = s;
-    return s;
+  if (start != nullptr) {
+    h = *start;
+  } else {
+    ++d.inner_solves;
+    if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d); s != Status::kOk) {
+      if (s == Status::kInfeasible) d.message = ViolationMessage(p, d, "tension T");
+      d.status = s;
+      return s;
+    }
   }
   d.horizontal_force_n = h;
   double first_step = 0;

@@ -121,6 +121,11 @@ class KktNewton {
 }  // namespace
 
 Status DistributeNewton(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
+  return DistributeOnBranch(p, options, &NewtonFrom, out);
+}
+
+Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                  Distribution* out) {
   Distribution& d = *out;
   d = Distribution{};
   if ((d.status = ValidateCatenaryProblem(p, &d.message)) != Status::kOk) return d.status;
@@ -131,18 +136,22 @@ Status DistributeNewton(const TensionProblem& p, const IterationOptions& options
     FillCatenaryForces(p, &d);
     return s;
   };
-  // The start of (b), step 2 (massless slopes), so that the iteration counts compare like with like; if that
+  // Unless started elsewhere: the start of (b), step 2 (massless slopes), so that the iteration counts compare like with like; if that
   // frozen problem has no solution within the bounds, its minimum-norm solution lifted to tension_min.
   CableVector h;
-  ++d.inner_solves;
-  if (FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d) != Status::kOk) {
+  if (start != nullptr) {
+    h = *start;
+  } else {
     ++d.inner_solves;
-    if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, &h, &d);
-        s != Status::kOk) {
-      d.horizontal_force_n = CableVector::Zero(m);
-      return fail(s, d.message);
+    if (FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d) != Status::kOk) {
+      ++d.inner_solves;
+      if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, &h, &d);
+          s != Status::kOk) {
+        d.horizontal_force_n = CableVector::Zero(m);
+        return fail(s, d.message);
+      }
+      h = h.cwiseMax(p.tension_min_n);
     }
-    h = h.cwiseMax(p.tension_min_n);
   }
   d.horizontal_force_n = h;
   const KktNewton newton(p, options.inner);

@@ -59,15 +59,25 @@ long double OracleChordBound(const TensionProblem& p, double mass_kg, double gra
   return OracleBound(p, mass_kg, gravity, chord);
 }
 
-long double OracleArcBound(const TensionProblem& p, double mass_kg, double gravity, const CableVector& h,
+// Also checks the distribution's report of sagging cables against the oracle's lowest points.
+long double OracleArcBound(const TensionProblem& p, double mass_kg, double gravity, const Distribution& d,
                            int* sagging) {
   long double arc[kMaxCables];
   *sagging = 0;
   for (int i = 0; i < p.cable_count; ++i) {
-    const OracleCatenary c = Catenary(p.cables[i].span_m, p.cables[i].height_m, h(i), p.weight_per_length_n_per_m);
+    const OracleCatenary c =
+        Catenary(p.cables[i].span_m, p.cables[i].height_m, d.horizontal_force_n(i), p.weight_per_length_n_per_m);
     arc[i] = c.arc_length_m;
-    *sagging += SagsBelowAttachment(c, p.cables[i].span_m);
+    if (SagsBelowAttachment(c, p.cables[i].span_m)) {
+      EXPECT_LT(*sagging, d.sagging_count);
+      if (*sagging < d.sagging_count) {
+        EXPECT_EQ(d.sagging_cables[static_cast<std::size_t>(*sagging)], i);
+      }
+      EXPECT_LT(d.vertical_force_b_n(i), 0) << "a cable sagging below B pulls B down";
+      ++*sagging;
+    }
   }
+  EXPECT_EQ(*sagging, d.sagging_count);
   return OracleBound(p, mass_kg, gravity, arc);
 }
 
@@ -150,7 +160,7 @@ TEST(NuBound, HoldsForEveryDistributionOfCogiroTable1At100To800Kg) {
         }
         ++catenary;
         int sagging = 0;
-        const long double arc_bound = OracleArcBound(p, mass, g, d->horizontal_force_n, &sagging);
+        const long double arc_bound = OracleArcBound(p, mass, g, *d, &sagging);
         EXPECT_EQ(sagging, 0) << where;  // CoGiRo's cables are taut: the bound is a theorem here
         EXPECT_GE(OracleNuMax(p, d->horizontal_force_n), arc_bound * (1 - kRounding)) << where;
       }
@@ -158,10 +168,10 @@ TEST(NuBound, HoldsForEveryDistributionOfCogiroTable1At100To800Kg) {
   }
   std::printf("CoGiRo Table I, 100-800 kg: %d linearized and %d catenary distributions checked\n", linearized,
               catenary);
-  // 100 kg at P4 is too light for tau_min = 100 N under (20) (both objectives) and for (b)'s straight-line
-  // start; (c) falls back to the lifted minimum-norm start there and converges. Everything else is returned.
+  // 100 kg at P4 is too light for tau_min = 100 N under (20) (both objectives) and with straight cables, so
+  // no branch continues from a straight-line solution there; everything else is returned.
   EXPECT_EQ(linearized, 2 * 12 * 8 - 2);
-  EXPECT_EQ(catenary, 2 * 12 * 8 - 1);
+  EXPECT_EQ(catenary, 2 * 12 * 8 - 2);
 }
 
 // The camera robot's line at cable weights x1-x3 (papers/001 Section 4): the cables are long and some sag
@@ -169,7 +179,7 @@ TEST(NuBound, HoldsForEveryDistributionOfCogiroTable1At100To800Kg) {
 TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
   const robot::RobotModel robot = LoadRobot("camera_robot");
   const double mass = robot.platform.mass_kg, g = robot.gravity_m_per_s2;
-  int checked = 0;
+  int checked = 0, with_sagging = 0;
   for (const double scale : {1.0, 1.5, 2.0, 2.5, 3.0}) {
     for (const robot::Vector3& com : CameraLinePositions(21)) {
       TensionProblem p = ProblemAt(robot, com, mass);
@@ -182,13 +192,16 @@ TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
         }
         ++checked;
         int sagging = 0;
-        const long double bound = OracleArcBound(p, mass, g, d->horizontal_force_n, &sagging);
+        const long double bound = OracleArcBound(p, mass, g, *d, &sagging);
+        with_sagging += sagging > 0;
         EXPECT_GE(OracleNuMax(p, d->horizontal_force_n), bound * (1 - kRounding))
             << "x" << scale << " z " << com.z();
       }
     }
   }
-  std::printf("camera robot line, weight x1-x3: %d catenary distributions checked\n", checked);
+  std::printf("camera robot line, weight x1-x3: %d catenary distributions checked, %d with a cable sagging below "
+              "its attachment\n", checked, with_sagging);
+  EXPECT_GT(with_sagging, 0);  // the report was exercised
   // (c) at every sample; (b) at every sample of x1 and x1.5 (above, its iterates' frozen-slope problems become
   // infeasible, catenary_distribution_test.cc).
   EXPECT_EQ(checked, 5 * 21 + 2 * 21);

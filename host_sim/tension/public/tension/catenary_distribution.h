@@ -13,7 +13,10 @@
 //    slopes different from those of H^(j), so it does not satisfy the catenary equilibrium exactly (the
 //    paper notes H_o ~ H^(j) only near symmetric poses); CheckDistribution shows the residual.
 // Both start from the massless straight-line solution (step 2: tan(gamma^(0)) = c_i / l_i) and stop when
-// ||H^(j) - H^(j-1)|| <= tolerance_n (step 5), which for (c) is the same test, ||Phi(H) - H||.
+// ||H^(j) - H^(j-1)|| <= tolerance_n (step 5), which for (c) is the same test, ||Phi(H) - H||. By default
+// each runs inside a continuation in the cable weight (BranchSearch below), every stage started from the last,
+// so that the equilibrium returned is the one continuous with the straight-line solution; `iterations` and
+// `inner_solves` then count all stages.
 //
 // (b) is a plain fixed-point iteration: it converges only where Phi is a contraction, and it stops when the
 // frozen-slope problem of an iterate has no bounded solution. (c) applies Newton's method to the optimality
@@ -34,8 +37,24 @@ enum class InnerSolve {
   kMinimumNormThenOptimize,
 };
 
+// Which equilibrium to return (see Branch in tension/problem.h).
+enum class BranchSearch {
+  // Default: continuation in the cable weight, w_s = s w for s from 1/16 to 1 in adaptive steps (halved when
+  // the method fails or H jumps by more than 10 % of its largest entry, down to 1/4096), each stage started
+  // from the last: the equilibrium continuous with the straight-line solution, labelled kContinuedFromStraightLine.
+  // If that branch cannot be followed to the full weight (a fold, or the method stops on it), the result is the
+  // failure of the last stage, its message saying at what fraction of the weight.
+  kContinueFromStraightLine,
+  // The method run once at the full weight from its own straight-line start (papers/001 step 2, the paper's
+  // procedure): whatever equilibrium it converges to, labelled by comparison with the continued one ((c)'s
+  // continuation): kContinuedFromStraightLine if within 1e-6 relative of it, else kSecondary (kUnchecked if
+  // the continuation fails).
+  kDirect,
+};
+
 struct IterationOptions {
   InnerSolve inner = InnerSolve::kMinimumVariance;
+  BranchSearch branch = BranchSearch::kContinueFromStraightLine;
   double tolerance_n = 1e-7;  // alpha of step 5
   int max_iterations = 200;
   // (b): the iteration is declared diverging once a step exceeds this multiple of the first step.

@@ -63,6 +63,26 @@ struct ViolatedBound {
   double excess_n = 0;
 };
 
+// Which equilibrium of the catenary problem a result of (b) or (c) is. With heavy cables the coupled problem
+// has more than one solution (from about 1.5x the camera robot's cable weight): besides the one reached by
+// continuation from the straight-line solution as the cable weight grows from 0 (the physical branch: it
+// exists for every weight, including the light-cable limit where all models agree), others in which some
+// cable sags below its attachment and pulls the platform down there.
+enum class Branch {
+  kUnchecked,                 // (a), T^s, or a (b)/(c) result whose branch could not be determined
+  kContinuedFromStraightLine, // continuation in the cable weight from the straight-line solution
+  kSecondary,                 // another equilibrium (returned only when asked for, BranchSearch::kDirect)
+};
+
+constexpr const char* BranchName(Branch b) {
+  switch (b) {
+    case Branch::kUnchecked: return "unchecked";
+    case Branch::kContinuedFromStraightLine: return "main";
+    case Branch::kSecondary: return "secondary";
+  }
+  return "unknown";
+}
+
 struct Distribution {
   Status status = Status::kBadInput;
   std::string message;                // empty on kOk; otherwise names the value / bounds / iteration at fault
@@ -74,6 +94,13 @@ struct Distribution {
   double last_step_n = 0;             // (b), (c): ||H(j) - H(j-1)|| of the last iteration
   int violated_count = 0;             // kInfeasible: bounds violated at the least-violating point
   std::array<ViolatedBound, 2 * static_cast<std::size_t>(kMaxCables)> violated{};
+  // (b), (c): which equilibrium, and the weight steps of the continuation that found it (0 if none).
+  Branch branch = Branch::kUnchecked;
+  int continuation_steps = 0;
+  // (b), (c): the cables whose lowest point lies strictly between A and B (tan(beta_a) < 0 < tan(beta_b)):
+  // they hang below the attachment and pull the platform down there (vertical_force_b_n < 0).
+  int sagging_count = 0;
+  std::array<int, kMaxCables> sagging_cables{};
 };
 
 }  // namespace cdpr::tension
