@@ -81,6 +81,7 @@ Status DistributeOnBranch(const TensionProblem& p, const IterationOptions& optio
   Distribution main;
   IterationOptions reference = options;
   reference.branch = BranchSearch::kContinueFromStraightLine;
+  reference.trace = nullptr;  // the trace stays that of the run being labelled
   if (Continue(p, reference, &NewtonFrom, &main) != Status::kOk) {
     out->branch = Branch::kUnchecked;
     return s;

@@ -223,6 +223,38 @@ TEST(Catenary, DoubledWeightLineDefaultIsContinuousInThePoseDirectRunsLabelTheir
   EXPECT_EQ(secondary_at_jumps, jumps_direct);  // every jump of the direct runs is onto or off a labelled one
 }
 
+// papers/001's iteration as printed (steps 3-5 with the minimum-norm H = J^+ f, bounds ignored) at the start of
+// the camera robot's line, stated weight: the steps first shrink, then grow again and an H_i turns negative,
+// where the catenary has no slope. The project's variant (the bounded minimum-variance solution inside the loop)
+// converges there to a checked equilibrium.
+TEST(Catenary, LiteralIterationAtTheLineStartOscillatesAndGoesNegative) {
+  const robot::RobotModel robot = LoadRobot("camera_robot");
+  const TensionProblem p = ProblemAt(robot, robot::Vector3(25, 25, 5), robot.platform.mass_kg);
+  IterationOptions literal = Direct();
+  literal.inner = InnerSolve::kMinimumNormThenOptimize;
+  IterationTrace trace;
+  literal.trace = &trace;
+  Distribution b;
+  EXPECT_EQ(DistributeLiuQiu(p, literal, &b), Status::kSlopeUndefined) << b.message;
+  ASSERT_GE(trace.count, 3);
+  ASSERT_LE(trace.count, IterationTrace::kCapacity);
+  int smallest_step = 0;
+  for (int j = 1; j < trace.count; ++j) {
+    if (trace.step_n[static_cast<std::size_t>(j)] < trace.step_n[static_cast<std::size_t>(smallest_step)]) {
+      smallest_step = j;
+    }
+  }
+  const std::size_t last = static_cast<std::size_t>(trace.count - 1);
+  EXPECT_LT(smallest_step, trace.count - 1);  // not monotone: the steps grow again after their smallest
+  EXPECT_GT(trace.step_n[last], 10 * trace.step_n[static_cast<std::size_t>(smallest_step)]);
+  EXPECT_LT(trace.smallest_horizontal_force_n[last], 0.0);
+  for (std::size_t j = 0; j < last; ++j) EXPECT_GT(trace.smallest_horizontal_force_n[j], 0.0) << j;
+  Distribution project;
+  ASSERT_EQ(DistributeLiuQiu(p, IterationOptions{}, &project), Status::kOk) << project.message;
+  EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, project.horizontal_force_n), kResidualN));
+  EXPECT_EQ(project.branch, Branch::kContinuedFromStraightLine);
+}
+
 TEST(Catenary, TooLowTensionLimitIsInfeasible) {
   const robot::RobotModel robot = LoadRobot("cogiro");
   TensionProblem p = ProblemAt(robot, robot::Vector3(0, 0, 1), 210.0);

@@ -35,6 +35,7 @@ Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, cons
     }
   }
   d.horizontal_force_n = h;
+  if (options.trace != nullptr) options.trace->count = 0;
   double first_step = 0;
   CableVector slopes;
   bool converged = false;
@@ -50,6 +51,13 @@ Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, cons
       return fail(Status::kIterateInfeasible, "with the slopes of H^(j-1), " + ViolationMessage(p, d, "tension T"));
     }
     d.last_step_n = (next - d.horizontal_force_n).norm();
+    if (IterationTrace* t = options.trace; t != nullptr) {
+      if (t->count < IterationTrace::kCapacity) {
+        t->step_n[static_cast<std::size_t>(t->count)] = d.last_step_n;
+        t->smallest_horizontal_force_n[static_cast<std::size_t>(t->count)] = next.minCoeff();
+      }
+      ++t->count;
+    }
     if (!std::isfinite(d.last_step_n)) return fail(Status::kDiverged, "non-finite horizontal forces");
     d.horizontal_force_n = next;
     if (d.iterations == 1) first_step = d.last_step_n;

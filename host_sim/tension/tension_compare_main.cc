@@ -1,8 +1,15 @@
 // tension_compare: the three tension-distribution methods side by side, per pose, with the check of each.
 //   tension_compare [--robot cogiro|camera_robot] [--mass KG] [--weight-scale S] [--inner variance|literal]
-//                   [--position X,Y,Z]... [--line X,Y,Z X,Y,Z COUNT]
+//                   [--position X,Y,Z]... [--line X,Y,Z X,Y,Z COUNT] [--trace N]
 // Without positions: CoGiRo's table1_static_poses_com_m (210 kg); the camera robot's line of papers/001
-// Section 4.1 at 11 points. Bad arguments: a message naming the value, exit code 2.
+// Section 4.1 at 11 points. Per pose: (a) centroid and minimum norm; (b) as the project runs it (the
+// minimum-variance solution (8) under the bounds (7) inside the loop, continued from the straight-line
+// solution); (b) as papers/001 prints it (steps 3-5 with the minimum-norm solution H = J^+ f, bounds ignored,
+// once from the straight-line start, then step 6), with its first N steps ||H^(j) - H^(j-1)|| and min_i H_i^(j)
+// (--trace, default 12); (c) with the objective --inner (default variance). Each (b)/(c) row names the
+// branch it is on and the cables sagging below their attachment. Bad arguments: a message naming the value,
+// exit code 2.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,13 +53,18 @@ bool ParseVector(const std::string& text, Vector3* out) {
 }
 
 void PrintRow(const char* method, const Distribution& d, const DistributionCheck& own,
-              const DistributionCheck* catenary) {
-  std::printf("  %-22s %-16s iter %3d solves %4d  |F| %9.2e N  |M| %9.2e Nm  bound excess %9.3f N", method,
+              const DistributionCheck* catenary, bool catenary_method) {
+  std::printf("  %-24s %-16s iter %4d solves %4d  |F| %9.2e N  |M| %9.2e Nm  bound excess %9.3f N", method,
               StatusName(d.status), d.iterations, d.inner_solves, own.force_residual_n, own.moment_residual_n_m,
               own.largest_bound_excess_n);
   if (catenary != nullptr) {
     std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n,
                 catenary->moment_residual_n_m);
+  }
+  if (catenary_method && d.status == Status::kOk) {
+    std::printf("  branch %s, sagging cables:", BranchName(d.branch));
+    if (d.sagging_count == 0) std::printf(" none");
+    for (int i = 0; i < d.sagging_count; ++i) std::printf(" %d", d.sagging_cables[static_cast<std::size_t>(i)] + 1);
   }
   std::printf("\n");
   if (!d.message.empty()) std::printf("    %s\n", d.message.c_str());
@@ -64,6 +76,7 @@ int main(int argc, char** argv) {
   std::string robot_name = "cogiro";
   double mass_kg = -1, weight_scale = 1;
   IterationOptions options;
+  int trace_steps = 12;
   std::vector<Vector3> positions;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -87,6 +100,13 @@ int main(int argc, char** argv) {
       } else {
         return Usage("--inner '" + value(1) + "': want variance or literal");
       }
+      ++i;
+    } else if (arg == "--trace") {
+      double n = 0;
+      if (!ParseDouble(value(1), &n) || n < 0 || n > IterationTrace::kCapacity || n != static_cast<int>(n)) {
+        return Usage("--trace '" + value(1) + "': want 0.." + std::to_string(IterationTrace::kCapacity));
+      }
+      trace_steps = static_cast<int>(n);
       ++i;
     } else if (arg == "--position") {
       Vector3 p;
@@ -129,9 +149,11 @@ int main(int argc, char** argv) {
       for (int k = 0; k <= 10; ++k) positions.push_back(a + (b - a) * k / 10.0);
     }
   }
-  std::printf("%s, %g kg, w = %g N/m (x%g), bounds [%g, %g] N, inner solve %s\n", robot.name.c_str(), mass_kg,
+  std::printf("%s, %g kg, w = %g N/m (x%g), bounds [%g, %g] N, inner solve of (c) %s\n", robot.name.c_str(), mass_kg,
               robot.cable.weight_per_length_n_per_m * weight_scale, weight_scale, robot.cable.tension_min_n,
               robot.cable.tension_max_n, options.inner == InnerSolve::kMinimumVariance ? "min-variance" : "literal");
+  std::printf("(b) project: min-variance (8) under (7) in the loop, continued from the straight line; "
+              "(b) paper: min-norm J^+ f in steps 3-5 as printed, then step 6; (c) inner solve as above\n");
   int failures = 0;
   for (const Vector3& position : positions) {
     TensionProblem problem;
@@ -147,17 +169,34 @@ int main(int argc, char** argv) {
       DistributeLinearized(problem, PolygonObjective::kCentroid, &d);
       const DistributionCheck own = CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n);
       const DistributionCheck cat = CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n);
-      PrintRow("(a) polygon centroid", d, own, &cat);
+      PrintRow("(a) polygon centroid", d, own, &cat, false);
       DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);
       PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
-               nullptr);
+               nullptr, false);
     }
-    DistributeLiuQiu(problem, options, &d);
-    PrintRow("(b) Liu & Qiu fixed pt", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
-             nullptr);
+    DistributeLiuQiu(problem, IterationOptions{}, &d);
+    PrintRow("(b) Liu & Qiu, project", d,
+             CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
     failures += d.status != Status::kOk;
+    IterationOptions literal;
+    literal.inner = InnerSolve::kMinimumNormThenOptimize;
+    literal.branch = BranchSearch::kDirect;
+    IterationTrace trace;
+    literal.trace = &trace;
+    DistributeLiuQiu(problem, literal, &d);
+    PrintRow("(b) Liu & Qiu, as printed", d,
+             CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
+    if (trace_steps > 0) {
+      std::printf("    as printed, j: ||H(j) - H(j-1)|| N / min H(j) N:");
+      for (int j = 0; j < std::min({trace.count, trace_steps, IterationTrace::kCapacity}); ++j) {
+        std::printf(" %d: %.3g / %.4g", j + 1, trace.step_n[static_cast<std::size_t>(j)],
+                    trace.smallest_horizontal_force_n[static_cast<std::size_t>(j)]);
+      }
+      std::printf("%s\n", trace.count > trace_steps ? " ..." : "");
+    }
     DistributeNewton(problem, options, &d);
-    PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr);
+    PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr,
+             true);
     failures += d.status != Status::kOk;
   }
   return failures == 0 ? 0 : 1;

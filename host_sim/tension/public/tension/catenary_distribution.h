@@ -28,6 +28,8 @@
 // (m + n)-square Newton systems, one per iteration.
 #pragma once
 
+#include <array>
+
 #include "tension/problem.h"
 
 namespace cdpr::tension {
@@ -52,6 +54,15 @@ enum class BranchSearch {
   kDirect,
 };
 
+// The history of (b)'s iteration, for showing how it converges or not (tension_compare): per iteration j,
+// ||H^(j) - H^(j-1)|| and min_i H_i^(j). Fixed capacity; iterations beyond it are counted, not stored.
+struct IterationTrace {
+  static constexpr int kCapacity = 256;
+  int count = 0;
+  std::array<double, kCapacity> step_n{};
+  std::array<double, kCapacity> smallest_horizontal_force_n{};
+};
+
 struct IterationOptions {
   InnerSolve inner = InnerSolve::kMinimumVariance;
   BranchSearch branch = BranchSearch::kContinueFromStraightLine;
@@ -59,6 +70,7 @@ struct IterationOptions {
   int max_iterations = 200;
   // (b): the iteration is declared diverging once a step exceeds this multiple of the first step.
   double divergence_ratio = 1e3;
+  IterationTrace* trace = nullptr;  // (b) only; optional; filled by the last run (the last stage of a continuation)
 };
 
 // (b). Statuses: kOk (converged), kDiverged, kSlopeUndefined (an iterate left the catenary's domain, which is
