@@ -10,7 +10,9 @@
 // once from its straight-line start, whatever equilibrium it reaches (the figures then mix branches).
 // Either way the summary's "direct" says, per method, at how many samples the direct run converged and on
 // which branch (main, secondary, unchecked), and "sagging" how many cables of the reported distributions
-// hang below their attachment (lowest point strictly between the ends).
+// hang below their attachment (lowest point strictly between the ends); cable_length_m / cable_weight_n the
+// range of the chords and of w x chord over the line, and mean_half_cable_weight_over_payload_percent the mean
+// of sum_i w L_i / (2 m g).
 // Exit 2 on bad arguments, 1 if some sample has no solution.
 #include <algorithm>
 #include <cmath>
@@ -119,6 +121,9 @@ int main(int argc, char** argv) {
     int converged = 0, main = 0, secondary = 0, unchecked = 0;
   } direct[2];
   int sagging_samples = 0, sagging_max = 0;
+  // The cables' chords and weights, and sum_i w L_i / (2 m g): the weight the cables hang on the platform
+  // (half of each) against the payload's, the first-order reading of the mean epsilon.
+  double chord_min = INFINITY, chord_max = 0, sum_half_weight_ratio = 0;
   double max_ratio = 0, max_epsilon = 0, max_omega = 0, sum_epsilon = 0;
   int counted = 0, failures = 0, used_newton = 0;
   for (int k = 0; k < samples; ++k) {
@@ -130,6 +135,13 @@ int main(int argc, char** argv) {
       return Fail(error);
     }
     problem.weight_per_length_n_per_m = w;
+    double half_weight_n = 0;
+    for (int c = 0; c < robot.cable_count; ++c) {
+      chord_min = std::min(chord_min, problem.cables[c].chord_m);
+      chord_max = std::max(chord_max, problem.cables[c].chord_m);
+      half_weight_n += 0.5 * w * problem.cables[c].chord_m;
+    }
+    sum_half_weight_ratio += half_weight_n / (robot.platform.mass_kg * robot.gravity_m_per_s2);
     cdpr::tension::Distribution straight, hefty;
     if (cdpr::tension::DistributeStraightLine(problem, &straight) != cdpr::tension::Status::kOk) {
       std::fprintf(stderr, "camera_robot_line: s = %.3f straight line: %s\n", s, straight.message.c_str());
@@ -197,10 +209,13 @@ int main(int argc, char** argv) {
   if (csv != nullptr) std::fclose(csv);
   std::printf("{\"weight_scale\":%g,\"branch\":\"%s\",\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,"
               "\"max_ratio_Tc_Ts\":%.6g,\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,"
-              "\"mean_epsilon_percent\":%.6g,\"sagging\":{\"samples\":%d,\"max_cables\":%d},\"direct\":{",
+              "\"mean_epsilon_percent\":%.6g,\"cable_length_m\":[%.4g,%.4g],\"cable_weight_n\":[%.4g,%.4g],"
+              "\"mean_half_cable_weight_over_payload_percent\":%.4g,"
+              "\"sagging\":{\"samples\":%d,\"max_cables\":%d},\"direct\":{",
               weight_scale, branch == cdpr::tension::BranchSearch::kDirect ? "direct" : "main", samples, failures,
-              used_newton, max_ratio, max_epsilon, max_omega, counted ? sum_epsilon / counted : 0.0,
-              sagging_samples, sagging_max);
+              used_newton, max_ratio, max_epsilon, max_omega, counted ? sum_epsilon / counted : 0.0, chord_min,
+              chord_max, w * chord_min, w * chord_max, 100 * sum_half_weight_ratio / samples, sagging_samples,
+              sagging_max);
   for (int m = 0; m < 2; ++m) {
     std::printf("%s\"%c\":{\"converged\":%d,\"main\":%d,\"secondary\":%d,\"unchecked\":%d}", m ? "," : "",
                 "bc"[m], direct[m].converged, direct[m].main, direct[m].secondary, direct[m].unchecked);
