@@ -2,13 +2,14 @@
 # Reproduces the papers' results with the project's models and plant (issue 3, section 4):
 #   papers/000 Fig. 3 (trajectory, 500 kg), Fig. 4 (payload 100-800 kg at Pc = 0), Table I (12 poses, 210 kg, and
 #   475 kg, the mass that fits the paper's nu_max / eta_max / dX: scripts/table1_mass_fit.py),
-#   papers/001 Section 4 (camera robot along its line).
+#   papers/001 Section 4 (camera robot along its line; its cable weight x1.5, x2, x3; tension_compare's (b) as
+#   printed beside the project's).
 # Writes CSV + JSON to docs/results/ and the PNG plots beside them (scripts/plot_papers.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 cmake --preset host >/dev/null
-cmake --build --preset host --target model_compare camera_robot_line >/dev/null
+cmake --build --preset host --target model_compare camera_robot_line tension_compare >/dev/null
 bin=build/host/host_sim/model_compare
 out=docs/results
 mkdir -p "$out"
@@ -38,5 +39,9 @@ for scale in 1.5 2 3; do
   "$bin/camera_robot_line" --samples 101 --weight-scale "$scale" > "$out/camera_robot_line_weight_x$scale.json"
 done
 "$bin/camera_robot_line" --samples 101 --weight-scale 2 --branch direct > "$out/camera_robot_line_weight_x2_direct.json"
+# papers/001's iteration as printed beside the project's (b), and (c), with the first 12 steps of the former.
+# Exit status 1 when some (b)/(c) result failed (the camera robot's as-printed rows are not counted): kept.
+build/host/host_sim/tension/tension_compare --robot camera_robot > "$out/tension_compare_camera_robot.txt" || true
+build/host/host_sim/tension/tension_compare > "$out/tension_compare_cogiro_210kg.txt" || true
 /usr/bin/python3 scripts/plot_papers.py "$out"
 echo "reproduce_papers: results in $out/ (report: docs/paper_reproductions.md)"

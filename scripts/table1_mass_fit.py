@@ -48,6 +48,10 @@ for mass in range(100, 801, 5):
         "poses_bound_above_paper_nu": [i + 1 for i, p in enumerate(r2)
                                        if p["nu_max_lower_bound"] > PAPER_NU_ETA[i][0] + ROUNDING],
         "nu_ratio_geomean": math.exp(sum(log_nu) / 12), "eta_ratio_geomean": math.exp(sum(log_eta) / 12),
+        "nu_ratio_range": [math.exp(min(log_nu)), math.exp(max(log_nu))],
+        "eta_ratio_range": [math.exp(min(log_eta)), math.exp(max(log_eta))],
+        "dX_massless_ratio_range": [math.exp(min(log_dx)), math.exp(max(log_dx))],
+        "nu_bound_minus_paper_nu": [p["nu_max_lower_bound"] - PAPER_NU_ETA[i][0] for i, p in enumerate(r2)],
         "dX_massless_ratio_geomean": math.exp(sum(log_dx) / 12),
         "rms_log_ratio": math.sqrt((rms(log_nu) ** 2 + rms(log_eta) ** 2 + rms(log_dx) ** 2) / 3),
         "max_dX_elastic_cm": max(100 * p["dX_m"] for p in run(mass, "elastic")),
