@@ -31,12 +31,14 @@ fit_kg=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]
   "$out/table1_mass_fit.json")
 [ "$fit_kg" = 475 ] || { echo "reproduce_papers: the Table I fit moved to $fit_kg kg; update the docs" >&2; exit 1; }
 "$bin/model_compare" --mass 475 --table1 --csv "$out/table1_475kg.csv" --json > "$out/table1_475kg.json"
-"$bin/camera_robot_line" --samples 101 --csv "$out/camera_robot_line.csv" > "$out/camera_robot_line.json"
+"$bin/camera_robot_line" --samples 101 --equilibria 64 --csv "$out/camera_robot_line.csv" > "$out/camera_robot_line.json"
 # Sensitivity: the cable weight at which the paper's reported differences are matched (see the report), on the
 # branch continued from the straight-line solution; each file's "direct" says which branch (b) and (c) reach
-# when run once from the straight-line start. x2 direct: the figures of those direct runs (branches mixed).
+# when run once from the straight-line start, "equilibria" how many distinct ones a search from 64 starts finds.
+# x2 direct: the figures of those direct runs (branches mixed).
 for scale in 1.5 2 3; do
-  "$bin/camera_robot_line" --samples 101 --weight-scale "$scale" > "$out/camera_robot_line_weight_x$scale.json"
+  "$bin/camera_robot_line" --samples 101 --weight-scale "$scale" --equilibria 64 \
+    > "$out/camera_robot_line_weight_x$scale.json"
 done
 "$bin/camera_robot_line" --samples 101 --weight-scale 2 --branch direct > "$out/camera_robot_line_weight_x2_direct.json"
 # papers/001's iteration as printed beside the project's (b), and (c), with the first 12 steps of the former.

@@ -4,6 +4,7 @@
 // omega (11). Both distributions use the minimum-variance objective (8) under the bounds (7) of the paper.
 //
 //   camera_robot_line [--samples N] [--csv FILE] [--weight-scale S] [--method b|c] [--branch main|direct]
+//                     [--equilibria STARTS]
 // The catenary distribution is (b), Liu & Qiu's iteration, by default; (c), the Newton solve, on request or
 // when (b) fails (the summary says which). --branch main (default): the equilibrium continued from the
 // straight-line solution (tension/catenary_distribution.h, BranchSearch); --branch direct: each method run
@@ -12,7 +13,8 @@
 // which branch (main, secondary, unchecked), and "sagging" how many cables of the reported distributions
 // hang below their attachment (lowest point strictly between the ends); cable_length_m / cable_weight_n the
 // range of the chords and of w x chord over the line, and mean_half_cable_weight_over_payload_percent the mean
-// of sum_i w L_i / (2 m g).
+// of sum_i w L_i / (2 m g). --equilibria STARTS: at every sample, tension::FindEquilibria from STARTS starts;
+// the summary's "equilibria" gives the largest number found at one sample and how many samples had 2, 3, ...
 // Exit 2 on bad arguments, 1 if some sample has no solution.
 #include <algorithm>
 #include <cmath>
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
   double weight_scale = 1.0;
   bool newton_only = false;
   cdpr::tension::BranchSearch branch = cdpr::tension::BranchSearch::kContinueFromStraightLine;
+  int equilibrium_starts = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -76,6 +79,8 @@ int main(int argc, char** argv) {
       weight_scale = x;
     } else if (arg == "--method" && v != nullptr && (std::string(v) == "b" || std::string(v) == "c")) {
       newton_only = std::string(v) == "c";
+    } else if (arg == "--equilibria" && v != nullptr && ParsePositive(v, &x) && x == std::floor(x) && x <= 100000) {
+      equilibrium_starts = int(x);
     } else if (arg == "--branch" && v != nullptr && (std::string(v) == "main" || std::string(v) == "direct")) {
       branch = std::string(v) == "main" ? cdpr::tension::BranchSearch::kContinueFromStraightLine
                                         : cdpr::tension::BranchSearch::kDirect;
@@ -121,6 +126,8 @@ int main(int argc, char** argv) {
     int converged = 0, main = 0, secondary = 0, unchecked = 0;
   } direct[2];
   int sagging_samples = 0, sagging_max = 0;
+  constexpr int kMaxEquilibria = 8;
+  int samples_with_equilibria[kMaxEquilibria + 1] = {};  // index: number of distinct equilibria found
   // The cables' chords and weights, and sum_i w L_i / (2 m g): the weight the cables hang on the platform
   // (half of each) against the payload's, the first-order reading of the mean epsilon.
   double chord_min = INFINITY, chord_max = 0, sum_half_weight_ratio = 0;
@@ -160,6 +167,11 @@ int main(int argc, char** argv) {
       if (d.branch == cdpr::tension::Branch::kContinuedFromStraightLine) ++direct[m].main;
       if (d.branch == cdpr::tension::Branch::kSecondary) ++direct[m].secondary;
       if (d.branch == cdpr::tension::Branch::kUnchecked) ++direct[m].unchecked;
+    }
+    if (equilibrium_starts > 0) {
+      cdpr::tension::Distribution found[kMaxEquilibria];
+      ++samples_with_equilibria[cdpr::tension::FindEquilibria(problem, cdpr::tension::IterationOptions{},
+                                                              equilibrium_starts, found, kMaxEquilibria)];
     }
     options.branch = branch;
     const char* method = "b";
@@ -220,6 +232,12 @@ int main(int argc, char** argv) {
     std::printf("%s\"%c\":{\"converged\":%d,\"main\":%d,\"secondary\":%d,\"unchecked\":%d}", m ? "," : "",
                 "bc"[m], direct[m].converged, direct[m].main, direct[m].secondary, direct[m].unchecked);
   }
-  std::printf("}}\n");
+  std::printf("}");
+  if (equilibrium_starts > 0) {
+    std::printf(",\"equilibria\":{\"starts\":%d,\"samples_with_count\":[", equilibrium_starts);
+    for (int n = 0; n <= kMaxEquilibria; ++n) std::printf("%s%d", n ? "," : "", samples_with_equilibria[n]);
+    std::printf("]}");
+  }
+  std::printf("}\n");
   return failures == 0 ? 0 : 1;
 }

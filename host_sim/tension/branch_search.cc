@@ -1,9 +1,12 @@
 // Which equilibrium (b) and (c) return: continuation in the cable weight from the straight-line solution, or
 // one direct run labelled against it (tension/catenary_distribution.h, BranchSearch).
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include "catenary_solve.h"
 #include "tension/catenary_distribution.h"
+#include "tension/check.h"
 #include "violation_message.h"
 
 namespace cdpr::tension {
@@ -90,6 +93,40 @@ Status DistributeOnBranch(const TensionProblem& p, const IterationOptions& optio
   out->branch = gap <= kSameEquilibrium * LargestEntry(main.horizontal_force_n) ? Branch::kContinuedFromStraightLine
                                                                                 : Branch::kSecondary;
   return s;
+}
+
+int FindEquilibria(const TensionProblem& p, const IterationOptions& options, int start_count, Distribution* out,
+                   int capacity) {
+  if (capacity < 1) return 0;
+  IterationOptions o = options;
+  o.branch = BranchSearch::kContinueFromStraightLine;
+  o.trace = nullptr;
+  if (Continue(p, o, &NewtonFrom, &out[0]) != Status::kOk) return 0;
+  int found = 1;
+  const CableVector& main = out[0].horizontal_force_n;
+  std::uint32_t state = 0x9e3779b9u;  // xorshift32: a fixed, portable sequence of starts
+  const auto uniform = [&state]() {
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return static_cast<double>(state) / 4294967296.0;
+  };
+  Distribution trial;
+  for (int k = 0; k < start_count && found < capacity; ++k) {
+    CableVector start = main;
+    for (int i = 0; i < p.cable_count; ++i) start(i) *= std::exp2(6 * uniform() - 3);
+    if (NewtonFrom(p, o, &start, &trial) != Status::kOk) continue;
+    if (!Passes(CheckDistribution(p, CableModel::kCatenary, trial.horizontal_force_n), 1e-6)) continue;
+    bool known = false;
+    for (int j = 0; j < found && !known; ++j) {
+      known = LargestEntry(trial.horizontal_force_n - out[j].horizontal_force_n) <=
+              kSameEquilibrium * LargestEntry(out[j].horizontal_force_n);
+    }
+    if (known) continue;
+    trial.branch = Branch::kSecondary;
+    out[found++] = trial;
+  }
+  return found;
 }
 
 }  // namespace cdpr::tension

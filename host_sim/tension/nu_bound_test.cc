@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "tension/catenary_distribution.h"
+#include "tension/check.h"
 #include "tension/linearized_distribution.h"
 #include "test_problems.h"
 
@@ -179,9 +181,11 @@ TEST(NuBound, HoldsForEveryDistributionOfCogiroTable1At100To800Kg) {
 TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
   const robot::RobotModel robot = LoadRobot("camera_robot");
   const double mass = robot.platform.mass_kg, g = robot.gravity_m_per_s2;
-  int checked = 0, with_sagging = 0;
+  int checked = 0, with_sagging = 0, searched = 0, secondaries = 0;
   for (const double scale : {1.0, 1.5, 2.0, 2.5, 3.0}) {
-    for (const robot::Vector3& com : CameraLinePositions(21)) {
+    const std::vector<robot::Vector3> line = CameraLinePositions(21);
+    for (std::size_t sample = 0; sample < line.size(); ++sample) {
+      const robot::Vector3& com = line[sample];
       TensionProblem p = ProblemAt(robot, com, mass);
       p.weight_per_length_n_per_m *= scale;
       Distribution b, c;
@@ -197,8 +201,35 @@ TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
         EXPECT_GE(OracleNuMax(p, d->horizontal_force_n), bound * (1 - kRounding))
             << "x" << scale << " z " << com.z();
       }
+      if (sample % 5 != 0) continue;
+      // The other equilibria, asked for (every 5th sample): labelled, each a checked equilibrium with some cable
+      // sagging below its attachment, and within the bound too.
+      Distribution found[8];
+      const int n = FindEquilibria(p, IterationOptions{}, 64, found, 8);
+      ASSERT_GE(n, 1) << "x" << scale << " z " << com.z();
+      EXPECT_EQ(found[0].branch, Branch::kContinuedFromStraightLine);
+      EXPECT_LT((found[0].horizontal_force_n - c.horizontal_force_n).cwiseAbs().maxCoeff(), 1e-6);
+      for (int k = 1; k < n; ++k) {
+        const Distribution& e = found[k];
+        EXPECT_EQ(e.branch, Branch::kSecondary);
+        EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, e.horizontal_force_n), 1e-6));
+        for (int j = 0; j < k; ++j) {
+          EXPECT_GT((e.horizontal_force_n - found[j].horizontal_force_n).cwiseAbs().maxCoeff(), 1.0);
+        }
+        int sagging = 0;
+        const long double bound = OracleArcBound(p, mass, g, e, &sagging);
+        EXPECT_GT(sagging, 0) << "x" << scale << " z " << com.z() << " secondary " << k;
+        EXPECT_GE(OracleNuMax(p, e.horizontal_force_n), bound * (1 - kRounding))
+            << "x" << scale << " z " << com.z() << " secondary " << k;
+      }
+      ++searched;
+      secondaries += n - 1;
     }
   }
+  std::printf("camera robot line: %d searches for other equilibria, %d found\n", searched, secondaries);
+  // The fixed search finds two others at each of these samples and weights (camera_robot_line --equilibria).
+  EXPECT_EQ(searched, 5 * 5);
+  EXPECT_EQ(secondaries, 2 * searched);
   std::printf("camera robot line, weight x1-x3: %d catenary distributions checked, %d with a cable sagging below "
               "its attachment\n", checked, with_sagging);
   EXPECT_GT(with_sagging, 0);  // the report was exercised

@@ -84,6 +84,15 @@ Status DistributeLiuQiu(const TensionProblem& problem, const IterationOptions& o
 // (c). Same statuses (kDiverged not used: Newton reports kNotConverged when the line search stalls).
 Status DistributeNewton(const TensionProblem& problem, const IterationOptions& options, Distribution* out);
 
+// Other equilibria, when asked for: every distinct solution (c) converges to from `start_count` starts around
+// the main one (H_main scaled cable by cable by 2^u, u in [-3, 3] from a fixed pseudo-random sequence, so the
+// result is reproducible), each passing CheckDistribution within 1e-6 N; out[0] is the main one (continued
+// from the straight-line solution, options.branch ignored), the others labelled kSecondary in the order found.
+// Returns how many were written (<= capacity), 0 if the main branch cannot be continued (out[0] says why).
+// A search, not a proof: it may miss equilibria whose basin none of the starts reaches.
+int FindEquilibria(const TensionProblem& problem, const IterationOptions& options, int start_count,
+                   Distribution* out, int capacity);
+
 // The massless straight-line model with the same objective (8) and bounds (7) on T: papers/001's T^s, and the
 // start (step 2) of (b). w is ignored (may be 0).
 Status DistributeStraightLine(const TensionProblem& problem, Distribution* out);
