@@ -96,10 +96,16 @@ void CameraCase(benchmark::State& state, int method) {
     return;
   }
   Distribution d;
+  // 3, 4: (b), (c) run once from the straight line (BranchSearch::kDirect), the baseline of the continuation
+  // that 1, 2 run by default (and, for 4, the labelling continuation it also runs).
+  IterationOptions direct;
+  direct.branch = BranchSearch::kDirect;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     if (method == 0) DistributeLinearized(p, PolygonObjective::kCentroid, &d);
     if (method == 1) DistributeLiuQiu(p, IterationOptions{}, &d);
     if (method == 2) DistributeNewton(p, IterationOptions{}, &d);
+    if (method == 3) DistributeLiuQiu(p, direct, &d);
+    if (method == 4) DistributeNewton(p, direct, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);
@@ -107,6 +113,8 @@ void CameraCase(benchmark::State& state, int method) {
 void BM_A_PolygonCentroid_Camera(benchmark::State& state) { CameraCase(state, 0); }
 void BM_B_LiuQiu_Camera(benchmark::State& state) { CameraCase(state, 1); }
 void BM_C_Newton_Camera(benchmark::State& state) { CameraCase(state, 2); }
+void BM_B_LiuQiuDirect_Camera(benchmark::State& state) { CameraCase(state, 3); }
+void BM_C_NewtonDirect_Camera(benchmark::State& state) { CameraCase(state, 4); }
 
 BENCHMARK(BM_A_PolygonCentroid_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_A_PolygonMinimumNorm_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
@@ -115,6 +123,8 @@ BENCHMARK(BM_C_Newton_Cogiro)->DenseRange(0, 11)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_A_PolygonCentroid_Camera)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_B_LiuQiu_Camera)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_C_Newton_Camera)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_B_LiuQiuDirect_Camera)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_C_NewtonDirect_Camera)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace cdpr::tension
