@@ -24,8 +24,8 @@
 // bounds), with the analytic Jacobian from d tan(beta) / d tbx, a primal-dual active-set update and a
 // backtracking line search that keeps every tbx in the catenary's domain (newton_distribution.cc). It never
 // solves a frozen-slope problem on the way, and ends with (b)'s own test ||Phi(H) - H|| <= tolerance.
-// `inner_solves` counts frozen-slope solves only: (c) makes 2 (start and final test), its work is in its
-// (m + n)-square Newton systems, one per iteration.
+// `inner_solves` counts frozen-slope solves only: one run of (c) makes 2 (start and final test), its work is
+// in its (m + n)-square Newton systems, one per iteration.
 #pragma once
 
 #include <array>

@@ -63,11 +63,11 @@ struct ViolatedBound {
   double excess_n = 0;
 };
 
-// Which equilibrium of the catenary problem a result of (b) or (c) is. With heavy cables the coupled problem
-// has more than one solution (from about 1.5x the camera robot's cable weight): besides the one reached by
-// continuation from the straight-line solution as the cable weight grows from 0 (the physical branch: it
-// exists for every weight, including the light-cable limit where all models agree), others in which some
-// cable sags below its attachment and pulls the platform down there.
+// Which equilibrium of the catenary problem a result of (b) or (c) is. The coupled problem can have more than
+// one solution (3 at every sample of the camera robot's line at its stated cable weight and up to 3x, found by
+// FindEquilibria): besides the one reached by continuation from the straight-line solution as the cable weight
+// grows from 0 (the physical branch: it exists down to the light-cable limit where all models agree), others
+// in which some cable sags below its attachment and pulls the platform down there.
 enum class Branch {
   kUnchecked,                 // (a), T^s, or a (b)/(c) result whose branch could not be determined
   kContinuedFromStraightLine, // continuation in the cable weight from the straight-line solution
@@ -89,7 +89,8 @@ struct Distribution {
   CableVector horizontal_force_n;     // tbx per cable (on kInfeasible: the least-violating vector found)
   CableVector vertical_force_b_n;     // v_i = -tbz_i, force on the platform at B, positive upward
   CableVector tension_b_n;            // |tau_b|
-  int iterations = 0;                 // outer iterations (b: fixed-point steps, c: Newton steps, a: 0)
+  int iterations = 0;                 // outer iterations (b: fixed-point steps, c: Newton steps, a: 0), summed
+                                      // over the stages of a continuation
   int inner_solves = 0;               // frozen-slope solves performed (the unit of work of (b) and (c))
   double last_step_n = 0;             // (b), (c): ||H(j) - H(j-1)|| of the last iteration
   int violated_count = 0;             // kInfeasible: bounds violated at the least-violating point
