@@ -8,6 +8,11 @@
 namespace cdpr::tension {
 
 Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
+  return DistributeOnBranch(p, options, &LiuQiuFrom, out);
+}
+
+Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, const CableVector* start,
+                  Distribution* out) {
   Distribution& d = *out;
   d = Distribution{};
   if ((d.status = ValidateCatenaryProblem(p, &d.message)) != Status::kOk) return d.status;
@@ -17,15 +22,20 @@ Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options
     FillCatenaryForces(p, &d);
     return s;
   };
-  // Step 2: massless straight-line slopes tan(gamma^(0)) = c_i / l_i, H^(0) = Phi(J^(0)).
+  // Step 2 (unless started elsewhere): massless straight-line slopes tan(gamma^(0)) = c_i / l_i, H^(0) = Phi(J^(0)).
   CableVector h;
-  ++d.inner_solves;
-  if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d); s != Status::kOk) {
-    if (s == Status::kInfeasible) d.message = ViolationMessage(p, d, "tension T");
-    d.status = s;
-    return s;
+  if (start != nullptr) {
+    h = *start;
+  } else {
+    ++d.inner_solves;
+    if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d); s != Status::kOk) {
+      if (s == Status::kInfeasible) d.message = ViolationMessage(p, d, "tension T");
+      d.status = s;
+      return s;
+    }
   }
   d.horizontal_force_n = h;
+  if (options.trace != nullptr) options.trace->count = 0;
   double first_step = 0;
   CableVector slopes;
   bool converged = false;
@@ -41,6 +51,13 @@ Status DistributeLiuQiu(const TensionProblem& p, const IterationOptions& options
       return fail(Status::kIterateInfeasible, "with the slopes of H^(j-1), " + ViolationMessage(p, d, "tension T"));
     }
     d.last_step_n = (next - d.horizontal_force_n).norm();
+    if (IterationTrace* t = options.trace; t != nullptr) {
+      if (t->count < IterationTrace::kCapacity) {
+        t->step_n[static_cast<std::size_t>(t->count)] = d.last_step_n;
+        t->smallest_horizontal_force_n[static_cast<std::size_t>(t->count)] = next.minCoeff();
+      }
+      ++t->count;
+    }
     if (!std::isfinite(d.last_step_n)) return fail(Status::kDiverged, "non-finite horizontal forces");
     d.horizontal_force_n = next;
     if (d.iterations == 1) first_step = d.last_step_n;
