@@ -10,6 +10,7 @@
 #include "cable/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/worst_error.h"
 #include "gtest/gtest.h"
 
 namespace cdpr::cable {
@@ -25,18 +26,7 @@ constexpr int kPointsPerCable = 60000;  // two cables: 120000 points, each at th
 double LengthBound(double length_m) { return 4e-6 + 2e-7 * length_m; }
 double SlopeBound(double tan_beta) { return 2e-6 * (1.0 + std::fabs(tan_beta)); }
 
-struct Worst {
-  double error = 0.0;
-  double ratio_to_bound = 0.0;  // error / bound, the figure that must stay <= 1
-  EnvelopePoint at{};
-  void Update(double e, double bound, const EnvelopePoint& p) {
-    if (e / bound > ratio_to_bound) {
-      ratio_to_bound = e / bound;
-      error = e;
-      at = p;
-    }
-  }
-};
+using Worst = cable_reference::WorstError;
 
 class CableAccuracy : public ::testing::TestWithParam<SteelCable> {};
 

@@ -1,0 +1,86 @@
+// fixed_point::Quotient and Sqrt against exact integer results (unsigned __int128 on the host), over random
+// operands spread across every leading-zero count, and the sqrt seed table against long double.
+#include "fixed_point/q_math.h"
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "gtest/gtest.h"
+
+namespace cdpr::fixed_point {
+namespace {
+
+using U128 = unsigned __int128;
+
+std::uint64_t RandomBits(std::mt19937_64& rng, int bits) {
+  const std::uint64_t v = rng();
+  return bits >= 64 ? v : (v >> (64 - bits)) | (std::uint64_t{1} << (bits - 1));
+}
+
+TEST(Quotient, WithinOneUnitPlusTwoToTheMinus29Relative) {
+  std::mt19937_64 rng(41);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t num = RandomBits(rng, 1 + int(rng() % 63));
+    const std::uint64_t den = RandomBits(rng, 1 + int(rng() % 63));
+    const int shift = int(rng() % 64);
+    const U128 scaled = U128(num) << shift;
+    const U128 exact_floor = scaled / den;
+    const std::uint64_t got = Quotient(num, den, shift);
+    if (exact_floor >= (U128(1) << 60)) continue;  // may be refused; checked below
+    if (got == UINT64_MAX) {
+      // Refused: only allowed when the quotient could reach 2^60.
+      EXPECT_GE(exact_floor, U128(1) << 58) << num << " " << den << " " << shift;
+      continue;
+    }
+    const long double exact = (long double)num * std::ldexp(1.0L, shift) / (long double)den;
+    const long double err = std::fabs((long double)got - exact);
+    ASSERT_LE(err, 1.0L + exact * 0x1p-29L) << num << " / " << den << " << " << shift;
+  }
+}
+
+TEST(Quotient, EdgeCases) {
+  EXPECT_EQ(Quotient(0, 12345, 10), 0u);
+  EXPECT_EQ(Quotient(1, 1, 0), 1u);
+  EXPECT_EQ(Quotient(6, 3, 0), 2u);
+  EXPECT_EQ(Quotient(1, 3, 1), 1u);         // 0.667 rounds to 1
+  EXPECT_EQ(Quotient(1, 5, 1), 0u);         // 0.4 rounds to 0
+  EXPECT_NEAR(double(Quotient(1, 1, 59)), 0x1p59, 0x1p29);
+  EXPECT_EQ(Quotient(1, 1, 61), UINT64_MAX);  // 2^61 is refused
+  EXPECT_NEAR(double(Quotient(UINT64_MAX, UINT64_MAX, 30)), 0x1p30, 1.0);
+}
+
+TEST(Sqrt, WithinOneOfTheExactRoot) {
+  std::mt19937_64 rng(43);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t x = RandomBits(rng, 1 + int(rng() % 62));
+    const std::uint32_t got = Sqrt(x);
+    const long double exact = std::sqrt((long double)x);
+    ASSERT_LE(std::fabs((long double)got - exact), 1.0L) << x;
+  }
+  EXPECT_EQ(Sqrt(1), 1u);
+  EXPECT_EQ(Sqrt(4), 2u);
+  EXPECT_EQ(Sqrt(std::uint64_t{1} << 46), 1u << 23);
+  EXPECT_NEAR(double(Sqrt(std::uint64_t{1} << 62)), 0x1p31, 1.0);
+  EXPECT_LE(std::fabs((long double)Sqrt((std::uint64_t{1} << 62) - 1) - std::sqrt((long double)((std::uint64_t{1} << 62) - 1))), 1.0L);
+}
+
+TEST(Sqrt, SeedTableIsInverseSqrtAtIntervalMidpoints) {
+  for (int i = 0; i < 48; ++i) {
+    const long double mid = (i + 16 + 0.5L) / 64.0L;
+    EXPECT_EQ(internal::kInverseSqrtSeed[i], std::lround(16384.0L / std::sqrt(mid))) << i;
+  }
+}
+
+TEST(MulShift, RoundsToNearestTiesUp) {
+  EXPECT_EQ(MulShift(3, 1, 1), 2);    // 1.5 -> 2
+  EXPECT_EQ(MulShift(-3, 1, 1), -1);  // -1.5 -> -1
+  EXPECT_EQ(MulShift(5, 1, 2), 1);    // 1.25 -> 1
+  EXPECT_EQ(MulShift(INT32_MAX, INT32_MAX, 31), INT32_MAX - 1);  // (2^31-1)^2 / 2^31 = 2^31 - 2 + 2^-31
+  EXPECT_TRUE(FitsInt32(INT32_MAX));
+  EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MAX} + 1));
+  EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MIN} - 1));
+}
+
+}  // namespace
+}  // namespace cdpr::fixed_point
