@@ -1,27 +1,6 @@
-# Cross toolchain for Cortex-M4F (single-precision FPU), Debian's gcc-arm-none-eabi + newlib-nano.
-set(CMAKE_SYSTEM_NAME Generic)
+# Cross toolchain for Cortex-M4F (single-precision FPU), Debian's gcc-arm-none-eabi + newlib-nano; images
+# tested under QEMU mps2-an386.
 set(CMAKE_SYSTEM_PROCESSOR cortex-m4)
-
-set(CMAKE_C_COMPILER arm-none-eabi-gcc)
-set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
-set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
-set(CMAKE_OBJCOPY arm-none-eabi-objcopy CACHE FILEPATH "")
-set(CMAKE_SIZE arm-none-eabi-size CACHE FILEPATH "")
-set(CMAKE_NM arm-none-eabi-nm CACHE FILEPATH "")
-set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
-
 set(CDPR_MCU_FLAGS "-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb")
-# -Wstack-usage: no function frame above 512 bytes (an error in project code, which has -Werror); the images'
-# whole-stack bounds are checked by tests/hardening/firmware_budgets.sh (docs/reliability.md).
-set(CDPR_STACK_FLAGS "-fstack-usage -Wstack-usage=512")
-set(CMAKE_C_FLAGS_INIT "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections ${CDPR_STACK_FLAGS}")
-set(CMAKE_CXX_FLAGS_INIT
-    "${CDPR_MCU_FLAGS} -ffunction-sections -fdata-sections ${CDPR_STACK_FLAGS} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
-set(CMAKE_ASM_FLAGS_INIT "${CDPR_MCU_FLAGS}")
-# Any use of the heap fails the link: the wrapped symbols are never defined.
-set(CMAKE_EXE_LINKER_FLAGS_INIT
-    "${CDPR_MCU_FLAGS} --specs=nano.specs -nostartfiles -Wl,--gc-sections -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc,--wrap=_sbrk,--wrap=_malloc_r,--wrap=_free_r")
-
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CDPR_QEMU_MACHINE mps2-an386)
+include("${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi-common.cmake")

@@ -11,6 +11,8 @@
 set(CDPR_QEMU_RUN "${PROJECT_SOURCE_DIR}/scripts/qemu_run.sh" CACHE INTERNAL "")
 set(CDPR_CHECK_NO_HEAP "${PROJECT_SOURCE_DIR}/scripts/check_no_heap.sh" CACHE INTERNAL "")
 find_program(CDPR_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+# The Cortex-M3 toolchain file sets mps2-an385.
+set(CDPR_QEMU_MACHINE mps2-an386 CACHE STRING "QEMU machine the images run on")
 
 function(cdpr_add_target_image name)
   cmake_parse_arguments(ARG "NO_RUN;EXCLUDE_FROM_ALL" "TIMEOUT" "SOURCES;LIBS;RUN_TEST_PROPERTIES" ${ARGN})
@@ -33,7 +35,7 @@ function(cdpr_add_target_image name)
   endif()
   if(NOT ARG_NO_RUN)
     add_test(NAME target.${name}
-             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} "$<TARGET_FILE:${name}>")
+             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} --machine ${CDPR_QEMU_MACHINE} "$<TARGET_FILE:${name}>")
     # CTest's own timeout is a second guard above the runner's.
     math(EXPR ctest_timeout "${ARG_TIMEOUT} + 10")
     set_tests_properties(target.${name} PROPERTIES TIMEOUT ${ctest_timeout} LABELS "qemu" ${ARG_RUN_TEST_PROPERTIES})

@@ -26,13 +26,12 @@ TEST(Quotient, WithinOneUnitPlusTwoToTheMinus29Relative) {
     const int shift = int(rng() % 64);
     const U128 scaled = U128(num) << shift;
     const U128 exact_floor = scaled / den;
-    const std::uint64_t got = Quotient(num, den, shift);
-    if (exact_floor >= (U128(1) << 60)) continue;  // may be refused; checked below
-    if (got == UINT64_MAX) {
-      // Refused: only allowed when the quotient could reach 2^60.
-      EXPECT_GE(exact_floor, U128(1) << 58) << num << " " << den << " " << shift;
+    const std::uint32_t got = Quotient(num, den, shift);
+    if (exact_floor >= (U128(1) << 31) + 2) {
+      ASSERT_GT(got, std::uint32_t{INT32_MAX}) << num << " / " << den << " << " << shift;
       continue;
     }
+    if (exact_floor >= (U128(1) << 31) - 2) continue;  // either side of the limit
     const long double exact = (long double)num * std::ldexp(1.0L, shift) / (long double)den;
     const long double err = std::fabs((long double)got - exact);
     ASSERT_LE(err, 1.0L + exact * 0x1p-29L) << num << " / " << den << " << " << shift;
@@ -45,8 +44,11 @@ TEST(Quotient, EdgeCases) {
   EXPECT_EQ(Quotient(6, 3, 0), 2u);
   EXPECT_EQ(Quotient(1, 3, 1), 1u);         // 0.667 rounds to 1
   EXPECT_EQ(Quotient(1, 5, 1), 0u);         // 0.4 rounds to 0
-  EXPECT_NEAR(double(Quotient(1, 1, 59)), 0x1p59, 0x1p29);
-  EXPECT_EQ(Quotient(1, 1, 61), UINT64_MAX);  // 2^61 is refused
+  EXPECT_NEAR(double(Quotient(1, 1, 30)), 0x1p30, 1.0);
+  EXPECT_NEAR(double(Quotient(3, 2, 30)), 0x1.8p30, 1.0);
+  EXPECT_GT(Quotient(1, 1, 31), std::uint32_t{INT32_MAX});  // 2^31 is refused
+  EXPECT_EQ(Quotient(1, 1, 61), UINT32_MAX);
+  EXPECT_EQ(Quotient(1, std::uint64_t{1} << 40, 0), 0u);
   EXPECT_NEAR(double(Quotient(UINT64_MAX, UINT64_MAX, 30)), 0x1p30, 1.0);
 }
 
@@ -72,11 +74,19 @@ TEST(Sqrt, SeedTableIsInverseSqrtAtIntervalMidpoints) {
   }
 }
 
-TEST(MulShift, RoundsToNearestTiesUp) {
-  EXPECT_EQ(MulShift(3, 1, 1), 2);    // 1.5 -> 2
-  EXPECT_EQ(MulShift(-3, 1, 1), -1);  // -1.5 -> -1
-  EXPECT_EQ(MulShift(5, 1, 2), 1);    // 1.25 -> 1
+TEST(RoundShift, RoundsToNearestTiesUp) {
+  EXPECT_EQ(RoundShift(3, 1), 2);    // 1.5 -> 2
+  EXPECT_EQ(RoundShift(-3, 1), -1);  // -1.5 -> -1
+  EXPECT_EQ(RoundShift(5, 2), 1);    // 1.25 -> 1
+  EXPECT_EQ(RoundShift(7, 2), 2);    // 1.75 -> 2
+}
+
+TEST(MulShift, TruncatesTowardsMinusInfinity) {
+  EXPECT_EQ(MulShift(3, 1, 1), 1);    // 1.5 -> 1
+  EXPECT_EQ(MulShift(-3, 1, 1), -2);  // -1.5 -> -2
+  EXPECT_EQ(MulShift(7, 1, 2), 1);    // 1.75 -> 1
   EXPECT_EQ(MulShift(INT32_MAX, INT32_MAX, 31), INT32_MAX - 1);  // (2^31-1)^2 / 2^31 = 2^31 - 2 + 2^-31
+  EXPECT_EQ(MulShift(INT32_MIN, INT32_MIN, 32), std::int64_t{1} << 30);
   EXPECT_TRUE(FitsInt32(INT32_MAX));
   EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MAX} + 1));
   EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MIN} - 1));

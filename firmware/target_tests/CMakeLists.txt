@@ -1,4 +1,39 @@
-# Test and benchmark images run under QEMU mps2-an386 (cross builds only).
+# Test and benchmark images run under QEMU mps2-an386, or mps2-an385 for the Cortex-M3 (cross builds only).
+
+# The cable model's test vectors, generated at build time by a host tool (tests/target/<gen>.cc) from the
+# literal formulas in __float128. Built with the host's C++ compiler: the cross build needs g++ and
+# libquadmath (scripts/setup.sh installs g++). Sets <out_var> to the generated <gen minus _gen>.inc.
+find_program(CDPR_HOST_CXX NAMES g++ c++ REQUIRED)
+function(cdpr_add_generated_vectors gen points out_var)
+  string(REGEX REPLACE "_gen$" "" stem "${gen}")
+  set(gen_exe "${CMAKE_CURRENT_BINARY_DIR}/${gen}")
+  set(inc "${CMAKE_CURRENT_BINARY_DIR}/generated/${stem}.inc")
+  add_custom_command(
+    OUTPUT "${gen_exe}"
+    COMMAND "${CDPR_HOST_CXX}" -std=c++17 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
+            -I "${PROJECT_SOURCE_DIR}/firmware/cable/public" -I "${PROJECT_SOURCE_DIR}/firmware/cable_fixed/public"
+            -I "${PROJECT_SOURCE_DIR}/firmware/fixed_point/public" -I "${PROJECT_SOURCE_DIR}/tests/support/public"
+            -MD -MF "${gen_exe}.d"
+            "${PROJECT_SOURCE_DIR}/tests/target/${gen}.cc" -o "${gen_exe}" -lquadmath
+    DEPENDS "${PROJECT_SOURCE_DIR}/tests/target/${gen}.cc"
+    DEPFILE "${gen_exe}.d"
+    COMMENT "Building the host generator ${gen}"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT "${inc}"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/generated"
+    COMMAND "${gen_exe}" ${points} "${inc}"
+    DEPENDS "${gen_exe}"
+    COMMENT "Generating ${stem}.inc (__float128 literal formulas)"
+    VERBATIM)
+  set(${out_var} "${inc}" PARENT_SCOPE)
+endfunction()
+
+if(CDPR_QEMU_MACHINE STREQUAL "mps2-an385")
+  include(cortex_m3_images.cmake)  # the Cortex-M3 (no FPU) images: the fixed-point cable model
+  return()
+endif()
+
 cdpr_add_target_image(board_console_test SOURCES board_console_test.cc
   RUN_TEST_PROPERTIES PASS_REGULAR_EXPRESSION
   "unsigned 18446744073709551615\nsigned -9223372036854775808\nratio 123.45 0.667\nsci -1.2345678e-05 1.00e\\+01 0.0e\\+00 6.02214076e\\+23\nstack [0-9]+ of 16384")
@@ -16,30 +51,9 @@ add_test(NAME target.fault_exit_test
                  "${CDPR_QEMU_RUN}" "$<TARGET_FILE:fault_exit_test>")
 set_tests_properties(target.fault_exit_test PROPERTIES TIMEOUT 30 LABELS qemu)
 
-# The cable model's test vectors, generated at build time by a host tool (tests/target/cable_vectors_gen.cc)
-# from the literal formulas in __float128. Built with the host's C++ compiler: the cross build needs g++
-# and libquadmath (scripts/setup.sh installs g++).
-find_program(CDPR_HOST_CXX NAMES g++ c++ REQUIRED)
+# The float model's vectors (tests/target/cable_vectors_gen.cc).
 set(CDPR_VECTOR_POINTS_PER_CABLE 5000 CACHE STRING "Sampled envelope points per cable in the on-target vectors")
-set(vectors_gen "${CMAKE_CURRENT_BINARY_DIR}/cable_vectors_gen")
-set(vectors_inc "${CMAKE_CURRENT_BINARY_DIR}/generated/cable_vectors.inc")
-add_custom_command(
-  OUTPUT "${vectors_gen}"
-  COMMAND "${CDPR_HOST_CXX}" -std=c++17 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
-          -I "${PROJECT_SOURCE_DIR}/firmware/cable/public" -I "${PROJECT_SOURCE_DIR}/tests/support/public"
-          -MD -MF "${vectors_gen}.d"
-          "${PROJECT_SOURCE_DIR}/tests/target/cable_vectors_gen.cc" -o "${vectors_gen}" -lquadmath
-  DEPENDS "${PROJECT_SOURCE_DIR}/tests/target/cable_vectors_gen.cc"
-  DEPFILE "${vectors_gen}.d"
-  COMMENT "Building the host generator of the on-target cable vectors"
-  VERBATIM)
-add_custom_command(
-  OUTPUT "${vectors_inc}"
-  COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/generated"
-  COMMAND "${vectors_gen}" ${CDPR_VECTOR_POINTS_PER_CABLE} "${vectors_inc}"
-  DEPENDS "${vectors_gen}"
-  COMMENT "Generating the on-target cable vectors (__float128 literal formulas)"
-  VERBATIM)
+cdpr_add_generated_vectors(cable_vectors_gen ${CDPR_VECTOR_POINTS_PER_CABLE} vectors_inc)
 cdpr_add_target_image(cable_vectors_test SOURCES cable_vectors_test.cc "${vectors_inc}" LIBS cdpr_cable TIMEOUT 120)
 target_include_directories(cable_vectors_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated"
                            "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -50,6 +64,7 @@ cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cd
 # Instruction counts per cable evaluation (scripts/insns_benchmark.sh runs it; the test below checks the goal
 # of issue 2 section 5 on the deterministic counts, never on wall-clock time).
 cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable NO_RUN)
+target_include_directories(cable_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_OURS "150" CACHE STRING
     "target.cable_insns_benchmark fails when ours exceeds it (issue 2 goal: 150; measured 148 on CoGiRo inputs)")
 set(CDPR_INSNS_MIN_RATIO "6" CACHE STRING

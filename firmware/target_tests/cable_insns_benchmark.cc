@@ -4,8 +4,7 @@
 //   literal  cdpr::cable::literal::Evaluate<float>, order 3: the transcription of (15), (17), (31);
 //   c1       cdpr::cable::IntegrationConstantC1<float>.
 // Each is called kCalls times through the same non-inlined wrapper shape over a set of inputs and timed with
-// SysTick (one tick = 40 instructions); an empty wrapper's loop is subtracted, so the figure includes the
-// call and the input checks but not the loop. Resolution: 40 / kCalls instructions.
+// SysTick (insns_counter.h; an empty wrapper's loop is subtracted). Resolution: 40 / kCalls instructions.
 // The last line is `insns_per_eval ours=<N> literal=<M> c1=<K>` for the CoGiRo inputs.
 #include <cstdint>
 
@@ -14,6 +13,7 @@
 #include "board/systick.h"
 #include "cable/catenary.h"
 #include "cable/literal_catenary.h"
+#include "insns_counter.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -112,47 +112,9 @@ __attribute__((noinline)) void SlopesAndLengthOnly(const Input& in) {
   Store(slopes.tan_beta_a, slopes.tan_beta_b, l0, 0.0f, 0.0f, 0.0f, Status::kOk);
 }
 
-// Ticks for kCalls calls of f over the inputs.
-std::uint32_t Ticks(void (*f)(const Input&), const Input* inputs) {
-  const std::uint32_t start = board::systick::Now();
-  for (std::uint32_t i = 0; i < kCalls; ++i) f(inputs[i % kInputs]);
-  return board::systick::Elapsed(start, board::systick::Now());
-}
-
-// Instructions per call in hundredths, baseline subtracted.
 std::uint32_t CentiInstructionsPerCall(void (*f)(const Input&), const Input* inputs) {
-  const std::uint32_t base = Ticks(Empty, inputs);
-  const std::uint32_t ticks = Ticks(f, inputs);
-  const std::uint64_t net = ticks > base ? ticks - base : 0;
-  return static_cast<std::uint32_t>((net * board::systick::kInstructionsPerTickAtShift0 * 100 + kCalls / 2) / kCalls);
+  return target_tests::CentiInstructionsPerCall(f, Empty, inputs, kInputs, kCalls);
 }
-
-// A loop of known length: 2 instructions (subs, bne) per iteration. If SysTick does not advance once per 40
-// instructions (QEMU run without -icount shift=0), every figure would be wrong: fail instead.
-bool Calibrate() {
-  constexpr std::uint32_t kIterations = 50000;
-  std::uint32_t n = kIterations;
-  const std::uint32_t start = board::systick::Now();
-  asm volatile(
-      "1: subs %0, %0, #1\n"
-      "   bne 1b\n"
-      : "+r"(n)
-      :
-      : "cc");
-  const std::uint32_t ticks = board::systick::Elapsed(start, board::systick::Now());
-  const std::uint32_t measured = ticks * board::systick::kInstructionsPerTickAtShift0;
-  board::PutString("calibration: a loop of ");
-  board::PutUnsigned(2 * kIterations);
-  board::PutString(" instructions took ");
-  board::PutUnsigned(ticks);
-  board::PutString(" SysTick ticks = ");
-  board::PutUnsigned(measured);
-  board::PutString(" instructions\n");
-  constexpr std::uint32_t expected = 2 * kIterations;
-  return measured > expected - expected / 100 && measured < expected + expected / 100;
-}
-
-void PutCenti(std::uint32_t centi) { board::PutRatio(centi, 100, 2); }
 
 struct Figures {
   std::uint32_t ours, literal, c1;  // hundredths of an instruction
@@ -174,11 +136,9 @@ Figures Measure(const char* label, const Input* inputs) {
   return f;
 }
 
-std::uint32_t Rounded(std::uint32_t centi) { return (centi + 50) / 100; }
-
 int Run() {
   board::systick::Start();
-  if (!Calibrate()) {
+  if (!CalibrateInstructionCounter()) {
     board::PutString("FAIL: SysTick is not counting 40 instructions per tick; run with -icount shift=0\n");
     return 1;
   }
@@ -200,11 +160,11 @@ int Run() {
   board::PutUnsigned(board::StackHighWaterBytes());
   board::PutString(" bytes\n");
   board::PutString("insns_per_eval ours=");
-  board::PutUnsigned(Rounded(cogiro.ours));
+  board::PutUnsigned(RoundedCenti(cogiro.ours));
   board::PutString(" literal=");
-  board::PutUnsigned(Rounded(cogiro.literal));
+  board::PutUnsigned(RoundedCenti(cogiro.literal));
   board::PutString(" c1=");
-  board::PutUnsigned(Rounded(cogiro.c1));
+  board::PutUnsigned(RoundedCenti(cogiro.c1));
   board::PutString("\n");
   return 0;
 }

@@ -12,6 +12,7 @@
 #include "cable/status.h"
 #include "cable_vector.h"
 #include "cable_vectors.inc"
+#include "status_check.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -158,25 +159,11 @@ void CheckBadInputs() {
     CableEvaluation<float> e{};
     const Status s = cable::Evaluate(b.tbx, PlaneEndpoint<float>{b.xb, b.zb}, CableProperties<float>{b.w, b.ea},
                                      static_cast<SeriesOrder>(b.order), &e);
-    if (s != b.expected) {
-      ++failures;
-      board::PutString("FAIL bad input ");
-      board::PutString(b.what);
-      board::PutString(": got ");
-      board::PutString(cable::StatusName(s));
-      board::PutString(", expected ");
-      board::PutString(cable::StatusName(b.expected));
-      board::PutString("\n");
-    }
+    ExpectStatus(b.what, s, b.expected, &failures);
   }
   const Status null_out = cable::Evaluate(1000.0f, PlaneEndpoint<float>{5.0f, 1.0f}, CableProperties<float>{w, ea},
                                           SeriesOrder::kThirdOrder, static_cast<CableEvaluation<float>*>(nullptr));
-  if (null_out != Status::kNullOutput) {
-    ++failures;
-    board::PutString("FAIL null output pointer: got ");
-    board::PutString(cable::StatusName(null_out));
-    board::PutString("\n");
-  }
+  ExpectStatus("null output pointer", null_out, Status::kNullOutput, &failures);
   float c1 = 0.0f;
   const Status c1_span = cable::IntegrationConstantC1(1000.0f, PlaneEndpoint<float>{0.0f, 1.0f}, w, &c1);
   if (c1_span != Status::kSpanNotPositive) {

@@ -89,19 +89,6 @@ bool MakeRow(const EnvelopePoint& p, int cable_index, Row* row) {
   return true;
 }
 
-std::vector<EnvelopePoint> Corners() {
-  // xb, zb, tbx at and inside the envelope's faces, with the near-horizontal and tiny-height cases where
-  // the literal formulas cancel worst.
-  const float spans[] = {0.1f, 0.3f, 1.0f, 5.0f, 12.0f, 30.0f};
-  const float heights[] = {-15.0f, -4.0f, -1e-3f, 0.0f, 1e-3f, 4.0f, 15.0f};
-  const float forces[] = {10.0f, 50.0f, 300.0f, 2000.0f, 20000.0f};
-  std::vector<EnvelopePoint> points;
-  for (float xb : spans)
-    for (float zb : heights)
-      for (float tbx : forces) points.push_back({tbx, xb, zb});
-  return points;
-}
-
 void PrintDouble(std::FILE* f, double v) { std::fprintf(f, "%a", v); }
 
 }  // namespace
@@ -115,7 +102,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   int left_out = 0;
   for (int ci = 0; ci < 2; ++ci) {
-    std::vector<EnvelopePoint> points = Corners();
+    std::vector<EnvelopePoint> points = cdpr::cable_reference::EnvelopeCorners();
     cdpr::cable_reference::EnvelopeSampler sampler(0x7A96E7u + static_cast<unsigned>(ci));
     for (int i = 0; i < per_cable; ++i) points.push_back(sampler.Next());
     for (const EnvelopePoint& p : points) {

@@ -1,8 +1,7 @@
-/* Reset entry for QEMU mps2-an386. Written in assembly so that nothing compiled from C++ (which may use
-   VFP registers anywhere) runs before the FPU is enabled. */
+/* Reset entry for QEMU mps2-an386 (and mps2-an385, its Cortex-M3 sibling). Written in assembly so that
+   nothing compiled from C++ (which may use VFP registers anywhere) runs before the FPU is enabled. The
+   core and FPU come from the compiler flags (-mcpu, -mfpu). */
   .syntax unified
-  .cpu cortex-m4
-  .fpu fpv4-sp-d16
   .thumb
 
   .equ CPACR, 0xE000ED88
@@ -13,14 +12,16 @@
   .type Reset_Handler, %function
   .thumb_func
 Reset_Handler:
+#if defined(__ARM_FP)
   /* Full access to CP10 and CP11 (the FPU): CPACR |= 0xF << 20, then barriers so the next instruction
-     sees it. */
+     sees it. A soft-float build for a core without an FPU (Cortex-M3, mps2-an385) skips this. */
   ldr r0, =CPACR
   ldr r1, [r0]
   orr r1, r1, #(0xF << 20)
   str r1, [r0]
   dsb
   isb
+#endif
 
   /* Copy .data from flash. */
   ldr r0, =__data_start

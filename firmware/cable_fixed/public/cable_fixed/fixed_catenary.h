@@ -47,8 +47,8 @@ inline Status ValidateFixedShapeInputs(std::int32_t horizontal_force_q16, const 
   const std::uint64_t w_xb_q44 = std::uint64_t(std::uint32_t(cable.weight_per_length_q24)) * std::uint32_t(end.span_q20);
   const std::uint64_t tbx = std::uint32_t(horizontal_force_q16);
   if (w_xb_q44 >= tbx << 31) return Status::kTooSlack;
-  const std::uint64_t nu = fixed_point::Quotient(w_xb_q44, tbx, 0);
-  if (nu > std::uint64_t(INT32_MAX)) return Status::kTooSlack;  // rounded up to 8
+  const std::uint32_t nu = fixed_point::Quotient(w_xb_q44, tbx, 0);
+  if (nu > std::uint32_t{INT32_MAX}) return Status::kTooSlack;  // rounded up to 8
   *nu_q28 = static_cast<std::int32_t>(nu);
   return Status::kOk;
 }
@@ -72,9 +72,9 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
 
   // k = sinh(m) = zb / (xb sigma) (13) in Q23, q = cosh(m) = sqrt(1 + k^2) in Q23.
   const std::uint32_t abs_zb = end.height_q20 < 0 ? 0u - std::uint32_t(end.height_q20) : std::uint32_t(end.height_q20);
-  const std::uint64_t abs_k = fixed_point::Quotient(abs_zb, std::uint64_t(std::uint32_t(end.span_q20)) *
+  const std::uint32_t abs_k = fixed_point::Quotient(abs_zb, std::uint64_t(std::uint32_t(end.span_q20)) *
                                                                 std::uint32_t(sigma), 51);
-  if (abs_k > std::uint64_t(internal::kMaxMidspanSlopeQ23)) return Status::kOverflow;
+  if (abs_k > std::uint32_t{internal::kMaxMidspanSlopeQ23}) return Status::kOverflow;
   const auto k = static_cast<std::int32_t>(end.height_q20 < 0 ? -std::int64_t(abs_k) : std::int64_t(abs_k));
   const auto q = static_cast<std::int32_t>(fixed_point::Sqrt(std::uint64_t(std::int64_t{k} * k) + (std::uint64_t{1} << 46)));
 
@@ -90,9 +90,9 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
   if (std::int64_t{horizontal_force_q16} >= (std::int64_t{cable.axial_stiffness_n} << 16)) {
     return Status::kStrainTooLarge;
   }
-  const std::uint64_t strain_u =
+  const std::uint32_t strain_u =
       fixed_point::Quotient(std::uint32_t(horizontal_force_q16), std::uint32_t(cable.axial_stiffness_n), 15);
-  if (strain_u > std::uint64_t(internal::kOneQ31)) return Status::kStrainTooLarge;
+  if (strain_u > std::uint32_t{internal::kOneQ31}) return Status::kStrainTooLarge;
   const auto s = static_cast<std::int32_t>(strain_u);
   const std::int64_t sq64 = MulShift(s, q, 23);
   if (sq64 > internal::kOneQ31) return Status::kStrainTooLarge;
@@ -118,7 +118,7 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
   if (order != SeriesOrder::kMassOnly) {
     const auto sc = static_cast<std::int32_t>(MulShift(s, cosh, 26));                       // Q31
     const auto sc_sigma = static_cast<std::int32_t>(MulShift(sc, sigma, 31));               // Q28, < 8
-    const auto excess = static_cast<std::int32_t>(sc_sigma - RoundShift(s, 3));             // Q28, >= 0
+    const std::int32_t excess = sc_sigma - (s >> 3);                                         // Q28, >= 0
     length -= MulShift(sqc, first, 31) - MulShift(end.span_q20, excess, 29);
   }
   if (order == SeriesOrder::kThirdOrder) {

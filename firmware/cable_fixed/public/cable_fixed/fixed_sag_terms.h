@@ -20,12 +20,12 @@ namespace internal {
 
 // Horner in x^2 (Q30) over Q30 coefficients, highest first: c0 + x2 (c1 + x2 (c2 + ...)).
 template <int N>
-constexpr std::int32_t EvenSeriesQ30(std::int32_t x2_q30, const std::int32_t (&coefficients)[N]) {
-  std::int64_t sum = coefficients[N - 1];
+[[gnu::always_inline]] inline std::int32_t EvenSeriesQ30(std::int32_t x2_q30, const std::int32_t (&coefficients)[N]) {
+  std::int32_t sum = coefficients[N - 1];
   for (int i = N - 2; i >= 0; --i) {
-    sum = coefficients[i] + fixed_point::MulShift(x2_q30, static_cast<std::int32_t>(sum), 30);
+    sum = coefficients[i] + static_cast<std::int32_t>(fixed_point::MulShift(x2_q30, sum, 30));
   }
-  return static_cast<std::int32_t>(sum);
+  return sum;
 }
 
 // 1/(2n+1)! and 1/(2n)! in Q30. Below x = 1/16 the first omitted terms are x^6/7! < 1.2e-11 and
@@ -40,10 +40,8 @@ inline constexpr std::int32_t kCoshLong[5] = {1 << 30, 1 << 29, 44739243, 149130
 // h in Q29, 0 < h < 4 (checked by the caller through nu < 8).
 [[gnu::always_inline]] inline FixedSagTerms ComputeFixedSagTerms(std::int32_t half_nu_q29) {
   using fixed_point::MulShift;
-  using fixed_point::RoundShift;
-  const bool doubled = half_nu_q29 >= (1 << 28);                        // h >= 1/2
-  const std::int32_t x = doubled ? static_cast<std::int32_t>(RoundShift(half_nu_q29, 2))  // h / 8 in Q30
-                                 : half_nu_q29 << 1;                    // h in Q30
+  const bool doubled = half_nu_q29 >= (1 << 28);                   // h >= 1/2
+  const std::int32_t x = doubled ? half_nu_q29 >> 2 : half_nu_q29 << 1;  // h / 8 or h in Q30
   const auto x2 = static_cast<std::int32_t>(MulShift(x, x, 30));
   std::int32_t sigma, cosh;
   if (half_nu_q29 < (1 << 25)) {  // h < 1/16: every CoGiRo cable in its workspace
@@ -54,8 +52,7 @@ inline constexpr std::int32_t kCoshLong[5] = {1 << 30, 1 << 29, 44739243, 149130
     cosh = internal::EvenSeriesQ30(x2, internal::kCoshLong);
   }
   const auto sinh = static_cast<std::int32_t>(MulShift(x, sigma, 30));
-  FixedSagTerms t{static_cast<std::int32_t>(RoundShift(sigma, 2)), static_cast<std::int32_t>(RoundShift(sinh, 4)),
-                  static_cast<std::int32_t>(RoundShift(cosh, 4))};
+  FixedSagTerms t{sigma >> 2, sinh >> 4, cosh >> 4};  // truncated to the formats the model works in
   if (doubled) {
     for (int i = 0; i < 3; ++i) {
       const std::int32_t s = t.sinh_half_nu_q26;

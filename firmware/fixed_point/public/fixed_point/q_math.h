@@ -13,9 +13,20 @@ constexpr std::int64_t RoundShift(std::int64_t value, int shift) {
   return (value + (std::int64_t{1} << (shift - 1))) >> shift;
 }
 
-// a * b / 2^shift, rounded, as int64 (the caller checks the range it needs).
-constexpr std::int64_t MulShift(std::int32_t a, std::int32_t b, int shift) {
-  return RoundShift(std::int64_t{a} * b, shift);
+// floor(a * b / 2^shift) as int64 (the caller checks the range it needs). Truncation, not rounding: on the
+// Cortex-M3 the rounding add costs two instructions per product, and the bias of at most one unit of the
+// result's format is part of each error budget (docs/cable_model_numerics.md, section 6).
+inline std::int64_t MulShift(std::int32_t a, std::int32_t b, int shift) {
+#if defined(__arm__)
+  // One smull. Written out because GCC turns a 64-bit product by a known constant into shifts and adds
+  // (three times longer on the M3) and, after a range check on an int64, forgets that both factors are
+  // 32-bit and multiplies in 64 bits (three multiplies).
+  std::int64_t product;
+  asm("smull %Q0, %R0, %1, %2" : "=&r"(product) : "r"(a), "r"(b));
+  return product >> shift;
+#else
+  return (std::int64_t{a} * b) >> shift;
+#endif
 }
 
 // True when `value` fits an int32: every narrowing of an intermediate goes through this test, so an input
@@ -28,6 +39,21 @@ constexpr int LeadingZeros64(std::uint64_t x) {
 }
 
 namespace internal {
+
+// The leading 32 bits of x > 0 (bit 31 set) and the count of zeros above them, without a 64-bit variable
+// shift when x fits 32 bits (most operands here do).
+constexpr std::uint32_t LeadingBits(std::uint64_t x, int* zeros) {
+  const auto hi = static_cast<std::uint32_t>(x >> 32);
+  const auto lo = static_cast<std::uint32_t>(x);
+  if (hi == 0) {
+    const int z = __builtin_clz(lo);
+    *zeros = 32 + z;
+    return lo << z;
+  }
+  const int z = __builtin_clz(hi);
+  *zeros = z;
+  return (hi << z) | ((lo >> 1) >> (31 - z));
+}
 
 // 2^63 / d for d in [2^31, 2^32), from below, relative error < 2^-31: a 32-bit udiv gives r0 = (2^63 / d)
 // (1 - e) with e < 2^-14.4, and r0 (1 + e + e^2) = (2^63 / d)(1 - e^3) is the second-order Newton step.
@@ -42,21 +68,24 @@ constexpr std::uint32_t NormalizedReciprocal(std::uint32_t d) {
 
 }  // namespace internal
 
-// num * 2^shift / den for den > 0, shift in [0, 63], rounded to nearest within 1 + 2^-29 of the
-// quotient (both operands are cut to their leading 32 bits and the reciprocal has 31 correct bits). 0 for num = 0
-// and for quotients below 1/2; UINT64_MAX when the quotient could reach 2^60 (no caller narrows such a value).
-constexpr std::uint64_t Quotient(std::uint64_t num, std::uint64_t den, int shift) {
+// num * 2^shift / den for den > 0, shift in [0, 63], rounded to nearest within 1 + 2^-29 of the quotient
+// (both operands are cut to their leading 32 bits and the reciprocal has 31 correct bits), for quotients
+// below 2^31 - 2 (0 for num = 0). A quotient of 2^31 + 2 or more returns a value above INT32_MAX (saturated
+// at UINT32_MAX), which every caller refuses: only int32 results are ever needed, so the last shift is a
+// 32-bit one.
+constexpr std::uint32_t Quotient(std::uint64_t num, std::uint64_t den, int shift) {
   if (num == 0) return 0;
-  const int num_zeros = LeadingZeros64(num);
-  const int den_zeros = LeadingZeros64(den);
-  const auto num_top = static_cast<std::uint32_t>((num << num_zeros) >> 32);
-  const auto den_top = static_cast<std::uint32_t>((den << den_zeros) >> 32);
+  int num_zeros = 0, den_zeros = 0;
+  const std::uint32_t num_top = internal::LeadingBits(num, &num_zeros);
+  const std::uint32_t den_top = internal::LeadingBits(den, &den_zeros);
   // num / den = num_top r 2^(den_zeros - num_zeros - 63), r = 2^63 / den_top; the product is in [2^62, 2^64).
   const std::uint64_t product = std::uint64_t{num_top} * internal::NormalizedReciprocal(den_top);
   const int right = 63 + num_zeros - den_zeros - shift;
-  if (right <= 2) return UINT64_MAX;
-  if (right > 63) return 0;
-  return ((product >> (right - 1)) + 1) >> 1;
+  if (right < 32) return UINT32_MAX;
+  const auto high = static_cast<std::uint32_t>(product >> 32);
+  if (right == 32) return high == UINT32_MAX ? high : high + (static_cast<std::uint32_t>(product) >> 31);
+  if (right > 64) return 0;
+  return ((high >> (right - 33)) + 1) >> 1;
 }
 
 namespace internal {
@@ -85,14 +114,15 @@ constexpr std::uint32_t Sqrt(std::uint64_t x) {
     y = static_cast<std::uint32_t>((std::uint64_t{y} * ((3u << 28) - ay2)) >> 29);  // Q29
   }
   // half = sqrt(m) / 2 = sqrt(alpha) 2^31 = alpha y 2^31, in [2^30, 2^31); y = 2^60 / half.
-  auto half = static_cast<std::int64_t>((std::uint64_t{a} * y) >> 30);
-  const std::int64_t residual = static_cast<std::int64_t>(m >> 2) - half * half;  // |.| < 2^41
-  half += ((static_cast<std::int64_t>(static_cast<std::int32_t>(residual >> 12)) * y) + (std::int64_t{1} << 48)) >> 49;
+  auto half = static_cast<std::uint32_t>((std::uint64_t{a} * y) >> 30);
+  const std::int64_t residual = static_cast<std::int64_t>((m >> 2) - std::uint64_t{half} * half);  // |.| < 2^41
+  half += static_cast<std::uint32_t>(
+      ((static_cast<std::int64_t>(static_cast<std::int32_t>(residual >> 12)) * y) + (std::int64_t{1} << 48)) >> 49);
   // sqrt(x) = 2 half / 2^(shift / 2).
   const int right = shift / 2 - 1;
-  if (right < 0) return static_cast<std::uint32_t>(half << 1);
-  if (right == 0) return static_cast<std::uint32_t>(half);
-  return static_cast<std::uint32_t>(((half >> (right - 1)) + 1) >> 1);
+  if (right < 0) return half << 1;
+  if (right == 0) return half;
+  return ((half >> (right - 1)) + 1) >> 1;
 }
 
 }  // namespace cdpr::fixed_point

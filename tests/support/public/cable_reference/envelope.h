@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace cdpr::cable_reference {
 
@@ -40,5 +41,18 @@ class EnvelopeSampler {
  private:
   std::mt19937_64 rng_;
 };
+
+// xb, zb, tbx at and inside the envelope's faces, with the near-horizontal and tiny-height cases where the
+// literal formulas cancel worst: the fixed part of the on-target vectors.
+inline std::vector<EnvelopePoint> EnvelopeCorners() {
+  const float spans[] = {0.1f, 0.3f, 1.0f, 5.0f, 12.0f, 30.0f};
+  const float heights[] = {-15.0f, -4.0f, -1e-3f, 0.0f, 1e-3f, 4.0f, 15.0f};
+  const float forces[] = {10.0f, 50.0f, 300.0f, 2000.0f, 20000.0f};
+  std::vector<EnvelopePoint> points;
+  for (float xb : spans)
+    for (float zb : heights)
+      for (float tbx : forces) points.push_back({tbx, xb, zb});
+  return points;
+}
 
 }  // namespace cdpr::cable_reference
