@@ -57,7 +57,7 @@ echo "clang-tidy: no findings"
 echo "== cppcheck"
 cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
   --std=c++17 --language=c++ --library=googletest \
-  -I firmware/cable/public -I firmware/fixed_point/public -I hal/public \
+  -I firmware/cable/public -I firmware/cable_fixed/public -I firmware/fixed_point/public -I hal/public \
   --suppress=missingIncludeSystem --suppress=unmatchedSuppression \
   --suppress=uninitStructMember:firmware/winch/winch_controller.cc \
   firmware hal host_sim tests/support tests/hardening tests/fuzz

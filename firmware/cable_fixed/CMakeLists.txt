@@ -1,4 +1,4 @@
-# The cable model in integers for cores without an FPU (docs/cable_model_numerics.md, section 6). Shares
+# The cable model in integers for cores without an FPU (docs/cable_model_numerics.md, section 8). Shares
 # firmware/cable's Status and SeriesOrder (headers without float code) and uses firmware/fixed_point.
 add_library(cdpr_cable_fixed INTERFACE)
 target_include_directories(cdpr_cable_fixed INTERFACE public)

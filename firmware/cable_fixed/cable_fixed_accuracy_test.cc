@@ -28,7 +28,7 @@ constexpr int kPointsPerCable = 60000;  // two cables: 120000 points, each at th
 // The targets of issue 14.
 double LengthBound(double length_m) { return 10e-6 + 1e-6 * length_m; }
 double SlopeBound(double tan_beta) { return 1e-5 * (1.0 + std::fabs(tan_beta)); }
-// nu and eta: the budget of docs/cable_model_numerics.md, section 6.4.
+// nu and eta: the budget of docs/cable_model_numerics.md, section 8.3.
 double NuBound(double nu) { return 0x1p-28 + 0x1p-27 * nu; }
 double EtaBound(double eta) { return 1e-7 + 2e-7 * eta; }
 

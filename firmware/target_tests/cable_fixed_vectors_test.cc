@@ -55,7 +55,8 @@ struct Worst {
 
 void CheckBound(const char* what, const FixedVector& v, int order, std::int32_t got, std::int32_t expected,
                 std::int32_t bound, std::uint64_t* worst_permille, std::int64_t* worst_units) {
-  const std::int64_t error = got > expected ? std::int64_t{got} - expected : std::int64_t{expected} - got;
+  const std::int64_t difference = static_cast<std::int64_t>(got) - expected;
+  const std::int64_t error = difference < 0 ? -difference : difference;
   const std::uint64_t permille = static_cast<std::uint64_t>(error) * 1000 / static_cast<std::uint64_t>(bound);
   if (permille > *worst_permille) *worst_permille = permille;
   if (error > *worst_units) *worst_units = error;

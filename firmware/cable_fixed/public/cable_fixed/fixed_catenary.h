@@ -6,7 +6,7 @@
 // Precision promised over xb in [0.1, 30] m, zb in [-15, 15] m, tbx in [10, 20000] N for steel cables like
 // CoGiRo's and the camera robot's, against the exact formulas at the same (quantized) inputs
 // (cable_fixed_accuracy_test): |L0 - L0_ref| <= 10 um + 1e-6 L0, |tan(beta) error| <= 1e-5 (1 + |tan(beta)|).
-// The Q format, range and rounding of every step, and the error budget: docs/cable_model_numerics.md, 6.
+// The Q format, range and rounding of every step, and the error budget: docs/cable_model_numerics.md, section 8.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // The hyperbolic terms of sag_terms.h (firmware/cable) in integers, for h = nu / 2 in [0, 4): sigma =
 // sinh(h)/h, S = sinh(h), C = cosh(h). Taylor series below h = 1/2; above, the series at h/8 and three
 // doublings sigma(2x) = sigma(x) C(x), S(2x) = 2 S C, C(2x) = 1 + 2 S^2, which multiply relative errors
-// instead of amplifying absolute ones. Q formats and truncation errors: docs/cable_model_numerics.md, 6.2.
+// instead of amplifying absolute ones. Q formats and truncation errors: docs/cable_model_numerics.md, 8.2.
 #pragma once
 
 #include <cstdint>

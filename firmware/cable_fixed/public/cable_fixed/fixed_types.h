@@ -1,5 +1,5 @@
 // Inputs and outputs of the fixed-point cable model: every quantity an int32 in a binary Q format
-// (value = raw / 2^F), F in the name. Ranges and rounding: docs/cable_model_numerics.md, section 6.
+// (value = raw / 2^F), F in the name. Ranges and rounding: docs/cable_model_numerics.md, section 8.
 #pragma once
 
 #include <cstdint>

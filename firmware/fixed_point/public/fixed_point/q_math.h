@@ -1,6 +1,6 @@
 // Integer arithmetic for the fixed-point cable model (firmware/cable_fixed): int32 values in binary Q formats
 // (value = raw / 2^F), int64 intermediates, no float, no libm, no 64-bit division (a library call on the
-// Cortex-M3/M0). docs/cable_model_numerics.md, section 6, gives each routine's error.
+// Cortex-M3/M0). docs/cable_model_numerics.md, section 8, gives each routine's error.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +15,7 @@ constexpr std::int64_t RoundShift(std::int64_t value, int shift) {
 
 // floor(a * b / 2^shift) as int64 (the caller checks the range it needs). Truncation, not rounding: on the
 // Cortex-M3 the rounding add costs two instructions per product, and the bias of at most one unit of the
-// result's format is part of each error budget (docs/cable_model_numerics.md, section 6).
+// result's format is part of each error budget (docs/cable_model_numerics.md, section 8).
 inline std::int64_t MulShift(std::int32_t a, std::int32_t b, int shift) {
 #if defined(__arm__)
   // One smull. Written out because GCC turns a 64-bit product by a known constant into shifts and adds
@@ -25,7 +25,7 @@ inline std::int64_t MulShift(std::int32_t a, std::int32_t b, int shift) {
   asm("smull %Q0, %R0, %1, %2" : "=&r"(product) : "r"(a), "r"(b));
   return product >> shift;
 #else
-  return (std::int64_t{a} * b) >> shift;
+  return (static_cast<std::int64_t>(a) * b) >> shift;
 #endif
 }
 
