@@ -1,7 +1,8 @@
 # cdpr_add_target_image(<name> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>] [NO_RUN]
 #                       [EXCLUDE_FROM_ALL] [RUN_TEST_PROPERTIES <prop> <value> ...])
 #
-# One firmware image for QEMU mps2-an386: <name>.elf linked with the board (reset, vector table,
+# One firmware image for QEMU mps2-an386 (or mps2-an385, the Cortex-M3, when the toolchain file sets
+# CDPR_QEMU_MACHINE): <name>.elf linked with the board (reset, vector table,
 # semihosting console, exit), its size printed by arm-none-eabi-size after every link, a .map beside it, and
 # two CTest tests:
 #   target.<name>          runs it under QEMU (scripts/qemu_run.sh); passes iff the image exits 0;
@@ -35,7 +36,8 @@ function(cdpr_add_target_image name)
   endif()
   if(NOT ARG_NO_RUN)
     add_test(NAME target.${name}
-             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} --machine ${CDPR_QEMU_MACHINE} "$<TARGET_FILE:${name}>")
+             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} --machine ${CDPR_QEMU_MACHINE}
+                     "$<TARGET_FILE:${name}>")
     # CTest's own timeout is a second guard above the runner's.
     math(EXPR ctest_timeout "${ARG_TIMEOUT} + 10")
     set_tests_properties(target.${name} PROPERTIES TIMEOUT ${ctest_timeout} LABELS "qemu" ${ARG_RUN_TEST_PROPERTIES})

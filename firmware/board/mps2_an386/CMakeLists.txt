@@ -1,4 +1,5 @@
-# Board support for QEMU's mps2-an386 (Cortex-M4F): reset and vector table, semihosting console and exit,
+# Board support for QEMU's mps2-an386 (Cortex-M4F), also built soft-float for mps2-an385 (Cortex-M3): reset
+# and vector table, semihosting console and exit,
 # SysTick for instruction counting, stack high-water mark. An OBJECT library so that the vector table and
 # the reset handler are linked into every image even though nothing references them by name.
 add_library(cdpr_board_mps2_an386 OBJECT
