@@ -1,7 +1,8 @@
 # cdpr_add_target_image(<name> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>] [NO_RUN]
 #                       [EXCLUDE_FROM_ALL] [RUN_TEST_PROPERTIES <prop> <value> ...])
 #
-# One firmware image for QEMU mps2-an386: <name>.elf linked with the board (reset, vector table,
+# One firmware image for QEMU mps2-an386 (or mps2-an385, the Cortex-M3, when the toolchain file sets
+# CDPR_QEMU_MACHINE): <name>.elf linked with the board (reset, vector table,
 # semihosting console, exit), its size printed by arm-none-eabi-size after every link, a .map beside it, and
 # two CTest tests:
 #   target.<name>          runs it under QEMU (scripts/qemu_run.sh); passes iff the image exits 0;
@@ -11,6 +12,8 @@
 set(CDPR_QEMU_RUN "${PROJECT_SOURCE_DIR}/scripts/qemu_run.sh" CACHE INTERNAL "")
 set(CDPR_CHECK_NO_HEAP "${PROJECT_SOURCE_DIR}/scripts/check_no_heap.sh" CACHE INTERNAL "")
 find_program(CDPR_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+# The Cortex-M3 toolchain file sets mps2-an385.
+set(CDPR_QEMU_MACHINE mps2-an386 CACHE STRING "QEMU machine the images run on")
 
 function(cdpr_add_target_image name)
   cmake_parse_arguments(ARG "NO_RUN;EXCLUDE_FROM_ALL" "TIMEOUT" "SOURCES;LIBS;RUN_TEST_PROPERTIES" ${ARGN})
@@ -33,7 +36,8 @@ function(cdpr_add_target_image name)
   endif()
   if(NOT ARG_NO_RUN)
     add_test(NAME target.${name}
-             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} "$<TARGET_FILE:${name}>")
+             COMMAND "${CDPR_QEMU_RUN}" --timeout ${ARG_TIMEOUT} --machine ${CDPR_QEMU_MACHINE}
+                     "$<TARGET_FILE:${name}>")
     # CTest's own timeout is a second guard above the runner's.
     math(EXPR ctest_timeout "${ARG_TIMEOUT} + 10")
     set_tests_properties(target.${name} PROPERTIES TIMEOUT ${ctest_timeout} LABELS "qemu" ${ARG_RUN_TEST_PROPERTIES})
