@@ -56,7 +56,8 @@ template <typename T>
   t.half_nu = half_nu;
   if (half_nu < T(1)) {
     if constexpr (internal::kSinglePrecision<T>) {
-      // Float: 4 terms below h = 1/8 (first omitted term h^8 / 9! <= 7.6e-10), 6 terms up to h = 1 (1.6e-10).
+      // Float: 4 terms below h = 1/8 (first omitted term h^8 / 9! <= 1.6e-13), 6 terms up to h = 1 (h^12 / 13! <=
+      // 1.6e-10); both far below float's 6e-8.
       // Every CoGiRo cable in its workspace is on the short path (nu < 0.05).
       t.sinhc_half_nu = half_nu < T(0.125) ? internal::SinhcSeries<T, 4>(half_nu)
                                            : internal::SinhcSeries<T, 6>(half_nu);
