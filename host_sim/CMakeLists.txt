@@ -9,3 +9,4 @@ add_subdirectory(statics)
 add_subdirectory(sim)
 add_subdirectory(tools/catenary_cli)
 add_subdirectory(model_compare)
+add_subdirectory(python)     # the Python package cdpr (pybind11); not in sanitized builds

@@ -1,0 +1,15 @@
+"""cdpr: the cable-driven parallel robot project from Python.
+
+  cdpr.cable     the firmware's closed-form hefty-cable model (papers/000 (15)-(36)), float32 or float64
+  cdpr.catenary  the exact elastic catenary (forward: L0 -> forces, inverse: H -> L0)
+  cdpr.robot     robot descriptions, inverse kinematics, forward statics on exact catenaries
+  cdpr.tension   tension distribution (papers/000 Section III, papers/001 Section 3)
+
+All functions take SI units. Bad input raises a cdpr.CdprError (a ValueError) whose message names the bad
+value and whose `.status` is the C++ status name; the vectorised functions can return status arrays instead
+(errors="status").
+"""
+from ._arrays import CdprError
+from . import cable, catenary, robot, tension
+
+__all__ = ["CdprError", "cable", "catenary", "robot", "tension"]
