@@ -10,3 +10,4 @@ add_subdirectory(sim)
 add_subdirectory(bus)
 add_subdirectory(hardening)
 add_subdirectory(package)
+add_subdirectory(python)  # only where host_sim/python builds the package

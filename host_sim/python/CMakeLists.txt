@@ -18,6 +18,10 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
+# For tests/python: the interpreter and the folder to put on PYTHONPATH.
+set(CDPR_PYTHON3 "${Python3_EXECUTABLE}" CACHE INTERNAL "")
+set(CDPR_PYTHON_BUILD_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "")
+
 set(CDPR_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE PATH
     "Where cmake --install puts the cdpr package, relative to the prefix (Debian's layout)")
 

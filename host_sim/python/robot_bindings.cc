@@ -67,7 +67,7 @@ py::tuple InverseKinematics(const RobotModel& model, const robot::Vector3& posit
 }
 
 py::tuple ForwardStatics(const RobotModel& model, const Eigen::VectorXd& unstrained_length_m, double mass_kg,
-                         const robot::Vector3& start_position, const robot::Matrix3& start_rotation,
+                         const robot::Vector3& center_of_mass_platform_m, const robot::Vector3& start_position, const robot::Matrix3& start_rotation,
                          int max_iterations, double force_tolerance_ratio) {
   if (unstrained_length_m.size() != model.cable_count) {
     return py::make_tuple("bad_input",
@@ -75,7 +75,8 @@ py::tuple ForwardStatics(const RobotModel& model, const Eigen::VectorXd& unstrai
                               model.name + " has " + std::to_string(model.cable_count) + " cables",
                           py::none());
   }
-  const robot::MassProperties body = model_compare::BodyWithMass(model, mass_kg);
+  robot::MassProperties body = model_compare::BodyWithMass(model, mass_kg);
+  body.center_of_mass_m = center_of_mass_platform_m;
   statics::StaticsOptions options;
   options.max_iterations = max_iterations;
   options.force_tolerance_ratio = force_tolerance_ratio;
@@ -148,7 +149,7 @@ void RegisterRobot(py::module_& m) {
   m.def("xyz_euler_from_rotation", &robot::XyzEulerFromRotation, py::arg("rotation"));
   m.def("inverse_kinematics", &InverseKinematics, py::arg("robot"), py::arg("position"), py::arg("rotation"));
   m.def("forward_statics", &ForwardStatics, py::arg("robot"), py::arg("unstrained_length"), py::arg("mass"),
-        py::arg("start_position"), py::arg("start_rotation"), py::arg("max_iterations"),
+        py::arg("center_of_mass_platform"), py::arg("start_position"), py::arg("start_rotation"), py::arg("max_iterations"),
         py::arg("force_tolerance_ratio"));
 }
 

@@ -120,22 +120,25 @@ class Equilibrium:
     geometry: Geometry
 
 
-def forward_statics(robot, unstrained_length, *, mass=None, start_position=None, start_center_of_mass=None,
-                    start_rotation=None, max_iterations=None, force_tolerance_ratio=None):
-    """Where the platform carrying `mass` (kg, at the platform's centre of mass; default the platform's own
-    mass) settles on cables of unstrained lengths `unstrained_length` (m, one per cable), exact elastic
-    catenaries (statics::SolveForwardStatics), Newton from the start pose."""
+def forward_statics(robot, unstrained_length, *, mass=None, center_of_mass_platform=None, start_position=None,
+                    start_center_of_mass=None, start_rotation=None, max_iterations=None, force_tolerance_ratio=None):
+    """Where the platform carrying `mass` (kg; default the platform's own mass) settles on cables of unstrained
+    lengths `unstrained_length` (m, one per cable), exact elastic catenaries (statics::SolveForwardStatics),
+    Newton from the start pose. center_of_mass_platform: where that mass is, in the platform frame (m; default
+    the platform's own centre of mass). start_center_of_mass is taken at that default."""
     lengths = np.asarray(_arrays.as_numeric("unstrained_length", unstrained_length), dtype=np.float64)
     if lengths.shape != (robot.cable_count,):
         raise ValueError(f"unstrained_length: shape {lengths.shape}, want ({robot.cable_count},) for {robot.name}")
     mass = robot.platform_mass if mass is None else _arrays.check_finite("mass", mass, positive=True)
+    com = (robot.platform_center_of_mass if center_of_mass_platform is None else
+           _arrays.vector3("center_of_mass_platform", center_of_mass_platform))
     p, r = pose(robot, start_position, start_center_of_mass, start_rotation)
     iterations = _core.STATICS_MAX_ITERATIONS if max_iterations is None else max_iterations
     if isinstance(iterations, bool) or not isinstance(iterations, (int, np.integer)) or iterations < 1:
         raise ValueError(f"max_iterations={max_iterations!r}: want an integer >= 1")
     ratio = (_core.STATICS_FORCE_TOLERANCE_RATIO if force_tolerance_ratio is None else
              _arrays.check_finite("force_tolerance_ratio", force_tolerance_ratio, positive=True))
-    status, message, eq = _core.forward_statics(robot, lengths, mass, p, r, int(iterations), ratio)
+    status, message, eq = _core.forward_statics(robot, lengths, mass, com, p, r, int(iterations), ratio)
     if status != "ok":
         raise StaticsError(f"cdpr.robot.forward_statics: {status}: {message}", status)
     eq["geometry"] = Geometry(**eq["geometry"])
