@@ -47,8 +47,8 @@ install(FILES ${cdpr_python_installed} DESTINATION "${CDPR_PYTHON_INSTALL_DIR}/c
 install(FILES "${CDPR_SHARED_DATA_DIR}/cogiro.json" "${CDPR_SHARED_DATA_DIR}/camera_robot.json"
         DESTINATION "${CDPR_PYTHON_INSTALL_DIR}/cdpr/data" COMPONENT python)
 
-# The C++ baseline of the Python benchmark (evaluate_benchmark.py): the same points through the same loop.
+# The C++ baseline of the Python benchmark (benchmark/evaluate_benchmark.py): the same points through the same loop.
 if(CDPR_BUILD_BENCHMARKS)
-  add_executable(cdpr_python_evaluate_loop evaluate_loop.cc)
+  add_executable(cdpr_python_evaluate_loop benchmark/evaluate_loop.cc)
   target_link_libraries(cdpr_python_evaluate_loop PRIVATE cdpr_cable cdpr_warnings)
 endif()
