@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev clang-tidy cppcheck
   nlohmann-json3-dev
   python3 python3-can python3-msgpack python3-numpy python3-matplotlib python3-canmatrix
+  pybind11-dev python3-dev python3-pytest
   iproute2 util-linux
 )
 
