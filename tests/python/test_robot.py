@@ -149,3 +149,11 @@ def test_model_comparison_rebuilt_from_the_bindings_matches_model_compare(cogiro
         assert np.abs(e.unstrained_length - exact.unstrained_length).max() == pytest.approx(ref["dL_m"], rel=1e-12)
         assert e.nu.max() == pytest.approx(ref["nu_max"], rel=1e-15)
         assert (e.max_tension / cogiro.axial_stiffness).max() == pytest.approx(ref["eta_max"], rel=1e-15)
+
+
+def test_functions_taking_a_robot_name_a_wrong_one():
+    for call in (lambda: cdpr.robot.inverse_kinematics("cogiro", [0, 0, 1]),
+                 lambda: cdpr.robot.forward_statics(None, [9.0] * 8, start_position=[0, 0, 1]),
+                 lambda: cdpr.tension.distribute({"name": "cogiro"}, [0, 0, 1])):
+        with pytest.raises(TypeError, match="robot=.*: want a cdpr.robot.Robot"):
+            call()

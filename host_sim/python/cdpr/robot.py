@@ -67,12 +67,19 @@ def xyz_euler_from_rotation(rotation):
 
 def platform_origin(robot, center_of_mass, rotation=None):
     """P = Pc - R c, c the platform's centre of mass in the platform frame (robot.PoseFromCenterOfMass)."""
+    check_robot(robot)
     r = rotation_matrix(rotation)
     return _arrays.vector3("center_of_mass", center_of_mass) - r @ robot.platform_center_of_mass
 
 
+def check_robot(robot):
+    if not isinstance(robot, Robot):
+        raise TypeError(f"robot={robot!r}: want a cdpr.robot.Robot (cdpr.robot.load)")
+
+
 def pose(robot, position=None, center_of_mass=None, rotation=None):
     """(P, R) from exactly one of position / center_of_mass."""
+    check_robot(robot)
     if (position is None) == (center_of_mass is None):
         raise ValueError("give exactly one of position (platform origin P) and center_of_mass (Pc)")
     r = rotation_matrix(rotation)
@@ -126,6 +133,7 @@ def forward_statics(robot, unstrained_length, *, mass=None, center_of_mass_platf
     lengths `unstrained_length` (m, one per cable), exact elastic catenaries (statics::SolveForwardStatics),
     Newton from the start pose. center_of_mass_platform: where that mass is, in the platform frame (m; default
     the platform's own centre of mass). start_center_of_mass is taken at that default."""
+    check_robot(robot)
     lengths = np.asarray(_arrays.as_numeric("unstrained_length", unstrained_length), dtype=np.float64)
     if lengths.shape != (robot.cable_count,):
         raise ValueError(f"unstrained_length: shape {lengths.shape}, want ({robot.cable_count},) for {robot.name}")
