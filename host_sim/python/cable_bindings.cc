@@ -19,20 +19,44 @@ cable::SeriesOrder OrderOf(std::int64_t order) {
   return (order < 1 || order > 3) ? static_cast<cable::SeriesOrder>(0) : static_cast<cable::SeriesOrder>(order);
 }
 
+constexpr const char* kFields[8] = {"unstrained_length", "tan_beta_b", "tan_beta_a", "vertical_force_b",
+                                    "tension_b",         "max_tension", "nu",         "eta"};
+
+// An output array: the caller's (out=, checked: exact dtype, C-contiguous, writeable, n values) or a new one.
+template <typename T>
+FlatArray<T> Output(const py::object& out, const char* name, std::size_t n) {
+  if (out.is_none()) return FlatArray<T>(static_cast<py::ssize_t>(n));
+  const py::dict given = out.cast<py::dict>();
+  if (!given.contains(name)) throw py::value_error(std::string("out has no '") + name + "'");
+  const py::object a = given[name];
+  if (!py::isinstance<FlatArray<T>>(a)) {
+    throw py::value_error(std::string("out.") + name + ": want a C-contiguous array of " +
+                          py::str(py::dtype::of<T>()).cast<std::string>());
+  }
+  FlatArray<T> array = a.cast<FlatArray<T>>();
+  if (array.ndim() != 1 || static_cast<std::size_t>(array.shape(0)) != n || !array.writeable()) {
+    throw py::value_error(std::string("out.") + name + ": want " + std::to_string(n) + " writeable values");
+  }
+  return array;
+}
+
 template <typename T>
 py::dict EvaluateArrays(std::size_t n, const FlatArray<T>& tbx, const FlatArray<T>& xb, const FlatArray<T>& zb,
-                        const FlatArray<T>& w, const FlatArray<T>& ea, const FlatArray<std::int64_t>& order) {
+                        const FlatArray<T>& w, const FlatArray<T>& ea, const FlatArray<std::int64_t>& order,
+                        const py::object& out_arrays) {
   const FlatInput<T> in_tbx = CheckedInput(tbx, "tbx", n), in_xb = CheckedInput(xb, "xb", n),
                      in_zb = CheckedInput(zb, "zb", n), in_w = CheckedInput(w, "w", n),
                      in_ea = CheckedInput(ea, "EA0", n);
   const FlatInput<std::int64_t> in_order = CheckedInput(order, "order", n);
-  const auto count = static_cast<py::ssize_t>(n);
-  FlatArray<T> length(count), tan_b(count), tan_a(count), vertical_b(count), tension_b(count), max_tension(count),
-      nu(count), eta(count);
-  FlatArray<std::uint8_t> status(count);
-  T* const out[8] = {length.mutable_data(),    tan_b.mutable_data(),      tan_a.mutable_data(),
-                     vertical_b.mutable_data(), tension_b.mutable_data(), max_tension.mutable_data(),
-                     nu.mutable_data(),         eta.mutable_data()};
+  py::dict result;
+  T* out[8];
+  for (int k = 0; k < 8; ++k) {
+    FlatArray<T> a = Output<T>(out_arrays, kFields[k], n);
+    out[k] = a.mutable_data();
+    result[kFields[k]] = a;
+  }
+  FlatArray<std::uint8_t> status = Output<std::uint8_t>(out_arrays, "status", n);
+  result["status"] = status;
   std::uint8_t* const out_status = status.mutable_data();
   {
     py::gil_scoped_release release;  // plain C++ on buffers this call owns or holds references to
@@ -52,16 +76,6 @@ py::dict EvaluateArrays(std::size_t n, const FlatArray<T>& tbx, const FlatArray<
       out_status[i] = static_cast<std::uint8_t>(s);
     }
   }
-  py::dict result;
-  result["unstrained_length"] = length;
-  result["tan_beta_b"] = tan_b;
-  result["tan_beta_a"] = tan_a;
-  result["vertical_force_b"] = vertical_b;
-  result["tension_b"] = tension_b;
-  result["max_tension"] = max_tension;
-  result["nu"] = nu;
-  result["eta"] = eta;
-  result["status"] = status;
   return result;
 }
 
@@ -94,9 +108,11 @@ void RegisterCable(py::module_& m) {
   // code -> the firmware's name (cable/status.h)
   m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, cable::StatusName);
   m.def("evaluate_float32", &EvaluateArrays<float>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"),
-        py::arg("w"), py::arg("ea"), py::arg("order"), "cable::Evaluate<float> per point; see cdpr.cable.evaluate");
+        py::arg("w"), py::arg("ea"), py::arg("order"), py::arg("out"),
+        "cable::Evaluate<float> per point; see cdpr.cable.evaluate");
   m.def("evaluate_float64", &EvaluateArrays<double>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"),
-        py::arg("w"), py::arg("ea"), py::arg("order"), "cable::Evaluate<double> per point; see cdpr.cable.evaluate");
+        py::arg("w"), py::arg("ea"), py::arg("order"), py::arg("out"),
+        "cable::Evaluate<double> per point; see cdpr.cable.evaluate");
   m.def("c1_float32", &C1Arrays<float>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"), py::arg("w"));
   m.def("c1_float64", &C1Arrays<double>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"), py::arg("w"));
 }

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.cable import CableModelError, evaluate
+from cdpr.cable import CableModelError, Evaluation, evaluate
 from conftest import run_cli
 
 W_COGIRO = 0.62784
@@ -232,3 +232,24 @@ def test_float64_to_float32_overflow_is_not_finite_naming_the_original_value():
     with pytest.raises(CableModelError) as info:
         evaluate(1e300, 10.0, 0.0, 1.0, 1e9, dtype=np.float32)
     assert info.value.status == "not_finite" and "tbx=1e+300" in str(info.value)
+
+
+def test_out_reuses_the_arrays_of_an_earlier_call():
+    tbx, xb, zb = workspace_points(50, seed=3)
+    first = evaluate(tbx, xb, zb, W_COGIRO, EA_COGIRO, errors="status")
+    buffers = evaluate(tbx * 1.5, xb, zb, W_COGIRO, EA_COGIRO, errors="status")
+    again = evaluate(tbx, xb, zb, W_COGIRO, EA_COGIRO, errors="status", out=buffers)
+    for field in Evaluation._fields:
+        assert getattr(again, field) is not getattr(first, field)
+        np.testing.assert_array_equal(getattr(again, field), getattr(first, field))
+        assert np.shares_memory(getattr(again, field), getattr(buffers, field)), field
+    # Written in place: the buffers now hold the second evaluation.
+    np.testing.assert_array_equal(buffers.unstrained_length, first.unstrained_length)
+    with pytest.raises(ValueError, match=r"out.unstrained_length: float64 \(50,\), want a C-contiguous float32"):
+        evaluate(tbx, xb, zb, W_COGIRO, EA_COGIRO, dtype=np.float32, out=buffers)
+    with pytest.raises(ValueError, match=r"want a C-contiguous float64 array of shape \(10,\)"):
+        evaluate(tbx[:10], xb[:10], zb[:10], W_COGIRO, EA_COGIRO, out=buffers)
+    with pytest.raises(ValueError, match="out.unstrained_length shares memory with an input"):
+        evaluate(buffers.unstrained_length, xb, zb, W_COGIRO, EA_COGIRO, out=buffers)
+    with pytest.raises(TypeError, match="out=dict"):
+        evaluate(tbx, xb, zb, W_COGIRO, EA_COGIRO, out={})

@@ -7,7 +7,9 @@ run, same machine, float32 and float64, order 3. Measured, never asserted (the i
 
 The points cover the model's precision domain (cable/catenary.h: xb 0.1..30 m, zb -15..15 m, tbx 10..20000 N,
 CoGiRo's cable), as per-point arrays for all five inputs, the same bytes for both sides. Each side reports the
-best of --repeat passes; the Python figure includes everything a caller pays (argument checks, output arrays).
+best of --repeat passes; the Python figures include everything a caller pays (argument checks, and either new
+output arrays or, with out=, the reuse of an earlier call's). Each Python figure is set beside the C++ loop that
+does the same with its memory: outputs reused, or outputs allocated (and first touched) in every pass.
 """
 import argparse
 import json
@@ -43,19 +45,27 @@ def main():
             results = np.fromfile(result_path, dtype=np.uint8)
         cpp = json.loads(out.stdout)
         cpp_status, cpp_length = results[:n], results[n:].view(dtype)
-        best = float("inf")
+        best = best_out = float("inf")
         for _ in range(args.repeat):
             start = time.perf_counter()
             e = cdpr.cable.evaluate(data[0], data[1], data[2], data[3], data[4], 3, errors="status")
             best = min(best, time.perf_counter() - start)
+        for _ in range(args.repeat):
+            start = time.perf_counter()
+            cdpr.cable.evaluate(data[0], data[1], data[2], data[3], data[4], 3, errors="status", out=e)
+            best_out = min(best_out, time.perf_counter() - start)
         ok = e.status == 0
         # The same points through the same template: the same statuses and the same lengths, bit for bit.
         same = np.array_equal(e.status, cpp_status) and np.array_equal(e.unstrained_length[ok], cpp_length[ok])
         reused, fresh = cpp["reused_output_s"], cpp["fresh_output_s"]
-        print(f"  {scalar:6s}  C++ loop {reused * 1e3:7.2f} ms (outputs allocated once), {fresh * 1e3:7.2f} ms "
-              f"(outputs allocated per pass)   Python call {best * 1e3:7.2f} ms   ratio {best / reused:.2f} / "
-              f"{best / fresh:.2f}   ({cpp['failed']} points rejected by both; results "
-              f"{'identical' if same else 'DIFFER'})")
+        print(f"  {scalar}: {cpp['failed']} points rejected by both sides, results "
+              f"{'identical' if same else 'DIFFER'}\n"
+              f"    C++ loop, outputs allocated once     {reused * 1e3:8.1f} ms\n"
+              f"    C++ loop, outputs allocated per pass {fresh * 1e3:8.1f} ms\n"
+              f"    Python call with out=                {best_out * 1e3:8.1f} ms   "
+              f"{best_out / reused:.2f} x the first\n"
+              f"    Python call, new outputs             {best * 1e3:8.1f} ms   {best / fresh:.2f} x the second, "
+              f"{best / reused:.2f} x the first")
 
 
 if __name__ == "__main__":

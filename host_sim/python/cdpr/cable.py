@@ -35,7 +35,7 @@ class Evaluation(NamedTuple):
 _NAMES = ("tbx", "xb", "zb", "w", "EA0", "order")
 
 
-def evaluate(tbx, xb, zb, w, EA0, order=3, *, dtype=None, errors="raise"):
+def evaluate(tbx, xb, zb, w, EA0, order=3, *, dtype=None, errors="raise", out=None):
     """cdpr::cable::Evaluate at every point of the broadcast inputs.
 
     order: 1 (mass only), 2 (mass and elasticity), 3 (the full series (31)); may be an array too.
@@ -43,6 +43,8 @@ def evaluate(tbx, xb, zb, w, EA0, order=3, *, dtype=None, errors="raise"):
     (float32 arrays stay float32; integers are computed in float64).
     errors: "raise" (default) raises CableModelError naming the first failing point's status and inputs;
     "status" returns the statuses in Evaluation.status and NaN outputs at those points.
+    out: an Evaluation from an earlier call of the same shape and dtype, written in place instead of allocating
+    nine new arrays (what a control loop calling this every cycle wants; see benchmark/evaluate_benchmark.py).
     """
     _arrays.check_errors(errors)
     values = (tbx, xb, zb, w, EA0)
@@ -54,10 +56,28 @@ def evaluate(tbx, xb, zb, w, EA0, order=3, *, dtype=None, errors="raise"):
     with np.errstate(over="ignore"):  # a float64 beyond float32's range becomes inf: status not_finite
         flats = [_arrays.flat(a.astype(scalar, copy=False), shape) for a in arrays]
     run = _core.evaluate_float32 if scalar == np.float32 else _core.evaluate_float64
-    result = run(n, *flats, _arrays.flat(orders, shape))
+    views = None if out is None else _out_arrays(out, shape, scalar, flats)
+    result = run(n, *flats, _arrays.flat(orders, shape), views)
     out = _arrays.finish(result, shape, STATUS_NAMES, _NAMES, arrays + [_arrays.as_numeric("order", order)],
                          "cdpr.cable.evaluate", errors, CableModelError)
     return Evaluation(**out)
+
+
+def _out_arrays(out, shape, scalar, inputs):
+    """The flat views of `out`'s arrays, each checked to be writable in place and apart from the inputs."""
+    if not isinstance(out, Evaluation):
+        raise TypeError(f"out={type(out).__name__}: want an Evaluation from cdpr.cable.evaluate")
+    views = {}
+    for field in Evaluation._fields:
+        a = getattr(out, field)
+        want = np.uint8 if field == "status" else scalar
+        if not isinstance(a, np.ndarray) or a.shape != shape or a.dtype != want or not a.flags.c_contiguous:
+            got = f"{a.dtype} {a.shape}" if isinstance(a, np.ndarray) else type(a).__name__
+            raise ValueError(f"out.{field}: {got}, want a C-contiguous {np.dtype(want)} array of shape {shape}")
+        if any(np.may_share_memory(a, i) for i in inputs):
+            raise ValueError(f"out.{field} shares memory with an input")
+        views[field] = a.reshape(-1)
+    return views
 
 
 def integration_constant_c1(tbx, xb, zb, w, *, dtype=None, errors="raise"):
