@@ -29,9 +29,14 @@ set(cdpr_python_package_dir "${CMAKE_CURRENT_BINARY_DIR}/cdpr")
 pybind11_add_module(cdpr_python MODULE
   module.cc cable_bindings.cc catenary_bindings.cc robot_bindings.cc tension_bindings.cc)
 set_target_properties(cdpr_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY "${cdpr_python_package_dir}")
-# The host libraries it links are static; a shared module needs them position-independent (on x86-64 Debian
-# builds PIE by default, so this changes little for the executables that link them too).
-set_target_properties(cdpr_robot cdpr_statics cdpr_tension cdpr_model_compare PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The host libraries it links are static; a shared module needs them position-independent. Debian builds PIE
+# by default, and -fno-semantic-interposition keeps the PIE code generation (inlining across a TU's global
+# functions), so the simulator and the benchmarks that link the same libraries run the same code as before.
+set(cdpr_python_linked_libraries cdpr_robot cdpr_statics cdpr_tension cdpr_model_compare)
+set_target_properties(${cdpr_python_linked_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(library IN LISTS cdpr_python_linked_libraries)
+  target_compile_options(${library} PRIVATE -fno-semantic-interposition)
+endforeach()
 target_link_libraries(cdpr_python PRIVATE
   cdpr_cable cdpr_catenary cdpr_robot cdpr_statics cdpr_tension cdpr_model_compare cdpr_warnings)
 

@@ -103,3 +103,11 @@ def test_bad_arguments():
         forward(10, 0, 10.5, "heavy", EA)
     with pytest.raises(ValueError, match="span \\(2,\\), height \\(3,\\)"):
         forward(np.ones(2), np.ones(3), 10.5, W, EA)
+
+
+def test_float32_and_integer_inputs_are_solved_in_float64():
+    span32 = np.array([9.0, 12.5], np.float32)
+    s32 = inverse(span32, np.array([-5, 4]), 1500, W, EA)
+    s64 = inverse(span32.astype(np.float64), np.array([-5.0, 4.0]), 1500.0, W, EA)
+    assert s32.unstrained_length.dtype == np.float64
+    np.testing.assert_array_equal(s32.unstrained_length, s64.unstrained_length)
