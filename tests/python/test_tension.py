@@ -101,3 +101,11 @@ def test_bad_arguments_name_the_value(cogiro):
     with pytest.raises(TensionError) as info:
         distribute(cogiro, center_of_mass=(0, 0, 1), method="newton", weight_per_length=0)
     assert info.value.status == "bad_input" and "weight_per_length" in str(info.value)
+
+
+def test_a_problem_that_cannot_be_built_raises_whatever_errors_says(camera_robot):
+    below_exit_point = camera_robot.exit_points[0] - np.array([0, 0, 5])
+    for errors in ("raise", "status"):
+        with pytest.raises(TensionError, match="bad_input: inverse kinematics failed: vertical_cable") as info:
+            distribute(camera_robot, below_exit_point, errors=errors)
+        assert info.value.distribution is None

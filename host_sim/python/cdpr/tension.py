@@ -61,7 +61,9 @@ def distribute(robot, position=None, *, center_of_mass=None, rotation=None, mass
     """The cable forces that hold `mass` (kg, at the platform's centre of mass; default the platform's own
     mass) at the pose. weight_per_length, tension_min, tension_max override the robot's values (N/m, N);
     inner ("variance" | "literal"), tolerance (N) and max_iterations apply to liu_qiu and newton.
-    errors="raise" raises TensionError unless the status is ok; "status" returns the Distribution always."""
+    errors="raise" raises TensionError unless the status is ok; "status" returns the Distribution whatever its
+    status. A problem that cannot be built (tension::MakeProblem: say the pose puts a cable vertical) raises
+    TensionError either way, with distribution None."""
     _arrays.check_errors(errors)
     if method not in METHODS:
         raise ValueError(f"method={method!r}: want one of {METHODS}")
