@@ -10,10 +10,11 @@ import cdpr
 from cdpr.tension import TensionError, distribute
 from conftest import robot_json, run_cli
 
-ROW = re.compile(r"^  \((a|b|c)\) (polygon centroid|polygon min-norm|Liu & Qiu fixed pt|Newton)\s+(\S+)\s+iter\s+(\d+) "
+# "(b) Liu & Qiu, as printed" (the paper's literal iteration) has no binding: its rows do not match.
+ROW = re.compile(r"^  \((a|b|c)\) (polygon centroid|polygon min-norm|Liu & Qiu, project|Newton)\s+(\S+)\s+iter\s+(\d+) "
                  r"solves\s+(\d+)\s+\|F\|\s+(\S+) N\s+\|M\|\s+(\S+) Nm\s+bound excess\s+(\S+) N")
 METHOD_OF_LABEL = {"polygon centroid": "polygon_centroid", "polygon min-norm": "polygon_min_norm",
-                   "Liu & Qiu fixed pt": "liu_qiu", "Newton": "newton"}
+                   "Liu & Qiu, project": "liu_qiu", "Newton": "newton"}
 
 
 def parse_tension_compare(text):
