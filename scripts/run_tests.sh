@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the host suite (unit, accuracy, protocol, bus tests in a private network
-# namespace, simulator) and the Cortex-M4F images under QEMU; then the hardening checks of docs/reliability.md:
-# bounded fuzz runs, the firmware's stack and RAM budgets, the host suite under ASan + UBSan, and static
-# analysis (clang-tidy, cppcheck). Exits non-zero on any failure. Each step prints its wall time.
+# namespace, simulator), the SocketCAN tests in a Linux VM, and the Cortex-M4F images under QEMU; then the
+# hardening checks of docs/reliability.md: bounded fuzz runs, the firmware's stack and RAM budgets, the host
+# suite under ASan + UBSan, and static analysis (clang-tidy, cppcheck). Exits non-zero on any failure. Each
+# step prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -17,6 +18,8 @@ step() {
 
 step "host: configure, build, test"
 cmake --workflow --preset host
+step "vm: SocketCAN tests in a Debian-kernel VM (scripts/vm/run_in_vm.sh; skip where no VM can be had)"
+ctest --preset host-vm
 step "cortex-m4f: cross build, images under qemu-system-arm -M mps2-an386"
 cmake --workflow --preset cortex-m4f
 step "firmware budgets: largest frame, static stack bound, .data + .bss of every image"

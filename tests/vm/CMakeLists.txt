@@ -1,0 +1,13 @@
+# Tests that need a kernel with SocketCAN, run in a throw-away Linux VM (scripts/vm/run_in_vm.sh: Debian's
+# kernel under qemu-system-x86_64, vcan0 classic and vcan1 CAN FD). Label "vm": `ctest --preset host-vm` runs
+# them (the host preset leaves them out). Where no VM can be had they skip with the reason (exit 77).
+# Not in sanitizer builds: the sanitized suite runs on the host only.
+if(CDPR_SANITIZE)
+  return()
+endif()
+set(CDPR_VM_RUNNER ${CMAKE_SOURCE_DIR}/scripts/vm/run_in_vm.sh)
+set(CDPR_VM_CACHE ${CMAKE_BINARY_DIR}/vm)  # the kernel package, downloaded once per build tree
+
+add_test(NAME vm_runner_skips_where_no_vm
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runner_skip_test.sh ${CDPR_VM_RUNNER})
+set_tests_properties(vm_runner_skips_where_no_vm PROPERTIES LABELS vm TIMEOUT 60)
