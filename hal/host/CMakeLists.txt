@@ -6,5 +6,6 @@ target_include_directories(cdpr_hal_host PUBLIC public)
 target_link_libraries(cdpr_hal_host PUBLIC cdpr_hal Threads::Threads PRIVATE cdpr_warnings)
 
 cdpr_add_gtest(hal_host_test
-  SOURCES python_can_wire_test.cc inproc_bus_test.cc bus_uri_test.cc socketcan_bus_test.cc system_clock_test.cc
+  SOURCES python_can_wire_test.cc inproc_bus_test.cc bus_uri_test.cc socketcan_bus_test.cc socketcan_bus_fault_test.cc
+          system_clock_test.cc
   LIBS cdpr_hal_host cdpr_hal_testing)

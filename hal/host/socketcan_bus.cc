@@ -1,9 +1,11 @@
 // Linux SocketCAN raw socket: classic and (when the interface's MTU allows) FD frames, kernel acceptance
-// filters, and the controller's error state from error frames.
+// filters, and the controller's error state from error frames. The interface going down or away is reported
+// (kFailedPrecondition / kNotFound from Send and Receive, kStopped in the bus status), never swallowed.
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
+#include <net/if_arp.h>
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
@@ -49,6 +51,15 @@ class SocketCanBus final : public HostCan {
       error = "no such CAN interface '" + name + "' (" + std::strerror(errno) + ")";
       return false;
     }
+    ifindex_ = ifr.ifr_ifindex;
+    if (ioctl(fd_, SIOCGIFHWADDR, &ifr) == 0 && ifr.ifr_hwaddr.sa_family != ARPHRD_CAN) {
+      error = "'" + name + "' is not a CAN interface";
+      return false;
+    }
+    if (!LinkUp()) {
+      error = "CAN interface '" + name + "' is down (sudo ip link set up " + name + ")";
+      return false;
+    }
     if (ioctl(fd_, SIOCGIFMTU, &ifr) == 0 && ifr.ifr_mtu == CANFD_MTU) {
       const int on = 1;
       fd_capable_ = setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) == 0;
@@ -59,10 +70,9 @@ class SocketCanBus final : public HostCan {
       const int on = 1;
       setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on);
     }
-    ioctl(fd_, SIOCGIFINDEX, &ifr);
     sockaddr_can addr{};
     addr.can_family = AF_CAN;
-    addr.can_ifindex = ifr.ifr_ifindex;
+    addr.can_ifindex = ifindex_;
     if (bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
       error = "bind to '" + name + "': " + std::strerror(errno);
       return false;
@@ -85,12 +95,24 @@ class SocketCanBus final : public HostCan {
     }
     if (write(fd_, &out, bytes) != static_cast<ssize_t>(bytes)) {
       ++status_.tx_dropped_count;
-      if (errno == EAGAIN || errno == ENOBUFS) return Status::kResourceExhausted;
-      if (errno == ENETDOWN) return Status::kFailedPrecondition;
-      return Status::kInternal;
+      if (errno == EAGAIN || errno == ENOBUFS) return Status::kResourceExhausted;  // queue (qdisc) full
+      return LinkError(errno);
     }
     ++status_.tx_frame_count;
     return Status::kOk;
+  }
+
+  // The kernel reports a link that went down (ENETDOWN) or was deleted (ENODEV, ENXIO) on the socket.
+  static Status LinkError(int error) {
+    if (error == ENETDOWN) return Status::kFailedPrecondition;
+    if (error == ENODEV || error == ENXIO) return Status::kNotFound;
+    return Status::kInternal;
+  }
+
+  bool LinkUp() const {
+    ifreq ifr{};
+    if (if_indextoname(static_cast<unsigned>(ifindex_), ifr.ifr_name) == nullptr) return false;
+    return ioctl(fd_, SIOCGIFFLAGS, &ifr) == 0 && (ifr.ifr_flags & IFF_UP) != 0;
   }
 
   void TrackError(const canfd_frame& err) {
@@ -117,7 +139,7 @@ class SocketCanBus final : public HostCan {
     for (;;) {
       canfd_frame in{};
       const ssize_t n = read(fd_, &in, sizeof in);
-      if (n < 0) return Status::kUnavailable;
+      if (n < 0) return errno == EAGAIN ? Status::kUnavailable : LinkError(errno);
       if (n != CAN_MTU && n != CANFD_MTU) continue;
       if (in.can_id & CAN_ERR_FLAG) {
         TrackError(in);
@@ -150,7 +172,7 @@ class SocketCanBus final : public HostCan {
     for (std::size_t i = 0; i < count; ++i) {
       const canid_t kind = filters[i].extended ? CAN_EFF_FLAG : 0u;
       k[i].can_id = filters[i].id | kind;
-      k[i].can_mask = filters[i].mask | CAN_EFF_FLAG | CAN_RTR_FLAG;
+      k[i].can_mask = filters[i].mask | CAN_EFF_FLAG;  // the id kind must match; remote frames pass (hal rule)
     }
     if (count == 0) {  // accept everything
       can_filter all{0, 0};
@@ -160,11 +182,16 @@ class SocketCanBus final : public HostCan {
                ? Status::kOk
                : Status::kResourceExhausted;
   }
-  CanBusStatus DoGetBusStatus() const override { return status_; }
+  CanBusStatus DoGetBusStatus() const override {
+    CanBusStatus status = status_;
+    if (!LinkUp()) status.state = CanBusState::kStopped;
+    return status;
+  }
   bool DoSupportsFd() const override { return fd_capable_; }
 
   BusOptions options_;
   int fd_ = -1;
+  int ifindex_ = 0;
   bool fd_capable_ = false;
   CanBusStatus status_;
 };
