@@ -18,3 +18,12 @@ add_test(NAME vm_socketcan_backend
   COMMAND ${CDPR_VM_RUNNER} --cache ${CDPR_VM_CACHE} --timeout 240 --
           $<TARGET_FILE:hal_host_test> --gtest_filter=SocketCan* --gtest_brief=1)
 set_tests_properties(vm_socketcan_backend PROPERTIES LABELS vm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# can-utils on the other end (tests/vm/can_utils_interop.sh): candump sees what our backend sends, our
+# backend receives what cansend sends, classic on vcan0 and FD on vcan1.
+add_executable(socketcan_peer socketcan_peer.cc)
+target_link_libraries(socketcan_peer PRIVATE cdpr_hal_host cdpr_warnings)
+add_test(NAME vm_can_utils_interop
+  COMMAND ${CDPR_VM_RUNNER} --cache ${CDPR_VM_CACHE} --timeout 240 --
+          sh ${CMAKE_CURRENT_SOURCE_DIR}/can_utils_interop.sh $<TARGET_FILE:socketcan_peer>)
+set_tests_properties(vm_can_utils_interop PROPERTIES LABELS vm TIMEOUT 300 SKIP_RETURN_CODE 77)
