@@ -2,14 +2,15 @@
 # Runs one command in a throw-away Linux VM whose kernel has SocketCAN, with vcan0 (classic) and vcan1
 # (CAN FD, mtu 72) up, and returns the command's exit code and output.
 #
-#   scripts/vm/run_in_vm.sh [--cache DIR] [--timeout SECONDS] [--cwd DIR] -- COMMAND [ARG...]
+#   scripts/vm/run_in_vm.sh [--cache DIR] [--timeout SECONDS] [--cwd DIR] [--out DIR] -- COMMAND [ARG...]
 #
 # The kernel is Debian's (the package linux-image-amd64 depends on), fetched with `apt-get download` and
 # unpacked with `dpkg-deb -x` into the cache directory (default build/vm); nothing is installed on the host and
 # a cached .deb is never downloaded again. The initramfs is busybox-static plus the CAN and 9p modules in
 # modules.dep order (scripts/vm/guest_init.sh). The host's / is shared read-only over virtio-9p and the guest
-# chroots into it, so the host build's binaries run there with their libraries; a per-run directory (its path
-# in $CDPR_VM_OUT inside the guest) is shared read-write for results. No network device (-nic none).
+# chroots into it, so the host build's binaries run there with their libraries (the guest's /tmp is its own,
+# empty); a per-run directory, $CDPR_VM_OUT inside the guest, is shared read-write for results and kept as
+# --out DIR after the run (else deleted). No network device (-nic none).
 # In the guest the command runs as root with CDPR_VM_GUEST=1; its stdout and stderr are printed here after the
 # VM powers off.
 #
@@ -25,13 +26,15 @@ repo=$(cd "$here/../.." && pwd)
 cache="$repo/build/vm"
 timeout_s=300
 cwd=$PWD
+keep_out=
 while [ $# -gt 0 ]; do
   case "$1" in
     --cache) cache=$2; shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     --cwd) cwd=$2; shift 2 ;;
+    --out) keep_out=$2; shift 2 ;;
     --) shift; break ;;
-    *) echo "run_in_vm: unknown option '$1' (usage: run_in_vm.sh [--cache DIR] [--timeout S] [--cwd DIR] -- CMD...)" >&2
+    *) echo "run_in_vm: unknown option '$1' (usage: run_in_vm.sh [--cache DIR] [--timeout S] [--cwd DIR] [--out DIR] -- CMD...)" >&2
        exit 2 ;;
   esac
 done
@@ -114,6 +117,7 @@ done
 # --- a per-run directory (shared read-write) with the initramfs and the command -------------------------
 run_dir=$(mktemp -d "$cache/run.XXXXXX")
 [ -n "${CDPR_VM_KEEP:-}" ] || trap 'rm -rf "$run_dir"' EXIT
+mkdir "$run_dir/out"
 stage="$run_dir/initramfs"
 mkdir -p "$stage/bin" "$stage/modules" "$stage/proc" "$stage/sys" "$stage/dev" "$stage/host"
 cp "$busybox" "$stage/bin/busybox"
@@ -130,18 +134,19 @@ rm -rf "$stage"
 {
   echo '# Written by scripts/vm/run_in_vm.sh; runs chrooted into the host root inside the VM.'
   echo 'set -u'
-  echo "export CDPR_VM_GUEST=1 CDPR_VM_OUT=$(printf %q "$run_dir") HOME=/tmp TMPDIR=/tmp"
+  echo "run=$(printf %q "$run_dir")"
+  echo "export CDPR_VM_GUEST=1 CDPR_VM_OUT=$(printf %q "$run_dir/out") HOME=/tmp TMPDIR=/tmp"
   echo 'ip link add dev vcan0 type vcan && ip link set vcan0 mtu 16 && ip link set vcan0 up &&'
   echo '  ip link add dev vcan1 type vcan && ip link set vcan1 mtu 72 && ip link set vcan1 up ||'
-  echo '  { echo "cdpr-vm: creating vcan0/vcan1 failed"; echo 125 >"$CDPR_VM_OUT/exit_code"; exit 0; }'
+  echo '  { echo "cdpr-vm: creating vcan0/vcan1 failed"; echo 125 >"$run/exit_code"; exit 0; }'
   echo 'export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin'
   echo "cd $(printf %q "$cwd") || exit 0"
-  echo 'cut -d" " -f1 /proc/uptime >"$CDPR_VM_OUT/command_start_seconds"'
+  echo 'cut -d" " -f1 /proc/uptime >"$run/command_start_seconds"'
   printf '%q ' "$@"
-  echo '>"$CDPR_VM_OUT/output" 2>&1 </dev/null'
+  echo '>"$run/output" 2>&1 </dev/null'
   echo 'status=$?'
-  echo 'cut -d" " -f1 /proc/uptime >"$CDPR_VM_OUT/command_end_seconds"'
-  echo 'echo $status >"$CDPR_VM_OUT/exit_code"'
+  echo 'cut -d" " -f1 /proc/uptime >"$run/command_end_seconds"'
+  echo 'echo $status >"$run/exit_code"'
 } >"$run_dir/guest_command.sh"
 
 accel=${CDPR_VM_ACCEL:-}
@@ -166,6 +171,10 @@ set -e
 end=$(date +%s.%N)
 
 [ -f "$run_dir/output" ] && cat "$run_dir/output"
+if [ -n "$keep_out" ]; then
+  rm -rf "$keep_out"
+  mv "$run_dir/out" "$keep_out"
+fi
 boot=$(cat "$run_dir/boot_seconds" 2>/dev/null || echo '?')
 command_start=$(cat "$run_dir/command_start_seconds" 2>/dev/null || echo 0)
 command_end=$(cat "$run_dir/command_end_seconds" 2>/dev/null || echo 0)

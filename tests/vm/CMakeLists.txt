@@ -27,3 +27,12 @@ add_test(NAME vm_can_utils_interop
   COMMAND ${CDPR_VM_RUNNER} --cache ${CDPR_VM_CACHE} --timeout 240 --
           sh ${CMAKE_CURRENT_SOURCE_DIR}/can_utils_interop.sh $<TARGET_FILE:socketcan_peer>)
 set_tests_properties(vm_can_utils_interop PROPERTIES LABELS vm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The 8-winch simulation with winch processes over socketcan:vcan0 in the VM: log.csv byte-identical to the
+# in-process run here (same scenario, seed 1), and candump -l's log of it decodes with docs/cdpr.dbc. The
+# short move (4.4 s simulated): under TCG the VM runs it at about 0.1x real time.
+add_test(NAME vm_sim_socketcan_matches_in_process
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim_socketcan_test.sh ${CDPR_VM_RUNNER} ${CDPR_VM_CACHE}
+          $<TARGET_FILE:cdpr_sim> ${CMAKE_SOURCE_DIR}/tests/sim/scenarios/short-move.json ${CDPR_PROTOCOL_DBC}
+          ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_BINARY_DIR}/sim_socketcan)
+set_tests_properties(vm_sim_socketcan_matches_in_process PROPERTIES LABELS vm TIMEOUT 320 SKIP_RETURN_CODE 77)
