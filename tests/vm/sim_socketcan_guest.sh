@@ -4,7 +4,7 @@
 set -u
 sim=$1 scenario=$2
 cd "$CDPR_VM_OUT" || exit 1
-candump -l vcan0 &
+candump -l vcan0 >/dev/null &
 candump_pid=$!
 i=0
 while ! ls candump-*.log >/dev/null 2>&1; do  # candump opens its log once its socket is bound

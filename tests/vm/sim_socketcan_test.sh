@@ -2,8 +2,10 @@
 # The 8-winch simulation over SocketCAN in the test VM against the same scenario and seed in-process here:
 # the logs must be byte-identical, and candump's log of the vcan0 run must decode with docs/cdpr.dbc
 # (decode_candump.py). Exit 77 (skip) where no VM can be had. Prints the VM run's real-time factor.
+# Usage: sim_socketcan_test.sh <runner> <vm cache> <cdpr_sim> <scenario> <cdpr.dbc> <python3> <out> [timeout_s]
 set -u
-runner=$1 cache=$2 sim=$3 scenario=$4 dbc=$5 python=$6 out=$7
+runner=$1 cache=$2 sim=$(realpath "$3") scenario=$4 dbc=$5 python=$6 out=$7 timeout_s=${8:-280}
+[ -f "$scenario" ] && scenario=$(realpath "$scenario")
 here=$(cd "$(dirname "$0")" && pwd)
 fail() {
   echo "FAIL: $*"
@@ -13,7 +15,7 @@ rm -rf "$out"
 mkdir -p "$out"
 "$sim" --quiet --scenario "$scenario" --bus inproc: --out "$out/inproc" >"$out/inproc.txt" 2>&1 ||
   fail "the in-process run failed: $(cat "$out/inproc.txt")"
-"$runner" --cache "$cache" --timeout 280 --out "$out/vm" -- sh "$here/sim_socketcan_guest.sh" "$sim" "$scenario"
+"$runner" --cache "$cache" --timeout "$timeout_s" --out "$out/vm" -- sh "$here/sim_socketcan_guest.sh" "$sim" "$scenario"
 status=$?
 [ "$status" -eq 77 ] && exit 77
 [ "$status" -eq 0 ] || fail "the VM run failed (exit $status)"
