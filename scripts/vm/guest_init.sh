@@ -1,7 +1,7 @@
 #!/bin/busybox sh
 # /init of the VM's initramfs (scripts/vm/run_in_vm.sh builds it): loads the kernel modules in the order the
-# runner computed from modules.dep, mounts the host's root (read-only) and the run directory (read-write) over
-# virtio-9p, and runs the run directory's guest_command.sh chrooted into the host's file system. Powers off at
+# runner computed from modules.dep, mounts the host's root (read-only, with a tmpfs overlay) and the run
+# directory (read-write) over virtio-9p, and runs the run directory's guest_command.sh chrooted into the host's file system. Powers off at
 # the end in every case (an init that exits panics the kernel).
 /bin/busybox --install -s /bin
 export PATH=/bin
@@ -25,8 +25,16 @@ for word in $(cat /proc/cmdline); do
 done
 [ -n "$run_dir" ] || halt_with "no cdpr.run= on the kernel command line"
 
-mkdir -p /host
-mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=262144,cache=loose hostroot /host || halt_with "mounting the host's root failed"
+# The host's root, read-only, under a tmpfs overlay: the guest may write anywhere (ctest writes its Testing/
+# directory into the build tree), and every such write stays in the guest's memory; only the run directory,
+# mounted last, reaches the host.
+mkdir -p /lower /rw /host
+mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=262144,cache=loose hostroot /lower ||
+  halt_with "mounting the host's root failed"
+mount -t tmpfs rw /rw
+mkdir -p /rw/upper /rw/work
+mount -t overlay overlay -o lowerdir=/lower,upperdir=/rw/upper,workdir=/rw/work /host ||
+  halt_with "the overlay over the host's root failed"
 mount -t proc proc /host/proc
 mount -t sysfs sys /host/sys
 mount -t devtmpfs dev /host/dev

@@ -8,9 +8,10 @@
 # unpacked with `dpkg-deb -x` into the cache directory (default build/vm); nothing is installed on the host and
 # a cached .deb is never downloaded again. The initramfs is busybox-static plus the CAN and 9p modules in
 # modules.dep order (scripts/vm/guest_init.sh). The host's / is shared read-only over virtio-9p and the guest
-# chroots into it, so the host build's binaries run there with their libraries (the guest's /tmp is its own,
-# empty); a per-run directory, $CDPR_VM_OUT inside the guest, is shared read-write for results and kept as
-# --out DIR after the run (else deleted). No network device (-nic none).
+# chroots into it, so the host build's binaries run there with their libraries. The guest may write anywhere
+# (a tmpfs overlay keeps those writes in its memory, and its /tmp is its own, empty); only a per-run
+# directory, $CDPR_VM_OUT inside the guest, reaches the host: shared read-write for results, kept as --out DIR
+# after the run (else deleted). No network device (-nic none).
 # In the guest the command runs as root with CDPR_VM_GUEST=1; its stdout and stderr are printed here after the
 # VM powers off.
 #
@@ -93,7 +94,8 @@ modules_root="$cache/kernel/lib/modules/$version"
 
 # --- the modules the guest loads, each after the ones it depends on (modules.dep) -------------------------
 # sch_netem: a qdisc that holds frames, for the full-transmit-queue test (vcan itself never fills).
-wanted=(virtio_pci 9pnet_virtio 9p can can-raw can-dev vcan sch_netem)
+# overlay: the guest's writes over the read-only host root stay in a tmpfs (scripts/vm/guest_init.sh).
+wanted=(virtio_pci 9pnet_virtio 9p overlay can can-raw can-dev vcan sch_netem)
 declare -A placed=()
 order=()
 place() {  # $1: a path relative to $modules_root, as modules.dep names it
