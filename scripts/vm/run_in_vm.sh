@@ -178,20 +178,21 @@ if [ -n "$keep_out" ]; then
   mv "$run_dir/out" "$keep_out"
 fi
 boot=$(cat "$run_dir/boot_seconds" 2>/dev/null || echo '?')
-command_start=$(cat "$run_dir/command_start_seconds" 2>/dev/null || echo 0)
-command_end=$(cat "$run_dir/command_end_seconds" 2>/dev/null || echo 0)
-command_s=$(awk -v a="$command_start" -v b="$command_end" 'BEGIN {printf "%.1f", b - a}')
+command_start=$(cat "$run_dir/command_start_seconds" 2>/dev/null || echo '?')
+command_end=$(cat "$run_dir/command_end_seconds" 2>/dev/null || echo '?')
+command_s='?'
+[ "$command_end" = '?' ] || command_s=$(awk -v a="$command_start" -v b="$command_end" 'BEGIN {printf "%.1f", b - a}')
 wall=$(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f", b - a}')
 echo "run_in_vm: kernel $version, $accel, root mounted at ${boot} s (guest clock), vcan up at ${command_start} s, command ${command_s} s, whole VM run ${wall} s" >&2
 if [ "$qemu_status" -eq 124 ] || [ "$qemu_status" -eq 137 ]; then
   echo "run_in_vm: the VM ran out of its ${timeout_s} s; the end of its console:" >&2
-  tail -n 20 "$run_dir/console" >&2
+  tail -n 20 "$run_dir/console" >&2 || true
   exit 124
 fi
 if [ ! -f "$run_dir/exit_code" ]; then
   echo "run_in_vm: the VM ended (qemu status $qemu_status) before the command did; qemu and console say:" >&2
-  cat "$run_dir/qemu.log" >&2
-  tail -n 30 "$run_dir/console" >&2
+  cat "$run_dir/qemu.log" >&2 || true
+  tail -n 30 "$run_dir/console" >&2 || true
   exit 125
 fi
 exit "$(cat "$run_dir/exit_code")"
