@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the host suite (unit, accuracy, protocol, bus tests in a private network
-# namespace, simulator), the Cortex-M4F images and the Cortex-M3 fixed-point ones under QEMU; then the
-# hardening checks of docs/reliability.md: bounded fuzz runs, the firmware's stack and RAM budgets, the host
-# suite under ASan + UBSan, and static analysis (clang-tidy, cppcheck). Exits non-zero on any failure. Each
-# step prints its wall time.
+# namespace, simulator), the SocketCAN tests in a Linux VM, the Cortex-M4F images and the Cortex-M3
+# fixed-point ones under QEMU; then the hardening checks of docs/reliability.md: bounded fuzz runs, the
+# firmware's stack and RAM budgets, the host suite under ASan + UBSan, and static analysis (clang-tidy,
+# cppcheck). Exits non-zero on any failure. Each step prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -22,6 +22,9 @@ trap 'rm -f "$ctest_log"' EXIT
 
 step "host: configure, build, test"
 cmake --workflow --preset host 2>&1 | tee "$ctest_log"
+/usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host
+step "vm: SocketCAN tests in a Debian-kernel VM (scripts/vm/run_in_vm.sh; skip where no VM can be had)"
+ctest --preset host-vm 2>&1 | tee "$ctest_log"
 /usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host
 step "cortex-m4f: cross build, images under qemu-system-arm -M mps2-an386"
 cmake --workflow --preset cortex-m4f

@@ -15,3 +15,4 @@ add_subdirectory(bus)
 add_subdirectory(hardening)
 add_subdirectory(package)
 add_subdirectory(python)  # only where host_sim/python builds the package
+add_subdirectory(vm)
