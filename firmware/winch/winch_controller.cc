@@ -7,6 +7,7 @@
 #include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
 #include "hal/finite.h"
+#include "winch/feedback_correction.h"
 #include "winch/slope_tangent.h"
 
 namespace cdpr::winch {
@@ -60,6 +61,7 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
   heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
   setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
   meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+  estimator_gain_ = EstimatorGain(config_.feedback_bandwidth_hz, dt_s_);
   ApplyModel();
 }
 
@@ -442,42 +444,42 @@ void WinchController::Control(std::int64_t now_ns) {
   if (stale) record_.warnings |= warning::kSetpointStale;
   record_.setpoint_length_m = setpoint.unstrained_length_m;
 
-  // The coordinator computed its length at the planned tbx. The feedback use corrects it for the tension
-  // the cable really carries: L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry
-  // the forward model sees. The difference comes from dL0/dtbx at the midpoint (one evaluation,
-  // cable/length_sensitivity.h); where its error estimate exceeds kCorrectionToleranceM (a sagging cable
-  // far from its planned tension), from two full evaluations.
+  // The coordinator computed its length at the planned tbx. The feedback correction (feedback_correction.h:
+  // the cable-state estimator) says which tbx the cable really carries, and the length is corrected for it:
+  // L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry the forward model sees. The
+  // difference comes from dL0/dtbx at the midpoint (one evaluation, cable/length_sensitivity.h); where its
+  // error estimate exceeds kCorrectionToleranceM (a sagging cable far from its planned tension), from two
+  // full evaluations.
   float target = setpoint.unstrained_length_m;
   if (have_setpoint) {
     const float planned = setpoint.planned_horizontal_force_n;
     const float measured = record_.horizontal_force_n;
     const FeedbackUse use = feedback_use_;
-    const float used = use == FeedbackUse::kPlannedTension ? planned
-                       : use == FeedbackUse::kMeasuredTension
-                           ? measured
-                           : planned + config_.feedback_blend * (measured - planned);
+    const EstimatorGains gains{config_.feedback_blend, config_.feedback_direct_share, estimator_gain_};
+    const FeedbackCorrection correction =
+        CorrectHorizontalForce(use, planned, measured, gains, tension_error_estimate_n_);
+    tension_error_estimate_n_ = correction.tension_error_estimate_n;
+    const float used = correction.used_horizontal_force_n;
     cable::Status ms = cable::Status::kOk;
-    if (use == FeedbackUse::kMeasuredTension) {
+    if (use != FeedbackUse::kPlannedTension) {
       // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A,
-      // forward model at B): what Evaluate at (tbx_measured, B^) would give, without evaluating.
+      // forward model at B): the model's validity for the cable as it is, without evaluating.
       record_.nu = config_.weight_per_length_n_per_m * record_.estimated_end.span_m / measured;
       const float max_tension = tension_b_n_ > record_.tension_n ? tension_b_n_ : record_.tension_n;
       record_.eta = max_tension / config_.axial_stiffness_n;
-    } else {
-      cable::CableEvaluation<float> at_used;  // written on kOk only
-      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
-      if (ms == cable::Status::kOk) {
-        record_.nu = at_used.nu;
-        record_.eta = at_used.eta;
-      }
-    }
-    if (ms == cable::Status::kOk && use != FeedbackUse::kPlannedTension) {
       cable::LengthChange<float> change{0.0f, 0.0f};
       ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
       if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
         target += change.change_m;
       } else if (ms == cable::Status::kOk) {
         ms = ExactLengthChange(planned, used, target);
+      }
+    } else {
+      cable::CableEvaluation<float> at_used;  // written on kOk only
+      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
+      if (ms == cable::Status::kOk) {
+        record_.nu = at_used.nu;
+        record_.eta = at_used.eta;
       }
     }
     if (ms != cable::Status::kOk) {
@@ -573,6 +575,7 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   interpolator_.Reset();
   setpoint_sequence_.Reset();
   previous_target_valid_ = false;
+  tension_error_estimate_n_ = 0.0f;  // the correction starts from the plan and ramps in at the estimator's rate
   last_setpoint_ns_ = now_ns;
   setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   state_ = WinchState::kOperational;

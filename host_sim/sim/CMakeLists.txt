@@ -5,7 +5,7 @@ target_include_directories(cdpr_sim_plant PUBLIC public)
 target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal Eigen3::Eigen PRIVATE cdpr_warnings)
 
 find_package(nlohmann_json 3 REQUIRED)
-add_library(cdpr_sim_lib STATIC tick_board.cc winch_node.cc winch_pool.cc scenario.cc scenario_robot.cc simulation.cc summary.cc)
+add_library(cdpr_sim_lib STATIC tick_board.cc winch_node.cc winch_pool.cc scenario.cc scenario_robot.cc simulation.cc summary.cc feedback_margin.cc)
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib
   PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_winch
@@ -15,3 +15,7 @@ target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_C
 
 add_executable(cdpr_sim cdpr_sim_main.cc)
 target_link_libraries(cdpr_sim PRIVATE cdpr_sim_lib cdpr_warnings)
+
+# The feedback loop's computed margins over a scenario's envelope (docs/feedback_design.md).
+add_executable(feedback_margin feedback_margin_main.cc)
+target_link_libraries(feedback_margin PRIVATE cdpr_sim_lib cdpr_warnings)

@@ -30,7 +30,7 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --in-process           the 8 winch controllers in this process (default for inproc:)
   --rate HZ              setpoint/feedback exchange rate (default 250, the protocol's 4 ms cycle)
   --control-rate HZ      winch control rate (default 1000)
-  --platform P           quasi-static (default) | dynamic
+  --platform P           dynamic (default: the scenario's, dynamic) | quasi-static
   --seed N               sensor noise and fault-injection seed (default 1)
   --out DIR              output folder (default out/sim/<scenario>)
   --json                 print the summary as JSON

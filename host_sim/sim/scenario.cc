@@ -161,6 +161,15 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
       return false;
     }
   }
+  if (j.contains("platform")) {
+    const std::string pl = j.at("platform").get<std::string>();
+    if (pl == "dynamic") s.platform = PlatformModel::kDynamic;
+    else if (pl == "quasi-static") s.platform = PlatformModel::kQuasiStatic;
+    else {
+      *error = "scenario: 'platform' = '" + pl + "', expected dynamic or quasi-static";
+      return false;
+    }
+  }
   *out = s;
   return true;
 }

@@ -17,10 +17,12 @@
 #include "protocol/frames.h"
 #include "robot/robot_model.h"
 #include "sim/fault_bus.h"
+#include "sim/feedback_margin.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
 #include "sim/scenario_robot.h"
 #include "sim/winch_pool.h"
+#include "winch/feedback_correction.h"
 
 namespace cdpr::sim {
 namespace {
@@ -84,7 +86,11 @@ constexpr double kMaxLengthNoiseM = 0.5e-3;
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
                                       const Scenario& s, const winch::WinchConfig& config) {
-  const double share = s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0;
+  // The estimator passes white noise with the gain d + (1 - d) sqrt(alpha / (2 - alpha)) (feedback_correction.h).
+  const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.control_rate_hz));
+  const double d = config.feedback_direct_share;
+  const double share = (s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0) *
+                       (d + (1 - d) * std::sqrt(alpha / (2 - alpha)));
   double worst_m = 0, worst_slope = 0;
   int worst = -1;
   for (int i = 0; i < plan.cable_count; ++i) {
@@ -103,7 +109,7 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
                 "feedback %s: cable %d's dL0/dtbx is %.3f mm/N at the start, so the %.2f N tension-sensor noise "
                 "becomes %.2f mm of length-target noise per sample (more than %.1f mm); the winches' length "
                 "references may saturate and lag into a tracking_error fault. Use --feedback planned, a smaller "
-                "feedback_blend, or less sensor noise (docs/simulation.md)",
+                "feedback_direct_share or feedback_blend, or less sensor noise (docs/feedback_design.md)",
                 s.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured", worst + 1, worst_slope * 1e3,
                 s.sensors.tension.noise_stddev, worst_m * 1e3, kMaxLengthNoiseM * 1e3);
   return text;
@@ -220,21 +226,14 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   winch::WinchConfig shared_config;
   if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
-  const double measured_share = scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0
-                                : scenario.feedback == winch::FeedbackUse::kBlend
-                                    ? static_cast<double>(shared_config.feedback_blend)
-                                    : 1.0;
-  if (scenario.platform == PlatformModel::kDynamic && measured_share > kMaxDynamicMeasuredShare &&
-      !scenario.allow_unstable_feedback) {
-    char text[640];
-    std::snprintf(text, sizeof text,
-                  "--platform dynamic with feedback %s (measured share %.2f) is unstable: each winch's measured-tension "
-                  "correction integrates its cable's stretch through the winch's position loop, which undamps the "
-                  "platform's oscillation (about 2 Hz for CoGiRo) until a cable goes slack within about a second "
-                  "(docs/simulation.md). Use --feedback blend with feedback_blend <= %.1f (the firmware default, 0.5) "
-                  "or --feedback planned",
-                  FeedbackName(scenario.feedback), measured_share, kMaxDynamicMeasuredShare);
-    return fail(text);
+  if (scenario.platform == PlatformModel::kDynamic && scenario.feedback != winch::FeedbackUse::kPlannedTension) {
+    // The estimator's margin on this plant (docs/feedback_design.md), at the start pose and mass.
+    robot::MassProperties body = robot.platform;
+    body.mass_kg = masses.At(0);
+    FeedbackMargin margin;
+    const std::string refusal = CheckFeedbackMargin(robot, body, plan0, scenario, shared_config, &margin, &error);
+    sum.feedback_damping_ratio = margin.least_damping_ratio;
+    if (!refusal.empty() && !scenario.allow_unstable_feedback) return fail(refusal);
   }
   if (scenario.feedback != winch::FeedbackUse::kPlannedTension) {
     const std::string w = NoiseAmplificationWarning(robot, plan0, scenario, shared_config);
@@ -318,6 +317,9 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.tension_bound_max_n = robot.cable.tension_max_n;
 
   double err_sq_sum = 0;
+  // The run's Pc from 3 s after the last move on (every tick), for the residual motion.
+  const double settle_from_s = trajectory.duration_s() - end_hold_s + 3.0;
+  std::vector<Vector3> settling;
   std::int64_t err_count = 0;
   std::int64_t injected_ns = -1;
   std::int64_t finished_ns = -1;
@@ -408,6 +410,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       ++err_count;
     }
     previous_com_next = reached;
+    if (coordinator.running_since_ns() >= 0 && traj_t >= settle_from_s) settling.push_back(reached);
     for (int i = 0; i < m; ++i) {
       const double tension = plant.cable(i).solution.tension_a_n;
       sum.tension_min_n[static_cast<std::size_t>(i)] = std::fmin(sum.tension_min_n[static_cast<std::size_t>(i)], tension);
@@ -509,6 +512,12 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.completed = coordinator.done();
   sum.tracking_rms_mm = err_count > 0 ? std::sqrt(err_sq_sum / static_cast<double>(err_count)) * 1e3 : 0;
   sum.final_dx_mm = (plant.center_of_mass_m() - scenario.waypoints_com_m.back()).norm() * 1e3;
+  if (!settling.empty() && sum.completed) {
+    sum.residual_motion_mm = 0;
+    for (const Vector3& p : settling) {
+      sum.residual_motion_mm = std::fmax(sum.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
+    }
+  }
   sum.nu_max = plan_nu_max;
   sum.eta_max = plan_eta_max;
   std::uint64_t bits = coordinator_can.meter().nominal_bits;

@@ -32,6 +32,13 @@ std::string SummaryText(const Summary& s) {
   o << "trajectory " << (s.completed ? "completed" : "NOT completed") << "\n";
   o << "tracking error of Pc: max " << Format("%.3f", s.tracking_max_mm) << " mm, rms "
     << Format("%.3f", s.tracking_rms_mm) << " mm; dX at the end " << Format("%.3f", s.final_dx_mm) << " mm\n";
+  if (s.residual_motion_mm >= 0) {
+    o << "residual motion 3 s after the last move: " << Format("%.3f", s.residual_motion_mm) << " mm\n";
+  }
+  if (s.feedback_damping_ratio >= 0) {
+    o << "feedback margin: least damping ratio " << Format("%.4f", s.feedback_damping_ratio)
+      << " (linearised at the start pose)\n";
+  }
   o << "tensions at the exit points (bounds " << Format("%.0f", s.tension_bound_min_n) << ".."
     << Format("%.0f", s.tension_bound_max_n) << " N):\n";
   for (int i = 0; i < s.cable_count; ++i) {
@@ -92,6 +99,8 @@ std::string SummaryJson(const Summary& s) {
   j["tracking_error_max_mm"] = s.tracking_max_mm;
   j["tracking_error_rms_mm"] = s.tracking_rms_mm;
   j["dX_end_mm"] = s.final_dx_mm;
+  j["residual_motion_mm"] = s.residual_motion_mm;
+  j["feedback_damping_ratio"] = s.feedback_damping_ratio;
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();
   for (int i = 0; i < s.cable_count; ++i) {

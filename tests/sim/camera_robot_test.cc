@@ -55,22 +55,26 @@ TEST(CameraRobot, MasslessLengthsMissTheEndByTheSag) {
   EXPECT_GT(sum.final_dx_mm, 50.0);
 }
 
-TEST(CameraRobot, MeasuredTensionFeedbackIsWarnedAboutAndLagsIntoATrackingFault) {
+TEST(CameraRobot, MeasuredFeedbackThroughTheLowPassCompletesAndUnfilteredItLagsIntoATrackingFault) {
   // dL0/dtbx of a sagging 80-100 m cable is about -2 mm/N (d/dH of the arc length w^2 x^3 / (24 H^2)), so
-  // 2 N of sensor noise is about 4 mm of target noise per 1 ms sample: warned before the run, and the
-  // winches' saturated references lag until the coordinator sees a drum off its command.
+  // 2 N of sensor noise is about 4 mm of target noise per 1 ms sample when the measured tension is used
+  // unfiltered (feedback_direct_share 1): warned before the run, and the winches' saturated references lag
+  // until the coordinator sees a drum off its command. The scenario's feedback_direct_share 0 leaves the
+  // 0.2 Hz low-pass alone, whose white-noise gain sqrt(alpha / (2 - alpha)) = 0.025 makes it 0.1 mm.
   Scenario s = CameraRobot();
+  const Summary planned = RunCamera(s, 0);
   s.feedback = winch::FeedbackUse::kMeasuredTension;
+  const Summary filtered = RunCamera(s, 0);
+  EXPECT_TRUE(filtered.warnings.empty());
+  EXPECT_TRUE(filtered.completed);
+  // Issue 11's target: within planned feedback's error + 2 mm.
+  EXPECT_LE(filtered.tracking_max_mm, planned.tracking_max_mm + 2.0);
+  s.winch_parameters.emplace_back("feedback_direct_share", 1.0);
   const Summary sum = RunCamera(s, 1);
   ASSERT_EQ(sum.warnings.size(), 1u);
   EXPECT_NE(sum.warnings.front().find("tension-sensor noise"), std::string::npos) << sum.warnings.front();
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().code, "tracking_error");
-  // With a tenth of the noise the same feedback is quiet and completes.
-  s.sensors.tension.noise_stddev = 0.2;
-  const Summary quiet = RunCamera(s, 0);
-  EXPECT_TRUE(quiet.warnings.empty());
-  EXPECT_LT(quiet.tracking_max_mm, 15.0);
 }
 
 TEST(CameraRobot, InextensibleCablesWithoutAStiffnessAreRefusedNamingTheKey) {

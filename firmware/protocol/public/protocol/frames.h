@@ -316,6 +316,8 @@ enum class ParameterKey : std::uint16_t {
   kLengthMinM = 77,
   kLengthMaxM = 78,
   kSensorTimeoutS = 79,
+  kFeedbackBandwidthHz = 80,
+  kFeedbackDirectShare = 81,
 };
 
 constexpr bool IsKnown(ParameterKey value) {
@@ -352,6 +354,8 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kLengthMinM:
     case ParameterKey::kLengthMaxM:
     case ParameterKey::kSensorTimeoutS:
+    case ParameterKey::kFeedbackBandwidthHz:
+    case ParameterKey::kFeedbackDirectShare:
       return true;
   }
   return false;
@@ -391,6 +395,8 @@ constexpr const char* ToString(ParameterKey value) {
     case ParameterKey::kLengthMinM: return "length_min_m";
     case ParameterKey::kLengthMaxM: return "length_max_m";
     case ParameterKey::kSensorTimeoutS: return "sensor_timeout_s";
+    case ParameterKey::kFeedbackBandwidthHz: return "feedback_bandwidth_hz";
+    case ParameterKey::kFeedbackDirectShare: return "feedback_direct_share";
   }
   return "unknown";
 }

@@ -17,8 +17,8 @@ using protocol::ParameterStatus;
 // Which horizontal force tbx the unstrained length (31) is evaluated at.
 enum class FeedbackUse : std::uint8_t {
   kPlannedTension = 0,   // the coordinator's tension distribution (setpoint)
-  kMeasuredTension = 1,  // the forward model's tbx from the tension and slope sensors
-  kBlend = 2,            // (1 - feedback_blend) planned + feedback_blend measured
+  kMeasuredTension = 1,  // planned + the estimated difference to the forward model's tbx (from the sensors)
+  kBlend = 2,            // planned + feedback_blend (measured - planned), the difference estimated as for 1
 };
 
 struct WinchConfig {
@@ -57,6 +57,12 @@ struct WinchConfig {
   // Model use.
   float feedback_use = 1.0f;            // FeedbackUse
   float feedback_blend = 0.5f;          // weight of the measured tbx for kBlend
+  // Corner of the cable-state estimator's low-pass on the measured-minus-planned tbx (feedback_correction.h);
+  // designed well below the platform's cable-stiffness mode (docs/feedback_design.md).
+  float feedback_bandwidth_hz = 0.2f;
+  // The part of the tension error used unfiltered (proportional, acts at once on drag and load changes);
+  // the rest goes through the low-pass. 0 for noisy sensors on sagging cables (the camera robot).
+  float feedback_direct_share = 0.5f;
   float nu_limit = 0.1f;                // model_valid false above (papers/000 asks nu << 1)
   float eta_limit = 0.01f;              // and above this eta (eta << 1)
 };

@@ -145,6 +145,8 @@ class WinchController {
   cable::CableProperties<float> cable_{0.0f, 0.0f};
   cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
   FeedbackUse feedback_use_ = FeedbackUse::kMeasuredTension;
+  float estimator_gain_ = 0.0f;  // alpha of feedback_correction.h, from feedback_bandwidth_hz and dt
+  float tension_error_estimate_n_ = 0.0f;  // the cable-state estimator's e_hat (reset on entering operational)
   float tension_b_n_ = 0.0f;  // |tau_b| of the forward model, for eta
   // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
   // Encode writes only the header and the classic payload.

@@ -34,6 +34,10 @@ struct Summary {
   double simulated_s = 0, wall_s = 0, realtime_factor = 0;
   bool completed = false;  // the trajectory ran to its end without a fault
   double tracking_max_mm = 0, tracking_rms_mm = 0, final_dx_mm = 0;
+  // max |Pc(t) - Pc(end)| from 3 s after the last waypoint's motion ended to the end of the run (-1: the run
+  // ended sooner): what is left of the oscillation and of the estimator's settling.
+  double residual_motion_mm = -1;
+  double feedback_damping_ratio = -1;  // the margin check's least damping ratio (-1: not computed)
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;

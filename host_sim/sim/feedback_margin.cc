@@ -1,0 +1,267 @@
+#include "sim/feedback_margin.h"
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "catenary/catenary.h"
+#include "robot/inverse_kinematics.h"
+#include "robot/wrench.h"
+#include "sim/drum_model.h"
+#include "sim/plant.h"
+
+namespace cdpr::sim {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using robot::Vector3;
+
+// The cables' wrench on the platform about its centre of mass and their tbx, at the pose displaced by q
+// (centre of mass by q(0..2), rotated by the rotation vector q(3..5) in the world frame) with lengths L.
+struct CableState {
+  VectorXd wrench;
+  VectorXd tbx;
+};
+
+bool CablesAt(const robot::RobotModel& robot, const robot::MassProperties& body, const robot::Pose& base,
+              const VectorXd& q, const VectorXd& lengths, CableState* out, std::string* error) {
+  const int n = static_cast<int>(q.size());
+  const int m = robot.cable_count;
+  robot::Pose pose = base;
+  const Vector3 com = base.position_m + base.rotation * body.center_of_mass_m + q.head<3>();
+  if (n == 6 && q.tail<3>().norm() > 0) {
+    pose.rotation = Eigen::AngleAxisd(q.tail<3>().norm(), q.tail<3>().normalized()).toRotationMatrix() * base.rotation;
+  }
+  pose.position_m = com - pose.rotation * body.center_of_mass_m;
+  robot::CableGeometries g;
+  if (robot::InverseKinematics(robot, pose, &g) != robot::Status::kOk) {
+    *error = "feedback margin: inverse kinematics failed at the pose";
+    return false;
+  }
+  const catenary::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
+  out->wrench = VectorXd::Zero(n);
+  out->tbx = VectorXd::Zero(m);
+  const Vector3 com_offset = pose.rotation * body.center_of_mass_m;
+  for (int i = 0; i < m; ++i) {
+    catenary::CatenarySolution<double> sol;
+    if (catenary::SolveForward(catenary::PlaneEndpoint<double>{g[i].span_m, g[i].height_m}, lengths(i), props,
+                               static_cast<const catenary::CatenarySolution<double>*>(nullptr),
+                               &sol) != catenary::Status::kOk) {
+      *error = "feedback margin: cable " + std::to_string(i + 1) + ": no catenary at the pose";
+      return false;
+    }
+    const Vector3 f = robot::CableForceOnPlatform(g[i], sol.horizontal_force_n, sol.vertical_force_b_n);
+    out->wrench.head<3>() += f;
+    if (n == 6) out->wrench.tail<3>() += (g[i].attachment_offset_m - com_offset).cross(f);
+    out->tbx(i) = sol.horizontal_force_n;
+  }
+  return true;
+}
+
+// Central differences of CablesAt in q and in L: F_q, F_L (wrench), T_q, T_L (tbx).
+struct Jacobians {
+  MatrixXd fq, fl, tq, tl;
+};
+
+bool Linearise(const robot::RobotModel& robot, const robot::MassProperties& body, const robot::Pose& pose,
+               const VectorXd& lengths, int n, Jacobians* j, std::string* error) {
+  const int m = robot.cable_count;
+  constexpr double kStep = 1e-6;  // m, rad: forces of ~1e3 N change by ~1e-2 N, far above the solver's rounding
+  j->fq = MatrixXd::Zero(n, n);
+  j->tq = MatrixXd::Zero(m, n);
+  j->fl = MatrixXd::Zero(n, m);
+  j->tl = MatrixXd::Zero(m, m);
+  CableState plus, minus;
+  for (int c = 0; c < n; ++c) {
+    VectorXd q = VectorXd::Zero(n);
+    q(c) = kStep;
+    if (!CablesAt(robot, body, pose, q, lengths, &plus, error)) return false;
+    q(c) = -kStep;
+    if (!CablesAt(robot, body, pose, q, lengths, &minus, error)) return false;
+    j->fq.col(c) = (plus.wrench - minus.wrench) / (2 * kStep);
+    j->tq.col(c) = (plus.tbx - minus.tbx) / (2 * kStep);
+  }
+  const VectorXd q0 = VectorXd::Zero(n);
+  for (int c = 0; c < m; ++c) {
+    VectorXd l = lengths;
+    l(c) += kStep;
+    if (!CablesAt(robot, body, pose, q0, l, &plus, error)) return false;
+    l(c) -= 2 * kStep;
+    if (!CablesAt(robot, body, pose, q0, l, &minus, error)) return false;
+    j->fl.col(c) = (plus.wrench - minus.wrench) / (2 * kStep);
+    j->tl.col(c) = (plus.tbx - minus.tbx) / (2 * kStep);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProperties& body,
+                           const coordinator::PosePlan& plan, const FeedbackLoopParameters& p, FeedbackMargin* out,
+                           std::string* error) {
+  const int n = robot.point_mass ? 3 : 6;
+  const int m = robot.cable_count;
+  VectorXd lengths(m);
+  VectorXd slope(m);
+  for (int i = 0; i < m; ++i) {
+    const coordinator::CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
+    lengths(i) = c.unstrained_length_m;
+    double s = 0;
+    if (!coordinator::UnstrainedLengthPerForce(robot, c, p.model, &s)) {
+      *error = "feedback margin: no dL0/dtbx for cable " + std::to_string(i + 1);
+      return false;
+    }
+    slope(i) = s;
+  }
+  Jacobians j;
+  if (!Linearise(robot, body, plan.pose, lengths, n, &j, error)) return false;
+
+  // The coordinator's null-space term is linear in the tbx error: its matrix column by column.
+  MatrixXd null_space = MatrixXd::Zero(m, m);
+  if (p.internal_force_gain > 0 && m > n) {
+    for (int c = 0; c < m; ++c) {
+      double measured[robot::kMaxCables];
+      double delta[robot::kMaxCables] = {};
+      for (int i = 0; i < m; ++i) measured[i] = plan.cable[static_cast<std::size_t>(i)].horizontal_force_n + (i == c);
+      if (!coordinator::NullSpaceLengthCorrection(robot, plan, p.model, measured, p.internal_force_gain, delta)) {
+        *error = "feedback margin: no null-space correction at the pose";
+        return false;
+      }
+      for (int i = 0; i < m; ++i) null_space(i, c) = delta[i];
+    }
+  }
+
+  // The platform, continuous, discretised with the lengths held over the period (zero-order hold).
+  MatrixXd mass = MatrixXd::Zero(n, n);
+  mass.topLeftCorner(3, 3) = body.mass_kg * Eigen::Matrix3d::Identity();
+  MatrixXd damping = p.linear_damping_n_s_per_m * MatrixXd::Identity(n, n);
+  if (n == 6) {
+    mass.bottomRightCorner(3, 3) = plan.pose.rotation * body.inertia_at_com_kg_m2 * plan.pose.rotation.transpose();
+    damping.bottomRightCorner(3, 3) = p.angular_damping_n_m_s * Eigen::Matrix3d::Identity();
+  }
+  const MatrixXd mass_inv = mass.inverse();
+  MatrixXd augmented = MatrixXd::Zero(2 * n + m, 2 * n + m);
+  augmented.block(0, n, n, n) = MatrixXd::Identity(n, n);
+  augmented.block(n, 0, n, n) = mass_inv * j.fq;
+  augmented.block(n, n, n, n) = -mass_inv * damping;
+  augmented.block(n, 2 * n, n, m) = mass_inv * j.fl;
+  const double dt = p.control_period_s;
+  const MatrixXd hold = (augmented * dt).exp();
+  const MatrixXd phi = hold.topLeftCorner(2 * n, 2 * n);
+  const MatrixXd gamma = hold.topRightCorner(2 * n, m);
+
+  // z = [q, q', L, v, e_hat(k-1), target(k-1)]; each signal of sample k as a row block acting on z.
+  const int nz = 2 * n + 4 * m;
+  const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m;
+  const MatrixXd eye = MatrixXd::Identity(m, m);
+  MatrixXd tension_error = MatrixXd::Zero(m, nz);  // e = T_q q + T_L L
+  tension_error.block(0, iq, m, n) = j.tq;
+  tension_error.block(0, iL, m, m) = j.tl;
+  const double alpha = 2 * M_PI * p.estimator_bandwidth_hz * dt / (1 + 2 * M_PI * p.estimator_bandwidth_hz * dt);
+  MatrixXd estimate = alpha * tension_error;  // e_hat(k)
+  estimate.block(0, ie, m, m) += (1 - alpha) * eye;
+  const MatrixXd used = p.direct_share * tension_error + (1 - p.direct_share) * estimate;
+  const MatrixXd target = p.measured_share * slope.asDiagonal() * used + null_space * tension_error;
+  MatrixXd command = target / dt;  // u, cable speed
+  command.block(0, it, m, m) += (p.position_gain_per_s - 1 / dt) * eye;
+  command.block(0, iL, m, m) -= p.position_gain_per_s * eye;
+  const double w = 2 * M_PI * p.velocity_loop_hz;
+  const double a = w * dt / (1 + w * dt);
+  MatrixXd velocity = a * command;  // v(k+1)
+  velocity.block(0, iv, m, m) += (1 - a) * eye;
+  MatrixXd length = dt * velocity;  // L(k+1)
+  length.block(0, iL, m, m) += eye;
+  MatrixXd next(nz, nz);
+  next.block(0, 0, 2 * n, nz) = gamma * length;
+  next.block(0, 0, 2 * n, 2 * n) += phi;
+  next.block(iL, 0, m, nz) = length;
+  next.block(iv, 0, m, nz) = velocity;
+  next.block(ie, 0, m, nz) = estimate;
+  next.block(it, 0, m, nz) = target;
+
+  const Eigen::EigenSolver<MatrixXd> solver(next, false);
+  if (solver.info() != Eigen::Success) {
+    *error = "feedback margin: eigenvalues did not converge";
+    return false;
+  }
+  out->least_damping_ratio = 1;
+  out->frequency_hz = 0;
+  out->spectral_radius = 0;
+  for (int k = 0; k < nz; ++k) {
+    const std::complex<double> z = solver.eigenvalues()(k);
+    out->spectral_radius = std::fmax(out->spectral_radius, std::abs(z));
+    if (std::abs(z) < 1e-12) continue;  // deadbeat
+    const std::complex<double> s = std::log(z) / dt;
+    if (std::abs(s) < 1e-12) continue;
+    const double zeta = -s.real() / std::abs(s);
+    if (zeta < out->least_damping_ratio) {
+      out->least_damping_ratio = zeta;
+      out->frequency_hz = std::fabs(s.imag()) / (2 * M_PI);
+    }
+  }
+  return true;
+}
+
+}  // namespace cdpr::sim
+
+namespace cdpr::sim {
+
+double CriticalEstimatorBandwidth(const robot::RobotModel& robot, const robot::MassProperties& body,
+                                  const coordinator::PosePlan& plan, FeedbackLoopParameters p) {
+  double lo = 1e-3, hi = 100;
+  FeedbackMargin margin;
+  std::string error;
+  p.estimator_bandwidth_hz = hi;
+  if (!ComputeFeedbackMargin(robot, body, plan, p, &margin, &error)) return -1;
+  if (margin.least_damping_ratio > 0) return hi;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    p.estimator_bandwidth_hz = mid;
+    if (!ComputeFeedbackMargin(robot, body, plan, p, &margin, &error)) return -1;
+    (margin.least_damping_ratio > 0 ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::WinchConfig& config) {
+  FeedbackLoopParameters p;
+  p.control_period_s = 1.0 / scenario.control_rate_hz;
+  p.position_gain_per_s = config.position_gain_per_s;
+  p.velocity_loop_hz = DrumSpec{}.velocity_loop_hz;
+  p.measured_share = scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0
+                     : scenario.feedback == winch::FeedbackUse::kBlend         ? static_cast<double>(config.feedback_blend)
+                                                                               : 1.0;
+  p.estimator_bandwidth_hz = config.feedback_bandwidth_hz;
+  p.direct_share = config.feedback_direct_share;
+  p.internal_force_gain = scenario.feedback == winch::FeedbackUse::kPlannedTension
+                              ? 0.0
+                              : scenario.internal_force_gain * p.measured_share;
+  const PlantConfig plant;
+  p.linear_damping_n_s_per_m = plant.linear_damping_n_s_per_m;
+  p.angular_damping_n_m_s = plant.angular_damping_n_m_s;
+  p.model = scenario.model;
+  return p;
+}
+
+std::string CheckFeedbackMargin(const robot::RobotModel& robot, const robot::MassProperties& body,
+                                const coordinator::PosePlan& plan, const Scenario& scenario,
+                                const winch::WinchConfig& config, FeedbackMargin* margin, std::string* error) {
+  const FeedbackLoopParameters p = LoopParametersOf(scenario, config);
+  if (!ComputeFeedbackMargin(robot, body, plan, p, margin, error)) return *error;
+  if (margin->least_damping_ratio >= kMinFeedbackDampingRatio) return "";
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "feedback %s with feedback_bandwidth_hz %.3g (measured share %.2f, position_gain_per_s %.3g): the "
+                "linearised closed loop's least damping ratio at the start pose is %.4f at %.2f Hz, below the %.2f "
+                "the simulator accepts (docs/feedback_design.md); lower feedback_bandwidth_hz or the share",
+                scenario.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured",
+                static_cast<double>(config.feedback_bandwidth_hz), p.measured_share, p.position_gain_per_s,
+                margin->least_damping_ratio, margin->frequency_hz, kMinFeedbackDampingRatio);
+  return text;
+}
+
+}  // namespace cdpr::sim
