@@ -40,6 +40,28 @@ TEST(WinchConfigTest, RangeChecksNameTheProblem) {
   EXPECT_EQ(ValidateParameter(ParameterKey::kNone, 1.0f), ParameterStatus::kUnknownKey);
 }
 
+TEST(WinchConfigTest, EstimatorParametersAreCheckedAtTheirEdges) {
+  // feedback_bandwidth_hz in [0.001, 1000] Hz, feedback_direct_share in [0, 1].
+  using K = ParameterKey;
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 0.001f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 0.00099f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 1000.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 1000.1f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 0.0f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, std::nanf("")), ParameterStatus::kNotFinite);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, INFINITY), ParameterStatus::kNotFinite);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, 0.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, 1.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, -1e-4f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, 1.0001f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, -INFINITY), ParameterStatus::kNotFinite);
+  WinchConfig c;
+  EXPECT_EQ(SetParameter(c, K::kFeedbackBandwidthHz, std::nanf("")), ParameterStatus::kNotFinite);
+  EXPECT_EQ(c.feedback_bandwidth_hz, WinchConfig{}.feedback_bandwidth_hz);  // unchanged
+  EXPECT_EQ(SetParameter(c, K::kFeedbackBandwidthHz, 0.1f), ParameterStatus::kOk);
+  EXPECT_EQ(c.feedback_bandwidth_hz, 0.1f);
+}
+
 TEST(WinchConfigTest, RelationsBetweenFieldsAreChecked) {
   WinchConfig c;
   ParameterKey bad = ParameterKey::kNone;

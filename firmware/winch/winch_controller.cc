@@ -61,7 +61,7 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
   heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
   setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
   meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
-  estimator_gain_ = EstimatorGain(config_.feedback_bandwidth_hz, dt_s_);
+  estimator_ = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
   ApplyModel();
 }
 
@@ -216,7 +216,12 @@ void WinchController::Measure(std::int64_t now_ns) {
       record_.estimate_valid = true;
       record_.horizontal_force_n = estimate.horizontal_force_n;
       record_.estimated_end = estimate.end;
-      tension_b_n_ = estimate.tension_b_n;
+      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A, forward
+      // model at B): the model's validity for the cable as it is (planned feedback replaces them by the
+      // evaluation at the plan in Control).
+      record_.nu = config_.weight_per_length_n_per_m * estimate.end.span_m / estimate.horizontal_force_n;
+      const float max_tension = estimate.tension_b_n > record_.tension_n ? estimate.tension_b_n : record_.tension_n;
+      record_.eta = max_tension / config_.axial_stiffness_n;
     } else {
       record_.model_status = ms;
     }
@@ -455,18 +460,14 @@ void WinchController::Control(std::int64_t now_ns) {
     const float planned = setpoint.planned_horizontal_force_n;
     const float measured = record_.horizontal_force_n;
     const FeedbackUse use = feedback_use_;
-    const EstimatorGains gains{config_.feedback_blend, config_.feedback_direct_share, estimator_gain_};
-    const FeedbackCorrection correction =
-        CorrectHorizontalForce(use, planned, measured, gains, tension_error_estimate_n_);
-    tension_error_estimate_n_ = correction.tension_error_estimate_n;
-    const float used = correction.used_horizontal_force_n;
+    float used = planned;
     cable::Status ms = cable::Status::kOk;
     if (use != FeedbackUse::kPlannedTension) {
-      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A,
-      // forward model at B): the model's validity for the cable as it is, without evaluating.
-      record_.nu = config_.weight_per_length_n_per_m * record_.estimated_end.span_m / measured;
-      const float max_tension = tension_b_n_ > record_.tension_n ? tension_b_n_ : record_.tension_n;
-      record_.eta = max_tension / config_.axial_stiffness_n;
+      // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
+      // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
+      const float error = measured - planned;
+      if (feedback_due_) filtered_error_n_ = UpdateFilteredError(error, estimator_, filtered_error_n_);
+      used = UsedHorizontalForce(planned, error, estimator_, filtered_error_n_);
       cable::LengthChange<float> change{0.0f, 0.0f};
       ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
       if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
@@ -503,7 +504,7 @@ void WinchController::Control(std::int64_t now_ns) {
   record_.reference_length_m = reference_.length_m();
   record_.reference_velocity_m_per_s = reference_.velocity_m_per_s();
 
-  if (following_error_m > config_.following_error_max_m || following_error_m < -config_.following_error_max_m) {
+  if (std::fabs(following_error_m) > config_.following_error_max_m) {
     Raise(FaultCode::kFollowingError, following_error_m);
     return;
   }
@@ -515,7 +516,8 @@ void WinchController::Control(std::int64_t now_ns) {
   if (ds != Status::kOk && ds != Status::kOutOfRange) Raise(FaultCode::kDriveFault, drum_velocity);
 }
 
-cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
+// Out of line: the rare path (a sagging cable far from its planned tension) would cost the cycle spills.
+[[gnu::noinline]] cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
   cable::CableEvaluation<float> at_used;  // written on kOk only
   cable::CableEvaluation<float> at_planned;
   cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, cable_, model_order_, &at_used);
@@ -575,7 +577,7 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   interpolator_.Reset();
   setpoint_sequence_.Reset();
   previous_target_valid_ = false;
-  tension_error_estimate_n_ = 0.0f;  // the correction starts from the plan and ramps in at the estimator's rate
+  filtered_error_n_ = 0.0f;  // the correction starts from the plan and ramps in at the estimator's rate
   last_setpoint_ns_ = now_ns;
   setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   state_ = WinchState::kOperational;

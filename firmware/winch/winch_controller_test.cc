@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "cable/catenary.h"
 #include "winch_bench_test.h"
@@ -659,10 +660,12 @@ TEST_F(WinchControllerTest, RestartedControllerResumesWithoutAJumpInTheDrumComma
 // --- Feedback use: planned, measured, blend -------------------------------------------------------------
 
 // A stiff, nearly weightless horizontal cable: L0 = xb / (1 + tbx / EA) (the elastic bar, (32)), so the
-// correction of the target for a measured tbx other than the planned one is known in closed form.
+// correction of the target for a measured tbx other than the planned one is known in closed form. The
+// estimator passes the measured tension at once (feedback_direct_share 1) unless a test says otherwise.
 class FeedbackUseTest : public WinchControllerTest {
  protected:
-  void SetUpBar(FeedbackUse use) {
+  void SetUpBar(FeedbackUse use, float direct_share = 1.0f) {
+    config_.feedback_direct_share = direct_share;
     config_.weight_per_length_n_per_m = 1e-4f;
     config_.axial_stiffness_n = 1e5f;
     config_.feedback_use = static_cast<float>(static_cast<int>(use));
@@ -697,11 +700,41 @@ TEST_F(FeedbackUseTest, BlendWeighsTheMeasuredTension) {
   EXPECT_NEAR(r.target_length_m - r.setpoint_length_m, Correction(900.0 + 0.25 * 100.0), 2e-5);
 }
 
+TEST_F(FeedbackUseTest, TheEstimatorRampsTheCorrectionInAndRestartsFromThePlan) {
+  // The low-pass is updated once per exchange (4 ms): alpha = omega T / (1 + omega T) = 1/2 at omega T = 1
+  // (bandwidth 1 / (2 pi 4 ms) = 39.788736 Hz); no direct share. With a constant tension error e the filtered
+  // part after k updates is e (1 - 2^-k), so the part of the full correction still missing halves at every
+  // update (the bar's L0 is linear in tbx to 1e-3 here).
+  config_.feedback_bandwidth_hz = 39.788736f;
+  SetUpBar(FeedbackUse::kMeasuredTension, 0.0f);
+  const double full = Correction(1000.0);
+  Cycles(60);  // 15 more updates: 2^-20 of the correction missing
+  EXPECT_NEAR(controller_->last_cycle().target_length_m - controller_->last_cycle().setpoint_length_m, full, 2e-5);
+  // Hold and start again: the estimate restarts from the plan (no correction until the first update).
+  Command(StateCommandCode::kHold);
+  Command(StateCommandCode::kEnterOperational);
+  ASSERT_EQ(controller_->state(), WinchState::kOperational);
+  std::vector<double> missing;
+  double last = 0.0;
+  for (int i = 0; i < 40 && missing.size() < 4; ++i) {
+    if (i > 0) Cycle();  // the start command's own cycle already takes the setpoint sent with it
+    const CycleRecord& r = controller_->last_cycle();
+    const double correction = double(r.target_length_m) - double(r.setpoint_length_m);
+    if (std::abs(correction - last) > 1e-5) missing.push_back(full - correction);
+    last = correction;
+  }
+  ASSERT_EQ(missing.size(), 4u);
+  EXPECT_NEAR(missing[0], 0.5 * full, 2e-5);  // e / 2 used after the first update
+  for (std::size_t k = 1; k < missing.size(); ++k) EXPECT_NEAR(missing[k], 0.5 * missing[k - 1], 2e-5) << k;
+}
+
 // The correction against its definition, L0(tbx_used, B^) - L0(tbx_planned, B^) from two Evaluate calls at
 // the cable end the controller estimated: through dL0/dtbx where the cable is taut and the tensions close,
-// through the two evaluations where its error estimate is above a micrometre.
+// through the two evaluations where its error estimate is above a micrometre. The estimator passes the
+// measured tbx at once (feedback_direct_share 1), so the tbx used is the measured one.
 class FeedbackCorrectionTest : public WinchControllerTest {
  protected:
+  FeedbackCorrectionTest() { config_.feedback_direct_share = 1.0f; }
   double Expected() const {
     const CycleRecord& r = controller_->last_cycle();
     const cable::CableProperties<float> cable{config_.weight_per_length_n_per_m, config_.axial_stiffness_n};

@@ -154,34 +154,47 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   const MatrixXd phi = hold.topLeftCorner(2 * n, 2 * n);
   const MatrixXd gamma = hold.topRightCorner(2 * n, m);
 
-  // z = [q, q', L, v, e_hat(k-1), target(k-1)]; each signal of sample k as a row block acting on z.
+  // z = [q, q', L, v, x(k-1), target(k-1)]; each signal of sample k as a row block acting on z. x is the
+  // estimator's low-passed part w (1 - d) e_hat, updated in one sample of every `update_every`.
   const int nz = 2 * n + 4 * m;
   const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m;
   const MatrixXd eye = MatrixXd::Identity(m, m);
   MatrixXd tension_error = MatrixXd::Zero(m, nz);  // e = T_q q + T_L L
   tension_error.block(0, iq, m, n) = j.tq;
   tension_error.block(0, iL, m, m) = j.tl;
-  const double alpha = 2 * M_PI * p.estimator_bandwidth_hz * dt / (1 + 2 * M_PI * p.estimator_bandwidth_hz * dt);
-  MatrixXd estimate = alpha * tension_error;  // e_hat(k)
-  estimate.block(0, ie, m, m) += (1 - alpha) * eye;
-  const MatrixXd used = p.direct_share * tension_error + (1 - p.direct_share) * estimate;
-  const MatrixXd target = p.measured_share * slope.asDiagonal() * used + null_space * tension_error;
-  MatrixXd command = target / dt;  // u, cable speed
-  command.block(0, it, m, m) += (p.position_gain_per_s - 1 / dt) * eye;
-  command.block(0, iL, m, m) -= p.position_gain_per_s * eye;
-  const double w = 2 * M_PI * p.velocity_loop_hz;
-  const double a = w * dt / (1 + w * dt);
-  MatrixXd velocity = a * command;  // v(k+1)
-  velocity.block(0, iv, m, m) += (1 - a) * eye;
-  MatrixXd length = dt * velocity;  // L(k+1)
-  length.block(0, iL, m, m) += eye;
-  MatrixXd next(nz, nz);
-  next.block(0, 0, 2 * n, nz) = gamma * length;
-  next.block(0, 0, 2 * n, 2 * n) += phi;
-  next.block(iL, 0, m, nz) = length;
-  next.block(iv, 0, m, nz) = velocity;
-  next.block(ie, 0, m, nz) = estimate;
-  next.block(it, 0, m, nz) = target;
+  const int update_every = p.estimator_update_every > 0 ? p.estimator_update_every : 1;
+  const double period = dt * update_every;
+  const double omega_t = 2 * M_PI * p.estimator_bandwidth_hz * period;
+  const double alpha = omega_t / (1 + omega_t);
+  const double direct = p.measured_share * p.direct_share;
+  const double filtered = p.measured_share * (1 - p.direct_share);
+  const auto step = [&](bool update) {
+    MatrixXd estimate = MatrixXd::Zero(m, nz);  // x(k)
+    estimate.block(0, ie, m, m) = (update ? 1 - alpha : 1.0) * eye;
+    if (update) estimate += alpha * filtered * tension_error;
+    MatrixXd target = slope.asDiagonal() * (direct * tension_error + estimate) + null_space * tension_error;
+    MatrixXd command = target / dt;  // u, cable speed
+    command.block(0, it, m, m) += (p.position_gain_per_s - 1 / dt) * eye;
+    command.block(0, iL, m, m) -= p.position_gain_per_s * eye;
+    const double w = 2 * M_PI * p.velocity_loop_hz;
+    const double a = w * dt / (1 + w * dt);
+    MatrixXd velocity = a * command;  // v(k+1)
+    velocity.block(0, iv, m, m) += (1 - a) * eye;
+    MatrixXd length = dt * velocity;  // L(k+1)
+    length.block(0, iL, m, m) += eye;
+    MatrixXd next(nz, nz);
+    next.block(0, 0, 2 * n, nz) = gamma * length;
+    next.block(0, 0, 2 * n, 2 * n) += phi;
+    next.block(iL, 0, m, nz) = length;
+    next.block(iv, 0, m, nz) = velocity;
+    next.block(ie, 0, m, nz) = estimate;
+    next.block(it, 0, m, nz) = target;
+    return next;
+  };
+  // The loop is periodic in update_every samples: its poles are those of the product over one period.
+  const MatrixXd plain = step(false);
+  MatrixXd next = step(true);
+  for (int k = 1; k < update_every; ++k) next = plain * next;
 
   const Eigen::EigenSolver<MatrixXd> solver(next, false);
   if (solver.info() != Eigen::Success) {
@@ -195,7 +208,7 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
     const std::complex<double> z = solver.eigenvalues()(k);
     out->spectral_radius = std::fmax(out->spectral_radius, std::abs(z));
     if (std::abs(z) < 1e-12) continue;  // deadbeat
-    const std::complex<double> s = std::log(z) / dt;
+    const std::complex<double> s = std::log(z) / period;
     if (std::abs(s) < 1e-12) continue;
     const double zeta = -s.real() / std::abs(s);
     if (zeta < out->least_damping_ratio) {
@@ -236,6 +249,7 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
                      : scenario.feedback == winch::FeedbackUse::kBlend         ? static_cast<double>(config.feedback_blend)
                                                                                : 1.0;
   p.estimator_bandwidth_hz = config.feedback_bandwidth_hz;
+  p.estimator_update_every = static_cast<int>(std::lround(scenario.control_rate_hz / scenario.exchange_rate_hz));
   p.direct_share = config.feedback_direct_share;
   p.internal_force_gain = scenario.feedback == winch::FeedbackUse::kPlannedTension
                               ? 0.0

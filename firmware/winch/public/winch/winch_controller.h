@@ -25,6 +25,7 @@
 #include "protocol/frames.h"
 #include "protocol/sequence.h"
 #include "winch/config.h"
+#include "winch/feedback_correction.h"
 #include "winch/fault.h"
 #include "winch/length_reference.h"
 #include "winch/setpoint.h"
@@ -145,9 +146,6 @@ class WinchController {
   cable::CableProperties<float> cable_{0.0f, 0.0f};
   cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
   FeedbackUse feedback_use_ = FeedbackUse::kMeasuredTension;
-  float estimator_gain_ = 0.0f;  // alpha of feedback_correction.h, from feedback_bandwidth_hz and dt
-  float tension_error_estimate_n_ = 0.0f;  // the cable-state estimator's e_hat (reset on entering operational)
-  float tension_b_n_ = 0.0f;  // |tau_b| of the forward model, for eta
   // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
   // Encode writes only the header and the classic payload.
   hal::CanFrame rx_frame_;
@@ -178,6 +176,8 @@ class WinchController {
   std::uint8_t warnings_since_feedback_ = 0;
   std::uint8_t heartbeat_tx_sequence_ = 0;
   std::uint8_t fault_report_sequence_ = 0;
+  EstimatorGains estimator_{1.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
+  float filtered_error_n_ = 0.0f;  // the estimator's state (reset on entering operational)
 };
 
 }  // namespace cdpr::winch

@@ -9,9 +9,11 @@
 //   platform (mass, inertia, linear and angular damping, the cables' wrench linearised at the pose):
 //                                                                   M q'' = F_q q + F_L L - D q'  (exact ZOH)
 //   winch i: e = dtbx_i (the forward model's tbx minus the plan: F_tbx,q q + F_tbx,L L),
-//            e_hat = e_hat- + alpha (e - e_hat-), target = share s_i (d e + (1 - d) e_hat) + (null-space term of the
-//            coordinator, C e), u = (target - target-) / dt + Kp (target- - L)   (winch_controller.cc:
-//            length reference in tracking, velocity feedforward of the target's differences)
+//            x = x- + alpha (w (1 - d) e - x-) once per exchange period (alpha for that period), else x = x-;
+//            target = s_i (w d e + x) + (null-space term of the coordinator, C e),
+//            u = (target - target-) / dt + Kp (target- - L)   (winch_controller.cc: length reference in
+//            tracking, velocity feedforward of the target's differences); w the measured share
+// The loop is periodic over one exchange period; its poles are those of the product of its steps.
 // s_i = dL0/dtbx of the firmware's model at the plan. Not modelled: the 250 Hz sampling and 2-exchange lead
 // of the coordinator's null-space term, saturations (speed, acceleration, torque), sensor quantisation.
 #pragma once
@@ -30,6 +32,7 @@ struct FeedbackLoopParameters {
   double measured_share = 1;           // 0 planned, feedback_blend for blend, 1 measured
   double estimator_bandwidth_hz = 0.2; // feedback_bandwidth_hz
   double direct_share = 0.5;           // feedback_direct_share: the part of e used unfiltered
+  int estimator_update_every = 4;      // control periods per update of the low-pass (one exchange period)
   double internal_force_gain = 0.1;    // the coordinator's null-space gain (already scaled by the share)
   double linear_damping_n_s_per_m = 2000;
   double angular_damping_n_m_s = 2000;
