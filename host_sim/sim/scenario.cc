@@ -90,6 +90,8 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     }
   }
   if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
+  if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
+  if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
   if (j.contains("waypoints_com_m")) {
     if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
   } else if (j.contains("waypoints_from_robot")) {

@@ -157,6 +157,10 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   std::string error;
   if (!LoadScenarioRobot(scenario, &robot, &error)) return fail(error);
   const int m = robot.cable_count;
+  // The plant is the truth; `robot` is what the coordinator and the winches believe (a wrong EA0 if said).
+  const robot::RobotModel plant_robot = robot;
+  robot.cable.axial_stiffness_n *= scenario.model_axial_stiffness_factor;
+  const double unplanned_mass_kg = scenario.carried_mass_kg > 0 ? scenario.carried_mass_kg - scenario.mass_kg : 0.0;
 
   // Motion and load.
   coordinator::Trajectory trajectory;
@@ -187,9 +191,9 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     return fail("initial pose: " + error);
   }
   PlantConfig plant_config;
-  plant_config.robot = robot;
+  plant_config.robot = plant_robot;
   plant_config.body = robot.platform;
-  plant_config.body.mass_kg = masses.At(0);
+  plant_config.body.mass_kg = masses.At(0) + unplanned_mass_kg;
   plant_config.platform = scenario.platform;
   plant_config.sensors = scenario.sensors;
   plant_config.seed = scenario.seed;
@@ -366,7 +370,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       note_injection(t);
     }
     if (!scenario.mass_sweep_kg.empty() && coordinator.running_since_ns() >= 0) {
-      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)));
+      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)) + unplanned_mass_kg);
     }
 
     Clock::time_point c0 = Clock::now();

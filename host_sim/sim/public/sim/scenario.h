@@ -53,6 +53,10 @@ struct Scenario {
   // Firmware parameters (winch/config.h field names = protocol ParameterKey names) set for every winch.
   std::vector<std::pair<std::string, double>> winch_parameters;
   double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
+  // What the plant really carries when it is not what the coordinator plans with (0: mass_kg); and the
+  // factor on EA0 in the coordinator's and the winches' models (the plant keeps the robot file's EA0).
+  double carried_mass_kg = 0;
+  double model_axial_stiffness_factor = 1;
   std::vector<robot::Vector3> waypoints_com_m;
   coordinator::ProfileLimits limits;
   double dwell_s = 0, start_hold_s = 0.5, end_hold_s = 1.0;
