@@ -86,8 +86,9 @@ constexpr double kMaxLengthNoiseM = 0.5e-3;
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
                                       const Scenario& s, const winch::WinchConfig& config) {
-  // The estimator passes white noise with the gain d + (1 - d) sqrt(alpha / (2 - alpha)) (feedback_correction.h).
-  const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.control_rate_hz));
+  // The estimator passes white noise with the gain d + (1 - d) sqrt(alpha / (2 - alpha)) (feedback_correction.h;
+  // its low-pass is stepped once per exchange period).
+  const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.exchange_rate_hz));
   const double d = config.feedback_direct_share;
   const double share = (s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0) *
                        (d + (1 - d) * std::sqrt(alpha / (2 - alpha)));

@@ -60,7 +60,8 @@ TEST(CameraRobot, MeasuredFeedbackThroughTheLowPassCompletesAndUnfilteredItLagsI
   // 2 N of sensor noise is about 4 mm of target noise per 1 ms sample when the measured tension is used
   // unfiltered (feedback_direct_share 1): warned before the run, and the winches' saturated references lag
   // until the coordinator sees a drum off its command. The scenario's feedback_direct_share 0 leaves the
-  // 0.2 Hz low-pass alone, whose white-noise gain sqrt(alpha / (2 - alpha)) = 0.025 makes it 0.1 mm.
+  // 0.2 Hz low-pass alone (stepped every 4 ms: alpha = 5.0e-3), whose white-noise gain
+  // sqrt(alpha / (2 - alpha)) = 0.050 makes it 0.2 mm, and slow.
   Scenario s = CameraRobot();
   const Summary planned = RunCamera(s, 0);
   s.feedback = winch::FeedbackUse::kMeasuredTension;
