@@ -254,9 +254,8 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
   p.internal_force_gain = scenario.feedback == winch::FeedbackUse::kPlannedTension
                               ? 0.0
                               : scenario.internal_force_gain * p.measured_share;
-  const PlantConfig plant;
-  p.linear_damping_n_s_per_m = plant.linear_damping_n_s_per_m;
-  p.angular_damping_n_m_s = plant.angular_damping_n_m_s;
+  p.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
+  p.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
   p.model = scenario.model;
   return p;
 }

@@ -91,6 +91,8 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
   }
   if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
   if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
+  if (!Number(j, "linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, error)) return false;
+  if (!Number(j, "angular_damping_n_m_s", &s.angular_damping_n_m_s, error)) return false;
   if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
   if (j.contains("waypoints_com_m")) {
     if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;

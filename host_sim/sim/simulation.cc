@@ -196,6 +196,8 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   plant_config.body = robot.platform;
   plant_config.body.mass_kg = masses.At(0) + unplanned_mass_kg;
   plant_config.platform = scenario.platform;
+  plant_config.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
+  plant_config.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
   plant_config.sensors = scenario.sensors;
   plant_config.seed = scenario.seed;
   plant_config.drum.inertia_kg_m2 = robot.winch.inertia_at_drum_axis_kg_m2;

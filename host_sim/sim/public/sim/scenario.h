@@ -69,6 +69,9 @@ struct Scenario {
   double control_rate_hz = 1000;
   double exchange_rate_hz = 250;
   PlatformModel platform = PlatformModel::kDynamic;
+  // The dynamic platform's damping (a stand-in for the structure's; an unplanned drag in motion).
+  double linear_damping_n_s_per_m = 2000;
+  double angular_damping_n_m_s = 2000;
   // With the dynamic platform the coordinator plans the tensions for m a + weight (setpoint_planner.h).
   bool plan_inertial_force = true;
   // Run a dynamic platform whose feedback configuration the margin check refuses (sim/feedback_margin.h)
