@@ -230,7 +230,6 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   double plan_nu_max = 0, plan_eta_max = 0;
   // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h).
   const bool regulate_internal_forces = scenario.feedback != winch::FeedbackUse::kPlannedTension;
-  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   winch::WinchConfig shared_config;
   if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
   if (scenario.platform == PlatformModel::kDynamic && scenario.feedback != winch::FeedbackUse::kPlannedTension) {
@@ -249,6 +248,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       if (options.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
     }
   }
+  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   const double internal_force_gain =
       scenario.internal_force_gain *
       (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
