@@ -7,6 +7,7 @@
 #include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
 #include "hal/finite.h"
+#include "winch/feedback_correction.h"
 #include "winch/slope_tangent.h"
 
 namespace cdpr::winch {
@@ -60,6 +61,7 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
   heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
   setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
   meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
+  estimator_ = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
   ApplyModel();
 }
 
@@ -214,7 +216,12 @@ void WinchController::Measure(std::int64_t now_ns) {
       record_.estimate_valid = true;
       record_.horizontal_force_n = estimate.horizontal_force_n;
       record_.estimated_end = estimate.end;
-      tension_b_n_ = estimate.tension_b_n;
+      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A, forward
+      // model at B): the model's validity for the cable as it is (planned feedback replaces them by the
+      // evaluation at the plan in Control).
+      record_.nu = config_.weight_per_length_n_per_m * estimate.end.span_m / estimate.horizontal_force_n;
+      const float max_tension = estimate.tension_b_n > record_.tension_n ? estimate.tension_b_n : record_.tension_n;
+      record_.eta = max_tension / config_.axial_stiffness_n;
     } else {
       record_.model_status = ms;
     }
@@ -442,42 +449,38 @@ void WinchController::Control(std::int64_t now_ns) {
   if (stale) record_.warnings |= warning::kSetpointStale;
   record_.setpoint_length_m = setpoint.unstrained_length_m;
 
-  // The coordinator computed its length at the planned tbx. The feedback use corrects it for the tension
-  // the cable really carries: L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry
-  // the forward model sees. The difference comes from dL0/dtbx at the midpoint (one evaluation,
-  // cable/length_sensitivity.h); where its error estimate exceeds kCorrectionToleranceM (a sagging cable
-  // far from its planned tension), from two full evaluations.
+  // The coordinator computed its length at the planned tbx. The feedback correction (feedback_correction.h:
+  // the cable-state estimator) says which tbx the cable really carries, and the length is corrected for it:
+  // L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry the forward model sees. The
+  // difference comes from dL0/dtbx at the midpoint (one evaluation, cable/length_sensitivity.h); where its
+  // error estimate exceeds kCorrectionToleranceM (a sagging cable far from its planned tension), from two
+  // full evaluations.
   float target = setpoint.unstrained_length_m;
   if (have_setpoint) {
     const float planned = setpoint.planned_horizontal_force_n;
     const float measured = record_.horizontal_force_n;
     const FeedbackUse use = feedback_use_;
-    const float used = use == FeedbackUse::kPlannedTension ? planned
-                       : use == FeedbackUse::kMeasuredTension
-                           ? measured
-                           : planned + config_.feedback_blend * (measured - planned);
+    float used = planned;
     cable::Status ms = cable::Status::kOk;
-    if (use == FeedbackUse::kMeasuredTension) {
-      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A,
-      // forward model at B): what Evaluate at (tbx_measured, B^) would give, without evaluating.
-      record_.nu = config_.weight_per_length_n_per_m * record_.estimated_end.span_m / measured;
-      const float max_tension = tension_b_n_ > record_.tension_n ? tension_b_n_ : record_.tension_n;
-      record_.eta = max_tension / config_.axial_stiffness_n;
-    } else {
-      cable::CableEvaluation<float> at_used;  // written on kOk only
-      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
-      if (ms == cable::Status::kOk) {
-        record_.nu = at_used.nu;
-        record_.eta = at_used.eta;
-      }
-    }
-    if (ms == cable::Status::kOk && use != FeedbackUse::kPlannedTension) {
+    if (use != FeedbackUse::kPlannedTension) {
+      // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
+      // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
+      const float error = measured - planned;
+      if (feedback_due_) filtered_error_n_ = UpdateFilteredError(error, estimator_, filtered_error_n_);
+      used = UsedHorizontalForce(planned, error, estimator_, filtered_error_n_);
       cable::LengthChange<float> change{0.0f, 0.0f};
       ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
       if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
         target += change.change_m;
       } else if (ms == cable::Status::kOk) {
         ms = ExactLengthChange(planned, used, target);
+      }
+    } else {
+      cable::CableEvaluation<float> at_used;  // written on kOk only
+      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
+      if (ms == cable::Status::kOk) {
+        record_.nu = at_used.nu;
+        record_.eta = at_used.eta;
       }
     }
     if (ms != cable::Status::kOk) {
@@ -501,7 +504,7 @@ void WinchController::Control(std::int64_t now_ns) {
   record_.reference_length_m = reference_.length_m();
   record_.reference_velocity_m_per_s = reference_.velocity_m_per_s();
 
-  if (following_error_m > config_.following_error_max_m || following_error_m < -config_.following_error_max_m) {
+  if (std::fabs(following_error_m) > config_.following_error_max_m) {
     Raise(FaultCode::kFollowingError, following_error_m);
     return;
   }
@@ -513,7 +516,8 @@ void WinchController::Control(std::int64_t now_ns) {
   if (ds != Status::kOk && ds != Status::kOutOfRange) Raise(FaultCode::kDriveFault, drum_velocity);
 }
 
-cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
+// Out of line: the rare path (a sagging cable far from its planned tension) would cost the cycle spills.
+[[gnu::noinline]] cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
   cable::CableEvaluation<float> at_used;  // written on kOk only
   cable::CableEvaluation<float> at_planned;
   cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, cable_, model_order_, &at_used);
@@ -573,6 +577,7 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   interpolator_.Reset();
   setpoint_sequence_.Reset();
   previous_target_valid_ = false;
+  filtered_error_n_ = 0.0f;  // the correction starts from the plan and ramps in at the estimator's rate
   last_setpoint_ns_ = now_ns;
   setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   state_ = WinchState::kOperational;

@@ -82,7 +82,9 @@ bool UnstrainedLengthPerForce(const robot::RobotModel& robot, const CableSetpoin
 }
 
 bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
-                           std::string* error, const robot::Vector3& acceleration_m_per_s2) const {
+                           std::string* error, const robot::Vector3& acceleration_m_per_s2,
+                           const robot::Vector3& angular_velocity_rad_per_s,
+                           const robot::Vector3& angular_acceleration_rad_per_s2) const {
   const robot::Pose pose = robot::PoseFromCenterOfMass(center_of_mass_m, rotation, body_.center_of_mass_m);
   tension::TensionProblem problem;
   std::string message;
@@ -94,6 +96,11 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     // Newton: the cables supply m a on top of carrying the weight, through Pc.
     problem.required_wrench_n += robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2,
                                                       rotation * body_.center_of_mass_m, robot_.dof());
+  }
+  if (robot_.dof() == 6 && !(angular_velocity_rad_per_s.isZero(0) && angular_acceleration_rad_per_s2.isZero(0))) {
+    const robot::Matrix3 inertia = rotation * body_.inertia_at_com_kg_m2 * rotation.transpose();
+    const robot::Vector3& w = angular_velocity_rad_per_s;
+    problem.required_wrench_n.tail<3>() += inertia * angular_acceleration_rad_per_s2 + w.cross(inertia * w);
   }
   tension::Distribution d;
   const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);

@@ -174,6 +174,16 @@ Vector3 Trajectory::PoseCenterOfMass(double u, Matrix3* rotation, Vector3* euler
   return position + r * center_of_mass_platform_m_;
 }
 
+Vector3 Trajectory::PoseAngularVelocity(double u) const {
+  constexpr double h = 1e-5;
+  Matrix3 ahead, behind, now;
+  PoseCenterOfMass(u + h, &ahead, nullptr);
+  PoseCenterOfMass(u - h, &behind, nullptr);
+  PoseCenterOfMass(u, &now, nullptr);
+  const Matrix3 w = (ahead - behind) / (2 * h) * now.transpose();  // skew-symmetric to O(h^2)
+  return Vector3(0.5 * (w(2, 1) - w(1, 2)), 0.5 * (w(0, 2) - w(2, 0)), 0.5 * (w(1, 0) - w(0, 1)));
+}
+
 TrajectorySample Trajectory::Sample(double t_s) const {
   TrajectorySample s;
   if (!poses_.empty()) {
@@ -189,6 +199,8 @@ TrajectorySample Trajectory::Sample(double t_s) const {
           (PoseCenterOfMass(u + hv, nullptr, nullptr) - PoseCenterOfMass(u - hv, nullptr, nullptr)) / (2 * hv);
       s.acceleration_m_per_s2 = (PoseCenterOfMass(u + ha, nullptr, nullptr) - 2 * s.position_m +
                                  PoseCenterOfMass(u - ha, nullptr, nullptr)) / (ha * ha);
+      s.angular_velocity_rad_per_s = PoseAngularVelocity(u);
+      s.angular_acceleration_rad_per_s2 = (PoseAngularVelocity(u + ha) - PoseAngularVelocity(u - ha)) / (2 * ha);
     }
     for (std::size_t i = 0; i + 1 < poses_.size(); ++i) {
       if (u >= poses_[i].time_s - poses_.front().time_s) s.segment = static_cast<int>(i);

@@ -36,8 +36,10 @@ std::vector<TrajectoryProblem> CheckTrajectory(const Trajectory& trajectory, con
     } else {
       PosePlan plan;
       std::string error;
-      if (!planner.Plan(s.position_m, s.rotation, &plan, &error,
-                        plan_inertia ? s.acceleration_m_per_s2 : Vector3::Zero())) {
+      const Vector3 zero = Vector3::Zero();
+      if (!planner.Plan(s.position_m, s.rotation, &plan, &error, plan_inertia ? s.acceleration_m_per_s2 : zero,
+                        plan_inertia ? s.angular_velocity_rad_per_s : zero,
+                        plan_inertia ? s.angular_acceleration_rad_per_s2 : zero)) {
         p.what = error;
       }
     }

@@ -90,6 +90,10 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     }
   }
   if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
+  if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
+  if (!Number(j, "linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, error)) return false;
+  if (!Number(j, "angular_damping_n_m_s", &s.angular_damping_n_m_s, error)) return false;
+  if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
   if (j.contains("waypoints_com_m")) {
     if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
   } else if (j.contains("waypoints_from_robot")) {
@@ -170,6 +174,15 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     else if (fb == "blend") s.feedback = winch::FeedbackUse::kBlend;
     else {
       *error = "scenario: 'feedback' = '" + fb + "', expected planned, measured or blend";
+      return false;
+    }
+  }
+  if (j.contains("platform")) {
+    const std::string pl = j.at("platform").get<std::string>();
+    if (pl == "dynamic") s.platform = PlatformModel::kDynamic;
+    else if (pl == "quasi-static") s.platform = PlatformModel::kQuasiStatic;
+    else {
+      *error = "scenario: 'platform' = '" + pl + "', expected dynamic or quasi-static";
       return false;
     }
   }

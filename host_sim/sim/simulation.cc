@@ -19,10 +19,12 @@
 #include "robot/robot_model.h"
 #include "sim/can_log.h"
 #include "sim/fault_bus.h"
+#include "sim/feedback_margin.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
 #include "sim/scenario_robot.h"
 #include "sim/winch_pool.h"
+#include "winch/feedback_correction.h"
 
 namespace cdpr::sim {
 namespace {
@@ -86,7 +88,12 @@ constexpr double kMaxLengthNoiseM = 0.5e-3;
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
                                       const Scenario& s, const winch::WinchConfig& config) {
-  const double share = s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0;
+  // The estimator passes white noise with the gain d + (1 - d) sqrt(alpha / (2 - alpha)) (feedback_correction.h;
+  // its low-pass is stepped once per exchange period).
+  const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.exchange_rate_hz));
+  const double d = config.feedback_direct_share;
+  const double share = (s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0) *
+                       (d + (1 - d) * std::sqrt(alpha / (2 - alpha)));
   double worst_m = 0, worst_slope = 0;
   int worst = -1;
   for (int i = 0; i < plan.cable_count; ++i) {
@@ -105,7 +112,7 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
                 "feedback %s: cable %d's dL0/dtbx is %.3f mm/N at the start, so the %.2f N tension-sensor noise "
                 "becomes %.2f mm of length-target noise per sample (more than %.1f mm); the winches' length "
                 "references may saturate and lag into a tracking_error fault. Use --feedback planned, a smaller "
-                "feedback_blend, or less sensor noise (docs/simulation.md)",
+                "feedback_direct_share or feedback_blend, or less sensor noise (docs/feedback_design.md)",
                 s.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured", worst + 1, worst_slope * 1e3,
                 s.sensors.tension.noise_stddev, worst_m * 1e3, kMaxLengthNoiseM * 1e3);
   return text;
@@ -153,6 +160,10 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   std::string error;
   if (!LoadScenarioRobot(scenario, &robot, &error)) return fail(error);
   const int m = robot.cable_count;
+  // The plant is the truth; `robot` is what the coordinator and the winches believe (a wrong EA0 if said).
+  const robot::RobotModel plant_robot = robot;
+  robot.cable.axial_stiffness_n *= scenario.model_axial_stiffness_factor;
+  const double unplanned_mass_kg = scenario.carried_mass_kg > 0 ? scenario.carried_mass_kg - scenario.mass_kg : 0.0;
 
   // Motion and load.
   coordinator::Trajectory trajectory;
@@ -195,10 +206,12 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     return fail("initial pose: " + error);
   }
   PlantConfig plant_config;
-  plant_config.robot = robot;
+  plant_config.robot = plant_robot;
   plant_config.body = robot.platform;
-  plant_config.body.mass_kg = masses.At(0);
+  plant_config.body.mass_kg = masses.At(0) + unplanned_mass_kg;
   plant_config.platform = scenario.platform;
+  plant_config.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
+  plant_config.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
   plant_config.sensors = scenario.sensors;
   plant_config.seed = scenario.seed;
   plant_config.drum.inertia_kg_m2 = robot.winch.inertia_at_drum_axis_kg_m2;
@@ -234,24 +247,16 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   double plan_nu_max = 0, plan_eta_max = 0;
   // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h).
   const bool regulate_internal_forces = scenario.feedback != winch::FeedbackUse::kPlannedTension;
-  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   winch::WinchConfig shared_config;
   if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
-  const double measured_share = scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0
-                                : scenario.feedback == winch::FeedbackUse::kBlend
-                                    ? static_cast<double>(shared_config.feedback_blend)
-                                    : 1.0;
-  if (scenario.platform == PlatformModel::kDynamic && measured_share > kMaxDynamicMeasuredShare &&
-      !scenario.allow_unstable_feedback) {
-    char text[640];
-    std::snprintf(text, sizeof text,
-                  "--platform dynamic with feedback %s (measured share %.2f) is unstable: each winch's measured-tension "
-                  "correction integrates its cable's stretch through the winch's position loop, which undamps the "
-                  "platform's oscillation (about 2 Hz for CoGiRo) until a cable goes slack within about a second "
-                  "(docs/simulation.md). Use --feedback blend with feedback_blend <= %.1f (the firmware default, 0.5) "
-                  "or --feedback planned",
-                  FeedbackName(scenario.feedback), measured_share, kMaxDynamicMeasuredShare);
-    return fail(text);
+  if (scenario.platform == PlatformModel::kDynamic && scenario.feedback != winch::FeedbackUse::kPlannedTension) {
+    // The estimator's margin on this plant (docs/feedback_design.md), at the start pose and mass.
+    robot::MassProperties body = robot.platform;
+    body.mass_kg = masses.At(0);
+    FeedbackMargin margin;
+    const std::string refusal = CheckFeedbackMargin(robot, body, plan0, scenario, shared_config, &margin, &error);
+    sum.feedback_damping_ratio = margin.least_damping_ratio;
+    if (!refusal.empty() && !scenario.allow_unstable_feedback) return fail(refusal);
   }
   if (scenario.feedback != winch::FeedbackUse::kPlannedTension) {
     const std::string w = NoiseAmplificationWarning(robot, plan0, scenario, shared_config);
@@ -260,6 +265,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       if (options.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
     }
   }
+  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
   const double internal_force_gain =
       scenario.internal_force_gain *
       (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
@@ -270,7 +276,10 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     coordinator::PosePlan plan;
     const coordinator::TrajectorySample target = trajectory.Sample(t_s);
     const Vector3 acceleration = plan_inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
-    if (!planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error, acceleration)) {
+    const Vector3 angular_velocity = plan_inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
+    const Vector3 angular_acceleration = plan_inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
+    if (!planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error, acceleration, angular_velocity,
+                              angular_acceleration)) {
       return false;
     }
     double correction[8] = {};
@@ -335,6 +344,9 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.tension_bound_max_n = robot.cable.tension_max_n;
 
   double err_sq_sum = 0, angle_sq_sum = 0;
+  // The run's Pc from 3 s after the last move on (every tick), for the residual motion.
+  const double settle_from_s = trajectory.duration_s() - end_hold_s + 3.0;
+  std::vector<Vector3> settling;
   std::int64_t err_count = 0;
   std::int64_t injected_ns = -1;
   std::int64_t finished_ns = -1;
@@ -381,7 +393,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       note_injection(t);
     }
     if (!scenario.mass_sweep_kg.empty() && coordinator.running_since_ns() >= 0) {
-      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)));
+      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)) + unplanned_mass_kg);
     }
 
     Clock::time_point c0 = Clock::now();
@@ -430,6 +442,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       ++err_count;
     }
     previous_com_next = reached;
+    if (coordinator.running_since_ns() >= 0 && traj_t >= settle_from_s) settling.push_back(reached);
     for (int i = 0; i < m; ++i) {
       const double tension = plant.cable(i).solution.tension_a_n;
       sum.tension_min_n[static_cast<std::size_t>(i)] = std::fmin(sum.tension_min_n[static_cast<std::size_t>(i)], tension);
@@ -548,6 +561,12 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.orientation_rms_deg = err_count > 0 ? std::sqrt(angle_sq_sum / static_cast<double>(err_count)) : 0;
   sum.has_orientation = trajectory.has_orientation();
   sum.final_dx_mm = (plant.center_of_mass_m() - trajectory.waypoints().back()).norm() * 1e3;
+  if (!settling.empty() && sum.completed) {
+    sum.residual_motion_mm = 0;
+    for (const Vector3& p : settling) {
+      sum.residual_motion_mm = std::fmax(sum.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
+    }
+  }
   sum.nu_max = plan_nu_max;
   sum.eta_max = plan_eta_max;
   std::uint64_t bits = coordinator_can.meter().nominal_bits;

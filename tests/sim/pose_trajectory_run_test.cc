@@ -14,25 +14,41 @@ namespace {
 std::string TestScenario(const std::string& name) { return std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/" + name; }
 
 // The short test trajectory (scripts/example_pose_trajectory.py 15 0.25 0.3): the platform rolls, pitches and
-// yaws by 10 degrees while moving. Its orientation must follow within 0.1 degree (1.7 mm at 1 m from the
-// centre, the size of the position error allowed elsewhere); a planner that ignored the orientation would be
-// 10 degrees off.
-TEST(PoseTrajectoryRun, FollowsPositionAndOrientation) {
+// yaws by 10 degrees while moving. A planner that ignored the orientation would be 10 degrees off.
+Summary RunShortOrientation(PlatformModel platform) {
   Scenario s;
   std::string error;
-  ASSERT_TRUE(LoadScenario(TestScenario("short-orientation.json"), &s, &error)) << error;
-  ASSERT_EQ(s.poses.size(), 61u);
+  EXPECT_TRUE(LoadScenario(TestScenario("short-orientation.json"), &s, &error)) << error;
+  EXPECT_EQ(s.poses.size(), 61u);
+  s.platform = platform;
   RunOptions o;
   o.bus_uri = "inproc:pose-trajectory";
   Summary sum;
-  ASSERT_EQ(RunSimulation(s, o, &sum), 0) << sum.error;
+  EXPECT_EQ(RunSimulation(s, o, &sum), 0) << sum.error;
   EXPECT_TRUE(sum.completed);
   EXPECT_TRUE(sum.has_orientation);
   EXPECT_GT(sum.orientation_max_deg, 0.0);
-  EXPECT_LT(sum.orientation_max_deg, 0.1);
-  EXPECT_LT(sum.tracking_max_mm, 2.0);
-  EXPECT_LT(sum.final_dx_mm, 0.5);
   EXPECT_NEAR(sum.simulated_s, 0.5 + 15.0 + 1.0, 0.5);  // holds + rows (+ the start handshake)
+  return sum;
+}
+
+// Without platform dynamics the orientation follows within 0.1 degree (1.7 mm at 1 m from the centre, the
+// size of the position error allowed elsewhere).
+TEST(PoseTrajectoryRun, FollowsPositionAndOrientationQuasiStatically) {
+  const Summary sum = RunShortOrientation(PlatformModel::kQuasiStatic);
+  EXPECT_LT(sum.orientation_max_deg, 0.1);
+  EXPECT_LT(sum.tracking_max_mm, 1.0);
+  EXPECT_LT(sum.final_dx_mm, 0.5);
+}
+
+// The dynamic platform adds what the coordinator does not plan, the plant's damping (2000 N m s against an
+// angular rate of ~0.3 rad/s here: ~600 N m); measured feedback keeps the orientation within 1 degree (0.32
+// degree measured; planned feedback: 0.84).
+TEST(PoseTrajectoryRun, FollowsPositionAndOrientationOnTheDynamicPlatform) {
+  const Summary sum = RunShortOrientation(PlatformModel::kDynamic);
+  EXPECT_LT(sum.orientation_max_deg, 1.0);
+  EXPECT_LT(sum.tracking_max_mm, 5.0);
+  EXPECT_LT(sum.final_dx_mm, 0.5);
 }
 
 std::string WriteCsv(const std::string& name, const std::string& text) {

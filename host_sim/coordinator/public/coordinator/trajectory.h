@@ -61,6 +61,8 @@ struct TrajectorySample {
   Vector3 velocity_m_per_s = Vector3::Zero();
   Vector3 acceleration_m_per_s2 = Vector3::Zero();
   Matrix3 rotation = Matrix3::Identity();         // platform -> world (constant for waypoints)
+  Vector3 angular_velocity_rad_per_s = Vector3::Zero();       // omega, world frame: dR/dt = [omega]x R
+  Vector3 angular_acceleration_rad_per_s2 = Vector3::Zero();  // d omega / dt
   Vector3 xyz_euler_rad = Vector3::Zero();        // the same as X-Y-Z Euler angles (robot/pose.h)
   int segment = 0;  // index of the move (or static pose, or pose row interval) this sample belongs to
 };
@@ -98,6 +100,8 @@ class Trajectory {
   };
   // Pc of the pose trajectory at time u after its first row (u outside the rows: the end pose).
   Vector3 PoseCenterOfMass(double u, Matrix3* rotation, Vector3* euler) const;
+  // omega at u from [omega]x = dR/dt R^T, by a central difference of R.
+  Vector3 PoseAngularVelocity(double u) const;
 
   std::vector<Vector3> waypoints_;
   std::vector<Move> moves_;

@@ -54,6 +54,10 @@ struct Scenario {
   // Firmware parameters (winch/config.h field names = protocol ParameterKey names) set for every winch.
   std::vector<std::pair<std::string, double>> winch_parameters;
   double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
+  // What the plant really carries when it is not what the coordinator plans with (0: mass_kg); and the
+  // factor on EA0 in the coordinator's and the winches' models (the plant keeps the robot file's EA0).
+  double carried_mass_kg = 0;
+  double model_axial_stiffness_factor = 1;
   std::vector<robot::Vector3> waypoints_com_m;
   // trajectory_csv: the user's poses of P with orientation (coordinator/pose_csv.h), played instead of
   // waypoints, after a feasibility check of the whole trajectory (coordinator/trajectory_check.h).
@@ -69,22 +73,20 @@ struct Scenario {
   double internal_force_gain = 0.1;  // coordinator's null-space regulation with measured feedback (0: off)
   double control_rate_hz = 1000;
   double exchange_rate_hz = 250;
-  PlatformModel platform = PlatformModel::kQuasiStatic;
+  PlatformModel platform = PlatformModel::kDynamic;
+  // The dynamic platform's damping (a stand-in for the structure's; an unplanned drag in motion).
+  double linear_damping_n_s_per_m = 2000;
+  double angular_damping_n_m_s = 2000;
   // With the dynamic platform the coordinator plans the tensions for m a + weight (setpoint_planner.h).
   bool plan_inertial_force = true;
-  // Run a dynamic platform with more than kMaxDynamicMeasuredShare of measured-tension feedback anyway
-  // (it oscillates into a slack cable; docs/simulation.md). For demonstrating that, not for use.
+  // Run a dynamic platform whose feedback configuration the margin check refuses (sim/feedback_margin.h)
+  // anyway: for demonstrating the instability, not for use.
   bool allow_unstable_feedback = false;
   PlantSensorSpecs sensors;
   double log_period_s = 0.01;
   std::uint64_t seed = 1;
   FaultPlan faults;
 };
-
-// The largest share of measured tension in the winches' length correction (1 for feedback measured,
-// feedback_blend for blend) that the dynamic platform tolerates: above it the correction, an integral of
-// each cable's stretch through the winch's position loop, undamps the platform's oscillation.
-inline constexpr double kMaxDynamicMeasuredShare = 0.5;
 
 // Loads a scenario JSON file. false with `error` naming the key or value at fault.
 bool LoadScenario(const std::string& path, Scenario* out, std::string* error);

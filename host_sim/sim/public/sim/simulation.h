@@ -37,6 +37,10 @@ struct Summary {
   double tracking_max_mm = 0, tracking_rms_mm = 0, final_dx_mm = 0;
   bool has_orientation = false;  // a pose trajectory (trajectory_csv): orientation is tracked too
   double orientation_max_deg = 0, orientation_rms_deg = 0;  // angle of R_target^T R_plant while running
+  // max |Pc(t) - Pc(end)| from 3 s after the last waypoint's motion ended to the end of the run (-1: the run
+  // ended sooner): what is left of the oscillation and of the estimator's settling.
+  double residual_motion_mm = -1;
+  double feedback_damping_ratio = -1;  // the margin check's least damping ratio (-1: not computed)
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;
