@@ -142,6 +142,31 @@ TEST(CableModelStatus, EachBadInputHasItsOwnCode) {
             Status::kNullOutput);
 }
 
+// The two validity limits at their edges: nu = kMaxNu (50) is still evaluated, the next float below that
+// tbx is too slack; eta = 1 exactly is refused, the next EA0 above it is not.
+TEST(CableModelStatus, ValidityLimitsAtTheirEdges) {
+  CableEvaluation<float> out{};
+  const CableProperties<float> light{1.0f, 1e20f};  // w xb = 50 N and no strain to speak of
+  EXPECT_EQ(Evaluate(1.0f, PlaneEndpoint<float>{50.0f, 0.0f}, light, SeriesOrder::kThirdOrder, &out), Status::kOk);
+  EXPECT_FLOAT_EQ(out.nu, 50.0f);
+  EXPECT_EQ(Evaluate(std::nextafter(1.0f, 0.0f), PlaneEndpoint<float>{50.0f, 0.0f}, light, SeriesOrder::kThirdOrder,
+                     &out),
+            Status::kTooSlack);
+
+  // The maximum tension does not depend on EA0 (it comes from tbx and the end slopes), so EA0 can be set to
+  // exactly that tension: eta = 1.
+  const PlaneEndpoint<double> end{10.0, 2.0};
+  CableEvaluation<double> e{};
+  ASSERT_EQ(Evaluate(1000.0, end, CableProperties<double>{0.62784, 1e12}, SeriesOrder::kThirdOrder, &e), Status::kOk);
+  const double max_tension = e.max_tension_n;
+  EXPECT_EQ(Evaluate(1000.0, end, CableProperties<double>{0.62784, max_tension}, SeriesOrder::kThirdOrder, &e),
+            Status::kStrainTooLarge);
+  ASSERT_EQ(Evaluate(1000.0, end, CableProperties<double>{0.62784, std::nextafter(max_tension, 1e300)},
+                     SeriesOrder::kThirdOrder, &e),
+            Status::kOk);
+  EXPECT_LT(e.eta, 1.0);
+}
+
 TEST(CableModelStatus, OutputUntouchedOnError) {
   float length = 42.0f;
   EXPECT_EQ(UnstrainedLength(-1.0f, PlaneEndpoint<float>{1.0f, 1.0f}, kCogiro, SeriesOrder::kMassOnly, &length),

@@ -18,7 +18,7 @@ using cable_reference::Quad;
 using QM = ScalarMath<Quad>;
 
 struct QuadEnd {
-  Quad xb, zb, tbz;
+  Quad xb, zb, tbz, tau_b;
 };
 
 // (1a), (1b) at s = 0 with x(0) = z(0) = 0, solved for B; tension and slope at A given.
@@ -32,6 +32,7 @@ QuadEnd LiteralCableEnd(float tension_a, float tan_slope_a, float length, Quad w
   e.xb = tbx * l0 / ea + tbx / w * QM::Log((tau_b + tbz) / (tau_0 + tbz - w * l0));
   e.zb = tbz * l0 / ea - w * l0 * l0 / (2 * ea) + (tau_b - tau_0) / w;
   e.tbz = tbz;
+  e.tau_b = tau_b;
   return e;
 }
 
@@ -58,10 +59,35 @@ TEST(ForwardModel, MatchesTheElasticCatenaryInQuadPrecision) {
       worst_ratio = std::max(worst_ratio, std::max(ex, ez) / bound);
       worst_error = std::max(worst_error, std::max(ex, ez));
       EXPECT_NEAR(got.vertical_force_b_n, double(ref.tbz), 1e-6 * std::fabs(double(ref.tbz)) + 1e-5);
+      EXPECT_NEAR(got.tension_b_n, double(ref.tau_b), 1e-6 * double(ref.tau_b));
     }
     std::printf("[%s] forward model: max |B error| %.3g m, max error/bound %.3f\n", c.name, worst_error, worst_ratio);
     EXPECT_LE(worst_ratio, 1.0);
   }
+}
+
+// In double the forward model has no float rounding to hide behind: every term of its short-cable series
+// (asinh(d) / d for d < 1e-2) shows at 1e-12 of the cable's length.
+TEST(ForwardModel, DoubleMatchesTheElasticCatenaryTo1e12) {
+  const double w = 0.62784, ea = 35e9 * 8.2051e-6;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int short_series = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float length = float(0.1 * std::pow(400.0, unit(rng)));
+    const float tension = float(10.0 * std::pow(2000.0, unit(rng)));
+    const float slope = float(std::tan((unit(rng) - 0.5) * 3.0));
+    if (w * length > 50.0 * tension / std::sqrt(1.0 + double(slope) * slope)) continue;
+    CableEndEstimate<double> got;
+    ASSERT_EQ(EstimateCableEnd<double>(tension, slope, length, CableProperties<double>{w, ea}, &got), Status::kOk);
+    const QuadEnd ref = LiteralCableEnd(tension, slope, length, w, ea);
+    ASSERT_NEAR(got.end.span_m, double(ref.xb), 1e-12 * length) << length << " " << tension << " " << slope;
+    ASSERT_NEAR(got.end.height_m, double(ref.zb), 1e-12 * length) << length << " " << tension << " " << slope;
+    ASSERT_NEAR(got.tension_b_n, double(ref.tau_b), 1e-13 * double(ref.tau_b));
+    const double lambda = w * length / got.horizontal_force_n;
+    if (lambda < 5e-3) ++short_series;
+  }
+  EXPECT_GT(short_series, 1000);  // the series branch is exercised, not only the logarithm
 }
 
 TEST(ForwardModel, InvertsTheUnstrainedLengthSeries) {

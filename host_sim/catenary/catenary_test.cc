@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace cdpr::catenary {
@@ -247,6 +248,34 @@ TEST(CatenaryFromTension, TensionBelowTheLeastPossibleHasNoSolution) {
             Status::kNoSolution);
   EXPECT_EQ(SolveInverseFromTension<double>({10.0, 0.0}, -1.0, CableEnd::kB, {1.0, 2.87e5}, &s),
             Status::kTensionNotPositive);
+  EXPECT_EQ(SolveInverseFromTension<double>({10.0, 0.0}, 0.0, CableEnd::kB, {1.0, 2.87e5}, &s),
+            Status::kTensionNotPositive);  // the edge: zero is not a tension either
+}
+
+// The end tensions are the magnitudes of the end forces: |tau_A|^2 = H^2 + FAz^2, |tau_B|^2 = H^2 + FBz^2
+// (std::hypot, not the solver's own magnitude), and FBz - FAz is the cable's weight w L0 (papers/000 (2)).
+TEST(Catenary, EndTensionsAreTheMagnitudesOfTheEndForces) {
+  const CableProperties<double> cable{0.62784, 2.87e5};
+  for (const auto& [span, height, ratio] : {std::tuple{9.0, -4.4, 1.001}, std::tuple{12.0, 3.0, 1.05},
+                                            std::tuple{30.0, 0.0, 1.0001}, std::tuple{2.0, 8.0, 1.2}}) {
+    const double l0 = ratio * std::hypot(span, height);
+    CatenarySolution<double> s;
+    ASSERT_EQ(SolveForward<double>({span, height}, l0, cable, nullptr, &s), Status::kOk);
+    EXPECT_NEAR(s.tension_a_n, std::hypot(s.horizontal_force_n, s.vertical_force_a_n), 1e-12 * s.tension_a_n);
+    EXPECT_NEAR(s.tension_b_n, std::hypot(s.horizontal_force_n, s.vertical_force_b_n), 1e-12 * s.tension_b_n);
+    // Forces on the cable: -FBz at B (the platform pulls up) and FAz at A; their sum holds the weight.
+    EXPECT_NEAR(-s.vertical_force_b_n - s.vertical_force_a_n, cable.weight_per_length_n_per_m * l0,
+                1e-9 * s.tension_b_n);
+  }
+}
+
+// An inextensible cable exactly as long as its chord would have to be straight with infinite tension: no
+// solution at the edge, a (very taut) one just above it.
+TEST(Catenary, InextensibleCableAsLongAsItsChordHasNoSolution) {
+  const CableProperties<double> inextensible{1.0, std::numeric_limits<double>::infinity()};
+  CatenarySolution<double> s;
+  EXPECT_EQ(SolveForward<double>({3.0, 4.0}, 5.0, inextensible, nullptr, &s), Status::kNoSolution);
+  EXPECT_EQ(SolveForward<double>({3.0, 4.0}, 5.0 * (1 + 1e-6), inextensible, nullptr, &s), Status::kOk);
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ mount -t proc proc /host/proc
 mount -t sysfs sys /host/sys
 mount -t devtmpfs dev /host/dev
 mount -t devpts devpts /host/dev/pts 2>/dev/null
-mount -t tmpfs tmp /host/tmp
+# No tmpfs of its own on /tmp: a checkout or build tree under the host's /tmp (a CI clone) must be visible;
+# the overlay already keeps the guest's writes there in its memory.
 mount -t tmpfs run /host/run
 mount -t tmpfs shm /host/dev/shm 2>/dev/null
 mkdir -p "/host$run_dir" 2>/dev/null

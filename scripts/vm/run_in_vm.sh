@@ -9,7 +9,7 @@
 # a cached .deb is never downloaded again. The initramfs is busybox-static plus the CAN and 9p modules in
 # modules.dep order (scripts/vm/guest_init.sh). The host's / is shared read-only over virtio-9p and the guest
 # chroots into it, so the host build's binaries run there with their libraries. The guest may write anywhere
-# (a tmpfs overlay keeps those writes in its memory, and its /tmp is its own, empty); only a per-run
+# (a tmpfs overlay keeps those writes in its memory, /tmp included, which shows the host's); only a per-run
 # directory, $CDPR_VM_OUT inside the guest, reaches the host: shared read-write for results, kept as --out DIR
 # after the run (else deleted). No network device (-nic none).
 # In the guest the command runs as root with CDPR_VM_GUEST=1; its stdout and stderr are printed here after the
