@@ -84,6 +84,25 @@ TEST(Saturation, RoundsToTheNearestStep) {
   EXPECT_EQ(back.horizontal_tension_n, 10.1f);
 }
 
+// The rounding of every scaled signal (codec::RoundSaturate) at its exact edges: ties go away from zero,
+// and a value counts as clamped from half a step beyond the range on, not before.
+TEST(Saturation, TiesRoundAwayFromZeroAndClampingStartsHalfAStepOut) {
+  bool clamped = false;
+  EXPECT_EQ(codec::RoundSaturate(2.5f, -100, 100, clamped), 3);
+  EXPECT_EQ(codec::RoundSaturate(-2.5f, -100, 100, clamped), -3);
+  EXPECT_EQ(codec::RoundSaturate(std::nextafter(2.5f, 0.0f), -100, 100, clamped), 2);
+  EXPECT_EQ(codec::RoundSaturate(std::nextafter(-2.5f, 0.0f), -100, 100, clamped), -2);
+  EXPECT_FALSE(clamped);
+  EXPECT_EQ(codec::RoundSaturate(100.49f, -100, 100, clamped), 100);
+  EXPECT_EQ(codec::RoundSaturate(-100.49f, -100, 100, clamped), -100);
+  EXPECT_FALSE(clamped);
+  EXPECT_EQ(codec::RoundSaturate(100.5f, -100, 100, clamped), 100);
+  EXPECT_TRUE(clamped);
+  clamped = false;
+  EXPECT_EQ(codec::RoundSaturate(-100.5f, -100, 100, clamped), -100);
+  EXPECT_TRUE(clamped);
+}
+
 // Every non-float signal of every message, through the catalog: a value far above its maximum decodes to
 // the maximum and one far below its minimum to the minimum, with kOutOfRange reported; the other signals
 // keep their in-range value.

@@ -103,5 +103,48 @@ TEST(Linearized, CoincidentCablesAreSingular) {
   EXPECT_EQ(DistributeLinearized(p, PolygonObjective::kCentroid, &d), Status::kSingularWrenchMatrix);
 }
 
+// The checker itself, given distributions that break a bound by a known amount (it must not only ever see
+// the solvers' good ones): in the linearized model the bounds are on tbx (24), with a tolerance of 1e-6 N.
+TEST(Check, CountsEveryBoundExceededBeyondItsTolerance) {
+  const robot::RobotModel robot = LoadRobot("cogiro");
+  const TensionProblem p = ProblemAt(robot, robot::Vector3(0, 0, 1), 210.0);
+  const int m = robot.cable_count;
+  const CableVector inside = CableVector::Constant(m, 0.5 * (p.tension_min_n + p.tension_max_n));
+  EXPECT_EQ(CheckDistribution(p, CableModel::kLinearized, inside).violated_count, 0);
+
+  CableVector h = inside;
+  h(0) = p.tension_min_n - 0.5;
+  DistributionCheck c = CheckDistribution(p, CableModel::kLinearized, h);
+  EXPECT_EQ(c.violated_count, 1);
+  EXPECT_NEAR(c.largest_bound_excess_n, 0.5, 1e-9);
+  h(0) = p.tension_min_n - 5e-7;  // within the tolerance
+  EXPECT_EQ(CheckDistribution(p, CableModel::kLinearized, h).violated_count, 0);
+  h(0) = p.tension_min_n - 2e-6;  // just beyond it
+  EXPECT_EQ(CheckDistribution(p, CableModel::kLinearized, h).violated_count, 1);
+
+  h = inside;
+  h(3) = p.tension_max_n + 0.5;
+  h(5) = p.tension_min_n - 0.25;
+  c = CheckDistribution(p, CableModel::kLinearized, h);
+  EXPECT_EQ(c.violated_count, 2);
+  EXPECT_NEAR(c.largest_bound_excess_n, 0.5, 1e-9);
+}
+
+// Passes asks for every part of the check: force, moment and bounds, each at its own edge.
+TEST(Check, PassesNeedsForceMomentAndBounds) {
+  DistributionCheck c;
+  EXPECT_TRUE(Passes(c, 1e-6));
+  c.force_residual_n = 1e-6;
+  EXPECT_TRUE(Passes(c, 1e-6));  // at the tolerance
+  c.force_residual_n = 2e-6;
+  EXPECT_FALSE(Passes(c, 1e-6));
+  c = DistributionCheck{};
+  c.moment_residual_n_m = 2e-6;
+  EXPECT_FALSE(Passes(c, 1e-6));
+  c = DistributionCheck{};
+  c.violated_count = 1;
+  EXPECT_FALSE(Passes(c, 1e-6));
+}
+
 }  // namespace
 }  // namespace cdpr::tension
