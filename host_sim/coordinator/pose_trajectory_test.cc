@@ -17,6 +17,7 @@ namespace {
 TEST(ClampedCubicSpline, ReproducesACubicThatIsAtRestAtBothEnds) {
   const std::vector<double> t{0.0, 0.25, 0.5, 0.8, 1.0};
   std::vector<double> y;
+  y.reserve(t.size());
   for (double ti : t) y.push_back(3 * ti * ti - 2 * ti * ti * ti);
   ClampedCubicSpline s;
   s.Build(t, y);

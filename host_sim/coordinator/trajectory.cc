@@ -166,7 +166,7 @@ Vector3 Trajectory::PoseCenterOfMass(double u, Matrix3* rotation, Vector3* euler
   Vector3 position, angles;
   for (int k = 0; k < 3; ++k) {
     position[k] = pose_splines_[static_cast<std::size_t>(k)].Value(u);
-    angles[k] = pose_splines_[static_cast<std::size_t>(k + 3)].Value(u);
+    angles[k] = pose_splines_[static_cast<std::size_t>(k) + 3].Value(u);
   }
   const Matrix3 r = robot::RotationFromXyzEuler(angles);
   if (rotation != nullptr) *rotation = r;

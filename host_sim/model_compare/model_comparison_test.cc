@@ -96,7 +96,8 @@ TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800
       << error;
   const double w = robot.cable.weight_per_length_n_per_m, g = robot.gravity_m_per_s2;
   int plants = 0;
-  for (double mass = 100; mass <= 800; mass += 100) {
+  for (int step = 1; step <= 8; ++step) {
+    const double mass = 100.0 * step;  // 100 .. 800 kg
     const ComparisonInput input{&robot, BodyWithMass(robot, mass)};
     for (const robot::Vector3& com : poses) {
       for (const CableModelKind model : {CableModelKind::kMassless, CableModelKind::kSeriesOrder2}) {

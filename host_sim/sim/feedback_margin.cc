@@ -148,7 +148,7 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   augmented.block(0, n, n, n) = MatrixXd::Identity(n, n);
   augmented.block(n, 0, n, n) = mass_inv * j.fq;
   augmented.block(n, n, n, n) = -mass_inv * damping;
-  augmented.block(n, 2 * n, n, m) = mass_inv * j.fl;
+  augmented.block(n, Eigen::Index{2} * n, n, m) = mass_inv * j.fl;
   const double dt = p.control_period_s;
   const MatrixXd hold = (augmented * dt).exp();
   const MatrixXd phi = hold.topLeftCorner(2 * n, 2 * n);

@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
   std::vector<robot::Vector3> poses = scenario.waypoints_com_m;
   if (trajectory.Build(scenario.waypoints_com_m, scenario.limits, scenario.dwell_s, scenario.start_hold_s,
                        scenario.end_hold_s, &error)) {
-    for (double t = 0; t < trajectory.duration_s(); t += every_s) poses.push_back(trajectory.Sample(t).position_m);
+    for (long k = 0; static_cast<double>(k) * every_s < trajectory.duration_s(); ++k) {
+      poses.push_back(trajectory.Sample(static_cast<double>(k) * every_s).position_m);
+    }
   }
   std::printf("scenario %s, feedback share %.2f, direct share %.2f, estimator bandwidth %.3g Hz, position gain %.3g /s, "
               "damping %.0f N s/m\n",

@@ -138,7 +138,8 @@ TEST(NuBound, HoldsForEveryDistributionOfCogiroTable1At100To800Kg) {
   const robot::RobotModel robot = LoadRobot("cogiro");
   const double g = robot.gravity_m_per_s2;
   int linearized = 0, catenary = 0;
-  for (double mass = 100; mass <= 800; mass += 100) {
+  for (int step = 1; step <= 8; ++step) {
+    const double mass = 100.0 * step;  // 100 .. 800 kg
     for (const robot::Vector3& com : CogiroTable1Positions()) {
       const TensionProblem p = ProblemAt(robot, com, mass);
       const std::string where = std::to_string(mass) + " kg at (" + std::to_string(com.x()) + ", " +

@@ -52,7 +52,7 @@ TEST(PoseTrajectoryRun, FollowsPositionAndOrientationOnTheDynamicPlatform) {
 }
 
 std::string WriteCsv(const std::string& name, const std::string& text) {
-  const std::string path = std::string(::testing::TempDir()) + "/" + name;
+  std::string path = std::string(::testing::TempDir()) + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
