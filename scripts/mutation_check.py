@@ -2,7 +2,7 @@
 """Mutation check: how many realistic single changes to the product code the test suite notices.
 
 Debian has no C++ mutation tool, so the mutations are a catalog of exact text changes
-(tests/mutation/catalog.json), each written to find a weakness: a threshold's comparison, an off-by-one in a
+(tests/mutation/catalog.json and its catalog_<area>.json fragments), each written to find a weakness: a threshold's comparison, an off-by-one in a
 deadline or counter, the wrong one of two similar quantities, a dropped check or status, a series
 coefficient, a sign. For each, in a scratch clone of HEAD with its own build tree, the runner applies the
 change, rebuilds only the module's test executables, runs them, and restores the file:
@@ -33,8 +33,20 @@ def run(cmd, cwd=None, timeout=None):
 
 
 def load_catalog(path):
+    """The catalog, and beside it every catalog_<area>.json fragment (more "modules" and "mutations"),
+    so that people adding mutants for different modules do not edit the same list."""
     with open(path) as f:
         catalog = json.load(f)
+    folder = os.path.dirname(os.path.abspath(path))
+    for name in sorted(os.listdir(folder)):
+        if name.startswith("catalog_") and name.endswith(".json"):
+            with open(os.path.join(folder, name)) as f:
+                fragment = json.load(f)
+            for key, module in fragment.get("modules", {}).items():
+                if key in catalog["modules"]:
+                    sys.exit(f"mutation_check: {name}: module {key} already defined")
+                catalog["modules"][key] = module
+            catalog["mutations"].extend(fragment.get("mutations", []))
     modules = catalog["modules"]
     ids = set()
     for m in catalog["mutations"]:
