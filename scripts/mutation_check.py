@@ -10,6 +10,7 @@ change, rebuilds only the module's test executables, runs them, and restores the
   survived  every test passed: a weakness, unless the catalog marks the mutant equivalent (with the reason).
 
   mutation_check.py [--module M ...] [--id ID ...] [--sample N [--seed S]] [--keep DIR] [--jobs J]
+  mutation_check.py --check-stale     (no build: does every mutant's text still occur once?)
 
 Prints the score per module and every survivor; writes the results as JSON beside the scratch build
 (results.json). Not part of the per-stop CI (a full run rebuilds once per mutant); docs/reliability.md has
@@ -81,6 +82,20 @@ def run_tests(build, executables, timeout_s):
     return True, ""
 
 
+def check_stale(mutations):
+    """A refactoring that moves or rewords the code under a mutant makes it stale; say which, quickly."""
+    stale = 0
+    for m in mutations:
+        path = os.path.join(ROOT, m["file"])
+        count = open(path).read().count(m["find"]) if os.path.isfile(path) else -1
+        if count != 1:
+            stale += 1
+            where = "file missing" if count < 0 else f"text occurs {count} times"
+            print(f"stale: {m['id']} ({m['file']}): {where}")
+    print(f"mutation_check: {len(mutations) - stale} of {len(mutations)} mutants apply")
+    return 1 if stale else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--catalog", default=os.path.join(ROOT, "tests", "mutation", "catalog.json"))
@@ -91,6 +106,9 @@ def main():
     ap.add_argument("--keep", help="scratch folder to reuse (its build is kept between runs)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=int, default=300, help="seconds per test executable")
+    ap.add_argument("--check-stale", action="store_true",
+                    help="only check, in this tree and without building, that each mutant's text occurs "
+                         "exactly once in its file and that its module's tests are named; exit 1 if not")
     args = ap.parse_args()
 
     catalog = load_catalog(args.catalog)
@@ -101,6 +119,8 @@ def main():
         mutations = random.Random(args.seed).sample(mutations, min(args.sample, len(mutations)))
     if not mutations:
         sys.exit("mutation_check: no mutation selected")
+    if args.check_stale:
+        return check_stale(mutations)
 
     scratch = args.keep or tempfile.mkdtemp(prefix="cdpr-mutation-")
     src = os.path.join(scratch, "src")
