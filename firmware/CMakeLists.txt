@@ -9,3 +9,6 @@ add_subdirectory(fixed_point)
 add_subdirectory(cable_fixed)
 add_subdirectory(protocol)
 add_subdirectory(winch)
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(winch_pil_image)  # the winch image cdpr_sim --winch-image runs
+endif()

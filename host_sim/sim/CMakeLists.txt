@@ -14,7 +14,7 @@ target_link_libraries(cdpr_sim_lib
 target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cdpr_sim cdpr_sim_main.cc)
-target_link_libraries(cdpr_sim PRIVATE cdpr_sim_lib cdpr_warnings)
+target_link_libraries(cdpr_sim PRIVATE cdpr_sim_lib cdpr_pil cdpr_warnings)
 
 # The feedback loop's computed margins over a scenario's envelope (docs/feedback_design.md).
 add_executable(feedback_margin feedback_margin_main.cc)

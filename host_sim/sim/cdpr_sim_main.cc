@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "pil/image_pool.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
@@ -37,6 +38,8 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --can-log FILE         every frame on the bus, in candump -l format (simulated time, interface can0)
   --json                 print the summary as JSON
   --realtime             pace the run to the wall clock
+  --winch-image PATH     the winches as this cross-compiled image (winch_pil_image.elf), one QEMU each
+                         (docs/image_in_the_loop.md); --qemu PATH the qemu-system-arm to use
   --quiet                no progress line
 faults (times in s of simulated time, nodes 1..8):
   --loss PCT             random frame loss on every sender
@@ -50,6 +53,8 @@ faults (times in s of simulated time, nodes 1..8):
   --sensor-fault N:tension|slope@T (the sensor reports a fault)
   --slack N@T            cable N slips 0.3 m on its drum from T (slack cable)
   --overload KG@T        KG more hang on the platform from T (over-tension)
+  --link-fault K:N@T     with --winch-image: winch N's link tick at T broken (K: checksum, length, sequence,
+                         silent = the tick not sent)
 )";
 
 bool ParseDouble(const std::string& s, double* out) {
@@ -124,6 +129,7 @@ int main(int argc, char** argv) {
   }
 
   std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform, can_log;
+  cdpr::pil::ImagePoolOptions image_pool;
   int processes = -1;
   bool json = false, realtime = false, quiet = false;
   double rate = 0, control_rate = 0, seed = -1;
@@ -168,6 +174,13 @@ int main(int argc, char** argv) {
       can_log = v;
     } else if (a == "--platform") {
       platform = v;
+    } else if (a == "--winch-image") {
+      image_pool.qemu.image = v;
+    } else if (a == "--qemu") {
+      image_pool.qemu.qemu = v;
+    } else if (a == "--link-fault") {
+      std::string error;
+      if (!cdpr::pil::ParseLinkFault(v, &image_pool.fault, &error)) return Usage(error);
     } else if (a == "--rate") {
       if (!ParseDouble(v, &rate) || rate <= 0 || rate > 1000) return Usage("--rate '" + v + "': expected 1..1000 Hz");
     } else if (a == "--control-rate") {
@@ -270,6 +283,12 @@ int main(int argc, char** argv) {
   if (n <= 0) return Usage("cannot find this executable for the winch processes");
   exe[n] = 0;
   options.winch_executable = exe;
+  if (!image_pool.qemu.image.empty()) {
+    if (!cdpr::pil::CheckArmImage(image_pool.qemu.image, &error)) return Usage("--winch-image: " + error);
+    options.make_winch_pool = [image_pool] { return cdpr::pil::MakeImagePool(image_pool); };
+  } else if (image_pool.fault.kind != cdpr::pil::LinkFault::Kind::kNone) {
+    return Usage("--link-fault needs --winch-image");
+  }
   if (bus.rfind("udp", 0) == 0) {
     std::string others;
     if (!OnlyLoopback(&others)) {

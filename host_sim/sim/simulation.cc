@@ -148,7 +148,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   sum.model = coordinator::LengthModelName(scenario.model);
   sum.feedback = FeedbackName(scenario.feedback);
   sum.bus = options.bus_uri;
-  sum.mode = options.winch_processes ? "processes" : "in-process";
+  sum.mode = options.make_winch_pool ? "images" : options.winch_processes ? "processes" : "in-process";
   sum.platform = scenario.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
   sum.mass_kg = scenario.mass_kg;
   const auto fail = [&](const std::string& message) {
@@ -307,8 +307,9 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
   coordinator_ptr = &coordinator;
 
   // The winches.
-  std::unique_ptr<WinchPool> pool =
-      options.winch_processes ? MakeProcessPool(options.winch_executable) : MakeInProcessPool();
+  std::unique_ptr<WinchPool> pool = options.make_winch_pool ? options.make_winch_pool()
+                                    : options.winch_processes ? MakeProcessPool(options.winch_executable)
+                                                              : MakeInProcessPool();
   std::array<WinchStart, 8> starts{};
   std::array<std::uint64_t, 8> coordinator_frames_at_start{};
   std::array<std::uint64_t, 8> winch_frames_base{};

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,10 +13,14 @@
 
 namespace cdpr::sim {
 
+class WinchPool;
+
 struct RunOptions {
   std::string bus_uri = "inproc:sim";
   bool winch_processes = false;  // each winch its own process (the cdpr_sim binary in winch mode)
   std::string winch_executable;  // the binary to start for a winch process
+  // Makes the winches instead of the two above (cdpr_sim --winch-image: host_sim/pil/image_pool.h).
+  std::function<std::unique_ptr<WinchPool>()> make_winch_pool;
   bool realtime = false;         // pace to the wall clock
   std::string out_dir;           // CSV log there ("" : none)
   std::string can_log_path;      // every frame on the bus as a candump log (sim/can_log.h) ("" : none)

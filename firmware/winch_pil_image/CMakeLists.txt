@@ -1,0 +1,4 @@
+# The winch image the simulator runs in the loop (cdpr_sim --winch-image, docs/image_in_the_loop.md).
+# NO_RUN: it waits for the simulator on its link; the host preset's test pil.image_in_the_loop drives it.
+cdpr_add_target_image(winch_pil_image SOURCES winch_pil_main.cc
+  LIBS cdpr_winch cdpr_pil_link_semihosting cdpr_hal_testing NO_RUN)

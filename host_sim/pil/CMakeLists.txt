@@ -1,0 +1,5 @@
+# The simulator's end of the image-in-the-loop link (docs/image_in_the_loop.md): QEMU per winch, the
+# per-tick exchange, the sim::WinchPool of images.
+add_library(cdpr_pil STATIC qemu_link.cc image_pool.cc)
+target_include_directories(cdpr_pil PUBLIC public)
+target_link_libraries(cdpr_pil PUBLIC cdpr_sim_lib cdpr_pil_link PRIVATE cdpr_warnings)
