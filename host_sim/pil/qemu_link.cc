@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace cdpr::pil {
 namespace {
@@ -175,10 +176,13 @@ bool QemuLink::Start(const QemuOptions& options, const pil_link::StartMessage& s
     const int null = ::open("/dev/null", O_RDWR);
     if (err >= 0) ::dup2(err, 2);
     if (null >= 0) ::dup2(null, 0), ::dup2(null, 1);
-    ::execlp(options.qemu.c_str(), options.qemu.c_str(), "-M", "mps2-an386", "-cpu", "cortex-m4", "-nodefaults",
-             "-display", "none", "-monitor", "none", "-serial", "null", "-nic", "none", "-chardev", console.c_str(),
-             "-semihosting-config", "enable=on,target=native,chardev=sh0", "-icount", "shift=0,align=off,sleep=off",
-             "-kernel", image_path, static_cast<char*>(nullptr));
+    std::vector<const char*> args = {options.qemu.c_str(), "-M", "mps2-an386", "-cpu", "cortex-m4", "-nodefaults",
+                                     "-display", "none", "-monitor", "none", "-serial", "null", "-nic", "none",
+                                     "-chardev", console.c_str(), "-semihosting-config",
+                                     "enable=on,target=native,chardev=sh0", "-kernel", image_path};
+    if (options.icount) args.insert(args.end(), {"-icount", "shift=0,align=off,sleep=off"});
+    args.push_back(nullptr);
+    ::execvp(options.qemu.c_str(), const_cast<char* const*>(args.data()));
     std::fprintf(stderr, "exec %s: %s\n", options.qemu.c_str(), std::strerror(errno));
     _exit(127);
   }

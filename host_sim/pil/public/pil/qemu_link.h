@@ -21,6 +21,7 @@ struct QemuOptions {
   std::string qemu = "qemu-system-arm";      // or a path
   std::int64_t start_timeout_ns = 20'000'000'000;  // QEMU start + the image's ready message
   std::int64_t tick_timeout_ns = 5'000'000'000;    // one tick's reply
+  bool icount = true;  // -icount shift=0,align=off,sleep=off: instruction counts per cycle in the replies
 };
 
 // Checks that `path` is a readable 32-bit little-endian ARM ELF executable; false with the reason.
