@@ -4,3 +4,17 @@ cdpr_add_target_image(winch_pil_image SOURCES winch_pil_main.cc
   LIBS cdpr_winch cdpr_pil_link_semihosting cdpr_hal_testing NO_RUN)
 # The link alone, for host_sim/pil's pil_link_bench (the transport's round trips per second).
 cdpr_add_target_image(pil_link_echo_image SOURCES link_echo_image.cc LIBS cdpr_pil_link_semihosting NO_RUN)
+
+# A short image-in-the-loop run against the host-compiled winches, the link's bad input and the clear errors
+# (host_sim/pil/image_in_the_loop_test.py). It needs the host's cdpr_sim: the host preset builds it first in
+# scripts/run_tests.sh; without it the test is skipped with the reason. About 15 s of wall time.
+if(CDPR_BUILD_TESTS)
+  set(CDPR_HOST_CDPR_SIM "${PROJECT_SOURCE_DIR}/build/host/host_sim/sim/cdpr_sim" CACHE FILEPATH
+      "The host build's cdpr_sim, for the image-in-the-loop test")
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME pil.image_in_the_loop
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/host_sim/pil/image_in_the_loop_test.py"
+                   --cdpr-sim "${CDPR_HOST_CDPR_SIM}" --image "$<TARGET_FILE:winch_pil_image>"
+                   --other-image "$<TARGET_FILE:winch_image_test>" --echo-image "$<TARGET_FILE:pil_link_echo_image>")
+  set_tests_properties(pil.image_in_the_loop PROPERTIES TIMEOUT 600 LABELS qemu SKIP_RETURN_CODE 77)
+endif()

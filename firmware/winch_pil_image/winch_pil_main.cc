@@ -3,7 +3,8 @@
 // mps2-an386, one QEMU per winch. The simulator gives the configuration (node id included) in its start
 // message, so the eight winches run one binary; then each tick message is one control cycle.
 // Exit status: 0 after the simulator's stop message; 3 the link FIFOs did not open (not started by the
-// simulator); 4 no good start message; 5 the link ended or failed mid-run.
+// simulator); 4 no good start message; 5 the link ended or failed mid-run. A bad link frame holds the
+// winch (pil_board.h) and is reported in the reply; the simulator then ends the run.
 #include <cstdint>
 #include <new>
 
@@ -89,6 +90,10 @@ int Run() {
       const std::uint32_t before = board::systick::Now();
       controller.Step();
       reply.step_instructions = Elapsed(before, board::systick::Now()) * board::systick::kInstructionsPerTickAtShift0;
+    } else {
+      // A bad tick brought no inputs: one more cycle at the last tick's time and samples, in which the
+      // controller finds the link's bus-off and holds (kBusOff), so the reply carries the reaction.
+      controller.Step();
     }
     Report(controller, reply);
     if (!g_board.SendReply()) Stop(5, "the link failed sending a reply");

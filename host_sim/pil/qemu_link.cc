@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -39,6 +40,18 @@ std::string ExitText(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("was killed by signal ") + std::to_string(WTERMSIG(status));
   return "ended";
+}
+
+// The QEMU binary: a path, or a name looked up in PATH as execvp would.
+bool FindExecutable(const std::string& name) {
+  if (name.find('/') != std::string::npos) return ::access(name.c_str(), X_OK) == 0;
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (::access(((dir.empty() ? "." : dir) + "/" + name).c_str(), X_OK) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -151,6 +164,10 @@ bool QemuLink::Start(const QemuOptions& options, const pil_link::StartMessage& s
                      std::string* error) {
   Kill();
   if (!CheckArmImage(options.image, error)) return false;
+  if (!FindExecutable(options.qemu)) {
+    *error = "QEMU '" + options.qemu + "' not found (apt-get install qemu-system-arm, or cdpr_sim --qemu PATH)";
+    return false;
+  }
   char image_path[4096];
   if (::realpath(options.image.c_str(), image_path) == nullptr) return Fail(Errno(options.image.c_str()), error);
   char pattern[] = "/tmp/cdpr_pil.XXXXXX";
@@ -198,8 +215,7 @@ bool QemuLink::Start(const QemuOptions& options, const pil_link::StartMessage& s
   transport_->Arm(options.start_timeout_ns);
   const pil_link::DecodeResult r = endpoint_->Receive();
   if (r != pil_link::DecodeResult::kFrame) {
-    std::string why = r == pil_link::DecodeResult::kNeedMore ? transport_->why() : pil_link::DecodeResultName(r);
-    if (why.find("status 127") != std::string::npos) why += " (is '" + options.qemu + "' installed? apt-get install qemu-system-arm)";
+    const std::string why = r == pil_link::DecodeResult::kNeedMore ? transport_->why() : pil_link::DecodeResultName(r);
     return Fail("no ready message from the image (" + why + "); is '" + options.image + "' a winch_pil_image?", error);
   }
   const pil_link::FrameView& f = endpoint_->frame();
