@@ -75,3 +75,35 @@ for target, files in {"robot_model_loader": ["host_sim/data/cogiro.json", "host_
     for f in files:
         os.makedirs(os.path.join(here, "corpus", target), exist_ok=True)
         shutil.copyfile(os.path.join(root, f), os.path.join(here, "corpus", target, "seed_" + os.path.basename(f)))
+
+# pil_link_parser: a chunk-size byte, then a link byte stream (hal/backends/pil_link/link_frame.h: 'PL', type,
+# version 1, u32 sequence, u16 length, payload, CRC-32 = zlib.crc32) of a start message and ticks, good and bad.
+import zlib
+
+
+def link_frame(msg_type, sequence, payload):
+    head = b"PL" + struct.pack("<BBIH", msg_type, 1, sequence, len(payload))
+    return head + payload + struct.pack("<I", zlib.crc32(head + payload))
+
+
+def link_tick(time_ns, frames):
+    p = struct.pack("<qB", time_ns, 0) + struct.pack("<qq", 1000 + time_ns // 1000, time_ns)
+    p += struct.pack("<Bfq", 0, 1500.0, time_ns) + struct.pack("<Bfq", 0, -0.45, time_ns)
+    p += struct.pack("<BffB", 0, 80.0, 30.0, 0) + struct.pack("<B", len(frames))
+    for can_id, data in frames:
+        p += struct.pack("<IBBq", can_id, 0, len(data), time_ns) + bytes(data)
+    return p
+
+
+start = link_frame(0x01, 0, struct.pack("<H", 2) + struct.pack("<Hf", 0, 3.0) + struct.pack("<Hf", 1, 1000.0))
+ticks = [link_frame(0x02, k + 1, link_tick(k * 1_000_000, [(0x080, [k & 0xFF]), (0x201, [1, 2, 3, 4, 5, 6, 7, 8])]))
+         for k in range(4)]
+good = start + b"".join(ticks)
+write("pil_link_parser", "start_4_ticks", b"\x00" + good)
+write("pil_link_parser", "start_4_ticks_bytewise", b"\x40" + good)  # 1-byte reads ((0x40 % 64) * 37 + 1)
+bad_crc = bytearray(good)
+bad_crc[len(start) + 20] ^= 0x01
+write("pil_link_parser", "bad_checksum", b"\x00" + bytes(bad_crc))
+write("pil_link_parser", "out_of_sequence", b"\x00" + start + ticks[1] + ticks[0])
+write("pil_link_parser", "time_gap", b"\x00" + start + ticks[0] + ticks[2])
+write("pil_link_parser", "stop", b"\x00" + start + ticks[0] + link_frame(0x03, 2, b""))
