@@ -123,6 +123,12 @@ def main():
           f"image max {image['tracking_error_max_mm']:.3f} mm")
     print(f"  winch states: {figures.get('state_differences', 0)} samples differ; faults host {len(host_faults)}, "
           f"image {len(image_faults)}")
+    if host["injected_at_s"] >= 0 or image["injected_at_s"] >= 0:
+        keys = ("detection_latency_s", "first_hold_latency_s", "all_hold_latency_s", "motion_after_detection_mm")
+        print("  fault detection: " + ", ".join(f"{k} host {host[k]:.4f} image {image[k]:.4f}" for k in keys))
+        for k in keys:
+            if host[k] != image[k]:
+                problems.append(f"{k}: host {host[k]}, image {image[k]}")
     if not args.no_repeat:
         _, _, again_log = run(args.cdpr_sim, sim_args, os.path.join(args.out, "image_again"), ["--winch-image", args.image])
         same = filecmp.cmp(image_log, again_log, shallow=False)

@@ -1,5 +1,6 @@
 #include "pil/image_pool.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -34,6 +35,31 @@ std::string CounterText(const LinkCounters& c) {
   add(c.time_gaps, "time gap(s) (silent link)");
   return s;
 }
+
+// Instructions per controller cycle as the images report them (-icount shift=0, SysTick: 40 per count), the
+// first (boot) cycle of each image apart, the rest split as winch_insns_check.sh splits them: cycles with
+// frames to take (an exchange: Sync, setpoint, heartbeat) and plain ones.
+struct InstructionStats {
+  std::uint64_t cycles = 0, plain = 0, plain_sum = 0, exchange = 0, exchange_sum = 0;
+  std::uint32_t boot_max = 0, plain_max = 0, exchange_max = 0;
+  void Add(std::uint32_t instructions, bool boot, bool exchange_cycle) {
+    ++cycles;
+    if (boot) {
+      boot_max = std::max(boot_max, instructions);
+    } else if (exchange_cycle) {
+      ++exchange, exchange_sum += instructions, exchange_max = std::max(exchange_max, instructions);
+    } else {
+      ++plain, plain_sum += instructions, plain_max = std::max(plain_max, instructions);
+    }
+  }
+  void Merge(const InstructionStats& o) {
+    cycles += o.cycles, plain += o.plain, plain_sum += o.plain_sum, exchange += o.exchange;
+    exchange_sum += o.exchange_sum;
+    boot_max = std::max(boot_max, o.boot_max), plain_max = std::max(plain_max, o.plain_max);
+    exchange_max = std::max(exchange_max, o.exchange_max);
+  }
+  static double Mean(std::uint64_t sum, std::uint64_t n) { return n > 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0; }
+};
 
 pil_link::StartMessage StartOf(const winch::WinchConfig& config) {
   pil_link::StartMessage m;
@@ -149,16 +175,12 @@ class ImageNode {
     report->deadline_misses = reply_.deadline_misses;
     report->wire_frames = faulty_->meter().frames;
     report->wire_bits = faulty_->meter().nominal_bits;
-    ++steps_;
-    instructions_ += reply_.step_instructions;
-    if (reply_.step_instructions > max_instructions_) max_instructions_ = reply_.step_instructions;
+    stats_.Add(reply_.step_instructions, stats_.cycles == 0, tick_.received.count > 0);
     return true;
   }
 
   void Stop() { link_.Stop(); }
-  std::uint64_t steps() const { return steps_; }
-  std::uint64_t instructions() const { return instructions_; }
-  std::uint32_t max_instructions() const { return max_instructions_; }
+  const InstructionStats& stats() const { return stats_; }
   Clock::duration wait() const { return wait_; }
 
  private:
@@ -212,9 +234,7 @@ class ImageNode {
   bool synced_ = true;
   bool fault_sent_ = false;
   bool skipped_ = false;
-  std::uint64_t steps_ = 0;
-  std::uint64_t instructions_ = 0;
-  std::uint32_t max_instructions_ = 0;
+  InstructionStats stats_;
   Clock::duration wait_{};
 };
 
@@ -242,14 +262,17 @@ class ImagePool final : public sim::WinchPool {
   bool alive(int node) const override { return nodes_[static_cast<std::size_t>(node - 1)] != nullptr; }
   void StopAll() override {
     for (std::size_t i = 0; i < nodes_.size(); ++i) Retire(i, true);
-    if (options_.print_stats && steps_ > 0) {
+    if (options_.print_stats && stats_.cycles > 0) {
+      const InstructionStats& s = stats_;
       std::fprintf(stderr,
-                   "image-in-the-loop: %llu image cycles; instructions per cycle mean %.0f max %u; wall %.3f s "
-                   "in the tick exchange, of it %.3f s waiting for the images\n",
-                   static_cast<unsigned long long>(steps_),
-                   static_cast<double>(instructions_) / static_cast<double>(steps_), max_instructions_,
+                   "image-in-the-loop: %llu image cycles; instructions per cycle: plain mean %.0f max %u, with frames "
+                   "mean %.0f max %u, all but boot mean %.0f, boot max %u; wall %.3f s in the tick exchange, of it "
+                   "%.3f s waiting for the images\n",
+                   static_cast<unsigned long long>(s.cycles), InstructionStats::Mean(s.plain_sum, s.plain), s.plain_max,
+                   InstructionStats::Mean(s.exchange_sum, s.exchange), s.exchange_max,
+                   InstructionStats::Mean(s.plain_sum + s.exchange_sum, s.plain + s.exchange), s.boot_max,
                    std::chrono::duration<double>(exchange_).count(), std::chrono::duration<double>(wait_).count());
-      steps_ = 0;
+      stats_ = InstructionStats{};
     }
   }
 
@@ -278,9 +301,7 @@ class ImagePool final : public sim::WinchPool {
   void Retire(std::size_t i, bool graceful) {
     std::unique_ptr<ImageNode>& n = nodes_[i];
     if (!n) return;
-    steps_ += n->steps();
-    instructions_ += n->instructions();
-    if (n->max_instructions() > max_instructions_) max_instructions_ = n->max_instructions();
+    stats_.Merge(n->stats());
     wait_ += n->wait();
     if (graceful) n->Stop();
     n.reset();  // ~QemuLink kills QEMU if it is still there
@@ -288,9 +309,7 @@ class ImagePool final : public sim::WinchPool {
 
   ImagePoolOptions options_;
   std::array<std::unique_ptr<ImageNode>, 8> nodes_;
-  std::uint64_t steps_ = 0;
-  std::uint64_t instructions_ = 0;
-  std::uint32_t max_instructions_ = 0;
+  InstructionStats stats_;
   Clock::duration wait_{};
   Clock::duration exchange_{};
 };
