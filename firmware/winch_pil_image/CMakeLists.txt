@@ -18,3 +18,15 @@ if(CDPR_BUILD_TESTS)
                    --other-image "$<TARGET_FILE:winch_image_test>" --echo-image "$<TARGET_FILE:pil_link_echo_image>")
   set_tests_properties(pil.image_in_the_loop PROPERTIES TIMEOUT 600 LABELS qemu SKIP_RETURN_CODE 77)
 endif()
+
+# python-can (Debian's /usr/bin/python3 with python3-can, python3-canmatrix) decodes the images' heartbeats and
+# feedback on the UDP bus of a short run, inside a private network namespace (scripts/run_in_netns.sh; 77 =
+# skipped where none can be made). About 8 s.
+if(CDPR_BUILD_TESTS)
+  add_test(NAME pil.python_can_images
+           COMMAND "${PROJECT_SOURCE_DIR}/scripts/run_in_netns.sh" /usr/bin/python3
+                   "${PROJECT_SOURCE_DIR}/host_sim/pil/python_can_images_test.py" "${PROJECT_SOURCE_DIR}/docs/cdpr.dbc"
+                   "${CDPR_HOST_CDPR_SIM}" "$<TARGET_FILE:winch_pil_image>" "${PROJECT_SOURCE_DIR}/host_sim/pil/pil-short.json"
+                   "${CMAKE_CURRENT_BINARY_DIR}/python_can_images_out")
+  set_tests_properties(pil.python_can_images PROPERTIES TIMEOUT 300 LABELS "qemu;netns" SKIP_RETURN_CODE 77)
+endif()
