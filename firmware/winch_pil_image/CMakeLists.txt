@@ -1,3 +1,8 @@
+# The in-the-loop winch is the Cortex-M4F image (mps2-an386); the cortex-m3 preset has no winch image.
+if(CDPR_QEMU_MACHINE STREQUAL "mps2-an385")
+  return()
+endif()
+
 # The winch image the simulator runs in the loop (cdpr_sim --winch-image, docs/image_in_the_loop.md).
 # NO_RUN: it waits for the simulator on its link; the host preset's test pil.image_in_the_loop drives it.
 cdpr_add_target_image(winch_pil_image SOURCES winch_pil_main.cc
