@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "hal/host/bus.h"
@@ -347,7 +348,7 @@ bool ParseLinkFault(const std::string& text, LinkFault* fault, std::string* erro
     return false;
   }
   fault->node = static_cast<int>(n);
-  fault->at_ns = static_cast<std::int64_t>(t * 1e9 + 0.5);
+  fault->at_ns = std::llround(t * 1e9);
   return true;
 }
 

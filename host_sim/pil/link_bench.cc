@@ -19,8 +19,14 @@ int main(int argc, char** argv) {
   }
   cdpr::pil::QemuOptions options;
   options.image = argv[1];
-  const int images = argc > 2 ? std::atoi(argv[2]) : 1;
-  const int rounds = argc > 3 ? std::atoi(argv[3]) : 20000;
+  // A whole decimal number, else -1 (refused below).
+  const auto integer = [](const char* text) {
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    return end != text && *end == 0 ? v : -1L;
+  };
+  const long images = argc > 2 ? integer(argv[2]) : 1;
+  const long rounds = argc > 3 ? integer(argv[3]) : 20000;
   const std::string mode = argc > 4 ? argv[4] : "";
   options.icount = mode.find("noicount") == std::string::npos;
   const bool sequential = mode.find("sequential") != std::string::npos;  // one image at a time
@@ -30,7 +36,7 @@ int main(int argc, char** argv) {
   }
   std::vector<std::unique_ptr<cdpr::pil::QemuLink>> links;
   std::string error;
-  for (int i = 0; i < images; ++i) {
+  for (long i = 0; i < images; ++i) {
     links.push_back(std::make_unique<cdpr::pil::QemuLink>());
     cdpr::pil_link::ReadyMessage ready;
     if (!links.back()->Start(options, cdpr::pil_link::StartMessage{}, &ready, &error)) {
@@ -43,7 +49,7 @@ int main(int argc, char** argv) {
   for (int f = 0; f < 3; ++f) tick.received.frames[f].size = 8;
   cdpr::pil_link::TickReplyMessage reply;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int r = 0; r < rounds; ++r) {
+  for (long r = 0; r < rounds; ++r) {
     tick.time_ns = r;
     for (std::size_t i = 0; i < links.size(); ++i) {
       if (!links[i]->SendTick(tick, &error)) return std::fprintf(stderr, "link_bench: %s\n", error.c_str()), 1;
@@ -57,8 +63,8 @@ int main(int argc, char** argv) {
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (auto& l : links) l->Stop();
-  std::printf("link_bench: %d image(s), %d rounds, %s, %s: %.0f round trips/s, %.1f us per tick of all images\n",
+  std::printf("link_bench: %ld image(s), %ld rounds, %s, %s: %.0f round trips/s, %.1f us per tick of all images\n",
               images, rounds, options.icount ? "icount shift=0" : "no icount", sequential ? "sequential" : "parallel",
-              images * rounds / s, s / rounds * 1e6);
+              static_cast<double>(images * rounds) / s, s / static_cast<double>(rounds) * 1e6);
   return 0;
 }

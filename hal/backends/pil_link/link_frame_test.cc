@@ -75,7 +75,7 @@ TEST(LinkFrame, EncodeRefusesTooLongPayloadAndSmallBuffer) {
 TEST(LinkFrame, FramesDecodeInAnyChunking) {
   std::vector<std::uint8_t> stream;
   for (std::uint32_t s = 0; s < 3; ++s) {
-    const std::vector<std::uint8_t> f = Frame(MessageType::kTick, s, std::vector<std::uint8_t>(s * 7, 'P'));
+    const std::vector<std::uint8_t> f = Frame(MessageType::kTick, s, std::vector<std::uint8_t>(std::size_t{s} * 7, 'P'));
     stream.insert(stream.end(), f.begin(), f.end());
   }
   for (std::size_t chunk : {std::size_t{1}, std::size_t{3}, std::size_t{10}, kMaxFrameBytes}) {
