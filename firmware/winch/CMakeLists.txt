@@ -10,13 +10,15 @@ target_link_libraries(cdpr_winch PUBLIC cdpr_hal cdpr_cable cdpr_protocol PRIVAT
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(winch_test
     SOURCES
+      config_relations_test.cc
       config_test.cc
       feedback_correction_test.cc
       length_reference_test.cc
       setpoint_interpolator_test.cc
       slope_tangent_test.cc
+      winch_controller_edges_test.cc
       winch_controller_test.cc
-    LIBS cdpr_winch cdpr_hal_testing)
+    LIBS cdpr_winch cdpr_hal_testing cdpr_cable_reference)
 endif()
 
 # The controller on the Cortex-M4F under QEMU (issue 4 section 5): firmware/target_tests/winch_image_test.cc.

@@ -40,6 +40,12 @@ struct Plant {
     drum_angle_rad = (length_m - c.length_at_zero_count_m) / c.drum_radius_m;
     UpdateEncoder(c);
   }
+  // The cable at rest: the drum at `length_m`, the sensors reading a constant tension and slope.
+  void SetSteadyCable(double length_m, float tension_n, float slope_rad, const WinchConfig& c) {
+    SetLength(length_m, c);
+    tension.Set(tension_n);
+    slope.Set(slope_rad);
+  }
   double Length(const WinchConfig& c) const { return c.length_at_zero_count_m + drum_angle_rad * c.drum_radius_m; }
   void UpdateEncoder(const WinchConfig& c) {
     encoder.Set(static_cast<std::int64_t>(std::llround(drum_angle_rad / kTwoPi * c.encoder_counts_per_turn)),

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "cable/catenary.h"
+#include "cable_oracle_test.h"
 #include "winch_bench_test.h"
 
 namespace cdpr::winch {
@@ -728,23 +728,19 @@ TEST_F(FeedbackUseTest, TheEstimatorRampsTheCorrectionInAndRestartsFromThePlan) 
   for (std::size_t k = 1; k < missing.size(); ++k) EXPECT_NEAR(missing[k], 0.5 * missing[k - 1], 2e-5) << k;
 }
 
-// The correction against its definition, L0(tbx_used, B^) - L0(tbx_planned, B^) from two Evaluate calls at
-// the cable end the controller estimated: through dL0/dtbx where the cable is taut and the tensions close,
-// through the two evaluations where its error estimate is above a micrometre. The estimator passes the
-// measured tbx at once (feedback_direct_share 1), so the tbx used is the measured one.
+// The correction against its definition, L0(tbx_used, B) - L0(tbx_planned, B), from an oracle that shares
+// no code with the controller (cable_oracle_test.h): B from Irvine's elastic catenary through the sensors'
+// readings and the encoder's length in __float128, L0 from the literal (31) in __float128. The controller
+// takes dL0/dtbx where the cable is taut and the tensions close, two evaluations where its error estimate is
+// above a micrometre. The estimator passes the measured tbx at once (feedback_direct_share 1), so the tbx
+// used is the measured one.
 class FeedbackCorrectionTest : public WinchControllerTest {
  protected:
   FeedbackCorrectionTest() { config_.feedback_direct_share = 1.0f; }
-  double Expected() const {
-    const CycleRecord& r = controller_->last_cycle();
-    const cable::CableProperties<float> cable{config_.weight_per_length_n_per_m, config_.axial_stiffness_n};
-    cable::CableEvaluation<float> used{};
-    cable::CableEvaluation<float> planned{};
-    EXPECT_EQ(cable::Evaluate(r.horizontal_force_n, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &used),
-              cable::Status::kOk);
-    EXPECT_EQ(cable::Evaluate(setpoint_tbx_n_, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &planned),
-              cable::Status::kOk);
-    return double(used.unstrained_length_m) - double(planned.unstrained_length_m);
+  double Expected() {
+    const testing::ExactCable cable = testing::MeasuredCable(plant_, config_);
+    return double(testing::LiteralUnstrainedLength(cable.horizontal_force_n, cable, config_) -
+                  testing::LiteralUnstrainedLength(setpoint_tbx_n_, cable, config_));
   }
 };
 
@@ -772,15 +768,17 @@ TEST_F(FeedbackCorrectionTest, FarTensionsOnASaggingCableTakeTwoEvaluations) {
 }
 
 TEST_F(FeedbackCorrectionTest, MeasuredNuAndEtaAreThoseOfTheMeasuredCable) {
+  plant_.slope.Set(0.3f);  // B above A: the larger end tension is at B, which only the forward model knows
   BootToOperational();
   Cycles(4);
   const CycleRecord& r = controller_->last_cycle();
-  const cable::CableProperties<float> cable{config_.weight_per_length_n_per_m, config_.axial_stiffness_n};
-  cable::CableEvaluation<float> e{};
-  ASSERT_EQ(cable::Evaluate(r.horizontal_force_n, r.estimated_end, cable, cable::SeriesOrder::kThirdOrder, &e),
-            cable::Status::kOk);
-  EXPECT_FLOAT_EQ(r.nu, e.nu);
-  EXPECT_NEAR(r.eta, e.eta, 1e-3 * e.eta);  // end tensions of the elastic catenary, not the inextensible one
+  const testing::ExactCable cable = testing::MeasuredCable(plant_, config_);
+  const double nu = double(config_.weight_per_length_n_per_m * cable.span_m / cable.horizontal_force_n);  // (21)
+  const double eta = double(cable.tension_b_n / config_.axial_stiffness_n);  // (36), |tau_B| > |tau_A| here
+  ASSERT_GT(double(cable.tension_b_n), 1000.5);
+  // float pipeline (tangent 3 ulp, the encoder length, the forward model): within 1e-5 relative
+  EXPECT_NEAR(r.nu, nu, 1e-5 * nu);
+  EXPECT_NEAR(r.eta, eta, 1e-5 * eta);
 }
 
 // --- Parameters over the bus ------------------------------------------------------------------------------
