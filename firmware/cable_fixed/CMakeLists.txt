@@ -6,7 +6,7 @@ target_link_libraries(cdpr_cable_fixed INTERFACE cdpr_cable cdpr_fixed_point)
 
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(cable_fixed_test
-    SOURCES fixed_catenary_test.cc
+    SOURCES fixed_catenary_test.cc fixed_edges_test.cc
     LIBS cdpr_cable_fixed cdpr_cable_reference)
   cdpr_add_gtest(cable_fixed_accuracy_test
     SOURCES cable_fixed_accuracy_test.cc

@@ -24,6 +24,18 @@ TEST(OpenBus, BadUrisNameTheBusAndTheProblem) {
   EXPECT_EQ(ErrorOf("udp:bus.example:43113"), "bus 'udp:bus.example:43113': 'bus.example' is not an IPv4 address");
 }
 
+// The port's range and the group's at their edges, with groups that are refused before any socket is opened
+// (a port in range then reaches the group check, a port out of range never does).
+TEST(OpenBus, PortAndGroupRangesAtTheirEdges) {
+  EXPECT_EQ(ErrorOf("udp:10.0.0.1:0"), "bus 'udp:10.0.0.1:0': bad port '0' (1..65535)");
+  EXPECT_EQ(ErrorOf("udp:10.0.0.1:1"), "bus 'udp:10.0.0.1:1': 10.0.0.1 is not a multicast group (224.0.0.0/4)");
+  EXPECT_EQ(ErrorOf("udp:10.0.0.1:65535"), "bus 'udp:10.0.0.1:65535': 10.0.0.1 is not a multicast group (224.0.0.0/4)");
+  EXPECT_EQ(ErrorOf("udp:10.0.0.1:65536"), "bus 'udp:10.0.0.1:65536': bad port '65536' (1..65535)");
+  EXPECT_EQ(ErrorOf("udp:223.255.255.255:43113"),
+            "bus 'udp:223.255.255.255:43113': 223.255.255.255 is not a multicast group (224.0.0.0/4)");
+  EXPECT_EQ(ErrorOf("udp:240.0.0.0:43113"), "bus 'udp:240.0.0.0:43113': 240.0.0.0 is not a multicast group (224.0.0.0/4)");
+}
+
 TEST(OpenBus, MissingSocketCanInterfaceIsNamed) {
   const std::string error = ErrorOf("socketcan:nosuchcan7");
   EXPECT_EQ(error.rfind("bus 'socketcan:nosuchcan7': ", 0), 0u) << error;

@@ -119,5 +119,105 @@ TEST(PythonCanWire, RoundTripOfEverySize) {
   }
 }
 
+// The smallest msgpack form of each integer, at the edges between forms (python-can's arbitration_id packed by
+// msgpack-python): the datagrams of pack_message(can.Message(timestamp=0.0, arbitration_id=ID,
+// is_extended_id=EXT, data=[])) differ from each other only in the id's bytes and the is_extended_id byte.
+const char* kEmptyBefore = "8ba974696d657374616d70cb0000000000000000ae6172626974726174696f6e5f6964";
+const char* kEmptyBetween = "ae69735f657874656e6465645f6964";
+const char* kEmptyAfter =
+    "af69735f72656d6f74655f6672616d65c2ae69735f6572726f725f6672616d65c2a76368616e6e656cc0a3646c6300a464617461c400a56973"
+    "5f6664c2ae626974726174655f737769746368c2b56572726f725f73746174655f696e64696361746f72c2";
+
+TEST(PythonCanWire, EachIdInTheSmallestIntegerFormLikeMsgpackPython) {
+  const struct {
+    std::uint32_t id;
+    bool extended;
+    const char* packed;  // msgpack.packb(id).hex()
+  } cases[] = {{0x7F, false, "7f"},          {0x80, false, "cc80"},         {0xFF, false, "ccff"},
+               {0x100, false, "cd0100"},     {0xFFFF, true, "cdffff"},      {0x10000, true, "ce00010000"}};
+  for (const auto& c : cases) {
+    CanFrame f;
+    f.id = c.id;
+    f.extended = c.extended;
+    std::uint8_t out[kMaxPythonCanDatagram];
+    const std::size_t n = EncodePythonCan(f, 0.0, out);
+    const std::string hex = std::string(kEmptyBefore) + c.packed + kEmptyBetween + (c.extended ? "c3" : "c2") + kEmptyAfter;
+    EXPECT_EQ(std::vector<std::uint8_t>(out, out + n), FromHex(hex)) << std::hex << c.id;
+    CanFrame back;
+    double ts = 1.0;
+    ASSERT_TRUE(DecodePythonCan(out, n, back, ts)) << std::hex << c.id;
+    EXPECT_EQ(back.id, c.id);
+  }
+}
+
+// pack_message(can.Message(timestamp=2.0, arbitration_id=0x123, is_extended_id=False, is_remote_frame=True,
+// dlc=4)): a remote frame has its dlc but no data bytes.
+const char* kRemoteHex =
+    "8ba974696d657374616d70cb4000000000000000ae6172626974726174696f6e5f6964cd0123ae69735f657874656e6465645f6964c2af6973"
+    "5f72656d6f74655f6672616d65c3ae69735f6572726f725f6672616d65c2a76368616e6e656cc0a3646c6304a464617461c400a569735f66"
+    "64c2ae626974726174655f737769746368c2b56572726f725f73746174655f696e64696361746f72c2";
+
+TEST(PythonCanWire, RemoteFrameCarriesItsDlcAndNoData) {
+  CanFrame f;
+  f.id = 0x123;
+  f.remote = true;
+  f.size = 4;
+  f.data[0] = 0xAA;  // not sent
+  std::uint8_t out[kMaxPythonCanDatagram];
+  const std::size_t n = EncodePythonCan(f, 2.0, out);
+  EXPECT_EQ(std::vector<std::uint8_t>(out, out + n), FromHex(kRemoteHex));
+  const auto bytes = FromHex(kRemoteHex);
+  CanFrame back;
+  double ts = 0.0;
+  std::string why;
+  ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), back, ts, &why)) << why;
+  EXPECT_TRUE(back.remote);
+  EXPECT_EQ(back.size, 4);
+  EXPECT_EQ(back.id, 0x123u);
+  EXPECT_EQ(ts, 2.0);
+}
+
+// Datagrams from msgpack.packb(dict, use_bin_type=True) with the integer forms python could send.
+TEST(PythonCanWire, SignedAndLargeIntegersAreReadAsPythonWroteThem) {
+  CanFrame f;
+  double ts = 0.0;
+  std::string why;
+  // {'timestamp': -100, 'arbitration_id': 5, 'is_extended_id': False, 'data': b''}: int8 0xd0 0x9c
+  auto bytes = FromHex("84a974696d657374616d70d09cae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a46461"
+                       "7461c400");
+  ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why)) << why;
+  EXPECT_EQ(ts, -100.0);
+  // timestamp -1: negative fixint 0xff
+  bytes = FromHex("84a974696d657374616d70ffae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a464617461c4"
+                  "00");
+  ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why)) << why;
+  EXPECT_EQ(ts, -1.0);
+  // arbitration_id -1 (negative fixint): refused, not read as 255
+  bytes = FromHex("84a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f6964ffae69735f657874656e6465645f"
+                  "6964c2a464617461c400");
+  EXPECT_FALSE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why));
+  EXPECT_EQ(why, "bad arbitration_id");
+  // dlc 2**64 - 1 (uint64 0xcf): beyond int64, refused as such rather than wrapped to -1
+  bytes = FromHex("85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696405ae69735f657874656e6465645f"
+                  "6964c2a3646c63cfffffffffffffffffa464617461c400");
+  EXPECT_FALSE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why));
+  EXPECT_EQ(why, "truncated or unsupported msgpack value");
+}
+
+// {'timestamp': 1.0, 'arbitration_id': 5, 'is_extended_id': False, 'channel': 'c' * 40, 'data': b'\x01'}: a
+// channel name of 40 characters is a str8 (0xd9, one length byte).
+TEST(PythonCanWire, LongChannelNameIsAStr8) {
+  const auto bytes = FromHex(
+      "85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a7636861"
+      "6e6e656cd92863636363636363636363636363636363636363636363636363636363636363636363636363636363a464617461c40101");
+  CanFrame f;
+  double ts = 0.0;
+  std::string why;
+  ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why)) << why;
+  EXPECT_EQ(f.id, 5u);
+  ASSERT_EQ(f.size, 1);
+  EXPECT_EQ(f.data[0], 1);
+}
+
 }  // namespace
 }  // namespace cdpr::hal::host

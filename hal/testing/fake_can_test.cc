@@ -24,6 +24,11 @@ TEST(CanFrame, WellFormedFollowsTheBusRules) {
   EXPECT_TRUE(IsWellFormed(fd));
   fd.size = 13;  // between the FD sizes 12 and 16
   EXPECT_FALSE(IsWellFormed(fd));
+  CanFrame fd_remote = Frame(0x100, 8);
+  fd_remote.fd = true;
+  EXPECT_TRUE(IsWellFormed(fd_remote));
+  fd_remote.remote = true;  // FD has no remote frames
+  EXPECT_FALSE(IsWellFormed(fd_remote));
   CanFrame brs_classic = Frame(0x100, 8);
   brs_classic.bitrate_switch = true;
   EXPECT_FALSE(IsWellFormed(brs_classic));
@@ -79,6 +84,8 @@ TEST(FakeCan, FiltersSelectByMaskedIdAndIdKind) {
   EXPECT_FALSE(can.InjectReceive(Frame(0x185, 1, /*extended=*/true)));
   EXPECT_EQ(can.SetFilters(nullptr, 1), Status::kInvalidArgument);
   CanFilter many[FakeCan::kMaxFilters + 1] = {};
+  EXPECT_EQ(can.SetFilters(many, FakeCan::kMaxFilters), Status::kOk);  // every slot
+  EXPECT_EQ(can.filter_count(), FakeCan::kMaxFilters);
   EXPECT_EQ(can.SetFilters(many, FakeCan::kMaxFilters + 1), Status::kResourceExhausted);
 }
 

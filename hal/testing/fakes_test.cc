@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "hal/testing/fake_cable_sensors.h"
@@ -33,6 +34,21 @@ TEST(FakeDrumActuator, ClampsToTheLimitAndRejectsNonFinite) {
   EXPECT_EQ(drum.last_torque_nm(), -10.0f);  // the rejected command changed nothing
   drum.SetDriveFault(true);
   EXPECT_EQ(drum.CommandTorque(1.0f), Status::kFailedPrecondition);
+}
+
+TEST(FakeDrumActuator, CommandAtTheLimitIsNotClampedAndAFaultedDriveStaysOff) {
+  FakeDrumActuator drum(10.0f, 5.0f);
+  ASSERT_EQ(drum.Enable(true), Status::kOk);
+  ASSERT_EQ(drum.SetBrake(false), Status::kOk);
+  EXPECT_EQ(drum.CommandVelocity(5.0f), Status::kOk);
+  EXPECT_EQ(drum.CommandVelocity(-5.0f), Status::kOk);
+  EXPECT_EQ(drum.CommandVelocity(std::nextafter(5.0f, 6.0f)), Status::kOutOfRange);
+  EXPECT_EQ(drum.last_velocity_rad_per_s(), 5.0f);
+  EXPECT_EQ(drum.CommandTorque(10.0f), Status::kOk);
+  ASSERT_EQ(drum.Enable(false), Status::kOk);
+  drum.SetDriveFault(true);
+  EXPECT_EQ(drum.Enable(true), Status::kFailedPrecondition);
+  EXPECT_FALSE(drum.GetStatus().enabled);
 }
 
 TEST(FakeDrumEncoder, ReportsFaults) {
@@ -70,7 +86,9 @@ TEST(FakeWatchdog, ExpiresWhenNotFedInTime) {
   clock.AdvanceNs(9000000);
   EXPECT_FALSE(dog.Expired());
   ASSERT_EQ(dog.Feed(), Status::kOk);
-  clock.AdvanceNs(10000001);
+  clock.AdvanceNs(10000000);
+  EXPECT_FALSE(dog.Expired());  // exactly the timeout since the last feed
+  clock.AdvanceNs(1);
   EXPECT_TRUE(dog.Expired());
 }
 
