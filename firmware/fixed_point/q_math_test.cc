@@ -38,6 +38,29 @@ TEST(Quotient, WithinOneUnitPlusTwoToTheMinus29Relative) {
   }
 }
 
+// Below 2^20 the reciprocal's relative error (2^-29) moves the quotient by less than 2^-9: the result is the
+// nearest integer wherever the exact quotient is not within 1e-3 of a tie (a truncation is off by one
+// wherever its fraction is above one half).
+TEST(Quotient, SmallQuotientsAreTheNearestInteger) {
+  std::mt19937_64 rng(47);
+  int checked = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const std::uint64_t num = RandomBits(rng, 1 + int(rng() % 63));
+    const std::uint64_t den = RandomBits(rng, 1 + int(rng() % 63));
+    const int shift = int(rng() % 64);
+    const U128 exact_floor = (U128(num) << shift) / den;
+    if (exact_floor >= (U128(1) << 20)) continue;
+    const long double exact = (long double)num * std::ldexp(1.0L, shift) / (long double)den;
+    if (std::fabs(exact - std::floor(exact) - 0.5L) < 1e-3L) continue;
+    ASSERT_EQ(Quotient(num, den, shift), std::uint32_t(std::lround(exact))) << num << " / " << den << " << " << shift;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100000);
+  EXPECT_EQ(Quotient(3, 4, 0), 1u);   // 0.75: the last shift is the whole 64-bit product
+  EXPECT_EQ(Quotient(1, 4, 0), 0u);   // 0.25
+  EXPECT_EQ(Quotient(5, 8, 0), 1u);   // 0.625
+}
+
 TEST(Quotient, EdgeCases) {
   EXPECT_EQ(Quotient(0, 12345, 10), 0u);
   EXPECT_EQ(Quotient(1, 1, 0), 1u);
@@ -88,6 +111,7 @@ TEST(MulShift, TruncatesTowardsMinusInfinity) {
   EXPECT_EQ(MulShift(INT32_MAX, INT32_MAX, 31), INT32_MAX - 1);  // (2^31-1)^2 / 2^31 = 2^31 - 2 + 2^-31
   EXPECT_EQ(MulShift(INT32_MIN, INT32_MIN, 32), std::int64_t{1} << 30);
   EXPECT_TRUE(FitsInt32(INT32_MAX));
+  EXPECT_TRUE(FitsInt32(INT32_MIN));
   EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MAX} + 1));
   EXPECT_FALSE(FitsInt32(std::int64_t{INT32_MIN} - 1));
 }
