@@ -90,6 +90,19 @@ TEST(Sqrt, WithinOneOfTheExactRoot) {
   EXPECT_LE(std::fabs((long double)Sqrt((std::uint64_t{1} << 62) - 1) - std::sqrt((long double)((std::uint64_t{1} << 62) - 1))), 1.0L);
 }
 
+// The last shift rounds: on this seeded sample (as on 4 million operands tried) the error stays within 0.75
+// (0.5 from that rounding, the rest from the residual correction); a truncating last shift reaches 1.
+TEST(Sqrt, LastShiftRoundsToWithinThreeQuarters) {
+  std::mt19937_64 rng(53);
+  long double worst = 0.0L;
+  for (int i = 0; i < 400000; ++i) {
+    const std::uint64_t x = RandomBits(rng, 1 + int(rng() % 62));
+    worst = std::fmax(worst, std::fabs((long double)Sqrt(x) - std::sqrt((long double)x)));
+  }
+  EXPECT_LE(worst, 0.75L);
+  EXPECT_GT(worst, 0.7L);  // the sample reaches the bound's neighbourhood
+}
+
 TEST(Sqrt, SeedTableIsInverseSqrtAtIntervalMidpoints) {
   for (int i = 0; i < 48; ++i) {
     const long double mid = (i + 16 + 0.5L) / 64.0L;
