@@ -61,6 +61,21 @@ TEST(Quotient, SmallQuotientsAreTheNearestInteger) {
   EXPECT_EQ(Quotient(5, 8, 0), 1u);   // 0.625
 }
 
+// The normalized reciprocal 2^63 / d for d in [2^31, 2^32): from below, relative error below 2^-31, i.e. within
+// two units of the exact value (the second-order Newton step; the first order alone is off by up to ten).
+TEST(Quotient, ReciprocalHasThirtyOneCorrectBits) {
+  std::mt19937_64 rng(59);
+  long double worst = 0.0L;
+  for (int i = 0; i < 1000000; ++i) {
+    const std::uint32_t d = i < 2 ? (i == 0 ? 0x80000000u : 0xFFFFFFFFu) : std::uint32_t(rng() | 0x80000000u);
+    const long double exact = std::ldexp(1.0L, 63) / (long double)d;
+    const long double r = internal::NormalizedReciprocal(d);
+    ASSERT_LE(r, exact) << d;
+    worst = std::fmax(worst, exact - r);
+  }
+  EXPECT_LT(worst, 2.0L);
+}
+
 TEST(Quotient, EdgeCases) {
   EXPECT_EQ(Quotient(0, 12345, 10), 0u);
   EXPECT_EQ(Quotient(1, 1, 0), 1u);
