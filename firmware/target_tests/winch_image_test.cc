@@ -110,29 +110,25 @@ int Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_s
     hb.state = protocol::CoordinatorState::kRunning;
     hb.sequence = heartbeat_sequence;
     heartbeat_sequence = protocol::NextSequence<4>(heartbeat_sequence);
-    protocol::Encode(hb, frame);
-    Send(frame);
+    if (protocol::Encode(hb, frame) == hal::Status::kOk) Send(frame);
     ++frames;
   }
   if (cycle == kStartCycle) {
     protocol::StateCommand command;
     command.command = StateCommandCode::kEnterOperational;
     command.target_node = kNode;
-    protocol::Encode(command, frame);
-    Send(frame);
+    if (protocol::Encode(command, frame) == hal::Status::kOk) Send(frame);
     ++frames;
   }
   if (cycle >= kMotionStart && cycle <= kLastSetpointCycle && (cycle - kMotionStart) % 4 == 0) {
     protocol::Sync sync;
     sync.counter = sync_counter;
-    protocol::Encode(sync, frame);
-    Send(frame);
+    if (protocol::Encode(sync, frame) == hal::Status::kOk) Send(frame);
     protocol::WinchSetpoint setpoint;
     setpoint.unstrained_length_m = ProfileLength(cycle + 8);  // for t_(k+2), two exchange periods ahead
     setpoint.horizontal_tension_n = kTension * std::cos(kSlope);
     setpoint.sequence = sync_counter;
-    protocol::Encode(setpoint, kNode, frame);
-    Send(frame);
+    if (protocol::Encode(setpoint, kNode, frame) == hal::Status::kOk) Send(frame);
     sync_counter = static_cast<std::uint8_t>(sync_counter + 1);
     ++g_results.syncs_sent;
     frames += 2;
@@ -184,23 +180,25 @@ void PrintBreakdown() {
   const std::uint32_t tan_insns = InsnsPerCall([] { g_sink = winch::TangentOfSlope(g_in_slope); });
   cable::CableEndEstimate<float> est{};
   const std::uint32_t forward_insns = InsnsPerCall([&] {
-    cable::EstimateCableEnd<float>(g_in_tension, -0.48f, g_in_length, props, &est);
+    (void)cable::EstimateCableEnd<float>(g_in_tension, -0.48f, g_in_length, props, &est);
     g_sink = est.end.span_m;
   });
   // A long, lightly loaded cable takes the forward model's log1p path (d >= 1e-2) instead of its series.
   const std::uint32_t forward_long_insns = InsnsPerCall([&] {
-    cable::EstimateCableEnd<float>(g_in_tension * 0.2f, -0.48f, g_in_length * 3.0f, props, &est);
+    (void)cable::EstimateCableEnd<float>(g_in_tension * 0.2f, -0.48f, g_in_length * 3.0f, props, &est);
     g_sink = est.end.span_m;
   });
-  cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
+  // The calls below count instructions on valid inputs (the sinks keep them alive); their statuses are
+  // the model's and tested on the host.
+  (void)cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
   const std::uint32_t change_insns = InsnsPerCall([&] {
     cable::LengthChange<float> c{};
-    cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder, &c);
+    (void)cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder, &c);
     g_sink = c.change_m;
   });
   const std::uint32_t evaluate_insns = InsnsPerCall([&] {
     cable::CableEvaluation<float> e{};
-    cable::Evaluate<float>(g_in_tension, est.end, props, cable::SeriesOrder::kThirdOrder, &e);
+    (void)cable::Evaluate<float>(g_in_tension, est.end, props, cable::SeriesOrder::kThirdOrder, &e);
     g_sink = e.unstrained_length_m;
   });
   board::PutString("insns_breakdown tangent=");

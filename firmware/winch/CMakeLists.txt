@@ -16,6 +16,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       setpoint_interpolator_test.cc
       slope_tangent_test.cc
       winch_controller_test.cc
+      winch_stop_latch_test.cc
     LIBS cdpr_winch cdpr_hal_testing)
 endif()
 

@@ -53,21 +53,22 @@ struct Plant {
   }
 };
 
-// Coordinator frames.
+// Coordinator frames. Encode's status is not checked: a test may send saturated values on purpose
+// (kOutOfRange), and the controller's handling of the frame is what the tests assert.
 inline hal::CanFrame CommandFrame(protocol::StateCommandCode code, std::uint8_t node = 0, std::uint8_t sequence = 0) {
   protocol::StateCommand m;
   m.command = code;
   m.target_node = node;
   m.sequence = sequence;
   hal::CanFrame f;
-  protocol::Encode(m, f);
+  (void)protocol::Encode(m, f);
   return f;
 }
 inline hal::CanFrame SyncFrame(std::uint8_t counter) {
   protocol::Sync m;
   m.counter = counter;
   hal::CanFrame f;
-  protocol::Encode(m, f);
+  (void)protocol::Encode(m, f);
   return f;
 }
 inline hal::CanFrame SetpointFrame(std::uint8_t node, float length_m, float horizontal_n, std::uint8_t sequence) {
@@ -76,7 +77,7 @@ inline hal::CanFrame SetpointFrame(std::uint8_t node, float length_m, float hori
   m.horizontal_tension_n = horizontal_n;
   m.sequence = sequence;
   hal::CanFrame f;
-  protocol::Encode(m, node, f);
+  (void)protocol::Encode(m, node, f);
   return f;
 }
 inline hal::CanFrame HeartbeatFrame(std::uint8_t sequence) {
@@ -84,7 +85,7 @@ inline hal::CanFrame HeartbeatFrame(std::uint8_t sequence) {
   m.state = protocol::CoordinatorState::kRunning;
   m.sequence = sequence;
   hal::CanFrame f;
-  protocol::Encode(m, f);
+  (void)protocol::Encode(m, f);
   return f;
 }
 inline hal::CanFrame ParameterFrame(std::uint8_t node, protocol::ParameterCommand command, protocol::ParameterKey key,
@@ -95,7 +96,7 @@ inline hal::CanFrame ParameterFrame(std::uint8_t node, protocol::ParameterComman
   m.value = value;
   m.sequence = sequence;
   hal::CanFrame f;
-  protocol::Encode(m, node, f);
+  (void)protocol::Encode(m, node, f);
   return f;
 }
 

@@ -82,7 +82,8 @@ void WinchController::Step(const hal::Tick& tick) {
 // the state-command and parameter handlers out of line costs the cycle ~17 instructions of spills.
 [[gnu::flatten]] void WinchController::Step() {
   const std::int64_t now_ns = hal_.clock.NowNs();
-  if (hal_.watchdog != nullptr) hal_.watchdog->Feed();
+  // kFailedPrecondition only before Start (Boot starts it in the first cycle, before any drum command).
+  if (hal_.watchdog != nullptr) (void)hal_.watchdog->Feed();
   ++counters_.cycles;
   record_.time_ns = now_ns;
   record_.warnings = 0;
@@ -125,20 +126,24 @@ void WinchController::Step(const hal::Tick& tick) {
       {protocol::ParameterRequest::IdOf(node_id_), 0x7FF, false},
       {protocol::CoordinatorHeartbeat::kId, 0x7FF, false},
   };
-  hal_.can.SetFilters(filters, sizeof(filters) / sizeof(filters[0]));
+  // A controller with fewer filter slots keeps a wider set: every handler checks the node, so that costs
+  // only cycles; counted so a port sees it.
+  if (hal_.can.SetFilters(filters, sizeof(filters) / sizeof(filters[0])) != Status::kOk) ++counters_.filter_failures;
 
   if (hal_.watchdog != nullptr) {
     if (hal_.watchdog->LastResetWasWatchdog()) {
       fault_counters_.Count(FaultCode::kWatchdogReset);
       ReportFault(FaultCode::kWatchdogReset, false, kNoDetail);
     }
-    hal_.watchdog->Start(kWatchdogTimeoutMs);  // kFailedPrecondition after a reset command: still running
+    // kFailedPrecondition after a reset command: still running, at the same timeout. The constant timeout
+    // is in every backend's range; a backend that cannot start at all shows as a watchdog reset.
+    (void)hal_.watchdog->Start(kWatchdogTimeoutMs);
   }
   next_heartbeat_ns_ = now_ns;
   setpoint_sequence_.Reset();
   heartbeat_sequence_.Reset();
   EnterPreOperational();
-  if (!config_ok) EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+  if (!config_ok && !drive_fault_latched_) EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
 }
 
 void WinchController::Measure(std::int64_t now_ns) {
@@ -255,7 +260,8 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
         break;
       case protocol::MessageKind::kCoordinatorHeartbeat: {
         std::uint32_t lost = 0;
-        heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
+        // Only the loss count matters: a duplicated heartbeat still proves the coordinator alive.
+        (void)heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
         counters_.heartbeats_lost += lost;
         last_heartbeat_ns_ = now_ns;
         heartbeat_deadline_ns_ = now_ns + heartbeat_timeout_ns_;
@@ -293,7 +299,7 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command, 
       }
       break;
     case StateCommandCode::kResetFault:
-      if (s == WinchState::kFault) {
+      if (s == WinchState::kFault && !drive_fault_latched_) {
         // Writes in fault are range-checked one field at a time, so the whole is checked here. A configuration
         // that breaks a relation refuses the reset and becomes the fault, naming the key.
         ParameterKey bad_key = ParameterKey::kNone;
@@ -312,7 +318,9 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command, 
       break;
     case StateCommandCode::kResetNode:
       if (s != WinchState::kOperational) {
+        drive_fault_latched_ = false;  // the boot's stop commands latch it again if the drive still refuses
         EnterPreOperational();
+        if (drive_fault_latched_) return;
         state_ = WinchState::kBoot;  // the next Step reloads the configuration
         return;
       }
@@ -393,7 +401,9 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
         config_ = candidate;
         ApplyTiming();
       }
-      GetParameter(config_, request.key, response.value);
+      // The value now in force (the old one after a refusal); an unknown key leaves the NaN in place and
+      // the status already says kUnknownKey.
+      (void)GetParameter(config_, request.key, response.value);
       break;
     }
     case protocol::ParameterCommand::kCommit:
@@ -558,11 +568,10 @@ void WinchController::Publish(std::int64_t now_ns) {
 }
 
 void WinchController::EnterPreOperational() {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
-  hal_.drum.Enable(false);
+  const StopCommand refused = StopDrum(/*disable=*/true);
   state_ = WinchState::kPreOperational;
   fault_ = FaultCode::kNone;
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
 void WinchController::EnterOperational(std::int64_t now_ns) {
@@ -585,24 +594,49 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
 }
 
 void WinchController::EnterHold(FaultCode code, float detail) {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
+  const StopCommand refused = StopDrum(/*disable=*/false);
   state_ = WinchState::kHold;
   fault_ = code;
   if (code != FaultCode::kNone) {
     fault_counters_.Count(code);
     ReportFault(code, true, detail);
   }
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
 void WinchController::EnterFault(FaultCode code, float detail) {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
-  hal_.drum.Enable(false);
+  const StopCommand refused = StopDrum(/*disable=*/true);
   state_ = WinchState::kFault;
   fault_ = code;
   fault_counters_.Count(code);
   ReportFault(code, true, detail);
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
+}
+
+// Speed 0 first (kFailedPrecondition: the drive is already off or braked, nothing drives the drum), then
+// the brake, then for a fault the power stage. Every command is tried even after a refusal: a drive that
+// will not brake may still switch off.
+[[gnu::noinline]] StopCommand WinchController::StopDrum(bool disable) {
+  StopCommand refused = StopCommand::kNone;
+  const Status vs = hal_.drum.CommandVelocity(0.0f);
+  if (vs != Status::kOk && vs != Status::kFailedPrecondition) refused = StopCommand::kZeroSpeed;
+  if (hal_.drum.SetBrake(true) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kBrake;
+  if (disable && hal_.drum.Enable(false) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kDisable;
+  return refused;
+}
+
+// The drum may still be free to turn: fault kDriveFault (detail = the refused StopCommand), reported at
+// once and in every heartbeat, and kept until the node restarts (ResetFault is refused while it stands; a
+// ResetNode tries the stop commands again in its boot).
+[[gnu::noinline]] void WinchController::LatchDriveFault(StopCommand refused) {
+  drive_fault_latched_ = true;
+  // From hold the power stage is still on: the fault state's drive off is tried too (a refusal of that
+  // is the same fault, reported below).
+  (void)hal_.drum.Enable(false);
+  state_ = WinchState::kFault;
+  fault_ = FaultCode::kDriveFault;
+  fault_counters_.Count(FaultCode::kDriveFault);
+  ReportFault(FaultCode::kDriveFault, true, static_cast<float>(static_cast<int>(refused)));
 }
 
 void WinchController::Raise(FaultCode code, float detail) {

@@ -209,7 +209,7 @@ TEST_F(WinchControllerTest, ResetFaultOutsideFaultIsRejected) {
 
 TEST_F(WinchControllerTest, ResetNodeRebootsAndReloadsStoredParameters) {
   Boot();
-  plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 150.0f);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 150.0f), hal::Status::kOk);
   Command(StateCommandCode::kResetNode);
   EXPECT_EQ(controller_->state(), WinchState::kBoot);
   Cycle();
@@ -391,14 +391,15 @@ TEST_F(WinchControllerTest, FollowingErrorFaults) {
 }
 
 TEST_F(WinchControllerTest, InvalidStoredConfigurationFaultsAtBoot) {
-  plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 6000.0f);  // above tension_max_n
+  // above tension_max_n
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 6000.0f), hal::Status::kOk);
   Boot();
   ExpectStoppedFor(WinchState::kFault, FaultCode::kParameterInvalid);
   EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kTensionMinN)));
 }
 
 TEST_F(WinchControllerTest, BadConfigurationCanBeRepairedOverTheBusThenReset) {
-  plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 6000.0f);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 6000.0f), hal::Status::kOk);
   Boot();
   Command(StateCommandCode::kResetFault);
   EXPECT_EQ(controller_->state(), WinchState::kFault);  // still invalid
@@ -631,8 +632,8 @@ TEST_F(WinchControllerTest, RestartedControllerResumesWithoutAJumpInTheDrumComma
   ASSERT_GT(length_at_kill, 10.1);
   // The process dies: the drive drops its command and brakes; the coordinator holds its setpoints.
   controller_.reset();
-  plant_.drum.SetBrake(true);
-  plant_.drum.Enable(false);
+  ASSERT_EQ(plant_.drum.SetBrake(true), hal::Status::kOk);
+  ASSERT_EQ(plant_.drum.Enable(false), hal::Status::kOk);
   setpoints_running_ = false;
   controller_.emplace(plant_.Hal(), config_);
   Cycle();

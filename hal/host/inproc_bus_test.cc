@@ -69,10 +69,11 @@ TEST(InprocBus, FiltersTimestampsAndOverflow) {
   auto tx = Open("inproc:filters");
   const CanFilter only_0x18x{0x180, 0x7F0, false};
   ASSERT_EQ(rx->SetFilters(&only_0x18x, 1), Status::kOk);
-  tx->Send(Frame(0x181, 1));
-  tx->Send(Frame(0x201, 2));  // filtered out
-  tx->Send(Frame(0x182, 3));
-  tx->Send(Frame(0x183, 4));  // the queue holds 2: the oldest (0x181) is dropped
+  // What arrives is decided at the receiver (its filter and queue), which is what is under test here.
+  (void)tx->Send(Frame(0x181, 1));
+  (void)tx->Send(Frame(0x201, 2));  // filtered out
+  (void)tx->Send(Frame(0x182, 3));
+  (void)tx->Send(Frame(0x183, 4));  // the queue holds 2: the oldest (0x181) is dropped
   CanFrame f;
   ASSERT_EQ(rx->Receive(f), Status::kOk);
   EXPECT_EQ(f.id, 0x182u);
@@ -87,7 +88,7 @@ TEST(InprocBus, PollTimesOutAndWakesOnAFrameFromAnotherThread) {
   auto tx = Open("inproc:poll");
   EXPECT_EQ(rx->Poll(0), Status::kDeadlineExceeded);
   EXPECT_EQ(rx->Poll(1000000), Status::kDeadlineExceeded);
-  std::thread sender([&] { tx->Send(Frame(0x55)); });
+  std::thread sender([&] { (void)tx->Send(Frame(0x55)); });  // the receiver's Poll below is under test
   EXPECT_EQ(rx->Poll(10'000'000'000), Status::kOk);  // returns as soon as the frame is there
   sender.join();
   CanFrame f;

@@ -24,8 +24,8 @@ TEST(FakeDrumActuator, RefusesCommandsWhileBrakedOrDisabled) {
 
 TEST(FakeDrumActuator, ClampsToTheLimitAndRejectsNonFinite) {
   FakeDrumActuator drum(10.0f, 5.0f);
-  drum.Enable(true);
-  drum.SetBrake(false);
+  ASSERT_EQ(drum.Enable(true), Status::kOk);
+  ASSERT_EQ(drum.SetBrake(false), Status::kOk);
   EXPECT_EQ(drum.CommandTorque(-25.0f), Status::kOutOfRange);
   EXPECT_EQ(drum.last_torque_nm(), -10.0f);
   EXPECT_EQ(drum.CommandTorque(std::numeric_limits<float>::quiet_NaN()), Status::kInvalidArgument);

@@ -224,8 +224,7 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
   protocol::Sync sync;
   sync.counter = sync_counter_;
   hal::CanFrame frame;
-  protocol::Encode(sync, frame);
-  Send(frame);
+  if (protocol::Encode(sync, frame) == hal::Status::kOk) Send(frame);  // a counter always encodes
   const int n = config_.winch_count;
   float length[kMaxWinches] = {};
   float tension[kMaxWinches] = {};

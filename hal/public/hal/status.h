@@ -6,7 +6,7 @@
 
 namespace cdpr::hal {
 
-enum class Status : std::uint8_t {
+enum class [[nodiscard]] Status : std::uint8_t {
   kOk = 0,
   kInvalidArgument,    // the caller passed a value the device cannot accept (bad id, size, NaN command)
   kOutOfRange,         // a reading or command outside the device's range

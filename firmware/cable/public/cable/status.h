@@ -6,7 +6,7 @@
 
 namespace cdpr::cable {
 
-enum class Status : std::uint8_t {
+enum class [[nodiscard]] Status : std::uint8_t {
   kOk = 0,
   kSpanNotPositive,             // xb <= 0: violates (16a) of papers/000
   kHorizontalForceNotPositive,  // tbx <= 0: violates (16b); a cable cannot push

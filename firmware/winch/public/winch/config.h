@@ -93,13 +93,13 @@ const ParameterSpec* FindParameter(ParameterKey key);  // nullptr for an unknown
 
 // Range check of one value for one key: kUnknownKey, kNotFinite, kOutOfRange, kNotInteger (a fraction
 // for an integer parameter).
-ParameterStatus ValidateParameter(ParameterKey key, float value);
+[[nodiscard]] ParameterStatus ValidateParameter(ParameterKey key, float value);
 // Every field's range, then the relations between fields (kInconsistent naming in `bad_key` the field a
 // fix would most likely change).
-ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
+[[nodiscard]] ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
 // Sets one field when the value and the whole configuration with it both validate; else no change.
-ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
-ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
+[[nodiscard]] ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
+[[nodiscard]] ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
 
 inline cable::SeriesOrder ModelOrder(const WinchConfig& c) {
   return static_cast<cable::SeriesOrder>(static_cast<int>(c.model_order));

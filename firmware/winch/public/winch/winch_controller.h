@@ -80,7 +80,12 @@ struct WinchCounters {
   std::uint32_t send_failures = 0;
   std::uint32_t parameter_writes_rejected = 0;
   std::uint32_t warning_cycles = 0;       // cycles with any model-validity warning
+  std::uint32_t filter_failures = 0;      // the CAN controller refused the boot's acceptance filters
 };
+
+// The stop command a drive refused on the way into pre-operational, hold or fault (the detail of the
+// kDriveFault report it latches).
+enum class StopCommand : std::uint8_t { kNone = 0, kZeroSpeed = 1, kBrake = 2, kDisable = 3 };
 
 class WinchController {
  public:
@@ -97,6 +102,7 @@ class WinchController {
 
   WinchState state() const { return state_; }
   FaultCode fault() const { return fault_; }  // kNone unless in hold or fault because of one
+  bool drive_fault_latched() const { return drive_fault_latched_; }
   const WinchConfig& config() const { return config_; }
   const CycleRecord& last_cycle() const { return record_; }
   const WinchCounters& counters() const { return counters_; }
@@ -124,6 +130,8 @@ class WinchController {
   void EnterFault(FaultCode code, float detail);
   // Hold or fault by the code's class, unless the winch already stopped for as much.
   void Raise(FaultCode code, float detail);
+  [[nodiscard]] StopCommand StopDrum(bool disable);
+  void LatchDriveFault(StopCommand refused);
   void ReportFault(FaultCode code, bool active, float detail);
   void Send(const hal::CanFrame& frame);
   // target_m += L0(used_n, B^) - L0(planned_n, B^) from two evaluations of (31).
@@ -172,6 +180,7 @@ class WinchController {
   bool previous_target_valid_ = false;
   bool have_sync_ = false;
   bool feedback_due_ = false;
+  bool drive_fault_latched_ = false;  // a stop command was refused: fault until the node restarts
   std::uint8_t last_sync_counter_ = 0;
   std::uint8_t warnings_since_feedback_ = 0;
   std::uint8_t heartbeat_tx_sequence_ = 0;
