@@ -15,9 +15,13 @@ if(NOT CMAKE_CROSSCOMPILING)
       length_reference_test.cc
       setpoint_interpolator_test.cc
       slope_tangent_test.cc
+      state_machine_test.cc
       winch_controller_test.cc
       winch_stop_latch_test.cc
     LIBS cdpr_winch cdpr_hal_testing)
+  # The state table's test compares the doc's table with the firmware's.
+  target_compile_definitions(winch_test PRIVATE
+    CDPR_WINCH_FIRMWARE_DOC="${PROJECT_SOURCE_DIR}/docs/winch_firmware.md")
 endif()
 
 # The controller on the Cortex-M4F under QEMU (issue 4 section 5): firmware/target_tests/winch_image_test.cc.

@@ -9,6 +9,7 @@
 #include "hal/finite.h"
 #include "winch/feedback_correction.h"
 #include "winch/slope_tangent.h"
+#include "winch/state_machine.h"
 
 namespace cdpr::winch {
 namespace {
@@ -26,8 +27,6 @@ constexpr float kNoDetail = __builtin_nanf("");
 constexpr float kCorrectionToleranceM = 1e-6f;
 
 float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-bool IsStopped(WinchState s) { return s == WinchState::kHold || s == WinchState::kFault; }
 
 // int64 to float is a library call on the M4 (about 40 instructions); values that fit take the int32 path.
 float ToFloat(std::int64_t x) {
@@ -235,15 +234,17 @@ void WinchController::Measure(std::int64_t now_ns) {
 }
 
 void WinchController::ReceiveFrames(std::int64_t now_ns) {
+  // Most cycles take no frame: they leave before the loop and the state request's check.
+  if (hal_.can.Receive(rx_frame_) != Status::kOk) return;
   protocol::AnyMessage message;
-  while (hal_.can.Receive(rx_frame_) == Status::kOk) {
+  do {
     if (protocol::DecodeAny(rx_frame_, message) != Status::kOk) {
       ++counters_.frames_undecodable;
       continue;
     }
     switch (message.kind) {
       case protocol::MessageKind::kStateCommand:
-        HandleStateCommand(message.as.state_command, now_ns);
+        HandleStateCommand(message.as.state_command);
         break;
       case protocol::MessageKind::kSync:
         // The instant t_k of exchange cycle k: setpoints sent after it are for t_(k+2).
@@ -270,65 +271,76 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
       default:
         break;  // other nodes' frames that passed a wide hardware filter
     }
-  }
+  } while (hal_.can.Receive(rx_frame_) == Status::kOk);
+  if (requested_command_ != StateCommandCode::kNone) ApplyRequestedState(now_ns);
 }
 
-void WinchController::HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns) {
+// Only requested here: the newest command of the cycle is applied after all its frames
+// (ApplyRequestedState); one it supersedes counts as rejected.
+void WinchController::HandleStateCommand(const protocol::StateCommand& command) {
   if (command.target_node != 0 && command.target_node != node_id_) return;
-  const WinchState s = state_;
-  switch (command.command) {
-    case StateCommandCode::kEnterOperational:
+  if (requested_command_ != StateCommandCode::kNone || command.command == StateCommandCode::kNone) {
+    ++counters_.commands_rejected;
+  }
+  requested_command_ = command.command;
+}
+
+// The cycle's command through the transition table (state_machine.h) and the guards the table leaves to
+// the controller: where it leads, then whether it may, then the entry action.
+[[gnu::noinline, gnu::cold]] void WinchController::ApplyRequestedState(std::int64_t now_ns) {
+  const StateCommandCode code = requested_command_;
+  requested_command_ = StateCommandCode::kNone;
+  StateEvent event = StateEvent::kEnterOperational;
+  const WinchState to = EventOf(code, event) ? NextState(state_, event) : kNoTransition;
+  bool applied = false;
+  switch (to) {
+    case WinchState::kOperational:
       // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
-      if ((s == WinchState::kPreOperational || s == WinchState::kHold) && record_.measurements_valid &&
-          last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
+      if (record_.measurements_valid && last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
         EnterOperational(now_ns);
-        return;
+        applied = true;
       }
       break;
-    case StateCommandCode::kEnterPreOperational:
-      if (s == WinchState::kOperational || s == WinchState::kHold) {
+    case WinchState::kPreOperational:
+      applied = event == StateEvent::kResetFault ? ResetFault() : true;
+      if (applied && event != StateEvent::kResetFault) {
         if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
         EnterPreOperational();
-        return;
       }
       break;
-    case StateCommandCode::kHold:
-      if (s == WinchState::kOperational) {
-        EnterHold(FaultCode::kNone, kNoDetail);
-        return;
-      }
+    case WinchState::kHold:
+      EnterHold(FaultCode::kNone, kNoDetail);
+      applied = true;
       break;
-    case StateCommandCode::kResetFault:
-      if (s == WinchState::kFault && !drive_fault_latched_) {
-        // Writes in fault are range-checked one field at a time, so the whole is checked here. A configuration
-        // that breaks a relation refuses the reset and becomes the fault, naming the key.
-        ParameterKey bad_key = ParameterKey::kNone;
-        if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
-          if (fault_ != FaultCode::kParameterInvalid) {
-            ReportFault(fault_, false, kNoDetail);
-            EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
-          }
-          break;
-        }
-        ApplyTiming();
-        ReportFault(fault_, false, kNoDetail);
-        EnterPreOperational();
-        return;
-      }
-      break;
-    case StateCommandCode::kResetNode:
-      if (s != WinchState::kOperational) {
-        drive_fault_latched_ = false;  // the boot's stop commands latch it again if the drive still refuses
-        EnterPreOperational();
-        if (drive_fault_latched_) return;
-        state_ = WinchState::kBoot;  // the next Step reloads the configuration
-        return;
-      }
+    case WinchState::kBoot:
+      drive_fault_latched_ = false;  // the boot's stop commands latch it again if the drive still refuses
+      EnterPreOperational();
+      if (!drive_fault_latched_) state_ = WinchState::kBoot;  // the next Step reloads the configuration
+      applied = true;
       break;
     default:
       break;
   }
-  ++counters_.commands_rejected;
+  if (!applied) ++counters_.commands_rejected;
+}
+
+// Fault -> pre-operational, unless a drive fault is latched. Writes in fault are range-checked one field at
+// a time, so the whole is checked here: a configuration that breaks a relation refuses the reset and
+// becomes the fault, naming the key.
+bool WinchController::ResetFault() {
+  if (drive_fault_latched_) return false;
+  ParameterKey bad_key = ParameterKey::kNone;
+  if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
+    if (fault_ != FaultCode::kParameterInvalid) {
+      ReportFault(fault_, false, kNoDetail);
+      EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+    }
+    return false;
+  }
+  ApplyTiming();
+  ReportFault(fault_, false, kNoDetail);
+  EnterPreOperational();
+  return true;
 }
 
 void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns) {
@@ -639,13 +651,12 @@ void WinchController::EnterFault(FaultCode code, float detail) {
   ReportFault(FaultCode::kDriveFault, true, static_cast<float>(static_cast<int>(refused)));
 }
 
-void WinchController::Raise(FaultCode code, float detail) {
-  if (state_ == WinchState::kFault || state_ == WinchState::kBoot) return;
-  const bool hold = IsHoldFault(code);
-  if (hold && IsStopped(state_)) return;  // already braked; the first cause stays the reported one
-  if (hold) {
+[[gnu::noinline, gnu::cold]] void WinchController::Raise(FaultCode code, float detail) {
+  // No transition (a hold fault when already stopped, anything in fault): the first cause stays reported.
+  const WinchState to = NextState(state_, EventOf(code));
+  if (to == WinchState::kHold) {
     EnterHold(code, detail);
-  } else {
+  } else if (to == WinchState::kFault) {
     EnterFault(code, detail);
   }
 }

@@ -42,10 +42,12 @@ bool SendOrComplain(hal::Can& bus, const hal::CanFrame& frame) {
   return s == hal::Status::kOk;
 }
 
+// Encode's status is not checked here: every frame this peer builds is from fixed in-range values, except
+// the one scripted to saturate (kOutOfRange, still encoded), which python checks decoded.
 int Winch(hal::Can& bus, std::uint8_t node, int count) {
   // Announce, so the other side knows we listen.
   hal::CanFrame f;
-  Encode(WinchHeartbeat{WinchState::kPreOperational, 0, FaultCode::kNone, true, true, false}, node, f);
+  (void)Encode(WinchHeartbeat{WinchState::kPreOperational, 0, FaultCode::kNone, true, true, false}, node, f);
   SendOrComplain(bus, f);
   int answered = 0;
   while (answered < count) {
@@ -63,7 +65,7 @@ int Winch(hal::Can& bus, std::uint8_t node, int count) {
       fb.state = WinchState::kOperational;
       fb.sequence = sync.counter & 0x0F;
       fb.model_valid = true;
-      Encode(fb, node, f);
+      (void)Encode(fb, node, f);
       if (!SendOrComplain(bus, f)) return 1;
       ++answered;
     }
@@ -73,7 +75,7 @@ int Winch(hal::Can& bus, std::uint8_t node, int count) {
 
 int Count(hal::Can& bus, int frames, int timeout_ms) {
   hal::CanFrame f;
-  Encode(WinchHeartbeat{}, 1, f);
+  (void)Encode(WinchHeartbeat{}, 1, f);
   SendOrComplain(bus, f);  // "ready"
   SequenceTracker<8> tracker;
   int received = 0;
@@ -84,7 +86,7 @@ int Count(hal::Can& bus, int frames, int timeout_ms) {
       WinchSetpoint sp;
       std::uint8_t node = 0;
       if (Decode(in, sp, node) != hal::Status::kOk) continue;
-      tracker.Observe(sp.sequence);
+      (void)tracker.Observe(sp.sequence);  // the tracker counts the losses and duplicates printed below
       ++received;
     }
   }
@@ -97,18 +99,18 @@ int Count(hal::Can& bus, int frames, int timeout_ms) {
 std::vector<hal::CanFrame> ScriptedFrames() {
   std::vector<hal::CanFrame> frames;
   hal::CanFrame f;
-  Encode(Sync{7}, f);
+  (void)Encode(Sync{7}, f);
   frames.push_back(f);
-  Encode(WinchSetpoint{12.34567f, 1234.5f, 66}, 3, f);
+  (void)Encode(WinchSetpoint{12.34567f, 1234.5f, 66}, 3, f);
   frames.push_back(f);
-  Encode(WinchFeedback{1.0f, 100.0f, -0.5f, WinchState::kOperational, 5, false, true}, 8, f);
+  (void)Encode(WinchFeedback{1.0f, 100.0f, -0.5f, WinchState::kOperational, 5, false, true}, 8, f);
   frames.push_back(f);
-  Encode(FaultReport{FaultCode::kOverTension, WinchState::kFault, true, 9, -1.5f}, 1, f);
+  (void)Encode(FaultReport{FaultCode::kOverTension, WinchState::kFault, true, 9, -1.5f}, 1, f);
   frames.push_back(f);
-  Encode(ParameterResponse{ParameterCommand::kRead, 3, ParameterKey::kDrumRadiusM, 0.0675f, ParameterStatus::kOk}, 7,
-         f);
+  (void)Encode(ParameterResponse{ParameterCommand::kRead, 3, ParameterKey::kDrumRadiusM, 0.0675f, ParameterStatus::kOk},
+               7, f);
   frames.push_back(f);
-  Encode(WinchSetpoint{500.0f, -3.0f, 1}, 2, f);  // saturates at 167.77215 m and 0 N
+  (void)Encode(WinchSetpoint{500.0f, -3.0f, 1}, 2, f);  // saturates at 167.77215 m and 0 N
   frames.push_back(f);
   return frames;
 }
@@ -129,7 +131,7 @@ void PrintMessage(const AnyMessage& m) {
 
 int Interop(hal::Can& bus) {
   hal::CanFrame f;
-  Encode(CoordinatorHeartbeat{CoordinatorState::kIdle, 0, FaultCode::kNone, 0}, f);
+  (void)Encode(CoordinatorHeartbeat{CoordinatorState::kIdle, 0, FaultCode::kNone, 0}, f);
   int announcements = 0;
   for (;;) {
     if (bus.Poll(200'000'000) != hal::Status::kOk) {

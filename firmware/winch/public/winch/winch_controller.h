@@ -6,8 +6,9 @@
 //   while (tick.Wait(t) == cdpr::hal::Status::kOk) controller.Step(t);
 //
 // Per cycle: read the encoder, tension and slope sensors; run the forward model (cable end and tbx from
-// the measurements); take the frames of the cycle (state commands, Sync, setpoint, parameters,
-// coordinator heartbeat); supervise; in operation interpolate the setpoints, correct the target length
+// the measurements); take the frames of the cycle (Sync, setpoint, parameters, coordinator heartbeat; a
+// state command is only requested); apply the requested state through the one transition table
+// (state_machine.h); supervise; in operation interpolate the setpoints, correct the target length
 // for the feedback tension with the cable model, limit it in speed and acceleration and command the drum
 // speed; answer each Sync with feedback, send heartbeats and fault reports. docs/winch_firmware.md.
 #pragma once
@@ -117,7 +118,9 @@ class WinchController {
   void Boot(std::int64_t now_ns);
   void Measure(std::int64_t now_ns);
   void ReceiveFrames(std::int64_t now_ns);
-  void HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns);
+  void HandleStateCommand(const protocol::StateCommand& command);
+  void ApplyRequestedState(std::int64_t now_ns);
+  [[nodiscard]] bool ResetFault();
   void HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns);
   void HandleParameterRequest(const protocol::ParameterRequest& request);
   void Supervise(std::int64_t now_ns);
@@ -187,6 +190,7 @@ class WinchController {
   std::uint8_t fault_report_sequence_ = 0;
   EstimatorGains estimator_{1.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
   float filtered_error_n_ = 0.0f;  // the estimator's state (reset on entering operational)
+  protocol::StateCommandCode requested_command_ = protocol::StateCommandCode::kNone;  // by this cycle's frames
 };
 
 }  // namespace cdpr::winch
