@@ -4,11 +4,8 @@
 #include <cstdint>
 
 #include "cable/catenary.h"
-#include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
-#include "hal/finite.h"
 #include "winch/feedback_correction.h"
-#include "winch/slope_tangent.h"
 #include "winch/state_machine.h"
 
 namespace cdpr::winch {
@@ -17,24 +14,14 @@ namespace {
 using hal::Status;
 using protocol::StateCommandCode;
 
-constexpr float kTwoPi = 6.28318530718f;
 constexpr std::uint32_t kWatchdogTimeoutMs = 100;
 constexpr std::int64_t kHeartbeatPeriodNs = std::int64_t{protocol::WinchHeartbeat::kCycleTimeMs} * 1000000;
-constexpr float kNanosecondsToSeconds = 1e-9f;
 constexpr float kNoDetail = __builtin_nanf("");
 // Error allowed in the feedback-tension correction from dL0/dtbx: a tenth of the protocol's length step,
 // and below the float rounding of the difference of two lengths of tens of metres it replaces.
 constexpr float kCorrectionToleranceM = 1e-6f;
 
 float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-// int64 to float is a library call on the M4 (about 40 instructions); values that fit take the int32 path.
-float ToFloat(std::int64_t x) {
-  if (x >= INT32_MIN && x <= INT32_MAX) return static_cast<float>(static_cast<std::int32_t>(x));
-  return static_cast<float>(x);
-}
-
-float Seconds(std::int64_t ns) { return ToFloat(ns) * kNanosecondsToSeconds; }
 
 cable::CableProperties<float> CableOf(const WinchConfig& c) {
   return cable::CableProperties<float>{c.weight_per_length_n_per_m, c.axial_stiffness_n};
@@ -43,7 +30,7 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)) {
+    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)), sensors_(hal.encoder, hal.tension, hal.slope) {
   ApplyTiming();
 }
 
@@ -56,10 +43,9 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
   dt_s_ = 1.0f / config_.control_rate_hz;
   setpoint_timeout_ns_ = to_ns(config_.setpoint_timeout_s);
   heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
-  sensor_timeout_ns_ = to_ns(config_.sensor_timeout_s);
+  sensors_.Configure(config_, to_ns(config_.sensor_timeout_s));
   heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
   setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
-  meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
   estimator_ = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
   ApplyModel();
 }
@@ -142,95 +128,16 @@ void WinchController::Step(const hal::Tick& tick) {
   setpoint_sequence_.Reset();
   heartbeat_sequence_.Reset();
   EnterPreOperational();
-  if (!config_ok && !drive_fault_latched_) EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+  if (!config_ok && !drive_fault_latched_) {
+    EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+  }
 }
 
 void WinchController::Measure(std::int64_t now_ns) {
-  bool valid = true;
-  hal::EncoderReading encoder{};
-  if (hal_.encoder.Read(encoder) == Status::kOk) {
-    record_.measured_length_m = config_.length_at_zero_count_m + ToFloat(encoder.counts) * meters_per_count_;
-  } else {
-    valid = false;
-    Raise(FaultCode::kEncoderFault, kNoDetail);
-  }
-
-  hal::TensionReading tension{};
-  const Status ts = hal_.tension.Read(tension);
-  if (ts == Status::kOk) {
-    if (!hal::IsFinite(tension.tension_n)) {
-      valid = false;
-      Raise(FaultCode::kTensionNotFinite, tension.tension_n);
-    } else if (tension.tension_n < 0.0f || tension.tension_n > config_.tension_sensor_max_n) {
-      valid = false;
-      Raise(FaultCode::kTensionOutOfRange, tension.tension_n);
-    } else {
-      record_.tension_n = tension.tension_n;
-      last_tension_ns_ = now_ns;
-    }
-  } else if (ts == Status::kUnavailable) {
-    valid = valid && last_tension_ns_ != 0;
-  } else {
-    valid = false;
-    Raise(FaultCode::kTensionSensorFault, kNoDetail);
-  }
-
-  hal::SlopeReading slope{};
-  const Status ss = hal_.slope.Read(slope);
-  if (ss == Status::kOk) {
-    if (!hal::IsFinite(slope.slope_rad)) {
-      valid = false;
-      Raise(FaultCode::kSlopeNotFinite, slope.slope_rad);
-    } else if (slope.slope_rad < config_.slope_min_rad || slope.slope_rad > config_.slope_max_rad) {
-      valid = false;
-      Raise(FaultCode::kSlopeOutOfRange, slope.slope_rad);
-    } else {
-      record_.slope_rad = slope.slope_rad;
-      last_slope_ns_ = now_ns;
-    }
-  } else if (ss == Status::kUnavailable) {
-    valid = valid && last_slope_ns_ != 0;
-  } else {
-    valid = false;
-    Raise(FaultCode::kSlopeSensorFault, kNoDetail);
-  }
-
-  // A sensor that stopped delivering is as bad as a broken one once the winch relies on it (a sample read
-  // this cycle is fresh: only a cycle without one can find it stale).
-  if ((ts != Status::kOk || ss != Status::kOk) &&
-      (state_ == WinchState::kOperational || state_ == WinchState::kHold)) {
-    if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
-      valid = false;
-      Raise(FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
-    }
-    if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
-      valid = false;
-      Raise(FaultCode::kSlopeSensorStale, Seconds(now_ns - last_slope_ns_));
-    }
-  }
-  record_.measurements_valid = valid;
-
-  // Forward model: papers/000 (1a)/(1b) at s = 0 solved for B, from |tau_A|, tan(slope at A) and L0.
-  record_.estimate_valid = false;
-  if (valid) {
-    cable::CableEndEstimate<float> estimate;  // written on kOk only (no memset per cycle)
-    const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, TangentOfSlope(record_.slope_rad),
-                                                     record_.measured_length_m, cable_, &estimate);
-    if (ms == cable::Status::kOk) {
-      record_.estimate_valid = true;
-      record_.horizontal_force_n = estimate.horizontal_force_n;
-      record_.estimated_end = estimate.end;
-      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A, forward
-      // model at B): the model's validity for the cable as it is (planned feedback replaces them by the
-      // evaluation at the plan in Control).
-      record_.nu = config_.weight_per_length_n_per_m * estimate.end.span_m / estimate.horizontal_force_n;
-      const float max_tension = estimate.tension_b_n > record_.tension_n ? estimate.tension_b_n : record_.tension_n;
-      record_.eta = max_tension / config_.axial_stiffness_n;
-    } else {
-      record_.model_status = ms;
-    }
-  }
-  if (!record_.estimate_valid) record_.warnings |= warning::kEstimateInvalid;
+  const bool relied_on = state_ == WinchState::kOperational || state_ == WinchState::kHold;
+  const SensorFault fault = sensors_.Read(now_ns, relied_on, config_, record_);
+  if (fault.code != FaultCode::kNone) Raise(fault.code, fault.detail);
+  SensorFrontEnd::EstimateCable(cable_, record_);
 }
 
 void WinchController::ReceiveFrames(std::int64_t now_ns) {

@@ -26,9 +26,11 @@
 #include "protocol/frames.h"
 #include "protocol/sequence.h"
 #include "winch/config.h"
+#include "winch/cycle_record.h"
 #include "winch/feedback_correction.h"
 #include "winch/fault.h"
 #include "winch/length_reference.h"
+#include "winch/sensor_front_end.h"
 #include "winch/setpoint.h"
 
 namespace cdpr::winch {
@@ -45,27 +47,6 @@ struct WinchHal {
   hal::SlopeSensor& slope;
   hal::ParameterStorage& storage;
   hal::Watchdog* watchdog = nullptr;  // optional: started at boot, fed every cycle
-};
-
-// What the last cycle measured and commanded (for the simulator's log, the tests and the MCU image).
-struct CycleRecord {
-  std::int64_t time_ns = 0;
-  float measured_length_m = 0.0f;     // unstrained length from the encoder
-  float tension_n = 0.0f;             // at the exit point
-  float slope_rad = 0.0f;
-  bool measurements_valid = false;    // encoder, tension and slope all read and in range this cycle
-  bool estimate_valid = false;        // the forward model's result below is this cycle's
-  float horizontal_force_n = 0.0f;    // measured tbx (forward model)
-  cable::PlaneEndpoint<float> estimated_end{0.0f, 0.0f};  // B in the cable plane (forward model)
-  cable::Status model_status = cable::Status::kOk;        // of the last failing model call
-  float setpoint_length_m = 0.0f;     // interpolated coordinator target at the end of this period
-  float target_length_m = 0.0f;       // after the feedback-tension correction
-  float reference_length_m = 0.0f;    // speed/acceleration limited, for the end of this period
-  float reference_velocity_m_per_s = 0.0f;
-  float drum_velocity_rad_per_s = 0.0f;  // commanded (0 when not operational)
-  float nu = 0.0f;
-  float eta = 0.0f;
-  std::uint8_t warnings = 0;          // warning:: bits of this cycle
 };
 
 struct WinchCounters {
@@ -150,9 +131,7 @@ class WinchController {
   std::int64_t exchange_period_ns_ = 0;
   std::int64_t setpoint_timeout_ns_ = 0;
   std::int64_t heartbeat_timeout_ns_ = 0;
-  std::int64_t sensor_timeout_ns_ = 0;
   float dt_s_ = 0.0f;
-  float meters_per_count_ = 0.0f;
   // Derived from config_ by ApplyTiming (float-to-enum conversions and copies out of the cycle).
   cable::CableProperties<float> cable_{0.0f, 0.0f};
   cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
@@ -162,6 +141,7 @@ class WinchController {
   hal::CanFrame rx_frame_;
   hal::CanFrame tx_frame_;
 
+  SensorFrontEnd sensors_;
   CycleRecord record_;
   WinchCounters counters_;
   FaultCounters fault_counters_;
@@ -175,8 +155,6 @@ class WinchController {
   // last_*_ns_ + the timeouts (kept with them: one 64-bit compare per cycle instead of a subtraction too).
   std::int64_t setpoint_deadline_ns_ = 0;
   std::int64_t heartbeat_deadline_ns_ = 0;
-  std::int64_t last_tension_ns_ = 0;
-  std::int64_t last_slope_ns_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
   std::int64_t last_sync_ns_ = 0;
   float previous_target_length_m_ = 0.0f;

@@ -1,0 +1,156 @@
+// The winch's sensor front end: the encoder, the tension and the slope sensor read once per cycle, checked
+// against the configuration's ranges and for staleness, and the forward model's cable end from them. It
+// says what it found (the cycle record's measured part, the first sensor fault); what the winch does about
+// a fault is the controller's (its state table). Inline: the control cycle flattens it.
+#pragma once
+
+#include <cstdint>
+
+#include "cable/cable_types.h"
+#include "cable/forward_model.h"
+#include "hal/cable_sensors.h"
+#include "hal/drum_actuator.h"
+#include "hal/finite.h"
+#include "hal/status.h"
+#include "protocol/frames.h"
+#include "winch/config.h"
+#include "winch/cycle_record.h"
+#include "winch/fault.h"
+#include "winch/slope_tangent.h"
+
+namespace cdpr::winch {
+
+// int64 to float is a library call on the M4 (about 40 instructions); values that fit take the int32 path.
+inline float ToFloat(std::int64_t x) {
+  if (x >= INT32_MIN && x <= INT32_MAX) return static_cast<float>(static_cast<std::int32_t>(x));
+  return static_cast<float>(x);
+}
+
+inline float Seconds(std::int64_t ns) { return ToFloat(ns) * 1e-9f; }
+
+// The first fault a cycle's readings showed (kNone: none), with its detail for the fault report.
+struct SensorFault {
+  FaultCode code = FaultCode::kNone;
+  float detail = 0.0f;
+};
+
+class SensorFrontEnd {
+ public:
+  SensorFrontEnd(hal::DrumEncoder& encoder, hal::TensionSensor& tension, hal::SlopeSensor& slope)
+      : encoder_(encoder), tension_(tension), slope_(slope) {}
+
+  // Out of the cycle, when the configuration changes.
+  void Configure(const WinchConfig& c, std::int64_t sensor_timeout_ns) {
+    meters_per_count_ = 6.28318530718f * c.drum_radius_m / c.encoder_counts_per_turn;
+    sensor_timeout_ns_ = sensor_timeout_ns;
+  }
+
+  // Reads the three sensors into `record` (measured length, tension, slope, measurements_valid). `relied_on`:
+  // the winch holds or moves the cable, so a sensor that stopped delivering for sensor_timeout_s is a fault.
+  SensorFault Read(std::int64_t now_ns, bool relied_on, const WinchConfig& config, CycleRecord& record) {
+    SensorFault fault;
+    bool valid = true;
+    hal::EncoderReading encoder{};
+    if (encoder_.Read(encoder) == hal::Status::kOk) {
+      record.measured_length_m = config.length_at_zero_count_m + ToFloat(encoder.counts) * meters_per_count_;
+    } else {
+      valid = false;
+      Note(fault, FaultCode::kEncoderFault, kNoDetail);
+    }
+
+    const hal::Status ts = ReadInRange(tension_, &hal::TensionReading::tension_n, 0.0f, config.tension_sensor_max_n,
+                                       kTensionCodes, now_ns, last_tension_ns_, record.tension_n, valid, fault);
+    const hal::Status ss = ReadInRange(slope_, &hal::SlopeReading::slope_rad, config.slope_min_rad, config.slope_max_rad,
+                                       kSlopeCodes, now_ns, last_slope_ns_, record.slope_rad, valid, fault);
+
+    // A sample read this cycle is fresh: only a cycle without one can find it stale.
+    if ((ts != hal::Status::kOk || ss != hal::Status::kOk) && relied_on) {
+      if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
+        valid = false;
+        Note(fault, FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
+      }
+      if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
+        valid = false;
+        Note(fault, FaultCode::kSlopeSensorStale, Seconds(now_ns - last_slope_ns_));
+      }
+    }
+    record.measurements_valid = valid;
+    return fault;
+  }
+
+  // Forward model: papers/000 (1a)/(1b) at s = 0 solved for B, from |tau_A|, tan(slope at A) and L0, when
+  // this cycle's measurements are valid; sets estimate_valid, tbx, B, and nu (21) and eta (36) of the
+  // measured cable (sensor at A, forward model at B).
+  static void EstimateCable(const cable::CableProperties<float>& cable, CycleRecord& record) {
+    record.estimate_valid = false;
+    if (record.measurements_valid) {
+      cable::CableEndEstimate<float> estimate;  // written on kOk only (no memset per cycle)
+      const cable::Status ms = cable::EstimateCableEnd(record.tension_n, TangentOfSlope(record.slope_rad),
+                                                       record.measured_length_m, cable, &estimate);
+      if (ms == cable::Status::kOk) {
+        record.estimate_valid = true;
+        record.horizontal_force_n = estimate.horizontal_force_n;
+        record.estimated_end = estimate.end;
+        record.nu = cable.weight_per_length_n_per_m * estimate.end.span_m / estimate.horizontal_force_n;
+        const float max_tension = estimate.tension_b_n > record.tension_n ? estimate.tension_b_n : record.tension_n;
+        record.eta = max_tension / cable.axial_stiffness_n;
+      } else {
+        record.model_status = ms;
+      }
+    }
+    if (!record.estimate_valid) record.warnings |= warning::kEstimateInvalid;
+  }
+
+ private:
+  static constexpr float kNoDetail = __builtin_nanf("");
+  struct FaultCodes {
+    FaultCode not_finite, out_of_range, sensor_fault;
+  };
+  static constexpr FaultCodes kTensionCodes{FaultCode::kTensionNotFinite, FaultCode::kTensionOutOfRange,
+                                            FaultCode::kTensionSensorFault};
+  static constexpr FaultCodes kSlopeCodes{FaultCode::kSlopeNotFinite, FaultCode::kSlopeOutOfRange,
+                                          FaultCode::kSlopeSensorFault};
+
+  // One sensor's newest sample: finite and in [lo, hi] it becomes `value` and fresh at now_ns. Nothing new
+  // (kUnavailable) keeps the previous one, valid once there was one; a broken reading or sensor is a fault.
+  template <typename Sensor, typename Reading>
+  static hal::Status ReadInRange(Sensor& sensor, float Reading::*field, float lo, float hi, const FaultCodes& codes,
+                                 std::int64_t now_ns, std::int64_t& last_ns, float& value, bool& valid,
+                                 SensorFault& fault) {
+    Reading reading{};
+    const hal::Status status = sensor.Read(reading);
+    const float x = reading.*field;
+    if (status == hal::Status::kOk) {
+      if (!hal::IsFinite(x)) {
+        valid = false;
+        Note(fault, codes.not_finite, x);
+      } else if (x < lo || x > hi) {
+        valid = false;
+        Note(fault, codes.out_of_range, x);
+      } else {
+        value = x;
+        last_ns = now_ns;
+      }
+    } else if (status == hal::Status::kUnavailable) {
+      valid = valid && last_ns != 0;
+    } else {
+      valid = false;
+      Note(fault, codes.sensor_fault, kNoDetail);
+    }
+    return status;
+  }
+  // The first cause is the one reported (the winch stops for it; later ones of the cycle change nothing).
+  static void Note(SensorFault& fault, FaultCode code, float detail) {
+    if (fault.code == FaultCode::kNone) fault = SensorFault{code, detail};
+  }
+
+  hal::DrumEncoder& encoder_;
+  hal::TensionSensor& tension_;
+  hal::SlopeSensor& slope_;
+  float meters_per_count_ = 0.0f;
+  std::int64_t sensor_timeout_ns_ = 0;
+  std::int64_t last_tension_ns_ = 0;
+  std::int64_t last_slope_ns_ = 0;
+};
+
+}  // namespace cdpr::winch
