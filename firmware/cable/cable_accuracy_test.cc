@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
 #include "cable_reference/worst_error.h"

@@ -4,7 +4,7 @@
 
 #include "benchmark/benchmark.h"
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 
 namespace cdpr::cable {
 namespace {

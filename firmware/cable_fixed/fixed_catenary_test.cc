@@ -10,7 +10,7 @@
 #include <random>
 
 #include "cable/length_sensitivity.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/fixed_inputs.h"
 #include "cable_reference/float128_math.h"

@@ -54,7 +54,7 @@ set_tests_properties(target.fault_exit_test PROPERTIES TIMEOUT 30 LABELS qemu)
 # The float model's vectors (tests/target/cable_vectors_gen.cc).
 set(CDPR_VECTOR_POINTS_PER_CABLE 5000 CACHE STRING "Sampled envelope points per cable in the on-target vectors")
 cdpr_add_generated_vectors(cable_vectors_gen ${CDPR_VECTOR_POINTS_PER_CABLE} vectors_inc)
-cdpr_add_target_image(cable_vectors_test SOURCES cable_vectors_test.cc "${vectors_inc}" LIBS cdpr_cable TIMEOUT 120)
+cdpr_add_target_image(cable_vectors_test SOURCES cable_vectors_test.cc "${vectors_inc}" LIBS cdpr_cable_literal TIMEOUT 120)
 target_include_directories(cable_vectors_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated"
                            "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -63,7 +63,7 @@ cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cd
 
 # Instruction counts per cable evaluation (scripts/insns_benchmark.sh runs it; the test below checks the goal
 # of issue 2 section 5 on the deterministic counts, never on wall-clock time).
-cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable NO_RUN)
+cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable_literal NO_RUN)
 target_include_directories(cable_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_OURS "150" CACHE STRING
     "target.cable_insns_benchmark fails when ours exceeds it (issue 2 goal: 150; measured 148 on CoGiRo inputs)")

@@ -12,7 +12,7 @@
 #include "board/stack_usage.h"
 #include "board/systick.h"
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "insns_counter.h"
 
 namespace cdpr::target_tests {

@@ -8,7 +8,7 @@
 #include "board/console.h"
 #include "board/stack_usage.h"
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable/status.h"
 #include "cable_vector.h"
 #include "cable_vectors.inc"

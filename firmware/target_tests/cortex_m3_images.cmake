@@ -24,7 +24,7 @@ add_test(NAME target.check_no_float_flags_softfloat_image
 set_tests_properties(target.check_no_float_flags_softfloat_image PROPERTIES WILL_FAIL TRUE LABELS "no_float")
 
 cdpr_add_target_image(cable_fixed_insns_benchmark SOURCES cable_fixed_insns_benchmark.cc
-                      LIBS cdpr_cable_fixed cdpr_cable NO_RUN)
+                      LIBS cdpr_cable_fixed cdpr_cable_literal NO_RUN)
 target_include_directories(cable_fixed_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_FIXED "400" CACHE STRING
     "target.cable_fixed_insns_benchmark fails when fixed exceeds it (issue 14 goal: 400)")

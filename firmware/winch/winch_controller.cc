@@ -5,6 +5,7 @@
 
 #include "cable/catenary.h"
 #include "cable/length_sensitivity.h"
+#include "winch/clamp.h"
 #include "winch/feedback_correction.h"
 #include "winch/state_machine.h"
 
@@ -20,8 +21,6 @@ constexpr float kNoDetail = __builtin_nanf("");
 // Error allowed in the feedback-tension correction from dL0/dtbx: a tenth of the protocol's length step,
 // and below the float rounding of the difference of two lengths of tens of metres it replaces.
 constexpr float kCorrectionToleranceM = 1e-6f;
-
-float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
 cable::CableProperties<float> CableOf(const WinchConfig& c) {
   return cable::CableProperties<float>{c.weight_per_length_n_per_m, c.axial_stiffness_n};

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/fixed_inputs.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
 

@@ -4,7 +4,7 @@
 // massless (chord) and elastic-only (32) lengths, and the maximum tension along the cable (papers/001 (9)).
 //
 // Precision promised in float over xb in [0.1, 30] m, zb in [-15, 15] m, tbx in [10, 20000] N for steel
-// cables like CoGiRo's and the camera robot's (tests/cable_accuracy_test.cc checks it on 100000+ points):
+// cables like CoGiRo's and the camera robot's (firmware/cable/cable_accuracy_test.cc checks it on 100000+ points):
 //   |L0 - L0_exact_formula| <= 4 um + 2e-7 L0,  |tan(beta) error| <= 2e-6 (1 + |tan(beta)|).
 // No heap, no exceptions; every entry returns a Status and writes its output only on kOk.
 #pragma once

@@ -67,18 +67,6 @@ struct WinchConfig {
   float eta_limit = 0.01f;              // and above this eta (eta << 1)
 };
 
-// The seven keys the first protocol version lacked, under their old provisional names (numbers 96..102
-// then); docs/cdpr.dbc now defines them (ParameterKey::kLengthAtZeroCountM ...). Kept so older code builds.
-namespace extra_key {
-inline constexpr auto kLengthAtZeroCountM = ParameterKey::kLengthAtZeroCountM;
-inline constexpr auto kTensionSensorMaxN = ParameterKey::kTensionSensorMaxN;
-inline constexpr auto kLengthMinM = ParameterKey::kLengthMinM;
-inline constexpr auto kLengthMaxM = ParameterKey::kLengthMaxM;
-inline constexpr auto kSensorTimeoutS = ParameterKey::kSensorTimeoutS;
-inline constexpr auto kNuLimit = ParameterKey::kNuLimit;
-inline constexpr auto kEtaLimit = ParameterKey::kEtaLimit;
-}  // namespace extra_key
-
 struct ParameterSpec {
   ParameterKey key;
   float WinchConfig::*field;

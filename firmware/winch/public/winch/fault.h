@@ -34,8 +34,9 @@ class FaultCounters {
   std::array<std::uint16_t, kSlots> counts_{};
 };
 
-// Conditions reported every cycle that do not stop the winch (WinchController::warnings()). The bus
-// carries their summary as the feedback's and heartbeat's model_valid bit.
+// Conditions reported every cycle that do not stop the winch (CycleRecord::warnings, in
+// WinchController::last_cycle()). The bus carries their summary as the feedback's and heartbeat's
+// model_valid bit.
 namespace warning {
 inline constexpr std::uint8_t kNuAboveLimit = 1u << 0;     // nu = w xb / tbx (21) above nu_limit
 inline constexpr std::uint8_t kEtaAboveLimit = 1u << 1;    // eta = max tension / EA0 (36) above eta_limit

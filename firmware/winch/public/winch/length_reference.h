@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cable/scalar_math.h"
+#include "winch/clamp.h"
 
 namespace cdpr::winch {
 
@@ -34,7 +35,6 @@ class LengthReference {
 };
 
 namespace internal {
-inline float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 inline float Abs(float x) { return x < 0.0f ? -x : x; }
 }  // namespace internal
 
@@ -43,7 +43,7 @@ inline bool LengthReference::Step(float target_length_m, float target_velocity_m
   const float vmax = limits.max_speed_m_per_s;
   const float dv_max = limits.max_accel_m_per_s2 * dt_s;
   bool limited = false;
-  const float feedforward = internal::Clamp(target_velocity_m_per_s, -vmax, vmax);
+  const float feedforward = Clamp(target_velocity_m_per_s, -vmax, vmax);
   limited |= feedforward != target_velocity_m_per_s;
   // The error left after the feedforward has been applied for this step: 0 while tracking exactly.
   const float error = target_length_m - length_m_ - feedforward * dt_s;
@@ -59,9 +59,9 @@ inline bool LengthReference::Step(float target_length_m, float target_velocity_m
       cable::ScalarMath<float>::Sqrt(half_step * half_step + 2.0f * braking_accel * abs_error) - half_step;
   const float correction = deadbeat < braking ? deadbeat : braking;
   float velocity = feedforward + (error < 0.0f ? -correction : correction);
-  const float speed_limited = internal::Clamp(velocity, -vmax, vmax);
+  const float speed_limited = Clamp(velocity, -vmax, vmax);
   const float accel_limited =
-      internal::Clamp(speed_limited, velocity_m_per_s_ - dv_max, velocity_m_per_s_ + dv_max);
+      Clamp(speed_limited, velocity_m_per_s_ - dv_max, velocity_m_per_s_ + dv_max);
   limited |= accel_limited != velocity;
   velocity = accel_limited;
   velocity_m_per_s_ = velocity;
