@@ -17,7 +17,9 @@ if(NOT CMAKE_CROSSCOMPILING)
       slope_tangent_test.cc
       state_machine_test.cc
       winch_controller_test.cc
+      winch_drive_refusal_test.cc
       winch_stop_latch_test.cc
+      winch_timeout_edges_test.cc
     LIBS cdpr_winch cdpr_hal_testing)
   # The state table's test compares the doc's table with the firmware's.
   target_compile_definitions(winch_test PRIVATE

@@ -2,8 +2,11 @@
 // that speaks the protocol: what every controller test drives.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "hal/testing/fake_cable_sensors.h"
 #include "hal/testing/fake_can.h"
@@ -125,6 +128,74 @@ struct SentFrames {
       }
     }
   }
+};
+
+// A controller on the plant with a coordinator that speaks the protocol at the default rates: heartbeats
+// every 100 cycles, Sync + setpoint (at the current length, the sensors' tbx) every 4 (1 ms cycles).
+class Bench : public ::testing::Test {
+ protected:
+  static constexpr std::int64_t kPeriodNs = 1'000'000;
+  static constexpr float kTension = 1000.0f;
+  static constexpr float kSlope = -0.3f;
+
+  explicit Bench(std::uint8_t node = 2) : node_(node) {
+    config_.node_id = node;
+    plant_.SetLength(10.0, config_);
+    plant_.tension.Set(kTension);
+    plant_.slope.Set(kSlope);
+  }
+  void Cycle() {
+    plant_.Advance(kPeriodNs, controller_->config());
+    if (heartbeats_running_ && cycle_ % 100 == 0) Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
+    if (setpoints_running_ && cycle_ % 4 == 0) {
+      Inject(SyncFrame(sync_counter_));
+      Inject(SetpointFrame(node_, 10.0f, kTension * std::cos(kSlope), sync_counter_));
+      ++sync_counter_;
+    }
+    ++cycle_;
+    controller_->Step();
+    sent_.Drain(plant_.can);
+  }
+  void Cycles(int n) {
+    for (int i = 0; i < n; ++i) Cycle();
+  }
+  // Cycles until the one that took a setpoint (within one exchange period).
+  void CyclesToASetpoint() {
+    const std::uint32_t accepted = controller_->counters().setpoints_accepted;
+    for (int i = 0; i < 4 && controller_->counters().setpoints_accepted == accepted; ++i) Cycle();
+    ASSERT_EQ(controller_->counters().setpoints_accepted, accepted + 1);
+  }
+  void Inject(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
+  void Command(protocol::StateCommandCode code) {
+    Inject(CommandFrame(code, 0));
+    Cycle();
+  }
+  void Boot() {
+    controller_.emplace(plant_.Hal(), config_);
+    Cycle();
+  }
+  void BootToOperational() {
+    Boot();
+    heartbeats_running_ = true;
+    Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
+    Cycle();
+    Command(protocol::StateCommandCode::kEnterOperational);
+    ASSERT_EQ(controller_->state(), protocol::WinchState::kOperational);
+    setpoints_running_ = true;
+    Cycles(8);
+    ASSERT_EQ(controller_->state(), protocol::WinchState::kOperational);
+  }
+
+  std::uint8_t node_;
+  WinchConfig config_;
+  Plant plant_;
+  std::optional<WinchController> controller_;
+  SentFrames sent_;
+  bool heartbeats_running_ = false;
+  bool setpoints_running_ = false;
+  std::uint8_t sync_counter_ = 0;
+  std::uint8_t heartbeat_sequence_ = 0;
+  int cycle_ = 0;
 };
 
 }  // namespace cdpr::winch::testing

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <optional>
 
 #include "winch/winch_controller.h"
 #include "winch_bench_test.h"
@@ -13,57 +12,11 @@ namespace cdpr::winch {
 namespace {
 
 using protocol::StateCommandCode;
-using testing::CommandFrame;
-using testing::HeartbeatFrame;
-using testing::SetpointFrame;
-using testing::SyncFrame;
-
-constexpr std::uint8_t kNode = 2;
-constexpr std::int64_t kPeriodNs = 1'000'000;
 
 float DetailOf(StopCommand c) { return static_cast<float>(static_cast<int>(c)); }
 
-class WinchStopLatchTest : public ::testing::Test {
+class WinchStopLatchTest : public testing::Bench {
  protected:
-  WinchStopLatchTest() {
-    config_.node_id = kNode;
-    plant_.SetLength(10.0, config_);
-    plant_.tension.Set(1000.0f);
-    plant_.slope.Set(-0.3f);
-  }
-  void Cycle() {
-    plant_.Advance(kPeriodNs, controller_->config());
-    if (coordinator_running_) {
-      if (cycle_ % 100 == 0) Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
-      if (cycle_ % 4 == 0) {
-        Inject(SyncFrame(sync_counter_));
-        Inject(SetpointFrame(kNode, 10.0f, 1000.0f * std::cos(-0.3f), sync_counter_));
-        ++sync_counter_;
-      }
-    }
-    ++cycle_;
-    controller_->Step();
-    sent_.Drain(plant_.can);
-  }
-  void Cycles(int n) {
-    for (int i = 0; i < n; ++i) Cycle();
-  }
-  void Inject(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
-  void Command(StateCommandCode code) {
-    Inject(CommandFrame(code, 0));
-    Cycle();
-  }
-  void BootToOperational() {
-    controller_.emplace(plant_.Hal(), config_);
-    Cycle();
-    coordinator_running_ = true;
-    Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
-    Cycle();
-    Command(StateCommandCode::kEnterOperational);
-    ASSERT_EQ(controller_->state(), WinchState::kOperational);
-    Cycles(8);
-    ASSERT_EQ(controller_->state(), WinchState::kOperational);
-  }
   // The latched drive fault as the bus sees it: the report with the refused command, then the heartbeat.
   void ExpectLatched(StopCommand refused) {
     EXPECT_EQ(controller_->state(), WinchState::kFault);
@@ -79,15 +32,6 @@ class WinchStopLatchTest : public ::testing::Test {
     EXPECT_EQ(sent_.last_heartbeat.state, WinchState::kFault);
     EXPECT_EQ(sent_.last_heartbeat.fault_code, FaultCode::kDriveFault);
   }
-
-  WinchConfig config_;
-  testing::Plant plant_;
-  std::optional<WinchController> controller_;
-  testing::SentFrames sent_;
-  bool coordinator_running_ = false;
-  std::uint8_t sync_counter_ = 0;
-  std::uint8_t heartbeat_sequence_ = 0;
-  int cycle_ = 0;
 };
 
 TEST_F(WinchStopLatchTest, HoldWithABrakeThatRefusesLatchesADriveFaultAndSwitchesTheDriveOff) {
@@ -102,7 +46,7 @@ TEST_F(WinchStopLatchTest, HoldWithABrakeThatRefusesLatchesADriveFaultAndSwitche
 TEST_F(WinchStopLatchTest, HoldFaultWithABrakeThatRefusesReportsTheCauseThenTheDriveFault) {
   BootToOperational();
   plant_.drum.RefuseBrake(hal::Status::kFailedPrecondition);
-  coordinator_running_ = false;  // no more setpoints: setpoint timeout, a hold fault
+  setpoints_running_ = false;  // setpoint timeout, a hold fault
   const int reports = sent_.fault_reports;
   Cycles(30);
   EXPECT_EQ(controller_->fault_counters().count(FaultCode::kSetpointTimeout), 1);

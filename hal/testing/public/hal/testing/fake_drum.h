@@ -18,9 +18,10 @@ class FakeDrumActuator final : public DrumActuator {
   float last_velocity_rad_per_s() const { return velocity_rad_per_s_; }
   std::uint32_t command_count() const { return command_count_; }
   void SetDriveFault(bool fault) { status_.drive_fault = fault; }
-  // A drive that refuses to engage its brake / to switch off: those commands return `status` (and change
-  // nothing) until called again with kOk.
+  // A drive that refuses to engage / release its brake or to switch off: those commands return `status`
+  // (and change nothing) until called again with kOk.
   void RefuseBrake(Status status) { brake_refusal_ = status; }
+  void RefuseBrakeRelease(Status status) { release_refusal_ = status; }
   void RefuseDisable(Status status) { disable_refusal_ = status; }
 
  private:
@@ -33,6 +34,7 @@ class FakeDrumActuator final : public DrumActuator {
   }
   Status DoSetBrake(bool engaged) override {
     if (engaged && brake_refusal_ != Status::kOk) return brake_refusal_;
+    if (!engaged && release_refusal_ != Status::kOk) return release_refusal_;
     status_.brake_engaged = engaged;
     if (engaged) torque_nm_ = velocity_rad_per_s_ = 0.0f;
     return Status::kOk;
@@ -68,6 +70,7 @@ class FakeDrumActuator final : public DrumActuator {
   float velocity_rad_per_s_ = 0.0f;
   std::uint32_t command_count_ = 0;
   Status brake_refusal_ = Status::kOk;
+  Status release_refusal_ = Status::kOk;
   Status disable_refusal_ = Status::kOk;
 };
 
