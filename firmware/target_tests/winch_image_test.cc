@@ -214,6 +214,45 @@ void PrintBreakdown() {
   board::PutString(" (out of line, each including its loop; evaluate: twice on the exact fallback)\n");
 }
 
+// The figures the ctest regexes and scripts/winch_insns_check.sh read.
+void PrintResults() {
+  board::PutString("winch_image: max_tracking_error_um=");
+  PutMicrometres(g_results.max_error_m);
+  board::PutString(" tolerance_um=");
+  PutMicrometres(kToleranceM);
+  board::PutString("\nwinch_image: feedback_frames=");
+  board::PutUnsigned(static_cast<std::uint64_t>(g_results.feedback_frames));
+  board::PutString(" syncs=");
+  board::PutUnsigned(static_cast<std::uint64_t>(g_results.syncs_sent));
+  board::PutString(" hold_after_last_setpoint_ms=");
+  board::PutSigned(g_results.hold_cycle < 0 ? -1 : g_results.hold_cycle - kLastSetpointCycle);
+  board::PutString(" fault=");
+  board::PutString(protocol::ToString(g_controller.fault()));
+  board::PutString(" deadline_misses=");
+  board::PutUnsigned(g_results.deadline_misses);
+  board::PutString("\ninsns_per_cycle mean=");
+  board::PutUnsigned(g_results.all.mean());
+  board::PutString(" max=");
+  board::PutUnsigned(g_results.all.max);
+  board::PutString(" plain_mean=");
+  board::PutUnsigned(g_results.plain.mean());
+  board::PutString(" plain_max=");
+  board::PutUnsigned(g_results.plain.max);
+  board::PutString(" exchange_mean=");
+  board::PutUnsigned(g_results.exchange.mean());
+  board::PutString(" exchange_max=");
+  board::PutUnsigned(g_results.exchange.max);
+  board::PutString(" cycles=");
+  board::PutUnsigned(g_results.all.count);
+  board::PutString(" (resolution 40)\nsizeof_controller=");
+  board::PutUnsigned(sizeof(winch::WinchController));
+  board::PutString(" stack_high_water=");
+  board::PutUnsigned(board::StackHighWaterBytes());
+  board::PutString(" of ");
+  board::PutUnsigned(board::StackReserveBytes());
+  board::PutString("\n");
+}
+
 int Run() {
   const float dt_s = static_cast<float>(g_controller.control_period_ns()) * 1e-9f;
   g_plant.SetCounts(static_cast<std::int64_t>(10.0f / g_meters_per_count));
@@ -259,42 +298,7 @@ int Run() {
   }
   g_results.deadline_misses = g_controller.counters().deadline_misses;
 
-  board::PutString("winch_image: max_tracking_error_um=");
-  PutMicrometres(g_results.max_error_m);
-  board::PutString(" tolerance_um=");
-  PutMicrometres(kToleranceM);
-  board::PutString("\nwinch_image: feedback_frames=");
-  board::PutUnsigned(static_cast<std::uint64_t>(g_results.feedback_frames));
-  board::PutString(" syncs=");
-  board::PutUnsigned(static_cast<std::uint64_t>(g_results.syncs_sent));
-  board::PutString(" hold_after_last_setpoint_ms=");
-  board::PutSigned(g_results.hold_cycle < 0 ? -1 : g_results.hold_cycle - kLastSetpointCycle);
-  board::PutString(" fault=");
-  board::PutString(protocol::ToString(g_controller.fault()));
-  board::PutString(" deadline_misses=");
-  board::PutUnsigned(g_results.deadline_misses);
-  board::PutString("\ninsns_per_cycle mean=");
-  board::PutUnsigned(g_results.all.mean());
-  board::PutString(" max=");
-  board::PutUnsigned(g_results.all.max);
-  board::PutString(" plain_mean=");
-  board::PutUnsigned(g_results.plain.mean());
-  board::PutString(" plain_max=");
-  board::PutUnsigned(g_results.plain.max);
-  board::PutString(" exchange_mean=");
-  board::PutUnsigned(g_results.exchange.mean());
-  board::PutString(" exchange_max=");
-  board::PutUnsigned(g_results.exchange.max);
-  board::PutString(" cycles=");
-  board::PutUnsigned(g_results.all.count);
-  board::PutString(" (resolution 40)\nsizeof_controller=");
-  board::PutUnsigned(sizeof(winch::WinchController));
-  board::PutString(" stack_high_water=");
-  board::PutUnsigned(board::StackHighWaterBytes());
-  board::PutString(" of ");
-  board::PutUnsigned(board::StackReserveBytes());
-  board::PutString("\n");
-
+  PrintResults();
   PrintBreakdown();
   if (!g_results.reached_operational) return 1;
   if (g_results.max_error_m > kToleranceM) return 3;
