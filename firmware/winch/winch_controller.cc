@@ -29,7 +29,8 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)), sensors_(hal.encoder, hal.tension, hal.slope) {
+    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)), sensors_(hal.encoder, hal.tension, hal.slope),
+      parameters_(hal.storage) {
   ApplyTiming();
 }
 
@@ -81,18 +82,7 @@ void WinchController::Step(const hal::Tick& tick) {
 }
 
 [[gnu::noinline]] void WinchController::Boot(std::int64_t now_ns) {
-  bool storage_ok = true;
-  std::size_t count = 0;
-  const ParameterSpec* table = ParameterTable(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    float value = 0.0f;
-    const Status s = hal_.storage.Read(static_cast<std::uint16_t>(table[i].key), value);
-    if (s == Status::kOk) {
-      config_.*table[i].field = value;
-    } else if (s != Status::kNotFound) {
-      storage_ok = false;
-    }
-  }
+  const bool storage_ok = parameters_.Load(config_);
   ParameterKey bad_key = ParameterKey::kNone;
   const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
   // The frame ids need a node id in 1..8: a broken one keeps the default's.
@@ -282,59 +272,14 @@ void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, st
 }
 
 void WinchController::HandleParameterRequest(const protocol::ParameterRequest& request) {
-  protocol::ParameterResponse response;
-  response.command = request.command;
-  response.sequence = request.sequence;
-  response.key = request.key;
-  response.value = kNoDetail;
-  // A winch in fault (drive off, brake on) takes writes one field at a time (range only), so it can be
-  // repaired over the bus, whatever stopped it: a bad stored configuration, or a written range that the
-  // cable's own readings fall outside of (those fault again in the first cycle after a reset, before any
-  // frame is taken). The reset command then checks the whole.
+  // A winch in fault (drive off, brake on) is repaired one field at a time: whatever stopped it, a bad
+  // stored configuration, or a written range that the cable's own readings fall outside of (those fault
+  // again in the first cycle after a reset, before any frame is taken).
   const bool repairing = state_ == WinchState::kFault;
   const bool writable = state_ == WinchState::kPreOperational || repairing;
-  switch (request.command) {
-    case protocol::ParameterCommand::kRead:
-      response.status = GetParameter(config_, request.key, response.value);
-      break;
-    case protocol::ParameterCommand::kWrite: {
-      if (!writable) {
-        response.status = ParameterStatus::kWrongState;
-        break;
-      }
-      WinchConfig candidate = config_;
-      if (repairing) {
-        response.status = ValidateParameter(request.key, request.value);
-        if (response.status == ParameterStatus::kOk) candidate.*FindParameter(request.key)->field = request.value;
-      } else {
-        response.status = SetParameter(candidate, request.key, request.value);
-      }
-      if (response.status == ParameterStatus::kOk &&
-          hal_.storage.Write(static_cast<std::uint16_t>(request.key), request.value) != Status::kOk) {
-        response.status = ParameterStatus::kStorageError;
-      }
-      if (response.status == ParameterStatus::kOk) {
-        // The node id takes effect at the next boot (kResetNode): it changes the frame ids and filters.
-        // The rest applies at once; writes are only taken while the drum is not moving.
-        config_ = candidate;
-        ApplyTiming();
-      }
-      // The value now in force (the old one after a refusal); an unknown key leaves the NaN in place and
-      // the status already says kUnknownKey.
-      (void)GetParameter(config_, request.key, response.value);
-      break;
-    }
-    case protocol::ParameterCommand::kCommit:
-      if (!writable) {
-        response.status = ParameterStatus::kWrongState;
-      } else {
-        response.status = hal_.storage.Commit() == Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
-      }
-      break;
-    default:
-      response.status = ParameterStatus::kBadCommand;
-      break;
-  }
+  bool changed = false;
+  const protocol::ParameterResponse response = parameters_.Handle(request, writable, repairing, config_, changed);
+  if (changed) ApplyTiming();
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
   if (protocol::Encode(response, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
 }

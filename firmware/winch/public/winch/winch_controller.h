@@ -30,6 +30,7 @@
 #include "winch/feedback_correction.h"
 #include "winch/fault.h"
 #include "winch/length_reference.h"
+#include "winch/parameter_service.h"
 #include "winch/sensor_front_end.h"
 #include "winch/setpoint.h"
 
@@ -142,6 +143,7 @@ class WinchController {
   hal::CanFrame tx_frame_;
 
   SensorFrontEnd sensors_;
+  ParameterService parameters_;
   CycleRecord record_;
   WinchCounters counters_;
   FaultCounters fault_counters_;

@@ -1,0 +1,99 @@
+// The winch's parameter service: the configuration loaded from parameter storage at boot, and the bus's
+// read / write / commit requests answered against it. It holds the rules (which state takes writes, how a
+// winch in fault is repaired one field at a time, what is stored), not the configuration: the controller
+// owns that and re-derives its cycle constants when `Handle` reports a change. Inline: the frame loop
+// flattens it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/parameter_storage.h"
+#include "hal/status.h"
+#include "protocol/frames.h"
+#include "winch/config.h"
+
+namespace cdpr::winch {
+
+class ParameterService {
+ public:
+  explicit ParameterService(hal::ParameterStorage& storage) : storage_(storage) {}
+
+  // Every stored parameter over `config` (keys never written keep their default). False when a stored
+  // copy could not be read (kDataLoss, ...): the configuration is then not to be trusted as a whole.
+  [[nodiscard]] bool Load(WinchConfig& config) const {
+    bool storage_ok = true;
+    std::size_t count = 0;
+    const ParameterSpec* table = ParameterTable(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      float value = 0.0f;
+      const hal::Status s = storage_.Read(static_cast<std::uint16_t>(table[i].key), value);
+      if (s == hal::Status::kOk) {
+        config.*table[i].field = value;
+      } else if (s != hal::Status::kNotFound) {
+        storage_ok = false;
+      }
+    }
+    return storage_ok;
+  }
+
+  // One request. `writable`: pre-operational or fault (the drum is not moving). `repairing`: in fault, a
+  // write is range-checked alone (the reset command checks the whole), so a configuration that stopped the
+  // winch can be repaired over the bus whatever it breaks. `changed`: `config` took the written value.
+  protocol::ParameterResponse Handle(const protocol::ParameterRequest& request, bool writable, bool repairing,
+                                     WinchConfig& config, bool& changed) {
+    protocol::ParameterResponse response;
+    response.command = request.command;
+    response.sequence = request.sequence;
+    response.key = request.key;
+    response.value = __builtin_nanf("");
+    changed = false;
+    switch (request.command) {
+      case protocol::ParameterCommand::kRead:
+        response.status = GetParameter(config, request.key, response.value);
+        break;
+      case protocol::ParameterCommand::kWrite:
+        response.status = writable ? Write(request, repairing, config) : ParameterStatus::kWrongState;
+        changed = response.status == ParameterStatus::kOk;
+        // The value now in force (the old one after a refusal); an unknown key leaves the NaN in place and
+        // the status already says kUnknownKey.
+        if (writable) (void)GetParameter(config, request.key, response.value);
+        break;
+      case protocol::ParameterCommand::kCommit:
+        if (!writable) {
+          response.status = ParameterStatus::kWrongState;
+        } else {
+          response.status = storage_.Commit() == hal::Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
+        }
+        break;
+      default:
+        response.status = ParameterStatus::kBadCommand;
+        break;
+    }
+    return response;
+  }
+
+ private:
+  // The node id takes effect at the next boot (kResetNode): it changes the frame ids and filters. The rest
+  // applies at once.
+  ParameterStatus Write(const protocol::ParameterRequest& request, bool repairing, WinchConfig& config) {
+    WinchConfig candidate = config;
+    ParameterStatus status = ParameterStatus::kOk;
+    if (repairing) {
+      status = ValidateParameter(request.key, request.value);
+      if (status == ParameterStatus::kOk) candidate.*FindParameter(request.key)->field = request.value;
+    } else {
+      status = SetParameter(candidate, request.key, request.value);
+    }
+    if (status == ParameterStatus::kOk &&
+        storage_.Write(static_cast<std::uint16_t>(request.key), request.value) != hal::Status::kOk) {
+      status = ParameterStatus::kStorageError;
+    }
+    if (status == ParameterStatus::kOk) config = candidate;
+    return status;
+  }
+
+  hal::ParameterStorage& storage_;
+};
+
+}  // namespace cdpr::winch
