@@ -10,6 +10,7 @@ target_link_libraries(cdpr_winch PUBLIC cdpr_hal cdpr_cable cdpr_protocol PRIVAT
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(winch_test
     SOURCES
+      config_relation_edges_test.cc
       config_test.cc
       feedback_correction_test.cc
       length_reference_test.cc
