@@ -10,7 +10,7 @@ target_link_libraries(cdpr_hal_testing INTERFACE cdpr_hal)
 
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(hal_test
-    SOURCES testing/fake_can_test.cc testing/manual_clock_test.cc testing/fakes_test.cc
+    SOURCES fixed_queue_test.cc testing/fake_can_test.cc testing/manual_clock_test.cc testing/fakes_test.cc
     LIBS cdpr_hal_testing)
   add_subdirectory(host)
 endif()

@@ -7,35 +7,12 @@
 #include <cstdint>
 
 #include "hal/can.h"
+#include "hal/fixed_queue.h"
 
 namespace cdpr::hal::testing {
 
 template <std::size_t kCapacity>
-class FrameQueue {
- public:
-  bool Push(const CanFrame& frame) {
-    if (count_ == kCapacity) return false;
-    frames_[(head_ + count_) % kCapacity] = frame;
-    ++count_;
-    return true;
-  }
-  bool Pop(CanFrame& frame) {
-    if (count_ == 0) return false;
-    frame = frames_[head_];
-    head_ = (head_ + 1) % kCapacity;
-    --count_;
-    return true;
-  }
-  const CanFrame& operator[](std::size_t i) const { return frames_[(head_ + i) % kCapacity]; }
-  std::size_t size() const { return count_; }
-  bool empty() const { return count_ == 0; }
-  void Clear() { head_ = count_ = 0; }
-
- private:
-  std::array<CanFrame, kCapacity> frames_{};
-  std::size_t head_ = 0;
-  std::size_t count_ = 0;
-};
+using FrameQueue = FixedQueue<CanFrame, kCapacity>;
 
 class FakeCan final : public Can {
  public:
