@@ -19,6 +19,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       state_machine_test.cc
       winch_controller_test.cc
       winch_drive_refusal_test.cc
+      winch_planned_feedback_test.cc
       winch_stop_latch_test.cc
       winch_timeout_edges_test.cc
     LIBS cdpr_winch cdpr_hal_testing)

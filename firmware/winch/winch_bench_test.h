@@ -149,7 +149,7 @@ class Bench : public ::testing::Test {
     if (heartbeats_running_ && cycle_ % 100 == 0) Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
     if (setpoints_running_ && cycle_ % 4 == 0) {
       Inject(SyncFrame(sync_counter_));
-      Inject(SetpointFrame(node_, 10.0f, kTension * std::cos(kSlope), sync_counter_));
+      Inject(SetpointFrame(node_, 10.0f, setpoint_tbx_n_, sync_counter_));
       ++sync_counter_;
     }
     ++cycle_;
@@ -193,6 +193,7 @@ class Bench : public ::testing::Test {
   SentFrames sent_;
   bool heartbeats_running_ = false;
   bool setpoints_running_ = false;
+  float setpoint_tbx_n_ = kTension * std::cos(kSlope);  // planned tbx: the one the sensors imply
   std::uint8_t sync_counter_ = 0;
   std::uint8_t heartbeat_sequence_ = 0;
   int cycle_ = 0;
