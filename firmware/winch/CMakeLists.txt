@@ -48,7 +48,7 @@ if(CMAKE_CROSSCOMPILING)
   # Instructions per control cycle against issue 4 section 5's goal (mean <= 1000), on the deterministic
   # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.
   set(CDPR_WINCH_INSNS_MAX_MEAN "1000" CACHE STRING
-      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 982, plain cycles 840)")
+      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 993, plain cycles 850)")
   set(CDPR_WINCH_INSNS_MAX_EXCHANGE "1600" CACHE STRING
       "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (measured 1520)")
   add_test(NAME target.winch_insns_per_cycle
