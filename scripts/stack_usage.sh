@@ -9,14 +9,18 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build_dir="${1:-${here}/../build/cortex-m4f}"
 board_dir="$(find "${build_dir}" -type d -name 'cdpr_board_mps2_an386.dir' | head -1)"
+winch_dir="$(find "${build_dir}" -type d -name 'cdpr_winch.dir' | head -1)"
 
 printf '%-28s %10s %12s  %s\n' image max_frame sum_bound "largest frame (function)"
 find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while read -r elf; do
   name="$(basename "${elf}" .elf)"
   obj_dir="$(find "${build_dir}" -type d -name "${name}.dir" -path '*/CMakeFiles/*' | head -1)"
   [ -n "${obj_dir}" ] || continue
+  # An image that links the controller library counts its frames too.
+  lib_dirs=()
+  if [ -n "${winch_dir}" ] && arm-none-eabi-nm -C "${elf}" | grep -q 'WinchController::Step'; then lib_dirs+=("${winch_dir}"); fi
   # .su fields are tab-separated: location:function, bytes, qualifier.
-  find "${obj_dir}" "${board_dir}" -name '*.su' -exec cat {} + | sort -u | awk -F'\t' -v name="${name}" '
+  find "${obj_dir}" "${board_dir}" "${lib_dirs[@]}" -name '*.su' -exec cat {} + | sort -u | awk -F'\t' -v name="${name}" '
     { sum += $2; if ($2 > max) { max = $2; where = $1 } if ($3 ~ /dynamic/) dyn = dyn " " $1 }
     END {
       sub(/^[^:]*:[0-9]+:[0-9]+:/, "", where)
