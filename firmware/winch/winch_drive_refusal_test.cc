@@ -2,6 +2,8 @@
 // the drive refuses while running, and the sequence counters of what the winch reports about them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "winch/winch_controller.h"
 #include "winch_bench_test.h"
 
@@ -22,6 +24,10 @@ TEST_F(WinchDriveRefusalTest, ABrakeThatWillNotReleaseAtTheStartIsADriveFault) {
   EXPECT_EQ(controller_->state(), WinchState::kFault);
   EXPECT_EQ(controller_->fault(), FaultCode::kDriveFault);
   EXPECT_EQ(sent_.last_fault_report.fault_code, FaultCode::kDriveFault);
+  // Refused at the start itself, before any speed was commanded: no speed in the detail (a start that let
+  // the refusal pass would fault one step later, on the speed command the braked drive refuses).
+  EXPECT_TRUE(std::isnan(sent_.last_fault_report.detail)) << sent_.last_fault_report.detail;
+  EXPECT_EQ(controller_->fault_counters().count(FaultCode::kDriveFault), 1);
   EXPECT_FALSE(plant_.drum.GetStatus().enabled);
 }
 
