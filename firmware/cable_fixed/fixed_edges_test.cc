@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_reference/fixed_inputs.h"
 #include "cable_reference/float128_math.h"

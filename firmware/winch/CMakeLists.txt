@@ -10,30 +10,38 @@ target_link_libraries(cdpr_winch PUBLIC cdpr_hal cdpr_cable cdpr_protocol PRIVAT
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(winch_test
     SOURCES
+      config_relation_edges_test.cc
       config_relations_test.cc
       config_test.cc
       feedback_correction_test.cc
       length_reference_test.cc
       setpoint_interpolator_test.cc
       slope_tangent_test.cc
+      state_machine_test.cc
       winch_controller_edges_test.cc
       winch_controller_test.cc
+      winch_drive_refusal_test.cc
+      winch_planned_feedback_test.cc
+      winch_stop_latch_test.cc
+      winch_timeout_edges_test.cc
     LIBS cdpr_winch cdpr_hal_testing cdpr_cable_reference)
+  # The state table's test compares the doc's table with the firmware's.
+  target_compile_definitions(winch_test PRIVATE
+    CDPR_WINCH_FIRMWARE_DOC="${PROJECT_SOURCE_DIR}/docs/winch_firmware.md")
 endif()
 
-# The controller on the Cortex-M4F under QEMU (issue 4 section 5): firmware/target_tests/winch_image_test.cc.
-# The controller's sources are compiled into the image itself (not linked from cdpr_winch) so that their
-# -fstack-usage files sit with the image's and scripts/stack_usage.sh counts them in its bound.
+# The controller on the Cortex-M4F under QEMU (issue 4 section 5): firmware/target_tests/winch_image_test.cc,
+# linked against the controller library as a port would be (scripts/stack_usage.sh counts cdpr_winch's
+# -fstack-usage files in the bound of every image that contains the controller).
 if(CMAKE_CROSSCOMPILING)
   set(winch_image_dir "${PROJECT_SOURCE_DIR}/firmware/target_tests")
   cdpr_add_target_image(winch_image_test
     SOURCES
       "${winch_image_dir}/winch_image_test.cc"
       "${winch_image_dir}/winch_image_hal.cc"
-      config.cc setpoint_interpolator.cc winch_controller.cc
-    LIBS cdpr_hal_testing cdpr_cable cdpr_protocol
+    LIBS cdpr_winch cdpr_hal_testing
     TIMEOUT 60)
-  target_include_directories(winch_image_test PRIVATE public "${winch_image_dir}")
+  target_include_directories(winch_image_test PRIVATE "${winch_image_dir}")
   # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.
   set_tests_properties(target.winch_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")
@@ -41,7 +49,7 @@ if(CMAKE_CROSSCOMPILING)
   # Instructions per control cycle against issue 4 section 5's goal (mean <= 1000), on the deterministic
   # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.
   set(CDPR_WINCH_INSNS_MAX_MEAN "1000" CACHE STRING
-      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 982, plain cycles 840)")
+      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 993, plain cycles 850)")
   set(CDPR_WINCH_INSNS_MAX_EXCHANGE "1600" CACHE STRING
       "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (measured 1520)")
   add_test(NAME target.winch_insns_per_cycle

@@ -8,12 +8,12 @@
 //   zb = (H b L0 + w L0^2 / 2) / EA0 + (H / w) (sqrt(1 + a^2) - sqrt(1 + b^2))
 //   |tau_B| = H sqrt(1 + a^2)
 // Unstrained length at another tbx through that B: the literal (15), (31) of papers/000
-// (cable/literal_catenary.h) in __float128, not the reformulated float code the controller runs.
+// (cable_reference/literal_catenary.h) in __float128, not the reformulated float code the controller runs.
 #pragma once
 
 #include <cstdint>
 
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/float128_math.h"
 #include "hal/drum_actuator.h"
 #include "winch/config.h"

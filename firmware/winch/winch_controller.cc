@@ -4,11 +4,10 @@
 #include <cstdint>
 
 #include "cable/catenary.h"
-#include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
-#include "hal/finite.h"
+#include "winch/clamp.h"
 #include "winch/feedback_correction.h"
-#include "winch/slope_tangent.h"
+#include "winch/state_machine.h"
 
 namespace cdpr::winch {
 namespace {
@@ -16,26 +15,12 @@ namespace {
 using hal::Status;
 using protocol::StateCommandCode;
 
-constexpr float kTwoPi = 6.28318530718f;
 constexpr std::uint32_t kWatchdogTimeoutMs = 100;
 constexpr std::int64_t kHeartbeatPeriodNs = std::int64_t{protocol::WinchHeartbeat::kCycleTimeMs} * 1000000;
-constexpr float kNanosecondsToSeconds = 1e-9f;
 constexpr float kNoDetail = __builtin_nanf("");
 // Error allowed in the feedback-tension correction from dL0/dtbx: a tenth of the protocol's length step,
 // and below the float rounding of the difference of two lengths of tens of metres it replaces.
 constexpr float kCorrectionToleranceM = 1e-6f;
-
-float Clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-bool IsStopped(WinchState s) { return s == WinchState::kHold || s == WinchState::kFault; }
-
-// int64 to float is a library call on the M4 (about 40 instructions); values that fit take the int32 path.
-float ToFloat(std::int64_t x) {
-  if (x >= INT32_MIN && x <= INT32_MAX) return static_cast<float>(static_cast<std::int32_t>(x));
-  return static_cast<float>(x);
-}
-
-float Seconds(std::int64_t ns) { return ToFloat(ns) * kNanosecondsToSeconds; }
 
 cable::CableProperties<float> CableOf(const WinchConfig& c) {
   return cable::CableProperties<float>{c.weight_per_length_n_per_m, c.axial_stiffness_n};
@@ -44,7 +29,8 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)) {
+    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)), sensors_(hal.encoder, hal.tension, hal.slope),
+      parameters_(hal.storage) {
   ApplyTiming();
 }
 
@@ -57,10 +43,9 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
   dt_s_ = 1.0f / config_.control_rate_hz;
   setpoint_timeout_ns_ = to_ns(config_.setpoint_timeout_s);
   heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
-  sensor_timeout_ns_ = to_ns(config_.sensor_timeout_s);
+  sensors_.Configure(config_, to_ns(config_.sensor_timeout_s));
   heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
   setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
-  meters_per_count_ = kTwoPi * config_.drum_radius_m / config_.encoder_counts_per_turn;
   estimator_ = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
   ApplyModel();
 }
@@ -82,7 +67,8 @@ void WinchController::Step(const hal::Tick& tick) {
 // the state-command and parameter handlers out of line costs the cycle ~17 instructions of spills.
 [[gnu::flatten]] void WinchController::Step() {
   const std::int64_t now_ns = hal_.clock.NowNs();
-  if (hal_.watchdog != nullptr) hal_.watchdog->Feed();
+  // kFailedPrecondition only before Start (Boot starts it in the first cycle, before any drum command).
+  if (hal_.watchdog != nullptr) (void)hal_.watchdog->Feed();
   ++counters_.cycles;
   record_.time_ns = now_ns;
   record_.warnings = 0;
@@ -96,18 +82,7 @@ void WinchController::Step(const hal::Tick& tick) {
 }
 
 [[gnu::noinline]] void WinchController::Boot(std::int64_t now_ns) {
-  bool storage_ok = true;
-  std::size_t count = 0;
-  const ParameterSpec* table = ParameterTable(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    float value = 0.0f;
-    const Status s = hal_.storage.Read(static_cast<std::uint16_t>(table[i].key), value);
-    if (s == Status::kOk) {
-      config_.*table[i].field = value;
-    } else if (s != Status::kNotFound) {
-      storage_ok = false;
-    }
-  }
+  const bool storage_ok = parameters_.Load(config_);
   ParameterKey bad_key = ParameterKey::kNone;
   const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
   // The frame ids need a node id in 1..8: a broken one keeps the default's.
@@ -125,120 +100,47 @@ void WinchController::Step(const hal::Tick& tick) {
       {protocol::ParameterRequest::IdOf(node_id_), 0x7FF, false},
       {protocol::CoordinatorHeartbeat::kId, 0x7FF, false},
   };
-  hal_.can.SetFilters(filters, sizeof(filters) / sizeof(filters[0]));
+  // A controller with fewer filter slots keeps a wider set: every handler checks the node, so that costs
+  // only cycles; counted so a port sees it.
+  if (hal_.can.SetFilters(filters, sizeof(filters) / sizeof(filters[0])) != Status::kOk) ++counters_.filter_failures;
 
   if (hal_.watchdog != nullptr) {
     if (hal_.watchdog->LastResetWasWatchdog()) {
       fault_counters_.Count(FaultCode::kWatchdogReset);
       ReportFault(FaultCode::kWatchdogReset, false, kNoDetail);
     }
-    hal_.watchdog->Start(kWatchdogTimeoutMs);  // kFailedPrecondition after a reset command: still running
+    // kFailedPrecondition after a reset command: still running, at the same timeout. The constant timeout
+    // is in every backend's range; a backend that cannot start at all shows as a watchdog reset.
+    (void)hal_.watchdog->Start(kWatchdogTimeoutMs);
   }
   next_heartbeat_ns_ = now_ns;
   setpoint_sequence_.Reset();
   heartbeat_sequence_.Reset();
   EnterPreOperational();
-  if (!config_ok) EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+  if (!config_ok && !drive_fault_latched_) {
+    EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+  }
 }
 
 void WinchController::Measure(std::int64_t now_ns) {
-  bool valid = true;
-  hal::EncoderReading encoder{};
-  if (hal_.encoder.Read(encoder) == Status::kOk) {
-    record_.measured_length_m = config_.length_at_zero_count_m + ToFloat(encoder.counts) * meters_per_count_;
-  } else {
-    valid = false;
-    Raise(FaultCode::kEncoderFault, kNoDetail);
-  }
-
-  hal::TensionReading tension{};
-  const Status ts = hal_.tension.Read(tension);
-  if (ts == Status::kOk) {
-    if (!hal::IsFinite(tension.tension_n)) {
-      valid = false;
-      Raise(FaultCode::kTensionNotFinite, tension.tension_n);
-    } else if (tension.tension_n < 0.0f || tension.tension_n > config_.tension_sensor_max_n) {
-      valid = false;
-      Raise(FaultCode::kTensionOutOfRange, tension.tension_n);
-    } else {
-      record_.tension_n = tension.tension_n;
-      last_tension_ns_ = now_ns;
-    }
-  } else if (ts == Status::kUnavailable) {
-    valid = valid && last_tension_ns_ != 0;
-  } else {
-    valid = false;
-    Raise(FaultCode::kTensionSensorFault, kNoDetail);
-  }
-
-  hal::SlopeReading slope{};
-  const Status ss = hal_.slope.Read(slope);
-  if (ss == Status::kOk) {
-    if (!hal::IsFinite(slope.slope_rad)) {
-      valid = false;
-      Raise(FaultCode::kSlopeNotFinite, slope.slope_rad);
-    } else if (slope.slope_rad < config_.slope_min_rad || slope.slope_rad > config_.slope_max_rad) {
-      valid = false;
-      Raise(FaultCode::kSlopeOutOfRange, slope.slope_rad);
-    } else {
-      record_.slope_rad = slope.slope_rad;
-      last_slope_ns_ = now_ns;
-    }
-  } else if (ss == Status::kUnavailable) {
-    valid = valid && last_slope_ns_ != 0;
-  } else {
-    valid = false;
-    Raise(FaultCode::kSlopeSensorFault, kNoDetail);
-  }
-
-  // A sensor that stopped delivering is as bad as a broken one once the winch relies on it (a sample read
-  // this cycle is fresh: only a cycle without one can find it stale).
-  if ((ts != Status::kOk || ss != Status::kOk) &&
-      (state_ == WinchState::kOperational || state_ == WinchState::kHold)) {
-    if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
-      valid = false;
-      Raise(FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
-    }
-    if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
-      valid = false;
-      Raise(FaultCode::kSlopeSensorStale, Seconds(now_ns - last_slope_ns_));
-    }
-  }
-  record_.measurements_valid = valid;
-
-  // Forward model: papers/000 (1a)/(1b) at s = 0 solved for B, from |tau_A|, tan(slope at A) and L0.
-  record_.estimate_valid = false;
-  if (valid) {
-    cable::CableEndEstimate<float> estimate;  // written on kOk only (no memset per cycle)
-    const cable::Status ms = cable::EstimateCableEnd(record_.tension_n, TangentOfSlope(record_.slope_rad),
-                                                     record_.measured_length_m, cable_, &estimate);
-    if (ms == cable::Status::kOk) {
-      record_.estimate_valid = true;
-      record_.horizontal_force_n = estimate.horizontal_force_n;
-      record_.estimated_end = estimate.end;
-      // nu (21) at the measured tbx, eta (36) from the measured cable's end tensions (sensor at A, forward
-      // model at B): the model's validity for the cable as it is (planned feedback replaces them by the
-      // evaluation at the plan in Control).
-      record_.nu = config_.weight_per_length_n_per_m * estimate.end.span_m / estimate.horizontal_force_n;
-      const float max_tension = estimate.tension_b_n > record_.tension_n ? estimate.tension_b_n : record_.tension_n;
-      record_.eta = max_tension / config_.axial_stiffness_n;
-    } else {
-      record_.model_status = ms;
-    }
-  }
-  if (!record_.estimate_valid) record_.warnings |= warning::kEstimateInvalid;
+  const bool relied_on = state_ == WinchState::kOperational || state_ == WinchState::kHold;
+  const SensorFault fault = sensors_.Read(now_ns, relied_on, config_, record_);
+  if (fault.code != FaultCode::kNone) Raise(fault.code, fault.detail);
+  SensorFrontEnd::EstimateCable(cable_, record_);
 }
 
 void WinchController::ReceiveFrames(std::int64_t now_ns) {
+  // Most cycles take no frame: they leave before the loop and the state request's check.
+  if (hal_.can.Receive(rx_frame_) != Status::kOk) return;
   protocol::AnyMessage message;
-  while (hal_.can.Receive(rx_frame_) == Status::kOk) {
+  do {
     if (protocol::DecodeAny(rx_frame_, message) != Status::kOk) {
       ++counters_.frames_undecodable;
       continue;
     }
     switch (message.kind) {
       case protocol::MessageKind::kStateCommand:
-        HandleStateCommand(message.as.state_command, now_ns);
+        HandleStateCommand(message.as.state_command);
         break;
       case protocol::MessageKind::kSync:
         // The instant t_k of exchange cycle k: setpoints sent after it are for t_(k+2).
@@ -255,7 +157,8 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
         break;
       case protocol::MessageKind::kCoordinatorHeartbeat: {
         std::uint32_t lost = 0;
-        heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
+        // Only the loss count matters: a duplicated heartbeat still proves the coordinator alive.
+        (void)heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
         counters_.heartbeats_lost += lost;
         last_heartbeat_ns_ = now_ns;
         heartbeat_deadline_ns_ = now_ns + heartbeat_timeout_ns_;
@@ -264,63 +167,76 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
       default:
         break;  // other nodes' frames that passed a wide hardware filter
     }
-  }
+  } while (hal_.can.Receive(rx_frame_) == Status::kOk);
+  if (requested_command_ != StateCommandCode::kNone) ApplyRequestedState(now_ns);
 }
 
-void WinchController::HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns) {
+// Only requested here: the newest command of the cycle is applied after all its frames
+// (ApplyRequestedState); one it supersedes counts as rejected.
+void WinchController::HandleStateCommand(const protocol::StateCommand& command) {
   if (command.target_node != 0 && command.target_node != node_id_) return;
-  const WinchState s = state_;
-  switch (command.command) {
-    case StateCommandCode::kEnterOperational:
+  if (requested_command_ != StateCommandCode::kNone || command.command == StateCommandCode::kNone) {
+    ++counters_.commands_rejected;
+  }
+  requested_command_ = command.command;
+}
+
+// The cycle's command through the transition table (state_machine.h) and the guards the table leaves to
+// the controller: where it leads, then whether it may, then the entry action.
+[[gnu::noinline, gnu::cold]] void WinchController::ApplyRequestedState(std::int64_t now_ns) {
+  const StateCommandCode code = requested_command_;
+  requested_command_ = StateCommandCode::kNone;
+  StateEvent event = StateEvent::kEnterOperational;
+  const WinchState to = EventOf(code, event) ? NextState(state_, event) : kNoTransition;
+  bool applied = false;
+  switch (to) {
+    case WinchState::kOperational:
       // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
-      if ((s == WinchState::kPreOperational || s == WinchState::kHold) && record_.measurements_valid &&
-          last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
+      if (record_.measurements_valid && last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
         EnterOperational(now_ns);
-        return;
+        applied = true;
       }
       break;
-    case StateCommandCode::kEnterPreOperational:
-      if (s == WinchState::kOperational || s == WinchState::kHold) {
+    case WinchState::kPreOperational:
+      applied = event == StateEvent::kResetFault ? ResetFault() : true;
+      if (applied && event != StateEvent::kResetFault) {
         if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
         EnterPreOperational();
-        return;
       }
       break;
-    case StateCommandCode::kHold:
-      if (s == WinchState::kOperational) {
-        EnterHold(FaultCode::kNone, kNoDetail);
-        return;
-      }
+    case WinchState::kHold:
+      EnterHold(FaultCode::kNone, kNoDetail);
+      applied = true;
       break;
-    case StateCommandCode::kResetFault:
-      if (s == WinchState::kFault) {
-        // Writes in fault are range-checked one field at a time, so the whole is checked here. A configuration
-        // that breaks a relation refuses the reset and becomes the fault, naming the key.
-        ParameterKey bad_key = ParameterKey::kNone;
-        if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
-          if (fault_ != FaultCode::kParameterInvalid) {
-            ReportFault(fault_, false, kNoDetail);
-            EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
-          }
-          break;
-        }
-        ApplyTiming();
-        ReportFault(fault_, false, kNoDetail);
-        EnterPreOperational();
-        return;
-      }
-      break;
-    case StateCommandCode::kResetNode:
-      if (s != WinchState::kOperational) {
-        EnterPreOperational();
-        state_ = WinchState::kBoot;  // the next Step reloads the configuration
-        return;
-      }
+    case WinchState::kBoot:
+      drive_fault_latched_ = false;  // the boot's stop commands latch it again if the drive still refuses
+      EnterPreOperational();
+      if (!drive_fault_latched_) state_ = WinchState::kBoot;  // the next Step reloads the configuration
+      applied = true;
       break;
     default:
       break;
   }
-  ++counters_.commands_rejected;
+  if (!applied) ++counters_.commands_rejected;
+}
+
+// Fault -> pre-operational, unless a drive fault is latched. Writes in fault are range-checked one field at
+// a time, so the whole is checked here: a configuration that breaks a relation refuses the reset and
+// becomes the fault, naming the key.
+bool WinchController::ResetFault() {
+  if (drive_fault_latched_) return false;
+  ParameterKey bad_key = ParameterKey::kNone;
+  if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
+    if (fault_ != FaultCode::kParameterInvalid) {
+      ReportFault(fault_, false, kNoDetail);
+      EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
+    }
+    return false;
+  }
+  ApplyTiming();
+  ReportFault(fault_, false, kNoDetail);
+  EnterPreOperational();
+  return true;
 }
 
 void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns) {
@@ -356,57 +272,14 @@ void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, st
 }
 
 void WinchController::HandleParameterRequest(const protocol::ParameterRequest& request) {
-  protocol::ParameterResponse response;
-  response.command = request.command;
-  response.sequence = request.sequence;
-  response.key = request.key;
-  response.value = kNoDetail;
-  // A winch in fault (drive off, brake on) takes writes one field at a time (range only), so it can be
-  // repaired over the bus, whatever stopped it: a bad stored configuration, or a written range that the
-  // cable's own readings fall outside of (those fault again in the first cycle after a reset, before any
-  // frame is taken). The reset command then checks the whole.
+  // A winch in fault (drive off, brake on) is repaired one field at a time: whatever stopped it, a bad
+  // stored configuration, or a written range that the cable's own readings fall outside of (those fault
+  // again in the first cycle after a reset, before any frame is taken).
   const bool repairing = state_ == WinchState::kFault;
   const bool writable = state_ == WinchState::kPreOperational || repairing;
-  switch (request.command) {
-    case protocol::ParameterCommand::kRead:
-      response.status = GetParameter(config_, request.key, response.value);
-      break;
-    case protocol::ParameterCommand::kWrite: {
-      if (!writable) {
-        response.status = ParameterStatus::kWrongState;
-        break;
-      }
-      WinchConfig candidate = config_;
-      if (repairing) {
-        response.status = ValidateParameter(request.key, request.value);
-        if (response.status == ParameterStatus::kOk) candidate.*FindParameter(request.key)->field = request.value;
-      } else {
-        response.status = SetParameter(candidate, request.key, request.value);
-      }
-      if (response.status == ParameterStatus::kOk &&
-          hal_.storage.Write(static_cast<std::uint16_t>(request.key), request.value) != Status::kOk) {
-        response.status = ParameterStatus::kStorageError;
-      }
-      if (response.status == ParameterStatus::kOk) {
-        // The node id takes effect at the next boot (kResetNode): it changes the frame ids and filters.
-        // The rest applies at once; writes are only taken while the drum is not moving.
-        config_ = candidate;
-        ApplyTiming();
-      }
-      GetParameter(config_, request.key, response.value);
-      break;
-    }
-    case protocol::ParameterCommand::kCommit:
-      if (!writable) {
-        response.status = ParameterStatus::kWrongState;
-      } else {
-        response.status = hal_.storage.Commit() == Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
-      }
-      break;
-    default:
-      response.status = ParameterStatus::kBadCommand;
-      break;
-  }
+  bool changed = false;
+  const protocol::ParameterResponse response = parameters_.Handle(request, writable, repairing, config_, changed);
+  if (changed) ApplyTiming();
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
   if (protocol::Encode(response, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
 }
@@ -558,11 +431,10 @@ void WinchController::Publish(std::int64_t now_ns) {
 }
 
 void WinchController::EnterPreOperational() {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
-  hal_.drum.Enable(false);
+  const StopCommand refused = StopDrum(/*disable=*/true);
   state_ = WinchState::kPreOperational;
   fault_ = FaultCode::kNone;
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
 void WinchController::EnterOperational(std::int64_t now_ns) {
@@ -585,33 +457,57 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
 }
 
 void WinchController::EnterHold(FaultCode code, float detail) {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
+  const StopCommand refused = StopDrum(/*disable=*/false);
   state_ = WinchState::kHold;
   fault_ = code;
   if (code != FaultCode::kNone) {
     fault_counters_.Count(code);
     ReportFault(code, true, detail);
   }
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
 void WinchController::EnterFault(FaultCode code, float detail) {
-  hal_.drum.CommandVelocity(0.0f);
-  hal_.drum.SetBrake(true);
-  hal_.drum.Enable(false);
+  const StopCommand refused = StopDrum(/*disable=*/true);
   state_ = WinchState::kFault;
   fault_ = code;
   fault_counters_.Count(code);
   ReportFault(code, true, detail);
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
-void WinchController::Raise(FaultCode code, float detail) {
-  if (state_ == WinchState::kFault || state_ == WinchState::kBoot) return;
-  const bool hold = IsHoldFault(code);
-  if (hold && IsStopped(state_)) return;  // already braked; the first cause stays the reported one
-  if (hold) {
+// Speed 0 first (kFailedPrecondition: the drive is already off or braked, nothing drives the drum), then
+// the brake, then for a fault the power stage. Every command is tried even after a refusal: a drive that
+// will not brake may still switch off.
+[[gnu::noinline]] StopCommand WinchController::StopDrum(bool disable) {
+  StopCommand refused = StopCommand::kNone;
+  const Status vs = hal_.drum.CommandVelocity(0.0f);
+  if (vs != Status::kOk && vs != Status::kFailedPrecondition) refused = StopCommand::kZeroSpeed;
+  if (hal_.drum.SetBrake(true) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kBrake;
+  if (disable && hal_.drum.Enable(false) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kDisable;
+  return refused;
+}
+
+// The drum may still be free to turn: fault kDriveFault (detail = the refused StopCommand), reported at
+// once and in every heartbeat, and kept until the node restarts (ResetFault is refused while it stands; a
+// ResetNode tries the stop commands again in its boot).
+[[gnu::noinline]] void WinchController::LatchDriveFault(StopCommand refused) {
+  drive_fault_latched_ = true;
+  // From hold the power stage is still on: the fault state's drive off is tried too (a refusal of that
+  // is the same fault, reported below).
+  (void)hal_.drum.Enable(false);
+  state_ = WinchState::kFault;
+  fault_ = FaultCode::kDriveFault;
+  fault_counters_.Count(FaultCode::kDriveFault);
+  ReportFault(FaultCode::kDriveFault, true, static_cast<float>(static_cast<int>(refused)));
+}
+
+[[gnu::noinline, gnu::cold]] void WinchController::Raise(FaultCode code, float detail) {
+  // No transition (a hold fault when already stopped, anything in fault): the first cause stays reported.
+  const WinchState to = NextState(state_, EventOf(code));
+  if (to == WinchState::kHold) {
     EnterHold(code, detail);
-  } else {
+  } else if (to == WinchState::kFault) {
     EnterFault(code, detail);
   }
 }

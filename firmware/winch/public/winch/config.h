@@ -67,18 +67,6 @@ struct WinchConfig {
   float eta_limit = 0.01f;              // and above this eta (eta << 1)
 };
 
-// The seven keys the first protocol version lacked, under their old provisional names (numbers 96..102
-// then); docs/cdpr.dbc now defines them (ParameterKey::kLengthAtZeroCountM ...). Kept so older code builds.
-namespace extra_key {
-inline constexpr auto kLengthAtZeroCountM = ParameterKey::kLengthAtZeroCountM;
-inline constexpr auto kTensionSensorMaxN = ParameterKey::kTensionSensorMaxN;
-inline constexpr auto kLengthMinM = ParameterKey::kLengthMinM;
-inline constexpr auto kLengthMaxM = ParameterKey::kLengthMaxM;
-inline constexpr auto kSensorTimeoutS = ParameterKey::kSensorTimeoutS;
-inline constexpr auto kNuLimit = ParameterKey::kNuLimit;
-inline constexpr auto kEtaLimit = ParameterKey::kEtaLimit;
-}  // namespace extra_key
-
 struct ParameterSpec {
   ParameterKey key;
   float WinchConfig::*field;
@@ -93,13 +81,13 @@ const ParameterSpec* FindParameter(ParameterKey key);  // nullptr for an unknown
 
 // Range check of one value for one key: kUnknownKey, kNotFinite, kOutOfRange, kNotInteger (a fraction
 // for an integer parameter).
-ParameterStatus ValidateParameter(ParameterKey key, float value);
+[[nodiscard]] ParameterStatus ValidateParameter(ParameterKey key, float value);
 // Every field's range, then the relations between fields (kInconsistent naming in `bad_key` the field a
 // fix would most likely change).
-ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
+[[nodiscard]] ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key);
 // Sets one field when the value and the whole configuration with it both validate; else no change.
-ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
-ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
+[[nodiscard]] ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
+[[nodiscard]] ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
 
 inline cable::SeriesOrder ModelOrder(const WinchConfig& c) {
   return static_cast<cable::SeriesOrder>(static_cast<int>(c.model_order));

@@ -6,8 +6,9 @@
 //   while (tick.Wait(t) == cdpr::hal::Status::kOk) controller.Step(t);
 //
 // Per cycle: read the encoder, tension and slope sensors; run the forward model (cable end and tbx from
-// the measurements); take the frames of the cycle (state commands, Sync, setpoint, parameters,
-// coordinator heartbeat); supervise; in operation interpolate the setpoints, correct the target length
+// the measurements); take the frames of the cycle (Sync, setpoint, parameters, coordinator heartbeat; a
+// state command is only requested); apply the requested state through the one transition table
+// (state_machine.h); supervise; in operation interpolate the setpoints, correct the target length
 // for the feedback tension with the cable model, limit it in speed and acceleration and command the drum
 // speed; answer each Sync with feedback, send heartbeats and fault reports. docs/winch_firmware.md.
 #pragma once
@@ -25,9 +26,12 @@
 #include "protocol/frames.h"
 #include "protocol/sequence.h"
 #include "winch/config.h"
+#include "winch/cycle_record.h"
 #include "winch/feedback_correction.h"
 #include "winch/fault.h"
 #include "winch/length_reference.h"
+#include "winch/parameter_service.h"
+#include "winch/sensor_front_end.h"
 #include "winch/setpoint.h"
 
 namespace cdpr::winch {
@@ -46,27 +50,6 @@ struct WinchHal {
   hal::Watchdog* watchdog = nullptr;  // optional: started at boot, fed every cycle
 };
 
-// What the last cycle measured and commanded (for the simulator's log, the tests and the MCU image).
-struct CycleRecord {
-  std::int64_t time_ns = 0;
-  float measured_length_m = 0.0f;     // unstrained length from the encoder
-  float tension_n = 0.0f;             // at the exit point
-  float slope_rad = 0.0f;
-  bool measurements_valid = false;    // encoder, tension and slope all read and in range this cycle
-  bool estimate_valid = false;        // the forward model's result below is this cycle's
-  float horizontal_force_n = 0.0f;    // measured tbx (forward model)
-  cable::PlaneEndpoint<float> estimated_end{0.0f, 0.0f};  // B in the cable plane (forward model)
-  cable::Status model_status = cable::Status::kOk;        // of the last failing model call
-  float setpoint_length_m = 0.0f;     // interpolated coordinator target at the end of this period
-  float target_length_m = 0.0f;       // after the feedback-tension correction
-  float reference_length_m = 0.0f;    // speed/acceleration limited, for the end of this period
-  float reference_velocity_m_per_s = 0.0f;
-  float drum_velocity_rad_per_s = 0.0f;  // commanded (0 when not operational)
-  float nu = 0.0f;
-  float eta = 0.0f;
-  std::uint8_t warnings = 0;          // warning:: bits of this cycle
-};
-
 struct WinchCounters {
   std::uint32_t cycles = 0;
   std::uint32_t deadline_misses = 0;      // ticks the caller reported missed (Step(const Tick&))
@@ -80,7 +63,12 @@ struct WinchCounters {
   std::uint32_t send_failures = 0;
   std::uint32_t parameter_writes_rejected = 0;
   std::uint32_t warning_cycles = 0;       // cycles with any model-validity warning
+  std::uint32_t filter_failures = 0;      // the CAN controller refused the boot's acceptance filters
 };
+
+// The stop command a drive refused on the way into pre-operational, hold or fault (the detail of the
+// kDriveFault report it latches).
+enum class StopCommand : std::uint8_t { kNone = 0, kZeroSpeed = 1, kBrake = 2, kDisable = 3 };
 
 class WinchController {
  public:
@@ -97,6 +85,7 @@ class WinchController {
 
   WinchState state() const { return state_; }
   FaultCode fault() const { return fault_; }  // kNone unless in hold or fault because of one
+  bool drive_fault_latched() const { return drive_fault_latched_; }
   const WinchConfig& config() const { return config_; }
   const CycleRecord& last_cycle() const { return record_; }
   const WinchCounters& counters() const { return counters_; }
@@ -111,7 +100,9 @@ class WinchController {
   void Boot(std::int64_t now_ns);
   void Measure(std::int64_t now_ns);
   void ReceiveFrames(std::int64_t now_ns);
-  void HandleStateCommand(const protocol::StateCommand& command, std::int64_t now_ns);
+  void HandleStateCommand(const protocol::StateCommand& command);
+  void ApplyRequestedState(std::int64_t now_ns);
+  [[nodiscard]] bool ResetFault();
   void HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns);
   void HandleParameterRequest(const protocol::ParameterRequest& request);
   void Supervise(std::int64_t now_ns);
@@ -124,6 +115,8 @@ class WinchController {
   void EnterFault(FaultCode code, float detail);
   // Hold or fault by the code's class, unless the winch already stopped for as much.
   void Raise(FaultCode code, float detail);
+  [[nodiscard]] StopCommand StopDrum(bool disable);
+  void LatchDriveFault(StopCommand refused);
   void ReportFault(FaultCode code, bool active, float detail);
   void Send(const hal::CanFrame& frame);
   // target_m += L0(used_n, B^) - L0(planned_n, B^) from two evaluations of (31).
@@ -139,9 +132,7 @@ class WinchController {
   std::int64_t exchange_period_ns_ = 0;
   std::int64_t setpoint_timeout_ns_ = 0;
   std::int64_t heartbeat_timeout_ns_ = 0;
-  std::int64_t sensor_timeout_ns_ = 0;
   float dt_s_ = 0.0f;
-  float meters_per_count_ = 0.0f;
   // Derived from config_ by ApplyTiming (float-to-enum conversions and copies out of the cycle).
   cable::CableProperties<float> cable_{0.0f, 0.0f};
   cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
@@ -151,6 +142,8 @@ class WinchController {
   hal::CanFrame rx_frame_;
   hal::CanFrame tx_frame_;
 
+  SensorFrontEnd sensors_;
+  ParameterService parameters_;
   CycleRecord record_;
   WinchCounters counters_;
   FaultCounters fault_counters_;
@@ -164,20 +157,20 @@ class WinchController {
   // last_*_ns_ + the timeouts (kept with them: one 64-bit compare per cycle instead of a subtraction too).
   std::int64_t setpoint_deadline_ns_ = 0;
   std::int64_t heartbeat_deadline_ns_ = 0;
-  std::int64_t last_tension_ns_ = 0;
-  std::int64_t last_slope_ns_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
   std::int64_t last_sync_ns_ = 0;
   float previous_target_length_m_ = 0.0f;
   bool previous_target_valid_ = false;
   bool have_sync_ = false;
   bool feedback_due_ = false;
+  bool drive_fault_latched_ = false;  // a stop command was refused: fault until the node restarts
   std::uint8_t last_sync_counter_ = 0;
   std::uint8_t warnings_since_feedback_ = 0;
   std::uint8_t heartbeat_tx_sequence_ = 0;
   std::uint8_t fault_report_sequence_ = 0;
   EstimatorGains estimator_{1.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
   float filtered_error_n_ = 0.0f;  // the estimator's state (reset on entering operational)
+  protocol::StateCommandCode requested_command_ = protocol::StateCommandCode::kNone;  // by this cycle's frames
 };
 
 }  // namespace cdpr::winch
