@@ -19,3 +19,10 @@ target_include_directories(cdpr_coordinator_node PUBLIC public)
 target_link_libraries(cdpr_coordinator_node PUBLIC cdpr_protocol cdpr_hal PRIVATE cdpr_warnings)
 
 cdpr_add_gtest(coordinator_node_test SOURCES coordinator_node_test.cc LIBS cdpr_coordinator_node cdpr_hal_testing)
+
+# The setpoints a coordinator streams: the trajectory planned per exchange, with the null-space correction
+# of the internal forces from the fed-back tensions.
+add_library(cdpr_coordinator_stream STATIC setpoint_stream.cc)
+target_include_directories(cdpr_coordinator_stream PUBLIC public)
+target_link_libraries(cdpr_coordinator_stream
+  PUBLIC cdpr_coordinator_planner cdpr_coordinator_trajectory cdpr_coordinator_node PRIVATE cdpr_warnings)

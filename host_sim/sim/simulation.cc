@@ -1,16 +1,17 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <fstream>
 #include <memory>
 #include <thread>
 
 #include "coordinator/coordinator_node.h"
 #include "coordinator/setpoint_planner.h"
+#include "coordinator/setpoint_stream.h"
 #include "coordinator/trajectory.h"
 #include "coordinator/trajectory_check.h"
 #include "hal/host/bus.h"
@@ -18,10 +19,13 @@
 #include "protocol/frames.h"
 #include "robot/robot_model.h"
 #include "sim/can_log.h"
+#include "sim/csv_log.h"
 #include "sim/fault_bus.h"
+#include "sim/fault_schedule.h"
 #include "sim/feedback_margin.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
+#include "sim/run_metrics.h"
 #include "sim/scenario_robot.h"
 #include "sim/winch_pool.h"
 #include "winch/feedback_correction.h"
@@ -43,19 +47,6 @@ const char* FeedbackName(winch::FeedbackUse f) {
   }
   return "unknown";
 }
-
-// The coordinator's knowledge of the load: the scenario's mass, or the sweep's step at time t.
-struct MassSchedule {
-  double base_kg = 0;
-  std::vector<double> sweep_kg;
-  double start_s = 0, step_s = 1;
-  double At(double t_s) const {
-    if (sweep_kg.empty()) return base_kg;
-    const double k = std::floor((t_s - start_s) / step_s);
-    const int i = static_cast<int>(std::fmax(0.0, std::fmin(k, static_cast<double>(sweep_kg.size() - 1))));
-    return sweep_kg[static_cast<std::size_t>(i)];
-  }
-};
 
 winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& s, const Plant& plant) {
   winch::WinchConfig c;
@@ -118,490 +109,455 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
   return text;
 }
 
-class CsvLog {
- public:
-  bool Open(const std::string& path, int cables) {
-    f_ = std::fopen(path.c_str(), "w");
-    if (f_ == nullptr) return false;
-    std::fprintf(f_, "time_s,target_x_m,target_y_m,target_z_m,reached_x_m,reached_y_m,reached_z_m,error_mm,bus_load_percent");
-    for (int i = 1; i <= cables; ++i) {
-      std::fprintf(f_, ",l0_command_%d_m,drum_length_%d_m,tension_%d_n,slope_%d_rad,state_%d", i, i, i, i, i);
-    }
-    std::fprintf(f_, "\n");
-    return true;
-  }
-  ~CsvLog() {
-    if (f_ != nullptr) std::fclose(f_);
-  }
-  std::FILE* file() { return f_; }
 
- private:
-  std::FILE* f_ = nullptr;
+// Per winch: its report of the last tick and its traffic on the bus, across a restart.
+struct WinchLedger {
+  std::array<WinchReport, coordinator::kMaxWinches> reports{};
+  std::array<std::uint64_t, coordinator::kMaxWinches> frames_before_restart{};
+  std::array<std::uint64_t, coordinator::kMaxWinches> coordinator_frames_at_start{};
+
+  // Every frame the first `m` winches have put on the bus since the run started.
+  std::uint64_t WinchFrames(int m) const {
+    std::uint64_t frames = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m); ++i) frames += frames_before_restart[i] + reports[i].wire_frames;
+    return frames;
+  }
+  std::uint64_t WinchBits(int m) const {
+    std::uint64_t bits = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m); ++i) bits += reports[i].wire_bits;
+    return bits;
+  }
+  // Winch `node` starts afresh; the coordinator has sent `coordinator_frames` so far.
+  void Restart(int node, std::uint64_t coordinator_frames) {
+    const std::size_t n = static_cast<std::size_t>(node - 1);
+    frames_before_restart[n] += reports[n].wire_frames;
+    reports[n] = WinchReport{};
+    coordinator_frames_at_start[n] = coordinator_frames;
+  }
 };
 
-}  // namespace
+// The parts of one run wired together: the plant, the coordinator's bus endpoint (lockstep, CAN log tap,
+// its send faults), the coordinator streaming the trajectory, the winches, the fault schedule, the metrics
+// and the log. RunSimulation steps it tick by tick.
+class SimulationRun {
+ public:
+  SimulationRun(const Scenario& scenario, const RunOptions& options, Summary* summary)
+      : scenario_(scenario), options_(options), sum_(*summary), faults_(scenario.faults) {}
 
-int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary) {
-  Summary& sum = *summary;
-  sum = Summary{};
-  sum.scenario = scenario.name;
-  sum.model = coordinator::LengthModelName(scenario.model);
-  sum.feedback = FeedbackName(scenario.feedback);
-  sum.bus = options.bus_uri;
-  sum.mode = options.winch_processes ? "processes" : "in-process";
-  sum.platform = scenario.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
-  sum.mass_kg = scenario.mass_kg;
-  const auto fail = [&](const std::string& message) {
-    sum.error = message;
-    return 2;
-  };
+  // false: the run cannot start (the summary's error says why).
+  bool SetUp();
+  std::int64_t dt_ns() const { return dt_ns_; }
 
-  robot::RobotModel robot;
-  std::string error;
-  if (!LoadScenarioRobot(scenario, &robot, &error)) return fail(error);
-  const int m = robot.cable_count;
-  // The plant is the truth; `robot` is what the coordinator and the winches believe (a wrong EA0 if said).
-  const robot::RobotModel plant_robot = robot;
-  robot.cable.axial_stiffness_n *= scenario.model_axial_stiffness_factor;
-  const double unplanned_mass_kg = scenario.carried_mass_kg > 0 ? scenario.carried_mass_kg - scenario.mass_kg : 0.0;
+  // The stages of tick `t_ns`, in order. false: the run cannot go on (error set).
+  bool ApplySchedule(std::int64_t t_ns);
+  bool Coordinate(std::int64_t t_ns);
+  bool StepWinches();
+  bool StepPlant();  // false: the plant has no next state (error set), the run ends and is reported
+  void Observe(std::int64_t k, std::int64_t t_ns);
+  void Pace(std::int64_t t_ns);
+  bool Over(std::int64_t t_ns);
 
-  // Motion and load.
-  coordinator::Trajectory trajectory;
-  double end_hold_s = scenario.end_hold_s;
-  MassSchedule masses{scenario.mass_kg, scenario.mass_sweep_kg, scenario.start_hold_s, scenario.sweep_step_s};
-  if (!scenario.mass_sweep_kg.empty()) {
-    end_hold_s += scenario.sweep_step_s * static_cast<double>(scenario.mass_sweep_kg.size());
+  // After the last tick at `t_ns`: stops the winches and completes the summary. RunSimulation's result.
+  int Finish(std::int64_t t_ns);
+
+ private:
+  bool Fail(const std::string& message) {
+    sum_.error = message;
+    return false;
   }
-  const bool built = scenario.poses.empty()
-                         ? trajectory.Build(scenario.waypoints_com_m, scenario.limits, scenario.dwell_s,
-                                            scenario.start_hold_s, end_hold_s, &error)
-                         : trajectory.BuildFromPoses(scenario.poses, robot.platform.center_of_mass_m,
-                                                     scenario.start_hold_s, end_hold_s, &error);
-  if (!built) return fail(error);
-  std::map<double, std::unique_ptr<coordinator::SetpointPlanner>> planners;
-  auto planner_at = [&](double t_s) -> const coordinator::SetpointPlanner& {
-    const double mass = masses.At(t_s);
-    auto& p = planners[mass];
-    if (!p) {
-      robot::MassProperties body = robot.platform;
-      body.mass_kg = mass;
-      p = std::make_unique<coordinator::SetpointPlanner>(robot, body, scenario.model);
-    }
-    return *p;
-  };
+  bool SetUpMotion();
+  bool SetUpPlant();
+  bool SetUpCoordinator();
+  bool CheckFeedback();
+  bool SetUpWinches();
+  bool SetUpOutput();
+  void ShowProgress(std::int64_t t_ns, double error_m);
+  void FinishCanLog(std::int64_t t_ns);
+  void SummarizeBus();
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  Summary& sum_;
+  FaultSchedule faults_;
+  std::string error_;
+  int m_ = 0;
+  robot::RobotModel robot_;  // what the coordinator and the winches believe (a wrong EA0 if said)
+  robot::RobotModel plant_robot_;  // the truth
+  winch::WinchConfig shared_config_;  // the scenario's parameters for every winch
+  double unplanned_mass_kg_ = 0;
+  double end_hold_s_ = 0;
+  coordinator::MassSchedule masses_;
+  coordinator::Trajectory trajectory_;
+  std::unique_ptr<coordinator::SetpointStream> stream_;
+  coordinator::PosePlan plan0_;
+  Plant plant_;
+  hal::testing::ManualClock coordinator_clock_;
+  std::unique_ptr<hal::host::HostCan> endpoint_;
+  std::unique_ptr<LockstepCan> lockstep_;
+  std::unique_ptr<CanLogTap> tap_;  // above the lockstep layer, below the send faults: every frame on the bus
+  std::unique_ptr<FaultyCan> coordinator_can_;
+  std::unique_ptr<coordinator::CoordinatorNode> coordinator_;
+  std::unique_ptr<WinchPool> pool_;
+  std::array<WinchStart, coordinator::kMaxWinches> starts_{};
+  WinchLedger ledger_;
+  std::array<WinchIo, coordinator::kMaxWinches> io_{};
+  std::unique_ptr<CsvLog> log_;
+  std::unique_ptr<RunMetrics> metrics_;
+
+  std::int64_t dt_ns_ = 0;
+  double dt_s_ = 0;
+  std::int64_t limit_ns_ = 0;
+  std::int64_t finished_ns_ = -1;
+  int last_progress_ = -1;
+  std::uint64_t realtime_misses_ = 0;
+  Clock::time_point wall_start_;
+  Clock::time_point c0_, c1_, c2_, c3_;
+  Clock::duration plant_time_{}, coordinator_time_{}, winch_time_{};
+};
+
+bool SimulationRun::SetUp() {
+  sum_ = Summary{};
+  sum_.scenario = scenario_.name;
+  sum_.model = coordinator::LengthModelName(scenario_.model);
+  sum_.feedback = FeedbackName(scenario_.feedback);
+  sum_.bus = options_.bus_uri;
+  sum_.mode = options_.winch_processes ? "processes" : "in-process";
+  sum_.platform = scenario_.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
+  sum_.mass_kg = scenario_.mass_kg;
+  if (!LoadScenarioRobot(scenario_, &robot_, &error_)) return Fail(error_);
+  if (!ApplyWinchParameters(scenario_, &shared_config_, &error_)) return Fail(error_);
+  m_ = robot_.cable_count;
+  plant_robot_ = robot_;
+  robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
+  unplanned_mass_kg_ = scenario_.carried_mass_kg > 0 ? scenario_.carried_mass_kg - scenario_.mass_kg : 0.0;
+  return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
+}
+
+bool SimulationRun::SetUpMotion() {
+  end_hold_s_ = scenario_.end_hold_s;
+  masses_ = {scenario_.mass_kg, scenario_.mass_sweep_kg, scenario_.start_hold_s, scenario_.sweep_step_s};
+  if (!scenario_.mass_sweep_kg.empty()) {
+    end_hold_s_ += scenario_.sweep_step_s * static_cast<double>(scenario_.mass_sweep_kg.size());
+  }
+  const bool built = scenario_.poses.empty()
+                         ? trajectory_.Build(scenario_.waypoints_com_m, scenario_.limits, scenario_.dwell_s,
+                                             scenario_.start_hold_s, end_hold_s_, &error_)
+                         : trajectory_.BuildFromPoses(scenario_.poses, robot_.platform.center_of_mass_m,
+                                                      scenario_.start_hold_s, end_hold_s_, &error_);
+  if (!built) return Fail(error_);
+  coordinator::SetpointStreamConfig stream;
+  stream.model = scenario_.model;
+  stream.plan_inertial_force = scenario_.platform == PlatformModel::kDynamic && scenario_.plan_inertial_force;
+  // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h); the winch
+  // applies only feedback_blend of the measured tension error, so only that share drifts.
+  stream.regulate_internal_forces = scenario_.feedback != winch::FeedbackUse::kPlannedTension;
+  stream.internal_force_gain =
+      scenario_.internal_force_gain *
+      (scenario_.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config_.feedback_blend) : 1.0);
+  stream_ = std::make_unique<coordinator::SetpointStream>(robot_, trajectory_, masses_, stream);
 
   // A user's trajectory is checked whole before anything moves (every 10 ms and every row).
-  if (trajectory.has_orientation()) {
+  if (trajectory_.has_orientation()) {
     const std::vector<coordinator::TrajectoryProblem> problems = coordinator::CheckTrajectory(
-        trajectory, planner_at(0), scenario.limits, 0.01,
-        scenario.platform == PlatformModel::kDynamic && scenario.plan_inertial_force);
+        trajectory_, stream_->PlannerAt(0), scenario_.limits, 0.01, stream.plan_inertial_force);
     if (!problems.empty()) {
-      return fail("trajectory_csv '" + scenario.trajectory_csv + "': " + coordinator::DescribeProblems(problems, 8));
+      return Fail("trajectory_csv '" + scenario_.trajectory_csv + "': " + coordinator::DescribeProblems(problems, 8));
     }
   }
-
-  // The plant starts at rest where the first plan puts it.
-  coordinator::PosePlan plan0;
-  if (!planner_at(0).Plan(trajectory.Sample(0).position_m, trajectory.Sample(0).rotation, &plan0, &error)) {
-    return fail("initial pose: " + error);
+  const coordinator::TrajectorySample start = trajectory_.Sample(0);
+  if (!stream_->PlannerAt(0).Plan(start.position_m, start.rotation, &plan0_, &error_)) {
+    return Fail("initial pose: " + error_);
   }
-  PlantConfig plant_config;
-  plant_config.robot = plant_robot;
-  plant_config.body = robot.platform;
-  plant_config.body.mass_kg = masses.At(0) + unplanned_mass_kg;
-  plant_config.platform = scenario.platform;
-  plant_config.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
-  plant_config.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
-  plant_config.sensors = scenario.sensors;
-  plant_config.seed = scenario.seed;
-  plant_config.drum.inertia_kg_m2 = robot.winch.inertia_at_drum_axis_kg_m2;
-  plant_config.drum.radius_m = robot.winch.drum_radius_m;
-  double lengths0[8];
-  for (int i = 0; i < m; ++i) lengths0[i] = plan0.cable[static_cast<std::size_t>(i)].unstrained_length_m;
-  Plant plant;
-  if (!plant.Init(plant_config, plan0.pose, lengths0, &error)) return fail(error);
-  for (const SensorFault& f : scenario.faults.sensors) {
-    if (f.node < 1 || f.node > m) return fail("sensor fault on node " + std::to_string(f.node) + ": no such winch");
-    (f.channel == SensorFault::Channel::kTension ? plant.tension_channel(f.node - 1) : plant.slope_channel(f.node - 1))
-        .SetFailure(f.failure);
-  }
+  return true;
+}
 
-  // The coordinator's bus endpoint: lockstep delivery of the winches' frames, its own send faults.
-  hal::testing::ManualClock coordinator_clock;
+// The plant starts at rest where the first plan puts it.
+bool SimulationRun::SetUpPlant() {
+  PlantConfig config;
+  config.robot = plant_robot_;
+  config.body = robot_.platform;
+  config.body.mass_kg = masses_.At(0) + unplanned_mass_kg_;
+  config.platform = scenario_.platform;
+  config.linear_damping_n_s_per_m = scenario_.linear_damping_n_s_per_m;
+  config.angular_damping_n_m_s = scenario_.angular_damping_n_m_s;
+  config.sensors = scenario_.sensors;
+  config.seed = scenario_.seed;
+  config.drum.inertia_kg_m2 = robot_.winch.inertia_at_drum_axis_kg_m2;
+  config.drum.radius_m = robot_.winch.drum_radius_m;
+  double lengths0[coordinator::kMaxWinches];
+  for (int i = 0; i < m_; ++i) lengths0[i] = plan0_.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  if (!plant_.Init(config, plan0_.pose, lengths0, &error_)) return Fail(error_);
+  return faults_.ArmSensors(m_, &plant_, &error_) || Fail(error_);
+}
+
+// The coordinator's bus endpoint: lockstep delivery of the winches' frames, its own send faults.
+bool SimulationRun::SetUpCoordinator() {
   hal::host::BusOptions bus_options;
-  bus_options.clock = &coordinator_clock;
-  std::unique_ptr<hal::host::HostCan> endpoint = hal::host::OpenBus(options.bus_uri, error, bus_options);
-  if (!endpoint) return fail(error);
-  LockstepCan coordinator_lockstep(*endpoint, &IsWinchFrame);
-  // Above the lockstep layer and below the coordinator's send faults: every frame that is on the bus.
-  CanLogTap coordinator_tap(coordinator_lockstep, coordinator_clock);
-  if (!options.can_log_path.empty() && !coordinator_tap.Open(options.can_log_path, "can0", &error)) return fail(error);
-  const FaultPlan& faults = scenario.faults;
-  FaultyCan coordinator_can(coordinator_tap, coordinator_clock,
-                            faults.bus_node == 0 ? faults.bus : BusFaultSpec{}, StreamSeed(scenario.seed, 0, 3));
+  bus_options.clock = &coordinator_clock_;
+  endpoint_ = hal::host::OpenBus(options_.bus_uri, error_, bus_options);
+  if (!endpoint_) return Fail(error_);
+  lockstep_ = std::make_unique<LockstepCan>(*endpoint_, &IsWinchFrame);
+  tap_ = std::make_unique<CanLogTap>(*lockstep_, coordinator_clock_);
+  if (!options_.can_log_path.empty() && !tap_->Open(options_.can_log_path, "can0", &error_)) return Fail(error_);
+  coordinator_can_ = std::make_unique<FaultyCan>(*tap_, coordinator_clock_, faults_.BusFaultsOf(0),
+                                                 StreamSeed(scenario_.seed, 0, 3));
   coordinator::CoordinatorConfig cc;
-  cc.winch_count = m;
-  cc.exchange_period_ns = Ns(1.0 / scenario.exchange_rate_hz);
+  cc.winch_count = m_;
+  cc.exchange_period_ns = Ns(1.0 / scenario_.exchange_rate_hz);
   cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;
-  cc.recover_after_fault = faults.kill_node > 0 && faults.restart_after_ns >= 0;
-  double plan_nu_max = 0, plan_eta_max = 0;
-  // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h).
-  const bool regulate_internal_forces = scenario.feedback != winch::FeedbackUse::kPlannedTension;
-  winch::WinchConfig shared_config;
-  if (!ApplyWinchParameters(scenario, &shared_config, &error)) return fail(error);
-  if (scenario.platform == PlatformModel::kDynamic && scenario.feedback != winch::FeedbackUse::kPlannedTension) {
-    // The estimator's margin on this plant (docs/feedback_design.md), at the start pose and mass.
-    robot::MassProperties body = robot.platform;
-    body.mass_kg = masses.At(0);
+  cc.recover_after_fault = faults_.recover_after_fault();
+  if (!CheckFeedback()) return false;
+  coordinator_ = std::make_unique<coordinator::CoordinatorNode>(cc, *coordinator_can_, stream_->AsSource(),
+                                                                trajectory_.duration_s());
+  stream_->AttachFeedback(coordinator_.get());
+  return true;
+}
+
+// Feedback from measured tensions: the estimator's margin on this plant at the start pose and mass
+// (docs/feedback_design.md), and the sensor noise it puts into the length targets.
+bool SimulationRun::CheckFeedback() {
+  if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) return true;
+  if (scenario_.platform == PlatformModel::kDynamic) {
+    robot::MassProperties body = robot_.platform;
+    body.mass_kg = masses_.At(0);
     FeedbackMargin margin;
-    const std::string refusal = CheckFeedbackMargin(robot, body, plan0, scenario, shared_config, &margin, &error);
-    sum.feedback_damping_ratio = margin.least_damping_ratio;
-    if (!refusal.empty() && !scenario.allow_unstable_feedback) return fail(refusal);
+    const std::string refusal =
+        CheckFeedbackMargin(robot_, body, plan0_, scenario_, shared_config_, &margin, &error_);
+    sum_.feedback_damping_ratio = margin.least_damping_ratio;
+    if (!refusal.empty() && !scenario_.allow_unstable_feedback) return Fail(refusal);
   }
-  if (scenario.feedback != winch::FeedbackUse::kPlannedTension) {
-    const std::string w = NoiseAmplificationWarning(robot, plan0, scenario, shared_config);
-    if (!w.empty()) {
-      sum.warnings.push_back(w);
-      if (options.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
-    }
+  const std::string w = NoiseAmplificationWarning(robot_, plan0_, scenario_, shared_config_);
+  if (!w.empty()) {
+    sum_.warnings.push_back(w);
+    if (options_.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
   }
-  // The winch applies only feedback_blend of the measured tension error, so only that share drifts.
-  const double internal_force_gain =
-      scenario.internal_force_gain *
-      (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
-  const bool plan_inertia = scenario.platform == PlatformModel::kDynamic && scenario.plan_inertial_force;
-  coordinator::CoordinatorNode* coordinator_ptr = nullptr;
-  std::string plan_error;
-  auto source = [&](double t_s, int n, float* length, float* tension) {
-    coordinator::PosePlan plan;
-    const coordinator::TrajectorySample target = trajectory.Sample(t_s);
-    const Vector3 acceleration = plan_inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
-    const Vector3 angular_velocity = plan_inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
-    const Vector3 angular_acceleration = plan_inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
-    if (!planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error, acceleration, angular_velocity,
-                              angular_acceleration)) {
-      return false;
-    }
-    double correction[8] = {};
-    if (regulate_internal_forces && coordinator_ptr != nullptr &&
-        coordinator_ptr->streaming()) {
-      double measured[8];
-      for (int i = 0; i < n; ++i) {
-        const protocol::WinchFeedback& f = coordinator_ptr->winch(i + 1).feedback;
-        measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
-      }
-      if (!coordinator::NullSpaceLengthCorrection(robot, plan, scenario.model, measured, internal_force_gain,
-                                                  correction)) {
-        for (double& c : correction) c = 0;
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      length[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].unstrained_length_m + correction[i]);
-      tension[i] = static_cast<float>(plan.cable[static_cast<std::size_t>(i)].horizontal_force_n);
-    }
-    plan_nu_max = std::fmax(plan_nu_max, plan.nu_max);
-    plan_eta_max = std::fmax(plan_eta_max, plan.eta_max);
-    return true;
-  };
-  coordinator::CoordinatorNode coordinator(cc, coordinator_can, source, trajectory.duration_s());
-  coordinator_ptr = &coordinator;
+  return true;
+}
 
-  // The winches.
-  std::unique_ptr<WinchPool> pool =
-      options.winch_processes ? MakeProcessPool(options.winch_executable) : MakeInProcessPool();
-  std::array<WinchStart, 8> starts{};
-  std::array<std::uint64_t, 8> coordinator_frames_at_start{};
-  std::array<std::uint64_t, 8> winch_frames_base{};
-  std::array<WinchReport, 8> reports{};
-  std::array<WinchIo, 8> io{};
-  for (int i = 0; i < m; ++i) {
-    WinchStart& s = starts[static_cast<std::size_t>(i)];
-    s.config = MakeWinchConfig(robot, i, scenario, plant);
-    if (!ApplyWinchParameters(scenario, &s.config, &error)) return fail(error);
-    s.faults = (faults.bus_node == 0 || faults.bus_node == i + 1) ? faults.bus : BusFaultSpec{};
-    s.seed = StreamSeed(scenario.seed, static_cast<std::uint64_t>(i) + 1, 3);
-    std::snprintf(s.bus_uri, sizeof s.bus_uri, "%s", options.bus_uri.c_str());
-    if (!pool->Start(i + 1, s, &error)) return fail(error);
+bool SimulationRun::SetUpWinches() {
+  pool_ = options_.winch_processes ? MakeProcessPool(options_.winch_executable) : MakeInProcessPool();
+  for (int i = 0; i < m_; ++i) {
+    WinchStart& s = starts_[static_cast<std::size_t>(i)];
+    s.config = MakeWinchConfig(robot_, i, scenario_, plant_);
+    if (!ApplyWinchParameters(scenario_, &s.config, &error_)) return Fail(error_);
+    s.faults = faults_.BusFaultsOf(i + 1);
+    s.seed = StreamSeed(scenario_.seed, static_cast<std::uint64_t>(i) + 1, 3);
+    std::snprintf(s.bus_uri, sizeof s.bus_uri, "%s", options_.bus_uri.c_str());
+    if (!pool_->Start(i + 1, s, &error_)) return Fail(error_);
   }
+  return true;
+}
 
-  // Output.
-  std::unique_ptr<CsvLog> log;
-  if (!options.out_dir.empty()) {
+bool SimulationRun::SetUpOutput() {
+  dt_ns_ = Ns(1.0 / scenario_.control_rate_hz);
+  dt_s_ = static_cast<double>(dt_ns_) * 1e-9;
+  limit_ns_ = Ns(trajectory_.duration_s() + 10.0);
+  if (!options_.out_dir.empty()) {
     std::error_code ec;
-    std::filesystem::create_directories(options.out_dir, ec);
-    log = std::make_unique<CsvLog>();
-    if (!log->Open(options.out_dir + "/log.csv", m)) return fail("cannot write " + options.out_dir + "/log.csv");
+    std::filesystem::create_directories(options_.out_dir, ec);
+    log_ = std::make_unique<CsvLog>();
+    const std::int64_t log_every = std::max<std::int64_t>(1, Ns(scenario_.log_period_s) / dt_ns_);
+    if (!log_->Open(options_.out_dir + "/log.csv", m_, log_every, dt_s_)) {
+      return Fail("cannot write " + options_.out_dir + "/log.csv");
+    }
   }
+  // The residual motion counts from 3 s after the last move on.
+  const double settle_from_s = trajectory_.duration_s() - end_hold_s_ + 3.0;
+  metrics_ = std::make_unique<RunMetrics>(&sum_, m_, robot_.cable.tension_min_n, robot_.cable.tension_max_n,
+                                          settle_from_s, dt_s_, plant_.center_of_mass_m());
+  wall_start_ = Clock::now();
+  return true;
+}
 
-  const std::int64_t dt_ns = Ns(1.0 / scenario.control_rate_hz);
-  const double dt_s = static_cast<double>(dt_ns) * 1e-9;
-  const std::int64_t log_every = std::max<std::int64_t>(1, Ns(scenario.log_period_s) / dt_ns);
-  const std::int64_t limit_ns = Ns(trajectory.duration_s() + 10.0);
-  sum.cable_count = m;
-  sum.tension_min_n.assign(static_cast<std::size_t>(m), 1e300);
-  sum.tension_max_n.assign(static_cast<std::size_t>(m), 0.0);
-  sum.tension_bound_min_n = robot.cable.tension_min_n;
-  sum.tension_bound_max_n = robot.cable.tension_max_n;
-
-  double err_sq_sum = 0, angle_sq_sum = 0;
-  // The run's Pc from 3 s after the last move on (every tick), for the residual motion.
-  const double settle_from_s = trajectory.duration_s() - end_hold_s + 3.0;
-  std::vector<Vector3> settling;
-  std::int64_t err_count = 0;
-  std::int64_t injected_ns = -1;
-  std::int64_t finished_ns = -1;
-  std::int64_t restart_ns = -1;
-  Vector3 detection_com = Vector3::Zero();
-  Vector3 previous_com = plant.center_of_mass_m(), previous_com_next = previous_com;
-  std::uint64_t bits_last_log = 0;
-  const Clock::time_point wall_start = Clock::now();
-  Clock::duration plant_time{}, coordinator_time{}, winch_time{};
-  auto note_injection = [&](std::int64_t t) {
-    if (injected_ns < 0 || t < injected_ns) injected_ns = t;
+bool SimulationRun::ApplySchedule(std::int64_t t_ns) {
+  const FaultSchedule::Restart restart = [this](int node, std::string* error) {
+    ledger_.Restart(node, coordinator_can_->meter().frames);
+    if (pool_->Start(node, starts_[static_cast<std::size_t>(node - 1)], error)) return true;
+    *error = "restart: " + *error;
+    return false;
   };
-  for (const SensorFault& f : faults.sensors) note_injection(f.failure.from_ns);
-  if (faults.bus.burst_length_ns > 0) note_injection(faults.bus.burst_from_ns);
-
-  std::int64_t t = 0;
-  int last_progress = -1;
-  std::uint64_t realtime_misses = 0;
-  for (std::int64_t k = 0;; ++k) {
-    t = k * dt_ns;
-    // Scheduled faults.
-    if (faults.kill_node > 0 && t == faults.kill_at_ns) {
-      pool->Kill(faults.kill_node);
-      note_injection(t);
-    }
-    if (faults.kill_node > 0 && faults.restart_after_ns >= 0 && t == faults.kill_at_ns + faults.restart_after_ns) {
-      const std::size_t n = static_cast<std::size_t>(faults.kill_node - 1);
-      winch_frames_base[n] += reports[n].wire_frames;
-      reports[n] = WinchReport{};
-      coordinator_frames_at_start[n] = coordinator_can.meter().frames;
-      if (!pool->Start(faults.kill_node, starts[n], &error)) return fail("restart: " + error);
-      restart_ns = t;
-    }
-    if (t == faults.coordinator_stop_ns) {
-      coordinator.GoSilent();
-      note_injection(t);
-    }
-    if (faults.slack_node > 0 && t == faults.slack_at_ns) {
-      plant.StartSlip(faults.slack_node - 1, faults.slip_length_m, 0.5);
-      note_injection(t);
-    }
-    if (t == faults.overload_at_ns) {
-      plant.SetMass(plant.config().body.mass_kg + faults.overload_kg);
-      note_injection(t);
-    }
-    if (!scenario.mass_sweep_kg.empty() && coordinator.running_since_ns() >= 0) {
-      plant.SetMass(masses.At(coordinator.trajectory_time_s(t)) + unplanned_mass_kg);
-    }
-
-    Clock::time_point c0 = Clock::now();
-    plant.Sense(t, io.data());
-    Clock::time_point c1 = Clock::now();
-    coordinator_clock.SetNowNs(t);
-    coordinator_can.Flush();
-    std::uint64_t expected_winch_frames = 0;
-    for (int i = 0; i < m; ++i) {
-      expected_winch_frames += winch_frames_base[static_cast<std::size_t>(i)] + reports[static_cast<std::size_t>(i)].wire_frames;
-    }
-    if (!coordinator_lockstep.SyncTo(expected_winch_frames, 2'000'000'000)) {
-      return fail("the coordinator did not receive the winches' frames of the last tick on " + options.bus_uri);
-    }
-    coordinator.Step(t);
-    Clock::time_point c2 = Clock::now();
-    std::uint64_t since_start[8];
-    for (int i = 0; i < m; ++i) {
-      since_start[i] = coordinator_can.meter().frames - coordinator_frames_at_start[static_cast<std::size_t>(i)];
-    }
-    if (!pool->StepAll(m, io.data(), since_start, reports.data(), &error)) return fail(error);
-    Clock::time_point c3 = Clock::now();
-    if (!plant.Step(dt_s, io.data(), &error)) {
-      sum.error = error;
-      break;
-    }
-    Clock::time_point c4 = Clock::now();
-    plant_time += (c1 - c0) + (c4 - c3);
-    coordinator_time += c2 - c1;
-    winch_time += c3 - c2;
-
-    // Metrics.
-    const bool running = coordinator.phase() == coordinator::CoordinatorPhase::kRunning;
-    const double traj_t = coordinator.trajectory_time_s(t);
-    const coordinator::TrajectorySample target_sample = trajectory.Sample(traj_t);
-    const Vector3 target = target_sample.position_m;
-    const Vector3 reached = plant.center_of_mass_m();
-    const double e = (reached - target).norm();
-    if (running) {
-      const double angle_deg =
-          Eigen::AngleAxisd(target_sample.rotation.transpose() * plant.pose().rotation).angle() * (180.0 / M_PI);
-      sum.tracking_max_mm = std::fmax(sum.tracking_max_mm, e * 1e3);
-      sum.orientation_max_deg = std::fmax(sum.orientation_max_deg, angle_deg);
-      err_sq_sum += e * e;
-      angle_sq_sum += angle_deg * angle_deg;
-      ++err_count;
-    }
-    previous_com_next = reached;
-    if (coordinator.running_since_ns() >= 0 && traj_t >= settle_from_s) settling.push_back(reached);
-    for (int i = 0; i < m; ++i) {
-      const double tension = plant.cable(i).solution.tension_a_n;
-      sum.tension_min_n[static_cast<std::size_t>(i)] = std::fmin(sum.tension_min_n[static_cast<std::size_t>(i)], tension);
-      sum.tension_max_n[static_cast<std::size_t>(i)] = std::fmax(sum.tension_max_n[static_cast<std::size_t>(i)], tension);
-    }
-    if (injected_ns >= 0 && t >= injected_ns && sum.all_hold_latency_s < 0) {
-      int stopped = 0, live = 0;
-      for (int i = 0; i < m; ++i) {
-        if (!pool->alive(i + 1)) continue;
-        ++live;
-        const std::uint8_t st = reports[static_cast<std::size_t>(i)].state;
-        if (st == static_cast<std::uint8_t>(protocol::WinchState::kHold) ||
-            st == static_cast<std::uint8_t>(protocol::WinchState::kFault)) {
-          ++stopped;
-        }
-      }
-      const double since = static_cast<double>(t - injected_ns) * 1e-9;
-      if (stopped > 0 && sum.first_hold_latency_s < 0) sum.first_hold_latency_s = since;
-      if (live > 0 && stopped == live) sum.all_hold_latency_s = since;
-    }
-    const std::int64_t first_fault = coordinator.first_fault_ns();
-    if (first_fault >= 0) {
-      if (sum.motion_after_detection_mm < 0) {
-        detection_com = reached;
-        sum.motion_after_detection_mm = 0;
-        sum.speed_at_detection_m_per_s = (reached - previous_com).norm() / dt_s;
-      }
-      sum.motion_after_detection_mm = std::fmax(sum.motion_after_detection_mm, (reached - detection_com).norm() * 1e3);
-    }
-    if (restart_ns >= 0 && sum.restart_length_jump_mm < 0 && pool->alive(faults.kill_node)) {
-      const WinchReport& r = reports[static_cast<std::size_t>(faults.kill_node - 1)];
-      if (r.state == static_cast<std::uint8_t>(protocol::WinchState::kOperational)) {
-        sum.restart_length_jump_mm =
-            std::fabs(r.reference_length_m - plant.drum(faults.kill_node - 1).unstrained_length_m()) * 1e3;
-      }
-    }
-    std::uint64_t bits = coordinator_can.meter().nominal_bits;
-    for (int i = 0; i < m; ++i) bits += reports[static_cast<std::size_t>(i)].wire_bits;
-    if (log && k % log_every == 0) {
-      const double window_s = static_cast<double>(log_every) * dt_s;
-      const double load = k == 0 ? 0.0 : static_cast<double>(bits - bits_last_log) / window_s / 1e6 * 100.0;
-      bits_last_log = bits;
-      std::FILE* f = log->file();
-      std::fprintf(f, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.2f", static_cast<double>(t) * 1e-9, target.x(),
-                   target.y(), target.z(), reached.x(), reached.y(), reached.z(), e * 1e3, load);
-      for (int i = 0; i < m; ++i) {
-        const WinchReport& r = reports[static_cast<std::size_t>(i)];
-        std::fprintf(f, ",%.6f,%.6f,%.2f,%.6f,%d", static_cast<double>(r.target_length_m),
-                     plant.drum(i).unstrained_length_m(), plant.cable(i).solution.tension_a_n,
-                     plant.cable(i).slope_a_rad, pool->alive(i + 1) ? r.state : -1);
-      }
-      std::fprintf(f, "\n");
-    }
-    if (options.progress) {
-      const int pct = static_cast<int>(100.0 * static_cast<double>(t) / (trajectory.duration_s() * 1e9));
-      if (pct != last_progress && pct % 5 == 0) {
-        last_progress = pct;
-        std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario.name.c_str(),
-                     static_cast<double>(t) * 1e-9, trajectory.duration_s(), coordinator::PhaseName(coordinator.phase()),
-                     e * 1e3);
-      }
-    }
-    previous_com = previous_com_next;
-    if (options.realtime) {
-      // A tick whose work ended after its period is a missed control deadline of the simulated system.
-      const Clock::time_point deadline = wall_start + std::chrono::nanoseconds(t + dt_ns);
-      if (Clock::now() > deadline) ++realtime_misses;
-      std::this_thread::sleep_until(deadline);
-    }
-
-    // The end: trajectory done, or a while after a fault (longer when a restart is scheduled).
-    if (coordinator.done() && finished_ns < 0) finished_ns = t;
-    if (finished_ns >= 0 && t - finished_ns >= Ns(0.2)) break;
-    if (first_fault >= 0) {
-      std::int64_t settle = first_fault + Ns(1.0);
-      if (cc.recover_after_fault) settle = std::max(settle, faults.kill_at_ns + faults.restart_after_ns + Ns(2.0));
-      if (faults.coordinator_stop_ns != kNever) settle = std::max(settle, faults.coordinator_stop_ns + Ns(1.0));
-      if (t >= settle) break;
-    } else if (faults.coordinator_stop_ns != kNever && t >= faults.coordinator_stop_ns + Ns(1.0)) {
-      break;  // a silent coordinator reports nothing; the winches' states tell
-    }
-    if (t >= limit_ns) {
-      sum.error = "the run did not finish within the trajectory's duration + 10 s";
-      break;
-    }
+  if (!faults_.Apply(t_ns, *pool_, *coordinator_, plant_, restart, &error_)) return Fail(error_);
+  if (!scenario_.mass_sweep_kg.empty() && coordinator_->running_since_ns() >= 0) {
+    plant_.SetMass(masses_.At(coordinator_->trajectory_time_s(t_ns)) + unplanned_mass_kg_);
   }
-  if (options.progress) std::fprintf(stderr, "\n");
-  const double wall = Seconds(Clock::now() - wall_start);
-  for (int i = 0; i < m; ++i) {
-    const WinchReport& r = reports[static_cast<std::size_t>(i)];
-    sum.final_winch_states.push_back(pool->alive(i + 1) ? r.state : -1);
-    sum.final_winch_faults.push_back(protocol::ToString(static_cast<protocol::FaultCode>(r.fault)));
-  }
-  if (!options.can_log_path.empty()) {
-    // The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.
-    std::uint64_t expected_winch_frames = 0;
-    for (int i = 0; i < m; ++i) {
-      expected_winch_frames += winch_frames_base[static_cast<std::size_t>(i)] + reports[static_cast<std::size_t>(i)].wire_frames;
-    }
-    coordinator_clock.SetNowNs(t);
-    const bool drained = coordinator_lockstep.SyncTo(expected_winch_frames, 2'000'000'000);
-    hal::CanFrame frame;
-    while (coordinator_tap.Receive(frame) == hal::Status::kOk) {
-    }
-    if (!drained) sum.warnings.push_back("CAN log: the winches' frames of the last tick did not all arrive");
-    if (!coordinator_tap.Close(&error)) sum.warnings.push_back(error);
-    sum.can_log_frames = coordinator_tap.frames_logged();
-  }
-  pool->StopAll();
+  return true;
+}
 
-  sum.simulated_s = static_cast<double>(t + dt_ns) * 1e-9;
-  sum.wall_s = wall;
-  sum.realtime_factor = wall > 0 ? sum.simulated_s / wall : 0;
-  sum.completed = coordinator.done();
-  sum.tracking_rms_mm = err_count > 0 ? std::sqrt(err_sq_sum / static_cast<double>(err_count)) * 1e3 : 0;
-  sum.orientation_rms_deg = err_count > 0 ? std::sqrt(angle_sq_sum / static_cast<double>(err_count)) : 0;
-  sum.has_orientation = trajectory.has_orientation();
-  sum.final_dx_mm = (plant.center_of_mass_m() - trajectory.waypoints().back()).norm() * 1e3;
-  if (!settling.empty() && sum.completed) {
-    sum.residual_motion_mm = 0;
-    for (const Vector3& p : settling) {
-      sum.residual_motion_mm = std::fmax(sum.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
-    }
+// The plant's sensors at t, then the coordinator once it has every winch frame of the last tick.
+bool SimulationRun::Coordinate(std::int64_t t_ns) {
+  c0_ = Clock::now();
+  plant_.Sense(t_ns, io_.data());
+  c1_ = Clock::now();
+  coordinator_clock_.SetNowNs(t_ns);
+  coordinator_can_->Flush();
+  if (!lockstep_->SyncTo(ledger_.WinchFrames(m_), 2'000'000'000)) {
+    return Fail("the coordinator did not receive the winches' frames of the last tick on " + options_.bus_uri);
   }
-  sum.nu_max = plan_nu_max;
-  sum.eta_max = plan_eta_max;
-  std::uint64_t bits = coordinator_can.meter().nominal_bits;
-  sum.bus_frames = coordinator_can.meter().frames;
-  sum.bus_dropped = coordinator_can.meter().dropped;
-  sum.bus_duplicated = coordinator_can.meter().duplicated;
-  for (int i = 0; i < m; ++i) {
-    const WinchReport& r = reports[static_cast<std::size_t>(i)];
-    bits += r.wire_bits;
-    sum.bus_frames += winch_frames_base[static_cast<std::size_t>(i)] + r.wire_frames;
-    sum.deadline_misses += r.deadline_misses;
+  coordinator_->Step(t_ns);
+  c2_ = Clock::now();
+  return true;
+}
+
+bool SimulationRun::StepWinches() {
+  std::uint64_t since_start[coordinator::kMaxWinches];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) {
+    since_start[i] = coordinator_can_->meter().frames - ledger_.coordinator_frames_at_start[i];
   }
-  sum.deadline_misses += realtime_misses;
-  sum.bus_load_percent = static_cast<double>(bits) / sum.simulated_s / 1e6 * 100.0;
-  for (const coordinator::FaultEvent& f : coordinator.faults()) {
+  if (!pool_->StepAll(m_, io_.data(), since_start, ledger_.reports.data(), &error_)) return Fail(error_);
+  c3_ = Clock::now();
+  return true;
+}
+
+bool SimulationRun::StepPlant() {
+  if (!plant_.Step(dt_s_, io_.data(), &error_)) {
+    sum_.error = error_;
+    return false;
+  }
+  const Clock::time_point c4 = Clock::now();
+  plant_time_ += (c1_ - c0_) + (c4 - c3_);
+  coordinator_time_ += c2_ - c1_;
+  winch_time_ += c3_ - c2_;
+  return true;
+}
+
+void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
+  const double traj_t = coordinator_->trajectory_time_s(t_ns);
+  const coordinator::TrajectorySample target = trajectory_.Sample(traj_t);
+  TickView tick;
+  tick.t_ns = t_ns;
+  tick.running = coordinator_->phase() == coordinator::CoordinatorPhase::kRunning;
+  tick.trajectory_started = coordinator_->running_since_ns() >= 0;
+  tick.trajectory_time_s = traj_t;
+  tick.target = &target;
+  tick.plant = &plant_;
+  tick.pool = pool_.get();
+  tick.reports = ledger_.reports.data();
+  tick.injected_ns = faults_.injected_ns();
+  tick.first_fault_ns = coordinator_->first_fault_ns();
+  tick.restart_ns = faults_.restart_ns();
+  tick.restarted_node = faults_.kill_node();
+  metrics_->Observe(tick);
+  const Vector3 reached = plant_.center_of_mass_m();
+  const double e = (reached - target.position_m).norm();
+  if (log_) {
+    const std::uint64_t bits = coordinator_can_->meter().nominal_bits + ledger_.WinchBits(m_);
+    log_->Tick(k, t_ns, target.position_m, reached, e, bits, plant_, *pool_, ledger_.reports.data());
+  }
+  if (options_.progress) ShowProgress(t_ns, e);
+}
+
+void SimulationRun::ShowProgress(std::int64_t t_ns, double error_m) {
+  const int pct = static_cast<int>(100.0 * static_cast<double>(t_ns) / (trajectory_.duration_s() * 1e9));
+  if (pct != last_progress_ && pct % 5 == 0) {
+    last_progress_ = pct;
+    std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario_.name.c_str(),
+                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(), coordinator::PhaseName(coordinator_->phase()),
+                 error_m * 1e3);
+  }
+}
+
+// A tick whose work ended after its period is a missed control deadline of the simulated system.
+void SimulationRun::Pace(std::int64_t t_ns) {
+  if (!options_.realtime) return;
+  const Clock::time_point deadline = wall_start_ + std::chrono::nanoseconds(t_ns + dt_ns_);
+  if (Clock::now() > deadline) ++realtime_misses_;
+  std::this_thread::sleep_until(deadline);
+}
+
+// The end: trajectory done, or a while after a fault (fault_schedule.h), or the time limit.
+bool SimulationRun::Over(std::int64_t t_ns) {
+  if (coordinator_->done() && finished_ns_ < 0) finished_ns_ = t_ns;
+  if (finished_ns_ >= 0 && t_ns - finished_ns_ >= Ns(0.2)) return true;
+  if (faults_.RunOver(t_ns, coordinator_->first_fault_ns())) return true;
+  if (t_ns >= limit_ns_) {
+    sum_.error = "the run did not finish within the trajectory's duration + 10 s";
+    return true;
+  }
+  return false;
+}
+
+int SimulationRun::Finish(std::int64_t t_ns) {
+  if (options_.progress) std::fprintf(stderr, "\n");
+  const double wall = Seconds(Clock::now() - wall_start_);
+  for (int i = 0; i < m_; ++i) {
+    const WinchReport& r = ledger_.reports[static_cast<std::size_t>(i)];
+    sum_.final_winch_states.push_back(pool_->alive(i + 1) ? r.state : -1);
+    sum_.final_winch_faults.push_back(protocol::ToString(static_cast<protocol::FaultCode>(r.fault)));
+  }
+  if (!options_.can_log_path.empty()) FinishCanLog(t_ns);
+  pool_->StopAll();
+
+  sum_.simulated_s = static_cast<double>(t_ns + dt_ns_) * 1e-9;
+  sum_.wall_s = wall;
+  sum_.realtime_factor = wall > 0 ? sum_.simulated_s / wall : 0;
+  sum_.completed = coordinator_->done();
+  sum_.has_orientation = trajectory_.has_orientation();
+  sum_.final_dx_mm = (plant_.center_of_mass_m() - trajectory_.waypoints().back()).norm() * 1e3;
+  sum_.nu_max = stream_->nu_max();
+  sum_.eta_max = stream_->eta_max();
+  SummarizeBus();
+  for (const coordinator::FaultEvent& f : coordinator_->faults()) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;
     r.node = f.node;
     r.code = protocol::ToString(f.code);
     r.winch_code = f.winch_code == protocol::FaultCode::kNone ? "" : protocol::ToString(f.winch_code);
     r.detail = static_cast<double>(f.detail);
-    sum.faults.push_back(r);
+    sum_.faults.push_back(r);
   }
-  if (!plan_error.empty() && sum.error.empty() && !coordinator.faults().empty() &&
-      coordinator.faults().front().code == protocol::FaultCode::kSetpointOutOfRange) {
-    sum.error = "planning: " + plan_error;
+  if (!stream_->plan_error().empty() && sum_.error.empty() && !coordinator_->faults().empty() &&
+      coordinator_->faults().front().code == protocol::FaultCode::kSetpointOutOfRange) {
+    sum_.error = "planning: " + stream_->plan_error();
   }
-  sum.injected_at_s = injected_ns >= 0 ? static_cast<double>(injected_ns) * 1e-9 : -1;
-  if (injected_ns >= 0 && !sum.faults.empty()) sum.detection_latency_s = sum.faults.front().time_s - sum.injected_at_s;
-  sum.plant_s = Seconds(plant_time);
-  sum.coordinator_s = Seconds(coordinator_time);
-  sum.winches_s = Seconds(winch_time);
-  if (!sum.error.empty()) return 2;
-  if (!sum.faults.empty() || faults.coordinator_stop_ns != kNever || !sum.completed) return 1;
+  metrics_->Finish(plant_, sum_.completed, faults_.injected_ns());
+  sum_.plant_s = Seconds(plant_time_);
+  sum_.coordinator_s = Seconds(coordinator_time_);
+  sum_.winches_s = Seconds(winch_time_);
+  if (!sum_.error.empty()) return 2;
+  if (!sum_.faults.empty() || faults_.coordinator_stops() || !sum_.completed) return 1;
   return 0;
+}
+
+// The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.
+void SimulationRun::FinishCanLog(std::int64_t t_ns) {
+  coordinator_clock_.SetNowNs(t_ns);
+  const bool drained = lockstep_->SyncTo(ledger_.WinchFrames(m_), 2'000'000'000);
+  hal::CanFrame frame;
+  while (tap_->Receive(frame) == hal::Status::kOk) {
+  }
+  if (!drained) sum_.warnings.push_back("CAN log: the winches' frames of the last tick did not all arrive");
+  if (!tap_->Close(&error_)) sum_.warnings.push_back(error_);
+  sum_.can_log_frames = tap_->frames_logged();
+}
+
+void SimulationRun::SummarizeBus() {
+  const BusMeter& meter = coordinator_can_->meter();
+  sum_.bus_frames = meter.frames + ledger_.WinchFrames(m_);
+  sum_.bus_dropped = meter.dropped;
+  sum_.bus_duplicated = meter.duplicated;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) sum_.deadline_misses += ledger_.reports[i].deadline_misses;
+  sum_.deadline_misses += realtime_misses_;
+  const std::uint64_t bits = meter.nominal_bits + ledger_.WinchBits(m_);
+  sum_.bus_load_percent = static_cast<double>(bits) / sum_.simulated_s / 1e6 * 100.0;
+}
+
+}  // namespace
+
+// The tick loop: scheduled faults and load, the plant's sensors, the coordinator, the winches, the plant's
+// dynamics, then what is measured and logged.
+int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary) {
+  SimulationRun run(scenario, options, summary);
+  if (!run.SetUp()) return 2;
+  std::int64_t t = 0;
+  for (std::int64_t k = 0;; ++k) {
+    t = k * run.dt_ns();
+    if (!run.ApplySchedule(t) || !run.Coordinate(t) || !run.StepWinches()) return 2;
+    if (!run.StepPlant()) break;
+    run.Observe(k, t);
+    run.Pace(t);
+    if (run.Over(t)) break;
+  }
+  return run.Finish(t);
 }
 
 }  // namespace cdpr::sim

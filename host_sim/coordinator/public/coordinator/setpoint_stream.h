@@ -1,0 +1,72 @@
+// What a coordinator streams to the winches at each exchange (the SetpointSource of coordinator_node.h): the
+// pose of the trajectory at that time planned into per-winch (L0, tbx) by the setpoint planner for the
+// payload known then, and, when the winches correct with measured tensions, the null-space length correction
+// (setpoint_planner.h) from the tensions the winches last fed back. Keeps the planners per payload mass and
+// the largest nu and eta planned (papers/000 (21), (36)).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coordinator/coordinator_node.h"
+#include "coordinator/setpoint_planner.h"
+#include "coordinator/trajectory.h"
+#include "robot/robot_model.h"
+
+namespace cdpr::coordinator {
+
+// The coordinator's knowledge of the load: a fixed mass, or a sweep through `sweep_kg`, one step of `step_s`
+// each from `start_s` on (clamped to the first and last step outside).
+struct MassSchedule {
+  double base_kg = 0;
+  std::vector<double> sweep_kg;
+  double start_s = 0, step_s = 1;
+  double At(double t_s) const;
+};
+
+struct SetpointStreamConfig {
+  LengthModel model = LengthModel::kOrder3;
+  // Plan the wrench with the target's linear and angular accelerations (a dynamic platform).
+  bool plan_inertial_force = false;
+  // Add the null-space correction from the fed-back tensions (measured-tension or blended feedback).
+  bool regulate_internal_forces = false;
+  double internal_force_gain = 0;  // of NullSpaceLengthCorrection, already scaled by the winches' blend share
+};
+
+class SetpointStream {
+ public:
+  // `robot` is the coordinator's model; `trajectory` must outlive the stream.
+  SetpointStream(const robot::RobotModel& robot, const Trajectory& trajectory, MassSchedule masses,
+                 const SetpointStreamConfig& config);
+
+  // The planner for the mass known at trajectory time `t_s` (one per distinct mass, made on first use).
+  const SetpointPlanner& PlannerAt(double t_s);
+
+  // The node whose winch feedback the null-space correction reads (nullptr: no correction). It is read
+  // only while the node streams.
+  void AttachFeedback(const CoordinatorNode* node) { node_ = node; }
+
+  // The setpoints of `winch_count` winches at trajectory time `t_s`; false when the pose cannot be planned
+  // (plan_error() then says why).
+  bool Setpoints(double t_s, int winch_count, float* unstrained_length_m, float* horizontal_tension_n);
+  // Setpoints() as the CoordinatorNode's source; the stream must outlive the node.
+  SetpointSource AsSource();
+
+  double nu_max() const { return nu_max_; }
+  double eta_max() const { return eta_max_; }
+  const std::string& plan_error() const { return plan_error_; }
+
+ private:
+  robot::RobotModel robot_;
+  const Trajectory& trajectory_;
+  MassSchedule masses_;
+  SetpointStreamConfig config_;
+  std::map<double, std::unique_ptr<SetpointPlanner>> planners_;
+  const CoordinatorNode* node_ = nullptr;
+  double nu_max_ = 0, eta_max_ = 0;
+  std::string plan_error_;
+};
+
+}  // namespace cdpr::coordinator

@@ -1,0 +1,71 @@
+#include "sim/fault_schedule.h"
+
+#include <algorithm>
+
+namespace cdpr::sim {
+namespace {
+
+constexpr std::int64_t kSecondNs = 1'000'000'000;
+
+}  // namespace
+
+FaultSchedule::FaultSchedule(const FaultPlan& plan) : plan_(plan) {
+  for (const SensorFault& f : plan_.sensors) NoteInjection(f.failure.from_ns);
+  if (plan_.bus.burst_length_ns > 0) NoteInjection(plan_.bus.burst_from_ns);
+}
+
+bool FaultSchedule::ArmSensors(int winch_count, Plant* plant, std::string* error) const {
+  for (const SensorFault& f : plan_.sensors) {
+    if (f.node < 1 || f.node > winch_count) {
+      *error = "sensor fault on node " + std::to_string(f.node) + ": no such winch";
+      return false;
+    }
+    const int i = f.node - 1;
+    (f.channel == SensorFault::Channel::kTension ? plant->tension_channel(i) : plant->slope_channel(i))
+        .SetFailure(f.failure);
+  }
+  return true;
+}
+
+BusFaultSpec FaultSchedule::BusFaultsOf(int node) const {
+  return (plan_.bus_node == 0 || plan_.bus_node == node) ? plan_.bus : BusFaultSpec{};
+}
+
+bool FaultSchedule::Apply(std::int64_t t_ns, WinchPool& pool, coordinator::CoordinatorNode& coordinator,
+                          Plant& plant, const Restart& restart, std::string* error) {
+  if (plan_.kill_node > 0 && t_ns == plan_.kill_at_ns) {
+    pool.Kill(plan_.kill_node);
+    NoteInjection(t_ns);
+  }
+  if (recover_after_fault() && t_ns == plan_.kill_at_ns + plan_.restart_after_ns) {
+    if (!restart(plan_.kill_node, error)) return false;
+    restart_ns_ = t_ns;
+  }
+  if (t_ns == plan_.coordinator_stop_ns) {
+    coordinator.GoSilent();
+    NoteInjection(t_ns);
+  }
+  if (plan_.slack_node > 0 && t_ns == plan_.slack_at_ns) {
+    plant.StartSlip(plan_.slack_node - 1, plan_.slip_length_m, 0.5);
+    NoteInjection(t_ns);
+  }
+  if (t_ns == plan_.overload_at_ns) {
+    plant.SetMass(plant.config().body.mass_kg + plan_.overload_kg);
+    NoteInjection(t_ns);
+  }
+  return true;
+}
+
+bool FaultSchedule::RunOver(std::int64_t t_ns, std::int64_t first_fault_ns) const {
+  if (first_fault_ns < 0) return coordinator_stops() && t_ns >= plan_.coordinator_stop_ns + kSecondNs;
+  std::int64_t settle = first_fault_ns + kSecondNs;
+  if (recover_after_fault()) settle = std::max(settle, plan_.kill_at_ns + plan_.restart_after_ns + 2 * kSecondNs);
+  if (coordinator_stops()) settle = std::max(settle, plan_.coordinator_stop_ns + kSecondNs);
+  return t_ns >= settle;
+}
+
+void FaultSchedule::NoteInjection(std::int64_t t_ns) {
+  if (injected_ns_ < 0 || t_ns < injected_ns_) injected_ns_ = t_ns;
+}
+
+}  // namespace cdpr::sim

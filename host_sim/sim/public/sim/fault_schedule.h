@@ -1,0 +1,54 @@
+// The scenario's fault plan (scenario.h) in a run: the sensor failures armed on the plant, each node's bus
+// faults, the timed faults (winch kill and restart, silent coordinator, slipping drum, overload) applied on
+// their tick, the time of the first injection (what the latencies of the summary count from), and when a
+// faulted run has shown enough to end.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "coordinator/coordinator_node.h"
+#include "sim/fault_bus.h"
+#include "sim/plant.h"
+#include "sim/scenario.h"
+#include "sim/winch_pool.h"
+
+namespace cdpr::sim {
+
+class FaultSchedule {
+ public:
+  explicit FaultSchedule(const FaultPlan& plan);
+
+  // The sensor failures on the plant's channels; false with `error` for a node outside 1..winch_count.
+  bool ArmSensors(int winch_count, Plant* plant, std::string* error) const;
+  // The faults on the sends of `node` (0: the coordinator, 1..8: a winch).
+  BusFaultSpec BusFaultsOf(int node) const;
+  // The coordinator is to bring the winches back after the scheduled kill and restart.
+  bool recover_after_fault() const { return plan_.kill_node > 0 && plan_.restart_after_ns >= 0; }
+  bool coordinator_stops() const { return plan_.coordinator_stop_ns != kNever; }
+  int kill_node() const { return plan_.kill_node; }
+
+  // Restarts winch `node` (its bookkeeping and its controller); false with `error`.
+  using Restart = std::function<bool(int node, std::string* error)>;
+  // The timed faults due at `t_ns`, once per tick before anything steps. false with `error` when the
+  // restart fails.
+  bool Apply(std::int64_t t_ns, WinchPool& pool, coordinator::CoordinatorNode& coordinator, Plant& plant,
+             const Restart& restart, std::string* error);
+
+  std::int64_t injected_ns() const { return injected_ns_; }  // the first injected fault (-1: none yet)
+  std::int64_t restart_ns() const { return restart_ns_; }    // the restart (-1: none yet)
+
+  // A faulted run ends 1 s after the first fault the coordinator reported (`first_fault_ns`, -1: none), or
+  // later to see a scheduled restart recover (2 s) or a silent coordinator's winches (1 s) settle.
+  bool RunOver(std::int64_t t_ns, std::int64_t first_fault_ns) const;
+
+ private:
+  void NoteInjection(std::int64_t t_ns);
+
+  const FaultPlan& plan_;
+  std::int64_t injected_ns_ = -1;
+  std::int64_t restart_ns_ = -1;
+};
+
+}  // namespace cdpr::sim

@@ -1,0 +1,60 @@
+// The figures of a run's Summary (simulation.h) that are measured tick by tick on the plant: tracking and
+// orientation error while the trajectory runs, each cable's tension range, the residual motion after the last
+// move, and what a fault did (time to the first and to every winch holding, platform speed and motion after
+// the detection, the restarted winch's length jump).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "coordinator/trajectory.h"
+#include "robot/types.h"
+#include "sim/plant.h"
+#include "sim/simulation.h"
+#include "sim/winch_node.h"
+#include "sim/winch_pool.h"
+
+namespace cdpr::sim {
+
+// One tick as the metrics see it, after the plant stepped.
+struct TickView {
+  std::int64_t t_ns = 0;
+  bool running = false;             // the coordinator streams the trajectory
+  bool trajectory_started = false;  // it has started streaming (and may have stopped since)
+  double trajectory_time_s = 0;
+  const coordinator::TrajectorySample* target = nullptr;
+  const Plant* plant = nullptr;
+  const WinchPool* pool = nullptr;
+  const WinchReport* reports = nullptr;  // per winch
+  std::int64_t injected_ns = -1;         // the first injected fault (-1: none)
+  std::int64_t first_fault_ns = -1;      // the first fault the coordinator reported (-1: none)
+  std::int64_t restart_ns = -1;          // the scheduled restart happened then (-1: not yet)
+  int restarted_node = 0;
+};
+
+class RunMetrics {
+ public:
+  // Writes into `summary` (which must outlive it). The residual motion is taken from `settle_from_s` of
+  // trajectory time on; `dt_s` is the tick; `start_com_m` the plant's centre of mass before the first tick.
+  RunMetrics(Summary* summary, int cable_count, double tension_min_n, double tension_max_n, double settle_from_s,
+             double dt_s, const robot::Vector3& start_com_m);
+
+  void Observe(const TickView& tick);
+  // The figures over the whole run, at the plant's final state. `completed`: the trajectory ran to its end.
+  void Finish(const Plant& plant, bool completed, std::int64_t injected_ns);
+
+ private:
+  void ObserveStop(const TickView& tick, const robot::Vector3& reached);
+
+  Summary& sum_;
+  int cable_count_;
+  double settle_from_s_;
+  double dt_s_;
+  double error_sq_sum_ = 0, angle_sq_sum_ = 0;
+  std::int64_t error_count_ = 0;
+  std::vector<robot::Vector3> settling_;
+  robot::Vector3 detection_com_ = robot::Vector3::Zero();
+  robot::Vector3 previous_com_;
+};
+
+}  // namespace cdpr::sim
