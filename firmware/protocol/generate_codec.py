@@ -233,6 +233,13 @@ def group_families(messages, path):
     return families
 
 
+def winch_nodes(families):
+    ranges = {fam["nodes"] for fam in families if fam["nodes"]}
+    if len(ranges) != 1:
+        raise DbcError(f"the per-node message families disagree on the winch nodes: {sorted(ranges)}")
+    return ranges.pop()
+
+
 def cxx_float(x):
     r = repr(float(x))
     if "e" not in r and "." not in r:
@@ -360,6 +367,12 @@ def gen_frames(families, tables):
     field_bits = enum_field_bits(families)
     for name, values in tables.items():
         gen_enum(name, values, out, field_bits.get(name, 0))
+    lo, hi = winch_nodes(families)
+    out.append("// The winch nodes of the bus, the nodes of every per-node message family: the one winch count of the")
+    out.append("// firmware and the host (arrays per winch, node ids, the coordinator's winch table).")
+    out.append(f"inline constexpr std::uint8_t kFirstWinchNode = {lo};")
+    out.append(f"inline constexpr std::uint8_t kLastWinchNode = {hi};")
+    out.append(f"inline constexpr int kWinchCount = {hi - lo + 1};\n")
     for fam in families:
         msg = fam["msg"]
         name = fam["name"]
@@ -597,6 +610,7 @@ def main(argv):
     try:
         messages, tables = parse_dbc(dbc)
         families = group_families(messages, dbc)
+        winch_nodes(families)
     except DbcError as e:
         sys.stderr.write(f"generate_codec: {e}\n")
         return 1

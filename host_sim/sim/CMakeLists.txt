@@ -2,7 +2,7 @@
 # lockstep time, fault injection, scenarios, and the cdpr_sim executable.
 add_library(cdpr_sim_plant STATIC drum_model.cc plant.cc)
 target_include_directories(cdpr_sim_plant PUBLIC public)
-target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal Eigen3::Eigen PRIVATE cdpr_warnings)
+target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal cdpr_protocol Eigen3::Eigen PRIVATE cdpr_warnings)
 
 find_package(nlohmann_json 3 REQUIRED)
 add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc scenario.cc scenario_robot.cc

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "sim/plant.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
@@ -85,7 +86,7 @@ bool ParseNodeAt(const std::string& v, int* node, std::string* channel, double* 
     tail.resize(c2);
   }
   double n;
-  if (!ParseDouble(head, &n) || n < 1 || n > 8 || n != std::floor(n)) return false;
+  if (!ParseDouble(head, &n) || n < 1 || n > cdpr::sim::kMaxWinches || n != std::floor(n)) return false;
   *node = static_cast<int>(n);
   return ParseDouble(tail, t) && *t >= 0;
 }
@@ -190,7 +191,9 @@ int main(int argc, char** argv) {
       if (!ParseDouble(v, &d) || d < 0 || d > 1000) return Usage(a + " '" + v + "': expected 0..1000 ms");
       (a == "--delay" ? faults.bus.delay_ns : faults.bus.jitter_ns) = Ns(d * 1e-3);
     } else if (a == "--fault-node") {
-      if (!ParseDouble(v, &d) || d < 1 || d > 8) return Usage("--fault-node '" + v + "': expected 1..8");
+      if (!ParseDouble(v, &d) || d < 1 || d > cdpr::sim::kMaxWinches) {
+        return Usage("--fault-node '" + v + "': expected 1.." + std::to_string(cdpr::sim::kMaxWinches));
+      }
       faults.bus_node = static_cast<int>(d);
     } else if (a == "--kill-winch") {
       x = -1;

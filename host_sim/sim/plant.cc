@@ -17,7 +17,7 @@ bool Plant::Init(const PlantConfig& config, const robot::Pose& initial_pose, con
   angular_velocity_rad_per_s_.setZero();
   const int m = config_.robot.cable_count;
   if (m > kMaxWinches) {
-    if (error != nullptr) *error = "plant: " + std::to_string(m) + " cables, at most 8";
+    if (error != nullptr) *error = "plant: " + std::to_string(m) + " cables, at most " + std::to_string(kMaxWinches);
     return false;
   }
   for (int i = 0; i < m; ++i) {

@@ -38,9 +38,9 @@ bool LoadScenarioRobot(const Scenario& scenario, robot::RobotModel* out, std::st
              "'winch_from_robot'";
     return false;
   }
-  if (robot.cable_count < robot.dof() || robot.cable_count > 8) {
+  if (robot.cable_count < robot.dof() || robot.cable_count > kMaxWinches) {
     *error = "robot '" + robot.name + "': " + std::to_string(robot.cable_count) + " cables; the simulator runs " +
-             std::to_string(robot.dof()) + "..8 winches";
+             std::to_string(robot.dof()) + ".." + std::to_string(kMaxWinches) + " winches";
     return false;
   }
   *out = robot;

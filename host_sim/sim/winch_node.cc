@@ -7,8 +7,10 @@ namespace cdpr::sim {
 bool IsCoordinatorFrame(std::uint32_t id) {
   return id == protocol::StateCommand::kId || id == protocol::Sync::kId ||
          id == protocol::CoordinatorHeartbeat::kId ||
-         (id >= protocol::WinchSetpoint::IdOf(1) && id <= protocol::WinchSetpoint::IdOf(8)) ||
-         (id >= protocol::ParameterRequest::IdOf(1) && id <= protocol::ParameterRequest::IdOf(8));
+         (id >= protocol::WinchSetpoint::IdOf(protocol::kFirstWinchNode) &&
+          id <= protocol::WinchSetpoint::IdOf(protocol::kLastWinchNode)) ||
+         (id >= protocol::ParameterRequest::IdOf(protocol::kFirstWinchNode) &&
+          id <= protocol::ParameterRequest::IdOf(protocol::kLastWinchNode));
 }
 
 bool WinchNode::Open(const std::string& bus_uri, const winch::WinchConfig& config, const BusFaultSpec& faults,

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "sim/plant.h"
 #include "sim/simulation.h"
 #include "sim/tick_board.h"
 
@@ -63,7 +64,7 @@ class InProcessPool final : public WinchPool {
   }
 
  private:
-  std::array<std::unique_ptr<WinchNode>, 8> nodes_;
+  std::array<std::unique_ptr<WinchNode>, kMaxWinches> nodes_;
 };
 
 bool WriteAll(int fd, const void* data, std::size_t size) {
@@ -224,7 +225,7 @@ class ProcessPool final : public WinchPool {
     int fd = -1;
   };
   std::string executable_;
-  std::array<Proc, 8> procs_{};
+  std::array<Proc, kMaxWinches> procs_{};
   TickBoard* board_ = nullptr;
   int board_fd_ = -1;
 };
@@ -239,7 +240,7 @@ std::unique_ptr<WinchPool> MakeProcessPool(const std::string& executable) {
 int RunWinchProcess(int fd, int board_fd, int slot) {
   WinchStart start;
   ReadyMessage ready;
-  TickBoard* board = slot >= 0 && slot < 8 ? MapTickBoard(board_fd) : nullptr;
+  TickBoard* board = slot >= 0 && slot < kMaxWinches ? MapTickBoard(board_fd) : nullptr;
   if (board == nullptr) return 2;
   if (!ReadMessage(fd, &start, sizeof start)) return 2;
   start.bus_uri[sizeof start.bus_uri - 1] = 0;

@@ -401,6 +401,12 @@ constexpr const char* ToString(ParameterKey value) {
   return "unknown";
 }
 
+// The winch nodes of the bus, the nodes of every per-node message family: the one winch count of the
+// firmware and the host (arrays per winch, node ids, the coordinator's winch table).
+inline constexpr std::uint8_t kFirstWinchNode = 1;
+inline constexpr std::uint8_t kLastWinchNode = 8;
+inline constexpr int kWinchCount = 8;
+
 // StateCommand: id 0x000, 3 bytes, on event.
 // NMT-like state change request from the coordinator
 struct StateCommand {

@@ -18,10 +18,11 @@
 
 namespace cdpr::coordinator {
 
-inline constexpr int kMaxWinches = 8;
+// The winch nodes the protocol addresses (docs/cdpr.dbc; the generated protocol::kWinchCount).
+inline constexpr int kMaxWinches = protocol::kWinchCount;
 
 struct CoordinatorConfig {
-  int winch_count = 8;
+  int winch_count = kMaxWinches;
   std::int64_t exchange_period_ns = 4'000'000;   // Sync / setpoints / feedback (protocol: 4 ms)
   std::int64_t heartbeat_period_ns = 100'000'000;
   std::int64_t setpoint_lead_ns = 8'000'000;     // a setpoint sent after Sync k is the target of t_(k+2)

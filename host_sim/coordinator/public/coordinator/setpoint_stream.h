@@ -17,6 +17,8 @@
 
 namespace cdpr::coordinator {
 
+static_assert(kMaxWinches <= robot::kMaxCables, "a pose plan holds one cable per winch");
+
 // The coordinator's knowledge of the load: a fixed mass, or a sweep through `sweep_kg`, one step of `step_s`
 // each from `start_s` on (clamped to the first and last step outside).
 struct MassSchedule {

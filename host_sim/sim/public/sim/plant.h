@@ -9,6 +9,7 @@
 #include <string>
 
 #include "catenary/catenary.h"
+#include "protocol/frames.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/pose.h"
 #include "robot/robot_model.h"
@@ -19,7 +20,9 @@
 
 namespace cdpr::sim {
 
-inline constexpr int kMaxWinches = 8;
+// One drum and cable per winch node of the protocol (docs/cdpr.dbc); the robot model holds up to kMaxCables.
+inline constexpr int kMaxWinches = protocol::kWinchCount;
+static_assert(kMaxWinches <= robot::kMaxCables, "every winch drives one cable of the robot model");
 
 enum class PlatformModel { kQuasiStatic, kDynamic };
 

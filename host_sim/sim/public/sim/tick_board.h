@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "protocol/frames.h"
 #include "sim/winch_io.h"
 #include "sim/winch_node.h"
 
@@ -26,7 +27,7 @@ struct TickBoard {
   std::atomic<std::uint32_t> done{0};      // processes that finished the current tick
   std::atomic<std::uint32_t> expected{0};  // processes taking part in the current tick
   std::atomic<std::uint32_t> quit{0};
-  TickSlot slot[8];
+  TickSlot slot[protocol::kWinchCount];
 };
 static_assert(std::atomic<std::uint32_t>::is_always_lock_free, "futex words must be plain 32-bit words");
 
