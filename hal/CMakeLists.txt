@@ -1,16 +1,22 @@
-# HAL: abstract interfaces (header-only, built for host and target) and, on the host, the backends.
+# HAL: abstract interfaces (header-only, built for host and target) and the backends (backends/<platform>).
 add_library(cdpr_hal INTERFACE)
 target_include_directories(cdpr_hal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-# Test doubles: header-only and heap-free too, so the controller's tests could even run on the target.
+# Test doubles: header-only and heap-free too, so the controller's tests could even run on the target. The
+# fake clock, watchdog and parameter storage are the simulator's (backends/sim).
 add_library(cdpr_hal_testing INTERFACE)
 target_include_directories(cdpr_hal_testing INTERFACE testing/public)
-target_link_libraries(cdpr_hal_testing INTERFACE cdpr_hal)
+target_link_libraries(cdpr_hal_testing INTERFACE cdpr_hal cdpr_hal_sim)
 
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(hal_test
     SOURCES testing/fake_can_test.cc testing/manual_clock_test.cc testing/fakes_test.cc
     LIBS cdpr_hal_testing)
-  add_subdirectory(host)
+endif()
+
+# The backends, one folder per platform: the host's buses and clock, the simulator's winch HAL.
+add_subdirectory(backends/sim)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(backends/host)
 endif()

@@ -2,7 +2,7 @@
 # lockstep time, fault injection, scenarios, and the cdpr_sim executable.
 add_library(cdpr_sim_plant STATIC drum_model.cc plant.cc)
 target_include_directories(cdpr_sim_plant PUBLIC public)
-target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal cdpr_protocol Eigen3::Eigen PRIVATE cdpr_warnings)
+target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal cdpr_hal_sim cdpr_protocol Eigen3::Eigen PRIVATE cdpr_warnings)
 
 find_package(nlohmann_json 3 REQUIRED)
 add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc scenario.cc scenario_robot.cc
@@ -10,7 +10,7 @@ add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_poo
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib
   PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_coordinator_stream cdpr_winch
-         cdpr_hal_host cdpr_hal_testing cdpr_protocol
+         cdpr_hal_host cdpr_hal_sim cdpr_protocol
   PRIVATE nlohmann_json::nlohmann_json cdpr_warnings)
 target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
@@ -22,5 +22,5 @@ add_executable(feedback_margin feedback_margin_main.cc)
 target_link_libraries(feedback_margin PRIVATE cdpr_sim_lib cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)
-  cdpr_add_gtest(sim_can_log_test SOURCES can_log_test.cc LIBS cdpr_sim_lib)
+  cdpr_add_gtest(sim_can_log_test SOURCES can_log_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 endif()

@@ -15,7 +15,7 @@
 #include "coordinator/trajectory.h"
 #include "coordinator/trajectory_check.h"
 #include "hal/host/bus.h"
-#include "hal/testing/manual_clock.h"
+#include "hal/sim/manual_clock.h"
 #include "protocol/frames.h"
 #include "robot/robot_model.h"
 #include "sim/can_log.h"
@@ -191,7 +191,7 @@ class SimulationRun {
   std::unique_ptr<coordinator::SetpointStream> stream_;
   coordinator::PosePlan plan0_;
   Plant plant_;
-  hal::testing::ManualClock coordinator_clock_;
+  hal::sim::ManualClock coordinator_clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
   std::unique_ptr<LockstepCan> lockstep_;
   std::unique_ptr<CanLogTap> tap_;  // above the lockstep layer, below the send faults: every frame on the bus

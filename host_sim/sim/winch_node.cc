@@ -26,7 +26,7 @@ bool WinchNode::Open(const std::string& bus_uri, const winch::WinchConfig& confi
   }
   lockstep_ = std::make_unique<LockstepCan>(*endpoint_, &IsCoordinatorFrame);
   faulty_ = std::make_unique<FaultyCan>(*lockstep_, clock_, faults, seed);
-  watchdog_ = std::make_unique<hal::testing::FakeWatchdog>(clock_);
+  watchdog_ = std::make_unique<hal::sim::ClockWatchdog>(clock_);
   const winch::WinchHal hal{clock_, *faulty_, drum_, encoder_, tension_, slope_, storage_, watchdog_.get()};
   controller_ = std::make_unique<winch::WinchController>(hal, config);
   return true;

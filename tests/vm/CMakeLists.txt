@@ -12,7 +12,7 @@ add_test(NAME vm_runner_skips_where_no_vm
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runner_skip_test.sh ${CDPR_VM_RUNNER})
 set_tests_properties(vm_runner_skips_where_no_vm PROPERTIES LABELS vm TIMEOUT 60)
 
-# The SocketCAN backend's own tests (hal/host/socketcan_bus*_test.cc) against the VM's vcan0 and vcan1; in the
+# The SocketCAN backend's own tests (hal/backends/host/socketcan_bus*_test.cc) against the VM's vcan0 and vcan1; in the
 # VM a missing interface fails instead of skipping, and the link-fault cases run on an interface of their own.
 add_test(NAME vm_socketcan_backend
   COMMAND ${CDPR_VM_RUNNER} --cache ${CDPR_VM_CACHE} --timeout 240 --

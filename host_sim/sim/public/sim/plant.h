@@ -9,6 +9,7 @@
 #include <string>
 
 #include "catenary/catenary.h"
+#include "hal/sim/winch_io.h"
 #include "protocol/frames.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/pose.h"
@@ -16,7 +17,6 @@
 #include "sim/drum_model.h"
 #include "statics/forward_statics.h"
 #include "sim/sensor_model.h"
-#include "sim/winch_io.h"
 
 namespace cdpr::sim {
 

@@ -8,8 +8,8 @@
 #include <atomic>
 #include <cstdint>
 
+#include "hal/sim/winch_io.h"
 #include "protocol/frames.h"
-#include "sim/winch_io.h"
 #include "sim/winch_node.h"
 
 namespace cdpr::sim {

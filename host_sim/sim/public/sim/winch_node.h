@@ -1,5 +1,5 @@
 // One winch as the simulation runs it: the unchanged firmware controller (firmware/winch) on the simulated
-// HAL (sim_hal.h over a WinchIo), its own lockstep clock, and its bus endpoint wrapped for lockstep delivery
+// HAL (hal/backends/sim: winch_hal.h over a WinchIo), its own lockstep clock, and its bus endpoint wrapped for lockstep delivery
 // and fault injection. The same class runs inside the plant's process and in a winch process (winch_process).
 #pragma once
 
@@ -8,13 +8,13 @@
 #include <string>
 
 #include "hal/host/bus.h"
-#include "hal/testing/fake_parameter_storage.h"
-#include "hal/testing/fake_watchdog.h"
-#include "hal/testing/manual_clock.h"
+#include "hal/sim/manual_clock.h"
+#include "hal/sim/parameter_storage.h"
+#include "hal/sim/watchdog.h"
+#include "hal/sim/winch_hal.h"
+#include "hal/sim/winch_io.h"
 #include "sim/fault_bus.h"
 #include "sim/lockstep_can.h"
-#include "sim/sim_hal.h"
-#include "sim/winch_io.h"
 #include "winch/config.h"
 #include "winch/winch_controller.h"
 
@@ -47,17 +47,17 @@ class WinchNode {
   const winch::WinchController& controller() const { return *controller_; }
 
  private:
-  hal::testing::ManualClock clock_;
+  hal::sim::ManualClock clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
   std::unique_ptr<LockstepCan> lockstep_;
   std::unique_ptr<FaultyCan> faulty_;
   WinchIo io_;
-  SimDrumActuator drum_{io_};
-  SimDrumEncoder encoder_{io_};
-  SimTensionSensor tension_{io_};
-  SimSlopeSensor slope_{io_};
-  hal::testing::FakeParameterStorage<64> storage_;
-  std::unique_ptr<hal::testing::FakeWatchdog> watchdog_;
+  hal::sim::SimDrumActuator drum_{io_};
+  hal::sim::SimDrumEncoder encoder_{io_};
+  hal::sim::SimTensionSensor tension_{io_};
+  hal::sim::SimSlopeSensor slope_{io_};
+  hal::sim::RamParameterStorage<64> storage_;
+  std::unique_ptr<hal::sim::ClockWatchdog> watchdog_;
   std::unique_ptr<winch::WinchController> controller_;
 };
 

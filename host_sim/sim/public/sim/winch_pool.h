@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "hal/sim/winch_io.h"
 #include "sim/fault_bus.h"
-#include "sim/winch_io.h"
 #include "sim/winch_node.h"
 #include "winch/config.h"
 
