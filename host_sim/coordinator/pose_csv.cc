@@ -50,6 +50,44 @@ bool ParseNumber(const std::string& text, double* out) {
   return end == text.c_str() + text.size() && std::isfinite(*out);
 }
 
+// The header line's columns: which field holds each quantity and its factor to SI units. false with
+// `message` for an unknown or repeated column or a missing quantity.
+bool ReadHeader(const std::vector<std::string>& fields, const std::string& line, std::array<int, 7>* column,
+                std::array<double, 7>* to_si_factor, std::string* message) {
+  std::array<int, 7>& column_of = *column;
+  std::array<double, 7>& factor = *to_si_factor;
+  column_of.fill(-1);
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    bool known = false;
+    for (std::size_t q = 0; q < kColumns.size(); ++q) {
+      for (const auto& [name, to_si] : kColumns[q].spellings) {
+        if (fields[f] != name) continue;
+        if (column_of[q] >= 0) {
+          *message = "two columns for " + std::string(kColumns[q].quantity);
+          return false;
+        }
+        column_of[q] = static_cast<int>(f);
+        factor[q] = to_si;
+        known = true;
+      }
+    }
+    if (!known) {
+      *message = "unknown column '" + fields[f] +
+                 "' (expected t_s, x_m|x_mm, y_m|y_mm, z_m|z_mm, roll_deg|roll_rad, pitch_deg|pitch_rad, "
+                 "yaw_deg|yaw_rad)";
+      return false;
+    }
+  }
+  for (std::size_t q = 0; q < kColumns.size(); ++q) {
+    if (column_of[q] < 0) {
+      *message = std::string("no column for ") + kColumns[q].quantity + " (" + kColumns[q].spellings[0].first +
+                 " or " + kColumns[q].spellings[1].first + ") in the header '" + line + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::vector<PoseSample>* out,
@@ -75,31 +113,8 @@ bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::ve
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> fields = Fields(line);
     if (!have_header) {
-      column_of.fill(-1);
-      for (std::size_t f = 0; f < fields.size(); ++f) {
-        bool known = false;
-        for (std::size_t q = 0; q < kColumns.size(); ++q) {
-          for (const auto& [name, to_si] : kColumns[q].spellings) {
-            if (fields[f] != name) continue;
-            if (column_of[q] >= 0) return fail(line_number, "two columns for " + std::string(kColumns[q].quantity));
-            column_of[q] = static_cast<int>(f);
-            factor[q] = to_si;
-            known = true;
-          }
-        }
-        if (!known) {
-          return fail(line_number, "unknown column '" + fields[f] +
-                                       "' (expected t_s, x_m|x_mm, y_m|y_mm, z_m|z_mm, roll_deg|roll_rad, "
-                                       "pitch_deg|pitch_rad, yaw_deg|yaw_rad)");
-        }
-      }
-      for (std::size_t q = 0; q < kColumns.size(); ++q) {
-        if (column_of[q] < 0) {
-          return fail(line_number, std::string("no column for ") + kColumns[q].quantity + " (" +
-                                       kColumns[q].spellings[0].first + " or " + kColumns[q].spellings[1].first +
-                                       ") in the header '" + line + "'");
-        }
-      }
+      std::string message;
+      if (!ReadHeader(fields, line, &column_of, &factor, &message)) return fail(line_number, message);
       field_count = fields.size();
       header = fields;
       have_header = true;

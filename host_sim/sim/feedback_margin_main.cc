@@ -27,6 +27,12 @@ int Usage(const std::string& message) {
   return 2;
 }
 
+// Usage() for a bad argument, as the result of ParseOptions.
+bool Refuse(const std::string& message) {
+  Usage(message);
+  return false;
+}
+
 bool ParseList(const std::string& s, std::vector<double>* out) {
   std::stringstream in(s);
   std::string item;
@@ -40,39 +46,55 @@ bool ParseList(const std::string& s, std::vector<double>* out) {
   return !out->empty();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::string scenario_name = "cogiro-trajectory";
   std::vector<double> masses;
   double bandwidth_hz = -1, share = -1, direct = -1, every_s = 1.0;
   bool critical = false;
+};
+
+// false after printing the usage for a bad argument.
+bool ParseOptions(int argc, char** argv, Options* out) {
+  Options& o = *out;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     char* end = nullptr;
     if (a == "--scenario" && has_value) {
-      scenario_name = argv[++i];
+      o.scenario_name = argv[++i];
     } else if (a == "--masses" && has_value) {
-      if (!ParseList(argv[++i], &masses)) return Usage(std::string("bad --masses: ") + argv[i]);
+      if (!ParseList(argv[++i], &o.masses)) return Refuse(std::string("bad --masses: ") + argv[i]);
     } else if (a == "--bandwidth" && has_value) {
-      bandwidth_hz = std::strtod(argv[++i], &end);
-      if (*end != 0 || !(bandwidth_hz > 0)) return Usage(std::string("bad --bandwidth: ") + argv[i]);
+      o.bandwidth_hz = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.bandwidth_hz > 0)) return Refuse(std::string("bad --bandwidth: ") + argv[i]);
     } else if (a == "--share" && has_value) {
-      share = std::strtod(argv[++i], &end);
-      if (*end != 0 || !(share >= 0 && share <= 1)) return Usage(std::string("bad --share: ") + argv[i]);
+      o.share = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.share >= 0 && o.share <= 1)) return Refuse(std::string("bad --share: ") + argv[i]);
     } else if (a == "--direct" && has_value) {
-      direct = std::strtod(argv[++i], &end);
-      if (*end != 0 || !(direct >= 0 && direct <= 1)) return Usage(std::string("bad --direct: ") + argv[i]);
+      o.direct = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.direct >= 0 && o.direct <= 1)) return Refuse(std::string("bad --direct: ") + argv[i]);
     } else if (a == "--every" && has_value) {
-      every_s = std::strtod(argv[++i], &end);
-      if (*end != 0 || !(every_s > 0)) return Usage(std::string("bad --every: ") + argv[i]);
+      o.every_s = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.every_s > 0)) return Refuse(std::string("bad --every: ") + argv[i]);
     } else if (a == "--critical") {
-      critical = true;
+      o.critical = true;
     } else {
-      return Usage("unknown argument " + a + " (see the header of feedback_margin_main.cc)");
+      return Refuse("unknown argument " + a + " (see the header of feedback_margin_main.cc)");
     }
   }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (!ParseOptions(argc, argv, &options)) return 2;
+  const std::string& scenario_name = options.scenario_name;
+  std::vector<double>& masses = options.masses;
+  const double bandwidth_hz = options.bandwidth_hz, share = options.share, direct = options.direct;
+  const double every_s = options.every_s;
+  const bool critical = options.critical;
   std::string path = sim::BuiltInScenarioPath(scenario_name);
   if (path.empty()) path = scenario_name;
   sim::Scenario scenario;

@@ -62,19 +62,9 @@ bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>*
 
 namespace {
 
-bool ReadScenario(std::string_view text, const std::string& path, Scenario* out, std::string* error) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const std::exception& e) {
-    *error = "scenario: '" + path + "' is not JSON: " + e.what();
-    return false;
-  }
-  Scenario s;
-  s.name = j.value("name", path);
-  s.robot_file = j.value("robot", s.robot_file);
-  s.winch_robot_file = j.value("winch_from_robot", s.winch_robot_file);
-  if (!Number(j, "axial_stiffness_n", &s.axial_stiffness_n, error, true)) return false;
+// Firmware parameters set for every winch: an object of parameter names and numbers.
+bool ReadWinchParameters(const Json& j, Scenario* out, std::string* error) {
+  Scenario& s = *out;
   if (j.contains("winch_parameters")) {
     const Json& wp = j.at("winch_parameters");
     if (!wp.is_object()) {
@@ -89,11 +79,12 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
       s.winch_parameters.emplace_back(it.key(), it.value().get<double>());
     }
   }
-  if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
-  if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
-  if (!Number(j, "linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, error)) return false;
-  if (!Number(j, "angular_damping_n_m_s", &s.angular_damping_n_m_s, error)) return false;
-  if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
+  return true;
+}
+
+// The motion: waypoints of Pc, a list of them in the robot file, or the user's pose CSV.
+bool ReadPath(const Json& j, const std::string& path, Scenario* out, std::string* error) {
+  Scenario& s = *out;
   if (j.contains("waypoints_com_m")) {
     if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
   } else if (j.contains("waypoints_from_robot")) {
@@ -130,6 +121,59 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv')";
     return false;
   }
+  return true;
+}
+
+// The cable model, the feedback the winches use and the platform model, by name.
+bool ReadModelChoices(const Json& j, Scenario* out, std::string* error) {
+  Scenario& s = *out;
+  if (j.contains("model") && !coordinator::ParseLengthModel(j.at("model").get<std::string>(), &s.model)) {
+    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() +
+             "', expected massless, elastic, 1, 2 or 3";
+    return false;
+  }
+  if (j.contains("feedback")) {
+    const std::string fb = j.at("feedback").get<std::string>();
+    if (fb == "planned") s.feedback = winch::FeedbackUse::kPlannedTension;
+    else if (fb == "measured") s.feedback = winch::FeedbackUse::kMeasuredTension;
+    else if (fb == "blend") s.feedback = winch::FeedbackUse::kBlend;
+    else {
+      *error = "scenario: 'feedback' = '" + fb + "', expected planned, measured or blend";
+      return false;
+    }
+  }
+  if (j.contains("platform")) {
+    const std::string pl = j.at("platform").get<std::string>();
+    if (pl == "dynamic") s.platform = PlatformModel::kDynamic;
+    else if (pl == "quasi-static") s.platform = PlatformModel::kQuasiStatic;
+    else {
+      *error = "scenario: 'platform' = '" + pl + "', expected dynamic or quasi-static";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ReadScenario(std::string_view text, const std::string& path, Scenario* out, std::string* error) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const std::exception& e) {
+    *error = "scenario: '" + path + "' is not JSON: " + e.what();
+    return false;
+  }
+  Scenario s;
+  s.name = j.value("name", path);
+  s.robot_file = j.value("robot", s.robot_file);
+  s.winch_robot_file = j.value("winch_from_robot", s.winch_robot_file);
+  if (!Number(j, "axial_stiffness_n", &s.axial_stiffness_n, error, true)) return false;
+  if (!ReadWinchParameters(j, &s, error)) return false;
+  if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
+  if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
+  if (!Number(j, "linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, error)) return false;
+  if (!Number(j, "angular_damping_n_m_s", &s.angular_damping_n_m_s, error)) return false;
+  if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
+  if (!ReadPath(j, path, &s, error)) return false;
   if (!Number(j, "velocity_max_m_per_s", &s.limits.velocity_max_m_per_s, error, true)) return false;
   if (!Number(j, "acceleration_max_m_per_s2", &s.limits.acceleration_max_m_per_s2, error, true)) return false;
   if (!Number(j, "smoothing_s", &s.limits.smoothing_s, error)) return false;
@@ -162,30 +206,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
       s.mass_sweep_kg.push_back(m.get<double>());
     }
   }
-  if (j.contains("model") && !coordinator::ParseLengthModel(j.at("model").get<std::string>(), &s.model)) {
-    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() +
-             "', expected massless, elastic, 1, 2 or 3";
-    return false;
-  }
-  if (j.contains("feedback")) {
-    const std::string fb = j.at("feedback").get<std::string>();
-    if (fb == "planned") s.feedback = winch::FeedbackUse::kPlannedTension;
-    else if (fb == "measured") s.feedback = winch::FeedbackUse::kMeasuredTension;
-    else if (fb == "blend") s.feedback = winch::FeedbackUse::kBlend;
-    else {
-      *error = "scenario: 'feedback' = '" + fb + "', expected planned, measured or blend";
-      return false;
-    }
-  }
-  if (j.contains("platform")) {
-    const std::string pl = j.at("platform").get<std::string>();
-    if (pl == "dynamic") s.platform = PlatformModel::kDynamic;
-    else if (pl == "quasi-static") s.platform = PlatformModel::kQuasiStatic;
-    else {
-      *error = "scenario: 'platform' = '" + pl + "', expected dynamic or quasi-static";
-      return false;
-    }
-  }
+  if (!ReadModelChoices(j, &s, error)) return false;
   *out = s;
   return true;
 }

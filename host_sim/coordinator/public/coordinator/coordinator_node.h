@@ -48,7 +48,7 @@ enum class CoordinatorPhase {
 
 struct FaultEvent {
   std::int64_t time_ns = 0;
-  int node = 0;                                              // 1..8, 0 = the coordinator itself
+  int node = 0;                                              // 1..kMaxWinches, 0 = the coordinator itself
   protocol::FaultCode code = protocol::FaultCode::kNone;     // what the coordinator concluded
   protocol::FaultCode winch_code = protocol::FaultCode::kNone;  // what the winch reported, if it did
   float detail = 0.0f;

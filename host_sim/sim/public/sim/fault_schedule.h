@@ -22,7 +22,7 @@ class FaultSchedule {
 
   // The sensor failures on the plant's channels; false with `error` for a node outside 1..winch_count.
   bool ArmSensors(int winch_count, Plant* plant, std::string* error) const;
-  // The faults on the sends of `node` (0: the coordinator, 1..8: a winch).
+  // The faults on the sends of `node` (0: the coordinator, 1..kMaxWinches: a winch).
   BusFaultSpec BusFaultsOf(int node) const;
   // The coordinator is to bring the winches back after the scheduled kill and restart.
   bool recover_after_fault() const { return plan_.kill_node > 0 && plan_.restart_after_ns >= 0; }

@@ -1,7 +1,8 @@
-// The 8 winches of a run, either as WinchNode objects in this process or as winch processes (this binary
-// started in winch mode), each stepped exactly once per tick. A process is told its tick over a Unix
-// socket pair (PlantToWinch in, WinchToPlant back): only the clock and the plant's sensors and actuators
-// travel there; every CAN frame goes over the bus.
+// The winches of a run (up to kMaxWinches), either as WinchNode objects in this process or as winch
+// processes (this binary started in winch mode), each stepped exactly once per tick. A process gets its
+// WinchStart over a Unix socket pair (the start handshake), then each tick through its slot of the
+// shared-memory tick board (tick_board.h: PlantToWinch in, WinchToPlant and its report back): only the
+// clock and the plant's sensors and actuators travel there; every CAN frame goes over the bus.
 #pragma once
 
 #include <array>
@@ -26,7 +27,7 @@ struct WinchStart {
 class WinchPool {
  public:
   virtual ~WinchPool() = default;
-  // (Re)starts winch `node` (1..8) as a freshly booted controller. false with `error`.
+  // (Re)starts winch `node` (1..kMaxWinches) as a freshly booted controller. false with `error`.
   virtual bool Start(int node, const WinchStart& start, std::string* error) = 0;
   virtual void Kill(int node) = 0;
   virtual bool alive(int node) const = 0;
@@ -38,7 +39,7 @@ class WinchPool {
 };
 
 std::unique_ptr<WinchPool> MakeInProcessPool();
-// `executable` is started as `executable --winch-process <fd>`.
+// `executable` is started as `executable --winch-process <fd> <board fd> <slot>` (RunWinchProcess).
 std::unique_ptr<WinchPool> MakeProcessPool(const std::string& executable);
 
 }  // namespace cdpr::sim
