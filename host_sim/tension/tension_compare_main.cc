@@ -70,63 +70,110 @@ void PrintRow(const char* method, const Distribution& d, const DistributionCheck
   if (!d.message.empty()) std::printf("    %s\n", d.message.c_str());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::string robot_name = "cogiro";
   double mass_kg = -1, weight_scale = 1;
-  IterationOptions options;
+  IterationOptions newton;  // (c)'s options (--inner)
   int trace_steps = 12;
   std::vector<Vector3> positions;
+};
+
+// "" or the message naming the bad argument.
+std::string ParseOptions(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&](int ahead) -> std::string { return i + ahead < argc ? argv[i + ahead] : ""; };
     if (arg == "--robot") {
-      robot_name = value(1);
-      ++i;
+      o->robot_name = value(1);
     } else if (arg == "--mass") {
-      if (!ParseDouble(value(1), &mass_kg) || !(mass_kg > 0)) return Usage("--mass '" + value(1) + "': want kg > 0");
-      ++i;
+      if (!ParseDouble(value(1), &o->mass_kg) || !(o->mass_kg > 0)) return "--mass '" + value(1) + "': want kg > 0";
     } else if (arg == "--weight-scale") {
-      if (!ParseDouble(value(1), &weight_scale) || !(weight_scale > 0)) {
-        return Usage("--weight-scale '" + value(1) + "': want a number > 0");
+      if (!ParseDouble(value(1), &o->weight_scale) || !(o->weight_scale > 0)) {
+        return "--weight-scale '" + value(1) + "': want a number > 0";
       }
-      ++i;
     } else if (arg == "--inner") {
       if (value(1) == "variance") {
-        options.inner = InnerSolve::kMinimumVariance;
+        o->newton.inner = InnerSolve::kMinimumVariance;
       } else if (value(1) == "literal") {
-        options.inner = InnerSolve::kMinimumNormThenOptimize;
+        o->newton.inner = InnerSolve::kMinimumNormThenOptimize;
       } else {
-        return Usage("--inner '" + value(1) + "': want variance or literal");
+        return "--inner '" + value(1) + "': want variance or literal";
       }
-      ++i;
     } else if (arg == "--trace") {
       double n = 0;
       if (!ParseDouble(value(1), &n) || n < 0 || n > IterationTrace::kCapacity || n != static_cast<int>(n)) {
-        return Usage("--trace '" + value(1) + "': want 0.." + std::to_string(IterationTrace::kCapacity));
+        return "--trace '" + value(1) + "': want 0.." + std::to_string(IterationTrace::kCapacity);
       }
-      trace_steps = static_cast<int>(n);
-      ++i;
+      o->trace_steps = static_cast<int>(n);
     } else if (arg == "--position") {
       Vector3 p;
-      if (!ParseVector(value(1), &p)) return Usage("--position '" + value(1) + "': want X,Y,Z");
-      positions.push_back(p);
-      ++i;
+      if (!ParseVector(value(1), &p)) return "--position '" + value(1) + "': want X,Y,Z";
+      o->positions.push_back(p);
     } else if (arg == "--line") {
       Vector3 a, b;
       double count = 0;
-      if (!ParseVector(value(1), &a)) return Usage("--line start '" + value(1) + "': want X,Y,Z");
-      if (!ParseVector(value(2), &b)) return Usage("--line end '" + value(2) + "': want X,Y,Z");
+      if (!ParseVector(value(1), &a)) return "--line start '" + value(1) + "': want X,Y,Z";
+      if (!ParseVector(value(2), &b)) return "--line end '" + value(2) + "': want X,Y,Z";
       if (!ParseDouble(value(3), &count) || count < 2 || count > 10000) {
-        return Usage("--line count '" + value(3) + "': want 2..10000");
+        return "--line count '" + value(3) + "': want 2..10000";
       }
-      for (int k = 0; k < static_cast<int>(count); ++k) positions.push_back(a + (b - a) * k / (count - 1));
-      i += 3;
+      for (int k = 0; k < static_cast<int>(count); ++k) o->positions.push_back(a + (b - a) * k / (count - 1));
+      i += 2;
     } else {
-      return Usage("unknown argument '" + arg + "'");
+      return "unknown argument '" + arg + "'";
     }
+    ++i;  // the option's value
   }
+  return "";
+}
+
+// Every method at one pose, each row checked; the number of (b) and (c) runs that failed.
+int CompareAt(const TensionProblem& problem, const Options& o) {
+  int failures = 0;
+  Distribution d;
+  if (problem.cable_count - problem.dof <= 2) {
+    DistributeLinearized(problem, PolygonObjective::kCentroid, &d);
+    const DistributionCheck own = CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n);
+    const DistributionCheck cat = CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n);
+    PrintRow("(a) polygon centroid", d, own, &cat, false);
+    DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);
+    PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
+             nullptr, false);
+  }
+  DistributeLiuQiu(problem, IterationOptions{}, &d);
+  PrintRow("(b) Liu & Qiu, project", d,
+           CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
+  failures += d.status != Status::kOk;
+  IterationOptions literal;
+  literal.inner = InnerSolve::kMinimumNormThenOptimize;
+  literal.branch = BranchSearch::kDirect;
+  IterationTrace trace;
+  literal.trace = &trace;
+  DistributeLiuQiu(problem, literal, &d);
+  PrintRow("(b) Liu & Qiu, as printed", d,
+           CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
+  if (o.trace_steps > 0) {
+    std::printf("    as printed, j: ||H(j) - H(j-1)|| N / min H(j) N:");
+    for (int j = 0; j < std::min({trace.count, o.trace_steps, IterationTrace::kCapacity}); ++j) {
+      std::printf(" %d: %.3g / %.4g", j + 1, trace.step_n[static_cast<std::size_t>(j)],
+                  trace.smallest_horizontal_force_n[static_cast<std::size_t>(j)]);
+    }
+    std::printf("%s\n", trace.count > o.trace_steps ? " ..." : "");
+  }
+  DistributeNewton(problem, o.newton, &d);
+  PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr,
+           true);
+  failures += d.status != Status::kOk;
+  return failures;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const std::string bad = ParseOptions(argc, argv, &o);
+  if (!bad.empty()) return Usage(bad);
+  const std::string& robot_name = o.robot_name;
   if (robot_name != "cogiro" && robot_name != "camera_robot") {
     return Usage("--robot '" + robot_name + "': want cogiro or camera_robot");
   }
@@ -137,7 +184,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tension_compare: %s: %s\n", path.c_str(), error.c_str());
     return 1;
   }
-  if (mass_kg < 0) mass_kg = robot_name == "cogiro" ? 210.0 : robot.platform.mass_kg;
+  const double mass_kg = o.mass_kg >= 0 ? o.mass_kg : robot_name == "cogiro" ? 210.0 : robot.platform.mass_kg;
+  std::vector<Vector3>& positions = o.positions;
   if (positions.empty()) {
     if (robot_name == "cogiro") {
       if (!ReadPositionList(path, "table1_static_poses_com_m", &positions, &error)) {
@@ -150,8 +198,8 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("%s, %g kg, w = %g N/m (x%g), bounds [%g, %g] N, inner solve of (c) %s\n", robot.name.c_str(), mass_kg,
-              robot.cable.weight_per_length_n_per_m * weight_scale, weight_scale, robot.cable.tension_min_n,
-              robot.cable.tension_max_n, options.inner == InnerSolve::kMinimumVariance ? "min-variance" : "literal");
+              robot.cable.weight_per_length_n_per_m * o.weight_scale, o.weight_scale, robot.cable.tension_min_n,
+              robot.cable.tension_max_n, o.newton.inner == InnerSolve::kMinimumVariance ? "min-variance" : "literal");
   std::printf("(b) project: min-variance (8) under (7) in the loop, continued from the straight line; "
               "(b) paper: min-norm J^+ f in steps 3-5 as printed, then step 6; (c) inner solve as above\n");
   int failures = 0;
@@ -162,42 +210,9 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
-    problem.weight_per_length_n_per_m *= weight_scale;
+    problem.weight_per_length_n_per_m *= o.weight_scale;
     std::printf("Pc = (%g, %g, %g)\n", position.x(), position.y(), position.z());
-    Distribution d;
-    if (problem.cable_count - problem.dof <= 2) {
-      DistributeLinearized(problem, PolygonObjective::kCentroid, &d);
-      const DistributionCheck own = CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n);
-      const DistributionCheck cat = CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n);
-      PrintRow("(a) polygon centroid", d, own, &cat, false);
-      DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);
-      PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
-               nullptr, false);
-    }
-    DistributeLiuQiu(problem, IterationOptions{}, &d);
-    PrintRow("(b) Liu & Qiu, project", d,
-             CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
-    failures += d.status != Status::kOk;
-    IterationOptions literal;
-    literal.inner = InnerSolve::kMinimumNormThenOptimize;
-    literal.branch = BranchSearch::kDirect;
-    IterationTrace trace;
-    literal.trace = &trace;
-    DistributeLiuQiu(problem, literal, &d);
-    PrintRow("(b) Liu & Qiu, as printed", d,
-             CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
-    if (trace_steps > 0) {
-      std::printf("    as printed, j: ||H(j) - H(j-1)|| N / min H(j) N:");
-      for (int j = 0; j < std::min({trace.count, trace_steps, IterationTrace::kCapacity}); ++j) {
-        std::printf(" %d: %.3g / %.4g", j + 1, trace.step_n[static_cast<std::size_t>(j)],
-                    trace.smallest_horizontal_force_n[static_cast<std::size_t>(j)]);
-      }
-      std::printf("%s\n", trace.count > trace_steps ? " ..." : "");
-    }
-    DistributeNewton(problem, options, &d);
-    PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr,
-             true);
-    failures += d.status != Status::kOk;
+    failures += CompareAt(problem, o);
   }
   return failures == 0 ? 0 : 1;
 }
