@@ -98,30 +98,12 @@ bool Linearise(const robot::RobotModel& robot, const robot::MassProperties& body
   return true;
 }
 
-}  // namespace
-
-bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProperties& body,
-                           const coordinator::PosePlan& plan, const FeedbackLoopParameters& p, FeedbackMargin* out,
-                           std::string* error) {
-  const int n = robot.point_mass ? 3 : 6;
+// The coordinator's null-space term is linear in the tbx error: its matrix column by column.
+bool NullSpaceMatrix(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
+                     const FeedbackLoopParameters& p, int n, MatrixXd* out, std::string* error) {
   const int m = robot.cable_count;
-  VectorXd lengths(m);
-  VectorXd slope(m);
-  for (int i = 0; i < m; ++i) {
-    const coordinator::CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
-    lengths(i) = c.unstrained_length_m;
-    double s = 0;
-    if (!coordinator::UnstrainedLengthPerForce(robot, c, p.model, &s)) {
-      *error = "feedback margin: no dL0/dtbx for cable " + std::to_string(i + 1);
-      return false;
-    }
-    slope(i) = s;
-  }
-  Jacobians j;
-  if (!Linearise(robot, body, plan.pose, lengths, n, &j, error)) return false;
-
-  // The coordinator's null-space term is linear in the tbx error: its matrix column by column.
-  MatrixXd null_space = MatrixXd::Zero(m, m);
+  MatrixXd& null_space = *out;
+  null_space = MatrixXd::Zero(m, m);
   if (p.internal_force_gain > 0 && m > n) {
     for (int c = 0; c < m; ++c) {
       double measured[robot::kMaxCables];
@@ -134,8 +116,13 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
       for (int i = 0; i < m; ++i) null_space(i, c) = delta[i];
     }
   }
+  return true;
+}
 
-  // The platform, continuous, discretised with the lengths held over the period (zero-order hold).
+// The platform, continuous, discretised with the lengths held over the period (zero-order hold): the state
+// transition `phi` of [q, q'] and its input matrix `gamma` for the lengths.
+void PlatformHold(const robot::MassProperties& body, const coordinator::PosePlan& plan,
+                  const FeedbackLoopParameters& p, const Jacobians& j, int n, int m, MatrixXd* phi, MatrixXd* gamma) {
   MatrixXd mass = MatrixXd::Zero(n, n);
   mass.topLeftCorner(3, 3) = body.mass_kg * Eigen::Matrix3d::Identity();
   MatrixXd damping = p.linear_damping_n_s_per_m * MatrixXd::Identity(n, n);
@@ -149,13 +136,18 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   augmented.block(n, 0, n, n) = mass_inv * j.fq;
   augmented.block(n, n, n, n) = -mass_inv * damping;
   augmented.block(n, Eigen::Index{2} * n, n, m) = mass_inv * j.fl;
-  const double dt = p.control_period_s;
-  const MatrixXd hold = (augmented * dt).exp();
-  const MatrixXd phi = hold.topLeftCorner(2 * n, 2 * n);
-  const MatrixXd gamma = hold.topRightCorner(2 * n, m);
+  const MatrixXd hold = (augmented * p.control_period_s).exp();
+  *phi = hold.topLeftCorner(2 * n, 2 * n);
+  *gamma = hold.topRightCorner(2 * n, m);
+}
 
-  // z = [q, q', L, v, x(k-1), target(k-1)]; each signal of sample k as a row block acting on z. x is the
-  // estimator's low-passed part w (1 - d) e_hat, updated in one sample of every `update_every`.
+// The closed loop over one estimator period (update_every samples).
+// z = [q, q', L, v, x(k-1), target(k-1)]; each signal of sample k as a row block acting on z. x is the
+// estimator's low-passed part w (1 - d) e_hat, updated in one sample of every `update_every`.
+MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, const VectorXd& slope,
+                        const MatrixXd& null_space, const MatrixXd& phi, const MatrixXd& gamma, int n, int m,
+                        double period) {
+  const double dt = p.control_period_s;
   const int nz = 2 * n + 4 * m;
   const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m;
   const MatrixXd eye = MatrixXd::Identity(m, m);
@@ -163,7 +155,6 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   tension_error.block(0, iq, m, n) = j.tq;
   tension_error.block(0, iL, m, m) = j.tl;
   const int update_every = p.estimator_update_every > 0 ? p.estimator_update_every : 1;
-  const double period = dt * update_every;
   const double omega_t = 2 * M_PI * p.estimator_bandwidth_hz * period;
   const double alpha = omega_t / (1 + omega_t);
   const double direct = p.measured_share * p.direct_share;
@@ -195,8 +186,13 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   const MatrixXd plain = step(false);
   MatrixXd next = step(true);
   for (int k = 1; k < update_every; ++k) next = plain * next;
+  return next;
+}
 
-  const Eigen::EigenSolver<MatrixXd> solver(next, false);
+// The least damping ratio of the loop's poles (z = exp(s period)) and its frequency; false when the
+// eigenvalues do not converge.
+bool MarginOfPoles(const MatrixXd& loop, double period, FeedbackMargin* out, std::string* error) {
+  const Eigen::EigenSolver<MatrixXd> solver(loop, false);
   if (solver.info() != Eigen::Success) {
     *error = "feedback margin: eigenvalues did not converge";
     return false;
@@ -204,7 +200,7 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
   out->least_damping_ratio = 1;
   out->frequency_hz = 0;
   out->spectral_radius = 0;
-  for (int k = 0; k < nz; ++k) {
+  for (Eigen::Index k = 0; k < loop.rows(); ++k) {
     const std::complex<double> z = solver.eigenvalues()(k);
     out->spectral_radius = std::fmax(out->spectral_radius, std::abs(z));
     if (std::abs(z) < 1e-12) continue;  // deadbeat
@@ -217,6 +213,37 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProperties& body,
+                           const coordinator::PosePlan& plan, const FeedbackLoopParameters& p, FeedbackMargin* out,
+                           std::string* error) {
+  const int n = robot.point_mass ? 3 : 6;
+  const int m = robot.cable_count;
+  VectorXd lengths(m);
+  VectorXd slope(m);
+  for (int i = 0; i < m; ++i) {
+    const coordinator::CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
+    lengths(i) = c.unstrained_length_m;
+    double s = 0;
+    if (!coordinator::UnstrainedLengthPerForce(robot, c, p.model, &s)) {
+      *error = "feedback margin: no dL0/dtbx for cable " + std::to_string(i + 1);
+      return false;
+    }
+    slope(i) = s;
+  }
+  Jacobians j;
+  if (!Linearise(robot, body, plan.pose, lengths, n, &j, error)) return false;
+  MatrixXd null_space;
+  if (!NullSpaceMatrix(robot, plan, p, n, &null_space, error)) return false;
+  MatrixXd phi, gamma;
+  PlatformHold(body, plan, p, j, n, m, &phi, &gamma);
+  const int update_every = p.estimator_update_every > 0 ? p.estimator_update_every : 1;
+  const double period = p.control_period_s * update_every;
+  const MatrixXd loop = LoopOverPeriod(p, j, slope, null_space, phi, gamma, n, m, period);
+  return MarginOfPoles(loop, period, out, error);
 }
 
 }  // namespace cdpr::sim
