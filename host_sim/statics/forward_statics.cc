@@ -131,6 +131,59 @@ Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector&
   return Status::kOk;
 }
 
+namespace {
+
+// false with `message` naming the bad value: lengths finite and > 0, one per cable, a positive mass at a
+// finite centre of mass.
+bool ValidInputs(const robot::RobotModel& robot, const robot::CableVector& unstrained_length_m,
+                 const robot::MassProperties& body, std::string* message) {
+  if (unstrained_length_m.size() != robot.cable_count) {
+    *message = "unstrained_length_m has " + std::to_string(unstrained_length_m.size()) + " values for " +
+               std::to_string(robot.cable_count) + " cables";
+    return false;
+  }
+  for (int i = 0; i < robot.cable_count; ++i) {
+    if (!std::isfinite(unstrained_length_m(i)) || !(unstrained_length_m(i) > 0)) {
+      *message = "unstrained_length_m[" + std::to_string(i) + "] = " + std::to_string(unstrained_length_m(i)) +
+                 " must be > 0";
+      return false;
+    }
+  }
+  if (!std::isfinite(body.mass_kg) || !(body.mass_kg > 0)) {
+    *message = "body mass " + std::to_string(body.mass_kg) + " kg must be > 0";
+    return false;
+  }
+  if (!body.center_of_mass_m.allFinite()) {
+    *message = "body centre of mass is not finite";
+    return false;
+  }
+  return true;
+}
+
+// The forces the residual is measured against: the weight plus every cable's tension at B.
+double ForceScale(const robot::RobotModel& robot, const robot::MassProperties& body, const Equilibrium& e) {
+  double sum = body.mass_kg * robot.gravity_m_per_s2;
+  for (int i = 0; i < robot.cable_count; ++i) sum += e.cable[static_cast<std::size_t>(i)].tension_b_n;
+  return sum;
+}
+
+// The rotation by the rotation vector `dtheta` (rad).
+Matrix3 Turn(const Vector3& dtheta) {
+  const double angle = dtheta.norm();
+  return angle > 0 ? Matrix3(Eigen::AngleAxisd(angle, dtheta / angle).toRotationMatrix()) : Matrix3::Identity();
+}
+
+void CopyCableForces(int cable_count, Equilibrium* eq) {
+  eq->horizontal_force_n.resize(cable_count);
+  eq->vertical_force_b_n.resize(cable_count);
+  for (int i = 0; i < cable_count; ++i) {
+    eq->horizontal_force_n(i) = eq->cable[static_cast<std::size_t>(i)].horizontal_force_n;
+    eq->vertical_force_b_n(i) = eq->cable[static_cast<std::size_t>(i)].vertical_force_b_n;
+  }
+}
+
+}  // namespace
+
 Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVector& unstrained_length_m,
                            const robot::MassProperties& body, const robot::Pose& start, const Equilibrium* warm,
                            Equilibrium* out, std::string* error, const StaticsOptions& options) {
@@ -139,31 +192,14 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
     return s;
   };
   if (out == nullptr) return fail(Status::kBadInput, "null output");
-  if (unstrained_length_m.size() != robot.cable_count) {
-    return fail(Status::kBadInput, "unstrained_length_m has " + std::to_string(unstrained_length_m.size()) +
-                                       " values for " + std::to_string(robot.cable_count) + " cables");
-  }
-  for (int i = 0; i < robot.cable_count; ++i) {
-    if (!std::isfinite(unstrained_length_m(i)) || !(unstrained_length_m(i) > 0)) {
-      return fail(Status::kBadInput, "unstrained_length_m[" + std::to_string(i) +
-                                         "] = " + std::to_string(unstrained_length_m(i)) + " must be > 0");
-    }
-  }
-  if (!std::isfinite(body.mass_kg) || !(body.mass_kg > 0)) {
-    return fail(Status::kBadInput, "body mass " + std::to_string(body.mass_kg) + " kg must be > 0");
-  }
-  if (!body.center_of_mass_m.allFinite()) return fail(Status::kBadInput, "body centre of mass is not finite");
+  std::string bad;
+  if (!ValidInputs(robot, unstrained_length_m, body, &bad)) return fail(Status::kBadInput, bad);
   const int dof = robot.dof();
 
   Equilibrium eq;
-  bool warm_cables = false;
-  if (warm != nullptr) {
-    eq.pose = warm->pose;
-    eq.cable = warm->cable;
-    warm_cables = true;
-  } else {
-    eq.pose = start;
-  }
+  const bool warm_cables = warm != nullptr;
+  eq.pose = warm_cables ? warm->pose : start;
+  if (warm_cables) eq.cable = warm->cable;
   if (!eq.pose.position_m.allFinite() || !eq.pose.rotation.allFinite()) {
     return fail(Status::kBadInput, "start pose is not finite");
   }
@@ -176,11 +212,7 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
     return fail(s, failed < 0 ? "inverse kinematics failed at the start pose (a vertical cable?)"
                               : "cable " + std::to_string(failed) + " has no catenary at the start pose");
   }
-  auto force_scale = [&](const Equilibrium& e) {
-    double sum = body.mass_kg * robot.gravity_m_per_s2;
-    for (int i = 0; i < robot.cable_count; ++i) sum += e.cable[static_cast<std::size_t>(i)].tension_b_n;
-    return sum;
-  };
+  const auto force_scale = [&](const Equilibrium& e) { return ForceScale(robot, body, e); };
   const double scale = force_scale(eq);
   const double tolerance2 = options.force_tolerance_ratio * options.force_tolerance_ratio;
   double norm2 = ResidualNorm2(eq.residual, scale, dof);
@@ -197,13 +229,7 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
     for (int halving = 0; halving < 30; ++halving) {
       const double alpha = std::ldexp(1.0, -halving);  // 1, 1/2, 1/4, ... exactly
       trial.pose.position_m = eq.pose.position_m + alpha * step.head<3>();
-      if (dof == 6) {
-        const Vector3 dtheta = alpha * step.tail<3>();
-        const double angle = dtheta.norm();
-        const Matrix3 turn =
-            angle > 0 ? Matrix3(Eigen::AngleAxisd(angle, dtheta / angle).toRotationMatrix()) : Matrix3::Identity();
-        trial.pose.rotation = turn * eq.pose.rotation;
-      }
+      if (dof == 6) trial.pose.rotation = Turn(alpha * step.tail<3>()) * eq.pose.rotation;
       trial.cable = eq.cable;
       if (EvaluateStatics(robot, unstrained_length_m, body, trial.pose, &trial.cable, true, &trial.geometry,
                           &trial.residual, &trial_jac, &failed) != Status::kOk) {
@@ -233,12 +259,7 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
                                            std::to_string(std::sqrt(norm2)) + " after " +
                                            std::to_string(eq.iterations) + " iterations");
   }
-  eq.horizontal_force_n.resize(robot.cable_count);
-  eq.vertical_force_b_n.resize(robot.cable_count);
-  for (int i = 0; i < robot.cable_count; ++i) {
-    eq.horizontal_force_n(i) = eq.cable[static_cast<std::size_t>(i)].horizontal_force_n;
-    eq.vertical_force_b_n(i) = eq.cable[static_cast<std::size_t>(i)].vertical_force_b_n;
-  }
+  CopyCableForces(robot.cable_count, &eq);
   *out = eq;
   return Status::kOk;
 }

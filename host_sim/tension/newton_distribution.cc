@@ -118,6 +118,67 @@ class KktNewton {
   InnerSolve inner_;
 };
 
+// Primal-dual active-set update of each cable's side from the tensions and stationarity `at` the new
+// iterate; true when a side changed.
+bool UpdateActiveSet(const TensionProblem& p, const System& at, std::array<int, kMaxCables>* sides) {
+  bool changed = false;
+  for (int i = 0; i < p.cable_count; ++i) {
+    int& s = (*sides)[static_cast<std::size_t>(i)];
+    const int before = s;
+    if (s == kFree && at.tension(i) > p.tension_max_n) s = kAtUpper;
+    if (s == kFree && at.tension(i) < p.tension_min_n) s = kAtLower;
+    if (s == kAtUpper && at.stationarity(i) > 0) s = kFree;  // multiplier -stationarity must be >= 0
+    if (s == kAtLower && at.stationarity(i) < 0) s = kFree;
+    changed |= s != before;
+  }
+  return changed;
+}
+
+// The start of (b), step 2 (massless slopes), so that the iteration counts compare like with like; if that
+// frozen problem has no solution within the bounds, its minimum-norm solution lifted to tension_min.
+Status StartOfB(const TensionProblem& p, const IterationOptions& options, CableVector* h, Distribution* d) {
+  ++d->inner_solves;
+  if (FrozenSlopeSolve(p, ChordSlopes(p), options.inner, h, d) == Status::kOk) return Status::kOk;
+  ++d->inner_solves;
+  if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, h, d);
+      s != Status::kOk) {
+    return s;
+  }
+  *h = h->cwiseMax(p.tension_min_n);
+  return Status::kOk;
+}
+
+// (b)'s stopping test at the Newton result `h`, and its returned value Phi(H) into d; then step 6 for the
+// literal variant. On failure `why` says what failed.
+Status FixedPointResult(const TensionProblem& p, const IterationOptions& options, CableVector h, Distribution* out,
+                        std::string* why) {
+  Distribution& d = *out;
+  const auto fail = [&](Status s, const std::string& what) {
+    *why = what;
+    return s;
+  };
+  CableVector slopes, phi;
+  if (Status s = CatenarySlopes(p, h, &slopes, &d.message); s != Status::kOk) return fail(s, d.message);
+  ++d.inner_solves;
+  if (Status s = FrozenSlopeSolve(p, slopes, options.inner, &phi, &d); s != Status::kOk) {
+    return fail(s, s == Status::kInfeasible ? ViolationMessage(p, d, "tension T") : d.message);
+  }
+  const double fixed_point_gap = (phi - h).norm();
+  if (!(fixed_point_gap <= std::max(options.tolerance_n, 1e-9 * h.norm()))) {
+    return fail(Status::kNotConverged, "||Phi(H) - H|| = " + Num(fixed_point_gap) + " N at the end");
+  }
+  d.horizontal_force_n = phi;
+  if (options.inner == InnerSolve::kMinimumNormThenOptimize) {
+    if (Status s = CatenarySlopes(p, phi, &slopes, &d.message); s != Status::kOk) return fail(s, d.message);
+    ++d.inner_solves;
+    if (Status s = FrozenSlopeSolve(p, slopes, InnerSolve::kMinimumVariance, &h, &d); s != Status::kOk) {
+      return fail(s, s == Status::kInfeasible ? ViolationMessage(p, d, "tension T") : d.message);
+    }
+    d.horizontal_force_n = h;
+  }
+  return Status::kOk;
+}
+
 }  // namespace
 
 Status DistributeNewton(const TensionProblem& p, const IterationOptions& options, Distribution* out) {
@@ -136,22 +197,12 @@ Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, cons
     FillCatenaryForces(p, &d);
     return s;
   };
-  // Unless started elsewhere: the start of (b), step 2 (massless slopes), so that the iteration counts compare like with like; if that
-  // frozen problem has no solution within the bounds, its minimum-norm solution lifted to tension_min.
   CableVector h;
   if (start != nullptr) {
     h = *start;
-  } else {
-    ++d.inner_solves;
-    if (FrozenSlopeSolve(p, ChordSlopes(p), options.inner, &h, &d) != Status::kOk) {
-      ++d.inner_solves;
-      if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, &h, &d);
-          s != Status::kOk) {
-        d.horizontal_force_n = CableVector::Zero(m);
-        return fail(s, d.message);
-      }
-      h = h.cwiseMax(p.tension_min_n);
-    }
+  } else if (Status s = StartOfB(p, options, &h, &d); s != Status::kOk) {
+    d.horizontal_force_n = CableVector::Zero(m);
+    return fail(s, d.message);
   }
   d.horizontal_force_n = h;
   const KktNewton newton(p, options.inner);
@@ -187,20 +238,7 @@ Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, cons
     d.last_step_n = length * step.head(m).norm();
     h = trial_h;
     nu = trial_nu;
-    // Primal-dual active-set update.
-    bool changed = false;
-    if (newton.bounded()) {
-      const System at = newton.Evaluate(h, nu, side, false);
-      for (int i = 0; i < m; ++i) {
-        int& s = side[static_cast<std::size_t>(i)];
-        const int before = s;
-        if (s == kFree && at.tension(i) > p.tension_max_n) s = kAtUpper;
-        if (s == kFree && at.tension(i) < p.tension_min_n) s = kAtLower;
-        if (s == kAtUpper && at.stationarity(i) > 0) s = kFree;  // multiplier -stationarity must be >= 0
-        if (s == kAtLower && at.stationarity(i) < 0) s = kFree;
-        changed |= s != before;
-      }
-    }
+    const bool changed = newton.bounded() && UpdateActiveSet(p, newton.Evaluate(h, nu, side, false), &side);
     current = newton.Evaluate(h, nu, side, true);
     if (!current.defined) return fail(Status::kSlopeUndefined, "iterate outside the catenary's domain");
     if (!changed && d.last_step_n <= options.tolerance_n) {
@@ -212,26 +250,8 @@ Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, cons
   if (!converged) {
     return fail(Status::kNotConverged, "limit reached, last step " + Num(d.last_step_n) + " N");
   }
-  // (b)'s stopping test at the result, and its returned value Phi(H); then step 6 for the literal variant.
-  CableVector slopes, phi;
-  if (Status s = CatenarySlopes(p, h, &slopes, &d.message); s != Status::kOk) return fail(s, d.message);
-  ++d.inner_solves;
-  if (Status s = FrozenSlopeSolve(p, slopes, options.inner, &phi, &d); s != Status::kOk) {
-    return fail(s, s == Status::kInfeasible ? ViolationMessage(p, d, "tension T") : d.message);
-  }
-  const double fixed_point_gap = (phi - h).norm();
-  if (!(fixed_point_gap <= std::max(options.tolerance_n, 1e-9 * h.norm()))) {
-    return fail(Status::kNotConverged, "||Phi(H) - H|| = " + Num(fixed_point_gap) + " N at the end");
-  }
-  d.horizontal_force_n = phi;
-  if (options.inner == InnerSolve::kMinimumNormThenOptimize) {
-    if (Status s = CatenarySlopes(p, phi, &slopes, &d.message); s != Status::kOk) return fail(s, d.message);
-    ++d.inner_solves;
-    if (Status s = FrozenSlopeSolve(p, slopes, InnerSolve::kMinimumVariance, &h, &d); s != Status::kOk) {
-      return fail(s, s == Status::kInfeasible ? ViolationMessage(p, d, "tension T") : d.message);
-    }
-    d.horizontal_force_n = h;
-  }
+  std::string why;
+  if (Status s = FixedPointResult(p, options, h, &d, &why); s != Status::kOk) return fail(s, why);
   FillCatenaryForces(p, &d);
   d.status = Status::kOk;
   d.message.clear();
