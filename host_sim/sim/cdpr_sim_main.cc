@@ -111,24 +111,93 @@ int Usage(const std::string& message) {
   return 2;
 }
 
-}  // namespace
+// Usage() where the result is a bool.
+bool Refuse(const std::string& message) {
+  Usage(message);
+  return false;
+}
 
-int main(int argc, char** argv) {
-  if (argc == 5 && std::strcmp(argv[1], "--winch-process") == 0) {
-    int fd = 0, board_fd = 0, slot = 0;
-    if (!ParseInt(argv[2], &fd) || !ParseInt(argv[3], &board_fd) || !ParseInt(argv[4], &slot)) {
-      std::fprintf(stderr, "cdpr_sim --winch-process: '%s %s %s' are not three integers (fd, board fd, slot)\n",
-                   argv[2], argv[3], argv[4]);
-      return 2;
+// A fault-injection option `a` with its value `v`, into `faults`: 0 taken, 2 a bad value (usage printed), -1
+// not a fault option.
+int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::FaultPlan& faults) {
+  double d = 0, t = 0, x = 0;
+  int node = 0;
+  std::string channel;
+  if (a == "--loss" || a == "--duplicate") {
+    if (!ParseDouble(v, &d) || d < 0 || d > 100) return Usage(a + " '" + v + "': expected a percentage 0..100");
+    (a == "--loss" ? faults.bus.loss_probability : faults.bus.duplicate_probability) = d / 100.0;
+  } else if (a == "--burst") {
+    const std::size_t c = v.find(':');
+    if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 || x <= 0) {
+      return Usage("--burst '" + v + "': expected T:LENGTH in s");
     }
-    return cdpr::sim::RunWinchProcess(fd, board_fd, slot);
+    faults.bus.burst_from_ns = Ns(t);
+    faults.bus.burst_length_ns = Ns(x);
+  } else if (a == "--delay" || a == "--jitter") {
+    if (!ParseDouble(v, &d) || d < 0 || d > 1000) return Usage(a + " '" + v + "': expected 0..1000 ms");
+    (a == "--delay" ? faults.bus.delay_ns : faults.bus.jitter_ns) = Ns(d * 1e-3);
+  } else if (a == "--fault-node") {
+    if (!ParseDouble(v, &d) || d < 1 || d > cdpr::sim::kMaxWinches) {
+      return Usage("--fault-node '" + v + "': expected 1.." + std::to_string(cdpr::sim::kMaxWinches));
+    }
+    faults.bus_node = static_cast<int>(d);
+  } else if (a == "--kill-winch") {
+    x = -1;
+    if (!ParseNodeAt(v, &node, nullptr, &t, &x)) return Usage("--kill-winch '" + v + "': expected N@T or N@T:R");
+    faults.kill_node = node;
+    faults.kill_at_ns = Ns(t);
+    faults.restart_after_ns = x >= 0 ? Ns(x) : -1;
+  } else if (a == "--stop-coordinator") {
+    if (!ParseDouble(v, &t) || t < 0) return Usage("--stop-coordinator '" + v + "': expected a time in s");
+    faults.coordinator_stop_ns = Ns(t);
+  } else if (a == "--sensor-stuck" || a == "--sensor-nan" || a == "--sensor-noisy" || a == "--sensor-fault") {
+    if (!ParseNodeAt(v, &node, &channel, &t, &x) || (channel != "tension" && channel != "slope") ||
+        (a == "--sensor-noisy" && !(x > 0))) {
+      return Usage(a + " '" + v + "': expected N:tension|slope@T" + (a == "--sensor-noisy" ? ":SIGMA" : ""));
+    }
+    cdpr::sim::SensorFault f;
+    f.node = node;
+    f.channel = channel == "tension" ? cdpr::sim::SensorFault::Channel::kTension : cdpr::sim::SensorFault::Channel::kSlope;
+    f.failure.from_ns = Ns(t);
+    f.failure.kind = a == "--sensor-stuck"  ? cdpr::sim::SensorFailure::kStuck
+                     : a == "--sensor-nan"  ? cdpr::sim::SensorFailure::kNotANumber
+                     : a == "--sensor-noisy" ? cdpr::sim::SensorFailure::kNoisy
+                                            : cdpr::sim::SensorFailure::kReportsFault;
+    f.failure.noisy_stddev = x;
+    faults.sensors.push_back(f);
+  } else if (a == "--slack") {
+    if (!ParseNodeAt(v, &node, nullptr, &t, nullptr)) return Usage("--slack '" + v + "': expected N@T");
+    faults.slack_node = node;
+    faults.slack_at_ns = Ns(t);
+  } else if (a == "--overload") {
+    const std::size_t at = v.find('@');
+    if (at == std::string::npos || !ParseDouble(v.substr(0, at), &x) || !ParseDouble(v.substr(at + 1), &t) || x <= 0) {
+      return Usage("--overload '" + v + "': expected KG@T");
+    }
+    faults.overload_kg = x;
+    faults.overload_at_ns = Ns(t);
+  } else {
+    return -1;
   }
+  return 0;
+}
 
+struct CommandLine {
   std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform, can_log;
   int processes = -1;
   bool json = false, realtime = false, quiet = false;
   double rate = 0, control_rate = 0, seed = -1;
   cdpr::sim::FaultPlan faults;
+};
+
+// -1: run with `c`; otherwise the exit code (help printed: 0; a bad argument: 2, usage printed).
+int ParseCommandLine(int argc, char** argv, CommandLine* c) {
+  std::string &scenario_name = c->scenario_name, &model = c->model, &feedback = c->feedback, &bus = c->bus,
+              &out = c->out, &platform = c->platform, &can_log = c->can_log;
+  int& processes = c->processes;
+  bool &json = c->json, &realtime = c->realtime, &quiet = c->quiet;
+  double &rate = c->rate, &control_rate = c->control_rate, &seed = c->seed;
+  cdpr::sim::FaultPlan& faults = c->faults;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* v) {
@@ -137,9 +206,6 @@ int main(int argc, char** argv) {
       return true;
     };
     std::string v;
-    double d = 0, t = 0, x = 0;
-    int node = 0;
-    std::string channel;
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
@@ -177,96 +243,72 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--seed") {
       if (!ParseDouble(v, &seed) || seed < 0 || seed != std::floor(seed)) return Usage("--seed '" + v + "': expected an integer >= 0");
-    } else if (a == "--loss" || a == "--duplicate") {
-      if (!ParseDouble(v, &d) || d < 0 || d > 100) return Usage(a + " '" + v + "': expected a percentage 0..100");
-      (a == "--loss" ? faults.bus.loss_probability : faults.bus.duplicate_probability) = d / 100.0;
-    } else if (a == "--burst") {
-      const std::size_t c = v.find(':');
-      if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 || x <= 0) {
-        return Usage("--burst '" + v + "': expected T:LENGTH in s");
-      }
-      faults.bus.burst_from_ns = Ns(t);
-      faults.bus.burst_length_ns = Ns(x);
-    } else if (a == "--delay" || a == "--jitter") {
-      if (!ParseDouble(v, &d) || d < 0 || d > 1000) return Usage(a + " '" + v + "': expected 0..1000 ms");
-      (a == "--delay" ? faults.bus.delay_ns : faults.bus.jitter_ns) = Ns(d * 1e-3);
-    } else if (a == "--fault-node") {
-      if (!ParseDouble(v, &d) || d < 1 || d > cdpr::sim::kMaxWinches) {
-        return Usage("--fault-node '" + v + "': expected 1.." + std::to_string(cdpr::sim::kMaxWinches));
-      }
-      faults.bus_node = static_cast<int>(d);
-    } else if (a == "--kill-winch") {
-      x = -1;
-      if (!ParseNodeAt(v, &node, nullptr, &t, &x)) return Usage("--kill-winch '" + v + "': expected N@T or N@T:R");
-      faults.kill_node = node;
-      faults.kill_at_ns = Ns(t);
-      faults.restart_after_ns = x >= 0 ? Ns(x) : -1;
-    } else if (a == "--stop-coordinator") {
-      if (!ParseDouble(v, &t) || t < 0) return Usage("--stop-coordinator '" + v + "': expected a time in s");
-      faults.coordinator_stop_ns = Ns(t);
-    } else if (a == "--sensor-stuck" || a == "--sensor-nan" || a == "--sensor-noisy" || a == "--sensor-fault") {
-      if (!ParseNodeAt(v, &node, &channel, &t, &x) || (channel != "tension" && channel != "slope") ||
-          (a == "--sensor-noisy" && !(x > 0))) {
-        return Usage(a + " '" + v + "': expected N:tension|slope@T" + (a == "--sensor-noisy" ? ":SIGMA" : ""));
-      }
-      cdpr::sim::SensorFault f;
-      f.node = node;
-      f.channel = channel == "tension" ? cdpr::sim::SensorFault::Channel::kTension : cdpr::sim::SensorFault::Channel::kSlope;
-      f.failure.from_ns = Ns(t);
-      f.failure.kind = a == "--sensor-stuck"  ? cdpr::sim::SensorFailure::kStuck
-                       : a == "--sensor-nan"  ? cdpr::sim::SensorFailure::kNotANumber
-                       : a == "--sensor-noisy" ? cdpr::sim::SensorFailure::kNoisy
-                                              : cdpr::sim::SensorFailure::kReportsFault;
-      f.failure.noisy_stddev = x;
-      faults.sensors.push_back(f);
-    } else if (a == "--slack") {
-      if (!ParseNodeAt(v, &node, nullptr, &t, nullptr)) return Usage("--slack '" + v + "': expected N@T");
-      faults.slack_node = node;
-      faults.slack_at_ns = Ns(t);
-    } else if (a == "--overload") {
-      const std::size_t at = v.find('@');
-      if (at == std::string::npos || !ParseDouble(v.substr(0, at), &x) || !ParseDouble(v.substr(at + 1), &t) || x <= 0) {
-        return Usage("--overload '" + v + "': expected KG@T");
-      }
-      faults.overload_kg = x;
-      faults.overload_at_ns = Ns(t);
+    } else if (const int r = ParseFaultOption(a, v, faults); r >= 0) {
+      if (r != 0) return r;
     } else {
       return Usage("unknown option '" + a + "'");
     }
   }
+  return -1;
+}
 
-  Scenario scenario;
+// The scenario named on the command line with the command line's overrides. false after printing why not.
+bool ScenarioOf(const CommandLine& c, Scenario* out) {
+  Scenario& scenario = *out;
+  const std::string &scenario_name = c.scenario_name, &model = c.model, &feedback = c.feedback,
+                    &platform = c.platform;
   std::string error;
   std::string path = cdpr::sim::BuiltInScenarioPath(scenario_name);
   if (path.empty()) path = scenario_name;
   if (!cdpr::sim::LoadScenario(path, &scenario, &error)) {
-    return Usage("--scenario '" + scenario_name + "': not a built-in scenario, and as a file: " + error);
+    return Refuse("--scenario '" + scenario_name + "': not a built-in scenario, and as a file: " + error);
   }
   if (!model.empty() && !cdpr::coordinator::ParseLengthModel(model, &scenario.model)) {
-    return Usage("--model '" + model + "': expected massless, elastic, 1, 2 or 3");
+    return Refuse("--model '" + model + "': expected massless, elastic, 1, 2 or 3");
   }
   if (!feedback.empty()) {
     if (feedback == "planned") scenario.feedback = cdpr::winch::FeedbackUse::kPlannedTension;
     else if (feedback == "measured") scenario.feedback = cdpr::winch::FeedbackUse::kMeasuredTension;
     else if (feedback == "blend") scenario.feedback = cdpr::winch::FeedbackUse::kBlend;
-    else return Usage("--feedback '" + feedback + "': expected planned, measured or blend");
+    else return Refuse("--feedback '" + feedback + "': expected planned, measured or blend");
   }
   if (!platform.empty()) {
     if (platform == "quasi-static") scenario.platform = cdpr::sim::PlatformModel::kQuasiStatic;
     else if (platform == "dynamic") scenario.platform = cdpr::sim::PlatformModel::kDynamic;
-    else return Usage("--platform '" + platform + "': expected quasi-static or dynamic");
+    else return Refuse("--platform '" + platform + "': expected quasi-static or dynamic");
   }
-  if (rate > 0) scenario.exchange_rate_hz = rate;
-  if (control_rate > 0) scenario.control_rate_hz = control_rate;
-  if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
-  scenario.faults = faults;
+  if (c.rate > 0) scenario.exchange_rate_hz = c.rate;
+  if (c.control_rate > 0) scenario.control_rate_hz = c.control_rate;
+  if (c.seed >= 0) scenario.seed = static_cast<std::uint64_t>(c.seed);
+  scenario.faults = c.faults;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 5 && std::strcmp(argv[1], "--winch-process") == 0) {
+    int fd = 0, board_fd = 0, slot = 0;
+    if (!ParseInt(argv[2], &fd) || !ParseInt(argv[3], &board_fd) || !ParseInt(argv[4], &slot)) {
+      std::fprintf(stderr, "cdpr_sim --winch-process: '%s %s %s' are not three integers (fd, board fd, slot)\n",
+                   argv[2], argv[3], argv[4]);
+      return 2;
+    }
+    return cdpr::sim::RunWinchProcess(fd, board_fd, slot);
+  }
+  CommandLine c;
+  if (const int rc = ParseCommandLine(argc, argv, &c); rc >= 0) return rc;
+  Scenario scenario;
+  if (!ScenarioOf(c, &scenario)) return 2;
+  const std::string &bus = c.bus, &can_log = c.can_log;
+  const bool json = c.json;
 
   cdpr::sim::RunOptions options;
   options.bus_uri = bus;
-  options.winch_processes = processes >= 0 ? processes == 1 : bus.rfind("inproc", 0) != 0;
-  options.realtime = realtime;
-  options.progress = !quiet && !json;
-  options.out_dir = out.empty() ? "out/sim/" + scenario.name : out;
+  options.winch_processes = c.processes >= 0 ? c.processes == 1 : bus.rfind("inproc", 0) != 0;
+  options.realtime = c.realtime;
+  options.progress = !c.quiet && !json;
+  options.out_dir = c.out.empty() ? "out/sim/" + scenario.name : c.out;
   options.can_log_path = can_log;
   char exe[4096];
   const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
