@@ -28,12 +28,56 @@ struct Residual {
 
 enum class Variant { kConvex, kLogFirst };
 
+// The iterate of the smallest weighted residual so far.
+template <typename T>
+struct BestIterate {
+  T norm2, x1, vb;
+  void Keep(T n2, T at_x1, T at_vb) {
+    if (n2 < norm2) {
+      norm2 = n2;
+      x1 = at_x1;
+      vb = at_vb;
+    }
+  }
+};
+
+// The Newton step of (x1 or log x1, vb) from the residual and its Jacobian, the change of x1 bounded to a
+// factor between 1/10 and e^2 (as a log step for kLogFirst). false for a singular or non-finite Jacobian.
+template <typename T>
+bool NewtonStep(Variant variant, const Residual<T>& res, T x1, T* step1, T* step_vb) {
+  const T det = res.j[0][0] * res.j[1][1] - res.j[0][1] * res.j[1][0];
+  if (!(det != T(0)) || !cable::ScalarMath<T>::IsFinite(det)) return false;
+  *step1 = -(res.j[1][1] * res.r[0] - res.j[0][1] * res.r[1]) / det;
+  *step_vb = -(res.j[0][0] * res.r[1] - res.j[1][0] * res.r[0]) / det;
+  T limit = T(1);
+  if (variant == Variant::kLogFirst) {
+    if (Abs(*step1) > T(2)) limit = T(2) / Abs(*step1);
+  } else if (*step1 < -T(0.9) * x1) {
+    limit = T(0.9) * x1 / -*step1;
+  } else if (*step1 > T(6.4) * x1) {
+    limit = T(6.4) * x1 / *step1;
+  }
+  *step1 *= limit;
+  *step_vb *= limit;
+  return true;
+}
+
+// The line search's acceptance of `trial` at step length alpha: sufficient decrease of the objective
+// (kConvex; once the change is below the objective's rounding, the residual decides) or of the residual.
+template <typename T>
+bool Decreased(Variant variant, const Residual<T>& res, const Residual<T>& trial, T alpha, T slope, T norm2,
+               T trial_norm2) {
+  if (variant != Variant::kConvex) return trial_norm2 < norm2 * (T(1) - T(1e-4) * alpha);
+  const T noise = T(64) * std::numeric_limits<T>::epsilon() * (res.objective_scale + trial.objective_scale);
+  const T change = trial.objective - res.objective;
+  return change <= T(1e-4) * alpha * slope || (Abs(change) <= noise && trial_norm2 < norm2);
+}
+
 // eval(x1, vb, Residual*) fills residual and Jacobian. tolerance[2]: absolute, per residual.
 template <typename T, typename Eval>
 Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_iterations, T* x1, T* vb,
                     int* iterations) {
   using M = cable::ScalarMath<T>;
-  const T eps = std::numeric_limits<T>::epsilon();
   auto weighted_norm2 = [&](const Residual<T>& res) {
     const T e0 = res.r[0] / tolerance[0];
     const T e1 = res.r[1] / tolerance[1];
@@ -46,7 +90,7 @@ Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_it
   T norm2 = weighted_norm2(res);
   // At the rounding floor the iterates wander among states of similar residual: keep the best, and stop
   // when four iterations in a row have not halved it.
-  T best_norm2 = norm2, best_x1 = cur_x1, best_vb = cur_vb;
+  BestIterate<T> best{norm2, cur_x1, cur_vb};
   int stalled = 0;
   for (int it = 0; it < max_iterations; ++it) {
     if (norm2 <= T(1)) {
@@ -55,34 +99,17 @@ Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_it
       *iterations = it;
       return Status::kOk;
     }
-    if (norm2 < T(0.5) * best_norm2) {
+    if (norm2 < T(0.5) * best.norm2) {
       stalled = 0;
-    } else if (++stalled >= 4 && best_norm2 <= T(1e6)) {
-      *x1 = best_x1;
-      *vb = best_vb;
+    } else if (++stalled >= 4 && best.norm2 <= T(1e6)) {
+      *x1 = best.x1;
+      *vb = best.vb;
       *iterations = it;
       return Status::kOk;
     }
-    if (norm2 < best_norm2) {
-      best_norm2 = norm2;
-      best_x1 = cur_x1;
-      best_vb = cur_vb;
-    }
-    const T det = res.j[0][0] * res.j[1][1] - res.j[0][1] * res.j[1][0];
-    if (!(det != T(0)) || !M::IsFinite(det)) break;
-    T step1 = -(res.j[1][1] * res.r[0] - res.j[0][1] * res.r[1]) / det;
-    T step_vb = -(res.j[0][0] * res.r[1] - res.j[1][0] * res.r[0]) / det;
-    // Bound the change of x1 to a factor between 1/10 and e^2 (as a log step for kLogFirst).
-    T limit = T(1);
-    if (variant == Variant::kLogFirst) {
-      if (Abs(step1) > T(2)) limit = T(2) / Abs(step1);
-    } else if (step1 < -T(0.9) * cur_x1) {
-      limit = T(0.9) * cur_x1 / -step1;
-    } else if (step1 > T(6.4) * cur_x1) {
-      limit = T(6.4) * cur_x1 / step1;
-    }
-    step1 *= limit;
-    step_vb *= limit;
+    best.Keep(norm2, cur_x1, cur_vb);
+    T step1, step_vb;
+    if (!NewtonStep(variant, res, cur_x1, &step1, &step_vb)) break;
     const T slope = res.r[0] * step1 + res.r[1] * step_vb;  // directional derivative of the objective (kConvex)
     T alpha = T(1);
     bool accepted = false;
@@ -94,17 +121,7 @@ Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_it
       eval(trial_x1, trial_vb, &trial);
       if (trial.finite) {
         trial_norm2 = weighted_norm2(trial);
-        bool decrease;
-        if (variant == Variant::kConvex) {
-          const T noise = T(64) * eps * (res.objective_scale + trial.objective_scale);
-          const T change = trial.objective - res.objective;
-          // Sufficient decrease; once the change is below the objective's rounding, the residual decides.
-          decrease = change <= T(1e-4) * alpha * slope ||
-                     (Abs(change) <= noise && trial_norm2 < norm2);
-        } else {
-          decrease = trial_norm2 < norm2 * (T(1) - T(1e-4) * alpha);
-        }
-        if (decrease || trial_norm2 <= T(1)) {
+        if (Decreased(variant, res, trial, alpha, slope, norm2, trial_norm2) || trial_norm2 <= T(1)) {
           accepted = true;
           break;
         }
@@ -114,9 +131,9 @@ Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_it
     if (!accepted) {
       // No decrease possible: the residual is at the rounding floor of its evaluation. Accept if that floor is
       // within 1000 times the tolerance (relative errors ~3e-14 in double), else report failure.
-      if (best_norm2 <= T(1e6)) {
-        *x1 = best_x1;
-        *vb = best_vb;
+      if (best.norm2 <= T(1e6)) {
+        *x1 = best.x1;
+        *vb = best.vb;
         *iterations = it;
         return Status::kOk;
       }
@@ -127,14 +144,10 @@ Status DampedNewton(Variant variant, Eval eval, const T tolerance[2], int max_it
     res = trial;
     norm2 = trial_norm2;
   }
-  if (norm2 < best_norm2) {
-    best_norm2 = norm2;
-    best_x1 = cur_x1;
-    best_vb = cur_vb;
-  }
-  if (best_norm2 <= T(1e6)) {
-    *x1 = best_x1;
-    *vb = best_vb;
+  best.Keep(norm2, cur_x1, cur_vb);
+  if (best.norm2 <= T(1e6)) {
+    *x1 = best.x1;
+    *vb = best.vb;
     *iterations = max_iterations;
     return Status::kOk;
   }
