@@ -1,6 +1,6 @@
-// One simulation run in lockstep: the plant, the coordinator and 8 winch controllers (in this process or
-// each in its own process), all on one bus, every node's clock driven by the simulation. Same scenario, seed
-// and options -> byte-identical CSV log.
+// One simulation run in lockstep: the plant, the coordinator and one winch controller per cable (up to
+// kMaxWinches; in this process or each in its own process), all on one bus, every node's clock driven by the
+// simulation. Same scenario, seed and options -> byte-identical CSV log.
 #pragma once
 
 #include <cstdint>
