@@ -26,3 +26,5 @@ add_library(cdpr_coordinator_stream STATIC setpoint_stream.cc)
 target_include_directories(cdpr_coordinator_stream PUBLIC public)
 target_link_libraries(cdpr_coordinator_stream
   PUBLIC cdpr_coordinator_planner cdpr_coordinator_trajectory cdpr_coordinator_node PRIVATE cdpr_warnings)
+
+cdpr_add_gtest(coordinator_stream_test SOURCES setpoint_stream_test.cc LIBS cdpr_coordinator_stream)
