@@ -11,8 +11,8 @@
 #include "board/console.h"
 #include "board/exit.h"
 #include "board/systick.h"
-#include "hal/testing/fake_parameter_storage.h"
-#include "hal/testing/fake_watchdog.h"
+#include "hal/sim/parameter_storage.h"
+#include "hal/sim/watchdog.h"
 #include "pil_link/pil_board.h"
 #include "pil_link/semihosting_transport.h"
 #include "winch/config.h"
@@ -27,8 +27,8 @@ using board::systick::Elapsed;
 pil_link::SemihostingTransport g_transport;
 pil_link::PilBoard g_board(g_transport);
 pil_link::StartMessage g_start;
-hal::testing::FakeParameterStorage<64> g_storage;
-hal::testing::FakeWatchdog g_watchdog(g_board.clock());
+hal::sim::RamParameterStorage<64> g_storage;
+hal::sim::ClockWatchdog g_watchdog(g_board.clock());
 // The controller is built once the start message has brought its configuration (placement new into
 // static storage: no heap, and not on the stack, where -Wstack-usage=512 keeps every frame small).
 alignas(winch::WinchController) unsigned char g_controller_storage[sizeof(winch::WinchController)];

@@ -7,11 +7,11 @@
 #include <cstdio>
 
 #include "hal/host/bus.h"
-#include "hal/testing/manual_clock.h"
+#include "hal/sim/manual_clock.h"
+#include "hal/sim/winch_hal.h"
 #include "protocol/frames.h"
 #include "sim/fault_bus.h"
 #include "sim/lockstep_can.h"
-#include "sim/sim_hal.h"
 #include "winch/config.h"
 
 namespace cdpr::pil {
@@ -220,15 +220,15 @@ class ImageNode {
   }
 
   int node_ = 0;
-  hal::testing::ManualClock clock_;
+  hal::sim::ManualClock clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
   std::unique_ptr<sim::LockstepCan> lockstep_;
   std::unique_ptr<sim::FaultyCan> faulty_;
   // The simulator's sensor HAL over this tick's samples: the same fresh-sample gates as an in-process winch.
   sim::WinchIo io_;
-  sim::SimDrumEncoder encoder_{io_};
-  sim::SimTensionSensor tension_{io_};
-  sim::SimSlopeSensor slope_{io_};
+  hal::sim::SimDrumEncoder encoder_{io_};
+  hal::sim::SimTensionSensor tension_{io_};
+  hal::sim::SimSlopeSensor slope_{io_};
   QemuLink link_;
   pil_link::TickMessage tick_;
   pil_link::TickReplyMessage reply_;

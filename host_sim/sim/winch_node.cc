@@ -7,8 +7,10 @@ namespace cdpr::sim {
 bool IsCoordinatorFrame(std::uint32_t id) {
   return id == protocol::StateCommand::kId || id == protocol::Sync::kId ||
          id == protocol::CoordinatorHeartbeat::kId ||
-         (id >= protocol::WinchSetpoint::IdOf(1) && id <= protocol::WinchSetpoint::IdOf(8)) ||
-         (id >= protocol::ParameterRequest::IdOf(1) && id <= protocol::ParameterRequest::IdOf(8));
+         (id >= protocol::WinchSetpoint::IdOf(protocol::kFirstWinchNode) &&
+          id <= protocol::WinchSetpoint::IdOf(protocol::kLastWinchNode)) ||
+         (id >= protocol::ParameterRequest::IdOf(protocol::kFirstWinchNode) &&
+          id <= protocol::ParameterRequest::IdOf(protocol::kLastWinchNode));
 }
 
 bool WinchNode::Open(const std::string& bus_uri, const winch::WinchConfig& config, const BusFaultSpec& faults,
@@ -24,7 +26,7 @@ bool WinchNode::Open(const std::string& bus_uri, const winch::WinchConfig& confi
   }
   lockstep_ = std::make_unique<LockstepCan>(*endpoint_, &IsCoordinatorFrame);
   faulty_ = std::make_unique<FaultyCan>(*lockstep_, clock_, faults, seed);
-  watchdog_ = std::make_unique<hal::testing::FakeWatchdog>(clock_);
+  watchdog_ = std::make_unique<hal::sim::ClockWatchdog>(clock_);
   const winch::WinchHal hal{clock_, *faulty_, drum_, encoder_, tension_, slope_, storage_, watchdog_.get()};
   controller_ = std::make_unique<winch::WinchController>(hal, config);
   return true;

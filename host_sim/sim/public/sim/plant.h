@@ -9,17 +9,20 @@
 #include <string>
 
 #include "catenary/catenary.h"
+#include "hal/sim/winch_io.h"
+#include "protocol/frames.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/pose.h"
 #include "robot/robot_model.h"
 #include "sim/drum_model.h"
 #include "statics/forward_statics.h"
 #include "sim/sensor_model.h"
-#include "sim/winch_io.h"
 
 namespace cdpr::sim {
 
-inline constexpr int kMaxWinches = 8;
+// One drum and cable per winch node of the protocol (docs/cdpr.dbc); the robot model holds up to kMaxCables.
+inline constexpr int kMaxWinches = protocol::kWinchCount;
+static_assert(kMaxWinches <= robot::kMaxCables, "every winch drives one cable of the robot model");
 
 enum class PlatformModel { kQuasiStatic, kDynamic };
 
