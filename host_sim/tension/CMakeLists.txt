@@ -16,7 +16,7 @@ target_link_libraries(cdpr_tension_positions PUBLIC cdpr_robot PRIVATE nlohmann_
 
 cdpr_add_gtest(tension_test
   SOURCES feasible_region_test.cc linearized_distribution_test.cc catenary_distribution_test.cc
-    nu_bound_test.cc
+    nu_bound_test.cc active_bound_test.cc
   LIBS cdpr_tension cdpr_tension_positions)
 target_include_directories(tension_test PRIVATE .)
 

@@ -10,7 +10,30 @@
 namespace cdpr::tension {
 namespace {
 constexpr double kBoundToleranceN = 1e-6;
+
+struct EndSlopes {
+  long double tan_a = 0, tan_b = 0;  // dz/dx at A (leaving towards B) and at B
+};
+
+// The inextensible catenary through A = (0, 0) and B = (xb, zb) with horizontal force H, weight w per length:
+// z(x) = (H / w) (cosh(mu x + c) - cosh(c)), mu = w / H (papers/000 (17), papers/001 (2)). z(xb) = zb gives
+// sinh(c + d) = q := (zb / xb) d / sinh(d) with d = mu xb / 2, and the end slopes sinh(c), sinh(c + 2d) are
+// q cosh(d) -+ sqrt(1 + q^2) sinh(d). Written out here in long double with the C library's hyperbolic
+// functions on purpose, not cable::Slopes (the sag-term series the solvers (b), (c) use), so that an error in
+// those shows in the check instead of being repeated by it. false where H <= 0 or the result is not finite.
+bool InextensibleEndSlopes(double h, double span_m, double height_m, double w, EndSlopes* out) {
+  if (!(h > 0) || !std::isfinite(h)) return false;
+  const long double d = 0.5L * w * span_m / h;
+  const long double q = d > 0 ? (static_cast<long double>(height_m) / span_m) * d / std::sinh(d)
+                              : static_cast<long double>(height_m) / span_m;
+  const long double along = q * std::cosh(d);
+  const long double across = std::sqrt(1.0L + q * q) * std::sinh(d);
+  out->tan_a = along - across;
+  out->tan_b = along + across;
+  return std::isfinite(out->tan_a) && std::isfinite(out->tan_b);
 }
+
+}  // namespace
 
 DistributionCheck CheckDistribution(const TensionProblem& p, CableModel model, const CableVector& h) {
   DistributionCheck c;
@@ -26,13 +49,13 @@ DistributionCheck CheckDistribution(const TensionProblem& p, CableModel model, c
         tbz = std::numeric_limits<double>::infinity();
       }
     } else {
-      cable::EndSlopes<double> s;
-      if (cable::Slopes(h(i), end, p.weight_per_length_n_per_m, &s) == cable::Status::kOk) {
-        tbz = h(i) * s.tan_beta_b;
-        bounded = std::hypot(h(i), tbz);
+      EndSlopes s;
+      if (InextensibleEndSlopes(h(i), g.span_m, g.height_m, p.weight_per_length_n_per_m, &s)) {
+        tbz = static_cast<double>(h(i) * s.tan_b);
+        bounded = static_cast<double>(h(i) * std::sqrt(1.0L + s.tan_b * s.tan_b));
         double max_tension = 0;
         // Unstrained length of the inextensible catenary: the arc length, w L0 = tbz_b - tbz_a.
-        const double weight = h(i) * (s.tan_beta_b - s.tan_beta_a);
+        const double weight = static_cast<double>(h(i) * (s.tan_b - s.tan_a));
         if (cable::MaximumTension(h(i), tbz, weight / p.weight_per_length_n_per_m, p.weight_per_length_n_per_m,
                                   &max_tension) == cable::Status::kOk) {
           c.max_tension_n = std::max(c.max_tension_n, max_tension);

@@ -196,8 +196,12 @@ Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, cons
         const int before = s;
         if (s == kFree && at.tension(i) > p.tension_max_n) s = kAtUpper;
         if (s == kFree && at.tension(i) < p.tension_min_n) s = kAtLower;
-        if (s == kAtUpper && at.stationarity(i) > 0) s = kFree;  // multiplier -stationarity must be >= 0
-        if (s == kAtLower && at.stationarity(i) < 0) s = kFree;
+        // A bound's multiplier is -stationarity (upper) or +stationarity (lower), and must be >= 0; only a
+        // bound that was active in the step has one. A row that was free has stationarity ~0 of either sign:
+        // testing it would drop a bound in the update that activates it, and Newton would converge on a point
+        // that violates it (caught only by the final ||Phi(H) - H|| test, as kNotConverged).
+        if (before == kAtUpper && at.stationarity(i) > 0) s = kFree;
+        if (before == kAtLower && at.stationarity(i) < 0) s = kFree;
         changed |= s != before;
       }
     }

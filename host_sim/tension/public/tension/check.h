@@ -1,5 +1,6 @@
 // The check of any tension-distribution result: the equilibrium residual of the platform under a cable model
-// and the bounds, recomputed from the horizontal forces alone (nothing the method reported is trusted).
+// and the bounds, recomputed from the horizontal forces alone (nothing the method reported is trusted); the
+// catenary's slopes come from its own closed form (check.cc), not from the code the solvers use.
 #pragma once
 
 #include "tension/problem.h"
