@@ -130,8 +130,16 @@ TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
       EXPECT_GT(b.iterations, previous_b_iterations) << scale;
       previous_b_iterations = b.iterations;
     } else {
-      EXPECT_NE(b.status, Status::kOk) << scale;
-      EXPECT_FALSE(b.message.empty());
+      // 1.7: the steps shrink too slowly to reach the tolerance within the 200 iterations; 2.0: the second
+      // iterate's frozen-slope problem has no solution within the bounds.
+      if (scale < 2.0) {
+        EXPECT_EQ(b.status, Status::kNotConverged) << scale << ": " << b.message;
+        EXPECT_EQ(b.iterations, IterationOptions{}.max_iterations);
+        EXPECT_NE(b.message.find("limit reached"), std::string::npos) << b.message;
+      } else {
+        EXPECT_EQ(b.status, Status::kIterateInfeasible) << scale << ": " << b.message;
+        EXPECT_NE(b.message.find("with the slopes of H^(j-1)"), std::string::npos) << b.message;
+      }
     }
   }
 }
@@ -262,7 +270,10 @@ TEST(Catenary, TooLowTensionLimitIsInfeasible) {
   Distribution b, c;
   EXPECT_EQ(DistributeLiuQiu(p, IterationOptions{}, &b), Status::kInfeasible);
   EXPECT_NE(b.message.find("upper bound"), std::string::npos) << b.message;
-  EXPECT_NE(DistributeNewton(p, IterationOptions{}, &c), Status::kOk);
+  // (c) never solves a frozen-slope problem on the way, so it cannot certify the infeasibility: its Newton
+  // iteration on the optimality conditions finds no decrease of their residual and says so.
+  EXPECT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kNotConverged) << c.message;
+  EXPECT_NE(c.message.find("line search stalled"), std::string::npos) << c.message;
 }
 
 }  // namespace
