@@ -156,6 +156,62 @@ TEST(ForwardStatics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// The residual of a returned equilibrium relative to its own forces (weight + sum of |tau_B|), summed here
+// from the robot's exit and attachment points and the returned H_i, FBz_i (not the library's wrench code).
+double OwnRelativeResidual(const robot::RobotModel& m, const robot::MassProperties& body, const Equilibrium& eq) {
+  const Vector3 weight(0, 0, -body.mass_kg * m.gravity_m_per_s2);
+  Vector3 force = weight;
+  Vector3 moment = (eq.pose.rotation * body.center_of_mass_m).cross(weight);
+  double scale = body.mass_kg * m.gravity_m_per_s2;
+  for (int i = 0; i < m.cable_count; ++i) {
+    const Vector3 arm = eq.pose.rotation * m.attachment_point(i);
+    Vector3 towards_a = m.exit_point(i) - (eq.pose.position_m + arm);
+    towards_a.z() = 0;
+    const Vector3 f = eq.horizontal_force_n(i) * towards_a.normalized() + eq.vertical_force_b_n(i) * Vector3::UnitZ();
+    force += f;
+    moment += arm.cross(f);
+    scale += std::hypot(eq.horizontal_force_n(i), eq.vertical_force_b_n(i));
+  }
+  return std::hypot(force.norm(), moment.norm()) / scale;
+}
+
+// Whatever the start, the iteration limit and the tolerance, a kOk equilibrium balances its OWN forces within
+// the accepted floor, 1e3 x force_tolerance_ratio (the tolerance is relative; a residual measured against a
+// start whose cables are stretched far more than at the answer would pass a far worse result, as the fuzzer
+// found, F5). Starts 3 cm to 300 km away (elastic cables stretch to any chord: at 300 km their forces are
+// ~1e7 x those of the equilibrium), the limit from 1 to 16 iterations, three tolerances.
+TEST(ForwardStatics, EveryOkResultIsWithinTheFloorOfItsOwnForces) {
+  const robot::RobotModel m = Load("cogiro.json");
+  const robot::Pose truth{Vector3(1, -1, 1.5), Matrix3::Identity()};
+  const Constructed c = Construct(m, truth, 1500);
+  int ok = 0, not_converged = 0;
+  for (const double away : {0.03, 0.3, 3.0, 3e3, 3e5}) {
+    for (const double ratio : {1e-13, 1e-11, 1e-9}) {
+      for (int limit = 1; limit <= 16; ++limit) {
+        StaticsOptions options;
+        options.force_tolerance_ratio = ratio;
+        options.max_iterations = limit;
+        const robot::Pose start{truth.position_m + away * Vector3(0.6, -0.64, 0.48), Matrix3::Identity()};
+        Equilibrium eq;
+        std::string error;
+        const Status s = SolveForwardStatics(m, c.l0, c.body, start, nullptr, &eq, &error, options);
+        if (s == Status::kOk) {
+          ++ok;
+          EXPECT_LE(OwnRelativeResidual(m, c.body, eq), 1e3 * ratio * (1 + 1e-6))
+              << "start " << away << " m away, ratio " << ratio << ", limit " << limit;
+        } else {
+          ++not_converged;
+          EXPECT_EQ(s, Status::kNotConverged) << error;
+          EXPECT_NE(error.find("relative residual"), std::string::npos) << error;
+        }
+      }
+    }
+  }
+  // Both outcomes occur: the sweep reaches the floor's edge from both sides.
+  EXPECT_GT(ok, 0);
+  EXPECT_GT(not_converged, 0);
+}
+
 TEST(ForwardStatics, ReportsBadInputAndFailure) {
   const robot::RobotModel m = Load("camera_robot.json");
   const robot::Pose pose{Vector3(50, 45, 10), Matrix3::Identity()};

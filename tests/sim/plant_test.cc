@@ -25,6 +25,23 @@ robot::MassProperties Body(const robot::RobotModel& m, double mass_kg) {
   return b;
 }
 
+// The plant at rest at the order-3 plan of `com` with 500 kg, noiseless and unquantized sensors.
+void InitAtPlan(const robot::Vector3& com, Plant* plant, double lengths[8]) {
+  const robot::RobotModel m = LoadCogiro();
+  const robot::MassProperties body = Body(m, 500);
+  coordinator::SetpointPlanner planner(m, body, coordinator::LengthModel::kOrder3);
+  coordinator::PosePlan plan;
+  std::string error;
+  ASSERT_TRUE(planner.Plan(com, robot::Matrix3::Identity(), &plan, &error)) << error;
+  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  PlantConfig config;
+  config.robot = m;
+  config.body = body;
+  config.sensors.tension = SensorSpec{0, 0, 0, 1'000'000};
+  config.sensors.slope = SensorSpec{0, 0, 0, 1'000'000};
+  ASSERT_TRUE(plant->Init(config, plan.pose, lengths, &error)) << error;
+}
+
 TEST(Plant, SettlesNearThePlannedPoseAndBalancesGravity) {
   const robot::RobotModel m = LoadCogiro();
   const robot::MassProperties body = Body(m, 500);
@@ -49,8 +66,16 @@ TEST(Plant, SettlesNearThePlannedPoseAndBalancesGravity) {
     h(i) = plant.cable(i).solution.horizontal_force_n;
     v(i) = plant.cable(i).solution.vertical_force_b_n;
     EXPECT_NEAR(plant.cable(i).geometry.span_m, g[i].span_m, 1e-12);
-    // Exit-point tension from the catenary: |tau_a|^2 = H^2 + FAz^2, and the slope points down from A.
+    // Exit-point tension from the catenary: |tau_a|^2 = H^2 + FAz^2, and the slope points down from A with
+    // tan = FAz / H; the cable's weight w L0 hangs on its two ends, FAz + FBz = -w L0 (both upward positive).
+    const catenary::CatenarySolution<double>& s = plant.cable(i).solution;
+    const double h_i = s.horizontal_force_n, fa = s.vertical_force_a_n;
+    EXPECT_NEAR(s.tension_a_n * s.tension_a_n, h_i * h_i + fa * fa, 1e-12 * (h_i * h_i + fa * fa)) << i;
+    EXPECT_NEAR(fa + s.vertical_force_b_n, -m.cable.weight_per_length_n_per_m * s.unstrained_length_m,
+                1e-9 * s.tension_a_n)
+        << i;
     EXPECT_LT(plant.cable(i).slope_a_rad, 0.0);
+    EXPECT_NEAR(std::tan(plant.cable(i).slope_a_rad), fa / h_i, 1e-14) << i;
   }
   const robot::Wrench r = robot::WrenchResidual(m, plant.pose(), g, body, h, v);
   EXPECT_LT(r.norm(), 1e-5);
@@ -97,6 +122,96 @@ TEST(Plant, ReleasedDrumWithoutDrivePaysOutUnderTension) {
   // After 10 ms the drum has accelerated at r T / J: L0 grows by about r * (r T / J) dt^2 / 2.
   const double expected = 0.0675 * (0.0675 * t0 / 0.27) * 0.01 * 0.01 / 2;
   EXPECT_NEAR(plant.drum(0).unstrained_length_m() - lengths[0], expected, 0.05 * expected);
+}
+
+// One step from rest with the drive disabled and the brake released: the drum accelerates by r T_A / J
+// (J dw/dt = r T - damping w, w = 0), T_A = |tau_a| = hypot(H, FAz) at the exit point, where the cable leaves
+// the drum, not the tension at the platform (about w Z larger or smaller, 1 %).
+TEST(Plant, ReleasedDrumIsPulledByTheTensionAtTheExitPoint) {
+  Plant plant;
+  double lengths[8];
+  InitAtPlan({0, 0, 1.0}, &plant, lengths);
+  const catenary::CatenarySolution<double> s = plant.cable(0).solution;
+  const double tension_a = std::hypot(s.horizontal_force_n, s.vertical_force_a_n);
+  ASSERT_GT(std::abs(tension_a - s.tension_b_n), 1e-3 * tension_a);  // the two ends are told apart
+  WinchIo io[8];
+  io[0].out.brake_engaged = false;
+  std::string error;
+  const double dt = 1e-4;
+  ASSERT_TRUE(plant.Step(dt, io, &error)) << error;
+  const DrumSpec& d = plant.drum(0).spec();
+  const double velocity = d.radius_m * tension_a / d.inertia_kg_m2 * dt;
+  EXPECT_NEAR(plant.drum(0).state().velocity_rad_per_s, velocity, 1e-12 * velocity);
+  EXPECT_NEAR(plant.drum(0).unstrained_length_m() - lengths[0], d.radius_m * velocity * dt, 1e-12 * velocity);
+  for (int i = 1; i < 8; ++i) EXPECT_EQ(plant.drum(i).state().velocity_rad_per_s, 0.0) << i;  // braked
+}
+
+// The sensors read the exit point's tension and slope (noiseless here: the true values as floats), sample
+// once per period (held between, with the sample's time; a new one exactly one period later), and each
+// status says whether its channel reports a fault; the drive fault is passed through.
+TEST(Plant, SensorsReadTheExitPointAndSampleOncePerPeriod) {
+  Plant plant;
+  double lengths[8];
+  InitAtPlan({0.5, -0.5, 1.0}, &plant, lengths);
+  WinchIo io[8];
+  plant.Sense(0, io);
+  for (int i = 0; i < 8; ++i) {
+    const catenary::CatenarySolution<double>& s = plant.cable(i).solution;
+    EXPECT_EQ(io[i].in.tension.tension_n, static_cast<float>(std::hypot(s.horizontal_force_n, s.vertical_force_a_n)))
+        << i;
+    EXPECT_EQ(io[i].in.slope.slope_rad, static_cast<float>(std::atan2(s.vertical_force_a_n, s.horizontal_force_n)))
+        << i;
+    EXPECT_EQ(io[i].in.tension_status, hal::Status::kOk);
+    EXPECT_EQ(io[i].in.slope_status, hal::Status::kOk);
+    EXPECT_EQ(io[i].in.encoder_status, hal::Status::kOk);
+    EXPECT_FALSE(io[i].in.drive_fault);
+  }
+  const std::int64_t period = plant.config().sensors.tension.sample_period_ns;
+  plant.tension_channel(2).SetFailure({SensorFailure::kReportsFault, 3 * period, 0});
+  plant.SetDriveFault(4, true);
+  plant.Sense(period - 1, io);  // not due yet: the sample of time 0 is held
+  EXPECT_EQ(io[0].in.tension.timestamp_ns, 0);
+  EXPECT_EQ(io[0].in.slope.timestamp_ns, 0);
+  EXPECT_TRUE(io[4].in.drive_fault);
+  EXPECT_FALSE(io[3].in.drive_fault);
+  plant.Sense(period, io);  // due exactly one period later
+  EXPECT_EQ(io[0].in.tension.timestamp_ns, period);
+  EXPECT_EQ(io[0].in.slope.timestamp_ns, period);
+  EXPECT_EQ(io[0].in.encoder.timestamp_ns, period);
+  plant.Sense(3 * period - 1, io);
+  EXPECT_EQ(io[2].in.tension_status, hal::Status::kOk);
+  plant.Sense(3 * period, io);  // the failure starts exactly here, on channel 2's tension only
+  EXPECT_EQ(io[2].in.tension_status, hal::Status::kDataLoss);
+  EXPECT_EQ(io[2].in.slope_status, hal::Status::kOk);
+  EXPECT_EQ(io[1].in.tension_status, hal::Status::kOk);
+}
+
+// The drum alone. With a constant motor torque tau and no cable tension, semi-implicit Euler gives
+// w_n = (tau / c) (1 - (1 - c dt / J)^n) (the recurrence w' = w + dt (tau - c w) / J summed by hand).
+TEST(DrumModel, TorqueModeFollowsTheDampedRecurrenceAndItsLimit) {
+  const DrumSpec spec;
+  DrumModel drum(spec, 10.0);
+  const double dt = 1e-3, tau = 2.0;
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) drum.Step(dt, true, false, hal::DrumCommandMode::kTorque, tau, 0.0);
+  const double expected = tau / spec.damping_nm_s * (1 - std::pow(1 - spec.damping_nm_s * dt / spec.inertia_kg_m2, n));
+  EXPECT_NEAR(drum.state().velocity_rad_per_s, expected, 1e-9 * expected);
+  EXPECT_EQ(drum.state().torque_nm, tau);
+  // A command above the drive's torque limit is clamped to it: one step from rest gives limit dt / J.
+  DrumModel limited(spec, 10.0);
+  limited.Step(dt, true, false, hal::DrumCommandMode::kTorque, 3 * spec.torque_limit_nm, 0.0);
+  EXPECT_EQ(limited.state().torque_nm, spec.torque_limit_nm);
+  EXPECT_NEAR(limited.state().velocity_rad_per_s, spec.torque_limit_nm * dt / spec.inertia_kg_m2, 1e-15);
+}
+
+// Velocity mode settles on the command, and on the drive's velocity limit when the command is above it.
+TEST(DrumModel, VelocityModeSettlesOnTheCommandClampedToTheLimit) {
+  const DrumSpec spec;
+  for (const double command : {40.0, 1.5 * spec.velocity_limit_rad_per_s}) {
+    DrumModel drum(spec, 10.0);
+    for (int k = 0; k < 2000; ++k) drum.Step(1e-3, true, false, hal::DrumCommandMode::kVelocity, command, 1000.0);
+    EXPECT_NEAR(drum.state().velocity_rad_per_s, std::min(command, spec.velocity_limit_rad_per_s), 1e-6) << command;
+  }
 }
 
 }  // namespace
