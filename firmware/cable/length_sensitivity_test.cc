@@ -11,7 +11,9 @@
 #include <limits>
 
 #include "cable/catenary.h"
+#include "cable/literal_catenary.h"
 #include "cable_reference/envelope.h"
+#include "cable_reference/float128_math.h"
 #include "gtest/gtest.h"
 
 namespace cdpr::cable {
@@ -103,6 +105,51 @@ TEST(LengthSensitivity, MatchesTheDerivativeOfTheLength) {
   EXPECT_LT(skipped, 1200) << "most of the envelope is inside the series' domain";
   std::printf("dL0/dtbx worst relative error: float %.3g, double %.3g (%d of 8000 points outside (31))\n",
               worst_float, worst_double, skipped);
+}
+
+// A second oracle that shares nothing with Evaluate: central differences of the literal (15), (17), (31) of
+// papers/000 in __float128 (cable/literal_catenary.h), where they keep enough digits. Which points those are is
+// decided by the oracle alone: the difference with steps 1e-9 and 1e-10 tbx must agree within 1e-13 (the
+// truncation is ~1e-18 and ~1e-20 relative; a disagreement is the literal formulas' cancellation).
+TEST(LengthSensitivity, MatchesCentralDifferencesOfTheLiteralFormulasInQuad) {
+  using cable_reference::Quad;
+  int compared = 0, in_domain = 0;
+  double worst = 0.0;
+  for (const SteelCable& cable : kCables) {
+    EnvelopeSampler sampler(424242);
+    const Quad w = Quad(cable.weight_per_length_n_per_m), ea = Quad(cable.axial_stiffness_n);
+    for (int i = 0; i < 1000; ++i) {
+      const EnvelopePoint p = NextPoint(sampler);
+      if (!InSeriesDomain(p.horizontal_force_n, p, cable)) continue;
+      ++in_domain;
+      for (SeriesOrder order : kOrders) {
+        const auto length = [&](Quad tbx) {
+          return literal::Evaluate<Quad>(tbx, Quad(p.span_m), Quad(p.height_m), w, ea, order).unstrained_length_m;
+        };
+        const Quad tbx = Quad(p.horizontal_force_n);
+        const auto slope = [&](Quad relative_step) {
+          const Quad step = tbx * relative_step;
+          return (length(tbx + step) - length(tbx - step)) / (2 * step);
+        };
+        const Quad coarse = slope(Quad(1e-9)), fine = slope(Quad(1e-10));
+        const Quad spread = (coarse - fine) / fine;
+        if (!(spread < Quad(1e-13) && spread > Quad(-1e-13))) continue;
+        LengthSensitivity<double> d{};
+        ASSERT_EQ(EvaluateLengthSensitivity(double(p.horizontal_force_n), PlaneEndpoint<double>{p.span_m, p.height_m},
+                                            PropertiesOf<double>(cable), order, &d),
+                  Status::kOk);
+        const double rel = std::fabs(double((Quad(d.length_per_force_m_per_n) - fine) / fine));
+        worst = std::fmax(worst, rel);
+        ++compared;
+        ASSERT_LT(rel, 1e-10) << cable.name << " tbx " << p.horizontal_force_n << " xb " << p.span_m << " zb "
+                              << p.height_m << " order " << int(order);
+      }
+    }
+  }
+  // Most points have a well-conditioned literal difference; the rest are the near-vertical sagless cables.
+  EXPECT_GT(compared, 2 * in_domain) << "of " << 3 * in_domain;
+  std::printf("dL0/dtbx against the quad literal formulas: %d of %d comparisons made, worst relative %.3g\n",
+              compared, 3 * in_domain, worst);
 }
 
 TEST(LengthSensitivity, NuAndEtaAreThoseOfEvaluate) {

@@ -222,19 +222,34 @@ TEST(Catenary, BadInputIsRejectedAndOutputUntouched) {
 namespace cdpr::catenary {
 namespace {
 
+// The oracle is a cable chosen by its forces, not a solve: H, the vertical force V0 the cable pulls A with
+// (upward positive) and L0 give B by Irvine's elastic catenary written out here in long double, with s the
+// unstrained arc length from A and V(s) = V0 + w s:
+//   x(L0) = H L0 / EA + (H / w) (asinh(V(L0) / H) - asinh(V0 / H))
+//   z(L0) = (V0 L0 + w L0^2 / 2) / EA + (H / w) (sqrt(1 + (V(L0) / H)^2) - sqrt(1 + (V0 / H)^2))
+// and the end tensions hypot(H, V0) at A, hypot(H, V(L0)) at B. From either tension and B the solver must give
+// back the chosen H and L0.
 TEST(CatenaryFromTension, RecoversTheTautCableFromEitherEnd) {
   const CableProperties<double> cable{0.62784, 2.87e5};
-  for (const Case& c : {Case{9.0, -4.4, 1.001, 2.87e5, 0.62784}, Case{12.0, 3.0, 1.01, 2.87e5, 0.62784},
-                        Case{0.01, -5.0, 0.9999, 2.87e5, 0.62784}, Case{30.0, 0.0, 1.0001, 2.87e5, 0.62784}}) {
-    const double l0 = c.ratio * std::hypot(c.span, c.height);
-    CatenarySolution<double> fwd, back;
-    ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, cable, nullptr, &fwd), Status::kOk) << Describe(c);
+  const long double w = cable.weight_per_length_n_per_m, ea = cable.axial_stiffness_n;
+  struct Chosen {
+    double h, v0, l0;
+  };
+  // B below A, B above A, nearly vertical down, level span, lowest point between the ends.
+  for (const Chosen& c : {Chosen{2000, -1000, 10}, Chosen{1500, 400, 12.5}, Chosen{5, -3000, 5}, Chosen{3000, -9.4, 30},
+                          Chosen{800, -3, 12}}) {
+    const long double h = c.h, v0 = c.v0, l0 = c.l0, v1 = v0 + w * l0;
+    const double span = static_cast<double>(h * l0 / ea + h / w * (std::asinh(v1 / h) - std::asinh(v0 / h)));
+    const double height = static_cast<double>((v0 * l0 + w * l0 * l0 / 2) / ea +
+                                              h / w * (std::sqrt(1 + (v1 / h) * (v1 / h)) - std::sqrt(1 + (v0 / h) * (v0 / h))));
+    const std::string where = "H " + std::to_string(c.h) + " V0 " + std::to_string(c.v0) + " L0 " + std::to_string(c.l0);
     for (CableEnd which : {CableEnd::kA, CableEnd::kB}) {
-      const double t = which == CableEnd::kA ? fwd.tension_a_n : fwd.tension_b_n;
-      ASSERT_EQ(SolveInverseFromTension<double>({c.span, c.height}, t, which, cable, &back), Status::kOk)
-          << Describe(c);
-      EXPECT_NEAR(back.unstrained_length_m, l0, 1e-10 * l0) << Describe(c);
-      EXPECT_NEAR(back.horizontal_force_n, fwd.horizontal_force_n, 1e-8 * fwd.tension_b_n) << Describe(c);
+      const double t = static_cast<double>(which == CableEnd::kA ? std::hypot(h, v0) : std::hypot(h, v1));
+      CatenarySolution<double> back;
+      ASSERT_EQ(SolveInverseFromTension<double>({span, height}, t, which, cable, &back), Status::kOk) << where;
+      EXPECT_NEAR(back.unstrained_length_m, c.l0, 1e-10 * c.l0) << where;
+      EXPECT_NEAR(back.horizontal_force_n, c.h, 1e-8 * t) << where;
+      EXPECT_NEAR(back.vertical_force_a_n, c.v0, 1e-8 * t) << where;
     }
   }
 }
