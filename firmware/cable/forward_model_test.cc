@@ -123,5 +123,18 @@ TEST(ForwardModel, BadMeasurementsHaveDistinctCodes) {
             Status::kNullOutput);
 }
 
+// The too-slack limit at its edge: with a level exit (tbx = T exactly) and w = 1, lambda = w L0 / tbx = 50 is the
+// largest accepted (kMaxNu); one ulp more length is refused.
+TEST(ForwardModel, SlackLimitAtItsEdge) {
+  const CableProperties<float> cable{1.0f, 1e20f};
+  CableEndEstimate<float> out{};
+  EXPECT_EQ(EstimateCableEnd(1.0f, 0.0f, 50.0f, cable, &out), Status::kOk);
+  EXPECT_EQ(EstimateCableEnd(1.0f, 0.0f, std::nextafter(50.0f, 100.0f), cable, &out), Status::kTooSlack);
+  const CableProperties<double> heavy{1.0, 1e20};
+  CableEndEstimate<double> d{};
+  EXPECT_EQ(EstimateCableEnd(2.0, 0.0, 100.0, heavy, &d), Status::kOk);
+  EXPECT_EQ(EstimateCableEnd(2.0, 0.0, std::nextafter(100.0, 200.0), heavy, &d), Status::kTooSlack);
+}
+
 }  // namespace
 }  // namespace cdpr::cable

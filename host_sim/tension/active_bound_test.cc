@@ -116,6 +116,11 @@ void ExpectBothEndOnTheBound(const robot::RobotModel& robot, int pose, double fa
     ExpectOptimalWithActiveBound(p, b, upper, where + " (b)");
     ExpectOptimalWithActiveBound(p, c, upper, where + " (c)");
     EXPECT_LT((b.horizontal_force_n - c.horizontal_force_n).norm(), 1e-5) << where;
+    // Newton with the analytic Jacobian of the active rows (dT/dH includes the slope's change): quadratic
+    // convergence, a handful of steps from the straight line (4 to 6 here); a wrong derivative makes it linear.
+    if (branch == BranchSearch::kDirect) {
+      EXPECT_LE(c.iterations, 8) << where;
+    }
   }
 }
 
