@@ -21,7 +21,7 @@ target_link_libraries(cdpr_coordinator_node PUBLIC cdpr_protocol cdpr_hal PRIVAT
 cdpr_add_gtest(coordinator_node_test SOURCES coordinator_node_test.cc LIBS cdpr_coordinator_node cdpr_hal_testing)
 
 # The coordinator's calibration of EA0 from the winches' measurements at rest (docs/feedback_design.md).
-add_library(cdpr_coordinator_stiffness STATIC stiffness_estimator.cc)
+add_library(cdpr_coordinator_stiffness STATIC stiffness_estimator.cc stiffness_calibration.cc)
 target_include_directories(cdpr_coordinator_stiffness PUBLIC public)
 target_link_libraries(cdpr_coordinator_stiffness PUBLIC cdpr_robot PRIVATE cdpr_catenary cdpr_warnings)
 

@@ -8,7 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc scenario.cc scenario_robot.cc simulation.cc summary.cc feedback_margin.cc)
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib
-  PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_winch
+  PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_coordinator_stiffness cdpr_winch
          cdpr_hal_host cdpr_hal_testing cdpr_protocol
   PRIVATE nlohmann_json::nlohmann_json cdpr_warnings)
 target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
@@ -19,6 +19,10 @@ target_link_libraries(cdpr_sim PRIVATE cdpr_sim_lib cdpr_warnings)
 # The feedback loop's computed margins over a scenario's envelope (docs/feedback_design.md).
 add_executable(feedback_margin feedback_margin_main.cc)
 target_link_libraries(feedback_margin PRIVATE cdpr_sim_lib cdpr_warnings)
+
+# How well the winches' measurements at rest determine EA0 (docs/feedback_design.md).
+add_executable(stiffness_observability stiffness_observability_main.cc)
+target_link_libraries(stiffness_observability PRIVATE cdpr_sim_lib cdpr_warnings)
 
 if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_can_log_test SOURCES can_log_test.cc LIBS cdpr_sim_lib)

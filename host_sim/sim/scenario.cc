@@ -42,6 +42,55 @@ bool Number(const Json& j, const char* key, double* out, std::string* error, boo
   return true;
 }
 
+// After "sensors": the estimator's noise defaults to the sensors' with the feedback frame's steps (protocol
+// WinchFeedback: 0.1 N, 0.0002 rad) as uniform noise.
+bool StiffnessCalibration(const Json& j, Scenario* s, std::string* error) {
+  coordinator::StiffnessCalibrationConfig& c = s->stiffness_calibration;
+  c.estimator.tension_noise_n = std::hypot(s->sensors.tension.noise_stddev, 0.1 / std::sqrt(12.0));
+  c.estimator.slope_noise_rad = std::hypot(s->sensors.slope.noise_stddev, 2e-4 / std::sqrt(12.0));
+  if (!j.contains("stiffness_calibration")) return true;
+  const Json& cj = j.at("stiffness_calibration");
+  if (!cj.is_object()) {
+    *error = "scenario: 'stiffness_calibration' must be an object";
+    return false;
+  }
+  double min_samples = c.estimator.min_samples, max_iterations = c.estimator.max_iterations;
+  const std::pair<const char*, double*> keys[] = {
+      {"duration_s", &c.duration_s}, {"ramp_s", &c.ramp_s},
+      {"tension_noise_n", &c.estimator.tension_noise_n}, {"slope_noise_rad", &c.estimator.slope_noise_rad},
+      {"min_samples", &min_samples}, {"max_stiffness_sigma", &c.estimator.max_stiffness_sigma},
+      {"max_residual_rms", &c.estimator.max_residual_rms},
+      {"stiffness_factor_min", &c.estimator.stiffness_factor_min},
+      {"stiffness_factor_max", &c.estimator.stiffness_factor_max}, {"max_iterations", &max_iterations}};
+  for (const auto& [key, out] : keys) {
+    if (!Number(cj, key, out, error)) {
+      *error = "scenario: stiffness_calibration: " + error->substr(std::string("scenario: ").size());
+      return false;
+    }
+  }
+  for (const auto& it : cj.items()) {
+    bool known = false;
+    for (const auto& [key, out] : keys) known = known || it.key() == key;
+    if (!known) {
+      *error = "scenario: stiffness_calibration: unknown key '" + it.key() + "'";
+      return false;
+    }
+  }
+  if (min_samples != std::floor(min_samples) || max_iterations != std::floor(max_iterations) ||
+      min_samples > 1e6 || max_iterations > 1e6) {
+    *error = "scenario: stiffness_calibration: min_samples and max_iterations must be whole numbers <= 1e6";
+    return false;
+  }
+  c.estimator.min_samples = static_cast<int>(min_samples);
+  c.estimator.max_iterations = static_cast<int>(max_iterations);
+  const std::string bad = coordinator::CheckStiffnessCalibrationConfig(c);
+  if (!bad.empty()) {
+    *error = "scenario: " + bad;
+    return false;
+  }
+  return true;
+}
+
 bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>* out, std::string* error) {
   if (!j.is_array() || j.empty()) {
     *error = "scenario: '" + name + "' must be a non-empty list of [x, y, z]";
@@ -153,6 +202,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     if (!Number(sj, "tension_noise_n", &s.sensors.tension.noise_stddev, error)) return false;
     if (!Number(sj, "slope_noise_rad", &s.sensors.slope.noise_stddev, error)) return false;
   }
+  if (!StiffnessCalibration(j, &s, error)) return false;
   if (j.contains("mass_sweep_kg")) {
     for (const Json& m : j.at("mass_sweep_kg")) {
       if (!m.is_number() || !(m.get<double>() > 0)) {

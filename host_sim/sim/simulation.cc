@@ -11,6 +11,7 @@
 
 #include "coordinator/coordinator_node.h"
 #include "coordinator/setpoint_planner.h"
+#include "coordinator/stiffness_calibration.h"
 #include "coordinator/trajectory.h"
 #include "coordinator/trajectory_check.h"
 #include "hal/host/bus.h"
@@ -178,17 +179,20 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
                          : trajectory.BuildFromPoses(scenario.poses, robot.platform.center_of_mass_m,
                                                      scenario.start_hold_s, end_hold_s, &error);
   if (!built) return fail(error);
-  std::map<double, std::unique_ptr<coordinator::SetpointPlanner>> planners;
-  auto planner_at = [&](double t_s) -> const coordinator::SetpointPlanner& {
+  using PlannerCache = std::map<double, std::unique_ptr<coordinator::SetpointPlanner>>;
+  PlannerCache planners, corrected_planners;
+  auto planner_in = [&](PlannerCache& cache, const robot::RobotModel& model,
+                        double t_s) -> const coordinator::SetpointPlanner& {
     const double mass = masses.At(t_s);
-    auto& p = planners[mass];
+    auto& p = cache[mass];
     if (!p) {
-      robot::MassProperties body = robot.platform;
+      robot::MassProperties body = model.platform;
       body.mass_kg = mass;
-      p = std::make_unique<coordinator::SetpointPlanner>(robot, body, scenario.model);
+      p = std::make_unique<coordinator::SetpointPlanner>(model, body, scenario.model);
     }
     return *p;
   };
+  auto planner_at = [&](double t_s) -> const coordinator::SetpointPlanner& { return planner_in(planners, robot, t_s); };
 
   // A user's trajectory is checked whole before anything moves (every 10 ms and every row).
   if (trajectory.has_orientation()) {
@@ -271,6 +275,17 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
       (scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config.feedback_blend) : 1.0);
   const bool plan_inertia = scenario.platform == PlatformModel::kDynamic && scenario.plan_inertial_force;
   coordinator::CoordinatorNode* coordinator_ptr = nullptr;
+  // EA0 calibration at rest (scenario "stiffness_calibration"; planned feedback uses no sensor, so none).
+  coordinator::StiffnessCalibrationConfig calibration_config = scenario.stiffness_calibration;
+  if (scenario.feedback == winch::FeedbackUse::kPlannedTension) calibration_config.duration_s = 0;
+  coordinator::StiffnessCalibration calibration;
+  if (!calibration.Init(robot, calibration_config, &error)) return fail(error);
+  if (calibration.enabled() && calibration_config.duration_s + calibration_config.ramp_s > scenario.start_hold_s) {
+    return fail("stiffness_calibration: duration_s + ramp_s = " + std::to_string(calibration_config.duration_s +
+                calibration_config.ramp_s) + " s must fit in start_hold_s = " + std::to_string(scenario.start_hold_s) +
+                " s (the platform must be at rest)");
+  }
+  std::array<std::uint32_t, 8> calibration_seen{};
   std::string plan_error;
   auto source = [&](double t_s, int n, float* length, float* tension) {
     coordinator::PosePlan plan;
@@ -278,9 +293,41 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     const Vector3 acceleration = plan_inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
     const Vector3 angular_velocity = plan_inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
     const Vector3 angular_acceleration = plan_inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
-    if (!planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error, acceleration, angular_velocity,
-                              angular_acceleration)) {
+    if (calibration.enabled() && coordinator_ptr != nullptr && coordinator_ptr->streaming()) {
+      // A sample when every winch has fed back since the last one, operational.
+      double t[8], s[8], l[8];
+      bool fresh = true;
+      for (int i = 0; i < n; ++i) {
+        const coordinator::WinchView& v = coordinator_ptr->winch(i + 1);
+        fresh = fresh && v.feedback_count != calibration_seen[static_cast<std::size_t>(i)] &&
+                v.feedback.state == protocol::WinchState::kOperational;
+        t[i] = static_cast<double>(v.feedback.tension_n);
+        s[i] = static_cast<double>(v.feedback.slope_rad);
+        l[i] = static_cast<double>(v.feedback.unstrained_length_m);
+      }
+      if (fresh) {
+        for (int i = 0; i < n; ++i) calibration_seen[static_cast<std::size_t>(i)] = coordinator_ptr->winch(i + 1).feedback_count;
+      }
+      calibration.Step(t_s, fresh ? t : nullptr, s, l, plan0.pose);
+    }
+    const double corrected_share = calibration.CorrectedShare(t_s);
+    const robot::RobotModel& model = corrected_share > 0 ? calibration.corrected_model() : robot;
+    if (corrected_share < 1 && !planner_at(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error,
+                                                     acceleration, angular_velocity, angular_acceleration)) {
       return false;
+    }
+    if (corrected_share > 0) {
+      coordinator::PosePlan corrected;
+      if (!planner_in(corrected_planners, model, t_s).Plan(target.position_m, target.rotation, &corrected, &plan_error,
+                                                           acceleration, angular_velocity, angular_acceleration)) {
+        return false;
+      }
+      for (int i = 0; corrected_share < 1 && i < n; ++i) {
+        double& l0 = corrected.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+        const double old_l0 = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+        l0 = old_l0 + corrected_share * (l0 - old_l0);
+      }
+      plan = corrected;
     }
     double correction[8] = {};
     if (regulate_internal_forces && coordinator_ptr != nullptr &&
@@ -290,7 +337,7 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
         const protocol::WinchFeedback& f = coordinator_ptr->winch(i + 1).feedback;
         measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
       }
-      if (!coordinator::NullSpaceLengthCorrection(robot, plan, scenario.model, measured, internal_force_gain,
+      if (!coordinator::NullSpaceLengthCorrection(model, plan, scenario.model, measured, internal_force_gain,
                                                   correction)) {
         for (double& c : correction) c = 0;
       }
@@ -566,6 +613,15 @@ int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* 
     for (const Vector3& p : settling) {
       sum.residual_motion_mm = std::fmax(sum.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
     }
+  }
+  if (calibration.solved()) {
+    const coordinator::StiffnessEstimate& e = calibration.estimate();
+    sum.stiffness_status = coordinator::StiffnessEstimateStatusName(e.status);
+    sum.stiffness_message = calibration.message();
+    sum.stiffness_factor = e.stiffness_factor;
+    sum.stiffness_factor_sigma = e.stiffness_factor_sigma;
+    sum.stiffness_residual_rms = e.residual_rms;
+    sum.stiffness_samples = e.samples;
   }
   sum.nu_max = plan_nu_max;
   sum.eta_max = plan_eta_max;

@@ -43,6 +43,12 @@ std::string SummaryText(const Summary& s) {
     o << "feedback margin: least damping ratio " << Format("%.4f", s.feedback_damping_ratio)
       << " (linearised at the start pose)\n";
   }
+  if (!s.stiffness_status.empty()) {
+    o << "EA0 calibration: " << s.stiffness_status << ", EA0 factor " << Format("%.5f", s.stiffness_factor)
+      << " +- " << Format("%.5f", s.stiffness_factor_sigma) << " (1 sigma), residual rms "
+      << Format("%.3f", s.stiffness_residual_rms) << ", " << s.stiffness_samples << " samples"
+      << (s.stiffness_message.empty() ? "" : ": " + s.stiffness_message) << "\n";
+  }
   o << "tensions at the exit points (bounds " << Format("%.0f", s.tension_bound_min_n) << ".."
     << Format("%.0f", s.tension_bound_max_n) << " N):\n";
   for (int i = 0; i < s.cable_count; ++i) {
@@ -107,6 +113,11 @@ std::string SummaryJson(const Summary& s) {
   j["dX_end_mm"] = s.final_dx_mm;
   j["residual_motion_mm"] = s.residual_motion_mm;
   j["feedback_damping_ratio"] = s.feedback_damping_ratio;
+  if (!s.stiffness_status.empty()) {
+    j["stiffness_calibration"] = {{"status", s.stiffness_status},       {"message", s.stiffness_message},
+                                  {"factor", s.stiffness_factor},       {"factor_sigma", s.stiffness_factor_sigma},
+                                  {"residual_rms", s.stiffness_residual_rms}, {"samples", s.stiffness_samples}};
+  }
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();
   for (int i = 0; i < s.cable_count; ++i) {

@@ -12,6 +12,7 @@
 
 #include "coordinator/pose_csv.h"
 #include "coordinator/setpoint_planner.h"
+#include "coordinator/stiffness_calibration.h"
 #include "coordinator/trajectory.h"
 #include "sim/fault_bus.h"
 #include "sim/plant.h"
@@ -83,6 +84,10 @@ struct Scenario {
   // anyway: for demonstrating the instability, not for use.
   bool allow_unstable_feedback = false;
   PlantSensorSpecs sensors;
+  // "stiffness_calibration": {"duration_s", "ramp_s", and the estimator's parameters}: with blend or measured
+  // feedback the coordinator fits EA0 to the winches' feedback over the start hold and plans with the
+  // estimate (coordinator/stiffness_calibration.h). Off by default; the noise defaults to the sensors'.
+  coordinator::StiffnessCalibrationConfig stiffness_calibration;
   double log_period_s = 0.01;
   std::uint64_t seed = 1;
   FaultPlan faults;

@@ -41,6 +41,11 @@ struct Summary {
   // ended sooner): what is left of the oscillation and of the estimator's settling.
   double residual_motion_mm = -1;
   double feedback_damping_ratio = -1;  // the margin check's least damping ratio (-1: not computed)
+  // The EA0 calibration (scenario "stiffness_calibration"; status "" when it did not run): its status, the
+  // estimate EA0_est / EA0_model with its predicted 1-sigma, the whitened residual RMS, the samples.
+  std::string stiffness_status, stiffness_message;
+  double stiffness_factor = 0, stiffness_factor_sigma = 0, stiffness_residual_rms = 0;
+  int stiffness_samples = 0;
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;

@@ -1,0 +1,90 @@
+// The coordinator's EA0 calibration at rest in a whole run (coordinator/stiffness_calibration.h, scenario key
+// "stiffness_calibration"): a model EA0 10 % low misplaces the platform by about a centimetre at rest; with
+// the calibration the platform rests within 0.3 mm (issue 11's bound), and bad calibration settings are
+// refused naming the key.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace cdpr::sim {
+namespace {
+
+Scenario Calibration() {
+  Scenario s;
+  std::string error;
+  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/ea0-calibration.json", &s, &error)) << error;
+  return s;
+}
+
+Summary RunCalibrated(const Scenario& s, int expected_rc) {
+  RunOptions o;
+  o.bus_uri = "inproc:calibration";
+  Summary sum;
+  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum) << sum.error;
+  return sum;
+}
+
+TEST(StiffnessCalibrationRun, AWrongEa0IsEstimatedAtRestAndThePlatformRestsWithinTheBound) {
+  const Summary calibrated = RunCalibrated(Calibration(), 0);
+  ASSERT_EQ(calibrated.stiffness_status, "ok") << calibrated.stiffness_message;
+  // The model's EA0 is 0.9 of the plant's: the factor is 1 / 0.9, within 4 predicted sigmas (about 0.03 %).
+  EXPECT_NEAR(calibrated.stiffness_factor, 1 / 0.9, 4 * calibrated.stiffness_factor_sigma);
+  EXPECT_LT(calibrated.stiffness_factor_sigma, 1e-3);
+  EXPECT_GT(calibrated.stiffness_samples, 400);  // 2 s of 250 Hz feedback
+  EXPECT_TRUE(calibrated.completed);
+  EXPECT_LE(calibrated.final_dx_mm, 0.3);
+
+  Scenario off = Calibration();
+  off.stiffness_calibration.duration_s = 0;
+  const Summary uncalibrated = RunCalibrated(off, 0);
+  EXPECT_EQ(uncalibrated.stiffness_status, "");
+  EXPECT_GT(uncalibrated.final_dx_mm, 5.0);
+}
+
+TEST(StiffnessCalibrationRun, PlannedFeedbackUsesNoSensorSoCalibratesNothing) {
+  Scenario s = Calibration();
+  s.feedback = winch::FeedbackUse::kPlannedTension;
+  EXPECT_EQ(RunCalibrated(s, 0).stiffness_status, "");
+}
+
+TEST(StiffnessCalibrationRun, ACalibrationLongerThanTheStartHoldIsRefused) {
+  Scenario s = Calibration();
+  s.start_hold_s = 2.4;  // duration 2 s + ramp 0.5 s do not fit
+  const Summary sum = RunCalibrated(s, 2);
+  EXPECT_NE(sum.error.find("start_hold_s"), std::string::npos) << sum.error;
+}
+
+TEST(StiffnessCalibrationRun, BadSettingsAreRefusedNamingTheKey) {
+  const char* const base = R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "stiffness_calibration": )";
+  struct Case {
+    const char* json;
+    const char* named;
+  };
+  for (const Case& c : {Case{R"({"duration_s": -1})", "duration_s"}, Case{R"({"ramp_s": 0})", "ramp_s"},
+                        Case{R"({"max_stiffness_sigma": 1})", "max_stiffness_sigma"},
+                        Case{R"({"tension_noise_n": 0})", "tension_noise_n"},
+                        Case{R"({"stiffness_factor_min": 1})", "stiffness_factor_min"},
+                        Case{R"({"min_samples": 1.5})", "min_samples"}, Case{R"({"bandwidth": 1})", "bandwidth"},
+                        Case{R"(2)", "stiffness_calibration"}}) {
+    Scenario s;
+    std::string error;
+    EXPECT_FALSE(ParseScenario(std::string(base) + c.json + "}", "x.json", &s, &error)) << c.json;
+    EXPECT_NE(error.find(c.named), std::string::npos) << error;
+  }
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(std::string(base) + R"({"duration_s": 1, "ramp_s": 0.25, "min_samples": 20})" + "}",
+                            "x.json", &s, &error))
+      << error;
+  EXPECT_EQ(s.stiffness_calibration.duration_s, 1.0);
+  EXPECT_EQ(s.stiffness_calibration.ramp_s, 0.25);
+  EXPECT_EQ(s.stiffness_calibration.estimator.min_samples, 20);
+  // The noise defaults to the sensors' with the feedback frame's steps.
+  EXPECT_NEAR(s.stiffness_calibration.estimator.slope_noise_rad, 2.08e-4, 0.01e-4);
+}
+
+}  // namespace
+}  // namespace cdpr::sim
