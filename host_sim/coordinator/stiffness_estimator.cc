@@ -54,7 +54,7 @@ bool Evaluate(const robot::RobotModel& model, const Measurements& mean, const ro
   const double q = x(dof);
   const catenary::CableProperties<double> cable{model.cable.weight_per_length_n_per_m,
                                                 model.cable.axial_stiffness_n / q};
-  r->resize(2 * m);
+  r->resize(2 * static_cast<Eigen::Index>(m));
   for (int i = 0; i < m; ++i) {
     catenary::CatenarySolution<double> s;
     if (!(q > 0) || catenary::SolveForward<double>(catenary::PlaneEndpoint<double>{g[i].span_m, g[i].height_m},
