@@ -18,29 +18,74 @@ SetpointStream::SetpointStream(const robot::RobotModel& robot, const Trajectory&
                                const SetpointStreamConfig& config)
     : robot_(robot), trajectory_(trajectory), masses_(std::move(masses)), config_(config) {}
 
-const SetpointPlanner& SetpointStream::PlannerAt(double t_s) {
+const SetpointPlanner& SetpointStream::PlannerAt(double t_s) { return PlannerIn(planners_, robot_, t_s); }
+
+const SetpointPlanner& SetpointStream::PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s) {
   const double mass = masses_.At(t_s);
-  std::unique_ptr<SetpointPlanner>& p = planners_[mass];
+  std::unique_ptr<SetpointPlanner>& p = cache[mass];
   if (!p) {
-    robot::MassProperties body = robot_.platform;
+    robot::MassProperties body = model.platform;
     body.mass_kg = mass;
-    p = std::make_unique<SetpointPlanner>(robot_, body, config_.model);
+    p = std::make_unique<SetpointPlanner>(model, body, config_.model);
   }
   return *p;
 }
 
-bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_length_m,
-                               float* horizontal_tension_n) {
-  PosePlan plan;
-  const TrajectorySample target = trajectory_.Sample(t_s);
+// A sample when every winch has fed back since the last one, operational.
+void SetpointStream::SampleCalibration(double t_s, int winch_count) {
+  double tension[kMaxWinches], slope[kMaxWinches], length[kMaxWinches];
+  bool fresh = true;
+  for (int i = 0; i < winch_count; ++i) {
+    const WinchView& v = node_->winch(i + 1);
+    fresh = fresh && v.feedback_count != calibration_seen_[static_cast<std::size_t>(i)] &&
+            v.feedback.state == protocol::WinchState::kOperational;
+    tension[i] = static_cast<double>(v.feedback.tension_n);
+    slope[i] = static_cast<double>(v.feedback.slope_rad);
+    length[i] = static_cast<double>(v.feedback.unstrained_length_m);
+  }
+  if (fresh) {
+    for (int i = 0; i < winch_count; ++i) {
+      calibration_seen_[static_cast<std::size_t>(i)] = node_->winch(i + 1).feedback_count;
+    }
+  }
+  calibration_->Step(t_s, fresh ? tension : nullptr, slope, length, held_pose_);
+}
+
+bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& target, PosePlan* plan,
+                          const robot::RobotModel** model) {
   const bool inertia = config_.plan_inertial_force;
   const Vector3 acceleration = inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
   const Vector3 angular_velocity = inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
   const Vector3 angular_acceleration = inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
-  if (!PlannerAt(t_s).Plan(target.position_m, target.rotation, &plan, &plan_error_, acceleration, angular_velocity,
-                           angular_acceleration)) {
+  const double corrected_share = calibration_ != nullptr ? calibration_->CorrectedShare(t_s) : 0.0;
+  *model = corrected_share > 0 ? &calibration_->corrected_model() : &robot_;
+  if (corrected_share < 1 && !PlannerAt(t_s).Plan(target.position_m, target.rotation, plan, &plan_error_,
+                                                  acceleration, angular_velocity, angular_acceleration)) {
     return false;
   }
+  if (corrected_share == 0) return true;
+  PosePlan corrected;
+  if (!PlannerIn(corrected_planners_, **model, t_s)
+           .Plan(target.position_m, target.rotation, &corrected, &plan_error_, acceleration, angular_velocity,
+                 angular_acceleration)) {
+    return false;
+  }
+  // A step of several mm in every L0 target would jolt the platform: fade from the old lengths.
+  for (int i = 0; corrected_share < 1 && i < winch_count; ++i) {
+    double& l0 = corrected.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+    const double old_l0 = plan->cable[static_cast<std::size_t>(i)].unstrained_length_m;
+    l0 = old_l0 + corrected_share * (l0 - old_l0);
+  }
+  *plan = corrected;
+  return true;
+}
+
+bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_length_m,
+                               float* horizontal_tension_n) {
+  if (calibration_ != nullptr && node_ != nullptr && node_->streaming()) SampleCalibration(t_s, winch_count);
+  PosePlan plan;
+  const robot::RobotModel* model = &robot_;
+  if (!Plan(t_s, winch_count, trajectory_.Sample(t_s), &plan, &model)) return false;
   double correction[kMaxWinches] = {};
   if (config_.regulate_internal_forces && node_ != nullptr && node_->streaming()) {
     double measured[kMaxWinches];
@@ -48,7 +93,7 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
       const protocol::WinchFeedback& f = node_->winch(i + 1).feedback;
       measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
     }
-    if (!NullSpaceLengthCorrection(robot_, plan, config_.model, measured, config_.internal_force_gain,
+    if (!NullSpaceLengthCorrection(*model, plan, config_.model, measured, config_.internal_force_gain,
                                    correction)) {
       for (double& c : correction) c = 0;
     }

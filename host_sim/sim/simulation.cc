@@ -166,6 +166,7 @@ class SimulationRun {
     return false;
   }
   bool SetUpMotion();
+  bool SetUpCalibration();
   bool SetUpPlant();
   bool SetUpCoordinator();
   bool CheckFeedback();
@@ -189,6 +190,7 @@ class SimulationRun {
   coordinator::MassSchedule masses_;
   coordinator::Trajectory trajectory_;
   std::unique_ptr<coordinator::SetpointStream> stream_;
+  coordinator::StiffnessCalibration calibration_;  // EA0 at rest (scenario "stiffness_calibration")
   coordinator::PosePlan plan0_;
   Plant plant_;
   hal::sim::ManualClock coordinator_clock_;
@@ -268,6 +270,21 @@ bool SimulationRun::SetUpMotion() {
   if (!stream_->PlannerAt(0).Plan(start.position_m, start.rotation, &plan0_, &error_)) {
     return Fail("initial pose: " + error_);
   }
+  return SetUpCalibration();
+}
+
+// The EA0 calibration samples the start hold (planned feedback uses no sensor, so none then).
+bool SimulationRun::SetUpCalibration() {
+  coordinator::StiffnessCalibrationConfig config = scenario_.stiffness_calibration;
+  if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) config.duration_s = 0;
+  if (!calibration_.Init(robot_, config, &error_)) return Fail(error_);
+  if (!calibration_.enabled()) return true;
+  if (config.duration_s + config.ramp_s > scenario_.start_hold_s) {
+    return Fail("stiffness_calibration: duration_s + ramp_s = " + std::to_string(config.duration_s + config.ramp_s) +
+                " s must fit in start_hold_s = " + std::to_string(scenario_.start_hold_s) +
+                " s (the platform must be at rest)");
+  }
+  stream_->AttachCalibration(&calibration_, plan0_.pose);
   return true;
 }
 
@@ -495,6 +512,15 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.completed = coordinator_->done();
   sum_.has_orientation = trajectory_.has_orientation();
   sum_.final_dx_mm = (plant_.center_of_mass_m() - trajectory_.waypoints().back()).norm() * 1e3;
+  if (calibration_.solved()) {
+    const coordinator::StiffnessEstimate& e = calibration_.estimate();
+    sum_.stiffness_status = coordinator::StiffnessEstimateStatusName(e.status);
+    sum_.stiffness_message = calibration_.message();
+    sum_.stiffness_factor = e.stiffness_factor;
+    sum_.stiffness_factor_sigma = e.stiffness_factor_sigma;
+    sum_.stiffness_residual_rms = e.residual_rms;
+    sum_.stiffness_samples = e.samples;
+  }
   sum_.nu_max = stream_->nu_max();
   sum_.eta_max = stream_->eta_max();
   SummarizeBus();

@@ -1,10 +1,13 @@
 // What a coordinator streams to the winches at each exchange (the SetpointSource of coordinator_node.h): the
 // pose of the trajectory at that time planned into per-winch (L0, tbx) by the setpoint planner for the
 // payload known then, and, when the winches correct with measured tensions, the null-space length correction
-// (setpoint_planner.h) from the tensions the winches last fed back. Keeps the planners per payload mass and
-// the largest nu and eta planned (papers/000 (21), (36)).
+// (setpoint_planner.h) from the tensions the winches last fed back, and, with an EA0 calibration attached,
+// its samples over the start hold and the fade to the corrected model's lengths (stiffness_calibration.h).
+// Keeps the planners per payload mass and the largest nu and eta planned (papers/000 (21), (36)).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "coordinator/coordinator_node.h"
 #include "coordinator/setpoint_planner.h"
+#include "coordinator/stiffness_calibration.h"
 #include "coordinator/trajectory.h"
 #include "robot/robot_model.h"
 
@@ -49,6 +53,12 @@ class SetpointStream {
   // The node whose winch feedback the null-space correction reads (nullptr: no correction). It is read
   // only while the node streams.
   void AttachFeedback(const CoordinatorNode* node) { node_ = node; }
+  // An EA0 calibration (enabled, initialised, outliving the stream) fed from the attached node's feedback
+  // while the platform is held at `held_pose`; nullptr: none.
+  void AttachCalibration(StiffnessCalibration* calibration, const robot::Pose& held_pose) {
+    calibration_ = calibration;
+    held_pose_ = held_pose;
+  }
 
   // The setpoints of `winch_count` winches at trajectory time `t_s`; false when the pose cannot be planned
   // (plan_error() then says why).
@@ -61,12 +71,22 @@ class SetpointStream {
   const std::string& plan_error() const { return plan_error_; }
 
  private:
+  using PlannerCache = std::map<double, std::unique_ptr<SetpointPlanner>>;
+  const SetpointPlanner& PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s);
+  void SampleCalibration(double t_s, int winch_count);
+  // `plan` planned by the configured model, or by the calibration's corrected one as it fades in.
+  bool Plan(double t_s, int winch_count, const TrajectorySample& target, PosePlan* plan,
+            const robot::RobotModel** model);
+
   robot::RobotModel robot_;
   const Trajectory& trajectory_;
   MassSchedule masses_;
   SetpointStreamConfig config_;
-  std::map<double, std::unique_ptr<SetpointPlanner>> planners_;
+  PlannerCache planners_, corrected_planners_;
   const CoordinatorNode* node_ = nullptr;
+  StiffnessCalibration* calibration_ = nullptr;
+  robot::Pose held_pose_;
+  std::array<std::uint32_t, kMaxWinches> calibration_seen_{};
   double nu_max_ = 0, eta_max_ = 0;
   std::string plan_error_;
 };
