@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "cable/catenary.h"
-#include "cable/literal_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
 #include "gtest/gtest.h"
