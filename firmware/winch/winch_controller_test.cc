@@ -864,17 +864,17 @@ TEST_F(WinchControllerTest, DuplicatedSetpointsAreDroppedAndLostOnesCounted) {
   Inject(SetpointFrame(kNode, 10.0f, kPlannedTbx, 100));
   Inject(SetpointFrame(kNode, 10.0f, kPlannedTbx, 100));
   Cycle();
+  const std::uint32_t lost_before = controller_->counters().setpoints_lost;
   Inject(SyncFrame(103));
   Inject(SetpointFrame(kNode, 10.0f, kPlannedTbx, 103));
   Cycle();
   EXPECT_EQ(controller_->counters().setpoints_duplicated, 1u);
-  EXPECT_GE(controller_->counters().setpoints_lost, 2u);
+  EXPECT_EQ(controller_->counters().setpoints_lost - lost_before, 2u);  // 101 and 102
 }
 
-TEST(WinchControllerSize, IsKnownAtCompileTimeAndSmall) {
-  static_assert(sizeof(WinchController) <= 1024, "the whole controller state is one small object");
-  SUCCEED() << "sizeof(WinchController) = " << sizeof(WinchController);
-}
+// The whole controller state is one small object, its size known when the firmware is compiled: a build
+// that grows it past 1 KiB fails here, which is the test.
+static_assert(sizeof(WinchController) <= 1024, "the whole controller state is one small object");
 
 }  // namespace
 }  // namespace cdpr::winch
