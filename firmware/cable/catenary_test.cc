@@ -167,6 +167,21 @@ TEST(CableModelStatus, ValidityLimitsAtTheirEdges) {
   EXPECT_LT(e.eta, 1.0);
 }
 
+// A span of two sub-normal steps (2 x 1.4e-45 m) with tbx / EA0 = 0.6 on a level cable: order 2's
+// (strain / 2) xb rounds 0.6 steps up to 1, times (1 + C sigma) = 2 is the whole span, so L0 = xb - 2 steps = 0:
+// refused (kOverflow: the float cannot hold this L0). With 0.4 the same product rounds 0.4 steps down to
+// 0 and L0 is the span itself. Hand-derived from (31)'s order-2 form in UnstrainedLengthFromSagTerms.
+TEST(CableModelStatus, ASpanThatRoundsTheUnstrainedLengthToZeroIsRefused) {
+  const float two_steps = 2.0f * std::numeric_limits<float>::denorm_min();
+  const CableProperties<float> unit{1.0f, 1.0f};
+  CableEvaluation<float> out{};
+  ASSERT_EQ(Evaluate(0.4f, PlaneEndpoint<float>{two_steps, 0.0f}, unit, SeriesOrder::kMassAndElastic, &out),
+            Status::kOk);
+  EXPECT_EQ(out.unstrained_length_m, two_steps);
+  EXPECT_EQ(Evaluate(0.6f, PlaneEndpoint<float>{two_steps, 0.0f}, unit, SeriesOrder::kMassAndElastic, &out),
+            Status::kOverflow);
+}
+
 TEST(CableModelStatus, OutputUntouchedOnError) {
   float length = 42.0f;
   EXPECT_EQ(UnstrainedLength(-1.0f, PlaneEndpoint<float>{1.0f, 1.0f}, kCogiro, SeriesOrder::kMassOnly, &length),
