@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -462,7 +463,7 @@ TEST_F(WinchControllerTest, ResetAfterWritesThatBreakARelationIsRefusedNamingThe
 }
 
 TEST_F(WinchControllerTest, WatchdogResetIsReportedAtBoot) {
-  plant_.watchdog.~FakeWatchdog();
+  std::destroy_at(&plant_.watchdog);
   new (&plant_.watchdog) hal::testing::FakeWatchdog(plant_.clock, /*last_reset_was_watchdog=*/true);
   Boot();
   EXPECT_EQ(controller_->state(), WinchState::kPreOperational);

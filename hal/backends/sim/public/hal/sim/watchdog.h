@@ -1,5 +1,5 @@
 // A watchdog on a hal::Clock (the simulated winch's lockstep clock): Expired() tells whether the controller
-// fed it in time, where a real one would have reset the MCU. hal/testing's FakeWatchdog derives from it.
+// fed it in time, where a real one would have reset the MCU. hal/testing's FakeWatchdog is this class.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,7 @@
 
 namespace cdpr::hal::sim {
 
-class ClockWatchdog : public Watchdog {
+class ClockWatchdog final : public Watchdog {
  public:
   explicit ClockWatchdog(const Clock& clock, bool last_reset_was_watchdog = false)
       : clock_(clock), last_reset_was_watchdog_(last_reset_was_watchdog) {}
