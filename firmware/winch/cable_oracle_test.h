@@ -51,7 +51,7 @@ inline ExactCable ExactCableEnd(Quad tension_a_n, Quad slope_a_rad, Quad unstrai
 // L0 (31) at the configured series order for tbx through the cable end of `cable`.
 inline Quad LiteralUnstrainedLength(Quad horizontal_force_n, const ExactCable& cable, const WinchConfig& c) {
   return cable::literal::Evaluate<Quad>(horizontal_force_n, cable.span_m, cable.height_m, c.weight_per_length_n_per_m,
-                                        c.axial_stiffness_n, ModelOrder(c))
+                                        c.axial_stiffness_n, c.model_order)
       .unstrained_length_m;
 }
 

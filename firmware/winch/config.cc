@@ -12,7 +12,7 @@ using K = ParameterKey;
 // Ranges are what the firmware can work with at all, not what a given robot needs: a wrong but in-range
 // value is the commissioning engineer's, a value that would break the arithmetic is refused here.
 constexpr ParameterSpec kTable[] = {
-    {K::kNodeId, &WinchConfig::node_id, 1.0f, 8.0f, true},
+    {K::kNodeId, nullptr, 1.0f, 8.0f, true},
     {K::kControlRateHz, &WinchConfig::control_rate_hz, 10.0f, 10000.0f, false},
     {K::kExchangeRateHz, &WinchConfig::exchange_rate_hz, 1.0f, 10000.0f, false},
     {K::kExitPointXM, &WinchConfig::exit_point_x_m, -1000.0f, 1000.0f, false},
@@ -24,7 +24,7 @@ constexpr ParameterSpec kTable[] = {
     {K::kLengthAtZeroCountM, &WinchConfig::length_at_zero_count_m, -1000.0f, 1000.0f, false},
     {K::kCableWeightPerLengthNPerM, &WinchConfig::weight_per_length_n_per_m, 1e-4f, 1000.0f, false},
     {K::kCableAxialStiffnessN, &WinchConfig::axial_stiffness_n, 1.0f, 1e10f, false},
-    {K::kModelOrder, &WinchConfig::model_order, 1.0f, 3.0f, true},
+    {K::kModelOrder, nullptr, 1.0f, 3.0f, true},
     {K::kTensionMinN, &WinchConfig::tension_min_n, 0.0f, 1e6f, false},
     {K::kTensionMaxN, &WinchConfig::tension_max_n, 1.0f, 1e6f, false},
     {K::kTensionSensorMaxN, &WinchConfig::tension_sensor_max_n, 1.0f, 1e6f, false},
@@ -39,7 +39,7 @@ constexpr ParameterSpec kTable[] = {
     {K::kSetpointTimeoutS, &WinchConfig::setpoint_timeout_s, 1e-4f, 10.0f, false},
     {K::kHeartbeatTimeoutS, &WinchConfig::heartbeat_timeout_s, 1e-4f, 10.0f, false},
     {K::kSensorTimeoutS, &WinchConfig::sensor_timeout_s, 1e-4f, 10.0f, false},
-    {K::kFeedbackUse, &WinchConfig::feedback_use, 0.0f, 2.0f, true},
+    {K::kFeedbackUse, nullptr, 0.0f, 2.0f, true},
     {K::kFeedbackBlend, &WinchConfig::feedback_blend, 0.0f, 1.0f, false},
     {K::kFeedbackBandwidthHz, &WinchConfig::feedback_bandwidth_hz, 0.001f, 1000.0f, false},
     {K::kFeedbackDirectShare, &WinchConfig::feedback_direct_share, 0.0f, 1.0f, false},
@@ -109,7 +109,7 @@ ParameterStatus ValidateParameter(ParameterKey key, float value) {
 
 ParameterStatus ValidateConfig(const WinchConfig& config, ParameterKey& bad_key) {
   for (const ParameterSpec& spec : kTable) {
-    const ParameterStatus s = CheckRange(spec, config.*spec.field);
+    const ParameterStatus s = CheckRange(spec, ReadField(config, spec));
     if (s != ParameterStatus::kOk) {
       bad_key = spec.key;
       return s;
@@ -123,7 +123,7 @@ ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value)
   if (spec == nullptr) return ParameterStatus::kUnknownKey;
   if (const ParameterStatus s = CheckRange(*spec, value); s != ParameterStatus::kOk) return s;
   WinchConfig candidate = config;
-  candidate.*spec->field = value;
+  if (const ParameterStatus s = WriteField(candidate, *spec, value); s != ParameterStatus::kOk) return s;
   ParameterKey bad_key = ParameterKey::kNone;
   if (const ParameterStatus s = ValidateConfig(candidate, bad_key); s != ParameterStatus::kOk) return s;
   config = candidate;
@@ -133,7 +133,34 @@ ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value)
 ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value) {
   const ParameterSpec* spec = FindParameter(key);
   if (spec == nullptr) return ParameterStatus::kUnknownKey;
-  value = config.*spec->field;
+  value = ReadField(config, *spec);
+  return ParameterStatus::kOk;
+}
+
+float ReadField(const WinchConfig& config, const ParameterSpec& spec) {
+  if (spec.field != nullptr) return config.*spec.field;
+  switch (spec.key) {
+    case K::kNodeId: return static_cast<float>(config.node_id);
+    case K::kModelOrder: return static_cast<float>(static_cast<int>(config.model_order));
+    case K::kFeedbackUse: return static_cast<float>(static_cast<int>(config.feedback_use));
+    default: return __builtin_nanf("");  // a table entry without a field: ValidateConfig refuses it
+  }
+}
+
+ParameterStatus WriteField(WinchConfig& config, const ParameterSpec& spec, float value) {
+  if (spec.field != nullptr) {
+    config.*spec.field = value;
+    return ParameterStatus::kOk;
+  }
+  // Range and integer checked first, so the cast is exact and names an enumerator.
+  if (const ParameterStatus s = CheckRange(spec, value); s != ParameterStatus::kOk) return s;
+  const int n = static_cast<int>(value);
+  switch (spec.key) {
+    case K::kNodeId: config.node_id = static_cast<std::uint8_t>(n); break;
+    case K::kModelOrder: config.model_order = static_cast<cable::SeriesOrder>(n); break;
+    case K::kFeedbackUse: config.feedback_use = static_cast<FeedbackUse>(n); break;
+    default: return ParameterStatus::kUnknownKey;
+  }
   return ParameterStatus::kOk;
 }
 

@@ -18,14 +18,21 @@ TEST(WinchConfigTest, EveryKeyIsUniqueAndEveryFieldHasOne) {
   const ParameterSpec* table = ParameterTable(count);
   std::set<int> keys;
   std::set<const float*> fields;
+  std::set<int> typed;
   const WinchConfig probe;
   for (std::size_t i = 0; i < count; ++i) {
     keys.insert(static_cast<int>(table[i].key));
-    fields.insert(&(probe.*table[i].field));
+    if (table[i].field != nullptr) {
+      fields.insert(&(probe.*table[i].field));
+    } else {
+      typed.insert(static_cast<int>(table[i].key));
+    }
     EXPECT_LT(static_cast<int>(table[i].key), 256) << "the codec carries 8-bit keys";
   }
   EXPECT_EQ(keys.size(), count);
-  EXPECT_EQ(fields.size(), count);
+  EXPECT_EQ(typed, (std::set<int>{static_cast<int>(ParameterKey::kNodeId), static_cast<int>(ParameterKey::kModelOrder),
+                                  static_cast<int>(ParameterKey::kFeedbackUse)}));
+  EXPECT_EQ(fields.size() + typed.size(), count);
   EXPECT_EQ(count * sizeof(float), sizeof(WinchConfig)) << "a WinchConfig field without a parameter key";
 }
 

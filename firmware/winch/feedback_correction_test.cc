@@ -23,12 +23,12 @@ TEST(EstimatorGainsOf, WeighMeasuredFeedbackFullyAndBlendByItsShare) {
   c.feedback_blend = 0.25f;
   c.feedback_direct_share = 0.75f;
   c.feedback_bandwidth_hz = 159.15494f;
-  c.feedback_use = static_cast<float>(static_cast<int>(FeedbackUse::kMeasuredTension));
+  c.feedback_use = FeedbackUse::kMeasuredTension;
   EstimatorGains g = EstimatorGainsOf(c, 1e-3f);
   EXPECT_EQ(g.direct, 0.75f);
   EXPECT_EQ(g.filtered, 0.25f);
   EXPECT_NEAR(g.alpha, 0.5f, 1e-6f);
-  c.feedback_use = static_cast<float>(static_cast<int>(FeedbackUse::kBlend));
+  c.feedback_use = FeedbackUse::kBlend;
   g = EstimatorGainsOf(c, 1e-3f);
   EXPECT_EQ(g.direct, 0.25f * 0.75f);
   EXPECT_EQ(g.filtered, 0.25f * 0.25f);

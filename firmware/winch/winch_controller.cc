@@ -29,7 +29,7 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal), config_(defaults), node_id_(NodeId(defaults)), sensors_(hal.encoder, hal.tension, hal.slope),
+    : hal_(hal), config_(defaults), node_id_(defaults.node_id), sensors_(hal.encoder, hal.tension, hal.slope),
       parameters_(hal.storage) {
   ApplyTiming();
 }
@@ -52,8 +52,8 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
 
 [[gnu::noinline]] void WinchController::ApplyModel() {
   cable_ = CableOf(config_);
-  model_order_ = ModelOrder(config_);
-  feedback_use_ = FeedbackUseOf(config_);
+  model_order_ = config_.model_order;
+  feedback_use_ = config_.feedback_use;
 }
 
 void WinchController::Step(const hal::Tick& tick) {
@@ -82,11 +82,14 @@ void WinchController::Step(const hal::Tick& tick) {
 }
 
 [[gnu::noinline]] void WinchController::Boot(std::int64_t now_ns) {
-  const bool storage_ok = parameters_.Load(config_);
   ParameterKey bad_key = ParameterKey::kNone;
-  const bool config_ok = storage_ok && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
-  // The frame ids need a node id in 1..8: a broken one keeps the default's.
-  if (ValidateParameter(ParameterKey::kNodeId, config_.node_id) == ParameterStatus::kOk) node_id_ = NodeId(config_);
+  const bool storage_ok = parameters_.Load(config_, bad_key);
+  const bool config_ok =
+      storage_ok && bad_key == ParameterKey::kNone && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
+  // The frame ids need a node id in 1..8: a broken one (set in code, not over the bus) keeps the default's.
+  if (ValidateParameter(ParameterKey::kNodeId, static_cast<float>(config_.node_id)) == ParameterStatus::kOk) {
+    node_id_ = config_.node_id;
+  }
   if (config_ok) {
     ApplyTiming();
   } else {

@@ -291,7 +291,7 @@ class BlendCorrectionTest : public WinchEdgeTest {
  protected:
   static constexpr float kBlend = 0.25f;
   BlendCorrectionTest() {
-    config_.feedback_use = static_cast<float>(static_cast<int>(FeedbackUse::kBlend));
+    config_.feedback_use = FeedbackUse::kBlend;
     config_.feedback_blend = kBlend;
     config_.feedback_direct_share = 1.0f;
   }
@@ -314,7 +314,7 @@ class BlendCorrectionTest : public WinchEdgeTest {
     ASSERT_EQ(cable::UnstrainedLengthChange(planned_tbx_n_, float(used), r.estimated_end,
                                             cable::CableProperties<float>{config_.weight_per_length_n_per_m,
                                                                           config_.axial_stiffness_n},
-                                            ModelOrder(config_), &change),
+                                            config_.model_order, &change),
               cable::Status::kOk);
     if (expect_derivative_path) {
       ASSERT_LE(change.error_estimate_m, 1e-6f);

@@ -398,6 +398,27 @@ TEST_F(WinchControllerTest, InvalidStoredConfigurationFaultsAtBoot) {
   EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kTensionMinN)));
 }
 
+// A typed field cannot hold a stored fraction or out-of-range code: it keeps its default, and the boot
+// faults naming the key all the same.
+TEST_F(WinchControllerTest, StoredValueATypedFieldCannotHoldFaultsAtBootNamingIt) {
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kModelOrder), 2.5f), hal::Status::kOk);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kFeedbackUse), 3.0f), hal::Status::kOk);
+  Boot();
+  ExpectStoppedFor(WinchState::kFault, FaultCode::kParameterInvalid);
+  EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kModelOrder)));
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kThirdOrder);
+  EXPECT_EQ(controller_->config().feedback_use, FeedbackUse::kMeasuredTension);
+}
+
+TEST_F(WinchControllerTest, StoredTypedValuesInRangeAreTaken) {
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kModelOrder), 2.0f), hal::Status::kOk);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kFeedbackUse), 0.0f), hal::Status::kOk);
+  Boot();
+  EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kMassAndElastic);
+  EXPECT_EQ(controller_->config().feedback_use, FeedbackUse::kPlannedTension);
+}
+
 TEST_F(WinchControllerTest, BadConfigurationCanBeRepairedOverTheBusThenReset) {
   ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kTensionMinN), 6000.0f), hal::Status::kOk);
   Boot();
@@ -669,7 +690,7 @@ class FeedbackUseTest : public WinchControllerTest {
     config_.feedback_direct_share = direct_share;
     config_.weight_per_length_n_per_m = 1e-4f;
     config_.axial_stiffness_n = 1e5f;
-    config_.feedback_use = static_cast<float>(static_cast<int>(use));
+    config_.feedback_use = use;
     config_.feedback_blend = 0.25f;
     plant_.slope.Set(0.0f);
     plant_.tension.Set(kTension);
@@ -825,7 +846,7 @@ TEST_F(WinchControllerTest, BadParameterValuesAreRejectedWithACode) {
   }
   EXPECT_EQ(controller_->counters().parameter_writes_rejected, 6u);
   EXPECT_EQ(controller_->config().drum_radius_m, WinchConfig{}.drum_radius_m);
-  EXPECT_EQ(controller_->config().model_order, 3.0f);
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kThirdOrder);
   float stored = 0.0f;
   EXPECT_EQ(plant_.storage.Read(static_cast<std::uint16_t>(ParameterKey::kDrumRadiusM), stored),
             hal::Status::kNotFound);

@@ -11,7 +11,7 @@ namespace {
 class WinchPlannedFeedbackTest : public testing::Bench {
  protected:
   WinchPlannedFeedbackTest() {
-    config_.feedback_use = static_cast<float>(static_cast<int>(FeedbackUse::kPlannedTension));
+    config_.feedback_use = FeedbackUse::kPlannedTension;
   }
 };
 

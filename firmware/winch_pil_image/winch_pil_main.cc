@@ -46,14 +46,14 @@ winch::WinchConfig ConfigOf(const pil_link::StartMessage& start, pil_link::Ready
   winch::WinchConfig config;
   for (std::size_t i = 0; i < start.count; ++i) {
     const winch::ParameterSpec* spec = winch::FindParameter(static_cast<winch::ParameterKey>(start.parameters[i].key));
-    if (spec == nullptr) {
+    // An unknown key, or a value a typed field cannot hold (counted alike: the pool refuses the image).
+    if (spec == nullptr || winch::WriteField(config, *spec, start.parameters[i].value) != winch::ParameterStatus::kOk) {
       ++ready.unknown;
       continue;
     }
-    config.*(spec->field) = start.parameters[i].value;
     ++ready.applied;
   }
-  ready.node_id = winch::NodeId(config);
+  ready.node_id = config.node_id;
   return config;
 }
 

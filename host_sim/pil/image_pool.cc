@@ -68,7 +68,7 @@ pil_link::StartMessage StartOf(const winch::WinchConfig& config) {
   const winch::ParameterSpec* table = winch::ParameterTable(count);
   for (std::size_t i = 0; i < count && m.count < pil_link::kMaxParameters; ++i) {
     m.parameters[m.count].key = static_cast<std::uint16_t>(table[i].key);
-    m.parameters[m.count].value = config.*(table[i].field);
+    m.parameters[m.count].value = winch::ReadField(config, table[i]);
     ++m.count;
   }
   return m;
@@ -95,7 +95,7 @@ class ImageNode {
       *error = "winch " + std::to_string(node) + " image: " + *error;
       return false;
     }
-    if (ready.unknown != 0 || ready.node_id != winch::NodeId(start.config)) {
+    if (ready.unknown != 0 || ready.node_id != start.config.node_id) {
       *error = "winch " + std::to_string(node) + " image: took " + std::to_string(ready.applied) + " parameters, " +
                std::to_string(ready.unknown) + " unknown, node id " + std::to_string(ready.node_id) +
                ": not the image of this simulator";

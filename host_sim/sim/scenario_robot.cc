@@ -72,7 +72,7 @@ bool ApplyWinchParameters(const Scenario& scenario, winch::WinchConfig* config, 
       *error = "scenario: winch_parameters '" + name + "' = " + std::to_string(value) + ": " + protocol::ToString(s);
       return false;
     }
-    c.*(spec->field) = v;
+    (void)winch::WriteField(c, *spec, v);  // validated above: a typed field takes it
   }
   protocol::ParameterKey bad = protocol::ParameterKey::kNone;
   if (winch::ValidateConfig(c, bad) != protocol::ParameterStatus::kOk) {

@@ -50,7 +50,7 @@ const char* FeedbackName(winch::FeedbackUse f) {
 
 winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& s, const Plant& plant) {
   winch::WinchConfig c;
-  c.node_id = static_cast<float>(i + 1);
+  c.node_id = static_cast<std::uint8_t>(i + 1);
   c.control_rate_hz = static_cast<float>(s.control_rate_hz);
   c.exchange_rate_hz = static_cast<float>(s.exchange_rate_hz);
   c.exit_point_x_m = static_cast<float>(robot.exit_point(i).x());
@@ -64,11 +64,11 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   c.tension_min_n = static_cast<float>(robot.cable.tension_min_n);
   c.tension_max_n = static_cast<float>(robot.cable.tension_max_n);
   switch (s.model) {
-    case coordinator::LengthModel::kOrder1: c.model_order = 1; break;
-    case coordinator::LengthModel::kOrder2: c.model_order = 2; break;
-    default: c.model_order = 3; break;
+    case coordinator::LengthModel::kOrder1: c.model_order = cable::SeriesOrder::kMassOnly; break;
+    case coordinator::LengthModel::kOrder2: c.model_order = cable::SeriesOrder::kMassAndElastic; break;
+    default: c.model_order = cable::SeriesOrder::kThirdOrder; break;
   }
-  c.feedback_use = static_cast<float>(static_cast<int>(s.feedback));
+  c.feedback_use = s.feedback;
   return c;
 }
 

@@ -151,7 +151,7 @@ class Generator {
         // in range are taken in fault too, and some (a slope range that excludes the cable's slope, say)
         // fault the winch again after every reset until they are undone.
         key = static_cast<std::uint32_t>(changed->key);
-        const float value = defaults_.*changed->field;
+        const float value = ReadField(defaults_, *changed);
         std::memcpy(&value_bits, &value, sizeof value);
       } else if (command == 2 && Chance(0.1)) {
         // Plausible values of the tuning keys: taken, and changing the winch's behaviour.
@@ -176,7 +176,7 @@ class Generator {
     const std::size_t start = Bits(16) % count;
     for (std::size_t i = 0; i < count; ++i) {
       const ParameterSpec& p = table[(start + i) % count];
-      if (config.*p.field != defaults_.*p.field) return &p;
+      if (ReadField(config, p) != ReadField(defaults_, p)) return &p;
     }
     return nullptr;
   }

@@ -1,6 +1,7 @@
 // The winch's configuration: what it knows about its drum, its cable and its limits. Every field is one
 // parameter (a key and a float32 value, as in parameter storage and the protocol's ParameterRequest),
-// validated against its range and then as a whole.
+// validated against its range and then as a whole. The node id and the two model choices are typed here;
+// the float of the bus and of storage is converted in ReadField / WriteField only.
 #pragma once
 
 #include <cstddef>
@@ -22,7 +23,10 @@ enum class FeedbackUse : std::uint8_t {
 };
 
 struct WinchConfig {
-  float node_id = 1.0f;  // 1..8; a float because every parameter is one
+  // The integer parameters, typed (each padded to a word: sizeof stays one word per parameter).
+  std::uint8_t node_id = 1;  // 1..8
+  cable::SeriesOrder model_order = cable::SeriesOrder::kThirdOrder;  // series order of (31)
+  FeedbackUse feedback_use = FeedbackUse::kMeasuredTension;
   float control_rate_hz = 1000.0f;
   float exchange_rate_hz = 250.0f;  // Sync / setpoint rate (protocol default cycle 4 ms)
   // Exit point A in the robot's base frame; the controller works in the cable plane with A at the origin.
@@ -37,7 +41,6 @@ struct WinchConfig {
   // Cable (papers/000 Section VI values for CoGiRo).
   float weight_per_length_n_per_m = 0.62784f;  // w
   float axial_stiffness_n = 287178.5f;         // EA0 = 35 GPa * 8.2051e-6 m^2
-  float model_order = 3.0f;                    // series order of (31): 1, 2 or 3
   // Limits.
   float tension_min_n = 100.0f;         // below: slack cable (hold)
   float tension_max_n = 5000.0f;        // above: over-tension (hold)
@@ -55,7 +58,6 @@ struct WinchConfig {
   float heartbeat_timeout_s = 0.3f;     // 3 coordinator heartbeats
   float sensor_timeout_s = 0.005f;      // a sensor that delivers nothing new for this long is faulty
   // Model use.
-  float feedback_use = 1.0f;            // FeedbackUse
   float feedback_blend = 0.5f;          // weight of the measured tbx for kBlend
   // Corner of the cable-state estimator's low-pass on the measured-minus-planned tbx (feedback_correction.h);
   // designed well below the platform's cable-stiffness mode (docs/feedback_design.md).
@@ -69,7 +71,7 @@ struct WinchConfig {
 
 struct ParameterSpec {
   ParameterKey key;
-  float WinchConfig::*field;
+  float WinchConfig::*field;  // nullptr for the typed fields (node_id, model_order, feedback_use)
   float minimum;
   float maximum;
   bool integer;
@@ -89,13 +91,12 @@ const ParameterSpec* FindParameter(ParameterKey key);  // nullptr for an unknown
 [[nodiscard]] ParameterStatus SetParameter(WinchConfig& config, ParameterKey key, float value);
 [[nodiscard]] ParameterStatus GetParameter(const WinchConfig& config, ParameterKey key, float& value);
 
-inline cable::SeriesOrder ModelOrder(const WinchConfig& c) {
-  return static_cast<cable::SeriesOrder>(static_cast<int>(c.model_order));
-}
-inline FeedbackUse FeedbackUseOf(const WinchConfig& c) {
-  return static_cast<FeedbackUse>(static_cast<int>(c.feedback_use));
-}
-inline std::uint8_t NodeId(const WinchConfig& c) { return static_cast<std::uint8_t>(c.node_id); }
+// The one place a field meets its float32 value. WriteField takes a float field's value as it is (the
+// relations are the caller's); a typed field only a value that passes its range and integer check (else
+// unchanged, the status says why: a typed field cannot hold a broken value).
+float ReadField(const WinchConfig& config, const ParameterSpec& spec);
+[[nodiscard]] ParameterStatus WriteField(WinchConfig& config, const ParameterSpec& spec, float value);
+
 // Nanoseconds per control cycle and per exchange cycle, rounded.
 std::int64_t ControlPeriodNs(const WinchConfig& c);
 std::int64_t ExchangePeriodNs(const WinchConfig& c);

@@ -43,7 +43,7 @@ inline EstimatorGains MakeEstimatorGains(float weight, float direct_share, float
 
 // The gains of a configuration for an update period (out of the cycle: when the configuration changes).
 inline EstimatorGains EstimatorGainsOf(const WinchConfig& c, float update_period_s) {
-  const float weight = FeedbackUseOf(c) == FeedbackUse::kMeasuredTension ? 1.0f : c.feedback_blend;
+  const float weight = c.feedback_use == FeedbackUse::kMeasuredTension ? 1.0f : c.feedback_blend;
   return MakeEstimatorGains(weight, c.feedback_direct_share, EstimatorGain(c.feedback_bandwidth_hz, update_period_s));
 }
 

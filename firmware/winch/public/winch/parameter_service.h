@@ -21,7 +21,9 @@ class ParameterService {
 
   // Every stored parameter over `config` (keys never written keep their default). False when a stored
   // copy could not be read (kDataLoss, ...): the configuration is then not to be trusted as a whole.
-  [[nodiscard]] bool Load(WinchConfig& config) const {
+  // `bad_key`: the first stored value a typed field refused (kNone when none); ValidateConfig finds the
+  // float fields' broken values in `config` itself.
+  [[nodiscard]] bool Load(WinchConfig& config, ParameterKey& bad_key) const {
     bool storage_ok = true;
     std::size_t count = 0;
     const ParameterSpec* table = ParameterTable(count);
@@ -29,7 +31,10 @@ class ParameterService {
       float value = 0.0f;
       const hal::Status s = storage_.Read(static_cast<std::uint16_t>(table[i].key), value);
       if (s == hal::Status::kOk) {
-        config.*table[i].field = value;
+        // A typed field keeps its value when the stored one is not one it can hold; named in `bad_key`.
+        if (WriteField(config, table[i], value) != ParameterStatus::kOk && bad_key == ParameterKey::kNone) {
+          bad_key = table[i].key;
+        }
       } else if (s != hal::Status::kNotFound) {
         storage_ok = false;
       }
@@ -81,7 +86,7 @@ class ParameterService {
     ParameterStatus status = ParameterStatus::kOk;
     if (repairing) {
       status = ValidateParameter(request.key, request.value);
-      if (status == ParameterStatus::kOk) candidate.*FindParameter(request.key)->field = request.value;
+      if (status == ParameterStatus::kOk) status = WriteField(candidate, *FindParameter(request.key), request.value);
     } else {
       status = SetParameter(candidate, request.key, request.value);
     }
