@@ -208,206 +208,275 @@ bool CommandAllowed(std::uint8_t code, WinchState s, bool heartbeat_live, bool m
   }
 }
 
-TEST(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEveryRejectedFrame) {
-  const std::uint64_t seed = 20261212;
-  std::printf("seed %llu, %llu frames\n", static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(kFrames));
-  WinchConfig defaults;
-  defaults.node_id = 3;
-  testing::Plant plant;
-  plant.SetLength(10.0, defaults);
-  plant.tension.Set(1000.0f);
-  plant.slope.Set(-0.3f);
-  WinchController controller(plant.Hal(), defaults);
-  Generator gen(seed, defaults);
+// One run of random frames against one controller: the state the checks carry from cycle to cycle, one
+// method per group of checks (the numbers are the groups of the header comment).
+class RandomFrames : public ::testing::Test {
+ protected:
+  static constexpr std::uint64_t kSeed = 20261212;
 
-  std::uint64_t injected = 0, filtered = 0, cycles = 0;
-  std::uint64_t expected_undecodable = 0, expected_rejected_commands = 0, expected_ignored_setpoints = 0;
-  std::uint64_t parameter_requests = 0, parameter_responses = 0, parameter_non_ok = 0;
-  std::uint64_t moving_cycles = 0, operational_entries = 0, accepted_setpoints = 0;
-  // A written range that the steady readings fall outside of faults the winch until a write in fault undoes it.
-  std::uint64_t writes_taken_in_fault = 0, restarts_after_a_range_fault = 0;
-  bool range_fault_since_start = false;
-  std::int64_t last_heartbeat_ns = 0;
-  bool valid_setpoint_since_start = false;
-  std::uint64_t visits[5] = {};
+  RandomFrames() : defaults_(Defaults()), controller_(plant_.Hal(), defaults_), gen_(kSeed, defaults_) {}
 
-  while (injected < kFrames) {
-    plant.Advance(kPeriodNs, controller.config());
-    const std::int64_t now_ns = plant.clock.NowNs();
-    const WinchState before = controller.state();
-    const FaultCode fault_before = controller.fault();
-    const WinchConfig config_before = controller.config();
-    const WinchCounters counters_before = controller.counters();
-    const std::uint16_t out_of_range_before = controller.fault_counters().count(FaultCode::kSetpointOutOfRange);
-    const std::uint8_t node = controller.node_id();
+  static WinchConfig Defaults() {
+    WinchConfig c;
+    c.node_id = 3;
+    return c;
+  }
+  void SetUp() override {
+    plant_.SetLength(10.0, defaults_);
+    plant_.tension.Set(1000.0f);
+    plant_.slope.Set(-0.3f);
+  }
 
-    // The boot cycle installs new filters (the node id may have changed): no frame in that one.
-    bool accepted_by_filter = false, decodable = false;
+  // What the checks compare the cycle's outcome with: the controller just before the cycle.
+  struct Before {
+    std::int64_t now_ns = 0;
+    WinchState state = WinchState::kBoot;
+    FaultCode fault = FaultCode::kNone;
+    WinchConfig config;
+    WinchCounters counters;
+    std::uint16_t out_of_range = 0;
+    std::uint8_t node = 0;
+  };
+  // What the checks derive from the cycle's frame and the controller just after it.
+  struct Seen {
     hal::CanFrame frame;
-    if (before != WinchState::kBoot) {
-      frame = gen.Next(node, static_cast<float>(plant.Length(controller.config())), controller.config(), before);
-      ++injected;
-      accepted_by_filter = plant.can.InjectReceive(frame);
-      const int expected_size = ExpectedSize(frame.id, node);
-      // The acceptance filter: exactly the five standard ids of this winch, whatever the size and flags.
-      ASSERT_EQ(accepted_by_filter, !frame.extended && expected_size >= 0) << "id " << frame.id;
-      if (!accepted_by_filter) {
-        ++filtered;
-      } else {
-        decodable = !frame.fd && !frame.remote && frame.size == expected_size;
-        if (!decodable) ++expected_undecodable;
-      }
+    bool decodable = false;
+    WinchState after = WinchState::kBoot;
+    bool heartbeat_live = false;
+    bool measurements_valid = false;
+    WinchState at_receive = WinchState::kBoot;
+    FaultCode fault_at_receive = FaultCode::kNone;
+    std::uint64_t word = 0;
+    std::uint8_t code = 0;
+    std::uint8_t target = 0;
+    bool command_for_us = false;
+  };
+
+  Before Capture() {
+    Before b;
+    b.now_ns = plant_.clock.NowNs();
+    b.state = controller_.state();
+    b.fault = controller_.fault();
+    b.config = controller_.config();
+    b.counters = controller_.counters();
+    b.out_of_range = controller_.fault_counters().count(FaultCode::kSetpointOutOfRange);
+    b.node = controller_.node_id();
+    return b;
+  }
+
+  // The boot cycle installs new filters (the node id may have changed): no frame in that one.
+  void InjectFrame(const Before& b, Seen& seen) {
+    if (b.state == WinchState::kBoot) return;
+    seen.frame = gen_.Next(b.node, static_cast<float>(plant_.Length(controller_.config())), controller_.config(),
+                           b.state);
+    ++injected_;
+    const bool accepted_by_filter = plant_.can.InjectReceive(seen.frame);
+    const int expected_size = ExpectedSize(seen.frame.id, b.node);
+    // The acceptance filter: exactly the five standard ids of this winch, whatever the size and flags.
+    ASSERT_EQ(accepted_by_filter, !seen.frame.extended && expected_size >= 0) << "id " << seen.frame.id;
+    if (!accepted_by_filter) {
+      ++filtered_;
+    } else {
+      seen.decodable = !seen.frame.fd && !seen.frame.remote && seen.frame.size == expected_size;
+      if (!seen.decodable) ++expected_undecodable_;
     }
+  }
 
-    controller.Step();
-    ++cycles;
-    const WinchState after = controller.state();
-    const WinchCounters& counters = controller.counters();
-
-    // 1. Legal states and transitions.
-    ASSERT_TRUE(IsLegalState(after)) << "state " << static_cast<int>(after) << " at cycle " << cycles;
-    visits[static_cast<int>(after)]++;
-    ASSERT_FALSE(before == WinchState::kFault && after == WinchState::kOperational) << "cycle " << cycles;
-    ASSERT_FALSE(before == WinchState::kBoot && after == WinchState::kOperational) << "cycle " << cycles;
-    const bool heartbeat_live =
-        last_heartbeat_ns != 0 &&
-        now_ns - last_heartbeat_ns <= static_cast<std::int64_t>(config_before.heartbeat_timeout_s * 1e9f);
+  // 1. Legal states and transitions; what the frame met (the state at receive).
+  void CheckTransitions(const Before& b, Seen& seen) {
+    const WinchState after = seen.after;
+    ASSERT_TRUE(IsLegalState(after)) << "state " << static_cast<int>(after) << " at cycle " << cycles_;
+    visits_[static_cast<int>(after)]++;
+    ASSERT_FALSE(b.state == WinchState::kFault && after == WinchState::kOperational) << "cycle " << cycles_;
+    ASSERT_FALSE(b.state == WinchState::kBoot && after == WinchState::kOperational) << "cycle " << cycles_;
+    seen.heartbeat_live =
+        last_heartbeat_ns_ != 0 &&
+        b.now_ns - last_heartbeat_ns_ <= static_cast<std::int64_t>(b.config.heartbeat_timeout_s * 1e9f);
     // docs/winch_firmware.md, "One cycle": the sensors are read before the frames are taken, and a bad
     // reading (here: outside ranges a parameter write changed) stops the winch in fault at once. The frame
     // meets the state after that.
-    const bool measurements_valid = controller.last_cycle().measurements_valid;
-    const bool sensor_fault = !measurements_valid && before != WinchState::kBoot && before != WinchState::kFault;
-    const WinchState at_receive = sensor_fault ? WinchState::kFault : before;
-    const FaultCode fault_at_receive = sensor_fault ? FaultCode::kTensionOutOfRange : fault_before;
-    const std::uint64_t word = decodable ? Word(frame, frame.size) : 0;
-    const bool is_command = decodable && frame.id == kStateCommandId;
-    const std::uint8_t code = static_cast<std::uint8_t>(word & 0xFF);
-    const std::uint8_t target = static_cast<std::uint8_t>((word >> 8) & 0xFF);
-    const bool command_for_us = is_command && (target == 0 || target == node);
-    if (after == WinchState::kOperational && before != WinchState::kOperational) {
-      ASSERT_TRUE(command_for_us && code == 1) << "operational without a start command, cycle " << cycles;
-      ASSERT_TRUE(heartbeat_live) << "operational without a live coordinator heartbeat, cycle " << cycles;
-      ASSERT_TRUE(controller.last_cycle().measurements_valid);
-      ++operational_entries;
-      valid_setpoint_since_start = false;
-      if (range_fault_since_start) ++restarts_after_a_range_fault;
-      range_fault_since_start = false;
+    seen.measurements_valid = controller_.last_cycle().measurements_valid;
+    const bool sensor_fault =
+        !seen.measurements_valid && b.state != WinchState::kBoot && b.state != WinchState::kFault;
+    seen.at_receive = sensor_fault ? WinchState::kFault : b.state;
+    seen.fault_at_receive = sensor_fault ? FaultCode::kTensionOutOfRange : b.fault;
+    seen.word = seen.decodable ? Word(seen.frame, seen.frame.size) : 0;
+    const bool is_command = seen.decodable && seen.frame.id == kStateCommandId;
+    seen.code = static_cast<std::uint8_t>(seen.word & 0xFF);
+    seen.target = static_cast<std::uint8_t>((seen.word >> 8) & 0xFF);
+    seen.command_for_us = is_command && (seen.target == 0 || seen.target == b.node);
+    if (after == WinchState::kOperational && b.state != WinchState::kOperational) {
+      ASSERT_TRUE(seen.command_for_us && seen.code == 1) << "operational without a start command, cycle " << cycles_;
+      ASSERT_TRUE(seen.heartbeat_live) << "operational without a live coordinator heartbeat, cycle " << cycles_;
+      ASSERT_TRUE(controller_.last_cycle().measurements_valid);
+      ++operational_entries_;
+      valid_setpoint_since_start_ = false;
+      if (range_fault_since_start_) ++restarts_after_a_range_fault_;
+      range_fault_since_start_ = false;
     }
-    if (after == WinchState::kFault && (controller.fault() == FaultCode::kSlopeOutOfRange ||
-                                        controller.fault() == FaultCode::kTensionOutOfRange ||
-                                        controller.fault() == FaultCode::kEncoderFault)) {
-      range_fault_since_start = true;
+    if (after == WinchState::kFault && (controller_.fault() == FaultCode::kSlopeOutOfRange ||
+                                        controller_.fault() == FaultCode::kTensionOutOfRange ||
+                                        controller_.fault() == FaultCode::kEncoderFault)) {
+      range_fault_since_start_ = true;
     }
+  }
 
-    // 3. Counting: commands, setpoints, parameter requests, undecodable frames.
-    if (command_for_us &&
-        !CommandAllowed(code, at_receive, heartbeat_live, measurements_valid, config_before)) {
-      ++expected_rejected_commands;
+  // 3. Counting: commands, setpoints.
+  void CheckCommandsAndSetpoints(const Before& b, const Seen& seen) {
+    const WinchCounters& counters = controller_.counters();
+    if (seen.command_for_us &&
+        !CommandAllowed(seen.code, seen.at_receive, seen.heartbeat_live, seen.measurements_valid, b.config)) {
+      ++expected_rejected_commands_;
     }
-    if (decodable && frame.id == kHeartbeatId) last_heartbeat_ns = now_ns;
-    if (decodable && frame.id == kSetpointBase + node) {
-      const float length = static_cast<float>(word & 0xFFFFFF) / 100000.0f;
-      const float tension = static_cast<float>((word >> 24) & 0x1FFFF) / 10.0f;
-      const bool in_range = length >= config_before.length_min_m && length <= config_before.length_max_m &&
-                            tension > 0.0f && tension <= config_before.tension_max_n;
-      if (at_receive != WinchState::kOperational) {
-        ++expected_ignored_setpoints;
-      } else {
-        const std::uint32_t accepted = counters.setpoints_accepted - counters_before.setpoints_accepted;
-        const std::uint32_t duplicated = counters.setpoints_duplicated - counters_before.setpoints_duplicated;
-        const std::uint32_t refused =
-            controller.fault_counters().count(FaultCode::kSetpointOutOfRange) - out_of_range_before;
-        if (out_of_range_before != 0xFFFF) {  // the fault counter saturates
-          ASSERT_EQ(accepted + duplicated + refused, 1u) << "cycle " << cycles;
-        }
-        if (accepted == 1) {
-          ASSERT_TRUE(in_range) << "accepted a setpoint of " << length << " m, " << tension << " N";
-          valid_setpoint_since_start = true;
-          ++accepted_setpoints;
-        }
-        if (refused == 1) {
-          ASSERT_FALSE(in_range);
-          ASSERT_EQ(after, WinchState::kHold);
-          ASSERT_EQ(controller.fault(), FaultCode::kSetpointOutOfRange);
-        }
-      }
-    } else {
-      ASSERT_EQ(counters.setpoints_accepted, counters_before.setpoints_accepted) << "cycle " << cycles;
+    if (seen.decodable && seen.frame.id == kHeartbeatId) last_heartbeat_ns_ = b.now_ns;
+    if (!(seen.decodable && seen.frame.id == kSetpointBase + b.node)) {
+      ASSERT_EQ(counters.setpoints_accepted, b.counters.setpoints_accepted) << "cycle " << cycles_;
+      return;
     }
-    const bool request = decodable && frame.id == kRequestBase + node;
-    if (request) ++parameter_requests;
+    const float length = static_cast<float>(seen.word & 0xFFFFFF) / 100000.0f;
+    const float tension = static_cast<float>((seen.word >> 24) & 0x1FFFF) / 10.0f;
+    const bool in_range = length >= b.config.length_min_m && length <= b.config.length_max_m && tension > 0.0f &&
+                          tension <= b.config.tension_max_n;
+    if (seen.at_receive != WinchState::kOperational) {
+      ++expected_ignored_setpoints_;
+      return;
+    }
+    const std::uint32_t accepted = counters.setpoints_accepted - b.counters.setpoints_accepted;
+    const std::uint32_t duplicated = counters.setpoints_duplicated - b.counters.setpoints_duplicated;
+    const std::uint32_t refused = controller_.fault_counters().count(FaultCode::kSetpointOutOfRange) - b.out_of_range;
+    if (b.out_of_range != 0xFFFF) {  // the fault counter saturates
+      ASSERT_EQ(accepted + duplicated + refused, 1u) << "cycle " << cycles_;
+    }
+    if (accepted == 1) {
+      ASSERT_TRUE(in_range) << "accepted a setpoint of " << length << " m, " << tension << " N";
+      valid_setpoint_since_start_ = true;
+      ++accepted_setpoints_;
+    }
+    if (refused == 1) {
+      ASSERT_FALSE(in_range);
+      ASSERT_EQ(seen.after, WinchState::kHold);
+      ASSERT_EQ(controller_.fault(), FaultCode::kSetpointOutOfRange);
+    }
+  }
+
+  // 3. Counting: parameter requests and their responses, undecodable frames, the totals so far.
+  void CheckParametersAndTotals(const Before& b, const Seen& seen) {
+    const WinchCounters& counters = controller_.counters();
+    const bool request = seen.decodable && seen.frame.id == kRequestBase + b.node;
+    if (request) ++parameter_requests_;
     hal::CanFrame sent;
-    while (plant.can.sent().Pop(sent)) {
-      if (sent.id != kResponseBase + node) continue;
-      ASSERT_TRUE(request) << "a parameter response without a request, cycle " << cycles;
+    while (plant_.can.sent().Pop(sent)) {
+      if (sent.id != kResponseBase + b.node) continue;
+      ASSERT_TRUE(request) << "a parameter response without a request, cycle " << cycles_;
       ASSERT_EQ(sent.size, 8);
-      ++parameter_responses;
-      if (sent.data[7] != 0) ++parameter_non_ok;  // status byte: 0 = ok (docs/cdpr.dbc)
-      if (sent.data[7] == 0 && (word & 0x0F) == 2 && at_receive == WinchState::kFault) ++writes_taken_in_fault;
+      ++parameter_responses_;
+      if (sent.data[7] != 0) ++parameter_non_ok_;  // status byte: 0 = ok (docs/cdpr.dbc)
+      if (sent.data[7] == 0 && (seen.word & 0x0F) == 2 && seen.at_receive == WinchState::kFault) {
+        ++writes_taken_in_fault_;
+      }
     }
-    ASSERT_EQ(parameter_responses, parameter_requests) << "every request answered, cycle " << cycles;
-    ASSERT_EQ(counters.parameter_writes_rejected, parameter_non_ok) << "cycle " << cycles;
-    ASSERT_EQ(counters.frames_undecodable, expected_undecodable) << "cycle " << cycles;
-    ASSERT_EQ(counters.commands_rejected, expected_rejected_commands)
-        << "cycle " << cycles << ": command " << int{code} << " for " << int{target} << " in "
-        << protocol::ToString(at_receive) << " (" << protocol::ToString(fault_at_receive) << ") -> "
-        << protocol::ToString(after) << ", heartbeat " << (heartbeat_live ? "live" : "lost") << ", measurements "
-        << (measurements_valid ? "valid" : "invalid");
-    ASSERT_EQ(counters.setpoints_ignored, expected_ignored_setpoints) << "cycle " << cycles;
+    ASSERT_EQ(parameter_responses_, parameter_requests_) << "every request answered, cycle " << cycles_;
+    ASSERT_EQ(counters.parameter_writes_rejected, parameter_non_ok_) << "cycle " << cycles_;
+    ASSERT_EQ(counters.frames_undecodable, expected_undecodable_) << "cycle " << cycles_;
+    ASSERT_EQ(counters.commands_rejected, expected_rejected_commands_)
+        << "cycle " << cycles_ << ": command " << int{seen.code} << " for " << int{seen.target} << " in "
+        << protocol::ToString(seen.at_receive) << " (" << protocol::ToString(seen.fault_at_receive) << ") -> "
+        << protocol::ToString(seen.after) << ", heartbeat " << (seen.heartbeat_live ? "live" : "lost")
+        << ", measurements " << (seen.measurements_valid ? "valid" : "invalid");
+    ASSERT_EQ(counters.setpoints_ignored, expected_ignored_setpoints_) << "cycle " << cycles_;
+  }
 
-    // 2. Motion only in operation, after a valid setpoint.
-    const hal::DrumActuatorStatus drum = plant.drum.GetStatus();
-    const float velocity = plant.drum.last_velocity_rad_per_s();
+  // 2. Motion only in operation, after a valid setpoint.
+  void CheckMotion(WinchState after) {
+    const hal::DrumActuatorStatus drum = plant_.drum.GetStatus();
+    const float velocity = plant_.drum.last_velocity_rad_per_s();
     if (velocity != 0.0f) {
-      ++moving_cycles;
-      ASSERT_EQ(after, WinchState::kOperational) << "cycle " << cycles;
+      ++moving_cycles_;
+      ASSERT_EQ(after, WinchState::kOperational) << "cycle " << cycles_;
       ASSERT_TRUE(drum.enabled && !drum.brake_engaged);
-      ASSERT_TRUE(valid_setpoint_since_start) << "drum moving without a valid setpoint, cycle " << cycles;
+      ASSERT_TRUE(valid_setpoint_since_start_) << "drum moving without a valid setpoint, cycle " << cycles_;
     }
     if (after != WinchState::kOperational) {
-      ASSERT_TRUE(drum.brake_engaged) << "state " << protocol::ToString(after) << ", cycle " << cycles;
+      ASSERT_TRUE(drum.brake_engaged) << "state " << protocol::ToString(after) << ", cycle " << cycles_;
       if (after == WinchState::kPreOperational || after == WinchState::kFault) {
         ASSERT_FALSE(drum.enabled);
       }
     }
   }
 
-  std::printf("cycles %llu, frames %llu: filtered out %llu, undecodable %u, commands refused %u, setpoints "
-              "ignored %u / accepted %llu / duplicated %u / out of range %u, parameter requests %llu (not ok %llu)\n",
-              static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(injected),
-              static_cast<unsigned long long>(filtered), controller.counters().frames_undecodable,
-              controller.counters().commands_rejected, controller.counters().setpoints_ignored,
-              static_cast<unsigned long long>(accepted_setpoints), controller.counters().setpoints_duplicated,
-              controller.fault_counters().count(FaultCode::kSetpointOutOfRange),
-              static_cast<unsigned long long>(parameter_requests), static_cast<unsigned long long>(parameter_non_ok));
-  std::printf("cycles per state: boot %llu, pre-operational %llu, operational %llu, hold %llu, fault %llu; "
-              "%llu starts, %llu cycles with the drum moving\n",
-              static_cast<unsigned long long>(visits[0]), static_cast<unsigned long long>(visits[1]),
-              static_cast<unsigned long long>(visits[2]), static_cast<unsigned long long>(visits[3]),
-              static_cast<unsigned long long>(visits[4]), static_cast<unsigned long long>(operational_entries),
-              static_cast<unsigned long long>(moving_cycles));
-  std::printf("parameter writes taken in fault %llu, restarts after a range fault %llu\n",
-              static_cast<unsigned long long>(writes_taken_in_fault),
-              static_cast<unsigned long long>(restarts_after_a_range_fault));
-  std::printf("faults raised:");
-  for (int code = 1; code < 64; ++code) {
-    const auto c = static_cast<FaultCode>(code);
-    if (controller.fault_counters().count(c) != 0) {
-      std::printf(" %s %u", protocol::ToString(c), unsigned{controller.fault_counters().count(c)});
-    }
+  void OneCycle() {
+    plant_.Advance(kPeriodNs, controller_.config());
+    const Before b = Capture();
+    Seen seen;
+    ASSERT_NO_FATAL_FAILURE(InjectFrame(b, seen));
+    controller_.Step();
+    ++cycles_;
+    seen.after = controller_.state();
+    ASSERT_NO_FATAL_FAILURE(CheckTransitions(b, seen));
+    ASSERT_NO_FATAL_FAILURE(CheckCommandsAndSetpoints(b, seen));
+    ASSERT_NO_FATAL_FAILURE(CheckParametersAndTotals(b, seen));
+    ASSERT_NO_FATAL_FAILURE(CheckMotion(seen.after));
   }
-  std::printf("\n");
+
+  void PrintSummary() const {
+    const WinchCounters& k = controller_.counters();
+    const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+    std::printf("cycles %llu, frames %llu: filtered out %llu, undecodable %u, commands refused %u, setpoints "
+                "ignored %u / accepted %llu / duplicated %u / out of range %u, parameter requests %llu (not ok %llu)\n",
+                u(cycles_), u(injected_), u(filtered_), k.frames_undecodable, k.commands_rejected, k.setpoints_ignored,
+                u(accepted_setpoints_), k.setpoints_duplicated,
+                controller_.fault_counters().count(FaultCode::kSetpointOutOfRange), u(parameter_requests_),
+                u(parameter_non_ok_));
+    std::printf("cycles per state: boot %llu, pre-operational %llu, operational %llu, hold %llu, fault %llu; "
+                "%llu starts, %llu cycles with the drum moving\n",
+                u(visits_[0]), u(visits_[1]), u(visits_[2]), u(visits_[3]), u(visits_[4]), u(operational_entries_),
+                u(moving_cycles_));
+    std::printf("parameter writes taken in fault %llu, restarts after a range fault %llu\n", u(writes_taken_in_fault_),
+                u(restarts_after_a_range_fault_));
+    std::printf("faults raised:");
+    for (int code = 1; code < 64; ++code) {
+      const auto c = static_cast<FaultCode>(code);
+      if (controller_.fault_counters().count(c) != 0) {
+        std::printf(" %s %u", protocol::ToString(c), unsigned{controller_.fault_counters().count(c)});
+      }
+    }
+    std::printf("\n");
+  }
+
+  const WinchConfig defaults_;
+  testing::Plant plant_;
+  WinchController controller_;
+  Generator gen_;
+
+  std::uint64_t injected_ = 0, filtered_ = 0, cycles_ = 0;
+  std::uint64_t expected_undecodable_ = 0, expected_rejected_commands_ = 0, expected_ignored_setpoints_ = 0;
+  std::uint64_t parameter_requests_ = 0, parameter_responses_ = 0, parameter_non_ok_ = 0;
+  std::uint64_t moving_cycles_ = 0, operational_entries_ = 0, accepted_setpoints_ = 0;
+  // A written range that the steady readings fall outside of faults the winch until a write in fault undoes it.
+  std::uint64_t writes_taken_in_fault_ = 0, restarts_after_a_range_fault_ = 0;
+  bool range_fault_since_start_ = false;
+  std::int64_t last_heartbeat_ns_ = 0;
+  bool valid_setpoint_since_start_ = false;
+  std::uint64_t visits_[5] = {};
+};
+
+TEST_F(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEveryRejectedFrame) {
+  std::printf("seed %llu, %llu frames\n", static_cast<unsigned long long>(kSeed),
+              static_cast<unsigned long long>(kFrames));
+  while (injected_ < kFrames) {
+    ASSERT_NO_FATAL_FAILURE(OneCycle());
+  }
+  PrintSummary();
   // The run must have exercised what it checks (else it could not fail).
-  EXPECT_GT(visits[static_cast<int>(WinchState::kOperational)], 10000u);
-  EXPECT_GT(visits[static_cast<int>(WinchState::kHold)], 1000u);
-  EXPECT_GT(operational_entries, 100u);
-  EXPECT_GT(writes_taken_in_fault, 100u);
-  EXPECT_GT(restarts_after_a_range_fault, 10u);
-  EXPECT_GT(moving_cycles, 1000u);
-  EXPECT_GT(accepted_setpoints, 1000u);
-  EXPECT_GT(expected_rejected_commands, 1000u);
-  EXPECT_GT(expected_undecodable, 10000u);
+  EXPECT_GT(visits_[static_cast<int>(WinchState::kOperational)], 10000u);
+  EXPECT_GT(visits_[static_cast<int>(WinchState::kHold)], 1000u);
+  EXPECT_GT(operational_entries_, 100u);
+  EXPECT_GT(writes_taken_in_fault_, 100u);
+  EXPECT_GT(restarts_after_a_range_fault_, 10u);
+  EXPECT_GT(moving_cycles_, 1000u);
+  EXPECT_GT(accepted_setpoints_, 1000u);
+  EXPECT_GT(expected_rejected_commands_, 1000u);
+  EXPECT_GT(expected_undecodable_, 10000u);
 }
 
 }  // namespace
