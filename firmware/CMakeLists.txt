@@ -1,8 +1,7 @@
 # Firmware: builds unchanged for the host (unit tests, simulator) and for Cortex-M4F.
 # Nothing here includes host headers; the only dependency outward is hal/'s interfaces.
 if(CMAKE_CROSSCOMPILING)
-  add_subdirectory(board)         # first: defines cdpr_add_target_image() for every module
-  add_subdirectory(target_tests)
+  add_subdirectory(target_tests)  # cdpr_add_target_image() comes from hal/backends/mps2_an386
 endif()
 add_subdirectory(cable)
 add_subdirectory(fixed_point)

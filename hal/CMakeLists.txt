@@ -15,9 +15,11 @@ if(NOT CMAKE_CROSSCOMPILING)
     LIBS cdpr_hal_testing)
 endif()
 
-# The backends, one folder per platform: the host's buses and clock, the simulator's winch HAL.
+# The backends, one folder per platform: the host's buses and clock, the simulator's winch HAL, the QEMU board.
 add_subdirectory(backends/sim)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(backends/host)
+else()
+  add_subdirectory(backends/mps2_an386)  # the QEMU board; defines cdpr_add_target_image() for firmware/
 endif()
 add_subdirectory(backends/pil_link)  # the image-in-the-loop link and board (host and target)

@@ -10,6 +10,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 build_dir="${1:-${here}/../build/cortex-m4f}"
 board_dir="$(find "${build_dir}" -type d -name 'cdpr_board_mps2_an386.dir' | head -1)"
 winch_dir="$(find "${build_dir}" -type d -name 'cdpr_winch.dir' | head -1)"
+hal_dir="$(find "${build_dir}" -type d -name 'cdpr_hal_mps2_an386.dir' | head -1)"
 
 printf '%-28s %10s %12s  %s\n' image max_frame sum_bound "largest frame (function)"
 find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while read -r elf; do
@@ -19,6 +20,7 @@ find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while rea
   # An image that links the controller library counts its frames too.
   lib_dirs=()
   if [ -n "${winch_dir}" ] && arm-none-eabi-nm -C "${elf}" | grep -q 'WinchController::Step'; then lib_dirs+=("${winch_dir}"); fi
+  if [ -n "${hal_dir}" ] && arm-none-eabi-nm -C "${elf}" | grep -q 'cdpr::board::LoopbackCan'; then lib_dirs+=("${hal_dir}"); fi
   # .su fields are tab-separated: location:function, bytes, qualifier.
   find "${obj_dir}" "${board_dir}" "${lib_dirs[@]}" -name '*.su' -exec cat {} + | sort -u | awk -F'\t' -v name="${name}" '
     { sum += $2; if ($2 > max) { max = $2; where = $1 } if ($3 ~ /dynamic/) dyn = dyn " " $1 }

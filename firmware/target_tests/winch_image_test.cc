@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "board/console.h"
+#include "board/hal_backend.h"
 #include "board/stack_usage.h"
 #include "hal/testing/fake_cable_sensors.h"
 #include "hal/testing/fake_drum.h"
@@ -21,7 +22,7 @@
 #include "protocol/frames.h"
 #include "winch/slope_tangent.h"
 #include "winch/winch_controller.h"
-#include "winch_image_hal.h"
+#include "drum_plant.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -57,14 +58,14 @@ winch::WinchConfig ImageConfig() {
 }
 
 // Everything static: the RAM the image reports is the whole state (no heap, no stack-allocated objects).
-SysTickControlTick g_tick;
-LoopbackCan g_can;
+board::SysTickControlTick g_tick;
+board::LoopbackCan g_can;
 hal::testing::FakeDrumActuator g_drum{100.0f, 200.0f};
 hal::testing::FakeDrumEncoder g_encoder;
 hal::testing::FakeTensionSensor g_tension;
 hal::testing::FakeSlopeSensor g_slope;
 hal::testing::FakeParameterStorage<8> g_storage;
-TickWatchdog g_watchdog;
+board::TickWatchdog g_watchdog;
 const winch::WinchConfig g_config = ImageConfig();
 const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
 DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
@@ -167,11 +168,11 @@ volatile float g_sink = 0.0f;
 template <typename F>
 std::uint32_t InsnsPerCall(F f) {
   constexpr std::uint32_t kCalls = 64;
-  const std::uint32_t i0 = SysTickControlTick::Interrupts();
-  const std::uint32_t c0 = SysTickControlTick::CounterNow();
+  const std::uint32_t i0 = board::SysTickControlTick::Interrupts();
+  const std::uint32_t c0 = board::SysTickControlTick::CounterNow();
   for (std::uint32_t i = 0; i < kCalls; ++i) f();
-  const std::uint32_t c1 = SysTickControlTick::CounterNow();
-  const std::uint32_t i1 = SysTickControlTick::Interrupts();
+  const std::uint32_t c1 = board::SysTickControlTick::CounterNow();
+  const std::uint32_t i1 = board::SysTickControlTick::Interrupts();
   return ((i1 - i0) * (g_tick.reload() + 1) + c0 - c1) * 40 / kCalls;
 }
 
@@ -270,11 +271,11 @@ int Run() {
     g_slope.Set(kSlope, g_tick.NowNs());
     const int frames_in = Coordinator(cycle, sync_counter, heartbeat_sequence);
 
-    const std::uint32_t interrupts_before = SysTickControlTick::Interrupts();
-    const std::uint32_t counter_before = SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_before = board::SysTickControlTick::Interrupts();
+    const std::uint32_t counter_before = board::SysTickControlTick::CounterNow();
     g_controller.Step(tick);
-    const std::uint32_t counter_after = SysTickControlTick::CounterNow();
-    const std::uint32_t interrupts_after = SysTickControlTick::Interrupts();
+    const std::uint32_t counter_after = board::SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_after = board::SysTickControlTick::Interrupts();
     const std::uint32_t counts =
         (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
     const std::uint32_t insns = counts * 40;  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick

@@ -38,8 +38,8 @@ if(CMAKE_CROSSCOMPILING)
   cdpr_add_target_image(winch_image_test
     SOURCES
       "${winch_image_dir}/winch_image_test.cc"
-      "${winch_image_dir}/winch_image_hal.cc"
-    LIBS cdpr_winch cdpr_hal_testing
+      "${winch_image_dir}/drum_plant.cc"
+    LIBS cdpr_winch cdpr_hal_mps2_an386 cdpr_hal_testing
     TIMEOUT 60)
   target_include_directories(winch_image_test PRIVATE "${winch_image_dir}")
   # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.

@@ -1,9 +1,9 @@
-#include "winch_image_hal.h"
+#include "board/hal_backend.h"
 
 #include <cstddef>
 #include <cstring>
 
-namespace cdpr::target_tests {
+namespace cdpr::board {
 namespace {
 
 // ARMv7-M System Timer (ARM DDI 0403, B3.3).
@@ -23,11 +23,11 @@ constexpr std::int64_t kNsPerCount = 1'000'000'000 / kCoreHz;
 volatile std::uint32_t g_interrupts = 0;
 
 }  // namespace
-}  // namespace cdpr::target_tests
+}  // namespace cdpr::board
 
-extern "C" void SysTick_Handler() { cdpr::target_tests::g_interrupts = cdpr::target_tests::g_interrupts + 1; }
+extern "C" void SysTick_Handler() { cdpr::board::g_interrupts = cdpr::board::g_interrupts + 1; }
 
-namespace cdpr::target_tests {
+namespace cdpr::board {
 
 std::uint32_t SysTickControlTick::CounterNow() { return SysTick().cvr; }
 std::uint32_t SysTickControlTick::Interrupts() { return g_interrupts; }
@@ -153,14 +153,4 @@ hal::CanBusStatus LoopbackCan::DoGetBusStatus() const {
   return s;
 }
 
-void DrumPlant::Advance(const hal::testing::FakeDrumActuator& drum, float dt_s) {
-  const float command = drum.GetStatus().brake_engaged ? 0.0f : drum.last_velocity_rad_per_s();
-  speed_rad_per_s_ += (command - speed_rad_per_s_) * (dt_s / (lag_s_ + dt_s));
-  if (drum.GetStatus().brake_engaged) speed_rad_per_s_ = 0.0f;
-  fraction_ += speed_rad_per_s_ * dt_s * counts_per_rad_;
-  const auto whole = static_cast<std::int32_t>(fraction_);
-  counts_ += whole;
-  fraction_ -= static_cast<float>(whole);
-}
-
-}  // namespace cdpr::target_tests
+}  // namespace cdpr::board

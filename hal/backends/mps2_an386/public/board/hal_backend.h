@@ -1,7 +1,7 @@
-// What the winch image runs the controller on inside QEMU mps2-an386: SysTick as the 1 kHz control tick and
-// the clock, a loopback CAN the image's scripted coordinator talks through, and a drum that turns at the
-// speed the controller commands, and an IWDG-like watchdog. Sensors and storage are the HAL's heap-free test
-// doubles.
+// The hal:: interfaces the mps2-an386 board provides to an image: SysTick as the control tick and the clock,
+// an IWDG-like watchdog counted on it, and a loopback CAN an image's scripted coordinator talks through (the
+// QEMU board has no CAN controller). The winch image (firmware/target_tests/winch_image_test.cc) runs the
+// controller on them.
 #pragma once
 
 #include <cstddef>
@@ -9,10 +9,9 @@
 
 #include "hal/can.h"
 #include "hal/clock.h"
-#include "hal/testing/fake_drum.h"
 #include "hal/watchdog.h"
 
-namespace cdpr::target_tests {
+namespace cdpr::board {
 
 // SysTick interrupting once per period (25 MHz core clock on mps2-an386); Wait() sleeps in WFI, which
 // QEMU with -icount ...,sleep=off skips in virtual time, so the run is fast and deterministic.
@@ -82,22 +81,4 @@ class LoopbackCan final : public hal::Can {
   std::uint32_t dropped_ = 0;
 };
 
-// The drum: its speed follows the command with a first-order lag (the drive's speed loop), its position is
-// what the encoder reads. Float counts plus an integer part keep micrometre resolution over many turns.
-class DrumPlant {
- public:
-  DrumPlant(float counts_per_rad, float lag_s) : counts_per_rad_(counts_per_rad), lag_s_(lag_s) {}
-  void SetCounts(std::int64_t counts) { counts_ = counts; }
-  // Advances by dt_s under the actuator's present command.
-  void Advance(const hal::testing::FakeDrumActuator& drum, float dt_s);
-  std::int64_t counts() const { return counts_; }
-
- private:
-  float counts_per_rad_;
-  float lag_s_;
-  float speed_rad_per_s_ = 0.0f;
-  float fraction_ = 0.0f;  // counts not yet whole
-  std::int64_t counts_ = 0;
-};
-
-}  // namespace cdpr::target_tests
+}  // namespace cdpr::board
