@@ -68,6 +68,89 @@ bool Evaluate(const robot::RobotModel& model, const Measurements& mean, const ro
   return true;
 }
 
+
+// The fit of x (the pose offset and q) to the mean measurements: Gauss-Newton on central-difference
+// Jacobians, with backtracking.
+struct Problem {
+  const robot::RobotModel& model;
+  const Measurements& mean;
+  const robot::Pose& start;
+  double sigma_tension_n;
+  double sigma_slope_rad;
+};
+struct Fit {
+  explicit Fit(int n) : x(Unknowns::Zero(n)), information(n, n) {}
+  Unknowns x;
+  Residuals r;
+  Normal information;
+  int iterations = 0;   // the last one run (max_iterations + 1 when none converged)
+  bool converged = false;
+  int failed = 0;       // when false is returned: the cable without a catenary (1-based; 0: the geometry)
+  const char* failed_where = "";
+};
+
+bool Residual(const Problem& p, const Unknowns& x, Residuals* r, int* failed) {
+  return Evaluate(p.model, p.mean, p.start, x, p.sigma_tension_n, p.sigma_slope_rad, r, failed);
+}
+
+// false when a cable has no catenary solution on the way (fit->failed, fit->failed_where).
+bool GaussNewton(const Problem& p, int max_iterations, Fit* fit) {
+  const int dof = p.model.dof();
+  const int n = dof + 1;
+  // Central differences: the residuals are exact to a few ulps (catenary.h), so these steps leave an error
+  // far below the noise.
+  Unknowns step(n);
+  step.head(3).setConstant(1e-6);
+  if (dof == 6) step.segment(3, 3).setConstant(1e-7);
+  step(dof) = 1e-6;
+
+  Unknowns& x = fit->x;
+  Residuals& r = fit->r;
+  x(dof) = 1;
+  if (!Residual(p, x, &r, &fit->failed)) {
+    fit->failed_where = "at the start pose";
+    return false;
+  }
+  for (fit->iterations = 1; fit->iterations <= max_iterations; ++fit->iterations) {
+    Jacobian j(r.size(), n);
+    for (int k = 0; k < n; ++k) {
+      Unknowns plus = x, minus = x;
+      plus(k) += step(k);
+      minus(k) -= step(k);
+      Residuals rp, rm;
+      if (!Residual(p, plus, &rp, &fit->failed) || !Residual(p, minus, &rm, &fit->failed)) {
+        fit->failed_where = "near an iterate";
+        return false;
+      }
+      // r = measured - predicted: the model's derivative is -dr/dx.
+      j.col(k) = -(rp - rm) / (2 * step(k));
+    }
+    fit->information = j.transpose() * j;
+    const Eigen::LDLT<Normal> ldlt(fit->information);
+    if (ldlt.info() != Eigen::Success) break;
+    Unknowns dx = ldlt.solve(j.transpose() * r);
+    // Backtracking: the fit is nearly linear at rest, so the full step is taken almost always.
+    const double cost = r.squaredNorm();
+    bool improved = false;
+    for (int halving = 0; halving < 20; ++halving) {
+      Residuals trial;
+      if (Residual(p, x + dx, &trial, &fit->failed) && trial.squaredNorm() <= cost) {
+        x += dx;
+        r = trial;
+        improved = true;
+        break;
+      }
+      dx /= 2;
+    }
+    if (!improved || (dx.head(3).norm() < 1e-10 && (dof == 3 || dx.segment(3, 3).norm() < 1e-10) &&
+                      std::fabs(dx(dof)) < 1e-10)) {
+      fit->converged = true;
+      break;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string CheckStiffnessEstimatorConfig(const StiffnessEstimatorConfig& c) {
@@ -199,62 +282,20 @@ void StiffnessEstimator::Solve(const robot::Pose& start, StiffnessEstimate* out,
   const double sigma_t = config_.tension_noise_n / root_n;
   const double sigma_s = config_.slope_noise_rad / root_n;
 
-  // Central differences: the residuals are exact to a few ulps (catenary.h), so these steps leave an error
-  // far below the noise.
-  Unknowns step(n);
-  step.head(3).setConstant(1e-6);
-  if (dof == 6) step.segment(3, 3).setConstant(1e-7);
-  step(dof) = 1e-6;
-
-  Unknowns x = Unknowns::Zero(n);
-  x(dof) = 1;
-  Residuals r;
-  int failed = 0;
-  const auto cable_failed = [&](const char* where) {
+  const Problem problem{model_, mean, start, sigma_t, sigma_s};
+  Fit fit(n);
+  const bool solved = GaussNewton(problem, config_.max_iterations, &fit);
+  e.iterations = fit.iterations;
+  if (!solved) {
     char text[120];
-    std::snprintf(text, sizeof text, "stiffness estimator: cable %d has no catenary solution %s", failed, where);
-    finish(StiffnessEstimateStatus::kCableFailed, text);
-  };
-  if (!Evaluate(model_, mean, start, x, sigma_t, sigma_s, &r, &failed)) return cable_failed("at the start pose");
-  Normal information(n, n);
-  bool converged = false;
-  for (e.iterations = 1; e.iterations <= config_.max_iterations; ++e.iterations) {
-    Jacobian j(r.size(), n);
-    for (int k = 0; k < n; ++k) {
-      Unknowns plus = x, minus = x;
-      plus(k) += step(k);
-      minus(k) -= step(k);
-      Residuals rp, rm;
-      if (!Evaluate(model_, mean, start, plus, sigma_t, sigma_s, &rp, &failed) ||
-          !Evaluate(model_, mean, start, minus, sigma_t, sigma_s, &rm, &failed)) {
-        return cable_failed("near an iterate");
-      }
-      // r = measured - predicted: the model's derivative is -dr/dx.
-      j.col(k) = -(rp - rm) / (2 * step(k));
-    }
-    information = j.transpose() * j;
-    const Eigen::LDLT<Normal> ldlt(information);
-    if (ldlt.info() != Eigen::Success) break;
-    Unknowns dx = ldlt.solve(j.transpose() * r);
-    // Backtracking: the fit is nearly linear at rest, so the full step is taken almost always.
-    const double cost = r.squaredNorm();
-    bool improved = false;
-    for (int halving = 0; halving < 20; ++halving) {
-      Residuals trial;
-      if (Evaluate(model_, mean, start, x + dx, sigma_t, sigma_s, &trial, &failed) && trial.squaredNorm() <= cost) {
-        x += dx;
-        r = trial;
-        improved = true;
-        break;
-      }
-      dx /= 2;
-    }
-    if (!improved || (dx.head(3).norm() < 1e-10 && (dof == 3 || dx.segment(3, 3).norm() < 1e-10) &&
-                      std::fabs(dx(dof)) < 1e-10)) {
-      converged = true;
-      break;
-    }
+    std::snprintf(text, sizeof text, "stiffness estimator: cable %d has no catenary solution %s", fit.failed,
+                  fit.failed_where);
+    return finish(StiffnessEstimateStatus::kCableFailed, text);
   }
+  const Unknowns& x = fit.x;
+  const Residuals& r = fit.r;
+  const Normal& information = fit.information;
+  const bool converged = fit.converged;
   e.pose = Moved(start, x, dof);
   e.stiffness_factor = 1 / x(dof);
   e.axial_stiffness_n = model_.cable.axial_stiffness_n * e.stiffness_factor;

@@ -54,6 +54,40 @@ bool CatenaryReferenceLengths(const robot::RobotModel& robot, const robot::Cable
 // A previous equilibrium helps Newton only when it is near; from far away it can lead it to another root.
 constexpr double kWarmStartRadiusM = 0.05;
 
+// Each cable's unstrained length under `model` at the distribution's forces, with the largest nu and eta.
+bool ModelLengths(const robot::RobotModel& robot, const robot::CableGeometries& g, const tension::Distribution& d,
+                  CableModelKind model, PoseComparison* r, std::string* error) {
+  const int m = robot.cable_count;
+  const double w = robot.cable.weight_per_length_n_per_m, ea = robot.cable.axial_stiffness_n;
+  const cable::CableProperties<double> props{w, ea};
+  for (int i = 0; i < m; ++i) {
+    const cable::PlaneEndpoint<double> end{g[i].span_m, g[i].height_m};
+    const double tbx = d.horizontal_force_n(i);
+    double length = 0, max_tension = d.tension_b_n(i);
+    cable::Status s = cable::Status::kOk;
+    switch (model) {
+      case CableModelKind::kMassless: s = cable::MasslessLength(end, &length); break;
+      case CableModelKind::kElastic: s = cable::ElasticOnlyLength(end, d.tension_b_n(i), ea, &length); break;
+      default: {
+        cable::CableEvaluation<double> e{};  // untouched when Evaluate fails: read below either way
+        const auto order = static_cast<cable::SeriesOrder>(static_cast<int>(model) - 1);
+        s = cable::Evaluate(tbx, end, props, order, &e);
+        length = e.unstrained_length_m;
+        max_tension = e.max_tension_n;
+      }
+    }
+    if (s != cable::Status::kOk) {
+      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " +
+               cable::StatusName(s);
+      return false;
+    }
+    r->unstrained_length_m(i) = length;
+    r->nu_max = std::max(r->nu_max, w * g[i].span_m / tbx);
+    r->eta_max = std::max(r->eta_max, max_tension / ea);
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* ModelName(CableModelKind model) {
@@ -108,33 +142,8 @@ bool ComparePose(const ComparisonInput& input, const Vector3& target_com_m, Cabl
   r.nu_max_lower_bound = bound.applies ? bound.nu_max_lower : 0.0;
   r.unstrained_length_m.resize(m);
   r.horizontal_force_n = d.horizontal_force_n;
-  const double w = robot.cable.weight_per_length_n_per_m, ea = robot.cable.axial_stiffness_n;
-  const cable::CableProperties<double> props{w, ea};
-  for (int i = 0; i < m; ++i) {
-    const cable::PlaneEndpoint<double> end{g[i].span_m, g[i].height_m};
-    const double tbx = d.horizontal_force_n(i);
-    double length = 0, max_tension = d.tension_b_n(i);
-    cable::Status s = cable::Status::kOk;
-    switch (model) {
-      case CableModelKind::kMassless: s = cable::MasslessLength(end, &length); break;
-      case CableModelKind::kElastic: s = cable::ElasticOnlyLength(end, d.tension_b_n(i), ea, &length); break;
-      default: {
-        cable::CableEvaluation<double> e{};  // untouched when Evaluate fails: read below either way
-        const auto order = static_cast<cable::SeriesOrder>(static_cast<int>(model) - 1);
-        s = cable::Evaluate(tbx, end, props, order, &e);
-        length = e.unstrained_length_m;
-        max_tension = e.max_tension_n;
-      }
-    }
-    if (s != cable::Status::kOk) {
-      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " +
-               cable::StatusName(s);
-      return false;
-    }
-    r.unstrained_length_m(i) = length;
-    r.nu_max = std::max(r.nu_max, w * g[i].span_m / tbx);
-    r.eta_max = std::max(r.eta_max, max_tension / ea);
-  }
+  if (!ModelLengths(robot, g, d, model, &r, error)) return false;
+  const double w = robot.cable.weight_per_length_n_per_m;
   tension::Distribution hefty = d;
   if (massless_distribution && !Distribute(robot, pose, input.body, w, &hefty, error)) return false;
   if (!CatenaryReferenceLengths(robot, g, hefty.horizontal_force_n, &r.catenary_unstrained_length_m, error)) {
