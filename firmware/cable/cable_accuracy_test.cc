@@ -51,7 +51,7 @@ TEST_P(CableAccuracy, FloatModelMeetsTheBoundsOverTheEnvelope) {
         ++strain_too_large;
         continue;
       }
-      ASSERT_EQ(s, Status::kOk) << StatusName(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
+      ASSERT_EQ(s, Status::kOk) << Name(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
                                 << " zb=" << p.height_m;
       ++evaluated;
       const double ref_length = double(ref.unstrained_length_m);

@@ -185,7 +185,7 @@ void CheckChanges(double rounding_relative, double rounding_absolute_m) {
         LengthChange<T> change{};
         const Status s = UnstrainedLengthChange(from, to, PlaneEndpoint<T>{T(p.span_m), T(p.height_m)},
                                                 PropertiesOf<T>(cable), order, &change);
-        ASSERT_EQ(s, Status::kOk) << StatusName(s) << " tbx " << from << " -> " << to << " xb " << p.span_m;
+        ASSERT_EQ(s, Status::kOk) << Name(s) << " tbx " << from << " -> " << to << " xb " << p.span_m;
         const double exact =
             static_cast<double>(ReferenceLength(Long(to), p, cable, order) - ReferenceLength(Long(from), p, cable, order));
         const double error = std::fabs(double(change.change_m) - exact);

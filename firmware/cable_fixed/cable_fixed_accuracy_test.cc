@@ -61,7 +61,7 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
         ++strain_too_large;
         continue;
       }
-      ASSERT_EQ(s, Status::kOk) << cable::StatusName(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
+      ASSERT_EQ(s, Status::kOk) << cable::Name(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
                                 << " zb=" << p.height_m;
       ++evaluated;
       const double ref_length = double(ref.unstrained_length_m);

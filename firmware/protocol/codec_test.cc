@@ -244,11 +244,11 @@ TEST(FrameDecoder, DispatchesAndCountsRejections) {
 }
 
 TEST(Enums, NamesComeFromTheDbc) {
-  EXPECT_STREQ(ToString(WinchState::kPreOperational), "pre_operational");
-  EXPECT_STREQ(ToString(FaultCode::kCoordinatorHeartbeatLost), "coordinator_heartbeat_lost");
+  EXPECT_STREQ(Name(WinchState::kPreOperational), "pre_operational");
+  EXPECT_STREQ(Name(FaultCode::kCoordinatorHeartbeatLost), "coordinator_heartbeat_lost");
   EXPECT_TRUE(IsKnown(FaultCode::kTrackingError));
   EXPECT_FALSE(IsKnown(static_cast<WinchState>(7)));
-  EXPECT_STREQ(ToString(static_cast<WinchState>(7)), "unknown");
+  EXPECT_STREQ(Name(static_cast<WinchState>(7)), "unknown");
 }
 
 // The keys, statuses and fault codes the winch firmware needs beyond the first protocol version, with the
@@ -269,12 +269,12 @@ TEST(Enums, WinchParameterKeysStatusesAndStalenessCodes) {
   };
   for (const auto& k : keys) {
     EXPECT_EQ(static_cast<int>(k.key), k.number) << k.name;
-    EXPECT_STREQ(ToString(k.key), k.name);
+    EXPECT_STREQ(Name(k.key), k.name);
   }
   EXPECT_EQ(static_cast<int>(ParameterStatus::kInconsistent), 8);
-  EXPECT_STREQ(ToString(ParameterStatus::kNotInteger), "not_integer");
+  EXPECT_STREQ(Name(ParameterStatus::kNotInteger), "not_integer");
   EXPECT_EQ(static_cast<int>(ParameterStatus::kNotInteger), 9);
-  EXPECT_STREQ(ToString(FaultCode::kTensionSensorStale), "tension_sensor_stale");
+  EXPECT_STREQ(Name(FaultCode::kTensionSensorStale), "tension_sensor_stale");
   EXPECT_EQ(static_cast<int>(FaultCode::kTensionSensorStale), 21);
   EXPECT_EQ(static_cast<int>(FaultCode::kSlopeSensorStale), 22);
 }

@@ -303,7 +303,7 @@ def gen_enum(name, values, out, field_bits):
     out.append("  }")
     out.append("  return false;")
     out.append("}\n")
-    out.append(f"constexpr const char* ToString({name} value) {{")
+    out.append(f"constexpr const char* Name({name} value) {{")
     out.append("  switch (value) {")
     for v, n in values.items():
         out.append(f'    case {name}::{enumerator(n)}: return "{n}";')

@@ -65,8 +65,8 @@ void PrintVector(const catalog::MessageInfo& m, std::uint8_t node, const std::ve
   std::printf("{\"type\": \"vector\", \"message\": \"%s\", \"node\": %u, \"id\": %u, \"data\": \"", m.name, node,
               static_cast<unsigned>(frame.id));
   for (std::uint8_t i = 0; i < frame.size; ++i) std::printf("%02x", frame.data[i]);
-  std::printf("\", \"encode_status\": \"%s\", \"decode_status\": \"%s\", \"input\": ", cdpr::hal::StatusName(encoded),
-              cdpr::hal::StatusName(decoded_status));
+  std::printf("\", \"encode_status\": \"%s\", \"decode_status\": \"%s\", \"input\": ", cdpr::hal::Name(encoded),
+              cdpr::hal::Name(decoded_status));
   PrintArray(input);
   std::printf(", \"decoded\": ");
   PrintArray(decoded);

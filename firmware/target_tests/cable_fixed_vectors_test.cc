@@ -75,7 +75,7 @@ void CheckVector(const FixedVector& v, Worst* worst, int* evaluated) {
     const Status s = cable_fixed::Evaluate(v.horizontal_force_q16, PlaneEndpoint{v.span_q20, v.height_q20}, props,
                                            static_cast<SeriesOrder>(order), &e);
     if (s != static_cast<Status>(v.expected_status)) {
-      Fail(cable::StatusName(s), v, order, static_cast<int>(s), v.expected_status);
+      Fail(cable::Name(s), v, order, static_cast<int>(s), v.expected_status);
       continue;
     }
     if (s != Status::kOk) continue;

@@ -76,7 +76,7 @@ void CheckVector(const CableVector& v, Worst* worst, int* evaluated) {
     const Status s = cable::Evaluate(v.horizontal_force_n, PlaneEndpoint<float>{v.span_m, v.height_m}, props,
                                      static_cast<SeriesOrder>(order), &e);
     if (s != static_cast<Status>(v.expected_status)) {
-      Fail(cable::StatusName(s), v, order, static_cast<double>(s), v.expected_status);
+      Fail(cable::Name(s), v, order, static_cast<double>(s), v.expected_status);
       continue;
     }
     if (s != Status::kOk) continue;
@@ -169,7 +169,7 @@ void CheckBadInputs() {
   if (c1_span != Status::kSpanNotPositive) {
     ++failures;
     board::PutString("FAIL C1 with xb = 0: got ");
-    board::PutString(cable::StatusName(c1_span));
+    board::PutString(cable::Name(c1_span));
     board::PutString("\n");
   }
   board::PutString("bad inputs: ");

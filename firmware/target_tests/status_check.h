@@ -13,9 +13,9 @@ inline void ExpectStatus(const char* what, cable::Status got, cable::Status expe
   board::PutString("FAIL ");
   board::PutString(what);
   board::PutString(": got ");
-  board::PutString(cable::StatusName(got));
+  board::PutString(cable::Name(got));
   board::PutString(", expected ");
-  board::PutString(cable::StatusName(expected));
+  board::PutString(cable::Name(expected));
   board::PutString("\n");
 }
 

@@ -228,7 +228,7 @@ void PrintResults() {
   board::PutString(" hold_after_last_setpoint_ms=");
   board::PutSigned(g_results.hold_cycle < 0 ? -1 : g_results.hold_cycle - kLastSetpointCycle);
   board::PutString(" fault=");
-  board::PutString(protocol::ToString(g_controller.fault()));
+  board::PutString(protocol::Name(g_controller.fault()));
   board::PutString(" deadline_misses=");
   board::PutUnsigned(g_results.deadline_misses);
   board::PutString("\ninsns_per_cycle mean=");

@@ -22,7 +22,7 @@ TEST(WinchConfigRelationEdges, ASensorTimeoutOfExactlyOneControlPeriodIsAccepted
   WinchConfig c = BinaryRates();
   c.sensor_timeout_s = 1.0f / 128.0f;  // 1 period: a cycle without a new sample is not yet stale
   ParameterKey bad = ParameterKey::kNone;
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::ToString(bad);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::Name(bad);
 }
 
 TEST(WinchConfigRelationEdges, ASensorTimeoutBelowOneControlPeriodIsInconsistent) {
@@ -40,7 +40,7 @@ TEST(WinchConfigRelationEdges, ASetpointTimeoutOfExactlyOneExchangePeriodIsIncon
   EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
   EXPECT_EQ(bad, ParameterKey::kSetpointTimeoutS);
   c.setpoint_timeout_s = std::nextafter(1.0f / 64.0f, 1.0f);
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::ToString(bad);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::Name(bad);
 }
 
 TEST(WinchConfigRelationEdges, AHeartbeatTimeoutOfExactlyOneControlPeriodIsInconsistent) {
@@ -55,7 +55,7 @@ TEST(WinchConfigRelationEdges, ExchangeRateEqualToTheControlRateIsAccepted) {
   WinchConfig c = BinaryRates();
   c.exchange_rate_hz = 128.0f;
   ParameterKey bad = ParameterKey::kNone;
-  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::ToString(bad);
+  EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kOk) << protocol::Name(bad);
   c.exchange_rate_hz = std::nextafter(128.0f, 1000.0f);
   EXPECT_EQ(ValidateConfig(c, bad), ParameterStatus::kInconsistent);
   EXPECT_EQ(bad, ParameterKey::kExchangeRateHz);

@@ -28,7 +28,7 @@ WinchConfig PowerOfTwoRates() {
 K Broken(const WinchConfig& c) {
   K bad = K::kNone;
   const ParameterStatus s = ValidateConfig(c, bad);
-  EXPECT_TRUE(s == ParameterStatus::kOk || s == ParameterStatus::kInconsistent) << protocol::ToString(s);
+  EXPECT_TRUE(s == ParameterStatus::kOk || s == ParameterStatus::kInconsistent) << protocol::Name(s);
   return s == ParameterStatus::kOk ? K::kNone : bad;
 }
 

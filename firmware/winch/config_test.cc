@@ -125,8 +125,8 @@ TEST(WinchConfigTest, FieldsOnceWithoutDbcKeysHaveThem) {
   };
   for (const auto& e : expected) {
     const ParameterSpec* spec = FindParameter(e.key);
-    ASSERT_NE(spec, nullptr) << protocol::ToString(e.key);
-    EXPECT_TRUE(spec->field == e.field) << protocol::ToString(e.key);
+    ASSERT_NE(spec, nullptr) << protocol::Name(e.key);
+    EXPECT_TRUE(spec->field == e.field) << protocol::Name(e.key);
   }
   WinchConfig c;
   EXPECT_EQ(SetParameter(c, ParameterKey::kNuLimit, 0.2f), ParameterStatus::kOk);

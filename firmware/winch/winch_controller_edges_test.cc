@@ -93,12 +93,12 @@ class WinchEdgeTest : public ::testing::Test {
     return out;
   }
   void ExpectStoppedOnceFor(WinchState state, FaultCode code, float detail) {
-    EXPECT_EQ(controller_->state(), state) << protocol::ToString(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::ToString(controller_->fault());
+    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
     EXPECT_EQ(controller_->fault_counters().count(code), 1);
     const auto reports = FaultReports();
     ASSERT_EQ(reports.size(), 1u);
-    EXPECT_EQ(reports[0].fault_code, code) << protocol::ToString(reports[0].fault_code);
+    EXPECT_EQ(reports[0].fault_code, code) << protocol::Name(reports[0].fault_code);
     EXPECT_TRUE(reports[0].active);
     EXPECT_EQ(reports[0].state, state);
     EXPECT_FLOAT_EQ(reports[0].detail, detail);

@@ -77,9 +77,9 @@ class WinchControllerTest : public ::testing::Test {
     ASSERT_EQ(controller_->state(), WinchState::kOperational);
   }
   void ExpectStoppedFor(WinchState state, FaultCode code) {
-    EXPECT_EQ(controller_->state(), state) << protocol::ToString(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::ToString(controller_->fault());
-    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::ToString(sent_.last_fault_report.fault_code);
+    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
+    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::Name(sent_.last_fault_report.fault_code);
     EXPECT_TRUE(sent_.last_fault_report.active);
     EXPECT_EQ(sent_.last_fault_report.state, state);
     EXPECT_EQ(controller_->fault_counters().count(code), 1);

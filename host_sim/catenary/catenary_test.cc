@@ -92,7 +92,7 @@ TEST(Catenary, ForwardConvergesOverTheWholeRangeAndSatisfiesIrvine) {
     const double l0 = c.ratio * chord;
     CatenarySolution<double> s;
     const Status status = SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &s);
-    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << StatusName(status);
+    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << Name(status);
     worst_iterations = std::max(worst_iterations, s.iterations);
     EXPECT_GT(s.horizontal_force_n, 0) << Describe(c);
     ExpectIrvineSatisfied(c.span, c.height, c.w, c.ea, s.horizontal_force_n, s.vertical_force_b_n, l0, Describe(c));
@@ -110,7 +110,7 @@ TEST(Catenary, InverseConvergesAndRoundTrips) {
     ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &fwd), Status::kOk) << Describe(c);
     CatenarySolution<double> inv;
     const Status status = SolveInverse<double>({c.span, c.height}, fwd.horizontal_force_n, {c.w, c.ea}, nullptr, &inv);
-    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << StatusName(status);
+    ASSERT_EQ(status, Status::kOk) << Describe(c) << " " << Name(status);
     ExpectIrvineSatisfied(c.span, c.height, c.w, c.ea, inv.horizontal_force_n, inv.vertical_force_b_n,
                           inv.unstrained_length_m, Describe(c));
     // Round trip: the L0 found from H is the L0 that gave H. L0 is well conditioned in H (a relative error of

@@ -105,7 +105,7 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
   tension::Distribution d;
   const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);
   if (s != tension::Status::kOk) {
-    if (error != nullptr) *error = std::string("tension distribution: ") + tension::StatusName(s) + ": " + d.message;
+    if (error != nullptr) *error = std::string("tension distribution: ") + tension::Name(s) + ": " + d.message;
     return false;
   }
   const cable::CableProperties<double> props{robot_.cable.weight_per_length_n_per_m, robot_.cable.axial_stiffness_n};
@@ -122,7 +122,7 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     const cable::Status cs = cable::Evaluate(c.horizontal_force_n, cable::PlaneEndpoint<double>{g.span_m, g.height_m},
                                              props, OrderOf(model_), &e);
     if (cs != cable::Status::kOk) {
-      if (error != nullptr) *error = "cable " + std::to_string(i) + ": cable model: " + cable::StatusName(cs);
+      if (error != nullptr) *error = "cable " + std::to_string(i) + ": cable model: " + cable::Name(cs);
       return false;
     }
     c.tension_b_n = e.tension_b_n;

@@ -174,7 +174,7 @@ std::string CheckStiffnessEstimatorConfig(const StiffnessEstimatorConfig& c) {
   return "";
 }
 
-const char* StiffnessEstimateStatusName(StiffnessEstimateStatus s) {
+const char* Name(StiffnessEstimateStatus s) {
   switch (s) {
     case StiffnessEstimateStatus::kOk: return "ok";
     case StiffnessEstimateStatus::kNone: return "none";

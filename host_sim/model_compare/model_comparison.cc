@@ -43,7 +43,7 @@ bool CatenaryReferenceLengths(const robot::RobotModel& robot, const robot::Cable
     const auto status = catenary::SolveInverse<double>(cable::PlaneEndpoint<double>{g[i].span_m, g[i].height_m},
                                                        horizontal_force_n(i), props, nullptr, &s);
     if (status != catenary::Status::kOk) {
-      *error = "exact catenary of cable " + std::to_string(i + 1) + ": " + catenary::StatusName(status);
+      *error = "exact catenary of cable " + std::to_string(i + 1) + ": " + catenary::Name(status);
       return false;
     }
     (*out)(i) = s.unstrained_length_m;
@@ -78,7 +78,7 @@ bool ModelLengths(const robot::RobotModel& robot, const robot::CableGeometries& 
     }
     if (s != cable::Status::kOk) {
       *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " +
-               cable::StatusName(s);
+               cable::Name(s);
       return false;
     }
     r->unstrained_length_m(i) = length;

@@ -147,8 +147,8 @@ class ImageNode {
     if (!ok) return Named(error);
     if (reply_.link.Total() != 0 || !reply_.stepped) {
       *error = Name() + ": the image reports a link fault (" + CounterText(reply_.link) + ") and holds; state " +
-               protocol::ToString(static_cast<protocol::WinchState>(reply_.state)) + ", fault " +
-               protocol::ToString(static_cast<protocol::FaultCode>(reply_.fault));
+               protocol::Name(static_cast<protocol::WinchState>(reply_.state)) + ", fault " +
+               protocol::Name(static_cast<protocol::FaultCode>(reply_.fault));
       return false;
     }
     if (!synced_) {
@@ -158,7 +158,7 @@ class ImageNode {
     for (std::size_t i = 0; i < reply_.sent.count; ++i) {
       const hal::Status s = faulty_->Send(reply_.sent.frames[i]);
       if (s != hal::Status::kOk) {
-        *error = Name() + ": the bus refused a frame of the image (" + hal::StatusName(s) + ")";
+        *error = Name() + ": the bus refused a frame of the image (" + hal::Name(s) + ")";
         return false;
       }
     }

@@ -106,7 +106,7 @@ py::tuple C1Arrays(std::size_t n, const FlatArray<T>& tbx, const FlatArray<T>& x
 
 void RegisterCable(py::module_& m) {
   // code -> the firmware's name (cable/status.h)
-  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, cable::StatusName);
+  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, cable::Name);
   m.def("evaluate_float32", &EvaluateArrays<float>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"),
         py::arg("w"), py::arg("ea"), py::arg("order"), py::arg("out"),
         "cable::Evaluate<float> per point; see cdpr.cable.evaluate");

@@ -68,7 +68,7 @@ py::dict SolveArrays(std::size_t n, const FlatArray<double>& span, const FlatArr
 
 void RegisterCatenary(py::module_& m) {
   // code -> name (catenary/status.h)
-  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, catenary::StatusName);
+  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, catenary::Name);
   m.def("forward", &SolveArrays<Direction::kForward>, py::arg("n"), py::arg("span"), py::arg("height"),
         py::arg("length"), py::arg("ea"), py::arg("w"), "SolveForward<double> per point; see cdpr.catenary.forward");
   m.def("inverse", &SolveArrays<Direction::kInverse>, py::arg("n"), py::arg("span"), py::arg("height"),

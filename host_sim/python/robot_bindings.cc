@@ -55,14 +55,14 @@ py::tuple Load(const std::string& path) {
   RobotModel model;
   std::string error;
   const robot::Status s = robot::LoadRobotModel(path, &model, &error);
-  if (s != robot::Status::kOk) return py::make_tuple(robot::StatusName(s), error, py::none());
+  if (s != robot::Status::kOk) return py::make_tuple(robot::Name(s), error, py::none());
   return py::make_tuple("ok", "", model);
 }
 
 py::tuple InverseKinematics(const RobotModel& model, const robot::Vector3& position, const robot::Matrix3& rotation) {
   robot::CableGeometries g;
   const robot::Status s = robot::InverseKinematics(model, robot::Pose{position, rotation}, &g);
-  if (s != robot::Status::kOk) return py::make_tuple(robot::StatusName(s), py::none());
+  if (s != robot::Status::kOk) return py::make_tuple(robot::Name(s), py::none());
   return py::make_tuple("ok", GeometryDict(g));
 }
 
@@ -88,7 +88,7 @@ py::tuple ForwardStatics(const RobotModel& model, const Eigen::VectorXd& unstrai
     s = statics::SolveForwardStatics(model, robot::CableVector(unstrained_length_m), body,
                                      robot::Pose{start_position, start_rotation}, nullptr, &eq, &error, options);
   }
-  if (s != statics::Status::kOk) return py::make_tuple(statics::StatusName(s), error, py::none());
+  if (s != statics::Status::kOk) return py::make_tuple(statics::Name(s), error, py::none());
   const int m = model.cable_count;
   Eigen::VectorXd vertical_a(m), tension_a(m), tension_b(m);
   for (int i = 0; i < m; ++i) {

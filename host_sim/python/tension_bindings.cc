@@ -58,7 +58,7 @@ py::dict Distribute(const robot::RobotModel& model, const robot::Vector3& positi
   const Status made = MakeProblem(model, robot::Pose{position, rotation}, model_compare::BodyWithMass(model, mass_kg),
                                   &problem, &error);
   if (made != Status::kOk) {
-    result["status"] = StatusName(made);
+    result["status"] = Name(made);
     result["message"] = error;
     return result;
   }
@@ -78,7 +78,7 @@ py::dict Distribute(const robot::RobotModel& model, const robot::Vector3& positi
     s = Run(method, problem, options, &d);
     check = CheckDistribution(problem, chosen->checked_with, d.horizontal_force_n);
   }
-  result["status"] = StatusName(s);
+  result["status"] = Name(s);
   result["message"] = d.message;
   result["horizontal_force"] = Eigen::VectorXd(d.horizontal_force_n);
   result["vertical_force_b"] = Eigen::VectorXd(d.vertical_force_b_n);

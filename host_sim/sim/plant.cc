@@ -42,7 +42,7 @@ bool Plant::SolveCables(const robot::Pose& pose, const double* lengths_m, std::a
   robot::CableGeometries g;
   const robot::Status s = robot::InverseKinematics(config_.robot, pose, &g);
   if (s != robot::Status::kOk) {
-    if (error != nullptr) *error = std::string("plant: inverse kinematics: ") + robot::StatusName(s);
+    if (error != nullptr) *error = std::string("plant: inverse kinematics: ") + robot::Name(s);
     return false;
   }
   const catenary::CableProperties<double> props{config_.robot.cable.weight_per_length_n_per_m,
@@ -57,7 +57,7 @@ bool Plant::SolveCables(const robot::Pose& pose, const double* lengths_m, std::a
                                                        lengths_m[i], props, warm, &sol);
     if (cs != catenary::Status::kOk) {
       if (error != nullptr) {
-        *error = "plant: cable " + std::to_string(i + 1) + ": catenary: " + catenary::StatusName(cs) +
+        *error = "plant: cable " + std::to_string(i + 1) + ": catenary: " + catenary::Name(cs) +
                  " (L0 = " + std::to_string(lengths_m[i]) + " m)";
       }
       return false;
@@ -79,7 +79,7 @@ bool Plant::StepQuasiStatic(const double* lengths_m, std::string* error) {
   const statics::Status s = statics::SolveForwardStatics(config_.robot, lengths, config_.body, pose_,
                                                          have_equilibrium_ ? &equilibrium_ : nullptr, &next, &message);
   if (s != statics::Status::kOk) {
-    if (error != nullptr) *error = std::string("plant: forward statics: ") + statics::StatusName(s) + ": " + message;
+    if (error != nullptr) *error = std::string("plant: forward statics: ") + statics::Name(s) + ": " + message;
     return false;
   }
   equilibrium_ = next;

@@ -54,7 +54,7 @@ bool ApplyWinchParameters(const Scenario& scenario, winch::WinchConfig* config, 
   for (const auto& [name, value] : scenario.winch_parameters) {
     const winch::ParameterSpec* spec = nullptr;
     for (std::size_t k = 0; k < count; ++k) {
-      if (name == protocol::ToString(table[k].key)) spec = &table[k];
+      if (name == protocol::Name(table[k].key)) spec = &table[k];
     }
     if (spec == nullptr) {
       *error = "scenario: winch_parameters '" + name + "' is not a firmware parameter (winch/config.h)";
@@ -69,14 +69,14 @@ bool ApplyWinchParameters(const Scenario& scenario, winch::WinchConfig* config, 
     const float v = static_cast<float>(value);
     const protocol::ParameterStatus s = winch::ValidateParameter(spec->key, v);
     if (s != protocol::ParameterStatus::kOk) {
-      *error = "scenario: winch_parameters '" + name + "' = " + std::to_string(value) + ": " + protocol::ToString(s);
+      *error = "scenario: winch_parameters '" + name + "' = " + std::to_string(value) + ": " + protocol::Name(s);
       return false;
     }
     (void)winch::WriteField(c, *spec, v);  // validated above: a typed field takes it
   }
   protocol::ParameterKey bad = protocol::ParameterKey::kNone;
   if (winch::ValidateConfig(c, bad) != protocol::ParameterStatus::kOk) {
-    *error = std::string("winch configuration inconsistent at '") + protocol::ToString(bad) +
+    *error = std::string("winch configuration inconsistent at '") + protocol::Name(bad) +
              "' (set it in the scenario's winch_parameters)";
     return false;
   }

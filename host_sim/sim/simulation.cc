@@ -501,7 +501,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   for (int i = 0; i < m_; ++i) {
     const WinchReport& r = ledger_.reports[static_cast<std::size_t>(i)];
     sum_.final_winch_states.push_back(pool_->alive(i + 1) ? r.state : -1);
-    sum_.final_winch_faults.push_back(protocol::ToString(static_cast<protocol::FaultCode>(r.fault)));
+    sum_.final_winch_faults.push_back(protocol::Name(static_cast<protocol::FaultCode>(r.fault)));
   }
   if (!options_.can_log_path.empty()) FinishCanLog(t_ns);
   pool_->StopAll();
@@ -514,7 +514,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.final_dx_mm = (plant_.center_of_mass_m() - trajectory_.waypoints().back()).norm() * 1e3;
   if (calibration_.solved()) {
     const coordinator::StiffnessEstimate& e = calibration_.estimate();
-    sum_.stiffness_status = coordinator::StiffnessEstimateStatusName(e.status);
+    sum_.stiffness_status = coordinator::Name(e.status);
     sum_.stiffness_message = calibration_.message();
     sum_.stiffness_factor = e.stiffness_factor;
     sum_.stiffness_factor_sigma = e.stiffness_factor_sigma;
@@ -528,8 +528,8 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;
     r.node = f.node;
-    r.code = protocol::ToString(f.code);
-    r.winch_code = f.winch_code == protocol::FaultCode::kNone ? "" : protocol::ToString(f.winch_code);
+    r.code = protocol::Name(f.code);
+    r.winch_code = f.winch_code == protocol::FaultCode::kNone ? "" : protocol::Name(f.winch_code);
     r.detail = static_cast<double>(f.detail);
     sum_.faults.push_back(r);
   }

@@ -17,7 +17,7 @@ std::string Format(const char* fmt, double v) {
 
 const char* StateName(int s) {
   if (s < 0) return "dead";
-  return protocol::ToString(static_cast<protocol::WinchState>(s));
+  return protocol::Name(static_cast<protocol::WinchState>(s));
 }
 
 }  // namespace

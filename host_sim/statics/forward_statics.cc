@@ -60,7 +60,7 @@ void MoveIntoReach(const robot::RobotModel& robot, const robot::CableVector& l0,
 
 }  // namespace
 
-const char* StatusName(Status s) {
+const char* Name(Status s) {
   switch (s) {
     case Status::kOk: return "ok";
     case Status::kBadInput: return "bad_input";

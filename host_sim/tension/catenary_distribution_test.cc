@@ -120,7 +120,7 @@ TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
     Distribution b, c;
     DistributeLiuQiu(p, Direct(), &b);
     DistributeNewton(p, Direct(), &c);
-    std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, StatusName(b.status), b.iterations, StatusName(c.status),
+    std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, Name(b.status), b.iterations, Name(c.status),
                 c.iterations);
     ASSERT_EQ(c.status, Status::kOk) << scale << ": " << c.message;
     EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN)) << scale;
@@ -158,7 +158,7 @@ TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
       // negative horizontal force (literal minimum-norm iteration, whose J^+ f ignores the bounds).
       EXPECT_EQ(b.status, inner == InnerSolve::kMinimumVariance ? Status::kIterateInfeasible
                                                                 : Status::kSlopeUndefined)
-          << com.transpose() << ": " << StatusName(b.status) << " " << b.message;
+          << com.transpose() << ": " << Name(b.status) << " " << b.message;
       EXPECT_LE(b.iterations, 3);
     }
     Distribution c;

@@ -26,7 +26,7 @@ Status CatenarySlopesAndDerivatives(const TensionProblem& p, const CableVector& 
     if (status != cable::Status::kOk) {
       if (error != nullptr) {
         *error = "cable " + std::to_string(i) + ": tbx = " + Num(h(i)) +
-                 " N has no catenary slope (" + cable::StatusName(status) + ")";
+                 " N has no catenary slope (" + cable::Name(status) + ")";
       }
       return Status::kSlopeUndefined;
     }

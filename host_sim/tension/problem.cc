@@ -13,7 +13,7 @@ Status MakeProblem(const robot::RobotModel& robot, const robot::Pose& pose, cons
   p.cable_count = robot.cable_count;
   const robot::Status ik = robot::InverseKinematics(robot, pose, &p.cables);
   if (ik != robot::Status::kOk) {
-    if (error != nullptr) *error = std::string("inverse kinematics failed: ") + robot::StatusName(ik);
+    if (error != nullptr) *error = std::string("inverse kinematics failed: ") + robot::Name(ik);
     return Status::kBadInput;
   }
   p.required_wrench_n = -robot::GravityWrench(robot, pose, body);

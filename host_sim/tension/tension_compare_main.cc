@@ -55,7 +55,7 @@ bool ParseVector(const std::string& text, Vector3* out) {
 void PrintRow(const char* method, const Distribution& d, const DistributionCheck& own,
               const DistributionCheck* catenary, bool catenary_method) {
   std::printf("  %-24s %-16s iter %4d solves %4d  |F| %9.2e N  |M| %9.2e Nm  bound excess %9.3f N", method,
-              StatusName(d.status), d.iterations, d.inner_solves, own.force_residual_n, own.moment_residual_n_m,
+              Name(d.status), d.iterations, d.inner_solves, own.force_residual_n, own.moment_residual_n_m,
               own.largest_bound_excess_n);
   if (catenary != nullptr) {
     std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n,

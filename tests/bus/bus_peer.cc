@@ -38,7 +38,7 @@ bool ParseArgument(const char* text, long min, long max, int* out) {
 
 bool SendOrComplain(hal::Can& bus, const hal::CanFrame& frame) {
   const hal::Status s = bus.Send(frame);
-  if (s != hal::Status::kOk) std::fprintf(stderr, "bus_peer: send failed: %s\n", hal::StatusName(s));
+  if (s != hal::Status::kOk) std::fprintf(stderr, "bus_peer: send failed: %s\n", hal::Name(s));
   return s == hal::Status::kOk;
 }
 
@@ -145,7 +145,7 @@ int Interop(hal::Can& bus) {
       AnyMessage m;
       const hal::Status s = DecodeAny(in, m);
       if (s != hal::Status::kOk) {
-        std::printf("{\"rejected\": %u, \"status\": \"%s\"}\n", static_cast<unsigned>(in.id), hal::StatusName(s));
+        std::printf("{\"rejected\": %u, \"status\": \"%s\"}\n", static_cast<unsigned>(in.id), hal::Name(s));
         std::fflush(stdout);
         continue;
       }

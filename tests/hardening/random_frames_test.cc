@@ -380,8 +380,8 @@ class RandomFrames : public ::testing::Test {
     ASSERT_EQ(counters.frames_undecodable, expected_undecodable_) << "cycle " << cycles_;
     ASSERT_EQ(counters.commands_rejected, expected_rejected_commands_)
         << "cycle " << cycles_ << ": command " << int{seen.code} << " for " << int{seen.target} << " in "
-        << protocol::ToString(seen.at_receive) << " (" << protocol::ToString(seen.fault_at_receive) << ") -> "
-        << protocol::ToString(seen.after) << ", heartbeat " << (seen.heartbeat_live ? "live" : "lost")
+        << protocol::Name(seen.at_receive) << " (" << protocol::Name(seen.fault_at_receive) << ") -> "
+        << protocol::Name(seen.after) << ", heartbeat " << (seen.heartbeat_live ? "live" : "lost")
         << ", measurements " << (seen.measurements_valid ? "valid" : "invalid");
     ASSERT_EQ(counters.setpoints_ignored, expected_ignored_setpoints_) << "cycle " << cycles_;
   }
@@ -397,7 +397,7 @@ class RandomFrames : public ::testing::Test {
       ASSERT_TRUE(valid_setpoint_since_start_) << "drum moving without a valid setpoint, cycle " << cycles_;
     }
     if (after != WinchState::kOperational) {
-      ASSERT_TRUE(drum.brake_engaged) << "state " << protocol::ToString(after) << ", cycle " << cycles_;
+      ASSERT_TRUE(drum.brake_engaged) << "state " << protocol::Name(after) << ", cycle " << cycles_;
       if (after == WinchState::kPreOperational || after == WinchState::kFault) {
         ASSERT_FALSE(drum.enabled);
       }
@@ -437,7 +437,7 @@ class RandomFrames : public ::testing::Test {
     for (int code = 1; code < 64; ++code) {
       const auto c = static_cast<FaultCode>(code);
       if (controller_.fault_counters().count(c) != 0) {
-        std::printf(" %s %u", protocol::ToString(c), unsigned{controller_.fault_counters().count(c)});
+        std::printf(" %s %u", protocol::Name(c), unsigned{controller_.fault_counters().count(c)});
       }
     }
     std::printf("\n");

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         const Status s = fx::Evaluate(q.horizontal_force_q16, q.end, props, static_cast<SeriesOrder>(order), &e);
         if (s != status) {
           std::fprintf(stderr, "cable_fixed_vectors_gen: host status %s, expected %s at tbx=%g xb=%g zb=%g\n",
-                       cdpr::cable::StatusName(s), cdpr::cable::StatusName(status), double(p.horizontal_force_n),
+                       cdpr::cable::Name(s), cdpr::cable::Name(status), double(p.horizontal_force_n),
                        double(p.span_m), double(p.height_m));
           return 1;
         }

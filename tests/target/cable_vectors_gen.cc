@@ -81,7 +81,7 @@ bool MakeRow(const EnvelopePoint& p, int cable_index, Row* row) {
                    "cable_vectors_gen: oracle check failed (%s) at tbx=%a xb=%a zb=%a order %d: status %s, "
                    "L0 %.21Lg vs %.21g, tan_b %.21Lg vs %.21g\n",
                    c.name, double(p.horizontal_force_n), double(p.span_m), double(p.height_m), order,
-                   cdpr::cable::StatusName(s), e.unstrained_length_m, double(r.unstrained_length_m), e.tan_beta_b,
+                   cdpr::cable::Name(s), e.unstrained_length_m, double(r.unstrained_length_m), e.tan_beta_b,
                    double(r.tan_beta_b));
       std::exit(1);
     }

@@ -99,7 +99,7 @@ int Send(const char* uri, int count, char** frames) {
     }
     const Status s = bus->Send(f);
     if (s != Status::kOk) {
-      std::fprintf(stderr, "socketcan_peer: sending %s: %s\n", frames[i], cdpr::hal::StatusName(s));
+      std::fprintf(stderr, "socketcan_peer: sending %s: %s\n", frames[i], cdpr::hal::Name(s));
       return 1;
     }
   }
@@ -124,7 +124,7 @@ int Receive(const char* uri, long count, long timeout_ms) {
       ++received;
     }
     if (received < count && s != Status::kUnavailable) {
-      std::fprintf(stderr, "socketcan_peer: receive: %s\n", cdpr::hal::StatusName(s));
+      std::fprintf(stderr, "socketcan_peer: receive: %s\n", cdpr::hal::Name(s));
       return 1;
     }
   }

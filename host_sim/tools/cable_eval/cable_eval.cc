@@ -53,7 +53,7 @@ void EvaluateLine(const double v[5], SeriesOrder order) {
   T c1 = T(0);
   if (s == Status::kOk) s = cdpr::cable::IntegrationConstantC1(tbx, end, cable.weight_per_length_n_per_m, &c1);
   if (s != Status::kOk) {
-    std::printf("error %s\n", cdpr::cable::StatusName(s));
+    std::printf("error %s\n", cdpr::cable::Name(s));
     return;
   }
   std::printf("%.9g %.9g %.9g %.9g %.9g %.9g\n", double(e.unstrained_length_m), double(e.tan_beta_b),
@@ -97,7 +97,7 @@ void EvaluateFixedLine(const double v[5], SeriesOrder order) {
   fx::CableEvaluation e{};
   const Status s = fx::Evaluate(tbx, end, cable, order, &e);
   if (s != Status::kOk) {
-    std::printf("error %s\n", cdpr::cable::StatusName(s));
+    std::printf("error %s\n", cdpr::cable::Name(s));
     return;
   }
   std::printf("%.9g %.9g %.9g na %.9g %.9g\n", std::ldexp(e.unstrained_length_q20, -fx::kLengthBits),

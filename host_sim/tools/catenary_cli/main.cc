@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
                           " is too small for this span (w X / H above 600)");
   }
   if (status != Status::kOk) {
-    std::fprintf(stderr, "catenary: solve failed: %s\n", cdpr::catenary::StatusName(status));
+    std::fprintf(stderr, "catenary: solve failed: %s\n", cdpr::catenary::Name(status));
     return 1;
   }
   if (mode == "forward") {

@@ -23,7 +23,11 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kNullOutput,                  // output pointer is null
 };
 
-constexpr const char* StatusName(Status status) {
+// Every enum of the project prints the same way: a constexpr Name() overload next to the enum (found by
+// argument-dependent lookup, so `Name(status)` prints any of them; the DBC's enums get theirs from
+// firmware/protocol/generate_codec.py), a switch over every enumerator (-Wswitch flags a missing one) and
+// "unknown" for a value outside the enum.
+constexpr const char* Name(Status status) {
   switch (status) {
     case Status::kOk: return "ok";
     case Status::kSpanNotPositive: return "span_not_positive";

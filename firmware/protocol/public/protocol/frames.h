@@ -33,7 +33,7 @@ constexpr bool IsKnown(WinchState value) {
   return false;
 }
 
-constexpr const char* ToString(WinchState value) {
+constexpr const char* Name(WinchState value) {
   switch (value) {
     case WinchState::kBoot: return "boot";
     case WinchState::kPreOperational: return "pre_operational";
@@ -64,7 +64,7 @@ constexpr bool IsKnown(CoordinatorState value) {
   return false;
 }
 
-constexpr const char* ToString(CoordinatorState value) {
+constexpr const char* Name(CoordinatorState value) {
   switch (value) {
     case CoordinatorState::kBoot: return "boot";
     case CoordinatorState::kIdle: return "idle";
@@ -97,7 +97,7 @@ constexpr bool IsKnown(StateCommandCode value) {
   return false;
 }
 
-constexpr const char* ToString(StateCommandCode value) {
+constexpr const char* Name(StateCommandCode value) {
   switch (value) {
     case StateCommandCode::kNone: return "none";
     case StateCommandCode::kEnterOperational: return "enter_operational";
@@ -175,7 +175,7 @@ constexpr bool IsKnown(FaultCode value) {
   return false;
 }
 
-constexpr const char* ToString(FaultCode value) {
+constexpr const char* Name(FaultCode value) {
   switch (value) {
     case FaultCode::kNone: return "none";
     case FaultCode::kSetpointTimeout: return "setpoint_timeout";
@@ -227,7 +227,7 @@ constexpr bool IsKnown(ParameterCommand value) {
   return false;
 }
 
-constexpr const char* ToString(ParameterCommand value) {
+constexpr const char* Name(ParameterCommand value) {
   switch (value) {
     case ParameterCommand::kNone: return "none";
     case ParameterCommand::kRead: return "read";
@@ -267,7 +267,7 @@ constexpr bool IsKnown(ParameterStatus value) {
   return false;
 }
 
-constexpr const char* ToString(ParameterStatus value) {
+constexpr const char* Name(ParameterStatus value) {
   switch (value) {
     case ParameterStatus::kOk: return "ok";
     case ParameterStatus::kUnknownKey: return "unknown_key";
@@ -361,7 +361,7 @@ constexpr bool IsKnown(ParameterKey value) {
   return false;
 }
 
-constexpr const char* ToString(ParameterKey value) {
+constexpr const char* Name(ParameterKey value) {
   switch (value) {
     case ParameterKey::kNone: return "none";
     case ParameterKey::kNodeId: return "node_id";

@@ -18,7 +18,7 @@ enum class Status {
   kNullOutput,
 };
 
-constexpr const char* StatusName(Status s) {
+constexpr const char* Name(Status s) {
   switch (s) {
     case Status::kOk: return "ok";
     case Status::kNotFinite: return "not_finite";

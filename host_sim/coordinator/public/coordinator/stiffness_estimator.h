@@ -47,7 +47,7 @@ enum class StiffnessEstimateStatus {
   kInconsistent,    // residual RMS above max_residual_rms
   kOutOfRange,      // factor outside [stiffness_factor_min, stiffness_factor_max]
 };
-const char* StiffnessEstimateStatusName(StiffnessEstimateStatus s);
+const char* Name(StiffnessEstimateStatus s);
 
 struct StiffnessEstimate {
   StiffnessEstimateStatus status = StiffnessEstimateStatus::kNone;

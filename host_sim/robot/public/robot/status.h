@@ -15,7 +15,7 @@ enum class Status {
   kSizeMismatch,      // a per-cable vector with the wrong length
 };
 
-constexpr const char* StatusName(Status s) {
+constexpr const char* Name(Status s) {
   switch (s) {
     case Status::kOk: return "ok";
     case Status::kFileNotReadable: return "file_not_readable";

@@ -31,7 +31,7 @@ enum class Status {
   kNotConverged,   // Newton did not reach the tolerance (message gives the residual)
 };
 
-const char* StatusName(Status s);
+const char* Name(Status s);
 
 struct Equilibrium {
   robot::Pose pose;

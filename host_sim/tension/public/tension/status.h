@@ -16,7 +16,7 @@ enum class Status {
   kNotConverged,           // the iteration limit was reached with the steps still above the tolerance
 };
 
-constexpr const char* StatusName(Status s) {
+constexpr const char* Name(Status s) {
   switch (s) {
     case Status::kOk: return "ok";
     case Status::kBadInput: return "bad_input";
