@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm
-  clang libclang-rt-14-dev clang-tidy cppcheck
+  clang libclang-rt-14-dev clang-tidy cppcheck clang-format
   nlohmann-json3-dev
   python3 python3-can python3-msgpack python3-numpy python3-matplotlib python3-canmatrix
   pybind11-dev python3-dev python3-pytest

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "cable/catenary.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/worst_error.h"
 #include "gtest/gtest.h"
 
@@ -42,9 +42,9 @@ TEST_P(CableAccuracy, FloatModelMeetsTheBoundsOverTheEnvelope) {
       CableEvaluation<float> got{};
       const Status s = Evaluate(p.horizontal_force_n, PlaneEndpoint<float>{p.span_m, p.height_m}, props,
                                 static_cast<SeriesOrder>(order), &got);
-      const auto ref = literal::Evaluate<Quad>(p.horizontal_force_n, p.span_m, p.height_m,
-                                               Quad(cable.weight_per_length_n_per_m), Quad(cable.axial_stiffness_n),
-                                               static_cast<SeriesOrder>(order));
+      const auto ref =
+          literal::Evaluate<Quad>(p.horizontal_force_n, p.span_m, p.height_m, Quad(cable.weight_per_length_n_per_m),
+                                  Quad(cable.axial_stiffness_n), static_cast<SeriesOrder>(order));
       if (double(ref.eta) >= 1.0) {
         // The series is meaningless there; the model must say so rather than return a number.
         EXPECT_EQ(s, Status::kStrainTooLarge) << p.horizontal_force_n << " " << p.span_m << " " << p.height_m;
@@ -57,10 +57,8 @@ TEST_P(CableAccuracy, FloatModelMeetsTheBoundsOverTheEnvelope) {
       const double ref_length = double(ref.unstrained_length_m);
       length[order - 1].Update(std::fabs(double(got.unstrained_length_m) - ref_length), LengthBound(ref_length), p);
       if (order == 3) {
-        tan_b.Update(std::fabs(double(got.tan_beta_b) - double(ref.tan_beta_b)), SlopeBound(double(ref.tan_beta_b)),
-                     p);
-        tan_a.Update(std::fabs(double(got.tan_beta_a) - double(ref.tan_beta_a)), SlopeBound(double(ref.tan_beta_a)),
-                     p);
+        tan_b.Update(std::fabs(double(got.tan_beta_b) - double(ref.tan_beta_b)), SlopeBound(double(ref.tan_beta_b)), p);
+        tan_a.Update(std::fabs(double(got.tan_beta_a) - double(ref.tan_beta_a)), SlopeBound(double(ref.tan_beta_a)), p);
         EXPECT_NEAR(got.nu, double(ref.nu), 2e-7 * double(ref.nu));
         EXPECT_NEAR(got.eta, double(ref.eta), 4e-7 * double(ref.eta));
       }
@@ -68,8 +66,8 @@ TEST_P(CableAccuracy, FloatModelMeetsTheBoundsOverTheEnvelope) {
   }
   for (int order = 1; order <= 3; ++order) {
     const Worst& w = length[order - 1];
-    std::printf("[%s] L0 order %d: max |error| %.3g m, max error/bound %.3f (tbx=%g xb=%g zb=%g)\n", cable.name,
-                order, w.error, w.ratio_to_bound, w.at.horizontal_force_n, w.at.span_m, w.at.height_m);
+    std::printf("[%s] L0 order %d: max |error| %.3g m, max error/bound %.3f (tbx=%g xb=%g zb=%g)\n", cable.name, order,
+                w.error, w.ratio_to_bound, w.at.horizontal_force_n, w.at.span_m, w.at.height_m);
     EXPECT_LE(w.ratio_to_bound, 1.0) << "order " << order;
   }
   std::printf("[%s] tan(beta_b): max |error| %.3g, max error/bound %.3f\n", cable.name, tan_b.error,
@@ -91,13 +89,13 @@ TEST_P(CableAccuracy, LiteralFloatTranscriptionFailsTheBound) {
   int not_finite = 0;
   for (int i = 0; i < 20000; ++i) {
     const EnvelopePoint p = sampler.Next();
-    const auto ref = literal::Evaluate<Quad>(p.horizontal_force_n, p.span_m, p.height_m,
-                                             Quad(cable.weight_per_length_n_per_m), Quad(cable.axial_stiffness_n),
-                                             SeriesOrder::kThirdOrder);
+    const auto ref =
+        literal::Evaluate<Quad>(p.horizontal_force_n, p.span_m, p.height_m, Quad(cable.weight_per_length_n_per_m),
+                                Quad(cable.axial_stiffness_n), SeriesOrder::kThirdOrder);
     if (double(ref.eta) >= 1.0) continue;
-    const auto lit = literal::Evaluate<float>(p.horizontal_force_n, p.span_m, p.height_m,
-                                              cable.weight_per_length_n_per_m, cable.axial_stiffness_n,
-                                              SeriesOrder::kThirdOrder);
+    const auto lit =
+        literal::Evaluate<float>(p.horizontal_force_n, p.span_m, p.height_m, cable.weight_per_length_n_per_m,
+                                 cable.axial_stiffness_n, SeriesOrder::kThirdOrder);
     const double e = std::fabs(double(lit.unstrained_length_m) - double(ref.unstrained_length_m));
     if (std::isfinite(e)) {
       errors.push_back(e);
@@ -115,7 +113,9 @@ TEST_P(CableAccuracy, LiteralFloatTranscriptionFailsTheBound) {
 
 INSTANTIATE_TEST_SUITE_P(SteelCables, CableAccuracy,
                          ::testing::Values(cable_reference::kCogiroCable, cable_reference::kCameraRobotCable),
-                         [](const ::testing::TestParamInfo<SteelCable>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<SteelCable>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 // The reformulation is an identity, not an approximation: in long double it agrees with the literal formulas
 // in __float128 to long double precision (where the literal ones do not cancel catastrophically in quad).

@@ -133,10 +133,10 @@ TEST(CableModelStatus, EachBadInputHasItsOwnCode) {
   EXPECT_EQ(eval(100.0f, {10.0f, -inf}, kCogiro), Status::kNotFinite);
   EXPECT_EQ(eval(100.0f, ok_end, {nan, 1e5f}), Status::kNotFinite);
   EXPECT_EQ(eval(100.0f, ok_end, {0.6f, inf}), Status::kNotFinite);
-  EXPECT_EQ(eval(0.1f, {30.0f, 2.0f}, kCogiro), Status::kTooSlack);   // nu = 188
-  EXPECT_EQ(eval(1e-30f, ok_end, kCogiro), Status::kTooSlack);        // nu would overflow float
+  EXPECT_EQ(eval(0.1f, {30.0f, 2.0f}, kCogiro), Status::kTooSlack);      // nu = 188
+  EXPECT_EQ(eval(1e-30f, ok_end, kCogiro), Status::kTooSlack);           // nu would overflow float
   EXPECT_EQ(eval(100.0f, {1e-38f, 10.0f}, kCogiro), Status::kOverflow);  // zb / xb = 1e39
-  EXPECT_EQ(eval(3e5f, ok_end, kCogiro), Status::kStrainTooLarge);      // tension > EA0
+  EXPECT_EQ(eval(3e5f, ok_end, kCogiro), Status::kStrainTooLarge);       // tension > EA0
   EXPECT_EQ(eval(100.0f, ok_end, kCogiro, static_cast<SeriesOrder>(4)), Status::kInvalidOrder);
   EXPECT_EQ(Evaluate(100.0f, ok_end, kCogiro, SeriesOrder::kThirdOrder, static_cast<CableEvaluation<float>*>(nullptr)),
             Status::kNullOutput);
@@ -149,9 +149,9 @@ TEST(CableModelStatus, ValidityLimitsAtTheirEdges) {
   const CableProperties<float> light{1.0f, 1e20f};  // w xb = 50 N and no strain to speak of
   EXPECT_EQ(Evaluate(1.0f, PlaneEndpoint<float>{50.0f, 0.0f}, light, SeriesOrder::kThirdOrder, &out), Status::kOk);
   EXPECT_FLOAT_EQ(out.nu, 50.0f);
-  EXPECT_EQ(Evaluate(std::nextafter(1.0f, 0.0f), PlaneEndpoint<float>{50.0f, 0.0f}, light, SeriesOrder::kThirdOrder,
-                     &out),
-            Status::kTooSlack);
+  EXPECT_EQ(
+      Evaluate(std::nextafter(1.0f, 0.0f), PlaneEndpoint<float>{50.0f, 0.0f}, light, SeriesOrder::kThirdOrder, &out),
+      Status::kTooSlack);
 
   // The maximum tension does not depend on EA0 (it comes from tbx and the end slopes), so EA0 can be set to
   // exactly that tension: eta = 1.

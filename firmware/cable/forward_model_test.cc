@@ -46,9 +46,9 @@ TEST(ForwardModel, MatchesTheElasticCatenaryInQuadPrecision) {
     std::uniform_real_distribution<double> unit(0, 1);
     double worst_ratio = 0, worst_error = 0;
     for (int i = 0; i < 50000; ++i) {
-      const float length = float(0.1 * std::pow(400.0, unit(rng)));      // 0.1 .. 40 m
-      const float tension = float(10.0 * std::pow(2000.0, unit(rng)));   // 10 .. 20000 N
-      const float slope = float(std::tan((unit(rng) - 0.5) * 3.0));      // -85 .. 85 deg
+      const float length = float(0.1 * std::pow(400.0, unit(rng)));                 // 0.1 .. 40 m
+      const float tension = float(10.0 * std::pow(2000.0, unit(rng)));              // 10 .. 20000 N
+      const float slope = float(std::tan((unit(rng) - 0.5) * 3.0));                 // -85 .. 85 deg
       if (c.w * length > 50.0f * tension / std::sqrt(1 + slope * slope)) continue;  // beyond kMaxNu
       CableEndEstimate<float> got;
       ASSERT_EQ(EstimateCableEnd(tension, slope, length, CableProperties<float>{c.w, c.ea}, &got), Status::kOk);
@@ -116,8 +116,7 @@ TEST(ForwardModel, BadMeasurementsHaveDistinctCodes) {
   EXPECT_EQ(EstimateCableEnd(0.0f, 0.1f, 5.0f, cable, &out), Status::kTensionNotPositive);
   EXPECT_EQ(EstimateCableEnd(-3.0f, 0.1f, 5.0f, cable, &out), Status::kTensionNotPositive);
   EXPECT_EQ(EstimateCableEnd(100.0f, 0.1f, 0.0f, cable, &out), Status::kLengthNotPositive);
-  EXPECT_EQ(EstimateCableEnd(100.0f, 0.1f, 5.0f, CableProperties<float>{0.0f, 1.0f}, &out),
-            Status::kWeightNotPositive);
+  EXPECT_EQ(EstimateCableEnd(100.0f, 0.1f, 5.0f, CableProperties<float>{0.0f, 1.0f}, &out), Status::kWeightNotPositive);
   EXPECT_EQ(EstimateCableEnd(0.01f, 0.1f, 5.0f, cable, &out), Status::kTooSlack);
   EXPECT_EQ(EstimateCableEnd(100.0f, 0.1f, 5.0f, cable, static_cast<CableEndEstimate<float>*>(nullptr)),
             Status::kNullOutput);

@@ -11,9 +11,9 @@
 #include <limits>
 
 #include "cable/catenary.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "gtest/gtest.h"
 
 namespace cdpr::cable {
@@ -97,14 +97,14 @@ TEST(LengthSensitivity, MatchesTheDerivativeOfTheLength) {
         ASSERT_LT(rel_float, 2e-6) << cable.name << " tbx " << p.horizontal_force_n << " xb " << p.span_m << " zb "
                                    << p.height_m << " order " << int(order) << " reference " << reference;
         ASSERT_LT(rel_double, 1e-10) << cable.name << " tbx " << p.horizontal_force_n << " xb " << p.span_m << " zb "
-                                    << p.height_m << " order " << int(order) << " reference " << reference
-                                    << " double " << d.length_per_force_m_per_n;
+                                     << p.height_m << " order " << int(order) << " reference " << reference
+                                     << " double " << d.length_per_force_m_per_n;
       }
     }
   }
   EXPECT_LT(skipped, 1200) << "most of the envelope is inside the series' domain";
-  std::printf("dL0/dtbx worst relative error: float %.3g, double %.3g (%d of 8000 points outside (31))\n",
-              worst_float, worst_double, skipped);
+  std::printf("dL0/dtbx worst relative error: float %.3g, double %.3g (%d of 8000 points outside (31))\n", worst_float,
+              worst_double, skipped);
 }
 
 // A second oracle that shares nothing with Evaluate: central differences of the literal (15), (17), (31) of
@@ -148,8 +148,8 @@ TEST(LengthSensitivity, MatchesCentralDifferencesOfTheLiteralFormulasInQuad) {
   }
   // Most points have a well-conditioned literal difference; the rest are the near-vertical sagless cables.
   EXPECT_GT(compared, 2 * in_domain) << "of " << 3 * in_domain;
-  std::printf("dL0/dtbx against the quad literal formulas: %d of %d comparisons made, worst relative %.3g\n",
-              compared, 3 * in_domain, worst);
+  std::printf("dL0/dtbx against the quad literal formulas: %d of %d comparisons made, worst relative %.3g\n", compared,
+              3 * in_domain, worst);
 }
 
 TEST(LengthSensitivity, NuAndEtaAreThoseOfEvaluate) {
@@ -186,20 +186,20 @@ void CheckChanges(double rounding_relative, double rounding_absolute_m) {
         const Status s = UnstrainedLengthChange(from, to, PlaneEndpoint<T>{T(p.span_m), T(p.height_m)},
                                                 PropertiesOf<T>(cable), order, &change);
         ASSERT_EQ(s, Status::kOk) << Name(s) << " tbx " << from << " -> " << to << " xb " << p.span_m;
-        const double exact =
-            static_cast<double>(ReferenceLength(Long(to), p, cable, order) - ReferenceLength(Long(from), p, cable, order));
+        const double exact = static_cast<double>(ReferenceLength(Long(to), p, cable, order) -
+                                                 ReferenceLength(Long(from), p, cable, order));
         const double error = std::fabs(double(change.change_m) - exact);
         const double rounding = rounding_relative * std::fabs(exact) + rounding_absolute_m;
         ASSERT_LE(error, double(change.error_estimate_m) + rounding)
             << cable.name << " tbx " << from << " -> " << to << " xb " << p.span_m << " zb " << p.height_m << " order "
             << int(order) << " change " << exact << " estimate " << change.error_estimate_m;
-        if (change.error_estimate_m > 10 * rounding && std::isfinite(change.error_estimate_m)) worst_ratio = std::fmax(worst_ratio, error / change.error_estimate_m);
+        if (change.error_estimate_m > 10 * rounding && std::isfinite(change.error_estimate_m))
+          worst_ratio = std::fmax(worst_ratio, error / change.error_estimate_m);
       }
     }
   }
   EXPECT_LT(skipped, 1200) << "most of the envelope is inside the series' domain";
-  std::printf("midpoint change: worst error / estimate %.3g (%d of 8000 points outside (31))\n", worst_ratio,
-              skipped);
+  std::printf("midpoint change: worst error / estimate %.3g (%d of 8000 points outside (31))\n", worst_ratio, skipped);
 }
 
 TEST(UnstrainedLengthChange, IsWithinItsEstimateInDouble) { CheckChanges<double>(1e-9, 1e-12); }
@@ -209,18 +209,20 @@ TEST(UnstrainedLengthChange, IsWithinItsEstimateInFloat) { CheckChanges<float>(4
 TEST(UnstrainedLengthChange, TheEstimateIsSmallWhereTheWinchWorks) {
   // CoGiRo, 10 m span, 1350 N planned and 5 % more measured: the estimate is below a micrometre.
   LengthChange<float> change{};
-  ASSERT_EQ(UnstrainedLengthChange(1350.0f, 1417.5f, PlaneEndpoint<float>{9.0f, -4.3f},
-                                   PropertiesOf<float>(cable_reference::kCogiroCable), SeriesOrder::kThirdOrder, &change),
-            Status::kOk);
+  ASSERT_EQ(
+      UnstrainedLengthChange(1350.0f, 1417.5f, PlaneEndpoint<float>{9.0f, -4.3f},
+                             PropertiesOf<float>(cable_reference::kCogiroCable), SeriesOrder::kThirdOrder, &change),
+      Status::kOk);
   EXPECT_LT(change.error_estimate_m, 1e-6f);
   EXPECT_LT(change.change_m, 0.0f);  // tighter: shorter
 }
 
 TEST(UnstrainedLengthChange, NoChangeIsExactlyZero) {
   LengthChange<float> change{};
-  ASSERT_EQ(UnstrainedLengthChange(500.0f, 500.0f, PlaneEndpoint<float>{9.0f, 3.0f},
-                                   PropertiesOf<float>(cable_reference::kCogiroCable), SeriesOrder::kThirdOrder, &change),
-            Status::kOk);
+  ASSERT_EQ(
+      UnstrainedLengthChange(500.0f, 500.0f, PlaneEndpoint<float>{9.0f, 3.0f},
+                             PropertiesOf<float>(cable_reference::kCogiroCable), SeriesOrder::kThirdOrder, &change),
+      Status::kOk);
   EXPECT_EQ(change.change_m, 0.0f);
   EXPECT_EQ(change.error_estimate_m, 0.0f);
 }

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <random>
 
-#include "cable_reference/literal_catenary.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/fixed_inputs.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_reference/worst_error.h"
 #include "gtest/gtest.h"
 
@@ -35,10 +35,10 @@ double EtaBound(double eta) { return 1e-7 + 2e-7 * eta; }
 using Worst = cable_reference::WorstError;
 
 cable::literal::LiteralEvaluation<Quad> Reference(const cable_reference::FixedPoint& f, const CableProperties& c,
-                                           SeriesOrder order) {
+                                                  SeriesOrder order) {
   return cable::literal::Evaluate<Quad>(FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
-                                        FromQ(f.end.height_q20, kLengthBits), FromQ(c.weight_per_length_q24, kWeightBits),
-                                        Quad(c.axial_stiffness_n), order);
+                                        FromQ(f.end.height_q20, kLengthBits),
+                                        FromQ(c.weight_per_length_q24, kWeightBits), Quad(c.axial_stiffness_n), order);
 }
 
 class FixedAccuracy : public ::testing::TestWithParam<SteelCable> {};
@@ -87,10 +87,11 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
               tan_b.error, tan_b.ratio_to_bound, tan_b.at.horizontal_force_n, tan_b.at.span_m, tan_b.at.height_m);
   std::printf("[%s] fixed tan(beta_a): max |error| %.3g, max error/bound %.3f\n", cable.name, tan_a.error,
               tan_a.ratio_to_bound);
-  std::printf("[%s] fixed nu: max |error| %.3g, max error/bound %.3f; eta: max |error| %.3g, max error/bound %.3f "
-              "(tbx=%g xb=%g zb=%g)\n",
-              cable.name, nu.error, nu.ratio_to_bound, eta.error, eta.ratio_to_bound, eta.at.horizontal_force_n,
-              eta.at.span_m, eta.at.height_m);
+  std::printf(
+      "[%s] fixed nu: max |error| %.3g, max error/bound %.3f; eta: max |error| %.3g, max error/bound %.3f "
+      "(tbx=%g xb=%g zb=%g)\n",
+      cable.name, nu.error, nu.ratio_to_bound, eta.error, eta.ratio_to_bound, eta.at.horizontal_force_n, eta.at.span_m,
+      eta.at.height_m);
   std::printf("[%s] %d evaluations checked, %d with eta >= 1 rejected\n", cable.name, evaluated, strain_too_large);
   EXPECT_LE(tan_b.ratio_to_bound, 1.0);
   EXPECT_LE(tan_a.ratio_to_bound, 1.0);
@@ -127,7 +128,8 @@ TEST_P(FixedAccuracy, LengthChangeWithinTheSumOfTheLengthBounds) {
     ++checked;
     const double ref = double(ref_to.unstrained_length_m - ref_from.unstrained_length_m);
     change.Update(std::fabs(std::ldexp(got.change_q20, -kLengthBits) - ref),
-                  LengthBound(double(ref_from.unstrained_length_m)) + LengthBound(double(ref_to.unstrained_length_m)), p);
+                  LengthBound(double(ref_from.unstrained_length_m)) + LengthBound(double(ref_to.unstrained_length_m)),
+                  p);
   }
   std::printf("[%s] fixed L0 change: max |error| %.3g m, max error/(sum of bounds) %.3f over %d pairs\n", cable.name,
               change.error, change.ratio_to_bound, checked);

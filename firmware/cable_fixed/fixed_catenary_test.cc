@@ -5,15 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 
 #include "cable/length_sensitivity.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/fixed_inputs.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "gtest/gtest.h"
 
 namespace cdpr::cable_fixed {
@@ -28,8 +28,8 @@ const CableProperties kCogiro = cable_reference::ToFixed(cable_reference::kCogir
 Status Eval(double tbx_n, double xb_m, double zb_m, const CableProperties& cable = kCogiro,
             SeriesOrder order = SeriesOrder::kThirdOrder, CableEvaluation* out = nullptr) {
   CableEvaluation e{};
-  const Status s = Evaluate(ToQ(tbx_n, kForceBits), PlaneEndpoint{ToQ(xb_m, kLengthBits), ToQ(zb_m, kLengthBits)}, cable,
-                            order, &e);
+  const Status s =
+      Evaluate(ToQ(tbx_n, kForceBits), PlaneEndpoint{ToQ(xb_m, kLengthBits), ToQ(zb_m, kLengthBits)}, cable, order, &e);
   if (out != nullptr) *out = e;
   return s;
 }
@@ -71,9 +71,9 @@ TEST(FixedStatus, OutputUntouchedUnlessOk) {
   EXPECT_EQ(e.unstrained_length_q20, 1);
   EXPECT_EQ(e.eta_q31, 5);
   LengthChange c{7};
-  EXPECT_EQ(UnstrainedLengthChange(ToQ(800, kForceBits), 0, PlaneEndpoint{1 << 20, 0}, kCogiro,
-                                   SeriesOrder::kThirdOrder, &c),
-            Status::kHorizontalForceNotPositive);
+  EXPECT_EQ(
+      UnstrainedLengthChange(ToQ(800, kForceBits), 0, PlaneEndpoint{1 << 20, 0}, kCogiro, SeriesOrder::kThirdOrder, &c),
+      Status::kHorizontalForceNotPositive);
   EXPECT_EQ(c.change_q20, 7);
   EXPECT_EQ(UnstrainedLengthChange(ToQ(800, kForceBits), ToQ(900, kForceBits), PlaneEndpoint{1 << 20, 0}, kCogiro,
                                    SeriesOrder::kThirdOrder, nullptr),
@@ -126,11 +126,12 @@ TEST(FixedStatus, LengthLimitAt2048Metres) {
 // newtons) is the exact maximum tension of the cable rounded up (eta just below 1) and down (just above).
 TEST(FixedStatus, StrainTooLargeAtEtaOne) {
   const double tbx = 20000.0, xb = 6.0, zb = -3.0;
-  const cable_reference::FixedPoint f = cable_reference::ToFixed(cable_reference::EnvelopePoint{float(tbx), float(xb), float(zb)});
-  const auto shape = cable::literal::Evaluate<Quad>(FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
-                                                    FromQ(f.end.height_q20, kLengthBits),
-                                                    FromQ(kCogiro.weight_per_length_q24, kWeightBits), Quad(1),
-                                                    SeriesOrder::kMassOnly);
+  const cable_reference::FixedPoint f =
+      cable_reference::ToFixed(cable_reference::EnvelopePoint{float(tbx), float(xb), float(zb)});
+  const auto shape = cable::literal::Evaluate<Quad>(
+      FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
+      FromQ(f.end.height_q20, kLengthBits), FromQ(kCogiro.weight_per_length_q24, kWeightBits), Quad(1),
+      SeriesOrder::kMassOnly);
   const double max_tension = double(shape.eta);  // with EA0 = 1, eta is the maximum tension in N
   for (int order = 1; order <= 3; ++order) {
     CableEvaluation e{};
@@ -158,10 +159,10 @@ TEST(FixedStatus, SameStatusesAsTheFloatModelOverTheEnvelope) {
       const cable_reference::FixedPoint f = cable_reference::ToFixed(sampler.Next());
       CableEvaluation e{};
       const Status s = Evaluate(f.horizontal_force_q16, f.end, props, SeriesOrder::kMassOnly, &e);
-      const auto ref = cable::literal::Evaluate<Quad>(FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
-                                                      FromQ(f.end.height_q20, kLengthBits),
-                                                      FromQ(props.weight_per_length_q24, kWeightBits),
-                                                      Quad(props.axial_stiffness_n), SeriesOrder::kMassOnly);
+      const auto ref = cable::literal::Evaluate<Quad>(
+          FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
+          FromQ(f.end.height_q20, kLengthBits), FromQ(props.weight_per_length_q24, kWeightBits),
+          Quad(props.axial_stiffness_n), SeriesOrder::kMassOnly);
       ASSERT_EQ(s, double(ref.eta) >= 1.0 ? Status::kStrainTooLarge : Status::kOk) << i;
     }
   }
@@ -186,7 +187,7 @@ TEST(FixedMonotonic, InHorizontalForce) {
     for (int i = 0; i < 300; ++i) {
       const cable_reference::FixedPoint f = cable_reference::ToFixed(sampler.Next());
       const cable::PlaneEndpoint<long double> exact_end{(long double)FromQ(f.end.span_q20, kLengthBits),
-                                                         (long double)FromQ(f.end.height_q20, kLengthBits)};
+                                                        (long double)FromQ(f.end.height_q20, kLengthBits)};
       for (int order = 1; order <= 3; ++order) {
         auto exact_l0_falls = [&](std::int32_t force) {
           cable::LengthSensitivity<long double> d{};
@@ -231,10 +232,10 @@ TEST(FixedMonotonic, InHorizontalForce) {
       }
     }
   }
-  std::printf("largest step back, neighbouring forces: L0 %d, tan_b %d, tan_a %d output units; 0.37 N steps: %d, %d, %d"
-              " (%d L0 steps where the exact L0 rises left out)\n",
-              worst_fine[0], worst_fine[1], worst_fine[2], worst_coarse[0], worst_coarse[1], worst_coarse[2],
-              l0_steps_skipped);
+  std::printf(
+      "largest step back, neighbouring forces: L0 %d, tan_b %d, tan_a %d output units; 0.37 N steps: %d, %d, %d"
+      " (%d L0 steps where the exact L0 rises left out)\n",
+      worst_fine[0], worst_fine[1], worst_fine[2], worst_coarse[0], worst_coarse[1], worst_coarse[2], l0_steps_skipped);
   for (int k = 0; k < 3; ++k) {
     EXPECT_LE(worst_fine[k], kMaxReversal[k]) << k;
     EXPECT_LE(worst_coarse[k], kMaxReversal[k]) << k;

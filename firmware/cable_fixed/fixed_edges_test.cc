@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdint>
 
-#include "cable_reference/literal_catenary.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_reference/fixed_inputs.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "gtest/gtest.h"
 
 namespace cdpr::cable_fixed {

@@ -56,9 +56,9 @@ TEST(Quotient, SmallQuotientsAreTheNearestInteger) {
     ++checked;
   }
   EXPECT_GT(checked, 100000);
-  EXPECT_EQ(Quotient(3, 4, 0), 1u);   // 0.75: the last shift is the whole 64-bit product
-  EXPECT_EQ(Quotient(1, 4, 0), 0u);   // 0.25
-  EXPECT_EQ(Quotient(5, 8, 0), 1u);   // 0.625
+  EXPECT_EQ(Quotient(3, 4, 0), 1u);  // 0.75: the last shift is the whole 64-bit product
+  EXPECT_EQ(Quotient(1, 4, 0), 0u);  // 0.25
+  EXPECT_EQ(Quotient(5, 8, 0), 1u);  // 0.625
 }
 
 // The normalized reciprocal 2^63 / d for d in [2^31, 2^32): from below, relative error below 2^-31, i.e. within
@@ -80,8 +80,8 @@ TEST(Quotient, EdgeCases) {
   EXPECT_EQ(Quotient(0, 12345, 10), 0u);
   EXPECT_EQ(Quotient(1, 1, 0), 1u);
   EXPECT_EQ(Quotient(6, 3, 0), 2u);
-  EXPECT_EQ(Quotient(1, 3, 1), 1u);         // 0.667 rounds to 1
-  EXPECT_EQ(Quotient(1, 5, 1), 0u);         // 0.4 rounds to 0
+  EXPECT_EQ(Quotient(1, 3, 1), 1u);  // 0.667 rounds to 1
+  EXPECT_EQ(Quotient(1, 5, 1), 0u);  // 0.4 rounds to 0
   EXPECT_NEAR(double(Quotient(1, 1, 30)), 0x1p30, 1.0);
   EXPECT_NEAR(double(Quotient(3, 2, 30)), 0x1.8p30, 1.0);
   EXPECT_GT(Quotient(1, 1, 31), std::uint32_t{INT32_MAX});  // 2^31 is refused
@@ -102,7 +102,9 @@ TEST(Sqrt, WithinOneOfTheExactRoot) {
   EXPECT_EQ(Sqrt(4), 2u);
   EXPECT_EQ(Sqrt(std::uint64_t{1} << 46), 1u << 23);
   EXPECT_NEAR(double(Sqrt(std::uint64_t{1} << 62)), 0x1p31, 1.0);
-  EXPECT_LE(std::fabs((long double)Sqrt((std::uint64_t{1} << 62) - 1) - std::sqrt((long double)((std::uint64_t{1} << 62) - 1))), 1.0L);
+  EXPECT_LE(std::fabs((long double)Sqrt((std::uint64_t{1} << 62) - 1) -
+                      std::sqrt((long double)((std::uint64_t{1} << 62) - 1))),
+            1.0L);
 }
 
 // The last shift rounds: on this seeded sample (as on 4 million operands tried) the error stays within 0.75
@@ -133,9 +135,9 @@ TEST(RoundShift, RoundsToNearestTiesUp) {
 }
 
 TEST(MulShift, TruncatesTowardsMinusInfinity) {
-  EXPECT_EQ(MulShift(3, 1, 1), 1);    // 1.5 -> 1
-  EXPECT_EQ(MulShift(-3, 1, 1), -2);  // -1.5 -> -2
-  EXPECT_EQ(MulShift(7, 1, 2), 1);    // 1.75 -> 1
+  EXPECT_EQ(MulShift(3, 1, 1), 1);                               // 1.5 -> 1
+  EXPECT_EQ(MulShift(-3, 1, 1), -2);                             // -1.5 -> -2
+  EXPECT_EQ(MulShift(7, 1, 2), 1);                               // 1.75 -> 1
   EXPECT_EQ(MulShift(INT32_MAX, INT32_MAX, 31), INT32_MAX - 1);  // (2^31-1)^2 / 2^31 = 2^31 - 2 + 2^-31
   EXPECT_EQ(MulShift(INT32_MIN, INT32_MIN, 32), std::int64_t{1} << 30);
   EXPECT_TRUE(FitsInt32(INT32_MAX));

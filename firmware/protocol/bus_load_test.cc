@@ -22,7 +22,8 @@ TEST(WorstCaseBits, PlatformFactsCycleBudget) {
   // 8 nodes x (8-byte setpoint + 8-byte feedback) = 2160 bits per cycle.
   EXPECT_EQ(16 * WorstCaseBits(8, false, false, false).nominal_bits, 2160u);
   // SYNC (0 bytes) + 2 broadcast 8-byte setpoints + 8 x 4-byte feedback = 1085 bits.
-  EXPECT_EQ(WorstCaseBits(0, false, false, false).nominal_bits + 2 * WorstCaseBits(8, false, false, false).nominal_bits +
+  EXPECT_EQ(WorstCaseBits(0, false, false, false).nominal_bits +
+                2 * WorstCaseBits(8, false, false, false).nominal_bits +
                 8 * WorstCaseBits(4, false, false, false).nominal_bits,
             1085u);
 }

@@ -73,13 +73,13 @@ TEST(Codec, SetpointLayoutIsLittleEndianWithTenMicrometreSteps) {
 
 TEST(Codec, FeedbackLayoutWithNegativeSlope) {
   WinchFeedback fb;
-  fb.unstrained_length_m = 1.0f;  // 100000 = 0x0186A0
-  fb.tension_n = 100.0f;          // 1000 = 0x3E8 at bit 24
-  fb.slope_rad = -0.5f;           // -2500: 14-bit two's complement 0x363C at bit 41
+  fb.unstrained_length_m = 1.0f;        // 100000 = 0x0186A0
+  fb.tension_n = 100.0f;                // 1000 = 0x3E8 at bit 24
+  fb.slope_rad = -0.5f;                 // -2500: 14-bit two's complement 0x363C at bit 41
   fb.state = WinchState::kOperational;  // 2 at bit 55
-  fb.sequence = 5;                // at bit 58
+  fb.sequence = 5;                      // at bit 58
   fb.fault_active = false;
-  fb.model_valid = true;          // bit 63
+  fb.model_valid = true;  // bit 63
   hal::CanFrame f;
   ASSERT_EQ(Encode(fb, 8, f), hal::Status::kOk);
   EXPECT_EQ(f.id, 0x188u);

@@ -115,7 +115,10 @@ TEST(Saturation, EverySignalOfEveryMessage) {
       for (int side = 0; side < 2; ++side) {
         // An unsigned integer field whose C++ type cannot hold the out-of-range value has nothing to clamp.
         if (sig.scale == 1.0 && sig.offset == 0.0 && !sig.is_signed) {
-          const double type_max = sig.length == 1 ? 1.0 : sig.length <= 8 ? 255.0 : sig.length <= 16 ? 65535.0 : 4294967295.0;
+          const double type_max = sig.length == 1    ? 1.0
+                                  : sig.length <= 8  ? 255.0
+                                  : sig.length <= 16 ? 65535.0
+                                                     : 4294967295.0;
           if (side == 0 && sig.maximum >= type_max) continue;
           if (side == 1 && sig.minimum <= 0.0) continue;
         }
@@ -124,7 +127,8 @@ TEST(Saturation, EverySignalOfEveryMessage) {
           values[i] = info.signals[i].is_float ? 0.5 : info.signals[i].minimum;
         }
         const double span = sig.maximum - sig.minimum;
-        values[s] = side == 0 ? sig.maximum + 3.0 * span + 10.0 * sig.scale : sig.minimum - 3.0 * span - 10.0 * sig.scale;
+        values[s] =
+            side == 0 ? sig.maximum + 3.0 * span + 10.0 * sig.scale : sig.minimum - 3.0 * span - 10.0 * sig.scale;
         AnyMessage message;
         message.kind = info.kind;
         message.node = info.first_node;

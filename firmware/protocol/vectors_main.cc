@@ -33,16 +33,18 @@ void PrintArray(const std::vector<double>& values) {
 
 void PrintCatalog() {
   for (const catalog::MessageInfo& m : catalog::kMessages) {
-    std::printf("{\"type\": \"message\", \"name\": \"%s\", \"base_id\": %u, \"first_node\": %u, \"last_node\": %u, "
-                "\"size\": %u, \"cycle_time_ms\": %u, \"signals\": [",
-                m.name, static_cast<unsigned>(m.base_id), m.first_node, m.last_node, m.size, m.cycle_time_ms);
+    std::printf(
+        "{\"type\": \"message\", \"name\": \"%s\", \"base_id\": %u, \"first_node\": %u, \"last_node\": %u, "
+        "\"size\": %u, \"cycle_time_ms\": %u, \"signals\": [",
+        m.name, static_cast<unsigned>(m.base_id), m.first_node, m.last_node, m.size, m.cycle_time_ms);
     for (std::size_t i = 0; i < m.signal_count; ++i) {
       const catalog::SignalInfo& s = m.signals[i];
-      std::printf("%s{\"name\": \"%s\", \"field\": \"%s\", \"start_bit\": %u, \"length\": %u, \"is_signed\": %s, "
-                  "\"is_float\": %s, \"scale\": %.17g, \"offset\": %.17g, \"minimum\": %.17g, \"maximum\": %.17g, "
-                  "\"unit\": \"%s\"}",
-                  i ? ", " : "", s.name, s.field, s.start_bit, s.length, s.is_signed ? "true" : "false",
-                  s.is_float ? "true" : "false", s.scale, s.offset, s.minimum, s.maximum, s.unit);
+      std::printf(
+          "%s{\"name\": \"%s\", \"field\": \"%s\", \"start_bit\": %u, \"length\": %u, \"is_signed\": %s, "
+          "\"is_float\": %s, \"scale\": %.17g, \"offset\": %.17g, \"minimum\": %.17g, \"maximum\": %.17g, "
+          "\"unit\": \"%s\"}",
+          i ? ", " : "", s.name, s.field, s.start_bit, s.length, s.is_signed ? "true" : "false",
+          s.is_float ? "true" : "false", s.scale, s.offset, s.minimum, s.maximum, s.unit);
     }
     std::printf("]}\n");
   }

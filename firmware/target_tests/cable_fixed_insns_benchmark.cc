@@ -11,8 +11,8 @@
 #include "board/stack_usage.h"
 #include "board/systick.h"
 #include "cable/catenary.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable_fixed/fixed_catenary.h"
+#include "cable_reference/literal_catenary.h"
 #include "insns_counter.h"
 
 namespace cdpr::target_tests {
@@ -36,16 +36,16 @@ extern cable_fixed::CableProperties bench_cable_fixed;
 extern FloatInput bench_cogiro[kInputs];
 extern FixedInput bench_cogiro_fixed[kInputs];
 cable::CableProperties<float> bench_cable{0.62784f, 35e9f * 8.2051e-6f};  // ../shared/data/cogiro.json
-cable_fixed::CableProperties bench_cable_fixed{10533407, 287179};        // the same in Q24 N/m and N
+cable_fixed::CableProperties bench_cable_fixed{10533407, 287179};         // the same in Q24 N/m and N
 // The inputs of cable_insns_benchmark.cc (6-9 m span, 3-5 m drop, 300-2500 N: nu ~ 0.002-0.02).
 FloatInput bench_cogiro[kInputs] = {{300.0f, 8.2f, -4.4f},  {520.0f, 7.6f, -3.9f},  {800.0f, 6.9f, -4.8f},
                                     {1100.0f, 8.9f, -3.5f}, {1500.0f, 7.1f, -4.1f}, {1900.0f, 6.4f, -3.7f},
                                     {2200.0f, 8.4f, -4.6f}, {2500.0f, 7.8f, -3.3f}};
 // The same points in Q16 N and Q20 m (round(value * 2^F)).
-FixedInput bench_cogiro_fixed[kInputs] = {
-    {300 << 16, 8598323, -4613734},  {520 << 16, 7969178, -4089446},  {800 << 16, 7235174, -5033165},
-    {1100 << 16, 9332326, -3670016}, {1500 << 16, 7444890, -4299162}, {1900 << 16, 6710886, -3879731},
-    {2200 << 16, 8808038, -4823450}, {2500 << 16, 8178893, -3460301}};
+FixedInput bench_cogiro_fixed[kInputs] = {{300 << 16, 8598323, -4613734},  {520 << 16, 7969178, -4089446},
+                                          {800 << 16, 7235174, -5033165},  {1100 << 16, 9332326, -3670016},
+                                          {1500 << 16, 7444890, -4299162}, {1900 << 16, 6710886, -3879731},
+                                          {2200 << 16, 8808038, -4823450}, {2500 << 16, 8178893, -3460301}};
 
 namespace {
 

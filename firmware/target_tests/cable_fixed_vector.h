@@ -24,7 +24,7 @@ struct FixedVector {
   std::int32_t length_bound[3];  // (10 um + 1e-6 L0) in Q20 units, less the half unit of the rounding above
   std::int32_t tan_beta_b_q22;   // exact (17), rounded
   std::int32_t tan_beta_a_q22;
-  std::int32_t tan_b_bound;      // 1e-5 (1 + |tan|) in Q22 units, less half a unit
+  std::int32_t tan_b_bound;  // 1e-5 (1 + |tan|) in Q22 units, less half a unit
   std::int32_t tan_a_bound;
   // The host's outputs: {L0 order 1, 2, 3}, {tan_b, tan_a, nu} and {eta, -, -} at order 3.
   std::int32_t host[3][3];

@@ -10,8 +10,10 @@
 #include "cable/status.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_fixed_vector.h"
-#include "cable_fixed_vectors.inc"
 #include "status_check.h"
+
+// Generated from the host (needs the vector types above).
+#include "cable_fixed_vectors.inc"
 
 namespace cdpr::target_tests {
 namespace {

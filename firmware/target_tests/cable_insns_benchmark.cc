@@ -44,9 +44,8 @@ Input bench_cogiro[kInputs] = {{300.0f, 8.2f, -4.4f},  {520.0f, 7.6f, -3.9f},  {
                                {1100.0f, 8.9f, -3.5f}, {1500.0f, 7.1f, -4.1f}, {1900.0f, 6.4f, -3.7f},
                                {2200.0f, 8.4f, -4.6f}, {2500.0f, 7.8f, -3.3f}};
 // Very slack: nu from 2.5 to 4.4 (h > 1, the exp branch), far outside the model's validity but valid input.
-Input bench_large_sag[kInputs] = {{6.0f, 25.0f, -4.0f}, {5.0f, 24.0f, 2.0f},  {4.0f, 22.0f, -1.0f},
-                                  {6.5f, 28.0f, 5.0f},  {5.5f, 26.0f, -6.0f}, {4.5f, 20.0f, 0.5f},
-                                  {6.0f, 29.0f, -3.0f}, {5.0f, 21.0f, 1.5f}};
+Input bench_large_sag[kInputs] = {{6.0f, 25.0f, -4.0f}, {5.0f, 24.0f, 2.0f}, {4.0f, 22.0f, -1.0f}, {6.5f, 28.0f, 5.0f},
+                                  {5.5f, 26.0f, -6.0f}, {4.5f, 20.0f, 0.5f}, {6.0f, 29.0f, -3.0f}, {5.0f, 21.0f, 1.5f}};
 
 namespace {
 
@@ -67,14 +66,13 @@ void Store(float a, float b, float c, float d, float e, float f, Status s) {
 }
 
 __attribute__((noinline)) void Empty(const Input& in) {
-  Store(in.tbx, in.xb, in.zb, bench_cable.weight_per_length_n_per_m, bench_cable.axial_stiffness_n, 0.0f,
-        Status::kOk);
+  Store(in.tbx, in.xb, in.zb, bench_cable.weight_per_length_n_per_m, bench_cable.axial_stiffness_n, 0.0f, Status::kOk);
 }
 
 __attribute__((noinline)) void Ours(const Input& in) {
   CableEvaluation<float> e{};
-  const Status s = cable::Evaluate(in.tbx, PlaneEndpoint<float>{in.xb, in.zb}, bench_cable,
-                                   SeriesOrder::kThirdOrder, &e);
+  const Status s =
+      cable::Evaluate(in.tbx, PlaneEndpoint<float>{in.xb, in.zb}, bench_cable, SeriesOrder::kThirdOrder, &e);
   Store(e.unstrained_length_m, e.tan_beta_b, e.tan_beta_a, e.nu, e.eta, e.max_tension_n, s);
 }
 

@@ -17,13 +17,13 @@ struct CableVector {
   float horizontal_force_n;
   float span_m;
   float height_m;
-  std::uint8_t cable;            // index into kVectorCables
-  std::uint8_t expected_status;  // cdpr::cable::Status; kOk or kStrainTooLarge (eta >= 1) over the envelope
+  std::uint8_t cable;             // index into kVectorCables
+  std::uint8_t expected_status;   // cdpr::cable::Status; kOk or kStrainTooLarge (eta >= 1) over the envelope
   double unstrained_length_m[3];  // L0 at order 1, 2, 3 (31)
   double tan_beta_b;              // (17)
   double tan_beta_a;
-  double nu;                      // (21)
-  double eta;                     // (36)
+  double nu;   // (21)
+  double eta;  // (36)
 };
 
 // The host's own float results on the same vectors (glibc libm), to set the target's beside them.
@@ -31,8 +31,8 @@ struct HostFloatErrors {
   double unstrained_length_m[3];  // max |L0_float - L0_ref| per order
   double tan_beta_b;
   double tan_beta_a;
-  double length_ratio;            // max |error| / bound over L0 at every order
-  double tan_ratio;               // max |error| / bound over both slopes
+  double length_ratio;  // max |error| / bound over L0 at every order
+  double tan_ratio;     // max |error| / bound over both slopes
 };
 
 }  // namespace cdpr::target_tests

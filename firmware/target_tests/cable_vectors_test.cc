@@ -8,11 +8,13 @@
 #include "board/console.h"
 #include "board/stack_usage.h"
 #include "cable/catenary.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable/status.h"
+#include "cable_reference/literal_catenary.h"
 #include "cable_vector.h"
-#include "cable_vectors.inc"
 #include "status_check.h"
+
+// Generated from the host (needs the vector types above).
+#include "cable_vectors.inc"
 
 namespace cdpr::target_tests {
 namespace {
@@ -82,13 +84,13 @@ void CheckVector(const CableVector& v, Worst* worst, int* evaluated) {
     if (s != Status::kOk) continue;
     ++*evaluated;
     const double l0 = v.unstrained_length_m[order - 1];
-    worst->length[order - 1] =
-        Max(worst->length[order - 1], Check("L0", v, order, e.unstrained_length_m, l0, LengthBound(l0), &worst->length_ratio));
+    worst->length[order - 1] = Max(worst->length[order - 1], Check("L0", v, order, e.unstrained_length_m, l0,
+                                                                   LengthBound(l0), &worst->length_ratio));
     if (order != 3) continue;
-    worst->tan_b = Max(worst->tan_b, Check("tan_beta_b", v, order, e.tan_beta_b, v.tan_beta_b,
-                                           SlopeBound(v.tan_beta_b), &worst->tan_ratio));
-    worst->tan_a = Max(worst->tan_a, Check("tan_beta_a", v, order, e.tan_beta_a, v.tan_beta_a,
-                                           SlopeBound(v.tan_beta_a), &worst->tan_ratio));
+    worst->tan_b = Max(worst->tan_b, Check("tan_beta_b", v, order, e.tan_beta_b, v.tan_beta_b, SlopeBound(v.tan_beta_b),
+                                           &worst->tan_ratio));
+    worst->tan_a = Max(worst->tan_a, Check("tan_beta_a", v, order, e.tan_beta_a, v.tan_beta_a, SlopeBound(v.tan_beta_a),
+                                           &worst->tan_ratio));
     // nu is one product and one quotient, eta one square root more: a few float roundings.
     Check("nu", v, order, e.nu, v.nu, 2e-7 * v.nu, &worst->other_ratio);
     Check("eta", v, order, e.eta, v.eta, 4e-7 * v.eta, &worst->other_ratio);
@@ -103,9 +105,9 @@ void CheckLiteralFails() {
   for (const CableVector& v : kCableVectors) {
     if (v.expected_status != 0) continue;
     const CableVectorCable& c = kVectorCables[v.cable];
-    const auto lit = cable::literal::Evaluate<float>(v.horizontal_force_n, v.span_m, v.height_m,
-                                                     c.weight_per_length_n_per_m, c.axial_stiffness_n,
-                                                     SeriesOrder::kThirdOrder);
+    const auto lit =
+        cable::literal::Evaluate<float>(v.horizontal_force_n, v.span_m, v.height_m, c.weight_per_length_n_per_m,
+                                        c.axial_stiffness_n, SeriesOrder::kThirdOrder);
     const double error = Abs(static_cast<double>(lit.unstrained_length_m) - v.unstrained_length_m[2]);
     ++checked;
     if (!(error <= LengthBound(v.unstrained_length_m[2]))) ++outside;  // NaN counts as outside

@@ -13,16 +13,16 @@
 #include "board/console.h"
 #include "board/hal_backend.h"
 #include "board/stack_usage.h"
-#include "hal/testing/fake_cable_sensors.h"
-#include "hal/testing/fake_drum.h"
-#include "hal/testing/fake_parameter_storage.h"
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
+#include "drum_plant.h"
+#include "hal/testing/fake_cable_sensors.h"
+#include "hal/testing/fake_drum.h"
+#include "hal/testing/fake_parameter_storage.h"
 #include "protocol/frames.h"
 #include "winch/slope_tangent.h"
 #include "winch/winch_controller.h"
-#include "drum_plant.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -34,9 +34,9 @@ using winch::WinchState;
 constexpr std::uint8_t kNode = 1;
 constexpr float kTwoPi = 6.28318530718f;
 constexpr float kToleranceM = 2e-3f;  // |measured L0 - profile|: 0.79 m/s x the 1 ms drive lag, twice
-constexpr int kStartCycle = 10;             // the coordinator's start command
-constexpr int kMotionStart = 12;            // first setpoint
-constexpr int kMotionCycles = 2000;         // 2 s profile
+constexpr int kStartCycle = 10;       // the coordinator's start command
+constexpr int kMotionStart = 12;      // first setpoint
+constexpr int kMotionCycles = 2000;   // 2 s profile
 constexpr int kLastSetpointCycle = kMotionStart + kMotionCycles;
 constexpr int kEndCycle = kLastSetpointCycle + 100;
 constexpr int kTrackFrom = kMotionStart + 40;  // after the start transient
@@ -154,9 +154,7 @@ int DrainSent() {
   return frames;
 }
 
-void PutMicrometres(float metres) {
-  board::PutUnsigned(static_cast<std::uint64_t>(metres * 1e6f + 0.5f));
-}
+void PutMicrometres(float metres) { board::PutUnsigned(static_cast<std::uint64_t>(metres * 1e6f + 0.5f)); }
 
 // Instructions of the model calls one cycle makes, for the breakdown line (each timed over kCalls calls on
 // volatile inputs, so none is folded away).
@@ -194,7 +192,8 @@ void PrintBreakdown() {
   (void)cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
   const std::uint32_t change_insns = InsnsPerCall([&] {
     cable::LengthChange<float> c{};
-    (void)cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder, &c);
+    (void)cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder,
+                                               &c);
     g_sink = c.change_m;
   });
   const std::uint32_t evaluate_insns = InsnsPerCall([&] {
@@ -286,7 +285,8 @@ int Run() {
     if (state == WinchState::kOperational) g_results.reached_operational = true;
     if (cycle >= kTrackFrom && cycle <= kLastSetpointCycle) {
       if (state != WinchState::kOperational) return 2;
-      const float measured = g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
+      const float measured =
+          g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
       const float error = std::fabs(measured - ProfileLength(cycle));
       if (error > g_results.max_error_m) g_results.max_error_m = error;
       g_results.all.Add(insns);

@@ -13,8 +13,8 @@
 
 #include <cstdint>
 
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "hal/drum_actuator.h"
 #include "winch/config.h"
 #include "winch_bench_test.h"
@@ -57,7 +57,8 @@ inline Quad LiteralUnstrainedLength(Quad horizontal_force_n, const ExactCable& c
 
 // The unstrained length the encoder's counts stand for, from the configuration (hand-written, in __float128).
 inline Quad EncoderLength(std::int64_t counts, const WinchConfig& c) {
-  return Quad(c.length_at_zero_count_m) + Quad(counts) * 8 * atanq(Quad(1)) * Quad(c.drum_radius_m) / Quad(c.encoder_counts_per_turn);
+  return Quad(c.length_at_zero_count_m) +
+         Quad(counts) * 8 * atanq(Quad(1)) * Quad(c.drum_radius_m) / Quad(c.encoder_counts_per_turn);
 }
 
 // The cable the plant's sensors and encoder describe now (what the controller read in its last Step).
@@ -65,8 +66,8 @@ inline ExactCable MeasuredCable(Plant& plant, const WinchConfig& c) {
   hal::EncoderReading encoder{};
   hal::TensionReading tension{};
   hal::SlopeReading slope{};
-  const bool read = plant.encoder.Read(encoder) == hal::Status::kOk && plant.tension.Read(tension) == hal::Status::kOk &&
-                    plant.slope.Read(slope) == hal::Status::kOk;
+  const bool read = plant.encoder.Read(encoder) == hal::Status::kOk &&
+                    plant.tension.Read(tension) == hal::Status::kOk && plant.slope.Read(slope) == hal::Status::kOk;
   if (!read) return ExactCable{};  // zeros: every comparison with them fails
   return ExactCableEnd(Quad(tension.tension_n), Quad(slope.slope_rad), EncoderLength(encoder.counts, c), c);
 }

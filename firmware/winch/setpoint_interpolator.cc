@@ -1,6 +1,6 @@
-#include "winch/setpoint.h"
-
 #include <cstdint>
+
+#include "winch/setpoint.h"
 
 namespace cdpr::winch {
 

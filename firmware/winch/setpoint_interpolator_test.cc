@@ -1,6 +1,6 @@
-#include "winch/setpoint.h"
-
 #include <gtest/gtest.h>
+
+#include "winch/setpoint.h"
 
 namespace cdpr::winch {
 namespace {

@@ -36,9 +36,7 @@ struct Plant {
 
   WinchHal Hal() { return WinchHal{clock, can, drum, encoder, tension, slope, storage, &watchdog}; }
 
-  static double MetersPerCount(const WinchConfig& c) {
-    return kTwoPi * c.drum_radius_m / c.encoder_counts_per_turn;
-  }
+  static double MetersPerCount(const WinchConfig& c) { return kTwoPi * c.drum_radius_m / c.encoder_counts_per_turn; }
   void SetLength(double length_m, const WinchConfig& c) {
     drum_angle_rad = (length_m - c.length_at_zero_count_m) / c.drum_radius_m;
     UpdateEncoder(c);
@@ -123,9 +121,18 @@ struct SentFrames {
     while (can.sent().Pop(frame)) {
       if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
       switch (m.kind) {
-        case protocol::MessageKind::kWinchFeedback: ++feedback; last_feedback = m.as.winch_feedback; break;
-        case protocol::MessageKind::kWinchHeartbeat: ++heartbeats; last_heartbeat = m.as.winch_heartbeat; break;
-        case protocol::MessageKind::kFaultReport: ++fault_reports; last_fault_report = m.as.fault_report; break;
+        case protocol::MessageKind::kWinchFeedback:
+          ++feedback;
+          last_feedback = m.as.winch_feedback;
+          break;
+        case protocol::MessageKind::kWinchHeartbeat:
+          ++heartbeats;
+          last_heartbeat = m.as.winch_heartbeat;
+          break;
+        case protocol::MessageKind::kFaultReport:
+          ++fault_reports;
+          last_fault_report = m.as.fault_report;
+          break;
         case protocol::MessageKind::kParameterResponse:
           ++parameter_responses;
           last_parameter_response = m.as.parameter_response;

@@ -29,7 +29,10 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal), config_(defaults), node_id_(defaults.node_id), sensors_(hal.encoder, hal.tension, hal.slope),
+    : hal_(hal),
+      config_(defaults),
+      node_id_(defaults.node_id),
+      sensors_(hal.encoder, hal.tension, hal.slope),
       parameters_(hal.storage) {
   ApplyTiming();
 }
@@ -142,9 +145,7 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
       continue;
     }
     switch (message.kind) {
-      case protocol::MessageKind::kStateCommand:
-        HandleStateCommand(message.as.state_command);
-        break;
+      case protocol::MessageKind::kStateCommand: HandleStateCommand(message.as.state_command); break;
       case protocol::MessageKind::kSync:
         // The instant t_k of exchange cycle k: setpoints sent after it are for t_(k+2).
         last_sync_counter_ = message.as.sync.counter;
@@ -167,8 +168,7 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
         heartbeat_deadline_ns_ = now_ns + heartbeat_timeout_ns_;
         break;
       }
-      default:
-        break;  // other nodes' frames that passed a wide hardware filter
+      default: break;  // other nodes' frames that passed a wide hardware filter
     }
   } while (hal_.can.Receive(rx_frame_) == Status::kOk);
   if (requested_command_ != StateCommandCode::kNone) ApplyRequestedState(now_ns);
@@ -195,7 +195,8 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
   switch (to) {
     case WinchState::kOperational:
       // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
-      if (record_.measurements_valid && last_heartbeat_ns_ != 0 && now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
+      if (record_.measurements_valid && last_heartbeat_ns_ != 0 &&
+          now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
         EnterOperational(now_ns);
         applied = true;
       }
@@ -217,8 +218,7 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
       if (!drive_fault_latched_) state_ = WinchState::kBoot;  // the next Step reloads the configuration
       applied = true;
       break;
-    default:
-      break;
+    default: break;
   }
   if (!applied) ++counters_.commands_rejected;
 }
@@ -305,8 +305,8 @@ void WinchController::Supervise(std::int64_t now_ns) {
     Raise(FaultCode::kOverTension, record_.tension_n);
   } else if (record_.measurements_valid && !record_.estimate_valid) {
     Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(record_.model_status)));
-  } else if (record_.measurements_valid && (record_.measured_length_m < config_.length_min_m ||
-                                            record_.measured_length_m > config_.length_max_m)) {
+  } else if (record_.measurements_valid &&
+             (record_.measured_length_m < config_.length_min_m || record_.measured_length_m > config_.length_max_m)) {
     Raise(FaultCode::kEncoderFault, record_.measured_length_m);
   }
 }
@@ -393,11 +393,13 @@ void WinchController::Control(std::int64_t now_ns) {
 }
 
 // Out of line: the rare path (a sagging cable far from its planned tension) would cost the cycle spills.
-[[gnu::noinline]] cable::Status WinchController::ExactLengthChange(float planned_n, float used_n, float& target_m) const {
+[[gnu::noinline]] cable::Status WinchController::ExactLengthChange(float planned_n, float used_n,
+                                                                   float& target_m) const {
   cable::CableEvaluation<float> at_used;  // written on kOk only
   cable::CableEvaluation<float> at_planned;
   cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, cable_, model_order_, &at_used);
-  if (ms == cable::Status::kOk) ms = cable::Evaluate(planned_n, record_.estimated_end, cable_, model_order_, &at_planned);
+  if (ms == cable::Status::kOk)
+    ms = cable::Evaluate(planned_n, record_.estimated_end, cable_, model_order_, &at_planned);
   if (ms == cable::Status::kOk) target_m += at_used.unstrained_length_m - at_planned.unstrained_length_m;
   return ms;
 }
@@ -487,7 +489,8 @@ void WinchController::EnterFault(FaultCode code, float detail) {
   const Status vs = hal_.drum.CommandVelocity(0.0f);
   if (vs != Status::kOk && vs != Status::kFailedPrecondition) refused = StopCommand::kZeroSpeed;
   if (hal_.drum.SetBrake(true) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kBrake;
-  if (disable && hal_.drum.Enable(false) != Status::kOk && refused == StopCommand::kNone) refused = StopCommand::kDisable;
+  if (disable && hal_.drum.Enable(false) != Status::kOk && refused == StopCommand::kNone)
+    refused = StopCommand::kDisable;
   return refused;
 }
 

@@ -311,10 +311,10 @@ class BlendCorrectionTest : public WinchEdgeTest {
     const double expected = double(testing::LiteralUnstrainedLength(used, cable, config_) -
                                    testing::LiteralUnstrainedLength(planned_tbx_n_, cable, config_));
     cable::LengthChange<float> change{0.0f, 0.0f};
-    ASSERT_EQ(cable::UnstrainedLengthChange(planned_tbx_n_, float(used), r.estimated_end,
-                                            cable::CableProperties<float>{config_.weight_per_length_n_per_m,
-                                                                          config_.axial_stiffness_n},
-                                            config_.model_order, &change),
+    ASSERT_EQ(cable::UnstrainedLengthChange(
+                  planned_tbx_n_, float(used), r.estimated_end,
+                  cable::CableProperties<float>{config_.weight_per_length_n_per_m, config_.axial_stiffness_n},
+                  config_.model_order, &change),
               cable::Status::kOk);
     if (expect_derivative_path) {
       ASSERT_LE(change.error_estimate_m, 1e-6f);

@@ -376,7 +376,7 @@ TEST_F(WinchControllerTest, MeasurementsTheForwardModelRejectsFault) {
 TEST_F(WinchControllerTest, TargetTheCableModelRejectsFaults) {
   BootToOperational();
   setpoint_tbx_n_ = 0.1f;  // nu = w xb / tbx = 0.63 * 9.7 / 0.1 > 50: too slack to evaluate
-  Cycles(16);  // the interpolation reaches it 8 ms after the setpoint's Sync
+  Cycles(16);              // the interpolation reaches it 8 ms after the setpoint's Sync
   ExpectStoppedFor(WinchState::kFault, FaultCode::kInvalidModelInput);
   EXPECT_EQ(controller_->last_cycle().model_status, cable::Status::kTooSlack);
 }

@@ -10,9 +10,7 @@ namespace {
 
 class WinchPlannedFeedbackTest : public testing::Bench {
  protected:
-  WinchPlannedFeedbackTest() {
-    config_.feedback_use = FeedbackUse::kPlannedTension;
-  }
+  WinchPlannedFeedbackTest() { config_.feedback_use = FeedbackUse::kPlannedTension; }
 };
 
 TEST_F(WinchPlannedFeedbackTest, NuIsThePlansNotTheMeasuredCables) {

@@ -74,9 +74,10 @@ int Run() {
   if (!g_transport.Open()) Stop(3, "the link FIFOs to_image/from_image did not open");
   if (!g_board.WaitStart(g_start)) Stop(4, "no good start message on the link");
   pil_link::ReadyMessage ready;
-  const winch::WinchHal hal{g_board.clock(), g_board.can(),     g_board.drum(), g_board.encoder(),
+  const winch::WinchHal hal{g_board.clock(),   g_board.can(),   g_board.drum(), g_board.encoder(),
                             g_board.tension(), g_board.slope(), g_storage,      &g_watchdog};
-  winch::WinchController& controller = *new (g_controller_storage) winch::WinchController(hal, ConfigOf(g_start, ready));
+  winch::WinchController& controller =
+      *new (g_controller_storage) winch::WinchController(hal, ConfigOf(g_start, ready));
   g_board.set_control_period_ns(controller.control_period_ns());
   if (!g_board.SendReady(ready)) Stop(5, "the link failed sending the ready message");
   for (;;) {

@@ -15,7 +15,7 @@ CanFrame Frame(std::uint32_t id, std::uint8_t size = 1, bool extended = false) {
 
 TEST(CanFrame, WellFormedFollowsTheBusRules) {
   EXPECT_TRUE(IsWellFormed(Frame(0x7FF, 8)));
-  EXPECT_FALSE(IsWellFormed(Frame(0x800, 8)));            // 12 bits in a standard id
+  EXPECT_FALSE(IsWellFormed(Frame(0x800, 8)));  // 12 bits in a standard id
   EXPECT_TRUE(IsWellFormed(Frame(0x800, 8, true)));
   EXPECT_FALSE(IsWellFormed(Frame(0x20000000, 8, true)));  // 30 bits
   EXPECT_FALSE(IsWellFormed(Frame(0x100, 9)));             // classic: at most 8 bytes

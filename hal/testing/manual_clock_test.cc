@@ -37,7 +37,7 @@ TEST(ManualControlTick, TimePastTicksCountsThemAsMissed) {
   ASSERT_EQ(tick.Start(1000), Status::kOk);
   Tick t;
   ASSERT_EQ(tick.Wait(t), Status::kOk);  // tick 0 at 0
-  clock.AdvanceNs(3500);                  // the step took 3.5 periods: ticks 1, 2, 3 are gone
+  clock.AdvanceNs(3500);                 // the step took 3.5 periods: ticks 1, 2, 3 are gone
   ASSERT_EQ(tick.Wait(t), Status::kOk);
   EXPECT_EQ(t.index, 4u);
   EXPECT_EQ(t.missed, 3u);

@@ -23,10 +23,10 @@ struct LiteralResidual {
 
 LiteralResidual LiteralAtStart(Quad X, Quad Z, Quad W, double ea, Quad tbx, Quad tbz, Quad L0) {
   const Quad compliance = std::isinf(ea) ? Quad(0) : Quad(1) / Quad(ea);
-  const Quad tau_b = sqrtq(tbx * tbx + tbz * tbz);                         // (3)
-  const Quad tbz_s = tbz + W * (Quad(0) - L0);                              // tau_bz + w (s - L0) at s = 0
-  const Quad tau_s = sqrtq(tbx * tbx + tbz_s * tbz_s);                      // (2)
-  const Quad x0 = X + tbx * (-L0) * compliance + tbx / W * logq((tau_s + tbz_s) / (tau_b + tbz));  // (1a)
+  const Quad tau_b = sqrtq(tbx * tbx + tbz * tbz);      // (3)
+  const Quad tbz_s = tbz + W * (Quad(0) - L0);          // tau_bz + w (s - L0) at s = 0
+  const Quad tau_s = sqrtq(tbx * tbx + tbz_s * tbz_s);  // (2)
+  const Quad x0 = X + tbx * (-L0) * compliance + tbx / W * logq((tau_s + tbz_s) / (tau_b + tbz));     // (1a)
   const Quad z0 = Z + tbz * (-L0) * compliance + W * L0 * L0 / 2 * compliance + (tau_s - tau_b) / W;  // (1b)
   return {x0, z0};
 }
@@ -240,9 +240,11 @@ TEST(CatenaryFromTension, RecoversTheTautCableFromEitherEnd) {
                           Chosen{800, -3, 12}}) {
     const long double h = c.h, v0 = c.v0, l0 = c.l0, v1 = v0 + w * l0;
     const double span = static_cast<double>(h * l0 / ea + h / w * (std::asinh(v1 / h) - std::asinh(v0 / h)));
-    const double height = static_cast<double>((v0 * l0 + w * l0 * l0 / 2) / ea +
-                                              h / w * (std::sqrt(1 + (v1 / h) * (v1 / h)) - std::sqrt(1 + (v0 / h) * (v0 / h))));
-    const std::string where = "H " + std::to_string(c.h) + " V0 " + std::to_string(c.v0) + " L0 " + std::to_string(c.l0);
+    const double height =
+        static_cast<double>((v0 * l0 + w * l0 * l0 / 2) / ea +
+                            h / w * (std::sqrt(1 + (v1 / h) * (v1 / h)) - std::sqrt(1 + (v0 / h) * (v0 / h))));
+    const std::string where =
+        "H " + std::to_string(c.h) + " V0 " + std::to_string(c.v0) + " L0 " + std::to_string(c.l0);
     for (CableEnd which : {CableEnd::kA, CableEnd::kB}) {
       const double t = static_cast<double>(which == CableEnd::kA ? std::hypot(h, v0) : std::hypot(h, v1));
       CatenarySolution<double> back;

@@ -45,8 +45,8 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
     bool all_ready = true, all_operational = true;
     for (int i = 0; i < n; ++i) {
       const WinchView& w = winches_[static_cast<std::size_t>(i)];
-      all_ready = all_ready && w.heard &&
-                  (w.state == WinchState::kPreOperational || w.state == WinchState::kOperational);
+      all_ready =
+          all_ready && w.heard && (w.state == WinchState::kPreOperational || w.state == WinchState::kOperational);
       all_operational = all_operational && w.heard && w.state == WinchState::kOperational;
     }
     if (all_operational) {
@@ -143,8 +143,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         }
         break;
       }
-      default:
-        break;
+      default: break;
     }
   }
 }

@@ -4,8 +4,8 @@
 
 namespace cdpr::coordinator {
 
-void ClampedCubicSpline::Build(const std::vector<double>& times, const std::vector<double>& values,
-                               double start_slope, double end_slope) {
+void ClampedCubicSpline::Build(const std::vector<double>& times, const std::vector<double>& values, double start_slope,
+                               double end_slope) {
   t_ = times;
   y_ = values;
   const std::size_t n = t_.size() - 1;  // intervals

@@ -37,7 +37,8 @@ std::vector<std::string> Fields(std::string_view line) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(Trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) return fields;
     start = comma + 1;
   }
@@ -80,8 +81,8 @@ bool ReadHeader(const std::vector<std::string>& fields, const std::string& line,
   }
   for (std::size_t q = 0; q < kColumns.size(); ++q) {
     if (column_of[q] < 0) {
-      *message = std::string("no column for ") + kColumns[q].quantity + " (" + kColumns[q].spellings[0].first +
-                 " or " + kColumns[q].spellings[1].first + ") in the header '" + line + "'";
+      *message = std::string("no column for ") + kColumns[q].quantity + " (" + kColumns[q].spellings[0].first + " or " +
+                 kColumns[q].spellings[1].first + ") in the header '" + line + "'";
       return false;
     }
   }
@@ -121,7 +122,8 @@ bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::ve
       continue;
     }
     if (fields.size() != field_count) {
-      return fail(line_number, std::to_string(fields.size()) + " fields, the header has " + std::to_string(field_count));
+      return fail(line_number,
+                  std::to_string(fields.size()) + " fields, the header has " + std::to_string(field_count));
     }
     std::array<double, 7> v{};
     for (std::size_t q = 0; q < kColumns.size(); ++q) {
@@ -135,7 +137,8 @@ bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::ve
     if (v[0] < 0) return fail(line_number, "t = " + fields[static_cast<std::size_t>(column_of[0])] + " s is negative");
     if (!samples.empty() && !(v[0] > samples.back().time_s)) {
       return fail(line_number, "t = " + fields[static_cast<std::size_t>(column_of[0])] +
-                                   " s is not after the previous row's (line " + std::to_string(samples.back().line) + ")");
+                                   " s is not after the previous row's (line " + std::to_string(samples.back().line) +
+                                   ")");
     }
     PoseSample s;
     s.time_s = v[0];
@@ -145,8 +148,8 @@ bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::ve
     samples.push_back(s);
   }
   if (!have_header) return fail(line_number, "no header line (t_s, x_m, y_m, z_m, roll_deg, pitch_deg, yaw_deg)");
-  if (samples.size() < 2) return fail(line_number, "a trajectory needs at least two rows, this file has " +
-                                                       std::to_string(samples.size()));
+  if (samples.size() < 2)
+    return fail(line_number, "a trajectory needs at least two rows, this file has " + std::to_string(samples.size()));
   *out = std::move(samples);
   return true;
 }

@@ -49,12 +49,13 @@ std::string Error(const std::string& text) {
 TEST(PoseCsv, ReadsColumnsInAnyOrderWithTheirUnits) {
   std::vector<PoseSample> poses;
   std::string error;
-  ASSERT_TRUE(ParsePoseCsv("# a comment\n"
-                           "yaw_rad, t_s, x_mm, y_m, z_m, roll_deg, pitch_deg\n"
-                           "0.1, 0, 1000, 2, 3, 90, 0\n"
-                           "\n"
-                           "-0.2, 0.5, -500, 0, 1, 0, -45\n",
-                           "traj.csv", &poses, &error))
+  ASSERT_TRUE(
+      ParsePoseCsv("# a comment\n"
+                   "yaw_rad, t_s, x_mm, y_m, z_m, roll_deg, pitch_deg\n"
+                   "0.1, 0, 1000, 2, 3, 90, 0\n"
+                   "\n"
+                   "-0.2, 0.5, -500, 0, 1, 0, -45\n",
+                   "traj.csv", &poses, &error))
       << error;
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_EQ(poses[0].line, 3);
@@ -157,8 +158,9 @@ TEST(PoseTrajectory, RefusesTooFewPosesAndTimeThatDoesNotIncrease) {
   std::string error;
   EXPECT_FALSE(tr.BuildFromPoses({Pose(0, Vector3::Zero(), Vector3::Zero(), 2)}, Vector3::Zero(), 0, 0, &error));
   EXPECT_EQ(error, "trajectory: 1 poses, at least 2 needed");
-  EXPECT_FALSE(tr.BuildFromPoses({Pose(1, Vector3::Zero(), Vector3::Zero(), 2), Pose(1, Vector3::Zero(), Vector3::Zero(), 3)},
-                                 Vector3::Zero(), 0, 0, &error));
+  EXPECT_FALSE(
+      tr.BuildFromPoses({Pose(1, Vector3::Zero(), Vector3::Zero(), 2), Pose(1, Vector3::Zero(), Vector3::Zero(), 3)},
+                        Vector3::Zero(), 0, 0, &error));
   EXPECT_EQ(error, "trajectory: time at line 3 does not increase");
 }
 

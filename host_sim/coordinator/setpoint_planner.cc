@@ -1,8 +1,7 @@
 #include "coordinator/setpoint_planner.h"
 
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "cable/catenary.h"
 #include "cable/length_sensitivity.h"
@@ -94,8 +93,8 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
   }
   if (!acceleration_m_per_s2.isZero(0)) {
     // Newton: the cables supply m a on top of carrying the weight, through Pc.
-    problem.required_wrench_n += robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2,
-                                                      rotation * body_.center_of_mass_m, robot_.dof());
+    problem.required_wrench_n +=
+        robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2, rotation * body_.center_of_mass_m, robot_.dof());
   }
   if (robot_.dof() == 6 && !(angular_velocity_rad_per_s.isZero(0) && angular_acceleration_rad_per_s2.isZero(0))) {
     const robot::Matrix3 inertia = rotation * body_.inertia_at_com_kg_m2 * rotation.transpose();
@@ -130,7 +129,9 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     c.eta = e.eta;
     switch (model_) {
       case LengthModel::kMassless: c.unstrained_length_m = g.chord_m; break;
-      case LengthModel::kElastic: c.unstrained_length_m = g.chord_m / (1 + e.tension_b_n / props.axial_stiffness_n); break;
+      case LengthModel::kElastic:
+        c.unstrained_length_m = g.chord_m / (1 + e.tension_b_n / props.axial_stiffness_n);
+        break;
       default: c.unstrained_length_m = e.unstrained_length_m; break;
     }
     plan.nu_max = std::fmax(plan.nu_max, c.nu);

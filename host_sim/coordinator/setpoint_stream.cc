@@ -59,8 +59,8 @@ bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& t
   const Vector3 angular_acceleration = inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
   const double corrected_share = calibration_ != nullptr ? calibration_->CorrectedShare(t_s) : 0.0;
   *model = corrected_share > 0 ? &calibration_->corrected_model() : &robot_;
-  if (corrected_share < 1 && !PlannerAt(t_s).Plan(target.position_m, target.rotation, plan, &plan_error_,
-                                                  acceleration, angular_velocity, angular_acceleration)) {
+  if (corrected_share < 1 && !PlannerAt(t_s).Plan(target.position_m, target.rotation, plan, &plan_error_, acceleration,
+                                                  angular_velocity, angular_acceleration)) {
     return false;
   }
   if (corrected_share == 0) return true;
@@ -80,8 +80,7 @@ bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& t
   return true;
 }
 
-bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_length_m,
-                               float* horizontal_tension_n) {
+bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_length_m, float* horizontal_tension_n) {
   if (calibration_ != nullptr && node_ != nullptr && node_->streaming()) SampleCalibration(t_s, winch_count);
   PosePlan plan;
   const robot::RobotModel* model = &robot_;
@@ -93,8 +92,7 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
       const protocol::WinchFeedback& f = node_->winch(i + 1).feedback;
       measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
     }
-    if (!NullSpaceLengthCorrection(*model, plan, config_.model, measured, config_.internal_force_gain,
-                                   correction)) {
+    if (!NullSpaceLengthCorrection(*model, plan, config_.model, measured, config_.internal_force_gain, correction)) {
       for (double& c : correction) c = 0;
     }
   }

@@ -14,8 +14,8 @@ namespace {
 constexpr int kMaxUnknowns = robot::kMaxDof + 1;
 using Unknowns = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
 using Residuals = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 2 * robot::kMaxCables, 1>;
-using Jacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 2 * robot::kMaxCables,
-                               kMaxUnknowns>;
+using Jacobian =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 2 * robot::kMaxCables, kMaxUnknowns>;
 using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxUnknowns, kMaxUnknowns>;
 
 std::string Describe(const char* name, double value, const char* rule) {
@@ -58,7 +58,7 @@ bool Evaluate(const robot::RobotModel& model, const Measurements& mean, const ro
   for (int i = 0; i < m; ++i) {
     catenary::CatenarySolution<double> s;
     if (!(q > 0) || catenary::SolveForward<double>(catenary::PlaneEndpoint<double>{g[i].span_m, g[i].height_m},
-                                           mean.length_m(i), cable, nullptr, &s) != catenary::Status::kOk) {
+                                                   mean.length_m(i), cable, nullptr, &s) != catenary::Status::kOk) {
       *failed = i + 1;
       return false;
     }
@@ -67,7 +67,6 @@ bool Evaluate(const robot::RobotModel& model, const Measurements& mean, const ro
   }
   return true;
 }
-
 
 // The fit of x (the pose offset and q) to the mean measurements: Gauss-Newton on central-difference
 // Jacobians, with backtracking.
@@ -83,9 +82,9 @@ struct Fit {
   Unknowns x;
   Residuals r;
   Normal information;
-  int iterations = 0;   // the last one run (max_iterations + 1 when none converged)
+  int iterations = 0;  // the last one run (max_iterations + 1 when none converged)
   bool converged = false;
-  int failed = 0;       // when false is returned: the cable without a catenary (1-based; 0: the geometry)
+  int failed = 0;  // when false is returned: the cable without a catenary (1-based; 0: the geometry)
   const char* failed_where = "";
 };
 
@@ -142,8 +141,8 @@ bool GaussNewton(const Problem& p, int max_iterations, Fit* fit) {
       }
       dx /= 2;
     }
-    if (!improved || (dx.head(3).norm() < 1e-10 && (dof == 3 || dx.segment(3, 3).norm() < 1e-10) &&
-                      std::fabs(dx(dof)) < 1e-10)) {
+    if (!improved ||
+        (dx.head(3).norm() < 1e-10 && (dof == 3 || dx.segment(3, 3).norm() < 1e-10) && std::fabs(dx(dof)) < 1e-10)) {
       fit->converged = true;
       break;
     }
@@ -198,8 +197,9 @@ bool StiffnessEstimator::Init(const robot::RobotModel& model, const StiffnessEst
   }
   const double ea = model.cable.axial_stiffness_n;
   if (!std::isfinite(ea) || !(ea > 0)) {
-    *error = Describe("the model's axial_stiffness_n", ea, "must be finite and > 0 (an inextensible cable has no "
-                                                           "EA0 to estimate)");
+    *error = Describe("the model's axial_stiffness_n", ea,
+                      "must be finite and > 0 (an inextensible cable has no "
+                      "EA0 to estimate)");
     return false;
   }
   if (model.cable_count < 1 || model.cable_count > robot::kMaxCables) {
@@ -225,8 +225,8 @@ void StiffnessEstimator::Reset() {
   length_sum_ = robot::CableVector::Zero(m);
 }
 
-bool StiffnessEstimator::AddSample(const double* tension_n, const double* slope_rad,
-                                   const double* unstrained_length_m, std::string* error) {
+bool StiffnessEstimator::AddSample(const double* tension_n, const double* slope_rad, const double* unstrained_length_m,
+                                   std::string* error) {
   if (!ready_) {
     *error = "stiffness estimator: not initialised";
     return false;
@@ -310,7 +310,8 @@ void StiffnessEstimator::Solve(const robot::Pose& start, StiffnessEstimate* out,
   e.position_sigma_m = std::sqrt(std::fmax(0.0, covariance.topLeftCorner(3, 3).trace()));
   char text[200];
   if (!(e.stiffness_factor_sigma <= config_.max_stiffness_sigma)) {
-    std::snprintf(text, sizeof text, "stiffness estimator: predicted sigma of the EA0 factor %.4g > max_stiffness_sigma %.4g",
+    std::snprintf(text, sizeof text,
+                  "stiffness estimator: predicted sigma of the EA0 factor %.4g > max_stiffness_sigma %.4g",
                   e.stiffness_factor_sigma, config_.max_stiffness_sigma);
     return finish(StiffnessEstimateStatus::kNotObservable, text);
   }

@@ -197,8 +197,9 @@ TrajectorySample Trajectory::Sample(double t_s) const {
       constexpr double hv = 1e-5, ha = 1e-4;
       s.velocity_m_per_s =
           (PoseCenterOfMass(u + hv, nullptr, nullptr) - PoseCenterOfMass(u - hv, nullptr, nullptr)) / (2 * hv);
-      s.acceleration_m_per_s2 = (PoseCenterOfMass(u + ha, nullptr, nullptr) - 2 * s.position_m +
-                                 PoseCenterOfMass(u - ha, nullptr, nullptr)) / (ha * ha);
+      s.acceleration_m_per_s2 =
+          (PoseCenterOfMass(u + ha, nullptr, nullptr) - 2 * s.position_m + PoseCenterOfMass(u - ha, nullptr, nullptr)) /
+          (ha * ha);
       s.angular_velocity_rad_per_s = PoseAngularVelocity(u);
       s.angular_acceleration_rad_per_s2 = (PoseAngularVelocity(u + ha) - PoseAngularVelocity(u - ha)) / (2 * ha);
     }

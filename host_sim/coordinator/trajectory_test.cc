@@ -1,8 +1,8 @@
 #include "coordinator/trajectory.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace cdpr::coordinator {
 namespace {

@@ -176,8 +176,8 @@ bool CompareCables(const cdpr::robot::RobotModel& robot, const cdpr::tension::Te
     }
     const double ts = straight.tension_b_n(c), tc = hefty.tension_b_n(c);
     const double tmax = std::max(sol.tension_a_n, sol.tension_b_n);
-    const double epsilon = (tc - ts) / ts * 100;   // (10)
-    const double omega = (tmax - tc) / tc * 100;   // (11)
+    const double epsilon = (tc - ts) / ts * 100;  // (10)
+    const double omega = (tmax - tc) / tc * 100;  // (11)
     st->max_ratio = std::max(st->max_ratio, tc / ts);
     st->max_epsilon = std::max(st->max_epsilon, epsilon);
     st->max_omega = std::max(st->max_omega, omega);
@@ -242,18 +242,19 @@ bool RunSample(const cdpr::robot::RobotModel& robot, const Options& o, double w,
 }
 
 void PrintSummary(const Options& o, double w, const LineStats& st) {
-  std::printf("{\"weight_scale\":%g,\"branch\":\"%s\",\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,"
-              "\"max_ratio_Tc_Ts\":%.6g,\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,"
-              "\"mean_epsilon_percent\":%.6g,\"cable_length_m\":[%.4g,%.4g],\"cable_weight_n\":[%.4g,%.4g],"
-              "\"mean_half_cable_weight_over_payload_percent\":%.4g,"
-              "\"sagging\":{\"samples\":%d,\"max_cables\":%d},\"direct\":{",
-              o.weight_scale, o.branch == cdpr::tension::BranchSearch::kDirect ? "direct" : "main", o.samples,
-              st.failures, st.used_newton, st.max_ratio, st.max_epsilon, st.max_omega,
-              st.counted ? st.sum_epsilon / st.counted : 0.0, st.chord_min, st.chord_max, w * st.chord_min,
-              w * st.chord_max, 100 * st.sum_half_weight_ratio / o.samples, st.sagging_samples, st.sagging_max);
+  std::printf(
+      "{\"weight_scale\":%g,\"branch\":\"%s\",\"samples\":%d,\"failures\":%d,\"newton_samples\":%d,"
+      "\"max_ratio_Tc_Ts\":%.6g,\"max_epsilon_percent\":%.6g,\"max_omega_percent\":%.6g,"
+      "\"mean_epsilon_percent\":%.6g,\"cable_length_m\":[%.4g,%.4g],\"cable_weight_n\":[%.4g,%.4g],"
+      "\"mean_half_cable_weight_over_payload_percent\":%.4g,"
+      "\"sagging\":{\"samples\":%d,\"max_cables\":%d},\"direct\":{",
+      o.weight_scale, o.branch == cdpr::tension::BranchSearch::kDirect ? "direct" : "main", o.samples, st.failures,
+      st.used_newton, st.max_ratio, st.max_epsilon, st.max_omega, st.counted ? st.sum_epsilon / st.counted : 0.0,
+      st.chord_min, st.chord_max, w * st.chord_min, w * st.chord_max, 100 * st.sum_half_weight_ratio / o.samples,
+      st.sagging_samples, st.sagging_max);
   for (int m = 0; m < 2; ++m) {
-    std::printf("%s\"%c\":{\"converged\":%d,\"main\":%d,\"secondary\":%d,\"unchecked\":%d}", m ? "," : "",
-                "bc"[m], st.direct[m].converged, st.direct[m].main, st.direct[m].secondary, st.direct[m].unchecked);
+    std::printf("%s\"%c\":{\"converged\":%d,\"main\":%d,\"secondary\":%d,\"unchecked\":%d}", m ? "," : "", "bc"[m],
+                st.direct[m].converged, st.direct[m].main, st.direct[m].secondary, st.direct[m].unchecked);
   }
   std::printf("}");
   if (o.equilibrium_starts > 0) {

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "model_compare/model_comparison.h"
 #include "coordinator/trajectory.h"
+#include "model_compare/model_comparison.h"
 #include "robot/robot_model.h"
 #include "tension/position_list.h"
 
@@ -68,10 +68,11 @@ void PrintJson(CableModelKind model, const std::vector<Row>& rows) {
   std::printf(",\"poses\":[");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i].result;
-    std::printf("%s{\"target\":[%.17g,%.17g,%.17g],\"reached\":[%.17g,%.17g,%.17g],\"dX_m\":%.17g,\"dL_m\":%.17g,"
-                "\"nu_max\":%.17g,\"nu_max_lower_bound\":%.17g,\"eta_max\":%.17g}",
-                i ? "," : "", r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
-                r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.nu_max_lower_bound, r.eta_max);
+    std::printf(
+        "%s{\"target\":[%.17g,%.17g,%.17g],\"reached\":[%.17g,%.17g,%.17g],\"dX_m\":%.17g,\"dL_m\":%.17g,"
+        "\"nu_max\":%.17g,\"nu_max_lower_bound\":%.17g,\"eta_max\":%.17g}",
+        i ? "," : "", r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
+        r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.nu_max_lower_bound, r.eta_max);
   }
   std::printf("]}\n");
 }
@@ -169,8 +170,7 @@ std::string ParseArgs(int argc, char** argv, Args* a) {
 
 // --trajectory's waypoints sampled every sample_period_s into the targets (and their times). false with
 // `error` for a bad waypoint or trajectory.
-bool SampleTrajectory(const Args& a, std::vector<Vector3>* targets, std::vector<double>* times_s,
-                      std::string* error) {
+bool SampleTrajectory(const Args& a, std::vector<Vector3>* targets, std::vector<double>* times_s, std::string* error) {
   std::vector<Vector3> waypoints;
   const std::string& text = a.trajectory_text;
   std::size_t start = 0;
@@ -199,14 +199,13 @@ bool SampleTrajectory(const Args& a, std::vector<Vector3>* targets, std::vector<
 }
 
 void PrintTable(CableModelKind model, const std::vector<Row>& rows) {
-  std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s %8s\n", cdpr::model_compare::ModelName(model),
-              "mass", "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max", "nu_bound");
+  std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s %8s\n", cdpr::model_compare::ModelName(model), "mass",
+              "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max", "nu_bound");
   for (const Row& row : rows) {
     const auto& r = row.result;
-    std::printf("  %7.1f (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %9.3f %9.3f %7.4f %7.4f %8.4f\n",
-                row.mass_kg, r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(),
-                r.reached_com_m.y(), r.reached_com_m.z(), 100 * r.dx_m, 100 * r.dl_m, r.nu_max, r.eta_max,
-                r.nu_max_lower_bound);
+    std::printf("  %7.1f (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %9.3f %9.3f %7.4f %7.4f %8.4f\n", row.mass_kg,
+                r.target_com_m.x(), r.target_com_m.y(), r.target_com_m.z(), r.reached_com_m.x(), r.reached_com_m.y(),
+                r.reached_com_m.z(), 100 * r.dx_m, 100 * r.dl_m, r.nu_max, r.eta_max, r.nu_max_lower_bound);
   }
 }
 
@@ -247,7 +246,8 @@ int main(int argc, char** argv) {
 
   std::vector<double> masses;
   if (a.have_sweep) {
-    for (int k = 0; a.sweep[0] + k * a.sweep[2] <= a.sweep[1] + 1e-9; ++k) masses.push_back(a.sweep[0] + k * a.sweep[2]);
+    for (int k = 0; a.sweep[0] + k * a.sweep[2] <= a.sweep[1] + 1e-9; ++k)
+      masses.push_back(a.sweep[0] + k * a.sweep[2]);
   } else {
     masses.push_back(a.mass_kg);
   }
@@ -256,7 +256,9 @@ int main(int argc, char** argv) {
   if (!a.csv_path.empty()) {
     csv = std::fopen(a.csv_path.c_str(), "w");
     if (csv == nullptr) return Fail("cannot write --csv '" + a.csv_path + "'");
-    std::fprintf(csv, "model,mass_kg,time_s,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_max,nu_max_lower_bound\n");
+    std::fprintf(csv,
+                 "model,mass_kg,time_s,target_x,target_y,target_z,reached_x,reached_y,reached_z,dX_m,dL_m,nu_max,eta_"
+                 "max,nu_max_lower_bound\n");
   }
   int failures = 0;
   for (CableModelKind model : a.models) {

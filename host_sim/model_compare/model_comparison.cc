@@ -25,8 +25,8 @@ bool Distribute(const robot::RobotModel& robot, const robot::Pose& pose, const r
   if (bound != nullptr) *bound = tension::NuMaxLowerBoundOfChords(problem);
   problem.weight_per_length_n_per_m = weight_per_length;
   if (tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, d) != tension::Status::kOk) {
-    *error = std::string("tension distribution (a), ") + (weight_per_length > 0 ? "(20)" : "massless") + ": " +
-             d->message;
+    *error =
+        std::string("tension distribution (a), ") + (weight_per_length > 0 ? "(20)" : "massless") + ": " + d->message;
     return false;
   }
   return true;
@@ -77,8 +77,7 @@ bool ModelLengths(const robot::RobotModel& robot, const robot::CableGeometries& 
       }
     }
     if (s != cable::Status::kOk) {
-      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " +
-               cable::Name(s);
+      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " + cable::Name(s);
       return false;
     }
     r->unstrained_length_m(i) = length;

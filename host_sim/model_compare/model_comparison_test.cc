@@ -71,11 +71,11 @@ TEST(ModelComparison, CatenaryReferenceLengthsPutThePlatformOnTarget) {
   ASSERT_TRUE(ComparePose(input, robot::Vector3(2, 1, 1.5), CableModelKind::kSeriesOrder3, nullptr, &r3, &error))
       << error;
   statics::Equilibrium eq;
-  const robot::Pose target = robot::PoseFromCenterOfMass(robot::Vector3(2, 1, 1.5), robot::Matrix3::Identity(),
-                                                         input.body.center_of_mass_m);
-  ASSERT_EQ(statics::SolveForwardStatics(robot, r3.catenary_unstrained_length_m, input.body, target, nullptr, &eq,
-                                         &error),
-            statics::Status::kOk)
+  const robot::Pose target =
+      robot::PoseFromCenterOfMass(robot::Vector3(2, 1, 1.5), robot::Matrix3::Identity(), input.body.center_of_mass_m);
+  ASSERT_EQ(
+      statics::SolveForwardStatics(robot, r3.catenary_unstrained_length_m, input.body, target, nullptr, &eq, &error),
+      statics::Status::kOk)
       << error;
   const double dx = (eq.pose.position_m - target.position_m).norm();
   std::printf("catenary reference lengths: dX %.6f m (r3: %.6f m)\n", dx, r3.dx_m);
@@ -91,8 +91,8 @@ TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800
   const robot::RobotModel robot = Cogiro();
   std::vector<robot::Vector3> poses;
   std::string error;
-  ASSERT_TRUE(tension::ReadPositionList(robot::SharedDataPath("cogiro.json"), "table1_static_poses_com_m", &poses,
-                                        &error))
+  ASSERT_TRUE(
+      tension::ReadPositionList(robot::SharedDataPath("cogiro.json"), "table1_static_poses_com_m", &poses, &error))
       << error;
   const double w = robot.cable.weight_per_length_n_per_m, g = robot.gravity_m_per_s2;
   int plants = 0;
@@ -121,8 +121,7 @@ TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800
         EXPECT_GE(r.nu_max, r.nu_max_lower_bound * (1 - 1e-12)) << ModelName(model) << " " << mass;
         // The plant at the model's lengths.
         statics::Equilibrium eq;
-        ASSERT_EQ(statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, target, nullptr, &eq,
-                                               &error),
+        ASSERT_EQ(statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, target, nullptr, &eq, &error),
                   statics::Status::kOk)
             << error;
         ++plants;

@@ -59,7 +59,9 @@ struct InstructionStats {
     boot_max = std::max(boot_max, o.boot_max), plain_max = std::max(plain_max, o.plain_max);
     exchange_max = std::max(exchange_max, o.exchange_max);
   }
-  static double Mean(std::uint64_t sum, std::uint64_t n) { return n > 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0; }
+  static double Mean(std::uint64_t sum, std::uint64_t n) {
+    return n > 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0;
+  }
 };
 
 pil_link::StartMessage StartOf(const winch::WinchConfig& config) {

@@ -54,6 +54,43 @@ bool FindExecutable(const std::string& name) {
   return false;
 }
 
+// The forked child: QEMU on the image in `dir`, its semihosting console to a file there; never returns.
+[[noreturn]] void ExecQemu(const QemuOptions& options, const std::string& dir, const std::string& console,
+                           const char* image_path, pid_t parent) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) _exit(127);
+  if (::chdir(dir.c_str()) != 0) _exit(126);
+  const int err = ::open("qemu_stderr.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  const int null = ::open("/dev/null", O_RDWR);
+  if (err >= 0) ::dup2(err, 2);
+  if (null >= 0) ::dup2(null, 0), ::dup2(null, 1);
+  std::vector<const char*> args = {options.qemu.c_str(),
+                                   "-M",
+                                   "mps2-an386",
+                                   "-cpu",
+                                   "cortex-m4",
+                                   "-nodefaults",
+                                   "-display",
+                                   "none",
+                                   "-monitor",
+                                   "none",
+                                   "-serial",
+                                   "null",
+                                   "-nic",
+                                   "none",
+                                   "-chardev",
+                                   console.c_str(),
+                                   "-semihosting-config",
+                                   "enable=on,target=native,chardev=sh0",
+                                   "-kernel",
+                                   image_path};
+  if (options.icount) args.insert(args.end(), {"-icount", "shift=0,align=off,sleep=off"});
+  args.push_back(nullptr);
+  ::execvp(options.qemu.c_str(), const_cast<char* const*>(args.data()));
+  std::fprintf(stderr, "exec %s: %s\n", options.qemu.c_str(), std::strerror(errno));
+  _exit(127);
+}
+
 }  // namespace
 
 bool CheckArmImage(const std::string& path, std::string* error) {
@@ -64,7 +101,10 @@ bool CheckArmImage(const std::string& path, std::string* error) {
   }
   unsigned char h[20] = {};
   in.read(reinterpret_cast<char*>(h), sizeof h);
-  if (in.gcount() != static_cast<std::streamsize>(sizeof h) || std::memcmp(h, "\x7f" "ELF", 4) != 0) {
+  if (in.gcount() != static_cast<std::streamsize>(sizeof h) || std::memcmp(h,
+                                                                           "\x7f"
+                                                                           "ELF",
+                                                                           4) != 0) {
     *error = "winch image '" + path + "': not an ELF file";
     return false;
   }
@@ -155,7 +195,8 @@ std::string QemuLink::Diagnostics() const {
   const std::string qemu = ReadTail(dir_ + "/qemu_stderr.txt", 300);
   if (!console.empty()) text += "image console: " + console;
   // QEMU's one harmless warning (the board's NIC has no peer with -nic none) is left out.
-  if (!qemu.empty() && qemu.find("has no peer") == std::string::npos) text += (text.empty() ? "" : "; ") + ("qemu: " + qemu);
+  if (!qemu.empty() && qemu.find("has no peer") == std::string::npos)
+    text += (text.empty() ? "" : "; ") + ("qemu: " + qemu);
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
 }
@@ -186,22 +227,7 @@ bool QemuLink::Start(const QemuOptions& options, const pil_link::StartMessage& s
   const pid_t pid = ::fork();
   if (pid < 0) return Fail(Errno("fork"), error);
   if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) _exit(127);
-    if (::chdir(dir_.c_str()) != 0) _exit(126);
-    const int err = ::open("qemu_stderr.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int null = ::open("/dev/null", O_RDWR);
-    if (err >= 0) ::dup2(err, 2);
-    if (null >= 0) ::dup2(null, 0), ::dup2(null, 1);
-    std::vector<const char*> args = {options.qemu.c_str(), "-M", "mps2-an386", "-cpu", "cortex-m4", "-nodefaults",
-                                     "-display", "none", "-monitor", "none", "-serial", "null", "-nic", "none",
-                                     "-chardev", console.c_str(), "-semihosting-config",
-                                     "enable=on,target=native,chardev=sh0", "-kernel", image_path};
-    if (options.icount) args.insert(args.end(), {"-icount", "shift=0,align=off,sleep=off"});
-    args.push_back(nullptr);
-    ::execvp(options.qemu.c_str(), const_cast<char* const*>(args.data()));
-    std::fprintf(stderr, "exec %s: %s\n", options.qemu.c_str(), std::strerror(errno));
-    _exit(127);
+    ExecQemu(options, dir_, console, image_path, parent);
   }
   pid_ = pid;
   transport_ = std::make_unique<FdTransport>(from_image_, to_image_, &pid_);
@@ -237,7 +263,8 @@ bool QemuLink::SendTick(const pil_link::TickMessage& tick, std::string* error) {
 
 bool QemuLink::SendRaw(const std::uint8_t* data, std::size_t size, std::string* error) {
   if (!endpoint_ || pid_ <= 0) return Fail("QEMU is not running", error);
-  if (!static_cast<pil_link::LinkTransport&>(*transport_).Write(data, size)) return Fail("link: " + transport_->why(), error);
+  if (!static_cast<pil_link::LinkTransport&>(*transport_).Write(data, size))
+    return Fail("link: " + transport_->why(), error);
   return true;
 }
 

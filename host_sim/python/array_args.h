@@ -26,8 +26,8 @@ FlatInput<T> CheckedInput(const FlatArray<T>& a, const char* name, std::size_t n
   if (a.ndim() != 1) throw pybind11::value_error(std::string(name) + ": expected a 1-D array");
   const auto size = static_cast<std::size_t>(a.shape(0));
   if (size != n && size != 1) {
-    throw pybind11::value_error(std::string(name) + ": " + std::to_string(size) + " values for " +
-                                std::to_string(n) + " points (want " + std::to_string(n) + " or 1)");
+    throw pybind11::value_error(std::string(name) + ": " + std::to_string(size) + " values for " + std::to_string(n) +
+                                " points (want " + std::to_string(n) + " or 1)");
   }
   return FlatInput<T>{a.data(), size == 1 ? 0u : 1u};
 }

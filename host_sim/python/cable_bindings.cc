@@ -19,7 +19,7 @@ cable::SeriesOrder OrderOf(std::int64_t order) {
   return (order < 1 || order > 3) ? static_cast<cable::SeriesOrder>(0) : static_cast<cable::SeriesOrder>(order);
 }
 
-constexpr const char* kFields[8] = {"unstrained_length", "tan_beta_b", "tan_beta_a", "vertical_force_b",
+constexpr const char* kFields[8] = {"unstrained_length", "tan_beta_b",  "tan_beta_a", "vertical_force_b",
                                     "tension_b",         "max_tension", "nu",         "eta"};
 
 // An output array: the caller's (out=, checked: exact dtype, C-contiguous, writeable, n values) or a new one.

@@ -21,7 +21,8 @@ py::dict SolveArrays(std::size_t n, const FlatArray<double>& span, const FlatArr
                      const FlatArray<double>& given, const FlatArray<double>& ea, const FlatArray<double>& w) {
   const char* given_name = kDirection == Direction::kForward ? "length" : "horizontal_force";
   const FlatInput<double> in_span = CheckedInput(span, "span", n), in_height = CheckedInput(height, "height", n),
-                          in_given = CheckedInput(given, given_name, n), in_ea = CheckedInput(ea, "EA0", n), in_w = CheckedInput(w, "w", n);
+                          in_given = CheckedInput(given, given_name, n), in_ea = CheckedInput(ea, "EA0", n),
+                          in_w = CheckedInput(w, "w", n);
   const auto count = static_cast<py::ssize_t>(n);
   FlatArray<double> h(count), fa(count), fb(count), l0(count), ta(count), tb(count);
   FlatArray<std::int32_t> iterations(count);

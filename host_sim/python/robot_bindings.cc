@@ -67,8 +67,8 @@ py::tuple InverseKinematics(const RobotModel& model, const robot::Vector3& posit
 }
 
 py::tuple ForwardStatics(const RobotModel& model, const Eigen::VectorXd& unstrained_length_m, double mass_kg,
-                         const robot::Vector3& center_of_mass_platform_m, const robot::Vector3& start_position, const robot::Matrix3& start_rotation,
-                         int max_iterations, double force_tolerance_ratio) {
+                         const robot::Vector3& center_of_mass_platform_m, const robot::Vector3& start_position,
+                         const robot::Matrix3& start_rotation, int max_iterations, double force_tolerance_ratio) {
   if (unstrained_length_m.size() != model.cable_count) {
     return py::make_tuple("bad_input",
                           "unstrained_length has " + std::to_string(unstrained_length_m.size()) + " values, " +
@@ -120,21 +120,26 @@ void RegisterRobot(py::module_& m) {
       .def_readonly("cable_count", &RobotModel::cable_count)
       .def_readonly("point_mass", &RobotModel::point_mass)
       .def_property_readonly("dof", &RobotModel::dof)
-      .def_property_readonly("exit_points", [](const RobotModel& r) { return Rows(r.exit_points_m, r.cable_count); },
-                             "A_i in the world frame, one row per cable (m)")
-      .def_property_readonly("attachment_points",
-                             [](const RobotModel& r) { return Rows(r.attachment_points_m, r.cable_count); },
-                             "B_i in the platform frame, one row per cable (m)")
-      .def_property_readonly("platform_mass", [](const RobotModel& r) { return r.platform.mass_kg; }, "kg")
-      .def_property_readonly("platform_center_of_mass",
-                             [](const RobotModel& r) { return robot::Vector3(r.platform.center_of_mass_m); },
-                             "in the platform frame (m)")
-      .def_property_readonly("weight_per_length", [](const RobotModel& r) { return r.cable.weight_per_length_n_per_m; },
-                             "w (N/m)")
-      .def_property_readonly("axial_stiffness", [](const RobotModel& r) { return r.cable.axial_stiffness_n; },
-                             "EA0 (N); inf for an inextensible cable")
-      .def_property_readonly("tension_min", [](const RobotModel& r) { return r.cable.tension_min_n; }, "N")
-      .def_property_readonly("tension_max", [](const RobotModel& r) { return r.cable.tension_max_n; }, "N")
+      .def_property_readonly(
+          "exit_points", [](const RobotModel& r) { return Rows(r.exit_points_m, r.cable_count); },
+          "A_i in the world frame, one row per cable (m)")
+      .def_property_readonly(
+          "attachment_points", [](const RobotModel& r) { return Rows(r.attachment_points_m, r.cable_count); },
+          "B_i in the platform frame, one row per cable (m)")
+      .def_property_readonly(
+          "platform_mass", [](const RobotModel& r) { return r.platform.mass_kg; }, "kg")
+      .def_property_readonly(
+          "platform_center_of_mass", [](const RobotModel& r) { return robot::Vector3(r.platform.center_of_mass_m); },
+          "in the platform frame (m)")
+      .def_property_readonly(
+          "weight_per_length", [](const RobotModel& r) { return r.cable.weight_per_length_n_per_m; }, "w (N/m)")
+      .def_property_readonly(
+          "axial_stiffness", [](const RobotModel& r) { return r.cable.axial_stiffness_n; },
+          "EA0 (N); inf for an inextensible cable")
+      .def_property_readonly(
+          "tension_min", [](const RobotModel& r) { return r.cable.tension_min_n; }, "N")
+      .def_property_readonly(
+          "tension_max", [](const RobotModel& r) { return r.cable.tension_max_n; }, "N")
       .def_readonly("gravity", &RobotModel::gravity_m_per_s2)
       .def("__repr__", [](const RobotModel& r) {
         return "<cdpr.robot.Robot '" + r.name + "': " + std::to_string(r.cable_count) + " cables, " +
@@ -149,8 +154,8 @@ void RegisterRobot(py::module_& m) {
   m.def("xyz_euler_from_rotation", &robot::XyzEulerFromRotation, py::arg("rotation"));
   m.def("inverse_kinematics", &InverseKinematics, py::arg("robot"), py::arg("position"), py::arg("rotation"));
   m.def("forward_statics", &ForwardStatics, py::arg("robot"), py::arg("unstrained_length"), py::arg("mass"),
-        py::arg("center_of_mass_platform"), py::arg("start_position"), py::arg("start_rotation"), py::arg("max_iterations"),
-        py::arg("force_tolerance_ratio"));
+        py::arg("center_of_mass_platform"), py::arg("start_position"), py::arg("start_rotation"),
+        py::arg("max_iterations"), py::arg("force_tolerance_ratio"));
 }
 
 }  // namespace cdpr::python

@@ -32,8 +32,7 @@ constexpr Method kMethods[] = {
     {"straight_line", CableModel::kCatenary},       // papers/001's massless T^s
 };
 
-Status Run(const std::string& method, const TensionProblem& problem, const IterationOptions& options,
-           Distribution* d) {
+Status Run(const std::string& method, const TensionProblem& problem, const IterationOptions& options, Distribution* d) {
   if (method == "polygon_centroid") return DistributeLinearized(problem, PolygonObjective::kCentroid, d);
   if (method == "polygon_min_norm") return DistributeLinearized(problem, PolygonObjective::kMinimumNorm, d);
   if (method == "liu_qiu") return DistributeLiuQiu(problem, options, d);

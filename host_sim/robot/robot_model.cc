@@ -3,9 +3,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
-#include <nlohmann/json.hpp>
 
 namespace cdpr::robot {
 namespace {
@@ -205,8 +205,6 @@ Status ParseRobotModel(std::string_view json_text, const std::string& source_nam
   return Status::kOk;
 }
 
-std::string SharedDataPath(const std::string& file_name) {
-  return std::string(CDPR_SHARED_DATA_DIR) + "/" + file_name;
-}
+std::string SharedDataPath(const std::string& file_name) { return std::string(CDPR_SHARED_DATA_DIR) + "/" + file_name; }
 
 }  // namespace cdpr::robot

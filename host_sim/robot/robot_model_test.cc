@@ -72,14 +72,10 @@ TEST(RobotModel, BadFilesNameTheProblem) {
   }
   EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kBadValue);
   EXPECT_NE(error.find("end_effector_mass"), std::string::npos) << error;
-  {
-    std::ofstream(path) << R"({"exit_points_A": [[0,0,1]], "end_effector_mass": 3})";
-  }
+  { std::ofstream(path) << R"({"exit_points_A": [[0,0,1]], "end_effector_mass": 3})"; }
   EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kMissingKey);
   EXPECT_NE(error.find("cable"), std::string::npos) << error;
-  {
-    std::ofstream(path) << "{ not json";
-  }
+  { std::ofstream(path) << "{ not json"; }
   EXPECT_EQ(LoadRobotModel(path, &m, &error), Status::kParseError);
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
@@ -100,8 +96,7 @@ TEST(RobotModel, ParsingTheFileTextGivesWhatLoadingTheFileGives) {
   EXPECT_EQ(parsed.cable.axial_stiffness_n, loaded.cable.axial_stiffness_n);
   EXPECT_EQ(parsed.platform.mass_kg, loaded.platform.mass_kg);
 
-  EXPECT_EQ(ParseRobotModel(text.substr(0, text.size() / 2), "'half of cogiro'", &parsed, &error),
-            Status::kParseError);
+  EXPECT_EQ(ParseRobotModel(text.substr(0, text.size() / 2), "'half of cogiro'", &parsed, &error), Status::kParseError);
   EXPECT_NE(error.find("'half of cogiro'"), std::string::npos) << error;
   EXPECT_EQ(parsed.name, loaded.name);  // untouched by the failure
 }

@@ -41,9 +41,8 @@ Wrench LinearizedSagWrench(const RobotModel& robot, const CableGeometries& g) {
   return f0;
 }
 
-Wrench WrenchResidual(const RobotModel& robot, const Pose& pose, const CableGeometries& g,
-                      const MassProperties& body, const CableVector& horizontal_force_n,
-                      const CableVector& vertical_force_b_n) {
+Wrench WrenchResidual(const RobotModel& robot, const Pose& pose, const CableGeometries& g, const MassProperties& body,
+                      const CableVector& horizontal_force_n, const CableVector& vertical_force_b_n) {
   Wrench r = GravityWrench(robot, pose, body);
   for (int i = 0; i < g.count; ++i) {
     r += WrenchOfForce(CableForceOnPlatform(g[i], horizontal_force_n(i), vertical_force_b_n(i)),

@@ -6,15 +6,16 @@
 
 namespace cdpr::sim {
 
-std::size_t FormatCandumpLine(const hal::CanFrame& frame, std::int64_t time_ns, const char* interface_name,
-                              char* line, std::size_t capacity) {
+std::size_t FormatCandumpLine(const hal::CanFrame& frame, std::int64_t time_ns, const char* interface_name, char* line,
+                              std::size_t capacity) {
   if (time_ns < 0 || line == nullptr || interface_name == nullptr) return 0;
   const std::int64_t seconds = time_ns / 1'000'000'000;
   const std::int64_t micros = (time_ns % 1'000'000'000) / 1000;
   // candump -l: "(%010lu.%06lu) %s %03X#" for a standard id, "%08X" for an extended one.
-  int n = std::snprintf(line, capacity, frame.extended ? "(%010" PRId64 ".%06" PRId64 ") %s %08" PRIX32
-                                                       : "(%010" PRId64 ".%06" PRId64 ") %s %03" PRIX32,
-                        seconds, micros, interface_name, frame.id);
+  int n = std::snprintf(
+      line, capacity,
+      frame.extended ? "(%010" PRId64 ".%06" PRId64 ") %s %08" PRIX32 : "(%010" PRId64 ".%06" PRId64 ") %s %03" PRIX32,
+      seconds, micros, interface_name, frame.id);
   if (n < 0 || static_cast<std::size_t>(n) >= capacity) return 0;
   std::size_t used = static_cast<std::size_t>(n);
   auto append = [&](const char* format, unsigned value) {
@@ -44,7 +45,8 @@ CanLogTap::~CanLogTap() {
 }
 
 bool CanLogTap::Open(const std::string& path, const std::string& interface_name, std::string* error) {
-  if (interface_name.empty() || interface_name.size() > 15 || interface_name.find_first_of(" ()#\n") != std::string::npos) {
+  if (interface_name.empty() || interface_name.size() > 15 ||
+      interface_name.find_first_of(" ()#\n") != std::string::npos) {
     *error = "CAN log interface name '" + interface_name + "': 1..15 characters, no spaces, '(', ')' or '#'";
     return false;
   }

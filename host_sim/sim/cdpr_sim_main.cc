@@ -133,7 +133,8 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
     (a == "--loss" ? faults.bus.loss_probability : faults.bus.duplicate_probability) = d / 100.0;
   } else if (a == "--burst") {
     const std::size_t c = v.find(':');
-    if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 || x <= 0) {
+    if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 ||
+        x <= 0) {
       return Usage("--burst '" + v + "': expected T:LENGTH in s");
     }
     faults.bus.burst_from_ns = Ns(t);
@@ -162,12 +163,13 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
     }
     cdpr::sim::SensorFault f;
     f.node = node;
-    f.channel = channel == "tension" ? cdpr::sim::SensorFault::Channel::kTension : cdpr::sim::SensorFault::Channel::kSlope;
+    f.channel =
+        channel == "tension" ? cdpr::sim::SensorFault::Channel::kTension : cdpr::sim::SensorFault::Channel::kSlope;
     f.failure.from_ns = Ns(t);
-    f.failure.kind = a == "--sensor-stuck"  ? cdpr::sim::SensorFailure::kStuck
-                     : a == "--sensor-nan"  ? cdpr::sim::SensorFailure::kNotANumber
+    f.failure.kind = a == "--sensor-stuck"   ? cdpr::sim::SensorFailure::kStuck
+                     : a == "--sensor-nan"   ? cdpr::sim::SensorFailure::kNotANumber
                      : a == "--sensor-noisy" ? cdpr::sim::SensorFailure::kNoisy
-                                            : cdpr::sim::SensorFailure::kReportsFault;
+                                             : cdpr::sim::SensorFailure::kReportsFault;
     f.failure.noisy_stddev = x;
     faults.sensors.push_back(f);
   } else if (a == "--slack") {
@@ -255,7 +257,8 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
         return Usage("--control-rate '" + v + "': expected 100..10000 Hz");
       }
     } else if (a == "--seed") {
-      if (!ParseDouble(v, &seed) || seed < 0 || seed != std::floor(seed)) return Usage("--seed '" + v + "': expected an integer >= 0");
+      if (!ParseDouble(v, &seed) || seed < 0 || seed != std::floor(seed))
+        return Usage("--seed '" + v + "': expected an integer >= 0");
     } else if (const int r = ParseFaultOption(a, v, faults); r >= 0) {
       if (r != 0) return r;
     } else {
@@ -268,8 +271,7 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
 // The scenario named on the command line with the command line's overrides. false after printing why not.
 bool ScenarioOf(const CommandLine& c, Scenario* out) {
   Scenario& scenario = *out;
-  const std::string &scenario_name = c.scenario_name, &model = c.model, &feedback = c.feedback,
-                    &platform = c.platform;
+  const std::string &scenario_name = c.scenario_name, &model = c.model, &feedback = c.feedback, &platform = c.platform;
   std::string error;
   std::string path = cdpr::sim::BuiltInScenarioPath(scenario_name);
   if (path.empty()) path = scenario_name;
@@ -338,8 +340,10 @@ int main(int argc, char** argv) {
   if (bus.rfind("udp", 0) == 0) {
     std::string others;
     if (!OnlyLoopback(&others)) {
-      return Usage("--bus " + bus + ": refusing to send UDP multicast in a network namespace with interfaces besides "
-                   "lo (" + others + " ); run it through scripts/run_simulation.sh, which creates a private namespace");
+      return Usage("--bus " + bus +
+                   ": refusing to send UDP multicast in a network namespace with interfaces besides "
+                   "lo (" +
+                   others + " ); run it through scripts/run_simulation.sh, which creates a private namespace");
     }
   }
 

@@ -12,7 +12,8 @@ bool CsvLog::Open(const std::string& path, int cables, std::int64_t log_every, d
   cables_ = cables;
   log_every_ = log_every;
   dt_s_ = dt_s;
-  std::fprintf(f_, "time_s,target_x_m,target_y_m,target_z_m,reached_x_m,reached_y_m,reached_z_m,error_mm,bus_load_percent");
+  std::fprintf(f_,
+               "time_s,target_x_m,target_y_m,target_z_m,reached_x_m,reached_y_m,reached_z_m,error_mm,bus_load_percent");
   for (int i = 1; i <= cables; ++i) {
     std::fprintf(f_, ",l0_command_%d_m,drum_length_%d_m,tension_%d_n,slope_%d_rad,state_%d", i, i, i, i, i);
   }

@@ -31,8 +31,8 @@ BusFaultSpec FaultSchedule::BusFaultsOf(int node) const {
   return (plan_.bus_node == 0 || plan_.bus_node == node) ? plan_.bus : BusFaultSpec{};
 }
 
-bool FaultSchedule::Apply(std::int64_t t_ns, WinchPool& pool, coordinator::CoordinatorNode& coordinator,
-                          Plant& plant, const Restart& restart, std::string* error) {
+bool FaultSchedule::Apply(std::int64_t t_ns, WinchPool& pool, coordinator::CoordinatorNode& coordinator, Plant& plant,
+                          const Restart& restart, std::string* error) {
   if (plan_.kill_node > 0 && t_ns == plan_.kill_at_ns) {
     pool.Kill(plan_.kill_node);
     NoteInjection(t_ns);

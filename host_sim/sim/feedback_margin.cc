@@ -1,10 +1,9 @@
 #include "sim/feedback_margin.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <complex>
 #include <cstdio>
-
-#include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "catenary/catenary.h"
@@ -99,8 +98,8 @@ bool Linearise(const robot::RobotModel& robot, const robot::MassProperties& body
 }
 
 // The coordinator's null-space term is linear in the tbx error: its matrix column by column.
-bool NullSpaceMatrix(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
-                     const FeedbackLoopParameters& p, int n, MatrixXd* out, std::string* error) {
+bool NullSpaceMatrix(const robot::RobotModel& robot, const coordinator::PosePlan& plan, const FeedbackLoopParameters& p,
+                     int n, MatrixXd* out, std::string* error) {
   const int m = robot.cable_count;
   MatrixXd& null_space = *out;
   null_space = MatrixXd::Zero(m, m);
@@ -121,8 +120,8 @@ bool NullSpaceMatrix(const robot::RobotModel& robot, const coordinator::PosePlan
 
 // The platform, continuous, discretised with the lengths held over the period (zero-order hold): the state
 // transition `phi` of [q, q'] and its input matrix `gamma` for the lengths.
-void PlatformHold(const robot::MassProperties& body, const coordinator::PosePlan& plan,
-                  const FeedbackLoopParameters& p, const Jacobians& j, int n, int m, MatrixXd* phi, MatrixXd* gamma) {
+void PlatformHold(const robot::MassProperties& body, const coordinator::PosePlan& plan, const FeedbackLoopParameters& p,
+                  const Jacobians& j, int n, int m, MatrixXd* phi, MatrixXd* gamma) {
   MatrixXd mass = MatrixXd::Zero(n, n);
   mass.topLeftCorner(3, 3) = body.mass_kg * Eigen::Matrix3d::Identity();
   MatrixXd damping = p.linear_damping_n_s_per_m * MatrixXd::Identity(n, n);
@@ -273,14 +272,13 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
   p.position_gain_per_s = config.position_gain_per_s;
   p.velocity_loop_hz = DrumSpec{}.velocity_loop_hz;
   p.measured_share = scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0
-                     : scenario.feedback == winch::FeedbackUse::kBlend         ? static_cast<double>(config.feedback_blend)
-                                                                               : 1.0;
+                     : scenario.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend)
+                                                                       : 1.0;
   p.estimator_bandwidth_hz = config.feedback_bandwidth_hz;
   p.estimator_update_every = static_cast<int>(std::lround(scenario.control_rate_hz / scenario.exchange_rate_hz));
   p.direct_share = config.feedback_direct_share;
-  p.internal_force_gain = scenario.feedback == winch::FeedbackUse::kPlannedTension
-                              ? 0.0
-                              : scenario.internal_force_gain * p.measured_share;
+  p.internal_force_gain =
+      scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0 : scenario.internal_force_gain * p.measured_share;
   p.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
   p.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
   p.model = scenario.model;

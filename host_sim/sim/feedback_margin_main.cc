@@ -121,11 +121,13 @@ int main(int argc, char** argv) {
       poses.push_back(trajectory.Sample(static_cast<double>(k) * every_s).position_m);
     }
   }
-  std::printf("scenario %s, feedback share %.2f, direct share %.2f, estimator bandwidth %.3g Hz, position gain %.3g /s, "
-              "damping %.0f N s/m\n",
-              scenario.name.c_str(), p.measured_share, p.direct_share, p.estimator_bandwidth_hz, p.position_gain_per_s,
-              p.linear_damping_n_s_per_m);
-  std::printf("%28s %8s %10s %9s%s\n", "Pc (m)", "mass kg", "zeta_min", "f (Hz)", critical ? "  critical bandwidth (Hz)" : "");
+  std::printf(
+      "scenario %s, feedback share %.2f, direct share %.2f, estimator bandwidth %.3g Hz, position gain %.3g /s, "
+      "damping %.0f N s/m\n",
+      scenario.name.c_str(), p.measured_share, p.direct_share, p.estimator_bandwidth_hz, p.position_gain_per_s,
+      p.linear_damping_n_s_per_m);
+  std::printf("%28s %8s %10s %9s%s\n", "Pc (m)", "mass kg", "zeta_min", "f (Hz)",
+              critical ? "  critical bandwidth (Hz)" : "");
   double worst = 1, worst_critical = 1e300;
   int failures = 0;
   for (double mass : masses) {

@@ -109,8 +109,8 @@ bool Plant::StepDynamic(double dt_s, const double* lengths_m, std::string* error
     Vector3 moment = Vector3::Zero();  // about the centre of mass
     for (int i = 0; i < config_.robot.cable_count; ++i) {
       const CableTruth& c = cables_[static_cast<std::size_t>(i)];
-      const Vector3 f = robot::CableForceOnPlatform(c.geometry, c.solution.horizontal_force_n,
-                                                    c.solution.vertical_force_b_n);
+      const Vector3 f =
+          robot::CableForceOnPlatform(c.geometry, c.solution.horizontal_force_n, c.solution.vertical_force_b_n);
       force += f;
       moment += (c.geometry.attachment_offset_m - com_offset).cross(f);
     }

@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
 #include <utility>
-
-#include <nlohmann/json.hpp>
 
 #include "robot/robot_model.h"
 
@@ -35,7 +34,8 @@ bool Number(const Json& j, const char* key, double* out, std::string* error, boo
   }
   const double v = j.at(key).get<double>();
   if (!std::isfinite(v) || (positive && !(v > 0)) || v < 0) {
-    *error = std::string("scenario: '") + key + "' = " + std::to_string(v) + (positive ? " must be > 0" : " must be >= 0");
+    *error =
+        std::string("scenario: '") + key + "' = " + std::to_string(v) + (positive ? " must be > 0" : " must be >= 0");
     return false;
   }
   *out = v;
@@ -55,13 +55,16 @@ bool StiffnessCalibration(const Json& j, Scenario* s, std::string* error) {
     return false;
   }
   double min_samples = c.estimator.min_samples, max_iterations = c.estimator.max_iterations;
-  const std::pair<const char*, double*> keys[] = {
-      {"duration_s", &c.duration_s}, {"ramp_s", &c.ramp_s},
-      {"tension_noise_n", &c.estimator.tension_noise_n}, {"slope_noise_rad", &c.estimator.slope_noise_rad},
-      {"min_samples", &min_samples}, {"max_stiffness_sigma", &c.estimator.max_stiffness_sigma},
-      {"max_residual_rms", &c.estimator.max_residual_rms},
-      {"stiffness_factor_min", &c.estimator.stiffness_factor_min},
-      {"stiffness_factor_max", &c.estimator.stiffness_factor_max}, {"max_iterations", &max_iterations}};
+  const std::pair<const char*, double*> keys[] = {{"duration_s", &c.duration_s},
+                                                  {"ramp_s", &c.ramp_s},
+                                                  {"tension_noise_n", &c.estimator.tension_noise_n},
+                                                  {"slope_noise_rad", &c.estimator.slope_noise_rad},
+                                                  {"min_samples", &min_samples},
+                                                  {"max_stiffness_sigma", &c.estimator.max_stiffness_sigma},
+                                                  {"max_residual_rms", &c.estimator.max_residual_rms},
+                                                  {"stiffness_factor_min", &c.estimator.stiffness_factor_min},
+                                                  {"stiffness_factor_max", &c.estimator.stiffness_factor_max},
+                                                  {"max_iterations", &max_iterations}};
   for (const auto& [key, out] : keys) {
     if (!Number(cj, key, out, error)) {
       *error = "scenario: stiffness_calibration: " + error->substr(std::string("scenario: ").size());
@@ -76,8 +79,8 @@ bool StiffnessCalibration(const Json& j, Scenario* s, std::string* error) {
       return false;
     }
   }
-  if (min_samples != std::floor(min_samples) || max_iterations != std::floor(max_iterations) ||
-      min_samples > 1e6 || max_iterations > 1e6) {
+  if (min_samples != std::floor(min_samples) || max_iterations != std::floor(max_iterations) || min_samples > 1e6 ||
+      max_iterations > 1e6) {
     *error = "scenario: stiffness_calibration: min_samples and max_iterations must be whole numbers <= 1e6";
     return false;
   }
@@ -177,8 +180,7 @@ bool ReadPath(const Json& j, const std::string& path, Scenario* out, std::string
 bool ReadModelChoices(const Json& j, Scenario* out, std::string* error) {
   Scenario& s = *out;
   if (j.contains("model") && !coordinator::ParseLengthModel(j.at("model").get<std::string>(), &s.model)) {
-    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() +
-             "', expected massless, elastic, 1, 2 or 3";
+    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() + "', expected massless, elastic, 1, 2 or 3";
     return false;
   }
   if (j.contains("feedback")) {
@@ -232,7 +234,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
   if (!Number(j, "internal_force_gain", &s.internal_force_gain, error)) return false;
   if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
   for (auto [key, flag] : {std::pair<const char*, bool*>{"plan_inertial_force", &s.plan_inertial_force},
-                            std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback}}) {
+                           std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback}}) {
     if (!j.contains(key)) continue;
     if (!j.at(key).is_boolean()) {
       *error = std::string("scenario: '") + key + "' must be true or false";

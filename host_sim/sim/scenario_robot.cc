@@ -34,7 +34,8 @@ bool LoadScenarioRobot(const Scenario& scenario, robot::RobotModel* out, std::st
     return false;
   }
   if (!robot.winch.present) {
-    *error = "robot '" + robot.name + "' has no winch data (drum radius, inertia): give the scenario "
+    *error = "robot '" + robot.name +
+             "' has no winch data (drum radius, inertia): give the scenario "
              "'winch_from_robot'";
     return false;
   }

@@ -89,7 +89,8 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
   int worst = -1;
   for (int i = 0; i < plan.cable_count; ++i) {
     double slope = 0;
-    if (!coordinator::UnstrainedLengthPerForce(robot, plan.cable[static_cast<std::size_t>(i)], s.model, &slope)) continue;
+    if (!coordinator::UnstrainedLengthPerForce(robot, plan.cable[static_cast<std::size_t>(i)], s.model, &slope))
+      continue;
     const double noise_m = std::fabs(slope) * s.sensors.tension.noise_stddev * share;
     if (noise_m > worst_m) {
       worst_m = noise_m;
@@ -109,7 +110,6 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
   return text;
 }
 
-
 // Per winch: its report of the last tick and its traffic on the bus, across a restart.
 struct WinchLedger {
   std::array<WinchReport, coordinator::kMaxWinches> reports{};
@@ -119,7 +119,8 @@ struct WinchLedger {
   // Every frame the first `m` winches have put on the bus since the run started.
   std::uint64_t WinchFrames(int m) const {
     std::uint64_t frames = 0;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(m); ++i) frames += frames_before_restart[i] + reports[i].wire_frames;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m); ++i)
+      frames += frames_before_restart[i] + reports[i].wire_frames;
     return frames;
   }
   std::uint64_t WinchBits(int m) const {
@@ -182,8 +183,8 @@ class SimulationRun {
   FaultSchedule faults_;
   std::string error_;
   int m_ = 0;
-  robot::RobotModel robot_;  // what the coordinator and the winches believe (a wrong EA0 if said)
-  robot::RobotModel plant_robot_;  // the truth
+  robot::RobotModel robot_;           // what the coordinator and the winches believe (a wrong EA0 if said)
+  robot::RobotModel plant_robot_;     // the truth
   winch::WinchConfig shared_config_;  // the scenario's parameters for every winch
   double unplanned_mass_kg_ = 0;
   double end_hold_s_ = 0;
@@ -316,8 +317,8 @@ bool SimulationRun::SetUpCoordinator() {
   lockstep_ = std::make_unique<LockstepCan>(*endpoint_, &IsWinchFrame);
   tap_ = std::make_unique<CanLogTap>(*lockstep_, coordinator_clock_);
   if (!options_.can_log_path.empty() && !tap_->Open(options_.can_log_path, "can0", &error_)) return Fail(error_);
-  coordinator_can_ = std::make_unique<FaultyCan>(*tap_, coordinator_clock_, faults_.BusFaultsOf(0),
-                                                 StreamSeed(scenario_.seed, 0, 3));
+  coordinator_can_ =
+      std::make_unique<FaultyCan>(*tap_, coordinator_clock_, faults_.BusFaultsOf(0), StreamSeed(scenario_.seed, 0, 3));
   coordinator::CoordinatorConfig cc;
   cc.winch_count = m_;
   cc.exchange_period_ns = Ns(1.0 / scenario_.exchange_rate_hz);
@@ -338,8 +339,7 @@ bool SimulationRun::CheckFeedback() {
     robot::MassProperties body = robot_.platform;
     body.mass_kg = masses_.At(0);
     FeedbackMargin margin;
-    const std::string refusal =
-        CheckFeedbackMargin(robot_, body, plan0_, scenario_, shared_config_, &margin, &error_);
+    const std::string refusal = CheckFeedbackMargin(robot_, body, plan0_, scenario_, shared_config_, &margin, &error_);
     sum_.feedback_damping_ratio = margin.least_damping_ratio;
     if (!refusal.empty() && !scenario_.allow_unstable_feedback) return Fail(refusal);
   }
@@ -352,7 +352,7 @@ bool SimulationRun::CheckFeedback() {
 }
 
 bool SimulationRun::SetUpWinches() {
-  pool_ = options_.make_winch_pool     ? options_.make_winch_pool()
+  pool_ = options_.make_winch_pool   ? options_.make_winch_pool()
           : options_.winch_processes ? MakeProcessPool(options_.winch_executable)
                                      : MakeInProcessPool();
   for (int i = 0; i < m_; ++i) {
@@ -470,8 +470,8 @@ void SimulationRun::ShowProgress(std::int64_t t_ns, double error_m) {
   if (pct != last_progress_ && pct % 5 == 0) {
     last_progress_ = pct;
     std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario_.name.c_str(),
-                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(), coordinator::PhaseName(coordinator_->phase()),
-                 error_m * 1e3);
+                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(),
+                 coordinator::PhaseName(coordinator_->phase()), error_m * 1e3);
   }
 }
 
@@ -563,7 +563,8 @@ void SimulationRun::SummarizeBus() {
   sum_.bus_frames = meter.frames + ledger_.WinchFrames(m_);
   sum_.bus_dropped = meter.dropped;
   sum_.bus_duplicated = meter.duplicated;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) sum_.deadline_misses += ledger_.reports[i].deadline_misses;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i)
+    sum_.deadline_misses += ledger_.reports[i].deadline_misses;
   sum_.deadline_misses += realtime_misses_;
   const std::uint64_t bits = meter.nominal_bits + ledger_.WinchBits(m_);
   sum_.bus_load_percent = static_cast<double>(bits) / sum_.simulated_s / 1e6 * 100.0;

@@ -57,7 +57,9 @@ bool PrintSignalPerCable(const robot::RobotModel& truth, const statics::Equilibr
                          std::string* error) {
   robot::CableGeometries g;
   if (robot::InverseKinematics(truth, right.pose, &g) != robot::Status::kOk) return Error("inverse kinematics", error);
-  std::printf("cable  L0 (m)  |tau_A| (N)  stretch (mm)  d|tau_A| per 1 %% EA0 (N, / noise)  dslope per 1 %% (mrad, / noise)\n");
+  std::printf(
+      "cable  L0 (m)  |tau_A| (N)  stretch (mm)  d|tau_A| per 1 %% EA0 (N, / noise)  dslope per 1 %% (mrad, / "
+      "noise)\n");
   for (int i = 0; i < truth.cable_count; ++i) {
     const catenary::PlaneEndpoint<double> end{g[i].span_m, g[i].height_m};
     catenary::CatenarySolution<double> a, b;
@@ -67,8 +69,8 @@ bool PrintSignalPerCable(const robot::RobotModel& truth, const statics::Equilibr
       return Error("catenary of cable " + std::to_string(i + 1), error);
     }
     const double dt = b.tension_a_n - a.tension_a_n;
-    const double ds = std::atan2(b.vertical_force_a_n, b.horizontal_force_n) -
-                      std::atan2(a.vertical_force_a_n, a.horizontal_force_n);
+    const double ds =
+        std::atan2(b.vertical_force_a_n, b.horizontal_force_n) - std::atan2(a.vertical_force_a_n, a.horizontal_force_n);
     std::printf("%5d  %6.3f  %11.1f  %12.2f  %12.2f (%6.1f)  %14.4f (%5.2f)\n", i + 1, l0_right(i), a.tension_a_n,
                 a.tension_a_n * l0_right(i) / ea * 1e3, dt, dt / noise.tension_noise_n, ds * 1e3,
                 ds / noise.slope_noise_rad);
@@ -85,8 +87,8 @@ bool PrintEstimatorVariants(const robot::RobotModel& truth, const statics::Equil
     const char* name;
     double tension_scale, slope_scale;
   };
-  for (const Variant& v : {Variant{"tensions and slopes", 1, 1}, Variant{"tensions only", 1, 1e6},
-                           Variant{"slopes only", 1e6, 1}}) {
+  for (const Variant& v :
+       {Variant{"tensions and slopes", 1, 1}, Variant{"tensions only", 1, 1e6}, Variant{"slopes only", 1e6, 1}}) {
     coordinator::StiffnessEstimatorConfig c = noise;
     c.tension_noise_n *= v.tension_scale;
     c.slope_noise_rad *= v.slope_scale;
@@ -109,9 +111,10 @@ bool PrintEstimatorVariants(const robot::RobotModel& truth, const statics::Equil
     // dX sigma = sigma_factor [%] x dX per %; samples for 0.1 mm.
     const double dx_sigma_m = e.stiffness_factor_sigma * 100 * dx_per_percent_m;
     const double n = std::ceil(std::pow(dx_sigma_m / 0.1e-3, 2));
-    std::printf("%-20s: 1 sample: sigma of the EA0 factor %.4f %% (dX %.3f mm), position %.3f mm; "
-                "N for dX sigma <= 0.1 mm: %.0f (%.2f s at 250 Hz)\n",
-                v.name, e.stiffness_factor_sigma * 100, dx_sigma_m * 1e3, e.position_sigma_m * 1e3, n, n / 250);
+    std::printf(
+        "%-20s: 1 sample: sigma of the EA0 factor %.4f %% (dX %.3f mm), position %.3f mm; "
+        "N for dX sigma <= 0.1 mm: %.0f (%.2f s at 250 Hz)\n",
+        v.name, e.stiffness_factor_sigma * 100, dx_sigma_m * 1e3, e.position_sigma_m * 1e3, n, n / 250);
   }
   return true;
 }
@@ -158,4 +161,3 @@ int main(int argc, char** argv) {
   if (!PrintEstimatorVariants(truth, right, l0_right, noise, dx_per_percent_m, &error)) return Fail(error);
   return 0;
 }
-

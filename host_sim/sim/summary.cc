@@ -1,7 +1,6 @@
 #include <cstdio>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "protocol/frames.h"
 #include "sim/simulation.h"
@@ -44,8 +43,8 @@ std::string SummaryText(const Summary& s) {
       << " (linearised at the start pose)\n";
   }
   if (!s.stiffness_status.empty()) {
-    o << "EA0 calibration: " << s.stiffness_status << ", EA0 factor " << Format("%.5f", s.stiffness_factor)
-      << " +- " << Format("%.5f", s.stiffness_factor_sigma) << " (1 sigma), residual rms "
+    o << "EA0 calibration: " << s.stiffness_status << ", EA0 factor " << Format("%.5f", s.stiffness_factor) << " +- "
+      << Format("%.5f", s.stiffness_factor_sigma) << " (1 sigma), residual rms "
       << Format("%.3f", s.stiffness_residual_rms) << ", " << s.stiffness_samples << " samples"
       << (s.stiffness_message.empty() ? "" : ": " + s.stiffness_message) << "\n";
   }
@@ -84,7 +83,8 @@ std::string SummaryText(const Summary& s) {
   o << "winch states at the end:";
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
     o << " " << i + 1 << "=" << StateName(s.final_winch_states[i]);
-    if (i < s.final_winch_faults.size() && s.final_winch_faults[i] != "none") o << "(" << s.final_winch_faults[i] << ")";
+    if (i < s.final_winch_faults.size() && s.final_winch_faults[i] != "none")
+      o << "(" << s.final_winch_faults[i] << ")";
   }
   o << "\n";
   o << "wall time: plant " << Format("%.2f", s.plant_s) << " s, coordinator + bus " << Format("%.2f", s.coordinator_s)
@@ -114,9 +114,12 @@ std::string SummaryJson(const Summary& s) {
   j["residual_motion_mm"] = s.residual_motion_mm;
   j["feedback_damping_ratio"] = s.feedback_damping_ratio;
   if (!s.stiffness_status.empty()) {
-    j["stiffness_calibration"] = {{"status", s.stiffness_status},       {"message", s.stiffness_message},
-                                  {"factor", s.stiffness_factor},       {"factor_sigma", s.stiffness_factor_sigma},
-                                  {"residual_rms", s.stiffness_residual_rms}, {"samples", s.stiffness_samples}};
+    j["stiffness_calibration"] = {{"status", s.stiffness_status},
+                                  {"message", s.stiffness_message},
+                                  {"factor", s.stiffness_factor},
+                                  {"factor_sigma", s.stiffness_factor_sigma},
+                                  {"residual_rms", s.stiffness_residual_rms},
+                                  {"samples", s.stiffness_samples}};
   }
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();

@@ -5,8 +5,7 @@
 namespace cdpr::sim {
 
 bool IsCoordinatorFrame(std::uint32_t id) {
-  return id == protocol::StateCommand::kId || id == protocol::Sync::kId ||
-         id == protocol::CoordinatorHeartbeat::kId ||
+  return id == protocol::StateCommand::kId || id == protocol::Sync::kId || id == protocol::CoordinatorHeartbeat::kId ||
          (id >= protocol::WinchSetpoint::IdOf(protocol::kFirstWinchNode) &&
           id <= protocol::WinchSetpoint::IdOf(protocol::kLastWinchNode)) ||
          (id >= protocol::ParameterRequest::IdOf(protocol::kFirstWinchNode) &&

@@ -44,7 +44,8 @@ void MoveIntoReach(const robot::RobotModel& robot, const robot::CableVector& l0,
     double worst_excess = 0;
     Vector3 towards_a = Vector3::Zero();
     for (int i = 0; i < robot.cable_count; ++i) {
-      const Vector3 b = pose->position_m + (robot.point_mass ? Vector3::Zero() : Vector3(pose->rotation * robot.attachment_point(i)));
+      const Vector3 b =
+          pose->position_m + (robot.point_mass ? Vector3::Zero() : Vector3(pose->rotation * robot.attachment_point(i)));
       const Vector3 ab = robot.exit_point(i) - b;
       const double excess = ab.norm() - l0(i) * (1 - 1e-4);
       if (excess > worst_excess) {
@@ -73,8 +74,8 @@ const char* Name(Status s) {
 robot::MassProperties CombinedBody(const robot::MassProperties& platform, const robot::MassProperties& payload) {
   robot::MassProperties b;
   b.mass_kg = platform.mass_kg + payload.mass_kg;
-  b.center_of_mass_m = (platform.mass_kg * platform.center_of_mass_m + payload.mass_kg * payload.center_of_mass_m) /
-                       b.mass_kg;
+  b.center_of_mass_m =
+      (platform.mass_kg * platform.center_of_mass_m + payload.mass_kg * payload.center_of_mass_m) / b.mass_kg;
   auto shifted = [&](const robot::MassProperties& p) {  // parallel-axis theorem to the combined centre
     const Vector3 d = p.center_of_mass_m - b.center_of_mass_m;
     return Matrix3(p.inertia_at_com_kg_m2 + p.mass_kg * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
@@ -85,9 +86,9 @@ robot::MassProperties CombinedBody(const robot::MassProperties& platform, const 
 
 Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector& unstrained_length_m,
                        const robot::MassProperties& body, const robot::Pose& pose,
-                       std::array<catenary::CatenarySolution<double>, robot::kMaxCables>* cables,
-                       bool warm_cables, robot::CableGeometries* geometry, robot::Wrench* residual,
-                       StaticsJacobian* jacobian, int* failed_cable) {
+                       std::array<catenary::CatenarySolution<double>, robot::kMaxCables>* cables, bool warm_cables,
+                       robot::CableGeometries* geometry, robot::Wrench* residual, StaticsJacobian* jacobian,
+                       int* failed_cable) {
   const int dof = robot.dof();
   if (robot::InverseKinematics(robot, pose, geometry) != robot::Status::kOk) {
     *failed_cable = -1;
@@ -144,8 +145,8 @@ bool ValidInputs(const robot::RobotModel& robot, const robot::CableVector& unstr
   }
   for (int i = 0; i < robot.cable_count; ++i) {
     if (!std::isfinite(unstrained_length_m(i)) || !(unstrained_length_m(i) > 0)) {
-      *message = "unstrained_length_m[" + std::to_string(i) + "] = " + std::to_string(unstrained_length_m(i)) +
-                 " must be > 0";
+      *message =
+          "unstrained_length_m[" + std::to_string(i) + "] = " + std::to_string(unstrained_length_m(i)) + " must be > 0";
       return false;
     }
   }

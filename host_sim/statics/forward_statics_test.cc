@@ -75,9 +75,7 @@ Constructed Construct(const robot::RobotModel& m, const robot::Pose& pose, doubl
   return c;
 }
 
-double AngleBetween(const Matrix3& a, const Matrix3& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
+double AngleBetween(const Matrix3& a, const Matrix3& b) { return Eigen::AngleAxisd(a.transpose() * b).angle(); }
 
 TEST(ForwardStatics, RecoversCogiroPoseFromLengths) {
   const robot::RobotModel m = Load("cogiro.json");

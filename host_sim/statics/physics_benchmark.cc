@@ -94,8 +94,7 @@ BENCHMARK(BM_FirmwareClosedFormOrder3);
 void BM_ForwardStaticsCogiroWarm(benchmark::State& state) {
   cdpr::robot::RobotModel m;
   std::string error;
-  if (cdpr::robot::LoadRobotModel(cdpr::robot::SharedDataPath("cogiro.json"), &m, &error) !=
-      cdpr::robot::Status::kOk) {
+  if (cdpr::robot::LoadRobotModel(cdpr::robot::SharedDataPath("cogiro.json"), &m, &error) != cdpr::robot::Status::kOk) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -129,8 +128,7 @@ BENCHMARK(BM_ForwardStaticsCogiroWarm)->Unit(benchmark::kMicrosecond);
 void BM_ForwardStaticsCogiroCold(benchmark::State& state) {
   cdpr::robot::RobotModel m;
   std::string error;
-  if (cdpr::robot::LoadRobotModel(cdpr::robot::SharedDataPath("cogiro.json"), &m, &error) !=
-      cdpr::robot::Status::kOk) {
+  if (cdpr::robot::LoadRobotModel(cdpr::robot::SharedDataPath("cogiro.json"), &m, &error) != cdpr::robot::Status::kOk) {
     state.SkipWithError(error.c_str());
     return;
   }

@@ -6,11 +6,10 @@
 // And the checker given catenary distributions that break a bound by hand-derived amounts.
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
 #include <string>
-
-#include <Eigen/QR>
 
 #include "robot/wrench.h"
 #include "tension/catenary_distribution.h"
@@ -35,8 +34,8 @@ long double SlopeAtBByBisection(double h, double span_m, double height_m, double
 }
 
 struct FixedPointConditions {
-  double equilibrium_n = 0;       // ||J(H) H - f||
-  double stationarity_n = 0;      // ||Q H + J^T nu - mu_lower + mu_upper|| at the least-squares multipliers
+  double equilibrium_n = 0;               // ||J(H) H - f||
+  double stationarity_n = 0;              // ||Q H + J^T nu - mu_lower + mu_upper|| at the least-squares multipliers
   double smallest_multiplier = INFINITY;  // over the active bounds (must be > 0)
   double largest_excess_n = -INFINITY;    // of any bound (<= tolerance)
   int at_lower = 0, at_upper = 0;

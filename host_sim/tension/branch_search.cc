@@ -12,7 +12,7 @@
 namespace cdpr::tension {
 namespace {
 
-constexpr double kFirstFraction = 1.0 / 16;    // the first stage's weight: near the straight-line limit
+constexpr double kFirstFraction = 1.0 / 16;  // the first stage's weight: near the straight-line limit
 constexpr double kLargestFraction = 1.0 / 8;
 constexpr double kSmallestFraction = 1.0 / 4096;
 // Along a branch, H changes smoothly with the weight; a larger change in one stage is a jump to another
@@ -40,7 +40,7 @@ Status Continue(const TensionProblem& p, const IterationOptions& options, SolveF
     iterations += trial.iterations;
     inner_solves += trial.inner_solves;
     const bool continuous = s == Status::kOk && (!have_stage || LargestEntry(trial.horizontal_force_n - h) <=
-                                                                   kLargestRelativeJump * LargestEntry(h));
+                                                                    kLargestRelativeJump * LargestEntry(h));
     if (continuous) {
       done = next;
       h = trial.horizontal_force_n;

@@ -48,8 +48,8 @@ void ExpectBothConvergeAndAgree(const TensionProblem& p, const std::string& wher
   ASSERT_EQ(DistributeNewton(p, IterationOptions{}, &c), Status::kOk) << where << ": " << c.message;
   for (const Distribution* d : {&b, &c}) {
     const DistributionCheck k = CheckDistribution(p, CableModel::kCatenary, d->horizontal_force_n);
-    EXPECT_TRUE(Passes(k, kResidualN)) << where << " |F| " << k.force_residual_n << " |M| "
-                                       << k.moment_residual_n_m << " excess " << k.largest_bound_excess_n;
+    EXPECT_TRUE(Passes(k, kResidualN)) << where << " |F| " << k.force_residual_n << " |M| " << k.moment_residual_n_m
+                                       << " excess " << k.largest_bound_excess_n;
   }
   // The same fixed point: (b) stops within its tolerance of it, (c) converges quadratically onto it; both on
   // the branch continued from the straight-line solution, and so are the direct runs from the paper's start.
@@ -69,16 +69,15 @@ void ExpectBothConvergeAndAgree(const TensionProblem& p, const std::string& wher
 TEST(Catenary, CogiroTable1PosesBothMethodsConvergeToTheSameCheckedResult) {
   const robot::RobotModel robot = LoadRobot("cogiro");
   for (const robot::Vector3& com : CogiroTable1Positions()) {
-    ExpectBothConvergeAndAgree(ProblemAt(robot, com, 210.0), "CoGiRo Pc = " + std::to_string(com.x()) + "," +
-                                                                 std::to_string(com.y()) + "," +
-                                                                 std::to_string(com.z()));
+    ExpectBothConvergeAndAgree(
+        ProblemAt(robot, com, 210.0),
+        "CoGiRo Pc = " + std::to_string(com.x()) + "," + std::to_string(com.y()) + "," + std::to_string(com.z()));
   }
   // A tilted pose and the heavy payload of Fig. 3.
   robot::MassProperties body = robot.platform;
   body.mass_kg = 500;
   TensionProblem p;
-  ASSERT_EQ(MakeProblem(robot,
-                        robot::PoseFromXyzEuler(robot::Vector3(1, -1, 1.5), robot::Vector3(0.05, -0.04, 0.1)),
+  ASSERT_EQ(MakeProblem(robot, robot::PoseFromXyzEuler(robot::Vector3(1, -1, 1.5), robot::Vector3(0.05, -0.04, 0.1)),
                         body, &p, nullptr),
             Status::kOk);
   ExpectBothConvergeAndAgree(p, "CoGiRo tilted, 500 kg");
@@ -120,8 +119,7 @@ TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
     Distribution b, c;
     DistributeLiuQiu(p, Direct(), &b);
     DistributeNewton(p, Direct(), &c);
-    std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, Name(b.status), b.iterations, Name(c.status),
-                c.iterations);
+    std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, Name(b.status), b.iterations, Name(c.status), c.iterations);
     ASSERT_EQ(c.status, Status::kOk) << scale << ": " << c.message;
     EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN)) << scale;
     EXPECT_LT(c.iterations, 15) << scale;
@@ -156,8 +154,7 @@ TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
       DistributeLiuQiu(p, options, &b);
       // The iteration stops on the way: a frozen-slope problem without a bounded solution (min-variance) or a
       // negative horizontal force (literal minimum-norm iteration, whose J^+ f ignores the bounds).
-      EXPECT_EQ(b.status, inner == InnerSolve::kMinimumVariance ? Status::kIterateInfeasible
-                                                                : Status::kSlopeUndefined)
+      EXPECT_EQ(b.status, inner == InnerSolve::kMinimumVariance ? Status::kIterateInfeasible : Status::kSlopeUndefined)
           << com.transpose() << ": " << Name(b.status) << " " << b.message;
       EXPECT_LE(b.iterations, 3);
     }
@@ -224,8 +221,10 @@ TEST(Catenary, DoubledWeightLineDefaultIsContinuousInThePoseDirectRunsLabelTheir
     previous_direct = direct.horizontal_force_n;
     previous_was_secondary = is_secondary;
   }
-  std::printf("camera line, weight x2: direct Newton on a secondary equilibrium at %d of 101 samples, %d jumps "
-              "(continued: %d)\n", secondary, jumps_direct, jumps_main);
+  std::printf(
+      "camera line, weight x2: direct Newton on a secondary equilibrium at %d of 101 samples, %d jumps "
+      "(continued: %d)\n",
+      secondary, jumps_direct, jumps_main);
   EXPECT_EQ(jumps_main, 0);
   EXPECT_GT(secondary, 0);
   EXPECT_EQ(secondary_at_jumps, jumps_direct);  // every jump of the direct runs is onto or off a labelled one

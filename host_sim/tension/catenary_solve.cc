@@ -25,8 +25,8 @@ Status CatenarySlopesAndDerivatives(const TensionProblem& p, const CableVector& 
         cable::Slopes(h(i), cable::PlaneEndpoint<double>{g.span_m, g.height_m}, p.weight_per_length_n_per_m, &s);
     if (status != cable::Status::kOk) {
       if (error != nullptr) {
-        *error = "cable " + std::to_string(i) + ": tbx = " + Num(h(i)) +
-                 " N has no catenary slope (" + cable::Name(status) + ")";
+        *error = "cable " + std::to_string(i) + ": tbx = " + Num(h(i)) + " N has no catenary slope (" +
+                 cable::Name(status) + ")";
       }
       return Status::kSlopeUndefined;
     }
@@ -52,8 +52,7 @@ Status FrozenSlopeSolve(const TensionProblem& p, const CableVector& tan_beta_b, 
   WrenchMatrix j(p.dof, m);  // papers/001 (4): column i = wrench of the force per unit H_i
   for (int i = 0; i < m; ++i) {
     const robot::CableGeometry& g = p.cables[i];
-    j.col(i) = robot::WrenchOfForce(robot::CableForceOnPlatform(g, 1.0, -tan_beta_b(i)), g.attachment_offset_m,
-                                    p.dof);
+    j.col(i) = robot::WrenchOfForce(robot::CableForceOnPlatform(g, 1.0, -tan_beta_b(i)), g.attachment_offset_m, p.dof);
   }
   NullSpaceForm form;
   if (Status s = DecomposeWrenchEquation(j, p.required_wrench_n, &form, &out->message); s != Status::kOk) return s;

@@ -41,7 +41,6 @@ Status NewtonFrom(const TensionProblem& p, const IterationOptions& options, cons
                   Distribution* out);
 
 // options.branch applied to `solve` (branch_search.cc).
-Status DistributeOnBranch(const TensionProblem& p, const IterationOptions& options, SolveFrom solve,
-                          Distribution* out);
+Status DistributeOnBranch(const TensionProblem& p, const IterationOptions& options, SolveFrom solve, Distribution* out);
 
 }  // namespace cdpr::tension

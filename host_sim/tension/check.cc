@@ -77,8 +77,7 @@ DistributionCheck CheckDistribution(const TensionProblem& p, CableModel model, c
 }
 
 bool Passes(const DistributionCheck& c, double force_tolerance_n) {
-  return c.force_residual_n <= force_tolerance_n && c.moment_residual_n_m <= force_tolerance_n &&
-         c.violated_count == 0;
+  return c.force_residual_n <= force_tolerance_n && c.moment_residual_n_m <= force_tolerance_n && c.violated_count == 0;
 }
 
 }  // namespace cdpr::tension

@@ -5,9 +5,8 @@
 // it is empty.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "null_space.h"
 #include "tension/problem.h"

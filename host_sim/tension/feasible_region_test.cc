@@ -61,8 +61,7 @@ TEST(FeasibleRegion, QuadraticMinimumOnTheBoundary) {
   CableVector target(3);
   target << 1, 1, -1;  // its projection on the plane, (7/6, 7/6, -5/6), is outside: t3 >= 0 binds
   const Eigen::Vector2d g = form.basis.transpose() * (form.particular - target);
-  const CableVector t =
-      PointOf(form, MinimizeQuadraticOnRegion(region, form, lo, hi, Eigen::Matrix2d::Identity(), g));
+  const CableVector t = PointOf(form, MinimizeQuadraticOnRegion(region, form, lo, hi, Eigen::Matrix2d::Identity(), g));
   EXPECT_NEAR(t(0), 0.75, 1e-12);
   EXPECT_NEAR(t(1), 0.75, 1e-12);
   EXPECT_NEAR(t(2), 0.0, 1e-12);
@@ -88,8 +87,7 @@ TEST(FeasibleRegion, IntervalForOneRedundantCable) {
   // t1 + t2 = 1 with t in [0.2, 1]: t1 in [0.2, 0.8], midpoint 0.5.
   const NullSpaceForm form = SumForm(2, 1.0);
   FeasibleRegion region;
-  ASSERT_EQ(BuildFeasibleRegion(form, CableVector::Constant(2, 0.2), CableVector::Ones(2), 0.0, &region),
-            Status::kOk);
+  ASSERT_EQ(BuildFeasibleRegion(form, CableVector::Constant(2, 0.2), CableVector::Ones(2), 0.0, &region), Status::kOk);
   ASSERT_FALSE(region.empty);
   const CableVector t = PointOf(form, RegionCentroid(region));
   EXPECT_NEAR(t(0), 0.5, 1e-14);

@@ -67,13 +67,13 @@ Status LiuQiuFrom(const TensionProblem& p, const IterationOptions& options, cons
       break;
     }
     if (d.last_step_n > options.divergence_ratio * first_step) {
-      return fail(Status::kDiverged, "step " + Num(d.last_step_n) + " N after a first step of " +
-                                         Num(first_step) + " N");
+      return fail(Status::kDiverged,
+                  "step " + Num(d.last_step_n) + " N after a first step of " + Num(first_step) + " N");
     }
   }
   if (!converged) {
-    return fail(Status::kNotConverged, "limit reached, last step " + Num(d.last_step_n) + " N > " +
-                                           Num(options.tolerance_n) + " N");
+    return fail(Status::kNotConverged,
+                "limit reached, last step " + Num(d.last_step_n) + " N > " + Num(options.tolerance_n) + " N");
   }
   // Step 6: the optimisation (8) under (7) in the null space of J(H^(j)) (a no-op up to the tolerance when it
   // already ran inside the iteration); step 7: T_i from (6).

@@ -12,11 +12,10 @@
 // (primal-dual: add a violated bound, drop a bound whose multiplier has the wrong sign); a backtracking line
 // search on ||residual|| keeps every H_i in the catenary's domain. The result is confirmed with (b)'s own
 // stopping test, ||Phi(H) - H|| <= tolerance, and Phi(H) is returned, exactly as (b) returns H^(j).
-#include <cmath>
-#include <limits>
-
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <cmath>
+#include <limits>
 
 #include "catenary_solve.h"
 #include "robot/wrench.h"
@@ -29,7 +28,8 @@ namespace {
 constexpr int kMaxUnknowns = kMaxCables + robot::kMaxDof;
 using KktMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxUnknowns, kMaxUnknowns>;
 using KktVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
-using DofMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, robot::kMaxDof, robot::kMaxDof>;
+using DofMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, robot::kMaxDof, robot::kMaxDof>;
 constexpr int kMaxBacktracks = 40;
 
 enum Side : int { kFree = 0, kAtLower = -1, kAtUpper = 1 };
@@ -52,8 +52,7 @@ class KktNewton {
                   bool with_jacobian) const {
     System s;
     CableVector slope, d_slope;
-    if (!(h.array() > 0).all() ||
-        CatenarySlopesAndDerivatives(p_, h, &slope, &d_slope, nullptr) != Status::kOk) {
+    if (!(h.array() > 0).all() || CatenarySlopesAndDerivatives(p_, h, &slope, &d_slope, nullptr) != Status::kOk) {
       return s;
     }
     WrenchMatrix j(n_, m_), dj(n_, m_);
@@ -144,8 +143,7 @@ Status StartOfB(const TensionProblem& p, const IterationOptions& options, CableV
   ++d->inner_solves;
   if (FrozenSlopeSolve(p, ChordSlopes(p), options.inner, h, d) == Status::kOk) return Status::kOk;
   ++d->inner_solves;
-  if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, h, d);
-      s != Status::kOk) {
+  if (Status s = FrozenSlopeSolve(p, ChordSlopes(p), InnerSolve::kMinimumNormThenOptimize, h, d); s != Status::kOk) {
     return s;
   }
   *h = h->cwiseMax(p.tension_min_n);

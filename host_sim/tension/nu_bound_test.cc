@@ -199,8 +199,7 @@ TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
         int sagging = 0;
         const long double bound = OracleArcBound(p, mass, g, *d, &sagging);
         with_sagging += sagging > 0;
-        EXPECT_GE(OracleNuMax(p, d->horizontal_force_n), bound * (1 - kRounding))
-            << "x" << scale << " z " << com.z();
+        EXPECT_GE(OracleNuMax(p, d->horizontal_force_n), bound * (1 - kRounding)) << "x" << scale << " z " << com.z();
       }
       if (sample % 5 != 0) continue;
       // The other equilibria, asked for (every 5th sample): labelled, each a checked equilibrium with some cable
@@ -231,8 +230,10 @@ TEST(NuBound, HoldsForEveryDistributionOfTheCameraRobotLineAtWeightX1ToX3) {
   // The fixed search finds two others at each of these samples and weights (camera_robot_line --equilibria).
   EXPECT_EQ(searched, 5 * 5);
   EXPECT_EQ(secondaries, 2 * searched);
-  std::printf("camera robot line, weight x1-x3: %d catenary distributions checked, %d with a cable sagging below "
-              "its attachment\n", checked, with_sagging);
+  std::printf(
+      "camera robot line, weight x1-x3: %d catenary distributions checked, %d with a cable sagging below "
+      "its attachment\n",
+      checked, with_sagging);
   EXPECT_GT(with_sagging, 0);  // the report was exercised
   // (c) at every sample; (b) at every sample of x1 and x1.5 (above, its iterates' frozen-slope problems become
   // infeasible, catenary_distribution_test.cc).

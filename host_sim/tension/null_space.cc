@@ -23,8 +23,8 @@ Status DecomposeWrenchEquation(const WrenchMatrix& w, const Wrench& rhs, NullSpa
   const double smallest = std::abs(r(n - 1, n - 1));
   if (!(smallest > kRankTolerance * largest)) {
     if (error != nullptr) {
-      *error = "wrench matrix rank below " + std::to_string(n) + " (pivot ratio " +
-               std::to_string(smallest / largest) + ")";
+      *error =
+          "wrench matrix rank below " + std::to_string(n) + " (pivot ratio " + std::to_string(smallest / largest) + ")";
     }
     return Status::kSingularWrenchMatrix;
   }

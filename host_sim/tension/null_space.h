@@ -4,9 +4,8 @@
 // the minimum-norm objective rely on.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "tension/problem.h"
 

@@ -44,13 +44,11 @@ Status ValidateProblem(const TensionProblem& p, std::string* error) {
   };
   if (p.dof != 3 && p.dof != 6) return fail("dof = " + std::to_string(p.dof) + ", expected 3 or 6");
   if (p.cable_count < p.dof || p.cable_count > kMaxCables || p.cables.count != p.cable_count) {
-    return fail("cable_count = " + std::to_string(p.cable_count) + " (geometry has " +
-                std::to_string(p.cables.count) + "), expected " + std::to_string(p.dof) + ".." +
-                std::to_string(kMaxCables));
+    return fail("cable_count = " + std::to_string(p.cable_count) + " (geometry has " + std::to_string(p.cables.count) +
+                "), expected " + std::to_string(p.dof) + ".." + std::to_string(kMaxCables));
   }
   if (p.required_wrench_n.size() != p.dof || !p.required_wrench_n.allFinite()) {
-    return fail("required_wrench_n has size " + std::to_string(p.required_wrench_n.size()) +
-                " or a non-finite entry");
+    return fail("required_wrench_n has size " + std::to_string(p.required_wrench_n.size()) + " or a non-finite entry");
   }
   // w = 0 is the massless model: (a) is then the massless method of papers/000 [20]; (b), (c) need w > 0.
   if (!(std::isfinite(p.weight_per_length_n_per_m) && p.weight_per_length_n_per_m >= 0)) {
@@ -63,8 +61,8 @@ Status ValidateProblem(const TensionProblem& p, std::string* error) {
   for (int i = 0; i < p.cable_count; ++i) {
     const robot::CableGeometry& g = p.cables[i];
     if (!(std::isfinite(g.span_m) && g.span_m > 0 && std::isfinite(g.height_m))) {
-      return fail("cable " + std::to_string(i) + ": span_m = " + std::to_string(g.span_m) + ", height_m = " +
-                  std::to_string(g.height_m) + " (a vertical cable has no catenary plane)");
+      return fail("cable " + std::to_string(i) + ": span_m = " + std::to_string(g.span_m) +
+                  ", height_m = " + std::to_string(g.height_m) + " (a vertical cable has no catenary plane)");
     }
   }
   return Status::kOk;

@@ -31,8 +31,8 @@ bool CogiroProblem(benchmark::State& state, TensionProblem* p) {
   std::vector<robot::Vector3> poses;
   std::string error;
   if (!ReadPositionList(robot::SharedDataPath("cogiro.json"), "table1_static_poses_com_m", &poses, &error) ||
-      ProblemAtCenterOfMass(Robot("cogiro"), poses.at(static_cast<std::size_t>(state.range(0))), 210.0, p,
-                            &error) != Status::kOk) {
+      ProblemAtCenterOfMass(Robot("cogiro"), poses.at(static_cast<std::size_t>(state.range(0))), 210.0, p, &error) !=
+          Status::kOk) {
     state.SkipWithError(error.c_str());
     return false;
   }

@@ -58,8 +58,7 @@ void PrintRow(const char* method, const Distribution& d, const DistributionCheck
               Name(d.status), d.iterations, d.inner_solves, own.force_residual_n, own.moment_residual_n_m,
               own.largest_bound_excess_n);
   if (catenary != nullptr) {
-    std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n,
-                catenary->moment_residual_n_m);
+    std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n, catenary->moment_residual_n_m);
   }
   if (catenary_method && d.status == Status::kOk) {
     std::printf("  branch %s, sagging cables:", BranchName(d.branch));
@@ -141,8 +140,8 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
              nullptr, false);
   }
   DistributeLiuQiu(problem, IterationOptions{}, &d);
-  PrintRow("(b) Liu & Qiu, project", d,
-           CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
+  PrintRow("(b) Liu & Qiu, project", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
+           nullptr, true);
   failures += d.status != Status::kOk;
   IterationOptions literal;
   literal.inner = InnerSolve::kMinimumNormThenOptimize;
@@ -150,8 +149,8 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
   IterationTrace trace;
   literal.trace = &trace;
   DistributeLiuQiu(problem, literal, &d);
-  PrintRow("(b) Liu & Qiu, as printed", d,
-           CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
+  PrintRow("(b) Liu & Qiu, as printed", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
+           nullptr, true);
   if (o.trace_steps > 0) {
     std::printf("    as printed, j: ||H(j) - H(j-1)|| N / min H(j) N:");
     for (int j = 0; j < std::min({trace.count, o.trace_steps, IterationTrace::kCapacity}); ++j) {
@@ -161,8 +160,7 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
     std::printf("%s\n", trace.count > o.trace_steps ? " ..." : "");
   }
   DistributeNewton(problem, o.newton, &d);
-  PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr,
-           true);
+  PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
   failures += d.status != Status::kOk;
   return failures;
 }
@@ -200,8 +198,9 @@ int main(int argc, char** argv) {
   std::printf("%s, %g kg, w = %g N/m (x%g), bounds [%g, %g] N, inner solve of (c) %s\n", robot.name.c_str(), mass_kg,
               robot.cable.weight_per_length_n_per_m * o.weight_scale, o.weight_scale, robot.cable.tension_min_n,
               robot.cable.tension_max_n, o.newton.inner == InnerSolve::kMinimumVariance ? "min-variance" : "literal");
-  std::printf("(b) project: min-variance (8) under (7) in the loop, continued from the straight line; "
-              "(b) paper: min-norm J^+ f in steps 3-5 as printed, then step 6; (c) inner solve as above\n");
+  std::printf(
+      "(b) project: min-variance (8) under (7) in the loop, continued from the straight line; "
+      "(b) paper: min-norm J^+ f in steps 3-5 as printed, then step 6; (c) inner solve as above\n");
   int failures = 0;
   for (const Vector3& position : positions) {
     TensionProblem problem;

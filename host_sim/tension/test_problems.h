@@ -16,8 +16,7 @@ namespace cdpr::tension {
 inline robot::RobotModel LoadRobot(const std::string& name) {
   robot::RobotModel robot;
   std::string error;
-  EXPECT_EQ(robot::LoadRobotModel(robot::SharedDataPath(name + ".json"), &robot, &error), robot::Status::kOk)
-      << error;
+  EXPECT_EQ(robot::LoadRobotModel(robot::SharedDataPath(name + ".json"), &robot, &error), robot::Status::kOk) << error;
   return robot;
 }
 

@@ -16,8 +16,8 @@ inline std::string Num(double value) {
 }
 
 inline std::string ViolationMessage(const TensionProblem& p, const Distribution& d, const char* quantity) {
-  std::string text = std::string("no ") + quantity + " in [" + Num(p.tension_min_n) + ", " +
-                     Num(p.tension_max_n) + "] N balances the wrench; the least-violating point exceeds";
+  std::string text = std::string("no ") + quantity + " in [" + Num(p.tension_min_n) + ", " + Num(p.tension_max_n) +
+                     "] N balances the wrench; the least-violating point exceeds";
   for (int i = 0; i < d.violated_count; ++i) {
     const ViolatedBound& v = d.violated[static_cast<std::size_t>(i)];
     text += std::string(i == 0 ? " " : ", ") + "cable " + std::to_string(v.cable) +

@@ -172,8 +172,10 @@ int main(int argc, char** argv) {
   if (uri.rfind("udp:", 0) == 0) {
     const std::string others = bus_test::InterfacesBesidesLoopback();
     if (!others.empty()) {
-      std::fprintf(stderr, "bus_peer: refusing to use %s: this network namespace has interfaces besides lo (%s); "
-                   "run it through scripts/run_in_netns.sh\n", uri.c_str(), others.c_str());
+      std::fprintf(stderr,
+                   "bus_peer: refusing to use %s: this network namespace has interfaces besides lo (%s); "
+                   "run it through scripts/run_in_netns.sh\n",
+                   uri.c_str(), others.c_str());
       return 3;
     }
   }

@@ -1,10 +1,9 @@
 // The UDP multicast bus between two processes (this one and bus_peer). Runs only inside a private network
 // namespace with nothing but lo: CTest starts it through run_in_netns.sh, and it fails by itself elsewhere.
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <sstream>

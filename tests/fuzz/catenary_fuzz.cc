@@ -36,7 +36,7 @@ LD AsinhSlope(LD a, LD b) {
   }
   // 0 <= a < b: asinh(b) - asinh(a) = asinh((b - a)(b + a) / (b sqrt(1 + a^2) + a sqrt(1 + b^2))).
   const LD den = b * std::sqrt(1 + a * a) + a * std::sqrt(1 + b * b);
-  const LD q = (a + b) / den;       // = u / (b - a)
+  const LD q = (a + b) / den;  // = u / (b - a)
   const LD u = (b - a) * q;
   const LD asinh_over_u = u == 0 ? LD(1) : std::asinh(u) / u;
   return asinh_over_u * q;
@@ -67,8 +67,14 @@ void CheckSolution(const CatenarySolution<double>& s, const PlaneEndpoint<double
                     1e-12 * (std::fabs(s.vertical_force_a_n) + std::fabs(s.vertical_force_b_n) + weight));
   // The accuracy check below needs every product of up to three of the values in double's normal range, as
   // the solver computes in double: it applies when every nonzero input and output is within 1e-100..1e100.
-  const double magnitudes[] = {end.span_m, end.height_m, w, cable.axial_stiffness_n, s.horizontal_force_n,
-                               s.vertical_force_a_n, s.vertical_force_b_n, s.unstrained_length_m};
+  const double magnitudes[] = {end.span_m,
+                               end.height_m,
+                               w,
+                               cable.axial_stiffness_n,
+                               s.horizontal_force_n,
+                               s.vertical_force_a_n,
+                               s.vertical_force_b_n,
+                               s.unstrained_length_m};
   for (double v : magnitudes) {
     const double a = std::fabs(v);
     if (a != 0 && !std::isinf(a) && (a < 1e-100 || a > 1e100)) return;
@@ -168,10 +174,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     }
     case 1: {
-      const Status s = CheckCall(end, cable, value, Status::kHorizontalForceNotPositive, &out,
-                                 [&](CatenarySolution<double>* o) {
-                                   return SolveInverse<double>(end, value, cable, warm_start, o);
-                                 });
+      const Status s = CheckCall(
+          end, cable, value, Status::kHorizontalForceNotPositive, &out,
+          [&](CatenarySolution<double>* o) { return SolveInverse<double>(end, value, cable, warm_start, o); });
       if (s == Status::kOk) {
         CheckSolution(out, end, cable);
         CDPR_FUZZ_REQUIRE(out.horizontal_force_n == value);
@@ -180,10 +185,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     default: {
       const CableEnd which = (mode & 0x40) ? CableEnd::kA : CableEnd::kB;
-      const Status s = CheckCall(end, cable, value, Status::kTensionNotPositive, &out,
-                                 [&](CatenarySolution<double>* o) {
-                                   return SolveInverseFromTension<double>(end, value, which, cable, o);
-                                 });
+      const Status s = CheckCall(
+          end, cable, value, Status::kTensionNotPositive, &out,
+          [&](CatenarySolution<double>* o) { return SolveInverseFromTension<double>(end, value, which, cable, o); });
       if (s == Status::kOk) {
         CheckSolution(out, end, cable);
         const double tension = which == CableEnd::kA ? out.tension_a_n : out.tension_b_n;

@@ -24,7 +24,8 @@ using namespace cdpr::pil_link;
 // Reads the fuzz input in chunks (1..chunk bytes per Read, as a FIFO may deliver); writes are decoded back.
 class FuzzTransport final : public LinkTransport {
  public:
-  FuzzTransport(const std::uint8_t* data, std::size_t size, std::size_t chunk) : data_(data), size_(size), chunk_(chunk) {}
+  FuzzTransport(const std::uint8_t* data, std::size_t size, std::size_t chunk)
+      : data_(data), size_(size), chunk_(chunk) {}
   FrameDecoder written;
   std::size_t replies = 0;
   TickReplyMessage last_reply;

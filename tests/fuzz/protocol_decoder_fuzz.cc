@@ -101,8 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CanFrame again;
   const Status encoded = catalog::EncodeAny(message, again);
   CDPR_FUZZ_REQUIRE(encoded == Status::kOk || encoded == Status::kOutOfRange);
-  CDPR_FUZZ_REQUIRE(again.id == frame.id && again.size == frame.size && !again.extended && !again.fd &&
-                    !again.remote);
+  CDPR_FUZZ_REQUIRE(again.id == frame.id && again.size == frame.size && !again.extended && !again.fd && !again.remote);
   for (std::size_t i = again.size; i < again.data.size(); ++i) CDPR_FUZZ_REQUIRE(again.data[i] == 0);
   const std::uint64_t original = Word(frame, frame.size);
   const std::uint64_t reencoded = Word(again, again.size);

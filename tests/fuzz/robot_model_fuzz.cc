@@ -24,8 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   model.name = "untouched";
   model.cable_count = -1;
   std::string error;
-  const Status s = ParseRobotModel(std::string_view(reinterpret_cast<const char*>(data), size), "'fuzz input'",
-                                   &model, &error);
+  const Status s =
+      ParseRobotModel(std::string_view(reinterpret_cast<const char*>(data), size), "'fuzz input'", &model, &error);
   if (s != Status::kOk) {
     CDPR_FUZZ_REQUIRE(!error.empty());
     CDPR_FUZZ_REQUIRE(model.name == "untouched" && model.cable_count == -1);

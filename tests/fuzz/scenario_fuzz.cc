@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cdpr::sim::Scenario scenario;
   scenario.name = "untouched";
   std::string error;
-  if (!cdpr::sim::ParseScenario(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz input",
-                                &scenario, &error)) {
+  if (!cdpr::sim::ParseScenario(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz input", &scenario,
+                                &error)) {
     CDPR_FUZZ_REQUIRE(!error.empty());
     CDPR_FUZZ_REQUIRE(scenario.name == "untouched");
     return 0;

@@ -83,7 +83,10 @@ class Generator {
       for (auto& b : f.data) b = static_cast<std::uint8_t>(Bits(8));
       switch (Bits(2)) {
         case 0: f.size = static_cast<std::uint8_t>((f.size + 1 + Bits(3)) % 9); break;
-        case 1: f.fd = true; f.size = Chance(0.5) ? 64 : f.size; break;
+        case 1:
+          f.fd = true;
+          f.size = Chance(0.5) ? 64 : f.size;
+          break;
         case 2: f.remote = true; break;
         default: f.extended = true; break;
       }
@@ -124,14 +127,16 @@ class Generator {
     } else if (r < 0.65) {  // setpoint near the drum's length, or anywhere in the field's range
       const double length = Chance(0.9) ? length_m + Uniform(-0.002, 0.002) : Uniform(-1, 170);
       const double tension = Chance(0.9) ? Uniform(500, 1500) : Uniform(-10, 14000);
-      const auto raw_length = static_cast<std::uint64_t>(std::llround(std::fmin(std::fmax(length, 0), 167.77215) * 1e5));
+      const auto raw_length =
+          static_cast<std::uint64_t>(std::llround(std::fmin(std::fmax(length, 0), 167.77215) * 1e5));
       const auto raw_tension = static_cast<std::uint64_t>(std::llround(std::fmin(std::fmax(tension, 0), 13107.1) * 10));
       const std::uint8_t sequence = Chance(0.9) ? sync_ : static_cast<std::uint8_t>(Bits(8));
       w = raw_length | (raw_tension << 24) | (std::uint64_t{sequence} << 48);
       f.id = kSetpointBase + node;
       f.size = 7;
     } else if (r < 0.90) {  // coordinator heartbeat
-      heartbeat_ = Chance(0.95) ? static_cast<std::uint8_t>((heartbeat_ + 1) & 0x0F) : static_cast<std::uint8_t>(Bits(4));
+      heartbeat_ =
+          Chance(0.95) ? static_cast<std::uint8_t>((heartbeat_ + 1) & 0x0F) : static_cast<std::uint8_t>(Bits(4));
       w = 2u | (std::uint64_t{heartbeat_} << 4);
       f.id = kHeartbeatId;
       f.size = 3;
@@ -144,8 +149,8 @@ class Generator {
       // 1 read, 2 write, 3 commit (docs/cdpr.dbc); other codes are bad commands.
       const std::uint32_t command = c < 0.55 ? 1 : c < 0.9 ? 2 : c < 0.92 ? 3 : Bits(4);
       std::uint32_t value_bits = Bits(32);
-      const ParameterSpec* changed = command == 2 && state == WinchState::kFault && Chance(0.5)
-                                         ? ChangedParameter(table, count, config) : nullptr;
+      const ParameterSpec* changed =
+          command == 2 && state == WinchState::kFault && Chance(0.5) ? ChangedParameter(table, count, config) : nullptr;
       if (changed != nullptr) {
         // The coordinator repairing a winch in fault: one changed field back to its default. Random writes
         // in range are taken in fault too, and some (a slope range that excludes the cable's slope, say)
@@ -155,11 +160,14 @@ class Generator {
         std::memcpy(&value_bits, &value, sizeof value);
       } else if (command == 2 && Chance(0.1)) {
         // Plausible values of the tuning keys: taken, and changing the winch's behaviour.
-        static constexpr ParameterKey kTuning[] = {
-            ParameterKey::kVelocityLimitMPerS, ParameterKey::kAccelerationLimitMPerS2,
-            ParameterKey::kPositionGainPerS,   ParameterKey::kFeedbackBlend,
-            ParameterKey::kFeedbackUse,        ParameterKey::kModelOrder,
-            ParameterKey::kNuLimit,            ParameterKey::kEtaLimit};
+        static constexpr ParameterKey kTuning[] = {ParameterKey::kVelocityLimitMPerS,
+                                                   ParameterKey::kAccelerationLimitMPerS2,
+                                                   ParameterKey::kPositionGainPerS,
+                                                   ParameterKey::kFeedbackBlend,
+                                                   ParameterKey::kFeedbackUse,
+                                                   ParameterKey::kModelOrder,
+                                                   ParameterKey::kNuLimit,
+                                                   ParameterKey::kEtaLimit};
         key = static_cast<std::uint32_t>(kTuning[Bits(8) % 8]);
         const float value = static_cast<float>(Uniform(0.5, 2.0) * (1 + Bits(2)));
         std::memcpy(&value_bits, &value, sizeof value);
@@ -267,8 +275,8 @@ class RandomFrames : public ::testing::Test {
   // The boot cycle installs new filters (the node id may have changed): no frame in that one.
   void InjectFrame(const Before& b, Seen& seen) {
     if (b.state == WinchState::kBoot) return;
-    seen.frame = gen_.Next(b.node, static_cast<float>(plant_.Length(controller_.config())), controller_.config(),
-                           b.state);
+    seen.frame =
+        gen_.Next(b.node, static_cast<float>(plant_.Length(controller_.config())), controller_.config(), b.state);
     ++injected_;
     const bool accepted_by_filter = plant_.can.InjectReceive(seen.frame);
     const int expected_size = ExpectedSize(seen.frame.id, b.node);
@@ -289,15 +297,13 @@ class RandomFrames : public ::testing::Test {
     visits_[static_cast<int>(after)]++;
     ASSERT_FALSE(b.state == WinchState::kFault && after == WinchState::kOperational) << "cycle " << cycles_;
     ASSERT_FALSE(b.state == WinchState::kBoot && after == WinchState::kOperational) << "cycle " << cycles_;
-    seen.heartbeat_live =
-        last_heartbeat_ns_ != 0 &&
-        b.now_ns - last_heartbeat_ns_ <= static_cast<std::int64_t>(b.config.heartbeat_timeout_s * 1e9f);
+    seen.heartbeat_live = last_heartbeat_ns_ != 0 && b.now_ns - last_heartbeat_ns_ <=
+                                                         static_cast<std::int64_t>(b.config.heartbeat_timeout_s * 1e9f);
     // docs/winch_firmware.md, "One cycle": the sensors are read before the frames are taken, and a bad
     // reading (here: outside ranges a parameter write changed) stops the winch in fault at once. The frame
     // meets the state after that.
     seen.measurements_valid = controller_.last_cycle().measurements_valid;
-    const bool sensor_fault =
-        !seen.measurements_valid && b.state != WinchState::kBoot && b.state != WinchState::kFault;
+    const bool sensor_fault = !seen.measurements_valid && b.state != WinchState::kBoot && b.state != WinchState::kFault;
     seen.at_receive = sensor_fault ? WinchState::kFault : b.state;
     seen.fault_at_receive = sensor_fault ? FaultCode::kTensionOutOfRange : b.fault;
     seen.word = seen.decodable ? Word(seen.frame, seen.frame.size) : 0;
@@ -314,9 +320,9 @@ class RandomFrames : public ::testing::Test {
       if (range_fault_since_start_) ++restarts_after_a_range_fault_;
       range_fault_since_start_ = false;
     }
-    if (after == WinchState::kFault && (controller_.fault() == FaultCode::kSlopeOutOfRange ||
-                                        controller_.fault() == FaultCode::kTensionOutOfRange ||
-                                        controller_.fault() == FaultCode::kEncoderFault)) {
+    if (after == WinchState::kFault &&
+        (controller_.fault() == FaultCode::kSlopeOutOfRange || controller_.fault() == FaultCode::kTensionOutOfRange ||
+         controller_.fault() == FaultCode::kEncoderFault)) {
       range_fault_since_start_ = true;
     }
   }
@@ -381,8 +387,8 @@ class RandomFrames : public ::testing::Test {
     ASSERT_EQ(counters.commands_rejected, expected_rejected_commands_)
         << "cycle " << cycles_ << ": command " << int{seen.code} << " for " << int{seen.target} << " in "
         << protocol::Name(seen.at_receive) << " (" << protocol::Name(seen.fault_at_receive) << ") -> "
-        << protocol::Name(seen.after) << ", heartbeat " << (seen.heartbeat_live ? "live" : "lost")
-        << ", measurements " << (seen.measurements_valid ? "valid" : "invalid");
+        << protocol::Name(seen.after) << ", heartbeat " << (seen.heartbeat_live ? "live" : "lost") << ", measurements "
+        << (seen.measurements_valid ? "valid" : "invalid");
     ASSERT_EQ(counters.setpoints_ignored, expected_ignored_setpoints_) << "cycle " << cycles_;
   }
 
@@ -421,16 +427,18 @@ class RandomFrames : public ::testing::Test {
   void PrintSummary() const {
     const WinchCounters& k = controller_.counters();
     const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-    std::printf("cycles %llu, frames %llu: filtered out %llu, undecodable %u, commands refused %u, setpoints "
-                "ignored %u / accepted %llu / duplicated %u / out of range %u, parameter requests %llu (not ok %llu)\n",
-                u(cycles_), u(injected_), u(filtered_), k.frames_undecodable, k.commands_rejected, k.setpoints_ignored,
-                u(accepted_setpoints_), k.setpoints_duplicated,
-                controller_.fault_counters().count(FaultCode::kSetpointOutOfRange), u(parameter_requests_),
-                u(parameter_non_ok_));
-    std::printf("cycles per state: boot %llu, pre-operational %llu, operational %llu, hold %llu, fault %llu; "
-                "%llu starts, %llu cycles with the drum moving\n",
-                u(visits_[0]), u(visits_[1]), u(visits_[2]), u(visits_[3]), u(visits_[4]), u(operational_entries_),
-                u(moving_cycles_));
+    std::printf(
+        "cycles %llu, frames %llu: filtered out %llu, undecodable %u, commands refused %u, setpoints "
+        "ignored %u / accepted %llu / duplicated %u / out of range %u, parameter requests %llu (not ok %llu)\n",
+        u(cycles_), u(injected_), u(filtered_), k.frames_undecodable, k.commands_rejected, k.setpoints_ignored,
+        u(accepted_setpoints_), k.setpoints_duplicated,
+        controller_.fault_counters().count(FaultCode::kSetpointOutOfRange), u(parameter_requests_),
+        u(parameter_non_ok_));
+    std::printf(
+        "cycles per state: boot %llu, pre-operational %llu, operational %llu, hold %llu, fault %llu; "
+        "%llu starts, %llu cycles with the drum moving\n",
+        u(visits_[0]), u(visits_[1]), u(visits_[2]), u(visits_[3]), u(visits_[4]), u(operational_entries_),
+        u(moving_cycles_));
     std::printf("parameter writes taken in fault %llu, restarts after a range fault %llu\n", u(writes_taken_in_fault_),
                 u(restarts_after_a_range_fault_));
     std::printf("faults raised:");

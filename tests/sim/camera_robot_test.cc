@@ -1,8 +1,8 @@
 // The camera robot of papers/001 (4 cables, 3-DOF point mass, m = n + 1) in the whole lockstep simulation:
 // its built-in scenario, and the refusal of a robot file the firmware cannot be configured for.
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"

@@ -2,6 +2,8 @@
 // feedback through the winch's cable-state estimator runs, an estimator configuration whose computed margin is
 // too small is refused with its reason (and does oscillate into a slack cable when run anyway), and planning
 // the inertial force m a helps planned feedback.
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +11,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "coordinator/setpoint_planner.h"
 #include "sim/feedback_margin.h"
@@ -155,8 +155,8 @@ TEST(DynamicPlatform, TheComputedCriticalBandwidthIsWhereTheSimulatedLoopGoesUns
       EXPECT_EQ(rc, 0) << SummaryText(sum);
       EXPECT_LT(late, early) << "at " << value << " Hz (prediction " << predicted_hz << " Hz)";
     } else {
-      EXPECT_TRUE(rc == 1 || late > 3 * early) << "at " << value << " Hz: oscillation " << early << " mm then "
-                                               << late << " mm (prediction " << predicted_hz << " Hz)";
+      EXPECT_TRUE(rc == 1 || late > 3 * early) << "at " << value << " Hz: oscillation " << early << " mm then " << late
+                                               << " mm (prediction " << predicted_hz << " Hz)";
     }
   }
 }

@@ -49,9 +49,9 @@ TEST(LockstepCan, SyncToIsTrueExactlyWhenTheExpectedCountHasArrived) {
   ASSERT_TRUE(bus.InjectReceive(Frame(0x202, 2)));
   EXPECT_FALSE(node.SyncTo(3, 1'000'000));  // one short: the poll times out
   EXPECT_EQ(node.received_total(), 2u);
-  EXPECT_EQ(Drain(node).size(), 2u);        // what did arrive is delivered
+  EXPECT_EQ(Drain(node).size(), 2u);  // what did arrive is delivered
   ASSERT_TRUE(bus.InjectReceive(Frame(0x203, 3)));
-  EXPECT_TRUE(node.SyncTo(3, 1'000'000));   // exactly the expected total
+  EXPECT_TRUE(node.SyncTo(3, 1'000'000));  // exactly the expected total
   EXPECT_EQ(Drain(node).size(), 1u);
   // Everything expected is in: a later frame waits in the endpoint for the next tick's sync...
   ASSERT_TRUE(bus.InjectReceive(Frame(0x204, 4)));
@@ -84,9 +84,9 @@ TEST(LockstepCan, CoordinatorFramesAreExactlyThoseAWinchNeeds) {
     EXPECT_TRUE(IsCoordinatorFrame(id)) << std::hex << id;
     EXPECT_FALSE(IsWinchFrame(id)) << std::hex << id;
   }
-  for (const std::uint32_t id : {WinchSetpoint::IdOf(0), WinchSetpoint::IdOf(9), ParameterRequest::IdOf(0),
-                                 ParameterRequest::IdOf(9), WinchFeedback::IdOf(1), FaultReport::IdOf(1),
-                                 ParameterResponse::IdOf(1), WinchHeartbeat::IdOf(1)}) {
+  for (const std::uint32_t id :
+       {WinchSetpoint::IdOf(0), WinchSetpoint::IdOf(9), ParameterRequest::IdOf(0), ParameterRequest::IdOf(9),
+        WinchFeedback::IdOf(1), FaultReport::IdOf(1), ParameterResponse::IdOf(1), WinchHeartbeat::IdOf(1)}) {
     EXPECT_FALSE(IsCoordinatorFrame(id)) << std::hex << id;
     EXPECT_TRUE(IsWinchFrame(id)) << std::hex << id;
   }

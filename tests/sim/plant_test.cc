@@ -2,9 +2,9 @@
 // settles within millimetres of that pose (papers/000 Fig. 3 reports dX of that order for R2), in equilibrium.
 #include "sim/plant.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "coordinator/setpoint_planner.h"
 #include "robot/wrench.h"

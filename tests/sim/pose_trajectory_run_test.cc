@@ -1,9 +1,9 @@
 // A user's time-stamped 6-DOF trajectory (trajectory_csv) played on CoGiRo, and refused whole before the run
 // when it leaves the feasible workspace or the speed limits, with the offending rows named.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -72,8 +72,9 @@ Summary RunCsv(const std::string& csv_path, int* rc) {
 
 TEST(PoseTrajectoryRun, RefusesAPoseOutsideTheFeasibleWorkspaceNamingTheRow) {
   // Up to 4.5 m, 0.9 m below the exit points: no tension distribution within [100, 5000] N holds 500 kg there.
-  const std::string path = WriteCsv("too_high.csv", "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
-                                                    "0,0,0,1,0,0,0\n30,0,0,4.5,0,0,0\n60,0,0,1,0,0,0\n");
+  const std::string path = WriteCsv("too_high.csv",
+                                    "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
+                                    "0,0,0,1,0,0,0\n30,0,0,4.5,0,0,0\n60,0,0,1,0,0,0\n");
   int rc = 0;
   const Summary sum = RunCsv(path, &rc);
   EXPECT_EQ(rc, 2);
@@ -87,8 +88,9 @@ TEST(PoseTrajectoryRun, RefusesASpeedAboveTheLimitNamingTheRow) {
   // 4 m in 10 s from rest to rest: the clamped spline through two rows is the cubic d (3 v^2 - 2 v^3), whose
   // speed peaks at 1.5 d / T = 0.6 m/s > 0.5 m/s while its acceleration, at most 6 d / T^2 = 0.24 m/s^2,
   // stays within the limit.
-  const std::string path = WriteCsv("too_fast.csv", "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
-                                                    "0,-2,0,1,0,0,0\n10,2,0,1,0,0,0\n");
+  const std::string path = WriteCsv("too_fast.csv",
+                                    "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
+                                    "0,-2,0,1,0,0,0\n10,2,0,1,0,0,0\n");
   int rc = 0;
   const Summary sum = RunCsv(path, &rc);
   EXPECT_EQ(rc, 2);
@@ -98,8 +100,9 @@ TEST(PoseTrajectoryRun, RefusesASpeedAboveTheLimitNamingTheRow) {
 }
 
 TEST(PoseTrajectoryRun, ABadFileInAScenarioIsNamedWithItsLine) {
-  const std::string csv = WriteCsv("bad_rows.csv", "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
-                                                   "0,0,0,1,0,0,0\n1,0,0,1,0,abc,0\n");
+  const std::string csv = WriteCsv("bad_rows.csv",
+                                   "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
+                                   "0,0,0,1,0,0,0\n1,0,0,1,0,abc,0\n");
   const std::string json = WriteCsv("bad_rows.json", "{\"name\": \"bad\", \"trajectory_csv\": \"" + csv + "\"}");
   Scenario s;
   std::string error;

@@ -1,12 +1,12 @@
 // The scenario loader: a file is read into ParseScenario (which the scenario_loader fuzzer drives), and every
 // bad file gets false with a message naming the file and the key at fault, never an exception.
-#include "sim/scenario.h"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "sim/scenario.h"
 
 namespace cdpr::sim {
 namespace {
@@ -43,17 +43,19 @@ TEST(ScenarioLoader, IssueElevensKeysAreReadAndCheckedAndDefaultToTheDynamicPlat
   EXPECT_EQ(s.model_axial_stiffness_factor, 1.0);
   ASSERT_TRUE(ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "platform": "quasi-static",
       "carried_mass_kg": 550, "model_axial_stiffness_factor": 0.9, "linear_damping_n_s_per_m": 0,
-      "angular_damping_n_m_s": 10})", "x.json", &s, &error)) << error;
+      "angular_damping_n_m_s": 10})",
+                            "x.json", &s, &error))
+      << error;
   EXPECT_EQ(s.platform, PlatformModel::kQuasiStatic);
   EXPECT_EQ(s.carried_mass_kg, 550.0);
   EXPECT_EQ(s.model_axial_stiffness_factor, 0.9);
   EXPECT_EQ(s.linear_damping_n_s_per_m, 0.0);
   EXPECT_EQ(s.angular_damping_n_m_s, 10.0);
-  EXPECT_FALSE(ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "platform": "rigid"})", "x.json", &s,
-                             &error));
+  EXPECT_FALSE(
+      ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "platform": "rigid"})", "x.json", &s, &error));
   EXPECT_NE(error.find("'platform' = 'rigid'"), std::string::npos) << error;
-  EXPECT_FALSE(ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "carried_mass_kg": 0})", "x.json", &s,
-                             &error));
+  EXPECT_FALSE(
+      ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "carried_mass_kg": 0})", "x.json", &s, &error));
   EXPECT_NE(error.find("carried_mass_kg"), std::string::npos) << error;
   EXPECT_FALSE(ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]], "model_axial_stiffness_factor": -1})",
                              "x.json", &s, &error));

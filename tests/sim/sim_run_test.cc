@@ -1,12 +1,12 @@
 // Whole-robot lockstep runs in-process (coordinator + 8 firmware winches + plant) on a short move, and the
 // fault-injection outcomes of issue 5 section 4. Every expected bound is stated here with its reason; none is
 // taken from the code under test.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -14,8 +14,8 @@
 namespace cdpr::sim {
 namespace {
 
-constexpr double kExchangeS = 0.004;     // protocol: Sync / setpoints / feedback every 4 ms
-constexpr double kControlS = 0.001;      // winch control period
+constexpr double kExchangeS = 0.004;         // protocol: Sync / setpoints / feedback every 4 ms
+constexpr double kControlS = 0.001;          // winch control period
 constexpr double kFeedbackTimeoutS = 0.030;  // coordinator: no feedback for 30 ms
 constexpr double kSensorTimeoutS = 0.005;    // winch: no new sensor sample for 5 ms
 constexpr double kSetpointTimeoutS = 0.020;  // winch: no setpoint for 20 ms
@@ -34,9 +34,7 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-std::string OutDir(const std::string& name) {
-  return std::string(::testing::TempDir()) + "/cdpr_sim_test_" + name;
-}
+std::string OutDir(const std::string& name) { return std::string(::testing::TempDir()) + "/cdpr_sim_test_" + name; }
 
 Summary RunSim(const Scenario& s, int expected_rc, const std::string& out = "") {
   RunOptions o;
@@ -217,8 +215,8 @@ INSTANTIATE_TEST_SUITE_P(
         SensorCase{"nan_slope", SensorFault::Channel::kSlope, SensorFailure::kNotANumber, 0, "slope_not_finite",
                    2 * kControlS},
         // Noisy (sigma 5000 N around ~1500 N): a reading below 0 N within a few samples (P = 0.38 each).
-        SensorCase{"noisy_tension", SensorFault::Channel::kTension, SensorFailure::kNoisy, 5000,
-                   "tension_out_of_range", 20 * kControlS},
+        SensorCase{"noisy_tension", SensorFault::Channel::kTension, SensorFailure::kNoisy, 5000, "tension_out_of_range",
+                   20 * kControlS},
         SensorCase{"reports_fault", SensorFault::Channel::kTension, SensorFailure::kReportsFault, 0,
                    "tension_sensor_fault", 2 * kControlS}),
     [](const ::testing::TestParamInfo<SensorCase>& i) { return std::string(i.param.name); });

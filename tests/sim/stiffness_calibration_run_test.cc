@@ -2,9 +2,9 @@
 // "stiffness_calibration"): a model EA0 10 % low misplaces the platform by about a centimetre at rest; with
 // the calibration the platform rests within 0.3 mm (issue 11's bound), and bad calibration settings are
 // refused naming the key.
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -63,12 +63,12 @@ TEST(StiffnessCalibrationRun, BadSettingsAreRefusedNamingTheKey) {
     const char* json;
     const char* named;
   };
-  for (const Case& c : {Case{R"({"duration_s": -1})", "duration_s"}, Case{R"({"ramp_s": 0})", "ramp_s"},
-                        Case{R"({"max_stiffness_sigma": 1})", "max_stiffness_sigma"},
-                        Case{R"({"tension_noise_n": 0})", "tension_noise_n"},
-                        Case{R"({"stiffness_factor_min": 1})", "stiffness_factor_min"},
-                        Case{R"({"min_samples": 1.5})", "min_samples"}, Case{R"({"bandwidth": 1})", "bandwidth"},
-                        Case{R"(2)", "stiffness_calibration"}}) {
+  for (const Case& c :
+       {Case{R"({"duration_s": -1})", "duration_s"}, Case{R"({"ramp_s": 0})", "ramp_s"},
+        Case{R"({"max_stiffness_sigma": 1})", "max_stiffness_sigma"},
+        Case{R"({"tension_noise_n": 0})", "tension_noise_n"},
+        Case{R"({"stiffness_factor_min": 1})", "stiffness_factor_min"}, Case{R"({"min_samples": 1.5})", "min_samples"},
+        Case{R"({"bandwidth": 1})", "bandwidth"}, Case{R"(2)", "stiffness_calibration"}}) {
     Scenario s;
     std::string error;
     EXPECT_FALSE(ParseScenario(std::string(base) + c.json + "}", "x.json", &s, &error)) << c.json;

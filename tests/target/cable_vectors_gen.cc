@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "cable/catenary.h"
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/envelope.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 
 namespace {
 
@@ -54,9 +54,9 @@ bool MakeRow(const EnvelopePoint& p, int cable_index, Row* row) {
   row->cable = cable_index;
   cdpr::cable::literal::LiteralEvaluation<Quad> ref[3];
   for (int order = 1; order <= 3; ++order) {
-    ref[order - 1] = cdpr::cable::literal::Evaluate<Quad>(
-        p.horizontal_force_n, p.span_m, p.height_m, Quad(c.weight_per_length_n_per_m), Quad(c.axial_stiffness_n),
-        static_cast<SeriesOrder>(order));
+    ref[order - 1] = cdpr::cable::literal::Evaluate<Quad>(p.horizontal_force_n, p.span_m, p.height_m,
+                                                          Quad(c.weight_per_length_n_per_m), Quad(c.axial_stiffness_n),
+                                                          static_cast<SeriesOrder>(order));
     row->length[order - 1] = double(ref[order - 1].unstrained_length_m);
   }
   const auto& r3 = ref[2];
@@ -71,9 +71,9 @@ bool MakeRow(const EnvelopePoint& p, int cable_index, Row* row) {
   const CableProperties<long double> props{c.weight_per_length_n_per_m, c.axial_stiffness_n};
   for (int order = 1; order <= 3; ++order) {
     CableEvaluation<long double> e;
-    const Status s = cdpr::cable::Evaluate<long double>(p.horizontal_force_n,
-                                                        PlaneEndpoint<long double>{p.span_m, p.height_m}, props,
-                                                        static_cast<SeriesOrder>(order), &e);
+    const Status s =
+        cdpr::cable::Evaluate<long double>(p.horizontal_force_n, PlaneEndpoint<long double>{p.span_m, p.height_m},
+                                           props, static_cast<SeriesOrder>(order), &e);
     const auto& r = ref[order - 1];
     if (s != Status::kOk || !Agrees(e.unstrained_length_m, r.unstrained_length_m, 0.0) ||
         !Agrees(e.tan_beta_b, r.tan_beta_b, 1.0) || !Agrees(e.tan_beta_a, r.tan_beta_a, 1.0)) {
@@ -123,9 +123,9 @@ int main(int argc, char** argv) {
     const CableProperties<float> props{c.weight_per_length_n_per_m, c.axial_stiffness_n};
     for (int order = 1; order <= 3; ++order) {
       CableEvaluation<float> e;
-      const Status s = cdpr::cable::Evaluate<float>(row.p.horizontal_force_n,
-                                                    PlaneEndpoint<float>{row.p.span_m, row.p.height_m}, props,
-                                                    static_cast<SeriesOrder>(order), &e);
+      const Status s =
+          cdpr::cable::Evaluate<float>(row.p.horizontal_force_n, PlaneEndpoint<float>{row.p.span_m, row.p.height_m},
+                                       props, static_cast<SeriesOrder>(order), &e);
       if (s != Status::kOk) {
         host_length_ratio = INFINITY;
         continue;
@@ -193,9 +193,10 @@ int main(int argc, char** argv) {
     std::perror(argv[2]);
     return 1;
   }
-  std::printf("cable_vectors_gen: %zu vectors (%d left out near eta = 1); host float max |error|: L0 %.3g %.3g %.3g m "
-              "(orders 1-3), tan_b %.3g, tan_a %.3g, worst error/bound L0 %.3f tan %.3f\n",
-              rows.size(), left_out, host_length[0], host_length[1], host_length[2], host_tan_b, host_tan_a,
-              host_length_ratio, host_tan_ratio);
+  std::printf(
+      "cable_vectors_gen: %zu vectors (%d left out near eta = 1); host float max |error|: L0 %.3g %.3g %.3g m "
+      "(orders 1-3), tan_b %.3g, tan_a %.3g, worst error/bound L0 %.3f tan %.3f\n",
+      rows.size(), left_out, host_length[0], host_length[1], host_length[2], host_tan_b, host_tan_a, host_length_ratio,
+      host_tan_ratio);
   return 0;
 }

@@ -33,7 +33,8 @@ TEST(OpenBus, PortAndGroupRangesAtTheirEdges) {
   EXPECT_EQ(ErrorOf("udp:10.0.0.1:65536"), "bus 'udp:10.0.0.1:65536': bad port '65536' (1..65535)");
   EXPECT_EQ(ErrorOf("udp:223.255.255.255:43113"),
             "bus 'udp:223.255.255.255:43113': 223.255.255.255 is not a multicast group (224.0.0.0/4)");
-  EXPECT_EQ(ErrorOf("udp:240.0.0.0:43113"), "bus 'udp:240.0.0.0:43113': 240.0.0.0 is not a multicast group (224.0.0.0/4)");
+  EXPECT_EQ(ErrorOf("udp:240.0.0.0:43113"),
+            "bus 'udp:240.0.0.0:43113': 240.0.0.0 is not a multicast group (224.0.0.0/4)");
 }
 
 TEST(OpenBus, MissingSocketCanInterfaceIsNamed) {

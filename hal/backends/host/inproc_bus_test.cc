@@ -89,7 +89,7 @@ TEST(InprocBus, PollTimesOutAndWakesOnAFrameFromAnotherThread) {
   EXPECT_EQ(rx->Poll(0), Status::kDeadlineExceeded);
   EXPECT_EQ(rx->Poll(1000000), Status::kDeadlineExceeded);
   std::thread sender([&] { (void)tx->Send(Frame(0x55)); });  // the receiver's Poll below is under test
-  EXPECT_EQ(rx->Poll(10'000'000'000), Status::kOk);  // returns as soon as the frame is there
+  EXPECT_EQ(rx->Poll(10'000'000'000), Status::kOk);          // returns as soon as the frame is there
   sender.join();
   CanFrame f;
   ASSERT_EQ(rx->Receive(f), Status::kOk);

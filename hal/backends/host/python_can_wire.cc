@@ -108,16 +108,28 @@ bool ReadValue(Reader& r, Value& v) {
   }
   switch (tag) {
     case 0xC0: v.kind = Value::kNil; return true;
-    case 0xC2: v.kind = Value::kBool; v.b = false; return true;
-    case 0xC3: v.kind = Value::kBool; v.b = true; return true;
-    case 0xCC: case 0xCD: case 0xCE: case 0xCF: {
+    case 0xC2:
+      v.kind = Value::kBool;
+      v.b = false;
+      return true;
+    case 0xC3:
+      v.kind = Value::kBool;
+      v.b = true;
+      return true;
+    case 0xCC:
+    case 0xCD:
+    case 0xCE:
+    case 0xCF: {
       const int n = 1 << (tag - 0xCC);
       if (!r.BigEndian(n, u)) return false;
       v.kind = Value::kInt;
       v.i = static_cast<std::int64_t>(u);
       return u <= 0x7FFFFFFFFFFFFFFFull;
     }
-    case 0xD0: case 0xD1: case 0xD2: case 0xD3: {
+    case 0xD0:
+    case 0xD1:
+    case 0xD2:
+    case 0xD3: {
       const int n = 1 << (tag - 0xD0);
       if (!r.BigEndian(n, u)) return false;
       v.kind = Value::kInt;
@@ -140,7 +152,10 @@ bool ReadValue(Reader& r, Value& v) {
       std::memcpy(&v.f, &u, sizeof v.f);
       return true;
     }
-    case 0xC4: case 0xC5: case 0xD9: case 0xDA: {
+    case 0xC4:
+    case 0xC5:
+    case 0xD9:
+    case 0xDA: {
       const bool bin = tag == 0xC4 || tag == 0xC5;
       const int n = (tag == 0xC4 || tag == 0xD9) ? 1 : 2;
       if (!r.BigEndian(n, u)) return false;

@@ -13,7 +13,8 @@ namespace {
 
 std::vector<std::uint8_t> FromHex(const std::string& hex) {
   std::vector<std::uint8_t> out;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2)
+    out.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
   return out;
 }
 
@@ -75,7 +76,8 @@ TEST(PythonCanWire, RefusesWhatPythonCanRefuses) {
   std::string why;
   // msgpack.packb({'timestamp': 1.0, 'arbitration_id': 1, 'is_extended_id': False, 'data': 'ab', 'dlc': 2})
   const auto str_data = FromHex(
-      "85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696401ae69735f657874656e6465645f6964c2a464617461"
+      "85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696401ae69735f657874656e6465645f6964c2a4646174"
+      "61"
       "a26162a3646c6302");
   EXPECT_FALSE(DecodePythonCan(str_data.data(), str_data.size(), f, ts, &why));
   EXPECT_EQ(why, "data is not bin");
@@ -133,15 +135,16 @@ TEST(PythonCanWire, EachIdInTheSmallestIntegerFormLikeMsgpackPython) {
     std::uint32_t id;
     bool extended;
     const char* packed;  // msgpack.packb(id).hex()
-  } cases[] = {{0x7F, false, "7f"},          {0x80, false, "cc80"},         {0xFF, false, "ccff"},
-               {0x100, false, "cd0100"},     {0xFFFF, true, "cdffff"},      {0x10000, true, "ce00010000"}};
+  } cases[] = {{0x7F, false, "7f"},      {0x80, false, "cc80"},    {0xFF, false, "ccff"},
+               {0x100, false, "cd0100"}, {0xFFFF, true, "cdffff"}, {0x10000, true, "ce00010000"}};
   for (const auto& c : cases) {
     CanFrame f;
     f.id = c.id;
     f.extended = c.extended;
     std::uint8_t out[kMaxPythonCanDatagram];
     const std::size_t n = EncodePythonCan(f, 0.0, out);
-    const std::string hex = std::string(kEmptyBefore) + c.packed + kEmptyBetween + (c.extended ? "c3" : "c2") + kEmptyAfter;
+    const std::string hex =
+        std::string(kEmptyBefore) + c.packed + kEmptyBetween + (c.extended ? "c3" : "c2") + kEmptyAfter;
     EXPECT_EQ(std::vector<std::uint8_t>(out, out + n), FromHex(hex)) << std::hex << c.id;
     CanFrame back;
     double ts = 1.0;
@@ -183,23 +186,27 @@ TEST(PythonCanWire, SignedAndLargeIntegersAreReadAsPythonWroteThem) {
   double ts = 0.0;
   std::string why;
   // {'timestamp': -100, 'arbitration_id': 5, 'is_extended_id': False, 'data': b''}: int8 0xd0 0x9c
-  auto bytes = FromHex("84a974696d657374616d70d09cae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a46461"
-                       "7461c400");
+  auto bytes = FromHex(
+      "84a974696d657374616d70d09cae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a46461"
+      "7461c400");
   ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why)) << why;
   EXPECT_EQ(ts, -100.0);
   // timestamp -1: negative fixint 0xff
-  bytes = FromHex("84a974696d657374616d70ffae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a464617461c4"
-                  "00");
+  bytes = FromHex(
+      "84a974696d657374616d70ffae6172626974726174696f6e5f696405ae69735f657874656e6465645f6964c2a464617461c4"
+      "00");
   ASSERT_TRUE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why)) << why;
   EXPECT_EQ(ts, -1.0);
   // arbitration_id -1 (negative fixint): refused, not read as 255
-  bytes = FromHex("84a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f6964ffae69735f657874656e6465645f"
-                  "6964c2a464617461c400");
+  bytes = FromHex(
+      "84a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f6964ffae69735f657874656e6465645f"
+      "6964c2a464617461c400");
   EXPECT_FALSE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why));
   EXPECT_EQ(why, "bad arbitration_id");
   // dlc 2**64 - 1 (uint64 0xcf): beyond int64, refused as such rather than wrapped to -1
-  bytes = FromHex("85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696405ae69735f657874656e6465645f"
-                  "6964c2a3646c63cfffffffffffffffffa464617461c400");
+  bytes = FromHex(
+      "85a974696d657374616d70cb3ff0000000000000ae6172626974726174696f6e5f696405ae69735f657874656e6465645f"
+      "6964c2a3646c63cfffffffffffffffffa464617461c400");
   EXPECT_FALSE(DecodePythonCan(bytes.data(), bytes.size(), f, ts, &why));
   EXPECT_EQ(why, "truncated or unsupported msgpack value");
 }

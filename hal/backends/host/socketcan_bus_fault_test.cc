@@ -53,8 +53,9 @@ TEST_F(SocketCanOpenErrors, InterfaceThatIsNotCan) {
 }
 
 TEST_F(SocketCanOpenErrors, NameLongerThanTheKernelAllows) {
-  EXPECT_EQ(OpenError("socketcan:vcan0123456789abc"), "bus 'socketcan:vcan0123456789abc': bad interface name "
-                                                      "'vcan0123456789abc'");
+  EXPECT_EQ(OpenError("socketcan:vcan0123456789abc"),
+            "bus 'socketcan:vcan0123456789abc': bad interface name "
+            "'vcan0123456789abc'");
 }
 
 // Each case gets a fresh vcan interface of its own, created and deleted around it.
@@ -105,7 +106,7 @@ TEST_F(SocketCanLinkFaults, GoingDownMidRunIsReportedAndRecovers) {
   EXPECT_EQ(a.Send(Frame(0x11)), Status::kFailedPrecondition);
   EXPECT_EQ(a.GetBusStatus().tx_dropped_count, 1u);
   EXPECT_EQ(a.GetBusStatus().state, CanBusState::kStopped);
-  EXPECT_EQ(b.Poll(kOneSecondNs), Status::kOk);  // the socket's pending error wakes the poller...
+  EXPECT_EQ(b.Poll(kOneSecondNs), Status::kOk);            // the socket's pending error wakes the poller...
   EXPECT_EQ(b.Receive(got), Status::kFailedPrecondition);  // ...and Receive names it
   EXPECT_EQ(b.Receive(got), Status::kUnavailable);         // reported once; the state stays
   EXPECT_EQ(b.GetBusStatus().state, CanBusState::kStopped);

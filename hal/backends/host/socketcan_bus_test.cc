@@ -177,7 +177,7 @@ TEST_F(SocketCanBusTest, ReceiveTimestampsOnTheConfiguredClock) {
   const std::int64_t after = steady.NowNs();
   ASSERT_EQ(ReceiveWithin(*c, on_c), Status::kOk);
   EXPECT_EQ(on_c.timestamp_ns, 123'456'789);  // the simulator's clock, for byte-identical logs
-  EXPECT_GE(on_b.timestamp_ns, before);         // CLOCK_MONOTONIC by default
+  EXPECT_GE(on_b.timestamp_ns, before);       // CLOCK_MONOTONIC by default
   EXPECT_LE(on_b.timestamp_ns, after);
 }
 

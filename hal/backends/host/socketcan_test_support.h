@@ -33,10 +33,10 @@ inline int Shell(const std::string& command) { return std::system((command + " >
 }  // namespace cdpr::hal::host::testing
 
 // Opens `uri` into `bus`; where it cannot be opened, fails in the VM and skips elsewhere (with the reason).
-#define CDPR_OPEN_VCAN_OR_SKIP(bus, uri, ...)                                                          \
-  do {                                                                                                 \
-    std::string open_error_;                                                                           \
-    bus = ::cdpr::hal::host::OpenBus(uri, open_error_, ##__VA_ARGS__);                                 \
-    if (!bus && ::cdpr::hal::host::testing::InTestVm()) FAIL() << "in the test VM: " << open_error_;  \
-    if (!bus) GTEST_SKIP() << "no " << (uri) << " here: " << open_error_;                              \
+#define CDPR_OPEN_VCAN_OR_SKIP(bus, uri, ...)                                                        \
+  do {                                                                                               \
+    std::string open_error_;                                                                         \
+    bus = ::cdpr::hal::host::OpenBus(uri, open_error_, ##__VA_ARGS__);                               \
+    if (!bus && ::cdpr::hal::host::testing::InTestVm()) FAIL() << "in the test VM: " << open_error_; \
+    if (!bus) GTEST_SKIP() << "no " << (uri) << " here: " << open_error_;                            \
   } while (false)

@@ -80,10 +80,22 @@ void PutScientific(double value, int significant_digits) {
   int exponent = 0;
   if (value != 0.0) {
     // Scaling by powers of ten in double costs a few ulp, far below the digits printed.
-    while (value >= 1e16) { value *= 1e-16; exponent += 16; }
-    while (value >= 10.0) { value *= 0.1; ++exponent; }
-    while (value < 1e-16) { value *= 1e16; exponent -= 16; }
-    while (value < 1.0) { value *= 10.0; --exponent; }
+    while (value >= 1e16) {
+      value *= 1e-16;
+      exponent += 16;
+    }
+    while (value >= 10.0) {
+      value *= 0.1;
+      ++exponent;
+    }
+    while (value < 1e-16) {
+      value *= 1e16;
+      exponent -= 16;
+    }
+    while (value < 1.0) {
+      value *= 10.0;
+      --exponent;
+    }
   }
   std::uint64_t limit = 1;  // 10^significant_digits
   for (int i = 0; i < significant_digits; ++i) limit *= 10;

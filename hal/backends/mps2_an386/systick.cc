@@ -5,9 +5,9 @@ namespace {
 
 // ARMv7-M System Timer registers (ARM DDI 0403, B3.3).
 struct Registers {
-  volatile std::uint32_t csr;    // control and status
-  volatile std::uint32_t rvr;    // reload value
-  volatile std::uint32_t cvr;    // current value
+  volatile std::uint32_t csr;  // control and status
+  volatile std::uint32_t rvr;  // reload value
+  volatile std::uint32_t cvr;  // current value
   volatile std::uint32_t calib;
 };
 constexpr std::uintptr_t kBase = 0xE000E010;

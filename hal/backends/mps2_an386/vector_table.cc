@@ -2,8 +2,8 @@
 // are not used by any image yet, so every external slot points at the default handler.
 #include <cstdint>
 
-#include "board/exit.h"
 #include "board/console.h"
+#include "board/exit.h"
 
 extern "C" {
 void Reset_Handler();
@@ -45,6 +45,8 @@ struct VectorTable {
   Handler entries[kCoreVectors - 1 + kExternalVectors];
 };
 
+// The table laid out by hand, several vector slots to a line.
+// clang-format off
 extern "C" __attribute__((section(".isr_vector"), used)) const VectorTable cdpr_vector_table = {
     &__stack_top,
     {
@@ -64,5 +66,6 @@ extern "C" __attribute__((section(".isr_vector"), used)) const VectorTable cdpr_
         DefaultHandler, DefaultHandler,
     },
 };
+// clang-format on
 
 }  // namespace cdpr::board

@@ -33,8 +33,8 @@ std::uint32_t Crc32(const std::uint8_t* data, std::size_t size) {
   return c ^ 0xFFFFFFFFu;
 }
 
-std::size_t EncodeFrame(MessageType type, std::uint32_t sequence, const std::uint8_t* payload,
-                        std::size_t payload_size, std::uint8_t* out, std::size_t capacity) {
+std::size_t EncodeFrame(MessageType type, std::uint32_t sequence, const std::uint8_t* payload, std::size_t payload_size,
+                        std::uint8_t* out, std::size_t capacity) {
   const std::size_t total = kHeaderBytes + payload_size + kCrcBytes;
   if (payload_size > kMaxPayload || total > capacity || (payload_size > 0 && payload == nullptr)) return 0;
   out[0] = kMagic0;

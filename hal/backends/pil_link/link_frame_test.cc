@@ -1,12 +1,13 @@
 // The link framing (link_frame.h) and messages (link_messages.h): the CRC against its check value, frames
 // through the decoder in every chunking, each kind of bad frame reported as itself and the decoder finding
 // the next good frame after it, and messages that round-trip exactly or are refused.
+#include "pil_link/link_frame.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <vector>
 
-#include "pil_link/link_frame.h"
 #include "pil_link/link_messages.h"
 
 namespace cdpr::pil_link {
@@ -75,7 +76,8 @@ TEST(LinkFrame, EncodeRefusesTooLongPayloadAndSmallBuffer) {
 TEST(LinkFrame, FramesDecodeInAnyChunking) {
   std::vector<std::uint8_t> stream;
   for (std::uint32_t s = 0; s < 3; ++s) {
-    const std::vector<std::uint8_t> f = Frame(MessageType::kTick, s, std::vector<std::uint8_t>(std::size_t{s} * 7, 'P'));
+    const std::vector<std::uint8_t> f =
+        Frame(MessageType::kTick, s, std::vector<std::uint8_t>(std::size_t{s} * 7, 'P'));
     stream.insert(stream.end(), f.begin(), f.end());
   }
   for (std::size_t chunk : {std::size_t{1}, std::size_t{3}, std::size_t{10}, kMaxFrameBytes}) {
@@ -147,7 +149,8 @@ TickMessage SampleTick() {
   t.received.frames[0].id = 0x123;
   t.received.frames[0].size = 8;
   t.received.frames[0].timestamp_ns = 99;
-  for (int i = 0; i < 8; ++i) t.received.frames[0].data[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i * 17);
+  for (int i = 0; i < 8; ++i)
+    t.received.frames[0].data[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i * 17);
   t.received.frames[1].id = 0x1ABCDEF;
   t.received.frames[1].extended = true;
   t.received.frames[1].size = 0;

@@ -29,8 +29,8 @@ enum class CanBusState : std::uint8_t {
 
 struct CanBusStatus {
   CanBusState state = CanBusState::kStopped;
-  std::uint8_t tx_error_count = 0;  // TEC (saturated at 255)
-  std::uint8_t rx_error_count = 0;  // REC (saturated at 255)
+  std::uint8_t tx_error_count = 0;      // TEC (saturated at 255)
+  std::uint8_t rx_error_count = 0;      // REC (saturated at 255)
   std::uint32_t rx_overflow_count = 0;  // frames lost because the receive queue was full
   std::uint32_t tx_dropped_count = 0;   // frames the backend could not send
   std::uint32_t rx_frame_count = 0;

@@ -23,9 +23,9 @@ class Clock {
 };
 
 struct Tick {
-  std::uint64_t index = 0;      // number of this tick since Start (0, 1, 2, ...); skipped ticks are counted
-  std::int64_t time_ns = 0;     // the tick's nominal time on the tick's clock
-  std::uint32_t missed = 0;     // ticks skipped since the previous Wait returned (deadline misses)
+  std::uint64_t index = 0;   // number of this tick since Start (0, 1, 2, ...); skipped ticks are counted
+  std::int64_t time_ns = 0;  // the tick's nominal time on the tick's clock
+  std::uint32_t missed = 0;  // ticks skipped since the previous Wait returned (deadline misses)
 };
 
 // The control loop's heartbeat: `while (tick.Wait(t) == Status::kOk) controller.Step(t);`.

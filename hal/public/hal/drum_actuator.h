@@ -19,7 +19,7 @@ struct DrumActuatorStatus {
   bool brake_engaged = true;  // a drive that has not been told otherwise holds the brake
   bool drive_fault = false;   // the drive reports a fault (over-current, over-temperature, ...)
   DrumCommandMode mode = DrumCommandMode::kVelocity;
-  float torque_limit_nm = 0.0f;       // what the drive can deliver (> 0), for the controller's saturation
+  float torque_limit_nm = 0.0f;  // what the drive can deliver (> 0), for the controller's saturation
   float velocity_limit_rad_per_s = 0.0f;
 };
 
@@ -57,8 +57,8 @@ class DrumActuator {
 };
 
 struct EncoderReading {
-  std::int64_t counts = 0;       // multi-turn position; the scaling (counts per drum turn) is configuration
-  std::int64_t timestamp_ns = 0; // when the position was latched, on the HAL clock
+  std::int64_t counts = 0;        // multi-turn position; the scaling (counts per drum turn) is configuration
+  std::int64_t timestamp_ns = 0;  // when the position was latched, on the HAL clock
 };
 
 class DrumEncoder {

@@ -6,18 +6,18 @@
 
 namespace cdpr::hal {
 
-enum class [[nodiscard]] Status : std::uint8_t {
-  kOk = 0,
-  kInvalidArgument,    // the caller passed a value the device cannot accept (bad id, size, NaN command)
-  kOutOfRange,         // a reading or command outside the device's range
-  kUnavailable,        // nothing there right now (no frame received, no new sample); try again later
-  kDeadlineExceeded,   // a wait with a timeout ran out
-  kResourceExhausted,  // a queue or table is full (transmit queue, filter bank, storage)
-  kFailedPrecondition, // the device is not in a state that allows the call (not enabled, bus off)
-  kNotFound,           // no such parameter key / interface
-  kDataLoss,           // a sample or frame was corrupt or lost
-  kUnimplemented,      // the backend does not support this (FD frames on a classic controller)
-  kInternal,           // the backend failed (OS error); its own diagnostics say more
+enum class [[nodiscard]] Status : std::uint8_t{
+    kOk = 0,
+    kInvalidArgument,     // the caller passed a value the device cannot accept (bad id, size, NaN command)
+    kOutOfRange,          // a reading or command outside the device's range
+    kUnavailable,         // nothing there right now (no frame received, no new sample); try again later
+    kDeadlineExceeded,    // a wait with a timeout ran out
+    kResourceExhausted,   // a queue or table is full (transmit queue, filter bank, storage)
+    kFailedPrecondition,  // the device is not in a state that allows the call (not enabled, bus off)
+    kNotFound,            // no such parameter key / interface
+    kDataLoss,            // a sample or frame was corrupt or lost
+    kUnimplemented,       // the backend does not support this (FD frames on a classic controller)
+    kInternal,            // the backend failed (OS error); its own diagnostics say more
 };
 
 // Every enum of the project prints the same way: a constexpr Name() overload next to the enum (found by

@@ -80,9 +80,10 @@ int Run(const char* scalar, const std::string& path, const std::string& out_path
   if (o == nullptr) return Fail("cannot write --out '" + out_path + "'");
   const bool written = std::fwrite(status.data(), 1, n, o) == n && std::fwrite(lengths.data(), sizeof(T), n, o) == n;
   if (std::fclose(o) != 0 || !written) return Fail("writing --out '" + out_path + "' failed");
-  std::printf("{\"scalar\":\"%s\",\"n\":%zu,\"repeat\":%d,\"reused_output_s\":%.9g,\"fresh_output_s\":%.9g,"
-              "\"failed\":%zu}\n",
-              scalar, n, repeat, reused_s, fresh_s, failed);
+  std::printf(
+      "{\"scalar\":\"%s\",\"n\":%zu,\"repeat\":%d,\"reused_output_s\":%.9g,\"fresh_output_s\":%.9g,"
+      "\"failed\":%zu}\n",
+      scalar, n, repeat, reused_s, fresh_s, failed);
   return 0;
 }
 

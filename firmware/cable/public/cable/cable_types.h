@@ -18,9 +18,9 @@ struct PlaneEndpoint {
 
 // Order of the unstrained-length series (31) of papers/000 in R = tbx cosh(.) / EA0.
 enum class SeriesOrder : int {
-  kMassOnly = 1,          // R^1: mass, no elasticity (Kozak's length)
-  kMassAndElastic = 2,    // R^2: "Simplified R2" of papers/000
-  kThirdOrder = 3,        // R^3: the full expression (31)
+  kMassOnly = 1,        // R^1: mass, no elasticity (Kozak's length)
+  kMassAndElastic = 2,  // R^2: "Simplified R2" of papers/000
+  kThirdOrder = 3,      // R^3: the full expression (31)
 };
 
 }  // namespace cdpr::cable

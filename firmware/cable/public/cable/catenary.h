@@ -26,14 +26,14 @@ struct EndSlopes {
 // Everything the winch needs from one cable per control cycle.
 template <typename T>
 struct CableEvaluation {
-  T unstrained_length_m;   // L0 (31) at the requested order
-  T tan_beta_b;            // (17)
+  T unstrained_length_m;  // L0 (31) at the requested order
+  T tan_beta_b;           // (17)
   T tan_beta_a;
-  T vertical_force_b_n;    // tbz = tbx tan(beta) (17)
-  T tension_b_n;           // |tau_b| (3)
-  T max_tension_n;         // largest tension along the cable (at the end with the steeper tangent)
-  T nu;                    // w xb / tbx (21); the linearization (20) asks nu << 1
-  T eta;                   // max_tension / EA0 (36); the shape (9) asks eta << 1
+  T vertical_force_b_n;  // tbz = tbx tan(beta) (17)
+  T tension_b_n;         // |tau_b| (3)
+  T max_tension_n;       // largest tension along the cable (at the end with the steeper tangent)
+  T nu;                  // w xb / tbx (21); the linearization (20) asks nu << 1
+  T eta;                 // max_tension / EA0 (36); the shape (9) asks eta << 1
 };
 
 // tan(beta) at both ends from the sag terms: sinh(m + h) and sinh(m - h) expanded. One of the two sums has
@@ -67,20 +67,18 @@ T UnstrainedLengthFromSagTerms(const SagTerms<T>& t, T span_m, T strain, SeriesO
   const T second = strain * T(0.5) * span_m * (T(1) + (T(1) + T(2) * k2) * t.cosh_half_nu * t.sinhc_half_nu);
   if (order == SeriesOrder::kMassAndElastic) return first - second;
   const T q2 = T(1) + k2;
-  const T third = strain * strain * first *
-                  (q2 + t.sinh_half_nu * t.sinh_half_nu * (T(1) + T(4) * k2) * (T(1) / T(3)));
+  const T third = strain * strain * first * (q2 + t.sinh_half_nu * t.sinh_half_nu * (T(1) + T(4) * k2) * (T(1) / T(3)));
   return first - second + third;
 }
 
 constexpr bool IsValidOrder(SeriesOrder order) {
-  return order == SeriesOrder::kMassOnly || order == SeriesOrder::kMassAndElastic ||
-         order == SeriesOrder::kThirdOrder;
+  return order == SeriesOrder::kMassOnly || order == SeriesOrder::kMassAndElastic || order == SeriesOrder::kThirdOrder;
 }
 
 // The per-cycle evaluation: L0 at `order`, both slopes, forces, nu and eta, from tbx and B.
 template <typename T>
-Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable,
-                SeriesOrder order, CableEvaluation<T>* out) {
+Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable, SeriesOrder order,
+                CableEvaluation<T>* out) {
   using M = ScalarMath<T>;
   if (out == nullptr) return Status::kNullOutput;
   if (!IsValidOrder(order)) return Status::kInvalidOrder;
@@ -95,11 +93,10 @@ Status Evaluate(T horizontal_force_n, const PlaneEndpoint<T>& end, const CablePr
   e.tan_beta_a = slopes.tan_beta_a;
   e.vertical_force_b_n = horizontal_force_n * slopes.tan_beta_b;
   e.tension_b_n = horizontal_force_n * M::Sqrt(T(1) + slopes.tan_beta_b * slopes.tan_beta_b);
-  const T steeper = slopes.tan_beta_b * slopes.tan_beta_b > slopes.tan_beta_a * slopes.tan_beta_a
-                        ? slopes.tan_beta_b
-                        : slopes.tan_beta_a;
-  e.max_tension_n = steeper == slopes.tan_beta_b ? e.tension_b_n
-                                                  : horizontal_force_n * M::Sqrt(T(1) + steeper * steeper);
+  const T steeper = slopes.tan_beta_b * slopes.tan_beta_b > slopes.tan_beta_a * slopes.tan_beta_a ? slopes.tan_beta_b
+                                                                                                  : slopes.tan_beta_a;
+  e.max_tension_n =
+      steeper == slopes.tan_beta_b ? e.tension_b_n : horizontal_force_n * M::Sqrt(T(1) + steeper * steeper);
   e.nu = nu;
   e.eta = e.max_tension_n / cable.axial_stiffness_n;
   // Catches an overflowing zb / xb (a near-vertical cable) and any intermediate overflow.
@@ -132,8 +129,7 @@ Status Slopes(T horizontal_force_n, const PlaneEndpoint<T>& end, T weight_per_le
   if (out == nullptr) return Status::kNullOutput;
   T nu = T(0);
   // EA does not enter the inextensible shape; 1 stands in so the shared check applies.
-  if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)},
-                                     &nu);
+  if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)}, &nu);
       s != Status::kOk) {
     return s;
   }
@@ -148,13 +144,11 @@ Status Slopes(T horizontal_force_n, const PlaneEndpoint<T>& end, T weight_per_le
 // C1 (15) as asinh(k) - h: (15) is ln((sqrt(a^2 + s^2) + a) / s) - h with a = mu zb, s = 2 sinh(h), i.e.
 // asinh(a / s) - h, and a / s = k. asinh(|k|) = log1p(|k| + k^2 / (1 + q)) keeps small k accurate.
 template <typename T>
-Status IntegrationConstantC1(T horizontal_force_n, const PlaneEndpoint<T>& end, T weight_per_length_n_per_m,
-                             T* c1) {
+Status IntegrationConstantC1(T horizontal_force_n, const PlaneEndpoint<T>& end, T weight_per_length_n_per_m, T* c1) {
   using M = ScalarMath<T>;
   if (c1 == nullptr) return Status::kNullOutput;
   T nu = T(0);
-  if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)},
-                                     &nu);
+  if (Status s = ValidateShapeInputs(horizontal_force_n, end, CableProperties<T>{weight_per_length_n_per_m, T(1)}, &nu);
       s != Status::kOk) {
     return s;
   }

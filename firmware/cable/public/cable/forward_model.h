@@ -17,10 +17,10 @@ namespace cdpr::cable {
 
 template <typename T>
 struct CableEndEstimate {
-  PlaneEndpoint<T> end;      // B in the cable plane, A at the origin
-  T horizontal_force_n;      // tbx
-  T vertical_force_b_n;      // tbz, the cable's pull on the platform is (-tbx, -tbz) in the plane
-  T tension_b_n;             // |tau_b|
+  PlaneEndpoint<T> end;  // B in the cable plane, A at the origin
+  T horizontal_force_n;  // tbx
+  T vertical_force_b_n;  // tbz, the cable's pull on the platform is (-tbx, -tbz) in the plane
+  T tension_b_n;         // |tau_b|
 };
 
 namespace internal {

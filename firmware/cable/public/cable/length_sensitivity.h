@@ -80,8 +80,7 @@ LengthSensitivity<T> LengthSensitivityOfValid(T horizontal_force_n, T u, T nu, c
     const T four_k2 = T(4) * k2;
     const T one_four_k2 = T(1) + four_k2;
     const T p = q2 + s2 * one_four_k2 * (T(1) / T(3));
-    const T q_sigma_p_slope =
-        q * (T(2) * k2 * d + T(2) / T(3) * s2 * (four_k2 * d - t.cosh_half_nu * one_four_k2));
+    const T q_sigma_p_slope = q * (T(2) * k2 * d + T(2) / T(3) * s2 * (four_k2 * d - t.cosh_half_nu * one_four_k2));
     slope = slope + strain * strain * xb_u * (p * (T(2) * q * t.sinhc_half_nu - d * inv_q) + q_sigma_p_slope);
   }
   const T abs_k = t.midspan_slope < T(0) ? -t.midspan_slope : t.midspan_slope;
@@ -110,8 +109,8 @@ Status EvaluateLengthSensitivity(T horizontal_force_n, const PlaneEndpoint<T>& e
 
 template <typename T>
 struct LengthChange {
-  T change_m;            // L0(to) - L0(from) at fixed B
-  T error_estimate_m;    // bound on the midpoint rule's truncation error (>= 0; infinity above nu = 1)
+  T change_m;          // L0(to) - L0(from) at fixed B
+  T error_estimate_m;  // bound on the midpoint rule's truncation error (>= 0; infinity above nu = 1)
 };
 
 // L0(to_tbx) - L0(from_tbx) of (31) at `order` through the same B, as dL0/dtbx at the midpoint times the
@@ -130,8 +129,8 @@ Status UnstrainedLengthChange(T from_tbx_n, T to_tbx_n, const PlaneEndpoint<T>& 
   const T lower = from_tbx_n < to_tbx_n ? from_tbx_n : to_tbx_n;
   const T upper = from_tbx_n < to_tbx_n ? to_tbx_n : from_tbx_n;
   // ValidateShapeInputs at the slacker force, both forces finite, without its nu (the midpoint's is used).
-  const bool plausible = AllFiniteFast(from_tbx_n, to_tbx_n, end.span_m, end.height_m,
-                                       cable.weight_per_length_n_per_m, cable.axial_stiffness_n) &&
+  const bool plausible = AllFiniteFast(from_tbx_n, to_tbx_n, end.span_m, end.height_m, cable.weight_per_length_n_per_m,
+                                       cable.axial_stiffness_n) &&
                          lower > T(0) && end.span_m > T(0) && cable.weight_per_length_n_per_m > T(0) &&
                          cable.axial_stiffness_n > T(0);
   if (!plausible) {
@@ -141,8 +140,8 @@ Status UnstrainedLengthChange(T from_tbx_n, T to_tbx_n, const PlaneEndpoint<T>& 
   // The midpoint is finite and at least the lower force: it passes every check the lower one passed.
   const T mid = T(0.5) * (from_tbx_n + to_tbx_n);
   const T u = T(1) / mid;
-  const LengthSensitivity<T> at_mid = internal::LengthSensitivityOfValid(
-      mid, u, cable.weight_per_length_n_per_m * end.span_m * u, end, cable, order);
+  const LengthSensitivity<T> at_mid =
+      internal::LengthSensitivityOfValid(mid, u, cable.weight_per_length_n_per_m * end.span_m * u, end, cable, order);
   const T delta = to_tbx_n - from_tbx_n;
   const T change = at_mid.length_per_force_m_per_n * delta;
   // An infinite slope makes the change infinite, or NaN for delta = 0: one test for both.

@@ -18,12 +18,12 @@ namespace cdpr::cable {
 
 template <typename T>
 struct SagTerms {
-  T half_nu;         // h = w xb / (2 tbx)
-  T sinhc_half_nu;   // sigma = sinh(h) / h, 1 at h = 0
-  T sinh_half_nu;    // S = sinh(h)
-  T cosh_half_nu;    // C = cosh(h)
-  T midspan_slope;   // k = sinh(m) = (zb / xb) / sigma
-  T cosh_midspan;    // q = cosh(m) = sqrt(1 + k^2)
+  T half_nu;        // h = w xb / (2 tbx)
+  T sinhc_half_nu;  // sigma = sinh(h) / h, 1 at h = 0
+  T sinh_half_nu;   // S = sinh(h)
+  T cosh_half_nu;   // C = cosh(h)
+  T midspan_slope;  // k = sinh(m) = (zb / xb) / sigma
+  T cosh_midspan;   // q = cosh(m) = sqrt(1 + k^2)
 };
 
 namespace internal {
@@ -43,7 +43,7 @@ constexpr T SinhcSeries(T h) {
 
 // A type numeric_limits does not describe (__float128 under -std=c++17) takes the longer series.
 template <typename T>
-constexpr bool kSinglePrecision = std::numeric_limits<T>::is_specialized && std::numeric_limits<T>::digits <= 24;
+constexpr bool kSinglePrecision = std::numeric_limits<T>::is_specialized&& std::numeric_limits<T>::digits <= 24;
 
 }  // namespace internal
 
@@ -59,8 +59,8 @@ template <typename T>
       // Float: 4 terms below h = 1/8 (first omitted term h^8 / 9! <= 1.6e-13), 6 terms up to h = 1 (h^12 / 13! <=
       // 1.6e-10); both far below float's 6e-8.
       // Every CoGiRo cable in its workspace is on the short path (nu < 0.05).
-      t.sinhc_half_nu = half_nu < T(0.125) ? internal::SinhcSeries<T, 4>(half_nu)
-                                           : internal::SinhcSeries<T, 6>(half_nu);
+      t.sinhc_half_nu =
+          half_nu < T(0.125) ? internal::SinhcSeries<T, 4>(half_nu) : internal::SinhcSeries<T, 6>(half_nu);
     } else {
       // Double and long double: 11 terms up to h = 1 (first omitted term 1/23! = 3.9e-23).
       t.sinhc_half_nu = internal::SinhcSeries<T, 11>(half_nu);

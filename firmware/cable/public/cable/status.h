@@ -6,21 +6,21 @@
 
 namespace cdpr::cable {
 
-enum class [[nodiscard]] Status : std::uint8_t {
-  kOk = 0,
-  kSpanNotPositive,             // xb <= 0: violates (16a) of papers/000
-  kHorizontalForceNotPositive,  // tbx <= 0: violates (16b); a cable cannot push
-  kWeightNotPositive,           // w <= 0 (a massless cable needs no catenary: use MasslessLength)
-  kStiffnessNotPositive,        // EA <= 0
-  kNotFinite,                   // NaN or infinity in an input
-  kTooSlack,                    // nu = w xb / tbx above kMaxNu: the hyperbolic terms would overflow
-  kOverflow,                    // a result is not representable in the scalar type
-  kStrainTooLarge,              // eta = max tension / EA0 >= 1: the series (31) in R diverges
-  kInvalidOrder,                // series order not 1, 2 or 3
-  kTensionNotPositive,          // measured tension magnitude <= 0 (slack cable)
-  kLengthNotPositive,           // unstrained length <= 0
-  kSlopeNotBelowVertical,       // |slope| infinite: a vertical tangent at the exit point has no catenary plane
-  kNullOutput,                  // output pointer is null
+enum class [[nodiscard]] Status : std::uint8_t{
+    kOk = 0,
+    kSpanNotPositive,             // xb <= 0: violates (16a) of papers/000
+    kHorizontalForceNotPositive,  // tbx <= 0: violates (16b); a cable cannot push
+    kWeightNotPositive,           // w <= 0 (a massless cable needs no catenary: use MasslessLength)
+    kStiffnessNotPositive,        // EA <= 0
+    kNotFinite,                   // NaN or infinity in an input
+    kTooSlack,                    // nu = w xb / tbx above kMaxNu: the hyperbolic terms would overflow
+    kOverflow,                    // a result is not representable in the scalar type
+    kStrainTooLarge,              // eta = max tension / EA0 >= 1: the series (31) in R diverges
+    kInvalidOrder,                // series order not 1, 2 or 3
+    kTensionNotPositive,          // measured tension magnitude <= 0 (slack cable)
+    kLengthNotPositive,           // unstrained length <= 0
+    kSlopeNotBelowVertical,       // |slope| infinite: a vertical tangent at the exit point has no catenary plane
+    kNullOutput,                  // output pointer is null
 };
 
 // Every enum of the project prints the same way: a constexpr Name() overload next to the enum (found by

@@ -63,8 +63,7 @@ Status ClassifyShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, co
 // Checks (16a), (16b), w, EA and finiteness, and computes nu = w xb / tbx (21) when they pass.
 // Good inputs take one combined test (this runs every control cycle); only bad ones are classified.
 template <typename T>
-Status ValidateShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable,
-                           T* nu) {
+Status ValidateShapeInputs(T horizontal_force_n, const PlaneEndpoint<T>& end, const CableProperties<T>& cable, T* nu) {
   const bool plausible = AllFiniteFast(horizontal_force_n, end.span_m, end.height_m, cable.weight_per_length_n_per_m,
                                        cable.axial_stiffness_n) &&
                          horizontal_force_n > T(0) && end.span_m > T(0) && cable.weight_per_length_n_per_m > T(0) &&

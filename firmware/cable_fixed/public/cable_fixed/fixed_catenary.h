@@ -25,8 +25,7 @@ using cable::Status;
 namespace internal {
 
 constexpr bool IsValidOrder(SeriesOrder order) {
-  return order == SeriesOrder::kMassOnly || order == SeriesOrder::kMassAndElastic ||
-         order == SeriesOrder::kThirdOrder;
+  return order == SeriesOrder::kMassOnly || order == SeriesOrder::kMassAndElastic || order == SeriesOrder::kThirdOrder;
 }
 
 // |k| below 256 in Q23, with room for k^2 + 1 below 2^62 in Q46 (fixed_point::Sqrt's range).
@@ -44,7 +43,8 @@ inline Status ValidateFixedShapeInputs(std::int32_t horizontal_force_q16, const 
   if (cable.weight_per_length_q24 <= 0) return Status::kWeightNotPositive;
   if (cable.axial_stiffness_n <= 0) return Status::kStiffnessNotPositive;
   // nu = (w xb in Q44) / (tbx in Q16) in Q28; nu >= 8 exactly when w xb >= tbx 2^31 (integers, no rounding).
-  const std::uint64_t w_xb_q44 = std::uint64_t(std::uint32_t(cable.weight_per_length_q24)) * std::uint32_t(end.span_q20);
+  const std::uint64_t w_xb_q44 =
+      std::uint64_t(std::uint32_t(cable.weight_per_length_q24)) * std::uint32_t(end.span_q20);
   const std::uint64_t tbx = std::uint32_t(horizontal_force_q16);
   if (w_xb_q44 >= tbx << 31) return Status::kTooSlack;
   const std::uint32_t nu = fixed_point::Quotient(w_xb_q44, tbx, 0);
@@ -72,11 +72,12 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
 
   // k = sinh(m) = zb / (xb sigma) (13) in Q23, q = cosh(m) = sqrt(1 + k^2) in Q23.
   const std::uint32_t abs_zb = end.height_q20 < 0 ? 0u - std::uint32_t(end.height_q20) : std::uint32_t(end.height_q20);
-  const std::uint32_t abs_k = fixed_point::Quotient(abs_zb, std::uint64_t(std::uint32_t(end.span_q20)) *
-                                                                std::uint32_t(sigma), 51);
+  const std::uint32_t abs_k =
+      fixed_point::Quotient(abs_zb, std::uint64_t(std::uint32_t(end.span_q20)) * std::uint32_t(sigma), 51);
   if (abs_k > std::uint32_t{internal::kMaxMidspanSlopeQ23}) return Status::kOverflow;
   const auto k = static_cast<std::int32_t>(end.height_q20 < 0 ? -std::int64_t(abs_k) : std::int64_t(abs_k));
-  const auto q = static_cast<std::int32_t>(fixed_point::Sqrt(std::uint64_t(std::int64_t{k} * k) + (std::uint64_t{1} << 46)));
+  const auto q =
+      static_cast<std::int32_t>(fixed_point::Sqrt(std::uint64_t(std::int64_t{k} * k) + (std::uint64_t{1} << 46)));
 
   // (17) with sinh(m +- h) expanded: tan_b = k C + q S, tan_a = k C - q S, summed in Q49 and rounded once.
   // No cancellation issue in fixed point: the absolute error does not grow when the two terms nearly cancel.
@@ -116,18 +117,18 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
   const auto first = static_cast<std::int32_t>(first64);
   std::int64_t length = first;
   if (order != SeriesOrder::kMassOnly) {
-    const auto sc = static_cast<std::int32_t>(MulShift(s, cosh, 26));                       // Q31
-    const auto sc_sigma = static_cast<std::int32_t>(MulShift(sc, sigma, 31));               // Q28, < 8
-    const std::int32_t excess = sc_sigma - (s >> 3);                                         // Q28, >= 0
+    const auto sc = static_cast<std::int32_t>(MulShift(s, cosh, 26));          // Q31
+    const auto sc_sigma = static_cast<std::int32_t>(MulShift(sc, sigma, 31));  // Q28, < 8
+    const std::int32_t excess = sc_sigma - (s >> 3);                           // Q28, >= 0
     length -= MulShift(sqc, first, 31) - MulShift(end.span_q20, excess, 29);
   }
   if (order == SeriesOrder::kThirdOrder) {
-    const auto sqs = static_cast<std::int32_t>(MulShift(sq, sinh, 26));                     // Q31
-    const auto ss = static_cast<std::int32_t>(MulShift(s, sinh, 26));                       // Q31
-    const std::int64_t sqs2 = MulShift(sqs, sqs, 33);                                        // Q29
+    const auto sqs = static_cast<std::int32_t>(MulShift(sq, sinh, 26));  // Q31
+    const auto ss = static_cast<std::int32_t>(MulShift(s, sinh, 26));    // Q31
+    const std::int64_t sqs2 = MulShift(sqs, sqs, 33);                    // Q29
     constexpr std::int32_t kFourThirdsQ30 = 1431655765;
     const std::int64_t bracket = MulShift(sq, sq, 33) + MulShift(static_cast<std::int32_t>(sqs2), kFourThirdsQ30, 30) -
-                                 MulShift(ss, ss, 33);                                       // Q29, < 7/3
+                                 MulShift(ss, ss, 33);  // Q29, < 7/3
     length += MulShift(first, static_cast<std::int32_t>(bracket), 29);
   }
   if (length <= 0 || length > INT32_MAX) return Status::kOverflow;

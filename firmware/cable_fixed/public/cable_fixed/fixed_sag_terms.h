@@ -40,7 +40,7 @@ inline constexpr std::int32_t kCoshLong[5] = {1 << 30, 1 << 29, 44739243, 149130
 // h in Q29, 0 < h < 4 (checked by the caller through nu < 8).
 [[gnu::always_inline]] inline FixedSagTerms ComputeFixedSagTerms(std::int32_t half_nu_q29) {
   using fixed_point::MulShift;
-  const bool doubled = half_nu_q29 >= (1 << 28);                   // h >= 1/2
+  const bool doubled = half_nu_q29 >= (1 << 28);                         // h >= 1/2
   const std::int32_t x = doubled ? half_nu_q29 >> 2 : half_nu_q29 << 1;  // h / 8 or h in Q30
   const auto x2 = static_cast<std::int32_t>(MulShift(x, x, 30));
   std::int32_t sigma, cosh;

@@ -7,12 +7,12 @@
 namespace cdpr::cable_fixed {
 
 // Q formats of the interface.
-inline constexpr int kForceBits = 16;      // N:   tbx in (0, 32768)
-inline constexpr int kLengthBits = 20;     // m:   xb, zb, L0 in (-2048, 2048), 0.95 um steps
-inline constexpr int kWeightBits = 24;     // N/m: w in (0, 128)
-inline constexpr int kSlopeBits = 22;      // tan(beta) in (-512, 512)
-inline constexpr int kNuBits = 28;         // nu in [0, 8]
-inline constexpr int kEtaBits = 31;        // eta in [0, 1)
+inline constexpr int kForceBits = 16;   // N:   tbx in (0, 32768)
+inline constexpr int kLengthBits = 20;  // m:   xb, zb, L0 in (-2048, 2048), 0.95 um steps
+inline constexpr int kWeightBits = 24;  // N/m: w in (0, 128)
+inline constexpr int kSlopeBits = 22;   // tan(beta) in (-512, 512)
+inline constexpr int kNuBits = 28;      // nu in [0, 8]
+inline constexpr int kEtaBits = 31;     // eta in [0, 1)
 
 struct CableProperties {
   std::int32_t weight_per_length_q24;  // w = linear density * g, N/m
@@ -28,8 +28,8 @@ struct CableEvaluation {
   std::int32_t unstrained_length_q20;  // L0 (31) at the requested order, m
   std::int32_t tan_beta_b_q22;         // (17)
   std::int32_t tan_beta_a_q22;
-  std::int32_t nu_q28;                 // w xb / tbx (21)
-  std::int32_t eta_q31;                // max tension / EA0 (36)
+  std::int32_t nu_q28;   // w xb / tbx (21)
+  std::int32_t eta_q31;  // max tension / EA0 (36)
 };
 
 struct LengthChange {

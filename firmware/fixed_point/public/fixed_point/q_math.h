@@ -61,8 +61,8 @@ constexpr std::uint32_t LeadingBits(std::uint64_t x, int* zeros) {
 constexpr std::uint32_t NormalizedReciprocal(std::uint32_t d) {
   const std::uint32_t r0 = (0xFFFF'FFFFu / ((d >> 15) + 1u)) << 16;
   const auto e = static_cast<std::uint32_t>(((std::uint64_t{1} << 63) - std::uint64_t{d} * r0) >> 17);  // e 2^46
-  const auto first = static_cast<std::uint32_t>((std::uint64_t{r0} * e) >> 46);                     // r0 e
-  const auto second = static_cast<std::uint32_t>((std::uint64_t{first} * e) >> 46);                  // r0 e^2
+  const auto first = static_cast<std::uint32_t>((std::uint64_t{r0} * e) >> 46);                         // r0 e
+  const auto second = static_cast<std::uint32_t>((std::uint64_t{first} * e) >> 46);                     // r0 e^2
   return r0 + first + second;
 }
 
@@ -95,8 +95,7 @@ namespace internal {
 constexpr std::uint16_t kInverseSqrtSeed[48] = {
     32268, 31332, 30474, 29682, 28949, 28268, 27632, 27038, 26481, 25956, 25462, 24994, 24552, 24132, 23733, 23354,
     22992, 22646, 22315, 21999, 21695, 21404, 21124, 20855, 20596, 20346, 20106, 19873, 19649, 19431, 19221, 19018,
-    18821, 18630, 18444, 18264, 18090, 17920, 17755, 17594, 17438, 17285, 17137, 16992, 16851, 16714, 16579, 16448
-};
+    18821, 18630, 18444, 18264, 18090, 17920, 17755, 17594, 17438, 17285, 17137, 16992, 16851, 16714, 16579, 16448};
 
 }  // namespace internal
 
@@ -105,8 +104,8 @@ constexpr std::uint16_t kInverseSqrtSeed[48] = {
 // one residual correction s' = s + (m - s^2) / (2 s), which leaves only the truncations of the shifts.
 constexpr std::uint32_t Sqrt(std::uint64_t x) {
   const int shift = LeadingZeros64(x) & ~1;
-  const std::uint64_t m = x << shift;                           // in [2^62, 2^64)
-  const auto a = static_cast<std::uint32_t>(m >> 32);            // alpha = a / 2^32 in [1/4, 1)
+  const std::uint64_t m = x << shift;                                                 // in [2^62, 2^64)
+  const auto a = static_cast<std::uint32_t>(m >> 32);                                 // alpha = a / 2^32 in [1/4, 1)
   std::uint32_t y = std::uint32_t{internal::kInverseSqrtSeed[(a >> 26) - 16]} << 15;  // Q29, 1/sqrt(alpha)
   for (int i = 0; i < 2; ++i) {
     const auto y2 = static_cast<std::uint32_t>((std::uint64_t{y} * y) >> 30);       // Q28

@@ -13,11 +13,11 @@ constexpr std::uint8_t NextSequence(std::uint8_t sequence) {
   return static_cast<std::uint8_t>((sequence + 1u) & ((1u << Bits) - 1u));
 }
 
-enum class [[nodiscard]] SequenceResult : std::uint8_t {
-  kFirst = 0,   // first frame since Reset: nothing to compare with
-  kInOrder,     // exactly one step
-  kDuplicate,   // same counter as the previous frame: drop it
-  kGap,         // frames were lost (how many: `lost`)
+enum class [[nodiscard]] SequenceResult : std::uint8_t{
+    kFirst = 0,  // first frame since Reset: nothing to compare with
+    kInOrder,    // exactly one step
+    kDuplicate,  // same counter as the previous frame: drop it
+    kGap,        // frames were lost (how many: `lost`)
 };
 
 template <unsigned Bits>

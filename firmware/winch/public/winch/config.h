@@ -24,7 +24,7 @@ enum class FeedbackUse : std::uint8_t {
 
 struct WinchConfig {
   // The integer parameters, typed (each padded to a word: sizeof stays one word per parameter).
-  std::uint8_t node_id = 1;  // 1..8
+  std::uint8_t node_id = 1;                                          // 1..8
   cable::SeriesOrder model_order = cable::SeriesOrder::kThirdOrder;  // series order of (31)
   FeedbackUse feedback_use = FeedbackUse::kMeasuredTension;
   float control_rate_hz = 1000.0f;
@@ -36,37 +36,37 @@ struct WinchConfig {
   // Drum: unstrained length = length_at_zero_count_m + counts * 2 pi drum_radius_m / encoder_counts_per_turn.
   float drum_radius_m = 0.0675f;  // CoGiRo (cogiro.json)
   float encoder_counts_per_turn = 65536.0f;
-  float drum_inertia_kg_m2 = 0.27f;  // stored for torque-mode ports; the velocity loop does not use it
+  float drum_inertia_kg_m2 = 0.27f;     // stored for torque-mode ports; the velocity loop does not use it
   float length_at_zero_count_m = 0.0f;  // L0 between A and B when the encoder reads 0 (set at homing)
   // Cable (papers/000 Section VI values for CoGiRo).
   float weight_per_length_n_per_m = 0.62784f;  // w
   float axial_stiffness_n = 287178.5f;         // EA0 = 35 GPa * 8.2051e-6 m^2
   // Limits.
-  float tension_min_n = 100.0f;         // below: slack cable (hold)
-  float tension_max_n = 5000.0f;        // above: over-tension (hold)
+  float tension_min_n = 100.0f;           // below: slack cable (hold)
+  float tension_max_n = 5000.0f;          // above: over-tension (hold)
   float tension_sensor_max_n = 10000.0f;  // a reading outside [0, this] is a broken sensor (fault)
-  float slope_min_rad = -1.5f;          // a slope outside [min, max] is a broken sensor (fault)
+  float slope_min_rad = -1.5f;            // a slope outside [min, max] is a broken sensor (fault)
   float slope_max_rad = 1.5f;
-  float length_min_m = 0.1f;            // setpoints and measured lengths outside [min, max] are refused
+  float length_min_m = 0.1f;  // setpoints and measured lengths outside [min, max] are refused
   float length_max_m = 30.0f;
   float velocity_limit_m_per_s = 2.0f;  // of the length reference
   float acceleration_limit_m_per_s2 = 5.0f;
   float position_gain_per_s = 50.0f;    // drum speed (m/s) per metre of length error
   float following_error_max_m = 0.05f;  // |reference - measured| above: fault
   // Timing.
-  float setpoint_timeout_s = 0.02f;     // 5 exchange periods
-  float heartbeat_timeout_s = 0.3f;     // 3 coordinator heartbeats
-  float sensor_timeout_s = 0.005f;      // a sensor that delivers nothing new for this long is faulty
+  float setpoint_timeout_s = 0.02f;  // 5 exchange periods
+  float heartbeat_timeout_s = 0.3f;  // 3 coordinator heartbeats
+  float sensor_timeout_s = 0.005f;   // a sensor that delivers nothing new for this long is faulty
   // Model use.
-  float feedback_blend = 0.5f;          // weight of the measured tbx for kBlend
+  float feedback_blend = 0.5f;  // weight of the measured tbx for kBlend
   // Corner of the cable-state estimator's low-pass on the measured-minus-planned tbx (feedback_correction.h);
   // designed well below the platform's cable-stiffness mode (docs/feedback_design.md).
   float feedback_bandwidth_hz = 0.2f;
   // The part of the tension error used unfiltered (proportional, acts at once on drag and load changes);
   // the rest goes through the low-pass. 0 for noisy sensors on sagging cables (the camera robot).
   float feedback_direct_share = 0.5f;
-  float nu_limit = 0.1f;                // model_valid false above (papers/000 asks nu << 1)
-  float eta_limit = 0.01f;              // and above this eta (eta << 1)
+  float nu_limit = 0.1f;    // model_valid false above (papers/000 asks nu << 1)
+  float eta_limit = 0.01f;  // and above this eta (eta << 1)
 };
 
 struct ParameterSpec {

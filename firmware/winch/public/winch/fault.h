@@ -16,8 +16,8 @@ using protocol::FaultCode;
 // winch or may pass). Everything else is a fault: drive off until a reset command.
 constexpr bool IsHoldFault(FaultCode code) {
   return code == FaultCode::kSetpointTimeout || code == FaultCode::kCoordinatorHeartbeatLost ||
-         code == FaultCode::kSlackCable || code == FaultCode::kOverTension ||
-         code == FaultCode::kSetpointOutOfRange || code == FaultCode::kBusOff;
+         code == FaultCode::kSlackCable || code == FaultCode::kOverTension || code == FaultCode::kSetpointOutOfRange ||
+         code == FaultCode::kBusOff;
 }
 
 // Saturating per-code counters since boot.

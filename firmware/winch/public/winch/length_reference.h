@@ -60,8 +60,7 @@ inline bool LengthReference::Step(float target_length_m, float target_velocity_m
   const float correction = deadbeat < braking ? deadbeat : braking;
   float velocity = feedforward + (error < 0.0f ? -correction : correction);
   const float speed_limited = Clamp(velocity, -vmax, vmax);
-  const float accel_limited =
-      Clamp(speed_limited, velocity_m_per_s_ - dv_max, velocity_m_per_s_ + dv_max);
+  const float accel_limited = Clamp(speed_limited, velocity_m_per_s_ - dv_max, velocity_m_per_s_ + dv_max);
   limited |= accel_limited != velocity;
   velocity = accel_limited;
   velocity_m_per_s_ = velocity;

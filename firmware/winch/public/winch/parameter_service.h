@@ -68,12 +68,11 @@ class ParameterService {
         if (!writable) {
           response.status = ParameterStatus::kWrongState;
         } else {
-          response.status = storage_.Commit() == hal::Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
+          response.status =
+              storage_.Commit() == hal::Status::kOk ? ParameterStatus::kOk : ParameterStatus::kStorageError;
         }
         break;
-      default:
-        response.status = ParameterStatus::kBadCommand;
-        break;
+      default: response.status = ParameterStatus::kBadCommand; break;
     }
     return response;
   }

@@ -60,8 +60,9 @@ class SensorFrontEnd {
 
     const hal::Status ts = ReadInRange(tension_, &hal::TensionReading::tension_n, 0.0f, config.tension_sensor_max_n,
                                        kTensionCodes, now_ns, last_tension_ns_, record.tension_n, valid, fault);
-    const hal::Status ss = ReadInRange(slope_, &hal::SlopeReading::slope_rad, config.slope_min_rad, config.slope_max_rad,
-                                       kSlopeCodes, now_ns, last_slope_ns_, record.slope_rad, valid, fault);
+    const hal::Status ss =
+        ReadInRange(slope_, &hal::SlopeReading::slope_rad, config.slope_min_rad, config.slope_max_rad, kSlopeCodes,
+                    now_ns, last_slope_ns_, record.slope_rad, valid, fault);
 
     // A sample read this cycle is fresh: only a cycle without one can find it stale.
     if ((ts != hal::Status::kOk || ss != hal::Status::kOk) && relied_on) {

@@ -14,12 +14,16 @@ inline float TangentOfSlope(float slope_rad) {
   const bool reduce = x >= 0.785398163f;  // pi/4, the end of the polynomial's interval
   // z = x - pi/2 in three parts (Cody-Waite): the first two subtractions are exact, so z keeps its
   // relative precision next to pi/2, where tan is -1/z.
-  const float z = reduce ? ((x - 2.0f * 0.78515625f) - 2.0f * 2.4187564849853515625e-4f) -
-                               2.0f * 3.77489497744594108e-8f
-                         : x;
+  const float z =
+      reduce ? ((x - 2.0f * 0.78515625f) - 2.0f * 2.4187564849853515625e-4f) - 2.0f * 3.77489497744594108e-8f : x;
   const float zz = z * z;
-  const float p = (((((9.38540185543e-3f * zz + 3.11992232697e-3f) * zz + 2.44301354525e-2f) * zz +
-                     5.34112807005e-2f) * zz + 1.33387994085e-1f) * zz + 3.33331568548e-1f) * zz * z + z;
+  const float p =
+      (((((9.38540185543e-3f * zz + 3.11992232697e-3f) * zz + 2.44301354525e-2f) * zz + 5.34112807005e-2f) * zz +
+        1.33387994085e-1f) *
+           zz +
+       3.33331568548e-1f) *
+          zz * z +
+      z;
   const float t = reduce ? -1.0f / p : p;
   return slope_rad < 0.0f ? -t : t;
 }

@@ -23,8 +23,8 @@ enum class StateEvent : std::uint8_t {
   kHold,
   kResetFault,
   kResetNode,
-  kHoldFault,   // IsHoldFault: the cause is outside the winch or may pass
-  kFault,       // every other fault code
+  kHoldFault,  // IsHoldFault: the cause is outside the winch or may pass
+  kFault,      // every other fault code
 };
 inline constexpr std::size_t kStateEventCount = 7;
 inline constexpr std::size_t kWinchStateCount = 5;  // boot .. fault, protocol::WinchState's values

@@ -17,8 +17,8 @@
 
 #include "cable/cable_types.h"
 #include "cable/status.h"
-#include "hal/can.h"
 #include "hal/cable_sensors.h"
+#include "hal/can.h"
 #include "hal/clock.h"
 #include "hal/drum_actuator.h"
 #include "hal/parameter_storage.h"
@@ -27,8 +27,8 @@
 #include "protocol/sequence.h"
 #include "winch/config.h"
 #include "winch/cycle_record.h"
-#include "winch/feedback_correction.h"
 #include "winch/fault.h"
+#include "winch/feedback_correction.h"
 #include "winch/length_reference.h"
 #include "winch/parameter_service.h"
 #include "winch/sensor_front_end.h"
@@ -52,18 +52,18 @@ struct WinchHal {
 
 struct WinchCounters {
   std::uint32_t cycles = 0;
-  std::uint32_t deadline_misses = 0;      // ticks the caller reported missed (Step(const Tick&))
+  std::uint32_t deadline_misses = 0;  // ticks the caller reported missed (Step(const Tick&))
   std::uint32_t setpoints_accepted = 0;
-  std::uint32_t setpoints_ignored = 0;    // not operational
-  std::uint32_t setpoints_lost = 0;       // sequence gaps
+  std::uint32_t setpoints_ignored = 0;  // not operational
+  std::uint32_t setpoints_lost = 0;     // sequence gaps
   std::uint32_t setpoints_duplicated = 0;
-  std::uint32_t commands_rejected = 0;    // not allowed in the current state, or unknown
-  std::uint32_t heartbeats_lost = 0;      // coordinator heartbeat sequence gaps
-  std::uint32_t frames_undecodable = 0;   // accepted by the filters but not a valid protocol frame
+  std::uint32_t commands_rejected = 0;   // not allowed in the current state, or unknown
+  std::uint32_t heartbeats_lost = 0;     // coordinator heartbeat sequence gaps
+  std::uint32_t frames_undecodable = 0;  // accepted by the filters but not a valid protocol frame
   std::uint32_t send_failures = 0;
   std::uint32_t parameter_writes_rejected = 0;
-  std::uint32_t warning_cycles = 0;       // cycles with any model-validity warning
-  std::uint32_t filter_failures = 0;      // the CAN controller refused the boot's acceptance filters
+  std::uint32_t warning_cycles = 0;   // cycles with any model-validity warning
+  std::uint32_t filter_failures = 0;  // the CAN controller refused the boot's acceptance filters
 };
 
 // The stop command a drive refused on the way into pre-operational, hold or fault (the detail of the
@@ -169,7 +169,7 @@ class WinchController {
   std::uint8_t heartbeat_tx_sequence_ = 0;
   std::uint8_t fault_report_sequence_ = 0;
   EstimatorGains estimator_{1.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
-  float filtered_error_n_ = 0.0f;  // the estimator's state (reset on entering operational)
+  float filtered_error_n_ = 0.0f;               // the estimator's state (reset on entering operational)
   protocol::StateCommandCode requested_command_ = protocol::StateCommandCode::kNone;  // by this cycle's frames
 };
 

@@ -103,9 +103,8 @@ CatenarySolution<T> MakeSolution(T h, T v_lower, bool lower_is_a, T l0, T w, int
 template <typename T>
 bool AllFinite(const CatenarySolution<T>& s) {
   using M = cable::ScalarMath<T>;
-  return M::IsFinite(s.horizontal_force_n) && M::IsFinite(s.vertical_force_a_n) &&
-         M::IsFinite(s.vertical_force_b_n) && M::IsFinite(s.unstrained_length_m) && s.horizontal_force_n > T(0) &&
-         s.unstrained_length_m > T(0);
+  return M::IsFinite(s.horizontal_force_n) && M::IsFinite(s.vertical_force_a_n) && M::IsFinite(s.vertical_force_b_n) &&
+         M::IsFinite(s.unstrained_length_m) && s.horizontal_force_n > T(0) && s.unstrained_length_m > T(0);
 }
 
 }  // namespace internal
@@ -155,8 +154,8 @@ Status SolveForward(const PlaneEndpoint<T>& end, T unstrained_length_m, const Ca
   T tolerance[2];
   internal::Tolerances(end, tolerance);
   int iterations = 0;
-  if (Status s = internal::DampedNewton<T>(internal::Variant::kConvex, eval, tolerance, kMaxIterations, &h,
-                                           &v_lower, &iterations);
+  if (Status s = internal::DampedNewton<T>(internal::Variant::kConvex, eval, tolerance, kMaxIterations, &h, &v_lower,
+                                           &iterations);
       s != Status::kOk) {
     // A warm start far from the answer can be worse than the cold estimate: retry from that once.
     if (warm_start == nullptr) return s;
@@ -184,8 +183,8 @@ Status SolveInverse(const PlaneEndpoint<T>& end, T horizontal_force_n, const Cab
   if (w * end.span_m > T(600) * h) return Status::kNoSolution;
 
   T l0, vb;
-  if (warm_start != nullptr && warm_start->unstrained_length_m > T(0) &&
-      M::IsFinite(warm_start->unstrained_length_m) && M::IsFinite(warm_start->vertical_force_b_n)) {
+  if (warm_start != nullptr && warm_start->unstrained_length_m > T(0) && M::IsFinite(warm_start->unstrained_length_m) &&
+      M::IsFinite(warm_start->vertical_force_b_n)) {
     l0 = warm_start->unstrained_length_m;
     vb = -warm_start->vertical_force_b_n;
   } else {
@@ -215,8 +214,8 @@ Status SolveInverse(const PlaneEndpoint<T>& end, T horizontal_force_n, const Cab
   T tolerance[2];
   internal::Tolerances(end, tolerance);
   int iterations = 0;
-  if (Status s = internal::DampedNewton<T>(internal::Variant::kLogFirst, eval, tolerance, kMaxIterations, &l0,
-                                           &v_lower, &iterations);
+  if (Status s = internal::DampedNewton<T>(internal::Variant::kLogFirst, eval, tolerance, kMaxIterations, &l0, &v_lower,
+                                           &iterations);
       s != Status::kOk) {
     // A warm start far from the answer can be worse than the cold estimate: retry from that once.
     if (warm_start == nullptr) return s;
@@ -231,9 +230,9 @@ Status SolveInverse(const PlaneEndpoint<T>& end, T horizontal_force_n, const Cab
 // The stiffness of the end B of a solved cable (for the platform statics' Jacobian).
 template <typename T>
 EndStiffness<T> ComputeEndStiffness(const CatenarySolution<T>& s, const CableProperties<T>& cable) {
-  const Profile<T> p = EvaluateProfile(s.horizontal_force_n, s.vertical_force_a_n, -s.vertical_force_b_n,
-                                       s.unstrained_length_m,
-                                       cable.weight_per_length_n_per_m, internal::Compliance(cable));
+  const Profile<T> p =
+      EvaluateProfile(s.horizontal_force_n, s.vertical_force_a_n, -s.vertical_force_b_n, s.unstrained_length_m,
+                      cable.weight_per_length_n_per_m, internal::Compliance(cable));
   const T det = p.dspan_dh * p.dheight_dvb - p.dspan_dvb * p.dheight_dh;
   EndStiffness<T> k;
   k.dh_dspan = p.dheight_dvb / det;

@@ -67,8 +67,8 @@ void ForwardInitialGuess(T span_m, T height_m, T l0, T w, T compliance_per_n, T*
     // Shorter than the chord: only the stretch makes it fit. The elastic straight cable's H, or the H at which
     // stretch and parabolic sag balance for L0 = chord, whichever is larger.
     const T straight = (chord / l0 - T(1)) / compliance_per_n * span_m / chord;
-    const T balance = cable::ScalarMath<T>::Exp(
-        M::Log(w * w * span_m * span_m * span_m / (T(24) * l0 * compliance_per_n)) / T(3));
+    const T balance =
+        cable::ScalarMath<T>::Exp(M::Log(w * w * span_m * span_m * span_m / (T(24) * l0 * compliance_per_n)) / T(3));
     h = straight > balance ? straight : balance;
   }
   if (compliance_per_n > T(0)) {

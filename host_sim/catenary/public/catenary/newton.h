@@ -9,18 +9,18 @@
 // when both residuals are within tolerance.
 #pragma once
 
+#include <limits>
+
 #include "cable/scalar_math.h"
 #include "catenary/profile.h"
 #include "catenary/status.h"
-
-#include <limits>
 
 namespace cdpr::catenary::internal {
 
 template <typename T>
 struct Residual {
-  T r[2];       // xb(state) - X, zb(state) - Z
-  T j[2][2];    // d r / d (x1 or log x1, vb)
+  T r[2];                    // xb(state) - X, zb(state) - Z
+  T j[2][2];                 // d r / d (x1 or log x1, vb)
   T objective = T(0);        // kConvex only
   T objective_scale = T(0);  // magnitude of the terms of the objective (its rounding error is ~eps times this)
   bool finite = false;

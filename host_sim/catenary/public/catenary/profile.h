@@ -17,14 +17,14 @@ namespace cdpr::catenary {
 
 template <typename T>
 struct Profile {
-  T span_m;        // xb
-  T height_m;      // zb
-  T dspan_dh;      // d xb / d H   (at fixed Vb, L0)
-  T dspan_dvb;     // d xb / d Vb
-  T dheight_dh;    // d zb / d H
-  T dheight_dvb;   // d zb / d Vb
-  T dspan_dl0;     // d xb / d L0  (at fixed H, Vb: length paid out at A)
-  T dheight_dl0;   // d zb / d L0
+  T span_m;       // xb
+  T height_m;     // zb
+  T dspan_dh;     // d xb / d H   (at fixed Vb, L0)
+  T dspan_dvb;    // d xb / d Vb
+  T dheight_dh;   // d zb / d H
+  T dheight_dvb;  // d zb / d Vb
+  T dspan_dl0;    // d xb / d L0  (at fixed H, Vb: length paid out at A)
+  T dheight_dl0;  // d zb / d L0
   // Complementary energy Phi(H, Vb) = integral over s of [tau + tau^2 / (2 EA)] ds, whose gradient is
   // (xb, zb) and whose Hessian is the (symmetric positive definite) flexibility above: Phi - H X - Vb Z is
   // strictly convex in (H, Vb), and the forward solve minimises it.
@@ -45,10 +45,10 @@ void AsinhRatio(T d, T* ratio, T* one_minus_ratio) {
   if (ad < T(2e-2)) {
     const T d2 = d * d;
     // d^2/6 - 3 d^4/40 + 5 d^6/112 - 35 d^8/1152 + 63 d^10/2816 - 231 d^12/13312
-    const T s = d2 * (T(1) / T(6) +
-                      d2 * (T(-3) / T(40) +
-                            d2 * (T(5) / T(112) +
-                                  d2 * (T(-35) / T(1152) + d2 * (T(63) / T(2816) + d2 * (T(-231) / T(13312)))))));
+    const T s =
+        d2 * (T(1) / T(6) +
+              d2 * (T(-3) / T(40) + d2 * (T(5) / T(112) + d2 * (T(-35) / T(1152) +
+                                                                d2 * (T(63) / T(2816) + d2 * (T(-231) / T(13312)))))));
     *one_minus_ratio = s;
     *ratio = T(1) - s;
     return;
@@ -103,9 +103,8 @@ Profile<T> EvaluateProfile(T horizontal_force_n, T vertical_force_a_n, T vertica
   const T vb = vertical_force_b_n;
   const T va = vertical_force_a_n;
   const T tau_b = h * qb, tau_a = h * qa;
-  const T end_terms = sa * sb > T(0)
-                          ? T(0.5) * l0 * (vb + va) * (h * h + vb * vb + va * va) / (vb * tau_b + va * tau_a)
-                          : (vb * tau_b - va * tau_a) / (T(2) * weight_per_length_n_per_m);
+  const T end_terms = sa * sb > T(0) ? T(0.5) * l0 * (vb + va) * (h * h + vb * vb + va * va) / (vb * tau_b + va * tau_a)
+                                     : (vb * tau_b - va * tau_a) / (T(2) * weight_per_length_n_per_m);
   const T tension_integral = end_terms + T(0.5) * h * l0 * g * ratio;
   const T square_integral = l0 * (h * h + (vb * vb + vb * va + va * va) / T(3));
   p.energy = tension_integral + T(0.5) * compliance_per_n * square_integral;

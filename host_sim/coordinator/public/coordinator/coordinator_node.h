@@ -23,9 +23,9 @@ inline constexpr int kMaxWinches = protocol::kWinchCount;
 
 struct CoordinatorConfig {
   int winch_count = kMaxWinches;
-  std::int64_t exchange_period_ns = 4'000'000;   // Sync / setpoints / feedback (protocol: 4 ms)
+  std::int64_t exchange_period_ns = 4'000'000;  // Sync / setpoints / feedback (protocol: 4 ms)
   std::int64_t heartbeat_period_ns = 100'000'000;
-  std::int64_t setpoint_lead_ns = 8'000'000;     // a setpoint sent after Sync k is the target of t_(k+2)
+  std::int64_t setpoint_lead_ns = 8'000'000;  // a setpoint sent after Sync k is the target of t_(k+2)
   // Detection thresholds (the times the fault tests assert against).
   std::int64_t winch_heartbeat_timeout_ns = 350'000'000;  // 3.5 heartbeat periods
   std::int64_t feedback_timeout_ns = 30'000'000;          // 7.5 exchange periods without feedback
@@ -48,8 +48,8 @@ enum class CoordinatorPhase {
 
 struct FaultEvent {
   std::int64_t time_ns = 0;
-  int node = 0;                                              // 1..kMaxWinches, 0 = the coordinator itself
-  protocol::FaultCode code = protocol::FaultCode::kNone;     // what the coordinator concluded
+  int node = 0;                                                 // 1..kMaxWinches, 0 = the coordinator itself
+  protocol::FaultCode code = protocol::FaultCode::kNone;        // what the coordinator concluded
   protocol::FaultCode winch_code = protocol::FaultCode::kNone;  // what the winch reported, if it did
   float detail = 0.0f;
 };

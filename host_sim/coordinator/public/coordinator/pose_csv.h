@@ -16,9 +16,9 @@ namespace cdpr::coordinator {
 
 struct PoseSample {
   double time_s = 0;
-  robot::Vector3 position_m = robot::Vector3::Zero();      // of P
-  robot::Vector3 xyz_euler_rad = robot::Vector3::Zero();   // roll, pitch, yaw
-  int line = 0;                                            // in the file, for messages
+  robot::Vector3 position_m = robot::Vector3::Zero();     // of P
+  robot::Vector3 xyz_euler_rad = robot::Vector3::Zero();  // roll, pitch, yaw
+  int line = 0;                                           // in the file, for messages
 };
 
 // false with `error` = "SOURCE:LINE: ..." naming the column and the value at fault: no header, a missing or

@@ -27,13 +27,13 @@ bool ParseLengthModel(const std::string& text, LengthModel* out);
 const char* LengthModelName(LengthModel model);
 
 struct CableSetpointPlan {
-  double span_m = 0;                 // xb
-  double height_m = 0;               // zb
-  double horizontal_force_n = 0;     // planned tbx
-  double tension_b_n = 0;            // |tau_b| of the closed-form model at that tbx
-  double unstrained_length_m = 0;    // L0 of `model`
-  double nu = 0;                     // (21)
-  double eta = 0;                    // (36)
+  double span_m = 0;               // xb
+  double height_m = 0;             // zb
+  double horizontal_force_n = 0;   // planned tbx
+  double tension_b_n = 0;          // |tau_b| of the closed-form model at that tbx
+  double unstrained_length_m = 0;  // L0 of `model`
+  double nu = 0;                   // (21)
+  double eta = 0;                  // (36)
 };
 
 struct PosePlan {
@@ -71,8 +71,8 @@ class SetpointPlanner {
   // supply: the dynamic tensions of a platform that really accelerates. A turning platform (6 DOF) also needs
   // Euler's moment about Pc, I alpha + omega x (I omega), with I the inertia at Pc in the world frame and
   // omega, alpha the angular velocity and acceleration (world frame).
-  bool Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out,
-            std::string* error, const robot::Vector3& acceleration_m_per_s2 = robot::Vector3::Zero(),
+  bool Plan(const robot::Vector3& center_of_mass_m, const robot::Matrix3& rotation, PosePlan* out, std::string* error,
+            const robot::Vector3& acceleration_m_per_s2 = robot::Vector3::Zero(),
             const robot::Vector3& angular_velocity_rad_per_s = robot::Vector3::Zero(),
             const robot::Vector3& angular_acceleration_rad_per_s2 = robot::Vector3::Zero()) const;
 

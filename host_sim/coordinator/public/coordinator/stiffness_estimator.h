@@ -39,24 +39,24 @@ std::string CheckStiffnessEstimatorConfig(const StiffnessEstimatorConfig& config
 
 enum class StiffnessEstimateStatus {
   kOk = 0,
-  kNone,            // not solved yet
+  kNone,  // not solved yet
   kTooFewSamples,
-  kCableFailed,     // a cable's catenary has no solution at some iterate (the message names it)
+  kCableFailed,  // a cable's catenary has no solution at some iterate (the message names it)
   kNotConverged,
-  kNotObservable,   // predicted sigma above max_stiffness_sigma
-  kInconsistent,    // residual RMS above max_residual_rms
-  kOutOfRange,      // factor outside [stiffness_factor_min, stiffness_factor_max]
+  kNotObservable,  // predicted sigma above max_stiffness_sigma
+  kInconsistent,   // residual RMS above max_residual_rms
+  kOutOfRange,     // factor outside [stiffness_factor_min, stiffness_factor_max]
 };
 const char* Name(StiffnessEstimateStatus s);
 
 struct StiffnessEstimate {
   StiffnessEstimateStatus status = StiffnessEstimateStatus::kNone;
-  robot::Pose pose;                  // of the platform frame P
-  double stiffness_factor = 1;       // EA0_est / EA0_model = 1 / q
-  double stiffness_factor_sigma = 0; // predicted 1-sigma from the stated noise and the samples
-  double axial_stiffness_n = 0;      // EA0_est
-  double position_sigma_m = 0;       // predicted 1-sigma of |P| (root of the trace of its covariance)
-  double residual_rms = 0;           // whitened: about 1 when the noise is as stated
+  robot::Pose pose;                   // of the platform frame P
+  double stiffness_factor = 1;        // EA0_est / EA0_model = 1 / q
+  double stiffness_factor_sigma = 0;  // predicted 1-sigma from the stated noise and the samples
+  double axial_stiffness_n = 0;       // EA0_est
+  double position_sigma_m = 0;        // predicted 1-sigma of |P| (root of the trace of its covariance)
+  double residual_rms = 0;            // whitened: about 1 when the noise is as stated
   int samples = 0;
   int iterations = 0;
 };

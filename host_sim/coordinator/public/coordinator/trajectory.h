@@ -48,10 +48,10 @@ class SmoothedTrapezoid {
   double TrapezoidIntegral(double t) const;  // integral_0^t of TrapezoidPosition
 
   double distance_m_ = 0;
-  double acceleration_ = 0;      // a_max (or less, never more)
-  double peak_velocity_ = 0;     // v reached in the cruise phase
-  double ramp_s_ = 0;            // t_a
-  double cruise_s_ = 0;          // t_c
+  double acceleration_ = 0;   // a_max (or less, never more)
+  double peak_velocity_ = 0;  // v reached in the cruise phase
+  double ramp_s_ = 0;         // t_a
+  double cruise_s_ = 0;       // t_c
   double trapezoid_duration_s_ = 0;
   double smoothing_s_ = 0;
 };
@@ -60,10 +60,10 @@ struct TrajectorySample {
   Vector3 position_m = Vector3::Zero();  // Pc in the world frame
   Vector3 velocity_m_per_s = Vector3::Zero();
   Vector3 acceleration_m_per_s2 = Vector3::Zero();
-  Matrix3 rotation = Matrix3::Identity();         // platform -> world (constant for waypoints)
+  Matrix3 rotation = Matrix3::Identity();                     // platform -> world (constant for waypoints)
   Vector3 angular_velocity_rad_per_s = Vector3::Zero();       // omega, world frame: dR/dt = [omega]x R
   Vector3 angular_acceleration_rad_per_s2 = Vector3::Zero();  // d omega / dt
-  Vector3 xyz_euler_rad = Vector3::Zero();        // the same as X-Y-Z Euler angles (robot/pose.h)
+  Vector3 xyz_euler_rad = Vector3::Zero();                    // the same as X-Y-Z Euler angles (robot/pose.h)
   int segment = 0;  // index of the move (or static pose, or pose row interval) this sample belongs to
 };
 
@@ -72,8 +72,8 @@ struct TrajectorySample {
 class Trajectory {
  public:
   // false (with `error` naming the bad value) for fewer than one waypoint, non-finite points or limits <= 0.
-  bool Build(const std::vector<Vector3>& waypoints_m, const ProfileLimits& limits, double dwell_s,
-             double start_hold_s, double end_hold_s, std::string* error);
+  bool Build(const std::vector<Vector3>& waypoints_m, const ProfileLimits& limits, double dwell_s, double start_hold_s,
+             double end_hold_s, std::string* error);
 
   // The user's poses of P (pose_csv.h), played from start_hold_s on: one clamped cubic spline per
   // coordinate (x, y, z, roll, pitch, yaw) with zero slope at the first and last row, so the platform starts

@@ -13,8 +13,8 @@
 namespace cdpr::coordinator {
 
 struct TrajectoryProblem {
-  double time_s = 0;   // on the trajectory's clock (holds included)
-  int line = 0;        // the pose row that starts the interval (pose trajectories), 0 for waypoints
+  double time_s = 0;  // on the trajectory's clock (holds included)
+  int line = 0;       // the pose row that starts the interval (pose trajectories), 0 for waypoints
   std::string what;
 };
 

@@ -38,16 +38,16 @@ bool ParseModel(const std::string& name, CableModelKind* out);
 struct PoseComparison {
   robot::Vector3 target_com_m = robot::Vector3::Zero();
   robot::Vector3 reached_com_m = robot::Vector3::Zero();
-  double dx_m = 0;         // (34)
-  double dl_m = 0;         // (33)
-  double nu_max = 0;       // (35)
-  double eta_max = 0;      // (36)
+  double dx_m = 0;     // (34)
+  double dl_m = 0;     // (33)
+  double nu_max = 0;   // (35)
+  double eta_max = 0;  // (36)
   // Lower bound on nu_max of any distribution at this pose and mass (tension/nu_bound.h, chords); 0 if none.
   double nu_max_lower_bound = 0;
-  robot::CableVector unstrained_length_m;            // commanded, per cable
-  robot::CableVector catenary_unstrained_length_m;   // the reference of dL
-  robot::CableVector horizontal_force_n;             // tbx the model was evaluated with
-  robot::CableVector plant_tension_a_n;              // tension at the exit points at the reached pose
+  robot::CableVector unstrained_length_m;           // commanded, per cable
+  robot::CableVector catenary_unstrained_length_m;  // the reference of dL
+  robot::CableVector horizontal_force_n;            // tbx the model was evaluated with
+  robot::CableVector plant_tension_a_n;             // tension at the exit points at the reached pose
   robot::CableVector plant_tension_b_n;
   int statics_iterations = 0;
 };

@@ -17,8 +17,8 @@
 namespace cdpr::pil {
 
 struct QemuOptions {
-  std::string image;                         // the winch_pil_image.elf
-  std::string qemu = "qemu-system-arm";      // or a path
+  std::string image;                               // the winch_pil_image.elf
+  std::string qemu = "qemu-system-arm";            // or a path
   std::int64_t start_timeout_ns = 20'000'000'000;  // QEMU start + the image's ready message
   std::int64_t tick_timeout_ns = 5'000'000'000;    // one tick's reply
   bool icount = true;  // -icount shift=0,align=off,sleep=off: instruction counts per cycle in the replies

@@ -55,8 +55,7 @@ struct RobotModel {
 // Reads one robot description. On failure `error` names the key or value at fault; `out` is untouched.
 Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string* error);
 // The same from the file's text; `source_name` (say "'cogiro.json'") starts the message of a parse error.
-Status ParseRobotModel(std::string_view json_text, const std::string& source_name, RobotModel* out,
-                       std::string* error);
+Status ParseRobotModel(std::string_view json_text, const std::string& source_name, RobotModel* out, std::string* error);
 
 // <CDPR_SHARED_DATA_DIR>/<file_name>, the directory CMake passes in (top CMakeLists.txt).
 std::string SharedDataPath(const std::string& file_name);

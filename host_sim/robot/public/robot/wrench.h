@@ -36,9 +36,8 @@ Wrench LinearizedSagWrench(const RobotModel& robot, const CableGeometries& g);  
 
 // Sum of the cable wrenches plus gravity: zero at equilibrium. horizontal_force_n and vertical_force_b_n
 // per cable (size robot.cable_count), as in CableForceOnPlatform.
-Wrench WrenchResidual(const RobotModel& robot, const Pose& pose, const CableGeometries& g,
-                      const MassProperties& body, const CableVector& horizontal_force_n,
-                      const CableVector& vertical_force_b_n);
+Wrench WrenchResidual(const RobotModel& robot, const Pose& pose, const CableGeometries& g, const MassProperties& body,
+                      const CableVector& horizontal_force_n, const CableVector& vertical_force_b_n);
 
 // Same, for massless cables with tensions t along B_i -> A_i.
 Wrench WrenchResidualMassless(const RobotModel& robot, const Pose& pose, const CableGeometries& g,

@@ -21,8 +21,8 @@ constexpr std::size_t kCandumpLineCapacity = 192;
 
 // Writes one candump log line (with its newline) for `frame` seen at `time_ns` on `interface_name`.
 // Returns the line's length; 0 when `time_ns` is negative or the line would not fit.
-std::size_t FormatCandumpLine(const hal::CanFrame& frame, std::int64_t time_ns, const char* interface_name,
-                              char* line, std::size_t capacity);
+std::size_t FormatCandumpLine(const hal::CanFrame& frame, std::int64_t time_ns, const char* interface_name, char* line,
+                              std::size_t capacity);
 
 // A hal::Can decorator that appends every frame its node sends or receives, at the clock's time, to a
 // candump log. Placed on the coordinator's endpoint above the lockstep layer, it sees every frame on the bus

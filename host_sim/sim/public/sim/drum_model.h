@@ -16,7 +16,7 @@ namespace cdpr::sim {
 struct DrumSpec {
   double radius_m = 0.0675;
   double inertia_kg_m2 = 0.27;
-  double damping_nm_s = 0.05;  // bearing and belt losses
+  double damping_nm_s = 0.05;      // bearing and belt losses
   double torque_limit_nm = 400.0;  // assumed: holds 5000 N (tension_max) at r = 0.0675 m with margin
   double velocity_limit_rad_per_s = 100.0;
   double velocity_loop_hz = 100.0;
@@ -34,8 +34,7 @@ class DrumModel {
   DrumModel(const DrumSpec& spec, double length_at_zero_m) : spec_(spec), length_at_zero_m_(length_at_zero_m) {}
 
   // Advances by dt_s with the drive's inputs and the cable's tension at the drum (held over the step).
-  void Step(double dt_s, bool enabled, bool brake_engaged, hal::DrumCommandMode mode, double command,
-            double tension_n);
+  void Step(double dt_s, bool enabled, bool brake_engaged, hal::DrumCommandMode mode, double command, double tension_n);
 
   // The cable slips on the drum by `length_m` (paid out without the drum turning: the encoder misses it).
   void Slip(double length_m) { length_at_zero_m_ += length_m; }

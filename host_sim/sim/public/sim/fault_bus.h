@@ -16,7 +16,7 @@
 namespace cdpr::sim {
 
 struct BusFaultSpec {
-  double loss_probability = 0;       // each frame independently
+  double loss_probability = 0;                                            // each frame independently
   std::int64_t burst_from_ns = std::numeric_limits<std::int64_t>::max();  // every frame lost in the window
   std::int64_t burst_length_ns = 0;
   std::int64_t delay_ns = 0;         // every frame held this long ...
@@ -81,7 +81,8 @@ class FaultyCan final : public hal::Can {
     const int copies = duplicate_draw < spec_.duplicate_probability ? 2 : 1;
     if (copies == 2) ++meter_.duplicated;
     if (spec_.delay_ns > 0 || spec_.jitter_ns > 0) {
-      std::int64_t due = now + spec_.delay_ns + static_cast<std::int64_t>(jitter_draw * static_cast<double>(spec_.jitter_ns));
+      std::int64_t due =
+          now + spec_.delay_ns + static_cast<std::int64_t>(jitter_draw * static_cast<double>(spec_.jitter_ns));
       if (!delayed_.empty() && due < delayed_.back().due_ns) due = delayed_.back().due_ns;
       for (int c = 0; c < copies; ++c) delayed_.push_back(Delayed{due, frame});
       return hal::Status::kOk;

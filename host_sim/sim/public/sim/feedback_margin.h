@@ -28,12 +28,12 @@ namespace cdpr::sim {
 struct FeedbackLoopParameters {
   double control_period_s = 1e-3;
   double position_gain_per_s = 50;
-  double velocity_loop_hz = 100;       // the drive's (sim DrumSpec)
-  double measured_share = 1;           // 0 planned, feedback_blend for blend, 1 measured
-  double estimator_bandwidth_hz = 0.2; // feedback_bandwidth_hz
-  double direct_share = 0.5;           // feedback_direct_share: the part of e used unfiltered
-  int estimator_update_every = 4;      // control periods per update of the low-pass (one exchange period)
-  double internal_force_gain = 0.1;    // the coordinator's null-space gain (already scaled by the share)
+  double velocity_loop_hz = 100;        // the drive's (sim DrumSpec)
+  double measured_share = 1;            // 0 planned, feedback_blend for blend, 1 measured
+  double estimator_bandwidth_hz = 0.2;  // feedback_bandwidth_hz
+  double direct_share = 0.5;            // feedback_direct_share: the part of e used unfiltered
+  int estimator_update_every = 4;       // control periods per update of the low-pass (one exchange period)
+  double internal_force_gain = 0.1;     // the coordinator's null-space gain (already scaled by the share)
   double linear_damping_n_s_per_m = 2000;
   double angular_damping_n_m_s = 2000;
   coordinator::LengthModel model = coordinator::LengthModel::kOrder3;

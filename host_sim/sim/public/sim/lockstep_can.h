@@ -59,7 +59,9 @@ class LockstepCan final : public hal::Can {
     queue_.pop_front();
     return hal::Status::kOk;
   }
-  hal::Status DoPoll(std::int64_t) override { return queue_.empty() ? hal::Status::kDeadlineExceeded : hal::Status::kOk; }
+  hal::Status DoPoll(std::int64_t) override {
+    return queue_.empty() ? hal::Status::kDeadlineExceeded : hal::Status::kOk;
+  }
   hal::Status DoSetFilters(const hal::CanFilter* filters, std::size_t count) override {
     filters_.assign(filters, filters + count);
     return hal::Status::kOk;

@@ -15,8 +15,8 @@
 #include "robot/pose.h"
 #include "robot/robot_model.h"
 #include "sim/drum_model.h"
-#include "statics/forward_statics.h"
 #include "sim/sensor_model.h"
+#include "statics/forward_statics.h"
 
 namespace cdpr::sim {
 
@@ -27,8 +27,8 @@ static_assert(kMaxWinches <= robot::kMaxCables, "every winch drives one cable of
 enum class PlatformModel { kQuasiStatic, kDynamic };
 
 struct PlantSensorSpecs {
-  SensorSpec tension{0, 2.0, 0.1, 1'000'000};     // N
-  SensorSpec slope{0, 2e-4, 1e-5, 1'000'000};     // rad
+  SensorSpec tension{0, 2.0, 0.1, 1'000'000};  // N
+  SensorSpec slope{0, 2e-4, 1e-5, 1'000'000};  // rad
   double encoder_counts_per_turn = 65536;
   std::int64_t encoder_sample_period_ns = 1'000'000;
 };

@@ -24,20 +24,20 @@ namespace cdpr::sim {
 inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
 struct SensorFault {
-  int node = 0;                      // 1..8
+  int node = 0;  // 1..8
   enum class Channel { kTension, kSlope } channel = Channel::kTension;
   SensorFailureSpec failure;
 };
 
 struct FaultPlan {
-  BusFaultSpec bus;                 // on every node's sends (or only on bus_node's when > 0)
-  int bus_node = 0;                 // 0: all nodes incl. the coordinator; 1..8: that winch only
-  int kill_node = 0;                // a winch killed (its process, or its controller in-process) ...
+  BusFaultSpec bus;   // on every node's sends (or only on bus_node's when > 0)
+  int bus_node = 0;   // 0: all nodes incl. the coordinator; 1..8: that winch only
+  int kill_node = 0;  // a winch killed (its process, or its controller in-process) ...
   std::int64_t kill_at_ns = kNever;
   std::int64_t restart_after_ns = -1;  // ... and restarted after this long (< 0: never)
   std::int64_t coordinator_stop_ns = kNever;
   std::vector<SensorFault> sensors;
-  int slack_node = 0;               // this drum's coupling slips: pays out slip_length_m at slip speed
+  int slack_node = 0;  // this drum's coupling slips: pays out slip_length_m at slip speed
   std::int64_t slack_at_ns = kNever;
   double slip_length_m = 0.3;
   std::int64_t overload_at_ns = kNever;  // an extra load hangs on the platform from then on
@@ -50,11 +50,11 @@ struct Scenario {
   std::string name;
   std::string robot_file = "cogiro.json";  // in CDPR_SHARED_DATA_DIR unless a path
   // Data the robot file lacks, stated by the scenario (the camera robot: inextensible cables, no winch).
-  double axial_stiffness_n = 0;      // > 0: the cables' EA0 used by the firmware and the plant instead
-  std::string winch_robot_file;      // non-empty: drum data from this robot file's "winch"
+  double axial_stiffness_n = 0;  // > 0: the cables' EA0 used by the firmware and the plant instead
+  std::string winch_robot_file;  // non-empty: drum data from this robot file's "winch"
   // Firmware parameters (winch/config.h field names = protocol ParameterKey names) set for every winch.
   std::vector<std::pair<std::string, double>> winch_parameters;
-  double mass_kg = 500;                    // platform + payload, at the platform's CAD centre of mass
+  double mass_kg = 500;  // platform + payload, at the platform's CAD centre of mass
   // What the plant really carries when it is not what the coordinator plans with (0: mass_kg); and the
   // factor on EA0 in the coordinator's and the winches' models (the plant keeps the robot file's EA0).
   double carried_mass_kg = 0;

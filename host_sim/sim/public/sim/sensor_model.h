@@ -12,9 +12,9 @@
 namespace cdpr::sim {
 
 struct SensorSpec {
-  double offset = 0;            // added to the true value
-  double noise_stddev = 0;      // white Gaussian
-  double quantum = 0;           // resolution (0: none)
+  double offset = 0;        // added to the true value
+  double noise_stddev = 0;  // white Gaussian
+  double quantum = 0;       // resolution (0: none)
   std::int64_t sample_period_ns = 1'000'000;
 };
 

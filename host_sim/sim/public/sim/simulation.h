@@ -21,10 +21,10 @@ struct RunOptions {
   std::string winch_executable;  // the binary to start for a winch process
   // Makes the winches instead of the two above (cdpr_sim --winch-image: host_sim/pil/image_pool.h).
   std::function<std::unique_ptr<WinchPool>()> make_winch_pool;
-  bool realtime = false;         // pace to the wall clock
-  std::string out_dir;           // CSV log there ("" : none)
-  std::string can_log_path;      // every frame on the bus as a candump log (sim/can_log.h) ("" : none)
-  bool progress = false;         // a progress line on stderr
+  bool realtime = false;     // pace to the wall clock
+  std::string out_dir;       // CSV log there ("" : none)
+  std::string can_log_path;  // every frame on the bus as a candump log (sim/can_log.h) ("" : none)
+  bool progress = false;     // a progress line on stderr
 };
 
 struct FaultRecord {
@@ -61,17 +61,17 @@ struct Summary {
   std::uint64_t deadline_misses = 0;
   std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
-  double injected_at_s = -1;          // the first injected fault (-1: none)
-  double detection_latency_s = -1;    // first fault reported - injected
-  double motion_after_detection_mm = -1;  // max |Pc(t) - Pc(detection)| afterwards
-  double first_hold_latency_s = -1;   // injected -> the first winch in hold or fault
-  double all_hold_latency_s = -1;     // injected -> every live winch in hold or fault
-  double speed_at_detection_m_per_s = -1;  // |dPc/dt| of the plant when the fault was reported
-  std::vector<int> final_winch_states;    // protocol::WinchState per node at the end (-1: no process)
-  std::vector<std::string> final_winch_faults;  // winch::FaultName per node at the end
-  double restart_length_jump_mm = -1;     // |reference at restart - measured| of the restarted winch
+  double injected_at_s = -1;                             // the first injected fault (-1: none)
+  double detection_latency_s = -1;                       // first fault reported - injected
+  double motion_after_detection_mm = -1;                 // max |Pc(t) - Pc(detection)| afterwards
+  double first_hold_latency_s = -1;                      // injected -> the first winch in hold or fault
+  double all_hold_latency_s = -1;                        // injected -> every live winch in hold or fault
+  double speed_at_detection_m_per_s = -1;                // |dPc/dt| of the plant when the fault was reported
+  std::vector<int> final_winch_states;                   // protocol::WinchState per node at the end (-1: no process)
+  std::vector<std::string> final_winch_faults;           // winch::FaultName per node at the end
+  double restart_length_jump_mm = -1;                    // |reference at restart - measured| of the restarted winch
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
-  std::vector<std::string> warnings;  // configurations known to go wrong (found before the run)
+  std::vector<std::string> warnings;                     // configurations known to go wrong (found before the run)
   std::string error;  // a run that could not go on (plant without equilibrium, bus failure)
 };
 

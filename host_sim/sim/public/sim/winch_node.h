@@ -1,6 +1,6 @@
 // One winch as the simulation runs it: the unchanged firmware controller (firmware/winch) on the simulated
-// HAL (hal/backends/sim: winch_hal.h over a WinchIo), its own lockstep clock, and its bus endpoint wrapped for lockstep delivery
-// and fault injection. The same class runs inside the plant's process and in a winch process (winch_process).
+// HAL (hal/backends/sim: winch_hal.h over a WinchIo), its own lockstep clock, and its bus endpoint wrapped for lockstep
+// delivery and fault injection. The same class runs inside the plant's process and in a winch process (winch_process).
 #pragma once
 
 #include <cstdint>

@@ -26,9 +26,9 @@ namespace cdpr::statics {
 
 enum class Status {
   kOk = 0,
-  kBadInput,       // sizes, non-positive lengths or mass, non-finite values (message names which)
-  kCableFailed,    // a cable's catenary has no solution at the starting pose (message names the cable)
-  kNotConverged,   // Newton did not reach the tolerance (message gives the residual)
+  kBadInput,      // sizes, non-positive lengths or mass, non-finite values (message names which)
+  kCableFailed,   // a cable's catenary has no solution at the starting pose (message names the cable)
+  kNotConverged,  // Newton did not reach the tolerance (message gives the residual)
 };
 
 const char* Name(Status s);
@@ -37,9 +37,9 @@ struct Equilibrium {
   robot::Pose pose;
   robot::CableGeometries geometry;
   std::array<catenary::CatenarySolution<double>, robot::kMaxCables> cable{};  // per cable: H, FAz, FBz, L0
-  robot::CableVector horizontal_force_n;   // H_i
-  robot::CableVector vertical_force_b_n;   // FBz_i, force on the platform, upward positive
-  robot::Wrench residual;                  // sum of wrenches at P (N, N m), ~0
+  robot::CableVector horizontal_force_n;                                      // H_i
+  robot::CableVector vertical_force_b_n;  // FBz_i, force on the platform, upward positive
+  robot::Wrench residual;                 // sum of wrenches at P (N, N m), ~0
   int iterations = 0;
 };
 
@@ -60,12 +60,12 @@ Status SolveForwardStatics(const robot::RobotModel& robot, const robot::CableVec
 
 // The residual wrench and its Jacobian with respect to (dp, dtheta) (6 DOF) or dp (3 DOF) at a pose; exposed
 // for tests and for callers that linearise the plant. `cables` is in/out: warm starts in, solutions out.
-using StaticsJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, robot::kMaxDof,
-                                      robot::kMaxDof>;
+using StaticsJacobian =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, robot::kMaxDof, robot::kMaxDof>;
 Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector& unstrained_length_m,
                        const robot::MassProperties& body, const robot::Pose& pose,
-                       std::array<catenary::CatenarySolution<double>, robot::kMaxCables>* cables,
-                       bool warm_cables, robot::CableGeometries* geometry, robot::Wrench* residual,
-                       StaticsJacobian* jacobian, int* failed_cable);
+                       std::array<catenary::CatenarySolution<double>, robot::kMaxCables>* cables, bool warm_cables,
+                       robot::CableGeometries* geometry, robot::Wrench* residual, StaticsJacobian* jacobian,
+                       int* failed_cable);
 
 }  // namespace cdpr::statics

@@ -90,8 +90,8 @@ Status DistributeNewton(const TensionProblem& problem, const IterationOptions& o
 // from the straight-line solution, options.branch ignored), the others labelled kSecondary in the order found.
 // Returns how many were written (<= capacity), 0 if the main branch cannot be continued (out[0] says why).
 // A search, not a proof: it may miss equilibria whose basin none of the starts reaches.
-int FindEquilibria(const TensionProblem& problem, const IterationOptions& options, int start_count,
-                   Distribution* out, int capacity);
+int FindEquilibria(const TensionProblem& problem, const IterationOptions& options, int start_count, Distribution* out,
+                   int capacity);
 
 // The massless straight-line model with the same objective (8) and bounds (7) on T: papers/001's T^s, and the
 // start (step 2) of (b). w is ignored (may be 0).

@@ -13,8 +13,8 @@ enum class CableModel {
 };
 
 struct DistributionCheck {
-  double force_residual_n = 0;     // |sum of cable forces - required force|; +inf if the model is undefined
-  double moment_residual_n_m = 0;  // same for the moments at P (0 for a point mass)
+  double force_residual_n = 0;        // |sum of cable forces - required force|; +inf if the model is undefined
+  double moment_residual_n_m = 0;     // same for the moments at P (0 for a point mass)
   double largest_bound_excess_n = 0;  // max over cables and sides of (bound - value) or (value - bound); <= 0 inside
   int violated_count = 0;             // bounds exceeded by more than the tolerance of Passes()
   double max_tension_n = 0;           // kCatenary: largest tension along any cable (papers/001 (9)); else 0

@@ -17,7 +17,7 @@
 namespace cdpr::tension {
 
 struct NuBound {
-  bool applies = false;    // false when some zb_i >= 0, w = 0 or the denominator is not positive
+  bool applies = false;     // false when some zb_i >= 0, w = 0 or the denominator is not positive
   double nu_max_lower = 0;  // the bound when `applies`
 };
 

@@ -36,12 +36,12 @@ using robot::Wrench;
 using robot::WrenchMatrix;
 
 struct TensionProblem {
-  int dof = 0;          // n: 6, or 3 for a point mass
-  int cable_count = 0;  // m >= n
-  robot::CableGeometries cables;  // the cables' vertical planes at the pose (robot::InverseKinematics)
-  Wrench required_wrench_n;       // f: the wrench the cables must apply at P (papers/000 (23) right side)
+  int dof = 0;                           // n: 6, or 3 for a point mass
+  int cable_count = 0;                   // m >= n
+  robot::CableGeometries cables;         // the cables' vertical planes at the pose (robot::InverseKinematics)
+  Wrench required_wrench_n;              // f: the wrench the cables must apply at P (papers/000 (23) right side)
   double weight_per_length_n_per_m = 0;  // w of every cable
-  double tension_min_n = 0;  // lower bound: on tbx for (a), on T at B for (b), (c)
+  double tension_min_n = 0;              // lower bound: on tbx for (a), on T at B for (b), (c)
   double tension_max_n = 0;
 };
 
@@ -69,9 +69,9 @@ struct ViolatedBound {
 // grows from 0 (the physical branch: it exists down to the light-cable limit where all models agree), others
 // in which some cable sags below its attachment and pulls the platform down there.
 enum class Branch {
-  kUnchecked,                 // (a), T^s, or a (b)/(c) result whose branch could not be determined
-  kContinuedFromStraightLine, // continuation in the cable weight from the straight-line solution
-  kSecondary,                 // another equilibrium (returned only when asked for, BranchSearch::kDirect)
+  kUnchecked,                  // (a), T^s, or a (b)/(c) result whose branch could not be determined
+  kContinuedFromStraightLine,  // continuation in the cable weight from the straight-line solution
+  kSecondary,                  // another equilibrium (returned only when asked for, BranchSearch::kDirect)
 };
 
 constexpr const char* BranchName(Branch b) {
@@ -85,15 +85,15 @@ constexpr const char* BranchName(Branch b) {
 
 struct Distribution {
   Status status = Status::kBadInput;
-  std::string message;                // empty on kOk; otherwise names the value / bounds / iteration at fault
-  CableVector horizontal_force_n;     // tbx per cable (on kInfeasible: the least-violating vector found)
-  CableVector vertical_force_b_n;     // v_i = -tbz_i, force on the platform at B, positive upward
-  CableVector tension_b_n;            // |tau_b|
-  int iterations = 0;                 // outer iterations (b: fixed-point steps, c: Newton steps, a: 0), summed
-                                      // over the stages of a continuation
-  int inner_solves = 0;               // frozen-slope solves performed (the unit of work of (b) and (c))
-  double last_step_n = 0;             // (b), (c): ||H(j) - H(j-1)|| of the last iteration
-  int violated_count = 0;             // kInfeasible: bounds violated at the least-violating point
+  std::string message;             // empty on kOk; otherwise names the value / bounds / iteration at fault
+  CableVector horizontal_force_n;  // tbx per cable (on kInfeasible: the least-violating vector found)
+  CableVector vertical_force_b_n;  // v_i = -tbz_i, force on the platform at B, positive upward
+  CableVector tension_b_n;         // |tau_b|
+  int iterations = 0;              // outer iterations (b: fixed-point steps, c: Newton steps, a: 0), summed
+                                   // over the stages of a continuation
+  int inner_solves = 0;            // frozen-slope solves performed (the unit of work of (b) and (c))
+  double last_step_n = 0;          // (b), (c): ||H(j) - H(j-1)|| of the last iteration
+  int violated_count = 0;          // kInfeasible: bounds violated at the least-violating point
   std::array<ViolatedBound, 2 * static_cast<std::size_t>(kMaxCables)> violated{};
   // (b), (c): which equilibrium, and the weight steps of the continuation that found it (0 if none).
   Branch branch = Branch::kUnchecked;

@@ -1,8 +1,8 @@
 // The accuracy envelope of the cable model (issue 2, section 3) and a seeded sampler over it.
 #pragma once
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 

@@ -23,7 +23,7 @@ struct LiteralEvaluation {
 template <typename T>
 LiteralEvaluation<T> Evaluate(T tbx, T xb, T zb, T w, T ea, SeriesOrder order) {
   using M = ScalarMath<T>;
-  const T mu = w / tbx;                                   // (14)
+  const T mu = w / tbx;  // (14)
   const T e_plus = M::Exp(mu * xb);
   const T e_minus = M::Exp(-mu * xb);
   const T c1 = M::Log((M::Sqrt(mu * mu * zb * zb + e_plus + e_minus - T(2)) + mu * zb) / (e_plus - T(1)));  // (15)

@@ -69,7 +69,9 @@ class LoopbackCan final : public hal::Can {
   };
   hal::Status DoSend(const hal::CanFrame& frame) override;
   hal::Status DoReceive(hal::CanFrame& frame) override;
-  hal::Status DoPoll(std::int64_t) override { return rx_.count > 0 ? hal::Status::kOk : hal::Status::kDeadlineExceeded; }
+  hal::Status DoPoll(std::int64_t) override {
+    return rx_.count > 0 ? hal::Status::kOk : hal::Status::kDeadlineExceeded;
+  }
   hal::Status DoSetFilters(const hal::CanFilter* filters, std::size_t count) override;
   hal::CanBusStatus DoGetBusStatus() const override;
   bool DoSupportsFd() const override { return false; }

@@ -64,8 +64,8 @@ struct LinkCounters {
   std::uint32_t bad_length = 0;
   std::uint32_t bad_checksum = 0;
   std::uint32_t out_of_sequence = 0;
-  std::uint32_t malformed = 0;        // a good frame whose payload does not parse, or of an unexpected type
-  std::uint32_t time_gaps = 0;        // a tick whose time is not one control period after the last
+  std::uint32_t malformed = 0;  // a good frame whose payload does not parse, or of an unexpected type
+  std::uint32_t time_gaps = 0;  // a tick whose time is not one control period after the last
   std::uint32_t Total() const {
     return bad_magic + bad_version + bad_length + bad_checksum + out_of_sequence + malformed + time_gaps;
   }

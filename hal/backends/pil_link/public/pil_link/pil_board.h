@@ -43,7 +43,7 @@ class LinkCan final : public hal::Can {
   hal::CanBusStatus DoGetBusStatus() const override;
   bool DoSupportsFd() const override { return false; }
 
-  FrameBatch rx_;          // this tick's frames (acceptance-filtered when taken)
+  FrameBatch rx_;  // this tick's frames (acceptance-filtered when taken)
   std::size_t next_rx_ = 0;
   FrameBatch* tx_ = nullptr;  // the reply being built
   hal::CanFilter filters_[8] = {};
@@ -115,10 +115,10 @@ class PilBoard {
   void set_control_period_ns(std::int64_t period_ns) { period_ns_ = period_ns; }
 
   enum class Tick : std::uint8_t {
-    kStep,      // a good tick: the HAL devices hold its inputs; step the controller once
-    kBad,       // a bad frame or tick (counted, link fault latched): reply without stepping
-    kStop,      // the simulator ended the run
-    kEnded,     // the transport ended
+    kStep,   // a good tick: the HAL devices hold its inputs; step the controller once
+    kBad,    // a bad frame or tick (counted, link fault latched): reply without stepping
+    kStop,   // the simulator ended the run
+    kEnded,  // the transport ended
   };
   Tick WaitTick();
 
