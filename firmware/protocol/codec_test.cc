@@ -73,13 +73,13 @@ TEST(Codec, SetpointLayoutIsLittleEndianWithTenMicrometreSteps) {
 
 TEST(Codec, FeedbackLayoutWithNegativeSlope) {
   WinchFeedback fb;
-  fb.unstrained_length_m = 1.0f;  // 100000 = 0x0186A0
-  fb.tension_n = 100.0f;          // 1000 = 0x3E8 at bit 24
-  fb.slope_rad = -0.5f;           // -2500: 14-bit two's complement 0x363C at bit 41
+  fb.unstrained_length_m = 1.0f;        // 100000 = 0x0186A0
+  fb.tension_n = 100.0f;                // 1000 = 0x3E8 at bit 24
+  fb.slope_rad = -0.5f;                 // -2500: 14-bit two's complement 0x363C at bit 41
   fb.state = WinchState::kOperational;  // 2 at bit 55
-  fb.sequence = 5;                // at bit 58
+  fb.sequence = 5;                      // at bit 58
   fb.fault_active = false;
-  fb.model_valid = true;          // bit 63
+  fb.model_valid = true;  // bit 63
   hal::CanFrame f;
   ASSERT_EQ(Encode(fb, 8, f), hal::Status::kOk);
   EXPECT_EQ(f.id, 0x188u);
@@ -244,11 +244,11 @@ TEST(FrameDecoder, DispatchesAndCountsRejections) {
 }
 
 TEST(Enums, NamesComeFromTheDbc) {
-  EXPECT_STREQ(ToString(WinchState::kPreOperational), "pre_operational");
-  EXPECT_STREQ(ToString(FaultCode::kCoordinatorHeartbeatLost), "coordinator_heartbeat_lost");
+  EXPECT_STREQ(Name(WinchState::kPreOperational), "pre_operational");
+  EXPECT_STREQ(Name(FaultCode::kCoordinatorHeartbeatLost), "coordinator_heartbeat_lost");
   EXPECT_TRUE(IsKnown(FaultCode::kTrackingError));
   EXPECT_FALSE(IsKnown(static_cast<WinchState>(7)));
-  EXPECT_STREQ(ToString(static_cast<WinchState>(7)), "unknown");
+  EXPECT_STREQ(Name(static_cast<WinchState>(7)), "unknown");
 }
 
 // The keys, statuses and fault codes the winch firmware needs beyond the first protocol version, with the
@@ -269,12 +269,12 @@ TEST(Enums, WinchParameterKeysStatusesAndStalenessCodes) {
   };
   for (const auto& k : keys) {
     EXPECT_EQ(static_cast<int>(k.key), k.number) << k.name;
-    EXPECT_STREQ(ToString(k.key), k.name);
+    EXPECT_STREQ(Name(k.key), k.name);
   }
   EXPECT_EQ(static_cast<int>(ParameterStatus::kInconsistent), 8);
-  EXPECT_STREQ(ToString(ParameterStatus::kNotInteger), "not_integer");
+  EXPECT_STREQ(Name(ParameterStatus::kNotInteger), "not_integer");
   EXPECT_EQ(static_cast<int>(ParameterStatus::kNotInteger), 9);
-  EXPECT_STREQ(ToString(FaultCode::kTensionSensorStale), "tension_sensor_stale");
+  EXPECT_STREQ(Name(FaultCode::kTensionSensorStale), "tension_sensor_stale");
   EXPECT_EQ(static_cast<int>(FaultCode::kTensionSensorStale), 21);
   EXPECT_EQ(static_cast<int>(FaultCode::kSlopeSensorStale), 22);
 }

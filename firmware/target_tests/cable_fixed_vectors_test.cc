@@ -10,8 +10,10 @@
 #include "cable/status.h"
 #include "cable_fixed/fixed_catenary.h"
 #include "cable_fixed_vector.h"
-#include "cable_fixed_vectors.inc"
 #include "status_check.h"
+
+// Generated from the host (needs the vector types above).
+#include "cable_fixed_vectors.inc"
 
 namespace cdpr::target_tests {
 namespace {
@@ -75,7 +77,7 @@ void CheckVector(const FixedVector& v, Worst* worst, int* evaluated) {
     const Status s = cable_fixed::Evaluate(v.horizontal_force_q16, PlaneEndpoint{v.span_q20, v.height_q20}, props,
                                            static_cast<SeriesOrder>(order), &e);
     if (s != static_cast<Status>(v.expected_status)) {
-      Fail(cable::StatusName(s), v, order, static_cast<int>(s), v.expected_status);
+      Fail(cable::Name(s), v, order, static_cast<int>(s), v.expected_status);
       continue;
     }
     if (s != Status::kOk) continue;

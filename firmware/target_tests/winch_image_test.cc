@@ -11,17 +11,18 @@
 #include <cstdint>
 
 #include "board/console.h"
+#include "board/hal_backend.h"
 #include "board/stack_usage.h"
-#include "hal/testing/fake_cable_sensors.h"
-#include "hal/testing/fake_drum.h"
-#include "hal/testing/fake_parameter_storage.h"
 #include "cable/catenary.h"
 #include "cable/forward_model.h"
 #include "cable/length_sensitivity.h"
+#include "drum_plant.h"
+#include "hal/testing/fake_cable_sensors.h"
+#include "hal/testing/fake_drum.h"
+#include "hal/testing/fake_parameter_storage.h"
 #include "protocol/frames.h"
 #include "winch/slope_tangent.h"
 #include "winch/winch_controller.h"
-#include "winch_image_hal.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -33,9 +34,9 @@ using winch::WinchState;
 constexpr std::uint8_t kNode = 1;
 constexpr float kTwoPi = 6.28318530718f;
 constexpr float kToleranceM = 2e-3f;  // |measured L0 - profile|: 0.79 m/s x the 1 ms drive lag, twice
-constexpr int kStartCycle = 10;             // the coordinator's start command
-constexpr int kMotionStart = 12;            // first setpoint
-constexpr int kMotionCycles = 2000;         // 2 s profile
+constexpr int kStartCycle = 10;       // the coordinator's start command
+constexpr int kMotionStart = 12;      // first setpoint
+constexpr int kMotionCycles = 2000;   // 2 s profile
 constexpr int kLastSetpointCycle = kMotionStart + kMotionCycles;
 constexpr int kEndCycle = kLastSetpointCycle + 100;
 constexpr int kTrackFrom = kMotionStart + 40;  // after the start transient
@@ -57,14 +58,14 @@ winch::WinchConfig ImageConfig() {
 }
 
 // Everything static: the RAM the image reports is the whole state (no heap, no stack-allocated objects).
-SysTickControlTick g_tick;
-LoopbackCan g_can;
+board::SysTickControlTick g_tick;
+board::LoopbackCan g_can;
 hal::testing::FakeDrumActuator g_drum{100.0f, 200.0f};
 hal::testing::FakeDrumEncoder g_encoder;
 hal::testing::FakeTensionSensor g_tension;
 hal::testing::FakeSlopeSensor g_slope;
 hal::testing::FakeParameterStorage<8> g_storage;
-TickWatchdog g_watchdog;
+board::TickWatchdog g_watchdog;
 const winch::WinchConfig g_config = ImageConfig();
 const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
 DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
@@ -153,9 +154,7 @@ int DrainSent() {
   return frames;
 }
 
-void PutMicrometres(float metres) {
-  board::PutUnsigned(static_cast<std::uint64_t>(metres * 1e6f + 0.5f));
-}
+void PutMicrometres(float metres) { board::PutUnsigned(static_cast<std::uint64_t>(metres * 1e6f + 0.5f)); }
 
 // Instructions of the model calls one cycle makes, for the breakdown line (each timed over kCalls calls on
 // volatile inputs, so none is folded away).
@@ -167,11 +166,11 @@ volatile float g_sink = 0.0f;
 template <typename F>
 std::uint32_t InsnsPerCall(F f) {
   constexpr std::uint32_t kCalls = 64;
-  const std::uint32_t i0 = SysTickControlTick::Interrupts();
-  const std::uint32_t c0 = SysTickControlTick::CounterNow();
+  const std::uint32_t i0 = board::SysTickControlTick::Interrupts();
+  const std::uint32_t c0 = board::SysTickControlTick::CounterNow();
   for (std::uint32_t i = 0; i < kCalls; ++i) f();
-  const std::uint32_t c1 = SysTickControlTick::CounterNow();
-  const std::uint32_t i1 = SysTickControlTick::Interrupts();
+  const std::uint32_t c1 = board::SysTickControlTick::CounterNow();
+  const std::uint32_t i1 = board::SysTickControlTick::Interrupts();
   return ((i1 - i0) * (g_tick.reload() + 1) + c0 - c1) * 40 / kCalls;
 }
 
@@ -193,7 +192,8 @@ void PrintBreakdown() {
   (void)cable::EstimateCableEnd<float>(kTension, std::tan(kSlope), 10.0f, props, &est);
   const std::uint32_t change_insns = InsnsPerCall([&] {
     cable::LengthChange<float> c{};
-    (void)cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder, &c);
+    (void)cable::UnstrainedLengthChange<float>(g_in_tension, 1400.0f, est.end, props, cable::SeriesOrder::kThirdOrder,
+                                               &c);
     g_sink = c.change_m;
   });
   const std::uint32_t evaluate_insns = InsnsPerCall([&] {
@@ -227,7 +227,7 @@ void PrintResults() {
   board::PutString(" hold_after_last_setpoint_ms=");
   board::PutSigned(g_results.hold_cycle < 0 ? -1 : g_results.hold_cycle - kLastSetpointCycle);
   board::PutString(" fault=");
-  board::PutString(protocol::ToString(g_controller.fault()));
+  board::PutString(protocol::Name(g_controller.fault()));
   board::PutString(" deadline_misses=");
   board::PutUnsigned(g_results.deadline_misses);
   board::PutString("\ninsns_per_cycle mean=");
@@ -270,11 +270,11 @@ int Run() {
     g_slope.Set(kSlope, g_tick.NowNs());
     const int frames_in = Coordinator(cycle, sync_counter, heartbeat_sequence);
 
-    const std::uint32_t interrupts_before = SysTickControlTick::Interrupts();
-    const std::uint32_t counter_before = SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_before = board::SysTickControlTick::Interrupts();
+    const std::uint32_t counter_before = board::SysTickControlTick::CounterNow();
     g_controller.Step(tick);
-    const std::uint32_t counter_after = SysTickControlTick::CounterNow();
-    const std::uint32_t interrupts_after = SysTickControlTick::Interrupts();
+    const std::uint32_t counter_after = board::SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_after = board::SysTickControlTick::Interrupts();
     const std::uint32_t counts =
         (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
     const std::uint32_t insns = counts * 40;  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
@@ -285,7 +285,8 @@ int Run() {
     if (state == WinchState::kOperational) g_results.reached_operational = true;
     if (cycle >= kTrackFrom && cycle <= kLastSetpointCycle) {
       if (state != WinchState::kOperational) return 2;
-      const float measured = g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
+      const float measured =
+          g_config.length_at_zero_count_m + static_cast<float>(g_plant.counts()) * g_meters_per_count;
       const float error = std::fabs(measured - ProfileLength(cycle));
       if (error > g_results.max_error_m) g_results.max_error_m = error;
       g_results.all.Add(insns);

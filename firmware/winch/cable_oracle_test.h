@@ -13,8 +13,8 @@
 
 #include <cstdint>
 
-#include "cable_reference/literal_catenary.h"
 #include "cable_reference/float128_math.h"
+#include "cable_reference/literal_catenary.h"
 #include "hal/drum_actuator.h"
 #include "winch/config.h"
 #include "winch_bench_test.h"
@@ -51,13 +51,14 @@ inline ExactCable ExactCableEnd(Quad tension_a_n, Quad slope_a_rad, Quad unstrai
 // L0 (31) at the configured series order for tbx through the cable end of `cable`.
 inline Quad LiteralUnstrainedLength(Quad horizontal_force_n, const ExactCable& cable, const WinchConfig& c) {
   return cable::literal::Evaluate<Quad>(horizontal_force_n, cable.span_m, cable.height_m, c.weight_per_length_n_per_m,
-                                        c.axial_stiffness_n, ModelOrder(c))
+                                        c.axial_stiffness_n, c.model_order)
       .unstrained_length_m;
 }
 
 // The unstrained length the encoder's counts stand for, from the configuration (hand-written, in __float128).
 inline Quad EncoderLength(std::int64_t counts, const WinchConfig& c) {
-  return Quad(c.length_at_zero_count_m) + Quad(counts) * 8 * atanq(Quad(1)) * Quad(c.drum_radius_m) / Quad(c.encoder_counts_per_turn);
+  return Quad(c.length_at_zero_count_m) +
+         Quad(counts) * 8 * atanq(Quad(1)) * Quad(c.drum_radius_m) / Quad(c.encoder_counts_per_turn);
 }
 
 // The cable the plant's sensors and encoder describe now (what the controller read in its last Step).
@@ -65,8 +66,8 @@ inline ExactCable MeasuredCable(Plant& plant, const WinchConfig& c) {
   hal::EncoderReading encoder{};
   hal::TensionReading tension{};
   hal::SlopeReading slope{};
-  const bool read = plant.encoder.Read(encoder) == hal::Status::kOk && plant.tension.Read(tension) == hal::Status::kOk &&
-                    plant.slope.Read(slope) == hal::Status::kOk;
+  const bool read = plant.encoder.Read(encoder) == hal::Status::kOk &&
+                    plant.tension.Read(tension) == hal::Status::kOk && plant.slope.Read(slope) == hal::Status::kOk;
   if (!read) return ExactCable{};  // zeros: every comparison with them fails
   return ExactCableEnd(Quad(tension.tension_n), Quad(slope.slope_rad), EncoderLength(encoder.counts, c), c);
 }

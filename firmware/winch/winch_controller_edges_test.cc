@@ -93,12 +93,12 @@ class WinchEdgeTest : public ::testing::Test {
     return out;
   }
   void ExpectStoppedOnceFor(WinchState state, FaultCode code, float detail) {
-    EXPECT_EQ(controller_->state(), state) << protocol::ToString(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::ToString(controller_->fault());
+    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
     EXPECT_EQ(controller_->fault_counters().count(code), 1);
     const auto reports = FaultReports();
     ASSERT_EQ(reports.size(), 1u);
-    EXPECT_EQ(reports[0].fault_code, code) << protocol::ToString(reports[0].fault_code);
+    EXPECT_EQ(reports[0].fault_code, code) << protocol::Name(reports[0].fault_code);
     EXPECT_TRUE(reports[0].active);
     EXPECT_EQ(reports[0].state, state);
     EXPECT_FLOAT_EQ(reports[0].detail, detail);
@@ -291,7 +291,7 @@ class BlendCorrectionTest : public WinchEdgeTest {
  protected:
   static constexpr float kBlend = 0.25f;
   BlendCorrectionTest() {
-    config_.feedback_use = static_cast<float>(static_cast<int>(FeedbackUse::kBlend));
+    config_.feedback_use = FeedbackUse::kBlend;
     config_.feedback_blend = kBlend;
     config_.feedback_direct_share = 1.0f;
   }
@@ -311,10 +311,10 @@ class BlendCorrectionTest : public WinchEdgeTest {
     const double expected = double(testing::LiteralUnstrainedLength(used, cable, config_) -
                                    testing::LiteralUnstrainedLength(planned_tbx_n_, cable, config_));
     cable::LengthChange<float> change{0.0f, 0.0f};
-    ASSERT_EQ(cable::UnstrainedLengthChange(planned_tbx_n_, float(used), r.estimated_end,
-                                            cable::CableProperties<float>{config_.weight_per_length_n_per_m,
-                                                                          config_.axial_stiffness_n},
-                                            ModelOrder(config_), &change),
+    ASSERT_EQ(cable::UnstrainedLengthChange(
+                  planned_tbx_n_, float(used), r.estimated_end,
+                  cable::CableProperties<float>{config_.weight_per_length_n_per_m, config_.axial_stiffness_n},
+                  config_.model_order, &change),
               cable::Status::kOk);
     if (expect_derivative_path) {
       ASSERT_LE(change.error_estimate_m, 1e-6f);

@@ -78,9 +78,9 @@ class WinchControllerTest : public ::testing::Test {
     ASSERT_EQ(controller_->state(), WinchState::kOperational);
   }
   void ExpectStoppedFor(WinchState state, FaultCode code) {
-    EXPECT_EQ(controller_->state(), state) << protocol::ToString(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::ToString(controller_->fault());
-    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::ToString(sent_.last_fault_report.fault_code);
+    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
+    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::Name(sent_.last_fault_report.fault_code);
     EXPECT_TRUE(sent_.last_fault_report.active);
     EXPECT_EQ(sent_.last_fault_report.state, state);
     EXPECT_EQ(controller_->fault_counters().count(code), 1);
@@ -377,7 +377,7 @@ TEST_F(WinchControllerTest, MeasurementsTheForwardModelRejectsFault) {
 TEST_F(WinchControllerTest, TargetTheCableModelRejectsFaults) {
   BootToOperational();
   setpoint_tbx_n_ = 0.1f;  // nu = w xb / tbx = 0.63 * 9.7 / 0.1 > 50: too slack to evaluate
-  Cycles(16);  // the interpolation reaches it 8 ms after the setpoint's Sync
+  Cycles(16);              // the interpolation reaches it 8 ms after the setpoint's Sync
   ExpectStoppedFor(WinchState::kFault, FaultCode::kInvalidModelInput);
   EXPECT_EQ(controller_->last_cycle().model_status, cable::Status::kTooSlack);
 }
@@ -397,6 +397,27 @@ TEST_F(WinchControllerTest, InvalidStoredConfigurationFaultsAtBoot) {
   Boot();
   ExpectStoppedFor(WinchState::kFault, FaultCode::kParameterInvalid);
   EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kTensionMinN)));
+}
+
+// A typed field cannot hold a stored fraction or out-of-range code: it keeps its default, and the boot
+// faults naming the key all the same.
+TEST_F(WinchControllerTest, StoredValueATypedFieldCannotHoldFaultsAtBootNamingIt) {
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kModelOrder), 2.5f), hal::Status::kOk);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kFeedbackUse), 3.0f), hal::Status::kOk);
+  Boot();
+  ExpectStoppedFor(WinchState::kFault, FaultCode::kParameterInvalid);
+  EXPECT_EQ(sent_.last_fault_report.detail, static_cast<float>(static_cast<int>(ParameterKey::kModelOrder)));
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kThirdOrder);
+  EXPECT_EQ(controller_->config().feedback_use, FeedbackUse::kMeasuredTension);
+}
+
+TEST_F(WinchControllerTest, StoredTypedValuesInRangeAreTaken) {
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kModelOrder), 2.0f), hal::Status::kOk);
+  ASSERT_EQ(plant_.storage.Write(static_cast<std::uint16_t>(ParameterKey::kFeedbackUse), 0.0f), hal::Status::kOk);
+  Boot();
+  EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kMassAndElastic);
+  EXPECT_EQ(controller_->config().feedback_use, FeedbackUse::kPlannedTension);
 }
 
 TEST_F(WinchControllerTest, BadConfigurationCanBeRepairedOverTheBusThenReset) {
@@ -670,7 +691,7 @@ class FeedbackUseTest : public WinchControllerTest {
     config_.feedback_direct_share = direct_share;
     config_.weight_per_length_n_per_m = 1e-4f;
     config_.axial_stiffness_n = 1e5f;
-    config_.feedback_use = static_cast<float>(static_cast<int>(use));
+    config_.feedback_use = use;
     config_.feedback_blend = 0.25f;
     plant_.slope.Set(0.0f);
     plant_.tension.Set(kTension);
@@ -826,7 +847,7 @@ TEST_F(WinchControllerTest, BadParameterValuesAreRejectedWithACode) {
   }
   EXPECT_EQ(controller_->counters().parameter_writes_rejected, 6u);
   EXPECT_EQ(controller_->config().drum_radius_m, WinchConfig{}.drum_radius_m);
-  EXPECT_EQ(controller_->config().model_order, 3.0f);
+  EXPECT_EQ(controller_->config().model_order, cable::SeriesOrder::kThirdOrder);
   float stored = 0.0f;
   EXPECT_EQ(plant_.storage.Read(static_cast<std::uint16_t>(ParameterKey::kDrumRadiusM), stored),
             hal::Status::kNotFound);

@@ -1,8 +1,7 @@
 #include "coordinator/setpoint_planner.h"
 
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "cable/catenary.h"
 #include "cable/length_sensitivity.h"
@@ -94,8 +93,8 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
   }
   if (!acceleration_m_per_s2.isZero(0)) {
     // Newton: the cables supply m a on top of carrying the weight, through Pc.
-    problem.required_wrench_n += robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2,
-                                                      rotation * body_.center_of_mass_m, robot_.dof());
+    problem.required_wrench_n +=
+        robot::WrenchOfForce(body_.mass_kg * acceleration_m_per_s2, rotation * body_.center_of_mass_m, robot_.dof());
   }
   if (robot_.dof() == 6 && !(angular_velocity_rad_per_s.isZero(0) && angular_acceleration_rad_per_s2.isZero(0))) {
     const robot::Matrix3 inertia = rotation * body_.inertia_at_com_kg_m2 * rotation.transpose();
@@ -105,7 +104,7 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
   tension::Distribution d;
   const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);
   if (s != tension::Status::kOk) {
-    if (error != nullptr) *error = std::string("tension distribution: ") + tension::StatusName(s) + ": " + d.message;
+    if (error != nullptr) *error = std::string("tension distribution: ") + tension::Name(s) + ": " + d.message;
     return false;
   }
   const cable::CableProperties<double> props{robot_.cable.weight_per_length_n_per_m, robot_.cable.axial_stiffness_n};
@@ -122,7 +121,7 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     const cable::Status cs = cable::Evaluate(c.horizontal_force_n, cable::PlaneEndpoint<double>{g.span_m, g.height_m},
                                              props, OrderOf(model_), &e);
     if (cs != cable::Status::kOk) {
-      if (error != nullptr) *error = "cable " + std::to_string(i) + ": cable model: " + cable::StatusName(cs);
+      if (error != nullptr) *error = "cable " + std::to_string(i) + ": cable model: " + cable::Name(cs);
       return false;
     }
     c.tension_b_n = e.tension_b_n;
@@ -130,7 +129,9 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     c.eta = e.eta;
     switch (model_) {
       case LengthModel::kMassless: c.unstrained_length_m = g.chord_m; break;
-      case LengthModel::kElastic: c.unstrained_length_m = g.chord_m / (1 + e.tension_b_n / props.axial_stiffness_n); break;
+      case LengthModel::kElastic:
+        c.unstrained_length_m = g.chord_m / (1 + e.tension_b_n / props.axial_stiffness_n);
+        break;
       default: c.unstrained_length_m = e.unstrained_length_m; break;
     }
     plan.nu_max = std::fmax(plan.nu_max, c.nu);

@@ -59,7 +59,9 @@ struct InstructionStats {
     boot_max = std::max(boot_max, o.boot_max), plain_max = std::max(plain_max, o.plain_max);
     exchange_max = std::max(exchange_max, o.exchange_max);
   }
-  static double Mean(std::uint64_t sum, std::uint64_t n) { return n > 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0; }
+  static double Mean(std::uint64_t sum, std::uint64_t n) {
+    return n > 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0;
+  }
 };
 
 pil_link::StartMessage StartOf(const winch::WinchConfig& config) {
@@ -68,7 +70,7 @@ pil_link::StartMessage StartOf(const winch::WinchConfig& config) {
   const winch::ParameterSpec* table = winch::ParameterTable(count);
   for (std::size_t i = 0; i < count && m.count < pil_link::kMaxParameters; ++i) {
     m.parameters[m.count].key = static_cast<std::uint16_t>(table[i].key);
-    m.parameters[m.count].value = config.*(table[i].field);
+    m.parameters[m.count].value = winch::ReadField(config, table[i]);
     ++m.count;
   }
   return m;
@@ -95,7 +97,7 @@ class ImageNode {
       *error = "winch " + std::to_string(node) + " image: " + *error;
       return false;
     }
-    if (ready.unknown != 0 || ready.node_id != winch::NodeId(start.config)) {
+    if (ready.unknown != 0 || ready.node_id != start.config.node_id) {
       *error = "winch " + std::to_string(node) + " image: took " + std::to_string(ready.applied) + " parameters, " +
                std::to_string(ready.unknown) + " unknown, node id " + std::to_string(ready.node_id) +
                ": not the image of this simulator";
@@ -147,8 +149,8 @@ class ImageNode {
     if (!ok) return Named(error);
     if (reply_.link.Total() != 0 || !reply_.stepped) {
       *error = Name() + ": the image reports a link fault (" + CounterText(reply_.link) + ") and holds; state " +
-               protocol::ToString(static_cast<protocol::WinchState>(reply_.state)) + ", fault " +
-               protocol::ToString(static_cast<protocol::FaultCode>(reply_.fault));
+               protocol::Name(static_cast<protocol::WinchState>(reply_.state)) + ", fault " +
+               protocol::Name(static_cast<protocol::FaultCode>(reply_.fault));
       return false;
     }
     if (!synced_) {
@@ -158,7 +160,7 @@ class ImageNode {
     for (std::size_t i = 0; i < reply_.sent.count; ++i) {
       const hal::Status s = faulty_->Send(reply_.sent.frames[i]);
       if (s != hal::Status::kOk) {
-        *error = Name() + ": the bus refused a frame of the image (" + hal::StatusName(s) + ")";
+        *error = Name() + ": the bus refused a frame of the image (" + hal::Name(s) + ")";
         return false;
       }
     }

@@ -19,7 +19,7 @@ cable::SeriesOrder OrderOf(std::int64_t order) {
   return (order < 1 || order > 3) ? static_cast<cable::SeriesOrder>(0) : static_cast<cable::SeriesOrder>(order);
 }
 
-constexpr const char* kFields[8] = {"unstrained_length", "tan_beta_b", "tan_beta_a", "vertical_force_b",
+constexpr const char* kFields[8] = {"unstrained_length", "tan_beta_b",  "tan_beta_a", "vertical_force_b",
                                     "tension_b",         "max_tension", "nu",         "eta"};
 
 // An output array: the caller's (out=, checked: exact dtype, C-contiguous, writeable, n values) or a new one.
@@ -106,7 +106,7 @@ py::tuple C1Arrays(std::size_t n, const FlatArray<T>& tbx, const FlatArray<T>& x
 
 void RegisterCable(py::module_& m) {
   // code -> the firmware's name (cable/status.h)
-  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, cable::StatusName);
+  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, cable::Name);
   m.def("evaluate_float32", &EvaluateArrays<float>, py::arg("n"), py::arg("tbx"), py::arg("xb"), py::arg("zb"),
         py::arg("w"), py::arg("ea"), py::arg("order"), py::arg("out"),
         "cable::Evaluate<float> per point; see cdpr.cable.evaluate");

@@ -21,7 +21,8 @@ py::dict SolveArrays(std::size_t n, const FlatArray<double>& span, const FlatArr
                      const FlatArray<double>& given, const FlatArray<double>& ea, const FlatArray<double>& w) {
   const char* given_name = kDirection == Direction::kForward ? "length" : "horizontal_force";
   const FlatInput<double> in_span = CheckedInput(span, "span", n), in_height = CheckedInput(height, "height", n),
-                          in_given = CheckedInput(given, given_name, n), in_ea = CheckedInput(ea, "EA0", n), in_w = CheckedInput(w, "w", n);
+                          in_given = CheckedInput(given, given_name, n), in_ea = CheckedInput(ea, "EA0", n),
+                          in_w = CheckedInput(w, "w", n);
   const auto count = static_cast<py::ssize_t>(n);
   FlatArray<double> h(count), fa(count), fb(count), l0(count), ta(count), tb(count);
   FlatArray<std::int32_t> iterations(count);
@@ -68,7 +69,7 @@ py::dict SolveArrays(std::size_t n, const FlatArray<double>& span, const FlatArr
 
 void RegisterCatenary(py::module_& m) {
   // code -> name (catenary/status.h)
-  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, catenary::StatusName);
+  m.attr("STATUS_NAMES") = StatusNames(Status::kNullOutput, catenary::Name);
   m.def("forward", &SolveArrays<Direction::kForward>, py::arg("n"), py::arg("span"), py::arg("height"),
         py::arg("length"), py::arg("ea"), py::arg("w"), "SolveForward<double> per point; see cdpr.catenary.forward");
   m.def("inverse", &SolveArrays<Direction::kInverse>, py::arg("n"), py::arg("span"), py::arg("height"),

@@ -32,8 +32,7 @@ constexpr Method kMethods[] = {
     {"straight_line", CableModel::kCatenary},       // papers/001's massless T^s
 };
 
-Status Run(const std::string& method, const TensionProblem& problem, const IterationOptions& options,
-           Distribution* d) {
+Status Run(const std::string& method, const TensionProblem& problem, const IterationOptions& options, Distribution* d) {
   if (method == "polygon_centroid") return DistributeLinearized(problem, PolygonObjective::kCentroid, d);
   if (method == "polygon_min_norm") return DistributeLinearized(problem, PolygonObjective::kMinimumNorm, d);
   if (method == "liu_qiu") return DistributeLiuQiu(problem, options, d);
@@ -58,7 +57,7 @@ py::dict Distribute(const robot::RobotModel& model, const robot::Vector3& positi
   const Status made = MakeProblem(model, robot::Pose{position, rotation}, model_compare::BodyWithMass(model, mass_kg),
                                   &problem, &error);
   if (made != Status::kOk) {
-    result["status"] = StatusName(made);
+    result["status"] = Name(made);
     result["message"] = error;
     return result;
   }
@@ -78,7 +77,7 @@ py::dict Distribute(const robot::RobotModel& model, const robot::Vector3& positi
     s = Run(method, problem, options, &d);
     check = CheckDistribution(problem, chosen->checked_with, d.horizontal_force_n);
   }
-  result["status"] = StatusName(s);
+  result["status"] = Name(s);
   result["message"] = d.message;
   result["horizontal_force"] = Eigen::VectorXd(d.horizontal_force_n);
   result["vertical_force_b"] = Eigen::VectorXd(d.vertical_force_b_n);
