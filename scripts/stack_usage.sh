@@ -17,10 +17,12 @@ find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while rea
   name="$(basename "${elf}" .elf)"
   obj_dir="$(find "${build_dir}" -type d -name "${name}.dir" -path '*/CMakeFiles/*' | head -1)"
   [ -n "${obj_dir}" ] || continue
-  # An image that links the controller library counts its frames too.
+  # An image that links the controller library counts its frames too. The symbols are read whole (not grep -q):
+  # under pipefail, grep -q leaving early kills nm with SIGPIPE and the test would read as "not linked".
   lib_dirs=()
-  if [ -n "${winch_dir}" ] && arm-none-eabi-nm -C "${elf}" | grep -q 'WinchController::Step'; then lib_dirs+=("${winch_dir}"); fi
-  if [ -n "${hal_dir}" ] && arm-none-eabi-nm -C "${elf}" | grep -q 'cdpr::board::LoopbackCan'; then lib_dirs+=("${hal_dir}"); fi
+  symbols="$(arm-none-eabi-nm -C "${elf}")"
+  if [ -n "${winch_dir}" ] && grep -q 'WinchController::Step' <<<"${symbols}"; then lib_dirs+=("${winch_dir}"); fi
+  if [ -n "${hal_dir}" ] && grep -q 'cdpr::board::LoopbackCan' <<<"${symbols}"; then lib_dirs+=("${hal_dir}"); fi
   # .su fields are tab-separated: location:function, bytes, qualifier.
   find "${obj_dir}" "${board_dir}" "${lib_dirs[@]}" -name '*.su' -exec cat {} + | sort -u | awk -F'\t' -v name="${name}" '
     { sum += $2; if ($2 > max) { max = $2; where = $1 } if ($3 ~ /dynamic/) dyn = dyn " " $1 }
