@@ -57,8 +57,12 @@ bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& t
   const Vector3 acceleration = inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
   const Vector3 angular_velocity = inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
   const Vector3 angular_acceleration = inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
-  const double corrected_share = calibration_ != nullptr ? calibration_->CorrectedShare(t_s) : 0.0;
-  *model = corrected_share > 0 ? &calibration_->corrected_model() : &robot_;
+  double corrected_share = 0.0;
+  *model = &robot_;
+  if (calibration_ != nullptr) {
+    corrected_share = calibration_->CorrectedShare(t_s);
+    if (corrected_share > 0) *model = &calibration_->corrected_model();
+  }
   if (corrected_share < 1 && !PlannerAt(t_s).Plan(target.position_m, target.rotation, plan, &plan_error_, acceleration,
                                                   angular_velocity, angular_acceleration)) {
     return false;

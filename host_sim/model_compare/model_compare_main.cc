@@ -130,7 +130,7 @@ std::string ParseArgs(int argc, char** argv, Args* a) {
     auto value = [&]() { return v = i + 1 < argc ? argv[++i] : nullptr; };
     if (arg == "--mass" || arg == "--tension-min" || arg == "--tension-max" || arg == "--plant-ea-scale" ||
         arg == "--vmax" || arg == "--amax" || arg == "--smoothing" || arg == "--sample-period") {
-      const std::string bad = ParseNumberOption(arg, value(), a);
+      std::string bad = ParseNumberOption(arg, value(), a);
       if (!bad.empty()) return bad;
     } else if (arg == "--robot" || arg == "--trajectory" || arg == "--csv") {
       if (value() == nullptr) {
