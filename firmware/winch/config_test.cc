@@ -48,7 +48,7 @@ TEST(WinchConfigTest, RangeChecksNameTheProblem) {
 }
 
 TEST(WinchConfigTest, EstimatorParametersAreCheckedAtTheirEdges) {
-  // feedback_bandwidth_hz in [0.001, 1000] Hz, feedback_direct_share in [0, 1].
+  // feedback_bandwidth_hz in [0.001, 1000] Hz, feedback_direct_share in [0, 1], feedback_damping_gain in [0, 10].
   using K = ParameterKey;
   EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 0.001f), ParameterStatus::kOk);
   EXPECT_EQ(ValidateParameter(K::kFeedbackBandwidthHz, 0.00099f), ParameterStatus::kOutOfRange);
@@ -62,7 +62,17 @@ TEST(WinchConfigTest, EstimatorParametersAreCheckedAtTheirEdges) {
   EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, -1e-4f), ParameterStatus::kOutOfRange);
   EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, 1.0001f), ParameterStatus::kOutOfRange);
   EXPECT_EQ(ValidateParameter(K::kFeedbackDirectShare, -INFINITY), ParameterStatus::kNotFinite);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDampingGain, 0.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDampingGain, -1e-4f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDampingGain, 10.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDampingGain, 10.001f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(K::kFeedbackDampingGain, std::nanf("")), ParameterStatus::kNotFinite);
   WinchConfig c;
+  EXPECT_EQ(SetParameter(c, K::kFeedbackDampingGain, INFINITY), ParameterStatus::kNotFinite);
+  EXPECT_EQ(SetParameter(c, K::kFeedbackDampingGain, 11.0f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(c.feedback_damping_gain, 0.0f);  // unchanged
+  EXPECT_EQ(SetParameter(c, K::kFeedbackDampingGain, 6.0f), ParameterStatus::kOk);
+  EXPECT_EQ(c.feedback_damping_gain, 6.0f);
   EXPECT_EQ(SetParameter(c, K::kFeedbackBandwidthHz, std::nanf("")), ParameterStatus::kNotFinite);
   EXPECT_EQ(c.feedback_bandwidth_hz, WinchConfig{}.feedback_bandwidth_hz);  // unchanged
   EXPECT_EQ(SetParameter(c, K::kFeedbackBandwidthHz, 0.1f), ParameterStatus::kOk);

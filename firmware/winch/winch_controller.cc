@@ -342,8 +342,8 @@ void WinchController::Control(std::int64_t now_ns) {
       // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
       // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
       const float error = measured - planned;
-      if (feedback_due_) filtered_error_n_ = UpdateFilteredError(error, estimator_, filtered_error_n_);
-      used = UsedHorizontalForce(planned, error, estimator_, filtered_error_n_);
+      if (feedback_due_) estimator_state_ = UpdateEstimator(error, estimator_, estimator_state_);
+      used = UsedHorizontalForce(planned, error, estimator_, estimator_state_);
       cable::LengthChange<float> change{0.0f, 0.0f};
       ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
       if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
@@ -454,7 +454,7 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   interpolator_.Reset();
   setpoint_sequence_.Reset();
   previous_target_valid_ = false;
-  filtered_error_n_ = 0.0f;  // the correction starts from the plan and ramps in at the estimator's rate
+  estimator_state_ = EstimatorState{};  // the correction starts from the plan and ramps in at the estimator's rate
   last_setpoint_ns_ = now_ns;
   setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
   state_ = WinchState::kOperational;

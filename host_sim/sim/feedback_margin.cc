@@ -147,8 +147,8 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
                         const MatrixXd& null_space, const MatrixXd& phi, const MatrixXd& gamma, int n, int m,
                         double period) {
   const double dt = p.control_period_s;
-  const int nz = 2 * n + 4 * m;
-  const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m;
+  const int nz = 2 * n + 5 * m;
+  const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m, ie2 = 2 * n + 4 * m;
   const MatrixXd eye = MatrixXd::Identity(m, m);
   MatrixXd tension_error = MatrixXd::Zero(m, nz);  // e = T_q q + T_L L
   tension_error.block(0, iq, m, n) = j.tq;
@@ -162,7 +162,12 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
     MatrixXd estimate = MatrixXd::Zero(m, nz);  // x(k)
     estimate.block(0, ie, m, m) = (update ? 1 - alpha : 1.0) * eye;
     if (update) estimate += alpha * filtered * tension_error;
-    MatrixXd target = slope.asDiagonal() * (direct * tension_error + estimate) + null_space * tension_error;
+    MatrixXd second = MatrixXd::Zero(m, nz);  // x2(k), the low-pass of x
+    second.block(0, ie2, m, m) = (update ? 1 - alpha : 1.0) * eye;
+    if (update) second += alpha * estimate;
+    const double g = p.damping_gain;
+    MatrixXd target =
+        slope.asDiagonal() * (direct * tension_error + (1 - g) * estimate + g * second) + null_space * tension_error;
     MatrixXd command = target / dt;  // u, cable speed
     command.block(0, it, m, m) += (p.position_gain_per_s - 1 / dt) * eye;
     command.block(0, iL, m, m) -= p.position_gain_per_s * eye;
@@ -179,6 +184,7 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
     next.block(iv, 0, m, nz) = velocity;
     next.block(ie, 0, m, nz) = estimate;
     next.block(it, 0, m, nz) = target;
+    next.block(ie2, 0, m, nz) = second;
     return next;
   };
   // The loop is periodic in update_every samples: its poles are those of the product over one period.
@@ -277,6 +283,7 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
   p.estimator_bandwidth_hz = config.feedback_bandwidth_hz;
   p.estimator_update_every = static_cast<int>(std::lround(scenario.control_rate_hz / scenario.exchange_rate_hz));
   p.direct_share = config.feedback_direct_share;
+  p.damping_gain = config.feedback_damping_gain;
   p.internal_force_gain =
       scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0 : scenario.internal_force_gain * p.measured_share;
   p.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;

@@ -49,7 +49,7 @@ bool ParseList(const std::string& s, std::vector<double>* out) {
 struct Options {
   std::string scenario_name = "cogiro-trajectory";
   std::vector<double> masses;
-  double bandwidth_hz = -1, share = -1, direct = -1, every_s = 1.0;
+  double bandwidth_hz = -1, share = -1, direct = -1, damping = -1, every_s = 1.0;
   bool critical = false;
 };
 
@@ -73,6 +73,9 @@ bool ParseOptions(int argc, char** argv, Options* out) {
     } else if (a == "--direct" && has_value) {
       o.direct = std::strtod(argv[++i], &end);
       if (*end != 0 || !(o.direct >= 0 && o.direct <= 1)) return Refuse(std::string("bad --direct: ") + argv[i]);
+    } else if (a == "--damping" && has_value) {
+      o.damping = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.damping >= 0 && o.damping <= 10)) return Refuse(std::string("bad --damping: ") + argv[i]);
     } else if (a == "--every" && has_value) {
       o.every_s = std::strtod(argv[++i], &end);
       if (*end != 0 || !(o.every_s > 0)) return Refuse(std::string("bad --every: ") + argv[i]);
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
   sim::FeedbackLoopParameters p = sim::LoopParametersOf(scenario, config);
   if (share >= 0) p.measured_share = share;
   if (direct >= 0) p.direct_share = direct;
+  if (options.damping >= 0) p.damping_gain = options.damping;
   if (p.measured_share == 0) p.measured_share = 1;  // the margin of the measured feedback the scenario could use
   p.internal_force_gain = scenario.internal_force_gain * p.measured_share;
   if (masses.empty()) masses.push_back(scenario.mass_kg);

@@ -73,25 +73,49 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
 }
 
 // Measured-tension feedback puts the tension sensor's noise into every length target, scaled by the
-// model's dL0/dtbx. Above kMaxLengthNoiseM per sample the winch's length reference (which follows the
-// target's differences as a velocity) spends its time at the acceleration limit and lags behind.
+// model's dL0/dtbx. The winch's length reference follows the target's differences as a velocity: where they
+// exceed kMaxLengthNoiseM per sample it spends its time at the acceleration limit and lags behind.
 constexpr double kMaxLengthNoiseM = 0.5e-3;
+
+// The RMS gains of the estimator (feedback_correction.h) for white tension noise of unit variance: `level`,
+// of the used tbx's deviation, and `step`, of its change from one sample to the next. The direct part w d e
+// takes a new sample every cycle (level w d, step w d sqrt 2); the filtered part (1 - g) x + g x2 is stepped
+// once per exchange period, its gains the roots of the sums of its squared impulse response and of the
+// squared differences of it. The two are added as independent (they share the samples: an estimate).
+struct NoiseGains {
+  double level = 0;
+  double step = 0;
+};
+
+NoiseGains EstimatorNoiseGains(double weight, double direct_share, double alpha, double damping_gain) {
+  double x = 0, x2 = 0, input = 1, previous = 0, level = 0, step = 0;
+  for (long k = 0; k * alpha <= 60; ++k) {  // until (1 - alpha)^k k is below 1e-24 of the first term
+    x += alpha * (input - x);
+    x2 += alpha * (x - x2);
+    input = 0;
+    const double used = x + damping_gain * (x2 - x);
+    level += used * used;
+    step += (used - previous) * (used - previous);
+    previous = used;
+  }
+  const double direct = weight * direct_share, filtered = weight * (1 - direct_share);
+  return NoiseGains{std::sqrt(direct * direct + filtered * filtered * level),
+                    std::sqrt(2 * direct * direct + filtered * filtered * step)};
+}
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
                                       const Scenario& s, const winch::WinchConfig& config) {
-  // The estimator passes white noise with the gain d + (1 - d) sqrt(alpha / (2 - alpha)) (feedback_correction.h;
-  // its low-pass is stepped once per exchange period).
   const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.exchange_rate_hz));
-  const double d = config.feedback_direct_share;
-  const double share = (s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0) *
-                       (d + (1 - d) * std::sqrt(alpha / (2 - alpha)));
+  const double weight = s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0;
+  const NoiseGains gains =
+      EstimatorNoiseGains(weight, config.feedback_direct_share, alpha, config.feedback_damping_gain);
   double worst_m = 0, worst_slope = 0;
   int worst = -1;
   for (int i = 0; i < plan.cable_count; ++i) {
     double slope = 0;
     if (!coordinator::UnstrainedLengthPerForce(robot, plan.cable[static_cast<std::size_t>(i)], s.model, &slope))
       continue;
-    const double noise_m = std::fabs(slope) * s.sensors.tension.noise_stddev * share;
+    const double noise_m = std::fabs(slope) * s.sensors.tension.noise_stddev * gains.step;
     if (noise_m > worst_m) {
       worst_m = noise_m;
       worst_slope = slope;
@@ -99,14 +123,16 @@ std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coor
     }
   }
   if (worst < 0 || worst_m <= kMaxLengthNoiseM) return "";
-  char text[512];
+  char text[600];
   std::snprintf(text, sizeof text,
                 "feedback %s: cable %d's dL0/dtbx is %.3f mm/N at the start, so the %.2f N tension-sensor noise "
-                "becomes %.2f mm of length-target noise per sample (more than %.1f mm); the winches' length "
-                "references may saturate and lag into a tracking_error fault. Use --feedback planned, a smaller "
-                "feedback_direct_share or feedback_blend, or less sensor noise (docs/feedback_design.md)",
+                "changes the length target by %.2f mm RMS from one sample to the next (more than %.1f mm; its "
+                "level %.2f mm RMS); the winches' length references may saturate and lag into a tracking_error "
+                "fault. Use --feedback planned, a smaller feedback_direct_share or feedback_blend, or less sensor "
+                "noise (docs/feedback_design.md)",
                 s.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured", worst + 1, worst_slope * 1e3,
-                s.sensors.tension.noise_stddev, worst_m * 1e3, kMaxLengthNoiseM * 1e3);
+                s.sensors.tension.noise_stddev, worst_m * 1e3, kMaxLengthNoiseM * 1e3,
+                std::fabs(worst_slope) * s.sensors.tension.noise_stddev * gains.level * 1e3);
   return text;
 }
 

@@ -318,6 +318,7 @@ enum class ParameterKey : std::uint16_t {
   kSensorTimeoutS = 79,
   kFeedbackBandwidthHz = 80,
   kFeedbackDirectShare = 81,
+  kFeedbackDampingGain = 82,
 };
 
 constexpr bool IsKnown(ParameterKey value) {
@@ -356,6 +357,7 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kSensorTimeoutS:
     case ParameterKey::kFeedbackBandwidthHz:
     case ParameterKey::kFeedbackDirectShare:
+    case ParameterKey::kFeedbackDampingGain:
       return true;
   }
   return false;
@@ -397,6 +399,7 @@ constexpr const char* Name(ParameterKey value) {
     case ParameterKey::kSensorTimeoutS: return "sensor_timeout_s";
     case ParameterKey::kFeedbackBandwidthHz: return "feedback_bandwidth_hz";
     case ParameterKey::kFeedbackDirectShare: return "feedback_direct_share";
+    case ParameterKey::kFeedbackDampingGain: return "feedback_damping_gain";
   }
   return "unknown";
 }

@@ -65,6 +65,10 @@ struct WinchConfig {
   // The part of the tension error used unfiltered (proportional, acts at once on drag and load changes);
   // the rest goes through the low-pass. 0 for noisy sensors on sagging cables (the camera robot).
   float feedback_direct_share = 0.5f;
+  // g of the estimator's second low-pass: the filtered part is (1 - g) x + g x2 (feedback_correction.h). 0: the
+  // plain low-pass; above 1 its lag at the platform's modes turns into damping (the camera robot, which has no
+  // drag to absorb the low-pass's integral action).
+  float feedback_damping_gain = 0.0f;
   float nu_limit = 0.1f;    // model_valid false above (papers/000 asks nu << 1)
   float eta_limit = 0.01f;  // and above this eta (eta << 1)
 };

@@ -16,8 +16,17 @@
 //
 //   x[k] = x[k-1] + alpha (w (1 - d) e - x[k-1]),   alpha = omega T / (1 + omega T)
 //
-// At the mode's frequency the filtered part is attenuated by omega / omega_mode. The sensor noise passes
-// with the gain w d plus, for the filtered part, w (1 - d) sqrt(alpha / (2 - alpha)).
+// At a mode's frequency omega_m >> omega the filtered part is omega / (j omega_m) of e: integral action, which
+// takes from the mode's damping what the plant's drag must give back. Where the plant has none (the camera
+// robot's point mass on its long cables), a second low-pass x2 of x turns that lag into damping: the filtered
+// part used is (1 - g) x + g x2, g = feedback_damping_gain,
+//
+//   x2[k] = x2[k-1] + alpha (x[k] - x2[k-1]),   used = planned + w d e + (1 - g) x + g x2,
+//
+// 1 at DC for every g (the steady correction stays complete), (1 - g) omega / (j omega_m) well above omega:
+// g > 1 lets the cable give way while its tension is high, i.e. the winch absorbs the mode's energy. g = 0 is
+// the plain low-pass, bit for bit. The sensor noise passes with the gain w d plus, for the filtered part,
+// w (1 - d) sqrt(alpha / (2 - alpha)) for g = 0 (docs/feedback_design.md gives it for g > 0).
 #pragma once
 
 #include "winch/config.h"
@@ -35,26 +44,40 @@ struct EstimatorGains {
   float direct;    // w d
   float filtered;  // w (1 - d)
   float alpha;     // EstimatorGain's, for the update period
+  float damping;   // g
 };
 
-inline EstimatorGains MakeEstimatorGains(float weight, float direct_share, float alpha) {
-  return EstimatorGains{weight * direct_share, weight * (1.0f - direct_share), alpha};
+inline EstimatorGains MakeEstimatorGains(float weight, float direct_share, float alpha, float damping_gain = 0.0f) {
+  return EstimatorGains{weight * direct_share, weight * (1.0f - direct_share), alpha, damping_gain};
 }
 
 // The gains of a configuration for an update period (out of the cycle: when the configuration changes).
 inline EstimatorGains EstimatorGainsOf(const WinchConfig& c, float update_period_s) {
   const float weight = c.feedback_use == FeedbackUse::kMeasuredTension ? 1.0f : c.feedback_blend;
-  return MakeEstimatorGains(weight, c.feedback_direct_share, EstimatorGain(c.feedback_bandwidth_hz, update_period_s));
+  return MakeEstimatorGains(weight, c.feedback_direct_share, EstimatorGain(c.feedback_bandwidth_hz, update_period_s),
+                            c.feedback_damping_gain);
 }
 
-// One update of the low-passed part x from the tension error e (N).
-inline float UpdateFilteredError(float error_n, const EstimatorGains& gains, float previous_n) {
-  return previous_n + gains.alpha * (gains.filtered * error_n - previous_n);
+// The estimator's state, all in N of tbx; zero when the winch enters operational.
+struct EstimatorState {
+  float filtered_n = 0.0f;  // x
+  float second_n = 0.0f;    // x2
+  float used_n = 0.0f;      // (1 - g) x + g x2, what the cycles until the next update add
+};
+
+// One update (once per exchange period) from the tension error e (N).
+inline EstimatorState UpdateEstimator(float error_n, const EstimatorGains& gains, const EstimatorState& previous) {
+  EstimatorState next;
+  next.filtered_n = previous.filtered_n + gains.alpha * (gains.filtered * error_n - previous.filtered_n);
+  next.second_n = previous.second_n + gains.alpha * (next.filtered_n - previous.second_n);
+  next.used_n = next.filtered_n + gains.damping * (next.second_n - next.filtered_n);
+  return next;
 }
 
 // The tbx the length is evaluated at (measured or blend feedback; planned feedback uses the plan).
-inline float UsedHorizontalForce(float planned_n, float error_n, const EstimatorGains& gains, float filtered_n) {
-  return planned_n + (gains.direct * error_n + filtered_n);
+inline float UsedHorizontalForce(float planned_n, float error_n, const EstimatorGains& gains,
+                                 const EstimatorState& state) {
+  return planned_n + (gains.direct * error_n + state.used_n);
 }
 
 }  // namespace cdpr::winch

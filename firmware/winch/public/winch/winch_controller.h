@@ -168,8 +168,8 @@ class WinchController {
   std::uint8_t warnings_since_feedback_ = 0;
   std::uint8_t heartbeat_tx_sequence_ = 0;
   std::uint8_t fault_report_sequence_ = 0;
-  EstimatorGains estimator_{1.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
-  float filtered_error_n_ = 0.0f;               // the estimator's state (reset on entering operational)
+  EstimatorGains estimator_{1.0f, 0.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
+  EstimatorState estimator_state_;                    // reset on entering operational
   protocol::StateCommandCode requested_command_ = protocol::StateCommandCode::kNone;  // by this cycle's frames
 };
 

@@ -32,6 +32,7 @@ struct FeedbackLoopParameters {
   double measured_share = 1;            // 0 planned, feedback_blend for blend, 1 measured
   double estimator_bandwidth_hz = 0.2;  // feedback_bandwidth_hz
   double direct_share = 0.5;            // feedback_direct_share: the part of e used unfiltered
+  double damping_gain = 0;              // feedback_damping_gain
   int estimator_update_every = 4;       // control periods per update of the low-pass (one exchange period)
   double internal_force_gain = 0.1;     // the coordinator's null-space gain (already scaled by the share)
   double linear_damping_n_s_per_m = 2000;
