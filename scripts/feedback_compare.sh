@@ -19,7 +19,7 @@ cmake --build --preset host --target cdpr_sim -- -j2 >/dev/null
 sim="build/host/host_sim/sim/cdpr_sim"
 
 scenarios=(feedback-main feedback-payload-450 feedback-payload-550 feedback-ea0-minus-10 feedback-ea0-plus-10
-           camera-robot)
+           camera-robot-dynamic)
 modes=(planned blend measured)
 results=()
 for s in "${scenarios[@]}"; do

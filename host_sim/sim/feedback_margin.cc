@@ -298,14 +298,15 @@ std::string CheckFeedbackMargin(const robot::RobotModel& robot, const robot::Mas
   const FeedbackLoopParameters p = LoopParametersOf(scenario, config);
   if (!ComputeFeedbackMargin(robot, body, plan, p, margin, error)) return *error;
   if (margin->least_damping_ratio >= kMinFeedbackDampingRatio) return "";
-  char text[512];
+  char text[600];
   std::snprintf(text, sizeof text,
-                "feedback %s with feedback_bandwidth_hz %.3g (measured share %.2f, position_gain_per_s %.3g): the "
-                "linearised closed loop's least damping ratio at the start pose is %.4f at %.2f Hz, below the %.2f "
-                "the simulator accepts (docs/feedback_design.md); lower feedback_bandwidth_hz or the share",
+                "feedback %s with feedback_bandwidth_hz %.3g and feedback_damping_gain %.3g (measured share %.2f, "
+                "position_gain_per_s %.3g): the linearised closed loop's least damping ratio at the start pose is "
+                "%.4f at %.2f Hz, below the %.2f the simulator accepts (docs/feedback_design.md); lower "
+                "feedback_bandwidth_hz or the share, or, on a plant with little damping, raise feedback_damping_gain",
                 scenario.feedback == winch::FeedbackUse::kBlend ? "blend" : "measured",
-                static_cast<double>(config.feedback_bandwidth_hz), p.measured_share, p.position_gain_per_s,
-                margin->least_damping_ratio, margin->frequency_hz, kMinFeedbackDampingRatio);
+                static_cast<double>(config.feedback_bandwidth_hz), p.damping_gain, p.measured_share,
+                p.position_gain_per_s, margin->least_damping_ratio, margin->frequency_hz, kMinFeedbackDampingRatio);
   return text;
 }
 
