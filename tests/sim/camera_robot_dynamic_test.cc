@@ -7,28 +7,19 @@
 #include <string>
 
 #include "sim/feedback_margin.h"
-#include "sim/scenario.h"
-#include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
 
 Scenario CameraRobotDynamic(winch::FeedbackUse feedback) {
-  Scenario s;
-  std::string error;
-  const std::string path = BuiltInScenarioPath("camera-robot-dynamic");
-  EXPECT_FALSE(path.empty());
-  EXPECT_TRUE(LoadScenario(path, &s, &error)) << error;
+  Scenario s = test_support::LoadBuiltInScenarioOrFail("camera-robot-dynamic");
   s.feedback = feedback;
   return s;
 }
 
 Summary RunCameraDynamic(const Scenario& s, int expected_rc) {
-  RunOptions o;
-  o.bus_uri = "inproc:camera-dynamic";
-  Summary sum;
-  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum) << sum.error;
-  return sum;
+  return test_support::RunInProcess(s, "inproc:camera-dynamic", expected_rc);
 }
 
 TEST(CameraRobotDynamic, MeasuredFeedbackCompletesWithinPlannedFeedbacksErrorPlusTwoMillimetres) {

@@ -4,27 +4,15 @@
 
 #include <string>
 
-#include "sim/scenario.h"
-#include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
 
-Scenario CameraRobot() {
-  Scenario s;
-  std::string error;
-  const std::string path = BuiltInScenarioPath("camera-robot");
-  EXPECT_FALSE(path.empty());
-  EXPECT_TRUE(LoadScenario(path, &s, &error)) << error;
-  return s;
-}
+Scenario CameraRobot() { return test_support::LoadBuiltInScenarioOrFail("camera-robot"); }
 
 Summary RunCamera(const Scenario& s, int expected_rc) {
-  RunOptions o;
-  o.bus_uri = "inproc:camera";
-  Summary sum;
-  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum) << sum.error;
-  return sum;
+  return test_support::RunInProcess(s, "inproc:camera", expected_rc);
 }
 
 TEST(CameraRobot, StraightLineOfPapers001RunsWithFourWinches) {

@@ -17,25 +17,20 @@
 #include "sim/scenario.h"
 #include "sim/scenario_robot.h"
 #include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
 
 Scenario DynamicShortMove(winch::FeedbackUse feedback) {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/short-move.json", &s, &error)) << error;
+  Scenario s = test_support::LoadScenarioOrFail(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/short-move.json");
   s.platform = PlatformModel::kDynamic;
   s.feedback = feedback;
   return s;
 }
 
 Summary RunDynamic(const Scenario& s, int expected_rc) {
-  RunOptions o;
-  o.bus_uri = "inproc:dynamic";
-  Summary sum;
-  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum) << sum.error;
-  return sum;
+  return test_support::RunInProcess(s, "inproc:dynamic", expected_rc);
 }
 
 TEST(DynamicPlatform, MeasuredFeedbackThroughTheEstimatorRunsAndHalvesPlannedFeedbacksError) {

@@ -8,23 +8,17 @@
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
 
 Scenario Calibration() {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/ea0-calibration.json", &s, &error)) << error;
-  return s;
+  return test_support::LoadScenarioOrFail(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/ea0-calibration.json");
 }
 
 Summary RunCalibrated(const Scenario& s, int expected_rc) {
-  RunOptions o;
-  o.bus_uri = "inproc:calibration";
-  Summary sum;
-  EXPECT_EQ(RunSimulation(s, o, &sum), expected_rc) << SummaryText(sum) << sum.error;
-  return sum;
+  return test_support::RunInProcess(s, "inproc:calibration", expected_rc);
 }
 
 TEST(StiffnessCalibrationRun, AWrongEa0IsEstimatedAtRestAndThePlatformRestsWithinTheBound) {
