@@ -99,7 +99,8 @@ constexpr std::uint16_t kInverseSqrtSeed[48] = {
 
 }  // namespace internal
 
-// sqrt(x) rounded to nearest within 1, for x in [1, 2^62]. The mantissa of x (its leading 32 bits after an
+// sqrt(x) within 0.75 of the exact root (not always the nearest integer: 0.5 of it is the last shift's rounding),
+// for x in [1, 2^62]. The mantissa of x (its leading 32 bits after an
 // even shift) takes a seed of 1/sqrt, two Newton steps y' = y (3 - a y^2) / 2 (relative error < 2^-22), and
 // one residual correction s' = s + (m - s^2) / (2 s), which leaves only the truncations of the shifts.
 constexpr std::uint32_t Sqrt(std::uint64_t x) {
