@@ -2,7 +2,9 @@
 # Issue 11's feedback comparison: each scenario x feedback mode (planned, blend, measured) on the dynamic
 # platform, in-process, printed as one table (docs/feedback_design.md shows its output), with the plots of
 # every run in out/feedback/<scenario>/<mode>/.
-#   ./scripts/feedback_compare.sh [--no-plots]
+#   ./scripts/feedback_compare.sh [--no-plots] [--seed N]
+# --seed N: the sensors' noise and the plant's random draws of every run from seed N (cdpr_sim --seed; default
+# 1, the table in docs/feedback_design.md); the runs go to out/feedback-seedN/ then.
 # Columns: max / RMS tracking error of Pc while the trajectory runs; dX at rest (end of the 5 s end hold);
 # residual motion = max |Pc - Pc(end)| from 3 s after the last move to the end (oscillation and the
 # estimator's settling together); residual oscillation = max |Pc - its 1 s centred mean| over the same
@@ -12,7 +14,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 plots=1
-[ "${1:-}" = "--no-plots" ] && plots=0
+seed=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-plots) plots=0 ;;
+    --seed)
+      [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "feedback_compare: --seed needs a non-negative integer, got '${2:-}'" >&2; exit 2; }
+      seed="$2"
+      shift ;;
+    *) echo "feedback_compare: unknown argument '$1' (usage: feedback_compare.sh [--no-plots] [--seed N])" >&2; exit 2 ;;
+  esac
+  shift
+done
+root="out/feedback"
+[ "$seed" = 1 ] || root="out/feedback-seed$seed"
 
 cmake --preset host >/dev/null
 cmake --build --preset host --target cdpr_sim -- -j2 >/dev/null
@@ -24,10 +39,10 @@ modes=(planned blend measured)
 results=()
 for s in "${scenarios[@]}"; do
   for f in "${modes[@]}"; do
-    out="out/feedback/$s/$f"
+    out="$root/$s/$f"
     mkdir -p "$out"
     rc=0
-    "$sim" --quiet --bus inproc: --scenario "$s" --feedback "$f" --json --out "$out" >"$out/summary.json" 2>"$out/stderr.txt" || rc=$?
+    "$sim" --quiet --bus inproc: --scenario "$s" --feedback "$f" --seed "$seed" --json --out "$out" >"$out/summary.json" 2>"$out/stderr.txt" || rc=$?
     if [ "$rc" -eq 2 ]; then
       echo "feedback_compare: $s / $f could not run: $(cat "$out/stderr.txt")" >&2
       exit 2
