@@ -2,6 +2,7 @@
 # and the fault-injection outcomes of issue 5 section 4. Short scenarios only (tests/sim/scenarios/).
 cdpr_add_gtest(sim_plant_test SOURCES plant_test.cc LIBS cdpr_sim_plant cdpr_coordinator_planner)
 cdpr_add_gtest(sim_lockstep_test SOURCES lockstep_can_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
+cdpr_add_gtest(sim_fault_bus_test SOURCES fault_bus_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 
 cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc pose_trajectory_run_test.cc camera_robot_test.cc camera_robot_dynamic_test.cc dynamic_platform_test.cc scenario_loader_test.cc
                stiffness_calibration_run_test.cc
