@@ -79,8 +79,11 @@ TEST(FaultyCan, ADelayedFrameGoesOutAtTheFlushOnItsDueTime) {
   EXPECT_EQ(can.meter().frames, 1u);
 }
 
-TEST(FaultyCan, JitterNeverReordersOneSendersFrames) {
-  // Jitter up to 10 ms on frames sent 1 us apart: a later frame drawn earlier waits for the one before it.
+TEST(FaultyCan, JitterDelaysButNeverReordersOneSendersFrames) {
+  // Jitter up to 10 ms on frames sent 1 us apart: a later frame drawn earlier waits for the one before it
+  // (a FIFO released from its front). The frames do wait: 100 uniform draws of [0, 10) ms leave fewer than 25
+  // out by 1 ms (expected 10), and the last one not before 9 ms (the largest of 100 draws is below 9 ms with
+  // probability 0.9^100).
   hal::testing::FakeCan inner;
   hal::testing::ManualClock clock;
   BusFaultSpec spec;
@@ -93,12 +96,20 @@ TEST(FaultyCan, JitterNeverReordersOneSendersFrames) {
     sent.push_back(n);
   }
   std::vector<int> delivered;
+  std::size_t by_1ms = 0;
+  std::int64_t last_out_ns = 0;
   for (std::int64_t t = 100'000; t <= 10'200'000; t += 100'000) {
     clock.SetNowNs(t);
     can.Flush();
-    for (int n : Delivered(inner)) delivered.push_back(n);
+    for (int n : Delivered(inner)) {
+      delivered.push_back(n);
+      last_out_ns = t;
+    }
+    if (t == 1'000'000) by_1ms = delivered.size();
   }
   EXPECT_EQ(delivered, sent);
+  EXPECT_LT(by_1ms, 25u);
+  EXPECT_GE(last_out_ns, 9'000'000);
 }
 
 TEST(FaultyCan, DuplicatesAreSentTwiceAndCounted) {

@@ -40,7 +40,9 @@ class FaultyCan final : public hal::Can {
   FaultyCan(hal::Can& inner, const hal::Clock& clock, const BusFaultSpec& spec, std::uint64_t seed)
       : inner_(inner), clock_(clock), spec_(spec), random_(seed) {}
 
-  // Puts the delayed frames that are due on the wire (called every tick by the simulation).
+  // Puts the delayed frames that are due on the wire (called every tick by the simulation). Released from the
+  // front only: a frame whose jitter was drawn shorter than the one before it waits for it, so one sender's
+  // frames keep their order.
   void Flush() {
     const std::int64_t now = clock_.NowNs();
     while (!delayed_.empty() && delayed_.front().due_ns <= now) {
@@ -81,9 +83,8 @@ class FaultyCan final : public hal::Can {
     const int copies = duplicate_draw < spec_.duplicate_probability ? 2 : 1;
     if (copies == 2) ++meter_.duplicated;
     if (spec_.delay_ns > 0 || spec_.jitter_ns > 0) {
-      std::int64_t due =
+      const std::int64_t due =
           now + spec_.delay_ns + static_cast<std::int64_t>(jitter_draw * static_cast<double>(spec_.jitter_ns));
-      if (!delayed_.empty() && due < delayed_.back().due_ns) due = delayed_.back().due_ns;
       for (int c = 0; c < copies; ++c) delayed_.push_back(Delayed{due, frame});
       return hal::Status::kOk;
     }
