@@ -34,8 +34,13 @@ void RunMetrics::Observe(const TickView& tick) {
     error_sq_sum_ += e * e;
     angle_sq_sum_ += angle_deg * angle_deg;
     ++error_count_;
+    ran_ = true;
+    last_running_com_ = reached;
   }
-  if (tick.trajectory_started && tick.trajectory_time_s >= settle_from_s_) settling_.push_back(reached);
+  if (tick.trajectory_started && tick.trajectory_time_s >= settle_from_s_) {
+    settling_.push_back(reached);
+    if (tick.running) settling_while_running_ = settling_.size();
+  }
   for (int i = 0; i < cable_count_; ++i) {
     const std::size_t c = static_cast<std::size_t>(i);
     const double tension = plant.cable(i).solution.tension_a_n;
@@ -79,7 +84,7 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
   }
 }
 
-void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injected_ns) {
+void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injected_ns, const Vector3& final_target_m) {
   const double n = static_cast<double>(error_count_);
   sum_.tracking_rms_mm = error_count_ > 0 ? std::sqrt(error_sq_sum_ / n) * 1e3 : 0;
   sum_.orientation_rms_deg = error_count_ > 0 ? std::sqrt(angle_sq_sum_ / n) : 0;
@@ -88,6 +93,15 @@ void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injecte
     for (const Vector3& p : settling_) {
       sum_.residual_motion_mm = std::fmax(sum_.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
     }
+    sum_.residual_motion_under_feedback_mm = 0;
+    for (std::size_t k = 0; k < settling_while_running_; ++k) {
+      sum_.residual_motion_under_feedback_mm =
+          std::fmax(sum_.residual_motion_under_feedback_mm, (settling_[k] - last_running_com_).norm() * 1e3);
+    }
+  }
+  if (ran_ && completed) {
+    sum_.motion_after_hold_mm = (plant.center_of_mass_m() - last_running_com_).norm() * 1e3;
+    sum_.dx_at_hold_mm = (last_running_com_ - final_target_m).norm() * 1e3;
   }
   sum_.injected_at_s = injected_ns >= 0 ? static_cast<double>(injected_ns) * 1e-9 : -1;
   if (injected_ns >= 0 && !sum_.faults.empty()) {

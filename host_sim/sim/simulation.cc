@@ -73,8 +73,10 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
 }
 
 // Measured-tension feedback puts the tension sensor's noise into every length target, scaled by the
-// model's dL0/dtbx. Above kMaxLengthNoiseM per sample the winch's length reference (which follows the
-// target's differences as a velocity) spends its time at the acceleration limit and lags behind.
+// model's dL0/dtbx. The winch's length reference follows the target's differences as a velocity, so white
+// noise above a few um per 1 ms sample already keeps it at its acceleration limit (5 m/s^2: CoGiRo's
+// 0.035 mm in 9 cycles of 10, docs/feedback_design.md); above kMaxLengthNoiseM it lags into a
+// tracking_error (the camera robot's 4 mm before its low-pass did).
 constexpr double kMaxLengthNoiseM = 0.5e-3;
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
@@ -537,7 +539,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
       coordinator_->faults().front().code == protocol::FaultCode::kSetpointOutOfRange) {
     sum_.error = "planning: " + stream_->plan_error();
   }
-  metrics_->Finish(plant_, sum_.completed, faults_.injected_ns());
+  metrics_->Finish(plant_, sum_.completed, faults_.injected_ns(), trajectory_.waypoints().back());
   sum_.plant_s = Seconds(plant_time_);
   sum_.coordinator_s = Seconds(coordinator_time_);
   sum_.winches_s = Seconds(winch_time_);

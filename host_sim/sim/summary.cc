@@ -38,6 +38,11 @@ std::string SummaryText(const Summary& s) {
   if (s.residual_motion_mm >= 0) {
     o << "residual motion 3 s after the last move: " << Format("%.3f", s.residual_motion_mm) << " mm\n";
   }
+  if (s.motion_after_hold_mm >= 0) {
+    o << "at the coordinator's hold: dX " << Format("%.3f", s.dx_at_hold_mm) << " mm, residual motion before it "
+      << Format("%.3f", s.residual_motion_under_feedback_mm) << " mm, motion after it "
+      << Format("%.3f", s.motion_after_hold_mm) << " mm\n";
+  }
   if (s.feedback_damping_ratio >= 0) {
     o << "feedback margin: least damping ratio " << Format("%.4f", s.feedback_damping_ratio)
       << " (linearised at the start pose)\n";
@@ -112,6 +117,9 @@ std::string SummaryJson(const Summary& s) {
   j["orientation_error_rms_deg"] = s.orientation_rms_deg;
   j["dX_end_mm"] = s.final_dx_mm;
   j["residual_motion_mm"] = s.residual_motion_mm;
+  j["residual_motion_under_feedback_mm"] = s.residual_motion_under_feedback_mm;
+  j["motion_after_hold_mm"] = s.motion_after_hold_mm;
+  j["dX_at_hold_mm"] = s.dx_at_hold_mm;
   j["feedback_damping_ratio"] = s.feedback_damping_ratio;
   if (!s.stiffness_status.empty()) {
     j["stiffness_calibration"] = {{"status", s.stiffness_status},

@@ -4,7 +4,7 @@ cdpr_add_gtest(sim_plant_test SOURCES plant_test.cc LIBS cdpr_sim_plant cdpr_coo
 cdpr_add_gtest(sim_lockstep_test SOURCES lockstep_can_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 
 cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc pose_trajectory_run_test.cc camera_robot_test.cc dynamic_platform_test.cc scenario_loader_test.cc
-               stiffness_calibration_run_test.cc
+               stiffness_calibration_run_test.cc rest_motion_test.cc
                LIBS cdpr_sim_lib)
 target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 

@@ -1,7 +1,8 @@
 // The figures of a run's Summary (simulation.h) that are measured tick by tick on the plant: tracking and
 // orientation error while the trajectory runs, each cable's tension range, the residual motion after the last
-// move, and what a fault did (time to the first and to every winch holding, platform speed and motion after
-// the detection, the restarted winch's length jump).
+// move (to the end, and to the coordinator's hold, with the motion after that hold), and what a fault did (time
+// to the first and to every winch holding, platform speed and motion after the detection, the restarted winch's
+// length jump).
 #pragma once
 
 #include <cstdint>
@@ -40,8 +41,9 @@ class RunMetrics {
              double dt_s, const robot::Vector3& start_com_m);
 
   void Observe(const TickView& tick);
-  // The figures over the whole run, at the plant's final state. `completed`: the trajectory ran to its end.
-  void Finish(const Plant& plant, bool completed, std::int64_t injected_ns);
+  // The figures over the whole run, at the plant's final state. `completed`: the trajectory ran to its end;
+  // `final_target_m` its last waypoint.
+  void Finish(const Plant& plant, bool completed, std::int64_t injected_ns, const robot::Vector3& final_target_m);
 
  private:
   void ObserveStop(const TickView& tick, const robot::Vector3& reached);
@@ -53,6 +55,9 @@ class RunMetrics {
   double error_sq_sum_ = 0, angle_sq_sum_ = 0;
   std::int64_t error_count_ = 0;
   std::vector<robot::Vector3> settling_;
+  std::size_t settling_while_running_ = 0;  // how many of settling_'s first samples the coordinator streamed
+  bool ran_ = false;
+  robot::Vector3 last_running_com_ = robot::Vector3::Zero();  // Pc at the coordinator's last streaming tick
   robot::Vector3 detection_com_ = robot::Vector3::Zero();
   robot::Vector3 previous_com_;
 };

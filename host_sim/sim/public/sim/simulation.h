@@ -46,6 +46,12 @@ struct Summary {
   // max |Pc(t) - Pc(end)| from 3 s after the last waypoint's motion ended to the end of the run (-1: the run
   // ended sooner): what is left of the oscillation and of the estimator's settling.
   double residual_motion_mm = -1;
+  // The same window cut at the coordinator's hold (its last streaming tick), about Pc then: the platform under
+  // feedback alone. Then how far it moved after the hold (the drums brake at their instantaneous lengths, the
+  // sensor noise the correction passed included) and dX at the hold (-1: not completed).
+  double residual_motion_under_feedback_mm = -1;
+  double motion_after_hold_mm = -1;
+  double dx_at_hold_mm = -1;
   double feedback_damping_ratio = -1;  // the margin check's least damping ratio (-1: not computed)
   // The EA0 calibration (scenario "stiffness_calibration"; status "" when it did not run): its status, the
   // estimate EA0_est / EA0_model with its predicted 1-sigma, the whitened residual RMS, the samples.

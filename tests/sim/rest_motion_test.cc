@@ -1,0 +1,128 @@
+// What moves the platform at rest with measured feedback (docs/feedback_design.md, section 4): the summary
+// splits the residual motion at the coordinator's hold. Under feedback the platform only settles (the
+// estimator's low-pass tail); the sensor noise that the direct part passes into every drum's length shows
+// only when the hold brakes the drums at their instantaneous lengths and the platform moves to that
+// snapshot's equilibrium.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace cdpr::sim {
+namespace {
+
+// hold-after-move with feedback-main's 5 s end hold: the residual motion's window is its last 2 s.
+Scenario ShortMoveThenFiveSecondsAtRest() {
+  Scenario s;
+  std::string error;
+  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/hold-after-move.json", &s, &error)) << error;
+  s.end_hold_s = 5.0;
+  return s;
+}
+
+Summary RunAtRest(const Scenario& s, const std::string& out_dir = "") {
+  RunOptions o;
+  o.bus_uri = "inproc:rest_motion";
+  o.out_dir = out_dir;
+  Summary sum;
+  EXPECT_EQ(RunSimulation(s, o, &sum), 0) << SummaryText(sum) << sum.error;
+  EXPECT_TRUE(sum.completed);
+  return sum;
+}
+
+struct LogRow {
+  double time_s = 0;
+  std::array<double, 3> reached_m{};
+  bool all_operational = false;
+};
+
+// The CSV log (sim/csv_log.h): time, target xyz, reached xyz, error, bus load, then per winch
+// l0_command, drum_length, tension, slope, state.
+std::vector<LogRow> ReadLog(const std::string& path, int winches) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<LogRow> rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::vector<double> v;
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    LogRow r;
+    r.time_s = v[0];
+    r.reached_m = {v[4], v[5], v[6]};
+    r.all_operational = true;
+    for (int i = 0; i < winches; ++i) {
+      r.all_operational = r.all_operational && v[9 + 5 * static_cast<std::size_t>(i) + 4] == 2.0;
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+double DistanceMm(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) * 1e3;
+}
+
+TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
+  // From the log of every tick, independently of the run's metrics: Pc at the last tick before any winch
+  // reports hold. The hold reaches the winches within an exchange period (4 ms) of the coordinator's last
+  // streaming tick, in which the platform, at rest, moves less than 3 um; the log rounds Pc to 1 um.
+  Scenario s = ShortMoveThenFiveSecondsAtRest();
+  s.log_period_s = 0.001;
+  const std::string dir = ::testing::TempDir() + "/rest_motion_log";
+  const Summary sum = RunAtRest(s, dir);
+  const std::vector<LogRow> rows = ReadLog(dir + "/log.csv", sum.cable_count);
+  ASSERT_GT(rows.size(), 100u);
+  std::size_t hold = rows.size() - 1;  // the last row with every winch operational (they start pre-operational)
+  while (hold > 0 && !rows[hold].all_operational) --hold;
+  ASSERT_TRUE(rows[hold].all_operational);
+  ASSERT_LT(hold + 1, rows.size()) << "no winch reported hold";
+  const LogRow& at_hold = rows[hold];
+  // The run goes on 0.2 s after the coordinator finished.
+  EXPECT_NEAR(rows.back().time_s - at_hold.time_s, 0.2, 0.01);
+  const std::array<double, 3> last_waypoint{s.waypoints_com_m.back().x(), s.waypoints_com_m.back().y(),
+                                            s.waypoints_com_m.back().z()};
+  EXPECT_NEAR(sum.motion_after_hold_mm, DistanceMm(rows.back().reached_m, at_hold.reached_m), 0.005);
+  EXPECT_NEAR(sum.dx_at_hold_mm, DistanceMm(at_hold.reached_m, last_waypoint), 0.005);
+  EXPECT_NEAR(sum.final_dx_mm, DistanceMm(rows.back().reached_m, last_waypoint), 0.002);
+  // The window: from 3 s after the last move (the end hold's last 2 s) to the hold.
+  double before_hold = 0;
+  for (std::size_t k = 0; k <= hold; ++k) {
+    if (rows[k].time_s > at_hold.time_s - 2.0 + 0.005) {
+      before_hold = std::fmax(before_hold, DistanceMm(rows[k].reached_m, at_hold.reached_m));
+    }
+  }
+  EXPECT_NEAR(sum.residual_motion_under_feedback_mm, before_hold, 0.005);
+  EXPECT_GT(before_hold, 0.01);  // the settling tail is in the window, not a vanishing figure
+}
+
+TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
+  // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-16: under feedback the platform
+  // settles by 0.082 mm in the window with and without the noise; after the hold it moves 0.073 mm with the
+  // noise, 0.007 mm without, and 0.002 mm with the direct share 0 (the noise enters the drums through the
+  // direct part: the low-pass passes 0.05 of it).
+  const Scenario noisy = ShortMoveThenFiveSecondsAtRest();
+  Scenario noiseless = noisy;
+  noiseless.sensors.tension.noise_stddev = 0;
+  noiseless.sensors.slope.noise_stddev = 0;
+  Scenario no_direct = noisy;
+  no_direct.winch_parameters.emplace_back("feedback_direct_share", 0.0);
+  const Summary with_noise = RunAtRest(noisy);
+  const Summary without_noise = RunAtRest(noiseless);
+  const Summary filtered_only = RunAtRest(no_direct);
+  EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm, without_noise.residual_motion_under_feedback_mm, 0.005);
+  EXPECT_GT(with_noise.motion_after_hold_mm, 0.05);
+  EXPECT_LT(without_noise.motion_after_hold_mm, 0.02);
+  EXPECT_LT(filtered_only.motion_after_hold_mm, 0.02);
+}
+
+}  // namespace
+}  // namespace cdpr::sim
