@@ -6,7 +6,9 @@
 # Columns: max / RMS tracking error of Pc while the trajectory runs; dX at rest (end of the 5 s end hold);
 # residual motion = max |Pc - Pc(end)| from 3 s after the last move to the end (oscillation and the
 # estimator's settling together); residual oscillation = max |Pc - its 1 s centred mean| over the same
-# window (oscillation alone); the lowest tension against tension_min; the faults.
+# window (oscillation alone); at the hold: the same residual motion cut at the coordinator's hold (the end
+# hold's last 2 s, under feedback alone), then dX there and the motion after it (the run's last 0.2 s: the drums
+# brake at their instantaneous lengths); the lowest tension against tension_min; the faults.
 # Uses build/host (configures and builds cdpr_sim). Exit 0 when every run could be set up (a run with
 # faults is a result, not a failure of this script).
 set -euo pipefail
@@ -55,8 +57,8 @@ def oscillation_mm(log_path, from_s, to_s):
     return worst
 
 args = sys.argv[1:]
-print("| scenario | feedback | max / RMS tracking (mm) | dX at rest (mm) | residual motion (mm) | residual oscillation (mm) | min tension (N) | faults |")
-print("|---|---|---|---|---|---|---|---|")
+print("| scenario | feedback | max / RMS tracking (mm) | dX at rest (mm) | residual motion (mm) | residual oscillation (mm) | at the hold: residual motion / dX / motion after (mm) | min tension (N) | faults |")
+print("|---|---|---|---|---|---|---|---|---|")
 for k in range(0, len(args), 3):
     s, f, out = args[k:k + 3]
     d = json.load(open(f"{out}/summary.json"))
@@ -71,5 +73,6 @@ for k in range(0, len(args), 3):
     residual = d["residual_motion_mm"]
     fmt = lambda v: f"{v:.3f}" if v >= 0 else "-"
     print(f"| {s} | {f} | {d['tracking_error_max_mm']:.2f} / {d['tracking_error_rms_mm']:.2f} | {d['dX_end_mm']:.3f} | "
-          f"{fmt(residual)} | {fmt(osc)} | {tmin:.0f} (bound {d['tension_bounds_n'][0]:.0f}) | {faults} |")
+          f"{fmt(residual)} | {fmt(osc)} | {fmt(d['residual_motion_under_feedback_mm'])} / {fmt(d['dX_at_hold_mm'])} / "
+          f"{fmt(d['motion_after_hold_mm'])} | {tmin:.0f} (bound {d['tension_bounds_n'][0]:.0f}) | {faults} |")
 PY
