@@ -75,7 +75,12 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   // From the log of every tick, independently of the run's metrics: Pc at the last tick before any winch
   // reports hold. The hold reaches the winches within an exchange period (4 ms) of the coordinator's last
   // streaming tick, in which the platform, at rest, moves less than 3 um; the log rounds Pc to 1 um.
+  // The model's EA0 10 % low (and no calibration) leaves the platform 16 mm off its target, so the hold's
+  // position is not the target's; the estimator at 0.3 Hz settles faster, so the brake's jump (0.25 mm)
+  // exceeds the settling in the window (0.07 mm) and a window running past the hold would show.
   Scenario s = ShortMoveThenFiveSecondsAtRest();
+  s.model_axial_stiffness_factor = 0.9;
+  s.winch_parameters.emplace_back("feedback_bandwidth_hz", 0.3);
   s.log_period_s = 0.001;
   const std::string dir = ::testing::TempDir() + "/rest_motion_log";
   const Summary sum = RunAtRest(s, dir);
@@ -102,6 +107,9 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   }
   EXPECT_NEAR(sum.residual_motion_under_feedback_mm, before_hold, 0.005);
   EXPECT_GT(before_hold, 0.01);  // the settling tail is in the window, not a vanishing figure
+  EXPECT_GT(sum.motion_after_hold_mm, before_hold + 0.05);
+  EXPECT_GT(sum.dx_at_hold_mm, 5.0);
+  EXPECT_GT(std::fabs(sum.final_dx_mm - sum.dx_at_hold_mm), 0.02);
 }
 
 TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
