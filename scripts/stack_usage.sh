@@ -4,6 +4,8 @@
 # sum of every frame of the image's own objects and the board's -- project code has no recursion, so no call
 # chain can use more), and any function with a dynamic frame. newlib's libm/libc are prebuilt without .su
 # files and are not counted; the images measure the real high-water mark at run time (board/stack_usage.h).
+# Only the .su files of objects the image is linked from now count (ninja -t query): a build dir kept across
+# changes also holds those of objects no longer built, which would inflate the bound.
 #   scripts/stack_usage.sh [build-dir]     (default build/cortex-m4f)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -12,19 +14,39 @@ board_dir="$(find "${build_dir}" -type d -name 'cdpr_board_mps2_an386.dir' | hea
 winch_dir="$(find "${build_dir}" -type d -name 'cdpr_winch.dir' | head -1)"
 hal_dir="$(find "${build_dir}" -type d -name 'cdpr_hal_mps2_an386.dir' | head -1)"
 
+# The objects an output of the build is made from (ninja's explicit inputs), as paths under the build dir.
+inputs_of() {
+  ninja -C "${build_dir}" -t query "$1" 2>/dev/null | awk '
+    /^  input:/ { take = 1; next }
+    /^  outputs:/ { take = 0 }
+    take && $1 !~ /^\|/ { print $1 }'
+}
+# The .su files beside objects (GCC writes X.cc.su next to X.cc.obj), for those that have one.
+su_of() {
+  local obj
+  while read -r obj; do
+    [ -f "${build_dir}/${obj%.obj}.su" ] && echo "${build_dir}/${obj%.obj}.su"
+  done
+}
+winch_lib="$(cd "${build_dir}" && find . -name 'libcdpr_winch.a' | head -1)"
+hal_lib="$(cd "${build_dir}" && find . -name 'libcdpr_hal_mps2_an386.a' | head -1)"
 printf '%-28s %10s %12s  %s\n' image max_frame sum_bound "largest frame (function)"
 find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while read -r elf; do
   name="$(basename "${elf}" .elf)"
-  obj_dir="$(find "${build_dir}" -type d -name "${name}.dir" -path '*/CMakeFiles/*' | head -1)"
-  [ -n "${obj_dir}" ] || continue
+  rel="${elf#"${build_dir}"/}"
+  objects="$(inputs_of "${rel}")"
+  [ -n "${objects}" ] || continue
   # An image that links the controller library counts its frames too. The symbols are read whole (not grep -q):
   # under pipefail, grep -q leaving early kills nm with SIGPIPE and the test would read as "not linked".
-  lib_dirs=()
   symbols="$(arm-none-eabi-nm -C "${elf}")"
-  if [ -n "${winch_dir}" ] && grep -q 'WinchController::Step' <<<"${symbols}"; then lib_dirs+=("${winch_dir}"); fi
-  if [ -n "${hal_dir}" ] && grep -q 'cdpr::board::LoopbackCan' <<<"${symbols}"; then lib_dirs+=("${hal_dir}"); fi
+  if [ -n "${winch_lib}" ] && grep -q 'WinchController::Step' <<<"${symbols}"; then
+    objects+=$'\n'"$(inputs_of "${winch_lib#./}")"
+  fi
+  if [ -n "${hal_lib}" ] && grep -q 'cdpr::board::LoopbackCan' <<<"${symbols}"; then
+    objects+=$'\n'"$(inputs_of "${hal_lib#./}")"
+  fi
   # .su fields are tab-separated: location:function, bytes, qualifier.
-  find "${obj_dir}" "${board_dir}" "${lib_dirs[@]}" -name '*.su' -exec cat {} + | sort -u | awk -F'\t' -v name="${name}" '
+  su_of <<<"${objects}" | sort -u | xargs -r cat | sort -u | awk -F'\t' -v name="${name}" '
     { sum += $2; if ($2 > max) { max = $2; where = $1 } if ($3 ~ /dynamic/) dyn = dyn " " $1 }
     END {
       sub(/^[^:]*:[0-9]+:[0-9]+:/, "", where)
