@@ -35,7 +35,10 @@ find "${build_dir}" -name '*.elf' -not -path '*/CMakeFiles/*' | sort | while rea
   name="$(basename "${elf}" .elf)"
   rel="${elf#"${build_dir}"/}"
   objects="$(inputs_of "${rel}")"
-  [ -n "${objects}" ] || continue
+  if [ -z "${objects}" ]; then
+    echo "stack_usage: ninja -t query names no objects for ${rel}: a Ninja build dir (every preset is one) is needed" >&2
+    exit 2
+  fi
   # An image that links the controller library counts its frames too. The symbols are read whole (not grep -q):
   # under pipefail, grep -q leaving early kills nm with SIGPIPE and the test would read as "not linked".
   symbols="$(arm-none-eabi-nm -C "${elf}")"
