@@ -25,7 +25,9 @@ using cdpr::sim::Scenario;
 
 constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --scenario NAME|FILE   cogiro-trajectory (default), cogiro-table1, cogiro-payload-sweep, camera-robot,
-                         cogiro-orientation, or a JSON file (waypoints, or trajectory_csv: your own poses)
+                         camera-robot-dynamic, cogiro-orientation, the feedback comparison's feedback-main,
+                         feedback-payload-450|550, feedback-ea0-minus-10|plus-10 (scripts/feedback_compare.sh),
+                         or a JSON file (waypoints, or trajectory_csv: your own poses)
   --model M              massless | elastic | 1 | 2 | 3 (default: the scenario's, 3)
   --feedback F           planned | measured | blend (default: the scenario's, measured)
   --bus URI              inproc: (default) | udp:239.74.163.2:43113 | socketcan:vcan0

@@ -14,15 +14,14 @@
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
 
 // hold-after-move with feedback-main's 5 s end hold: the residual motion's window is its last 2 s.
 Scenario ShortMoveThenFiveSecondsAtRest() {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(LoadScenario(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/hold-after-move.json", &s, &error)) << error;
+  Scenario s = test_support::LoadScenarioOrFail(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/hold-after-move.json");
   s.end_hold_s = 5.0;
   return s;
 }
