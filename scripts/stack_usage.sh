@@ -1,18 +1,16 @@
 #!/usr/bin/env bash
 # Stack use of every firmware image in a cross build, from GCC's -fstack-usage files (.su, one line per
 # function: frame bytes and static/dynamic/bounded). Per image: the largest frame, a static upper bound (the
-# sum of every frame of the image's own objects and the board's -- project code has no recursion, so no call
-# chain can use more), and any function with a dynamic frame. newlib's libm/libc are prebuilt without .su
+# sum of every frame of the objects it is linked from: its own, the board's, and cdpr_winch's and the board
+# HAL's where it uses them -- project code has no recursion, so no call chain can use more), and any function
+# with a dynamic frame. newlib's libm/libc are prebuilt without .su
 # files and are not counted; the images measure the real high-water mark at run time (board/stack_usage.h).
-# Only the .su files of objects the image is linked from now count (ninja -t query): a build dir kept across
-# changes also holds those of objects no longer built, which would inflate the bound.
+# Which objects those are comes from ninja -t query: a build dir kept across changes also holds the .su files
+# of objects no longer built, which would inflate the bound.
 #   scripts/stack_usage.sh [build-dir]     (default build/cortex-m4f)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build_dir="${1:-${here}/../build/cortex-m4f}"
-board_dir="$(find "${build_dir}" -type d -name 'cdpr_board_mps2_an386.dir' | head -1)"
-winch_dir="$(find "${build_dir}" -type d -name 'cdpr_winch.dir' | head -1)"
-hal_dir="$(find "${build_dir}" -type d -name 'cdpr_hal_mps2_an386.dir' | head -1)"
 
 # The objects an output of the build is made from (ninja's explicit inputs), as paths under the build dir.
 inputs_of() {
@@ -25,7 +23,7 @@ inputs_of() {
 su_of() {
   local obj
   while read -r obj; do
-    [ -f "${build_dir}/${obj%.obj}.su" ] && echo "${build_dir}/${obj%.obj}.su"
+    if [ -f "${build_dir}/${obj%.obj}.su" ]; then echo "${build_dir}/${obj%.obj}.su"; fi
   done
 }
 winch_lib="$(cd "${build_dir}" && find . -name 'libcdpr_winch.a' | head -1)"

@@ -79,38 +79,37 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
 // it lags into a tracking_error (the camera robot's 4 mm before its low-pass did).
 constexpr double kMaxLengthNoiseM = 0.5e-3;
 
-// The RMS gains of the estimator (feedback_correction.h) for white tension noise of unit variance: `level`,
-// of the used tbx's deviation, and `step`, of its change from one sample to the next. The direct part w d e
-// takes a new sample every cycle (level w d, step w d sqrt 2); the filtered part (1 - g) x + g x2 is stepped
-// once per exchange period, its gains the roots of the sums of its squared impulse response and of the
-// squared differences of it. The two are added as independent (they share the samples: an estimate).
+// The RMS gains of the winch's estimator (winch::UpdateEstimator, run here on an impulse) for white tension
+// noise of unit variance: `level`, of the used tbx's deviation, and `step`, of its change from one sample to
+// the next. The direct part w d e takes a new sample every cycle (level w d, step w d sqrt 2); the filtered
+// part is stepped once per exchange period, its gains the roots of the sums of its squared impulse response
+// and of the squared differences of it. The two are added as independent (they share the samples: an
+// estimate).
 struct NoiseGains {
   double level = 0;
   double step = 0;
 };
 
-NoiseGains EstimatorNoiseGains(double weight, double direct_share, double alpha, double damping_gain) {
-  double x = 0, x2 = 0, input = 1, previous = 0, level = 0, step = 0;
-  for (long k = 0; k * alpha <= 60; ++k) {  // until (1 - alpha)^k k is below 1e-24 of the first term
-    x += alpha * (input - x);
-    x2 += alpha * (x - x2);
-    input = 0;
-    const double used = x + damping_gain * (x2 - x);
+NoiseGains EstimatorNoiseGains(const winch::EstimatorGains& gains) {
+  winch::EstimatorState state;
+  float input = 1.0f;
+  double previous = 0, level = 0, step = 0;
+  for (long k = 0; static_cast<double>(k) * gains.alpha <= 60; ++k) {  // until (1 - alpha)^k k < 1e-24
+    state = winch::UpdateEstimator(input, gains, state);
+    input = 0.0f;
+    const double used = state.used_n;
     level += used * used;
     step += (used - previous) * (used - previous);
     previous = used;
   }
-  const double direct = weight * direct_share, filtered = weight * (1 - direct_share);
-  return NoiseGains{std::sqrt(direct * direct + filtered * filtered * level),
-                    std::sqrt(2 * direct * direct + filtered * filtered * step)};
+  const double direct = gains.direct;
+  return NoiseGains{std::sqrt(direct * direct + level), std::sqrt(2 * direct * direct + step)};
 }
 
 std::string NoiseAmplificationWarning(const robot::RobotModel& robot, const coordinator::PosePlan& plan,
                                       const Scenario& s, const winch::WinchConfig& config) {
-  const double alpha = winch::EstimatorGain(config.feedback_bandwidth_hz, static_cast<float>(1.0 / s.exchange_rate_hz));
-  const double weight = s.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(config.feedback_blend) : 1.0;
   const NoiseGains gains =
-      EstimatorNoiseGains(weight, config.feedback_direct_share, alpha, config.feedback_damping_gain);
+      EstimatorNoiseGains(winch::EstimatorGainsOf(config, static_cast<float>(1.0 / s.exchange_rate_hz)));
   double worst_m = 0, worst_slope = 0;
   int worst = -1;
   for (int i = 0; i < plan.cable_count; ++i) {

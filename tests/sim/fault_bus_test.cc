@@ -29,11 +29,17 @@ std::vector<int> Delivered(hal::testing::FakeCan& inner) {
   return out;
 }
 
-TEST(FaultyCan, WithoutFaultsEveryFrameGoesOnTheWireAtOnce) {
+// The inner bus, the clock and the faults of one test; each test builds its FaultyCan once the spec is set.
+class FaultyCanTest : public ::testing::Test {
+ protected:
   hal::testing::FakeCan inner;
   hal::testing::ManualClock clock;
-  FaultyCan can(inner, clock, BusFaultSpec{}, 1);
-  EXPECT_FALSE(BusFaultSpec{}.any());
+  BusFaultSpec spec;
+};
+
+TEST_F(FaultyCanTest, WithoutFaultsEveryFrameGoesOnTheWireAtOnce) {
+  FaultyCan can(inner, clock, spec, 1);
+  EXPECT_FALSE(spec.any());
   for (std::uint8_t n = 0; n < 3; ++n) ASSERT_EQ(can.Send(Numbered(n)), hal::Status::kOk);
   EXPECT_EQ(Delivered(inner), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(can.meter().frames, 3u);
@@ -42,11 +48,8 @@ TEST(FaultyCan, WithoutFaultsEveryFrameGoesOnTheWireAtOnce) {
   EXPECT_EQ(can.pending(), 0u);
 }
 
-TEST(FaultyCan, ABurstLosesExactlyTheFramesInsideItsWindow) {
+TEST_F(FaultyCanTest, ABurstLosesExactlyTheFramesInsideItsWindow) {
   // Window [1000, 1500) ns: 999 passes, 1000 and 1499 are lost, 1500 passes.
-  hal::testing::FakeCan inner;
-  hal::testing::ManualClock clock;
-  BusFaultSpec spec;
   spec.burst_from_ns = 1000;
   spec.burst_length_ns = 500;
   EXPECT_TRUE(spec.any());
@@ -61,10 +64,8 @@ TEST(FaultyCan, ABurstLosesExactlyTheFramesInsideItsWindow) {
   EXPECT_EQ(can.meter().frames, 2u);
 }
 
-TEST(FaultyCan, ADelayedFrameGoesOutAtTheFlushOnItsDueTime) {
-  hal::testing::FakeCan inner;
-  hal::testing::ManualClock clock(5000);
-  BusFaultSpec spec;
+TEST_F(FaultyCanTest, ADelayedFrameGoesOutAtTheFlushOnItsDueTime) {
+  clock.SetNowNs(5000);
   spec.delay_ns = 100;
   FaultyCan can(inner, clock, spec, 1);
   ASSERT_EQ(can.Send(Numbered(7)), hal::Status::kOk);
@@ -79,14 +80,11 @@ TEST(FaultyCan, ADelayedFrameGoesOutAtTheFlushOnItsDueTime) {
   EXPECT_EQ(can.meter().frames, 1u);
 }
 
-TEST(FaultyCan, JitterDelaysButNeverReordersOneSendersFrames) {
+TEST_F(FaultyCanTest, JitterDelaysButNeverReordersOneSendersFrames) {
   // Jitter up to 10 ms on frames sent 1 us apart: a later frame drawn earlier waits for the one before it
   // (a FIFO released from its front). The frames do wait: 100 uniform draws of [0, 10) ms leave fewer than 25
   // out by 1 ms (expected 10), and the last one not before 9 ms (the largest of 100 draws is below 9 ms with
   // probability 0.9^100).
-  hal::testing::FakeCan inner;
-  hal::testing::ManualClock clock;
-  BusFaultSpec spec;
   spec.jitter_ns = 10'000'000;
   FaultyCan can(inner, clock, spec, 3);
   std::vector<int> sent;
@@ -112,10 +110,7 @@ TEST(FaultyCan, JitterDelaysButNeverReordersOneSendersFrames) {
   EXPECT_GE(last_out_ns, 9'000'000);
 }
 
-TEST(FaultyCan, DuplicatesAreSentTwiceAndCounted) {
-  hal::testing::FakeCan inner;
-  hal::testing::ManualClock clock;
-  BusFaultSpec spec;
+TEST_F(FaultyCanTest, DuplicatesAreSentTwiceAndCounted) {
   spec.duplicate_probability = 1.0;
   FaultyCan can(inner, clock, spec, 1);
   ASSERT_EQ(can.Send(Numbered(1)), hal::Status::kOk);
@@ -125,11 +120,8 @@ TEST(FaultyCan, DuplicatesAreSentTwiceAndCounted) {
   EXPECT_EQ(can.meter().frames, 4u);
 }
 
-TEST(FaultyCan, RandomLossHasItsProbabilityAndIsCounted) {
+TEST_F(FaultyCanTest, RandomLossHasItsProbabilityAndIsCounted) {
   // 20000 frames at p = 0.25: 5000 lost expected, sigma sqrt(20000 0.25 0.75) = 61; within 4 sigma.
-  hal::testing::FakeCan inner;
-  hal::testing::ManualClock clock;
-  BusFaultSpec spec;
   spec.loss_probability = 0.25;
   FaultyCan can(inner, clock, spec, 11);
   for (int n = 0; n < 20000; ++n) {
@@ -166,11 +158,9 @@ TEST(FaultyCan, OneFaultDoesNotShiftAnothersDraws) {
   EXPECT_EQ(run(true), expected);
 }
 
-TEST(FaultyCan, AFrameTheInnerBusRefusesIsNotMetered) {
-  hal::testing::FakeCan inner;
+TEST_F(FaultyCanTest, AFrameTheInnerBusRefusesIsNotMetered) {
   inner.SetSendResult(hal::Status::kResourceExhausted);
-  hal::testing::ManualClock clock;
-  FaultyCan can(inner, clock, BusFaultSpec{}, 1);
+  FaultyCan can(inner, clock, spec, 1);
   EXPECT_EQ(can.Send(Numbered(1)), hal::Status::kOk);  // put on a wire that was not there: as if lost
   EXPECT_EQ(can.meter().frames, 0u);
   EXPECT_EQ(can.meter().nominal_bits, 0u);
