@@ -23,6 +23,15 @@ trap 'rm -f "$ctest_log"' EXIT
 step "host: configure, build, test"
 cmake --workflow --preset host 2>&1 | tee "$ctest_log"
 /usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host
+step "python: the bindings' tests on OpenBLAS in a newcomer's environment (no OPENBLAS_* variables)"
+# A development machine's environment can pin OpenBLAS's CPU detection (OPENBLAS_CORETYPE); a fresh Debian's
+# does not, and numpy's results then differ in the last bits. The tests must hold for either.
+unset_openblas=()
+for v in $(compgen -e | grep '^OPENBLAS_' || true); do unset_openblas+=(-u "$v"); done
+env "${unset_openblas[@]}" /usr/bin/python3 -c 'import numpy, sys
+blas = sorted({l.split()[-1] for l in open("/proc/self/maps") if "blas" in l.lower()} or {"?"})
+print("numpy", numpy.__version__, "on", blas[0])'
+env "${unset_openblas[@]}" ctest --preset host -R '^python_bindings$' --output-on-failure
 step "vm: SocketCAN tests in a Debian-kernel VM (scripts/vm/run_in_vm.sh; skip where no VM can be had)"
 ctest --preset host-vm 2>&1 | tee "$ctest_log"
 /usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host

@@ -92,6 +92,26 @@ def constructed_equilibrium(robot, position, rotation, nominal_h):
     return s.unstrained_length, h, s.vertical_force_b, weight / robot.gravity, com_platform
 
 
+def rotation_angle(r):
+    """The angle of rotation r (rad), well-conditioned at every angle: atan2(|vee(r - r^T)| / 2, (trace r - 1) / 2).
+
+    acos((trace r - 1) / 2) turns one rounding of the trace near 3 into 2e-8 rad; the skew part carries the small
+    angles to full relative precision instead.
+    """
+    skew = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    return math.atan2(np.linalg.norm(skew) / 2, (np.trace(r) - 1) / 2)
+
+
+@pytest.mark.parametrize("angle", [0.0, 1e-12, 3e-9, 0.7, 3.0])
+def test_rotation_angle_of_an_axis_angle_rotation(angle):
+    # Rodrigues' formula about a unit axis: the angle back to a few roundings (4e-16 absolute below 1 rad,
+    # where the skew part is 2 sin(angle) to a few ulp; relative near pi, where the cosine part decides).
+    axis = np.array([2.0, -1.0, 0.5]) / np.linalg.norm([2.0, -1.0, 0.5])
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    r = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+    assert abs(rotation_angle(r) - angle) <= 4e-16 + 4e-16 * angle
+
+
 @pytest.mark.parametrize("position", [(0, 0, 1), (4, -3.6, 1), (-5, 3, 1.1), (2, 1, 2.5)])
 def test_forward_statics_recovers_the_constructed_cogiro_pose(cogiro, position):
     truth = (0.02, -0.03, 0.05)
@@ -100,8 +120,10 @@ def test_forward_statics_recovers_the_constructed_cogiro_pose(cogiro, position):
                                     start_position=np.array(position) + [0.03, -0.02, 0.04],
                                     start_rotation=(0.03, -0.04, 0.06))
     assert np.linalg.norm(eq.position - position) < 1e-9
-    relative = eq.rotation.T @ cdpr.robot.rotation_matrix(truth)
-    assert math.acos(min(1.0, (np.trace(relative) - 1) / 2)) < 1e-9
+    # 1e-9 m and 1e-9 rad: the solver stops at a wrench residual of 1e-13 of the tensions (StaticsOptions), which
+    # leaves the pose within about 1e-12 m and rad of the constructed one at CoGiRo's stiffness; the rotation
+    # angle below resolves 1e-16 rad, so the bound tests the solver, not the measure.
+    assert rotation_angle(eq.rotation.T @ cdpr.robot.rotation_matrix(truth)) < 1e-9
     np.testing.assert_allclose(eq.horizontal_force, h, rtol=1e-6)
     np.testing.assert_allclose(eq.vertical_force_b, fbz, atol=1e-6 * h.max())
     assert eq.iterations < 15
