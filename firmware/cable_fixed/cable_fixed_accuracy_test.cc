@@ -1,6 +1,7 @@
-// The precision promise of the fixed-point cable model (issue 14) on a seeded sweep of the same envelopes
-// and point counts as cable_accuracy_test, drawn with other seeds (held out: nothing in the model was tuned
-// on them), against the literal formulas (15), (17), (31) of papers/000 in __float128 at the quantized inputs.
+// The precision promise of the fixed-point cable model on a seeded sweep of the same envelopes and point
+// counts as cable_accuracy_test, drawn with other seeds (held out: nothing in the model was tuned on them),
+// against the literal formulas (15), (17), (31) of papers/000 in __float128, at the quantized inputs (the
+// model's arithmetic) and, for L0, at the caller's float inputs (what a caller gets, quantization included).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,7 @@ using cable_reference::SteelCable;
 
 constexpr int kPointsPerCable = 60000;  // two cables: 120000 points, each at three orders
 
-// The targets of issue 14.
+// The promise of fixed_catenary.h.
 double LengthBound(double length_m) { return 10e-6 + 1e-6 * length_m; }
 double SlopeBound(double tan_beta) { return 1e-5 * (1.0 + std::fabs(tan_beta)); }
 // nu and eta: the budget of docs/cable_model_numerics.md, section 8.3.
@@ -47,8 +48,8 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
   const SteelCable cable = GetParam();
   const CableProperties props = cable_reference::ToFixed(cable);
   EnvelopeSampler sampler(0xF1ED0 + static_cast<unsigned>(cable.name[0]));
-  Worst length[3], tan_b, tan_a, nu, eta;
-  int evaluated = 0, strain_too_large = 0;
+  Worst length[3], caller_length[3], tan_b, tan_a, nu, eta;
+  int evaluated = 0, refused = 0;
   for (int i = 0; i < kPointsPerCable; ++i) {
     const EnvelopePoint p = sampler.Next();
     const cable_reference::FixedPoint f = cable_reference::ToFixed(p);
@@ -56,17 +57,25 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
       CableEvaluation got{};
       const Status s = Evaluate(f.horizontal_force_q16, f.end, props, static_cast<SeriesOrder>(order), &got);
       const auto ref = Reference(f, props, static_cast<SeriesOrder>(order));
-      if (double(ref.eta) >= 1.0) {
-        EXPECT_EQ(s, Status::kStrainTooLarge) << p.horizontal_force_n << " " << p.span_m << " " << p.height_m;
-        ++strain_too_large;
+      bool near_edge = false;
+      const Status expected = cable_reference::ExpectedFixedStatus(ref.nu, ref.eta, &near_edge);
+      if (near_edge) continue;
+      ASSERT_EQ(s, expected) << cable::Name(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
+                             << " zb=" << p.height_m;
+      if (s != Status::kOk) {
+        ++refused;
         continue;
       }
-      ASSERT_EQ(s, Status::kOk) << cable::Name(s) << " at tbx=" << p.horizontal_force_n << " xb=" << p.span_m
-                                << " zb=" << p.height_m;
       ++evaluated;
       const double ref_length = double(ref.unstrained_length_m);
-      length[order - 1].Update(std::fabs(std::ldexp(got.unstrained_length_q20, -kLengthBits) - ref_length),
-                               LengthBound(ref_length), p);
+      const double got_length = std::ldexp(got.unstrained_length_q20, -kLengthBits);
+      length[order - 1].Update(std::fabs(got_length - ref_length), LengthBound(ref_length), p);
+      const double caller_ref =
+          double(cable::literal::Evaluate<Quad>(Quad(p.horizontal_force_n), Quad(p.span_m), Quad(p.height_m),
+                                                Quad(cable.weight_per_length_n_per_m), Quad(cable.axial_stiffness_n),
+                                                static_cast<SeriesOrder>(order))
+                     .unstrained_length_m);
+      caller_length[order - 1].Update(std::fabs(got_length - caller_ref), LengthBound(caller_ref), p);
       if (order == 3) {
         tan_b.Update(std::fabs(std::ldexp(got.tan_beta_b_q22, -kSlopeBits) - double(ref.tan_beta_b)),
                      SlopeBound(double(ref.tan_beta_b)), p);
@@ -82,6 +91,12 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
     std::printf("[%s] fixed L0 order %d: max |error| %.3g m, max error/bound %.3f (tbx=%g xb=%g zb=%g)\n", cable.name,
                 order, w.error, w.ratio_to_bound, w.at.horizontal_force_n, w.at.span_m, w.at.height_m);
     EXPECT_LE(w.ratio_to_bound, 1.0) << "order " << order;
+    const Worst& c = caller_length[order - 1];
+    std::printf(
+        "[%s] fixed L0 order %d at the caller's inputs: max |error| %.3g m, max error/bound %.3f "
+        "(tbx=%g xb=%g zb=%g)\n",
+        cable.name, order, c.error, c.ratio_to_bound, c.at.horizontal_force_n, c.at.span_m, c.at.height_m);
+    EXPECT_LE(c.ratio_to_bound, 1.0) << "order " << order;
   }
   std::printf("[%s] fixed tan(beta_b): max |error| %.3g, max error/bound %.3f (tbx=%g xb=%g zb=%g)\n", cable.name,
               tan_b.error, tan_b.ratio_to_bound, tan_b.at.horizontal_force_n, tan_b.at.span_m, tan_b.at.height_m);
@@ -92,12 +107,12 @@ TEST_P(FixedAccuracy, FixedModelMeetsTheBoundsOverTheEnvelope) {
       "(tbx=%g xb=%g zb=%g)\n",
       cable.name, nu.error, nu.ratio_to_bound, eta.error, eta.ratio_to_bound, eta.at.horizontal_force_n, eta.at.span_m,
       eta.at.height_m);
-  std::printf("[%s] %d evaluations checked, %d with eta >= 1 rejected\n", cable.name, evaluated, strain_too_large);
+  std::printf("[%s] %d evaluations checked, %d beyond nu < 4 or eta <= 1/8 refused\n", cable.name, evaluated, refused);
   EXPECT_LE(tan_b.ratio_to_bound, 1.0);
   EXPECT_LE(tan_a.ratio_to_bound, 1.0);
   EXPECT_LE(nu.ratio_to_bound, 1.0);
   EXPECT_LE(eta.ratio_to_bound, 1.0);
-  EXPECT_GT(evaluated, 3 * kPointsPerCable * 9 / 10);
+  EXPECT_GT(evaluated, 3 * kPointsPerCable * 7 / 10);  // the half-stiff cable: 78 % within the limits
 }
 
 // The feedback correction: L0(to) - L0(from) within the sum of the two lengths' bounds, for force changes of
@@ -120,8 +135,12 @@ TEST_P(FixedAccuracy, LengthChangeWithinTheSumOfTheLengthBounds) {
     LengthChange got{};
     const Status s = UnstrainedLengthChange(from.horizontal_force_q16, to.horizontal_force_q16, from.end, props,
                                             SeriesOrder::kThirdOrder, &got);
-    if (double(ref_from.eta) >= 1.0 || double(ref_to.eta) >= 1.0) {
-      EXPECT_EQ(s, Status::kStrainTooLarge);
+    bool near_from = false, near_to = false;
+    const Status from_status = cable_reference::ExpectedFixedStatus(ref_from.nu, ref_from.eta, &near_from);
+    const Status to_status = cable_reference::ExpectedFixedStatus(ref_to.nu, ref_to.eta, &near_to);
+    if (near_from || near_to) continue;
+    if (from_status != Status::kOk || to_status != Status::kOk) {
+      EXPECT_EQ(s, from_status != Status::kOk ? from_status : to_status);
       continue;
     }
     ASSERT_EQ(s, Status::kOk);
@@ -138,7 +157,8 @@ TEST_P(FixedAccuracy, LengthChangeWithinTheSumOfTheLengthBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SteelCables, FixedAccuracy,
-                         ::testing::Values(cable_reference::kCogiroCable, cable_reference::kCameraRobotCable),
+                         ::testing::Values(cable_reference::kCogiroCable, cable_reference::kCameraRobotCable,
+                                           cable_reference::kHalfStiffCable),
                          [](const ::testing::TestParamInfo<SteelCable>& param_info) {
                            return std::string(param_info.param.name);
                          });

@@ -80,15 +80,15 @@ TEST(FixedStatus, OutputUntouchedUnlessOk) {
             Status::kNullOutput);
 }
 
-// nu = w xb / tbx < 8: exactly 8 is refused, one force step above it is not.
-TEST(FixedStatus, TooSlackAtNuEight) {
+// nu = w xb / tbx < 4: exactly 4 is refused, one force step above it is not.
+TEST(FixedStatus, TooSlackAtNuFour) {
   const CableProperties cable{1 << 24, 1'000'000};  // w = 1 N/m exactly
-  const PlaneEndpoint end{16 << 20, 0};             // xb = 16 m
+  const PlaneEndpoint end{8 << 20, 0};              // xb = 8 m
   CableEvaluation e{};
-  EXPECT_EQ(Evaluate(2 << 16, end, cable, SeriesOrder::kThirdOrder, &e), Status::kTooSlack);  // nu = 8
+  EXPECT_EQ(Evaluate(2 << 16, end, cable, SeriesOrder::kThirdOrder, &e), Status::kTooSlack);  // nu = 4
   EXPECT_EQ(Evaluate(1 << 16, end, cable, SeriesOrder::kThirdOrder, &e), Status::kTooSlack);
   ASSERT_EQ(Evaluate((2 << 16) + 1, end, cable, SeriesOrder::kThirdOrder, &e), Status::kOk);
-  EXPECT_NEAR(std::ldexp(e.nu_q28, -kNuBits), 8.0 / (1.0 + 0x1p-17), 0x1p-27);
+  EXPECT_NEAR(std::ldexp(e.nu_q28, -kNuBits), 4.0 / (1.0 + 0x1p-17), 0x1p-27);
 }
 
 // |k| = |zb| / (xb sigma) < 256: at xb = 1 m and a stiff cable (sigma = 1 + 3e-14), zb = 255.99 m is evaluated
@@ -122,9 +122,10 @@ TEST(FixedStatus, LengthLimitAt2048Metres) {
   EXPECT_NEAR(std::ldexp(e.unstrained_length_q20, -kLengthBits), 1400.0 * std::sqrt(2.0), 0.5);
 }
 
-// eta = max tension / EA0 >= 1 is kStrainTooLarge, at every order, on both sides of the edge: EA0 (whole
-// newtons) is the exact maximum tension of the cable rounded up (eta just below 1) and down (just above).
-TEST(FixedStatus, StrainTooLargeAtEtaOne) {
+// eta = max tension / EA0 above 1/8 is kStrainTooLarge, at every order, on both sides of the edge: EA0 (whole
+// newtons) is 8 times the exact maximum tension of the cable rounded up (eta just below 1/8, by 7e-7, several
+// times the computed eta's error bound) and down (just above).
+TEST(FixedStatus, StrainTooLargeAboveEtaOneEighth) {
   const double tbx = 20000.0, xb = 6.0, zb = -3.0;
   const cable_reference::FixedPoint f =
       cable_reference::ToFixed(cable_reference::EnvelopePoint{float(tbx), float(xb), float(zb)});
@@ -135,13 +136,13 @@ TEST(FixedStatus, StrainTooLargeAtEtaOne) {
   const double max_tension = double(shape.eta);  // with EA0 = 1, eta is the maximum tension in N
   for (int order = 1; order <= 3; ++order) {
     CableEvaluation e{};
-    const auto below = static_cast<std::int32_t>(std::ceil(max_tension));
-    const auto above = static_cast<std::int32_t>(std::floor(max_tension));
+    const auto below = static_cast<std::int32_t>(std::ceil(8 * max_tension));
+    const auto above = static_cast<std::int32_t>(std::floor(8 * max_tension));
     EXPECT_EQ(Evaluate(f.horizontal_force_q16, f.end, CableProperties{kCogiro.weight_per_length_q24, below},
                        static_cast<SeriesOrder>(order), &e),
               Status::kOk);
-    EXPECT_NEAR(std::ldexp(e.eta_q31, -kEtaBits), max_tension / below, 1e-7);
-    EXPECT_GT(max_tension / below, 1.0 - 1.0 / max_tension);
+    EXPECT_NEAR(std::ldexp(e.eta_q31, -kEtaBits), max_tension / below, 1.25e-7);  // EtaBound at 1/8
+    EXPECT_GT(max_tension / below, 0.125 - 1.0 / (64 * max_tension));
     EXPECT_EQ(Evaluate(f.horizontal_force_q16, f.end, CableProperties{kCogiro.weight_per_length_q24, above},
                        static_cast<SeriesOrder>(order), &e),
               Status::kStrainTooLarge);
@@ -150,10 +151,13 @@ TEST(FixedStatus, StrainTooLargeAtEtaOne) {
   EXPECT_EQ(Eval(2000.0, 6.0, -3.0, CableProperties{kCogiro.weight_per_length_q24, 2000}), Status::kStrainTooLarge);
 }
 
-// Over the envelope the status is kOk exactly where the exact eta is below 1, kStrainTooLarge elsewhere.
-TEST(FixedStatus, SameStatusesAsTheFloatModelOverTheEnvelope) {
+// Over the envelope the status is kOk exactly where the exact nu is below 4 and eta at most 1/8, kTooSlack and
+// kStrainTooLarge beyond (the limits of the header comment), for the three test cables.
+TEST(FixedStatus, ValidityLimitsOverTheEnvelope) {
   cable_reference::EnvelopeSampler sampler(99);
-  for (const cable_reference::SteelCable& c : {cable_reference::kCogiroCable, cable_reference::kCameraRobotCable}) {
+  int refused[2] = {0, 0};
+  for (const cable_reference::SteelCable& c :
+       {cable_reference::kCogiroCable, cable_reference::kCameraRobotCable, cable_reference::kHalfStiffCable}) {
     const CableProperties props = cable_reference::ToFixed(c);
     for (int i = 0; i < 20000; ++i) {
       const cable_reference::FixedPoint f = cable_reference::ToFixed(sampler.Next());
@@ -163,9 +167,17 @@ TEST(FixedStatus, SameStatusesAsTheFloatModelOverTheEnvelope) {
           FromQ(f.horizontal_force_q16, kForceBits), FromQ(f.end.span_q20, kLengthBits),
           FromQ(f.end.height_q20, kLengthBits), FromQ(props.weight_per_length_q24, kWeightBits),
           Quad(props.axial_stiffness_n), SeriesOrder::kMassOnly);
-      ASSERT_EQ(s, double(ref.eta) >= 1.0 ? Status::kStrainTooLarge : Status::kOk) << i;
+      bool near_edge = false;
+      const Status expected = cable_reference::ExpectedFixedStatus(ref.nu, ref.eta, &near_edge);
+      if (near_edge) continue;
+      ASSERT_EQ(s, expected) << i << " " << c.name;
+      refused[0] += s == Status::kTooSlack;
+      refused[1] += s == Status::kStrainTooLarge;
     }
   }
+  // The sweep reaches both limits (the camera robot's slack cables, the steep stretched ones).
+  EXPECT_GT(refused[0], 10);
+  EXPECT_GT(refused[1], 100);
 }
 
 // As tbx grows at fixed B, the exact tan(beta_b) falls and tan(beta_a) rises; the exact L0 falls except where

@@ -26,32 +26,44 @@ cable::literal::LiteralEvaluation<Quad> Reference(std::int32_t tbx_q16, const Pl
                                         Quad(c.axial_stiffness_n), order);
 }
 
-// nu = w xb / tbx = 8 exactly with tbx = 9 units of Q16: (w xb) / tbx in Q28 is 2^31 exactly, which
-// fixed_point::Quotient (within one unit) returns as 2^31 - 1 here. Only the exact test w xb >= tbx 2^31
-// refuses it; rounded, it would be evaluated at nu = 8 - 2^-28 (h = 4, beyond the sag terms' range).
-TEST(FixedLimits, TooSlackAtExactlyNuEightWhereTheQuotientRoundsBelowIt) {
+// nu = w xb / tbx = 4 exactly with tbx = 9 units of Q16: (w xb) / tbx in Q28 is 2^30 exactly. Only the exact
+// test w xb >= tbx 2^30 decides; the quotient, within one unit, could land on either side of it.
+TEST(FixedLimits, TooSlackAtExactlyNuFourByTheExactTest) {
   const CableProperties cable{9 << 8, 1'000'000};  // w = 9 * 2^-16 N/m
-  const PlaneEndpoint end{8 << 20, 0};             // xb = 8 m: w xb = 9 * 2^31 * 2^-44
-  ASSERT_EQ(fixed_point::Quotient(std::uint64_t{9} << 31, 9, 0), std::uint32_t{INT32_MAX});  // the rounding
+  const PlaneEndpoint end{4 << 20, 0};             // xb = 4 m: w xb = 9 * 2^30 * 2^-44
   std::int32_t nu = -1;
   EXPECT_EQ(ValidateFixedShapeInputs(9, end, cable, &nu), Status::kTooSlack);
   EXPECT_EQ(nu, -1);
   CableEvaluation e{};
   EXPECT_EQ(Evaluate(9, end, cable, SeriesOrder::kThirdOrder, &e), Status::kTooSlack);
-  ASSERT_EQ(ValidateFixedShapeInputs(10, end, cable, &nu), Status::kOk);  // one force step more: nu = 7.2
-  EXPECT_NEAR(std::ldexp(double(nu), -kNuBits), 7.2, 0x1p-27);
+  ASSERT_EQ(ValidateFixedShapeInputs(10, end, cable, &nu), Status::kOk);  // one force step more: nu = 3.6
+  EXPECT_NEAR(std::ldexp(double(nu), -kNuBits), 3.6, 0x1p-27);
 }
 
 // tbx = EA0 = 9 N: the strain is 1 exactly, which the quotient tbx 2^15 / EA0 in Q31 returns as 2^31 - 1.
-// On a weightless level cable eta equals the strain, so only the exact test tbx >= EA0 refuses it.
+// Only the exact test tbx >= EA0 refuses it before the strain products could overflow.
 TEST(FixedLimits, StrainOfExactlyOneWhereTheQuotientRoundsBelowIt) {
   const CableProperties cable{1, 9};
   const PlaneEndpoint end{1 << 20, 0};
   ASSERT_EQ(fixed_point::Quotient(std::uint64_t{9} << 16, 9, 15), std::uint32_t{INT32_MAX});
   CableEvaluation e{};
   EXPECT_EQ(Evaluate(9 << 16, end, cable, SeriesOrder::kMassOnly, &e), Status::kStrainTooLarge);
-  ASSERT_EQ(Evaluate((9 << 16) - 1, end, cable, SeriesOrder::kMassOnly, &e), Status::kOk);
-  EXPECT_NEAR(std::ldexp(double(e.eta_q31), -kEtaBits), 1.0 - 0x1p-16 / 9.0, 2e-9);
+  EXPECT_EQ(Evaluate((9 << 16) - 1, end, cable, SeriesOrder::kMassOnly, &e), Status::kStrainTooLarge);
+}
+
+// eta <= 1/8 is evaluated, above it refused. On a nearly weightless level cable (w = 2^-24 N/m: C = 1 and
+// q = 1 exactly in Q26 and Q23) eta is the strain tbx / EA0: 9 N on EA0 = 72 N is 1/8 exactly (2^28 in Q31,
+// kept), one unit of Q16 more is refused, at every order.
+TEST(FixedLimits, StrainLimitAtExactlyOneEighth) {
+  const CableProperties cable{1, 72};
+  const PlaneEndpoint end{1 << 20, 0};
+  for (int order = 1; order <= 3; ++order) {
+    CableEvaluation e{};
+    ASSERT_EQ(Evaluate(9 << 16, end, cable, static_cast<SeriesOrder>(order), &e), Status::kOk) << order;
+    EXPECT_EQ(e.eta_q31, std::int32_t{1} << 28);
+    EXPECT_EQ(Evaluate((9 << 16) + 1, end, cable, static_cast<SeriesOrder>(order), &e), Status::kStrainTooLarge)
+        << order;
+  }
 }
 
 // |k| <= kMaxMidspanSlopeQ23 is evaluated, one unit more is kOverflow. A weightless cable (sigma = 1 exactly)
@@ -120,10 +132,11 @@ TEST(FixedRounding, LevelCableSlopesAreRoundedToNearest) {
 }
 
 // The third-order term of (31), s^2 first ((s q)^2 + (4/3)(s q S)^2 - (s S)^2), is below the envelope's
-// length bound on steel cables (eta nu < 1e-3). On a stretchy rope (EA0 = 2 kN, eta up to 0.5, nu up to 0.4)
-// it is centimetres, and its every coefficient shows: L0 within 10 um + 1e-6 L0 of the literal (31).
+// length bound on steel cables (eta nu < 1e-3). On a stretchy rope (nu up to 0.4)
+// it is centimetres, and its every coefficient shows: L0 within 10 um + 1e-6 L0 of the literal (31), up to the
+// model's strain limit eta <= 1/8 (EA0 = 6 kN: 5 of the 45 points are beyond it, and refused).
 TEST(FixedThirdOrder, StretchyRopeMatchesTheLiteralSeries) {
-  const CableProperties rope{ToQ(2.0, kWeightBits), 2000};
+  const CableProperties rope{ToQ(2.0, kWeightBits), 6000};
   int checked = 0;
   double largest_term = 0.0;
   for (const double xb : {5.0, 12.0, 25.0}) {
@@ -134,8 +147,11 @@ TEST(FixedThirdOrder, StretchyRopeMatchesTheLiteralSeries) {
         CableEvaluation e{};
         const Status s = Evaluate(tbx, end, rope, SeriesOrder::kThirdOrder, &e);
         const auto third = Reference(tbx, end, rope, SeriesOrder::kThirdOrder);
-        if (double(third.eta) >= 1.0) continue;
-        ASSERT_EQ(s, Status::kOk) << xb << " " << zb << " " << tbx_n;
+        bool near_edge = false;
+        const Status expected = cable_reference::ExpectedFixedStatus(third.nu, third.eta, &near_edge);
+        if (near_edge) continue;
+        ASSERT_EQ(s, expected) << xb << " " << zb << " " << tbx_n;
+        if (s != Status::kOk) continue;
         const double l0 = double(third.unstrained_length_m);
         const double second = double(Reference(tbx, end, rope, SeriesOrder::kMassAndElastic).unstrained_length_m);
         largest_term = std::fmax(largest_term, std::fabs(l0 - second));

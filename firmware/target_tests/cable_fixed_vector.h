@@ -19,7 +19,7 @@ struct FixedVector {
   std::int32_t span_q20;
   std::int32_t height_q20;
   std::uint8_t cable;            // index into kFixedVectorCables
-  std::uint8_t expected_status;  // cdpr::cable::Status: kOk or kStrainTooLarge over the envelope
+  std::uint8_t expected_status;  // cdpr::cable::Status: kOk, kTooSlack or kStrainTooLarge over the envelope
   std::int32_t length_q20[3];    // exact L0 (31) at order 1, 2, 3, rounded
   std::int32_t length_bound[3];  // (10 um + 1e-6 L0) in Q20 units, less the half unit of the rounding above
   std::int32_t tan_beta_b_q22;   // exact (17), rounded

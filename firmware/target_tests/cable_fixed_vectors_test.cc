@@ -115,7 +115,7 @@ void CheckBadInputs() {
       {"w = 0", 1000 * n, 5 * m, m, 0, ea, 3, Status::kWeightNotPositive},
       {"w < 0", 1000 * n, 5 * m, m, -w, ea, 3, Status::kWeightNotPositive},
       {"EA = 0", 1000 * n, 5 * m, m, w, 0, 3, Status::kStiffnessNotPositive},
-      {"nu = 19 (too slack for Q28)", 1 * n, 30 * m, m, w, ea, 3, Status::kTooSlack},
+      {"nu = 19 (beyond the limit nu < 4)", 1 * n, 30 * m, m, w, ea, 3, Status::kTooSlack},
       {"|zb / xb| = 1500 (k beyond Q23)", 1000 * n, m / 100, 15 * m, w, ea, 3, Status::kOverflow},
       {"L0 beyond 2048 m", 30000 * n, 2000 * m, 2000 * m, 1024, 2'000'000'000, 3, Status::kOverflow},
       {"tension > EA0", 30000 * n, 5 * m, m, w, ea / 100, 3, Status::kStrainTooLarge},

@@ -26,8 +26,6 @@ using cdpr::cable_reference::SteelCable;
 namespace fx = cdpr::cable_fixed;
 
 constexpr SteelCable kCables[] = {cdpr::cable_reference::kCogiroCable, cdpr::cable_reference::kCameraRobotCable};
-// Points with eta this close to 1 are left out: the side of the limit is then a matter of rounding.
-constexpr double kEtaMargin = 1e-6;
 
 long long RoundQ(Quad value, int bits) { return std::llround(double(value * Quad(std::ldexp(1.0, bits)))); }
 long long BoundUnits(double bound, int bits) {
@@ -71,12 +69,13 @@ int main(int argc, char** argv) {
             FromQ(q.end.height_q20, fx::kLengthBits), FromQ(props.weight_per_length_q24, fx::kWeightBits),
             Quad(props.axial_stiffness_n), static_cast<SeriesOrder>(order));
       }
-      const double eta = double(ref[2].eta);
-      if (std::fabs(eta - 1.0) < kEtaMargin) {
+      // Points this close to a validity limit are left out: the side of the limit is then a matter of rounding.
+      bool near_edge = false;
+      const Status status = cdpr::cable_reference::ExpectedFixedStatus(ref[2].nu, ref[2].eta, &near_edge);
+      if (near_edge) {
         ++left_out;
         continue;
       }
-      const Status status = eta >= 1.0 ? Status::kStrainTooLarge : Status::kOk;
       long long host[3][3] = {};
       for (int order = 1; order <= 3; ++order) {
         fx::CableEvaluation e{};
@@ -114,8 +113,10 @@ int main(int argc, char** argv) {
       ++rows;
     }
   }
-  std::fprintf(f, "};\n\n// %d vectors, %d left out with |eta - 1| < %g.\n}  // namespace cdpr::target_tests\n", rows,
-               left_out, kEtaMargin);
+  std::fprintf(f,
+               "};\n\n// %d vectors, %d left out within 1e-6 of nu = 4 or eta = 1/8.\n}  // namespace "
+               "cdpr::target_tests\n",
+               rows, left_out);
   std::fclose(f);
   return 0;
 }

@@ -4,8 +4,14 @@
 // Evaluate; an input or result outside the representable range is refused with a status, never wrapped.
 //
 // Precision promised over xb in [0.1, 30] m, zb in [-15, 15] m, tbx in [10, 20000] N for steel cables like
-// CoGiRo's and the camera robot's, against the exact formulas at the same (quantized) inputs
-// (cable_fixed_accuracy_test): |L0 - L0_ref| <= 10 um + 1e-6 L0, |tan(beta) error| <= 1e-5 (1 + |tan(beta)|).
+// CoGiRo's and the camera robot's (and ones half and a quarter as stiff), wherever the model returns kOk:
+// |L0 - L0_ref| <= 10 um + 1e-6 L0, |tan(beta) error| <= 1e-5 (1 + |tan(beta)|), against the exact formulas
+// (cable_fixed_accuracy_test) both at the same quantized inputs and at the caller's unquantized ones. The
+// second needs the model's validity limits: eta <= 1/8 and nu < 4 (kStrainTooLarge, kTooSlack, the float
+// model's statuses for the same kind of cable). Beyond them the quantization of xb and tbx (half a unit of
+// Q20 and Q16) is amplified past the bound: dL0/dxb grows like eta L0 / xb on a steep, stretched cable, and
+// like exp(nu / 2) on a slack one (measured 1.1-7x the bound at eta 0.25-1, 1.2x at nu 5; no steel cable
+// comes near either: eta 1/8 is a strain of 12.5 %, several times the breaking strain of wire rope).
 // The Q format, range and rounding of every step, and the error budget: docs/cable_model_numerics.md, section 8.
 #pragma once
 
@@ -31,31 +37,35 @@ constexpr bool IsValidOrder(SeriesOrder order) {
 // |k| below 256 in Q23, with room for k^2 + 1 below 2^62 in Q46 (fixed_point::Sqrt's range).
 inline constexpr std::int64_t kMaxMidspanSlopeQ23 = INT32_MAX - 65536;
 inline constexpr std::int32_t kOneQ31 = INT32_MAX;  // 1 - 2^-31: eta, strain and their products stay below
+// The validity limits of the header comment: eta <= 1/8 in Q31, nu < 4 (w xb < tbx 2^30 in Q44 / Q16).
+inline constexpr std::int32_t kMaxEtaQ31 = std::int32_t{1} << 28;
+inline constexpr int kMaxNuShift = 30;
 
 }  // namespace internal
 
-// (16a), (16b), w, EA in the float model's order, then nu = w xb / tbx (21) in Q28; nu >= 8 is kTooSlack
-// (the float model's limit is 50; the fixed-point hyperbolic terms stop at h = nu / 2 < 4).
+// (16a), (16b), w, EA in the float model's order, then nu = w xb / tbx (21) in Q28; nu >= 4 is kTooSlack
+// (the float model's limit is 50; the fixed-point hyperbolic terms would reach h = nu / 2 < 4, but the
+// precision promise holds only below nu = 4, see the header comment).
 inline Status ValidateFixedShapeInputs(std::int32_t horizontal_force_q16, const PlaneEndpoint& end,
                                        const CableProperties& cable, std::int32_t* nu_q28) {
   if (end.span_q20 <= 0) return Status::kSpanNotPositive;
   if (horizontal_force_q16 <= 0) return Status::kHorizontalForceNotPositive;
   if (cable.weight_per_length_q24 <= 0) return Status::kWeightNotPositive;
   if (cable.axial_stiffness_n <= 0) return Status::kStiffnessNotPositive;
-  // nu = (w xb in Q44) / (tbx in Q16) in Q28; nu >= 8 exactly when w xb >= tbx 2^31 (integers, no rounding).
+  // nu = (w xb in Q44) / (tbx in Q16) in Q28; nu >= 4 exactly when w xb >= tbx 2^30 (integers, no rounding).
+  // Below it the quotient (within one unit) is at most 2^30.
   const std::uint64_t w_xb_q44 =
       std::uint64_t(std::uint32_t(cable.weight_per_length_q24)) * std::uint32_t(end.span_q20);
   const std::uint64_t tbx = std::uint32_t(horizontal_force_q16);
-  if (w_xb_q44 >= tbx << 31) return Status::kTooSlack;
-  const std::uint32_t nu = fixed_point::Quotient(w_xb_q44, tbx, 0);
-  if (nu > std::uint32_t{INT32_MAX}) return Status::kTooSlack;  // rounded up to 8
-  *nu_q28 = static_cast<std::int32_t>(nu);
+  if (w_xb_q44 >= tbx << internal::kMaxNuShift) return Status::kTooSlack;
+  *nu_q28 = static_cast<std::int32_t>(fixed_point::Quotient(w_xb_q44, tbx, 0));
   return Status::kOk;
 }
 
 // The per-cycle evaluation: L0 at `order`, tan(beta) at both ends, nu and eta. Writes `out` only on kOk.
 // After the input checks: kOverflow when |k| = |sinh(m)| >= 256 or |tan(beta)| >= 512, kStrainTooLarge when
-// eta >= 1 (any strain product reaching 1 implies it), then kOverflow when L0 is not in (0, 2048) m.
+// eta > 1/8 (the computed eta, in Q31; a strain or strain product reaching 1 implies it and is refused
+// before it overflows), then kOverflow when L0 is not in (0, 2048) m.
 inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& end, const CableProperties& cable,
                        SeriesOrder order, CableEvaluation* out) {
   using fixed_point::FitsInt32;
@@ -103,7 +113,7 @@ inline Status Evaluate(std::int32_t horizontal_force_q16, const PlaneEndpoint& e
   const auto sqc = static_cast<std::int32_t>(sqc64);
   const auto s_abs_k = static_cast<std::int32_t>(MulShift(s, k < 0 ? -k : k, 23));
   const std::int64_t eta = sqc64 + MulShift(s_abs_k, sinh, 26);
-  if (eta > internal::kOneQ31) return Status::kStrainTooLarge;
+  if (eta > internal::kMaxEtaQ31) return Status::kStrainTooLarge;
 
   // (31) in the sag terms (section 3 of the doc) with 1 + 2k^2 = 2q^2 - 1 and 1 + 4k^2 = 4q^2 - 3, so every
   // factor is a length of the cable or a product below eta:

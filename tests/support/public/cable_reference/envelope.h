@@ -18,6 +18,9 @@ struct SteelCable {
 // Camera robot: w = 0.188 kg/m * 9.8 m/s^2 and EA0 = 1e8 N (issue 2; papers/001 treats the cable as inextensible).
 inline constexpr SteelCable kCogiroCable{"cogiro", 0.62784f, 35e9f * 8.2051e-6f};
 inline constexpr SteelCable kCameraRobotCable{"camera_robot", 0.188f * 9.8f, 1e8f};
+// CoGiRo's cable at about half its EA0 (a thinner or more stretchy rope): the steep cables that reach the
+// fixed-point model's strain limit within the envelope at half the force.
+inline constexpr SteelCable kHalfStiffCable{"half_stiff", 0.62784f, 1.395e5f};
 
 struct EnvelopePoint {
   float horizontal_force_n;
