@@ -44,8 +44,12 @@ std::vector<std::string> Fields(std::string_view line) {
   }
 }
 
+// strtod also takes hexadecimal ("0x1p3"), which no CSV writer means; refused with its own message.
+bool Hexadecimal(const std::string& text) { return text.find_first_of("xX") != std::string::npos; }
+
+// A finite decimal number ("inf" and "nan", which strtod takes too, are not finite).
 bool ParseNumber(const std::string& text, double* out) {
-  if (text.empty()) return false;
+  if (text.empty() || Hexadecimal(text)) return false;
   char* end = nullptr;
   *out = std::strtod(text.c_str(), &end);
   return end == text.c_str() + text.size() && std::isfinite(*out);
@@ -128,6 +132,10 @@ bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::ve
     std::array<double, 7> v{};
     for (std::size_t q = 0; q < kColumns.size(); ++q) {
       const std::string& field = fields[static_cast<std::size_t>(column_of[q])];
+      if (Hexadecimal(field)) {
+        return fail(line_number, "column " + header[static_cast<std::size_t>(column_of[q])] + ": '" + field +
+                                     "' is hexadecimal; write it in decimal");
+      }
       if (!ParseNumber(field, &v[q])) {
         return fail(line_number, "column " + header[static_cast<std::size_t>(column_of[q])] + ": '" + field +
                                      "' is not a finite number");

@@ -91,6 +91,15 @@ TEST(PoseCsv, NamesTheLineAndTheValueOfEveryBadInput) {
             "traj.csv:3: a trajectory needs at least two rows, this file has 1");
 }
 
+TEST(PoseCsv, RefusesHexadecimalNumbersNamingTheLineAndColumn) {
+  EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,0\n0x1p3,0,0,0,0,0,0\n"),
+            "traj.csv:3: column t_s: '0x1p3' is hexadecimal; write it in decimal");
+  EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,0\n1,0,0,0,0,0,0X1\n"),
+            "traj.csv:3: column yaw_deg: '0X1' is hexadecimal; write it in decimal");
+  EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,0\n1,0,0,0,inf,0,0\n"),
+            "traj.csv:3: column roll_deg: 'inf' is not a finite number");
+}
+
 TEST(PoseCsv, NamesAFileItCannotRead) {
   std::vector<PoseSample> poses;
   std::string error;

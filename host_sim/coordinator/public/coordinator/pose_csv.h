@@ -22,8 +22,8 @@ struct PoseSample {
 };
 
 // false with `error` = "SOURCE:LINE: ..." naming the column and the value at fault: no header, a missing or
-// unknown column, a value that is not a finite number, time not strictly increasing or negative, fewer than
-// two rows, a row with too few or too many fields.
+// unknown column, a value that is not a finite decimal number (hexadecimal too), time not strictly increasing
+// or negative, fewer than two rows, a row with too few or too many fields.
 bool ParsePoseCsv(std::string_view text, const std::string& source_name, std::vector<PoseSample>* out,
                   std::string* error);
 bool LoadPoseCsv(const std::string& path, std::vector<PoseSample>* out, std::string* error);
