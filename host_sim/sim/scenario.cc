@@ -1,9 +1,13 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -26,61 +30,132 @@ namespace {
 
 using Json = nlohmann::json;
 
-bool Number(const Json& j, const char* key, double* out, std::string* error, bool positive = false) {
-  if (!j.contains(key)) return true;  // optional: keep the default
-  if (!j.at(key).is_number()) {
-    *error = std::string("scenario: '") + key + "' is not a number";
+// Optimal string alignment distance: insertions, deletions, substitutions and swaps of neighbours (the usual
+// typing slips) cost 1 each.
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t k = 0; k <= b.size(); ++k) d[0][k] = k;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t k = 1; k <= b.size(); ++k) {
+      const std::size_t cost = a[i - 1] == b[k - 1] ? 0 : 1;
+      d[i][k] = std::min({d[i - 1][k] + 1, d[i][k - 1] + 1, d[i - 1][k - 1] + cost});
+      if (i > 1 && k > 1 && a[i - 1] == b[k - 2] && a[i - 2] == b[k - 1])
+        d[i][k] = std::min(d[i][k], d[i - 2][k - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+std::string Format(double v) {
+  std::ostringstream o;
+  o << std::setprecision(10) << v;
+  return o.str();
+}
+
+// A JSON object of the scenario with the keys its level knows. Every read names a listed key (a read of an
+// unlisted one throws std::logic_error, a bug of the loader that any test loading a scenario finds), so the
+// list that unknown keys are checked against is the list of what is read.
+class Object {
+ public:
+  Object(const Json& j, std::string prefix, std::vector<std::string_view> known)
+      : j_(j), prefix_(std::move(prefix)), known_(std::move(known)) {}
+
+  // The value of `key`, nullptr when absent.
+  const Json* Get(std::string_view key) const {
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      throw std::logic_error("scenario loader: '" + std::string(key) + "' is read but not listed as known");
+    }
+    const auto it = j_.find(std::string(key));
+    return it == j_.end() ? nullptr : &*it;
+  }
+  bool Has(std::string_view key) const { return Get(key) != nullptr; }
+  const std::string& prefix() const { return prefix_; }
+
+  // false with `error` for the first key that is not listed, with the nearest listed one.
+  bool RefuseUnknownKeys(std::string* error) const {
+    for (const auto& it : j_.items()) {
+      if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
+      *error = prefix_ + "unknown key '" + it.key() + "'" + DidYouMean(it.key(), known_);
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  const Json& j_;
+  std::string prefix_;
+  std::vector<std::string_view> known_;
+};
+
+// A number key, its valid range, and where it goes.
+struct NumberKey {
+  const char* key;
+  double* out;
+  double min, max;
+  bool min_open;  // (min, max] rather than [min, max]
+};
+
+bool Number(const Object& o, const NumberKey& k, std::string* error) {
+  const Json* v = o.Get(k.key);
+  if (v == nullptr) return true;  // optional: keep the default
+  if (!v->is_number()) {
+    *error = o.prefix() + "'" + k.key + "' is not a number";
     return false;
   }
-  const double v = j.at(key).get<double>();
-  if (!std::isfinite(v) || (positive && !(v > 0)) || v < 0) {
-    *error =
-        std::string("scenario: '") + key + "' = " + std::to_string(v) + (positive ? " must be > 0" : " must be >= 0");
+  const double x = v->get<double>();
+  if (!std::isfinite(x) || (k.min_open ? !(x > k.min) : !(x >= k.min)) || !(x <= k.max)) {
+    *error = o.prefix() + "'" + k.key + "' = " + Format(x) +
+             (std::isinf(k.max)
+                  ? std::string(k.min_open ? " must be > " : " must be >= ") + Format(k.min)
+                  : " is outside " + std::string(k.min_open ? "(" : "[") + Format(k.min) + ", " + Format(k.max) + "]");
     return false;
   }
-  *out = v;
+  *k.out = x;
+  return true;
+}
+
+bool Numbers(const Object& o, std::initializer_list<NumberKey> keys, std::string* error) {
+  for (const NumberKey& k : keys) {
+    if (!Number(o, k, error)) return false;
+  }
   return true;
 }
 
 // After "sensors": the estimator's noise defaults to the sensors' with the feedback frame's steps (protocol
-// WinchFeedback: 0.1 N, 0.0002 rad) as uniform noise.
-bool StiffnessCalibration(const Json& j, Scenario* s, std::string* error) {
+// WinchFeedback: 0.1 N, 0.0002 rad) as uniform noise. CheckStiffnessCalibrationConfig states the estimator's
+// ranges; here only that each is a finite number >= 0 (1e6 for the two counts).
+bool StiffnessCalibration(const Object& top, Scenario* s, std::string* error) {
   coordinator::StiffnessCalibrationConfig& c = s->stiffness_calibration;
   c.estimator.tension_noise_n = std::hypot(s->sensors.tension.noise_stddev, 0.1 / std::sqrt(12.0));
   c.estimator.slope_noise_rad = std::hypot(s->sensors.slope.noise_stddev, 2e-4 / std::sqrt(12.0));
-  if (!j.contains("stiffness_calibration")) return true;
-  const Json& cj = j.at("stiffness_calibration");
-  if (!cj.is_object()) {
+  const Json* cj = top.Get("stiffness_calibration");
+  if (cj == nullptr) return true;
+  if (!cj->is_object()) {
     *error = "scenario: 'stiffness_calibration' must be an object";
     return false;
   }
+  const Object o(*cj, "scenario: stiffness_calibration: ",
+                 {"duration_s", "ramp_s", "tension_noise_n", "slope_noise_rad", "min_samples", "max_stiffness_sigma",
+                  "max_residual_rms", "stiffness_factor_min", "stiffness_factor_max", "max_iterations"});
+  if (!o.RefuseUnknownKeys(error)) return false;
+  const double big = std::numeric_limits<double>::infinity();
   double min_samples = c.estimator.min_samples, max_iterations = c.estimator.max_iterations;
-  const std::pair<const char*, double*> keys[] = {{"duration_s", &c.duration_s},
-                                                  {"ramp_s", &c.ramp_s},
-                                                  {"tension_noise_n", &c.estimator.tension_noise_n},
-                                                  {"slope_noise_rad", &c.estimator.slope_noise_rad},
-                                                  {"min_samples", &min_samples},
-                                                  {"max_stiffness_sigma", &c.estimator.max_stiffness_sigma},
-                                                  {"max_residual_rms", &c.estimator.max_residual_rms},
-                                                  {"stiffness_factor_min", &c.estimator.stiffness_factor_min},
-                                                  {"stiffness_factor_max", &c.estimator.stiffness_factor_max},
-                                                  {"max_iterations", &max_iterations}};
-  for (const auto& [key, out] : keys) {
-    if (!Number(cj, key, out, error)) {
-      *error = "scenario: stiffness_calibration: " + error->substr(std::string("scenario: ").size());
-      return false;
-    }
+  if (!Numbers(o,
+               {{"duration_s", &c.duration_s, 0, big, false},
+                {"ramp_s", &c.ramp_s, 0, big, false},
+                {"tension_noise_n", &c.estimator.tension_noise_n, 0, big, false},
+                {"slope_noise_rad", &c.estimator.slope_noise_rad, 0, big, false},
+                {"min_samples", &min_samples, 0, 1e6, false},
+                {"max_stiffness_sigma", &c.estimator.max_stiffness_sigma, 0, big, false},
+                {"max_residual_rms", &c.estimator.max_residual_rms, 0, big, false},
+                {"stiffness_factor_min", &c.estimator.stiffness_factor_min, 0, big, false},
+                {"stiffness_factor_max", &c.estimator.stiffness_factor_max, 0, big, false},
+                {"max_iterations", &max_iterations, 0, 1e6, false}},
+               error)) {
+    return false;
   }
-  for (const auto& it : cj.items()) {
-    bool known = false;
-    for (const auto& [key, out] : keys) known = known || it.key() == key;
-    if (!known) {
-      *error = "scenario: stiffness_calibration: unknown key '" + it.key() + "'";
-      return false;
-    }
-  }
-  if (min_samples != std::floor(min_samples) || max_iterations != std::floor(max_iterations) || min_samples > 1e6 ||
-      max_iterations > 1e6) {
+  if (min_samples != std::floor(min_samples) || max_iterations != std::floor(max_iterations)) {
     *error = "scenario: stiffness_calibration: min_samples and max_iterations must be whole numbers <= 1e6";
     return false;
   }
@@ -110,36 +185,43 @@ bool Points(const Json& j, const std::string& name, std::vector<robot::Vector3>*
   return true;
 }
 
-}  // namespace
-
-namespace {
-
-// Firmware parameters set for every winch: an object of parameter names and numbers.
-bool ReadWinchParameters(const Json& j, Scenario* out, std::string* error) {
-  Scenario& s = *out;
-  if (j.contains("winch_parameters")) {
-    const Json& wp = j.at("winch_parameters");
-    if (!wp.is_object()) {
-      *error = "scenario: 'winch_parameters' must be an object of firmware parameter names and numbers";
+// Firmware parameters set for every winch: an object of parameter names and numbers (the names are checked
+// against the firmware's table by ApplyWinchParameters).
+bool ReadWinchParameters(const Object& top, Scenario* out, std::string* error) {
+  const Json* wp = top.Get("winch_parameters");
+  if (wp == nullptr) return true;
+  if (!wp->is_object()) {
+    *error = "scenario: 'winch_parameters' must be an object of firmware parameter names and numbers";
+    return false;
+  }
+  for (auto it = wp->begin(); it != wp->end(); ++it) {
+    if (!it.value().is_number()) {
+      *error = "scenario: winch_parameters '" + it.key() + "' is not a number";
       return false;
     }
-    for (auto it = wp.begin(); it != wp.end(); ++it) {
-      if (!it.value().is_number()) {
-        *error = "scenario: winch_parameters '" + it.key() + "' is not a number";
-        return false;
-      }
-      s.winch_parameters.emplace_back(it.key(), it.value().get<double>());
-    }
+    out->winch_parameters.emplace_back(it.key(), it.value().get<double>());
   }
   return true;
 }
 
-// The motion: waypoints of Pc, a list of them in the robot file, or the user's pose CSV.
-bool ReadPath(const Json& j, const std::string& path, Scenario* out, std::string* error) {
+// The motion: waypoints of Pc, a list of them in the robot file, or the user's pose CSV; exactly one.
+bool ReadPath(const Object& top, const std::string& path, Scenario* out, std::string* error) {
   Scenario& s = *out;
-  if (j.contains("waypoints_com_m")) {
-    if (!Points(j.at("waypoints_com_m"), "waypoints_com_m", &s.waypoints_com_m, error)) return false;
-  } else if (j.contains("waypoints_from_robot")) {
+  const char* const sources[] = {"waypoints_com_m", "waypoints_from_robot", "trajectory_csv"};
+  std::vector<std::string> given;
+  for (const char* k : sources) {
+    if (top.Has(k)) given.emplace_back(k);
+  }
+  if (given.size() > 1) {
+    *error = "scenario: '" + given[0] + "' and '" + given[1] + "' both give the path; give only one";
+    return false;
+  }
+  if (given.empty()) {
+    *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv')";
+    return false;
+  }
+  if (const Json* w = top.Get("waypoints_com_m")) return Points(*w, "waypoints_com_m", &s.waypoints_com_m, error);
+  if (const Json* w = top.Get("waypoints_from_robot")) {
     // A list of poses stored in the robot's own JSON (e.g. Table I's).
     const std::string robot_path =
         s.robot_file.find('/') == std::string::npos ? robot::SharedDataPath(s.robot_file) : s.robot_file;
@@ -151,40 +233,37 @@ bool ReadPath(const Json& j, const std::string& path, Scenario* out, std::string
       *error = "scenario: robot file '" + robot_path + "': " + e.what();
       return false;
     }
-    const std::string key = j.at("waypoints_from_robot").get<std::string>();
+    const std::string key = w->get<std::string>();
     if (!rj.contains(key)) {
       *error = "scenario: robot file has no '" + key + "'";
       return false;
     }
-    if (!Points(rj.at(key), key, &s.waypoints_com_m, error)) return false;
-  } else if (j.contains("trajectory_csv")) {
-    // The user's time-stamped poses (coordinator/pose_csv.h), relative to the scenario file's folder.
-    std::string csv = j.at("trajectory_csv").get<std::string>();
-    if (!csv.empty() && csv.front() != '/') {
-      const std::size_t slash = path.rfind('/');
-      if (slash != std::string::npos) csv = path.substr(0, slash + 1) + csv;
-    }
-    if (!coordinator::LoadPoseCsv(csv, &s.poses, error)) {
-      *error = "scenario: trajectory_csv: " + *error;
-      return false;
-    }
-    s.trajectory_csv = csv;
-  } else {
-    *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv')";
+    return Points(rj.at(key), key, &s.waypoints_com_m, error);
+  }
+  // The user's time-stamped poses (coordinator/pose_csv.h), relative to the scenario file's folder.
+  std::string csv = top.Get("trajectory_csv")->get<std::string>();
+  if (!csv.empty() && csv.front() != '/') {
+    const std::size_t slash = path.rfind('/');
+    if (slash != std::string::npos) csv = path.substr(0, slash + 1) + csv;
+  }
+  if (!coordinator::LoadPoseCsv(csv, &s.poses, error)) {
+    *error = "scenario: trajectory_csv: " + *error;
     return false;
   }
+  s.trajectory_csv = csv;
   return true;
 }
 
 // The cable model, the feedback the winches use and the platform model, by name.
-bool ReadModelChoices(const Json& j, Scenario* out, std::string* error) {
+bool ReadModelChoices(const Object& top, Scenario* out, std::string* error) {
   Scenario& s = *out;
-  if (j.contains("model") && !coordinator::ParseLengthModel(j.at("model").get<std::string>(), &s.model)) {
-    *error = "scenario: 'model' = '" + j.at("model").get<std::string>() + "', expected massless, elastic, 1, 2 or 3";
+  if (const Json* m = top.Get("model");
+      m != nullptr && !coordinator::ParseLengthModel(m->get<std::string>(), &s.model)) {
+    *error = "scenario: 'model' = '" + m->get<std::string>() + "', expected massless, elastic, 1, 2 or 3";
     return false;
   }
-  if (j.contains("feedback")) {
-    const std::string fb = j.at("feedback").get<std::string>();
+  if (const Json* f = top.Get("feedback")) {
+    const std::string fb = f->get<std::string>();
     if (fb == "planned") s.feedback = winch::FeedbackUse::kPlannedTension;
     else if (fb == "measured") s.feedback = winch::FeedbackUse::kMeasuredTension;
     else if (fb == "blend") s.feedback = winch::FeedbackUse::kBlend;
@@ -193,8 +272,8 @@ bool ReadModelChoices(const Json& j, Scenario* out, std::string* error) {
       return false;
     }
   }
-  if (j.contains("platform")) {
-    const std::string pl = j.at("platform").get<std::string>();
+  if (const Json* p = top.Get("platform")) {
+    const std::string pl = p->get<std::string>();
     if (pl == "dynamic") s.platform = PlatformModel::kDynamic;
     else if (pl == "quasi-static") s.platform = PlatformModel::kQuasiStatic;
     else {
@@ -205,6 +284,60 @@ bool ReadModelChoices(const Json& j, Scenario* out, std::string* error) {
   return true;
 }
 
+// The ranges of the top level's numbers, and why. Holds and dwells are bounded by max_duration_s through the
+// run's whole duration (CheckRunDuration), so here only >= 0.
+bool ReadNumbers(const Object& o, Scenario* out, std::string* error) {
+  Scenario& s = *out;
+  const double hold_max = std::numeric_limits<double>::infinity();
+  return Numbers(
+      o,
+      {
+          // Cable EA0: steel and fibre ropes of a few mm to a few cm are 1e5..1e8 N; 1e10 is a rigid bar.
+          {"axial_stiffness_n", &s.axial_stiffness_n, 0, 1e10, true},
+          // Platform + payload: the cables' tension_max of 8 winches carries tonnes at most.
+          {"mass_kg", &s.mass_kg, 0, 1e4, true},
+          {"carried_mass_kg", &s.carried_mass_kg, 0, 1e4, true},
+          // Drag on a platform of tens to hundreds of kg: 1e5 N s/m is past critical damping of its stiffest
+          // cable mode (2 sqrt(k m) ~ 5e4 N s/m for k ~ 1e6 N/m, 500 kg) and at the limit the 1 ms explicit
+          // step of a 50 kg body can take (c dt / m < 2); beyond it the drag is no longer a damping model.
+          {"linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, 0, 1e5, false},
+          {"angular_damping_n_m_s", &s.angular_damping_n_m_s, 0, 1e5, false},
+          // A model error of EA0: a factor of 10 either way is already no longer a calibration question.
+          {"model_axial_stiffness_factor", &s.model_axial_stiffness_factor, 0.1, 10, false},
+          // Winch drums and cables of CDPRs: the camera robot's 6 m/s is fast; 20 m/s, 100 m/s^2 beyond any.
+          {"velocity_max_m_per_s", &s.limits.velocity_max_m_per_s, 0, 20, true},
+          {"acceleration_max_m_per_s2", &s.limits.acceleration_max_m_per_s2, 0, 100, true},
+          {"smoothing_s", &s.limits.smoothing_s, 0, 10, false},
+          {"dwell_s", &s.dwell_s, 0, hold_max, false},
+          {"start_hold_s", &s.start_hold_s, 0, hold_max, false},
+          {"end_hold_s", &s.end_hold_s, 0, hold_max, false},
+          // NullSpaceLengthCorrection (setpoint_planner.h) cancels `gain` of the winches' own correction in the
+          // null space of W: 1 cancels all of it; above 1 it would drive the internal forces the other way.
+          {"internal_force_gain", &s.internal_force_gain, 0, 1, false},
+          // One mass step per sweep_step_s: shorter than 0.1 s (25 exchange cycles) no step settles.
+          {"sweep_step_s", &s.sweep_step_s, 0.1, hold_max, false},
+          // A simulated day: more is a mistake rather than a run (the run's wall time grows with it).
+          {"max_duration_s", &s.max_duration_s, 0, 86400, true},
+      },
+      error);
+}
+
+bool ReadSensors(const Object& top, Scenario* s, std::string* error) {
+  const Json* sj = top.Get("sensors");
+  if (sj == nullptr) return true;
+  if (!sj->is_object()) {
+    *error = "scenario: 'sensors' must be an object";
+    return false;
+  }
+  // Noise of the tension and slope sensors (plant.h's defaults otherwise): 1 kN and 0.1 rad are beyond any
+  // sensor worth feeding back.
+  const Object o(*sj, "scenario: sensors: ", {"tension_noise_n", "slope_noise_rad"});
+  return o.RefuseUnknownKeys(error) && Numbers(o,
+                                               {{"tension_noise_n", &s->sensors.tension.noise_stddev, 0, 1000, false},
+                                                {"slope_noise_rad", &s->sensors.slope.noise_stddev, 0, 0.1, false}},
+                                               error);
+}
+
 bool ReadScenario(std::string_view text, const std::string& path, Scenario* out, std::string* error) {
   Json j;
   try {
@@ -213,57 +346,162 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     *error = "scenario: '" + path + "' is not JSON: " + e.what();
     return false;
   }
+  if (!j.is_object()) {
+    *error = "scenario: '" + path + "' is not a JSON object";
+    return false;
+  }
+  // The top level's keys (docs/simulation.md lists them); "description" is prose for the reader.
+  const Object top(j, "scenario: ",
+                   {"name",
+                    "description",
+                    "robot",
+                    "winch_from_robot",
+                    "axial_stiffness_n",
+                    "winch_parameters",
+                    "mass_kg",
+                    "carried_mass_kg",
+                    "linear_damping_n_s_per_m",
+                    "angular_damping_n_m_s",
+                    "model_axial_stiffness_factor",
+                    "waypoints_com_m",
+                    "waypoints_from_robot",
+                    "trajectory_csv",
+                    "velocity_max_m_per_s",
+                    "acceleration_max_m_per_s2",
+                    "smoothing_s",
+                    "dwell_s",
+                    "start_hold_s",
+                    "end_hold_s",
+                    "max_duration_s",
+                    "internal_force_gain",
+                    "sweep_step_s",
+                    "mass_sweep_kg",
+                    "plan_inertial_force",
+                    "allow_unstable_feedback",
+                    "sensors",
+                    "stiffness_calibration",
+                    "model",
+                    "feedback",
+                    "platform"});
+  if (!top.RefuseUnknownKeys(error)) return false;
   Scenario s;
-  s.name = j.value("name", path);
-  s.robot_file = j.value("robot", s.robot_file);
-  s.winch_robot_file = j.value("winch_from_robot", s.winch_robot_file);
-  if (!Number(j, "axial_stiffness_n", &s.axial_stiffness_n, error, true)) return false;
-  if (!ReadWinchParameters(j, &s, error)) return false;
-  if (!Number(j, "mass_kg", &s.mass_kg, error, true)) return false;
-  if (!Number(j, "carried_mass_kg", &s.carried_mass_kg, error, true)) return false;
-  if (!Number(j, "linear_damping_n_s_per_m", &s.linear_damping_n_s_per_m, error)) return false;
-  if (!Number(j, "angular_damping_n_m_s", &s.angular_damping_n_m_s, error)) return false;
-  if (!Number(j, "model_axial_stiffness_factor", &s.model_axial_stiffness_factor, error, true)) return false;
-  if (!ReadPath(j, path, &s, error)) return false;
-  if (!Number(j, "velocity_max_m_per_s", &s.limits.velocity_max_m_per_s, error, true)) return false;
-  if (!Number(j, "acceleration_max_m_per_s2", &s.limits.acceleration_max_m_per_s2, error, true)) return false;
-  if (!Number(j, "smoothing_s", &s.limits.smoothing_s, error)) return false;
-  if (!Number(j, "dwell_s", &s.dwell_s, error)) return false;
-  if (!Number(j, "start_hold_s", &s.start_hold_s, error)) return false;
-  if (!Number(j, "end_hold_s", &s.end_hold_s, error)) return false;
-  if (!Number(j, "internal_force_gain", &s.internal_force_gain, error)) return false;
-  if (!Number(j, "sweep_step_s", &s.sweep_step_s, error, true)) return false;
+  s.name = top.Has("name") ? top.Get("name")->get<std::string>() : path;
+  if (const Json* d = top.Get("description")) (void)d->get<std::string>();
+  if (const Json* r = top.Get("robot")) s.robot_file = r->get<std::string>();
+  if (const Json* w = top.Get("winch_from_robot")) s.winch_robot_file = w->get<std::string>();
+  if (!ReadWinchParameters(top, &s, error)) return false;
+  if (!ReadNumbers(top, &s, error)) return false;
+  if (!ReadPath(top, path, &s, error)) return false;
   for (auto [key, flag] : {std::pair<const char*, bool*>{"plan_inertial_force", &s.plan_inertial_force},
                            std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback}}) {
-    if (!j.contains(key)) continue;
-    if (!j.at(key).is_boolean()) {
+    const Json* b = top.Get(key);
+    if (b == nullptr) continue;
+    if (!b->is_boolean()) {
       *error = std::string("scenario: '") + key + "' must be true or false";
       return false;
     }
-    *flag = j.at(key).get<bool>();
+    *flag = b->get<bool>();
   }
-  if (j.contains("sensors")) {
-    // Noise of the tension and slope sensors (plant.h's defaults otherwise).
-    const Json& sj = j.at("sensors");
-    if (!Number(sj, "tension_noise_n", &s.sensors.tension.noise_stddev, error)) return false;
-    if (!Number(sj, "slope_noise_rad", &s.sensors.slope.noise_stddev, error)) return false;
-  }
-  if (!StiffnessCalibration(j, &s, error)) return false;
-  if (j.contains("mass_sweep_kg")) {
-    for (const Json& m : j.at("mass_sweep_kg")) {
-      if (!m.is_number() || !(m.get<double>() > 0)) {
-        *error = "scenario: 'mass_sweep_kg' entries must be numbers > 0";
+  if (!ReadSensors(top, &s, error)) return false;
+  if (!StiffnessCalibration(top, &s, error)) return false;
+  if (const Json* sweep = top.Get("mass_sweep_kg")) {
+    if (!sweep->is_array()) {
+      *error = "scenario: 'mass_sweep_kg' must be a list of masses";
+      return false;
+    }
+    for (const Json& m : *sweep) {
+      if (!m.is_number() || !(m.get<double>() > 0) || !(m.get<double>() <= 1e4)) {
+        *error = "scenario: 'mass_sweep_kg' entries must be numbers in (0, 10000]";
         return false;
       }
       s.mass_sweep_kg.push_back(m.get<double>());
     }
   }
-  if (!ReadModelChoices(j, &s, error)) return false;
+  if (!ReadModelChoices(top, &s, error)) return false;
+  if (const std::string bad = CalibrationRefusal(s); !bad.empty()) {
+    *error = "scenario: " + bad;
+    return false;
+  }
   *out = s;
   return true;
 }
 
 }  // namespace
+
+std::string DidYouMean(std::string_view key, const std::vector<std::string_view>& known) {
+  std::string_view best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  const std::size_t near = std::max<std::size_t>(2, key.size() / 3);
+  for (std::string_view k : known) {
+    // The distance is at least the lengths' difference: skip what cannot be near (and a huge key's matrix).
+    if (key.size() > k.size() + near) continue;
+    // A name without its unit suffix ("mass" for "mass_kg") is the commonest slip of all.
+    const bool unit_dropped = k.size() > key.size() && k.substr(0, key.size()) == key && k[key.size()] == '_' &&
+                              k.find('_', key.size() + 1) == std::string_view::npos;
+    const std::size_t d = unit_dropped ? 1 : EditDistance(key, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  if (!best.empty() && best_distance <= near) {
+    return " (did you mean '" + std::string(best) + "'?)";
+  }
+  std::string list;
+  for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+  return known.empty() ? std::string() : " (known: " + list + ")";
+}
+
+std::string CalibrationRefusal(const Scenario& s) {
+  if (s.feedback != winch::FeedbackUse::kPlannedTension || !(s.stiffness_calibration.duration_s > 0)) return "";
+  return "'stiffness_calibration' needs measured or blend feedback: planned feedback uses no sensor, so it would "
+         "calibrate nothing";
+}
+
+std::string CheckRunDuration(const Scenario& s, double duration_s) {
+  if (duration_s <= s.max_duration_s) return "";
+  // The part that makes it long, named by its key.
+  const double sweep_s = s.sweep_step_s * static_cast<double>(s.mass_sweep_kg.size());
+  const double dwells_s = s.poses.empty() && s.waypoints_com_m.size() > 2
+                              ? s.dwell_s * static_cast<double>(s.waypoints_com_m.size() - 2)
+                              : 0.0;
+  const double motion_s = duration_s - s.start_hold_s - s.end_hold_s - sweep_s - dwells_s;
+  const std::pair<double, std::string> parts[] = {
+      {s.start_hold_s, "start_hold_s = " + Format(s.start_hold_s) + " s"},
+      {s.end_hold_s, "end_hold_s = " + Format(s.end_hold_s) + " s"},
+      {sweep_s, "mass_sweep_kg x sweep_step_s = " + Format(sweep_s) + " s"},
+      {dwells_s, "dwell_s x the waypoints = " + Format(dwells_s) + " s"},
+      {motion_s, s.poses.empty() ? "the motion (velocity_max_m_per_s = " + Format(s.limits.velocity_max_m_per_s) +
+                                       ", acceleration_max_m_per_s2 = " + Format(s.limits.acceleration_max_m_per_s2) +
+                                       ") = " + Format(motion_s) + " s"
+                                 : "trajectory_csv's last row at t = " + Format(s.poses.back().time_s) + " s"}};
+  const auto* longest = &parts[0];
+  for (const auto& p : parts) {
+    if (p.first > longest->first) longest = &p;
+  }
+  return "the run would last " + Format(duration_s) +
+         " s of simulated time, more than max_duration_s = " + Format(s.max_duration_s) + " s (" + longest->second +
+         "); raise max_duration_s (or --max-duration) if that is meant";
+}
+
+std::string CheckFaultTimes(const FaultPlan& f, double duration_s) {
+  std::vector<std::pair<const char*, std::int64_t>> times = {{"--kill-winch", f.kill_at_ns},
+                                                             {"--stop-coordinator", f.coordinator_stop_ns},
+                                                             {"--slack", f.slack_at_ns},
+                                                             {"--overload", f.overload_at_ns}};
+  if (f.bus.burst_length_ns > 0) times.emplace_back("--burst", f.bus.burst_from_ns);
+  if (f.kill_node > 0 && f.restart_after_ns >= 0 && f.kill_at_ns != kNever) {
+    times.emplace_back("--kill-winch's restart", f.kill_at_ns + f.restart_after_ns);
+  }
+  for (const SensorFault& s : f.sensors) times.emplace_back("--sensor-*", s.failure.from_ns);
+  const double end_ns = duration_s * 1e9;
+  for (const auto& [option, t_ns] : times) {
+    if (t_ns == kNever || static_cast<double>(t_ns) < end_ns) continue;
+    return std::string(option) + " at " + Format(static_cast<double>(t_ns) * 1e-9) +
+           " s: at or after the run's end (the trajectory lasts " + Format(duration_s) + " s)";
+  }
+  return "";
+}
 
 // nlohmann's typed reads (value(), get<std::string>()) throw type_error for a value of another JSON type, e.g.
 // "name": 5 or a file that is just a number (found by tests/fuzz/scenario_fuzz.cc): a bad value like any other.

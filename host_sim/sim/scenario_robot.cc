@@ -1,6 +1,8 @@
 #include "sim/scenario_robot.h"
 
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 namespace cdpr::sim {
 namespace {
@@ -58,7 +60,10 @@ bool ApplyWinchParameters(const Scenario& scenario, winch::WinchConfig* config, 
       if (name == protocol::Name(table[k].key)) spec = &table[k];
     }
     if (spec == nullptr) {
-      *error = "scenario: winch_parameters '" + name + "' is not a firmware parameter (winch/config.h)";
+      std::vector<std::string_view> names;
+      for (std::size_t k = 0; k < count; ++k) names.emplace_back(protocol::Name(table[k].key));
+      *error = "scenario: winch_parameters '" + name + "' is not a firmware parameter (winch/config.h)" +
+               DidYouMean(name, names);
       return false;
     }
     if (spec->key == protocol::ParameterKey::kNodeId || spec->key == protocol::ParameterKey::kExitPointXM ||

@@ -275,6 +275,9 @@ bool SimulationRun::SetUpMotion() {
                          : trajectory_.BuildFromPoses(scenario_.poses, robot_.platform.center_of_mass_m,
                                                       scenario_.start_hold_s, end_hold_s_, &error_);
   if (!built) return Fail(error_);
+  // Before anything long is built or checked: the run's length, and faults inside it.
+  if (std::string bad = CheckRunDuration(scenario_, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
+  if (std::string bad = CheckFaultTimes(scenario_.faults, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
   coordinator::SetpointStreamConfig stream;
   stream.model = scenario_.model;
   stream.plan_inertial_force = scenario_.platform == PlatformModel::kDynamic && scenario_.plan_inertial_force;
@@ -301,10 +304,10 @@ bool SimulationRun::SetUpMotion() {
   return SetUpCalibration();
 }
 
-// The EA0 calibration samples the start hold (planned feedback uses no sensor, so none then).
+// The EA0 calibration samples the start hold (planned feedback uses no sensor, so it is refused then).
 bool SimulationRun::SetUpCalibration() {
-  coordinator::StiffnessCalibrationConfig config = scenario_.stiffness_calibration;
-  if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) config.duration_s = 0;
+  const coordinator::StiffnessCalibrationConfig& config = scenario_.stiffness_calibration;
+  if (std::string bad = CalibrationRefusal(scenario_); !bad.empty()) return Fail(bad);
   if (!calibration_.Init(robot_, config, &error_)) return Fail(error_);
   if (!calibration_.enabled()) return true;
   if (config.duration_s + config.ramp_s > scenario_.start_hold_s) {

@@ -4,10 +4,14 @@ cdpr_add_gtest(sim_plant_test SOURCES plant_test.cc LIBS cdpr_sim_plant cdpr_coo
 cdpr_add_gtest(sim_lockstep_test SOURCES lockstep_can_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 cdpr_add_gtest(sim_fault_bus_test SOURCES fault_bus_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 
-cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc pose_trajectory_run_test.cc camera_robot_test.cc camera_robot_dynamic_test.cc dynamic_platform_test.cc scenario_loader_test.cc
+cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc pose_trajectory_run_test.cc camera_robot_test.cc camera_robot_dynamic_test.cc dynamic_platform_test.cc
                stiffness_calibration_run_test.cc rest_motion_test.cc
                LIBS cdpr_sim_lib)
 target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+# The loader's and the run set-up's refusals: nothing runs, so a test of their own that takes seconds.
+cdpr_add_gtest(sim_scenario_loader_test SOURCES scenario_loader_test.cc scenario_refusal_test.cc LIBS cdpr_sim_lib)
+target_compile_definitions(sim_scenario_loader_test PRIVATE
+  CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 # 8 winch processes over UDP multicast in a private lo-only namespace, with a real process kill and restart:
 # the same log bytes as the in-process run.

@@ -38,10 +38,11 @@ TEST(StiffnessCalibrationRun, AWrongEa0IsEstimatedAtRestAndThePlatformRestsWithi
   EXPECT_GT(uncalibrated.final_dx_mm, 5.0);
 }
 
-TEST(StiffnessCalibrationRun, PlannedFeedbackUsesNoSensorSoCalibratesNothing) {
+// Planned feedback uses no sensor, so a calibration would be skipped unseen: refused instead.
+TEST(StiffnessCalibrationRun, PlannedFeedbackIsRefusedSinceItUsesNoSensor) {
   Scenario s = Calibration();
   s.feedback = winch::FeedbackUse::kPlannedTension;
-  EXPECT_EQ(RunCalibrated(s, 0).stiffness_status, "");
+  EXPECT_EQ(RunCalibrated(s, 2).error.rfind("'stiffness_calibration' needs measured or blend feedback", 0), 0u);
 }
 
 TEST(StiffnessCalibrationRun, ACalibrationLongerThanTheStartHoldIsRefused) {

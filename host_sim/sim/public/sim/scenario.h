@@ -66,6 +66,11 @@ struct Scenario {
   std::vector<coordinator::PoseSample> poses;
   coordinator::ProfileLimits limits;
   double dwell_s = 0, start_hold_s = 0.5, end_hold_s = 1.0;
+  // The bound on the run's simulated duration (start hold + motion + dwells + end hold + mass sweep steps),
+  // checked once the trajectory is built and before anything runs (CheckRunDuration): a typo such as
+  // end_hold_s 1e9 or velocity_max_m_per_s 1e-9 is refused instead of running for ever. cdpr_sim
+  // --max-duration S overrides it.
+  double max_duration_s = 600;
   // Payload sweep: the mass steps through these values, one per waypoint-free hold of sweep_step_s.
   std::vector<double> mass_sweep_kg;
   double sweep_step_s = 3.0;
@@ -97,6 +102,18 @@ struct Scenario {
 bool LoadScenario(const std::string& path, Scenario* out, std::string* error);
 // The same from the file's text; `source_name` (the path) is the default name and starts every message.
 bool ParseScenario(std::string_view json_text, const std::string& source_name, Scenario* out, std::string* error);
+// " (did you mean 'x'?)" with the entry of `known` nearest to `key` (edit distance <= max(2, |key| / 3), or
+// `key` plus a unit suffix), else " (known: a, b, ...)"; "" when `known` is empty.
+std::string DidYouMean(std::string_view key, const std::vector<std::string_view>& known);
+// "" when the scenario's feedback can use its stiffness_calibration; else why not (planned feedback uses no
+// sensor). The loader checks it, and the simulation again after a command line's overrides.
+std::string CalibrationRefusal(const Scenario& s);
+// "" when a trajectory of `duration_s` fits in s.max_duration_s (equal fits); else a message naming the
+// duration, the bound and the key that makes the run long.
+std::string CheckRunDuration(const Scenario& s, double duration_s);
+// "" when every fault of `faults` starts before the run's end at `duration_s`; else a message naming the
+// command-line option of the first that does not.
+std::string CheckFaultTimes(const FaultPlan& faults, double duration_s);
 // The path of a built-in scenario by name ("" when there is none).
 std::string BuiltInScenarioPath(const std::string& name);
 
