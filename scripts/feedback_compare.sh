@@ -44,7 +44,11 @@ for s in "${scenarios[@]}"; do
     out="$root/$s/$f"
     mkdir -p "$out"
     rc=0
-    "$sim" --quiet --bus inproc: --scenario "$s" --feedback "$f" --seed "$seed" --json --out "$out" >"$out/summary.json" 2>"$out/stderr.txt" || rc=$?
+    # Planned feedback uses no sensor, so cdpr_sim refuses it with a stiffness_calibration: the planned row of
+    # the EA0 scenarios is their uncalibrated run.
+    uncalibrated=()
+    [ "$f" = planned ] && uncalibrated=(--no-stiffness-calibration)
+    "$sim" --quiet --bus inproc: --scenario "$s" --feedback "$f" "${uncalibrated[@]}" --seed "$seed" --json --out "$out" >"$out/summary.json" 2>"$out/stderr.txt" || rc=$?
     if [ "$rc" -eq 2 ]; then
       echo "feedback_compare: $s / $f could not run: $(cat "$out/stderr.txt")" >&2
       exit 2

@@ -2,11 +2,12 @@
 //   cdpr_sim [--scenario NAME|FILE] [--model massless|elastic|1|2|3] [--feedback planned|measured|blend]
 //            [--bus inproc:|udp:GROUP:PORT|socketcan:IF] [--processes|--in-process] [--rate HZ]
 //            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--can-log FILE] [--json]
-//            [--realtime] [--quiet] [fault options, see --help]
+//            [--realtime] [--quiet] [--max-duration S] [--no-stiffness-calibration] [fault options, see --help]
 // Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments or a run that failed.
 #include <net/if.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +37,10 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --rate HZ              setpoint/feedback exchange rate (default 250, the protocol's 4 ms cycle)
   --control-rate HZ      winch control rate (default 1000)
   --platform P           dynamic (default: the scenario's, dynamic) | quasi-static
-  --seed N               sensor noise and fault-injection seed (default 1)
+  --seed N               sensor noise and fault-injection seed, 0..2^64-1 (default 1)
+  --max-duration S       refuse a run longer than S s of simulated time (default: the scenario's
+                         max_duration_s, 600), checked before anything runs
+  --no-stiffness-calibration  drop the scenario's stiffness_calibration (which planned feedback refuses)
   --out DIR              output folder (default out/sim/<scenario>)
   --can-log FILE         every frame on the bus, in candump -l format (simulated time, interface can0)
   --json                 print the summary as JSON
@@ -44,7 +48,7 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --winch-image PATH     the winches as this cross-compiled image (winch_pil_image.elf), one QEMU each
                          (docs/image_in_the_loop.md); --qemu PATH the qemu-system-arm to use
   --quiet                no progress line
-faults (times in s of simulated time, nodes 1..8):
+faults (times in s of simulated time before the run's end, nodes 1..8):
   --loss PCT             random frame loss on every sender
   --burst T:LEN          every frame lost from T for LEN s
   --delay MS --jitter MS every frame delayed, plus uniform jitter
@@ -60,10 +64,29 @@ faults (times in s of simulated time, nodes 1..8):
                          silent = the tick not sent)
 )";
 
+// A finite decimal number: strtod also takes hexadecimal ("0x1p3"), "inf" and "nan", none of which a user
+// means as a time or a rate.
 bool ParseDouble(const std::string& s, double* out) {
+  if (s.find_first_of("xX") != std::string::npos) return false;
   char* end = nullptr;
   *out = std::strtod(s.c_str(), &end);
   return end != s.c_str() && *end == 0 && std::isfinite(*out);
+}
+
+// A time in s of simulated time: >= 0 and below 1e6 s (max_duration_s is at most a day), so that it fits in
+// the nanoseconds of the fault plan; whether it falls inside the run is checked once the run's duration is
+// known (CheckFaultTimes).
+bool ParseTime(const std::string& s, double* out) { return ParseDouble(s, out) && *out >= 0 && *out < 1e6; }
+
+// A whole number 0..2^64-1 in decimal: strtoull alone wraps "-1" round and saturates on overflow.
+bool ParseSeed(const std::string& s, std::uint64_t* out) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (errno == ERANGE || *end != 0) return false;
+  *out = static_cast<std::uint64_t>(v);
+  return true;
 }
 
 bool ParseInt(const char* s, int* out) {
@@ -95,7 +118,7 @@ bool ParseNodeAt(const std::string& v, int* node, std::string* channel, double* 
   double n;
   if (!ParseDouble(head, &n) || n < 1 || n > cdpr::sim::kMaxWinches || n != std::floor(n)) return false;
   *node = static_cast<int>(n);
-  return ParseDouble(tail, t) && *t >= 0;
+  return ParseTime(tail, t);
 }
 
 // Multicast may only leave this process inside a namespace that has nothing but lo (platform-facts).
@@ -135,8 +158,7 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
     (a == "--loss" ? faults.bus.loss_probability : faults.bus.duplicate_probability) = d / 100.0;
   } else if (a == "--burst") {
     const std::size_t c = v.find(':');
-    if (c == std::string::npos || !ParseDouble(v.substr(0, c), &t) || !ParseDouble(v.substr(c + 1), &x) || t < 0 ||
-        x <= 0) {
+    if (c == std::string::npos || !ParseTime(v.substr(0, c), &t) || !ParseTime(v.substr(c + 1), &x) || x <= 0) {
       return Usage("--burst '" + v + "': expected T:LENGTH in s");
     }
     faults.bus.burst_from_ns = Ns(t);
@@ -156,7 +178,7 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
     faults.kill_at_ns = Ns(t);
     faults.restart_after_ns = x >= 0 ? Ns(x) : -1;
   } else if (a == "--stop-coordinator") {
-    if (!ParseDouble(v, &t) || t < 0) return Usage("--stop-coordinator '" + v + "': expected a time in s");
+    if (!ParseTime(v, &t)) return Usage("--stop-coordinator '" + v + "': expected a time in s");
     faults.coordinator_stop_ns = Ns(t);
   } else if (a == "--sensor-stuck" || a == "--sensor-nan" || a == "--sensor-noisy" || a == "--sensor-fault") {
     if (!ParseNodeAt(v, &node, &channel, &t, &x) || (channel != "tension" && channel != "slope") ||
@@ -180,7 +202,7 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
     faults.slack_at_ns = Ns(t);
   } else if (a == "--overload") {
     const std::size_t at = v.find('@');
-    if (at == std::string::npos || !ParseDouble(v.substr(0, at), &x) || !ParseDouble(v.substr(at + 1), &t) || x <= 0) {
+    if (at == std::string::npos || !ParseDouble(v.substr(0, at), &x) || !ParseTime(v.substr(at + 1), &t) || x <= 0) {
       return Usage("--overload '" + v + "': expected KG@T");
     }
     faults.overload_kg = x;
@@ -194,8 +216,9 @@ int ParseFaultOption(const std::string& a, const std::string& v, cdpr::sim::Faul
 struct CommandLine {
   std::string scenario_name = "cogiro-trajectory", model, feedback, bus = "inproc:sim", out, platform, can_log;
   int processes = -1;
-  bool json = false, realtime = false, quiet = false;
-  double rate = 0, control_rate = 0, seed = -1;
+  bool json = false, realtime = false, quiet = false, no_calibration = false, has_seed = false;
+  double rate = 0, control_rate = 0, max_duration = 0;
+  std::uint64_t seed = 0;
   cdpr::sim::FaultPlan faults;
   cdpr::pil::ImagePoolOptions image_pool;
 };
@@ -206,7 +229,7 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
               &out = c->out, &platform = c->platform, &can_log = c->can_log;
   int& processes = c->processes;
   bool &json = c->json, &realtime = c->realtime, &quiet = c->quiet;
-  double &rate = c->rate, &control_rate = c->control_rate, &seed = c->seed;
+  double &rate = c->rate, &control_rate = c->control_rate;
   cdpr::sim::FaultPlan& faults = c->faults;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -229,6 +252,8 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
       processes = 1;
     } else if (a == "--in-process") {
       processes = 0;
+    } else if (a == "--no-stiffness-calibration") {
+      c->no_calibration = true;
     } else if (!value(&v)) {
       return Usage("unknown option or missing value: '" + a + "'");
     } else if (a == "--scenario") {
@@ -259,8 +284,12 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
         return Usage("--control-rate '" + v + "': expected 100..10000 Hz");
       }
     } else if (a == "--seed") {
-      if (!ParseDouble(v, &seed) || seed < 0 || seed != std::floor(seed))
-        return Usage("--seed '" + v + "': expected an integer >= 0");
+      if (!ParseSeed(v, &c->seed)) return Usage("--seed '" + v + "': expected a whole number 0..18446744073709551615");
+      c->has_seed = true;
+    } else if (a == "--max-duration") {
+      if (!ParseDouble(v, &c->max_duration) || !(c->max_duration > 0) || c->max_duration > 86400) {
+        return Usage("--max-duration '" + v + "': expected a simulated time in (0, 86400] s");
+      }
     } else if (const int r = ParseFaultOption(a, v, faults); r >= 0) {
       if (r != 0) return r;
     } else {
@@ -296,7 +325,13 @@ bool ScenarioOf(const CommandLine& c, Scenario* out) {
   }
   if (c.rate > 0) scenario.exchange_rate_hz = c.rate;
   if (c.control_rate > 0) scenario.control_rate_hz = c.control_rate;
-  if (c.seed >= 0) scenario.seed = static_cast<std::uint64_t>(c.seed);
+  if (c.has_seed) scenario.seed = c.seed;
+  if (c.max_duration > 0) scenario.max_duration_s = c.max_duration;
+  if (c.no_calibration) scenario.stiffness_calibration.duration_s = 0;
+  if (const std::string bad = cdpr::sim::CalibrationRefusal(scenario); !bad.empty()) {
+    return Refuse("--feedback planned with --scenario '" + scenario_name + "': " + bad +
+                  " (--no-stiffness-calibration runs it uncalibrated)");
+  }
   scenario.faults = c.faults;
   return true;
 }

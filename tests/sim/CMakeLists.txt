@@ -13,6 +13,12 @@ cdpr_add_gtest(sim_scenario_loader_test SOURCES scenario_loader_test.cc scenario
 target_compile_definitions(sim_scenario_loader_test PRIVATE
   CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
+# cdpr_sim's command line and a scenario's bad values: exit 2 with the option, key or value named.
+add_test(NAME cdpr_sim_refuses_bad_input
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cdpr_sim_refusal_test.sh $<TARGET_FILE:cdpr_sim>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/cdpr_sim_refusal)
+set_tests_properties(cdpr_sim_refuses_bad_input PROPERTIES TIMEOUT 120 LABELS "sim")
+
 # 8 winch processes over UDP multicast in a private lo-only namespace, with a real process kill and restart:
 # the same log bytes as the in-process run.
 add_test(NAME sim_udp_processes_match_in_process
