@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "coordinator/trajectory.h"
 #include "sim/scenario.h"
 
 namespace cdpr::sim {
@@ -99,6 +100,18 @@ TEST(ScenarioLoader, EveryBuiltInAndTestScenarioLoads) {
       std::string error;
       EXPECT_TRUE(LoadScenario(entry.path().string(), &s, &error)) << entry.path() << ": " << error;
       ++count;
+      // And each fits in its max_duration_s (the set-up's CheckRunDuration).
+      const double sweep_s = s.sweep_step_s * static_cast<double>(s.mass_sweep_kg.size());
+      double duration_s = 0;
+      if (s.poses.empty()) {
+        coordinator::Trajectory t;
+        ASSERT_TRUE(t.Build(s.waypoints_com_m, s.limits, s.dwell_s, s.start_hold_s, s.end_hold_s + sweep_s, &error))
+            << entry.path() << ": " << error;
+        duration_s = t.duration_s();
+      } else {
+        duration_s = s.start_hold_s + s.poses.back().time_s - s.poses.front().time_s + s.end_hold_s + sweep_s;
+      }
+      EXPECT_EQ(CheckRunDuration(s, duration_s), "") << entry.path();
     }
   }
   EXPECT_EQ(count, 15);  // 11 built-in, 4 test scenarios

@@ -9,6 +9,7 @@
 
 #include "coordinator/trajectory.h"
 #include "sim/scenario.h"
+#include "sim/scenario_robot.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 
@@ -128,6 +129,17 @@ TEST(CalibrationRefusal, PlannedFeedbackSetAfterLoadingIsRefusedBySetUp) {
             "calibrate nothing");
   s.stiffness_calibration.duration_s = 0;  // --no-stiffness-calibration
   EXPECT_EQ(CalibrationRefusal(s), "");
+}
+
+TEST(WinchParameters, AnUnknownNameGetsTheNearestFirmwareParameter) {
+  Scenario s = ShortMove();
+  s.winch_parameters = {{"length_max", 20.0}};
+  winch::WinchConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyWinchParameters(s, &config, &error));
+  EXPECT_EQ(error,
+            "scenario: winch_parameters 'length_max' is not a firmware parameter (winch/config.h) (did you mean "
+            "'length_max_m'?)");
 }
 
 }  // namespace
