@@ -493,7 +493,15 @@ std::string CheckFaultTimes(const FaultPlan& f, double duration_s) {
   if (f.kill_node > 0 && f.restart_after_ns >= 0 && f.kill_at_ns != kNever) {
     times.emplace_back("--kill-winch's restart", f.kill_at_ns + f.restart_after_ns);
   }
-  for (const SensorFault& s : f.sensors) times.emplace_back("--sensor-*", s.failure.from_ns);
+  for (const SensorFault& s : f.sensors) {
+    const SensorFailure k = s.failure.kind;
+    times.emplace_back(k == SensorFailure::kStuck          ? "--sensor-stuck"
+                       : k == SensorFailure::kNotANumber   ? "--sensor-nan"
+                       : k == SensorFailure::kNoisy        ? "--sensor-noisy"
+                       : k == SensorFailure::kReportsFault ? "--sensor-fault"
+                                                           : "a sensor fault",
+                       s.failure.from_ns);
+  }
   const double end_ns = duration_s * 1e9;
   for (const auto& [option, t_ns] : times) {
     if (t_ns == kNever || static_cast<double>(t_ns) < end_ns) continue;

@@ -55,6 +55,11 @@ expect seed_negative "--seed '-1': expected a whole number" --scenario "$short" 
 expect kill_after_end "--kill-winch at 1000 s: at or after the run's end" --scenario "$short" --kill-winch 3@1000
 expect stop_after_end "--stop-coordinator at 50 s: at or after the run's end" --scenario "$short" \
   --stop-coordinator 50
+expect restart_after_end "--kill-winch's restart at 101 s: at or after the run's end" --scenario "$short" \
+  --kill-winch 3@1:100
+expect sensor_after_end "--sensor-nan at 20 s: at or after the run's end" --scenario "$short" \
+  --sensor-nan 2:tension@20
+expect time_too_large "--overload '50@1e7': expected KG@T" --scenario "$short" --overload 50@1e7
 expect hex_rate "--rate '0x1p3': expected 1..1000 Hz" --scenario "$short" --rate 0x1p3
 expect inf_time "--stop-coordinator 'inf': expected a time in s" --scenario "$short" --stop-coordinator inf
 expect planned_calibration "--feedback planned with --scenario '$scenarios/ea0-calibration.json': 'stiffness_calibration' needs measured or blend feedback" \

@@ -93,10 +93,11 @@ TEST(FaultTimes, EveryFaultMustStartBeforeTheRunsEnd) {
            Case{"--slack", [](FaultPlan&f, std::int64_t t) { f.slack_node = 2, f.slack_at_ns = t; }},
            Case{"--overload", [](FaultPlan&f, std::int64_t t) { f.overload_kg = 50, f.overload_at_ns = t; }},
            Case{"--burst", [](FaultPlan&f, std::int64_t t) { f.bus.burst_from_ns = t, f.bus.burst_length_ns = 1; }},
-           Case{"--sensor-*",
+           Case{"--sensor-nan",
                 [](FaultPlan&f, std::int64_t t) {
                   f.sensors.push_back(SensorFault{});
                   f.sensors.back().node = 1;
+                  f.sensors.back().failure.kind = SensorFailure::kNotANumber;
                   f.sensors.back().failure.from_ns = t;
                 }},
            Case{"--kill-winch's restart",
