@@ -120,9 +120,9 @@ def test_forward_statics_recovers_the_constructed_cogiro_pose(cogiro, position):
                                     start_position=np.array(position) + [0.03, -0.02, 0.04],
                                     start_rotation=(0.03, -0.04, 0.06))
     assert np.linalg.norm(eq.position - position) < 1e-9
-    # 1e-9 m and 1e-9 rad: the solver stops at a wrench residual of 1e-13 of the tensions (StaticsOptions), which
-    # leaves the pose within about 1e-12 m and rad of the constructed one at CoGiRo's stiffness; the rotation
-    # angle below resolves 1e-16 rad, so the bound tests the solver, not the measure.
+    # 1e-9 m and 1e-9 rad: the solver stops at a wrench residual of 1e-13 of the tensions (StaticsOptions); the
+    # pose lands within 7e-15 m and rad of the constructed one (measured at these four positions), and the
+    # rotation angle below resolves 1e-16 rad, so the bound tests the solver, not the measure or the BLAS.
     assert rotation_angle(eq.rotation.T @ cdpr.robot.rotation_matrix(truth)) < 1e-9
     np.testing.assert_allclose(eq.horizontal_force, h, rtol=1e-6)
     np.testing.assert_allclose(eq.vertical_force_b, fbz, atol=1e-6 * h.max())
