@@ -150,7 +150,7 @@ int Run() {
   PutUnsigned(static_cast<std::uint64_t>(evaluated));
   PutString(" evaluations checked (bit-identical to the host's), ");
   PutUnsigned(static_cast<std::uint64_t>(rejected));
-  PutString(" points with eta >= 1 rejected as expected\n");
+  PutString(" points beyond nu < 4 or eta <= 1/8 rejected as expected\n");
   PutString("target fixed max |error|: L0 ");
   PutUnsigned(static_cast<std::uint64_t>(worst.length_units));
   PutString(" units of 2^-20 m, tan ");
