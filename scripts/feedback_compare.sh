@@ -79,14 +79,14 @@ for k in range(0, len(args), 3):
     d = json.load(open(f"{out}/summary.json"))
     scenario = json.load(open(f"host_sim/sim/scenarios/{s}.json"))
     move_end = d["simulated_s"] - 0.2 - scenario.get("end_hold_s", 1.0)
-    osc = oscillation_mm(f"{out}/log.csv", move_end + 3.0, d["simulated_s"]) if d["completed"] else -1
+    osc = oscillation_mm(f"{out}/log.csv", move_end + 3.0, d["simulated_s"]) if d["completed"] else None
     tmin = min(c["min_n"] for c in d["tensions"])
     faults = ", ".join(f"{x['node']}:{x['code']}" + (f"({x['winch_code']})" if x.get("winch_code") else "")
                        for x in d["faults"]) or "none"
     if not d["completed"]:
         faults += " (not completed)"
     residual = d["residual_motion_mm"]
-    fmt = lambda v: f"{v:.3f}" if v >= 0 else "-"
+    fmt = lambda v: "-" if v is None else f"{v:.3f}"  # null: not measured (the summary says why)
     print(f"| {s} | {f} | {d['tracking_error_max_mm']:.2f} / {d['tracking_error_rms_mm']:.2f} | {d['dX_end_mm']:.3f} | "
           f"{fmt(residual)} | {fmt(osc)} | {fmt(d['residual_motion_under_feedback_mm'])} / {fmt(d['dX_at_hold_mm'])} / "
           f"{fmt(d['motion_after_hold_mm'])} | {tmin:.0f} (bound {d['tension_bounds_n'][0]:.0f}) | {faults} |")

@@ -27,7 +27,7 @@ TRACKING_BOUND_MM = 0.05
 def run(cdpr_sim, args, out, extra):
     cmd = [cdpr_sim, *args, "--json", "--out", out, *extra]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
-    if p.returncode not in (0, 1):
+    if p.returncode not in (0, 1, 3):  # 1: faults, 3: degraded (calibration refused); both ran and summarised
         sys.exit(f"image_in_the_loop: {' '.join(cmd)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
     summary = json.loads(p.stdout)
     stats = [line for line in p.stderr.splitlines() if line.startswith("image-in-the-loop:")]
@@ -123,9 +123,10 @@ def main():
           f"image max {image['tracking_error_max_mm']:.3f} mm")
     print(f"  winch states: {figures.get('state_differences', 0)} samples differ; faults host {len(host_faults)}, "
           f"image {len(image_faults)}")
-    if host["injected_at_s"] >= 0 or image["injected_at_s"] >= 0:
+    if host["injected_at_s"] is not None or image["injected_at_s"] is not None:
         keys = ("detection_latency_s", "first_hold_latency_s", "all_hold_latency_s", "motion_after_detection_mm")
-        print("  fault detection: " + ", ".join(f"{k} host {host[k]:.4f} image {image[k]:.4f}" for k in keys))
+        figure = lambda v: "null" if v is None else f"{v:.4f}"  # null: not reached in that run
+        print("  fault detection: " + ", ".join(f"{k} host {figure(host[k])} image {figure(image[k])}" for k in keys))
         for k in keys:
             if host[k] != image[k]:
                 problems.append(f"{k}: host {host[k]}, image {image[k]}")

@@ -55,7 +55,8 @@ case "$bus" in
   *) "$sim" --bus "$bus" "${args[@]}" || rc=$? ;;
 esac
 
-if [ -f "$out/log.csv" ] && [ "$rc" -le 1 ]; then
+# 0, 1 (faults) and 3 (degraded: calibration refused) ran to a summary; 2 did not.
+if [ -f "$out/log.csv" ] && [ "$rc" -ne 2 ]; then
   /usr/bin/python3 "$root/scripts/plot_simulation.py" "$out/log.csv" "$out" || echo "run_simulation: plotting failed" >&2
 fi
 exit "$rc"

@@ -3,7 +3,9 @@
 //            [--bus inproc:|udp:GROUP:PORT|socketcan:IF] [--processes|--in-process] [--rate HZ]
 //            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--can-log FILE] [--json]
 //            [--realtime] [--quiet] [fault options, see --help]
-// Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments or a run that failed.
+// Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments, a refused trajectory or a
+// run that failed (nothing ran, or it could not go on), 3 completed without faults but degraded (the EA0
+// calibration was refused and the run went on with the configured EA0; the summary's "calibration: REFUSED").
 #include <net/if.h>
 #include <unistd.h>
 
@@ -58,6 +60,10 @@ faults (times in s of simulated time, nodes 1..8):
   --overload KG@T        KG more hang on the platform from T (over-tension)
   --link-fault K:N@T     with --winch-image: winch N's link tick at T broken (K: checksum, length, sequence,
                          silent = the tick not sent)
+exit codes: 0 trajectory completed without faults; 1 faults (the summary says which); 2 bad arguments, a
+  trajectory refused before the run (outside the frame, too fast for the winches, infeasible) or a run that
+  could not go on; 3 completed without faults but degraded: the EA0 calibration was refused and the run went
+  on with the configured EA0 (the summary's line "calibration: REFUSED", JSON "failures")
 )";
 
 bool ParseDouble(const std::string& s, double* out) {

@@ -52,7 +52,7 @@ void RunMetrics::Observe(const TickView& tick) {
 }
 
 void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
-  if (tick.injected_ns >= 0 && tick.t_ns >= tick.injected_ns && sum_.all_hold_latency_s < 0) {
+  if (tick.injected_ns >= 0 && tick.t_ns >= tick.injected_ns && !sum_.all_hold_latency_s) {
     int stopped = 0, live = 0;
     for (int i = 0; i < cable_count_; ++i) {
       if (!tick.pool->alive(i + 1)) continue;
@@ -64,18 +64,19 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
       }
     }
     const double since = static_cast<double>(tick.t_ns - tick.injected_ns) * 1e-9;
-    if (stopped > 0 && sum_.first_hold_latency_s < 0) sum_.first_hold_latency_s = since;
+    if (stopped > 0 && !sum_.first_hold_latency_s) sum_.first_hold_latency_s = since;
     if (live > 0 && stopped == live) sum_.all_hold_latency_s = since;
   }
   if (tick.first_fault_ns >= 0) {
-    if (sum_.motion_after_detection_mm < 0) {
+    if (!sum_.motion_after_detection_mm) {
       detection_com_ = reached;
       sum_.motion_after_detection_mm = 0;
       sum_.speed_at_detection_m_per_s = (reached - previous_com_).norm() / dt_s_;
     }
-    sum_.motion_after_detection_mm = std::fmax(sum_.motion_after_detection_mm, (reached - detection_com_).norm() * 1e3);
+    sum_.motion_after_detection_mm =
+        std::fmax(*sum_.motion_after_detection_mm, (reached - detection_com_).norm() * 1e3);
   }
-  if (tick.restart_ns >= 0 && sum_.restart_length_jump_mm < 0 && tick.pool->alive(tick.restarted_node)) {
+  if (tick.restart_ns >= 0 && !sum_.restart_length_jump_mm && tick.pool->alive(tick.restarted_node)) {
     const WinchReport& r = tick.reports[tick.restarted_node - 1];
     if (r.state == static_cast<std::uint8_t>(protocol::WinchState::kOperational)) {
       sum_.restart_length_jump_mm =
@@ -89,23 +90,24 @@ void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injecte
   sum_.tracking_rms_mm = error_count_ > 0 ? std::sqrt(error_sq_sum_ / n) * 1e3 : 0;
   sum_.orientation_rms_deg = error_count_ > 0 ? std::sqrt(angle_sq_sum_ / n) : 0;
   if (!settling_.empty() && completed) {
-    sum_.residual_motion_mm = 0;
-    for (const Vector3& p : settling_) {
-      sum_.residual_motion_mm = std::fmax(sum_.residual_motion_mm, (p - plant.center_of_mass_m()).norm() * 1e3);
-    }
-    sum_.residual_motion_under_feedback_mm = 0;
+    double residual = 0;
+    for (const Vector3& p : settling_) residual = std::fmax(residual, (p - plant.center_of_mass_m()).norm() * 1e3);
+    sum_.residual_motion_mm = residual;
+  }
+  if (settling_while_running_ > 0 && completed) {
+    double residual = 0;
     for (std::size_t k = 0; k < settling_while_running_; ++k) {
-      sum_.residual_motion_under_feedback_mm =
-          std::fmax(sum_.residual_motion_under_feedback_mm, (settling_[k] - last_running_com_).norm() * 1e3);
+      residual = std::fmax(residual, (settling_[k] - last_running_com_).norm() * 1e3);
     }
+    sum_.residual_motion_under_feedback_mm = residual;
   }
   if (ran_ && completed) {
     sum_.motion_after_hold_mm = (plant.center_of_mass_m() - last_running_com_).norm() * 1e3;
     sum_.dx_at_hold_mm = (last_running_com_ - final_target_m).norm() * 1e3;
   }
-  sum_.injected_at_s = injected_ns >= 0 ? static_cast<double>(injected_ns) * 1e-9 : -1;
+  if (injected_ns >= 0) sum_.injected_at_s = static_cast<double>(injected_ns) * 1e-9;
   if (injected_ns >= 0 && !sum_.faults.empty()) {
-    sum_.detection_latency_s = sum_.faults.front().time_s - sum_.injected_at_s;
+    sum_.detection_latency_s = sum_.faults.front().time_s - *sum_.injected_at_s;
   }
 }
 

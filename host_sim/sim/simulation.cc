@@ -286,13 +286,16 @@ bool SimulationRun::SetUpMotion() {
       (scenario_.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config_.feedback_blend) : 1.0);
   stream_ = std::make_unique<coordinator::SetpointStream>(robot_, trajectory_, masses_, stream);
 
-  // A user's trajectory is checked whole before anything moves (every 10 ms and every row).
-  if (trajectory_.has_orientation()) {
-    const std::vector<coordinator::TrajectoryProblem> problems = coordinator::CheckTrajectory(
-        trajectory_, stream_->PlannerAt(0), scenario_.limits, 0.01, stream.plan_inertial_force);
-    if (!problems.empty()) {
-      return Fail("trajectory_csv '" + scenario_.trajectory_csv + "': " + coordinator::DescribeProblems(problems, 8));
-    }
+  // The trajectory, waypoints or a user's poses, is checked whole before anything moves (every 10 ms and
+  // every row): the frame's box, the winches' speed and acceleration, the profile limits and the planner.
+  const coordinator::WinchLimits winch{shared_config_.velocity_limit_m_per_s,
+                                       shared_config_.acceleration_limit_m_per_s2};
+  const std::vector<coordinator::TrajectoryProblem> problems = coordinator::CheckTrajectory(
+      trajectory_, stream_->PlannerAt(0), scenario_.limits, 0.01, stream.plan_inertial_force, winch);
+  if (!problems.empty()) {
+    return Fail((trajectory_.has_orientation() ? "trajectory_csv '" + scenario_.trajectory_csv + "': "
+                                               : std::string("waypoints_com_m: ")) +
+                coordinator::DescribeProblems(problems, 8));
   }
   const coordinator::TrajectorySample start = trajectory_.Sample(0);
   if (!stream_->PlannerAt(0).Plan(start.position_m, start.rotation, &plan0_, &error_)) {
@@ -407,8 +410,8 @@ bool SimulationRun::SetUpOutput() {
       return Fail("cannot write " + options_.out_dir + "/log.csv");
     }
   }
-  // The residual motion counts from 3 s after the last move on.
-  const double settle_from_s = trajectory_.duration_s() - end_hold_s_ + 3.0;
+  // The residual motion counts from kRestAfterMoveS after the last move on.
+  const double settle_from_s = trajectory_.duration_s() - end_hold_s_ + kRestAfterMoveS;
   metrics_ = std::make_unique<RunMetrics>(&sum_, m_, robot_.cable.tension_min_n, robot_.cable.tension_max_n,
                                           settle_from_s, dt_s_, plant_.center_of_mass_m());
   wall_start_ = Clock::now();
@@ -548,6 +551,12 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     sum_.stiffness_residual_rms = e.residual_rms;
     sum_.stiffness_samples = e.samples;
   }
+  if (calibration_.enabled() && !calibration_.accepted()) {
+    sum_.calibration_refused = calibration_.solved()
+                                   ? std::string(coordinator::Name(calibration_.estimate().status)) +
+                                         (calibration_.message().empty() ? "" : ": " + calibration_.message())
+                                   : std::string("no estimate: the run ended before the calibration's samples were in");
+  }
   sum_.nu_max = stream_->nu_max();
   sum_.eta_max = stream_->eta_max();
   SummarizeBus();
@@ -570,7 +579,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.winches_s = Seconds(winch_time_);
   if (!sum_.error.empty()) return 2;
   if (!sum_.faults.empty() || faults_.coordinator_stops() || !sum_.completed) return 1;
-  return 0;
+  return sum_.calibration_refused.empty() ? 0 : 3;
 }
 
 // The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.

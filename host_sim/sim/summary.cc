@@ -14,6 +14,14 @@ std::string Format(const char* fmt, double v) {
   return b;
 }
 
+// "T s", or `absent` in parentheses.
+std::string Seconds(const std::optional<double>& v, const char* absent) {
+  return v ? Format("%.3f", *v) + " s" : "(" + std::string(absent) + ")";
+}
+
+// A figure the run did not reach is null, not a number.
+nlohmann::ordered_json OrNull(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nullptr; }
+
 const char* StateName(int s) {
   if (s < 0) return "dead";
   return protocol::Name(static_cast<protocol::WinchState>(s));
@@ -35,16 +43,21 @@ std::string SummaryText(const Summary& s) {
     o << "tracking error of the orientation: max " << Format("%.4f", s.orientation_max_deg) << " deg, rms "
       << Format("%.4f", s.orientation_rms_deg) << " deg\n";
   }
-  if (s.residual_motion_mm >= 0) {
-    o << "residual motion 3 s after the last move: " << Format("%.3f", s.residual_motion_mm) << " mm\n";
+  const std::string rest = Format("%.0f", kRestAfterMoveS) + " s";
+  const std::string no_rest =
+      s.completed ? "no rest of at least " + rest + " after the last move" : "the trajectory did not complete";
+  o << "residual motion " << rest << " after the last move: "
+    << (s.residual_motion_mm ? Format("%.3f", *s.residual_motion_mm) + " mm" : "not measured (" + no_rest + ")")
+    << "\n";
+  if (s.motion_after_hold_mm && s.dx_at_hold_mm) {
+    o << "at the coordinator's hold: dX " << Format("%.3f", *s.dx_at_hold_mm) << " mm, residual motion before it "
+      << (s.residual_motion_under_feedback_mm
+              ? Format("%.3f", *s.residual_motion_under_feedback_mm) + " mm"
+              : "not measured (no rest of at least " + rest + " after the last move before the hold)")
+      << ", motion after it " << Format("%.3f", *s.motion_after_hold_mm) << " mm\n";
   }
-  if (s.motion_after_hold_mm >= 0) {
-    o << "at the coordinator's hold: dX " << Format("%.3f", s.dx_at_hold_mm) << " mm, residual motion before it "
-      << Format("%.3f", s.residual_motion_under_feedback_mm) << " mm, motion after it "
-      << Format("%.3f", s.motion_after_hold_mm) << " mm\n";
-  }
-  if (s.feedback_damping_ratio >= 0) {
-    o << "feedback margin: least damping ratio " << Format("%.4f", s.feedback_damping_ratio)
+  if (s.feedback_damping_ratio) {
+    o << "feedback margin: least damping ratio " << Format("%.4f", *s.feedback_damping_ratio)
       << " (linearised at the start pose)\n";
   }
   if (!s.stiffness_status.empty()) {
@@ -64,6 +77,9 @@ std::string SummaryText(const Summary& s) {
   o << "bus load " << Format("%.1f", s.bus_load_percent) << " % of 1 Mbit/s (" << s.bus_frames << " frames, "
     << s.bus_dropped << " dropped, " << s.bus_duplicated << " duplicated by fault injection)\n";
   o << "control deadline misses " << s.deadline_misses << "\n";
+  if (!s.calibration_refused.empty()) {
+    o << "calibration: REFUSED (" << s.calibration_refused << "); the run went on with the configured EA0\n";
+  }
   if (s.faults.empty()) {
     o << "faults: none\n";
   } else {
@@ -74,15 +90,17 @@ std::string SummaryText(const Summary& s) {
       o << "\n";
     }
   }
-  if (s.injected_at_s >= 0) {
-    o << "injected fault at " << Format("%.3f", s.injected_at_s) << " s; detected after "
-      << (s.detection_latency_s >= 0 ? Format("%.3f", s.detection_latency_s) + " s" : std::string("(not detected)"))
-      << "; platform motion after detection " << Format("%.3f", s.motion_after_detection_mm) << " mm\n";
-    o << "first winch in hold/fault after " << Format("%.3f", s.first_hold_latency_s) << " s, all after "
-      << Format("%.3f", s.all_hold_latency_s) << " s\n";
+  if (s.injected_at_s) {
+    o << "injected fault at " << Format("%.3f", *s.injected_at_s) << " s; detected after "
+      << Seconds(s.detection_latency_s, "not detected") << "; platform motion after detection "
+      << (s.motion_after_detection_mm ? Format("%.3f", *s.motion_after_detection_mm) + " mm"
+                                      : std::string("none (no fault reported)"))
+      << "\n";
+    o << "first winch in hold/fault after " << Seconds(s.first_hold_latency_s, "none did") << ", all after "
+      << Seconds(s.all_hold_latency_s, "not all did") << "\n";
   }
-  if (s.restart_length_jump_mm >= 0) {
-    o << "restarted winch resynchronised: |reference - measured length| " << Format("%.4f", s.restart_length_jump_mm)
+  if (s.restart_length_jump_mm) {
+    o << "restarted winch resynchronised: |reference - measured length| " << Format("%.4f", *s.restart_length_jump_mm)
       << " mm\n";
   }
   o << "winch states at the end:";
@@ -116,11 +134,11 @@ std::string SummaryJson(const Summary& s) {
   j["orientation_error_max_deg"] = s.orientation_max_deg;
   j["orientation_error_rms_deg"] = s.orientation_rms_deg;
   j["dX_end_mm"] = s.final_dx_mm;
-  j["residual_motion_mm"] = s.residual_motion_mm;
-  j["residual_motion_under_feedback_mm"] = s.residual_motion_under_feedback_mm;
-  j["motion_after_hold_mm"] = s.motion_after_hold_mm;
-  j["dX_at_hold_mm"] = s.dx_at_hold_mm;
-  j["feedback_damping_ratio"] = s.feedback_damping_ratio;
+  j["residual_motion_mm"] = OrNull(s.residual_motion_mm);
+  j["residual_motion_under_feedback_mm"] = OrNull(s.residual_motion_under_feedback_mm);
+  j["motion_after_hold_mm"] = OrNull(s.motion_after_hold_mm);
+  j["dX_at_hold_mm"] = OrNull(s.dx_at_hold_mm);
+  j["feedback_damping_ratio"] = OrNull(s.feedback_damping_ratio);
   if (!s.stiffness_status.empty()) {
     j["stiffness_calibration"] = {{"status", s.stiffness_status},
                                   {"message", s.stiffness_message},
@@ -129,6 +147,13 @@ std::string SummaryJson(const Summary& s) {
                                   {"residual_rms", s.stiffness_residual_rms},
                                   {"samples", s.stiffness_samples}};
   }
+  j["calibration_refused"] =
+      s.calibration_refused.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.calibration_refused);
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  if (!s.calibration_refused.empty()) {
+    failures.push_back({{"kind", "calibration_refused"}, {"detail", s.calibration_refused}});
+  }
+  j["failures"] = failures;
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();
   for (int i = 0; i < s.cable_count; ++i) {
@@ -150,13 +175,13 @@ std::string SummaryJson(const Summary& s) {
     faults.push_back({{"time_s", f.time_s}, {"node", f.node}, {"code", f.code}, {"winch_code", f.winch_code}});
   }
   j["faults"] = faults;
-  j["injected_at_s"] = s.injected_at_s;
-  j["detection_latency_s"] = s.detection_latency_s;
-  j["motion_after_detection_mm"] = s.motion_after_detection_mm;
-  j["speed_at_detection_m_per_s"] = s.speed_at_detection_m_per_s;
-  j["first_hold_latency_s"] = s.first_hold_latency_s;
-  j["all_hold_latency_s"] = s.all_hold_latency_s;
-  j["restart_length_jump_mm"] = s.restart_length_jump_mm;
+  j["injected_at_s"] = OrNull(s.injected_at_s);
+  j["detection_latency_s"] = OrNull(s.detection_latency_s);
+  j["motion_after_detection_mm"] = OrNull(s.motion_after_detection_mm);
+  j["speed_at_detection_m_per_s"] = OrNull(s.speed_at_detection_m_per_s);
+  j["first_hold_latency_s"] = OrNull(s.first_hold_latency_s);
+  j["all_hold_latency_s"] = OrNull(s.all_hold_latency_s);
+  j["restart_length_jump_mm"] = OrNull(s.restart_length_jump_mm);
   nlohmann::ordered_json states = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
     states.push_back({{"node", i + 1},

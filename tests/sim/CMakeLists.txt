@@ -24,6 +24,15 @@ add_test(NAME sim_main_command_bus_fallback
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/main_command)
 set_tests_properties(sim_main_command_bus_fallback PROPERTIES TIMEOUT 300 LABELS "sim;netns")
 
+# A refused EA0 calibration: cdpr_sim exits 3 (completed but degraded) and its summary says REFUSED.
+add_test(NAME sim_cdpr_sim_exit_3_on_a_refused_calibration
+  COMMAND sh -c "\"$0\" --scenario \"$1\" --quiet --in-process --out \"$2\" >\"$2.txt\"; rc=$?; \
+                 [ $rc -eq 3 ] || { echo \"exit $rc, expected 3\"; exit 1; }; \
+                 grep -q '^calibration: REFUSED (out_of_range: ' \"$2.txt\" && grep -q '^faults: none$' \"$2.txt\""
+          $<TARGET_FILE:cdpr_sim> ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/ea0-calibration-refused.json
+          ${CMAKE_CURRENT_BINARY_DIR}/calibration_refused)
+set_tests_properties(sim_cdpr_sim_exit_3_on_a_refused_calibration PROPERTIES TIMEOUT 120 LABELS "sim")
+
 # cdpr_sim --can-log read back by python-can and decoded with the DBC (canmatrix), against the run's summary
 # and CSV log; scripts/decode_can_log.py on the same log.
 add_test(NAME sim_can_log_python_can

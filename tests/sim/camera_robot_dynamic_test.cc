@@ -39,7 +39,7 @@ TEST(CameraRobotDynamic, MeasuredFeedbackCompletesWithinPlannedFeedbacksErrorPlu
     EXPECT_GE(measured.tension_min_n[static_cast<std::size_t>(i)], measured.tension_bound_min_n);
   }
   // The margin check at the start pose (docs/feedback_design.md: 0.058 at (25, 25, 5) m).
-  EXPECT_GE(measured.feedback_damping_ratio, kMinFeedbackDampingRatio);
+  EXPECT_GE(measured.feedback_damping_ratio.value(), kMinFeedbackDampingRatio);
 }
 
 TEST(CameraRobotDynamic, WithoutTheDampingGainTheMarginRefusesAndTheSimulatedSwingGrows) {

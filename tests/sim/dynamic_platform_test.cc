@@ -51,8 +51,8 @@ TEST(DynamicPlatform, MeasuredFeedbackThroughTheEstimatorRunsAndHalvesPlannedFee
   }
   // The margin check ran and found the designed configuration well damped (docs/feedback_design.md: 0.10
   // at the start pose).
-  EXPECT_GT(measured.feedback_damping_ratio, 0.05);
-  EXPECT_LT(measured.feedback_damping_ratio, 0.2);
+  EXPECT_GT(measured.feedback_damping_ratio.value(), 0.05);
+  EXPECT_LT(measured.feedback_damping_ratio.value(), 0.2);
 }
 
 TEST(DynamicPlatform, AnEstimatorTooFastForTheModeIsRefusedNamingTheParameterAndTheMargin) {

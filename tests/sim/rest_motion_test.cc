@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -94,8 +95,8 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   EXPECT_NEAR(rows.back().time_s - at_hold.time_s, 0.2, 0.01);
   const std::array<double, 3> last_waypoint{s.waypoints_com_m.back().x(), s.waypoints_com_m.back().y(),
                                             s.waypoints_com_m.back().z()};
-  EXPECT_NEAR(sum.motion_after_hold_mm, DistanceMm(rows.back().reached_m, at_hold.reached_m), 0.005);
-  EXPECT_NEAR(sum.dx_at_hold_mm, DistanceMm(at_hold.reached_m, last_waypoint), 0.005);
+  EXPECT_NEAR(sum.motion_after_hold_mm.value(), DistanceMm(rows.back().reached_m, at_hold.reached_m), 0.005);
+  EXPECT_NEAR(sum.dx_at_hold_mm.value(), DistanceMm(at_hold.reached_m, last_waypoint), 0.005);
   EXPECT_NEAR(sum.final_dx_mm, DistanceMm(rows.back().reached_m, last_waypoint), 0.002);
   // The window: from 3 s after the last move (the end hold's last 2 s) to the hold.
   double before_hold = 0;
@@ -104,11 +105,18 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
       before_hold = std::fmax(before_hold, DistanceMm(rows[k].reached_m, at_hold.reached_m));
     }
   }
-  EXPECT_NEAR(sum.residual_motion_under_feedback_mm, before_hold, 0.005);
+  EXPECT_NEAR(sum.residual_motion_under_feedback_mm.value(), before_hold, 0.005);
   EXPECT_GT(before_hold, 0.01);  // the settling tail is in the window, not a vanishing figure
-  EXPECT_GT(sum.motion_after_hold_mm, before_hold + 0.05);
-  EXPECT_GT(sum.dx_at_hold_mm, 5.0);
-  EXPECT_GT(std::fabs(sum.final_dx_mm - sum.dx_at_hold_mm), 0.02);
+  EXPECT_GT(sum.motion_after_hold_mm.value(), before_hold + 0.05);
+  EXPECT_GT(sum.dx_at_hold_mm.value(), 5.0);
+  EXPECT_GT(std::fabs(sum.final_dx_mm - sum.dx_at_hold_mm.value()), 0.02);
+  // With the rest, the figures are numbers in the JSON and the text.
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(sum));
+  EXPECT_DOUBLE_EQ(j.at("residual_motion_mm").get<double>(), sum.residual_motion_mm.value());
+  EXPECT_DOUBLE_EQ(j.at("residual_motion_under_feedback_mm").get<double>(),
+                   sum.residual_motion_under_feedback_mm.value());
+  EXPECT_DOUBLE_EQ(j.at("motion_after_hold_mm").get<double>(), sum.motion_after_hold_mm.value());
+  EXPECT_EQ(SummaryText(sum).find("not measured"), std::string::npos) << SummaryText(sum);
 }
 
 TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
@@ -125,10 +133,11 @@ TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
   const Summary with_noise = RunAtRest(noisy);
   const Summary without_noise = RunAtRest(noiseless);
   const Summary filtered_only = RunAtRest(no_direct);
-  EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm, without_noise.residual_motion_under_feedback_mm, 0.005);
-  EXPECT_GT(with_noise.motion_after_hold_mm, 0.05);
-  EXPECT_LT(without_noise.motion_after_hold_mm, 0.02);
-  EXPECT_LT(filtered_only.motion_after_hold_mm, 0.02);
+  EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm.value(),
+              without_noise.residual_motion_under_feedback_mm.value(), 0.005);
+  EXPECT_GT(with_noise.motion_after_hold_mm.value(), 0.05);
+  EXPECT_LT(without_noise.motion_after_hold_mm.value(), 0.02);
+  EXPECT_LT(filtered_only.motion_after_hold_mm.value(), 0.02);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -58,9 +59,9 @@ void ExpectEveryWinchStopped(const Summary& sum) {
 // the quasi-static platform can then only move by what happened during that tick at the detection speed,
 // plus the re-equilibration of the statics (sub-micrometre). 0.1 mm margin.
 void ExpectMotionAfterDetectionBounded(const Summary& sum) {
-  ASSERT_GE(sum.motion_after_detection_mm, 0.0);
-  const double bound_mm = sum.speed_at_detection_m_per_s * 1e3 * (2 * kControlS + kExchangeS) + 0.1;
-  EXPECT_LE(sum.motion_after_detection_mm, bound_mm);
+  ASSERT_TRUE(sum.motion_after_detection_mm.has_value());
+  const double bound_mm = sum.speed_at_detection_m_per_s.value() * 1e3 * (2 * kControlS + kExchangeS) + 0.1;
+  EXPECT_LE(sum.motion_after_detection_mm.value(), bound_mm);
 }
 
 TEST(SimRun, ShortMoveTracksWithinMillimetresAndStaysInBounds) {
@@ -79,6 +80,34 @@ TEST(SimRun, ShortMoveTracksWithinMillimetresAndStaysInBounds) {
   EXPECT_LT(sum.bus_load_percent, 60.0);
   EXPECT_EQ(sum.deadline_misses, 0u);
   ExpectEveryWinchStopped(sum);  // the coordinator holds them at the end
+}
+
+// short-move ends 0.5 s after its move: no rest of 3 s to measure the residual motion on, and no fault. Those
+// figures are null in the JSON and "not measured" with the reason in the text; the hold's dX is measured.
+TEST(SimRun, FiguresARunDidNotReachAreNullWithTheReason) {
+  const Summary sum = RunSim(ShortMove(), 0);
+  EXPECT_FALSE(sum.residual_motion_mm.has_value());
+  EXPECT_FALSE(sum.residual_motion_under_feedback_mm.has_value());
+  EXPECT_FALSE(sum.motion_after_detection_mm.has_value());
+  ASSERT_TRUE(sum.dx_at_hold_mm.has_value());
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(sum));
+  for (const char* key : {"residual_motion_mm", "residual_motion_under_feedback_mm", "motion_after_detection_mm",
+                          "injected_at_s", "detection_latency_s", "speed_at_detection_m_per_s",
+                          "restart_length_jump_mm", "feedback_damping_ratio", "calibration_refused"}) {
+    EXPECT_TRUE(j.at(key).is_null()) << key << " = " << j.at(key);
+  }
+  EXPECT_TRUE(j.at("dX_at_hold_mm").is_number());
+  EXPECT_EQ(j.at("failures"), nlohmann::json::array());
+  const std::string text = SummaryText(sum);
+  EXPECT_NE(text.find("residual motion 3 s after the last move: not measured (no rest of at least 3 s after the "
+                      "last move)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(", residual motion before it not measured (no rest of at least 3 s after the last move "
+                      "before the hold), motion after it "),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("-1.000"), std::string::npos) << text;
 }
 
 TEST(SimRun, SameSeedGivesByteIdenticalLogsAndAnotherSeedDoesNot) {
@@ -109,9 +138,9 @@ TEST(SimFaults, LossBurstStopsEveryWinchWithinTheTimeouts) {
   const Summary sum = RunSim(s, 1);
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().code, "feedback_timeout");
-  EXPECT_LE(sum.detection_latency_s, kFeedbackTimeoutS + kExchangeS);
+  EXPECT_LE(sum.detection_latency_s.value(), kFeedbackTimeoutS + kExchangeS);
   // The winches hear nothing either: each holds on its own setpoint timeout.
-  EXPECT_LE(sum.all_hold_latency_s, kSetpointTimeoutS + kExchangeS + kControlS);
+  EXPECT_LE(sum.all_hold_latency_s.value(), kSetpointTimeoutS + kExchangeS + kControlS);
   for (const std::string& f : sum.final_winch_faults) EXPECT_EQ(f, "setpoint_timeout");
   ExpectEveryWinchStopped(sum);
   ExpectMotionAfterDetectionBounded(sum);
@@ -147,14 +176,14 @@ TEST(SimFaults, KilledWinchIsReportedAllHoldAndTheRestartResynchronisesWithoutAJ
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, 3);
   EXPECT_EQ(sum.faults.front().code, "feedback_timeout");
-  EXPECT_LE(sum.detection_latency_s, kFeedbackTimeoutS + kExchangeS);
-  EXPECT_LE(sum.all_hold_latency_s, sum.detection_latency_s + 2 * kControlS);
+  EXPECT_LE(sum.detection_latency_s.value(), kFeedbackTimeoutS + kExchangeS);
+  EXPECT_LE(sum.all_hold_latency_s.value(), sum.detection_latency_s.value() + 2 * kControlS);
   // Resynchronised: its reference starts at the measured length (1 encoder count is 6.5 um).
-  ASSERT_GE(sum.restart_length_jump_mm, 0.0);
-  EXPECT_LT(sum.restart_length_jump_mm, 0.01);
+  ASSERT_TRUE(sum.restart_length_jump_mm.has_value());
+  EXPECT_LT(sum.restart_length_jump_mm.value(), 0.01);
   // Back in operation, holding where the trajectory stopped (plan of that instant, within 2 mm).
   for (int st : sum.final_winch_states) EXPECT_EQ(st, 2);
-  EXPECT_LT(sum.motion_after_detection_mm, 2.0);
+  EXPECT_LT(sum.motion_after_detection_mm.value(), 2.0);
 }
 
 TEST(SimFaults, StoppedCoordinatorMakesEveryWinchHold) {
@@ -162,8 +191,8 @@ TEST(SimFaults, StoppedCoordinatorMakesEveryWinchHold) {
   s.faults.coordinator_stop_ns = 1'500'000'000;
   const Summary sum = RunSim(s, 1);
   EXPECT_FALSE(sum.completed);
-  EXPECT_LE(sum.first_hold_latency_s, kSetpointTimeoutS + kExchangeS);
-  EXPECT_LE(sum.all_hold_latency_s, kSetpointTimeoutS + kExchangeS);
+  EXPECT_LE(sum.first_hold_latency_s.value(), kSetpointTimeoutS + kExchangeS);
+  EXPECT_LE(sum.all_hold_latency_s.value(), kSetpointTimeoutS + kExchangeS);
   for (const std::string& f : sum.final_winch_faults) EXPECT_EQ(f, "setpoint_timeout");
   ExpectEveryWinchStopped(sum);
 }
@@ -198,8 +227,8 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
   EXPECT_EQ(sum.faults.front().code, "winch_fault");
   const std::string& code = sum.faults.front().winch_code;
   EXPECT_TRUE(code == c.winch_code || code == c.alternative_code) << code;
-  EXPECT_LE(sum.detection_latency_s, c.latency_bound_s);
-  EXPECT_LE(sum.all_hold_latency_s, sum.detection_latency_s + 2 * kControlS);
+  EXPECT_LE(sum.detection_latency_s.value(), c.latency_bound_s);
+  EXPECT_LE(sum.all_hold_latency_s.value(), sum.detection_latency_s.value() + 2 * kControlS);
   EXPECT_EQ(sum.final_winch_states[1], 4);  // the faulty winch: fault (drive off, brake on)
   ExpectEveryWinchStopped(sum);
   ExpectMotionAfterDetectionBounded(sum);
@@ -231,7 +260,7 @@ TEST(SimFaults, SlackCableIsReportedAndEveryWinchHolds) {
   EXPECT_EQ(sum.faults.front().winch_code, "slack_cable");
   // The cable slips at 0.5 m/s; its tension (~1500 N, stiffness EA/L ~ 3e4 N/m) falls below 100 N after
   // ~5 cm if it carried the load alone; the platform's redistribution makes it longer: stated 0.3 s.
-  EXPECT_LE(sum.detection_latency_s, 0.3);
+  EXPECT_LE(sum.detection_latency_s.value(), 0.3);
   EXPECT_EQ(sum.final_winch_faults[3], "slack_cable");
   ExpectEveryWinchStopped(sum);
   ExpectMotionAfterDetectionBounded(sum);
@@ -244,7 +273,7 @@ TEST(SimFaults, OverTensionIsReportedAndEveryWinchHolds) {
   const Summary sum = RunSim(s, 1);
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().winch_code, "over_tension");
-  EXPECT_LE(sum.detection_latency_s, 3 * kControlS);
+  EXPECT_LE(sum.detection_latency_s.value(), 3 * kControlS);
   ExpectEveryWinchStopped(sum);
   ExpectMotionAfterDetectionBounded(sum);
 }

@@ -4,6 +4,7 @@
 // refused naming the key.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sim/scenario.h"
@@ -36,6 +37,29 @@ TEST(StiffnessCalibrationRun, AWrongEa0IsEstimatedAtRestAndThePlatformRestsWithi
   const Summary uncalibrated = RunCalibrated(off, 0);
   EXPECT_EQ(uncalibrated.stiffness_status, "");
   EXPECT_GT(uncalibrated.final_dx_mm, 5.0);
+}
+
+// The true factor is 1 / 0.9 = 1.111; a plausible range ending at 1.05 refuses the estimate. The run goes on
+// with the model's wrong EA0: completed, no fault, but degraded (3), and the summary says so.
+TEST(StiffnessCalibrationRun, ARefusedCalibrationIsADegradedRunNotACleanOne) {
+  Scenario s = Calibration();
+  s.stiffness_calibration.estimator.stiffness_factor_max = 1.05;
+  const Summary sum = RunCalibrated(s, 3);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_TRUE(sum.faults.empty());
+  EXPECT_EQ(sum.stiffness_status, "out_of_range");
+  EXPECT_EQ(sum.calibration_refused, "out_of_range: stiffness estimator: EA0 factor 1.111 outside [0.5, 1.05]");
+  EXPECT_GT(sum.final_dx_mm, 5.0);
+  const std::string text = SummaryText(sum);
+  const std::size_t refused = text.find("calibration: REFUSED (" + sum.calibration_refused +
+                                        "); the run went on with the configured EA0\nfaults: none\n");
+  EXPECT_NE(refused, std::string::npos) << text;
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(sum));
+  EXPECT_EQ(j.at("calibration_refused"), sum.calibration_refused);
+  nlohmann::json failure;
+  failure["kind"] = "calibration_refused";
+  failure["detail"] = sum.calibration_refused;
+  EXPECT_EQ(j.at("failures"), nlohmann::json::array({failure}));
 }
 
 TEST(StiffnessCalibrationRun, PlannedFeedbackUsesNoSensorSoCalibratesNothing) {

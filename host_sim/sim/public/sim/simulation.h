@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct FaultRecord {
   double detail = 0;
 };
 
+// The rest after the last move from which the residual motion is measured.
+inline constexpr double kRestAfterMoveS = 3.0;
+
 struct Summary {
   std::string scenario, model, feedback, bus, mode, platform;
   double mass_kg = 0;
@@ -43,21 +47,27 @@ struct Summary {
   double tracking_max_mm = 0, tracking_rms_mm = 0, final_dx_mm = 0;
   bool has_orientation = false;  // a pose trajectory (trajectory_csv): orientation is tracked too
   double orientation_max_deg = 0, orientation_rms_deg = 0;  // angle of R_target^T R_plant while running
-  // max |Pc(t) - Pc(end)| from 3 s after the last waypoint's motion ended to the end of the run (-1: the run
-  // ended sooner): what is left of the oscillation and of the estimator's settling.
-  double residual_motion_mm = -1;
+  // Figures that a run may not reach are empty (JSON null) then, never a sentinel number.
+  // max |Pc(t) - Pc(end)| from kRestAfterMoveS after the last waypoint's motion ended to the end of the run
+  // (empty: the trajectory did not complete, or the run ended sooner): what is left of the oscillation and of
+  // the estimator's settling.
+  std::optional<double> residual_motion_mm;
   // The same window cut at the coordinator's hold (its last streaming tick), about Pc then: the platform under
   // feedback alone. Then how far it moved after the hold (the drums brake at their instantaneous lengths, the
-  // sensor noise the correction passed included) and dX at the hold (-1: not completed).
-  double residual_motion_under_feedback_mm = -1;
-  double motion_after_hold_mm = -1;
-  double dx_at_hold_mm = -1;
-  double feedback_damping_ratio = -1;  // the margin check's least damping ratio (-1: not computed)
+  // sensor noise the correction passed included) and dX at the hold (empty: not completed; the first also when
+  // the coordinator held before kRestAfterMoveS of rest).
+  std::optional<double> residual_motion_under_feedback_mm;
+  std::optional<double> motion_after_hold_mm;
+  std::optional<double> dx_at_hold_mm;
+  std::optional<double> feedback_damping_ratio;  // the margin check's least damping ratio (empty: not computed)
   // The EA0 calibration (scenario "stiffness_calibration"; status "" when it did not run): its status, the
   // estimate EA0_est / EA0_model with its predicted 1-sigma, the whitened residual RMS, the samples.
   std::string stiffness_status, stiffness_message;
   double stiffness_factor = 0, stiffness_factor_sigma = 0, stiffness_residual_rms = 0;
   int stiffness_samples = 0;
+  // The calibration ran but its estimate was not used (status not ok, or no fit before the run ended): the
+  // run went on with the configured EA0, a degraded run (RunSimulation's 3). The reason, "" when not refused.
+  std::string calibration_refused;
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;
@@ -67,22 +77,22 @@ struct Summary {
   std::uint64_t deadline_misses = 0;
   std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
-  double injected_at_s = -1;                             // the first injected fault (-1: none)
-  double detection_latency_s = -1;                       // first fault reported - injected
-  double motion_after_detection_mm = -1;                 // max |Pc(t) - Pc(detection)| afterwards
-  double first_hold_latency_s = -1;                      // injected -> the first winch in hold or fault
-  double all_hold_latency_s = -1;                        // injected -> every live winch in hold or fault
-  double speed_at_detection_m_per_s = -1;                // |dPc/dt| of the plant when the fault was reported
+  std::optional<double> injected_at_s;                   // the first injected fault (empty: none)
+  std::optional<double> detection_latency_s;             // first fault reported - injected (empty: not detected)
+  std::optional<double> motion_after_detection_mm;       // max |Pc(t) - Pc(detection)| afterwards (empty: no fault)
+  std::optional<double> first_hold_latency_s;            // injected -> the first winch in hold or fault
+  std::optional<double> all_hold_latency_s;              // injected -> every live winch in hold or fault
+  std::optional<double> speed_at_detection_m_per_s;      // |dPc/dt| of the plant when the fault was reported
   std::vector<int> final_winch_states;                   // protocol::WinchState per node at the end (-1: no process)
   std::vector<std::string> final_winch_faults;           // winch::FaultName per node at the end
-  double restart_length_jump_mm = -1;                    // |reference at restart - measured| of the restarted winch
+  std::optional<double> restart_length_jump_mm;          // |reference at restart - measured| of the restarted winch
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
   std::vector<std::string> warnings;                     // configurations known to go wrong (found before the run)
   std::string error;  // a run that could not go on (plant without equilibrium, bus failure)
 };
 
 // 0: completed without faults; 1: faults (the summary says which); 2: the run could not be set up or went
-// wrong (error says why).
+// wrong (error says why); 3: completed without faults but degraded (calibration_refused says why).
 int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary);
 
 std::string SummaryText(const Summary& s);
