@@ -11,7 +11,7 @@
 //   - Pc's speed and acceleration within the scenario's profile limits;
 //   - the planner finds a pose (IK), a tension distribution within the cable's bounds and valid cable models.
 // A user's trajectory that fails anywhere is refused with the first failing sample of each kind of problem
-// named, rather than stopping the robot half-way (or driving it into the floor).
+// named (and its worst), rather than stopping the robot half-way (or driving it into the floor).
 #pragma once
 
 #include <string>
