@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
+#include <cmath>
 
 #include "robot/robot_model.h"
 
@@ -30,12 +29,13 @@ struct Checked {
   }
 };
 
-// CoGiRo carrying 210 kg (Table I) along `waypoints`, checked every 10 ms against the firmware's default
-// winch limits (2 m/s, 5 m/s^2).
-Checked CheckCogiro(const std::vector<Vector3>& waypoints, double v_max = 0.5, double a_max = 0.5) {
+// CoGiRo carrying `mass_kg` (210 kg: Table I) along `waypoints`, checked every 10 ms against the firmware's
+// default winch limits (2 m/s, 5 m/s^2).
+Checked CheckCogiro(const std::vector<Vector3>& waypoints, double v_max = 0.5, double a_max = 0.5,
+                    double mass_kg = 210) {
   const robot::RobotModel robot = Load("cogiro.json");
   robot::MassProperties body = robot.platform;
-  body.mass_kg = 210;
+  body.mass_kg = mass_kg;
   const SetpointPlanner planner(robot, body, LengthModel::kOrder3);
   ProfileLimits limits;
   limits.velocity_max_m_per_s = v_max;
@@ -49,13 +49,11 @@ Checked CheckCogiro(const std::vector<Vector3>& waypoints, double v_max = 0.5, d
   return c;
 }
 
+// cogiro-trajectory's waypoints with its 500 kg.
 TEST(TrajectoryCheck, TheMainScenarioPasses) {
-  const auto start = std::chrono::steady_clock::now();
-  const Checked c =
-      CheckCogiro({{0.0, 0.0, 1.0}, {2.5, 1.5, 2.0}, {-2.5, 1.5, 1.5}, {-2.5, -1.5, 2.5}, {0.0, 0.0, 1.0}});
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Checked c = CheckCogiro(
+      {{0.0, 0.0, 1.0}, {2.5, 1.5, 2.0}, {-2.5, 1.5, 1.5}, {-2.5, -1.5, 2.5}, {0.0, 0.0, 1.0}}, 0.5, 0.5, 500);
   EXPECT_TRUE(c.problems.empty()) << c.text;
-  std::printf("cogiro-trajectory's waypoints checked in %.3f s\n", s);
 }
 
 TEST(TrajectoryCheck, AWaypointOutsideTheFrameInXIsNamed) {
@@ -115,6 +113,44 @@ TEST(TrajectoryCheck, AHardAccelerationNamesTheCableAcceleration) {
             "16 infeasible samples: t = 0.670 s (leg 1: waypoint 0 -> 1): cable 1 acceleration 5.125 m/s^2 > winch "
             "limit 5.00 m/s^2 (worst t = 2.690 s (leg 1: waypoint 0 -> 1): cable 1 acceleration 6.286 m/s^2 > winch "
             "limit 5.00 m/s^2)");
+}
+
+// A waypoint 1 mm inside the frame's largest x (by B1, as above) is not refused for the frame (the tension
+// distribution may still fail that close to the edge); 1 mm outside, it is, at the end of its leg.
+TEST(TrajectoryCheck, AWaypointJustInsideTheFrameIsNotRefusedForItAndOneJustOutsideIs) {
+  const Checked inside = CheckCogiro({{0.0, 0.0, 1.0}, {7.5208 - 0.5372 - 0.001, 0.0, 1.0}});
+  EXPECT_EQ(inside.First("frame").kind, "") << inside.text;
+  const Checked outside = CheckCogiro({{0.0, 0.0, 1.0}, {7.5208 - 0.5372 + 0.001, 0.0, 1.0}});
+  const TrajectoryProblem p = outside.First("frame");
+  EXPECT_EQ(p.leg, 1);
+  EXPECT_EQ(p.what,
+            "attachment point B1 x = 7.5209 m is outside the frame (the exit points' x from -7.459 to 7.521 m)");
+}
+
+// CoGiRo on a pose CSV diagonal (-3, -2, 1) -> (3, 2, 2) m of P turning 10 deg in yaw in 5 s and back (2.1
+// m/s at its fastest): a cable passes the winches' 2 m/s, named with the row it follows.
+TEST(TrajectoryCheck, AFastPoseDiagonalNamesTheCableSpeedAndTheRow) {
+  const robot::RobotModel robot = Load("cogiro.json");
+  robot::MassProperties body = robot.platform;
+  body.mass_kg = 500;
+  const SetpointPlanner planner(robot, body, LengthModel::kOrder3);
+  const double yaw = 10 * M_PI / 180;
+  const std::vector<PoseSample> poses = {
+      {0, {-3, -2, 1}, {0, 0, 0}, 2}, {5, {3, 2, 2}, {0, 0, yaw}, 3}, {10, {-3, -2, 1}, {0, 0, 0}, 4}};
+  Trajectory trajectory;
+  std::string error;
+  ASSERT_TRUE(trajectory.BuildFromPoses(poses, body.center_of_mass_m, 0.5, 0.5, &error)) << error;
+  ProfileLimits limits;
+  limits.velocity_max_m_per_s = 3;
+  limits.acceleration_max_m_per_s2 = 3;
+  const std::vector<TrajectoryProblem> problems =
+      CheckTrajectory(trajectory, planner, limits, 0.01, false, WinchLimits{2.0, 5.0});
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems.front().kind, "cable speed");
+  EXPECT_EQ(problems.front().line, 2);
+  EXPECT_EQ(DescribeProblems(problems, 8),
+            "278 infeasible samples: after line 2 (t = 2.280 s): cable 6 speed 2.001 m/s > winch limit 2.00 m/s "
+            "(worst after line 2 (t = 3.430 s): cable 6 speed 2.097 m/s > winch limit 2.00 m/s)");
 }
 
 // The box's faces are where the exit points say, to the millimetre: Pc of the camera robot (a point mass,
