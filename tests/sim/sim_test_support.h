@@ -24,7 +24,8 @@ inline Scenario LoadBuiltInScenarioOrFail(const std::string& name) {
   return LoadScenarioOrFail(path);
 }
 
-// Runs on the in-process bus `bus_uri` and checks RunSimulation's exit code (0 clean, 1 faults, 2 refused).
+// Runs on the in-process bus `bus_uri` and checks RunSimulation's exit code (0 clean, 1 faults, 2 refused, 3
+// degraded: calibration refused).
 inline Summary RunInProcess(const Scenario& s, const std::string& bus_uri, int expected_rc) {
   RunOptions o;
   o.bus_uri = bus_uri;
