@@ -114,7 +114,7 @@ TEST(ScenarioLoader, EveryBuiltInAndTestScenarioLoads) {
       EXPECT_EQ(CheckRunDuration(s, duration_s), "") << entry.path();
     }
   }
-  EXPECT_EQ(count, 15);  // 11 built-in, 4 test scenarios
+  EXPECT_EQ(count, 16);  // 11 built-in, 5 test scenarios
 }
 
 TEST(ScenarioLoader, UnknownTopLevelKeysAreRefusedWithTheNearestKnownOne) {
