@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <quadmath.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -65,8 +66,8 @@ std::string Describe(const Case& c) {
          " EA=" + std::to_string(c.ea) + " w=" + std::to_string(c.w);
 }
 
-// The promised relative accuracy of the forces: 1e-10, and 1e-7 for the one ill-conditioned ratio 1 + 1e-7
-// (see DoubleAgreesWithLongDoubleTo1e10).
+// The round trip's relative accuracy of the forces: 1e-10, and 1e-7 for the one ill-conditioned ratio 1 + 1e-7,
+// where H depends on L0 - chord (see DoubleAgreesWithLongDoubleToItsConditioning).
 double Tolerance(const Case& c) { return c.ratio == 1.0 + 1e-7 ? 1e-7 : 1e-10; }
 
 std::vector<Case> WholeRange() {
@@ -96,8 +97,13 @@ TEST(Catenary, ForwardConvergesOverTheWholeRangeAndSatisfiesIrvine) {
     worst_iterations = std::max(worst_iterations, s.iterations);
     EXPECT_GT(s.horizontal_force_n, 0) << Describe(c);
     ExpectIrvineSatisfied(c.span, c.height, c.w, c.ea, s.horizontal_force_n, s.vertical_force_b_n, l0, Describe(c));
-    // Vertical balance of the whole cable: the ends carry its weight.
-    EXPECT_NEAR(s.vertical_force_a_n + s.vertical_force_b_n, -c.w * l0, 1e-12 * c.w * l0 * 10) << Describe(c);
+    // Vertical balance of the whole cable: the ends carry its weight. One end force is the other plus w L0,
+    // rounded once (half an ulp of the larger), and the sum here rounds once more (half an ulp of w L0): on a taut
+    // cable the end forces are up to 5e4 times its weight, so a bound relative to w L0 alone is their rounding.
+    const double larger_end_force = std::max(std::abs(s.vertical_force_a_n), std::abs(s.vertical_force_b_n));
+    EXPECT_NEAR(s.vertical_force_a_n + s.vertical_force_b_n, -c.w * l0,
+                0.5 * std::numeric_limits<double>::epsilon() * (larger_end_force + c.w * l0))
+        << Describe(c);
   }
   RecordProperty("worst_iterations", worst_iterations);
 }
@@ -120,10 +126,14 @@ TEST(Catenary, InverseConvergesAndRoundTrips) {
   }
 }
 
-TEST(Catenary, DoubleAgreesWithLongDoubleTo1e10) {
-  // Relative accuracy 1e-10 of the forces, except for cables within 1e-7 of the chord: there H depends on
-  // L0 - chord, a relative change of L0 by eps moves H by ~1e7 eps, whatever the algorithm (the long double
-  // solve sees the same double inputs, so the difference is the double solve's own error).
+TEST(Catenary, DoubleAgreesWithLongDoubleToItsConditioning) {
+  // The long double solve sees the same double inputs, so the difference is the double solve's own error. That
+  // solve stops at residuals of 4 eps of X and of |Z| + X (internal::Tolerances), evaluated with about as much
+  // rounding again (asinh, sqrt: a different libm lands elsewhere within it): its forces put B within 8 eps of
+  // those lengths. The end stiffness turns that into force errors, plus one rounding of each force. Relative to
+  // H this is 2e-15 on slack cables, 2e-10 at strain 1e-5 and 1e-8 within 1e-7 of the chord, where H depends on
+  // L0 - chord: a fixed relative tolerance is either too loose for the first or tighter than the others' rounding.
+  const double eps = std::numeric_limits<double>::epsilon();
   for (const Case& c : WholeRange()) {
     const double chord = std::hypot(c.span, c.height);
     const double l0 = c.ratio * chord;
@@ -131,11 +141,16 @@ TEST(Catenary, DoubleAgreesWithLongDoubleTo1e10) {
     CatenarySolution<long double> q;
     ASSERT_EQ(SolveForward<double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &d), Status::kOk);
     ASSERT_EQ(SolveForward<long double>({c.span, c.height}, l0, {c.w, c.ea}, nullptr, &q), Status::kOk) << Describe(c);
-    const double tol = Tolerance(c);
-    EXPECT_NEAR(d.horizontal_force_n, static_cast<double>(q.horizontal_force_n), tol * d.horizontal_force_n)
-        << Describe(c);
-    EXPECT_NEAR(d.vertical_force_b_n, static_cast<double>(q.vertical_force_b_n), tol * d.tension_b_n) << Describe(c);
-    EXPECT_NEAR(d.vertical_force_a_n, static_cast<double>(q.vertical_force_a_n), tol * d.tension_b_n) << Describe(c);
+    const EndStiffness<long double> k = ComputeEndStiffness(q, CableProperties<long double>{c.w, c.ea});
+    const double dx = 8 * eps * c.span, dz = 8 * eps * (std::abs(c.height) + c.span);
+    const double tol_h = std::abs(static_cast<double>(k.dh_dspan)) * dx +
+                         std::abs(static_cast<double>(k.dh_dheight)) * dz + eps * d.horizontal_force_n;
+    const double tol_v = std::abs(static_cast<double>(k.dfbz_dspan)) * dx +
+                         std::abs(static_cast<double>(k.dfbz_dheight)) * dz +
+                         eps * std::max(d.tension_a_n, d.tension_b_n);
+    EXPECT_NEAR(d.horizontal_force_n, static_cast<double>(q.horizontal_force_n), tol_h) << Describe(c);
+    EXPECT_NEAR(d.vertical_force_b_n, static_cast<double>(q.vertical_force_b_n), tol_v) << Describe(c);
+    EXPECT_NEAR(d.vertical_force_a_n, static_cast<double>(q.vertical_force_a_n), tol_v) << Describe(c);
   }
 }
 
