@@ -52,8 +52,9 @@ void ExpectIrvineSatisfied(double span, double height, double w, double ea, doub
   }
   EXPECT_LE(static_cast<double>(fabsq(r.x_m)), static_cast<double>(8 * floor_x)) << what;
   EXPECT_LE(static_cast<double>(fabsq(r.z_m)), static_cast<double>(8 * floor_z)) << what;
-  // And in absolute terms never worse than 1e-11 of the span (this fixes the nearly vertical cases' budget).
-  EXPECT_LE(static_cast<double>(fabsq(r.x_m)), 1e-11 * span) << what;
+  // And in absolute terms never worse than 1e-11 of the span (this fixes the nearly vertical cases' budget), plus
+  // the ulp of FBz that moves a nearly vertical B by ~eps L0: at X = 1e-4 m, L0 = 15 m that ulp alone is 3e-11 X.
+  EXPECT_LE(static_cast<double>(fabsq(r.x_m)), 1e-11 * span + std::numeric_limits<double>::epsilon() * l0) << what;
   EXPECT_LE(static_cast<double>(fabsq(r.z_m)), 1e-13 * (std::abs(height) + span)) << what;
 }
 
@@ -185,7 +186,10 @@ TEST(Catenary, WarmStartTakesFewIterations) {
   CatenarySolution<double> a, b;
   ASSERT_EQ(SolveForward<double>({10.0, -4.0}, 10.8, cable, nullptr, &a), Status::kOk);
   ASSERT_EQ(SolveForward<double>({10.001, -4.0}, 10.8, cable, &a, &b), Status::kOk);
-  EXPECT_LE(b.iterations, 3);
+  // Newton takes the 1 mm move to the rounding floor in three steps; there the stop test compares the residual's
+  // rounding with 4 eps X, and a libm whose asinh or log1p rounds otherwise may need a fourth (1 in 50 runs with
+  // random one-ulp changes of their results).
+  EXPECT_LE(b.iterations, 4);
   ASSERT_EQ(SolveInverse<double>({10.0, -4.0}, 500.0, cable, nullptr, &a), Status::kOk);
   ASSERT_EQ(SolveInverse<double>({10.001, -4.0}, 500.0, cable, &a, &b), Status::kOk);
   EXPECT_LE(b.iterations, 3);
