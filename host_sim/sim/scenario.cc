@@ -72,6 +72,19 @@ class Object {
   bool Has(std::string_view key) const { return Get(key) != nullptr; }
   const std::string& prefix() const { return prefix_; }
 
+  // false with `error` naming the first of `keys` present with a value that is not a string, so that the
+  // typed reads after it cannot meet one.
+  bool RefuseNonStrings(std::initializer_list<std::string_view> keys, std::string* error) const {
+    for (const std::string_view key : keys) {
+      const Json* v = Get(key);
+      if (v == nullptr || v->is_string()) continue;
+      const std::string value = v->is_null() ? "" : " " + v->dump().substr(0, 40);
+      *error = prefix_ + "'" + std::string(key) + "' must be a string, not " + v->type_name() + value;
+      return false;
+    }
+    return true;
+  }
+
   // false with `error` for the first key that is not listed, with the nearest listed one.
   bool RefuseUnknownKeys(std::string* error) const {
     for (const auto& it : j_.items()) {
@@ -384,6 +397,11 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "feedback",
                     "platform"});
   if (!top.RefuseUnknownKeys(error)) return false;
+  if (!top.RefuseNonStrings({"name", "description", "robot", "winch_from_robot", "waypoints_from_robot",
+                             "trajectory_csv", "model", "feedback", "platform"},
+                            error)) {
+    return false;
+  }
   Scenario s;
   s.name = top.Has("name") ? top.Get("name")->get<std::string>() : path;
   if (const Json* d = top.Get("description")) (void)d->get<std::string>();

@@ -36,7 +36,7 @@ TEST(ScenarioLoader, ParsingTheFileTextGivesWhatLoadingTheFileGives) {
   EXPECT_EQ(parsed.limits.velocity_max_m_per_s, loaded.limits.velocity_max_m_per_s);
 }
 
-TEST(ScenarioLoader, IssueElevensKeysAreReadAndCheckedAndDefaultToTheDynamicPlatform) {
+TEST(ScenarioLoader, TheFeedbackKeysAreReadAndCheckedAndDefaultToTheDynamicPlatform) {
   Scenario s;
   std::string error;
   ASSERT_TRUE(ParseScenario(R"({"name": "x", "waypoints_com_m": [[0, 0, 1]]})", "x.json", &s, &error)) << error;
@@ -157,6 +157,14 @@ TEST(ScenarioLoader, TwoPathSourcesAreRefusedNamingBoth) {
             "scenario: 'waypoints_com_m' and 'waypoints_from_robot' both give the path; give only one");
   EXPECT_EQ(ErrorOf(R"({"waypoints_from_robot": "table1_static_poses_com_m", "trajectory_csv": "poses.csv"})"),
             "scenario: 'waypoints_from_robot' and 'trajectory_csv' both give the path; give only one");
+}
+
+TEST(ScenarioLoader, AStringKeyWithAnotherTypeIsRefusedNamingTheKey) {
+  EXPECT_EQ(ErrorOf("{" + kMove + R"(, "name": 5})"), "scenario: 'name' must be a string, not number 5");
+  EXPECT_EQ(ErrorOf("{" + kMove + R"(, "feedback": ["measured"]})"),
+            "scenario: 'feedback' must be a string, not array [\"measured\"]");
+  EXPECT_EQ(ErrorOf(R"({"trajectory_csv": null})"), "scenario: 'trajectory_csv' must be a string, not null");
+  EXPECT_EQ(ErrorOf("{" + kMove + R"(, "name": "five"})"), "");
 }
 
 TEST(ScenarioLoader, StiffnessCalibrationWithPlannedFeedbackIsRefused) {
