@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 11's feedback comparison: each scenario x feedback mode (planned, blend, measured) on the dynamic
+# The feedback comparison (docs/feedback_design.md): each scenario x feedback mode (planned, blend, measured) on the dynamic
 # platform, in-process, printed as one table (docs/feedback_design.md shows its output), with the plots of
 # every run in out/feedback/<scenario>/<mode>/.
 #   ./scripts/feedback_compare.sh [--no-plots] [--seed N]

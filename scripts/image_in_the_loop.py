@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The same scenario with host-compiled winches and with the cross-compiled winch images under QEMU, side
-by side (docs/image_in_the_loop.md, issue 12):
+by side (docs/image_in_the_loop.md):
 
   scripts/image_in_the_loop.py [--cdpr-sim PATH] [--image PATH] [--out DIR] [--no-repeat] [cdpr_sim options]
 

@@ -3,10 +3,10 @@
 # preset build tree (unless --no-build) and runs it.
 #   --core cortex-m4f (default): cable_insns_benchmark on mps2-an386; last line
 #       `insns_per_eval ours=<N> literal=<M> c1=<K>`; --max-ours / --min-ratio check ours <= N and
-#       literal / ours >= R (issue 2 section 5: 150 and 6).
+#       literal / ours >= R (the goals: 150 and 6).
 #   --core cortex-m3: cable_fixed_insns_benchmark on mps2-an385 (no FPU); last line
 #       `insns_per_eval fixed=<N> softfloat=<M> literal=<K>`; --max-ours / --min-ratio check fixed <= N and
-#       softfloat / fixed >= R (issue 14: 400 and 5).
+#       softfloat / fixed >= R (the goals: 400 and 5).
 #   scripts/insns_benchmark.sh [--core cortex-m4f|cortex-m3] [--build-dir DIR] [--no-build] [--max-ours N] [--min-ratio R]
 # Instruction counts are deterministic, so such a check is reproducible (it is not a timing test).
 set -euo pipefail

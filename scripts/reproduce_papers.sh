@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the papers' results with the project's models and plant (issue 3, section 4):
+# Reproduces the papers' results with the project's models and plant:
 #   papers/000 Fig. 3 (trajectory, 500 kg), Fig. 4 (payload 100-800 kg at Pc = 0), Table I (12 poses, 210 kg, and
 #   475 kg, the mass that fits the paper's nu_max / eta_max / dX: scripts/table1_mass_fit.py),
 #   papers/001 Section 4 (camera robot along its line; its cable weight x1.5, x2, x3; tension_compare's (b) as

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Which carried mass makes papers/000 Table I consistent? (docs/paper_reproductions.md, issue 16)
+"""Which carried mass makes papers/000 Table I consistent? (docs/paper_reproductions.md)
 
 For each mass on a 5 kg grid (100-800 kg), model_compare --table1 gives our nu_max, eta_max (R2 model) and the
 massless dX per pose, and nu_bound, the smallest nu_max any tension distribution of that pose and mass can

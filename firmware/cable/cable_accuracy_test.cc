@@ -1,5 +1,5 @@
-// The accuracy promise of the float cable model (issue 2, section 3), checked on a seeded sweep of the envelope
-// against the literal formulas (15), (17), (31) of papers/000 evaluated in __float128: an independent oracle,
+// The accuracy promise of the float cable model (docs/cable_model_numerics.md), checked on a seeded sweep of the
+// envelope against the literal formulas (15), (17), (31) of papers/000 evaluated in __float128: an independent oracle,
 // since the float code evaluates a different (reformulated) expression of the same quantities.
 #include <algorithm>
 #include <cmath>

@@ -62,13 +62,13 @@ target_include_directories(cable_vectors_test PRIVATE "${CMAKE_CURRENT_BINARY_DI
 cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cdpr_cable TIMEOUT 20)
 
 # Instruction counts per cable evaluation (scripts/insns_benchmark.sh runs it; the test below checks the goal
-# of issue 2 section 5 on the deterministic counts, never on wall-clock time).
+# on the deterministic counts, never on wall-clock time).
 cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable_literal NO_RUN)
 target_include_directories(cable_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_OURS "150" CACHE STRING
-    "target.cable_insns_benchmark fails when ours exceeds it (issue 2 goal: 150; measured 148 on CoGiRo inputs)")
+    "target.cable_insns_benchmark fails when ours exceeds it (goal: 150; measured 148 on CoGiRo inputs)")
 set(CDPR_INSNS_MIN_RATIO "6" CACHE STRING
-    "target.cable_insns_benchmark fails when literal / ours is below it (issue 2 goal: 6; measured 6.44)")
+    "target.cable_insns_benchmark fails when literal / ours is below it (goal: 6; measured 6.44)")
 set(insns_goal_args --min-ratio ${CDPR_INSNS_MIN_RATIO})
 if(CDPR_INSNS_MAX_OURS)
   list(APPEND insns_goal_args --max-ours ${CDPR_INSNS_MAX_OURS})

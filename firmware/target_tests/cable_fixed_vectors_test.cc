@@ -1,6 +1,6 @@
 // The fixed-point cable model on the Cortex-M3 (no FPU, mps2-an385) against the generated vectors: L0 at
 // every order within 10 um + 1e-6 L0 and tan(beta) at both ends within 1e-5 (1 + |tan|) of the exact values
-// (issue 14), every output bit-identical to the host's evaluation of the same integer code, the
+// (fixed_catenary.h), every output bit-identical to the host's evaluation of the same integer code, the
 // kStrainTooLarge rejections, and one bad input of each kind with its status. No float anywhere in this image:
 // errors are compared in output units and the worst error / bound is printed in thousandths.
 #include <cstdint>

@@ -1,7 +1,8 @@
 // The float cable model on the Cortex-M4F (newlib libm, single-precision FPU) against the generated vectors:
-// L0 at every order within 4 um + 2e-7 L0, tan(beta) at both ends within 2e-6 (1 + |tan|) (issue 2,
-// section 3), nu and eta, the kStrainTooLarge rejections, and bad inputs that must each get their own status.
-// Prints the worst errors beside the host's (glibc) on the same vectors; exits 0 only if every check passes.
+// L0 at every order within 4 um + 2e-7 L0, tan(beta) at both ends within 2e-6 (1 + |tan|) (the promise of
+// docs/cable_model_numerics.md), nu and eta, the kStrainTooLarge rejections, and bad inputs that must each get their
+// own status. Prints the worst errors beside the host's (glibc) on the same vectors; exits 0 only if every check
+// passes.
 #include <cstdint>
 #include <limits>
 
@@ -133,7 +134,7 @@ struct BadInput {
   Status expected;
 };
 
-// Expected statuses from the specification (issue 2, section 2, and status.h), one per kind of bad input.
+// Expected statuses from the specification (status.h), one per kind of bad input.
 void CheckBadInputs() {
   constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
   constexpr float kInf = std::numeric_limits<float>::infinity();

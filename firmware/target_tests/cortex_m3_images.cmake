@@ -1,4 +1,4 @@
-# Cortex-M3 images (no FPU, -mfloat-abi=soft, QEMU mps2-an385): the fixed-point cable model of issue 14.
+# Cortex-M3 images (no FPU, -mfloat-abi=soft, QEMU mps2-an385): the fixed-point cable model.
 #   target.cable_fixed_vectors_test       the model against generated vectors, bit-identical to the host
 #   target.cable_fixed_minimal_image      the model + board, the footprint; .no_float proves no float code
 #   target.cable_softfloat_minimal_image  the float model soft-float on the same core, the size baseline;
@@ -27,9 +27,9 @@ cdpr_add_target_image(cable_fixed_insns_benchmark SOURCES cable_fixed_insns_benc
                       LIBS cdpr_cable_fixed cdpr_cable_literal NO_RUN)
 target_include_directories(cable_fixed_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_FIXED "400" CACHE STRING
-    "target.cable_fixed_insns_benchmark fails when fixed exceeds it (issue 14 goal: 400)")
+    "target.cable_fixed_insns_benchmark fails when fixed exceeds it (goal: 400)")
 set(CDPR_INSNS_MIN_SOFT_RATIO "5" CACHE STRING
-    "target.cable_fixed_insns_benchmark fails when softfloat / fixed is below it (issue 14 goal: 5)")
+    "target.cable_fixed_insns_benchmark fails when softfloat / fixed is below it (goal: 5)")
 add_test(NAME target.cable_fixed_insns_benchmark
          COMMAND "${PROJECT_SOURCE_DIR}/scripts/insns_benchmark.sh" --core cortex-m3 --no-build
                  --build-dir "${CMAKE_BINARY_DIR}" --max-ours ${CDPR_INSNS_MAX_FIXED}

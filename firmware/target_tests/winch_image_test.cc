@@ -1,4 +1,4 @@
-// The winch controller on the Cortex-M4F under QEMU (issue 4 section 5): SysTick runs the 1 kHz control
+// The winch controller on the Cortex-M4F under QEMU: SysTick runs the 1 kHz control
 // tick; a coordinator script in the image sends heartbeats, a start command, then Sync + setpoint frames
 // at 250 Hz for a smooth 1 m length profile, then stops sending setpoints. A drum model turns at the
 // commanded speed (1 ms speed-loop lag) and the sensors read a fixed tension and slope.

@@ -30,7 +30,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     CDPR_WINCH_FIRMWARE_DOC="${PROJECT_SOURCE_DIR}/docs/winch_firmware.md")
 endif()
 
-# The controller on the Cortex-M4F under QEMU (issue 4 section 5): firmware/target_tests/winch_image_test.cc,
+# The controller on the Cortex-M4F under QEMU: firmware/target_tests/winch_image_test.cc,
 # linked against the controller library as a port would be (scripts/stack_usage.sh counts cdpr_winch's
 # -fstack-usage files in the bound of every image that contains the controller).
 if(CMAKE_CROSSCOMPILING)
@@ -46,10 +46,10 @@ if(CMAKE_CROSSCOMPILING)
   set_tests_properties(target.winch_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")
 
-  # Instructions per control cycle against issue 4 section 5's goal (mean <= 1000), on the deterministic
+  # Instructions per control cycle against the goal (mean <= 1000), on the deterministic
   # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.
   set(CDPR_WINCH_INSNS_MAX_MEAN "1000" CACHE STRING
-      "target.winch_insns_per_cycle fails above it (issue 4 goal: 1000; measured 993, plain cycles 850)")
+      "target.winch_insns_per_cycle fails above it (goal: 1000; measured 994, plain cycles 850)")
   set(CDPR_WINCH_INSNS_MAX_EXCHANGE "1600" CACHE STRING
       "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (measured 1520)")
   add_test(NAME target.winch_insns_per_cycle

@@ -1,6 +1,6 @@
 // A drive that refuses a stop command on the way into hold, fault or pre-operational: the refusal is not
 // dropped but latches a drive fault, reported on the bus at once and in every heartbeat, that only a
-// restart of the node clears (issue 10 item 1).
+// restart of the node clears.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Speed of the host physics, side by side: exact catenary forward and inverse (cold and warm start), the
 // firmware's closed form (31) at order 3 for the same cable, and forward statics of CoGiRo (warm).
-// Goals (issue 3, section 5): inverse catenary <= 1 us warm; forward statics <= 200 us warm.
+// Goals: inverse catenary <= 1 us warm; forward statics <= 200 us warm.
 #include <benchmark/benchmark.h>
 
 #include "cable/catenary.h"

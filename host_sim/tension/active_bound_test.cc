@@ -123,7 +123,7 @@ void ExpectBothEndOnTheBound(const robot::RobotModel& robot, int pose, double fa
   }
 }
 
-// The probe of issue 17: tension_min raised to 1.05x the smallest tension of the unconstrained solution at
+// The probe: tension_min raised to 1.05x the smallest tension of the unconstrained solution at
 // CoGiRo's Table I poses. At poses 7 and 11 (b) ended at the raised bound with a checked kOk while (c) stopped
 // with kNotConverged (||Phi(H) - H|| = 0.43 N and 30 N at the end): (c)'s active-set update dropped a bound in
 // the same update that activated it (the free row's stationarity, ~0 of either sign, read as its multiplier),

@@ -23,7 +23,7 @@ Summary RunCameraDynamic(const Scenario& s, int expected_rc) {
 }
 
 TEST(CameraRobotDynamic, MeasuredFeedbackCompletesWithinPlannedFeedbacksErrorPlusTwoMillimetres) {
-  // Issue 11's target for the camera robot with its 2 N tension noise.
+  // The target of docs/feedback_design.md for the camera robot with its 2 N tension noise.
   const Summary planned = RunCameraDynamic(CameraRobotDynamic(winch::FeedbackUse::kPlannedTension), 0);
   const Summary measured = RunCameraDynamic(CameraRobotDynamic(winch::FeedbackUse::kMeasuredTension), 0);
   ASSERT_TRUE(planned.completed);

@@ -56,7 +56,7 @@ TEST(CameraRobot, MeasuredFeedbackThroughTheLowPassCompletesAndUnfilteredItLagsI
   const Summary filtered = RunCamera(s, 0);
   EXPECT_TRUE(filtered.warnings.empty());
   EXPECT_TRUE(filtered.completed);
-  // Issue 11's target: within planned feedback's error + 2 mm.
+  // The target (docs/feedback_design.md): within planned feedback's error + 2 mm.
   EXPECT_LE(filtered.tracking_max_mm, planned.tracking_max_mm + 2.0);
   s.winch_parameters.emplace_back("feedback_direct_share", 1.0);
   const Summary sum = RunCamera(s, 1);

@@ -36,7 +36,8 @@ Summary RunDynamic(const Scenario& s, int expected_rc) {
 TEST(DynamicPlatform, MeasuredFeedbackThroughTheEstimatorRunsAndHalvesPlannedFeedbacksError) {
   // The plant's drag (2000 N s/m: 1000 N at 0.5 m/s) is a load the coordinator does not plan. The estimator
   // (feedback_correction.h: half the tension error at once, the rest through the 0.2 Hz low-pass) corrects
-  // it; planned feedback corrects none of it (issue 11's target: at most half of planned feedback's error).
+  // it; planned feedback corrects none of it (the target of docs/feedback_design.md: at most half of planned feedback's
+  // error).
   const Summary measured = RunDynamic(DynamicShortMove(winch::FeedbackUse::kMeasuredTension), 0);
   const Summary planned = RunDynamic(DynamicShortMove(winch::FeedbackUse::kPlannedTension), 0);
   EXPECT_TRUE(measured.completed);

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The main command's bus choice (issue 15): on the UDP bus inside a private namespace where one can be made,
+# The main command's bus choice: on the UDP bus inside a private namespace where one can be made,
 # otherwise (forced here with CDPR_NO_PRIVATE_NETNS=1) on the in-process bus with exactly one line saying why.
 # Both runs of the short move must give the same log bytes (lockstep), so the fallback loses nothing.
 set -u

@@ -1,6 +1,6 @@
 // Whole-robot lockstep runs in-process (coordinator + 8 firmware winches + plant) on a short move, and the
-// fault-injection outcomes of issue 5 section 4. Every expected bound is stated here with its reason; none is
-// taken from the code under test.
+// fault-injection outcomes (docs/simulation.md, Fault injection). Every expected bound is stated here with its reason;
+// none is taken from the code under test.
 #include <gtest/gtest.h>
 
 #include <cmath>

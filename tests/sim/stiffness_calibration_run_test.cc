@@ -1,6 +1,6 @@
 // The coordinator's EA0 calibration at rest in a whole run (coordinator/stiffness_calibration.h, scenario key
 // "stiffness_calibration"): a model EA0 10 % low misplaces the platform by about a centimetre at rest; with
-// the calibration the platform rests within 0.3 mm (issue 11's bound), and bad calibration settings are
+// the calibration the platform rests within 0.3 mm (docs/feedback_design.md's bound), and bad calibration settings are
 // refused naming the key.
 #include <gtest/gtest.h>
 

@@ -2,7 +2,8 @@
 // cable_fixed_vectors_test.cc): the envelope's corners and a seeded sweep (a seed no other test uses) for the
 // CoGiRo and the camera-robot cable, quantized to the model's input formats, with the exact L0 (orders 1-3)
 // and tan(beta) from the LITERAL formulas (15), (17), (31) of papers/000 in __float128 at those inputs, the
-// bounds of issue 14 in output units, and the host's own fixed-point outputs for a bit-exact comparison.
+// bounds of fixed_catenary.h's promise in output units, and the host's own fixed-point outputs for a bit-exact
+// comparison.
 //   cable_fixed_vectors_gen <points per cable> <output.inc>
 #include <cmath>
 #include <cstdio>

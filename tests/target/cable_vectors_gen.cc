@@ -1,5 +1,5 @@
 // Writes the test vectors of the on-target cable-model test (firmware/target_tests/cable_vectors_test.cc):
-// points of the accuracy envelope of issue 2 section 3 (its corners and a seeded log-uniform sweep) for the
+// points of the cable model's accuracy envelope (its corners and a seeded log-uniform sweep) for the
 // CoGiRo and the camera-robot cable, with the expected L0 (orders 1-3), tan(beta) at both ends, nu and eta
 // from the LITERAL formulas (15), (17), (31) of papers/000 evaluated in __float128 (113-bit significand) --
 // not the reformulated code under test. As a guard on the oracle itself, every point is also evaluated by

@@ -1,7 +1,7 @@
-// A hal::Can decorator on one node's bus endpoint that injects the bus faults of issue 5 section 4 on the
-// frames this node sends (random loss, loss bursts, delay with jitter, duplicates), deterministically from a
-// seed and the simulation clock, and meters what really goes on the wire (worst-case bit lengths,
-// protocol/bus_load.h) for the measured bus load.
+// A hal::Can decorator on one node's bus endpoint that injects bus faults (loss, bursts, delay, jitter, duplicates) on
+// the frames this node sends (random loss, loss bursts, delay with jitter, duplicates), deterministically from a seed
+// and the simulation clock, and meters what really goes on the wire (worst-case bit lengths, protocol/bus_load.h) for
+// the measured bus load.
 #pragma once
 
 #include <cstdint>

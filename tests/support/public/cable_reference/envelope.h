@@ -1,4 +1,4 @@
-// The accuracy envelope of the cable model (issue 2, section 3) and a seeded sampler over it.
+// The accuracy envelope of the cable model (docs/cable_model_numerics.md) and a seeded sampler over it.
 #pragma once
 
 #include <cmath>
@@ -15,7 +15,8 @@ struct SteelCable {
 };
 
 // CoGiRo: w from ../shared/data/cogiro.json "cable.weight_per_length_w", EA0 = E * A0 of the same file.
-// Camera robot: w = 0.188 kg/m * 9.8 m/s^2 and EA0 = 1e8 N (issue 2; papers/001 treats the cable as inextensible).
+// Camera robot: w = 0.188 kg/m * 9.8 m/s^2 and EA0 = 1e8 N (a steel rope's order of magnitude; papers/001 treats the
+// cable as inextensible).
 inline constexpr SteelCable kCogiroCable{"cogiro", 0.62784f, 35e9f * 8.2051e-6f};
 inline constexpr SteelCable kCameraRobotCable{"camera_robot", 0.188f * 9.8f, 1e8f};
 // CoGiRo's cable at about half its EA0 (a thinner or more stretchy rope): the steep cables that reach the
