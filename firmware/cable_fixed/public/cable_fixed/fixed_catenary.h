@@ -53,12 +53,14 @@ inline Status ValidateFixedShapeInputs(std::int32_t horizontal_force_q16, const 
   if (cable.weight_per_length_q24 <= 0) return Status::kWeightNotPositive;
   if (cable.axial_stiffness_n <= 0) return Status::kStiffnessNotPositive;
   // nu = (w xb in Q44) / (tbx in Q16) in Q28; nu >= 4 exactly when w xb >= tbx 2^30 (integers, no rounding).
-  // Below it the quotient (within one unit) is at most 2^30.
+  // Below it the quotient (within one unit) is at most 2^30; the narrowing is range-tested all the same.
   const std::uint64_t w_xb_q44 =
       std::uint64_t(std::uint32_t(cable.weight_per_length_q24)) * std::uint32_t(end.span_q20);
   const std::uint64_t tbx = std::uint32_t(horizontal_force_q16);
   if (w_xb_q44 >= tbx << internal::kMaxNuShift) return Status::kTooSlack;
-  *nu_q28 = static_cast<std::int32_t>(fixed_point::Quotient(w_xb_q44, tbx, 0));
+  const std::uint32_t nu = fixed_point::Quotient(w_xb_q44, tbx, 0);
+  if (nu > std::uint32_t{1} << internal::kMaxNuShift) return Status::kTooSlack;
+  *nu_q28 = static_cast<std::int32_t>(nu);
   return Status::kOk;
 }
 
