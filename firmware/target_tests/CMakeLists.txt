@@ -66,9 +66,9 @@ cdpr_add_target_image(cable_minimal_image SOURCES cable_minimal_image.cc LIBS cd
 cdpr_add_target_image(cable_insns_benchmark SOURCES cable_insns_benchmark.cc LIBS cdpr_cable_literal NO_RUN)
 target_include_directories(cable_insns_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CDPR_INSNS_MAX_OURS "150" CACHE STRING
-    "target.cable_insns_benchmark fails when ours exceeds it (goal: 150; measured 148 on CoGiRo inputs)")
+    "target.cable_insns_benchmark fails when ours exceeds it (goal: 150; the measured count: docs/cable_model_numerics.md)")
 set(CDPR_INSNS_MIN_RATIO "6" CACHE STRING
-    "target.cable_insns_benchmark fails when literal / ours is below it (goal: 6; measured 6.44)")
+    "target.cable_insns_benchmark fails when literal / ours is below it (goal: 6; the measured ratio: docs/cable_model_numerics.md)")
 set(insns_goal_args --min-ratio ${CDPR_INSNS_MIN_RATIO})
 if(CDPR_INSNS_MAX_OURS)
   list(APPEND insns_goal_args --max-ours ${CDPR_INSNS_MAX_OURS})

@@ -49,9 +49,9 @@ if(CMAKE_CROSSCOMPILING)
   # Instructions per control cycle against the goal (mean <= 1000), on the deterministic
   # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.
   set(CDPR_WINCH_INSNS_MAX_MEAN "1000" CACHE STRING
-      "target.winch_insns_per_cycle fails above it (goal: 1000; measured 994, plain cycles 850)")
+      "target.winch_insns_per_cycle fails above it (goal: 1000; the measured mean: docs/winch_firmware.md)")
   set(CDPR_WINCH_INSNS_MAX_EXCHANGE "1600" CACHE STRING
-      "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (measured 1520)")
+      "target.winch_insns_per_cycle fails when a Sync + setpoint + feedback cycle exceeds it (the measured worst: docs/winch_firmware.md)")
   add_test(NAME target.winch_insns_per_cycle
            COMMAND "${PROJECT_SOURCE_DIR}/scripts/winch_insns_check.sh"
                    --max-mean ${CDPR_WINCH_INSNS_MAX_MEAN} --max-plain-mean ${CDPR_WINCH_INSNS_MAX_MEAN}
