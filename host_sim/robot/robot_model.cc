@@ -1,6 +1,5 @@
 #include "robot/robot_model.h"
 
-#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -200,13 +199,6 @@ Status ParseRobotModel(std::string_view json_text, const std::string& source_nam
     m.point_mass = false;
   } else {
     m.point_mass = true;  // every cable ends at the point mass
-  }
-  // The shared robot files state it in their description ("Base frame on the ground ..."); a key says it
-  // explicitly and wins.
-  if (j.contains("description") && j.at("description").is_string()) {
-    std::string description = j.at("description").get<std::string>();
-    for (char& c : description) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    m.base_frame_on_ground = description.find("base frame on the ground") != std::string::npos;
   }
   if (j.contains("base_frame_on_ground")) {
     if (!j.at("base_frame_on_ground").is_boolean()) {

@@ -101,5 +101,29 @@ TEST(RobotModel, ParsingTheFileTextGivesWhatLoadingTheFileGives) {
   EXPECT_EQ(parsed.name, loaded.name);  // untouched by the failure
 }
 
+// The floor z = 0 is the robot files' convention; a file whose frame is elsewhere turns it off, and a value
+// that is not a boolean is refused.
+TEST(RobotModel, TheFloorIsTheBaseFramesGroundUnlessTheFileSaysOtherwise) {
+  const std::string path = SharedDataPath("cogiro.json");
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  RobotModel m;
+  std::string error;
+  ASSERT_EQ(ParseRobotModel(text, "'cogiro'", &m, &error), Status::kOk) << error;
+  EXPECT_TRUE(m.base_frame_on_ground);
+  ASSERT_EQ(LoadRobotModel(SharedDataPath("camera_robot.json"), &m, &error), Status::kOk) << error;
+  EXPECT_TRUE(m.base_frame_on_ground);
+  const std::size_t brace = text.find('{');
+  ASSERT_NE(brace, std::string::npos);
+  std::string off = text;
+  off.insert(brace + 1, R"("base_frame_on_ground": false, )");
+  ASSERT_EQ(ParseRobotModel(off, "'cogiro, frame elsewhere'", &m, &error), Status::kOk) << error;
+  EXPECT_FALSE(m.base_frame_on_ground);
+  std::string bad = text;
+  bad.insert(brace + 1, R"("base_frame_on_ground": 0, )");
+  EXPECT_EQ(ParseRobotModel(bad, "'cogiro, bad floor'", &m, &error), Status::kBadValue);
+  EXPECT_NE(error.find("'base_frame_on_ground' is not true or false"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace cdpr::robot

@@ -46,9 +46,10 @@ struct RobotModel {
   CableSpec cable;
   WinchSpec winch;
   double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density
-  // The plane z = 0 is the floor, which the platform cannot go below: key "base_frame_on_ground", else the
-  // file's "description" says "base frame on the ground" (cogiro.json does).
-  bool base_frame_on_ground = false;
+  // The plane z = 0 is the floor, which the platform cannot go below: the convention of the robot files (z up
+  // from the ground; cogiro.json says so, camera_robot.json's poles stand on it). A file whose frame is
+  // elsewhere says "base_frame_on_ground": false.
+  bool base_frame_on_ground = true;
 
   int dof() const { return point_mass ? 3 : 6; }
   Vector3 exit_point(int i) const { return exit_points_m.col(i); }
