@@ -2,9 +2,9 @@
 // every `step_s` between, in this order,
 //   - the frame's box: Pc must lie within the box the exit points span (x and y between their least and
 //     largest, z at most the highest exit point), and above the floor z = 0 unless the robot file's base frame
-//     is not on the ground (RobotModel::base_frame_on_ground); every attachment point B_i (in the world) within the same x, y range and below the
-//     same ceiling. The floor is Pc's alone: CoGiRo's measured Table I poses put its lower attachment points
-//     up to 6.4 cm below z = 0 (its base frame is on the ground only to that accuracy);
+//     is not on the ground (RobotModel::base_frame_on_ground); every attachment point B_i (in the world) within the
+//     same x, y range and below the same ceiling. The floor is Pc's alone: CoGiRo's measured Table I poses put its
+//     lower attachment points up to 6.4 cm below z = 0 (its base frame is on the ground only to that accuracy);
 //   - every cable's speed and acceleration within the winch's limits (WinchLimits): d/dt and d2/dt2 of the
 //     straight length |A_i - B_i| by central differences over `step_s` (the sag and stretch change the
 //     winch's length target far more slowly than the geometry does);
