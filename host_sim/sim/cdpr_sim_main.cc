@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "pil/image_pool.h"
@@ -40,6 +41,11 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --control-rate HZ      winch control rate (default 1000)
   --platform P           dynamic (default: the scenario's, dynamic) | quasi-static
   --seed N               sensor noise and fault-injection seed, 0..2^64-1 (default 1)
+  --tolerance-sample N   the plant is sample N (0..2^64-1) of the robot's tolerance envelope: each cable's
+                         EA0, the carried mass, each sensor's errors, a winch restart, a failing gauge
+                         (docs/robustness.md); the coordinator and the winches keep the nominal values
+  --tolerances FILE      the envelope to draw from (default: the scenario's "tolerances", else
+                         <robot>_tolerances.json beside the robot file)
   --max-duration S       refuse a run longer than S s of simulated time (default: the scenario's
                          max_duration_s, 600), checked before anything runs
   --no-stiffness-calibration  drop the scenario's stiffness_calibration (which planned feedback refuses)
@@ -225,6 +231,8 @@ struct CommandLine {
   bool json = false, realtime = false, quiet = false, no_calibration = false, has_seed = false;
   double rate = 0, control_rate = 0, max_duration = 0;
   std::uint64_t seed = 0;
+  std::string tolerances;
+  std::optional<std::uint64_t> tolerance_seed;
   cdpr::sim::FaultPlan faults;
   cdpr::pil::ImagePoolOptions image_pool;
 };
@@ -292,6 +300,14 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
     } else if (a == "--seed") {
       if (!ParseSeed(v, &c->seed)) return Usage("--seed '" + v + "': expected a whole number 0..18446744073709551615");
       c->has_seed = true;
+    } else if (a == "--tolerance-sample") {
+      std::uint64_t t = 0;
+      if (!ParseSeed(v, &t)) {
+        return Usage("--tolerance-sample '" + v + "': expected a whole number 0..18446744073709551615");
+      }
+      c->tolerance_seed = t;
+    } else if (a == "--tolerances") {
+      c->tolerances = v;
     } else if (a == "--max-duration") {
       if (!ParseDouble(v, &c->max_duration) || !(c->max_duration > 0) || c->max_duration > 86400) {
         return Usage("--max-duration '" + v + "': expected a simulated time in (0, 86400] s");
@@ -332,6 +348,8 @@ bool ScenarioOf(const CommandLine& c, Scenario* out) {
   if (c.rate > 0) scenario.exchange_rate_hz = c.rate;
   if (c.control_rate > 0) scenario.control_rate_hz = c.control_rate;
   if (c.has_seed) scenario.seed = c.seed;
+  if (!c.tolerances.empty()) scenario.tolerances_file = c.tolerances;
+  if (c.tolerance_seed) scenario.tolerance_seed = c.tolerance_seed;
   if (c.max_duration > 0) scenario.max_duration_s = c.max_duration;
   if (c.no_calibration) scenario.stiffness_calibration.duration_s = 0;
   if (const std::string bad = cdpr::sim::CalibrationRefusal(scenario); !bad.empty()) {

@@ -24,10 +24,13 @@ bool Plant::Init(const PlantConfig& config, const robot::Pose& initial_pose, con
     const std::size_t k = static_cast<std::size_t>(i);
     zero_length_m_[k] = initial_lengths_m[i];
     drums_[k] = DrumModel(config_.drum, initial_lengths_m[i]);
-    tension_[k] = SensorChannel(config_.sensors.tension, StreamSeed(config_.seed, k + 1, 1));
-    slope_[k] = SensorChannel(config_.sensors.slope, StreamSeed(config_.seed, k + 1, 2));
+    const WinchSensorTruth& own = config_.winch_sensors[k];
+    const bool per_winch = config_.per_winch_sensors;
+    tension_[k] = SensorChannel(per_winch ? own.tension : config_.sensors.tension, StreamSeed(config_.seed, k + 1, 1));
+    slope_[k] = SensorChannel(per_winch ? own.slope : config_.sensors.slope, StreamSeed(config_.seed, k + 1, 2));
     drive_fault_[k] = false;
-    encoder_offset_[k] = 0;
+    const double zero_turns = per_winch ? own.encoder_zero_error_m / (2 * M_PI * config_.drum.radius_m) : 0.0;
+    encoder_offset_[k] = static_cast<std::int64_t>(std::llround(zero_turns * config_.sensors.encoder_counts_per_turn));
     slip_left_m_[k] = 0;
     encoder_[k] = hal::EncoderReading{};
   }
@@ -45,9 +48,9 @@ bool Plant::SolveCables(const robot::Pose& pose, const double* lengths_m, std::a
     if (error != nullptr) *error = std::string("plant: inverse kinematics: ") + robot::Name(s);
     return false;
   }
-  const catenary::CableProperties<double> props{config_.robot.cable.weight_per_length_n_per_m,
-                                                config_.robot.cable.axial_stiffness_n};
   for (int i = 0; i < config_.robot.cable_count; ++i) {
+    const catenary::CableProperties<double> props{config_.robot.cable.weight_per_length_n_per_m,
+                                                  config_.robot.AxialStiffnessN(i)};
     CableTruth& c = (*out)[static_cast<std::size_t>(i)];
     const CableTruth& previous = cables_[static_cast<std::size_t>(i)];
     const catenary::CatenarySolution<double>* warm =

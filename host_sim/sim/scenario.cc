@@ -11,6 +11,7 @@
 #include <string_view>
 #include <utility>
 
+#include "json_object.h"
 #include "robot/robot_model.h"
 
 namespace cdpr::sim {
@@ -27,113 +28,6 @@ std::string BuiltInScenarioPath(const std::string& name) {
 }
 
 namespace {
-
-using Json = nlohmann::json;
-
-// Optimal string alignment distance: insertions, deletions, substitutions and swaps of neighbours (the usual
-// typing slips) cost 1 each.
-std::size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t k = 0; k <= b.size(); ++k) d[0][k] = k;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t k = 1; k <= b.size(); ++k) {
-      const std::size_t cost = a[i - 1] == b[k - 1] ? 0 : 1;
-      d[i][k] = std::min({d[i - 1][k] + 1, d[i][k - 1] + 1, d[i - 1][k - 1] + cost});
-      if (i > 1 && k > 1 && a[i - 1] == b[k - 2] && a[i - 2] == b[k - 1])
-        d[i][k] = std::min(d[i][k], d[i - 2][k - 2] + 1);
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-std::string Format(double v) {
-  std::ostringstream o;
-  o << std::setprecision(10) << v;
-  return o.str();
-}
-
-// A JSON object of the scenario with the keys its level knows. Every read names a listed key (a read of an
-// unlisted one throws std::logic_error, a bug of the loader that any test loading a scenario finds), so the
-// list that unknown keys are checked against is the list of what is read.
-class Object {
- public:
-  Object(const Json& j, std::string prefix, std::vector<std::string_view> known)
-      : j_(j), prefix_(std::move(prefix)), known_(std::move(known)) {}
-
-  // The value of `key`, nullptr when absent.
-  const Json* Get(std::string_view key) const {
-    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
-      throw std::logic_error("scenario loader: '" + std::string(key) + "' is read but not listed as known");
-    }
-    const auto it = j_.find(std::string(key));
-    return it == j_.end() ? nullptr : &*it;
-  }
-  bool Has(std::string_view key) const { return Get(key) != nullptr; }
-  const std::string& prefix() const { return prefix_; }
-
-  // false with `error` naming the first of `keys` present with a value that is not a string, so that the
-  // typed reads after it cannot meet one.
-  bool RefuseNonStrings(std::initializer_list<std::string_view> keys, std::string* error) const {
-    for (const std::string_view key : keys) {
-      const Json* v = Get(key);
-      if (v == nullptr || v->is_string()) continue;
-      const std::string value = v->is_null() ? "" : " " + v->dump().substr(0, 40);
-      *error = prefix_ + "'" + std::string(key) + "' must be a string, not " + v->type_name() + value;
-      return false;
-    }
-    return true;
-  }
-
-  // false with `error` for the first key that is not listed, with the nearest listed one.
-  bool RefuseUnknownKeys(std::string* error) const {
-    for (const auto& it : j_.items()) {
-      if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
-      *error = prefix_ + "unknown key '" + it.key() + "'" + DidYouMean(it.key(), known_);
-      return false;
-    }
-    return true;
-  }
-
- private:
-  const Json& j_;
-  std::string prefix_;
-  std::vector<std::string_view> known_;
-};
-
-// A number key, its valid range, and where it goes.
-struct NumberKey {
-  const char* key;
-  double* out;
-  double min, max;
-  bool min_open;  // (min, max] rather than [min, max]
-};
-
-bool Number(const Object& o, const NumberKey& k, std::string* error) {
-  const Json* v = o.Get(k.key);
-  if (v == nullptr) return true;  // optional: keep the default
-  if (!v->is_number()) {
-    *error = o.prefix() + "'" + k.key + "' is not a number";
-    return false;
-  }
-  const double x = v->get<double>();
-  if (!std::isfinite(x) || (k.min_open ? !(x > k.min) : !(x >= k.min)) || !(x <= k.max)) {
-    *error = o.prefix() + "'" + k.key + "' = " + Format(x) +
-             (std::isinf(k.max)
-                  ? std::string(k.min_open ? " must be > " : " must be >= ") + Format(k.min)
-                  : " is outside " + std::string(k.min_open ? "(" : "[") + Format(k.min) + ", " + Format(k.max) + "]");
-    return false;
-  }
-  *k.out = x;
-  return true;
-}
-
-bool Numbers(const Object& o, std::initializer_list<NumberKey> keys, std::string* error) {
-  for (const NumberKey& k : keys) {
-    if (!Number(o, k, error)) return false;
-  }
-  return true;
-}
 
 // After "sensors": the estimator's noise defaults to the sensors' with the feedback frame's steps (protocol
 // WinchFeedback: 0.1 N, 0.0002 rad) as uniform noise. CheckStiffnessCalibrationConfig states the estimator's
@@ -395,10 +289,11 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "stiffness_calibration",
                     "model",
                     "feedback",
-                    "platform"});
+                    "platform",
+                    "tolerances"});
   if (!top.RefuseUnknownKeys(error)) return false;
   if (!top.RefuseNonStrings({"name", "description", "robot", "winch_from_robot", "waypoints_from_robot",
-                             "trajectory_csv", "model", "feedback", "platform"},
+                             "trajectory_csv", "model", "feedback", "platform", "tolerances"},
                             error)) {
     return false;
   }
@@ -407,6 +302,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
   if (const Json* d = top.Get("description")) (void)d->get<std::string>();
   if (const Json* r = top.Get("robot")) s.robot_file = r->get<std::string>();
   if (const Json* w = top.Get("winch_from_robot")) s.winch_robot_file = w->get<std::string>();
+  if (const Json* t = top.Get("tolerances")) s.tolerances_file = t->get<std::string>();
   if (!ReadWinchParameters(top, &s, error)) return false;
   if (!ReadNumbers(top, &s, error)) return false;
   if (!ReadPath(top, path, &s, error)) return false;
@@ -445,30 +341,6 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
 }
 
 }  // namespace
-
-std::string DidYouMean(std::string_view key, const std::vector<std::string_view>& known) {
-  std::string_view best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  const std::size_t near = std::max<std::size_t>(2, key.size() / 3);
-  for (std::string_view k : known) {
-    // The distance is at least the lengths' difference: skip what cannot be near (and a huge key's matrix).
-    if (key.size() > k.size() + near) continue;
-    // A name without its unit suffix ("mass" for "mass_kg") is the commonest slip of all.
-    const bool unit_dropped = k.size() > key.size() && k.substr(0, key.size()) == key && k[key.size()] == '_' &&
-                              k.find('_', key.size() + 1) == std::string_view::npos;
-    const std::size_t d = unit_dropped ? 1 : EditDistance(key, k);
-    if (d < best_distance) {
-      best_distance = d;
-      best = k;
-    }
-  }
-  if (!best.empty() && best_distance <= near) {
-    return " (did you mean '" + std::string(best) + "'?)";
-  }
-  std::string list;
-  for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-  return known.empty() ? std::string() : " (known: " + list + ")";
-}
 
 std::string CalibrationRefusal(const Scenario& s) {
   if (s.feedback != winch::FeedbackUse::kPlannedTension || !(s.stiffness_calibration.duration_s > 0)) return "";

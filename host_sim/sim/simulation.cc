@@ -27,6 +27,7 @@
 #include "sim/plant.h"
 #include "sim/run_metrics.h"
 #include "sim/scenario_robot.h"
+#include "sim/tolerance_envelope.h"
 #include "sim/winch_pool.h"
 #include "winch/feedback_correction.h"
 
@@ -193,6 +194,8 @@ class SimulationRun {
     sum_.error = message;
     return false;
   }
+  bool BuildMotion();
+  bool SampleTolerances();
   bool SetUpMotion();
   bool SetUpCalibration();
   bool SetUpPlant();
@@ -204,7 +207,7 @@ class SimulationRun {
   void FinishCanLog(std::int64_t t_ns);
   void SummarizeBus();
 
-  const Scenario& scenario_;
+  Scenario scenario_;  // a copy: a tolerance sample makes its plant truth and events part of it
   const RunOptions& options_;
   Summary& sum_;
   FaultSchedule faults_;
@@ -257,13 +260,17 @@ bool SimulationRun::SetUp() {
   if (!LoadScenarioRobot(scenario_, &robot_, &error_)) return Fail(error_);
   if (!ApplyWinchParameters(scenario_, &shared_config_, &error_)) return Fail(error_);
   m_ = robot_.cable_count;
+  if (!BuildMotion() || !SampleTolerances()) return false;
   plant_robot_ = robot_;
+  for (int i = 0; i < m_; ++i) {
+    plant_robot_.axial_stiffness_factor(i) = scenario_.plant_axial_stiffness_factor[static_cast<std::size_t>(i)];
+  }
   robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
   unplanned_mass_kg_ = scenario_.carried_mass_kg > 0 ? scenario_.carried_mass_kg - scenario_.mass_kg : 0.0;
   return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
 }
 
-bool SimulationRun::SetUpMotion() {
+bool SimulationRun::BuildMotion() {
   end_hold_s_ = scenario_.end_hold_s;
   masses_ = {scenario_.mass_kg, scenario_.mass_sweep_kg, scenario_.start_hold_s, scenario_.sweep_step_s};
   if (!scenario_.mass_sweep_kg.empty()) {
@@ -274,7 +281,29 @@ bool SimulationRun::SetUpMotion() {
                                              scenario_.start_hold_s, end_hold_s_, &error_)
                          : trajectory_.BuildFromPoses(scenario_.poses, robot_.platform.center_of_mass_m,
                                                       scenario_.start_hold_s, end_hold_s_, &error_);
-  if (!built) return Fail(error_);
+  return built || Fail(error_);
+}
+
+// A tolerance sample (scenario tolerance_seed) becomes the plant's truth and adds its events to the faults,
+// timed inside the motion between the start and end holds.
+bool SimulationRun::SampleTolerances() {
+  if (!scenario_.tolerance_seed) return true;
+  const std::string path = ToleranceEnvelopePath(scenario_);
+  if (path.empty()) {
+    return Fail("tolerance sample " + std::to_string(*scenario_.tolerance_seed) + ": robot '" + scenario_.robot_file +
+                "' has no tolerance envelope beside it and the scenario names no 'tolerances'");
+  }
+  ToleranceEnvelope envelope;
+  if (!LoadToleranceEnvelope(path, &envelope, &error_)) return Fail(error_);
+  const ToleranceSample sample = DrawToleranceSample(envelope, scenario_.sensors, m_, *scenario_.tolerance_seed);
+  const double motion_end_s = trajectory_.duration_s() - end_hold_s_;
+  if (!ApplyToleranceSample(sample, scenario_.start_hold_s, motion_end_s, &scenario_, &error_)) return Fail(error_);
+  faults_ = FaultSchedule(scenario_.faults);
+  sum_.tolerance_sample_json = ToleranceSampleJson(sample, scenario_);
+  return true;
+}
+
+bool SimulationRun::SetUpMotion() {
   // Before anything long is built or checked: the run's length, and faults inside it.
   if (std::string bad = CheckRunDuration(scenario_, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
   if (std::string bad = CheckFaultTimes(scenario_.faults, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
@@ -332,6 +361,8 @@ bool SimulationRun::SetUpPlant() {
   config.linear_damping_n_s_per_m = scenario_.linear_damping_n_s_per_m;
   config.angular_damping_n_m_s = scenario_.angular_damping_n_m_s;
   config.sensors = scenario_.sensors;
+  config.per_winch_sensors = scenario_.per_winch_sensors;
+  config.winch_sensors = scenario_.winch_sensors;
   config.seed = scenario_.seed;
   config.drum.inertia_kg_m2 = robot_.winch.inertia_at_drum_axis_kg_m2;
   config.drum.radius_m = robot_.winch.drum_radius_m;

@@ -36,6 +36,7 @@ std::string SummaryText(const Summary& s) {
   o << "bus " << s.bus << ", winches " << s.mode << ": " << Format("%.2f", s.simulated_s) << " s simulated in "
     << Format("%.2f", s.wall_s) << " s (" << Format("%.1f", s.realtime_factor) << "x real time)\n";
   for (const std::string& w : s.warnings) o << "warning: " << w << "\n";
+  if (!s.tolerance_sample_json.empty()) o << "plant: tolerance sample " << s.tolerance_sample_json << "\n";
   o << "trajectory " << (s.completed ? "completed" : "NOT completed") << "\n";
   o << "tracking error of Pc: max " << Format("%.3f", s.tracking_max_mm) << " mm, rms "
     << Format("%.3f", s.tracking_rms_mm) << " mm; dX at the end " << Format("%.3f", s.final_dx_mm) << " mm\n";
@@ -191,6 +192,8 @@ std::string SummaryJson(const Summary& s) {
   j["final_winch_states"] = states;
   j["time_split_s"] = {{"plant", s.plant_s}, {"coordinator_and_bus", s.coordinator_s}, {"winches", s.winches_s}};
   j["warnings"] = s.warnings;
+  j["tolerance_sample"] = s.tolerance_sample_json.empty() ? nlohmann::ordered_json(nullptr)
+                                                          : nlohmann::ordered_json::parse(s.tolerance_sample_json);
   j["error"] = s.error;
   return j.dump(2);
 }

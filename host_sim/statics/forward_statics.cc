@@ -94,7 +94,6 @@ Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector&
     *failed_cable = -1;
     return Status::kCableFailed;
   }
-  const catenary::CableProperties<double> cable{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
   *residual = robot::GravityWrench(robot, pose, body);
   if (jacobian != nullptr) {
     jacobian->setZero(dof, dof);
@@ -106,6 +105,7 @@ Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector&
   }
   for (int i = 0; i < robot.cable_count; ++i) {
     const robot::CableGeometry& g = (*geometry)[i];
+    const catenary::CableProperties<double> cable{robot.cable.weight_per_length_n_per_m, robot.AxialStiffnessN(i)};
     catenary::CatenarySolution<double>& s = (*cables)[static_cast<std::size_t>(i)];
     catenary::CatenarySolution<double> solved;
     const catenary::Status cs = catenary::SolveForward<double>({g.span_m, g.height_m}, unstrained_length_m(i), cable,

@@ -46,7 +46,7 @@ class FaultSchedule {
  private:
   void NoteInjection(std::int64_t t_ns);
 
-  const FaultPlan& plan_;
+  FaultPlan plan_;
   std::int64_t injected_ns_ = -1;
   std::int64_t restart_ns_ = -1;
 };

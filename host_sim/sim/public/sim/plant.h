@@ -42,6 +42,8 @@ struct PlantConfig {
   double angular_damping_n_m_s = 2000;
   int dynamic_substeps = 4;
   PlantSensorSpecs sensors;
+  bool per_winch_sensors = false;  // true: winch_sensors[i] instead of sensors' tension, slope, zero 0
+  std::array<WinchSensorTruth, kMaxWinches> winch_sensors{};
   std::uint64_t seed = 1;
 };
 

@@ -3,8 +3,10 @@
 // cogiro-payload-sweep); any file of the same form can be given instead (docs/simulation.md lists the keys).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -45,6 +47,12 @@ struct FaultPlan {
 
   bool any() const;
 };
+
+inline std::array<double, kMaxWinches> UnitFactors() {
+  std::array<double, kMaxWinches> f{};
+  f.fill(1.0);
+  return f;
+}
 
 struct Scenario {
   std::string name;
@@ -96,6 +104,14 @@ struct Scenario {
   double log_period_s = 0.01;
   std::uint64_t seed = 1;
   FaultPlan faults;
+  // "tolerances": the robot's tolerance envelope (sim/tolerance_envelope.h; "": the file beside the robot
+  // file, if any), and the sample of it that is the plant's truth (cdpr_sim --tolerance-sample; empty: none).
+  std::string tolerances_file;
+  std::optional<std::uint64_t> tolerance_seed;
+  // The plant's truth where it is not the robot file's and `sensors` (ApplyToleranceSample sets them).
+  std::array<double, kMaxWinches> plant_axial_stiffness_factor = UnitFactors();
+  bool per_winch_sensors = false;
+  std::array<WinchSensorTruth, kMaxWinches> winch_sensors{};
 };
 
 // Loads a scenario JSON file. false with `error` naming the key or value at fault.

@@ -88,7 +88,8 @@ struct Summary {
   std::optional<double> restart_length_jump_mm;          // |reference at restart - measured| of the restarted winch
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
   std::vector<std::string> warnings;                     // configurations known to go wrong (found before the run)
-  std::string error;  // a run that could not go on (plant without equilibrium, bus failure)
+  std::string tolerance_sample_json;  // the plant's drawn truth (sim/tolerance_envelope.h), "" : the nominal plant
+  std::string error;                  // a run that could not go on (plant without equilibrium, bus failure)
 };
 
 // 0: completed without faults; 1: faults (the summary says which); 2: the run could not be set up or went
