@@ -289,11 +289,16 @@ bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, 
   s.plant_axial_stiffness_factor = sample.axial_stiffness_factor;
   s.per_winch_sensors = true;
   s.winch_sensors = sample.sensors;
-  const auto at = [&](double fraction) { return Ns(motion_start_s + fraction * (motion_end_s - motion_start_s)); };
+  // The fault schedule acts on control ticks: every time is a whole number of control periods.
+  const double period_ns = 1e9 / s.control_rate_hz;
+  const auto on_tick = [&](double t_s) {
+    return static_cast<std::int64_t>(std::llround(std::round(t_s * 1e9 / period_ns) * period_ns));
+  };
+  const auto at = [&](double fraction) { return on_tick(motion_start_s + fraction * (motion_end_s - motion_start_s)); };
   if (sample.restart_node > 0) {
     s.faults.kill_node = sample.restart_node;
     s.faults.kill_at_ns = at(sample.restart_at_fraction);
-    s.faults.restart_after_ns = Ns(sample.restart_down_s);
+    s.faults.restart_after_ns = on_tick(sample.restart_down_s);
   }
   if (sample.gauge_failure_node > 0) {
     SensorFault f;
