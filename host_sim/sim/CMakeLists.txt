@@ -29,3 +29,8 @@ target_link_libraries(stiffness_observability PRIVATE cdpr_sim_lib cdpr_warnings
 if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_can_log_test SOURCES can_log_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 endif()
+
+if(CDPR_BUILD_TESTS)
+  cdpr_add_gtest(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS cdpr_sim_plant)
+  cdpr_add_gtest(sim_tolerance_envelope_test SOURCES tolerance_envelope_test.cc LIBS cdpr_sim_lib)
+endif()

@@ -57,7 +57,6 @@ std::string DidYouMean(std::string_view key, const std::vector<std::string_view>
   return known.empty() ? std::string() : " (known: " + list + ")";
 }
 
-
 bool Number(const Object& o, const NumberKey& k, std::string* error) {
   const Json* v = o.Get(k.key);
   if (v == nullptr) return true;  // optional: keep the default

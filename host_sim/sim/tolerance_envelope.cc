@@ -261,8 +261,8 @@ ToleranceSample DrawToleranceSample(const ToleranceEnvelope& e, const PlantSenso
   return s;
 }
 
-bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, double motion_end_s,
-                          Scenario* scenario, std::string* error) {
+bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, double motion_end_s, Scenario* scenario,
+                          std::string* error) {
   Scenario& s = *scenario;
   const std::string where = "tolerance sample " + std::to_string(sample.seed) + " of '" + sample.envelope + "': ";
   if (s.carried_mass_kg > 0) {
@@ -333,11 +333,10 @@ std::string ToleranceSampleJson(const ToleranceSample& sample, const Scenario& a
                       {"sensor_delay_s", static_cast<double>(t.tension.delay_ns) * 1e-9}});
   }
   j["cables"] = cables;
-  j["restart"] = sample.restart_node == 0
-                     ? Json(nullptr)
-                     : Json{{"node", sample.restart_node},
-                            {"at_s", static_cast<double>(applied.faults.kill_at_ns) * 1e-9},
-                            {"down_s", sample.restart_down_s}};
+  j["restart"] = sample.restart_node == 0 ? Json(nullptr)
+                                          : Json{{"node", sample.restart_node},
+                                                 {"at_s", static_cast<double>(applied.faults.kill_at_ns) * 1e-9},
+                                                 {"down_s", sample.restart_down_s}};
   Json gauge = nullptr;
   for (const SensorFault& f : applied.faults.sensors) {
     if (sample.gauge_failure_node == 0 || f.node != sample.gauge_failure_node) continue;

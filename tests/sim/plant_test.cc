@@ -186,6 +186,61 @@ TEST(Plant, SensorsReadTheExitPointAndSampleOncePerPeriod) {
   EXPECT_EQ(io[1].in.tension_status, hal::Status::kOk);
 }
 
+// A tolerance sample's truth (sim/tolerance_envelope.h) reaches the plant per winch: one cable's own EA0, one
+// gauge's gain and offset, one encoder's zero error; the other winches keep the shared spec.
+TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
+  const robot::RobotModel m = LoadCogiro();
+  const robot::MassProperties body = Body(m, 500);
+  coordinator::SetpointPlanner planner(m, body, coordinator::LengthModel::kOrder3);
+  coordinator::PosePlan plan;
+  std::string error;
+  ASSERT_TRUE(planner.Plan({0.5, -0.5, 1.0}, robot::Matrix3::Identity(), &plan, &error)) << error;
+  double lengths[8];
+  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  PlantConfig config;
+  config.robot = m;
+  config.body = body;
+  config.platform = PlatformModel::kDynamic;  // the cables solved at a given pose, as the dynamic plant does
+  config.sensors.tension = SensorSpec{0, 0, 0, 1'000'000};
+  config.sensors.slope = SensorSpec{0, 0, 0, 1'000'000};
+  Plant nominal;
+  ASSERT_TRUE(nominal.Init(config, plan.pose, lengths, &error)) << error;
+  config.robot.axial_stiffness_factor(0) = 1.3;
+  config.per_winch_sensors = true;
+  for (std::size_t k = 0; k < 8; ++k) {
+    config.winch_sensors[k].tension = config.sensors.tension;
+    config.winch_sensors[k].slope = config.sensors.slope;
+  }
+  config.winch_sensors[2].tension.offset = 30;
+  config.winch_sensors[2].tension.gain_error = 0.01;
+  config.winch_sensors[5].encoder_zero_error_m = 0.002;
+  Plant sampled;
+  ASSERT_TRUE(sampled.Init(config, plan.pose, lengths, &error)) << error;
+  // Hold both plants at the plan's pose with the same lengths: cable 1's catenary is then the one of 1.3 EA0.
+  WinchIo io[8];
+  nominal.Sense(0, io);
+  for (int i = 0; i < 8; ++i) io[i].out.brake_engaged = true;
+  ASSERT_TRUE(nominal.Step(1e-3, io, &error)) << error;
+  ASSERT_TRUE(sampled.Step(1e-3, io, &error)) << error;
+  robot::CableGeometries g;
+  ASSERT_EQ(robot::InverseKinematics(m, sampled.pose(), &g), robot::Status::kOk);
+  catenary::CatenarySolution<double> stiff;
+  ASSERT_EQ(catenary::SolveForward<double>({g[0].span_m, g[0].height_m}, lengths[0],
+                                           {m.cable.weight_per_length_n_per_m, 1.3 * m.cable.axial_stiffness_n},
+                                           nullptr, &stiff),
+            catenary::Status::kOk);
+  // The same equations solved from another start: agreement to the solver's tolerance (1e-10 of H).
+  EXPECT_NEAR(sampled.cable(0).solution.horizontal_force_n, stiff.horizontal_force_n, 1e-9 * stiff.horizontal_force_n);
+  WinchIo a[8], b[8];
+  nominal.Sense(2'000'000, a);
+  sampled.Sense(2'000'000, b);
+  const double t2 = sampled.cable(2).solution.tension_a_n;
+  EXPECT_NEAR(b[2].in.tension.tension_n, 1.01 * t2 + 30, 1e-6 * t2);  // a float reading: 6e-8 of it
+  // 2 mm on a 67.5 mm drum with 65536 counts per turn: 309.05 counts, rounded.
+  EXPECT_EQ(b[5].in.encoder.counts - a[5].in.encoder.counts, 309);
+  EXPECT_EQ(b[4].in.encoder.counts, a[4].in.encoder.counts);
+}
+
 // The drum alone. With a constant motor torque tau and no cable tension, semi-implicit Euler gives
 // w_n = (tau / c) (1 - (1 - c dt / J)^n) (the recurrence w' = w + dt (tau - c w) / J summed by hand).
 TEST(DrumModel, TorqueModeFollowsTheDampedRecurrenceAndItsLimit) {

@@ -26,21 +26,21 @@ struct ToleranceRange {
 };
 
 struct ToleranceEnvelope {
-  std::string source_name;                // the file, for messages
+  std::string source_name;                      // the file, for messages
   ToleranceRange axial_stiffness_factor{1, 1};  // per cable, on the robot file's EA0, each cable on its own
-  ToleranceRange mass_factor{1, 1};       // on the scenario's mass_kg (platform + payload), once per run
-  ToleranceRange tension_noise_n{0, 0};   // per gauge: white noise RMS
-  ToleranceRange tension_offset_n{0, 0};  // per gauge
-  ToleranceRange tension_gain_error{0, 0};  // per gauge, relative
-  ToleranceRange slope_noise_rad{0, 0};   // per slope sensor
+  ToleranceRange mass_factor{1, 1};             // on the scenario's mass_kg (platform + payload), once per run
+  ToleranceRange tension_noise_n{0, 0};         // per gauge: white noise RMS
+  ToleranceRange tension_offset_n{0, 0};        // per gauge
+  ToleranceRange tension_gain_error{0, 0};      // per gauge, relative
+  ToleranceRange slope_noise_rad{0, 0};         // per slope sensor
   ToleranceRange slope_offset_rad{0, 0};
-  ToleranceRange encoder_zero_m{0, 0};    // per drum: the homing's error
-  ToleranceRange sensor_delay_s{0, 0};    // per winch, its tension and slope sensors alike
+  ToleranceRange encoder_zero_m{0, 0};  // per drum: the homing's error
+  ToleranceRange sensor_delay_s{0, 0};  // per winch, its tension and slope sensors alike
   // Events, each at a time uniform in event_window (fractions of the motion between the start and end holds).
   ToleranceRange event_window{0.1, 0.9};
-  double restart_probability = 0;  // one winch, uniform among the cables, killed and restarted...
-  ToleranceRange restart_down_s{0, 0};  // ...this long after
-  double gauge_failure_probability = 0;  // one gauge, uniform among the cables, fails as one of:
+  double restart_probability = 0;                  // one winch, uniform among the cables, killed and restarted...
+  ToleranceRange restart_down_s{0, 0};             // ...this long after
+  double gauge_failure_probability = 0;            // one gauge, uniform among the cables, fails as one of:
   std::vector<SensorFailure> gauge_failure_kinds;  // kNoisy, kDrifting, kStuck (uniform among them)
   ToleranceRange gauge_noisy_n{0, 0};              // kNoisy: the added noise RMS
   ToleranceRange gauge_drift_n_per_s{0, 0};        // kDrifting: the drift rate (either sign)
@@ -75,15 +75,15 @@ struct ToleranceSample {
 // One sample for `cable_count` cables whose nominal sensors are `nominal` (their quantum and sample period
 // are kept). The same envelope, count and seed give the same sample on every platform (sim/random.h), and
 // each quantity has its own stream, so widening one range changes no other quantity's draw.
-ToleranceSample DrawToleranceSample(const ToleranceEnvelope& envelope, const PlantSensorSpecs& nominal,
-                                    int cable_count, std::uint64_t seed);
+ToleranceSample DrawToleranceSample(const ToleranceEnvelope& envelope, const PlantSensorSpecs& nominal, int cable_count,
+                                    std::uint64_t seed);
 
 // Makes `scenario`'s plant the sample's truth: its cables' EA0 factors, its sensors, the carried mass
 // (carried_mass_kg = mass_factor x mass_kg; the coordinator still plans with mass_kg), and the events in its
 // fault plan at motion_start_s + fraction x (motion_end_s - motion_start_s). false with `error` when the
 // scenario already injects what the sample would (a killed winch, a carried mass of its own).
-bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, double motion_end_s,
-                          Scenario* scenario, std::string* error);
+bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, double motion_end_s, Scenario* scenario,
+                          std::string* error);
 
 // The sample as JSON text (an object), with its resolved event times: the summary's "tolerance_sample".
 std::string ToleranceSampleJson(const ToleranceSample& sample, const Scenario& applied);
