@@ -41,11 +41,11 @@ bool CablesAt(const robot::RobotModel& robot, const robot::MassProperties& body,
     *error = "feedback margin: inverse kinematics failed at the pose";
     return false;
   }
-  const catenary::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.cable.axial_stiffness_n};
   out->wrench = VectorXd::Zero(n);
   out->tbx = VectorXd::Zero(m);
   const Vector3 com_offset = pose.rotation * body.center_of_mass_m;
   for (int i = 0; i < m; ++i) {
+    const catenary::CableProperties<double> props{robot.cable.weight_per_length_n_per_m, robot.AxialStiffnessN(i)};
     catenary::CatenarySolution<double> sol;
     if (catenary::SolveForward(catenary::PlaneEndpoint<double>{g[i].span_m, g[i].height_m}, lengths(i), props,
                                static_cast<const catenary::CatenarySolution<double>*>(nullptr),
@@ -225,26 +225,32 @@ bool MarginOfPoles(const MatrixXd& loop, double period, FeedbackMargin* out, std
 bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProperties& body,
                            const coordinator::PosePlan& plan, const FeedbackLoopParameters& p, FeedbackMargin* out,
                            std::string* error) {
-  const int n = robot.point_mass ? 3 : 6;
-  const int m = robot.cable_count;
+  return ComputeFeedbackMargin(robot, robot, body, plan, p, out, error);
+}
+
+bool ComputeFeedbackMargin(const robot::RobotModel& model, const robot::RobotModel& plant,
+                           const robot::MassProperties& plant_body, const coordinator::PosePlan& plan,
+                           const FeedbackLoopParameters& p, FeedbackMargin* out, std::string* error) {
+  const int n = model.point_mass ? 3 : 6;
+  const int m = model.cable_count;
   VectorXd lengths(m);
   VectorXd slope(m);
   for (int i = 0; i < m; ++i) {
     const coordinator::CableSetpointPlan& c = plan.cable[static_cast<std::size_t>(i)];
     lengths(i) = c.unstrained_length_m;
     double s = 0;
-    if (!coordinator::UnstrainedLengthPerForce(robot, c, p.model, &s)) {
+    if (!coordinator::UnstrainedLengthPerForce(model, c, p.model, &s)) {
       *error = "feedback margin: no dL0/dtbx for cable " + std::to_string(i + 1);
       return false;
     }
     slope(i) = s;
   }
   Jacobians j;
-  if (!Linearise(robot, body, plan.pose, lengths, n, &j, error)) return false;
+  if (!Linearise(plant, plant_body, plan.pose, lengths, n, &j, error)) return false;
   MatrixXd null_space;
-  if (!NullSpaceMatrix(robot, plan, p, n, &null_space, error)) return false;
+  if (!NullSpaceMatrix(model, plan, p, n, &null_space, error)) return false;
   MatrixXd phi, gamma;
-  PlatformHold(body, plan, p, j, n, m, &phi, &gamma);
+  PlatformHold(plant_body, plan, p, j, n, m, &phi, &gamma);
   const int update_every = p.estimator_update_every > 0 ? p.estimator_update_every : 1;
   const double period = p.control_period_s * update_every;
   const MatrixXd loop = LoopOverPeriod(p, j, slope, null_space, phi, gamma, n, m, period);

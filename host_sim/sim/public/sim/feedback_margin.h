@@ -52,6 +52,13 @@ bool ComputeFeedbackMargin(const robot::RobotModel& robot, const robot::MassProp
                            const coordinator::PosePlan& plan, const FeedbackLoopParameters& p, FeedbackMargin* out,
                            std::string* error);
 
+// The same when the plant is not what the winches and the coordinator believe: `model` gives the firmware's
+// dL0/dtbx and the coordinator's null-space term, `plant` (its cables' own EA0: axial_stiffness_factor) and
+// `plant_body` (the carried mass) the platform and the cables' linearisation, at the plan's pose and lengths.
+bool ComputeFeedbackMargin(const robot::RobotModel& model, const robot::RobotModel& plant,
+                           const robot::MassProperties& plant_body, const coordinator::PosePlan& plan,
+                           const FeedbackLoopParameters& p, FeedbackMargin* out, std::string* error);
+
 // The estimator bandwidth (Hz, in [1e-3, 100]) at which the least damping ratio crosses zero, by bisection on
 // a log scale (100 when the loop is stable up to there, -1 when the pose cannot be linearised).
 double CriticalEstimatorBandwidth(const robot::RobotModel& robot, const robot::MassProperties& body,
