@@ -22,6 +22,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       winch_controller_test.cc
       winch_drive_refusal_test.cc
       winch_planned_feedback_test.cc
+      winch_stiffness_write_test.cc
       winch_stop_latch_test.cc
       winch_timeout_edges_test.cc
     LIBS cdpr_winch cdpr_hal_testing cdpr_cable_reference)

@@ -5,6 +5,7 @@
 
 #include "cable/catenary.h"
 #include "cable/length_sensitivity.h"
+#include "hal/finite.h"
 #include "winch/clamp.h"
 #include "winch/feedback_correction.h"
 #include "winch/state_machine.h"
@@ -275,16 +276,54 @@ void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, st
 }
 
 void WinchController::HandleParameterRequest(const protocol::ParameterRequest& request) {
-  // A winch in fault (drive off, brake on) is repaired one field at a time: whatever stopped it, a bad
-  // stored configuration, or a written range that the cable's own readings fall outside of (those fault
-  // again in the first cycle after a reset, before any frame is taken).
-  const bool repairing = state_ == WinchState::kFault;
-  const bool writable = state_ == WinchState::kPreOperational || repairing;
   bool changed = false;
-  const protocol::ParameterResponse response = parameters_.Handle(request, writable, repairing, config_, changed);
-  if (changed) ApplyTiming();
+  const protocol::ParameterResponse response = parameters_.Handle(request, AccessFor(request.key), config_, changed);
+  if (changed) TakeWrittenParameter();
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
   if (protocol::Encode(response, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
+}
+
+// Pre-operational and fault take every key. A winch in fault (drive off, brake on) is repaired one field at
+// a time: whatever stopped it, a bad stored configuration, or a written range that the cable's own readings
+// fall outside of (those fault again in the first cycle after a reset, before any frame is taken). Hold
+// and operational take only the cable's EA0, which the coordinator calibrates during a run. Commits where
+// the drum is stopped.
+[[gnu::noinline, gnu::cold]] ParameterAccess WinchController::AccessFor(ParameterKey key) const {
+  ParameterAccess access;
+  access.repairing = state_ == WinchState::kFault;
+  access.commit = state_ == WinchState::kPreOperational || state_ == WinchState::kFault || state_ == WinchState::kHold;
+  if (state_ == WinchState::kPreOperational || access.repairing) {
+    access.write = ParameterStatus::kOk;
+  } else if (key == ParameterKey::kCableAxialStiffnessN) {
+    access.write = StiffnessWriteAccess();
+  }
+  return access;
+}
+
+// Hold: the drum is braked and no length is commanded (the next start resynchronises to the drum).
+// Operational: while the cable model is valid, this cycle and since the last feedback (a cable end, nu and
+// eta within their limits); else kModelInvalid, and a retry succeeds once it is. The new EA0 then enters
+// without a step in the target (TakeWrittenStiffness), which takes the model at both EA0. Whether the
+// reference runs at its speed or acceleration limits does not matter: the target stays continuous, and the
+// reference follows it within the limits as it does any target.
+ParameterStatus WinchController::StiffnessWriteAccess() const {
+  if (state_ == WinchState::kHold) return ParameterStatus::kOk;
+  if (state_ != WinchState::kOperational) return ParameterStatus::kWrongState;
+  const bool model_valid = record_.measurements_valid && record_.estimate_valid && ModelValidSinceFeedback();
+  return model_valid ? ParameterStatus::kOk : ParameterStatus::kModelInvalid;
+}
+
+// Stopped (pre-operational, fault), a write re-derives every cycle constant, as at boot. In hold, and with
+// planned feedback (the target is the setpoint: EA0 enters no commanded length), the cable model at once.
+// With the correction in force the control loop takes it at its next exchange cycle.
+[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenParameter() {
+  if (state_ == WinchState::kOperational && feedback_use_ != FeedbackUse::kPlannedTension) {
+    stiffness_change_pending_ = true;
+  } else if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
+    ApplyModel();
+  } else {
+    ApplyTiming();
+  }
 }
 
 void WinchController::Supervise(std::int64_t now_ns) {
@@ -314,6 +353,11 @@ void WinchController::Supervise(std::int64_t now_ns) {
 void WinchController::Control(std::int64_t now_ns) {
   if (state_ != WinchState::kOperational) {
     previous_target_valid_ = false;
+    // Stopped before the loop took a written EA0: no length is commanded, so at once.
+    if (stiffness_change_pending_) {
+      stiffness_change_pending_ = false;
+      ApplyModel();
+    }
     return;
   }
   const float dt_s = dt_s_;
@@ -342,7 +386,10 @@ void WinchController::Control(std::int64_t now_ns) {
       // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
       // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
       const float error = measured - planned;
-      if (feedback_due_) estimator_state_ = UpdateEstimator(error, estimator_, estimator_state_);
+      if (feedback_due_) {
+        estimator_state_ = UpdateEstimator(error, estimator_, estimator_state_);
+        if (stiffness_change_pending_) TakeWrittenStiffness(planned, error);
+      }
       used = UsedHorizontalForce(planned, error, estimator_, estimator_state_);
       cable::LengthChange<float> change{0.0f, 0.0f};
       ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
@@ -401,6 +448,55 @@ void WinchController::Control(std::int64_t now_ns) {
   if (ms == cable::Status::kOk)
     ms = cable::Evaluate(planned_n, record_.estimated_end, cable_, model_order_, &at_planned);
   if (ms == cable::Status::kOk) target_m += at_used.unstrained_length_m - at_planned.unstrained_length_m;
+  return ms;
+}
+
+// An EA0 written while the correction is in force enters without a step in the target length. The
+// correction L0(used, B^) - L0(planned, B^) depends on EA0 through L0 and through B^ (the forward model
+// places B with it), so the estimator's state is moved by the tbx that makes this cycle's correction with
+// the new EA0 equal to the one with the old. From there the loop runs with the new EA0 and reaches its
+// correction at the estimator's own rate, as it does after a start (docs/winch_firmware.md, "Parameters").
+// Where either model fails the new one is taken as it is: the cycle's own model check then holds the winch.
+[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenStiffness(float planned_n, float error_n) {
+  stiffness_change_pending_ = false;
+  const float used_n = UsedHorizontalForce(planned_n, error_n, estimator_, estimator_state_);
+  float before_m = 0.0f;
+  const bool have_before = Correction(planned_n, used_n, before_m) == cable::Status::kOk;
+  cable_ = CableOf(config_);
+  SensorFrontEnd::EstimateCable(cable_, record_);
+  float matching_n = used_n;
+  if (!have_before || !record_.estimate_valid || !MatchingForce(planned_n, before_m, matching_n)) return;
+  const float shift_n = matching_n - used_n;
+  estimator_state_.filtered_n += shift_n;
+  estimator_state_.second_n += shift_n;
+  estimator_state_.used_n += shift_n;
+}
+
+// The tbx at which the model in force gives the correction `correction_m`, by Newton's method from `used_n`
+// on dL0/dtbx: three steps take a relative change of EA0 of tens of percent to float resolution.
+bool WinchController::MatchingForce(float planned_n, float correction_m, float& used_n) const {
+  for (int i = 0; i < 3; ++i) {
+    float change_m = 0.0f;
+    cable::LengthSensitivity<float> slope{0.0f, 0.0f, 0.0f};
+    if (Correction(planned_n, used_n, change_m) != cable::Status::kOk ||
+        cable::EvaluateLengthSensitivity(used_n, record_.estimated_end, cable_, model_order_, &slope) !=
+            cable::Status::kOk) {
+      return false;
+    }
+    used_n += (correction_m - change_m) / slope.length_per_force_m_per_n;
+  }
+  return hal::IsFinite(used_n);
+}
+
+// L0(used, B^) - L0(planned, B^) as the control loop computes it (out of the cycle: the loop keeps its own).
+cable::Status WinchController::Correction(float planned_n, float used_n, float& change_m) const {
+  cable::LengthChange<float> change{0.0f, 0.0f};
+  const cable::Status ms =
+      cable::UnstrainedLengthChange(planned_n, used_n, record_.estimated_end, cable_, model_order_, &change);
+  change_m = 0.0f;
+  if (ms != cable::Status::kOk) return ms;
+  if (change.error_estimate_m > kCorrectionToleranceM) return ExactLengthChange(planned_n, used_n, change_m);
+  change_m = change.change_m;
   return ms;
 }
 

@@ -248,6 +248,7 @@ enum class ParameterStatus : std::uint8_t {
   kBadCommand = 7,
   kInconsistent = 8,
   kNotInteger = 9,
+  kModelInvalid = 10,
 };
 
 constexpr bool IsKnown(ParameterStatus value) {
@@ -262,6 +263,7 @@ constexpr bool IsKnown(ParameterStatus value) {
     case ParameterStatus::kBadCommand:
     case ParameterStatus::kInconsistent:
     case ParameterStatus::kNotInteger:
+    case ParameterStatus::kModelInvalid:
       return true;
   }
   return false;
@@ -279,6 +281,7 @@ constexpr const char* Name(ParameterStatus value) {
     case ParameterStatus::kBadCommand: return "bad_command";
     case ParameterStatus::kInconsistent: return "inconsistent";
     case ParameterStatus::kNotInteger: return "not_integer";
+    case ParameterStatus::kModelInvalid: return "model_invalid";
   }
   return "unknown";
 }

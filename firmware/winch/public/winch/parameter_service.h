@@ -1,8 +1,8 @@
 // The winch's parameter service: the configuration loaded from parameter storage at boot, and the bus's
-// read / write / commit requests answered against it. It holds the rules (which state takes writes, how a
-// winch in fault is repaired one field at a time, what is stored), not the configuration: the controller
-// owns that and re-derives its cycle constants when `Handle` reports a change. Inline: the frame loop
-// flattens it.
+// read / write / commit requests answered against it. It holds the rules of a request (the checks, how a
+// winch in fault is repaired one field at a time, what is stored), not the configuration nor which
+// requests the winch's state allows: the controller owns both (ParameterAccess) and re-derives its cycle
+// constants when `Handle` reports a change. Inline: the frame loop flattens it.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +14,17 @@
 #include "winch/config.h"
 
 namespace cdpr::winch {
+
+// What the winch's state allows one request (the controller decides: the key and the drum's condition
+// matter). `write`: kOk, or the status a write is refused with. `repairing`: in fault, a write is
+// range-checked alone (the reset command checks the whole), so a configuration that stopped the winch can
+// be repaired over the bus whatever it breaks. `commit`: the staged writes may be made persistent now (one
+// flash erase-write, which stalls the processor for longer than a control period: not while operational).
+struct ParameterAccess {
+  ParameterStatus write = ParameterStatus::kWrongState;
+  bool repairing = false;
+  bool commit = false;
+};
 
 class ParameterService {
  public:
@@ -42,10 +53,9 @@ class ParameterService {
     return storage_ok;
   }
 
-  // One request. `writable`: pre-operational or fault (the drum is not moving). `repairing`: in fault, a
-  // write is range-checked alone (the reset command checks the whole), so a configuration that stopped the
-  // winch can be repaired over the bus whatever it breaks. `changed`: `config` took the written value.
-  protocol::ParameterResponse Handle(const protocol::ParameterRequest& request, bool writable, bool repairing,
+  // One request under what the controller's state allows it (`access`). `changed`: `config` took the
+  // written value.
+  protocol::ParameterResponse Handle(const protocol::ParameterRequest& request, const ParameterAccess& access,
                                      WinchConfig& config, bool& changed) {
     protocol::ParameterResponse response;
     response.command = request.command;
@@ -53,19 +63,20 @@ class ParameterService {
     response.key = request.key;
     response.value = __builtin_nanf("");
     changed = false;
+    const bool writable = access.write == ParameterStatus::kOk;
     switch (request.command) {
       case protocol::ParameterCommand::kRead:
         response.status = GetParameter(config, request.key, response.value);
         break;
       case protocol::ParameterCommand::kWrite:
-        response.status = writable ? Write(request, repairing, config) : ParameterStatus::kWrongState;
+        response.status = writable ? Write(request, access.repairing, config) : access.write;
         changed = response.status == ParameterStatus::kOk;
         // The value now in force (the old one after a refusal); an unknown key leaves the NaN in place and
         // the status already says kUnknownKey.
         if (writable) (void)GetParameter(config, request.key, response.value);
         break;
       case protocol::ParameterCommand::kCommit:
-        if (!writable) {
+        if (!access.commit) {
           response.status = ParameterStatus::kWrongState;
         } else {
           response.status =

@@ -87,6 +87,9 @@ class WinchController {
   FaultCode fault() const { return fault_; }  // kNone unless in hold or fault because of one
   bool drive_fault_latched() const { return drive_fault_latched_; }
   const WinchConfig& config() const { return config_; }
+  // The EA0 the cable model runs with: config().axial_stiffness_n, except between a write while
+  // operational and the exchange cycle that takes it.
+  float axial_stiffness_in_force_n() const { return cable_.axial_stiffness_n; }
   const CycleRecord& last_cycle() const { return record_; }
   const WinchCounters& counters() const { return counters_; }
   const FaultCounters& fault_counters() const { return fault_counters_; }
@@ -105,6 +108,12 @@ class WinchController {
   [[nodiscard]] bool ResetFault();
   void HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns);
   void HandleParameterRequest(const protocol::ParameterRequest& request);
+  [[nodiscard]] ParameterAccess AccessFor(ParameterKey key) const;
+  [[nodiscard]] ParameterStatus StiffnessWriteAccess() const;
+  void TakeWrittenParameter();
+  void TakeWrittenStiffness(float planned_n, float error_n);
+  [[nodiscard]] bool MatchingForce(float planned_n, float correction_m, float& used_n) const;
+  [[nodiscard]] cable::Status Correction(float planned_n, float used_n, float& change_m) const;
   void Supervise(std::int64_t now_ns);
   void Control(std::int64_t now_ns);
   void Publish(std::int64_t now_ns);
@@ -163,7 +172,8 @@ class WinchController {
   bool previous_target_valid_ = false;
   bool have_sync_ = false;
   bool feedback_due_ = false;
-  bool drive_fault_latched_ = false;  // a stop command was refused: fault until the node restarts
+  bool drive_fault_latched_ = false;       // a stop command was refused: fault until the node restarts
+  bool stiffness_change_pending_ = false;  // config_'s EA0 written while operational, for the loop to take
   std::uint8_t last_sync_counter_ = 0;
   std::uint8_t warnings_since_feedback_ = 0;
   std::uint8_t heartbeat_tx_sequence_ = 0;
