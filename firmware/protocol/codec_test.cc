@@ -274,6 +274,8 @@ TEST(Enums, WinchParameterKeysStatusesAndStalenessCodes) {
   EXPECT_EQ(static_cast<int>(ParameterStatus::kInconsistent), 8);
   EXPECT_STREQ(Name(ParameterStatus::kNotInteger), "not_integer");
   EXPECT_EQ(static_cast<int>(ParameterStatus::kNotInteger), 9);
+  EXPECT_STREQ(Name(ParameterStatus::kModelInvalid), "model_invalid");
+  EXPECT_EQ(static_cast<int>(ParameterStatus::kModelInvalid), 10);
   EXPECT_STREQ(Name(FaultCode::kTensionSensorStale), "tension_sensor_stale");
   EXPECT_EQ(static_cast<int>(FaultCode::kTensionSensorStale), 21);
   EXPECT_EQ(static_cast<int>(FaultCode::kSlopeSensorStale), 22);

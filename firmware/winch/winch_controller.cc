@@ -472,24 +472,25 @@ void WinchController::Control(std::int64_t now_ns) {
   estimator_state_.used_n += shift_n;
 }
 
-// The tbx at which the model in force gives the correction `correction_m`, by Newton's method from `used_n`
-// on dL0/dtbx: three steps take a relative change of EA0 of tens of percent to float resolution.
+// The tbx at which the model in force gives the correction `correction_m`, from `used_n`. The correction is
+// nearly linear in the tbx difference (its slope dL0/dtbx at the midpoint changes by the relative change of
+// the midpoint, a few percent for tens of percent of EA0), so scaling the difference by the ratio of the
+// corrections converges at that rate: three steps leave a few 1e-6 of the shift.
 bool WinchController::MatchingForce(float planned_n, float correction_m, float& used_n) const {
+  if (correction_m == 0.0f) {
+    used_n = planned_n;
+    return true;
+  }
   for (int i = 0; i < 3; ++i) {
     float change_m = 0.0f;
-    cable::LengthSensitivity<float> slope{0.0f, 0.0f, 0.0f};
-    if (Correction(planned_n, used_n, change_m) != cable::Status::kOk ||
-        cable::EvaluateLengthSensitivity(used_n, record_.estimated_end, cable_, model_order_, &slope) !=
-            cable::Status::kOk) {
-      return false;
-    }
-    used_n += (correction_m - change_m) / slope.length_per_force_m_per_n;
+    if (Correction(planned_n, used_n, change_m) != cable::Status::kOk || change_m == 0.0f) return false;
+    used_n = planned_n + (used_n - planned_n) * (correction_m / change_m);
   }
   return hal::IsFinite(used_n);
 }
 
 // L0(used, B^) - L0(planned, B^) as the control loop computes it (out of the cycle: the loop keeps its own).
-cable::Status WinchController::Correction(float planned_n, float used_n, float& change_m) const {
+[[gnu::noinline]] cable::Status WinchController::Correction(float planned_n, float used_n, float& change_m) const {
   cable::LengthChange<float> change{0.0f, 0.0f};
   const cable::Status ms =
       cable::UnstrainedLengthChange(planned_n, used_n, record_.estimated_end, cable_, model_order_, &change);

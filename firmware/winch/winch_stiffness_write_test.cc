@@ -229,24 +229,22 @@ TEST_F(WinchStiffnessWriteTest, WhileTheReferenceRunsAtItsLimitsIsTakenWithoutAS
   EXPECT_NEAR(step, (previous - before_previous) / 3.0, kRoundingM);
 }
 
-TEST_F(WinchStiffnessWriteTest, WhileNuIsAboveItsLimitIsRefusedAsModelInvalid) {
-  config_.nu_limit = 1e-6f;  // every cycle warns nu above its limit
+// The validity limits set so low that every cycle warns: nu = w xb / tbx, eta = max tension / EA0.
+class WinchStiffnessWriteModelInvalidTest : public WinchStiffnessWriteTest,
+                                            public ::testing::WithParamInterface<std::uint8_t> {};
+
+TEST_P(WinchStiffnessWriteModelInvalidTest, IsRefusedWhileTheModelWarns) {
+  (GetParam() == warning::kNuAboveLimit ? config_.nu_limit : config_.eta_limit) = 1e-6f;
   BootToOperational();
   Cycles(20);
-  ASSERT_NE(controller_->last_cycle().warnings & warning::kNuAboveLimit, 0);
+  ASSERT_NE(controller_->last_cycle().warnings & GetParam(), 0);
   EXPECT_EQ(Write(kCalibratedStiffnessN), ParameterStatus::kModelInvalid);
   EXPECT_TRUE(std::isnan(sent_.last_parameter_response.value));
   ExpectUnchanged();
 }
 
-TEST_F(WinchStiffnessWriteTest, WhileEtaIsAboveItsLimitIsRefusedAsModelInvalid) {
-  config_.eta_limit = 1e-6f;  // every cycle warns eta above its limit
-  BootToOperational();
-  Cycles(20);
-  ASSERT_NE(controller_->last_cycle().warnings & warning::kEtaAboveLimit, 0);
-  EXPECT_EQ(Write(kCalibratedStiffnessN), ParameterStatus::kModelInvalid);
-  ExpectUnchanged();
-}
+INSTANTIATE_TEST_SUITE_P(NuAndEta, WinchStiffnessWriteModelInvalidTest,
+                         ::testing::Values(warning::kNuAboveLimit, warning::kEtaAboveLimit));
 
 TEST_F(WinchStiffnessWriteTest, EveryOtherKeyIsRefusedInHoldAsWhileOperational) {
   BootToOperational();
