@@ -43,6 +43,18 @@ if(CMAKE_CROSSCOMPILING)
     LIBS cdpr_winch cdpr_hal_mps2_an386 cdpr_hal_testing
     TIMEOUT 60)
   target_include_directories(winch_image_test PRIVATE "${winch_image_dir}")
+  # The cable's EA0 written while operational: taken without a step in the target, committed in hold.
+  cdpr_add_target_image(winch_stiffness_image_test
+    SOURCES
+      "${winch_image_dir}/winch_stiffness_image_test.cc"
+      "${winch_image_dir}/drum_plant.cc"
+    LIBS cdpr_winch cdpr_hal_mps2_an386 cdpr_hal_testing
+    TIMEOUT 60)
+  target_include_directories(winch_stiffness_image_test PRIVATE "${winch_image_dir}")
+  # A PASS_REGULAR_EXPRESSION makes CTest ignore the exit status: the image prints its verdict (its exit
+  # status) after the figures, and only verdict=0 passes.
+  set_tests_properties(target.winch_stiffness_image_test PROPERTIES
+    PASS_REGULAR_EXPRESSION "ea0_write_cycle_insns=[0-9]+.*verdict=0\n")
   # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.
   set_tests_properties(target.winch_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")

@@ -1,0 +1,255 @@
+// The cable's EA0 written while the winch runs, on the Cortex-M4F under QEMU: the coordinator script starts
+// the winch, holds the length with a plan 15 % below the measured tbx (so the feedback correction is some
+// millimetres), writes a 13 % lower EA0 once the estimator has settled, commits while operational (refused),
+// holds, and commits again. A drum model turns at the commanded speed (1 ms speed-loop lag).
+// Passes (exit 0) when the write is answered ok with the value, the loop takes it within an exchange period,
+// the target does not step (the cycle that takes it commands what the old EA0 would have, within the
+// float rounding; no later step above the estimator's alpha of the change), the correction settles at the
+// new EA0's (the ratio of the two corrections is the ratio of the stiffnesses: the cable is taut, nu 0.005),
+// the commit is refused while operational and taken in hold, and storage holds the value after a power
+// cycle. It prints the figures and the instructions of the cycle that takes the write.
+#include <cmath>
+#include <cstdint>
+
+#include "board/console.h"
+#include "board/hal_backend.h"
+#include "drum_plant.h"
+#include "hal/testing/fake_cable_sensors.h"
+#include "hal/testing/fake_drum.h"
+#include "hal/testing/fake_parameter_storage.h"
+#include "protocol/frames.h"
+#include "winch/feedback_correction.h"
+#include "winch/winch_controller.h"
+
+namespace cdpr::target_tests {
+namespace {
+
+using protocol::ParameterCommand;
+using protocol::ParameterKey;
+using protocol::ParameterStatus;
+using protocol::StateCommandCode;
+using winch::WinchState;
+
+constexpr std::uint8_t kNode = 1;
+constexpr float kTwoPi = 6.28318530718f;
+constexpr float kTension = 1500.0f;
+constexpr float kSlope = -0.45f;
+constexpr float kLength = 10.0f;
+constexpr float kCalibratedStiffnessN = 250000.0f;
+constexpr float kBandwidthHz = 2.0f;  // the estimator settles in 2 s (e^-25 of a change left)
+constexpr int kStartCycle = 10;
+constexpr int kMotionStart = 12;
+constexpr int kWriteCycle = 2501;  // between two Syncs: taken at the next one
+constexpr int kWindowEnd = kWriteCycle + 400;
+constexpr int kOperationalCommitCycle = 5001;
+constexpr int kHoldCycle = 5010;
+constexpr int kCommitCycle = 5020;
+constexpr int kEndCycle = 5030;
+// Two float targets near 10 m that agree in exact arithmetic differ by at most their rounding, 2 ulp.
+constexpr float kRoundingM = 2e-6f;
+
+winch::WinchConfig ImageConfig() {
+  winch::WinchConfig c;
+  c.node_id = kNode;
+  c.feedback_bandwidth_hz = kBandwidthHz;
+  return c;
+}
+
+board::SysTickControlTick g_tick;
+board::LoopbackCan g_can;
+hal::testing::FakeDrumActuator g_drum{100.0f, 200.0f};
+hal::testing::FakeDrumEncoder g_encoder;
+hal::testing::FakeTensionSensor g_tension;
+hal::testing::FakeSlopeSensor g_slope;
+hal::testing::FakeParameterStorage<8> g_storage;
+board::TickWatchdog g_watchdog;
+const winch::WinchConfig g_config = ImageConfig();
+const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
+DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
+winch::WinchController g_controller{
+    winch::WinchHal{g_tick, g_can, g_drum, g_encoder, g_tension, g_slope, g_storage, &g_watchdog}, g_config};
+
+struct Results {
+  ParameterStatus write_status = ParameterStatus::kBadCommand;
+  float write_value = 0.0f;
+  ParameterStatus operational_commit = ParameterStatus::kOk;
+  ParameterStatus hold_commit = ParameterStatus::kBadCommand;
+  int taken_cycle = -1;
+  std::uint32_t taken_insns = 0;
+  float taken_step_m = 1.0f;
+  float largest_step_m = 0.0f;
+  float correction_before_m = 0.0f;
+  float correction_after_m = 0.0f;
+  bool left_operational = false;
+};
+Results g_results;
+
+void Send(const hal::CanFrame& frame) { g_can.Inject(frame); }
+
+void SendParameter(ParameterCommand command, float value) {
+  protocol::ParameterRequest request;
+  request.command = command;
+  request.key = command == ParameterCommand::kWrite ? ParameterKey::kCableAxialStiffnessN : ParameterKey::kNone;
+  request.value = value;
+  hal::CanFrame frame;
+  if (protocol::Encode(request, kNode, frame) == hal::Status::kOk) Send(frame);
+}
+
+void SendCommand(StateCommandCode code) {
+  protocol::StateCommand command;
+  command.command = code;
+  command.target_node = kNode;
+  hal::CanFrame frame;
+  if (protocol::Encode(command, frame) == hal::Status::kOk) Send(frame);
+}
+
+void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_sequence) {
+  hal::CanFrame frame;
+  if (cycle % 100 == 1) {
+    protocol::CoordinatorHeartbeat hb;
+    hb.state = protocol::CoordinatorState::kRunning;
+    hb.sequence = heartbeat_sequence;
+    heartbeat_sequence = protocol::NextSequence<4>(heartbeat_sequence);
+    if (protocol::Encode(hb, frame) == hal::Status::kOk) Send(frame);
+  }
+  if (cycle == kStartCycle) SendCommand(StateCommandCode::kEnterOperational);
+  if (cycle == kHoldCycle) SendCommand(StateCommandCode::kHold);
+  if (cycle == kWriteCycle) SendParameter(ParameterCommand::kWrite, kCalibratedStiffnessN);
+  if (cycle == kOperationalCommitCycle || cycle == kCommitCycle) SendParameter(ParameterCommand::kCommit, 0.0f);
+  if (cycle >= kMotionStart && (cycle - kMotionStart) % 4 == 0) {
+    protocol::Sync sync;
+    sync.counter = sync_counter;
+    if (protocol::Encode(sync, frame) == hal::Status::kOk) Send(frame);
+    protocol::WinchSetpoint setpoint;
+    setpoint.unstrained_length_m = kLength;
+    setpoint.horizontal_tension_n = 0.85f * kTension * std::cos(kSlope);
+    setpoint.sequence = sync_counter;
+    if (protocol::Encode(setpoint, kNode, frame) == hal::Status::kOk) Send(frame);
+    sync_counter = static_cast<std::uint8_t>(sync_counter + 1);
+  }
+}
+
+void TakeResponses(int cycle) {
+  hal::CanFrame frame;
+  protocol::AnyMessage m;
+  while (g_can.TakeSent(frame)) {
+    if (protocol::DecodeAny(frame, m) != hal::Status::kOk || m.kind != protocol::MessageKind::kParameterResponse) {
+      continue;
+    }
+    const protocol::ParameterResponse& r = m.as.parameter_response;
+    if (r.command == ParameterCommand::kWrite) {
+      g_results.write_status = r.status;
+      g_results.write_value = r.value;
+    } else if (cycle == kOperationalCommitCycle) {
+      g_results.operational_commit = r.status;
+    } else {
+      g_results.hold_commit = r.status;
+    }
+  }
+}
+
+float Correction() {
+  const winch::CycleRecord& r = g_controller.last_cycle();
+  return r.target_length_m - r.setpoint_length_m;
+}
+
+void Observe(int cycle, float previous_target, std::uint32_t insns) {
+  const float step = std::fabs(g_controller.last_cycle().target_length_m - previous_target);
+  if (cycle == kWriteCycle - 1) g_results.correction_before_m = Correction();
+  if (cycle >= kWriteCycle - 100 && cycle <= kWindowEnd && step > g_results.largest_step_m) {
+    g_results.largest_step_m = step;
+  }
+  if (g_results.taken_cycle < 0 && g_controller.axial_stiffness_in_force_n() == kCalibratedStiffnessN) {
+    g_results.taken_cycle = cycle;
+    g_results.taken_insns = insns;
+    g_results.taken_step_m = step;
+  }
+  if (cycle == kHoldCycle - 1) g_results.correction_after_m = Correction();
+  if (cycle > kMotionStart + 40 && cycle < kHoldCycle && g_controller.state() != WinchState::kOperational) {
+    g_results.left_operational = true;
+  }
+}
+
+void PutMicrometres(float metres) { board::PutUnsigned(static_cast<std::uint64_t>(std::fabs(metres) * 1e6f + 0.5f)); }
+
+void PrintResults() {
+  board::PutString("winch_stiffness_image: write=");
+  board::PutString(protocol::Name(g_results.write_status));
+  board::PutString(" taken_after_cycles=");
+  board::PutSigned(g_results.taken_cycle - kWriteCycle);
+  board::PutString(" taken_step_um=");
+  PutMicrometres(g_results.taken_step_m);
+  board::PutString(" largest_step_um=");
+  PutMicrometres(g_results.largest_step_m);
+  board::PutString(" correction_um before=");
+  PutMicrometres(g_results.correction_before_m);
+  board::PutString(" after=");
+  PutMicrometres(g_results.correction_after_m);
+  board::PutString("\nwinch_stiffness_image: commit operational=");
+  board::PutString(protocol::Name(g_results.operational_commit));
+  board::PutString(" hold=");
+  board::PutString(protocol::Name(g_results.hold_commit));
+  board::PutString("\nea0_write_cycle_insns=");
+  board::PutUnsigned(g_results.taken_insns);
+  board::PutString(" (resolution 40)\n");
+}
+
+// 0 when every check passed, else the first failed check's number.
+int Verdict() {
+  if (g_results.left_operational) return 1;
+  if (g_results.write_status != ParameterStatus::kOk || g_results.write_value != kCalibratedStiffnessN) return 2;
+  if (g_results.taken_cycle < kWriteCycle || g_results.taken_cycle > kWriteCycle + 4) return 3;
+  if (g_results.taken_step_m > kRoundingM) return 4;
+  const float full_change = g_results.correction_after_m - g_results.correction_before_m;
+  const float alpha = winch::EstimatorGain(kBandwidthHz, 0.004f);
+  if (g_results.largest_step_m > alpha * std::fabs(full_change) + kRoundingM) return 5;
+  const float ratio = g_results.correction_after_m / g_results.correction_before_m;
+  if (std::fabs(ratio - g_config.axial_stiffness_n / kCalibratedStiffnessN) > 2e-3f) return 6;
+  if (g_results.operational_commit != ParameterStatus::kWrongState) return 7;
+  if (g_results.hold_commit != ParameterStatus::kOk) return 8;
+  g_storage.PowerCycle();
+  float stored = 0.0f;
+  if (g_storage.Read(static_cast<std::uint16_t>(ParameterKey::kCableAxialStiffnessN), stored) != hal::Status::kOk ||
+      stored != kCalibratedStiffnessN) {
+    return 9;
+  }
+  return 0;
+}
+
+int Run() {
+  const float dt_s = static_cast<float>(g_controller.control_period_ns()) * 1e-9f;
+  g_plant.SetCounts(static_cast<std::int64_t>(kLength / g_meters_per_count));
+  if (g_tick.Start(g_controller.control_period_ns()) != hal::Status::kOk) return 10;
+  std::uint8_t sync_counter = 0;
+  std::uint8_t heartbeat_sequence = 0;
+  hal::Tick tick;
+  for (int cycle = 0; cycle <= kEndCycle; ++cycle) {
+    if (g_tick.Wait(tick) != hal::Status::kOk) return 11;
+    g_plant.Advance(g_drum, dt_s);
+    g_encoder.Set(g_plant.counts(), g_tick.NowNs());
+    g_tension.Set(kTension, g_tick.NowNs());
+    g_slope.Set(kSlope, g_tick.NowNs());
+    Coordinator(cycle, sync_counter, heartbeat_sequence);
+    const float previous_target = g_controller.last_cycle().target_length_m;
+    const std::uint32_t interrupts_before = board::SysTickControlTick::Interrupts();
+    const std::uint32_t counter_before = board::SysTickControlTick::CounterNow();
+    g_controller.Step(tick);
+    const std::uint32_t counter_after = board::SysTickControlTick::CounterNow();
+    const std::uint32_t interrupts_after = board::SysTickControlTick::Interrupts();
+    const std::uint32_t counts =
+        (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
+    TakeResponses(cycle);
+    Observe(cycle, previous_target, counts * 40);  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
+  }
+  PrintResults();
+  const int verdict = Verdict();
+  board::PutString("winch_stiffness_image: verdict=");
+  board::PutSigned(verdict);
+  board::PutString("\n");
+  return verdict;
+}
+
+}  // namespace
+}  // namespace cdpr::target_tests
+
+int main() { return cdpr::target_tests::Run(); }
