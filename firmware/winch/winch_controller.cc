@@ -473,9 +473,10 @@ void WinchController::Control(std::int64_t now_ns) {
 }
 
 // The tbx at which the model in force gives the correction `correction_m`, from `used_n`. The correction is
-// nearly linear in the tbx difference (its slope dL0/dtbx at the midpoint changes by the relative change of
-// the midpoint, a few percent for tens of percent of EA0), so scaling the difference by the ratio of the
-// corrections converges at that rate: three steps leave a few 1e-6 of the shift.
+// the tbx difference times dL0/dtbx at the midpoint, so scaling the difference by the ratio of the
+// corrections converges at the relative change of that slope across the shift: below 1e-4 on a taut cable
+// (elastic, nearly constant), a few percent on a sagging one far from its plan (the sag's share goes as
+// 1 / tbx^3). Three steps leave at most about 1e-4 of the shift.
 bool WinchController::MatchingForce(float planned_n, float correction_m, float& used_n) const {
   if (correction_m == 0.0f) {
     used_n = planned_n;

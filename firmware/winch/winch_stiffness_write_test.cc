@@ -86,33 +86,50 @@ TEST_F(WinchStiffnessWriteTest, WhileTrackingEntersWithoutAStepInTheTarget) {
   const double full_change = ExpectedCorrection(kCalibratedStiffnessN) - old_correction;
   ASSERT_GT(std::abs(full_change), 5e-4);
 
-  std::vector<double> targets{controller_->last_cycle().target_length_m};
-  Cycles(3);  // a write between two Syncs: taken in the next exchange cycle
-  targets.push_back(controller_->last_cycle().target_length_m);
-  ASSERT_NE(cycle_ % 4, 0);
+  struct Commanded {
+    double target_m;
+    bool exchange;  // the cycle took a Sync: the estimator's update
+  };
+  std::vector<Commanded> cycles;
+  const auto record = [&] {
+    cycles.push_back(Commanded{controller_->last_cycle().target_length_m, (cycle_ - 1) % 4 == 0});
+  };
+  record();
+  while (cycle_ % 4 != 2) {  // a write between two Syncs: taken in the next exchange cycle
+    Cycle();
+    record();
+  }
   EXPECT_EQ(Write(kCalibratedStiffnessN), ParameterStatus::kOk);
   EXPECT_EQ(sent_.last_parameter_response.value, kCalibratedStiffnessN);
   EXPECT_EQ(controller_->config().axial_stiffness_n, kCalibratedStiffnessN);
-  targets.push_back(controller_->last_cycle().target_length_m);
-  int taken_at = -1;
+  record();
+  std::size_t taken_at = 0;
   for (int i = 0; i < 400; ++i) {
-    if (taken_at < 0 && controller_->axial_stiffness_in_force_n() == kCalibratedStiffnessN) {
-      taken_at = static_cast<int>(targets.size()) - 1;
+    if (taken_at == 0 && controller_->axial_stiffness_in_force_n() == kCalibratedStiffnessN) {
+      taken_at = cycles.size() - 1;
     }
     Cycle();
-    targets.push_back(controller_->last_cycle().target_length_m);
+    record();
   }
-  ASSERT_GE(taken_at, 2);
-  ASSERT_LE(taken_at, 6) << "within an exchange period of the write";
+  const std::size_t written_at = cycles.size() - 401;
+  ASSERT_GT(taken_at, written_at);
+  ASSERT_LE(taken_at, written_at + 4) << "within an exchange period of the write";
+  ASSERT_TRUE(cycles[taken_at].exchange);
   ASSERT_EQ(controller_->state(), WinchState::kOperational);
-  // The cycle that takes the new EA0 commands what the old one would have: only rounding apart.
-  EXPECT_LE(std::abs(targets[taken_at] - targets[taken_at - 1]), kRoundingM);
-  // From there the estimator moves its state towards the new correction by alpha of what is left at each
-  // exchange, so no step between two cycles exceeds alpha |full change| (plus the rounding).
+  // The cycle that takes the new EA0 commands what the old one would have: only rounding apart. Between
+  // exchange cycles the estimator rests and the cable is at rest: the target moves by rounding alone, before
+  // the write and after it (the forward model's cable end moves with EA0: taken in the cycle, not after).
+  // In each exchange cycle from there the estimator moves its state towards the new correction by alpha of
+  // what is left, so no step exceeds alpha |full change| (plus the rounding).
+  EXPECT_LE(std::abs(cycles[taken_at].target_m - cycles[taken_at - 1].target_m), kRoundingM);
   const double alpha = EstimatorGain(config_.feedback_bandwidth_hz, 0.004f);
   double largest_step = 0.0;
-  for (std::size_t i = 1; i < targets.size(); ++i) {
-    largest_step = std::max(largest_step, std::abs(targets[i] - targets[i - 1]));
+  for (std::size_t i = 1; i < cycles.size(); ++i) {
+    const double step = std::abs(cycles[i].target_m - cycles[i - 1].target_m);
+    if (!cycles[i].exchange) {
+      EXPECT_LE(step, kRoundingM) << "cycle " << i << ", taken at " << taken_at;
+    }
+    largest_step = std::max(largest_step, step);
   }
   EXPECT_LE(largest_step, alpha * std::abs(full_change) + kRoundingM);
   EXPECT_LT(largest_step, 0.01 * std::abs(full_change));
