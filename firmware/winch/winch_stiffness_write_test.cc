@@ -57,14 +57,18 @@ class WinchStiffnessWriteTest : public testing::Bench {
     const CycleRecord& r = controller_->last_cycle();
     return double(r.target_length_m) - double(r.setpoint_length_m);
   }
-  // L0(tbx measured, B) - L0(tbx planned, B) for a cable of `stiffness_n`, B where that cable ends with the
-  // sensors' readings and the encoder's length.
+  // L0(tbx used, B) - L0(tbx planned, B) for a cable of `stiffness_n`, B where that cable ends with the
+  // sensors' readings and the encoder's length; settled, the tbx used is the measured one (blend: that
+  // share of the difference).
   double ExpectedCorrection(float stiffness_n) {
     WinchConfig c = controller_->config();
     c.axial_stiffness_n = stiffness_n;
     const testing::ExactCable cable = testing::MeasuredCable(plant_, c);
-    return double(testing::LiteralUnstrainedLength(cable.horizontal_force_n, cable, c) -
-                  testing::LiteralUnstrainedLength(setpoint_tbx_n_, cable, c));
+    const cable_reference::Quad weight = c.feedback_use == FeedbackUse::kBlend ? c.feedback_blend : 1.0f;
+    const cable_reference::Quad planned = setpoint_tbx_n_;
+    const cable_reference::Quad used = planned + weight * (cable.horizontal_force_n - planned);
+    return double(testing::LiteralUnstrainedLength(used, cable, c) -
+                  testing::LiteralUnstrainedLength(planned, cable, c));
   }
   bool Stored(float& value) const { return plant_.storage.Read(kStiffnessKey, value) == hal::Status::kOk; }
   void ExpectUnchanged() {
@@ -77,14 +81,24 @@ class WinchStiffnessWriteTest : public testing::Bench {
 
 // --- Accepted where it is safe ---------------------------------------------------------------------------
 
-TEST_F(WinchStiffnessWriteTest, WhileTrackingEntersWithoutAStepInTheTarget) {
+// Measured and blend feedback: both correct the length from the estimator's state.
+class WinchStiffnessWriteFeedbackTest : public WinchStiffnessWriteTest,
+                                        public ::testing::WithParamInterface<FeedbackUse> {
+ protected:
+  WinchStiffnessWriteFeedbackTest() { config_.feedback_use = GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(MeasuredAndBlend, WinchStiffnessWriteFeedbackTest,
+                         ::testing::Values(FeedbackUse::kMeasuredTension, FeedbackUse::kBlend));
+
+TEST_P(WinchStiffnessWriteFeedbackTest, WhileTrackingEntersWithoutAStepInTheTarget) {
   BootToOperational();
   Cycles(kSettleCycles);
   const double old_correction = Correction();
   ASSERT_NEAR(old_correction, ExpectedCorrection(kDefaultStiffnessN), 3e-6);
   // Taken all at once the new EA0 would step the target by this much: the test below would see it.
   const double full_change = ExpectedCorrection(kCalibratedStiffnessN) - old_correction;
-  ASSERT_GT(std::abs(full_change), 5e-4);
+  ASSERT_GT(std::abs(full_change), 3e-4);
 
   struct Commanded {
     double target_m;
@@ -135,7 +149,7 @@ TEST_F(WinchStiffnessWriteTest, WhileTrackingEntersWithoutAStepInTheTarget) {
   EXPECT_LT(largest_step, 0.01 * std::abs(full_change));
 }
 
-TEST_F(WinchStiffnessWriteTest, AfterTheTransitionTheCorrectionIsTheNewStiffness) {
+TEST_P(WinchStiffnessWriteFeedbackTest, AfterTheTransitionTheCorrectionIsTheNewStiffness) {
   BootToOperational();
   Cycles(kSettleCycles);
   CyclesToTheNextSync();
@@ -145,7 +159,7 @@ TEST_F(WinchStiffnessWriteTest, AfterTheTransitionTheCorrectionIsTheNewStiffness
   ASSERT_EQ(controller_->state(), WinchState::kOperational);
   // As the existing correction tests: both sides are float sums near 10 m, the derivative's error < 1 um.
   EXPECT_NEAR(Correction(), ExpectedCorrection(kCalibratedStiffnessN), 3e-6);
-  EXPECT_GT(std::abs(Correction() - ExpectedCorrection(kDefaultStiffnessN)), 5e-4);
+  EXPECT_GT(std::abs(Correction() - ExpectedCorrection(kDefaultStiffnessN)), 3e-4);
 }
 
 TEST_F(WinchStiffnessWriteTest, InHoldIsTakenAtOnce) {
@@ -235,7 +249,7 @@ TEST_F(WinchStiffnessWriteTest, WhileTheReferenceRunsAtItsLimitsIsTakenWithoutAS
   Cycles(3);
   const double previous = controller_->last_cycle().target_length_m;
   const double full_change = ExpectedCorrection(kCalibratedStiffnessN) - ExpectedCorrection(kDefaultStiffnessN);
-  ASSERT_GT(std::abs(full_change), 5e-4);
+  ASSERT_GT(std::abs(full_change), 3e-4);
   EXPECT_EQ(Write(kCalibratedStiffnessN), ParameterStatus::kOk);  // with the Sync: taken in this cycle
   ASSERT_NE(controller_->last_cycle().warnings & warning::kMotionLimited, 0);
   ASSERT_GT(std::abs(controller_->last_cycle().reference_velocity_m_per_s), 0.5f);
