@@ -13,13 +13,10 @@
 
 #include "board/console.h"
 #include "board/hal_backend.h"
-#include "drum_plant.h"
-#include "hal/testing/fake_cable_sensors.h"
-#include "hal/testing/fake_drum.h"
-#include "hal/testing/fake_parameter_storage.h"
 #include "protocol/frames.h"
 #include "winch/feedback_correction.h"
 #include "winch/winch_controller.h"
+#include "winch_image_rig.h"
 
 namespace cdpr::target_tests {
 namespace {
@@ -31,7 +28,6 @@ using protocol::StateCommandCode;
 using winch::WinchState;
 
 constexpr std::uint8_t kNode = 1;
-constexpr float kTwoPi = 6.28318530718f;
 constexpr float kTension = 1500.0f;
 constexpr float kSlope = -0.45f;
 constexpr float kLength = 10.0f;
@@ -55,19 +51,9 @@ winch::WinchConfig ImageConfig() {
   return c;
 }
 
-board::SysTickControlTick g_tick;
-board::LoopbackCan g_can;
-hal::testing::FakeDrumActuator g_drum{100.0f, 200.0f};
-hal::testing::FakeDrumEncoder g_encoder;
-hal::testing::FakeTensionSensor g_tension;
-hal::testing::FakeSlopeSensor g_slope;
-hal::testing::FakeParameterStorage<8> g_storage;
-board::TickWatchdog g_watchdog;
 const winch::WinchConfig g_config = ImageConfig();
-const float g_meters_per_count = kTwoPi * g_config.drum_radius_m / g_config.encoder_counts_per_turn;
-DrumPlant g_plant{g_config.encoder_counts_per_turn / kTwoPi, 1e-3f};
-winch::WinchController g_controller{
-    winch::WinchHal{g_tick, g_can, g_drum, g_encoder, g_tension, g_slope, g_storage, &g_watchdog}, g_config};
+WinchImageRig g_rig{g_config};
+winch::WinchController g_controller{g_rig.Hal(), g_config};
 
 struct Results {
   ParameterStatus write_status = ParameterStatus::kBadCommand;
@@ -84,7 +70,7 @@ struct Results {
 };
 Results g_results;
 
-void Send(const hal::CanFrame& frame) { g_can.Inject(frame); }
+void Send(const hal::CanFrame& frame) { g_rig.can.Inject(frame); }
 
 void SendParameter(ParameterCommand command, float value) {
   protocol::ParameterRequest request;
@@ -132,7 +118,7 @@ void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_
 void TakeResponses(int cycle) {
   hal::CanFrame frame;
   protocol::AnyMessage m;
-  while (g_can.TakeSent(frame)) {
+  while (g_rig.can.TakeSent(frame)) {
     if (protocol::DecodeAny(frame, m) != hal::Status::kOk || m.kind != protocol::MessageKind::kParameterResponse) {
       continue;
     }
@@ -207,9 +193,9 @@ int Verdict() {
   if (std::fabs(ratio - g_config.axial_stiffness_n / kCalibratedStiffnessN) > 2e-3f) return 6;
   if (g_results.operational_commit != ParameterStatus::kWrongState) return 7;
   if (g_results.hold_commit != ParameterStatus::kOk) return 8;
-  g_storage.PowerCycle();
+  g_rig.storage.PowerCycle();
   float stored = 0.0f;
-  if (g_storage.Read(static_cast<std::uint16_t>(ParameterKey::kCableAxialStiffnessN), stored) != hal::Status::kOk ||
+  if (g_rig.storage.Read(static_cast<std::uint16_t>(ParameterKey::kCableAxialStiffnessN), stored) != hal::Status::kOk ||
       stored != kCalibratedStiffnessN) {
     return 9;
   }
@@ -218,28 +204,19 @@ int Verdict() {
 
 int Run() {
   const float dt_s = static_cast<float>(g_controller.control_period_ns()) * 1e-9f;
-  g_plant.SetCounts(static_cast<std::int64_t>(kLength / g_meters_per_count));
-  if (g_tick.Start(g_controller.control_period_ns()) != hal::Status::kOk) return 10;
+  g_rig.SetLength(kLength);
+  if (g_rig.tick.Start(g_controller.control_period_ns()) != hal::Status::kOk) return 10;
   std::uint8_t sync_counter = 0;
   std::uint8_t heartbeat_sequence = 0;
   hal::Tick tick;
   for (int cycle = 0; cycle <= kEndCycle; ++cycle) {
-    if (g_tick.Wait(tick) != hal::Status::kOk) return 11;
-    g_plant.Advance(g_drum, dt_s);
-    g_encoder.Set(g_plant.counts(), g_tick.NowNs());
-    g_tension.Set(kTension, g_tick.NowNs());
-    g_slope.Set(kSlope, g_tick.NowNs());
+    if (g_rig.tick.Wait(tick) != hal::Status::kOk) return 11;
+    g_rig.Advance(dt_s, kTension, kSlope);
     Coordinator(cycle, sync_counter, heartbeat_sequence);
     const float previous_target = g_controller.last_cycle().target_length_m;
-    const std::uint32_t interrupts_before = board::SysTickControlTick::Interrupts();
-    const std::uint32_t counter_before = board::SysTickControlTick::CounterNow();
-    g_controller.Step(tick);
-    const std::uint32_t counter_after = board::SysTickControlTick::CounterNow();
-    const std::uint32_t interrupts_after = board::SysTickControlTick::Interrupts();
-    const std::uint32_t counts =
-        (interrupts_after - interrupts_before) * (g_tick.reload() + 1) + counter_before - counter_after;
+    const std::uint32_t insns = g_rig.CountedStep(g_controller, tick);
     TakeResponses(cycle);
-    Observe(cycle, previous_target, counts * 40);  // -icount shift=0: 1 ns per instruction, 25 MHz SysTick
+    Observe(cycle, previous_target, insns);
   }
   PrintResults();
   const int verdict = Verdict();
