@@ -91,10 +91,19 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
   if (!Plan(t_s, winch_count, trajectory_.Sample(t_s), &plan, &model)) return false;
   double correction[kMaxWinches] = {};
   if (config_.regulate_internal_forces && node_ != nullptr && node_->streaming()) {
+    // Backward Euler on each error, started at the first error seen (no step into the correction).
+    const double dt_s = filtered_at_s_ < 0 ? 0.0 : t_s - filtered_at_s_;
+    const double omega_dt = 2 * M_PI * config_.internal_force_filter_hz * std::fmax(dt_s, 0.0);
+    const double alpha = filtered_at_s_ < 0 ? 1.0 : omega_dt / (1 + omega_dt);
+    filtered_at_s_ = std::fmax(filtered_at_s_, t_s);
     double measured[kMaxWinches];
     for (int i = 0; i < winch_count; ++i) {
       const protocol::WinchFeedback& f = node_->winch(i + 1).feedback;
-      measured[i] = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad));
+      const double planned = plan.cable[static_cast<std::size_t>(i)].horizontal_force_n;
+      const double error = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad)) - planned;
+      double& filtered = filtered_error_n_[static_cast<std::size_t>(i)];
+      filtered += alpha * (error - filtered);
+      measured[i] = planned + filtered;
     }
     if (!NullSpaceLengthCorrection(*model, plan, config_.model, measured, config_.internal_force_gain, correction)) {
       for (double& c : correction) c = 0;

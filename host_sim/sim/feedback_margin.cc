@@ -7,6 +7,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "catenary/catenary.h"
+#include "coordinator/setpoint_stream.h"
 #include "robot/inverse_kinematics.h"
 #include "robot/wrench.h"
 #include "sim/drum_model.h"
@@ -141,14 +142,16 @@ void PlatformHold(const robot::MassProperties& body, const coordinator::PosePlan
 }
 
 // The closed loop over one estimator period (update_every samples).
-// z = [q, q', L, v, x(k-1), target(k-1)]; each signal of sample k as a row block acting on z. x is the
-// estimator's low-passed part w (1 - d) e_hat, updated in one sample of every `update_every`.
+// z = [q, q', L, v, x(k-1), target(k-1), x2(k-1), y(k-1)]; each signal of sample k as a row block acting on
+// z. x is the estimator's low-passed part w (1 - d) e_hat and x2 its second low-pass, y the coordinator's
+// low-passed error that its null-space term reads; each updated in one sample of every `update_every`.
 MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, const VectorXd& slope,
                         const MatrixXd& null_space, const MatrixXd& phi, const MatrixXd& gamma, int n, int m,
                         double period) {
   const double dt = p.control_period_s;
-  const int nz = 2 * n + 5 * m;
+  const int nz = 2 * n + 6 * m;
   const int iq = 0, iL = 2 * n, iv = 2 * n + m, ie = 2 * n + 2 * m, it = 2 * n + 3 * m, ie2 = 2 * n + 4 * m;
+  const int iy = 2 * n + 5 * m;
   const MatrixXd eye = MatrixXd::Identity(m, m);
   MatrixXd tension_error = MatrixXd::Zero(m, nz);  // e = T_q q + T_L L
   tension_error.block(0, iq, m, n) = j.tq;
@@ -156,6 +159,8 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
   const int update_every = p.estimator_update_every > 0 ? p.estimator_update_every : 1;
   const double omega_t = 2 * M_PI * p.estimator_bandwidth_hz * period;
   const double alpha = omega_t / (1 + omega_t);
+  const double omega_c = 2 * M_PI * p.internal_force_filter_hz * period;
+  const double beta = omega_c / (1 + omega_c);
   const double direct = p.measured_share * p.direct_share;
   const double filtered = p.measured_share * (1 - p.direct_share);
   const auto step = [&](bool update) {
@@ -165,9 +170,12 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
     MatrixXd second = MatrixXd::Zero(m, nz);  // x2(k), the low-pass of x
     second.block(0, ie2, m, m) = (update ? 1 - alpha : 1.0) * eye;
     if (update) second += alpha * estimate;
+    MatrixXd coordinator_error = MatrixXd::Zero(m, nz);  // y(k), the coordinator's low-passed error
+    coordinator_error.block(0, iy, m, m) = (update ? 1 - beta : 1.0) * eye;
+    if (update) coordinator_error += beta * tension_error;
     const double g = p.damping_gain;
-    MatrixXd target =
-        slope.asDiagonal() * (direct * tension_error + (1 - g) * estimate + g * second) + null_space * tension_error;
+    MatrixXd target = slope.asDiagonal() * (direct * tension_error + (1 - g) * estimate + g * second) +
+                      null_space * coordinator_error;
     MatrixXd command = target / dt;  // u, cable speed
     command.block(0, it, m, m) += (p.position_gain_per_s - 1 / dt) * eye;
     command.block(0, iL, m, m) -= p.position_gain_per_s * eye;
@@ -185,6 +193,7 @@ MatrixXd LoopOverPeriod(const FeedbackLoopParameters& p, const Jacobians& j, con
     next.block(ie, 0, m, nz) = estimate;
     next.block(it, 0, m, nz) = target;
     next.block(ie2, 0, m, nz) = second;
+    next.block(iy, 0, m, nz) = coordinator_error;
     return next;
   };
   // The loop is periodic in update_every samples: its poles are those of the product over one period.
@@ -290,6 +299,7 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
   p.estimator_update_every = static_cast<int>(std::lround(scenario.control_rate_hz / scenario.exchange_rate_hz));
   p.direct_share = config.feedback_direct_share;
   p.damping_gain = config.feedback_damping_gain;
+  p.internal_force_filter_hz = coordinator::SetpointStreamConfig{}.internal_force_filter_hz;
   p.internal_force_gain =
       scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0 : scenario.internal_force_gain * p.measured_share;
   p.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;

@@ -1,9 +1,11 @@
 // feedback_margin: the linearised closed loop's least damping ratio (sim/feedback_margin.h) over a
 // scenario's poses (its waypoints and its trajectory sampled every --every s) and a list of carried masses.
 //   feedback_margin [--scenario NAME|FILE] [--masses KG,KG,...] [--bandwidth HZ] [--share S] [--direct D]
-//                   [--every S] [--critical]
+//                   [--damping G] [--internal-force-gain G] [--every S] [--critical] [--tolerances [FILE]]
 // --critical also prints, per pose and mass, the estimator bandwidth at which the least damping ratio
-// crosses zero (bisection). Prints one row per pose and mass, then the envelope's minimum.
+// crosses zero (bisection). --tolerances: at each pose and mass the least damping ratio over the corners of
+// the robot's tolerance envelope (FILE, or the one beside the robot file: sim/robust_margin.h) and the worst
+// corner. Prints one row per pose and mass, then the minimum over them.
 // Exit: 0 every margin >= kMinFeedbackDampingRatio, 1 one below, 2 bad arguments.
 #include <cmath>
 #include <cstdio>
@@ -15,8 +17,10 @@
 #include "coordinator/setpoint_planner.h"
 #include "coordinator/trajectory.h"
 #include "sim/feedback_margin.h"
+#include "sim/robust_margin.h"
 #include "sim/scenario.h"
 #include "sim/scenario_robot.h"
+#include "sim/tolerance_envelope.h"
 
 namespace {
 
@@ -49,8 +53,10 @@ bool ParseList(const std::string& s, std::vector<double>* out) {
 struct Options {
   std::string scenario_name = "cogiro-trajectory";
   std::vector<double> masses;
-  double bandwidth_hz = -1, share = -1, direct = -1, damping = -1, every_s = 1.0;
+  double bandwidth_hz = -1, share = -1, direct = -1, damping = -1, internal_force_gain = -1, every_s = 1.0;
   bool critical = false;
+  bool tolerances = false;
+  std::string tolerances_file;  // "": the robot's
 };
 
 // false after printing the usage for a bad argument.
@@ -76,6 +82,14 @@ bool ParseOptions(int argc, char** argv, Options* out) {
     } else if (a == "--damping" && has_value) {
       o.damping = std::strtod(argv[++i], &end);
       if (*end != 0 || !(o.damping >= 0 && o.damping <= 10)) return Refuse(std::string("bad --damping: ") + argv[i]);
+    } else if (a == "--internal-force-gain" && has_value) {
+      o.internal_force_gain = std::strtod(argv[++i], &end);
+      if (*end != 0 || !(o.internal_force_gain >= 0 && o.internal_force_gain <= 1)) {
+        return Refuse(std::string("bad --internal-force-gain (0..1): ") + argv[i]);
+      }
+    } else if (a == "--tolerances") {
+      o.tolerances = true;
+      if (has_value && argv[i + 1][0] != '-') o.tolerances_file = argv[++i];
     } else if (a == "--every" && has_value) {
       o.every_s = std::strtod(argv[++i], &end);
       if (*end != 0 || !(o.every_s > 0)) return Refuse(std::string("bad --every: ") + argv[i]);
@@ -114,8 +128,17 @@ int main(int argc, char** argv) {
   if (direct >= 0) p.direct_share = direct;
   if (options.damping >= 0) p.damping_gain = options.damping;
   if (p.measured_share == 0) p.measured_share = 1;  // the margin of the measured feedback the scenario could use
-  p.internal_force_gain = scenario.internal_force_gain * p.measured_share;
+  p.internal_force_gain =
+      (options.internal_force_gain >= 0 ? options.internal_force_gain : scenario.internal_force_gain) *
+      p.measured_share;
   if (masses.empty()) masses.push_back(scenario.mass_kg);
+  sim::ToleranceEnvelope envelope;
+  if (options.tolerances) {
+    if (!options.tolerances_file.empty()) scenario.tolerances_file = options.tolerances_file;
+    const std::string envelope_path = sim::ToleranceEnvelopePath(scenario);
+    if (envelope_path.empty()) return Usage("--tolerances: the robot has no tolerance envelope beside it");
+    if (!sim::LoadToleranceEnvelope(envelope_path, &envelope, &error)) return Usage(error);
+  }
 
   coordinator::Trajectory trajectory;
   std::vector<robot::Vector3> poses = scenario.waypoints_com_m;
@@ -127,9 +150,10 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "scenario %s, feedback share %.2f, direct share %.2f, estimator bandwidth %.3g Hz, position gain %.3g /s, "
-      "damping %.0f N s/m\n",
+      "null-space gain %.3g, damping %.0f N s/m%s\n",
       scenario.name.c_str(), p.measured_share, p.direct_share, p.estimator_bandwidth_hz, p.position_gain_per_s,
-      p.linear_damping_n_s_per_m);
+      p.internal_force_gain, p.linear_damping_n_s_per_m,
+      options.tolerances ? (", over the tolerances of " + envelope.source_name).c_str() : "");
   std::printf("%28s %8s %10s %9s%s\n", "Pc (m)", "mass kg", "zeta_min", "f (Hz)",
               critical ? "  critical bandwidth (Hz)" : "");
   double worst = 1, worst_critical = 1e300;
@@ -145,7 +169,15 @@ int main(int argc, char** argv) {
         continue;
       }
       sim::FeedbackMargin margin;
-      if (!sim::ComputeFeedbackMargin(robot, body, plan, p, &margin, &error)) return Usage(error);
+      std::string corner;
+      if (options.tolerances) {
+        sim::RobustMargin robust;
+        if (!sim::ComputeRobustFeedbackMargin(robot, body, plan, p, envelope, &robust, &error)) return Usage(error);
+        margin = robust.worst;
+        corner = "  at " + robust.corner;
+      } else if (!sim::ComputeFeedbackMargin(robot, body, plan, p, &margin, &error)) {
+        return Usage(error);
+      }
       worst = std::fmin(worst, margin.least_damping_ratio);
       failures += margin.least_damping_ratio < sim::kMinFeedbackDampingRatio;
       std::printf("(%7.3f, %7.3f, %7.3f) %8.0f %10.4f %9.2f", pc.x(), pc.y(), pc.z(), mass, margin.least_damping_ratio,
@@ -155,7 +187,7 @@ int main(int argc, char** argv) {
         worst_critical = std::fmin(worst_critical, c);
         std::printf("  %10.4f", c);
       }
-      std::printf("\n");
+      std::printf("%s\n", corner.c_str());
     }
   }
   std::printf("least damping ratio over the envelope: %.4f (limit %.2f)", worst, sim::kMinFeedbackDampingRatio);

@@ -25,6 +25,7 @@
 #include "sim/feedback_margin.h"
 #include "sim/lockstep_can.h"
 #include "sim/plant.h"
+#include "sim/robust_margin.h"
 #include "sim/run_metrics.h"
 #include "sim/scenario_robot.h"
 #include "sim/tolerance_envelope.h"
@@ -201,6 +202,7 @@ class SimulationRun {
   bool SetUpPlant();
   bool SetUpCoordinator();
   bool CheckFeedback();
+  bool CheckRobustFeedback(const robot::MassProperties& body);
   bool SetUpWinches();
   bool SetUpOutput();
   void ShowProgress(std::int64_t t_ns, double error_m);
@@ -406,6 +408,7 @@ bool SimulationRun::CheckFeedback() {
     const std::string refusal = CheckFeedbackMargin(robot_, body, plan0_, scenario_, shared_config_, &margin, &error_);
     sum_.feedback_damping_ratio = margin.least_damping_ratio;
     if (!refusal.empty() && !scenario_.allow_unstable_feedback) return Fail(refusal);
+    if (!CheckRobustFeedback(body)) return false;
   }
   const std::string w = NoiseAmplificationWarning(robot_, plan0_, scenario_, shared_config_);
   if (!w.empty()) {
@@ -413,6 +416,28 @@ bool SimulationRun::CheckFeedback() {
     if (options_.progress) std::fprintf(stderr, "cdpr_sim: warning: %s\n", w.c_str());
   }
   return true;
+}
+
+// The same margin over the corners of the robot's tolerance envelope, when it has one: what a real machine's
+// stiffness and mass may be while the winches and the coordinator keep the nominal model.
+bool SimulationRun::CheckRobustFeedback(const robot::MassProperties& body) {
+  const std::string path = ToleranceEnvelopePath(scenario_);
+  if (path.empty()) return true;
+  ToleranceEnvelope envelope;
+  if (!LoadToleranceEnvelope(path, &envelope, &error_)) return Fail(error_);
+  RobustMargin robust;
+  const FeedbackLoopParameters p = LoopParametersOf(scenario_, shared_config_);
+  if (!ComputeRobustFeedbackMargin(robot_, body, plan0_, p, envelope, &robust, &error_)) return Fail(error_);
+  sum_.robust_feedback_damping_ratio = robust.worst.least_damping_ratio;
+  sum_.robust_feedback_corner = robust.corner;
+  if (robust.worst.least_damping_ratio >= kMinFeedbackDampingRatio || scenario_.allow_unstable_feedback) return true;
+  char text[200];
+  std::snprintf(text, sizeof text, "%.4f at %.2f Hz", robust.worst.least_damping_ratio, robust.worst.frequency_hz);
+  return Fail("feedback: over the tolerances of '" + path + "' the linearised closed loop's least damping ratio at " +
+              "the start pose is " + text + " at " + robust.corner + " (" + std::to_string(robust.corners) +
+              " corners), below the " + std::to_string(kMinFeedbackDampingRatio).substr(0, 4) +
+              " the simulator accepts: lower feedback_direct_share or feedback_bandwidth_hz, raise the scenario's " +
+              "internal_force_gain (docs/robustness.md), or give the robot tighter tolerances");
 }
 
 bool SimulationRun::SetUpWinches() {

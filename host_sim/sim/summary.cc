@@ -59,7 +59,12 @@ std::string SummaryText(const Summary& s) {
   }
   if (s.feedback_damping_ratio) {
     o << "feedback margin: least damping ratio " << Format("%.4f", *s.feedback_damping_ratio)
-      << " (linearised at the start pose)\n";
+      << " (linearised at the start pose)";
+    if (s.robust_feedback_damping_ratio) {
+      o << "; over the robot's tolerances " << Format("%.4f", *s.robust_feedback_damping_ratio) << " at "
+        << s.robust_feedback_corner;
+    }
+    o << "\n";
   }
   if (!s.stiffness_status.empty()) {
     o << "EA0 calibration: " << s.stiffness_status << ", EA0 factor " << Format("%.5f", s.stiffness_factor) << " +- "
@@ -140,6 +145,9 @@ std::string SummaryJson(const Summary& s) {
   j["motion_after_hold_mm"] = OrNull(s.motion_after_hold_mm);
   j["dX_at_hold_mm"] = OrNull(s.dx_at_hold_mm);
   j["feedback_damping_ratio"] = OrNull(s.feedback_damping_ratio);
+  j["robust_feedback_damping_ratio"] = OrNull(s.robust_feedback_damping_ratio);
+  j["robust_feedback_corner"] = s.robust_feedback_corner.empty() ? nlohmann::ordered_json(nullptr)
+                                                                 : nlohmann::ordered_json(s.robust_feedback_corner);
   if (!s.stiffness_status.empty()) {
     j["stiffness_calibration"] = {{"status", s.stiffness_status},
                                   {"message", s.stiffness_message},

@@ -64,7 +64,7 @@ struct WinchConfig {
   float feedback_bandwidth_hz = 0.2f;
   // The part of the tension error used unfiltered (proportional, acts at once on drag and load changes);
   // the rest goes through the low-pass. 0 for noisy sensors on sagging cables (the camera robot).
-  float feedback_direct_share = 0.5f;
+  float feedback_direct_share = 0.35f;
   // g of the estimator's second low-pass: the filtered part is (1 - g) x + g x2 (feedback_correction.h). 0: the
   // plain low-pass; above 1 its lag at the platform's modes turns into damping (the camera robot, which has no
   // drag to absorb the low-pass's integral action).

@@ -39,6 +39,10 @@ struct SetpointStreamConfig {
   // Add the null-space correction from the fed-back tensions (measured-tension or blended feedback).
   bool regulate_internal_forces = false;
   double internal_force_gain = 0;  // of NullSpaceLengthCorrection, already scaled by the winches' blend share
+  // The fed-back tension errors (measured - planned tbx) are low-passed at this bandwidth before the
+  // null-space correction, so that the sensors' noise does not reach every winch's length target through it
+  // at the exchange rate; well above the winches' estimator bandwidth (0.2 Hz), whose drift it regulates.
+  double internal_force_filter_hz = 2.0;
 };
 
 class SetpointStream {
@@ -87,6 +91,8 @@ class SetpointStream {
   StiffnessCalibration* calibration_ = nullptr;
   robot::Pose held_pose_;
   std::array<std::uint32_t, kMaxWinches> calibration_seen_{};
+  std::array<double, kMaxWinches> filtered_error_n_{};  // the null-space term's low-passed tbx errors
+  double filtered_at_s_ = -1;                           // their time (< 0: not started)
   double nu_max_ = 0, eta_max_ = 0;
   std::string plan_error_;
 };

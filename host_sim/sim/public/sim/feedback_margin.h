@@ -10,7 +10,8 @@
 //                                                                   M q'' = F_q q + F_L L - D q'  (exact ZOH)
 //   winch i: e = dtbx_i (the forward model's tbx minus the plan: F_tbx,q q + F_tbx,L L),
 //            x = x- + alpha (w (1 - d) e - x-) once per exchange period (alpha for that period), else x = x-;
-//            target = s_i (w d e + x) + (null-space term of the coordinator, C e),
+//            target = s_i (w d e + x) + (null-space term of the coordinator, C y),
+//            y = y- + beta (e - y-) once per exchange period (its low-pass of e),
 //            u = (target - target-) / dt + Kp (target- - L)   (winch_controller.cc: length reference in
 //            tracking, velocity feedforward of the target's differences); w the measured share
 // The loop is periodic over one exchange period; its poles are those of the product of its steps.
@@ -31,10 +32,11 @@ struct FeedbackLoopParameters {
   double velocity_loop_hz = 100;        // the drive's (sim DrumSpec)
   double measured_share = 1;            // 0 planned, feedback_blend for blend, 1 measured
   double estimator_bandwidth_hz = 0.2;  // feedback_bandwidth_hz
-  double direct_share = 0.5;            // feedback_direct_share: the part of e used unfiltered
+  double direct_share = 0.35;           // feedback_direct_share: the part of e used unfiltered
   double damping_gain = 0;              // feedback_damping_gain
   int estimator_update_every = 4;       // control periods per update of the low-pass (one exchange period)
-  double internal_force_gain = 0.1;     // the coordinator's null-space gain (already scaled by the share)
+  double internal_force_gain = 0.5;     // the coordinator's null-space gain (already scaled by the share)
+  double internal_force_filter_hz = 2;  // its low-pass on the errors (coordinator/setpoint_stream.h)
   double linear_damping_n_s_per_m = 2000;
   double angular_damping_n_m_s = 2000;
   coordinator::LengthModel model = coordinator::LengthModel::kOrder3;

@@ -84,7 +84,7 @@ struct Scenario {
   double sweep_step_s = 3.0;
   coordinator::LengthModel model = coordinator::LengthModel::kOrder3;
   winch::FeedbackUse feedback = winch::FeedbackUse::kMeasuredTension;
-  double internal_force_gain = 0.1;  // coordinator's null-space regulation with measured feedback (0: off)
+  double internal_force_gain = 0.5;  // coordinator's null-space regulation with measured feedback (0: off)
   double control_rate_hz = 1000;
   double exchange_rate_hz = 250;
   PlatformModel platform = PlatformModel::kDynamic;

@@ -60,6 +60,9 @@ struct Summary {
   std::optional<double> motion_after_hold_mm;
   std::optional<double> dx_at_hold_mm;
   std::optional<double> feedback_damping_ratio;  // the margin check's least damping ratio (empty: not computed)
+  // The same over the robot's tolerance envelope (sim/robust_margin.h; empty: no envelope) and its worst corner.
+  std::optional<double> robust_feedback_damping_ratio;
+  std::string robust_feedback_corner;
   // The EA0 calibration (scenario "stiffness_calibration"; status "" when it did not run): its status, the
   // estimate EA0_est / EA0_model with its predicted 1-sigma, the whitened residual RMS, the samples.
   std::string stiffness_status, stiffness_message;
