@@ -5,6 +5,7 @@ add_subdirectory(robot)
 add_subdirectory(coordinator)
 add_subdirectory(tension)
 add_subdirectory(catenary)
+add_subdirectory(cable_dynamics)  # the lumped-mass elastic cable (dynamics), checked against MoorDyn
 add_subdirectory(statics)
 add_subdirectory(sim)
 add_subdirectory(pil)        # the cross-compiled winch images in the loop (cdpr_sim --winch-image)

@@ -1,0 +1,74 @@
+// A lumped-mass elastic cable: nodes 0..n joined by n straight segments, end A (node 0) at the drum's exit
+// point, end B (node n) on the body. Each node carries half of each neighbouring segment's mass; segments
+// pull with EA0 * strain plus Kelvin-Voigt damping and never push; gravity and air drag act on every segment.
+//
+// Integrator: the linearly implicit theta method (theta = 0.6) on the free nodes 1..n-1:
+//   (M - theta dt D - theta^2 dt^2 K) dv = dt (F + theta dt K v + theta (K_B dx_B + D_B dv_B)),
+//   x += dt (v + theta dv),  v += dv,
+// with K = dF/dx and D = dF/dv re-evaluated every step (block tridiagonal, O(n)). For theta >= 1/2 the
+// linearised step is stable for any dt (A-stable), so dt is not bound by the stiff axial modes; an explicit
+// scheme would need dt < 2 / omega_axial ~ l sqrt(m_node / (EA0 l)) (0.35 ms for CoGiRo's cable on 20
+// segments, 0.8 ms for the camera robot's on 30). theta = 0.6 damps those axial modes numerically (their
+// amplification tends to (1 - theta) / theta = 0.67 per step) while the cable's low modes lose a damping
+// ratio of about (theta - 1/2) omega dt / 2 (0.2 % at 6 Hz with dt = 1 ms). Accuracy, not stability, sets the
+// step: dt <= 1 / (50 f) for the highest frequency f of interest (1 ms for 20 Hz).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "cable_dynamics/cable_parameters.h"
+#include "cable_dynamics/segment.h"
+
+namespace cdpr::cable_dynamics {
+
+struct EndState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+};
+
+inline constexpr double kTheta = 0.6;
+
+class LumpedCable {
+ public:
+  // At rest in the lumped model's own static equilibrium (static_solve.h) between end_a_m and end_b_m, the
+  // unstrained length split into segment_count equal segments (>= 2). "" on success, else a message naming
+  // the bad value.
+  static std::string Create(const CableParameters& cable, const Eigen::Vector3d& end_a_m,
+                            const Eigen::Vector3d& end_b_m, double unstrained_length_m, int segment_count,
+                            LumpedCable* out);
+
+  // Advances by dt_s to the time where end B is end_b_next (end A stays where it is).
+  std::string Step(double dt_s, const EndState& end_b_next);
+
+  // The drum pays out (a longer length) or reels in: the cable between A and the first node is the one
+  // that changes. A segment beyond 1.5 nominal lengths is split, one below 0.5 merged with its neighbour, so
+  // the mesh stays near its nominal spacing.
+  std::string SetUnstrainedLength(double unstrained_length_m);
+
+  // The forces the cable exerts on its supports (the end node's weight and drag included; the end node's
+  // inertia, half a segment's mass, belongs to the body it sits on).
+  Eigen::Vector3d ForceOnEndA() const;
+  Eigen::Vector3d ForceOnEndB() const;
+
+  double time_s() const { return time_s_; }
+  double unstrained_length_m() const;
+  int segment_count() const { return static_cast<int>(segment_lengths_m_.size()); }
+  const std::vector<Eigen::Vector3d>& node_positions_m() const { return positions_m_; }
+  const std::vector<Eigen::Vector3d>& node_velocities_m_per_s() const { return velocities_m_per_s_; }
+  const std::vector<double>& segment_unstrained_lengths_m() const { return segment_lengths_m_; }
+  double node_mass_kg(int node) const;
+  const CableParameters& parameters() const { return cable_; }
+  SegmentLoad segment_load(int segment) const;
+
+ private:
+  CableParameters cable_;
+  double nominal_segment_length_m_ = 0.0;
+  double time_s_ = 0.0;
+  std::vector<double> segment_lengths_m_;
+  std::vector<Eigen::Vector3d> positions_m_;
+  std::vector<Eigen::Vector3d> velocities_m_per_s_;
+};
+
+}  // namespace cdpr::cable_dynamics
