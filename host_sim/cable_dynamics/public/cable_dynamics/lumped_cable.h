@@ -7,11 +7,14 @@
 //   x += dt (v + theta dv),  v += dv,
 // with K = dF/dx and D = dF/dv re-evaluated every step (block tridiagonal, O(n)). For theta >= 1/2 the
 // linearised step is stable for any dt (A-stable), so dt is not bound by the stiff axial modes; an explicit
-// scheme would need dt < 2 / omega_axial ~ l sqrt(m_node / (EA0 l)) (0.35 ms for CoGiRo's cable on 20
+// scheme would need dt < 2 / omega_max = sqrt(m_node l / EA0) (0.35 ms for CoGiRo's cable on 20
 // segments, 0.8 ms for the camera robot's on 30). theta = 0.6 damps those axial modes numerically (their
 // amplification tends to (1 - theta) / theta = 0.67 per step) while the cable's low modes lose a damping
-// ratio of about (theta - 1/2) omega dt / 2 (0.2 % at 6 Hz with dt = 1 ms). Accuracy, not stability, sets the
-// step: dt <= 1 / (50 f) for the highest frequency f of interest (1 ms for 20 Hz).
+// ratio of about (theta - 1/2) omega dt (0.4 % at 6 Hz with dt = 1 ms). Accuracy, not stability, sets the
+// step. The step used and checked against MoorDyn is 1 ms: statics exact, natural frequencies exact (the step
+// does not enter the modal analysis), end-tension response within 3 % and 1.3 deg of MoorDyn's up to 2 Hz;
+// near a lightly damped mode the numerical damping competes with the air drag, and 0.25 ms brings that to
+// 0.2 % and 0.4 deg (docs/cable_dynamics.md).
 #pragma once
 
 #include <Eigen/Dense>
