@@ -10,5 +10,6 @@ add_subdirectory(statics)
 add_subdirectory(sim)
 add_subdirectory(pil)        # the cross-compiled winch images in the loop (cdpr_sim --winch-image)
 add_subdirectory(tools/catenary_cli)
+add_subdirectory(tools/cable_dynamics)
 add_subdirectory(model_compare)
 add_subdirectory(python)     # the Python package cdpr (pybind11); not in sanitized builds

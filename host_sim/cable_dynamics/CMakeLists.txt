@@ -12,9 +12,11 @@ target_link_libraries(cdpr_cable_dynamics PUBLIC Eigen3::Eigen PRIVATE cdpr_cate
 
 cdpr_add_gtest(cable_dynamics_test
   SOURCES static_convergence_test.cc lumped_cable_test.cc
-  LIBS cdpr_cable_dynamics cdpr_catenary)
+  LIBS cdpr_cable_dynamics cdpr_catenary
+  PREFIX cable_dynamics.)
 cdpr_add_gtest(cable_dynamics_moordyn_test
   SOURCES moordyn_compare_test.cc
-  LIBS cdpr_cable_dynamics cdpr_catenary)
+  LIBS cdpr_cable_dynamics cdpr_catenary
+  PREFIX cable_dynamics.)
 target_compile_definitions(cable_dynamics_moordyn_test PRIVATE
   CDPR_MOORDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/docs/results/moordyn")
