@@ -3,17 +3,9 @@
 # H = 2000.5591..., so |F_B| = 2079.371654 N and |F_A| = 2081.864950 N): the lumped cable's 20-segment
 # equilibrium differs by 2.4e-7 of the tension (docs/cable_dynamics.md), 5e-4 N, so the first six digits
 # (2079.37, 2081.86) are the exact catenary's.
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cdpr_cli_check.cmake)
 function(run expected_rc stdout_regex stderr_regex)
-  execute_process(COMMAND ${CABLE_DYNAMICS} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL expected_rc)
-    message(FATAL_ERROR "cable_dynamics ${ARGN}: exit ${rc}, expected ${expected_rc}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(NOT out MATCHES "${stdout_regex}")
-    message(FATAL_ERROR "cable_dynamics ${ARGN}: stdout '${out}' does not match '${stdout_regex}'")
-  endif()
-  if(NOT err MATCHES "${stderr_regex}")
-    message(FATAL_ERROR "cable_dynamics ${ARGN}: stderr '${err}' does not match '${stderr_regex}'")
-  endif()
+  cdpr_cli_check("${CABLE_DYNAMICS}" ${expected_rc} "${stdout_regex}" "${stderr_regex}" ${ARGN})
 endfunction()
 
 set(cable --span 14 --height -4 --unstrained-length 14.4555 --weight-per-length 0.62784 --axial-stiffness 287178.5)

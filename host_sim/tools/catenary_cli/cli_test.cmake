@@ -1,17 +1,9 @@
 # Runs the catenary tool on good and bad input. Expected values come from the closed form of a level,
 # inextensible catenary: L0 = (2 H / w) sinh(w X / (2 H)); X = 10, H = 50, w = 1 -> L0 = 100 sinh(0.1)
 # = 10.016675001984403, each end carries half the weight: FAz = FBz = -5.0083375009922...
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/cdpr_cli_check.cmake)
 function(run expected_rc stdout_regex stderr_regex)
-  execute_process(COMMAND ${CATENARY} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL expected_rc)
-    message(FATAL_ERROR "catenary ${ARGN}: exit ${rc}, expected ${expected_rc}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(NOT out MATCHES "${stdout_regex}")
-    message(FATAL_ERROR "catenary ${ARGN}: stdout '${out}' does not match '${stdout_regex}'")
-  endif()
-  if(NOT err MATCHES "${stderr_regex}")
-    message(FATAL_ERROR "catenary ${ARGN}: stderr '${err}' does not match '${stderr_regex}'")
-  endif()
+  cdpr_cli_check("${CATENARY}" ${expected_rc} "${stdout_regex}" "${stderr_regex}" ${ARGN})
 endfunction()
 
 run(0 "^{\"L0\":10\\.01667500198440[0-9]*,\"FAz\":-5\\.00833750099220[0-9]*,\"FBz\":-5\\.00833750099220[0-9]*,\"iterations\":[0-9]+}\n$" "^$"

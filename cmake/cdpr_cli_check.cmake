@@ -1,0 +1,15 @@
+# cdpr_cli_check(<program> <expected_rc> <stdout_regex> <stderr_regex> <args...>): runs a command-line tool
+# (in a `cmake -P` test script) and fails the script unless its exit code and both outputs are as expected.
+function(cdpr_cli_check program expected_rc stdout_regex stderr_regex)
+  get_filename_component(name "${program}" NAME)
+  execute_process(COMMAND ${program} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expected_rc)
+    message(FATAL_ERROR "${name} ${ARGN}: exit ${rc}, expected ${expected_rc}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  if(NOT out MATCHES "${stdout_regex}")
+    message(FATAL_ERROR "${name} ${ARGN}: stdout '${out}' does not match '${stdout_regex}'")
+  endif()
+  if(NOT err MATCHES "${stderr_regex}")
+    message(FATAL_ERROR "${name} ${ARGN}: stderr '${err}' does not match '${stderr_regex}'")
+  endif()
+endfunction()
