@@ -46,12 +46,13 @@ EndState Pulse(double t) {
 TEST(BlockTridiagonal, MatchesADenseSolve) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int n = 6;
+  const Eigen::Index n = 6;
   std::vector<Eigen::Matrix3d> diagonal(n), upper(n - 1);
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-  for (int i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::Matrix3d r = Eigen::Matrix3d::NullaryExpr([&]() { return u(rng); });
-    diagonal[i] = r * r.transpose() + 10.0 * Eigen::Matrix3d::Identity();  // diagonally dominant: SPD
+    diagonal[i] = r * r.transpose() +
+                  10.0 * Eigen::Matrix3d::Identity();  // eigenvalues >= 10, off-diagonal blocks of norm <= 3: SPD
     dense.block<3, 3>(3 * i, 3 * i) = diagonal[i];
     if (i + 1 < n) {
       upper[i] = Eigen::Matrix3d::NullaryExpr([&]() { return u(rng); });
@@ -61,14 +62,14 @@ TEST(BlockTridiagonal, MatchesADenseSolve) {
   }
   std::vector<Eigen::Vector3d> x(n);
   Eigen::VectorXd b(3 * n);
-  for (int i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < n; ++i) {
     x[i] = Eigen::Vector3d::NullaryExpr([&]() { return u(rng); });
     b.segment<3>(3 * i) = x[i];
   }
   ASSERT_TRUE(SolveBlockTridiagonal(diagonal, upper, &x));
   const Eigen::VectorXd expected = dense.ldlt().solve(b);
   // A well-conditioned 18 x 18 system (condition number < 10): both solutions agree to ~1e-15.
-  for (int i = 0; i < n; ++i) EXPECT_LT((x[i] - expected.segment<3>(3 * i)).norm(), 1e-12);
+  for (Eigen::Index i = 0; i < n; ++i) EXPECT_LT((x[i] - expected.segment<3>(3 * i)).norm(), 1e-12);
 }
 
 TEST(Segment, SlackCarriesNothingAndDampingNeverPushes) {

@@ -53,7 +53,7 @@ const Case kCogiro{"cogiro", 0.064, 287178.5, 0.004, 14.0, -4.0, 14.4555, 20, 5,
 const Case kCamera{"camera", 0.188, 2.5e6, 0.007, 90.0, -18.0, 92.4, 30, 8, 15, 22, 2.0};
 
 CsvTable Read(const std::string& name) {
-  const CsvTable table = testing::ReadCsv(std::string(CDPR_MOORDYN_DATA_DIR) + "/" + name + ".csv");
+  CsvTable table = testing::ReadCsv(std::string(CDPR_MOORDYN_DATA_DIR) + "/" + name + ".csv");
   EXPECT_FALSE(table.empty()) << name;
   return table;
 }
@@ -82,13 +82,13 @@ void CheckStatics(const Case& c, double exact_bound) {
   const double tension = md_b.norm();
   // Both are the same lumped model at rest: they differ by MoorDyn's static-solve residual (its log: 2e-5
   // m/s^2 of node acceleration, a few 1e-7 of the tension) and by its buoyancy in 1.2 kg/m^3 "water",
-  // cancelled in its mass input to 1e-10 of the weight. 1e-4 of the tension is the bound.
+  // cancelled in its mass input to 1e-9 of the weight. 1e-4 of the tension is the bound.
   EXPECT_LT((cable.ForceOnEndA() - md_a).norm(), 1e-4 * tension);
   EXPECT_LT((cable.ForceOnEndB() - md_b).norm(), 1e-4 * tension);
   for (int i = 0; i <= c.segments; ++i) {
     const Eigen::Vector3d p = Row(md, "n" + std::to_string(i), kPosition, last) - kMoorDynA;
-    // 1e-4 of the sag-scale: the profile of one static solution; MoorDyn's residual moves nodes by < 1e-6 m.
-    EXPECT_LT((cable.node_positions_m()[i] - p).norm(), 1e-4 * 0.01 * c.span_m) << "node " << i;
+    // 1e-6 of the span (14 um, 90 um): the same static solution, up to MoorDyn's residual (3e-7 in force).
+    EXPECT_LT((cable.node_positions_m()[i] - p).norm(), 1e-6 * c.span_m) << "node " << i;
   }
   // MoorDyn against the exact elastic catenary (an independent check of both): they differ by the lumped
   // discretisation's error at this N, which the convergence table bounds (exact_bound).
@@ -166,9 +166,9 @@ void CheckFrequencies(const Case& c, double irvine_tolerance) {
       c.name, theory.lambda_squared, project.out_of_plane_hz, md.out_of_plane_hz, theory.out_of_plane_hz,
       project.in_plane_symmetric_hz, md.symmetric_hz, theory.symmetric_hz, project.in_plane_antisymmetric_hz,
       md.antisymmetric_hz, theory.antisymmetric_hz);
-  // Against MoorDyn, the same discrete model (measured within 0.06 %): 0.5 %, tighter than the 2 %,
+  // Against MoorDyn, the same discrete model (measured within 0.13 %): 0.5 %, tighter than the 2 %,
   // bounds the peak search on MoorDyn's records, a tenth of the spectral resolution 1 / record (8 s: 0.2 % of
-  // 6.2 Hz; 120 s: 0.33 % of 0.25 Hz), and the pulse's amplitude-dependent shift (20 mm, 100 mm: < 0.01 %).
+  // 6.2 Hz; 120 s: 0.33 % of 0.25 Hz).
   EXPECT_NEAR(project.out_of_plane_hz / md.out_of_plane_hz, 1.0, 0.005);
   EXPECT_NEAR(project.in_plane_symmetric_hz / md.symmetric_hz, 1.0, 0.005);
   EXPECT_NEAR(project.in_plane_antisymmetric_hz / md.antisymmetric_hz, 1.0, 0.005);

@@ -7,7 +7,7 @@ namespace cdpr::cable_dynamics {
 
 std::string ComputeNaturalFrequencies(const LumpedCable& cable, NaturalFrequencies* out) {
   const int n = cable.segment_count();
-  const int free_count = n - 1;
+  const Eigen::Index free_count = n - 1;
   const auto& x = cable.node_positions_m();
   const Eigen::Vector3d chord = x[n] - x[0];
   Eigen::Vector3d across_plane = chord.cross(Eigen::Vector3d::UnitZ());
@@ -18,9 +18,9 @@ std::string ComputeNaturalFrequencies(const LumpedCable& cable, NaturalFrequenci
   // K = -dF/dx over the free nodes: each segment adds its block to both nodes' diagonals, minus it off them.
   Eigen::MatrixXd stiffness = Eigen::MatrixXd::Zero(3 * free_count, 3 * free_count);
   Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(3 * free_count, 3 * free_count);
-  for (int s = 0; s < n; ++s) {
-    const Eigen::Matrix3d k = cable.segment_load(s).stiffness_n_per_m;
-    const int first = s - 1, second = s;  // free indices of nodes s, s + 1
+  for (Eigen::Index s = 0; s < n; ++s) {
+    const Eigen::Matrix3d k = cable.segment_load(static_cast<int>(s)).stiffness_n_per_m;
+    const Eigen::Index first = s - 1, second = s;  // free indices of nodes s, s + 1
     if (first >= 0) stiffness.block<3, 3>(3 * first, 3 * first) += k;
     if (second < free_count) stiffness.block<3, 3>(3 * second, 3 * second) += k;
     if (first >= 0 && second < free_count) {
@@ -28,21 +28,21 @@ std::string ComputeNaturalFrequencies(const LumpedCable& cable, NaturalFrequenci
       stiffness.block<3, 3>(3 * second, 3 * first) -= k;
     }
   }
-  for (int k = 0; k < free_count; ++k) {
-    mass.block<3, 3>(3 * k, 3 * k) = cable.node_mass_kg(k + 1) * Eigen::Matrix3d::Identity();
+  for (Eigen::Index k = 0; k < free_count; ++k) {
+    mass.block<3, 3>(3 * k, 3 * k) = cable.node_mass_kg(static_cast<int>(k + 1)) * Eigen::Matrix3d::Identity();
   }
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(stiffness, mass);
   if (solver.info() != Eigen::Success) return "natural frequencies: eigensolver failed";
 
   NaturalFrequencies f;
   bool have_out = false, have_symmetric = false, have_antisymmetric = false;
-  for (int m = 0; m < 3 * free_count; ++m) {  // eigenvalues ascending
+  for (Eigen::Index m = 0; m < 3 * free_count; ++m) {  // eigenvalues ascending
     const double omega_squared = solver.eigenvalues()(m);
     if (!(omega_squared > 0.0)) continue;
     const double hz = std::sqrt(omega_squared) / (2.0 * M_PI);
     const Eigen::VectorXd phi = solver.eigenvectors().col(m);
     double across = 0.0, total = 0.0, mirror = 0.0, normal_squared = 0.0;
-    for (int k = 0; k < free_count; ++k) {
+    for (Eigen::Index k = 0; k < free_count; ++k) {
       const Eigen::Vector3d u = phi.segment<3>(3 * k);
       total += u.squaredNorm();
       across += std::pow(u.dot(across_plane), 2);

@@ -74,6 +74,7 @@ TEST(StaticConvergence, ErrorFallsAsOneOverNSquared) {
   for (const Case& c : Cases()) {
     SCOPED_TRACE(c.name);
     Errors previous = Measure(c, 5);
+    std::printf("| %s | 5 | %.2e | %.2e |\n", c.name, previous.force, previous.profile);
     for (int n : {10, 20, 40, 80}) {
       const Errors e = Measure(c, n);
       std::printf("| %s | %d | %.2e | %.2e |\n", c.name, n, e.force, e.profile);  // the doc's table
