@@ -132,7 +132,11 @@ MeasuredFrequencies FromMoorDyn(const Case& c, const testing::IrvineFrequencies&
   const Eigen::Vector3d n = c.AcrossChord();
   auto across = [&](int node) {
     std::vector<double> u(t.size());
-    for (size_t k = 0; k < t.size(); ++k) u[k] = Row(in_plane, "n" + std::to_string(node), kPosition, k).dot(n);
+    // The in-plane records hold x and z only (the plane is y = 0, so n has no y component).
+    const std::string prefix = "n" + std::to_string(node);
+    for (size_t k = 0; k < t.size(); ++k) {
+      u[k] = in_plane.at(prefix + "_x_m").at(k) * n.x() + in_plane.at(prefix + "_z_m").at(k) * n.z();
+    }
     return u;
   };
   // Mid-span moves in the symmetric modes only; the quarter points' difference in the antisymmetric ones.
