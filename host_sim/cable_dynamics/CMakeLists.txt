@@ -4,6 +4,7 @@ add_library(cdpr_cable_dynamics STATIC
   cable_parameters.cc
   segment.cc
   block_tridiagonal.cc
+  implicit_step.cc
   static_solve.cc
   lumped_cable.cc
   natural_frequencies.cc)

@@ -3,21 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "cable_dynamics/block_tridiagonal.h"
 #include "cable_dynamics/static_solve.h"
+#include "implicit_step.h"
 
 namespace cdpr::cable_dynamics {
-
-namespace {
-
-bool AllFinite(const std::vector<Eigen::Vector3d>& v) {
-  for (const Eigen::Vector3d& x : v) {
-    if (!x.allFinite()) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 std::string LumpedCable::Create(const CableParameters& cable, const Eigen::Vector3d& end_a_m,
                                 const Eigen::Vector3d& end_b_m, double unstrained_length_m, int segment_count,
@@ -83,50 +72,34 @@ std::string LumpedCable::Step(double dt_s, const EndState& end_b_next) {
   if (!end_b_next.position_m.allFinite() || !end_b_next.velocity_m_per_s.allFinite()) {
     return "end B position or velocity: not finite";
   }
-  const int n = segment_count();
-  const int free_count = n - 1;  // nodes 1..n-1
-  std::vector<SegmentLoad> loads(n);
-  for (int s = 0; s < n; ++s) loads[s] = segment_load(s);
-
-  const double a = kTheta * dt_s;      // on D
-  const double b = kTheta * a * dt_s;  // on K: theta^2 dt^2
-  const Eigen::Vector3d dx_b = end_b_next.position_m - positions_m_[n];
-  const Eigen::Vector3d dv_b = end_b_next.velocity_m_per_s - velocities_m_per_s_[n];
-  std::vector<Eigen::Matrix3d> diagonal(free_count), upper(free_count > 0 ? free_count - 1 : 0);
-  std::vector<Eigen::Vector3d> rhs(free_count);
-  for (int k = 0; k < free_count; ++k) {
-    const int i = k + 1;
-    const SegmentLoad& left = loads[i - 1];  // nodes i-1, i
-    const SegmentLoad& right = loads[i];     // nodes i, i+1
-    const double mass = node_mass_kg(i);
-    Eigen::Vector3d force = -mass * cable_.gravity_m_per_s2 * Eigen::Vector3d::UnitZ() - left.tension_n * left.unit +
-                            right.tension_n * right.unit + 0.5 * (left.drag_n + right.drag_n);
-    // theta dt K v over the free nodes: each segment pulls node i by K (v_other - v_i), v_other of an end = 0
-    // here (end B's own move enters below through dx_b, dv_b; end A does not move).
-    const Eigen::Vector3d v_left = i - 1 >= 1 ? velocities_m_per_s_[i - 1] : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d v_right = i + 1 <= n - 1 ? velocities_m_per_s_[i + 1] : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d& v = velocities_m_per_s_[i];
-    force += kTheta * dt_s * (left.stiffness_n_per_m * (v_left - v) + right.stiffness_n_per_m * (v_right - v));
-    if (i == n - 1) force += kTheta * (right.stiffness_n_per_m * dx_b + right.damping_n_s_per_m * dv_b);
-    rhs[k] = dt_s * force;
-    diagonal[k] = mass * Eigen::Matrix3d::Identity() + a * (left.damping_n_s_per_m + right.damping_n_s_per_m) +
-                  b * (left.stiffness_n_per_m + right.stiffness_n_per_m);
-    if (k + 1 < free_count) upper[k] = -(a * right.damping_n_s_per_m + b * right.stiffness_n_per_m);
+  std::vector<double> masses(positions_m_.size());
+  for (size_t i = 0; i < masses.size(); ++i) masses[i] = node_mass_kg(static_cast<int>(i));
+  ChainState state{positions_m_, velocities_m_per_s_};
+  if (!StepOrHalve(masses, dt_s, end_b_next, 0, &state)) {
+    std::ostringstream s;
+    s << "t = " << time_s_ << " s: the implicit step did not converge, even in steps of dt / " << (1 << kMaxHalvings);
+    return s.str();
   }
-  if (!SolveBlockTridiagonal(diagonal, upper, &rhs)) return "implicit step: singular matrix";
-  std::vector<Eigen::Vector3d> positions = positions_m_, velocities = velocities_m_per_s_;
-  for (int k = 0; k < free_count; ++k) {
-    const int i = k + 1;
-    positions[i] += dt_s * (velocities[i] + kTheta * rhs[k]);
-    velocities[i] += rhs[k];
-  }
-  positions[n] = end_b_next.position_m;
-  velocities[n] = end_b_next.velocity_m_per_s;
-  if (!AllFinite(positions) || !AllFinite(velocities)) return "implicit step: the state became non-finite";
-  positions_m_ = positions;
-  velocities_m_per_s_ = velocities;
+  positions_m_ = state.positions_m;
+  velocities_m_per_s_ = state.velocities_m_per_s;
   time_s_ += dt_s;
   return "";
+}
+
+// Newton rarely fails (a cable snapping taut from far slack within one step); then the step is done as two
+// halves, end B taken half way linearly, down to dt / 2^kMaxHalvings.
+bool LumpedCable::StepOrHalve(const std::vector<double>& masses, double dt_s, const EndState& end_b_next, int depth,
+                              ChainState* state) const {
+  if (ImplicitStep(cable_, segment_lengths_m_, masses, dt_s, end_b_next, state)) return true;
+  if (depth >= kMaxHalvings) return false;
+  EndState middle;
+  middle.position_m = 0.5 * (state->positions_m.back() + end_b_next.position_m);
+  middle.velocity_m_per_s = 0.5 * (state->velocities_m_per_s.back() + end_b_next.velocity_m_per_s);
+  ChainState trial = *state;
+  if (!StepOrHalve(masses, 0.5 * dt_s, middle, depth + 1, &trial)) return false;
+  if (!StepOrHalve(masses, 0.5 * dt_s, end_b_next, depth + 1, &trial)) return false;
+  *state = trial;
+  return true;
 }
 
 std::string LumpedCable::SetUnstrainedLength(double unstrained_length_m) {

@@ -148,6 +148,35 @@ TEST(LumpedCable, StaysBoundedWithAStepFiftyTimesTheExplicitLimit) {
   EXPECT_LT(static_tension - smallest, 500.0);
 }
 
+TEST(LumpedCable, GoesSlackAndTautAgainWithoutPushing) {
+  CableParameters c = CoGiRoCable();
+  c.drag_coefficient = 2000.0;  // a viscous medium, so that the end state is at rest
+  c.internal_damping_n_s = InternalDampingFromSegmentRatio(0.8, kLength / 20, c);
+  LumpedCable cable = MakeCable(c);
+  // End B moved 0.3 m toward A in 0.1 s: the chord (14.26 m) falls below the unstrained length, and the
+  // cable drops into a slack hanging shape; then held for 25 s.
+  const Eigen::Vector3d toward_a = -kEndB.normalized();
+  double smallest_tension = 1e300;
+  for (int k = 1; k <= 25000; ++k) {
+    const double t = k * 1e-3, s = std::min(1.0, t / 0.1);
+    EndState b;
+    b.position_m = kEndB + 0.3 * s * toward_a;
+    b.velocity_m_per_s = t < 0.1 ? Eigen::Vector3d(3.0 * toward_a) : Eigen::Vector3d::Zero();
+    ASSERT_EQ(cable.Step(1e-3, b), "") << "t = " << t;
+    for (int i = 0; i < cable.segment_count(); ++i)
+      smallest_tension = std::min(smallest_tension, cable.segment_load(i).tension_n);
+  }
+  EXPECT_EQ(smallest_tension, 0.0);  // some segment went slack, and none pushed (a push would be < 0)
+  StaticShape expected;
+  ASSERT_EQ(
+      SolveStatic(c, Eigen::Vector3d::Zero(), kEndB + 0.3 * toward_a, cable.segment_unstrained_lengths_m(), &expected),
+      "");
+  // Settled on the sagging static shape (a few newtons: the weight 9 N now hangs on a slack cable) within the
+  // drag's slow 1/t tail (see SettlesBackToTheStaticShapeAfterADisturbance), 1e-3 of its tension.
+  EXPECT_LT(expected.force_on_end_b_n.norm(), 100.0);
+  EXPECT_LT((cable.ForceOnEndB() - expected.force_on_end_b_n).norm(), 1e-3 * expected.force_on_end_b_n.norm());
+}
+
 TEST(LumpedCable, PayingOutKeepsTheMeshAndTheLength) {
   LumpedCable cable = MakeCable(CoGiRoCable());
   ASSERT_EQ(cable.SetUnstrainedLength(kLength + 2.0), "");

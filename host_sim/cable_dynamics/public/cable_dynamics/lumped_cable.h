@@ -2,17 +2,19 @@
 // point, end B (node n) on the body. Each node carries half of each neighbouring segment's mass; segments
 // pull with EA0 * strain plus Kelvin-Voigt damping and never push; gravity and air drag act on every segment.
 //
-// Integrator: the linearly implicit theta method (theta = 0.6) on the free nodes 1..n-1:
-//   (M - theta dt D - theta^2 dt^2 K) dv = dt (F + theta dt K v + theta (K_B dx_B + D_B dv_B)),
-//   x += dt (v + theta dv),  v += dv,
-// with K = dF/dx and D = dF/dv re-evaluated every step (block tridiagonal, O(n)). For theta >= 1/2 the
-// linearised step is stable for any dt (A-stable), so dt is not bound by the stiff axial modes; an explicit
-// scheme would need dt < 2 / omega_max = sqrt(m_node l / EA0) (0.35 ms for CoGiRo's cable on 20
-// segments, 0.8 ms for the camera robot's on 30). theta = 0.6 damps those axial modes numerically (their
-// amplification tends to (1 - theta) / theta = 0.67 per step) while the cable's low modes lose a damping
-// ratio of about (theta - 1/2) omega dt (0.4 % at 6 Hz with dt = 1 ms). Accuracy, not stability, sets the
-// step. The step used and checked against MoorDyn is 1 ms: statics exact, natural frequencies exact (the step
-// does not enter the modal analysis), end-tension response within 3 % and 1.3 deg of MoorDyn's up to 2 Hz;
+// Integrator: the generalised midpoint rule (theta = 0.6) on the free nodes 1..n-1, solved by Newton
+// (implicit_step.h): with the forces taken at x_theta = x + theta dt (v + theta dv), v_theta = v + theta dv,
+//   M dv = dt F(x_theta, v_theta),   x += dt (v + theta dv),  v += dv,
+// each iteration solving (M - theta dt D - theta^2 dt^2 K) ddv = -residual, K = dF/dx and D = dF/dv at
+// x_theta (block tridiagonal, O(n)), until the velocity residual is below 1e-9 m/s; more iterations when a
+// segment goes slack or snaps taut within the step (a single linearisation misjudges that and blows up), and
+// two half steps if Newton still fails. For theta >= 1/2 the step is A-stable on the linearised cable, so dt
+// is not bound by the stiff axial modes; an explicit scheme would need dt < 2 / omega_max =
+// sqrt(m_node l / EA0) (0.35 ms for CoGiRo's cable on 20 segments, 0.84 ms for the camera robot's on 30). theta = 0.6
+// damps those axial modes numerically (their amplification tends to (1 - theta) / theta = 0.67 per step) while the
+// cable's low modes lose a damping ratio of about (theta - 1/2) omega dt (0.4 % at 6 Hz with dt = 1 ms). Accuracy, not
+// stability, sets the step. The step used and checked against MoorDyn is 1 ms: statics exact, natural frequencies exact
+// (the step does not enter the modal analysis), end-tension response within 3 % and 1.3 deg of MoorDyn's up to 2 Hz;
 // near a lightly damped mode the numerical damping competes with the air drag, and 0.25 ms brings that to
 // 0.2 % and 0.4 deg (docs/cable_dynamics.md).
 #pragma once
@@ -32,6 +34,9 @@ struct EndState {
 };
 
 inline constexpr double kTheta = 0.6;
+inline constexpr int kMaxHalvings = 8;
+
+struct ChainState;
 
 class LumpedCable {
  public:
@@ -66,6 +71,9 @@ class LumpedCable {
   SegmentLoad segment_load(int segment) const;
 
  private:
+  bool StepOrHalve(const std::vector<double>& masses, double dt_s, const EndState& end_b_next, int depth,
+                   ChainState* state) const;
+
   CableParameters cable_;
   double nominal_segment_length_m_ = 0.0;
   double time_s_ = 0.0;
