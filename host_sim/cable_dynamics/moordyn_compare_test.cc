@@ -12,6 +12,7 @@
 #include "cable_dynamics/natural_frequencies.h"
 #include "catenary/catenary.h"
 #include "csv_table.h"
+#include "exact_catenary_point.h"
 #include "irvine.h"
 #include "signal_analysis.h"
 
@@ -72,8 +73,9 @@ Eigen::Vector3d Row(const CsvTable& t, const std::string& prefix, const char* su
 const char* kForce[3] = {"_x_n", "_y_n", "_z_n"};
 const char* kPosition[3] = {"_x_m", "_y_m", "_z_m"};
 
-// (a) Both ends fixed: end forces and profile.
-void CheckStatics(const Case& c, double exact_bound) {
+// (a) Both ends fixed: end forces and profile. exact_bound, profile_bound: the lumped discretisation's error at
+// this N against the exact catenary (force over tension, node distance over span).
+void CheckStatics(const Case& c, double exact_bound, double profile_bound) {
   SCOPED_TRACE(c.name);
   const CsvTable md = Read(std::string(c.name) + "_static");
   const size_t last = md.at("t_s").size() - 1;
@@ -100,15 +102,25 @@ void CheckStatics(const Case& c, double exact_bound) {
   const Eigen::Vector3d exact_a(exact.horizontal_force_n, 0.0, exact.vertical_force_a_n);
   EXPECT_LT((md_b - exact_b).norm(), exact_bound * exact.tension_b_n);
   EXPECT_LT((md_a - exact_a).norm(), exact_bound * exact.tension_a_n);
+  for (int i = 0; i <= c.segments; ++i) {
+    const Eigen::Vector3d p = Row(md, "n" + std::to_string(i), kPosition, last) - kMoorDynA;
+    const Eigen::Vector2d q = testing::ExactCatenaryPoint(exact, c.mass_kg_per_m * 9.81, c.axial_stiffness_n,
+                                                          i * c.unstrained_length_m / c.segments);
+    // Plus 1e-6 m: MoorDyn's positions are printed to 9 digits of ~100 m coordinates (rounding 5e-7 m).
+    EXPECT_LT(std::hypot(p.x() - q.x(), p.z() - q.y()), profile_bound * c.span_m + 1e-6) << "node " << i;
+  }
   std::printf(
       "%s statics: |F_B| project %.6f MoorDyn %.6f exact %.6f N; |F_A| project %.6f MoorDyn %.6f exact %.6f N\n",
       c.name, cable.ForceOnEndB().norm(), md_b.norm(), exact.tension_b_n, cable.ForceOnEndA().norm(), md_a.norm(),
       exact.tension_a_n);
 }
 
-// The convergence table's error at N (C / N^2 from static_convergence_test's N = 20 row), 1.25 x.
-TEST(MoorDynStatics, CoGiRo) { CheckStatics(kCogiro, 1.25 * 2.43e-7); }
-TEST(MoorDynStatics, CameraRobot) { CheckStatics(kCamera, 1.25 * 1.12e-3 * std::pow(20.0 / 30.0, 2)); }
+// The convergence table's errors at N (C / N^2 from its N = 20 row, docs/cable_dynamics.md), 1.25 x.
+TEST(MoorDynStatics, CoGiRo) { CheckStatics(kCogiro, 1.25 * 2.43e-7, 1.25 * 1.40e-10); }
+TEST(MoorDynStatics, CameraRobot) {
+  const double at_30 = std::pow(20.0 / 30.0, 2);
+  CheckStatics(kCamera, 1.25 * 1.12e-3 * at_30, 1.25 * 6.42e-5 * at_30);
+}
 
 // (b) Natural frequencies: the project's modal analysis, MoorDyn's free vibration after a pulse of end B,
 // Irvine's theory.

@@ -9,6 +9,7 @@
 
 #include "cable_dynamics/static_solve.h"
 #include "catenary/catenary.h"
+#include "exact_catenary_point.h"
 
 namespace cdpr::cable_dynamics {
 namespace {
@@ -30,15 +31,6 @@ std::vector<Case> Cases() {
   camera.cable.weight_per_length_n_per_m = 0.188 * 9.81;
   camera.cable.axial_stiffness_n = 2.5e6;
   return {cogiro, camera};
-}
-
-// The exact catenary's point at unstrained arc length s from A (Irvine (2.7)), from its end forces.
-Eigen::Vector2d ExactPoint(const catenary::CatenarySolution<double>& e, const CableParameters& c, double s) {
-  const double h = e.horizontal_force_n, va = e.vertical_force_a_n, w = c.weight_per_length_n_per_m;
-  const double ea = c.axial_stiffness_n;
-  const double x = h * s / ea + h / w * (std::asinh((va + w * s) / h) - std::asinh(va / h));
-  const double z = (va * s + 0.5 * w * s * s) / ea + (std::hypot(h, va + w * s) - std::hypot(h, va)) / w;
-  return {x, z};
 }
 
 struct Errors {
@@ -63,7 +55,8 @@ Errors Measure(const Case& c, int segment_count) {
                       std::abs(shape.force_on_end_b_n.z() - exact.vertical_force_b_n)}) /
             t;
   for (int i = 0; i <= segment_count; ++i) {
-    const Eigen::Vector2d p = ExactPoint(exact, c.cable, i * lengths.front());
+    const Eigen::Vector2d p = testing::ExactCatenaryPoint(exact, c.cable.weight_per_length_n_per_m,
+                                                          c.cable.axial_stiffness_n, i * lengths.front());
     const Eigen::Vector3d& q = shape.node_positions_m[i];
     e.profile = std::max(e.profile, std::hypot(q.x() - p.x(), q.z() - p.y()) / c.span_m);
   }

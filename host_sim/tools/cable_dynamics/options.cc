@@ -80,6 +80,7 @@ const char* Usage() {
          "         [--end-motion x|y|z:AMPLITUDE_M:FREQUENCY_HZ] --duration T [--output-step DT]\n"
          "One lumped-mass cable, end A fixed at the origin, end B at (X, 0, Z) plus the motion, z up, SI units.\n"
          "N nodes (both ends included, default 21), air 1.2 kg/m^3, g = 9.81 m/s^2, output step 0.01 s.\n"
+         "ZETA: the axial damping ratio of each segment (MoorDyn's negative BA), default 0; drag needs D and CD.\n"
          "Starts at rest in its static equilibrium. CSV on stdout: t_s,tension_a_n,tension_b_n,b_x_m,b_y_m,b_z_m\n";
 }
 
