@@ -14,6 +14,19 @@ struct IrvineFrequencies {
   double symmetric_hz;      // in-plane: tan(b/2) = b/2 - (4 / lambda^2) (b/2)^3, f = b / (2 pi L) sqrt(T / m)
 };
 
+// The first root x = b/2 of tan x = x - (4 / lambda^2) x^3. It lies in (pi/2, 3 pi/2), where
+// tan x - x + (4 / lambda^2) x^3 rises from -inf to +inf (below pi/2 it is positive, since tan x > x):
+// bisection to the last bit.
+inline double SymmetricHalfRoot(double lambda_squared) {
+  double lo = 0.5 * M_PI + 1e-12, hi = 1.5 * M_PI - 1e-12;
+  for (int k = 0; k < 200; ++k) {
+    const double x = 0.5 * (lo + hi);
+    const double g = std::tan(x) - x + 4.0 / lambda_squared * x * x * x;
+    (g > 0.0 ? hi : lo) = x;
+  }
+  return 0.5 * (lo + hi);
+}
+
 inline IrvineFrequencies Irvine(double span_m, double height_m, double horizontal_force_n, double mass_kg_per_m,
                                 double gravity_m_per_s2, double axial_stiffness_n) {
   const double chord = std::hypot(span_m, height_m);
@@ -28,15 +41,7 @@ inline IrvineFrequencies Irvine(double span_m, double height_m, double horizonta
   const double wave_speed = std::sqrt(tension / mass_kg_per_m);
   f.out_of_plane_hz = wave_speed / (2.0 * chord);
   f.antisymmetric_hz = wave_speed / chord;
-  // The first root x = b/2 lies in (pi/2, 3 pi/2), where tan x - x + (4 / lambda^2) x^3 rises from -inf to
-  // +inf (below pi/2 it is positive, since tan x > x): bisection.
-  double lo = 0.5 * M_PI + 1e-12, hi = 1.5 * M_PI - 1e-12;
-  for (int k = 0; k < 200; ++k) {
-    const double x = 0.5 * (lo + hi);
-    const double g = std::tan(x) - x + 4.0 / f.lambda_squared * x * x * x;
-    (g > 0.0 ? hi : lo) = x;
-  }
-  f.symmetric_hz = (lo + hi) * wave_speed / (2.0 * M_PI * chord);
+  f.symmetric_hz = 2.0 * SymmetricHalfRoot(f.lambda_squared) * wave_speed / (2.0 * M_PI * chord);
   return f;
 }
 

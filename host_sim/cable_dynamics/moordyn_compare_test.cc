@@ -197,6 +197,15 @@ void CheckFrequencies(const Case& c, double irvine_tolerance) {
   EXPECT_NEAR(project.in_plane_antisymmetric_hz / theory.antisymmetric_hz, 1.0, irvine_tolerance);
 }
 
+// The reference itself, at Irvine's landmarks: a taut string (lambda^2 -> 0) has b = pi; at lambda^2 =
+// 4 pi^2 the symmetric mode crosses the antisymmetric one (b = 2 pi); for lambda^2 -> inf, tan x = x
+// (x = 4.4934, the first positive root).
+TEST(IrvineReference, Landmarks) {
+  EXPECT_NEAR(testing::SymmetricHalfRoot(1e-12), 0.5 * M_PI, 1e-9);  // x - pi/2 = 2 lambda^2 / pi^3
+  EXPECT_NEAR(testing::SymmetricHalfRoot(4.0 * M_PI * M_PI), M_PI, 1e-12);
+  EXPECT_NEAR(testing::SymmetricHalfRoot(1e12), 4.493409457909064, 1e-9);
+}
+
 TEST(MoorDynFrequencies, CoGiRo) { CheckFrequencies(kCogiro, 0.02); }
 TEST(MoorDynFrequencies, CameraRobot) { CheckFrequencies(kCamera, 0.02); }
 
