@@ -8,11 +8,11 @@ import csv
 import os
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from plot_common import pyplot, save_figure
+
+plt = pyplot()
 
 
 def load(path):
@@ -50,9 +50,7 @@ def main():
     ax[1].set_ylabel("position (m)")
     ax[1].legend(ncol=3, fontsize=8)
     ax[1].grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "pose_error.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, out, "pose_error.png")
 
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for i in cables:
@@ -62,9 +60,7 @@ def main():
     ax.set_title("Cable tensions (exact catenary at A)")
     ax.legend(ncol=4, fontsize=8)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "tensions.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, out, "tensions.png")
 
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.plot(t[1:], c["bus_load_percent"][1:], color="tab:purple", linewidth=1)
@@ -74,9 +70,7 @@ def main():
     ax.set_title("Measured CAN bus load (worst-case bit lengths, per log period)")
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "bus_load.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, out, "bus_load.png")
     print(f"plots: {out}/pose_error.png, {out}/tensions.png, {out}/bus_load.png")
 
 

@@ -50,3 +50,16 @@ add_test(NAME sim_can_log_python_can
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/short-move.json ${CMAKE_CURRENT_BINARY_DIR}/can_log
           ${CDPR_PROTOCOL_DBC} ${CMAKE_SOURCE_DIR}/scripts/decode_can_log.py)
 set_tests_properties(sim_can_log_python_can PROPERTIES TIMEOUT 300 LABELS "sim")
+
+# scripts/robustness_montecarlo.py: the acceptance targets at their edges on synthetic summaries, the runs that
+# hang, crash or print no JSON (fake simulators), its refusals of bad arguments; then one real draw through
+# cdpr_sim (4 runs of about 0.5 s), whose row must hold what cdpr_sim itself prints.
+add_test(NAME sim_robustness_montecarlo_logic
+  COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness_montecarlo_test.py
+          TargetEdgeTest InjectedFaultTest BrokenRunTest ArgumentTest)
+set_tests_properties(sim_robustness_montecarlo_logic PROPERTIES TIMEOUT 60 LABELS "sim;python"
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME sim_robustness_montecarlo_one_sample
+  COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness_montecarlo_test.py RealRunTest)
+set_tests_properties(sim_robustness_montecarlo_one_sample PROPERTIES TIMEOUT 300 LABELS "sim;python"
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;CDPR_SIM=$<TARGET_FILE:cdpr_sim>")
