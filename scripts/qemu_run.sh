@@ -43,4 +43,7 @@ set -e
 if [ "${status}" -eq 124 ] || [ "${status}" -eq 137 ]; then
   echo "qemu_run: timeout after ${timeout_s} s running ${image}" >&2
 fi
+# On stderr, which CTest matches with stdout: a test that passes on its output's pattern (which makes CTest
+# ignore the exit status) can require this line as well.
+echo "qemu_run: exit status ${status}" >&2
 exit "${status}"

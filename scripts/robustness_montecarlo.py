@@ -5,7 +5,7 @@ the same draw, planned feedback, evaluated against the acceptance targets.
 usage: /usr/bin/python3 scripts/robustness_montecarlo.py --robot cogiro|camera --samples N [--first-seed S]
            [--jobs J] [--out DIR] [--sim PATH] [--timeout S] [--no-plots]
 
-  --robot       cogiro: CoGiRo's main trajectory (scenario cogiro-trajectory), target N = 200;
+  --robot       cogiro: CoGiRo's main trajectory with a 5 s end hold for dX at rest (feedback-main), N = 200;
                 camera: the camera robot on the dynamic platform (camera-robot-dynamic), target N = 100
   --samples N   how many draws: seeds S .. S+N-1, each used as --tolerance-sample s --seed s for both modes
   --first-seed  S (default 1)
@@ -69,7 +69,7 @@ class Robot:
 
 
 ROBOTS: dict[str, Robot] = {
-    "cogiro": Robot("cogiro", "CoGiRo", "cogiro-trajectory", 200, True, 1.0, 0.5, 0.95, 1.0),
+    "cogiro": Robot("cogiro", "CoGiRo", "feedback-main", 200, True, 1.0, 0.5, 0.95, 1.0),
     "camera": Robot("camera", "camera robot", "camera-robot-dynamic", 100, False, 1.0, None, 0.0, 1.1),
 }
 

@@ -34,9 +34,10 @@ if(CDPR_QEMU_MACHINE STREQUAL "mps2-an385")
   return()
 endif()
 
+# A PASS_REGULAR_EXPRESSION makes CTest ignore the exit status: the runner's report of it is matched too.
 cdpr_add_target_image(board_console_test SOURCES board_console_test.cc
   RUN_TEST_PROPERTIES PASS_REGULAR_EXPRESSION
-  "unsigned 18446744073709551615\nsigned -9223372036854775808\nratio 123.45 0.667\nsci -1.2345678e-05 1.00e\\+01 0.0e\\+00 6.02214076e\\+23\nstack [0-9]+ of 16384")
+  "unsigned 18446744073709551615\nsigned -9223372036854775808\nratio 123.45 0.667\nsci -1.2345678e-05 1.00e\\+01 0.0e\\+00 6.02214076e\\+23\nstack [0-9]+ of 16384.*qemu_run: exit status 0\n")
 
 # The runner must hand the image's status through: 42 in, 42 out.
 cdpr_add_target_image(exit_status_test SOURCES exit_status_test.cc NO_RUN)

@@ -55,9 +55,10 @@ if(CMAKE_CROSSCOMPILING)
   # status) after the figures, and only verdict=0 passes.
   set_tests_properties(target.winch_stiffness_image_test PROPERTIES
     PASS_REGULAR_EXPRESSION "ea0_write_cycle_insns=[0-9]+.*verdict=0\n")
-  # The pass condition is the exit status; the figures are also matched so a silent image cannot pass.
+  # A PASS_REGULAR_EXPRESSION makes CTest ignore the exit status: the figures and the runner's report of a
+  # zero exit status (scripts/qemu_run.sh) must both be there.
   set_tests_properties(target.winch_image_test PROPERTIES
-    PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+")
+    PASS_REGULAR_EXPRESSION "insns_per_cycle mean=[0-9]+ max=[0-9]+.*qemu_run: exit status 0\n")
 
   # Instructions per control cycle against the goal (mean <= 1000), on the deterministic
   # -icount counts (not a timing test). The exchange-cycle bound guards the worst frame cycle of the run.

@@ -211,6 +211,7 @@ std::string ToleranceEnvelopePath(const Scenario& scenario) {
   const auto beside_robots = [](const std::string& file) {
     return file.find('/') == std::string::npos ? robot::SharedDataPath(file) : file;
   };
+  if (scenario.tolerances_file == kNoTolerances) return "";
   if (!scenario.tolerances_file.empty()) return beside_robots(scenario.tolerances_file);
   std::string robot = beside_robots(scenario.robot_file);
   const std::size_t dot = robot.rfind('.');

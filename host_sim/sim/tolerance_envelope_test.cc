@@ -47,6 +47,9 @@ TEST(ToleranceEnvelope, EachRobotFileFindsItsEnvelopeBesideIt) {
   EXPECT_EQ(ToleranceEnvelopePath(s), "");
   s.tolerances_file = "camera_robot_tolerances.json";
   EXPECT_EQ(ToleranceEnvelopePath(s), robot::SharedDataPath("camera_robot_tolerances.json"));
+  s.robot_file = "cogiro.json";
+  s.tolerances_file = "none";
+  EXPECT_EQ(ToleranceEnvelopePath(s), "");
 }
 
 TEST(ToleranceEnvelope, ABadFileIsRefusedNamingTheKey) {

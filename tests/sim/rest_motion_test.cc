@@ -15,6 +15,7 @@
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim/tolerance_envelope.h"
 #include "sim_test_support.h"
 
 namespace cdpr::sim {
@@ -81,6 +82,13 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   Scenario s = ShortMoveThenFiveSecondsAtRest();
   s.model_axial_stiffness_factor = 0.9;
   s.winch_parameters.emplace_back("feedback_bandwidth_hz", 0.3);
+  // A loop this fast is stable on the nominal plant only (its margin over cogiro_tolerances.json is below
+  // the limit): the hold's figures are what this test is about.
+  s.tolerances_file = kNoTolerances;
+  // The direct share 0.5 and null-space gain 0.1 of an earlier design pass more of the gauges' noise into the
+  // drums (docs/robustness.md), so the brake's jump stands out of the window's settling.
+  s.winch_parameters.emplace_back("feedback_direct_share", 0.5);
+  s.internal_force_gain = 0.1;
   s.log_period_s = 0.001;
   const std::string dir = ::testing::TempDir() + "/rest_motion_log";
   const Summary sum = RunAtRest(s, dir);
@@ -119,11 +127,12 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   EXPECT_EQ(SummaryText(sum).find("not measured"), std::string::npos) << SummaryText(sum);
 }
 
-TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
-  // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-16: under feedback the platform
-  // settles by 0.082 mm in the window with and without the noise; after the hold it moves 0.073 mm with the
-  // noise, 0.007 mm without, and 0.002 mm with the direct share 0 (the noise enters the drums through the
-  // direct part: the low-pass passes 0.05 of it).
+TEST(RestMotion, TheSensorNoiseMovesThePlatformMostlyWhenTheDrumsBrake) {
+  // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-24: under feedback the platform
+  // settles by 0.097 mm in the window with the noise and 0.109 mm without (the noise's share there is what
+  // the coordinator's null-space term, low-passed at 2 Hz, lets through); after the hold it moves 0.045 mm with
+  // the noise, 0.005 mm without, and 0.005 mm with the direct share 0 (the noise enters the drums through the
+  // direct part).
   const Scenario noisy = ShortMoveThenFiveSecondsAtRest();
   Scenario noiseless = noisy;
   noiseless.sensors.tension.noise_stddev = 0;
@@ -133,11 +142,13 @@ TEST(RestMotion, TheSensorNoiseMovesThePlatformOnlyWhenTheDrumsBrake) {
   const Summary with_noise = RunAtRest(noisy);
   const Summary without_noise = RunAtRest(noiseless);
   const Summary filtered_only = RunAtRest(no_direct);
+  // 0.02 mm: twice the measured 0.012, a fifth of the settling itself.
   EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm.value(),
-              without_noise.residual_motion_under_feedback_mm.value(), 0.005);
-  EXPECT_GT(with_noise.motion_after_hold_mm.value(), 0.05);
-  EXPECT_LT(without_noise.motion_after_hold_mm.value(), 0.02);
-  EXPECT_LT(filtered_only.motion_after_hold_mm.value(), 0.02);
+              without_noise.residual_motion_under_feedback_mm.value(), 0.02);
+  // 0.03 mm: two thirds of the measured jump; 0.015 mm: three times the jump without the noise's path.
+  EXPECT_GT(with_noise.motion_after_hold_mm.value(), 0.03);
+  EXPECT_LT(without_noise.motion_after_hold_mm.value(), 0.015);
+  EXPECT_LT(filtered_only.motion_after_hold_mm.value(), 0.015);
 }
 
 }  // namespace

@@ -235,7 +235,7 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue5, SimSensorFaults,
+    EachFailure, SimSensorFaults,
     ::testing::Values(
         // Stuck: no new sample; found when the sensor timeout runs out (+ one tick to see it).
         SensorCase{"stuck_tension", SensorFault::Channel::kTension, SensorFailure::kStuck, 0, "tension_sensor_fault",

@@ -52,8 +52,11 @@ bool LoadToleranceEnvelope(const std::string& path, ToleranceEnvelope* out, std:
 bool ParseToleranceEnvelope(std::string_view json_text, const std::string& source_name, ToleranceEnvelope* out,
                             std::string* error);
 
+// A scenario's "tolerances" that turns the robot's envelope off (the nominal plant only, as a test needs).
+inline constexpr const char* kNoTolerances = "none";
+
 // The envelope a scenario uses: its "tolerances" file (a bare name is looked up beside the robot files), or
-// else <robot file's stem>_tolerances.json beside the robot file; "" when there is none.
+// else <robot file's stem>_tolerances.json beside the robot file; "" when there is none or it is "none".
 std::string ToleranceEnvelopePath(const Scenario& scenario);
 
 struct ToleranceSample {
