@@ -47,8 +47,8 @@ bool ComputeRobustFeedbackMargin(const robot::RobotModel& model, const robot::Ma
   const ToleranceRange& mass = envelope.mass_factor;
   std::vector<Corner> corners;
   corners.push_back({model, 1.0, "the nominal point"});
-  const std::vector<double> masses = mass.min == mass.max ? std::vector<double>{mass.min}
-                                                          : std::vector<double>{mass.min, mass.max};
+  const std::vector<double> masses =
+      mass.min == mass.max ? std::vector<double>{mass.min} : std::vector<double>{mass.min, mass.max};
   for (const auto& [factors, name] : StiffnessPatterns(m, ea.min, ea.max)) {
     for (const double mf : masses) {
       Corner c{model, mf, name + ", mass " + Factor(mf)};
