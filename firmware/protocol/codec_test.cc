@@ -247,6 +247,7 @@ TEST(Enums, NamesComeFromTheDbc) {
   EXPECT_STREQ(Name(WinchState::kPreOperational), "pre_operational");
   EXPECT_STREQ(Name(FaultCode::kCoordinatorHeartbeatLost), "coordinator_heartbeat_lost");
   EXPECT_TRUE(IsKnown(FaultCode::kTrackingError));
+  EXPECT_STREQ(Name(FaultCode::kTensionNoisy), "tension_noisy");
   EXPECT_FALSE(IsKnown(static_cast<WinchState>(7)));
   EXPECT_STREQ(Name(static_cast<WinchState>(7)), "unknown");
 }

@@ -21,7 +21,11 @@ const char* PhaseName(CoordinatorPhase phase) {
 
 CoordinatorNode::CoordinatorNode(const CoordinatorConfig& config, hal::Can& can, SetpointSource source,
                                  double trajectory_duration_s)
-    : config_(config), can_(can), source_(std::move(source)), trajectory_duration_s_(trajectory_duration_s) {}
+    : config_(config), can_(can), source_(std::move(source)), trajectory_duration_s_(trajectory_duration_s) {
+  GaugeNoiseConfig noise = config_.gauge_noise;
+  noise.exchange_period_s = static_cast<double>(config_.exchange_period_ns) * 1e-9;
+  gauge_noise_.fill(GaugeNoiseMonitor(noise));
+}
 
 double CoordinatorNode::trajectory_time_s(std::int64_t now_ns) const {
   if (running_since_ns_ < 0 || now_ns < running_since_ns_) return 0.0;
@@ -39,6 +43,7 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
   Receive(now_ns);
   if (phase_ == CoordinatorPhase::kSilent) return;
   CheckTimeouts(now_ns);
+  parameters_.Send(now_ns, can_);
 
   const int n = config_.winch_count;
   if (phase_ == CoordinatorPhase::kStarting) {
@@ -123,8 +128,18 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         w.last_feedback_ns = now_ns;
         ++w.feedback_count;
         w.state = f.state;
+        GaugeNoiseMonitor& noise = gauge_noise_[static_cast<std::size_t>(m.node - 1)];
+        bool noisy = false;
+        if (f.state == WinchState::kOperational) {
+          noisy = noise.Update(f.tension_n);
+        } else {
+          noise.Reset();  // only an operational winch's readings are one series (a restarted winch: a new one)
+        }
         if (watching && (f.state == WinchState::kHold || f.state == WinchState::kFault)) {
           RaiseFault(now_ns, m.node, FaultCode::kWinchFault, w.fault_code, NAN);
+        } else if (phase_ == CoordinatorPhase::kRunning && noisy) {
+          RaiseFault(now_ns, m.node, FaultCode::kTensionNoisy, FaultCode::kNone,
+                     static_cast<float>(noise.noise_rms_n()));
         } else if (phase_ == CoordinatorPhase::kRunning &&
                    std::fabs(f.unstrained_length_m - commanded_now_m_[static_cast<std::size_t>(m.node - 1)]) >
                        config_.tracking_error_max_m) {
@@ -133,6 +148,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         }
         break;
       }
+      case protocol::MessageKind::kParameterResponse: parameters_.OnResponse(m.node, m.as.parameter_response); break;
       case protocol::MessageKind::kFaultReport: {
         const protocol::FaultReport& r = m.as.fault_report;
         if (r.active) {

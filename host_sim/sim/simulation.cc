@@ -225,6 +225,7 @@ class SimulationRun {
   std::unique_ptr<coordinator::SetpointStream> stream_;
   coordinator::StiffnessCalibration calibration_;  // EA0 at rest (scenario "stiffness_calibration")
   coordinator::PosePlan plan0_;
+  bool stiffness_sent_ = false;  // the calibrated EA0 asked of the winches
   Plant plant_;
   hal::sim::ManualClock coordinator_clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
@@ -390,6 +391,9 @@ bool SimulationRun::SetUpCoordinator() {
   cc.exchange_period_ns = Ns(1.0 / scenario_.exchange_rate_hz);
   cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;
   cc.recover_after_fault = faults_.recover_after_fault();
+  // The noise check guards the loop that uses the gauges; with planned feedback nothing does (and an undamped
+  // plant's ringing cable modes, the camera robot's 18 Hz, would read as noise).
+  if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) cc.gauge_noise.noise_limit_n = 0;
   if (!CheckFeedback()) return false;
   coordinator_ = std::make_unique<coordinator::CoordinatorNode>(cc, *coordinator_can_, stream_->AsSource(),
                                                                 trajectory_.duration_s());
@@ -501,6 +505,16 @@ bool SimulationRun::Coordinate(std::int64_t t_ns) {
   if (!lockstep_->SyncTo(ledger_.WinchFrames(m_), 2'000'000'000)) {
     return Fail("the coordinator did not receive the winches' frames of the last tick on " + options_.bus_uri);
   }
+  // The calibrated EA0 goes to every winch once the calibration is accepted: the firmware takes it while
+  // operational, entering it without a step in the length (winch_controller.h), so the winches' correction
+  // has the loop gain the coordinator's corrected model has.
+  if (calibration_.accepted() && !stiffness_sent_) {
+    for (int i = 0; i < m_; ++i) {
+      coordinator_->RequestParameterWrite(i + 1, protocol::ParameterKey::kCableAxialStiffnessN,
+                                          static_cast<float>(calibration_.estimate().axial_stiffness_n));
+    }
+    stiffness_sent_ = true;
+  }
   coordinator_->Step(t_ns);
   c2_ = Clock::now();
   return true;
@@ -610,6 +624,19 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     sum_.stiffness_residual_rms = e.residual_rms;
     sum_.stiffness_samples = e.samples;
   }
+  if (stiffness_sent_) {
+    sum_.stiffness_written = 0;
+    for (int i = 0; i < m_; ++i) {
+      const coordinator::ParameterWrite& w = coordinator_->parameter_write(i + 1);
+      if (w.answered && w.status == protocol::ParameterStatus::kOk) {
+        ++*sum_.stiffness_written;
+      } else {
+        sum_.stiffness_write_refusals.push_back(
+            "winch " + std::to_string(i + 1) + ": " +
+            (w.answered ? std::string(protocol::Name(w.status)) : std::string(w.gave_up ? "no answer" : "pending")));
+      }
+    }
+  }
   if (calibration_.enabled() && !calibration_.accepted()) {
     sum_.calibration_refused = calibration_.solved()
                                    ? std::string(coordinator::Name(calibration_.estimate().status)) +
@@ -638,7 +665,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.winches_s = Seconds(winch_time_);
   if (!sum_.error.empty()) return 2;
   if (!sum_.faults.empty() || faults_.coordinator_stops() || !sum_.completed) return 1;
-  return sum_.calibration_refused.empty() ? 0 : 3;
+  return sum_.calibration_refused.empty() && sum_.stiffness_write_refusals.empty() ? 0 : 3;
 }
 
 // The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.

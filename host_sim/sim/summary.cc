@@ -83,6 +83,11 @@ std::string SummaryText(const Summary& s) {
   o << "bus load " << Format("%.1f", s.bus_load_percent) << " % of 1 Mbit/s (" << s.bus_frames << " frames, "
     << s.bus_dropped << " dropped, " << s.bus_duplicated << " duplicated by fault injection)\n";
   o << "control deadline misses " << s.deadline_misses << "\n";
+  if (s.stiffness_written) {
+    o << "EA0 written to the winches: " << *s.stiffness_written << " of " << s.cable_count;
+    for (const std::string& r : s.stiffness_write_refusals) o << "; REFUSED by " << r;
+    o << "\n";
+  }
   if (!s.calibration_refused.empty()) {
     o << "calibration: REFUSED (" << s.calibration_refused << "); the run went on with the configured EA0\n";
   }
@@ -156,9 +161,14 @@ std::string SummaryJson(const Summary& s) {
                                   {"residual_rms", s.stiffness_residual_rms},
                                   {"samples", s.stiffness_samples}};
   }
+  j["stiffness_written_to_winches"] =
+      s.stiffness_written ? nlohmann::ordered_json(*s.stiffness_written) : nlohmann::ordered_json(nullptr);
   j["calibration_refused"] =
       s.calibration_refused.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.calibration_refused);
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  for (const std::string& r : s.stiffness_write_refusals) {
+    failures.push_back({{"kind", "stiffness_write_refused"}, {"detail", r}});
+  }
   if (!s.calibration_refused.empty()) {
     failures.push_back({{"kind", "calibration_refused"}, {"detail", s.calibration_refused}});
   }

@@ -50,13 +50,17 @@ TEST(CameraRobotDynamic, WithoutTheDampingGainTheMarginRefusesAndTheSimulatedSwi
   const Summary refused = RunCameraDynamic(s, 2);
   EXPECT_NE(refused.error.find("feedback_damping_gain 0"), std::string::npos) << refused.error;
   EXPECT_NE(refused.error.find("least damping ratio at the start pose is -0.16"), std::string::npos) << refused.error;
-  // Run anyway, the simulator agrees: the swing grows until the cables leave their tension range.
+  // Run anyway, the simulator agrees: the swing grows until the cables leave their tension range, or until
+  // the 18 Hz cable modes it drives ring so hard in the fed-back tensions that the coordinator's noise check
+  // stops the run first (one gauge cannot tell a tension that swings that fast from noise).
   s.allow_unstable_feedback = true;
   const Summary grown = RunCameraDynamic(s, 1);
   EXPECT_FALSE(grown.completed);
   ASSERT_FALSE(grown.faults.empty());
-  EXPECT_EQ(grown.faults.front().code, "winch_fault");
-  EXPECT_EQ(grown.faults.front().winch_code, "tension_out_of_range");
+  const FaultRecord& first = grown.faults.front();
+  EXPECT_TRUE((first.code == "winch_fault" && first.winch_code == "tension_out_of_range") ||
+              (first.code == "tension_noisy" && first.winch_code.empty()))
+      << first.code << " " << first.winch_code;
 }
 
 TEST(CameraRobotDynamic, BlendFeedbackIsDampedToo) {

@@ -224,9 +224,14 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
   const Summary sum = RunSim(s, 1);
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, 2);
-  EXPECT_EQ(sum.faults.front().code, "winch_fault");
   const std::string& code = sum.faults.front().winch_code;
-  EXPECT_TRUE(code == c.winch_code || code == c.alternative_code) << code;
+  if (c.kind == SensorFailure::kNoisy && sum.faults.front().code == "tension_noisy") {
+    // The coordinator's noise check (one feedback frame, 4 ms) may name it before the winch's range check.
+    EXPECT_EQ(code, "");
+  } else {
+    EXPECT_EQ(sum.faults.front().code, "winch_fault");
+    EXPECT_TRUE(code == c.winch_code || code == c.alternative_code) << code;
+  }
   EXPECT_LE(sum.detection_latency_s.value(), c.latency_bound_s);
   EXPECT_LE(sum.all_hold_latency_s.value(), sum.detection_latency_s.value() + 2 * kControlS);
   EXPECT_EQ(sum.final_winch_states[1], 4);  // the faulty winch: fault (drive off, brake on)

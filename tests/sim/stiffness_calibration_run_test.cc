@@ -31,12 +31,33 @@ TEST(StiffnessCalibrationRun, AWrongEa0IsEstimatedAtRestAndThePlatformRestsWithi
   EXPECT_GT(calibrated.stiffness_samples, 400);  // 2 s of 250 Hz feedback
   EXPECT_TRUE(calibrated.completed);
   EXPECT_LE(calibrated.final_dx_mm, 0.3);
+  // The estimate went to every winch's cable_axial_stiffness_n during the run.
+  EXPECT_EQ(calibrated.stiffness_written.value(), 8);
+  EXPECT_TRUE(calibrated.stiffness_write_refusals.empty());
+  EXPECT_EQ(nlohmann::json::parse(SummaryJson(calibrated)).at("stiffness_written_to_winches"), 8);
 
   Scenario off = Calibration();
   off.stiffness_calibration.duration_s = 0;
   const Summary uncalibrated = RunCalibrated(off, 0);
   EXPECT_EQ(uncalibrated.stiffness_status, "");
+  EXPECT_FALSE(uncalibrated.stiffness_written.has_value());
   EXPECT_GT(uncalibrated.final_dx_mm, 5.0);
+}
+
+// A model EA0 12.5 % low: the cables are 1.143 times stiffer than the winches believe, the loop gain of their
+// correction is that much above 1, and without the null-space term's hold on it an internal force drifts until
+// a cable goes slack. With the calibration (its estimate in the coordinator's plan and in every winch) and the
+// null-space gain 0.5 the run completes and rests within the bound.
+TEST(StiffnessCalibrationRun, AModelStiffnessTwelvePercentLowIsCalibratedAndTheRunCompletes) {
+  Scenario s = Calibration();
+  s.model_axial_stiffness_factor = 0.875;
+  const Summary sum = RunCalibrated(s, 0);
+  ASSERT_EQ(sum.stiffness_status, "ok") << sum.stiffness_message;
+  EXPECT_NEAR(sum.stiffness_factor, 1 / 0.875, 4 * sum.stiffness_factor_sigma);
+  EXPECT_EQ(sum.stiffness_written.value(), 8);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_TRUE(sum.faults.empty());
+  EXPECT_LE(sum.final_dx_mm, 0.3);
 }
 
 // The true factor is 1 / 0.9 = 1.111; a plausible range ending at 1.05 refuses the estimate. The run goes on

@@ -138,6 +138,7 @@ enum class FaultCode : std::uint8_t {
   kFeedbackTimeout = 34,
   kFeedbackSequenceError = 35,
   kTrackingError = 36,
+  kTensionNoisy = 37,
 };
 
 constexpr bool IsKnown(FaultCode value) {
@@ -170,6 +171,7 @@ constexpr bool IsKnown(FaultCode value) {
     case FaultCode::kFeedbackTimeout:
     case FaultCode::kFeedbackSequenceError:
     case FaultCode::kTrackingError:
+    case FaultCode::kTensionNoisy:
       return true;
   }
   return false;
@@ -205,6 +207,7 @@ constexpr const char* Name(FaultCode value) {
     case FaultCode::kFeedbackTimeout: return "feedback_timeout";
     case FaultCode::kFeedbackSequenceError: return "feedback_sequence_error";
     case FaultCode::kTrackingError: return "tracking_error";
+    case FaultCode::kTensionNoisy: return "tension_noisy";
   }
   return "unknown";
 }

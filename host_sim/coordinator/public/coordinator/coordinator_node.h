@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "coordinator/gauge_noise_monitor.h"
+#include "coordinator/parameter_writer.h"
 #include "hal/can.h"
 #include "protocol/frames.h"
 
@@ -34,6 +36,9 @@ struct CoordinatorConfig {
                                        // winch's own feedback correction is legitimately a few cm)
   int hold_repeats = 5;                // the hold command is repeated on as many exchanges (loss on the bus)
   bool recover_after_fault = false;    // once every winch is alive and no longer faulted, restart them in place
+  // Each operational winch's fed-back tension noise (coordinator/gauge_noise_monitor.h): above the limit the
+  // run stops with tension_noisy on that node.
+  GaugeNoiseConfig gauge_noise;
   std::int64_t recover_settle_ns = 500'000'000;
 };
 
@@ -77,6 +82,13 @@ class CoordinatorNode {
   // One tick at `now_ns`: receive everything pending, check timeouts, send what is due.
   void Step(std::int64_t now_ns);
 
+  // A parameter write to winch `node`, sent on the next step and again while unanswered
+  // (coordinator/parameter_writer.h); parameter_write(node) holds its answer.
+  void RequestParameterWrite(int node, protocol::ParameterKey key, float value) {
+    parameters_.Request(node, key, value);
+  }
+  const ParameterWrite& parameter_write(int node) const { return parameters_.write(node); }
+
   // Fault injection: the coordinator stops sending anything from now on (as if its process died).
   void GoSilent() { phase_ = CoordinatorPhase::kSilent; }
 
@@ -108,6 +120,8 @@ class CoordinatorNode {
   double trajectory_duration_s_;
   CoordinatorPhase phase_ = CoordinatorPhase::kStarting;
   std::array<WinchView, kMaxWinches> winches_{};
+  std::array<GaugeNoiseMonitor, kMaxWinches> gauge_noise_{};
+  ParameterWriter<kMaxWinches> parameters_;
   std::array<float, kMaxWinches> commanded_now_m_{};   // target of the current instant
   std::array<float, kMaxWinches> commanded_lead_m_{};  // last sent (for t + lead)
   std::array<float, kMaxWinches> hold_length_m_{};     // recovery: where each winch stopped

@@ -1,9 +1,9 @@
 // The coordinator's EA0 calibration at rest: the winches' feedback averaged over the first duration_s of the
 // start hold, fitted by StiffnessEstimator (stiffness_estimator.h), then the corrected model's lengths faded in
-// over ramp_s (a step of several mm in every L0 target would jolt the platform). The winches keep the EA0
-// they were configured with: firmware/winch refuses parameter writes while operational (kWrongState), so
-// the estimate is what to write to their cable_axial_stiffness_n (DBC key 49) at the next pre-operational;
-// with tension feedback their EA0 only scales the loop gain of the correction (docs/feedback_design.md).
+// over ramp_s (a step of several mm in every L0 target would jolt the platform). The accepted estimate is
+// also what the simulation writes to every winch's cable_axial_stiffness_n (DBC key 49) during the run, which
+// the firmware takes while operational without a step; with tension feedback the winches' EA0 scales the
+// loop gain of their correction (docs/feedback_design.md, docs/robustness.md).
 #pragma once
 
 #include <string>

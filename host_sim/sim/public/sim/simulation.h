@@ -71,6 +71,10 @@ struct Summary {
   // The calibration ran but its estimate was not used (status not ok, or no fit before the run ended): the
   // run went on with the configured EA0, a degraded run (RunSimulation's 3). The reason, "" when not refused.
   std::string calibration_refused;
+  // The accepted estimate written to the winches' cable_axial_stiffness_n during the run: how many took it
+  // (empty: not written), and why each other did not (the run is then degraded: RunSimulation's 3).
+  std::optional<int> stiffness_written;
+  std::vector<std::string> stiffness_write_refusals;
   int cable_count = 0;
   std::vector<double> tension_min_n, tension_max_n;  // per cable, over the run
   double tension_bound_min_n = 0, tension_bound_max_n = 0;
