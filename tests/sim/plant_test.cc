@@ -25,21 +25,31 @@ robot::MassProperties Body(const robot::RobotModel& m, double mass_kg) {
   return b;
 }
 
-// The plant at rest at the order-3 plan of `com` with 500 kg, noiseless and unquantized sensors.
-void InitAtPlan(const robot::Vector3& com, Plant* plant, double lengths[8]) {
+// The order-3 plan of `com` with 500 kg and its unstrained lengths.
+void PlanAt(const robot::Vector3& com, coordinator::PosePlan* plan, double lengths[8]) {
   const robot::RobotModel m = LoadCogiro();
-  const robot::MassProperties body = Body(m, 500);
-  coordinator::SetpointPlanner planner(m, body, coordinator::LengthModel::kOrder3);
-  coordinator::PosePlan plan;
+  coordinator::SetpointPlanner planner(m, Body(m, 500), coordinator::LengthModel::kOrder3);
   std::string error;
-  ASSERT_TRUE(planner.Plan(com, robot::Matrix3::Identity(), &plan, &error)) << error;
-  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  ASSERT_TRUE(planner.Plan(com, robot::Matrix3::Identity(), plan, &error)) << error;
+  for (int i = 0; i < 8; ++i) lengths[i] = plan->cable[static_cast<std::size_t>(i)].unstrained_length_m;
+}
+
+// CoGiRo with 500 kg, noiseless and unquantized sensors.
+PlantConfig QuietConfig() {
   PlantConfig config;
-  config.robot = m;
-  config.body = body;
+  config.robot = LoadCogiro();
+  config.body = Body(config.robot, 500);
   config.sensors.tension = SensorSpec{0, 0, 0, 1'000'000};
   config.sensors.slope = SensorSpec{0, 0, 0, 1'000'000};
-  ASSERT_TRUE(plant->Init(config, plan.pose, lengths, &error)) << error;
+  return config;
+}
+
+// The plant at rest at the order-3 plan of `com` with 500 kg, noiseless and unquantized sensors.
+void InitAtPlan(const robot::Vector3& com, Plant* plant, double lengths[8]) {
+  coordinator::PosePlan plan;
+  PlanAt(com, &plan, lengths);
+  std::string error;
+  ASSERT_TRUE(plant->Init(QuietConfig(), plan.pose, lengths, &error)) << error;
 }
 
 TEST(Plant, SettlesNearThePlannedPoseAndBalancesGravity) {
@@ -190,19 +200,12 @@ TEST(Plant, SensorsReadTheExitPointAndSampleOncePerPeriod) {
 // gauge's gain and offset, one encoder's zero error; the other winches keep the shared spec.
 TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
   const robot::RobotModel m = LoadCogiro();
-  const robot::MassProperties body = Body(m, 500);
-  coordinator::SetpointPlanner planner(m, body, coordinator::LengthModel::kOrder3);
   coordinator::PosePlan plan;
-  std::string error;
-  ASSERT_TRUE(planner.Plan({0.5, -0.5, 1.0}, robot::Matrix3::Identity(), &plan, &error)) << error;
   double lengths[8];
-  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
-  PlantConfig config;
-  config.robot = m;
-  config.body = body;
+  PlanAt({0.5, -0.5, 1.0}, &plan, lengths);
+  PlantConfig config = QuietConfig();
   config.platform = PlatformModel::kDynamic;  // the cables solved at a given pose, as the dynamic plant does
-  config.sensors.tension = SensorSpec{0, 0, 0, 1'000'000};
-  config.sensors.slope = SensorSpec{0, 0, 0, 1'000'000};
+  std::string error;
   Plant nominal;
   ASSERT_TRUE(nominal.Init(config, plan.pose, lengths, &error)) << error;
   config.robot.axial_stiffness_factor(0) = 1.3;
