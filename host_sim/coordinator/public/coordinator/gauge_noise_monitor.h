@@ -48,7 +48,7 @@ class GaugeNoiseMonitor {
   GaugeNoiseConfig config_;
   double previous_n_ = 0, before_previous_n_ = 0;
   double mean_square_ = 0;
-  long samples_ = 0;   // second differences seen
+  long samples_ = 0;  // second differences seen
   long readings_ = 0;
 };
 
