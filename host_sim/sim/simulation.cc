@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "coordinator/coordinator_node.h"
@@ -225,7 +226,8 @@ class SimulationRun {
   std::unique_ptr<coordinator::SetpointStream> stream_;
   coordinator::StiffnessCalibration calibration_;  // EA0 at rest (scenario "stiffness_calibration")
   coordinator::PosePlan plan0_;
-  bool stiffness_sent_ = false;  // the calibrated EA0 asked of the winches
+  std::optional<ToleranceEnvelope> envelope_;  // the robot's (scenario "tolerances"), if any
+  bool stiffness_sent_ = false;                // the calibrated EA0 asked of the winches
   Plant plant_;
   hal::sim::ManualClock coordinator_clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
@@ -287,18 +289,21 @@ bool SimulationRun::BuildMotion() {
   return built || Fail(error_);
 }
 
-// A tolerance sample (scenario tolerance_seed) becomes the plant's truth and adds its events to the faults,
-// timed inside the motion between the start and end holds.
+// The robot's tolerance envelope, when it has one (the robust margin reads it); a tolerance sample of it
+// (scenario tolerance_seed) becomes the plant's truth and adds its events to the faults, timed inside the
+// motion between the start and end holds.
 bool SimulationRun::SampleTolerances() {
-  if (!scenario_.tolerance_seed) return true;
   const std::string path = ToleranceEnvelopePath(scenario_);
-  if (path.empty()) {
+  if (!path.empty()) {
+    envelope_.emplace();
+    if (!LoadToleranceEnvelope(path, &*envelope_, &error_)) return Fail(error_);
+  }
+  if (!scenario_.tolerance_seed) return true;
+  if (!envelope_) {
     return Fail("tolerance sample " + std::to_string(*scenario_.tolerance_seed) + ": robot '" + scenario_.robot_file +
                 "' has no tolerance envelope beside it and the scenario names no 'tolerances'");
   }
-  ToleranceEnvelope envelope;
-  if (!LoadToleranceEnvelope(path, &envelope, &error_)) return Fail(error_);
-  const ToleranceSample sample = DrawToleranceSample(envelope, scenario_.sensors, m_, *scenario_.tolerance_seed);
+  const ToleranceSample sample = DrawToleranceSample(*envelope_, scenario_.sensors, m_, *scenario_.tolerance_seed);
   const double motion_end_s = trajectory_.duration_s() - end_hold_s_;
   if (!ApplyToleranceSample(sample, scenario_.start_hold_s, motion_end_s, &scenario_, &error_)) return Fail(error_);
   faults_ = FaultSchedule(scenario_.faults);
@@ -425,21 +430,19 @@ bool SimulationRun::CheckFeedback() {
 // The same margin over the corners of the robot's tolerance envelope, when it has one: what a real machine's
 // stiffness and mass may be while the winches and the coordinator keep the nominal model.
 bool SimulationRun::CheckRobustFeedback(const robot::MassProperties& body) {
-  const std::string path = ToleranceEnvelopePath(scenario_);
-  if (path.empty()) return true;
-  ToleranceEnvelope envelope;
-  if (!LoadToleranceEnvelope(path, &envelope, &error_)) return Fail(error_);
+  if (!envelope_) return true;
   RobustMargin robust;
   const FeedbackLoopParameters p = LoopParametersOf(scenario_, shared_config_);
-  if (!ComputeRobustFeedbackMargin(robot_, body, plan0_, p, envelope, &robust, &error_)) return Fail(error_);
+  if (!ComputeRobustFeedbackMargin(robot_, body, plan0_, p, *envelope_, &robust, &error_)) return Fail(error_);
   sum_.robust_feedback_damping_ratio = robust.worst.least_damping_ratio;
   sum_.robust_feedback_corner = robust.corner;
   if (robust.worst.least_damping_ratio >= kMinFeedbackDampingRatio || scenario_.allow_unstable_feedback) return true;
   char text[200];
   std::snprintf(text, sizeof text, "%.4f at %.2f Hz", robust.worst.least_damping_ratio, robust.worst.frequency_hz);
-  return Fail("feedback: over the tolerances of '" + path + "' the linearised closed loop's least damping ratio at " +
-              "the start pose is " + text + " at " + robust.corner + " (" + std::to_string(robust.corners) +
-              " corners), below the " + std::to_string(kMinFeedbackDampingRatio).substr(0, 4) +
+  return Fail("feedback: over the tolerances of '" + envelope_->source_name +
+              "' the linearised closed loop's least damping ratio at " + "the start pose is " + text + " at " +
+              robust.corner + " (" + std::to_string(robust.corners) + " corners), below the " +
+              std::to_string(kMinFeedbackDampingRatio).substr(0, 4) +
               " the simulator accepts: lower feedback_direct_share or feedback_bandwidth_hz, raise the scenario's " +
               "internal_force_gain (docs/robustness.md), or give the robot tighter tolerances");
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "json_object.h"
@@ -20,22 +21,37 @@ struct RangeKey {
   double lowest, highest;
 };
 
-bool ReadRange(const Object& top, const RangeKey& k, std::string* error) {
-  const Json* j = top.Get(k.key);
-  if (j == nullptr) return true;  // absent: no tolerance (the nominal value)
-  const std::string where = top.prefix() + k.key + ": ";
+// One tolerance's object at `key` of `top`: an object of the `known` keys with every `required` one present
+// and "source" a string. false with `error` when it is not; true with `out` empty when the key is absent.
+bool OpenTolerance(const Object& top, const char* key, const std::vector<std::string_view>& known,
+                   std::initializer_list<const char*> required, std::optional<Object>* out, std::string* error) {
+  out->reset();
+  const Json* j = top.Get(key);
+  if (j == nullptr) return true;
+  const std::string where = top.prefix() + key + ": ";
   if (!j->is_object()) {
-    *error = where + "expected {\"min\": .., \"max\": .., \"source\": \"..\"}";
+    std::string keys;
+    for (std::string_view k : known) keys += (keys.empty() ? "\"" : ", \"") + std::string(k) + "\"";
+    *error = where + "expected {" + keys + "}";
     return false;
   }
-  const Object o(*j, where, {"min", "max", "source"});
-  if (!o.RefuseUnknownKeys(error) || !o.RefuseNonStrings({"source"}, error)) return false;
-  for (const char* required : {"min", "max", "source"}) {
-    if (!o.Has(required)) {
-      *error = where + "'" + required + "' missing (every tolerance names its source or reason)";
+  out->emplace(*j, where, known);
+  if (!(*out)->RefuseUnknownKeys(error) || !(*out)->RefuseNonStrings({"source"}, error)) return false;
+  for (const char* k : required) {
+    if (!(*out)->Has(k)) {
+      *error = where + "'" + k + "' missing (every tolerance names its source or reason)";
       return false;
     }
   }
+  return true;
+}
+
+bool ReadRange(const Object& top, const RangeKey& k, std::string* error) {
+  std::optional<Object> part;
+  if (!OpenTolerance(top, k.key, {"min", "max", "source"}, {"min", "max", "source"}, &part, error)) return false;
+  if (!part) return true;  // absent: no tolerance (the nominal value)
+  const Object& o = *part;
+  const std::string& where = o.prefix();
   ToleranceRange r;
   r.given = true;
   if (!Numbers(o, {{"min", &r.min, k.lowest, k.highest, false}, {"max", &r.max, k.lowest, k.highest, false}}, error)) {
@@ -54,38 +70,26 @@ bool ReadProbability(const Object& o, double* out, std::string* error) {
 }
 
 bool ReadRestart(const Object& top, ToleranceEnvelope* e, std::string* error) {
-  const Json* j = top.Get("winch_restart");
-  if (j == nullptr) return true;
-  const std::string where = top.prefix() + "winch_restart: ";
-  if (!j->is_object()) {
-    *error = where + "expected {\"probability\": .., \"down_s\": {..}, \"source\": \"..\"}";
+  std::optional<Object> part;
+  if (!OpenTolerance(top, "winch_restart", {"probability", "down_s", "source"}, {"source"}, &part, error)) {
     return false;
   }
-  const Object o(*j, where, {"probability", "down_s", "source"});
-  if (!o.RefuseUnknownKeys(error) || !o.RefuseNonStrings({"source"}, error)) return false;
-  if (!o.Has("source")) {
-    *error = where + "'source' missing (every tolerance names its source or reason)";
-    return false;
-  }
+  if (!part) return true;
+  const Object& o = *part;
   // A winch down for more than a minute is a repair, not a restart.
   return ReadProbability(o, &e->restart_probability, error) &&
          ReadRange(o, {"down_s", &e->restart_down_s, 0, 60}, error);
 }
 
 bool ReadGaugeFailure(const Object& top, ToleranceEnvelope* e, std::string* error) {
-  const Json* j = top.Get("gauge_failure");
-  if (j == nullptr) return true;
-  const std::string where = top.prefix() + "gauge_failure: ";
-  if (!j->is_object()) {
-    *error = where + "expected {\"probability\", \"kinds\", \"noisy_n\", \"drift_n_per_s\", \"source\"}";
+  std::optional<Object> part;
+  if (!OpenTolerance(top, "gauge_failure", {"probability", "kinds", "noisy_n", "drift_n_per_s", "source"}, {"source"},
+                     &part, error)) {
     return false;
   }
-  const Object o(*j, where, {"probability", "kinds", "noisy_n", "drift_n_per_s", "source"});
-  if (!o.RefuseUnknownKeys(error) || !o.RefuseNonStrings({"source"}, error)) return false;
-  if (!o.Has("source")) {
-    *error = where + "'source' missing (every tolerance names its source or reason)";
-    return false;
-  }
+  if (!part) return true;
+  const Object& o = *part;
+  const std::string& where = o.prefix();
   if (!ReadProbability(o, &e->gauge_failure_probability, error) ||
       !ReadRange(o, {"noisy_n", &e->gauge_noisy_n, 0, 1000}, error) ||
       !ReadRange(o, {"drift_n_per_s", &e->gauge_drift_n_per_s, -1000, 1000}, error)) {
@@ -130,11 +134,14 @@ enum Stream : std::uint64_t {
   kGaugeFailure,
 };
 
-// Uniform in `r`, or `nominal` when the envelope has no such tolerance.
+// Uniform in `r`, the next draw of `random`.
+double Within(const ToleranceRange& r, Random* random) { return r.min + (r.max - r.min) * random->Uniform(); }
+
+// Uniform in `r` from its own stream, or `nominal` when the envelope has no such tolerance.
 double Draw(const ToleranceRange& r, double nominal, std::uint64_t seed, std::uint64_t node, Stream stream) {
   if (!r.given) return nominal;
   Random random(StreamSeed(seed, node, stream));
-  return r.min + (r.max - r.min) * random.Uniform();
+  return Within(r, &random);
 }
 
 // Which one of `count` (1..count), or 0 when the event does not happen (probability p).
@@ -246,18 +253,17 @@ ToleranceSample DrawToleranceSample(const ToleranceEnvelope& e, const PlantSenso
   }
   Random restart(StreamSeed(seed, 0, kRestart));
   s.restart_node = DrawEvent(e.restart_probability, cable_count, &restart);
-  s.restart_at_fraction = e.event_window.min + (e.event_window.max - e.event_window.min) * restart.Uniform();
-  s.restart_down_s = e.restart_down_s.min + (e.restart_down_s.max - e.restart_down_s.min) * restart.Uniform();
+  s.restart_at_fraction = Within(e.event_window, &restart);
+  s.restart_down_s = Within(e.restart_down_s, &restart);
   if (s.restart_node == 0) s.restart_at_fraction = s.restart_down_s = 0;
   Random gauge(StreamSeed(seed, 0, kGaugeFailure));
   s.gauge_failure_node = DrawEvent(e.gauge_failure_probability, cable_count, &gauge);
   if (s.gauge_failure_node > 0) {
     const std::size_t n = e.gauge_failure_kinds.size();
     s.gauge_failure_kind = e.gauge_failure_kinds[std::min(n - 1, static_cast<std::size_t>(gauge.Uniform() * n))];
-    s.gauge_failure_at_fraction = e.event_window.min + (e.event_window.max - e.event_window.min) * gauge.Uniform();
-    s.gauge_noisy_n = e.gauge_noisy_n.min + (e.gauge_noisy_n.max - e.gauge_noisy_n.min) * gauge.Uniform();
-    s.gauge_drift_n_per_s =
-        e.gauge_drift_n_per_s.min + (e.gauge_drift_n_per_s.max - e.gauge_drift_n_per_s.min) * gauge.Uniform();
+    s.gauge_failure_at_fraction = Within(e.event_window, &gauge);
+    s.gauge_noisy_n = Within(e.gauge_noisy_n, &gauge);
+    s.gauge_drift_n_per_s = Within(e.gauge_drift_n_per_s, &gauge);
   }
   return s;
 }
