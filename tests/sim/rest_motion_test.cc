@@ -85,8 +85,8 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   // A loop this fast is stable on the nominal plant only (its margin over cogiro_tolerances.json is below
   // the limit): the hold's figures are what this test is about.
   s.tolerances_file = kNoTolerances;
-  // The direct share 0.5 and null-space gain 0.1 of an earlier design pass more of the gauges' noise into the
-  // drums (docs/robustness.md), so the brake's jump stands out of the window's settling.
+  // The direct share 0.5 and a null-space gain of 0.1 pass more of the gauges' noise into the drums than the
+  // defaults (docs/robustness.md), so the brake's jump stands out of the window's settling.
   s.winch_parameters.emplace_back("feedback_direct_share", 0.5);
   s.internal_force_gain = 0.1;
   s.log_period_s = 0.001;
