@@ -12,9 +12,9 @@ set_target_properties(cdpr_cable PROPERTIES EXPORT_NAME cable)
 set_target_properties(cdpr_hal PROPERTIES EXPORT_NAME hal)
 set_target_properties(cdpr_protocol PROPERTIES EXPORT_NAME protocol)
 install(TARGETS cdpr_cable cdpr_hal cdpr_protocol EXPORT cdprTargets)
-install(DIRECTORY firmware/cable/public/ firmware/protocol/public/ hal/public/
+install(DIRECTORY firmware/cable/public/ ${CDPR_PROTOCOL_INCLUDE_DIR}/ hal/public/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(FILES docs/cdpr.dbc DESTINATION ${CMAKE_INSTALL_DATADIR}/cdpr)
+install(FILES ${CDPR_PROTOCOL_DBC} DESTINATION ${CMAKE_INSTALL_DATADIR}/cdpr)
 install(EXPORT cdprTargets NAMESPACE cdpr:: DESTINATION ${cdpr_package_dir})
 
 configure_package_config_file(cmake/cdpr-config.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/cdpr-config.cmake"
