@@ -1,5 +1,6 @@
 // Prints the bus-load budget of the protocol's periodic frames (docs/protocol.md) at the DBC's default
-// cycle times and at other exchange rates: `protocol_bus_budget [bitrate_bps]`.
+// cycle times and at other exchange rates, for the DBC's winch count and for 9 and 12 winches (every
+// per-node family once per winch): `protocol_bus_budget [bitrate_bps]`.
 #include <cstdio>
 #include <cstdlib>
 
@@ -8,16 +9,21 @@
 
 namespace {
 
+using cdpr::protocol::kWinchCount;
 using cdpr::protocol::WorstCaseBits;
 using cdpr::protocol::catalog::kMessages;
 
+// The periodic traffic's share of the bit rate that leaves room for parameter and fault frames
+// (docs/protocol.md, "Bus-load budget").
+constexpr double kLoadLimit = 0.60;
+
 // The exchange frames are those with the shortest cycle (Sync, setpoints, feedback); the others
-// (heartbeats) keep their own period whatever the exchange rate.
-double BitsPerSecond(double exchange_hz, unsigned exchange_cycle_ms, bool print) {
+// (heartbeats) keep their own period whatever the exchange rate. A per-node family counts once per winch.
+double BitsPerSecond(double exchange_hz, unsigned exchange_cycle_ms, unsigned winches, bool print) {
   double total = 0.0;
   for (const auto& m : kMessages) {
     if (m.cycle_time_ms == 0) continue;
-    const unsigned count = m.first_node == 0 ? 1u : unsigned(m.last_node - m.first_node + 1);
+    const unsigned count = m.first_node == 0 ? 1u : winches;
     const unsigned bits = WorstCaseBits(m.size, false, false, false).nominal_bits;
     const double rate_hz = m.cycle_time_ms == exchange_cycle_ms ? exchange_hz : 1000.0 / m.cycle_time_ms;
     const double bps = count * bits * rate_hz;
@@ -47,12 +53,35 @@ int main(int argc, char** argv) {
   std::printf("Classic CAN, 11-bit ids, worst-case bit stuffing, %.0f bit/s; default exchange %.0f Hz\n\n", bitrate,
               default_hz);
   std::printf("| frame | count | data | worst-case length | rate | load |\n|---|---|---|---|---|---|\n");
-  const double total = BitsPerSecond(default_hz, exchange_ms, true);
+  const unsigned dbc_winches = kWinchCount;
+  const double total = BitsPerSecond(default_hz, exchange_ms, dbc_winches, true);
   std::printf("| total | | | | | %9.0f bit/s = %.1f %% |\n\n", total, 100.0 * total / bitrate);
-  std::printf("| exchange rate | load |\n|---|---|\n");
+  // The DBC's winch count first, then 9 and 12 winches unless the DBC has that many.
+  unsigned winch_counts[3] = {dbc_winches, 0, 0};
+  unsigned columns = 1;
+  for (unsigned n : {9u, 12u}) {
+    if (n != dbc_winches) winch_counts[columns++] = n;
+  }
+  std::printf("| exchange rate |");
+  for (unsigned c = 0; c < columns; ++c) std::printf(" %u winches |", winch_counts[c]);
+  std::printf("\n|---|");
+  for (unsigned c = 0; c < columns; ++c) std::printf("---|");
+  std::printf("\n");
   const double rates[] = {100.0, 200.0, 250.0, 500.0, 1000.0};
   for (double hz : rates) {
-    std::printf("| %.0f Hz | %.1f %% |\n", hz, 100.0 * BitsPerSecond(hz, exchange_ms, false) / bitrate);
+    std::printf("| %.0f Hz |", hz);
+    for (unsigned c = 0; c < columns; ++c) {
+      std::printf(" %.1f %% |", 100.0 * BitsPerSecond(hz, exchange_ms, winch_counts[c], false) / bitrate);
+    }
+    std::printf("\n");
   }
+  // The highest exchange rate of a whole-millisecond cycle whose load stays within the budget's limit.
+  std::printf("| fastest cycle <= %.0f %% |", 100.0 * kLoadLimit);
+  for (unsigned c = 0; c < columns; ++c) {
+    unsigned ms = 1;
+    while (BitsPerSecond(1000.0 / ms, exchange_ms, winch_counts[c], false) > kLoadLimit * bitrate) ++ms;
+    std::printf(" %u ms (%.1f Hz) |", ms, 1000.0 / ms);
+  }
+  std::printf("\n");
   return 0;
 }

@@ -194,7 +194,7 @@ TEST(Codec, PerNodeMessagesRejectNodesOutsideTheFamily) {
   hal::CanFrame f;
   f.id = 0x123;
   EXPECT_EQ(Encode(WinchSetpoint{}, 0, f), hal::Status::kInvalidArgument);
-  EXPECT_EQ(Encode(WinchSetpoint{}, 9, f), hal::Status::kInvalidArgument);
+  EXPECT_EQ(Encode(WinchSetpoint{}, static_cast<std::uint8_t>(kLastWinchNode + 1), f), hal::Status::kInvalidArgument);
   EXPECT_EQ(f.id, 0x123u);  // untouched
 }
 
@@ -213,7 +213,7 @@ TEST(Codec, DecodeRejectsWrongSizeFormatAndId) {
   bad.fd = true;
   EXPECT_EQ(Decode(bad, m, node), hal::Status::kDataLoss);
   bad = f;
-  bad.id = 0x209;  // node 9 does not exist
+  bad.id = 0x200 + kLastWinchNode + 1;  // WinchSetpoint's base id (docs/protocol.md) + a node that does not exist
   EXPECT_EQ(Decode(bad, m, node), hal::Status::kNotFound);
   EXPECT_EQ(m.unstrained_length_m, 9.0f);  // untouched on failure
   EXPECT_EQ(node, 0);

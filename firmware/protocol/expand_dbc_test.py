@@ -5,9 +5,11 @@ the line or the value), and the project's template at its highest winch count an
 Usage: expand_dbc_test.py <expand_dbc.py> <docs/cdpr.dbc.in>
 """
 
+import contextlib
+import importlib.util
+import io
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
@@ -15,14 +17,17 @@ FAILURES = []
 
 
 def run(expander, template_text, *extra):
+    """expand_dbc's main() in this process (one interpreter for every case): exit code, output, stderr."""
     with tempfile.TemporaryDirectory() as tmp:
         template = os.path.join(tmp, "t.dbc.in")
         out = os.path.join(tmp, "out.dbc")
         with open(template, "w", encoding="ascii") as f:
             f.write(template_text)
-        result = subprocess.run([sys.executable, expander, template, out, *extra], capture_output=True, text=True)
-        text = open(out, encoding="ascii").read() if result.returncode == 0 else None
-        return result.returncode, text, result.stderr
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            rc = expander.main(["expand_dbc.py", template, out, *extra])
+        text = open(out, encoding="ascii").read() if rc == 0 else None
+        return rc, text, err.getvalue()
 
 
 def check(name, ok, detail=""):
@@ -63,7 +68,10 @@ VAL_ 18 mode 1 "on" 0 "off" ;"""
 
 
 def main(argv):
-    expander, project_template = argv[1], argv[2]
+    spec = importlib.util.spec_from_file_location("expand_dbc", argv[1])
+    expander = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(expander)
+    project_template = argv[2]
     rc, text, err = run(expander, SMALL)
     check("small template expands as written out", rc == 0 and text == SMALL_EXPANDED, err or repr(text))
     rc, text, err = run(expander, SMALL, "--winch-count", "3")
@@ -77,7 +85,8 @@ def main(argv):
         "{n} outside a block": (SMALL.replace('CM_ "{winch_count}', 'CM_ "{n}'), (), "t.dbc.in:12: {n} outside"),
         "unknown value table": (SMALL.replace("{values:Mode}", "{values:Gear}"), (), "t.dbc.in:14: {values:Gear}"),
         "unterminated block": (SMALL.rsplit("END_PER_WINCH", 1)[0], (), "t.dbc.in:13: BEGIN_PER_WINCH without"),
-        "stray END": (SMALL.replace("BEGIN_PER_WINCH\nVAL_ {16+n} mode", "VAL_ 0 counter"), (), "t.dbc.in:14: END_PER_WINCH without"),
+        "stray END": (SMALL.replace("BEGIN_PER_WINCH\nVAL_ {16+n} mode", "VAL_ 0 counter"), (),
+                      "t.dbc.in:14: END_PER_WINCH without"),
         "nested block": (SMALL.replace("END_PER_WINCH\nCM_", "BEGIN_PER_WINCH\nCM_"), (), "t.dbc.in:11: "
                          "BEGIN_PER_WINCH inside the block of line 7"),
         "no WINCH_COUNT": (SMALL.replace("WINCH_COUNT 2\n", ""), (), "placeholder before WINCH_COUNT"),
@@ -99,7 +108,8 @@ def main(argv):
     check("project template, 128 winches", rc == 0 and re.search(r"^BO_ 1920 WinchHeartbeat_128:", text, re.M),
           err)
     rc, _, err = run(expander, template_text, "--winch-count", "129")
-    check("project template, 129 winches refused", rc != 0 and "WinchSetpoint_1 and WinchFeedback_129 both get id 0x201" in err, err)
+    check("project template, 129 winches refused",
+          rc != 0 and "WinchSetpoint_1 and WinchFeedback_129 both get id 0x201" in err, err)
     return 1 if FAILURES else 0
 
 

@@ -12,7 +12,8 @@ using K = ParameterKey;
 // Ranges are what the firmware can work with at all, not what a given robot needs: a wrong but in-range
 // value is the commissioning engineer's, a value that would break the arithmetic is refused here.
 constexpr ParameterSpec kTable[] = {
-    {K::kNodeId, nullptr, 1.0f, 8.0f, true},
+    {K::kNodeId, nullptr, static_cast<float>(protocol::kFirstWinchNode), static_cast<float>(protocol::kLastWinchNode),
+     true},
     {K::kControlRateHz, &WinchConfig::control_rate_hz, 10.0f, 10000.0f, false},
     {K::kExchangeRateHz, &WinchConfig::exchange_rate_hz, 1.0f, 10000.0f, false},
     {K::kExitPointXM, &WinchConfig::exit_point_x_m, -1000.0f, 1000.0f, false},

@@ -41,10 +41,18 @@ TEST(WinchConfigTest, RangeChecksNameTheProblem) {
   EXPECT_EQ(ValidateParameter(ParameterKey::kDrumRadiusM, 0.1f), ParameterStatus::kOk);
   EXPECT_EQ(ValidateParameter(ParameterKey::kDrumRadiusM, std::nanf("")), ParameterStatus::kNotFinite);
   EXPECT_EQ(ValidateParameter(ParameterKey::kDrumRadiusM, INFINITY), ParameterStatus::kNotFinite);
-  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 9.0f), ParameterStatus::kOutOfRange);
   EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 2.5f), ParameterStatus::kNotInteger);
   EXPECT_EQ(ValidateParameter(ParameterKey::kFeedbackUse, 2.0f), ParameterStatus::kOk);
   EXPECT_EQ(ValidateParameter(ParameterKey::kNone, 1.0f), ParameterStatus::kUnknownKey);
+}
+
+// The node ids are the winch nodes of the DBC's per-node messages, whatever their count.
+TEST(WinchConfigTest, NodeIdIsAWinchNodeOfTheBus) {
+  const float last = static_cast<float>(protocol::kLastWinchNode);
+  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 0.0f), ParameterStatus::kOutOfRange);
+  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, 1.0f), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, last), ParameterStatus::kOk);
+  EXPECT_EQ(ValidateParameter(ParameterKey::kNodeId, last + 1.0f), ParameterStatus::kOutOfRange);
 }
 
 TEST(WinchConfigTest, EstimatorParametersAreCheckedAtTheirEdges) {

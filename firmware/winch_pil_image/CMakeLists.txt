@@ -30,7 +30,7 @@ endif()
 if(CDPR_BUILD_TESTS)
   add_test(NAME pil.python_can_images
            COMMAND "${PROJECT_SOURCE_DIR}/scripts/run_in_netns.sh" /usr/bin/python3
-                   "${PROJECT_SOURCE_DIR}/host_sim/pil/python_can_images_test.py" "${PROJECT_SOURCE_DIR}/docs/cdpr.dbc"
+                   "${PROJECT_SOURCE_DIR}/host_sim/pil/python_can_images_test.py" "${CDPR_PROTOCOL_DBC}"
                    "${CDPR_HOST_CDPR_SIM}" "$<TARGET_FILE:winch_pil_image>" "${PROJECT_SOURCE_DIR}/host_sim/pil/pil-short.json"
                    "${CMAKE_CURRENT_BINARY_DIR}/python_can_images_out")
   set_tests_properties(pil.python_can_images PROPERTIES TIMEOUT 300 LABELS "qemu;netns" SKIP_RETURN_CODE 77)

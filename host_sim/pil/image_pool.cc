@@ -311,7 +311,7 @@ class ImagePool final : public sim::WinchPool {
   }
 
   ImagePoolOptions options_;
-  std::array<std::unique_ptr<ImageNode>, 8> nodes_;
+  std::array<std::unique_ptr<ImageNode>, protocol::kWinchCount> nodes_;
   InstructionStats stats_;
   Clock::duration wait_{};
   Clock::duration exchange_{};
@@ -339,8 +339,9 @@ bool ParseLinkFault(const std::string& text, LinkFault* fault, std::string* erro
   char* end = nullptr;
   const std::string node = text.substr(colon + 1, at - colon - 1);
   const long n = std::strtol(node.c_str(), &end, 10);
-  if (end == node.c_str() || *end != 0 || n < 1 || n > 8) {
-    *error = "--link-fault '" + text + "': node '" + node + "' is not 1..8";
+  if (end == node.c_str() || *end != 0 || n < protocol::kFirstWinchNode || n > protocol::kLastWinchNode) {
+    *error = "--link-fault '" + text + "': node '" + node + "' is not " + std::to_string(protocol::kFirstWinchNode) +
+             ".." + std::to_string(protocol::kLastWinchNode);
     return false;
   }
   const std::string time = text.substr(at + 1);

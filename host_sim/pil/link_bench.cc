@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pil/qemu_link.h"
+#include "protocol/frames.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -30,8 +31,8 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 4 ? argv[4] : "";
   options.icount = mode.find("noicount") == std::string::npos;
   const bool sequential = mode.find("sequential") != std::string::npos;  // one image at a time
-  if (images < 1 || images > 8 || rounds < 1) {
-    std::fprintf(stderr, "link_bench: IMAGES 1..8, ROUNDS >= 1\n");
+  if (images < 1 || images > cdpr::protocol::kWinchCount || rounds < 1) {
+    std::fprintf(stderr, "link_bench: IMAGES 1..%d (the winch nodes), ROUNDS >= 1\n", cdpr::protocol::kWinchCount);
     return 2;
   }
   std::vector<std::unique_ptr<cdpr::pil::QemuLink>> links;

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """An unmodified python-can (Debian's python3-can, interface udp_multicast) on the UDP bus of an
-image-in-the-loop run decodes the eight winch images' heartbeats and feedback with docs/cdpr.dbc
-(python3-canmatrix). Checks, per node 1..8: heartbeats at the DBC's 100 ms cycle over the run with no
+image-in-the-loop run decodes the winch images' heartbeats and feedback with docs/cdpr.dbc
+(python3-canmatrix). Checks, per winch of the run (one per cable of the scenario's robot, from the run's JSON
+summary; the DBC may define more nodes, which must stay silent): heartbeats at the DBC's 100 ms cycle over the run with no
 sequence gap, the states pre-operational -> operational -> hold in that order (the run's end:
 the trajectory done, every winch holds), and feedback frames whose signals decode inside their DBC ranges.
 Runs only inside a private lo-only network namespace (scripts/run_in_netns.sh; CTest pil.python_can_images).
 
   python_can_images_test.py <cdpr.dbc> <cdpr_sim> <winch_pil_image.elf> <scenario.json> <out dir>
 """
+import json
 import logging
 import os
 import subprocess
@@ -49,16 +51,24 @@ def main():
 
     listener = threading.Thread(target=listen)
     listener.start()
-    p = subprocess.run([cdpr_sim, "--quiet", "--scenario", scenario, "--bus", f"udp:{GROUP}:{PORT}", "--winch-image", image,
+    p = subprocess.run([cdpr_sim, "--quiet", "--json", "--scenario", scenario, "--bus", f"udp:{GROUP}:{PORT}", "--winch-image", image,
                         "--out", out], capture_output=True, text=True, timeout=600)
     done.set()
     listener.join()
     bus.shutdown()
-    print(p.stdout.strip().splitlines()[1] if p.stdout else p.stderr)
     check(p.returncode == 0, f"cdpr_sim with images on udp: exit {p.returncode} {p.stderr.strip()[-300:]}")
-    check("winches images" in p.stdout, "the run used the images")
+    summary = json.loads(p.stdout) if p.returncode == 0 else {}
+    check(summary.get("winches") == "images", "the run used the images")
+    winches = len(summary.get("tensions", []))
+    dbc_nodes = sorted(int(f.name.rsplit("_", 1)[1]) for f in db.frames if f.name.startswith("WinchHeartbeat_"))
+    check(1 <= winches <= len(dbc_nodes) and dbc_nodes == list(range(1, len(dbc_nodes) + 1)),
+          f"{winches} winches in the run, the DBC's winch nodes 1..{len(dbc_nodes)}")
 
-    for node in range(1, 9):
+    for node in dbc_nodes[winches:]:
+        hb = db.frame_by_name(f"WinchHeartbeat_{node}")
+        silent = not any(m.arbitration_id == hb.arbitration_id.id for m in messages)
+        check(silent, f"node {node}: no heartbeat (not a winch of this robot)")
+    for node in range(1, winches + 1):
         hb = db.frame_by_name(f"WinchHeartbeat_{node}")
         fb = db.frame_by_name(f"WinchFeedback_{node}")
         beats = [hb.decode(bytes(m.data)) for m in messages if m.arbitration_id == hb.arbitration_id.id]

@@ -36,7 +36,7 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --feedback F           planned | measured | blend (default: the scenario's, measured)
   --bus URI              inproc: (default) | udp:239.74.163.2:43113 | socketcan:vcan0
   --processes            each winch its own process (default for udp: and socketcan:)
-  --in-process           the 8 winch controllers in this process (default for inproc:)
+  --in-process           the winch controllers in this process (default for inproc:)
   --rate HZ              setpoint/feedback exchange rate (default 250, the protocol's 4 ms cycle)
   --control-rate HZ      winch control rate (default 1000)
   --platform P           dynamic (default: the scenario's, dynamic) | quasi-static
@@ -56,7 +56,7 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --winch-image PATH     the winches as this cross-compiled image (winch_pil_image.elf), one QEMU each
                          (docs/image_in_the_loop.md); --qemu PATH the qemu-system-arm to use
   --quiet                no progress line
-faults (times in s of simulated time before the run's end, nodes 1..8):
+faults (times in s of simulated time before the run's end, nodes 1..the robot's cable count):
   --loss PCT             random frame loss on every sender
   --burst T:LEN          every frame lost from T for LEN s
   --delay MS --jitter MS every frame delayed, plus uniform jitter

@@ -26,12 +26,12 @@ robot::MassProperties Body(const robot::RobotModel& m, double mass_kg) {
 }
 
 // The order-3 plan of `com` with 500 kg and its unstrained lengths.
-void PlanAt(const robot::Vector3& com, coordinator::PosePlan* plan, double lengths[8]) {
+void PlanAt(const robot::Vector3& com, coordinator::PosePlan* plan, double lengths[kMaxWinches]) {
   const robot::RobotModel m = LoadCogiro();
   coordinator::SetpointPlanner planner(m, Body(m, 500), coordinator::LengthModel::kOrder3);
   std::string error;
   ASSERT_TRUE(planner.Plan(com, robot::Matrix3::Identity(), plan, &error)) << error;
-  for (int i = 0; i < 8; ++i) lengths[i] = plan->cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  for (int i = 0; i < m.cable_count; ++i) lengths[i] = plan->cable[static_cast<std::size_t>(i)].unstrained_length_m;
 }
 
 // CoGiRo with 500 kg, noiseless and unquantized sensors.
@@ -45,7 +45,7 @@ PlantConfig QuietConfig() {
 }
 
 // The plant at rest at the order-3 plan of `com` with 500 kg, noiseless and unquantized sensors.
-void InitAtPlan(const robot::Vector3& com, Plant* plant, double lengths[8]) {
+void InitAtPlan(const robot::Vector3& com, Plant* plant, double lengths[kMaxWinches]) {
   coordinator::PosePlan plan;
   PlanAt(com, &plan, lengths);
   std::string error;
@@ -59,8 +59,8 @@ TEST(Plant, SettlesNearThePlannedPoseAndBalancesGravity) {
   coordinator::PosePlan plan;
   std::string error;
   ASSERT_TRUE(planner.Plan({0.5, -0.5, 1.0}, robot::Matrix3::Identity(), &plan, &error)) << error;
-  double lengths[8];
-  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  double lengths[kMaxWinches];
+  for (int i = 0; i < m.cable_count; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   PlantConfig config;
   config.robot = m;
   config.body = body;
@@ -71,8 +71,8 @@ TEST(Plant, SettlesNearThePlannedPoseAndBalancesGravity) {
   // Independent equilibrium check with the robot module's residual and the plant's cable forces.
   robot::CableGeometries g;
   ASSERT_EQ(robot::InverseKinematics(m, plant.pose(), &g), robot::Status::kOk);
-  robot::CableVector h(8), v(8);
-  for (int i = 0; i < 8; ++i) {
+  robot::CableVector h(m.cable_count), v(m.cable_count);
+  for (int i = 0; i < m.cable_count; ++i) {
     h(i) = plant.cable(i).solution.horizontal_force_n;
     v(i) = plant.cable(i).solution.vertical_force_b_n;
     EXPECT_NEAR(plant.cable(i).geometry.span_m, g[i].span_m, 1e-12);
@@ -98,15 +98,15 @@ TEST(Plant, BrakedDrumsKeepThePlatformStill) {
   coordinator::PosePlan plan;
   std::string error;
   ASSERT_TRUE(planner.Plan({0, 0, 1.0}, robot::Matrix3::Identity(), &plan, &error)) << error;
-  double lengths[8];
-  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  double lengths[kMaxWinches];
+  for (int i = 0; i < m.cable_count; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   PlantConfig config;
   config.robot = m;
   config.body = body;
   Plant plant;
   ASSERT_TRUE(plant.Init(config, plan.pose, lengths, &error)) << error;
   const robot::Vector3 start = plant.center_of_mass_m();
-  WinchIo io[8];
+  WinchIo io[kMaxWinches];
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(plant.Step(0.001, io, &error)) << error;
   EXPECT_LT((plant.center_of_mass_m() - start).norm(), 1e-9);
 }
@@ -118,14 +118,14 @@ TEST(Plant, ReleasedDrumWithoutDrivePaysOutUnderTension) {
   coordinator::PosePlan plan;
   std::string error;
   ASSERT_TRUE(planner.Plan({0, 0, 1.0}, robot::Matrix3::Identity(), &plan, &error)) << error;
-  double lengths[8];
-  for (int i = 0; i < 8; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+  double lengths[kMaxWinches];
+  for (int i = 0; i < m.cable_count; ++i) lengths[i] = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   PlantConfig config;
   config.robot = m;
   config.body = body;
   Plant plant;
   ASSERT_TRUE(plant.Init(config, plan.pose, lengths, &error)) << error;
-  WinchIo io[8];
+  WinchIo io[kMaxWinches];
   io[0].out.brake_engaged = false;  // drive disabled, brake released: nothing holds drum 1
   const double t0 = plant.cable(0).solution.tension_a_n;
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(plant.Step(1e-4, io, &error)) << error;
@@ -139,12 +139,12 @@ TEST(Plant, ReleasedDrumWithoutDrivePaysOutUnderTension) {
 // the drum, not the tension at the platform (about w Z larger or smaller, 1 %).
 TEST(Plant, ReleasedDrumIsPulledByTheTensionAtTheExitPoint) {
   Plant plant;
-  double lengths[8];
+  double lengths[kMaxWinches];
   InitAtPlan({0, 0, 1.0}, &plant, lengths);
   const catenary::CatenarySolution<double> s = plant.cable(0).solution;
   const double tension_a = std::hypot(s.horizontal_force_n, s.vertical_force_a_n);
   ASSERT_GT(std::abs(tension_a - s.tension_b_n), 1e-3 * tension_a);  // the two ends are told apart
-  WinchIo io[8];
+  WinchIo io[kMaxWinches];
   io[0].out.brake_engaged = false;
   std::string error;
   const double dt = 1e-4;
@@ -153,7 +153,7 @@ TEST(Plant, ReleasedDrumIsPulledByTheTensionAtTheExitPoint) {
   const double velocity = d.radius_m * tension_a / d.inertia_kg_m2 * dt;
   EXPECT_NEAR(plant.drum(0).state().velocity_rad_per_s, velocity, 1e-12 * velocity);
   EXPECT_NEAR(plant.drum(0).unstrained_length_m() - lengths[0], d.radius_m * velocity * dt, 1e-12 * velocity);
-  for (int i = 1; i < 8; ++i) EXPECT_EQ(plant.drum(i).state().velocity_rad_per_s, 0.0) << i;  // braked
+  for (int i = 1; i < plant.config().robot.cable_count; ++i) EXPECT_EQ(plant.drum(i).state().velocity_rad_per_s, 0.0) << i;  // braked
 }
 
 // The sensors read the exit point's tension and slope (noiseless here: the true values as floats), sample
@@ -161,11 +161,11 @@ TEST(Plant, ReleasedDrumIsPulledByTheTensionAtTheExitPoint) {
 // status says whether its channel reports a fault; the drive fault is passed through.
 TEST(Plant, SensorsReadTheExitPointAndSampleOncePerPeriod) {
   Plant plant;
-  double lengths[8];
+  double lengths[kMaxWinches];
   InitAtPlan({0.5, -0.5, 1.0}, &plant, lengths);
-  WinchIo io[8];
+  WinchIo io[kMaxWinches];
   plant.Sense(0, io);
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < plant.config().robot.cable_count; ++i) {
     const catenary::CatenarySolution<double>& s = plant.cable(i).solution;
     EXPECT_EQ(io[i].in.tension.tension_n, static_cast<float>(std::hypot(s.horizontal_force_n, s.vertical_force_a_n)))
         << i;
@@ -201,7 +201,7 @@ TEST(Plant, SensorsReadTheExitPointAndSampleOncePerPeriod) {
 TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
   const robot::RobotModel m = LoadCogiro();
   coordinator::PosePlan plan;
-  double lengths[8];
+  double lengths[kMaxWinches];
   PlanAt({0.5, -0.5, 1.0}, &plan, lengths);
   PlantConfig config = QuietConfig();
   config.platform = PlatformModel::kDynamic;  // the cables solved at a given pose, as the dynamic plant does
@@ -210,7 +210,7 @@ TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
   ASSERT_TRUE(nominal.Init(config, plan.pose, lengths, &error)) << error;
   config.robot.axial_stiffness_factor(0) = 1.3;
   config.per_winch_sensors = true;
-  for (std::size_t k = 0; k < 8; ++k) {
+  for (std::size_t k = 0; k < config.winch_sensors.size(); ++k) {
     config.winch_sensors[k].tension = config.sensors.tension;
     config.winch_sensors[k].slope = config.sensors.slope;
   }
@@ -220,9 +220,9 @@ TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
   Plant sampled;
   ASSERT_TRUE(sampled.Init(config, plan.pose, lengths, &error)) << error;
   // Hold both plants at the plan's pose with the same lengths: cable 1's catenary is then the one of 1.3 EA0.
-  WinchIo io[8];
+  WinchIo io[kMaxWinches];
   nominal.Sense(0, io);
-  for (int i = 0; i < 8; ++i) io[i].out.brake_engaged = true;
+  for (WinchIo& winch : io) winch.out.brake_engaged = true;
   ASSERT_TRUE(nominal.Step(1e-3, io, &error)) << error;
   ASSERT_TRUE(sampled.Step(1e-3, io, &error)) << error;
   robot::CableGeometries g;
@@ -234,7 +234,7 @@ TEST(Plant, EachWinchsOwnTruthReachesItsCableAndItsSensors) {
             catenary::Status::kOk);
   // The same equations solved from another start: agreement to the solver's tolerance (1e-10 of H).
   EXPECT_NEAR(sampled.cable(0).solution.horizontal_force_n, stiff.horizontal_force_n, 1e-9 * stiff.horizontal_force_n);
-  WinchIo a[8], b[8];
+  WinchIo a[kMaxWinches], b[kMaxWinches];
   nominal.Sense(2'000'000, a);
   sampled.Sense(2'000'000, b);
   const double t2 = sampled.cable(2).solution.tension_a_n;

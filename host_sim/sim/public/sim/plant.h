@@ -55,7 +55,7 @@ struct CableTruth {
 };
 
 struct PlantFailure {
-  int winch = 0;  // 1..8
+  int winch = 0;  // 1..kMaxWinches
   enum class Kind { kNone, kDriveFault } kind = Kind::kNone;
   std::int64_t from_ns = 0;
 };

@@ -26,14 +26,14 @@ namespace cdpr::sim {
 inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
 struct SensorFault {
-  int node = 0;  // 1..8
+  int node = 0;  // 1..kMaxWinches
   enum class Channel { kTension, kSlope } channel = Channel::kTension;
   SensorFailureSpec failure;
 };
 
 struct FaultPlan {
   BusFaultSpec bus;   // on every node's sends (or only on bus_node's when > 0)
-  int bus_node = 0;   // 0: all nodes incl. the coordinator; 1..8: that winch only
+  int bus_node = 0;   // 0: all nodes incl. the coordinator; 1..kMaxWinches: that winch only
   int kill_node = 0;  // a winch killed (its process, or its controller in-process) ...
   std::int64_t kill_at_ns = kNever;
   std::int64_t restart_after_ns = -1;  // ... and restarted after this long (< 0: never)
