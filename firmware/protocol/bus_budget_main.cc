@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
   for (unsigned c = 0; c < columns; ++c) {
     unsigned ms = 1;
     while (BitsPerSecond(1000.0 / ms, exchange_ms, winch_counts[c], false) > kLoadLimit * bitrate) ++ms;
-    std::printf(" %u ms (%.1f Hz) |", ms, 1000.0 / ms);
+    std::printf(" %u ms (%.1f Hz): %.1f %% |", ms, 1000.0 / ms,
+                100.0 * BitsPerSecond(1000.0 / ms, exchange_ms, winch_counts[c], false) / bitrate);
   }
   std::printf("\n");
   return 0;

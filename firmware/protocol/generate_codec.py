@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Generates the CAN codec (frames.h, frame_catalog.h) from the project's one DBC file.
 
-The DBC (docs/cdpr.dbc) is the source of truth; this script is the only way the C++ codec comes to be, and
-the test `protocol_codec_up_to_date` regenerates it and fails on any difference from the committed files.
+The DBC (docs/cdpr.dbc, itself expanded from docs/cdpr.dbc.in by expand_dbc.py) is the source of truth; this
+script is the only way the C++ codec comes to be, and the test `protocol_codec_up_to_date` regenerates it and
+fails on any difference from the committed files.
 
 Only the DBC subset the project uses is accepted, and everything else is an error with the line number:
 little-endian (@1) signals in classic frames (<= 8 bytes), standard 11-bit ids, scaled signals <= 24 bits

@@ -153,7 +153,8 @@ TEST(Plant, ReleasedDrumIsPulledByTheTensionAtTheExitPoint) {
   const double velocity = d.radius_m * tension_a / d.inertia_kg_m2 * dt;
   EXPECT_NEAR(plant.drum(0).state().velocity_rad_per_s, velocity, 1e-12 * velocity);
   EXPECT_NEAR(plant.drum(0).unstrained_length_m() - lengths[0], d.radius_m * velocity * dt, 1e-12 * velocity);
-  for (int i = 1; i < plant.config().robot.cable_count; ++i) EXPECT_EQ(plant.drum(i).state().velocity_rad_per_s, 0.0) << i;  // braked
+  for (int i = 1; i < plant.config().robot.cable_count; ++i)
+    EXPECT_EQ(plant.drum(i).state().velocity_rad_per_s, 0.0) << i;  // braked
 }
 
 // The sensors read the exit point's tension and slope (noiseless here: the true values as floats), sample

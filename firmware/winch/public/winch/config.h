@@ -24,7 +24,7 @@ enum class FeedbackUse : std::uint8_t {
 
 struct WinchConfig {
   // The integer parameters, typed (each padded to a word: sizeof stays one word per parameter).
-  std::uint8_t node_id = 1;  // protocol::kFirstWinchNode..kLastWinchNode
+  std::uint8_t node_id = 1;                                          // protocol::kFirstWinchNode..kLastWinchNode
   cable::SeriesOrder model_order = cable::SeriesOrder::kThirdOrder;  // series order of (31)
   FeedbackUse feedback_use = FeedbackUse::kMeasuredTension;
   float control_rate_hz = 1000.0f;
