@@ -79,14 +79,17 @@ TEST(LockstepCan, AcceptanceFiltersApplyAfterCounting) {
 
 TEST(LockstepCan, CoordinatorFramesAreExactlyThoseAWinchNeeds) {
   using namespace protocol;
-  for (const std::uint32_t id : {StateCommand::kId, Sync::kId, CoordinatorHeartbeat::kId, WinchSetpoint::IdOf(1),
-                                 WinchSetpoint::IdOf(8), ParameterRequest::IdOf(1), ParameterRequest::IdOf(8)}) {
+  // The winch nodes' edges, and one node beyond them on each side.
+  const auto beyond_last = static_cast<std::uint8_t>(kLastWinchNode + 1);
+  for (const std::uint32_t id : {StateCommand::kId, Sync::kId, CoordinatorHeartbeat::kId,
+                                 WinchSetpoint::IdOf(kFirstWinchNode), WinchSetpoint::IdOf(kLastWinchNode),
+                                 ParameterRequest::IdOf(kFirstWinchNode), ParameterRequest::IdOf(kLastWinchNode)}) {
     EXPECT_TRUE(IsCoordinatorFrame(id)) << std::hex << id;
     EXPECT_FALSE(IsWinchFrame(id)) << std::hex << id;
   }
-  for (const std::uint32_t id :
-       {WinchSetpoint::IdOf(0), WinchSetpoint::IdOf(9), ParameterRequest::IdOf(0), ParameterRequest::IdOf(9),
-        WinchFeedback::IdOf(1), FaultReport::IdOf(1), ParameterResponse::IdOf(1), WinchHeartbeat::IdOf(1)}) {
+  for (const std::uint32_t id : {WinchSetpoint::IdOf(0), WinchSetpoint::IdOf(beyond_last), ParameterRequest::IdOf(0),
+                                 ParameterRequest::IdOf(beyond_last), WinchFeedback::IdOf(1), FaultReport::IdOf(1),
+                                 ParameterResponse::IdOf(1), WinchHeartbeat::IdOf(1)}) {
     EXPECT_FALSE(IsCoordinatorFrame(id)) << std::hex << id;
     EXPECT_TRUE(IsWinchFrame(id)) << std::hex << id;
   }
