@@ -50,6 +50,7 @@ TEST(WinchStateTable, DocumentationShowsTheFirmwaresTable) {
       EXPECT_EQ(header[1], "EnterOperational");
       EXPECT_EQ(header[5], "ResetNode");
       EXPECT_EQ(header[7], "fault");
+      EXPECT_EQ(header[8], "booted");
       continue;
     }
     if (!header_seen || line.rfind("|---", 0) == 0) continue;
@@ -75,15 +76,22 @@ TEST(WinchStateTable, CommandsMapToTheirEventsAndUnknownOnesToNone) {
   EXPECT_FALSE(EventOf(static_cast<StateCommandCode>(6), e));
   ASSERT_TRUE(EventOf(StateCommandCode::kEnterOperational, e));
   EXPECT_EQ(e, StateEvent::kEnterOperational);
+  ASSERT_TRUE(EventOf(StateCommandCode::kEnterPreOperational, e));
+  EXPECT_EQ(e, StateEvent::kEnterPreOperational);
+  ASSERT_TRUE(EventOf(StateCommandCode::kHold, e));
+  EXPECT_EQ(e, StateEvent::kHold);
+  ASSERT_TRUE(EventOf(StateCommandCode::kResetFault, e));
+  EXPECT_EQ(e, StateEvent::kResetFault);
   ASSERT_TRUE(EventOf(StateCommandCode::kResetNode, e));
   EXPECT_EQ(e, StateEvent::kResetNode);
+  EXPECT_FALSE(EventOf(static_cast<StateCommandCode>(0xFF), e));
   EXPECT_EQ(EventOf(FaultCode::kSetpointTimeout), StateEvent::kHoldFault);
   EXPECT_EQ(EventOf(FaultCode::kDriveFault), StateEvent::kFault);
 }
 
 TEST(WinchStateTable, OutOfRangeStatesAndEventsLeadNowhere) {
   EXPECT_EQ(NextState(static_cast<WinchState>(5), StateEvent::kFault), kNoTransition);
-  EXPECT_EQ(NextState(WinchState::kOperational, static_cast<StateEvent>(7)), kNoTransition);
+  EXPECT_EQ(NextState(WinchState::kOperational, static_cast<StateEvent>(kStateEventCount)), kNoTransition);
 }
 
 }  // namespace

@@ -42,22 +42,22 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
 // done here, when the configuration changes, not every cycle.
 [[gnu::noinline]] void WinchController::ApplyTiming() {
   const auto to_ns = [](float s) { return static_cast<std::int64_t>(s * 1e9f); };
-  control_period_ns_ = ControlPeriodNs(config_);
-  exchange_period_ns_ = ExchangePeriodNs(config_);
-  dt_s_ = 1.0f / config_.control_rate_hz;
-  setpoint_timeout_ns_ = to_ns(config_.setpoint_timeout_s);
-  heartbeat_timeout_ns_ = to_ns(config_.heartbeat_timeout_s);
+  timing_.control_period_ns = ControlPeriodNs(config_);
+  timing_.exchange_period_ns = ExchangePeriodNs(config_);
+  timing_.dt_s = 1.0f / config_.control_rate_hz;
+  timing_.setpoint_timeout_ns = to_ns(config_.setpoint_timeout_s);
+  timing_.heartbeat_timeout_ns = to_ns(config_.heartbeat_timeout_s);
   sensors_.Configure(config_, to_ns(config_.sensor_timeout_s));
-  heartbeat_deadline_ns_ = last_heartbeat_ns_ + heartbeat_timeout_ns_;
-  setpoint_deadline_ns_ = last_setpoint_ns_ + setpoint_timeout_ns_;
-  estimator_ = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
+  link_.heartbeat_deadline_ns = link_.last_heartbeat_ns + timing_.heartbeat_timeout_ns;
+  link_.setpoint_deadline_ns = link_.last_setpoint_ns + timing_.setpoint_timeout_ns;
+  model_.estimator = EstimatorGainsOf(config_, 1.0f / config_.exchange_rate_hz);
   ApplyModel();
 }
 
 [[gnu::noinline]] void WinchController::ApplyModel() {
-  cable_ = CableOf(config_);
-  model_order_ = config_.model_order;
-  feedback_use_ = config_.feedback_use;
+  model_.cable = CableOf(config_);
+  model_.order = config_.model_order;
+  model_.feedback_use = config_.feedback_use;
 }
 
 void WinchController::Step(const hal::Tick& tick) {
@@ -77,7 +77,7 @@ void WinchController::Step(const hal::Tick& tick) {
   record_.time_ns = now_ns;
   record_.warnings = 0;
   record_.drum_velocity_rad_per_s = 0.0f;
-  if (state_ == WinchState::kBoot) Boot(now_ns);
+  if (status_.state == WinchState::kBoot) Boot(now_ns);
   Measure(now_ns);
   ReceiveFrames(now_ns);
   Supervise(now_ns);
@@ -120,28 +120,28 @@ void WinchController::Step(const hal::Tick& tick) {
     // is in every backend's range; a backend that cannot start at all shows as a watchdog reset.
     (void)hal_.watchdog->Start(kWatchdogTimeoutMs);
   }
-  next_heartbeat_ns_ = now_ns;
-  setpoint_sequence_.Reset();
-  heartbeat_sequence_.Reset();
-  EnterPreOperational();
-  if (!config_ok && !drive_fault_latched_) {
+  out_.next_heartbeat_ns = now_ns;
+  link_.setpoint_sequence.Reset();
+  link_.heartbeat_sequence.Reset();
+  EnterPreOperational(StateEvent::kBooted);
+  if (!config_ok && !status_.drive_fault_latched) {
     EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
   }
 }
 
 void WinchController::Measure(std::int64_t now_ns) {
-  const bool relied_on = state_ == WinchState::kOperational || state_ == WinchState::kHold;
+  const bool relied_on = status_.state == WinchState::kOperational || status_.state == WinchState::kHold;
   const SensorFault fault = sensors_.Read(now_ns, relied_on, config_, record_);
   if (fault.code != FaultCode::kNone) Raise(fault.code, fault.detail);
-  SensorFrontEnd::EstimateCable(cable_, record_);
+  SensorFrontEnd::EstimateCable(model_.cable, record_);
 }
 
 void WinchController::ReceiveFrames(std::int64_t now_ns) {
   // Most cycles take no frame: they leave before the loop and the state request's check.
-  if (hal_.can.Receive(rx_frame_) != Status::kOk) return;
+  if (hal_.can.Receive(out_.rx_frame) != Status::kOk) return;
   protocol::AnyMessage message;
   do {
-    if (protocol::DecodeAny(rx_frame_, message) != Status::kOk) {
+    if (protocol::DecodeAny(out_.rx_frame, message) != Status::kOk) {
       ++counters_.frames_undecodable;
       continue;
     }
@@ -149,10 +149,10 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
       case protocol::MessageKind::kStateCommand: HandleStateCommand(message.as.state_command); break;
       case protocol::MessageKind::kSync:
         // The instant t_k of exchange cycle k: setpoints sent after it are for t_(k+2).
-        last_sync_counter_ = message.as.sync.counter;
-        last_sync_ns_ = now_ns;
-        have_sync_ = true;
-        feedback_due_ = true;
+        link_.last_sync_counter = message.as.sync.counter;
+        link_.last_sync_ns = now_ns;
+        link_.have_sync = true;
+        link_.feedback_due = true;
         break;
       case protocol::MessageKind::kWinchSetpoint:
         if (message.node == node_id_) HandleSetpoint(message.as.winch_setpoint, now_ns);
@@ -163,41 +163,41 @@ void WinchController::ReceiveFrames(std::int64_t now_ns) {
       case protocol::MessageKind::kCoordinatorHeartbeat: {
         std::uint32_t lost = 0;
         // Only the loss count matters: a duplicated heartbeat still proves the coordinator alive.
-        (void)heartbeat_sequence_.Observe(message.as.coordinator_heartbeat.sequence, &lost);
+        (void)link_.heartbeat_sequence.Observe(message.as.coordinator_heartbeat.sequence, &lost);
         counters_.heartbeats_lost += lost;
-        last_heartbeat_ns_ = now_ns;
-        heartbeat_deadline_ns_ = now_ns + heartbeat_timeout_ns_;
+        link_.last_heartbeat_ns = now_ns;
+        link_.heartbeat_deadline_ns = now_ns + timing_.heartbeat_timeout_ns;
         break;
       }
       default: break;  // other nodes' frames that passed a wide hardware filter
     }
-  } while (hal_.can.Receive(rx_frame_) == Status::kOk);
-  if (requested_command_ != StateCommandCode::kNone) ApplyRequestedState(now_ns);
+  } while (hal_.can.Receive(out_.rx_frame) == Status::kOk);
+  if (status_.requested_command != StateCommandCode::kNone) ApplyRequestedState(now_ns);
 }
 
 // Only requested here: the newest command of the cycle is applied after all its frames
 // (ApplyRequestedState); one it supersedes counts as rejected.
 void WinchController::HandleStateCommand(const protocol::StateCommand& command) {
   if (command.target_node != 0 && command.target_node != node_id_) return;
-  if (requested_command_ != StateCommandCode::kNone || command.command == StateCommandCode::kNone) {
+  if (status_.requested_command != StateCommandCode::kNone || command.command == StateCommandCode::kNone) {
     ++counters_.commands_rejected;
   }
-  requested_command_ = command.command;
+  status_.requested_command = command.command;
 }
 
 // The cycle's command through the transition table (state_machine.h) and the guards the table leaves to
 // the controller: where it leads, then whether it may, then the entry action.
 [[gnu::noinline, gnu::cold]] void WinchController::ApplyRequestedState(std::int64_t now_ns) {
-  const StateCommandCode code = requested_command_;
-  requested_command_ = StateCommandCode::kNone;
+  const StateCommandCode code = status_.requested_command;
+  status_.requested_command = StateCommandCode::kNone;
   StateEvent event = StateEvent::kEnterOperational;
-  const WinchState to = EventOf(code, event) ? NextState(state_, event) : kNoTransition;
+  const WinchState to = EventOf(code, event) ? NextState(status_.state, event) : kNoTransition;
   bool applied = false;
   switch (to) {
     case WinchState::kOperational:
       // Starting needs this cycle's measurements (to resynchronise to) and a live coordinator.
-      if (record_.measurements_valid && last_heartbeat_ns_ != 0 &&
-          now_ns - last_heartbeat_ns_ <= heartbeat_timeout_ns_) {
+      if (record_.measurements_valid && link_.last_heartbeat_ns != 0 &&
+          now_ns - link_.last_heartbeat_ns <= timing_.heartbeat_timeout_ns) {
         EnterOperational(now_ns);
         applied = true;
       }
@@ -205,18 +205,16 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
     case WinchState::kPreOperational:
       applied = event == StateEvent::kResetFault ? ResetFault() : true;
       if (applied && event != StateEvent::kResetFault) {
-        if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
-        EnterPreOperational();
+        if (status_.fault != FaultCode::kNone) ReportFault(status_.fault, false, kNoDetail);
+        EnterPreOperational(event);
       }
       break;
     case WinchState::kHold:
-      EnterHold(FaultCode::kNone, kNoDetail);
+      EnterHold(event, FaultCode::kNone, kNoDetail);
       applied = true;
       break;
     case WinchState::kBoot:
-      drive_fault_latched_ = false;  // the boot's stop commands latch it again if the drive still refuses
-      EnterPreOperational();
-      if (!drive_fault_latched_) state_ = WinchState::kBoot;  // the next Step reloads the configuration
+      EnterBoot();
       applied = true;
       break;
     default: break;
@@ -228,50 +226,51 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
 // a time, so the whole is checked here: a configuration that breaks a relation refuses the reset and
 // becomes the fault, naming the key.
 bool WinchController::ResetFault() {
-  if (drive_fault_latched_) return false;
+  if (status_.drive_fault_latched) return false;
   ParameterKey bad_key = ParameterKey::kNone;
   if (ValidateConfig(config_, bad_key) != ParameterStatus::kOk) {
-    if (fault_ != FaultCode::kParameterInvalid) {
-      ReportFault(fault_, false, kNoDetail);
+    if (status_.fault != FaultCode::kParameterInvalid) {
+      ReportFault(status_.fault, false, kNoDetail);
       EnterFault(FaultCode::kParameterInvalid, static_cast<float>(static_cast<int>(bad_key)));
     }
     return false;
   }
   ApplyTiming();
-  ReportFault(fault_, false, kNoDetail);
-  EnterPreOperational();
+  ReportFault(status_.fault, false, kNoDetail);
+  EnterPreOperational(StateEvent::kResetFault);
   return true;
 }
 
 void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns) {
-  if (state_ != WinchState::kOperational) {
+  if (status_.state != WinchState::kOperational) {
     ++counters_.setpoints_ignored;
     return;
   }
   std::uint32_t lost = 0;
-  const protocol::SequenceResult order = setpoint_sequence_.Observe(setpoint.sequence, &lost);
+  const protocol::SequenceResult order = link_.setpoint_sequence.Observe(setpoint.sequence, &lost);
   if (order == protocol::SequenceResult::kDuplicate) {
     ++counters_.setpoints_duplicated;
     return;
   }
   counters_.setpoints_lost += lost;
   if (!(setpoint.unstrained_length_m >= config_.length_min_m && setpoint.unstrained_length_m <= config_.length_max_m)) {
-    EnterHold(FaultCode::kSetpointOutOfRange, setpoint.unstrained_length_m);
+    Raise(FaultCode::kSetpointOutOfRange, setpoint.unstrained_length_m);
     return;
   }
   if (!(setpoint.horizontal_tension_n > 0.0f && setpoint.horizontal_tension_n <= config_.tension_max_n)) {
-    EnterHold(FaultCode::kSetpointOutOfRange, setpoint.horizontal_tension_n);
+    Raise(FaultCode::kSetpointOutOfRange, setpoint.horizontal_tension_n);
     return;
   }
   // For t_(k+2): two exchange periods after the Sync it names (counted from the newest Sync seen).
-  std::int64_t target_ns = now_ns + 2 * exchange_period_ns_;
-  if (have_sync_) {
-    const auto cycles_after_sync = static_cast<std::int8_t>(setpoint.sequence - last_sync_counter_);
-    target_ns = last_sync_ns_ + (std::int64_t{cycles_after_sync} + 2) * exchange_period_ns_;
+  std::int64_t target_ns = now_ns + 2 * timing_.exchange_period_ns;
+  if (link_.have_sync) {
+    const auto cycles_after_sync = static_cast<std::int8_t>(setpoint.sequence - link_.last_sync_counter);
+    target_ns = link_.last_sync_ns + (std::int64_t{cycles_after_sync} + 2) * timing_.exchange_period_ns;
   }
-  interpolator_.Push(CableSetpoint{setpoint.unstrained_length_m, setpoint.horizontal_tension_n}, target_ns, now_ns);
-  last_setpoint_ns_ = now_ns;
-  setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
+  loop_.interpolator.Push(CableSetpoint{setpoint.unstrained_length_m, setpoint.horizontal_tension_n}, target_ns,
+                          now_ns);
+  link_.last_setpoint_ns = now_ns;
+  link_.setpoint_deadline_ns = now_ns + timing_.setpoint_timeout_ns;
   ++counters_.setpoints_accepted;
 }
 
@@ -280,7 +279,7 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
   const protocol::ParameterResponse response = parameters_.Handle(request, AccessFor(request.key), config_, changed);
   if (changed) TakeWrittenParameter();
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
-  if (protocol::Encode(response, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
+  if (protocol::Encode(response, node_id_, out_.tx_frame) != Status::kInvalidArgument) Send(out_.tx_frame);
 }
 
 // Pre-operational and fault take every key. A winch in fault (drive off, brake on) is repaired one field at
@@ -290,9 +289,10 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
 // the drum is stopped.
 [[gnu::noinline, gnu::cold]] ParameterAccess WinchController::AccessFor(ParameterKey key) const {
   ParameterAccess access;
-  access.repairing = state_ == WinchState::kFault;
-  access.commit = state_ == WinchState::kPreOperational || state_ == WinchState::kFault || state_ == WinchState::kHold;
-  if (state_ == WinchState::kPreOperational || access.repairing) {
+  access.repairing = status_.state == WinchState::kFault;
+  access.commit = status_.state == WinchState::kPreOperational || status_.state == WinchState::kFault ||
+                  status_.state == WinchState::kHold;
+  if (status_.state == WinchState::kPreOperational || access.repairing) {
     access.write = ParameterStatus::kOk;
   } else if (key == ParameterKey::kCableAxialStiffnessN) {
     access.write = StiffnessWriteAccess();
@@ -307,8 +307,8 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
 // reference runs at its speed or acceleration limits does not matter: the target stays continuous, and the
 // reference follows it within the limits as it does any target.
 ParameterStatus WinchController::StiffnessWriteAccess() const {
-  if (state_ == WinchState::kHold) return ParameterStatus::kOk;
-  if (state_ != WinchState::kOperational) return ParameterStatus::kWrongState;
+  if (status_.state == WinchState::kHold) return ParameterStatus::kOk;
+  if (status_.state != WinchState::kOperational) return ParameterStatus::kWrongState;
   const bool model_valid = record_.measurements_valid && record_.estimate_valid && ModelValidSinceFeedback();
   return model_valid ? ParameterStatus::kOk : ParameterStatus::kModelInvalid;
 }
@@ -317,9 +317,9 @@ ParameterStatus WinchController::StiffnessWriteAccess() const {
 // planned feedback (the target is the setpoint: EA0 enters no commanded length), the cable model at once.
 // With the correction in force the control loop takes it at its next exchange cycle.
 [[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenParameter() {
-  if (state_ == WinchState::kOperational && feedback_use_ != FeedbackUse::kPlannedTension) {
-    stiffness_change_pending_ = true;
-  } else if (state_ == WinchState::kOperational || state_ == WinchState::kHold) {
+  if (status_.state == WinchState::kOperational && model_.feedback_use != FeedbackUse::kPlannedTension) {
+    loop_.stiffness_change_pending = true;
+  } else if (status_.state == WinchState::kOperational || status_.state == WinchState::kHold) {
     ApplyModel();
   } else {
     ApplyTiming();
@@ -327,17 +327,18 @@ ParameterStatus WinchController::StiffnessWriteAccess() const {
 }
 
 void WinchController::Supervise(std::int64_t now_ns) {
-  if (state_ == WinchState::kBoot) return;
-  if (state_ != WinchState::kFault && hal_.drum.GetStatus().drive_fault) Raise(FaultCode::kDriveFault, kNoDetail);
-  if (state_ != WinchState::kOperational) return;
+  if (status_.state == WinchState::kBoot) return;
+  if (status_.state != WinchState::kFault && hal_.drum.GetStatus().drive_fault)
+    Raise(FaultCode::kDriveFault, kNoDetail);
+  if (status_.state != WinchState::kOperational) return;
   if (hal_.can.GetBusStatus().state == hal::CanBusState::kBusOff) {
     Raise(FaultCode::kBusOff, kNoDetail);
     return;
   }
-  if (now_ns > heartbeat_deadline_ns_) {
-    Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - last_heartbeat_ns_));
-  } else if (now_ns > setpoint_deadline_ns_) {
-    Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - last_setpoint_ns_));
+  if (now_ns > link_.heartbeat_deadline_ns) {
+    Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - link_.last_heartbeat_ns));
+  } else if (now_ns > link_.setpoint_deadline_ns) {
+    Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - link_.last_setpoint_ns));
   } else if (record_.measurements_valid && record_.tension_n < config_.tension_min_n) {
     Raise(FaultCode::kSlackCable, record_.tension_n);
   } else if (record_.measurements_valid && record_.tension_n > config_.tension_max_n) {
@@ -351,88 +352,92 @@ void WinchController::Supervise(std::int64_t now_ns) {
 }
 
 void WinchController::Control(std::int64_t now_ns) {
-  if (state_ != WinchState::kOperational) {
-    previous_target_valid_ = false;
+  if (status_.state != WinchState::kOperational) {
+    loop_.previous_target_valid = false;
     // Stopped before the loop took a written EA0: no length is commanded, so at once.
-    if (stiffness_change_pending_) {
-      stiffness_change_pending_ = false;
+    if (loop_.stiffness_change_pending) {
+      loop_.stiffness_change_pending = false;
       ApplyModel();
     }
     return;
   }
-  const float dt_s = dt_s_;
   // The drum command acts over the coming period, so the reference is taken one period ahead: the drum
   // is told to be at target(t + dt) at t + dt (the setpoints are known 1-2 exchange periods ahead).
-  CableSetpoint setpoint{reference_.length_m(), 0.0f};
+  CableSetpoint setpoint{loop_.reference.length_m(), 0.0f};
   bool stale = false;
-  const bool have_setpoint = interpolator_.Sample(now_ns + control_period_ns_, setpoint, stale);
+  const bool have_setpoint = loop_.interpolator.Sample(now_ns + timing_.control_period_ns, setpoint, stale);
   if (stale) record_.warnings |= warning::kSetpointStale;
   record_.setpoint_length_m = setpoint.unstrained_length_m;
-
-  // The coordinator computed its length at the planned tbx. The feedback correction (feedback_correction.h:
-  // the cable-state estimator) says which tbx the cable really carries, and the length is corrected for it:
-  // L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry the forward model sees. The
-  // difference comes from dL0/dtbx at the midpoint (one evaluation, cable/length_sensitivity.h); where its
-  // error estimate exceeds kCorrectionToleranceM (a sagging cable far from its planned tension), from two
-  // full evaluations.
   float target = setpoint.unstrained_length_m;
-  if (have_setpoint) {
-    const float planned = setpoint.planned_horizontal_force_n;
-    const float measured = record_.horizontal_force_n;
-    const FeedbackUse use = feedback_use_;
-    float used = planned;
-    cable::Status ms = cable::Status::kOk;
-    if (use != FeedbackUse::kPlannedTension) {
-      // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
-      // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
-      const float error = measured - planned;
-      if (feedback_due_) {
-        estimator_state_ = UpdateEstimator(error, estimator_, estimator_state_);
-        if (stiffness_change_pending_) TakeWrittenStiffness(planned, error);
-      }
-      used = UsedHorizontalForce(planned, error, estimator_, estimator_state_);
-      cable::LengthChange<float> change{0.0f, 0.0f};
-      ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, cable_, model_order_, &change);
-      if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
-        target += change.change_m;
-      } else if (ms == cable::Status::kOk) {
-        ms = ExactLengthChange(planned, used, target);
-      }
-    } else {
-      cable::CableEvaluation<float> at_used;  // written on kOk only
-      ms = cable::Evaluate(used, record_.estimated_end, cable_, model_order_, &at_used);
-      if (ms == cable::Status::kOk) {
-        record_.nu = at_used.nu;
-        record_.eta = at_used.eta;
-      }
-    }
-    if (ms != cable::Status::kOk) {
-      record_.model_status = ms;
-      Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(ms)));
-      return;
-    }
-    if (record_.nu > config_.nu_limit) record_.warnings |= warning::kNuAboveLimit;
-    if (record_.eta > config_.eta_limit) record_.warnings |= warning::kEtaAboveLimit;
-    target = Clamp(target, config_.length_min_m, config_.length_max_m);
-  }
+  if (have_setpoint && !CorrectedTarget(setpoint, target)) return;
   record_.target_length_m = target;
+  CommandDrum(target);
+}
 
-  const float target_velocity = previous_target_valid_ ? (target - previous_target_length_m_) / dt_s : 0.0f;
-  previous_target_length_m_ = target;
-  previous_target_valid_ = true;
+// The coordinator computed its length at the planned tbx. The feedback correction (feedback_correction.h:
+// the cable-state estimator) says which tbx the cable really carries, and the length is corrected for it:
+// L0 = L0_sp + L0(tbx_used, B^) - L0(tbx_planned, B^), (31) at the geometry the forward model sees. The
+// difference comes from dL0/dtbx at the midpoint (one evaluation, cable/length_sensitivity.h); where its
+// error estimate exceeds kCorrectionToleranceM (a sagging cable far from its planned tension), from two
+// full evaluations.
+bool WinchController::CorrectedTarget(const CableSetpoint& setpoint, float& target_m) {
+  const float planned = setpoint.planned_horizontal_force_n;
+  const float measured = record_.horizontal_force_n;
+  float used = planned;
+  cable::Status ms = cable::Status::kOk;
+  if (model_.feedback_use != FeedbackUse::kPlannedTension) {
+    // The low-pass part is updated once per exchange cycle (the cycle that answers a Sync): at its 0.2 Hz
+    // that is 1000 times its bandwidth, and the cycles between pay only for the direct part.
+    const float error = measured - planned;
+    if (link_.feedback_due) {
+      loop_.estimator_state = UpdateEstimator(error, model_.estimator, loop_.estimator_state);
+      if (loop_.stiffness_change_pending) TakeWrittenStiffness(planned, error);
+    }
+    used = UsedHorizontalForce(planned, error, model_.estimator, loop_.estimator_state);
+    cable::LengthChange<float> change{0.0f, 0.0f};
+    ms = cable::UnstrainedLengthChange(planned, used, record_.estimated_end, model_.cable, model_.order, &change);
+    if (ms == cable::Status::kOk && change.error_estimate_m <= kCorrectionToleranceM) {
+      target_m += change.change_m;
+    } else if (ms == cable::Status::kOk) {
+      ms = ExactLengthChange(planned, used, target_m);
+    }
+  } else {
+    cable::CableEvaluation<float> at_used;  // written on kOk only
+    ms = cable::Evaluate(used, record_.estimated_end, model_.cable, model_.order, &at_used);
+    if (ms == cable::Status::kOk) {
+      record_.nu = at_used.nu;
+      record_.eta = at_used.eta;
+    }
+  }
+  if (ms != cable::Status::kOk) {
+    record_.model_status = ms;
+    Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(ms)));
+    return false;
+  }
+  if (record_.nu > config_.nu_limit) record_.warnings |= warning::kNuAboveLimit;
+  if (record_.eta > config_.eta_limit) record_.warnings |= warning::kEtaAboveLimit;
+  target_m = Clamp(target_m, config_.length_min_m, config_.length_max_m);
+  return true;
+}
+
+void WinchController::CommandDrum(float target_m) {
+  const float dt_s = timing_.dt_s;
+  const float target_velocity = loop_.previous_target_valid ? (target_m - loop_.previous_target_length_m) / dt_s : 0.0f;
+  loop_.previous_target_length_m = target_m;
+  loop_.previous_target_valid = true;
   // Where the drum should be now (the reference of the previous cycle) against where it is.
-  const float following_error_m = reference_.length_m() - record_.measured_length_m;
+  const float following_error_m = loop_.reference.length_m() - record_.measured_length_m;
   const MotionLimits limits{config_.velocity_limit_m_per_s, config_.acceleration_limit_m_per_s2};
-  if (reference_.Step(target, target_velocity, limits, dt_s)) record_.warnings |= warning::kMotionLimited;
-  record_.reference_length_m = reference_.length_m();
-  record_.reference_velocity_m_per_s = reference_.velocity_m_per_s();
+  if (loop_.reference.Step(target_m, target_velocity, limits, dt_s)) record_.warnings |= warning::kMotionLimited;
+  record_.reference_length_m = loop_.reference.length_m();
+  record_.reference_velocity_m_per_s = loop_.reference.velocity_m_per_s();
 
   if (std::fabs(following_error_m) > config_.following_error_max_m) {
     Raise(FaultCode::kFollowingError, following_error_m);
     return;
   }
   // Position loop with velocity feedforward, at the drum: paying out (L0 growing) is positive.
-  const float velocity_m_per_s = reference_.velocity_m_per_s() + config_.position_gain_per_s * following_error_m;
+  const float velocity_m_per_s = loop_.reference.velocity_m_per_s() + config_.position_gain_per_s * following_error_m;
   const float drum_velocity = velocity_m_per_s / config_.drum_radius_m;
   record_.drum_velocity_rad_per_s = drum_velocity;
   const Status ds = hal_.drum.CommandVelocity(drum_velocity);
@@ -444,9 +449,9 @@ void WinchController::Control(std::int64_t now_ns) {
                                                                    float& target_m) const {
   cable::CableEvaluation<float> at_used;  // written on kOk only
   cable::CableEvaluation<float> at_planned;
-  cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, cable_, model_order_, &at_used);
+  cable::Status ms = cable::Evaluate(used_n, record_.estimated_end, model_.cable, model_.order, &at_used);
   if (ms == cable::Status::kOk)
-    ms = cable::Evaluate(planned_n, record_.estimated_end, cable_, model_order_, &at_planned);
+    ms = cable::Evaluate(planned_n, record_.estimated_end, model_.cable, model_.order, &at_planned);
   if (ms == cable::Status::kOk) target_m += at_used.unstrained_length_m - at_planned.unstrained_length_m;
   return ms;
 }
@@ -458,18 +463,18 @@ void WinchController::Control(std::int64_t now_ns) {
 // correction at the estimator's own rate, as it does after a start (docs/winch_firmware.md, "Parameters").
 // Where either model fails the new one is taken as it is: the cycle's own model check then holds the winch.
 [[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenStiffness(float planned_n, float error_n) {
-  stiffness_change_pending_ = false;
-  const float used_n = UsedHorizontalForce(planned_n, error_n, estimator_, estimator_state_);
+  loop_.stiffness_change_pending = false;
+  const float used_n = UsedHorizontalForce(planned_n, error_n, model_.estimator, loop_.estimator_state);
   float before_m = 0.0f;
   const bool have_before = Correction(planned_n, used_n, before_m) == cable::Status::kOk;
-  cable_ = CableOf(config_);
-  SensorFrontEnd::EstimateCable(cable_, record_);
+  model_.cable = CableOf(config_);
+  SensorFrontEnd::EstimateCable(model_.cable, record_);
   float matching_n = used_n;
   if (!have_before || !record_.estimate_valid || !MatchingForce(planned_n, before_m, matching_n)) return;
   const float shift_n = matching_n - used_n;
-  estimator_state_.filtered_n += shift_n;
-  estimator_state_.second_n += shift_n;
-  estimator_state_.used_n += shift_n;
+  loop_.estimator_state.filtered_n += shift_n;
+  loop_.estimator_state.second_n += shift_n;
+  loop_.estimator_state.used_n += shift_n;
 }
 
 // The tbx at which the model in force gives the correction `correction_m`, from `used_n`. The correction is
@@ -494,7 +499,7 @@ bool WinchController::MatchingForce(float planned_n, float correction_m, float& 
 [[gnu::noinline]] cable::Status WinchController::Correction(float planned_n, float used_n, float& change_m) const {
   cable::LengthChange<float> change{0.0f, 0.0f};
   const cable::Status ms =
-      cable::UnstrainedLengthChange(planned_n, used_n, record_.estimated_end, cable_, model_order_, &change);
+      cable::UnstrainedLengthChange(planned_n, used_n, record_.estimated_end, model_.cable, model_.order, &change);
   change_m = 0.0f;
   if (ms != cable::Status::kOk) return ms;
   if (change.error_estimate_m > kCorrectionToleranceM) return ExactLengthChange(planned_n, used_n, change_m);
@@ -504,39 +509,54 @@ bool WinchController::MatchingForce(float planned_n, float correction_m, float& 
 
 void WinchController::Publish(std::int64_t now_ns) {
   if (record_.warnings & warning::kModelInvalidMask) ++counters_.warning_cycles;
-  warnings_since_feedback_ |= record_.warnings;
-  if (feedback_due_) {
-    feedback_due_ = false;
+  out_.warnings_since_feedback |= record_.warnings;
+  if (link_.feedback_due) {
+    link_.feedback_due = false;
     protocol::WinchFeedback feedback;
     feedback.unstrained_length_m = record_.measured_length_m;
     feedback.tension_n = record_.tension_n;
     feedback.slope_rad = record_.slope_rad;
-    feedback.state = state_;
-    feedback.sequence = static_cast<std::uint8_t>(last_sync_counter_ & 0x0F);
-    feedback.fault_active = fault_ != FaultCode::kNone;
+    feedback.state = status_.state;
+    feedback.sequence = static_cast<std::uint8_t>(link_.last_sync_counter & 0x0F);
+    feedback.fault_active = status_.fault != FaultCode::kNone;
     feedback.model_valid = ModelValidSinceFeedback();
-    if (protocol::Encode(feedback, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
-    warnings_since_feedback_ = record_.warnings;  // the next feedback covers from this cycle on
+    if (protocol::Encode(feedback, node_id_, out_.tx_frame) != Status::kInvalidArgument) Send(out_.tx_frame);
+    out_.warnings_since_feedback = record_.warnings;  // the next feedback covers from this cycle on
   }
-  if (now_ns >= next_heartbeat_ns_) {
-    next_heartbeat_ns_ = now_ns + kHeartbeatPeriodNs;
+  if (now_ns >= out_.next_heartbeat_ns) {
+    out_.next_heartbeat_ns = now_ns + kHeartbeatPeriodNs;
     const hal::DrumActuatorStatus drum = hal_.drum.GetStatus();
     protocol::WinchHeartbeat heartbeat;
-    heartbeat.state = state_;
-    heartbeat.sequence = heartbeat_tx_sequence_;
-    heartbeat_tx_sequence_ = protocol::NextSequence<4>(heartbeat_tx_sequence_);
-    heartbeat.fault_code = fault_;
+    heartbeat.state = status_.state;
+    heartbeat.sequence = out_.heartbeat_sequence;
+    out_.heartbeat_sequence = protocol::NextSequence<4>(out_.heartbeat_sequence);
+    heartbeat.fault_code = status_.fault;
     heartbeat.model_valid = (record_.warnings & warning::kModelInvalidMask) == 0;
     heartbeat.brake_engaged = drum.brake_engaged;
     heartbeat.drive_enabled = drum.enabled;
-    if (protocol::Encode(heartbeat, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
+    if (protocol::Encode(heartbeat, node_id_, out_.tx_frame) != Status::kInvalidArgument) Send(out_.tx_frame);
   }
 }
 
-void WinchController::EnterPreOperational() {
+void WinchController::Transition(StateEvent event) {
+  const WinchState to = NextState(status_.state, event);
+  if (to != kNoTransition) status_.state = to;
+}
+
+void WinchController::EnterPreOperational(StateEvent event) {
   const StopCommand refused = StopDrum(/*disable=*/true);
-  state_ = WinchState::kPreOperational;
-  fault_ = FaultCode::kNone;
+  Transition(event);
+  status_.fault = FaultCode::kNone;
+  if (refused != StopCommand::kNone) LatchDriveFault(refused);
+}
+
+// ResetNode: the drive is stopped as for pre-operational, and the next Step reloads the configuration. The
+// latch is cleared first: the stop commands latch it again if the drive still refuses.
+void WinchController::EnterBoot() {
+  status_.drive_fault_latched = false;
+  const StopCommand refused = StopDrum(/*disable=*/true);
+  Transition(StateEvent::kResetNode);
+  status_.fault = FaultCode::kNone;
   if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
@@ -545,24 +565,24 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
     EnterFault(FaultCode::kDriveFault, kNoDetail);
     return;
   }
-  if (fault_ != FaultCode::kNone) ReportFault(fault_, false, kNoDetail);
+  if (status_.fault != FaultCode::kNone) ReportFault(status_.fault, false, kNoDetail);
   // Resynchronisation: the reference starts where the drum is, at rest, whatever was commanded before a
   // hold or a restart; the first setpoint is approached within the speed and acceleration limits.
-  reference_.Reset(record_.measured_length_m);
-  interpolator_.Reset();
-  setpoint_sequence_.Reset();
-  previous_target_valid_ = false;
-  estimator_state_ = EstimatorState{};  // the correction starts from the plan and ramps in at the estimator's rate
-  last_setpoint_ns_ = now_ns;
-  setpoint_deadline_ns_ = now_ns + setpoint_timeout_ns_;
-  state_ = WinchState::kOperational;
-  fault_ = FaultCode::kNone;
+  loop_.reference.Reset(record_.measured_length_m);
+  loop_.interpolator.Reset();
+  link_.setpoint_sequence.Reset();
+  loop_.previous_target_valid = false;
+  loop_.estimator_state = EstimatorState{};  // the correction starts from the plan and ramps in at the estimator's rate
+  link_.last_setpoint_ns = now_ns;
+  link_.setpoint_deadline_ns = now_ns + timing_.setpoint_timeout_ns;
+  Transition(StateEvent::kEnterOperational);
+  status_.fault = FaultCode::kNone;
 }
 
-void WinchController::EnterHold(FaultCode code, float detail) {
+void WinchController::EnterHold(StateEvent event, FaultCode code, float detail) {
   const StopCommand refused = StopDrum(/*disable=*/false);
-  state_ = WinchState::kHold;
-  fault_ = code;
+  Transition(event);
+  status_.fault = code;
   if (code != FaultCode::kNone) {
     fault_counters_.Count(code);
     ReportFault(code, true, detail);
@@ -570,10 +590,12 @@ void WinchController::EnterHold(FaultCode code, float detail) {
   if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
+// Every fault code that comes here is of the fault class; in fault already, the state stays and the new
+// cause is the one reported (a reset refused for the configuration).
 void WinchController::EnterFault(FaultCode code, float detail) {
   const StopCommand refused = StopDrum(/*disable=*/true);
-  state_ = WinchState::kFault;
-  fault_ = code;
+  Transition(StateEvent::kFault);
+  status_.fault = code;
   fault_counters_.Count(code);
   ReportFault(code, true, detail);
   if (refused != StopCommand::kNone) LatchDriveFault(refused);
@@ -596,21 +618,22 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 // once and in every heartbeat, and kept until the node restarts (ResetFault is refused while it stands; a
 // ResetNode tries the stop commands again in its boot).
 [[gnu::noinline]] void WinchController::LatchDriveFault(StopCommand refused) {
-  drive_fault_latched_ = true;
+  status_.drive_fault_latched = true;
   // From hold the power stage is still on: the fault state's drive off is tried too (a refusal of that
   // is the same fault, reported below).
   (void)hal_.drum.Enable(false);
-  state_ = WinchState::kFault;
-  fault_ = FaultCode::kDriveFault;
+  Transition(EventOf(FaultCode::kDriveFault));
+  status_.fault = FaultCode::kDriveFault;
   fault_counters_.Count(FaultCode::kDriveFault);
   ReportFault(FaultCode::kDriveFault, true, static_cast<float>(static_cast<int>(refused)));
 }
 
 [[gnu::noinline, gnu::cold]] void WinchController::Raise(FaultCode code, float detail) {
   // No transition (a hold fault when already stopped, anything in fault): the first cause stays reported.
-  const WinchState to = NextState(state_, EventOf(code));
+  const StateEvent event = EventOf(code);
+  const WinchState to = NextState(status_.state, event);
   if (to == WinchState::kHold) {
-    EnterHold(code, detail);
+    EnterHold(event, code, detail);
   } else if (to == WinchState::kFault) {
     EnterFault(code, detail);
   }
@@ -619,12 +642,12 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 void WinchController::ReportFault(FaultCode code, bool active, float detail) {
   protocol::FaultReport report;
   report.fault_code = code;
-  report.state = state_;
+  report.state = status_.state;
   report.active = active;
-  report.sequence = fault_report_sequence_;
-  fault_report_sequence_ = protocol::NextSequence<4>(fault_report_sequence_);
+  report.sequence = out_.fault_report_sequence;
+  out_.fault_report_sequence = protocol::NextSequence<4>(out_.fault_report_sequence);
   report.detail = detail;
-  if (protocol::Encode(report, node_id_, tx_frame_) != Status::kInvalidArgument) Send(tx_frame_);
+  if (protocol::Encode(report, node_id_, out_.tx_frame) != Status::kInvalidArgument) Send(out_.tx_frame);
 }
 
 void WinchController::Send(const hal::CanFrame& frame) {

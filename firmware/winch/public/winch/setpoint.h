@@ -33,8 +33,6 @@ class SetpointInterpolator {
   // Inline: it runs every control cycle.
   bool Sample(std::int64_t now_ns, CableSetpoint& target, bool& stale) const;
 
-  bool has_setpoint() const { return count_ > 0; }
-
  private:
   struct Point {
     std::int64_t time_ns;

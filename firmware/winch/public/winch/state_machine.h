@@ -16,7 +16,7 @@ namespace cdpr::winch {
 using protocol::StateCommandCode;
 using protocol::WinchState;
 
-// The commands of the protocol (StateCommandCode 1..5, in its order) and the two classes of fault.
+// The commands of the protocol, the two classes of fault, and the end of the boot cycle.
 enum class StateEvent : std::uint8_t {
   kEnterOperational = 0,
   kEnterPreOperational,
@@ -25,8 +25,9 @@ enum class StateEvent : std::uint8_t {
   kResetNode,
   kHoldFault,  // IsHoldFault: the cause is outside the winch or may pass
   kFault,      // every other fault code
+  kBooted,     // the boot cycle loaded the configuration
 };
-inline constexpr std::size_t kStateEventCount = 7;
+inline constexpr std::size_t kStateEventCount = 8;
 inline constexpr std::size_t kWinchStateCount = 5;  // boot .. fault, protocol::WinchState's values
 
 // No transition: a command is refused (and counted), a fault leaves the state as it is (the first cause
@@ -41,8 +42,9 @@ inline constexpr WinchState H = WinchState::kHold;
 inline constexpr WinchState F = WinchState::kFault;
 inline constexpr WinchState N = kNoTransition;
 
-// kTransitions[event][from]; columns: boot, pre-operational, operational, hold, fault. Boot takes no event:
-// it lasts the one cycle that loads the configuration (-> pre-operational, or fault parameter_invalid).
+// kTransitions[event][from]; columns: boot, pre-operational, operational, hold, fault. Boot lasts the one
+// cycle that loads the configuration (-> pre-operational, then fault parameter_invalid when it does not
+// validate); a drive that refuses the boot's stop commands faults it.
 inline constexpr WinchState kTransitions[kStateEventCount][kWinchStateCount] = {
     //               boot pre  oper hold fault
     /* EnterOperational    */ {N, O, N, O, N},
@@ -51,7 +53,8 @@ inline constexpr WinchState kTransitions[kStateEventCount][kWinchStateCount] = {
     /* ResetFault          */ {N, N, N, N, P},
     /* ResetNode           */ {N, B, N, B, B},
     /* hold fault          */ {N, H, H, N, N},
-    /* fault               */ {N, F, F, F, N},
+    /* fault               */ {F, F, F, F, N},
+    /* booted              */ {P, N, N, N, N},
 };
 }  // namespace state_table
 
@@ -63,12 +66,18 @@ constexpr WinchState NextState(WinchState from, StateEvent event) {
   return state_table::kTransitions[e][f];
 }
 
-// The event of a protocol command; false for kNone and unknown codes.
+// The event of a protocol command; false for kNone and codes the protocol does not define. A switch without
+// a default: a command added to the DBC fails the build (-Wswitch) until it has its event here.
 constexpr bool EventOf(StateCommandCode code, StateEvent& event) {
-  const auto c = static_cast<std::uint8_t>(code);
-  if (c < 1 || c > 5) return false;
-  event = static_cast<StateEvent>(c - 1);
-  return true;
+  switch (code) {
+    case StateCommandCode::kNone: return false;
+    case StateCommandCode::kEnterOperational: event = StateEvent::kEnterOperational; return true;
+    case StateCommandCode::kEnterPreOperational: event = StateEvent::kEnterPreOperational; return true;
+    case StateCommandCode::kHold: event = StateEvent::kHold; return true;
+    case StateCommandCode::kResetFault: event = StateEvent::kResetFault; return true;
+    case StateCommandCode::kResetNode: event = StateEvent::kResetNode; return true;
+  }
+  return false;
 }
 
 constexpr StateEvent EventOf(FaultCode code) { return IsHoldFault(code) ? StateEvent::kHoldFault : StateEvent::kFault; }

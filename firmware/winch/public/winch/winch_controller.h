@@ -33,6 +33,7 @@
 #include "winch/parameter_service.h"
 #include "winch/sensor_front_end.h"
 #include "winch/setpoint.h"
+#include "winch/state_machine.h"
 
 namespace cdpr::winch {
 
@@ -83,19 +84,19 @@ class WinchController {
   // The same, counting the ticks the caller's ControlTick reports missed.
   void Step(const hal::Tick& tick);
 
-  WinchState state() const { return state_; }
-  FaultCode fault() const { return fault_; }  // kNone unless in hold or fault because of one
-  bool drive_fault_latched() const { return drive_fault_latched_; }
+  WinchState state() const { return status_.state; }
+  FaultCode fault() const { return status_.fault; }  // kNone unless in hold or fault because of one
+  bool drive_fault_latched() const { return status_.drive_fault_latched; }
   const WinchConfig& config() const { return config_; }
   // The EA0 the cable model runs with: config().axial_stiffness_n, except between a write while
   // operational and the exchange cycle that takes it.
-  float axial_stiffness_in_force_n() const { return cable_.axial_stiffness_n; }
+  float axial_stiffness_in_force_n() const { return model_.cable.axial_stiffness_n; }
   const CycleRecord& last_cycle() const { return record_; }
   const WinchCounters& counters() const { return counters_; }
   const FaultCounters& fault_counters() const { return fault_counters_; }
   std::uint8_t node_id() const { return node_id_; }
   // The period Step() must be called at (from the configuration loaded at boot).
-  std::int64_t control_period_ns() const { return control_period_ns_; }
+  std::int64_t control_period_ns() const { return timing_.control_period_ns; }
 
  private:
   void ApplyTiming();
@@ -116,11 +117,20 @@ class WinchController {
   [[nodiscard]] cable::Status Correction(float planned_n, float used_n, float& change_m) const;
   void Supervise(std::int64_t now_ns);
   void Control(std::int64_t now_ns);
+  // The setpoint's length corrected for the feedback tension (false: the cable model refused, raised).
+  [[nodiscard]] bool CorrectedTarget(const CableSetpoint& setpoint, float& target_m);
+  // The length reference to `target_m` and the drum's speed command from it.
+  void CommandDrum(float target_m);
   void Publish(std::int64_t now_ns);
 
-  void EnterPreOperational();
+  // The one writer of the state: where `event` leads from it by the table (state_machine.h); an event
+  // the table gives no transition for leaves it.
+  void Transition(StateEvent event);
+  // Entry actions, each after the transition `event` makes (the drum stopped or started, the fault set).
+  void EnterPreOperational(StateEvent event);
+  void EnterBoot();
   void EnterOperational(std::int64_t now_ns);
-  void EnterHold(FaultCode code, float detail);
+  void EnterHold(StateEvent event, FaultCode code, float detail);
   void EnterFault(FaultCode code, float detail);
   // Hold or fault by the code's class, unless the winch already stopped for as much.
   void Raise(FaultCode code, float detail);
@@ -130,57 +140,81 @@ class WinchController {
   void Send(const hal::CanFrame& frame);
   // target_m += L0(used_n, B^) - L0(planned_n, B^) from two evaluations of (31).
   cable::Status ExactLengthChange(float planned_n, float used_n, float& target_m) const;
-  bool ModelValidSinceFeedback() const { return (warnings_since_feedback_ & warning::kModelInvalidMask) == 0; }
+  bool ModelValidSinceFeedback() const { return (out_.warnings_since_feedback & warning::kModelInvalidMask) == 0; }
+
+  // Constants of the cycle derived from config_ (ApplyTiming, ApplyModel): float-to-int64 conversions and
+  // enum copies done when the configuration changes, not every cycle.
+  struct CycleTiming {
+    std::int64_t control_period_ns = 0;
+    std::int64_t exchange_period_ns = 0;
+    std::int64_t setpoint_timeout_ns = 0;
+    std::int64_t heartbeat_timeout_ns = 0;
+    float dt_s = 0.0f;
+  };
+  struct ModelInForce {
+    cable::CableProperties<float> cable{0.0f, 0.0f};
+    cable::SeriesOrder order = cable::SeriesOrder::kThirdOrder;
+    FeedbackUse feedback_use = FeedbackUse::kMeasuredTension;
+    EstimatorGains estimator{1.0f, 0.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
+  };
+  // Where the winch is in the state table and why (state_ changes only in Transition).
+  struct Supervision {
+    WinchState state = WinchState::kBoot;
+    FaultCode fault = FaultCode::kNone;
+    bool drive_fault_latched = false;  // a stop command was refused: fault until the node restarts
+    protocol::StateCommandCode requested_command = protocol::StateCommandCode::kNone;  // by this cycle's frames
+  };
+  // What the coordinator last said and when: the exchange instant, the deadlines of its setpoints and
+  // heartbeats, the sequences they are checked against.
+  struct CoordinatorLink {
+    std::int64_t last_setpoint_ns = 0;
+    std::int64_t last_heartbeat_ns = 0;
+    // last_*_ns + the timeouts (kept with them: one 64-bit compare per cycle instead of a subtraction too).
+    std::int64_t setpoint_deadline_ns = 0;
+    std::int64_t heartbeat_deadline_ns = 0;
+    std::int64_t last_sync_ns = 0;
+    protocol::SequenceTracker<8> setpoint_sequence;
+    protocol::SequenceTracker<4> heartbeat_sequence;
+    std::uint8_t last_sync_counter = 0;
+    bool have_sync = false;
+    bool feedback_due = false;
+  };
+  // The control loop's memory between cycles: setpoints, the limited reference, the estimator.
+  struct ControlLoop {
+    SetpointInterpolator interpolator;
+    LengthReference reference;
+    EstimatorState estimator_state;  // reset on entering operational
+    float previous_target_length_m = 0.0f;
+    bool previous_target_valid = false;
+    bool stiffness_change_pending = false;  // config_'s EA0 written while operational, for the loop to take
+  };
+  // What the winch sends: the frame buffers, the heartbeat schedule, the sequences, the warnings since the
+  // last feedback.
+  struct Outbox {
+    // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
+    // Encode writes only the header and the classic payload.
+    hal::CanFrame rx_frame;
+    hal::CanFrame tx_frame;
+    std::int64_t next_heartbeat_ns = 0;
+    std::uint8_t heartbeat_sequence = 0;
+    std::uint8_t fault_report_sequence = 0;
+    std::uint8_t warnings_since_feedback = 0;
+  };
 
   WinchHal hal_;
   WinchConfig config_;
-  WinchState state_ = WinchState::kBoot;
-  FaultCode fault_ = FaultCode::kNone;
+  Supervision status_;
   std::uint8_t node_id_;
-  std::int64_t control_period_ns_ = 0;
-  std::int64_t exchange_period_ns_ = 0;
-  std::int64_t setpoint_timeout_ns_ = 0;
-  std::int64_t heartbeat_timeout_ns_ = 0;
-  float dt_s_ = 0.0f;
-  // Derived from config_ by ApplyTiming (float-to-enum conversions and copies out of the cycle).
-  cable::CableProperties<float> cable_{0.0f, 0.0f};
-  cable::SeriesOrder model_order_ = cable::SeriesOrder::kThirdOrder;
-  FeedbackUse feedback_use_ = FeedbackUse::kMeasuredTension;
-  // Reused: constructing a frame zeroes its 88 bytes, a byte loop in newlib-nano's memset; the codec's
-  // Encode writes only the header and the classic payload.
-  hal::CanFrame rx_frame_;
-  hal::CanFrame tx_frame_;
-
+  CycleTiming timing_;
+  ModelInForce model_;
+  Outbox out_;
   SensorFrontEnd sensors_;
   ParameterService parameters_;
   CycleRecord record_;
   WinchCounters counters_;
   FaultCounters fault_counters_;
-  SetpointInterpolator interpolator_;
-  LengthReference reference_;
-  protocol::SequenceTracker<8> setpoint_sequence_;
-  protocol::SequenceTracker<4> heartbeat_sequence_;
-
-  std::int64_t last_setpoint_ns_ = 0;
-  std::int64_t last_heartbeat_ns_ = 0;
-  // last_*_ns_ + the timeouts (kept with them: one 64-bit compare per cycle instead of a subtraction too).
-  std::int64_t setpoint_deadline_ns_ = 0;
-  std::int64_t heartbeat_deadline_ns_ = 0;
-  std::int64_t next_heartbeat_ns_ = 0;
-  std::int64_t last_sync_ns_ = 0;
-  float previous_target_length_m_ = 0.0f;
-  bool previous_target_valid_ = false;
-  bool have_sync_ = false;
-  bool feedback_due_ = false;
-  bool drive_fault_latched_ = false;       // a stop command was refused: fault until the node restarts
-  bool stiffness_change_pending_ = false;  // config_'s EA0 written while operational, for the loop to take
-  std::uint8_t last_sync_counter_ = 0;
-  std::uint8_t warnings_since_feedback_ = 0;
-  std::uint8_t heartbeat_tx_sequence_ = 0;
-  std::uint8_t fault_report_sequence_ = 0;
-  EstimatorGains estimator_{1.0f, 0.0f, 0.0f, 0.0f};  // feedback_correction.h, from the configuration
-  EstimatorState estimator_state_;                    // reset on entering operational
-  protocol::StateCommandCode requested_command_ = protocol::StateCommandCode::kNone;  // by this cycle's frames
+  ControlLoop loop_;
+  CoordinatorLink link_;
 };
 
 }  // namespace cdpr::winch

@@ -100,8 +100,6 @@ class CoordinatorNode {
   const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
   double trajectory_time_s(std::int64_t now_ns) const;
   std::int64_t running_since_ns() const { return running_since_ns_; }
-  // The L0 commanded for `node` at the newest exchange (what the tracking check compares with).
-  float commanded_length_m(int node) const { return commanded_now_m_[static_cast<std::size_t>(node - 1)]; }
   std::int64_t first_fault_ns() const { return faults_.empty() ? -1 : faults_.front().time_ns; }
 
  private:

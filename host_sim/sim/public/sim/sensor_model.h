@@ -70,7 +70,6 @@ class SensorChannel {
 
   double value() const { return value_; }
   std::int64_t sample_time_ns() const { return sample_time_ns_; }
-  bool has_sample() const { return has_sample_; }
 
  private:
   // The true value at now_ns - delay_ns, from this call's and the previous call's true values.
