@@ -10,21 +10,18 @@ target_link_libraries(cdpr_winch PUBLIC cdpr_hal cdpr_cable cdpr_protocol PRIVAT
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(winch_test
     SOURCES
-      config_relation_edges_test.cc
-      config_relations_test.cc
       config_test.cc
       feedback_correction_test.cc
       length_reference_test.cc
+      parameter_service_test.cc
+      sensor_front_end_test.cc
       setpoint_interpolator_test.cc
       slope_tangent_test.cc
       state_machine_test.cc
       winch_controller_edges_test.cc
       winch_controller_test.cc
-      winch_drive_refusal_test.cc
-      winch_planned_feedback_test.cc
       winch_stiffness_write_test.cc
       winch_stop_latch_test.cc
-      winch_timeout_edges_test.cc
     LIBS cdpr_winch cdpr_hal_testing cdpr_cable_reference)
   # The state table's test compares the doc's table with the firmware's.
   target_compile_definitions(winch_test PRIVATE

@@ -1,5 +1,5 @@
-// The controller on the HAL test doubles, with a drum that integrates its speed command and a coordinator
-// that speaks the protocol: what every controller test drives.
+// The one controller test harness: the controller on the HAL test doubles, with a drum that integrates its
+// speed command and a coordinator that speaks the protocol; what every controller test drives.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "hal/testing/fake_cable_sensors.h"
 #include "hal/testing/fake_can.h"
@@ -107,19 +108,28 @@ inline hal::CanFrame ParameterFrame(std::uint8_t node, protocol::ParameterComman
   return f;
 }
 
-// Decodes every frame the controller sent since the last call and keeps the newest of each kind.
+// One frame the controller sent, decoded, and the instant it was sent at.
+struct Sent {
+  std::int64_t time_ns;
+  protocol::AnyMessage message;
+};
+
+// Decodes every frame the controller sent since the last call: all of them in time order, and the count and
+// the newest of each kind.
 struct SentFrames {
   int feedback = 0, heartbeats = 0, fault_reports = 0, parameter_responses = 0;
   protocol::WinchFeedback last_feedback;
   protocol::WinchHeartbeat last_heartbeat;
   protocol::FaultReport last_fault_report;
   protocol::ParameterResponse last_parameter_response;
+  std::vector<Sent> all;
 
-  void Drain(hal::testing::FakeCan& can) {
+  void Drain(hal::testing::FakeCan& can, std::int64_t now_ns) {
     hal::CanFrame frame;
     protocol::AnyMessage m;
     while (can.sent().Pop(frame)) {
       if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
+      all.push_back(Sent{now_ns, m});
       switch (m.kind) {
         case protocol::MessageKind::kWinchFeedback:
           ++feedback;
@@ -141,33 +151,42 @@ struct SentFrames {
       }
     }
   }
+  std::vector<protocol::FaultReport> FaultReports() const {
+    std::vector<protocol::FaultReport> out;
+    for (const Sent& s : all) {
+      if (s.message.kind == protocol::MessageKind::kFaultReport) out.push_back(s.message.as.fault_report);
+    }
+    return out;
+  }
 };
 
-// A controller on the plant with a coordinator that speaks the protocol at the default rates: heartbeats
-// every 100 cycles, Sync + setpoint (at the current length, the sensors' tbx) every 4 (1 ms cycles).
+// A controller on the plant with a coordinator that speaks the protocol at the default rates once its
+// streams run: heartbeats every 100 cycles, Sync + setpoint (at setpoint_length_m_, the sensors' tbx) every 4
+// (1 ms cycles). With neither running, a test sends its own frames (Inject) between cycles.
 class Bench : public ::testing::Test {
  protected:
   static constexpr std::int64_t kPeriodNs = 1'000'000;
+  static constexpr std::int64_t kMs = 1'000'000;
   static constexpr float kTension = 1000.0f;
   static constexpr float kSlope = -0.3f;
 
   explicit Bench(std::uint8_t node = 2) : node_(node) {
     config_.node_id = node;
-    plant_.SetLength(10.0, config_);
-    plant_.tension.Set(kTension);
-    plant_.slope.Set(kSlope);
+    plant_.SetSteadyCable(10.0, kTension, kSlope, config_);
   }
+  // One control period: the drum turns, the coordinator's frames of this instant arrive, the controller
+  // steps; what it sent is decoded into sent_.
   void Cycle() {
     plant_.Advance(kPeriodNs, controller_->config());
     if (heartbeats_running_ && cycle_ % 100 == 0) Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
     if (setpoints_running_ && cycle_ % 4 == 0) {
       Inject(SyncFrame(sync_counter_));
-      Inject(SetpointFrame(node_, 10.0f, setpoint_tbx_n_, sync_counter_));
+      Inject(SetpointFrame(node_, setpoint_length_m_, setpoint_tbx_n_, sync_counter_));
       ++sync_counter_;
     }
     ++cycle_;
     controller_->Step();
-    sent_.Drain(plant_.can);
+    sent_.Drain(plant_.can, Now());
   }
   void Cycles(int n) {
     for (int i = 0; i < n; ++i) Cycle();
@@ -179,14 +198,16 @@ class Bench : public ::testing::Test {
     ASSERT_EQ(controller_->counters().setpoints_accepted, accepted + 1);
   }
   void Inject(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
-  void Command(protocol::StateCommandCode code) {
-    Inject(CommandFrame(code, 0));
+  void Command(protocol::StateCommandCode code, std::uint8_t node = 0) {
+    Inject(CommandFrame(code, node));
     Cycle();
   }
+  std::int64_t Now() const { return plant_.clock.NowNs(); }
   void Boot() {
     controller_.emplace(plant_.Hal(), config_);
     Cycle();
   }
+  // Boot, heartbeat, start, the streams running (setpoints at setpoint_length_m_): operational and tracking.
   void BootToOperational() {
     Boot();
     heartbeats_running_ = true;
@@ -198,6 +219,48 @@ class Bench : public ::testing::Test {
     Cycles(8);
     ASSERT_EQ(controller_->state(), protocol::WinchState::kOperational);
   }
+  // Boot, one coordinator heartbeat, the start command, and no stream: the test sends what follows.
+  // Returns the instant the winch became operational (which counts as its newest setpoint).
+  std::int64_t Start() {
+    Boot();
+    Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
+    Cycle();
+    last_heartbeat_ns_ = Now();
+    Command(protocol::StateCommandCode::kEnterOperational);
+    EXPECT_EQ(controller_->state(), protocol::WinchState::kOperational);
+    return Now();
+  }
+  // One setpoint at the measured length (so nothing moves) with the planned tbx.
+  void SendSetpoint() {
+    Inject(SetpointFrame(node_, static_cast<float>(plant_.Length(config_)), setpoint_tbx_n_, setpoint_sequence_++));
+  }
+  // Cycles until `until_ns` (inclusive), the winch operational in every cycle; `every_4_ms` sends setpoints.
+  void CyclesOperationalUntil(std::int64_t until_ns, std::int64_t since_ns, bool every_4_ms = false) {
+    while (Now() < until_ns) {
+      if (every_4_ms && (Now() / kMs) % 4 == 0) SendSetpoint();
+      Cycle();
+      ASSERT_EQ(controller_->state(), protocol::WinchState::kOperational) << (Now() - since_ns) / kMs << " ms";
+    }
+  }
+  // Stopped in `state` for `code`: counted once, reported active from that state, the drum braked and
+  // powered only in hold.
+  void ExpectStoppedFor(protocol::WinchState state, FaultCode code) {
+    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
+    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::Name(sent_.last_fault_report.fault_code);
+    EXPECT_TRUE(sent_.last_fault_report.active);
+    EXPECT_EQ(sent_.last_fault_report.state, state);
+    EXPECT_EQ(controller_->fault_counters().count(code), 1);
+    EXPECT_TRUE(plant_.drum.GetStatus().brake_engaged);
+    EXPECT_EQ(plant_.drum.GetStatus().enabled, state == protocol::WinchState::kHold);
+  }
+  // The same, and the only fault report of the test, with `detail`.
+  void ExpectStoppedOnceFor(protocol::WinchState state, FaultCode code, float detail) {
+    ExpectStoppedFor(state, code);
+    const auto reports = sent_.FaultReports();
+    ASSERT_EQ(reports.size(), 1u);
+    EXPECT_FLOAT_EQ(reports[0].detail, detail);
+  }
 
   std::uint8_t node_;
   WinchConfig config_;
@@ -206,9 +269,12 @@ class Bench : public ::testing::Test {
   SentFrames sent_;
   bool heartbeats_running_ = false;
   bool setpoints_running_ = false;
+  float setpoint_length_m_ = 10.0f;                     // the cable's length at rest
   float setpoint_tbx_n_ = kTension * std::cos(kSlope);  // planned tbx: the one the sensors imply
   std::uint8_t sync_counter_ = 0;
   std::uint8_t heartbeat_sequence_ = 0;
+  std::uint8_t setpoint_sequence_ = 0;
+  std::int64_t last_heartbeat_ns_ = 0;  // of Start()
   int cycle_ = 0;
 };
 

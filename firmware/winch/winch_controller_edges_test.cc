@@ -2,10 +2,12 @@
 // HAL fakes only: every timeout is checked one control period before it expires (no fault) and in the
 // period it does (the fault, with the age as its detail), so a deadline one period late fails; the sequence
 // counters of the winch's heartbeats and fault reports step by one and wrap at 16; a drive that refuses a
-// velocity command stops the winch with a drive fault. The blend of measured and planned tension is checked
-// on both correction paths against the __float128 oracle of cable_oracle_test.h.
+// velocity command, or a brake that will not release at the start, stops the winch with a drive fault. The blend of
+// measured and planned tension is checked on both correction paths against the __float128 oracle of
+// cable_oracle_test.h.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -24,147 +26,70 @@ using testing::HeartbeatFrame;
 using testing::SetpointFrame;
 
 constexpr std::uint8_t kNode = 5;
-constexpr std::int64_t kPeriodNs = 1'000'000;  // the default 1 kHz
 constexpr std::int64_t kMs = 1'000'000;
 // The default configuration's timeouts, by hand: 0.02 s, 0.3 s, 0.005 s, and the heartbeat's 100 ms period.
 constexpr std::int64_t kSetpointTimeoutNs = 20 * kMs;
 constexpr std::int64_t kHeartbeatTimeoutNs = 300 * kMs;
 constexpr std::int64_t kSensorTimeoutNs = 5 * kMs;
 constexpr std::int64_t kWinchHeartbeatPeriodNs = 100 * kMs;
-constexpr float kTension = 1000.0f;
-constexpr float kSlope = -0.3f;
 
-struct Sent {
-  std::int64_t time_ns;
-  protocol::AnyMessage message;
-};
-
-class WinchEdgeTest : public ::testing::Test {
+class WinchEdgeTest : public testing::Bench {
  protected:
-  WinchEdgeTest() {
-    config_.node_id = kNode;
-    plant_.SetSteadyCable(10.0, kTension, kSlope, config_);
-  }
-
-  void Boot() {
-    controller_.emplace(plant_.Hal(), config_);
-    Step();
-  }
-  // One control period: the drum turns, the clock advances, the controller steps; what it sent is kept.
-  void Step() {
-    plant_.Advance(kPeriodNs, controller_->config());
-    controller_->Step();
-    hal::CanFrame frame;
-    protocol::AnyMessage m;
-    while (plant_.can.sent().Pop(frame)) {
-      if (protocol::DecodeAny(frame, m) == hal::Status::kOk) sent_.push_back(Sent{Now(), m});
-    }
-  }
-  void Receive(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
-  std::int64_t Now() const { return plant_.clock.NowNs(); }
-  // Boot, one coordinator heartbeat, the start command. Returns the instant the winch became operational.
-  std::int64_t Start() {
-    Boot();
-    Receive(HeartbeatFrame(0));
-    Step();
-    last_heartbeat_ns_ = Now();
-    Receive(CommandFrame(StateCommandCode::kEnterOperational));
-    Step();
-    EXPECT_EQ(controller_->state(), WinchState::kOperational);
-    return Now();
-  }
-  // A setpoint at the measured length (so nothing moves) with the planned tbx the sensors imply.
-  void SendSetpoint() {
-    Receive(SetpointFrame(kNode, static_cast<float>(plant_.Length(config_)), planned_tbx_n_, setpoint_sequence_++));
-  }
-  // Steps until `until_ns` (inclusive), the winch operational in every cycle; `every_4_ms` sends setpoints.
-  void StepOperationalUntil(std::int64_t until_ns, std::int64_t since_ns, bool every_4_ms = false) {
-    while (Now() < until_ns) {
-      if (every_4_ms && (Now() / kMs) % 4 == 0) SendSetpoint();
-      Step();
-      ASSERT_EQ(controller_->state(), WinchState::kOperational) << (Now() - since_ns) / kMs << " ms";
-    }
-  }
-  std::vector<protocol::FaultReport> FaultReports() const {
-    std::vector<protocol::FaultReport> out;
-    for (const Sent& s : sent_) {
-      if (s.message.kind == protocol::MessageKind::kFaultReport) out.push_back(s.message.as.fault_report);
-    }
-    return out;
-  }
-  void ExpectStoppedOnceFor(WinchState state, FaultCode code, float detail) {
-    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
-    EXPECT_EQ(controller_->fault_counters().count(code), 1);
-    const auto reports = FaultReports();
-    ASSERT_EQ(reports.size(), 1u);
-    EXPECT_EQ(reports[0].fault_code, code) << protocol::Name(reports[0].fault_code);
-    EXPECT_TRUE(reports[0].active);
-    EXPECT_EQ(reports[0].state, state);
-    EXPECT_FLOAT_EQ(reports[0].detail, detail);
-  }
-
-  WinchConfig config_;
-  testing::Plant plant_;
-  std::optional<WinchController> controller_;
-  std::vector<Sent> sent_;
-  std::int64_t last_heartbeat_ns_ = 0;
-  float planned_tbx_n_ = kTension * 0.955336489f;  // cos(0.3)
-  std::uint8_t setpoint_sequence_ = 0;
+  WinchEdgeTest() : Bench(kNode) {}
 };
 
 // --- Timeouts at their edges -----------------------------------------------------------------------------
 
 TEST_F(WinchEdgeTest, SetpointTimeoutExpiresOnePeriodAfterTwentyMilliseconds) {
   const std::int64_t start = Start();  // starting counts as the newest setpoint
-  StepOperationalUntil(start + kSetpointTimeoutNs, start);
-  EXPECT_TRUE(FaultReports().empty());
-  Step();  // 21 ms without a setpoint
+  CyclesOperationalUntil(start + kSetpointTimeoutNs, start);
+  EXPECT_TRUE(sent_.FaultReports().empty());
+  Cycle();  // 21 ms without a setpoint
   ExpectStoppedOnceFor(WinchState::kHold, FaultCode::kSetpointTimeout, 0.021f);
 }
 
 TEST_F(WinchEdgeTest, EachAcceptedSetpointRestartsTheSetpointTimeout) {
   Start();
-  for (int i = 0; i < 10; ++i) Step();
+  for (int i = 0; i < 10; ++i) Cycle();
   SendSetpoint();
-  Step();
+  Cycle();
   ASSERT_EQ(controller_->counters().setpoints_accepted, 1u);
   const std::int64_t accepted = Now();
-  StepOperationalUntil(accepted + kSetpointTimeoutNs, accepted);
-  Step();
+  CyclesOperationalUntil(accepted + kSetpointTimeoutNs, accepted);
+  Cycle();
   ExpectStoppedOnceFor(WinchState::kHold, FaultCode::kSetpointTimeout, 0.021f);
 }
 
 TEST_F(WinchEdgeTest, CoordinatorHeartbeatTimeoutExpiresOnePeriodAfterThreeHundredMilliseconds) {
   Start();
   // Setpoints keep coming every 4 ms; the heartbeat of Start() is the last one.
-  StepOperationalUntil(last_heartbeat_ns_ + kHeartbeatTimeoutNs, last_heartbeat_ns_, true);
-  EXPECT_TRUE(FaultReports().empty());
+  CyclesOperationalUntil(last_heartbeat_ns_ + kHeartbeatTimeoutNs, last_heartbeat_ns_, true);
+  EXPECT_TRUE(sent_.FaultReports().empty());
   SendSetpoint();
-  Step();
+  Cycle();
   ExpectStoppedOnceFor(WinchState::kHold, FaultCode::kCoordinatorHeartbeatLost, 0.301f);
 }
 
 TEST_F(WinchEdgeTest, StartIsAcceptedWhileTheHeartbeatIsExactlyAsOldAsItsTimeout) {
   Boot();
-  Receive(HeartbeatFrame(0));
-  Step();
+  Inject(HeartbeatFrame(0));
+  Cycle();
   const std::int64_t heartbeat = Now();
-  while (Now() < heartbeat + kHeartbeatTimeoutNs - kPeriodNs) Step();
-  Receive(CommandFrame(StateCommandCode::kEnterOperational));
-  Step();  // the command is taken in the cycle at heartbeat + 300 ms
+  while (Now() < heartbeat + kHeartbeatTimeoutNs - kPeriodNs) Cycle();
+  Inject(CommandFrame(StateCommandCode::kEnterOperational));
+  Cycle();  // the command is taken in the cycle at heartbeat + 300 ms
   EXPECT_EQ(controller_->state(), WinchState::kOperational);
   EXPECT_EQ(controller_->counters().commands_rejected, 0u);
 }
 
 TEST_F(WinchEdgeTest, StartIsRefusedOnePeriodAfterTheHeartbeatTimeout) {
   Boot();
-  Receive(HeartbeatFrame(0));
-  Step();
+  Inject(HeartbeatFrame(0));
+  Cycle();
   const std::int64_t heartbeat = Now();
-  while (Now() < heartbeat + kHeartbeatTimeoutNs) Step();
-  Receive(CommandFrame(StateCommandCode::kEnterOperational));
-  Step();  // at heartbeat + 301 ms
+  while (Now() < heartbeat + kHeartbeatTimeoutNs) Cycle();
+  Inject(CommandFrame(StateCommandCode::kEnterOperational));
+  Cycle();  // at heartbeat + 301 ms
   EXPECT_EQ(controller_->state(), WinchState::kPreOperational);
   EXPECT_EQ(controller_->counters().commands_rejected, 1u);
 }
@@ -172,19 +97,11 @@ TEST_F(WinchEdgeTest, StartIsRefusedOnePeriodAfterTheHeartbeatTimeout) {
 TEST_F(WinchEdgeTest, TensionSensorGoesStaleOnePeriodAfterFiveMilliseconds) {
   const std::int64_t last_sample = Start();
   plant_.tension.SetResult(hal::Status::kUnavailable);
-  StepOperationalUntil(last_sample + kSensorTimeoutNs, last_sample);
+  CyclesOperationalUntil(last_sample + kSensorTimeoutNs, last_sample);
   EXPECT_TRUE(controller_->last_cycle().measurements_valid);  // the last sample is 5 ms old: still valid
-  Step();
+  Cycle();
   ExpectStoppedOnceFor(WinchState::kFault, FaultCode::kTensionSensorStale, 0.006f);
   EXPECT_FALSE(controller_->last_cycle().measurements_valid);
-}
-
-TEST_F(WinchEdgeTest, SlopeSensorGoesStaleOnePeriodAfterFiveMilliseconds) {
-  const std::int64_t last_sample = Start();
-  plant_.slope.SetResult(hal::Status::kUnavailable);
-  StepOperationalUntil(last_sample + kSensorTimeoutNs, last_sample);
-  Step();
-  ExpectStoppedOnceFor(WinchState::kFault, FaultCode::kSlopeSensorStale, 0.006f);
 }
 
 // --- Sequence counters -----------------------------------------------------------------------------------
@@ -192,9 +109,9 @@ TEST_F(WinchEdgeTest, SlopeSensorGoesStaleOnePeriodAfterFiveMilliseconds) {
 TEST_F(WinchEdgeTest, HeartbeatsEveryHundredMillisecondsWithConsecutiveSequenceNumbersThatWrapAtSixteen) {
   Boot();
   const std::int64_t boot = Now();
-  for (int i = 0; i < 1800; ++i) Step();  // 1.8 s: the boot's heartbeat and 18 more
-  std::vector<Sent> heartbeats;
-  for (const Sent& s : sent_) {
+  for (int i = 0; i < 1800; ++i) Cycle();  // 1.8 s: the boot's heartbeat and 18 more
+  std::vector<testing::Sent> heartbeats;
+  for (const testing::Sent& s : sent_.all) {
     if (s.message.kind == protocol::MessageKind::kWinchHeartbeat) heartbeats.push_back(s);
   }
   ASSERT_EQ(heartbeats.size(), 19u);
@@ -210,15 +127,15 @@ TEST_F(WinchEdgeTest, FaultReportsCarryConsecutiveSequenceNumbersThatWrapAtSixte
   // Nine slack-cable holds, each cleared by a start: 18 reports (raised, cleared), sequence 0..15, 0, 1.
   for (int i = 0; i < 9; ++i) {
     plant_.tension.Set(50.0f);
-    Step();
+    Cycle();
     ASSERT_EQ(controller_->state(), WinchState::kHold);
     plant_.tension.Set(kTension);
-    Receive(HeartbeatFrame(static_cast<std::uint8_t>(i + 1)));
-    Receive(CommandFrame(StateCommandCode::kEnterOperational));
-    Step();
+    Inject(HeartbeatFrame(static_cast<std::uint8_t>(i + 1)));
+    Inject(CommandFrame(StateCommandCode::kEnterOperational));
+    Cycle();
     ASSERT_EQ(controller_->state(), WinchState::kOperational);
   }
-  const auto reports = FaultReports();
+  const auto reports = sent_.FaultReports();
   ASSERT_EQ(reports.size(), 18u);
   for (std::size_t k = 0; k < reports.size(); ++k) {
     EXPECT_EQ(reports[k].sequence, k % 16) << k;
@@ -231,8 +148,8 @@ TEST_F(WinchEdgeTest, FaultReportsCarryConsecutiveSequenceNumbersThatWrapAtSixte
 TEST_F(WinchEdgeTest, CoordinatorHeartbeatGapsAreCountedExactlyAcrossTheWrap) {
   Boot();
   const auto observe = [&](std::uint8_t sequence) {
-    Receive(HeartbeatFrame(sequence));
-    Step();
+    Inject(HeartbeatFrame(sequence));
+    Cycle();
     return controller_->counters().heartbeats_lost;
   };
   EXPECT_EQ(observe(14), 0u);  // the first one after boot: nothing to compare with
@@ -245,11 +162,28 @@ TEST_F(WinchEdgeTest, CoordinatorHeartbeatGapsAreCountedExactlyAcrossTheWrap) {
 
 // --- The drive refusing a command ------------------------------------------------------------------------
 
+TEST_F(WinchEdgeTest, ABrakeThatWillNotReleaseAtTheStartIsADriveFault) {
+  Boot();
+  heartbeats_running_ = true;
+  Inject(testing::HeartbeatFrame(0));
+  Cycle();
+  plant_.drum.RefuseBrakeRelease(hal::Status::kInternal);
+  Command(StateCommandCode::kEnterOperational);
+  EXPECT_EQ(controller_->state(), WinchState::kFault);
+  EXPECT_EQ(controller_->fault(), FaultCode::kDriveFault);
+  EXPECT_EQ(sent_.last_fault_report.fault_code, FaultCode::kDriveFault);
+  // Refused at the start itself, before any speed was commanded: no speed in the detail (a start that let
+  // the refusal pass would fault one step later, on the speed command the braked drive refuses).
+  EXPECT_TRUE(std::isnan(sent_.last_fault_report.detail)) << sent_.last_fault_report.detail;
+  EXPECT_EQ(controller_->fault_counters().count(FaultCode::kDriveFault), 1);
+  EXPECT_FALSE(plant_.drum.GetStatus().enabled);
+}
+
 TEST_F(WinchEdgeTest, DriveThatRefusesTheVelocityCommandFaultsNamingTheCommand) {
   Start();
   for (int i = 0; i < 8; ++i) {
     if (i % 4 == 0) SendSetpoint();
-    Step();
+    Cycle();
   }
   ASSERT_EQ(controller_->state(), WinchState::kOperational);
   // The drive's own brake engages (a safety relay): it answers the next command with kFailedPrecondition.
@@ -257,7 +191,7 @@ TEST_F(WinchEdgeTest, DriveThatRefusesTheVelocityCommandFaultsNamingTheCommand) 
   ASSERT_EQ(plant_.drum.SetBrake(true), hal::Status::kOk);
   ASSERT_FALSE(plant_.drum.GetStatus().drive_fault);
   const std::uint32_t commands = plant_.drum.command_count();
-  Step();
+  Cycle();
   const float refused = controller_->last_cycle().drum_velocity_rad_per_s;
   ExpectStoppedOnceFor(WinchState::kFault, FaultCode::kDriveFault, refused);
   EXPECT_EQ(plant_.drum.command_count(), commands);  // the command was not taken
@@ -271,14 +205,14 @@ TEST_F(WinchEdgeTest, VelocityCommandClampedByTheDriveIsNotAFault) {
   const float target = static_cast<float>(plant_.Length(config_)) + 0.05f;
   bool clamped = false;
   for (int i = 0; i < 40 && !clamped; ++i) {
-    if (i % 4 == 0) Receive(SetpointFrame(kNode, target, planned_tbx_n_, setpoint_sequence_++));
-    Step();
+    if (i % 4 == 0) Inject(SetpointFrame(kNode, target, setpoint_tbx_n_, setpoint_sequence_++));
+    Cycle();
     clamped = controller_->last_cycle().drum_velocity_rad_per_s > 0.5f;
   }
   ASSERT_TRUE(clamped);
   EXPECT_EQ(controller_->state(), WinchState::kOperational);  // kOutOfRange: saturated, not refused
   EXPECT_EQ(plant_.drum.last_velocity_rad_per_s(), 0.5f);
-  EXPECT_TRUE(FaultReports().empty());
+  EXPECT_TRUE(sent_.FaultReports().empty());
 }
 
 // --- Blend on both correction paths ----------------------------------------------------------------------
@@ -299,7 +233,7 @@ class BlendCorrectionTest : public WinchEdgeTest {
     Start();
     for (int i = 0; i < 20; ++i) {
       if (i % 4 == 0) SendSetpoint();
-      Step();
+      Cycle();
     }
     ASSERT_EQ(controller_->state(), WinchState::kOperational);
   }
@@ -307,12 +241,12 @@ class BlendCorrectionTest : public WinchEdgeTest {
   void Check(bool expect_derivative_path) {
     const CycleRecord& r = controller_->last_cycle();
     const testing::ExactCable cable = testing::MeasuredCable(plant_, config_);
-    const testing::Quad used = planned_tbx_n_ + kBlend * (cable.horizontal_force_n - planned_tbx_n_);
+    const testing::Quad used = setpoint_tbx_n_ + kBlend * (cable.horizontal_force_n - setpoint_tbx_n_);
     const double expected = double(testing::LiteralUnstrainedLength(used, cable, config_) -
-                                   testing::LiteralUnstrainedLength(planned_tbx_n_, cable, config_));
+                                   testing::LiteralUnstrainedLength(setpoint_tbx_n_, cable, config_));
     cable::LengthChange<float> change{0.0f, 0.0f};
     ASSERT_EQ(cable::UnstrainedLengthChange(
-                  planned_tbx_n_, float(used), r.estimated_end,
+                  setpoint_tbx_n_, float(used), r.estimated_end,
                   cable::CableProperties<float>{config_.weight_per_length_n_per_m, config_.axial_stiffness_n},
                   config_.model_order, &change),
               cable::Status::kOk);
@@ -329,7 +263,7 @@ class BlendCorrectionTest : public WinchEdgeTest {
 };
 
 TEST_F(BlendCorrectionTest, CloseTensionsOnATautCableTakeTheDerivative) {
-  planned_tbx_n_ = 935.0f;  // 20 N below the 955.3 N the sensors imply
+  setpoint_tbx_n_ = 935.0f;  // 20 N below the 955.3 N the sensors imply
   Run();
   Check(true);
 }
@@ -338,7 +272,7 @@ TEST_F(BlendCorrectionTest, FarTensionsOnASaggingCableTakeTwoEvaluations) {
   config_.weight_per_length_n_per_m = 15.0f;  // nu about 0.75
   config_.tension_min_n = 50.0f;
   plant_.tension.Set(200.0f);
-  planned_tbx_n_ = 120.0f;  // used 137.7 N
+  setpoint_tbx_n_ = 120.0f;  // used 137.7 N
   Run();
   Check(false);
   EXPECT_LT(controller_->last_cycle().target_length_m - controller_->last_cycle().setpoint_length_m, -0.002f);

@@ -23,82 +23,11 @@ using testing::SetpointFrame;
 using testing::SyncFrame;
 
 constexpr std::uint8_t kNode = 3;
-constexpr std::int64_t kPeriodNs = 1'000'000;  // 1 kHz default
-constexpr float kTension = 1000.0f;
-constexpr float kSlope = -0.3f;
-const float kPlannedTbx = kTension * std::cos(kSlope);  // the tbx the sensors imply
+const float kPlannedTbx = 1000.0f * std::cos(-0.3f);  // the tbx the bench's sensors imply
 
-class WinchControllerTest : public ::testing::Test {
+class WinchControllerTest : public testing::Bench {
  protected:
-  WinchControllerTest() {
-    config_.node_id = kNode;
-    plant_.SetLength(10.0, config_);
-    plant_.tension.Set(kTension);
-    plant_.slope.Set(kSlope);
-  }
-
-  void Boot() {
-    controller_.emplace(plant_.Hal(), config_);
-    Cycle();
-  }
-  // One control period: the drum turns, the coordinator's frames of this instant arrive, the controller steps.
-  void Cycle() {
-    plant_.Advance(kPeriodNs, controller_->config());
-    if (coordinator_running_) {
-      if (cycle_ % 100 == 0) Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
-      if (setpoints_running_ && cycle_ % 4 == 0) {
-        Inject(SyncFrame(sync_counter_));
-        Inject(SetpointFrame(kNode, setpoint_length_m_, setpoint_tbx_n_, sync_counter_));
-        ++sync_counter_;
-      }
-    }
-    ++cycle_;
-    controller_->Step();
-    sent_.Drain(plant_.can);
-  }
-  void Cycles(int n) {
-    for (int i = 0; i < n; ++i) Cycle();
-  }
-  void Inject(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
-  void Command(StateCommandCode code, std::uint8_t node = 0) {
-    Inject(CommandFrame(code, node));
-    Cycle();
-  }
-  // Boot, heartbeat, start, setpoints at the current length: operational and tracking.
-  void BootToOperational() {
-    Boot();
-    coordinator_running_ = true;
-    setpoint_length_m_ = static_cast<float>(plant_.Length(config_));
-    Inject(HeartbeatFrame(heartbeat_sequence_++ & 0x0F));
-    Cycle();
-    Command(StateCommandCode::kEnterOperational);
-    ASSERT_EQ(controller_->state(), WinchState::kOperational);
-    setpoints_running_ = true;
-    Cycles(8);
-    ASSERT_EQ(controller_->state(), WinchState::kOperational);
-  }
-  void ExpectStoppedFor(WinchState state, FaultCode code) {
-    EXPECT_EQ(controller_->state(), state) << protocol::Name(controller_->state());
-    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
-    EXPECT_EQ(sent_.last_fault_report.fault_code, code) << protocol::Name(sent_.last_fault_report.fault_code);
-    EXPECT_TRUE(sent_.last_fault_report.active);
-    EXPECT_EQ(sent_.last_fault_report.state, state);
-    EXPECT_EQ(controller_->fault_counters().count(code), 1);
-    EXPECT_TRUE(plant_.drum.GetStatus().brake_engaged);
-    EXPECT_EQ(plant_.drum.GetStatus().enabled, state == WinchState::kHold);
-  }
-
-  WinchConfig config_;
-  testing::Plant plant_;
-  std::optional<WinchController> controller_;
-  testing::SentFrames sent_;
-  bool coordinator_running_ = false;
-  bool setpoints_running_ = false;
-  float setpoint_length_m_ = 10.0f;
-  float setpoint_tbx_n_ = kPlannedTbx;
-  std::uint8_t sync_counter_ = 0;
-  std::uint8_t heartbeat_sequence_ = 0;
-  int cycle_ = 0;
+  WinchControllerTest() : Bench(kNode) {}
 };
 
 // --- States and transitions -------------------------------------------------------------------------
@@ -226,32 +155,6 @@ TEST_F(WinchControllerTest, ResetNodeIsRefusedWhileOperational) {
 
 // --- Every fault code ----------------------------------------------------------------------------------
 
-TEST_F(WinchControllerTest, SetpointTimeoutHolds) {
-  BootToOperational();
-  setpoints_running_ = false;
-  // 20 ms timeout: the last setpoint came at most 4 ms ago.
-  Cycles(16);
-  EXPECT_EQ(controller_->state(), WinchState::kOperational);
-  Cycles(10);
-  ExpectStoppedFor(WinchState::kHold, FaultCode::kSetpointTimeout);
-}
-
-TEST_F(WinchControllerTest, MissingCoordinatorHeartbeatHolds) {
-  BootToOperational();
-  // Setpoints keep coming, heartbeats stop: the 300 ms heartbeat timeout alone stops the winch.
-  coordinator_running_ = false;
-  for (int i = 0; i < 400 && controller_->state() == WinchState::kOperational; ++i) {
-    if (i % 4 == 0) {
-      Inject(SyncFrame(sync_counter_));
-      Inject(SetpointFrame(kNode, setpoint_length_m_, setpoint_tbx_n_, sync_counter_++));
-    }
-    Cycle();
-  }
-  ExpectStoppedFor(WinchState::kHold, FaultCode::kCoordinatorHeartbeatLost);
-  EXPECT_GT(sent_.last_fault_report.detail, 0.3f);
-  EXPECT_LT(sent_.last_fault_report.detail, 0.302f);
-}
-
 TEST_F(WinchControllerTest, SlackCableHolds) {
   BootToOperational();
   plant_.tension.Set(50.0f);
@@ -303,24 +206,6 @@ TEST_F(WinchControllerTest, TensionSensorReportingAFaultFaults) {
   plant_.tension.SetResult(hal::Status::kDataLoss);
   Cycle();
   ExpectStoppedFor(WinchState::kFault, FaultCode::kTensionSensorFault);
-}
-
-TEST_F(WinchControllerTest, TensionSensorThatStopsDeliveringFaults) {
-  BootToOperational();
-  plant_.tension.SetResult(hal::Status::kUnavailable);
-  Cycles(5);  // 5 ms sensor timeout
-  EXPECT_EQ(controller_->state(), WinchState::kOperational);
-  Cycles(2);
-  ExpectStoppedFor(WinchState::kFault, FaultCode::kTensionSensorStale);
-}
-
-TEST_F(WinchControllerTest, SlopeSensorThatStopsDeliveringFaults) {
-  BootToOperational();
-  plant_.slope.SetResult(hal::Status::kUnavailable);
-  Cycles(5);  // 5 ms sensor timeout
-  EXPECT_EQ(controller_->state(), WinchState::kOperational);
-  Cycles(2);
-  ExpectStoppedFor(WinchState::kFault, FaultCode::kSlopeSensorStale);
 }
 
 TEST_F(WinchControllerTest, NonFiniteSlopeFaults) {
@@ -550,15 +435,6 @@ TEST_F(WinchControllerTest, ModelValidityWarningIsReportedWhenEtaExceedsItsLimit
   EXPECT_FALSE(sent_.last_feedback.model_valid);
 }
 
-TEST_F(WinchControllerTest, HeartbeatEvery100ms) {
-  Boot();
-  const int before = sent_.heartbeats;
-  Cycles(1000);
-  EXPECT_EQ(sent_.heartbeats - before, 10);
-}
-
-// --- Tracking, interpolation, limits, resynchronisation --------------------------------------------------
-
 TEST_F(WinchControllerTest, TracksASetpointRampWithinTenMicrometres) {
   BootToOperational();
   // A ramp at 0.1 m/s, well inside the limits (2 m/s, 5 m/s^2): after the start the drum follows with
@@ -625,7 +501,7 @@ TEST_F(WinchControllerTest, ReferenceRespectsSpeedAndAccelerationLimits) {
 
 TEST_F(WinchControllerTest, StartResynchronisesToTheMeasuredLengthWithoutAJump) {
   Boot();
-  coordinator_running_ = true;
+  heartbeats_running_ = true;
   setpoints_running_ = true;
   setpoint_length_m_ = 12.0f;  // 2 m away from the drum
   Inject(HeartbeatFrame(0));
@@ -757,6 +633,23 @@ TEST_F(FeedbackUseTest, TheEstimatorRampsTheCorrectionInAndRestartsFromThePlan) 
 // takes dL0/dtbx where the cable is taut and the tensions close, two evaluations where its error estimate is
 // above a micrometre. The estimator passes the measured tbx at once (feedback_direct_share 1), so the tbx
 // used is the measured one.
+// Planned feedback (feedback_use 0) evaluates (31) at the coordinator's tbx, so the model-validity figures
+// it reports are those of the planned cable, not of the measured one.
+TEST_F(WinchControllerTest, PlannedFeedbackReportsThePlansNuNotTheMeasuredCables) {
+  config_.feedback_use = FeedbackUse::kPlannedTension;
+  setpoint_tbx_n_ *= 0.8f;  // the plan carries 20 % less than the sensors say
+  BootToOperational();
+  Cycles(4);
+  const CycleRecord& r = controller_->last_cycle();
+  ASSERT_TRUE(r.estimate_valid);
+  // nu = w xb / tbx (21) at the planned tbx, with xb the forward model's span (tested in cable_model_test).
+  const float nu_planned = config_.weight_per_length_n_per_m * r.estimated_end.span_m / setpoint_tbx_n_;
+  const float nu_measured = config_.weight_per_length_n_per_m * r.estimated_end.span_m / r.horizontal_force_n;
+  // The setpoint frame carries tbx in 0.1 N steps: the plan the winch sees is within 0.05 N of ours.
+  EXPECT_NEAR(r.nu, nu_planned, 0.05f / setpoint_tbx_n_ * nu_planned + 1e-6f * nu_planned);
+  EXPECT_GT(std::fabs(nu_planned - nu_measured), 0.1f * nu_planned);  // the two are told apart
+}
+
 class FeedbackCorrectionTest : public WinchControllerTest {
  protected:
   FeedbackCorrectionTest() { config_.feedback_direct_share = 1.0f; }
