@@ -1,6 +1,6 @@
 // cdpr_sim: the whole 8-winch CoGiRo robot in lockstep simulation (docs/simulation.md).
 //   cdpr_sim [--scenario NAME|FILE] [--model massless|elastic|1|2|3] [--feedback planned|measured|blend]
-//            [--bus inproc:|udp:GROUP:PORT|socketcan:IF] [--processes|--in-process] [--rate HZ]
+//            [--bus URI] [--processes|--in-process] [--rate HZ]
 //            [--control-rate HZ] [--platform quasi-static|dynamic] [--seed N] [--out DIR] [--can-log FILE] [--json]
 //            [--realtime] [--quiet] [--max-duration S] [--no-stiffness-calibration] [fault options, see --help]
 // Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments, a refused trajectory or a
@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "hal/host/bus.h"
 #include "pil/image_pool.h"
 #include "sim/plant.h"
 #include "sim/scenario.h"
@@ -34,8 +35,10 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
                          or a JSON file (waypoints, or trajectory_csv: your own poses)
   --model M              massless | elastic | 1 | 2 | 3 (default: the scenario's, 3)
   --feedback F           planned | measured | blend (default: the scenario's, measured)
-  --bus URI              inproc: (default) | udp:239.74.163.2:43113 | socketcan:vcan0
-  --processes            each winch its own process (default for udp: and socketcan:)
+)";
+// The --bus lines come from the bus scheme table (hal/host/bus.h), then the rest.
+constexpr const char* kHelpAfterBus =
+    R"(  --processes            each winch its own process (default on buses that are not process-local)
   --in-process           the 8 winch controllers in this process (default for inproc:)
   --rate HZ              setpoint/feedback exchange rate (default 250, the protocol's 4 ms cycle)
   --control-rate HZ      winch control rate (default 1000)
@@ -255,6 +258,9 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
     std::string v;
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
+      std::fputs("  --bus URI              the bus (default inproc:sim), one of:\n", stdout);
+      std::fputs(cdpr::hal::host::BusSchemeHelp("                           ").c_str(), stdout);
+      std::fputs(kHelpAfterBus, stdout);
       return 0;
     } else if (a == "--json") {
       json = true;
@@ -381,7 +387,8 @@ int main(int argc, char** argv) {
 
   cdpr::sim::RunOptions options;
   options.bus_uri = bus;
-  options.winch_processes = c.processes >= 0 ? c.processes == 1 : bus.rfind("inproc", 0) != 0;
+  const cdpr::hal::host::BusScheme* scheme = cdpr::hal::host::FindBusScheme(bus);
+  options.winch_processes = c.processes >= 0 ? c.processes == 1 : scheme == nullptr || !scheme->process_local;
   options.realtime = c.realtime;
   options.progress = !c.quiet && !json;
   options.out_dir = c.out.empty() ? "out/sim/" + scenario.name : c.out;
@@ -398,11 +405,11 @@ int main(int argc, char** argv) {
   } else if (c.image_pool.fault.kind != cdpr::pil::LinkFault::Kind::kNone) {
     return Usage("--link-fault needs --winch-image");
   }
-  if (bus.rfind("udp", 0) == 0) {
+  if (scheme != nullptr && scheme->needs_private_netns) {
     std::string others;
     if (!OnlyLoopback(&others)) {
       return Usage("--bus " + bus +
-                   ": refusing to send UDP multicast in a network namespace with interfaces besides "
+                   ": refusing to send multicast in a network namespace with interfaces besides "
                    "lo (" +
                    others + " ); run it through scripts/run_simulation.sh, which creates a private namespace");
     }

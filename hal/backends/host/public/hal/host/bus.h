@@ -1,9 +1,7 @@
-// Host CAN backends behind one interface, chosen at run time by a bus URI:
-//   socketcan:<ifname>        Linux SocketCAN raw socket (classic and FD), e.g. socketcan:vcan0
-//   udp:[<group>[:<port>]]    UDP multicast, wire-compatible with python-can's udp_multicast interface;
-//                             default udp:239.74.163.2:43113, host-only (joined and sent on 127.0.0.1)
-//   inproc:[<name>]           in-process bus (threads of one process), deterministic delivery order
-// Host only: uses the heap, threads and the OS.
+// Host CAN backends behind one interface, chosen at run time by a bus URI "<scheme>:<rest>". The schemes,
+// their syntax and what each endpoint sees are the one table BusSchemes() returns (bus.cc); OpenBus, its
+// messages, `cdpr_sim --help` and the tests read it. The contract every backend keeps: README.md beside this
+// folder's sources. Host only: uses the heap, threads and the OS.
 #pragma once
 
 #include <cstddef>
@@ -42,6 +40,42 @@ class HostCan : public Can {
  private:
   std::string uri_;
 };
+
+// One scheme of the table. `Open` gets the text after "<scheme>:" and sets `error` (without the URI; OpenBus
+// adds it) when it returns null.
+struct BusScheme {
+  using Opener = std::unique_ptr<HostCan> (*)(const std::string& uri, const std::string& rest,
+                                              const BusOptions& options, std::string& error);
+  const char* name;     // "udp"
+  const char* syntax;   // "udp:[<group>[:<port>]]"
+  const char* example;  // a URI that opens on a machine set up as docs/simulation.md says
+  const char* what;     // one line for --help
+  // Endpoints of one URI are in one process only (the simulator then runs the winches as threads).
+  bool process_local;
+  // Sends datagrams that would leave through a real interface outside a private network namespace.
+  bool needs_private_netns;
+  // The transport has one endpoint per device (a serial adapter): it cannot be opened once per node, as the
+  // simulator does, so OpenBus refuses it and says what to use instead.
+  bool single_open;
+  Opener open;
+};
+
+struct BusSchemeTable {
+  const BusScheme* begin() const { return first; }
+  const BusScheme* end() const { return first + count; }
+  const BusScheme* first;
+  std::size_t count;
+};
+
+// Every scheme OpenBus knows, in the order --help lists them.
+BusSchemeTable BusSchemes();
+// The scheme of `uri` ("udp" for "udp:239.74.163.2:43113"), null when the table has none.
+const BusScheme* FindBusScheme(const std::string& uri);
+// The schemes' names ("inproc, udp, socketcan or slcan") and syntaxes, for messages.
+std::string BusSchemeNames();
+std::string BusSchemeSyntaxes();
+// One line per scheme, "  <syntax>  <what>" padded to a column, for --help.
+std::string BusSchemeHelp(const char* indent);
 
 // Opens the bus named by `uri`. On failure returns null and sets `error` to a message that names the bus
 // and the reason (bad URI, no such interface, no AF_CAN in this kernel, multicast join refused, ...).
