@@ -19,6 +19,10 @@ endif()
 add_subdirectory(backends/sim)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(backends/host)
+  # The board's loopback CAN is plain C++: the host builds it for the hal::Can conformance suite.
+  add_library(cdpr_board_loopback_can STATIC backends/mps2_an386/loopback_can.cc)
+  target_include_directories(cdpr_board_loopback_can PUBLIC backends/mps2_an386/public)
+  target_link_libraries(cdpr_board_loopback_can PUBLIC cdpr_hal PRIVATE cdpr_warnings)
 else()
   add_subdirectory(backends/mps2_an386)  # the QEMU board; defines cdpr_add_target_image() for firmware/
 endif()

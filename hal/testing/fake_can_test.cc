@@ -60,42 +60,6 @@ TEST(FakeCan, FdFramesNeedAnFdController) {
   EXPECT_EQ(flexible.Send(fd), Status::kOk);
 }
 
-TEST(FakeCan, ReceiveIsNonBlockingAndInOrder) {
-  FakeCan can;
-  CanFrame out;
-  EXPECT_EQ(can.Receive(out), Status::kUnavailable);
-  EXPECT_EQ(can.Poll(0), Status::kDeadlineExceeded);
-  can.InjectReceive(Frame(1));
-  can.InjectReceive(Frame(2));
-  EXPECT_EQ(can.Poll(0), Status::kOk);
-  ASSERT_EQ(can.Receive(out), Status::kOk);
-  EXPECT_EQ(out.id, 1u);
-  ASSERT_EQ(can.Receive(out), Status::kOk);
-  EXPECT_EQ(out.id, 2u);
-}
-
-TEST(FakeCan, FiltersSelectByMaskedIdAndIdKind) {
-  FakeCan can;
-  const CanFilter filters[] = {{0x180, 0x780, false}, {0x080, 0x7FF, false}};
-  ASSERT_EQ(can.SetFilters(filters, 2), Status::kOk);
-  EXPECT_TRUE(can.InjectReceive(Frame(0x185)));
-  EXPECT_TRUE(can.InjectReceive(Frame(0x080)));
-  EXPECT_FALSE(can.InjectReceive(Frame(0x081)));
-  EXPECT_FALSE(can.InjectReceive(Frame(0x185, 1, /*extended=*/true)));
-  EXPECT_EQ(can.SetFilters(nullptr, 1), Status::kInvalidArgument);
-  CanFilter many[FakeCan::kMaxFilters + 1] = {};
-  EXPECT_EQ(can.SetFilters(many, FakeCan::kMaxFilters), Status::kOk);  // every slot
-  EXPECT_EQ(can.filter_count(), FakeCan::kMaxFilters);
-  EXPECT_EQ(can.SetFilters(many, FakeCan::kMaxFilters + 1), Status::kResourceExhausted);
-}
-
-TEST(FakeCan, OverflowIsCountedNotSilent) {
-  FakeCan can;
-  for (std::size_t i = 0; i < FakeCan::kQueueCapacity; ++i) ASSERT_TRUE(can.InjectReceive(Frame(1)));
-  EXPECT_FALSE(can.InjectReceive(Frame(1)));
-  EXPECT_EQ(can.GetBusStatus().rx_overflow_count, 1u);
-}
-
 TEST(FakeCan, BusOffRefusesToSend) {
   FakeCan can;
   can.SetBusState(CanBusState::kBusOff, 255, 0);

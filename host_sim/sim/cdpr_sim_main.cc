@@ -259,7 +259,7 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       std::fputs("  --bus URI              the bus (default inproc:sim), one of:\n", stdout);
-      std::fputs(cdpr::hal::host::BusSchemeHelp("                           ").c_str(), stdout);
+      std::fputs(cdpr::hal::host::BusSchemeHelp("                         ").c_str(), stdout);
       std::fputs(kHelpAfterBus, stdout);
       return 0;
     } else if (a == "--json") {

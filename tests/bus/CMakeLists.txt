@@ -27,3 +27,5 @@ add_test(NAME bus_python_can_interop
           ${CMAKE_CURRENT_SOURCE_DIR}/python_can_interop.py ${CDPR_PROTOCOL_DBC} $<TARGET_FILE:bus_peer>)
 set_tests_properties(bus_udp_two_process bus_python_can_interop PROPERTIES TIMEOUT 120 LABELS "bus;netns"
                      SKIP_RETURN_CODE 77)  # run_in_netns.sh: no private namespace can be made here
+
+add_subdirectory(conformance)  # the hal::Can conformance suite over every backend

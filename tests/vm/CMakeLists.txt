@@ -12,11 +12,13 @@ add_test(NAME vm_runner_skips_where_no_vm
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runner_skip_test.sh ${CDPR_VM_RUNNER})
 set_tests_properties(vm_runner_skips_where_no_vm PROPERTIES LABELS vm TIMEOUT 60)
 
-# The SocketCAN backend's own tests (hal/backends/host/socketcan_bus*_test.cc) against the VM's vcan0 and vcan1; in the
-# VM a missing interface fails instead of skipping, and the link-fault cases run on an interface of their own.
+# The SocketCAN backend's own tests (hal/backends/host/socketcan_bus*_test.cc) and the hal::Can conformance suite
+# (tests/bus/conformance) against the VM's vcan0 and vcan1, in one boot; in the VM a missing interface fails
+# instead of skipping, and the link-fault cases run on an interface of their own.
 add_test(NAME vm_socketcan_backend
   COMMAND ${CDPR_VM_RUNNER} --cache ${CDPR_VM_CACHE} --timeout 240 --
-          $<TARGET_FILE:hal_host_test> --gtest_filter=SocketCan* --gtest_brief=1)
+          sh -c "\"$0\" --gtest_filter=SocketCan* --gtest_brief=1 && \"$1\" --gtest_brief=1"
+          $<TARGET_FILE:hal_host_test> $<TARGET_FILE:can_conformance_socketcan_test>)
 set_tests_properties(vm_socketcan_backend PROPERTIES LABELS vm TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # can-utils on the other end (tests/vm/can_utils_interop.sh): candump sees what our backend sends, our

@@ -60,16 +60,14 @@ std::unique_ptr<HostCan> OpenSocketCanScheme(const std::string& uri, const std::
 // adapter (slcan, one tty) has a single endpoint. The kernel's slcan driver turns it into a SocketCAN
 // interface that any number of sockets share, which is what the refusal points to.
 constexpr std::array<BusScheme, 4> kSchemes{{
-    {"inproc", "inproc:[<name>]", "inproc:sim", "in-process bus (threads of one process), delivery in send order", true,
+    {"inproc", "inproc:[<name>]", "inproc:sim", "in-process: the threads of one process, delivered in send order", true,
      false, false, &OpenInprocScheme},
     {"udp", "udp:[<group>[:<port>]]", "udp:239.74.163.2:43113",
-     "UDP multicast on lo, python-can's udp_multicast wire format (default udp:239.74.163.2:43113)", false, true, false,
-     &OpenUdpScheme},
-    {"socketcan", "socketcan:<interface>", "socketcan:vcan0", "Linux SocketCAN raw sockets (classic and FD)", false,
+     "UDP multicast on lo, python-can's udp_multicast; default 239.74.163.2:43113", false, true, false, &OpenUdpScheme},
+    {"socketcan", "socketcan:<interface>", "socketcan:vcan0", "Linux SocketCAN raw sockets, classic and FD", false,
      false, false, &OpenSocketCanScheme},
     {"slcan", "slcan:<tty>", "slcan:/dev/ttyACM0",
-     "refused: a serial adapter is single-open; attach it with slcand and use socketcan:slcan0", false, false, true,
-     nullptr},
+     "refused: a serial adapter is single-open; slcand it, use socketcan:slcan0", false, false, true, nullptr},
 }};
 
 // Only the schemes that open, "a, b or c" (the refused ones are not what a user should type).

@@ -1,3 +1,5 @@
+// What only the in-process bus does: the order across senders, separate names, the receive clock, Poll
+// across threads. The bus contract's cases run over it in tests/bus/conformance.
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -51,36 +53,17 @@ TEST(InprocBus, BusesWithDifferentNamesAreSeparate) {
   EXPECT_EQ(b->Receive(f), Status::kUnavailable);
 }
 
-TEST(InprocBus, ReceiveOwnIsAnOption) {
-  BusOptions own;
-  own.receive_own = true;
-  auto a = Open("inproc:own", own);
-  ASSERT_EQ(a->Send(Frame(7)), Status::kOk);
-  CanFrame f;
-  EXPECT_EQ(a->Receive(f), Status::kOk);
-}
-
-TEST(InprocBus, FiltersTimestampsAndOverflow) {
+TEST(InprocBus, ReceiveTimestampsOnTheConfiguredClock) {
   testing::ManualClock clock(42);
   BusOptions options;
   options.clock = &clock;
-  options.receive_queue_capacity = 2;
-  auto rx = Open("inproc:filters", options);
-  auto tx = Open("inproc:filters");
-  const CanFilter only_0x18x{0x180, 0x7F0, false};
-  ASSERT_EQ(rx->SetFilters(&only_0x18x, 1), Status::kOk);
-  // What arrives is decided at the receiver (its filter and queue), which is what is under test here.
-  (void)tx->Send(Frame(0x181, 1));
-  (void)tx->Send(Frame(0x201, 2));  // filtered out
-  (void)tx->Send(Frame(0x182, 3));
-  (void)tx->Send(Frame(0x183, 4));  // the queue holds 2: the oldest (0x181) is dropped
+  auto rx = Open("inproc:stamps", options);
+  auto tx = Open("inproc:stamps");
+  ASSERT_EQ(tx->Send(Frame(0x181, 1)), Status::kOk);
+  clock.SetNowNs(43);  // the stamp is the delivery's, not the read's
   CanFrame f;
   ASSERT_EQ(rx->Receive(f), Status::kOk);
-  EXPECT_EQ(f.id, 0x182u);
   EXPECT_EQ(f.timestamp_ns, 42);
-  ASSERT_EQ(rx->Receive(f), Status::kOk);
-  EXPECT_EQ(f.id, 0x183u);
-  EXPECT_EQ(rx->GetBusStatus().rx_overflow_count, 1u);
 }
 
 TEST(InprocBus, PollTimesOutAndWakesOnAFrameFromAnotherThread) {
@@ -94,12 +77,6 @@ TEST(InprocBus, PollTimesOutAndWakesOnAFrameFromAnotherThread) {
   CanFrame f;
   ASSERT_EQ(rx->Receive(f), Status::kOk);
   EXPECT_EQ(f.id, 0x55u);
-}
-
-TEST(InprocBus, RejectsMalformedFramesBeforeTheBus) {
-  auto a = Open("inproc:bad");
-  CanFrame f = Frame(0x800);
-  EXPECT_EQ(a->Send(f), Status::kInvalidArgument);
 }
 
 }  // namespace

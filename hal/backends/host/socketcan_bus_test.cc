@@ -1,6 +1,8 @@
 // The SocketCAN backend against the kernel's vcan: vcan0 classic (mtu 16), vcan1 CAN FD (mtu 72), as
 // scripts/vm/run_in_vm.sh sets them up (on a desktop: sudo ip link add dev vcan0 type vcan && sudo ip link set
 // vcan0 mtu 16 up, and vcan1 with mtu 72). Skips with the reason where they do not exist, fails in the VM.
+// What is SocketCAN's own (counters, remote frames, bursts, the FD interface's classic frames); the bus
+// contract's cases run over it in tests/bus/conformance.
 #include <gtest/gtest.h>
 
 #include "hal/host/bus.h"
@@ -54,23 +56,6 @@ TEST_F(SocketCanBusTest, ClassicFrameBetweenTwoSocketsAndNoEchoToTheSender) {
   EXPECT_EQ(b_->GetBusStatus().rx_frame_count, 1u);
   EXPECT_EQ(b_->GetBusStatus().state, CanBusState::kErrorActive);
   EXPECT_FALSE(a_->SupportsFd());
-}
-
-TEST_F(SocketCanBusTest, ExtendedIdAndShortFramesKeepTheirHeader) {
-  CanFrame f = Classic(0x1ABCDE42, 3, 9);
-  f.extended = true;
-  ASSERT_EQ(a_->Send(f), Status::kOk);
-  ASSERT_EQ(a_->Send(Classic(0x7FF, 0, 0)), Status::kOk);
-  CanFrame got;
-  ASSERT_EQ(ReceiveWithin(*b_, got), Status::kOk);
-  EXPECT_TRUE(got.extended);
-  EXPECT_EQ(got.id, 0x1ABCDE42u);
-  EXPECT_EQ(got.size, 3);
-  EXPECT_EQ(got.data, f.data);
-  ASSERT_EQ(ReceiveWithin(*b_, got), Status::kOk);
-  EXPECT_FALSE(got.extended);
-  EXPECT_EQ(got.id, 0x7FFu);
-  EXPECT_EQ(got.size, 0);
 }
 
 TEST_F(SocketCanBusTest, BurstArrivesCompleteAndInSendOrder) {
@@ -129,26 +114,6 @@ TEST_F(SocketCanBusTest, ExtendedFilterDoesNotPassStandardFrames) {
   EXPECT_EQ(got.id, 0x1FFu);
   EXPECT_TRUE(got.extended);
   EXPECT_EQ(b_->Poll(kQuietNs), Status::kDeadlineExceeded);
-}
-
-TEST_F(SocketCanBusTest, OwnFramesComeBackOnlyWhenAsked) {
-  BusOptions own;
-  own.receive_own = true;
-  std::unique_ptr<HostCan> c;
-  CDPR_OPEN_VCAN_OR_SKIP(c, "socketcan:vcan0", own);
-  ASSERT_EQ(c->Send(Classic(0x42, 2, 1)), Status::kOk);
-  CanFrame got;
-  for (HostCan* bus : {c.get(), a_.get(), b_.get()}) {  // its sender, asked to, and each other socket once
-    ASSERT_EQ(ReceiveWithin(*bus, got), Status::kOk);
-    EXPECT_EQ(got.id, 0x42u);
-    EXPECT_EQ(bus->Poll(kQuietNs), Status::kDeadlineExceeded);
-  }
-  ASSERT_EQ(a_->Send(Classic(0x43, 2, 1)), Status::kOk);  // the plain sender does not get its own back
-  for (HostCan* bus : {c.get(), b_.get()}) {
-    ASSERT_EQ(ReceiveWithin(*bus, got), Status::kOk);
-    EXPECT_EQ(got.id, 0x43u);
-  }
-  EXPECT_EQ(a_->Poll(kQuietNs), Status::kDeadlineExceeded);
 }
 
 TEST_F(SocketCanBusTest, ClassicInterfaceRefusesFramesTooLongForIt) {

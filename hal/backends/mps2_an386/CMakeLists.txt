@@ -19,7 +19,7 @@ set(CDPR_BOARD_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld" CACHE I
 
 # The hal:: interfaces the board provides (public/board/hal_backend.h): SysTick control tick and clock,
 # watchdog, loopback CAN. A STATIC library: only the images that run on them link them.
-add_library(cdpr_hal_mps2_an386 STATIC hal_backend.cc)
+add_library(cdpr_hal_mps2_an386 STATIC hal_backend.cc loopback_can.cc)
 target_link_libraries(cdpr_hal_mps2_an386 PUBLIC cdpr_hal cdpr_board_mps2_an386 PRIVATE cdpr_warnings)
 
 # cdpr_add_target_image() for every module's images.

@@ -1,8 +1,5 @@
 #include "board/hal_backend.h"
 
-#include <cstddef>
-#include <cstring>
-
 namespace cdpr::board {
 namespace {
 
@@ -83,74 +80,5 @@ hal::Status TickWatchdog::DoFeed() {
 }
 
 bool TickWatchdog::Expired() const { return started_ && g_interrupts - fed_at_tick_ > timeout_ticks_; }
-
-namespace {
-
-// A frame's header and its `size` data bytes, as a CAN controller's mailbox holds it: a whole-struct copy
-// is an 88-byte memcpy, one byte at a time in newlib-nano, for at most 8 bytes of payload. A classic
-// frame is the first 32 bytes of the struct (header, timestamp, 8 data bytes): one inlined block copy.
-void CopyFrame(const hal::CanFrame& from, hal::CanFrame& to) {
-  constexpr std::size_t kClassicPart = offsetof(hal::CanFrame, data) + hal::kMaxClassicDataBytes;
-  if (from.size <= hal::kMaxClassicDataBytes) {
-    std::memcpy(static_cast<void*>(&to), &from, kClassicPart);  // trivially copyable: a byte copy is a copy
-  } else {
-    std::memcpy(static_cast<void*>(&to), &from, offsetof(hal::CanFrame, data));
-    for (std::size_t i = 0; i < from.size && i < to.data.size(); ++i) to.data[i] = from.data[i];
-  }
-}
-
-}  // namespace
-
-bool LoopbackCan::Queue::Push(const hal::CanFrame& f) {
-  if (count == kCapacity) return false;
-  CopyFrame(f, frames[(head + count) % kCapacity]);
-  ++count;
-  return true;
-}
-
-bool LoopbackCan::Queue::Pop(hal::CanFrame& f) {
-  if (count == 0) return false;
-  CopyFrame(frames[head], f);
-  head = (head + 1) % kCapacity;
-  --count;
-  return true;
-}
-
-bool LoopbackCan::Inject(const hal::CanFrame& frame) {
-  if (!hal::FilterAccepts(filters_, filter_count_, frame)) return false;
-  if (!rx_.Push(frame)) {
-    ++dropped_;
-    return false;
-  }
-  return true;
-}
-
-bool LoopbackCan::TakeSent(hal::CanFrame& frame) { return tx_.Pop(frame); }
-
-hal::Status LoopbackCan::DoSend(const hal::CanFrame& frame) {
-  if (!tx_.Push(frame)) {
-    ++dropped_;
-    return hal::Status::kResourceExhausted;
-  }
-  return hal::Status::kOk;
-}
-
-hal::Status LoopbackCan::DoReceive(hal::CanFrame& frame) {
-  return rx_.Pop(frame) ? hal::Status::kOk : hal::Status::kUnavailable;
-}
-
-hal::Status LoopbackCan::DoSetFilters(const hal::CanFilter* filters, std::size_t count) {
-  if (count > sizeof(filters_) / sizeof(filters_[0])) return hal::Status::kResourceExhausted;
-  for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
-  filter_count_ = count;
-  return hal::Status::kOk;
-}
-
-hal::CanBusStatus LoopbackCan::DoGetBusStatus() const {
-  hal::CanBusStatus s;
-  s.state = hal::CanBusState::kErrorActive;
-  s.tx_dropped_count = dropped_;
-  return s;
-}
 
 }  // namespace cdpr::board

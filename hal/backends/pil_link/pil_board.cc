@@ -13,19 +13,22 @@ hal::Status LinkCan::DoSend(const hal::CanFrame& frame) {
   return hal::Status::kOk;
 }
 
-hal::Status LinkCan::DoReceive(hal::CanFrame& frame) {
-  while (next_rx_ < rx_.count) {
-    const hal::CanFrame& f = rx_.frames[next_rx_++];
-    if (!hal::FilterAccepts(filters_, filter_count_, f)) continue;
-    frame = f;
-    ++rx_frames_;
-    return hal::Status::kOk;
-  }
-  return hal::Status::kUnavailable;
+bool LinkCan::SkipFiltered() {
+  while (next_rx_ < rx_.count && !hal::FilterAccepts(filters_, filter_count_, rx_.frames[next_rx_])) ++next_rx_;
+  return next_rx_ < rx_.count;
 }
 
+hal::Status LinkCan::DoReceive(hal::CanFrame& frame) {
+  if (!SkipFiltered()) return hal::Status::kUnavailable;
+  frame = rx_.frames[next_rx_++];
+  ++rx_frames_;
+  return hal::Status::kOk;
+}
+
+hal::Status LinkCan::DoPoll(std::int64_t) { return SkipFiltered() ? hal::Status::kOk : hal::Status::kDeadlineExceeded; }
+
 hal::Status LinkCan::DoSetFilters(const hal::CanFilter* filters, std::size_t count) {
-  if (count > sizeof filters_ / sizeof filters_[0]) return hal::Status::kResourceExhausted;
+  if (count > kMaxFilters) return hal::Status::kResourceExhausted;
   for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
   filter_count_ = count;
   return hal::Status::kOk;

@@ -1,6 +1,7 @@
 // A first-in first-out queue of at most kCapacity values, the storage inside the object (ETL-style: no
 // heap, the capacity in the type). Push refuses when full; what to do about that (drop the newest, count an
-// overflow) is the owner's.
+// overflow) is the owner's. Values go in and out through CopyPolicy::Copy(from, to): assignment, unless the
+// owner knows a cheaper copy (a CAN mailbox copies only the bytes a frame uses).
 #pragma once
 
 #include <array>
@@ -8,7 +9,14 @@
 
 namespace cdpr::hal {
 
-template <typename T, std::size_t kCapacity>
+struct AssignValue {
+  template <typename T>
+  static void Copy(const T& from, T& to) {
+    to = from;
+  }
+};
+
+template <typename T, std::size_t kCapacity, typename CopyPolicy = AssignValue>
 class FixedQueue {
   static_assert(kCapacity > 0, "a queue holds at least one value");
 
@@ -17,13 +25,13 @@ class FixedQueue {
 
   [[nodiscard]] bool Push(const T& value) {
     if (count_ == kCapacity) return false;
-    values_[(head_ + count_) % kCapacity] = value;
+    CopyPolicy::Copy(value, values_[(head_ + count_) % kCapacity]);
     ++count_;
     return true;
   }
   [[nodiscard]] bool Pop(T& value) {
     if (count_ == 0) return false;
-    value = values_[head_];
+    CopyPolicy::Copy(values_[head_], value);
     head_ = (head_ + 1) % kCapacity;
     --count_;
     return true;

@@ -4,10 +4,9 @@
 // controller on them.
 #pragma once
 
-#include <cstddef>
 #include <cstdint>
 
-#include "hal/can.h"
+#include "board/loopback_can.h"
 #include "hal/clock.h"
 #include "hal/watchdog.h"
 
@@ -49,38 +48,6 @@ class TickWatchdog final : public hal::Watchdog {
   bool started_ = false;
   std::uint32_t timeout_ticks_ = 0;
   std::uint32_t fed_at_tick_ = 0;
-};
-
-// Frames the controller sends go to `sent`; frames the coordinator script injects come out of Receive().
-class LoopbackCan final : public hal::Can {
- public:
-  static constexpr std::size_t kCapacity = 16;
-  bool Inject(const hal::CanFrame& frame);
-  bool TakeSent(hal::CanFrame& frame);
-  std::uint32_t dropped() const { return dropped_; }
-
- private:
-  struct Queue {
-    hal::CanFrame frames[kCapacity];
-    std::size_t head = 0;
-    std::size_t count = 0;
-    bool Push(const hal::CanFrame& f);
-    bool Pop(hal::CanFrame& f);
-  };
-  hal::Status DoSend(const hal::CanFrame& frame) override;
-  hal::Status DoReceive(hal::CanFrame& frame) override;
-  hal::Status DoPoll(std::int64_t) override {
-    return rx_.count > 0 ? hal::Status::kOk : hal::Status::kDeadlineExceeded;
-  }
-  hal::Status DoSetFilters(const hal::CanFilter* filters, std::size_t count) override;
-  hal::CanBusStatus DoGetBusStatus() const override;
-  bool DoSupportsFd() const override { return false; }
-
-  Queue rx_;
-  Queue tx_;
-  hal::CanFilter filters_[8] = {};
-  std::size_t filter_count_ = 0;
-  std::uint32_t dropped_ = 0;
 };
 
 }  // namespace cdpr::board

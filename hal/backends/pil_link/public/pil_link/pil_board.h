@@ -32,21 +32,25 @@ class LinkClock final : public hal::Clock {
 };
 
 class LinkCan final : public hal::Can {
+ public:
+  static constexpr std::size_t kMaxFilters = 8;
+
  private:
   friend class PilBoard;
   hal::Status DoSend(const hal::CanFrame& frame) override;
   hal::Status DoReceive(hal::CanFrame& frame) override;
-  hal::Status DoPoll(std::int64_t) override {
-    return next_rx_ < rx_.count ? hal::Status::kOk : hal::Status::kDeadlineExceeded;
-  }
+  // Pending means Receive would return it: frames the filters refuse are passed over first.
+  hal::Status DoPoll(std::int64_t) override;
   hal::Status DoSetFilters(const hal::CanFilter* filters, std::size_t count) override;
   hal::CanBusStatus DoGetBusStatus() const override;
   bool DoSupportsFd() const override { return false; }
+  // Moves past the frames the filters refuse; true when one they accept is next.
+  bool SkipFiltered();
 
   FrameBatch rx_;  // this tick's frames (acceptance-filtered when taken)
   std::size_t next_rx_ = 0;
   FrameBatch* tx_ = nullptr;  // the reply being built
-  hal::CanFilter filters_[8] = {};
+  hal::CanFilter filters_[kMaxFilters] = {};
   std::size_t filter_count_ = 0;
   hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;
   bool link_fault_ = false;
