@@ -21,7 +21,7 @@ void MailboxCopy::Copy(const hal::CanFrame& from, hal::CanFrame& to) {
 bool LoopbackCan::Inject(const hal::CanFrame& frame) {
   if (!hal::FilterAccepts(filters_, filter_count_, frame)) return false;
   if (!rx_.Push(frame)) {
-    ++rx_overflow_;
+    ++dropped_;
     return false;
   }
   return true;
@@ -31,7 +31,7 @@ bool LoopbackCan::TakeSent(hal::CanFrame& frame) { return tx_.Pop(frame); }
 
 hal::Status LoopbackCan::DoSend(const hal::CanFrame& frame) {
   if (!tx_.Push(frame)) {
-    ++tx_dropped_;
+    ++dropped_;
     return hal::Status::kResourceExhausted;
   }
   return hal::Status::kOk;
@@ -51,8 +51,7 @@ hal::Status LoopbackCan::DoSetFilters(const hal::CanFilter* filters, std::size_t
 hal::CanBusStatus LoopbackCan::DoGetBusStatus() const {
   hal::CanBusStatus s;
   s.state = hal::CanBusState::kErrorActive;
-  s.rx_overflow_count = rx_overflow_;
-  s.tx_dropped_count = tx_dropped_;
+  s.tx_dropped_count = dropped_;
   return s;
 }
 

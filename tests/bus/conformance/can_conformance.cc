@@ -258,7 +258,9 @@ TEST_P(CanConformanceBoundedQueue, OneFrameOverTheDepthIsLostAndCounted) {
     EXPECT_EQ(got.data[0], first + k);
   }
   EXPECT_TRUE(NodeQuiet());
-  EXPECT_EQ(bench_->node().GetBusStatus().rx_overflow_count, 1u);
+  const hal::CanBusStatus status = bench_->node().GetBusStatus();
+  EXPECT_EQ(caps().one_loss_counter ? status.tx_dropped_count : status.rx_overflow_count, 1u);
+  EXPECT_EQ(caps().one_loss_counter ? status.rx_overflow_count : status.tx_dropped_count, 0u);
 }
 
 }  // namespace cdpr::can_conformance

@@ -30,6 +30,9 @@ struct Capabilities {
   // sends). keeps_newest: the oldest is dropped (a socket buffer); otherwise the newest is refused (a mailbox).
   std::size_t bounded_queue_depth = 0;
   bool keeps_newest = false;
+  // The overflow counts in tx_dropped_count, the backend's one loss counter, instead of rx_overflow_count
+  // (the board's loopback: see board/loopback_can.h).
+  bool one_loss_counter = false;
   // Acceptance filter slots, as a controller has (0: as many as a test sets); SetFilters refuses one more
   // with kResourceExhausted.
   std::size_t filter_slots = 0;

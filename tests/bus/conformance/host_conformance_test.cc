@@ -62,6 +62,7 @@ const std::vector<Backend>& Backends() {
     loopback.single_open = true;
     loopback.bounded_queue_depth = board::LoopbackCan::kCapacity;
     loopback.filter_slots = board::LoopbackCan::kMaxFilters;
+    loopback.one_loss_counter = true;
     Capabilities pil;
     pil.single_open = true;
     pil.filter_slots = pil_link::LinkCan::kMaxFilters;

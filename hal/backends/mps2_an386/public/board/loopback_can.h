@@ -20,7 +20,7 @@ class LoopbackCan final : public hal::Can {
  public:
   static constexpr std::size_t kCapacity = 16;
   static constexpr std::size_t kMaxFilters = 8;
-  // false when the frame was filtered out, or the receive mailbox was full (counted as an overflow).
+  // false when the frame was filtered out, or the receive mailbox was full (counted in tx_dropped_count).
   bool Inject(const hal::CanFrame& frame);
   bool TakeSent(hal::CanFrame& frame);
 
@@ -37,8 +37,9 @@ class LoopbackCan final : public hal::Can {
   Mailbox tx_;
   hal::CanFilter filters_[kMaxFilters] = {};
   std::size_t filter_count_ = 0;
-  std::uint32_t rx_overflow_ = 0;
-  std::uint32_t tx_dropped_ = 0;
+  // One loss counter for both mailboxes, reported as tx_dropped_count: GetBusStatus runs every control cycle
+  // and a second field costs the winch image's cycle gate (target.winch_insns_per_cycle) more than its margin.
+  std::uint32_t dropped_ = 0;
 };
 
 }  // namespace cdpr::board
