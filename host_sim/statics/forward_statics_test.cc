@@ -4,6 +4,8 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 namespace cdpr::statics {
 namespace {
@@ -77,12 +79,12 @@ Constructed Construct(const robot::RobotModel& m, const robot::Pose& pose, doubl
 
 double AngleBetween(const Matrix3& a, const Matrix3& b) { return Eigen::AngleAxisd(a.transpose() * b).angle(); }
 
-TEST(ForwardStatics, RecoversCogiroPoseFromLengths) {
-  const robot::RobotModel m = Load("cogiro.json");
-  for (const Vector3& position : {Vector3(0, 0, 1), Vector3(4, -3.6, 1), Vector3(-5, 3, 1.1), Vector3(2, 1, 2.5)}) {
+// From the lengths of a constructed equilibrium at each position (a small rotation), started 5 cm and
+// ~0.6 degrees away: the pose and the forces of the construction.
+void ExpectRecoversPosesFromLengths(const robot::RobotModel& m, std::initializer_list<Vector3> positions) {
+  for (const Vector3& position : positions) {
     const robot::Pose truth{position, robot::RotationFromXyzEuler(Vector3(0.02, -0.03, 0.05))};
     const Constructed c = Construct(m, truth, 1500);
-    // Start from a commanded pose 5 cm and ~0.6 degrees away.
     const robot::Pose start{position + Vector3(0.03, -0.02, 0.04),
                             robot::RotationFromXyzEuler(Vector3(0.03, -0.04, 0.06))};
     Equilibrium eq;
@@ -96,6 +98,18 @@ TEST(ForwardStatics, RecoversCogiroPoseFromLengths) {
     }
     EXPECT_LT(eq.iterations, 15);
   }
+}
+
+TEST(ForwardStatics, RecoversCogiroPoseFromLengths) {
+  ExpectRecoversPosesFromLengths(Load("cogiro.json"),
+                                 {Vector3(0, 0, 1), Vector3(4, -3.6, 1), Vector3(-5, 3, 1.1), Vector3(2, 1, 2.5)});
+}
+
+// The same with 12 cables (host_sim/data/cogiro12.json, m - n = 6): nothing in the statics depends on m.
+TEST(ForwardStatics, RecoversTwelveCablePoseFromLengths) {
+  const robot::RobotModel m = Load("cogiro12.json");
+  ASSERT_EQ(m.cable_count, 12);
+  ExpectRecoversPosesFromLengths(m, {Vector3(0, 0, 1), Vector3(4, -3.6, 1), Vector3(-5, 3, 1.1)});
 }
 
 TEST(ForwardStatics, RecoversCameraRobotPositionFromLengths) {

@@ -3,6 +3,9 @@
 // Goals: inverse catenary <= 1 us warm; forward statics <= 200 us warm.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "cable/catenary.h"
 #include "catenary/catenary.h"
 #include "robot/inverse_kinematics.h"
@@ -17,9 +20,17 @@ using cdpr::catenary::CatenarySolution;
 constexpr double kSpan = 9.0, kHeight = -4.4, kH = 1500.0, kW = 0.62784, kEa = 35e9 * 8.2051e-6;
 const cdpr::catenary::CableProperties<double> kCable{kW, kEa};
 
+// The benchmarks' fixed cable has a solution; if that ever changes they must stop, not time a failure.
+void Require(cdpr::catenary::Status s, const char* what) {
+  if (s != cdpr::catenary::Status::kOk) {
+    std::fprintf(stderr, "physics_benchmark: %s: %s\n", what, cdpr::catenary::Name(s));
+    std::exit(1);
+  }
+}
+
 double ReferenceLength() {
   CatenarySolution<double> s;
-  cdpr::catenary::SolveInverse<double>({kSpan, kHeight}, kH, kCable, nullptr, &s);
+  Require(cdpr::catenary::SolveInverse<double>({kSpan, kHeight}, kH, kCable, nullptr, &s), "reference length");
   return s.unstrained_length_m;
 }
 
@@ -39,7 +50,7 @@ BENCHMARK(BM_CatenaryInverseCold);
 
 void BM_CatenaryInverseWarm(benchmark::State& state) {
   CatenarySolution<double> prev;
-  cdpr::catenary::SolveInverse<double>({kSpan, kHeight}, kH, kCable, nullptr, &prev);
+  Require(cdpr::catenary::SolveInverse<double>({kSpan, kHeight}, kH, kCable, nullptr, &prev), "warm start");
   int64_t i = 0;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
@@ -65,7 +76,7 @@ BENCHMARK(BM_CatenaryForwardCold);
 void BM_CatenaryForwardWarm(benchmark::State& state) {
   const double l0 = ReferenceLength();
   CatenarySolution<double> prev;
-  cdpr::catenary::SolveForward<double>({kSpan, kHeight}, l0, kCable, nullptr, &prev);
+  Require(cdpr::catenary::SolveForward<double>({kSpan, kHeight}, l0, kCable, nullptr, &prev), "warm start");
   int64_t i = 0;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     CatenarySolution<double> s;
@@ -100,7 +111,10 @@ void BM_ForwardStaticsCogiroWarm(benchmark::State& state) {
   }
   const cdpr::robot::Pose pose{cdpr::robot::Vector3(0.5, -0.5, 1.0), cdpr::robot::Matrix3::Identity()};
   cdpr::robot::CableGeometries g;
-  cdpr::robot::InverseKinematics(m, pose, &g);
+  if (cdpr::robot::InverseKinematics(m, pose, &g) != cdpr::robot::Status::kOk) {
+    state.SkipWithError("inverse kinematics failed at the benchmark pose");
+    return;
+  }
   cdpr::robot::CableVector l0(m.cable_count);
   for (int i = 0; i < m.cable_count; ++i) l0(i) = g[i].chord_m * (1 - 8e-3);  // stretched by ~2 kN each
   cdpr::robot::MassProperties body;
@@ -134,7 +148,10 @@ void BM_ForwardStaticsCogiroCold(benchmark::State& state) {
   }
   const cdpr::robot::Pose pose{cdpr::robot::Vector3(0.5, -0.5, 1.0), cdpr::robot::Matrix3::Identity()};
   cdpr::robot::CableGeometries g;
-  cdpr::robot::InverseKinematics(m, pose, &g);
+  if (cdpr::robot::InverseKinematics(m, pose, &g) != cdpr::robot::Status::kOk) {
+    state.SkipWithError("inverse kinematics failed at the benchmark pose");
+    return;
+  }
   cdpr::robot::CableVector l0(m.cable_count);
   for (int i = 0; i < m.cable_count; ++i) l0(i) = g[i].chord_m * (1 - 8e-3);
   cdpr::robot::MassProperties body;

@@ -2,7 +2,7 @@
 # iterative catenary algorithm (papers/001), (c) a Newton solve of the same coupled problem, and the check of
 # any result (wrench residual and bounds).
 add_library(cdpr_tension STATIC
-  problem.cc check.cc null_space.cc feasible_region.cc linearized_distribution.cc
+  problem.cc check.cc null_space.cc feasible_region.cc bounded_qp.cc linearized_distribution.cc
   catenary_solve.cc liu_qiu_iteration.cc newton_distribution.cc straight_line_distribution.cc nu_bound.cc
   branch_search.cc)
 target_include_directories(cdpr_tension PUBLIC public PRIVATE .)
@@ -16,7 +16,7 @@ target_link_libraries(cdpr_tension_positions PUBLIC cdpr_robot PRIVATE nlohmann_
 
 cdpr_add_gtest(tension_test
   SOURCES feasible_region_test.cc linearized_distribution_test.cc catenary_distribution_test.cc
-    nu_bound_test.cc active_bound_test.cc
+    nu_bound_test.cc active_bound_test.cc redundant_cables_test.cc
   LIBS cdpr_tension cdpr_tension_positions)
 target_include_directories(tension_test PRIVATE .)
 

@@ -1,16 +1,13 @@
 // Successful solves of (b) and (c) that end with cables at a tension bound, judged by an oracle that shares no
-// code with them: the optimality conditions of the fixed point both compute (tension/catenary_distribution.h:
-// H minimises 1/2 H^T Q H, Q = I - 1 1^T / m, over {J(H) H' = f, T_min <= T_i(H) <= T_max} with its own
-// slopes) checked with multipliers found here by least squares, and catenary slopes found here by bisection on
-// the profile z(x) = (H / w) (cosh(mu x + c) - cosh(c)) (neither cable::Slopes nor check.cc's closed form).
+// code with them (optimality_oracle.h): the optimality conditions of the fixed point both compute.
 // And the checker given catenary distributions that break a bound by hand-derived amounts.
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "optimality_oracle.h"
 #include "robot/wrench.h"
 #include "tension/catenary_distribution.h"
 #include "tension/check.h"
@@ -19,61 +16,10 @@
 namespace cdpr::tension {
 namespace {
 
-// tan(beta) at B by bisection on c in z(xb; c) = zb (z increases with c: dz/dc = sinh(mu xb + c) - sinh(c) > 0).
-long double SlopeAtBByBisection(double h, double span_m, double height_m, double w) {
-  const long double mu = static_cast<long double>(w) / h;
-  const auto z_b = [&](long double c) { return (std::cosh(mu * span_m + c) - std::cosh(c)) / mu; };
-  long double lo = -1, hi = 1;
-  while (z_b(lo) > height_m) lo *= 2;
-  while (z_b(hi) < height_m) hi *= 2;
-  for (int k = 0; k < 200; ++k) {
-    const long double mid = 0.5L * (lo + hi);
-    (z_b(mid) < height_m ? lo : hi) = mid;
-  }
-  return std::sinh(mu * span_m + 0.5L * (lo + hi));
-}
+using FixedPointConditions = OptimalityConditions;
 
-struct FixedPointConditions {
-  double equilibrium_n = 0;               // ||J(H) H - f||
-  double stationarity_n = 0;              // ||Q H + J^T nu - mu_lower + mu_upper|| at the least-squares multipliers
-  double smallest_multiplier = INFINITY;  // over the active bounds (must be > 0)
-  double largest_excess_n = -INFINITY;    // of any bound (<= tolerance)
-  int at_lower = 0, at_upper = 0;
-};
-
-// A bound is taken as active within `active_n` of it.
 FixedPointConditions Conditions(const TensionProblem& p, const CableVector& h, double active_n) {
-  const int m = p.cable_count, n = p.dof;
-  FixedPointConditions r;
-  WrenchMatrix j(n, m);
-  CableVector tension(m);
-  for (int i = 0; i < m; ++i) {
-    const robot::CableGeometry& g = p.cables[i];
-    const long double tan_b = SlopeAtBByBisection(h(i), g.span_m, g.height_m, p.weight_per_length_n_per_m);
-    tension(i) = static_cast<double>(h(i) * std::sqrt(1.0L + tan_b * tan_b));
-    j.col(i) = robot::WrenchOfForce(robot::CableForceOnPlatform(g, 1.0, -static_cast<double>(tan_b)),
-                                    g.attachment_offset_m, n);
-    r.largest_excess_n = std::max({r.largest_excess_n, p.tension_min_n - tension(i), tension(i) - p.tension_max_n});
-  }
-  r.equilibrium_n = (j * h - p.required_wrench_n).norm();
-  // Columns: J^T (the equilibrium rows' multipliers), then -e_i per cable at its lower bound, +e_i at its upper.
-  Eigen::MatrixXd a(m, n + m);
-  a.leftCols(n) = j.transpose();
-  int columns = n;
-  for (int i = 0; i < m; ++i) {
-    const bool lower = std::abs(tension(i) - p.tension_min_n) <= active_n;
-    const bool upper = std::abs(tension(i) - p.tension_max_n) <= active_n;
-    if (!lower && !upper) continue;
-    a.col(columns) = Eigen::VectorXd::Zero(m);
-    a(i, columns++) = lower ? -1.0 : 1.0;
-    (lower ? r.at_lower : r.at_upper) += 1;
-  }
-  const Eigen::VectorXd qh = (h.array() - h.mean()).matrix();
-  const Eigen::MatrixXd used = a.leftCols(columns);
-  const Eigen::VectorXd x = used.colPivHouseholderQr().solve(-qh);
-  r.stationarity_n = (used * x + qh).norm();
-  for (int k = n; k < columns; ++k) r.smallest_multiplier = std::min(r.smallest_multiplier, x(k));
-  return r;
+  return CatenaryFixedPointConditions(p, h, active_n);
 }
 
 IterationOptions Options(BranchSearch branch) {
@@ -110,8 +56,9 @@ void ExpectBothEndOnTheBound(const robot::RobotModel& robot, int pose, double fa
     const std::string where = "pose " + std::to_string(pose) + " x" + std::to_string(factor) + " + " +
                               std::to_string(shift_n) + (branch == BranchSearch::kDirect ? " direct" : " continued");
     Distribution b, c;
-    DistributeLiuQiu(p, Options(branch), &b);
-    DistributeNewton(p, Options(branch), &c);
+    // Each status is also b.status / c.status, which ExpectOptimalWithActiveBound checks.
+    (void)DistributeLiuQiu(p, Options(branch), &b);
+    (void)DistributeNewton(p, Options(branch), &c);
     ExpectOptimalWithActiveBound(p, b, upper, where + " (b)");
     ExpectOptimalWithActiveBound(p, c, upper, where + " (c)");
     EXPECT_LT((b.horizontal_force_n - c.horizontal_force_n).norm(), 1e-5) << where;
@@ -144,7 +91,7 @@ TEST(ActiveBound, RaisedLowerBoundAtPose10OnlyNewtonConverges) {
   Distribution b, c;
   EXPECT_EQ(DistributeLiuQiu(p, Options(BranchSearch::kDirect), &b), Status::kInfeasible) << b.message;
   EXPECT_EQ(b.iterations, 0);
-  DistributeNewton(p, Options(BranchSearch::kDirect), &c);
+  (void)DistributeNewton(p, Options(BranchSearch::kDirect), &c);  // c.status, checked by the next line
   ExpectOptimalWithActiveBound(p, c, false, "pose 10 (c)");
 }
 

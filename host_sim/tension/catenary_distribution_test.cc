@@ -117,8 +117,9 @@ TEST(Catenary, HeavierCablesSlowTheFixedPointThenStopItWhileNewtonConverges) {
     TensionProblem p = ProblemAt(robot, start, robot.platform.mass_kg);
     p.weight_per_length_n_per_m *= scale;
     Distribution b, c;
-    DistributeLiuQiu(p, Direct(), &b);
-    DistributeNewton(p, Direct(), &c);
+    // Each status is also b.status / c.status, printed and checked below.
+    (void)DistributeLiuQiu(p, Direct(), &b);
+    (void)DistributeNewton(p, Direct(), &c);
     std::printf("  %.1f | %-18s %3d | %-8s %2d\n", scale, Name(b.status), b.iterations, Name(c.status), c.iterations);
     ASSERT_EQ(c.status, Status::kOk) << scale << ": " << c.message;
     EXPECT_TRUE(Passes(CheckDistribution(p, CableModel::kCatenary, c.horizontal_force_n), kResidualN)) << scale;
@@ -151,7 +152,7 @@ TEST(Catenary, DoubledCableWeightFixedPointFailsNewtonConverges) {
       IterationOptions options = Direct();
       options.inner = inner;
       Distribution b;
-      DistributeLiuQiu(p, options, &b);
+      (void)DistributeLiuQiu(p, options, &b);  // the status is b.status, checked below
       // The iteration stops on the way: a frozen-slope problem without a bounded solution (min-variance) or a
       // negative horizontal force (literal minimum-norm iteration, whose J^+ f ignores the bounds).
       EXPECT_EQ(b.status, inner == InnerSolve::kMinimumVariance ? Status::kIterateInfeasible : Status::kSlopeUndefined)

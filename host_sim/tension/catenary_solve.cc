@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bounded_qp.h"
 #include "cable/catenary.h"
 #include "feasible_region.h"
 #include "null_space.h"
@@ -64,31 +65,39 @@ Status FrozenSlopeSolve(const TensionProblem& p, const CableVector& tan_beta_b, 
   const CableVector secant = (1.0 + tan_beta_b.array().square()).sqrt();
   const CableVector lower = p.tension_min_n / secant.array();
   const CableVector upper = p.tension_max_n / secant.array();
-  FeasibleRegion region;
-  if (BuildFeasibleRegion(form, lower, upper, 0.0, &region) != Status::kOk) {
-    out->message = "m - n = " + std::to_string(form.redundancy) + ": the frozen-slope solve handles m - n <= 2";
-    return Status::kUnsupportedRedundancy;
+  // (8): m var(H) = ||P H||^2 with P = I - 1 1^T / m; in lambda: 1/2 l^T (N^T P N) l + (N^T P p)^T l.
+  const int k = form.redundancy;
+  NullBasis centred = form.basis;
+  centred.rowwise() -= form.basis.colwise().mean();
+  const NullMatrix g_matrix = form.basis.transpose() * centred;
+  const NullVector g_vector = centred.transpose() * form.particular;
+  Status s = Status::kOk;
+  if (k > 2) {
+    NullVector lambda;
+    s = MinimizeQuadraticOnBounds(form, lower, upper, g_matrix, g_vector, &lambda, &out->message);
+    if (s == Status::kOk) *horizontal_force_n = PointOfNull(form, lambda);
+    if (s == Status::kInfeasible) FindLeastViolationOnBounds(form, lower, upper, out);
+  } else {
+    FeasibleRegion region;
+    if ((s = BuildFeasibleRegion(form, lower, upper, 0.0, &region)) != Status::kOk) return s;
+    if (region.empty) {
+      FindLeastViolation(form, lower, upper, out);
+      s = Status::kInfeasible;
+    } else {
+      Eigen::Matrix2d g2 = Eigen::Matrix2d::Identity();
+      Eigen::Vector2d g2_vector = Eigen::Vector2d::Zero();
+      g2.topLeftCorner(k, k) = g_matrix;
+      g2_vector.head(k) = g_vector;
+      *horizontal_force_n = PointOf(form, MinimizeQuadraticOnRegion(region, form, lower, upper, g2, g2_vector));
+    }
   }
-  if (region.empty) {
-    FindLeastViolation(form, lower, upper, out);
+  if (s == Status::kInfeasible) {
     for (int i = 0; i < out->violated_count; ++i) {  // report the excess in tension, the bounded quantity
       ViolatedBound& v = out->violated[static_cast<std::size_t>(i)];
       v.excess_n *= secant(v.cable);
     }
-    return Status::kInfeasible;
   }
-  // (8): m var(H) = ||P H||^2 with P = I - 1 1^T / m; in lambda: 1/2 l^T (N^T P N) l + (N^T P p)^T l.
-  const int k = form.redundancy;
-  Eigen::Matrix2d g_matrix = Eigen::Matrix2d::Identity();
-  Eigen::Vector2d g_vector = Eigen::Vector2d::Zero();
-  if (k > 0) {
-    NullBasis centred = form.basis;
-    centred.rowwise() -= form.basis.colwise().mean();
-    g_matrix.topLeftCorner(k, k) = form.basis.transpose() * centred;
-    g_vector.head(k) = centred.transpose() * form.particular;
-  }
-  *horizontal_force_n = PointOf(form, MinimizeQuadraticOnRegion(region, form, lower, upper, g_matrix, g_vector));
-  return Status::kOk;
+  return s;
 }
 
 void FillCatenaryForces(const TensionProblem& p, Distribution* out) {

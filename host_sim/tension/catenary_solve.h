@@ -24,7 +24,8 @@ Status CatenarySlopesAndDerivatives(const TensionProblem& p, const CableVector& 
 // Chord slopes zb / xb: the massless straight-line start of papers/001 step 2.
 CableVector ChordSlopes(const TensionProblem& p);
 
-// Phi. kInfeasible fills out->violated (bounds on T at B), kSingularWrenchMatrix, kUnsupportedRedundancy.
+// Phi, for any m - n (the polygon for m - n <= 2, bounded_qp.h beyond). kInfeasible fills out->violated (bounds on
+// T at B), kSingularWrenchMatrix.
 Status FrozenSlopeSolve(const TensionProblem& p, const CableVector& tan_beta_b, InnerSolve inner,
                         CableVector* horizontal_force_n, Distribution* out);
 

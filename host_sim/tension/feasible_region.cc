@@ -7,9 +7,6 @@
 namespace cdpr::tension {
 namespace {
 
-// Absolute slack (N) when testing a point against a bound: rounding of p + N lambda at forces of 1e4 N.
-constexpr double kBoundSlackN = 1e-9;
-
 struct Polygon {
   int count = 0;
   std::array<Eigen::Vector2d, kMaxPolygonVertices> v;
@@ -194,13 +191,17 @@ void FindLeastViolation(const NullSpaceForm& form, const CableVector& lower, con
   if (form.redundancy > 0) {
     for (int iteration = 0; iteration < 200 && t_hi - t_lo > 1e-9 * (1.0 + t_hi); ++iteration) {
       const double t = 0.5 * (t_lo + t_hi);
-      BuildFeasibleRegion(form, lower, upper, t, &region);
-      (region.empty ? t_lo : t_hi) = t;
+      const bool built = BuildFeasibleRegion(form, lower, upper, t, &region) == Status::kOk;
+      (built && !region.empty ? t_hi : t_lo) = t;
     }
-    BuildFeasibleRegion(form, lower, upper, t_hi, &region);
-    if (!region.empty) lambda = RegionCentroid(region);
+    if (BuildFeasibleRegion(form, lower, upper, t_hi, &region) == Status::kOk && !region.empty) {
+      lambda = RegionCentroid(region);
+    }
   }
-  const CableVector t = PointOf(form, lambda);
+  WriteLeastViolation(PointOf(form, lambda), lower, upper, out);
+}
+
+void WriteLeastViolation(const CableVector& t, const CableVector& lower, const CableVector& upper, Distribution* out) {
   out->horizontal_force_n = t;
   out->violated_count = 0;
   for (int i = 0; i < t.size(); ++i) {

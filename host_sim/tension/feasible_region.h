@@ -13,6 +13,9 @@
 
 namespace cdpr::tension {
 
+// Absolute slack (N) when testing a point against a bound: rounding of p + N lambda at forces of 1e4 N.
+inline constexpr double kBoundSlackN = 1e-9;
+
 inline constexpr int kMaxPolygonVertices = 4 + 2 * kMaxCables;  // the box, plus at most one per clip
 
 struct FeasibleRegion {
@@ -37,9 +40,13 @@ Eigen::Vector2d MinimizeQuadraticOnRegion(const FeasibleRegion& region, const Nu
 
 // When the region is empty: the smallest widening t* of all bounds that makes it non-empty (bisection on
 // the clipped polygon), the centroid there (the point whose largest bound excess is minimal), and the bounds
-// that point violates, written into `out` (violated, violated_count, horizontal_force_n).
+// that point violates, written into `out` (violated, violated_count, horizontal_force_n). For k <= 2
+// (bounded_qp.h's FindLeastViolationOnBounds beyond).
 void FindLeastViolation(const NullSpaceForm& form, const CableVector& lower, const CableVector& upper,
                         Distribution* out);
+
+// The least-violating point `t` and the bounds it breaks by more than kBoundSlackN, into `out`.
+void WriteLeastViolation(const CableVector& t, const CableVector& lower, const CableVector& upper, Distribution* out);
 
 // particular + basis lambda.
 CableVector PointOf(const NullSpaceForm& form, const Eigen::Vector2d& lambda);

@@ -4,7 +4,10 @@
 // kinematics and wrench) is built once outside the timed loop. Goal: (a) <= 10 us for 8 cables.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "robot/robot_model.h"
@@ -20,8 +23,12 @@ const robot::RobotModel& Robot(const std::string& name) {
   static bool loaded = false;
   if (!loaded) {
     std::string error;
-    robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &cogiro, &error);
-    robot::LoadRobotModel(robot::SharedDataPath("camera_robot.json"), &camera, &error);
+    for (auto [file, model] : {std::pair{"cogiro.json", &cogiro}, std::pair{"camera_robot.json", &camera}}) {
+      if (robot::LoadRobotModel(robot::SharedDataPath(file), model, &error) != robot::Status::kOk) {
+        std::fprintf(stderr, "tension_benchmark: %s: %s\n", file, error.c_str());
+        std::exit(1);
+      }
+    }
     loaded = true;
   }
   return name == "cogiro" ? cogiro : camera;
@@ -49,7 +56,7 @@ void BM_A_PolygonCentroid_Cogiro(benchmark::State& state) {
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    DistributeLinearized(p, PolygonObjective::kCentroid, &d);
+    (void)DistributeLinearized(p, PolygonObjective::kCentroid, &d);  // d.status, which Report checks after the loop
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);
@@ -60,7 +67,7 @@ void BM_A_PolygonMinimumNorm_Cogiro(benchmark::State& state) {
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    DistributeLinearized(p, PolygonObjective::kMinimumNorm, &d);
+    (void)DistributeLinearized(p, PolygonObjective::kMinimumNorm, &d);  // d.status, which Report checks after the loop
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);
@@ -71,7 +78,7 @@ void BM_B_LiuQiu_Cogiro(benchmark::State& state) {
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    DistributeLiuQiu(p, IterationOptions{}, &d);
+    (void)DistributeLiuQiu(p, IterationOptions{}, &d);  // d.status, which Report checks after the loop
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);
@@ -82,7 +89,7 @@ void BM_C_Newton_Cogiro(benchmark::State& state) {
   if (!CogiroProblem(state, &p)) return;
   Distribution d;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    DistributeNewton(p, IterationOptions{}, &d);
+    (void)DistributeNewton(p, IterationOptions{}, &d);  // d.status, which Report checks after the loop
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);
@@ -101,11 +108,12 @@ void CameraCase(benchmark::State& state, int method) {
   IterationOptions direct;
   direct.branch = BranchSearch::kDirect;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    if (method == 0) DistributeLinearized(p, PolygonObjective::kCentroid, &d);
-    if (method == 1) DistributeLiuQiu(p, IterationOptions{}, &d);
-    if (method == 2) DistributeNewton(p, IterationOptions{}, &d);
-    if (method == 3) DistributeLiuQiu(p, direct, &d);
-    if (method == 4) DistributeNewton(p, direct, &d);
+    // Each status is d.status, which Report checks after the loop.
+    if (method == 0) (void)DistributeLinearized(p, PolygonObjective::kCentroid, &d);
+    if (method == 1) (void)DistributeLiuQiu(p, IterationOptions{}, &d);
+    if (method == 2) (void)DistributeNewton(p, IterationOptions{}, &d);
+    if (method == 3) (void)DistributeLiuQiu(p, direct, &d);
+    if (method == 4) (void)DistributeNewton(p, direct, &d);
     benchmark::DoNotOptimize(d.horizontal_force_n.data());
   }
   Report(state, d);

@@ -131,15 +131,15 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
   int failures = 0;
   Distribution d;
   if (problem.cable_count - problem.dof <= 2) {
-    DistributeLinearized(problem, PolygonObjective::kCentroid, &d);
+    (void)DistributeLinearized(problem, PolygonObjective::kCentroid, &d);  // d.status, which PrintRow prints
     const DistributionCheck own = CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n);
     const DistributionCheck cat = CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n);
     PrintRow("(a) polygon centroid", d, own, &cat, false);
-    DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);
+    (void)DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);  // d.status, which PrintRow prints
     PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
              nullptr, false);
   }
-  DistributeLiuQiu(problem, IterationOptions{}, &d);
+  (void)DistributeLiuQiu(problem, IterationOptions{}, &d);  // d.status, which PrintRow prints
   PrintRow("(b) Liu & Qiu, project", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
            nullptr, true);
   failures += d.status != Status::kOk;
@@ -148,7 +148,7 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
   literal.branch = BranchSearch::kDirect;
   IterationTrace trace;
   literal.trace = &trace;
-  DistributeLiuQiu(problem, literal, &d);
+  (void)DistributeLiuQiu(problem, literal, &d);  // d.status, which PrintRow prints
   PrintRow("(b) Liu & Qiu, as printed", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
            nullptr, true);
   if (o.trace_steps > 0) {
@@ -159,7 +159,7 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
     }
     std::printf("%s\n", trace.count > o.trace_steps ? " ..." : "");
   }
-  DistributeNewton(problem, o.newton, &d);
+  (void)DistributeNewton(problem, o.newton, &d);  // d.status, which PrintRow prints
   PrintRow("(c) Newton", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n), nullptr, true);
   failures += d.status != Status::kOk;
   return failures;

@@ -3,19 +3,19 @@
 
 namespace cdpr::catenary {
 
-enum class Status {
-  kOk = 0,
-  kNotFinite,                   // NaN or infinity where a finite value is needed
-  kSpanNotPositive,             // X <= 0 (papers/000 (16a))
-  kLengthNotPositive,           // L0 <= 0
-  kWeightNotPositive,           // w <= 0
-  kStiffnessNotPositive,        // EA <= 0 (EA = +inf is allowed: inextensible cable)
-  kHorizontalForceNotPositive,  // H <= 0 (16b)
-  kTensionNotPositive,          // requested end tension <= 0
-  kNoSolution,                  // no catenary fits, e.g. an inextensible cable shorter than the chord, or an
-                                // end tension below the least tension any cable between A and B can have
-  kNotConverged,                // Newton did not reach the tolerance in the allowed iterations
-  kNullOutput,
+enum class [[nodiscard]] Status{
+    kOk = 0,
+    kNotFinite,                   // NaN or infinity where a finite value is needed
+    kSpanNotPositive,             // X <= 0 (papers/000 (16a))
+    kLengthNotPositive,           // L0 <= 0
+    kWeightNotPositive,           // w <= 0
+    kStiffnessNotPositive,        // EA <= 0 (EA = +inf is allowed: inextensible cable)
+    kHorizontalForceNotPositive,  // H <= 0 (16b)
+    kTensionNotPositive,          // requested end tension <= 0
+    kNoSolution,                  // no catenary fits, e.g. an inextensible cable shorter than the chord, or an
+                                  // end tension below the least tension any cable between A and B can have
+    kNotConverged,                // Newton did not reach the tolerance in the allowed iterations
+    kNullOutput,
 };
 
 constexpr const char* Name(Status s) {

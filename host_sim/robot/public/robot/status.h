@@ -3,16 +3,16 @@
 
 namespace cdpr::robot {
 
-enum class Status {
-  kOk = 0,
-  kFileNotReadable,  // the JSON file could not be opened
-  kParseError,       // not JSON
-  kMissingKey,       // a required key is absent
-  kBadValue,         // a value out of its physical range (message names it)
-  kTooManyCables,    // more than kMaxCables
-  kBadPose,          // non-finite position or rotation not orthonormal
-  kVerticalCable,    // a cable with span (horizontal distance A->B) <= 0: no vertical plane
-  kSizeMismatch,     // a per-cable vector with the wrong length
+enum class [[nodiscard]] Status{
+    kOk = 0,
+    kFileNotReadable,  // the JSON file could not be opened
+    kParseError,       // not JSON
+    kMissingKey,       // a required key is absent
+    kBadValue,         // a value out of its physical range (message names it)
+    kTooManyCables,    // more than kMaxCables
+    kBadPose,          // non-finite position or rotation not orthonormal
+    kVerticalCable,    // a cable with span (horizontal distance A->B) <= 0: no vertical plane
+    kSizeMismatch,     // a per-cable vector with the wrong length
 };
 
 constexpr const char* Name(Status s) {

@@ -24,11 +24,11 @@
 
 namespace cdpr::statics {
 
-enum class Status {
-  kOk = 0,
-  kBadInput,      // sizes, non-positive lengths or mass, non-finite values (message names which)
-  kCableFailed,   // a cable's catenary has no solution at the starting pose (message names the cable)
-  kNotConverged,  // Newton did not reach the tolerance (message gives the residual)
+enum class [[nodiscard]] Status{
+    kOk = 0,
+    kBadInput,      // sizes, non-positive lengths or mass, non-finite values (message names which)
+    kCableFailed,   // a cable's catenary has no solution at the starting pose (message names the cable)
+    kNotConverged,  // Newton did not reach the tolerance (message gives the residual)
 };
 
 const char* Name(Status s);

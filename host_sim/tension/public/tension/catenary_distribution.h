@@ -78,7 +78,8 @@ struct IterationOptions {
 // tolerance: oscillation), kIterateInfeasible (the frozen-slope problem of some iterate H^(j-1) has no
 // solution within the bounds, e.g. the massless start carries too little of the cables' weight), kInfeasible
 // (already the massless start, step 2, has none), kSingularWrenchMatrix,
-// kUnsupportedRedundancy, kBadInput. `iterations`, `last_step_n` and `message` always say what happened.
+// kBadInput. Any number of redundant cables m - n (the frozen-slope solve: tension/linearized_distribution.h).
+// `iterations`, `last_step_n` and `message` always say what happened.
 Status DistributeLiuQiu(const TensionProblem& problem, const IterationOptions& options, Distribution* out);
 
 // (c). Same statuses (kDiverged not used: Newton reports kNotConverged when the line search stalls).

@@ -12,7 +12,7 @@ enum class CableModel {
   kCatenary,    // inextensible catenary, papers/000 (17) = papers/001 (2); bounds on T at B (papers/001 (7))
 };
 
-struct DistributionCheck {
+struct [[nodiscard]] DistributionCheck {
   double force_residual_n = 0;        // |sum of cable forces - required force|; +inf if the model is undefined
   double moment_residual_n_m = 0;     // same for the moments at P (0 for a point mass)
   double largest_bound_excess_n = 0;  // max over cables and sides of (bound - value) or (value - bound); <= 0 inside

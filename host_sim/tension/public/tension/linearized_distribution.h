@@ -12,6 +12,10 @@
 // but sits on the boundary, i.e. some cable at tau_min, whenever the unconstrained minimum-norm solution
 // violates a bound.
 // An empty polygon gives Status::kInfeasible and the bounds violated at the least-violating point.
+//
+// For m > n + 2 the feasible set is a polytope of dimension m - n: the centroid is not computed there
+// (kUnsupportedRedundancy, the message naming m - n); the minimum-norm point is, as a convex QP
+// (bounded_qp.h), and so is the least-violating point of an empty set.
 #pragma once
 
 #include "tension/problem.h"
@@ -23,7 +27,7 @@ enum class PolygonObjective {
   kMinimumNorm,  // the feasible point of least ||tbx||
 };
 
-// kOk, kInfeasible, kSingularWrenchMatrix, kUnsupportedRedundancy (m - n > 2), kBadInput.
+// kOk, kInfeasible, kSingularWrenchMatrix, kUnsupportedRedundancy (kCentroid with m - n > 2), kBadInput.
 Status DistributeLinearized(const TensionProblem& problem, PolygonObjective objective, Distribution* out);
 
 }  // namespace cdpr::tension

@@ -3,17 +3,17 @@
 
 namespace cdpr::tension {
 
-enum class Status {
-  kOk = 0,
-  kBadInput,               // a problem field out of range (message names it)
-  kSingularWrenchMatrix,   // rank W < n: the pose cannot balance a general wrench
-  kInfeasible,             // no tension vector meets the bounds; the result names the violated bounds
-  kUnsupportedRedundancy,  // m - n larger than the solver handles (the polygon method: m - n <= 2)
-  kSlopeUndefined,         // an iterate left the catenary's domain (tbx <= 0 or nu too large) at some cable
-  kIterateInfeasible,      // (b): the frozen-slope problem of an iterate has no solution within the bounds, so
-                           // the fixed-point iteration cannot go on (the coupled problem itself may be feasible)
-  kDiverged,               // the iteration's steps grew without bound
-  kNotConverged,           // the iteration limit was reached with the steps still above the tolerance
+enum class [[nodiscard]] Status{
+    kOk = 0,
+    kBadInput,               // a problem field out of range (message names it)
+    kSingularWrenchMatrix,   // rank W < n: the pose cannot balance a general wrench
+    kInfeasible,             // no tension vector meets the bounds; the result names the violated bounds
+    kUnsupportedRedundancy,  // m - n larger than the method handles ((a)'s polygon centroid: m - n <= 2)
+    kSlopeUndefined,         // an iterate left the catenary's domain (tbx <= 0 or nu too large) at some cable
+    kIterateInfeasible,      // (b): the frozen-slope problem of an iterate has no solution within the bounds, so
+                             // the fixed-point iteration cannot go on (the coupled problem itself may be feasible)
+    kDiverged,               // the iteration's steps grew without bound
+    kNotConverged,           // the iteration limit was reached with the steps still above the tolerance
 };
 
 constexpr const char* Name(Status s) {

@@ -44,13 +44,13 @@ std::uint32_t Crc32(const std::uint8_t* data, std::size_t size);
 std::size_t EncodeFrame(MessageType type, std::uint32_t sequence, const std::uint8_t* payload, std::size_t payload_size,
                         std::uint8_t* out, std::size_t capacity);
 
-enum class DecodeResult : std::uint8_t {
-  kNeedMore = 0,  // feed wanted() more bytes
-  kFrame,         // frame() is a complete frame with a good CRC
-  kBadMagic,      // the bytes at a frame start were not a header (hunting for the next magic)
-  kBadVersion,    // a header of another link version
-  kBadLength,     // a header whose payload length is above kMaxPayload
-  kBadChecksum,   // a complete frame whose CRC does not match
+enum class [[nodiscard]] DecodeResult : std::uint8_t{
+    kNeedMore = 0,  // feed wanted() more bytes
+    kFrame,         // frame() is a complete frame with a good CRC
+    kBadMagic,      // the bytes at a frame start were not a header (hunting for the next magic)
+    kBadVersion,    // a header of another link version
+    kBadLength,     // a header whose payload length is above kMaxPayload
+    kBadChecksum,   // a complete frame whose CRC does not match
 };
 
 const char* DecodeResultName(DecodeResult result);
