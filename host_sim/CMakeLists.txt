@@ -8,6 +8,7 @@ add_subdirectory(catenary)
 add_subdirectory(cable_dynamics)  # the lumped-mass elastic cable (dynamics), checked against MoorDyn
 add_subdirectory(statics)
 add_subdirectory(sim)
+add_subdirectory(realtime)  # cdpr_coordinator and cdpr_robot_emulator on the wall clock
 add_subdirectory(pil)        # the cross-compiled winch images in the loop (cdpr_sim --winch-image)
 add_subdirectory(tools/catenary_cli)
 add_subdirectory(tools/cable_dynamics)

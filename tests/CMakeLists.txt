@@ -15,6 +15,7 @@ add_test(NAME mutation_catalog_applies
          COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/mutation_check.py --check-stale)
 add_subdirectory(fuzz)
 add_subdirectory(sim)
+add_subdirectory(realtime)
 add_subdirectory(bus)
 add_subdirectory(hardening)
 add_subdirectory(package)

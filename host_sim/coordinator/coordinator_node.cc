@@ -15,6 +15,7 @@ const char* PhaseName(CoordinatorPhase phase) {
     case CoordinatorPhase::kFaulted: return "faulted";
     case CoordinatorPhase::kRecovered: return "recovered";
     case CoordinatorPhase::kSilent: return "silent";
+    case CoordinatorPhase::kStopped: return "stopped";
   }
   return "unknown";
 }
@@ -101,6 +102,25 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
   }
 }
 
+void CoordinatorNode::RequestStop() {
+  if (phase_ != CoordinatorPhase::kStarting && phase_ != CoordinatorPhase::kRunning &&
+      phase_ != CoordinatorPhase::kRecovered) {
+    return;
+  }
+  phase_ = CoordinatorPhase::kStopped;
+  hold_repeats_left_ = config_.hold_repeats;
+  SendStateCommand(protocol::StateCommandCode::kHold, 0);
+  --hold_repeats_left_;
+}
+
+bool CoordinatorNode::all_holding() const {
+  for (int i = 0; i < config_.winch_count; ++i) {
+    const WinchView& w = winches_[static_cast<std::size_t>(i)];
+    if (!w.heard || (w.state != WinchState::kHold && w.state != WinchState::kFault)) return false;
+  }
+  return true;
+}
+
 void CoordinatorNode::Receive(std::int64_t now_ns) {
   hal::CanFrame frame;
   while (can_.Receive(frame) == hal::Status::kOk) {
@@ -165,7 +185,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
 }
 
 void CoordinatorNode::CheckTimeouts(std::int64_t now_ns) {
-  if (phase_ == CoordinatorPhase::kFinished) return;
+  if (phase_ == CoordinatorPhase::kFinished || phase_ == CoordinatorPhase::kStopped) return;
   for (int i = 0; i < config_.winch_count; ++i) {
     const WinchView& w = winches_[static_cast<std::size_t>(i)];
     const int node = i + 1;
@@ -189,7 +209,7 @@ void CoordinatorNode::RaiseFault(std::int64_t now_ns, int node, FaultCode code, 
   // Once stopped, later symptoms of the same stop (every winch now holding) are not new faults; but a
   // fault while recovered stops again.
   if (phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished ||
-      phase_ == CoordinatorPhase::kSilent) {
+      phase_ == CoordinatorPhase::kSilent || phase_ == CoordinatorPhase::kStopped) {
     return;
   }
   FaultEvent e;
@@ -213,7 +233,8 @@ void CoordinatorNode::SendHeartbeat() {
     case CoordinatorPhase::kStarting: hb.state = protocol::CoordinatorState::kIdle; break;
     case CoordinatorPhase::kRunning:
     case CoordinatorPhase::kRecovered: hb.state = protocol::CoordinatorState::kRunning; break;
-    case CoordinatorPhase::kFinished: hb.state = protocol::CoordinatorState::kIdle; break;
+    case CoordinatorPhase::kFinished:
+    case CoordinatorPhase::kStopped: hb.state = protocol::CoordinatorState::kIdle; break;
     default: hb.state = protocol::CoordinatorState::kFault; break;
   }
   hb.sequence = heartbeat_sequence_;
@@ -279,7 +300,9 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
       if (protocol::Encode(sp, static_cast<std::uint8_t>(i + 1), frame) != hal::Status::kInvalidArgument) Send(frame);
     }
   }
-  if ((phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished) && hold_repeats_left_ > 0) {
+  if ((phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished ||
+       phase_ == CoordinatorPhase::kStopped) &&
+      hold_repeats_left_ > 0) {
     SendStateCommand(protocol::StateCommandCode::kHold, 0);
     --hold_repeats_left_;
   }

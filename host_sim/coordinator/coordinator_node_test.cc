@@ -180,5 +180,34 @@ TEST(CoordinatorNode, SilentCoordinatorSendsNothing) {
   EXPECT_EQ(b.can.sent().size(), 0u);
 }
 
+// The operator's stop: hold to every winch at once and on the next hold_repeats - 1 exchanges, then no more;
+// no fault; held once every winch reports hold, not before.
+TEST(CoordinatorNode, StopHoldsEveryWinchWithoutAFaultAndWaitsForTheirHold) {
+  Bench b;
+  b.StartRunning();
+  b.CountSent(protocol::MessageKind::kStateCommand);
+  b.node->RequestStop();
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kStopped);
+  protocol::AnyMessage m;
+  EXPECT_EQ(b.CountSent(protocol::MessageKind::kStateCommand, &m), 1);
+  EXPECT_EQ(m.as.state_command.command, protocol::StateCommandCode::kHold);
+  EXPECT_EQ(m.as.state_command.target_node, 0);  // every winch
+  int holds = 0;
+  for (int k = 1; k <= 20; ++k) {
+    b.node->Step(2 * kMs + k * b.config.exchange_period_ns);
+    holds += b.CountSent(protocol::MessageKind::kStateCommand);
+  }
+  EXPECT_EQ(holds, b.config.hold_repeats - 1);
+  EXPECT_FALSE(b.node->all_holding());
+  b.Heartbeat(1, WinchState::kHold);
+  b.node->Step(100 * kMs);
+  EXPECT_FALSE(b.node->all_holding());  // winch 2 has not confirmed
+  b.Heartbeat(2, WinchState::kHold);
+  b.node->Step(104 * kMs);
+  EXPECT_TRUE(b.node->all_holding());
+  EXPECT_TRUE(b.node->faults().empty());
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kStopped);
+}
+
 }  // namespace
 }  // namespace cdpr::coordinator

@@ -5,8 +5,8 @@ target_include_directories(cdpr_sim_plant PUBLIC public)
 target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_statics cdpr_hal cdpr_hal_sim cdpr_protocol Eigen3::Eigen PRIVATE cdpr_warnings)
 
 find_package(nlohmann_json 3 REQUIRED)
-add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc json_object.cc scenario.cc scenario_robot.cc
-            fault_schedule.cc run_metrics.cc csv_log.cc simulation.cc summary.cc feedback_margin.cc
+add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc json_object.cc loopback_guard.cc scenario.cc scenario_robot.cc
+            fault_schedule.cc run_setup.cc run_metrics.cc csv_log.cc simulation.cc summary.cc feedback_margin.cc
             tolerance_envelope.cc robust_margin.cc)
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib

@@ -6,7 +6,6 @@
 // Exit: 0 completed without faults, 1 faults (summary says which), 2 bad arguments, a refused trajectory or a
 // run that failed (nothing ran, or it could not go on), 3 completed without faults but degraded (the EA0
 // calibration was refused and the run went on with the configured EA0; the summary's "calibration: REFUSED").
-#include <net/if.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,6 +18,7 @@
 #include <string>
 
 #include "pil/image_pool.h"
+#include "sim/loopback_guard.h"
 #include "sim/plant.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -131,21 +131,6 @@ bool ParseNodeAt(const std::string& v, int* node, std::string* channel, double* 
   if (!ParseDouble(head, &n) || n < 1 || n > cdpr::sim::kMaxWinches || n != std::floor(n)) return false;
   *node = static_cast<int>(n);
   return ParseTime(tail, t);
-}
-
-// Multicast may only leave this process inside a namespace that has nothing but lo (platform-facts).
-bool OnlyLoopback(std::string* others) {
-  struct if_nameindex* list = if_nameindex();
-  if (list == nullptr) return false;
-  bool only = true;
-  for (struct if_nameindex* i = list; i->if_index != 0; ++i) {
-    if (std::strcmp(i->if_name, "lo") != 0) {
-      only = false;
-      *others += std::string(" ") + i->if_name;
-    }
-  }
-  if_freenameindex(list);
-  return only;
 }
 
 int Usage(const std::string& message) {
@@ -398,14 +383,10 @@ int main(int argc, char** argv) {
   } else if (c.image_pool.fault.kind != cdpr::pil::LinkFault::Kind::kNone) {
     return Usage("--link-fault needs --winch-image");
   }
-  if (bus.rfind("udp", 0) == 0) {
-    std::string others;
-    if (!OnlyLoopback(&others)) {
-      return Usage("--bus " + bus +
-                   ": refusing to send UDP multicast in a network namespace with interfaces besides "
-                   "lo (" +
-                   others + " ); run it through scripts/run_simulation.sh, which creates a private namespace");
-    }
+  if (const std::string refused = cdpr::sim::RefuseUdpOutsidePrivateNamespace(
+          bus, "run it through scripts/run_simulation.sh, which creates a private namespace");
+      !refused.empty()) {
+    return Usage(refused);
   }
 
   cdpr::sim::Summary summary;

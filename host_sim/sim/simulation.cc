@@ -14,7 +14,6 @@
 #include "coordinator/setpoint_planner.h"
 #include "coordinator/setpoint_stream.h"
 #include "coordinator/trajectory.h"
-#include "coordinator/trajectory_check.h"
 #include "hal/host/bus.h"
 #include "hal/sim/manual_clock.h"
 #include "protocol/frames.h"
@@ -28,6 +27,7 @@
 #include "sim/plant.h"
 #include "sim/robust_margin.h"
 #include "sim/run_metrics.h"
+#include "sim/run_setup.h"
 #include "sim/scenario_robot.h"
 #include "sim/tolerance_envelope.h"
 #include "sim/winch_pool.h"
@@ -49,30 +49,6 @@ const char* FeedbackName(winch::FeedbackUse f) {
     case winch::FeedbackUse::kBlend: return "blend";
   }
   return "unknown";
-}
-
-winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& s, const Plant& plant) {
-  winch::WinchConfig c;
-  c.node_id = static_cast<std::uint8_t>(i + 1);
-  c.control_rate_hz = static_cast<float>(s.control_rate_hz);
-  c.exchange_rate_hz = static_cast<float>(s.exchange_rate_hz);
-  c.exit_point_x_m = static_cast<float>(robot.exit_point(i).x());
-  c.exit_point_y_m = static_cast<float>(robot.exit_point(i).y());
-  c.exit_point_z_m = static_cast<float>(robot.exit_point(i).z());
-  c.drum_radius_m = static_cast<float>(plant.config().drum.radius_m);
-  c.encoder_counts_per_turn = static_cast<float>(plant.config().sensors.encoder_counts_per_turn);
-  c.length_at_zero_count_m = static_cast<float>(plant.length_at_zero_m(i));
-  c.weight_per_length_n_per_m = static_cast<float>(robot.cable.weight_per_length_n_per_m);
-  c.axial_stiffness_n = static_cast<float>(robot.cable.axial_stiffness_n);
-  c.tension_min_n = static_cast<float>(robot.cable.tension_min_n);
-  c.tension_max_n = static_cast<float>(robot.cable.tension_max_n);
-  switch (s.model) {
-    case coordinator::LengthModel::kOrder1: c.model_order = cable::SeriesOrder::kMassOnly; break;
-    case coordinator::LengthModel::kOrder2: c.model_order = cable::SeriesOrder::kMassAndElastic; break;
-    default: c.model_order = cable::SeriesOrder::kThirdOrder; break;
-  }
-  c.feedback_use = s.feedback;
-  return c;
 }
 
 // Measured-tension feedback puts the tension sensor's noise into every length target, scaled by the
@@ -220,9 +196,7 @@ class SimulationRun {
   robot::RobotModel plant_robot_;     // the truth
   winch::WinchConfig shared_config_;  // the scenario's parameters for every winch
   double unplanned_mass_kg_ = 0;
-  double end_hold_s_ = 0;
-  coordinator::MassSchedule masses_;
-  coordinator::Trajectory trajectory_;
+  Motion motion_;
   std::unique_ptr<coordinator::SetpointStream> stream_;
   coordinator::StiffnessCalibration calibration_;  // EA0 at rest (scenario "stiffness_calibration")
   coordinator::PosePlan plan0_;
@@ -275,19 +249,7 @@ bool SimulationRun::SetUp() {
   return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
 }
 
-bool SimulationRun::BuildMotion() {
-  end_hold_s_ = scenario_.end_hold_s;
-  masses_ = {scenario_.mass_kg, scenario_.mass_sweep_kg, scenario_.start_hold_s, scenario_.sweep_step_s};
-  if (!scenario_.mass_sweep_kg.empty()) {
-    end_hold_s_ += scenario_.sweep_step_s * static_cast<double>(scenario_.mass_sweep_kg.size());
-  }
-  const bool built = scenario_.poses.empty()
-                         ? trajectory_.Build(scenario_.waypoints_com_m, scenario_.limits, scenario_.dwell_s,
-                                             scenario_.start_hold_s, end_hold_s_, &error_)
-                         : trajectory_.BuildFromPoses(scenario_.poses, robot_.platform.center_of_mass_m,
-                                                      scenario_.start_hold_s, end_hold_s_, &error_);
-  return built || Fail(error_);
-}
+bool SimulationRun::BuildMotion() { return sim::BuildMotion(scenario_, robot_, &motion_, &error_) || Fail(error_); }
 
 // The robot's tolerance envelope, when it has one (the robust margin reads it); a tolerance sample of it
 // (scenario tolerance_seed) becomes the plant's truth and adds its events to the faults, timed inside the
@@ -304,7 +266,7 @@ bool SimulationRun::SampleTolerances() {
                 "' has no tolerance envelope beside it and the scenario names no 'tolerances'");
   }
   const ToleranceSample sample = DrawToleranceSample(*envelope_, scenario_.sensors, m_, *scenario_.tolerance_seed);
-  const double motion_end_s = trajectory_.duration_s() - end_hold_s_;
+  const double motion_end_s = motion_.trajectory.duration_s() - motion_.end_hold_s;
   if (!ApplyToleranceSample(sample, scenario_.start_hold_s, motion_end_s, &scenario_, &error_)) return Fail(error_);
   faults_ = FaultSchedule(scenario_.faults);
   sum_.tolerance_sample_json = ToleranceSampleJson(sample, scenario_);
@@ -313,34 +275,12 @@ bool SimulationRun::SampleTolerances() {
 
 bool SimulationRun::SetUpMotion() {
   // Before anything long is built or checked: the run's length, and faults inside it.
-  if (std::string bad = CheckRunDuration(scenario_, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
-  if (std::string bad = CheckFaultTimes(scenario_.faults, trajectory_.duration_s()); !bad.empty()) return Fail(bad);
-  coordinator::SetpointStreamConfig stream;
-  stream.model = scenario_.model;
-  stream.plan_inertial_force = scenario_.platform == PlatformModel::kDynamic && scenario_.plan_inertial_force;
-  // Measured-tension feedback leaves the internal forces to the coordinator (setpoint_planner.h); the winch
-  // applies only feedback_blend of the measured tension error, so only that share drifts.
-  stream.regulate_internal_forces = scenario_.feedback != winch::FeedbackUse::kPlannedTension;
-  stream.internal_force_gain =
-      scenario_.internal_force_gain *
-      (scenario_.feedback == winch::FeedbackUse::kBlend ? static_cast<double>(shared_config_.feedback_blend) : 1.0);
-  stream_ = std::make_unique<coordinator::SetpointStream>(robot_, trajectory_, masses_, stream);
-
-  // The trajectory, waypoints or a user's poses, is checked whole before anything moves (every 10 ms and
-  // every row): the frame's box, the winches' speed and acceleration, the profile limits and the planner.
-  const coordinator::WinchLimits winch{shared_config_.velocity_limit_m_per_s,
-                                       shared_config_.acceleration_limit_m_per_s2};
-  const std::vector<coordinator::TrajectoryProblem> problems = coordinator::CheckTrajectory(
-      trajectory_, stream_->PlannerAt(0), scenario_.limits, 0.01, stream.plan_inertial_force, winch);
-  if (!problems.empty()) {
-    return Fail((trajectory_.has_orientation() ? "trajectory_csv '" + scenario_.trajectory_csv + "': "
-                                               : std::string("waypoints_com_m: ")) +
-                coordinator::DescribeProblems(problems, 8));
-  }
-  const coordinator::TrajectorySample start = trajectory_.Sample(0);
-  if (!stream_->PlannerAt(0).Plan(start.position_m, start.rotation, &plan0_, &error_)) {
-    return Fail("initial pose: " + error_);
-  }
+  if (std::string bad = CheckRunDuration(scenario_, motion_.trajectory.duration_s()); !bad.empty()) return Fail(bad);
+  if (std::string bad = CheckFaultTimes(scenario_.faults, motion_.trajectory.duration_s()); !bad.empty())
+    return Fail(bad);
+  const coordinator::SetpointStreamConfig stream = StreamConfigOf(scenario_, shared_config_);
+  stream_ = std::make_unique<coordinator::SetpointStream>(robot_, motion_.trajectory, motion_.masses, stream);
+  if (!CheckMotion(scenario_, motion_, shared_config_, stream, *stream_, &plan0_, &error_)) return Fail(error_);
   return SetUpCalibration();
 }
 
@@ -361,19 +301,7 @@ bool SimulationRun::SetUpCalibration() {
 
 // The plant starts at rest where the first plan puts it.
 bool SimulationRun::SetUpPlant() {
-  PlantConfig config;
-  config.robot = plant_robot_;
-  config.body = robot_.platform;
-  config.body.mass_kg = masses_.At(0) + unplanned_mass_kg_;
-  config.platform = scenario_.platform;
-  config.linear_damping_n_s_per_m = scenario_.linear_damping_n_s_per_m;
-  config.angular_damping_n_m_s = scenario_.angular_damping_n_m_s;
-  config.sensors = scenario_.sensors;
-  config.per_winch_sensors = scenario_.per_winch_sensors;
-  config.winch_sensors = scenario_.winch_sensors;
-  config.seed = scenario_.seed;
-  config.drum.inertia_kg_m2 = robot_.winch.inertia_at_drum_axis_kg_m2;
-  config.drum.radius_m = robot_.winch.drum_radius_m;
+  const PlantConfig config = PlantConfigOf(scenario_, robot_, plant_robot_, motion_.masses.At(0) + unplanned_mass_kg_);
   double lengths0[coordinator::kMaxWinches];
   for (int i = 0; i < m_; ++i) lengths0[i] = plan0_.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   if (!plant_.Init(config, plan0_.pose, lengths0, &error_)) return Fail(error_);
@@ -391,17 +319,11 @@ bool SimulationRun::SetUpCoordinator() {
   if (!options_.can_log_path.empty() && !tap_->Open(options_.can_log_path, "can0", &error_)) return Fail(error_);
   coordinator_can_ =
       std::make_unique<FaultyCan>(*tap_, coordinator_clock_, faults_.BusFaultsOf(0), StreamSeed(scenario_.seed, 0, 3));
-  coordinator::CoordinatorConfig cc;
-  cc.winch_count = m_;
-  cc.exchange_period_ns = Ns(1.0 / scenario_.exchange_rate_hz);
-  cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;
+  coordinator::CoordinatorConfig cc = CoordinatorConfigOf(scenario_, m_);
   cc.recover_after_fault = faults_.recover_after_fault();
-  // The noise check guards the loop that uses the gauges; with planned feedback nothing does (and an undamped
-  // plant's ringing cable modes, the camera robot's 18 Hz, would read as noise).
-  if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) cc.gauge_noise.noise_limit_n = 0;
   if (!CheckFeedback()) return false;
   coordinator_ = std::make_unique<coordinator::CoordinatorNode>(cc, *coordinator_can_, stream_->AsSource(),
-                                                                trajectory_.duration_s());
+                                                                motion_.trajectory.duration_s());
   stream_->AttachFeedback(coordinator_.get());
   return true;
 }
@@ -412,7 +334,7 @@ bool SimulationRun::CheckFeedback() {
   if (scenario_.feedback == winch::FeedbackUse::kPlannedTension) return true;
   if (scenario_.platform == PlatformModel::kDynamic) {
     robot::MassProperties body = robot_.platform;
-    body.mass_kg = masses_.At(0);
+    body.mass_kg = motion_.masses.At(0);
     FeedbackMargin margin;
     const std::string refusal = CheckFeedbackMargin(robot_, body, plan0_, scenario_, shared_config_, &margin, &error_);
     sum_.feedback_damping_ratio = margin.least_damping_ratio;
@@ -453,7 +375,7 @@ bool SimulationRun::SetUpWinches() {
                                      : MakeInProcessPool();
   for (int i = 0; i < m_; ++i) {
     WinchStart& s = starts_[static_cast<std::size_t>(i)];
-    s.config = MakeWinchConfig(robot_, i, scenario_, plant_);
+    s.config = MakeWinchConfig(robot_, i, scenario_, plant_.length_at_zero_m(i));
     if (!ApplyWinchParameters(scenario_, &s.config, &error_)) return Fail(error_);
     s.faults = faults_.BusFaultsOf(i + 1);
     s.seed = StreamSeed(scenario_.seed, static_cast<std::uint64_t>(i) + 1, 3);
@@ -466,7 +388,7 @@ bool SimulationRun::SetUpWinches() {
 bool SimulationRun::SetUpOutput() {
   dt_ns_ = Ns(1.0 / scenario_.control_rate_hz);
   dt_s_ = static_cast<double>(dt_ns_) * 1e-9;
-  limit_ns_ = Ns(trajectory_.duration_s() + 10.0);
+  limit_ns_ = Ns(motion_.trajectory.duration_s() + 10.0);
   if (!options_.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options_.out_dir, ec);
@@ -477,7 +399,7 @@ bool SimulationRun::SetUpOutput() {
     }
   }
   // The residual motion counts from kRestAfterMoveS after the last move on.
-  const double settle_from_s = trajectory_.duration_s() - end_hold_s_ + kRestAfterMoveS;
+  const double settle_from_s = motion_.trajectory.duration_s() - motion_.end_hold_s + kRestAfterMoveS;
   metrics_ = std::make_unique<RunMetrics>(&sum_, m_, robot_.cable.tension_min_n, robot_.cable.tension_max_n,
                                           settle_from_s, dt_s_, plant_.center_of_mass_m());
   wall_start_ = Clock::now();
@@ -493,7 +415,7 @@ bool SimulationRun::ApplySchedule(std::int64_t t_ns) {
   };
   if (!faults_.Apply(t_ns, *pool_, *coordinator_, plant_, restart, &error_)) return Fail(error_);
   if (!scenario_.mass_sweep_kg.empty() && coordinator_->running_since_ns() >= 0) {
-    plant_.SetMass(masses_.At(coordinator_->trajectory_time_s(t_ns)) + unplanned_mass_kg_);
+    plant_.SetMass(motion_.masses.At(coordinator_->trajectory_time_s(t_ns)) + unplanned_mass_kg_);
   }
   return true;
 }
@@ -547,7 +469,7 @@ bool SimulationRun::StepPlant() {
 
 void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
   const double traj_t = coordinator_->trajectory_time_s(t_ns);
-  const coordinator::TrajectorySample target = trajectory_.Sample(traj_t);
+  const coordinator::TrajectorySample target = motion_.trajectory.Sample(traj_t);
   TickView tick;
   tick.t_ns = t_ns;
   tick.running = coordinator_->phase() == coordinator::CoordinatorPhase::kRunning;
@@ -572,11 +494,11 @@ void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
 }
 
 void SimulationRun::ShowProgress(std::int64_t t_ns, double error_m) {
-  const int pct = static_cast<int>(100.0 * static_cast<double>(t_ns) / (trajectory_.duration_s() * 1e9));
+  const int pct = static_cast<int>(100.0 * static_cast<double>(t_ns) / (motion_.trajectory.duration_s() * 1e9));
   if (pct != last_progress_ && pct % 5 == 0) {
     last_progress_ = pct;
     std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario_.name.c_str(),
-                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(),
+                 static_cast<double>(t_ns) * 1e-9, motion_.trajectory.duration_s(),
                  coordinator::PhaseName(coordinator_->phase()), error_m * 1e3);
   }
 }
@@ -616,8 +538,8 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.wall_s = wall;
   sum_.realtime_factor = wall > 0 ? sum_.simulated_s / wall : 0;
   sum_.completed = coordinator_->done();
-  sum_.has_orientation = trajectory_.has_orientation();
-  sum_.final_dx_mm = (plant_.center_of_mass_m() - trajectory_.waypoints().back()).norm() * 1e3;
+  sum_.has_orientation = motion_.trajectory.has_orientation();
+  sum_.final_dx_mm = (plant_.center_of_mass_m() - motion_.trajectory.waypoints().back()).norm() * 1e3;
   if (calibration_.solved()) {
     const coordinator::StiffnessEstimate& e = calibration_.estimate();
     sum_.stiffness_status = coordinator::Name(e.status);
@@ -662,7 +584,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
       coordinator_->faults().front().code == protocol::FaultCode::kSetpointOutOfRange) {
     sum_.error = "planning: " + stream_->plan_error();
   }
-  metrics_->Finish(plant_, sum_.completed, faults_.injected_ns(), trajectory_.waypoints().back());
+  metrics_->Finish(plant_, sum_.completed, faults_.injected_ns(), motion_.trajectory.waypoints().back());
   sum_.plant_s = Seconds(plant_time_);
   sum_.coordinator_s = Seconds(coordinator_time_);
   sum_.winches_s = Seconds(winch_time_);

@@ -37,6 +37,19 @@ bool WinchNode::Step(const PlantToWinch& in, std::uint64_t coordinator_frames_to
   io_.in = in;
   faulty_->Flush();
   const bool synced = lockstep_->SyncTo(coordinator_frames_total, 2'000'000'000);
+  RunController(out, report);
+  return synced;
+}
+
+void WinchNode::StepNow(const PlantToWinch& in, WinchToPlant* out, WinchReport* report) {
+  clock_.SetNowNs(in.time_ns);
+  io_.in = in;
+  faulty_->Flush();
+  (void)lockstep_->SyncTo(0, 0);  // timeout 0: what is there, never a wait
+  RunController(out, report);
+}
+
+void WinchNode::RunController(WinchToPlant* out, WinchReport* report) {
   controller_->Step();
   *out = io_.out;
   const winch::CycleRecord& r = controller_->last_cycle();
@@ -50,7 +63,6 @@ bool WinchNode::Step(const PlantToWinch& in, std::uint64_t coordinator_frames_to
   report->deadline_misses = controller_->counters().deadline_misses;
   report->wire_frames = faulty_->meter().frames;
   report->wire_bits = faulty_->meter().nominal_bits;
-  return synced;
 }
 
 }  // namespace cdpr::sim

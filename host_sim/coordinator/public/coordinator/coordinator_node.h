@@ -49,6 +49,7 @@ enum class CoordinatorPhase {
   kFaulted,    // stopped by a fault; winches told to hold
   kRecovered,  // after a fault, every winch back in operation holding where it stopped
   kSilent,     // stopped on purpose (fault injection: the coordinator process is gone)
+  kStopped,    // stopped by its operator (RequestStop); winches told to hold
 };
 
 struct FaultEvent {
@@ -88,6 +89,12 @@ class CoordinatorNode {
     parameters_.Request(node, key, value);
   }
   const ParameterWrite& parameter_write(int node) const { return parameters_.write(node); }
+
+  // The operator's stop (a signal, a typed `stop`): every winch told to hold at once and on the next
+  // hold_repeats exchanges. Not a fault; ignored once finished, faulted or silent.
+  void RequestStop();
+  // Every winch reports hold (or fault) in its newest heartbeat or feedback.
+  bool all_holding() const;
 
   // Fault injection: the coordinator stops sending anything from now on (as if its process died).
   void GoSilent() { phase_ = CoordinatorPhase::kSilent; }

@@ -14,6 +14,16 @@
 
 namespace cdpr::sim {
 
+// One cable's columns of a row, from wherever they are known: the plant's truth in the simulation, the winches'
+// feedback in the coordinator (host_sim/realtime).
+struct CableLogRow {
+  double l0_command_m = 0;
+  double drum_length_m = 0;
+  double tension_n = 0;
+  double slope_rad = 0;
+  int state = -1;  // protocol::WinchState, -1: no controller
+};
+
 class CsvLog {
  public:
   CsvLog() = default;
@@ -30,6 +40,9 @@ class CsvLog {
   void Tick(std::int64_t k, std::int64_t t_ns, const robot::Vector3& target_m, const robot::Vector3& reached_m,
             double error_m, std::uint64_t bus_bits, const Plant& plant, const WinchPool& pool,
             const WinchReport* reports);
+  // The same row from its values: `cables` has one entry per cable.
+  void Row(std::int64_t k, std::int64_t t_ns, const robot::Vector3& target_m, const robot::Vector3& reached_m,
+           double error_m, std::uint64_t bus_bits, const CableLogRow* cables);
 
  private:
   std::FILE* f_ = nullptr;

@@ -43,10 +43,15 @@ class WinchNode {
   // One control tick: waits until the coordinator's frames up to `coordinator_frames_total` are in, then runs
   // the controller once at in.time_ns. false when the frames did not arrive within the timeout.
   bool Step(const PlantToWinch& in, std::uint64_t coordinator_frames_total, WinchToPlant* out, WinchReport* report);
+  // One control tick against the wall clock (host_sim/realtime's robot emulator): the controller runs at
+  // in.time_ns on whatever frames have arrived by then, waiting for none.
+  void StepNow(const PlantToWinch& in, WinchToPlant* out, WinchReport* report);
 
   const winch::WinchController& controller() const { return *controller_; }
 
  private:
+  void RunController(WinchToPlant* out, WinchReport* report);
+
   hal::sim::ManualClock clock_;
   std::unique_ptr<hal::host::HostCan> endpoint_;
   std::unique_ptr<LockstepCan> lockstep_;

@@ -1,0 +1,381 @@
+// cdpr_coordinator: the coordinator as a real-time program on a Linux PC (docs/realtime.md). The same
+// CoordinatorNode and SetpointStream as the lockstep simulation, driven by CLOCK_MONOTONIC: the protocol's
+// exchange on absolute sleeps, SCHED_FIFO and mlockall where permitted, the bus read without ever waiting for a
+// frame. Before motion: every winch present and its parameters read back against the robot file
+// (realtime/preflight.h). SIGINT, SIGTERM or a typed `stop` brings every winch to hold and waits for each to
+// confirm. Writes cdpr_sim's CSV log and summary (the platform from forward statics on the fed-back lengths),
+// plus the exchange timing.
+//   cdpr_coordinator [--bus URI] [--scenario S] [--robot FILE] [--trajectory CSV] [--feedback F] [--out DIR]
+// Exit: 0 completed without faults; 1 faults, or stopped before the end (the summary says which); 2 bad
+// arguments, a refused trajectory or bus, a winch missing or a parameter mismatch before motion.
+#include <poll.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coordinator/coordinator_node.h"
+#include "hal/host/bus.h"
+#include "protocol/frames.h"
+#include "realtime/bus_watch.h"
+#include "realtime/exchange_timing.h"
+#include "realtime/platform_estimate.h"
+#include "realtime/preflight.h"
+#include "realtime/scenario_options.h"
+#include "realtime/wall_clock.h"
+#include "sim/csv_log.h"
+#include "sim/loopback_guard.h"
+#include "sim/simulation.h"
+
+namespace {
+
+using cdpr::coordinator::CoordinatorPhase;
+using cdpr::realtime::MonotonicNs;
+
+volatile sig_atomic_t g_signal = 0;
+void OnSignal(int signal) { g_signal = signal; }
+
+constexpr const char* kHelp = R"(usage: cdpr_coordinator [options]
+The coordinator on a real bus against the wall clock: checks every winch and its parameters, runs the
+trajectory, stops on SIGINT, SIGTERM or a typed 'stop'.
+)";
+
+constexpr const char* kMoreHelp =
+    R"(  --out DIR              log.csv and summary.txt there (default out/realtime/<scenario>)
+  --json                 print the summary as JSON
+  --rt-priority N        SCHED_FIFO priority 1..99 where permitted (default 50)
+  --quiet                no progress line
+exit codes: 0 completed without faults; 1 faults, or stopped before the end (the summary says which);
+  2 bad arguments, a refused trajectory or bus, a winch missing or a parameter mismatch before motion
+)";
+
+int Usage(const std::string& message) {
+  std::fprintf(stderr, "cdpr_coordinator: %s\n(see cdpr_coordinator --help)\n", message.c_str());
+  return 2;
+}
+
+// After the trajectory ends, a fault or a stop: how long the winches have to confirm their hold.
+constexpr std::int64_t kConfirmTimeoutNs = 1'000'000'000;
+// The trajectory's end plus this is the run's limit (as cdpr_sim's).
+constexpr double kRunLimitAfterTrajectoryS = 10.0;
+
+// A line typed on stdin: true when it is `stop` (stdin is read without waiting; closed stdin is ignored).
+class StopReader {
+ public:
+  bool StopTyped() {
+    if (closed_) return false;
+    pollfd p{STDIN_FILENO, POLLIN, 0};
+    while (::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP)) != 0) {
+      char c = 0;
+      const ssize_t n = ::read(STDIN_FILENO, &c, 1);
+      if (n <= 0) {
+        closed_ = true;
+        return false;
+      }
+      if (c != '\n') {
+        line_ += c;
+        continue;
+      }
+      const bool stop = line_ == "stop";
+      line_.clear();
+      if (stop) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::string line_;
+  bool closed_ = false;
+};
+
+struct Options {
+  cdpr::realtime::ScenarioOptions scenario;
+  std::string out;
+  bool json = false, quiet = false;
+  int priority = 50;
+};
+
+// -1: run; else the exit code.
+int ParseCommandLine(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::string error;
+    if (a == "--help" || a == "-h") {
+      std::printf("%s%s%s", kHelp, cdpr::realtime::kScenarioOptionsHelp, kMoreHelp);
+      return 0;
+    }
+    const int taken = cdpr::realtime::TakeScenarioOption(argc, argv, &i, &o->scenario, &error);
+    if (taken < 0) return Usage(error);
+    if (taken > 0) continue;
+    if (a == "--json") {
+      o->json = true;
+    } else if (a == "--quiet") {
+      o->quiet = true;
+    } else if (a == "--out" && i + 1 < argc) {
+      o->out = argv[++i];
+    } else if (a == "--rt-priority" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long p = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != 0 || p < 1 || p > 99) return Usage("--rt-priority '" + v + "': expected 1..99");
+      o->priority = static_cast<int>(p);
+    } else {
+      return Usage("unknown option or missing value: '" + a + "'");
+    }
+  }
+  return -1;
+}
+
+// The run's figures the coordinator measures itself, into cdpr_sim's Summary.
+class RunRecord {
+ public:
+  RunRecord(cdpr::sim::Summary* s, int cables) : s_(*s), cables_(cables) {
+    s_.cable_count = cables;
+    s_.tension_min_n.assign(static_cast<std::size_t>(cables), 1e300);
+    s_.tension_max_n.assign(static_cast<std::size_t>(cables), -1e300);
+  }
+  void Running(double error_m, const cdpr::coordinator::CoordinatorNode& node) {
+    s_.tracking_max_mm = std::max(s_.tracking_max_mm, error_m * 1e3);
+    sq_sum_ += error_m * error_m * 1e6;
+    ++count_;
+    for (int i = 0; i < cables_; ++i) {
+      const double t = static_cast<double>(node.winch(i + 1).feedback.tension_n);
+      s_.tension_min_n[static_cast<std::size_t>(i)] = std::min(s_.tension_min_n[static_cast<std::size_t>(i)], t);
+      s_.tension_max_n[static_cast<std::size_t>(i)] = std::max(s_.tension_max_n[static_cast<std::size_t>(i)], t);
+    }
+  }
+  void Finish() {
+    s_.tracking_rms_mm = count_ > 0 ? std::sqrt(sq_sum_ / static_cast<double>(count_)) : 0;
+    for (int i = 0; i < cables_; ++i) {
+      if (s_.tension_min_n[static_cast<std::size_t>(i)] > s_.tension_max_n[static_cast<std::size_t>(i)]) {
+        s_.tension_min_n[static_cast<std::size_t>(i)] = s_.tension_max_n[static_cast<std::size_t>(i)] = 0;
+      }
+    }
+  }
+
+ private:
+  cdpr::sim::Summary& s_;
+  int cables_;
+  double sq_sum_ = 0;
+  std::int64_t count_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const int rc = ParseCommandLine(argc, argv, &o); rc >= 0) return rc;
+  if (const std::string refused = cdpr::sim::RefuseUdpOutsidePrivateNamespace(
+          o.scenario.bus, "run it through scripts/realtime_demo.sh, which creates a private namespace");
+      !refused.empty()) {
+    return Usage(refused);
+  }
+  cdpr::realtime::RunPlan plan;
+  std::string error;
+  if (!cdpr::realtime::MakeRunPlan(o.scenario, &plan, &error)) return Usage(error);
+  const cdpr::sim::Scenario& s = plan.scenario;
+  const int m = plan.robot.cable_count;
+  const std::string out = o.out.empty() ? "out/realtime/" + s.name : o.out;
+
+  std::vector<cdpr::winch::WinchConfig> expected(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    if (!plan.WinchConfigOf(i, 0.0, &expected[static_cast<std::size_t>(i)], &error)) return Usage(error);
+  }
+  std::unique_ptr<cdpr::hal::host::HostCan> endpoint = cdpr::hal::host::OpenBus(o.scenario.bus, error);
+  if (!endpoint) return Usage("--bus " + o.scenario.bus + ": " + error);
+  cdpr::realtime::BusWatch bus(*endpoint);
+
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+  for (const std::string& note : cdpr::realtime::EnterRealtime(o.priority)) {
+    std::fprintf(stderr, "cdpr_coordinator: %s\n", note.c_str());
+  }
+
+  const cdpr::realtime::PreflightResult pre = cdpr::realtime::RunPreflight(
+      bus, expected, cdpr::realtime::PreflightOptions{}, MonotonicNs, cdpr::realtime::SleepUntilNs);
+  std::fprintf(stderr, "cdpr_coordinator: before motion: %s", pre.Describe().c_str());
+  if (!pre.ok || !pre.missing_nodes.empty()) {
+    std::fprintf(stderr, "cdpr_coordinator: refusing to move: %s",
+                 pre.missing_nodes.empty() ? "the winches' parameters differ from the robot file\n"
+                                           : "not every winch is on the bus\n");
+    return 2;
+  }
+
+  const cdpr::coordinator::CoordinatorConfig cc = cdpr::sim::CoordinatorConfigOf(s, m);
+  cdpr::coordinator::CoordinatorNode node(cc, bus, plan.stream->AsSource(), plan.motion.trajectory.duration_s());
+  plan.stream->AttachFeedback(&node);
+  cdpr::realtime::PlatformEstimate estimate(plan.robot, plan.plan0.pose);
+
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  cdpr::sim::CsvLog log;
+  const std::int64_t period_ns = cc.exchange_period_ns;
+  const std::int64_t log_every = std::max<std::int64_t>(1, std::llround(s.log_period_s * 1e9) / period_ns);
+  if (!log.Open(out + "/log.csv", m, log_every, static_cast<double>(period_ns) * 1e-9)) {
+    return Usage("cannot write " + out + "/log.csv");
+  }
+
+  cdpr::sim::Summary summary;
+  summary.scenario = s.name;
+  summary.model = cdpr::coordinator::LengthModelName(s.model);
+  summary.feedback = o.scenario.feedback.empty() ? (s.feedback == cdpr::winch::FeedbackUse::kPlannedTension ? "planned"
+                                                    : s.feedback == cdpr::winch::FeedbackUse::kBlend        ? "blend"
+                                                                                                     : "measured")
+                                                 : o.scenario.feedback;
+  summary.bus = o.scenario.bus;
+  summary.mode = "real time (cdpr_coordinator)";
+  summary.platform = s.platform == cdpr::sim::PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
+  summary.mass_kg = s.mass_kg;
+  summary.tension_bound_min_n = plan.robot.cable.tension_min_n;
+  summary.tension_bound_max_n = plan.robot.cable.tension_max_n;
+  RunRecord record(&summary, m);
+  cdpr::realtime::ExchangeTiming timing;
+  StopReader stdin_stop;
+
+  const double limit_s = plan.motion.trajectory.duration_s() + kRunLimitAfterTrajectoryS;
+  const std::int64_t t0 = MonotonicNs();
+  std::int64_t due = t0, end_since = -1;
+  std::string stop_reason;
+  int last_progress = -1;
+  cdpr::robot::Vector3 com = estimate.center_of_mass_m();
+  bool estimate_failed = false;
+  for (std::int64_t k = 0;; ++k) {
+    cdpr::realtime::SleepUntilNs(due);
+    const std::int64_t wake = MonotonicNs();
+    const std::int64_t t = wake - t0;
+    if (g_signal != 0 && stop_reason.empty()) {
+      stop_reason = g_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      node.RequestStop();
+    }
+    if (stdin_stop.StopTyped() && stop_reason.empty()) {
+      stop_reason = "'stop' typed";
+      node.RequestStop();
+    }
+    const std::uint64_t late_before = bus.late_frames();
+    node.Step(t);
+    for (std::uint64_t i = late_before; i < bus.late_frames(); ++i) timing.LateFrame();
+
+    const double traj_t = node.trajectory_time_s(t);
+    // The feedback in hand was sampled at the previous Sync, one exchange period ago: the platform it gives is
+    // compared with the target of that instant.
+    const cdpr::coordinator::TrajectorySample target =
+        plan.motion.trajectory.Sample(node.trajectory_time_s(t - cc.exchange_period_ns));
+    if (k % log_every == 0) {
+      double lengths[cdpr::coordinator::kMaxWinches];
+      cdpr::sim::CableLogRow cables[cdpr::coordinator::kMaxWinches];
+      bool fed_back = true;
+      for (int i = 0; i < m; ++i) {
+        const cdpr::coordinator::WinchView& w = node.winch(i + 1);
+        fed_back = fed_back && w.feedback_count > 0;
+        lengths[i] = static_cast<double>(w.feedback.unstrained_length_m);
+        cables[i] = cdpr::sim::CableLogRow{node.commanded_length_m(i + 1), lengths[i], w.feedback.tension_n,
+                                           w.feedback.slope_rad, w.heard ? static_cast<int>(w.state) : -1};
+      }
+      if (fed_back && !estimate_failed) {
+        std::string why;
+        if (estimate.Update(lengths, plan.motion.masses.At(traj_t), &why)) {
+          com = estimate.center_of_mass_m();
+        } else {
+          estimate_failed = true;
+          summary.warnings.push_back("platform estimate stopped at t = " + std::to_string(t * 1e-9) + " s: " + why);
+        }
+      }
+      const double e = (com - target.position_m).norm();
+      if (node.phase() == CoordinatorPhase::kRunning) record.Running(e, node);
+      log.Row(k / log_every * log_every, t, target.position_m, com, e, bus.nominal_bits(), cables);
+      if (!o.quiet && !o.json) {
+        const int pct = static_cast<int>(100.0 * traj_t / plan.motion.trajectory.duration_s());
+        if (pct != last_progress && pct % 5 == 0) {
+          last_progress = pct;
+          std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", s.name.c_str(), traj_t,
+                       plan.motion.trajectory.duration_s(), cdpr::coordinator::PhaseName(node.phase()), e * 1e3);
+        }
+      }
+    }
+
+    const CoordinatorPhase phase = node.phase();
+    const bool ended = phase == CoordinatorPhase::kFinished || phase == CoordinatorPhase::kFaulted ||
+                       phase == CoordinatorPhase::kStopped;
+    if (ended && end_since < 0) end_since = t;
+    const std::int64_t done = MonotonicNs();
+    due += period_ns;
+    timing.Exchange(wake, done, due);
+    // A wake-up later than a whole period: the missed exchanges are not sent late in a burst.
+    while (due <= done) due += period_ns;
+    if (ended && (node.all_holding() || phase == CoordinatorPhase::kFinished) && t - end_since >= 200'000'000) break;
+    if (ended && t - end_since >= kConfirmTimeoutNs) break;
+    if (static_cast<double>(t) * 1e-9 > limit_s) {
+      summary.error = "the run did not finish within the trajectory's duration + 10 s";
+      break;
+    }
+  }
+  if (!o.quiet && !o.json) std::fprintf(stderr, "\n");
+  const std::int64_t t_end = MonotonicNs() - t0;
+  record.Finish();
+
+  summary.simulated_s = static_cast<double>(t_end) * 1e-9;
+  summary.wall_s = summary.simulated_s;
+  summary.realtime_factor = 1.0;
+  summary.completed = node.done();
+  summary.has_orientation = plan.motion.trajectory.has_orientation();
+  summary.final_dx_mm = (com - plan.motion.trajectory.waypoints().back()).norm() * 1e3;
+  summary.nu_max = plan.stream->nu_max();
+  summary.eta_max = plan.stream->eta_max();
+  summary.bus_frames = bus.frames();
+  summary.bus_load_percent = static_cast<double>(bus.nominal_bits()) / summary.simulated_s / 1e6 * 100.0;
+  const cdpr::realtime::TimingFigures figures = timing.Figures();
+  summary.deadline_misses = figures.deadline_misses;
+  for (const cdpr::coordinator::FaultEvent& f : node.faults()) {
+    cdpr::sim::FaultRecord r;
+    r.time_s = static_cast<double>(f.time_ns) * 1e-9;
+    r.node = f.node;
+    r.code = cdpr::protocol::Name(f.code);
+    r.winch_code = f.winch_code == cdpr::protocol::FaultCode::kNone ? "" : cdpr::protocol::Name(f.winch_code);
+    r.detail = static_cast<double>(f.detail);
+    summary.faults.push_back(r);
+  }
+  for (int i = 0; i < m; ++i) {
+    const cdpr::coordinator::WinchView& w = node.winch(i + 1);
+    summary.final_winch_states.push_back(w.heard ? static_cast<int>(w.state) : -1);
+    summary.final_winch_faults.push_back(cdpr::protocol::Name(w.fault_code));
+  }
+  const bool stopped = node.phase() == CoordinatorPhase::kStopped;
+  const bool holding = node.all_holding();
+  std::string ending;
+  if (stopped) {
+    ending = "stop: " + stop_reason + ", every winch " + (holding ? "confirmed hold" : "did NOT confirm hold") + "\n";
+  } else if (node.phase() == CoordinatorPhase::kFaulted) {
+    ending = std::string("stop: fault, every winch ") + (holding ? "confirmed hold" : "did NOT confirm hold") + "\n";
+  }
+  const double nominal_ms = static_cast<double>(period_ns) * 1e-6;
+  std::string text = o.json ? cdpr::sim::SummaryJson(summary) : cdpr::sim::SummaryText(summary);
+  if (o.json) {
+    text.pop_back();  // the closing brace: the timing and the stop go in the same object
+    text += ", \"timing\": " + cdpr::realtime::TimingJson(figures) +
+            ", \"stopped\": " + (stopped ? "\"" + stop_reason + "\"" : std::string("null")) +
+            ", \"all_holding\": " + (holding ? "true" : "false") + "}\n";
+  } else {
+    text += cdpr::realtime::TimingText(figures, nominal_ms) + ending + "log: " + out + "/log.csv\n";
+  }
+  std::fputs(text.c_str(), stdout);
+  if (std::FILE* f = std::fopen((out + "/summary.txt").c_str(), "w")) {
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  if (!summary.error.empty()) {
+    std::fprintf(stderr, "cdpr_coordinator: %s\n", summary.error.c_str());
+    return 1;
+  }
+  return summary.completed && summary.faults.empty() ? 0 : 1;
+}

@@ -1,0 +1,53 @@
+// What every program that runs a scenario builds from it alike: the lockstep simulation (simulation.h) and the
+// real-time pair (host_sim/realtime: cdpr_coordinator on one side of the bus, cdpr_robot_emulator on the
+// other). The coordinator's side: the motion (trajectory and mass schedule), the setpoint stream's
+// configuration and the whole-trajectory check, the CAN node's configuration. The robot's side: each winch's
+// configuration and the plant's.
+#pragma once
+
+#include <string>
+
+#include "coordinator/coordinator_node.h"
+#include "coordinator/setpoint_planner.h"
+#include "coordinator/setpoint_stream.h"
+#include "coordinator/trajectory.h"
+#include "robot/robot_model.h"
+#include "sim/plant.h"
+#include "sim/scenario.h"
+#include "winch/config.h"
+
+namespace cdpr::sim {
+
+// The trajectory (waypoints or the user's poses) with the start and end holds, and the mass known along it.
+struct Motion {
+  coordinator::MassSchedule masses;
+  coordinator::Trajectory trajectory;
+  double end_hold_s = 0;  // the scenario's, plus the payload sweep's steps
+};
+
+bool BuildMotion(const Scenario& scenario, const robot::RobotModel& robot, Motion* out, std::string* error);
+
+// The setpoint stream the coordinator runs for `scenario` with the winches' shared configuration.
+coordinator::SetpointStreamConfig StreamConfigOf(const Scenario& scenario, const winch::WinchConfig& shared);
+
+// The whole trajectory checked before anything moves (every 10 ms and every row: the frame's box, the winches'
+// speed and acceleration, the profile limits, the planner), then the plan of its start pose. false with
+// `error` naming the first problems.
+bool CheckMotion(const Scenario& scenario, const Motion& motion, const winch::WinchConfig& shared,
+                 const coordinator::SetpointStreamConfig& stream_config, coordinator::SetpointStream& stream,
+                 coordinator::PosePlan* plan0, std::string* error);
+
+// The coordinator's CAN node for `winch_count` winches at the scenario's exchange rate.
+coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& scenario, int winch_count);
+
+// Winch `i` (0-based, node i + 1) of the robot: its exit point, cable, drum and the scenario's model and rates,
+// before the scenario's `winch_parameters` (ApplyWinchParameters). `length_at_zero_count_m`: the drum's.
+winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& scenario,
+                                   double length_at_zero_count_m);
+
+// The plant of `scenario`: `plant_robot` is the truth (its cables' stiffness), `robot` what is believed (its
+// platform and drums); `mass_kg` everything the cables carry at the start.
+PlantConfig PlantConfigOf(const Scenario& scenario, const robot::RobotModel& robot,
+                          const robot::RobotModel& plant_robot, double mass_kg);
+
+}  // namespace cdpr::sim
