@@ -22,7 +22,7 @@ if [ "${1:-}" = --inside ]; then  # the part that runs in the namespace (or on S
   args=("$@")
   for ((i = 0; i < ${#args[@]}; i++)); do
     case "${args[$i]}" in
-      --bus | --scenario | --robot | --trajectory | --feedback | --model | --platform)
+      --bus | --scenario | --robot | --trajectory | --feedback | --model | --platform | --winch-parameter)
         emulator_args+=("${args[$i]}" "${args[$((i + 1))]:-}") ;;
     esac
   done

@@ -52,7 +52,11 @@ trajectory, stops on SIGINT, SIGTERM or a typed 'stop'.
 constexpr const char* kMoreHelp =
     R"(  --out DIR              log.csv and summary.txt there (default out/realtime/<scenario>)
   --json                 print the summary as JSON
+  --target-log FILE      the target centre of mass at every exchange while the trajectory runs:
+                         monotonic_ns,x_m,y_m,z_m (joined with cdpr_robot_emulator --truth-log)
   --rt-priority N        SCHED_FIFO priority 1..99 where permitted (default 50)
+  --feedback-timeout S   a winch whose feedback is missing this long stops the run (default 0.03, the
+                         protocol's 7.5 exchanges; a machine whose scheduler stalls longer needs more)
   --quiet                no progress line
 exit codes: 0 completed without faults; 1 faults, or stopped before the end (the summary says which);
   2 bad arguments, a refused trajectory or bus, a winch missing or a parameter mismatch before motion
@@ -99,9 +103,10 @@ class StopReader {
 
 struct Options {
   cdpr::realtime::ScenarioOptions scenario;
-  std::string out;
+  std::string out, target_log;
   bool json = false, quiet = false;
   int priority = 50;
+  double feedback_timeout_s = 0;  // 0: CoordinatorConfig's
 };
 
 // -1: run; else the exit code.
@@ -120,8 +125,17 @@ int ParseCommandLine(int argc, char** argv, Options* o) {
       o->json = true;
     } else if (a == "--quiet") {
       o->quiet = true;
+    } else if (a == "--target-log" && i + 1 < argc) {
+      o->target_log = argv[++i];
     } else if (a == "--out" && i + 1 < argc) {
       o->out = argv[++i];
+    } else if (a == "--feedback-timeout" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      o->feedback_timeout_s = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != 0 || !(o->feedback_timeout_s >= 0.008) || o->feedback_timeout_s > 10) {
+        return Usage("--feedback-timeout '" + v + "': expected 0.008..10 s (at least two exchanges)");
+      }
     } else if (a == "--rt-priority" && i + 1 < argc) {
       const std::string v = argv[++i];
       char* end = nullptr;
@@ -135,6 +149,20 @@ int ParseCommandLine(int argc, char** argv, Options* o) {
   return -1;
 }
 
+// A wake-up this many periods after the previous one is a stall of this program (the scheduler, the machine):
+// the winches went without setpoints meanwhile and need a while to catch up (their speed and acceleration
+// limits), kAfterStallNs measured (docs/realtime.md).
+constexpr std::int64_t kStallPeriods = 2;
+constexpr std::int64_t kAfterStallNs = 1'000'000'000;
+
+// The tracking error away from stalls: what the pair does when it keeps time.
+struct InTimeTracking {
+  double max_mm = 0, sq_sum = 0;
+  std::int64_t count = 0, excluded = 0;
+  int stalls = 0;
+  double rms_mm() const { return count > 0 ? std::sqrt(sq_sum / static_cast<double>(count)) : 0; }
+};
+
 // The run's figures the coordinator measures itself, into cdpr_sim's Summary.
 class RunRecord {
  public:
@@ -143,7 +171,14 @@ class RunRecord {
     s_.tension_min_n.assign(static_cast<std::size_t>(cables), 1e300);
     s_.tension_max_n.assign(static_cast<std::size_t>(cables), -1e300);
   }
-  void Running(double error_m, const cdpr::coordinator::CoordinatorNode& node) {
+  void Running(double error_m, const cdpr::coordinator::CoordinatorNode& node, bool after_stall) {
+    if (after_stall) {
+      ++in_time_.excluded;
+    } else {
+      in_time_.max_mm = std::max(in_time_.max_mm, error_m * 1e3);
+      in_time_.sq_sum += error_m * error_m * 1e6;
+      ++in_time_.count;
+    }
     s_.tracking_max_mm = std::max(s_.tracking_max_mm, error_m * 1e3);
     sq_sum_ += error_m * error_m * 1e6;
     ++count_;
@@ -153,6 +188,8 @@ class RunRecord {
       s_.tension_max_n[static_cast<std::size_t>(i)] = std::max(s_.tension_max_n[static_cast<std::size_t>(i)], t);
     }
   }
+  void Stall() { ++in_time_.stalls; }
+  const InTimeTracking& in_time() const { return in_time_; }
   void Finish() {
     s_.tracking_rms_mm = count_ > 0 ? std::sqrt(sq_sum_ / static_cast<double>(count_)) : 0;
     for (int i = 0; i < cables_; ++i) {
@@ -167,6 +204,7 @@ class RunRecord {
   int cables_;
   double sq_sum_ = 0;
   std::int64_t count_ = 0;
+  InTimeTracking in_time_;
 };
 
 }  // namespace
@@ -212,7 +250,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const cdpr::coordinator::CoordinatorConfig cc = cdpr::sim::CoordinatorConfigOf(s, m);
+  cdpr::coordinator::CoordinatorConfig cc = cdpr::sim::CoordinatorConfigOf(s, m);
+  if (o.feedback_timeout_s > 0) cc.feedback_timeout_ns = std::llround(o.feedback_timeout_s * 1e9);
   cdpr::coordinator::CoordinatorNode node(cc, bus, plan.stream->AsSource(), plan.motion.trajectory.duration_s());
   plan.stream->AttachFeedback(&node);
   cdpr::realtime::PlatformEstimate estimate(plan.robot, plan.plan0.pose);
@@ -226,6 +265,12 @@ int main(int argc, char** argv) {
     return Usage("cannot write " + out + "/log.csv");
   }
 
+  std::FILE* target_log = nullptr;
+  if (!o.target_log.empty()) {
+    target_log = std::fopen(o.target_log.c_str(), "w");
+    if (target_log == nullptr) return Usage("--target-log: cannot write '" + o.target_log + "'");
+    std::fprintf(target_log, "monotonic_ns,x_m,y_m,z_m\n");
+  }
   cdpr::sim::Summary summary;
   summary.scenario = s.name;
   summary.model = cdpr::coordinator::LengthModelName(s.model);
@@ -245,15 +290,21 @@ int main(int argc, char** argv) {
 
   const double limit_s = plan.motion.trajectory.duration_s() + kRunLimitAfterTrajectoryS;
   const std::int64_t t0 = MonotonicNs();
-  std::int64_t due = t0, end_since = -1;
+  std::int64_t due = t0, end_since = -1, previous_wake = -1, last_stall = -1;
   std::string stop_reason;
   int last_progress = -1;
   cdpr::robot::Vector3 com = estimate.center_of_mass_m();
   bool estimate_failed = false;
+  std::int64_t estimate_ns = 0;  // the instant `com` is of
   for (std::int64_t k = 0;; ++k) {
     cdpr::realtime::SleepUntilNs(due);
     const std::int64_t wake = MonotonicNs();
     const std::int64_t t = wake - t0;
+    if (previous_wake >= 0 && wake - previous_wake > kStallPeriods * period_ns) {
+      last_stall = t;
+      record.Stall();
+    }
+    previous_wake = wake;
     if (g_signal != 0 && stop_reason.empty()) {
       stop_reason = g_signal == SIGINT ? "SIGINT" : "SIGTERM";
       node.RequestStop();
@@ -263,14 +314,15 @@ int main(int argc, char** argv) {
       node.RequestStop();
     }
     const std::uint64_t late_before = bus.late_frames();
+    bus.SetNowNs(t);
     node.Step(t);
     for (std::uint64_t i = late_before; i < bus.late_frames(); ++i) timing.LateFrame();
 
     const double traj_t = node.trajectory_time_s(t);
-    // The feedback in hand was sampled at the previous Sync, one exchange period ago: the platform it gives is
-    // compared with the target of that instant.
-    const cdpr::coordinator::TrajectorySample target =
-        plan.motion.trajectory.Sample(node.trajectory_time_s(t - cc.exchange_period_ns));
+    if (target_log != nullptr && node.phase() == CoordinatorPhase::kRunning) {
+      const cdpr::robot::Vector3 p = plan.motion.trajectory.Sample(traj_t).position_m;
+      std::fprintf(target_log, "%lld,%.6f,%.6f,%.6f\n", static_cast<long long>(wake), p.x(), p.y(), p.z());
+    }
     if (k % log_every == 0) {
       double lengths[cdpr::coordinator::kMaxWinches];
       cdpr::sim::CableLogRow cables[cdpr::coordinator::kMaxWinches];
@@ -282,17 +334,28 @@ int main(int argc, char** argv) {
         cables[i] = cdpr::sim::CableLogRow{node.commanded_length_m(i + 1), lengths[i], w.feedback.tension_n,
                                            w.feedback.slope_rad, w.heard ? static_cast<int>(w.state) : -1};
       }
-      if (fed_back && !estimate_failed) {
+      // The platform from lengths sampled at one Sync (every winch's feedback answers the same one), compared
+      // with the target of that Sync's instant; when they answer different Syncs (a late frame), the last
+      // estimate and its instant are kept.
+      const std::uint8_t sequence = node.winch(1).feedback.sequence;
+      for (int i = 2; i <= m; ++i) fed_back = fed_back && node.winch(i).feedback.sequence == sequence;
+      const std::int64_t sampled_ns = bus.SyncSentNs(sequence);
+      if (fed_back && sampled_ns >= 0 && !estimate_failed) {
         std::string why;
-        if (estimate.Update(lengths, plan.motion.masses.At(traj_t), &why)) {
+        if (estimate.Update(lengths, plan.motion.masses.At(node.trajectory_time_s(sampled_ns)), &why)) {
           com = estimate.center_of_mass_m();
+          estimate_ns = sampled_ns;
         } else {
           estimate_failed = true;
           summary.warnings.push_back("platform estimate stopped at t = " + std::to_string(t * 1e-9) + " s: " + why);
         }
       }
+      const cdpr::coordinator::TrajectorySample target =
+          plan.motion.trajectory.Sample(node.trajectory_time_s(estimate_ns));
       const double e = (com - target.position_m).norm();
-      if (node.phase() == CoordinatorPhase::kRunning) record.Running(e, node);
+      if (node.phase() == CoordinatorPhase::kRunning) {
+        record.Running(e, node, last_stall >= 0 && t - last_stall < kAfterStallNs);
+      }
       log.Row(k / log_every * log_every, t, target.position_m, com, e, bus.nominal_bits(), cables);
       if (!o.quiet && !o.json) {
         const int pct = static_cast<int>(100.0 * traj_t / plan.motion.trajectory.duration_s());
@@ -321,6 +384,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!o.quiet && !o.json) std::fprintf(stderr, "\n");
+  if (target_log != nullptr) std::fclose(target_log);
   const std::int64_t t_end = MonotonicNs() - t0;
   record.Finish();
 
@@ -335,6 +399,20 @@ int main(int argc, char** argv) {
   summary.bus_frames = bus.frames();
   summary.bus_load_percent = static_cast<double>(bus.nominal_bits()) / summary.simulated_s / 1e6 * 100.0;
   const cdpr::realtime::TimingFigures figures = timing.Figures();
+  const InTimeTracking& in_time = record.in_time();
+  char in_time_text[400];
+  std::snprintf(in_time_text, sizeof in_time_text,
+                "tracking error of Pc away from stalls: max %.3f mm, rms %.3f mm (%d stalls longer than %lld "
+                "periods; %.1f s after each left out, %.1f %% of the samples)\n",
+                in_time.max_mm, in_time.rms_mm(), in_time.stalls, static_cast<long long>(kStallPeriods),
+                static_cast<double>(kAfterStallNs) * 1e-9,
+                100.0 * static_cast<double>(in_time.excluded) /
+                    static_cast<double>(std::max<std::int64_t>(1, in_time.excluded + in_time.count)));
+  char in_time_json[300];
+  std::snprintf(in_time_json, sizeof in_time_json,
+                "{\"max_mm\": %.4f, \"rms_mm\": %.4f, \"stalls\": %d, \"samples\": %lld, \"left_out\": %lld}",
+                in_time.max_mm, in_time.rms_mm(), in_time.stalls, static_cast<long long>(in_time.count),
+                static_cast<long long>(in_time.excluded));
   summary.deadline_misses = figures.deadline_misses;
   for (const cdpr::coordinator::FaultEvent& f : node.faults()) {
     cdpr::sim::FaultRecord r;
@@ -363,10 +441,11 @@ int main(int argc, char** argv) {
   if (o.json) {
     text.pop_back();  // the closing brace: the timing and the stop go in the same object
     text += ", \"timing\": " + cdpr::realtime::TimingJson(figures) +
+            ", \"tracking_away_from_stalls\": " + in_time_json + ", \"t0_monotonic_ns\": " + std::to_string(t0) +
             ", \"stopped\": " + (stopped ? "\"" + stop_reason + "\"" : std::string("null")) +
             ", \"all_holding\": " + (holding ? "true" : "false") + "}\n";
   } else {
-    text += cdpr::realtime::TimingText(figures, nominal_ms) + ending + "log: " + out + "/log.csv\n";
+    text += cdpr::realtime::TimingText(figures, nominal_ms) + in_time_text + ending + "log: " + out + "/log.csv\n";
   }
   std::fputs(text.c_str(), stdout);
   if (std::FILE* f = std::fopen((out + "/summary.txt").c_str(), "w")) {

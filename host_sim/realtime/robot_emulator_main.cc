@@ -36,6 +36,8 @@ The scenario's plant and its winch controllers on the bus, at the control rate a
 
 constexpr const char* kMoreHelp = R"(  --duration S           stop after S s (default: run until SIGINT or SIGTERM)
   --rt-priority N        SCHED_FIFO priority 1..99 where permitted (default 40)
+  --truth-log FILE       the platform's true centre of mass every 10 ms: monotonic_ns,x_m,y_m,z_m (CLOCK_MONOTONIC,
+                         to be joined with cdpr_coordinator --target-log: the tracking error a laser tracker sees)
 A stall longer than kMaxCatchUpS (1 s) is not caught up: the schedule restarts from the wake-up.
 )";
 
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
   cdpr::realtime::ScenarioOptions options;
   double duration_s = 0;
   int priority = 40;
+  std::string truth_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     std::string error;
@@ -64,6 +67,10 @@ int main(int argc, char** argv) {
     const int taken = cdpr::realtime::TakeScenarioOption(argc, argv, &i, &options, &error);
     if (taken < 0) return Usage(error);
     if (taken > 0) continue;
+    if (a == "--truth-log" && i + 1 < argc) {
+      truth_path = argv[++i];
+      continue;
+    }
     if ((a == "--duration" || a == "--rt-priority") && i + 1 < argc) {
       char* end = nullptr;
       const std::string v = argv[++i];
@@ -109,6 +116,12 @@ int main(int argc, char** argv) {
                                                     &error)) {
       return Usage("--bus " + options.bus + ": " + error);
     }
+  }
+  std::FILE* truth = nullptr;
+  if (!truth_path.empty()) {
+    truth = std::fopen(truth_path.c_str(), "w");
+    if (truth == nullptr) return Usage("--truth-log: cannot write '" + truth_path + "'");
+    std::fprintf(truth, "monotonic_ns,x_m,y_m,z_m\n");
   }
   struct sigaction action {};
   action.sa_handler = OnSignal;
@@ -164,6 +177,10 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
         last_state[n] = reports[n].state;
       }
+    }
+    if (truth != nullptr && k % 10 == 0) {
+      const cdpr::robot::Vector3 c = plant.center_of_mass_m();
+      std::fprintf(truth, "%lld,%.6f,%.6f,%.6f\n", static_cast<long long>(now_ns), c.x(), c.y(), c.z());
     }
     if (!plant.Step(dt_s, io.data(), &error)) {
       std::printf("emulator: the plant stopped: %s\n", error.c_str());

@@ -1,5 +1,8 @@
 #include "realtime/scenario_options.h"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "coordinator/pose_csv.h"
 #include "sim/scenario_robot.h"
 
@@ -7,6 +10,18 @@ namespace cdpr::realtime {
 
 int TakeScenarioOption(int argc, char** argv, int* i, ScenarioOptions* o, std::string* error) {
   const std::string a = argv[*i];
+  if (a == "--winch-parameter") {
+    const std::string v = *i + 1 < argc ? argv[++*i] : "";
+    const std::size_t eq = v.find('=');
+    char* end = nullptr;
+    const double value = eq == std::string::npos ? NAN : std::strtod(v.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || end == v.c_str() + eq + 1 || *end != 0 || !std::isfinite(value)) {
+      *error = "--winch-parameter '" + v + "': expected NAME=VALUE (a winch/config.h parameter and a number)";
+      return -1;
+    }
+    o->winch_parameters.emplace_back(v.substr(0, eq), value);
+    return 1;
+  }
   std::string* target = a == "--bus"          ? &o->bus
                         : a == "--scenario"   ? &o->scenario
                         : a == "--robot"      ? &o->robot_file
@@ -34,6 +49,7 @@ bool LoadScenarioOf(const ScenarioOptions& o, sim::Scenario* s, std::string* err
     return false;
   }
   if (!o.robot_file.empty()) s->robot_file = o.robot_file;
+  s->winch_parameters.insert(s->winch_parameters.end(), o.winch_parameters.begin(), o.winch_parameters.end());
   if (!o.trajectory_csv.empty()) {
     if (!coordinator::LoadPoseCsv(o.trajectory_csv, &s->poses, error)) {
       *error = "--trajectory '" + o.trajectory_csv + "': " + *error;

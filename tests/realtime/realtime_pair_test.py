@@ -26,6 +26,12 @@ cases = sys.argv[8:] or ["mismatch", "stop", "kill", "stall", "main"]
 os.makedirs(out_dir, exist_ok=True)
 BUS = "udp:239.74.163.2:43113"
 WINCHES = 8
+# The protocol's timeouts (the winch's setpoint 20 ms, the coordinator's feedback 30 ms) are shorter than the
+# stalls of a loaded shared CI machine (28-30 ms measured with 20 runnable processes on 2 cores), which stop a
+# run there as they would stop the robot. The runs that must complete give both sides 250 ms; the stall case
+# keeps the coordinator's 30 ms, which its 50 ms stall must trip.
+TOLERANT_WINCHES = ["--winch-parameter", "setpoint_timeout_s=0.25"]
+TOLERANT_COORDINATOR = TOLERANT_WINCHES + ["--feedback-timeout", "0.25"]
 failures = []
 
 
@@ -38,10 +44,10 @@ def check(ok, what):
 class Emulator:
     """The emulator process, its output read as it comes: each winch's newest state and when it changed."""
 
-    def __init__(self, scenario, name):
+    def __init__(self, scenario, name, options=()):
         self.log = open(os.path.join(out_dir, name + "_emulator.txt"), "w")
-        self.proc = subprocess.Popen([emulator, "--bus", BUS, "--scenario", scenario], stdout=subprocess.PIPE,
-                                     text=True)
+        self.proc = subprocess.Popen([emulator, "--bus", BUS, "--scenario", scenario, *TOLERANT_WINCHES, *options],
+                                     stdout=subprocess.PIPE, text=True)
         self.state = {}
         self.changed_ns = {}
         self.lines = []
@@ -124,28 +130,80 @@ def fault_codes(s):
     return [f["code"] for f in s.get("faults", [])]
 
 
+def read_csv(path):
+    rows = [line.strip().split(",") for line in open(path)][1:]
+    return [(int(r[0]), float(r[1]), float(r[2]), float(r[3])) for r in rows if len(r) == 4]
+
+
+def truth_tracking(target_rows, truth_rows):
+    """|true Pc - target| at every exchange of the running trajectory, the truth interpolated linearly between
+    its 10 ms samples (at 0.5 m/s the interpolation is exact on a straight move, and off by at most a_max
+    (10 ms)^2 / 8 = 6 um at 0.5 m/s^2). Returns (max, rms) over all exchanges and over those at least 1 s
+    after a stall (an exchange more than 8 ms after the one before), and the counts."""
+    truth_t = [r[0] for r in truth_rows]
+    errors, away = [], []
+    last_stall, previous = None, None
+    j = 0
+    for t, x, y, z in target_rows:
+        if previous is not None and t - previous > 8_000_000:
+            last_stall = t
+        previous = t
+        while j + 1 < len(truth_t) and truth_t[j + 1] < t:
+            j += 1
+        if j + 1 >= len(truth_t) or truth_t[j] > t:
+            continue
+        a, b = truth_rows[j], truth_rows[j + 1]
+        w = (t - a[0]) / (b[0] - a[0])
+        e = sum((a[k] + w * (b[k] - a[k]) - p) ** 2 for k, p in ((1, x), (2, y), (3, z))) ** 0.5 * 1e3
+        errors.append(e)
+        if last_stall is None or t - last_stall >= 1_000_000_000:
+            away.append(e)
+
+    def stats(v):
+        return (max(v), (sum(e * e for e in v) / len(v)) ** 0.5) if v else (float("nan"), float("nan"))
+    return stats(errors), stats(away), len(errors), len(away)
+
+
 def case_main():
+    # The reference: cdpr_sim on the same scenario in lockstep, the plant's truth against the target.
     lockstep = subprocess.run([cdpr_sim, "--scenario", main_scenario, "--bus", "inproc:", "--in-process", "--quiet",
                                "--json", "--out", os.path.join(out_dir, "lockstep")], capture_output=True, text=True)
-    reference = json.loads(lockstep.stdout)["tracking_max_mm"]
-    emu = Emulator(main_scenario, "main")
-    rc, out, _ = finish(start_coordinator(main_scenario, "main"), timeout_s=120)
+    reference = json.loads(lockstep.stdout)
+    truth_path = os.path.join(out_dir, "main_truth.csv")
+    target_path = os.path.join(out_dir, "main_target.csv")
+    emu = Emulator(main_scenario, "main", ["--truth-log", truth_path])
+    rc, out, _ = finish(start_coordinator(main_scenario, "main", TOLERANT_COORDINATOR + ["--target-log", target_path]),
+                        timeout_s=120)
     emu.stop()
     s = summary_of(out)
     check(rc == 0, "main: the coordinator exits 0 (exit %d)" % rc)
     check(s.get("completed") is True and not s.get("faults"), "main: the trajectory completed without faults (%s)" %
           fault_codes(s))
-    got = s.get("tracking_max_mm", float("nan"))
-    print("main: tracking error max %.3f mm in real time, %.3f mm in lockstep (ratio %.3f)" %
-          (got, reference, got / reference), flush=True)
-    check(abs(got - reference) <= 0.2 * reference, "main: tracking within 20 % of the lockstep run's")
+    # The emulator's plant is the truth (what a laser tracker would measure), joined with the coordinator's
+    # targets on CLOCK_MONOTONIC. A stall of the coordinator on a loaded machine (up to 100 ms seen here) leaves
+    # the winches without setpoints, and they catch up at their acceleration limit: a real tracking error,
+    # reported with the whole run's figures; the comparison with lockstep is on the exchanges away from stalls.
+    (all_max, all_rms), (away_max, away_rms), n_all, n_away = truth_tracking(read_csv(target_path),
+                                                                               read_csv(truth_path))
+    print("main: true tracking error of Pc: whole run max %.3f mm, rms %.3f mm; away from stalls (%d of %d "
+          "exchanges) max %.3f mm, rms %.3f mm; lockstep max %.3f mm, rms %.3f mm; the coordinator's own estimate "
+          "(forward statics on the fed-back lengths) max %.3f mm, rms %.3f mm" %
+          (all_max, all_rms, n_away, n_all, away_max, away_rms, reference["tracking_error_max_mm"],
+           reference["tracking_error_rms_mm"], s.get("tracking_error_max_mm", float("nan")),
+           s.get("tracking_error_rms_mm", float("nan"))), flush=True)
+    check(n_away > 0.5 * n_all, "main: most of the run away from stalls")
+    for name, got, want in (("max", away_max, reference["tracking_error_max_mm"]),
+                            ("rms", away_rms, reference["tracking_error_rms_mm"])):
+        check(abs(got - want) <= 0.2 * want,
+              "main: true tracking %s away from stalls %.3f mm within 20 %% of the lockstep run's %.3f mm" %
+              (name, got, want))
     print_timing(s)
 
 
-def mid_move(name, act):
+def mid_move(name, act, coordinator_options=TOLERANT_COORDINATOR):
     """Starts the pair on the short scenario, waits for every winch operational, lets it move 1 s, then act()."""
     emu = Emulator(short_scenario, name)
-    proc = start_coordinator(short_scenario, name)
+    proc = start_coordinator(short_scenario, name, coordinator_options)
     moving = emu.wait_all("operational", 15)
     check(moving, name + ": every winch operational")
     time.sleep(1.0)
@@ -165,7 +223,8 @@ def case_kill():
     check(causes <= {"setpoint_timeout", "coordinator_heartbeat_lost"},
           "kill: each winch held for the lost coordinator (%s)" % sorted(causes))
     if held:
-        print("kill: every winch in hold %.1f ms after the kill" % ((max(changed.values()) - killed_ns) * 1e-6))
+        print("kill: every winch in hold %.1f ms after the kill (setpoint timeout 250 ms, coordinator heartbeat "
+              "timeout 300 ms)" % ((max(changed.values()) - killed_ns) * 1e-6))
 
 
 def case_stall():
@@ -173,13 +232,14 @@ def case_stall():
         e.proc.send_signal(signal.SIGSTOP)
         time.sleep(0.05)
         e.proc.send_signal(signal.SIGCONT)
-    emu, proc, _ = mid_move("stall", stall)
+    emu, proc, _ = mid_move("stall", stall, TOLERANT_WINCHES)
     rc, out, _ = finish(proc)
     held = emu.wait_all("hold", 5)
     emu.stop()
     s = summary_of(out)
     print("stall: the coordinator's faults: %s" % fault_codes(s))
-    check(rc == 1 and s.get("faults"), "stall: the coordinator stopped on a fault (exit %d)" % rc)
+    check(rc == 1 and fault_codes(s)[:1] == ["feedback_timeout"],
+          "stall: the coordinator stopped on feedback_timeout (exit %d)" % rc)
     check(s.get("all_holding") is True and held, "stall: every winch confirmed hold")
 
 
@@ -205,7 +265,7 @@ def case_mismatch():
     moved = os.path.join(out_dir, "cogiro-moved-exit.json")
     json.dump(robot, open(moved, "w"))
     emu = Emulator(short_scenario, "mismatch")
-    rc, _, err = finish(start_coordinator(short_scenario, "mismatch", ["--robot", moved]))
+    rc, _, err = finish(start_coordinator(short_scenario, "mismatch", TOLERANT_COORDINATOR + ["--robot", moved]))
     time.sleep(0.2)
     states, _ = emu.states()
     emu.stop()

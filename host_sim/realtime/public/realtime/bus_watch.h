@@ -1,8 +1,10 @@
 // The coordinator's view of its own bus traffic, between its CAN node and the endpoint: frames and nominal bits
 // both ways (the log's bus load), and the late frames: a winch's feedback that arrives after the next Sync
-// went out (it carries the sequence of an older Sync).
+// went out (it carries the sequence of an older Sync); and when each of the last 16 Syncs went out, so a
+// feedback's sequence tells the instant it was sampled at.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "hal/can.h"
@@ -19,6 +21,11 @@ class BusWatch final : public hal::Can {
   std::uint64_t nominal_bits() const { return bits_; }
   std::uint64_t late_frames() const { return late_; }
 
+  // The time the caller is at (the stamp of the Syncs sent from now on).
+  void SetNowNs(std::int64_t now_ns) { now_ns_ = now_ns; }
+  // When the Sync whose low 4 bits are `sequence` went out last (-1: none yet).
+  std::int64_t SyncSentNs(std::uint8_t sequence) const { return sync_sent_ns_[sequence & 0x0F]; }
+
  private:
   hal::Status DoSend(const hal::CanFrame& frame) override {
     const hal::Status s = inner_.Send(frame);
@@ -27,6 +34,7 @@ class BusWatch final : public hal::Can {
       protocol::Sync sync;
       if (protocol::Decode(frame, sync) == hal::Status::kOk) {
         sync_sequence_ = static_cast<std::uint8_t>(sync.counter & 0x0F);
+        sync_sent_ns_[sync_sequence_] = now_ns_;
         synced_ = true;
       }
     }
@@ -57,6 +65,8 @@ class BusWatch final : public hal::Can {
 
   hal::Can& inner_;
   std::uint64_t frames_ = 0, bits_ = 0, late_ = 0;
+  std::int64_t now_ns_ = 0;
+  std::array<std::int64_t, 16> sync_sent_ns_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   std::uint8_t sync_sequence_ = 0;
   bool synced_ = false;
 };

@@ -6,6 +6,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "coordinator/setpoint_planner.h"
 #include "coordinator/setpoint_stream.h"
@@ -22,6 +24,7 @@ struct ScenarioOptions {
   std::string bus = kDefaultBus;
   std::string scenario = "cogiro-trajectory";
   std::string robot_file, trajectory_csv, feedback, model, platform;
+  std::vector<std::pair<std::string, double>> winch_parameters;  // added to the scenario's
 };
 
 inline constexpr const char* kScenarioOptionsHelp =
@@ -32,10 +35,12 @@ inline constexpr const char* kScenarioOptionsHelp =
   --feedback F           planned | measured | blend (default: the scenario's)
   --model M              massless | elastic | 1 | 2 | 3 (default: the scenario's)
   --platform P           quasi-static | dynamic (default: the scenario's)
+  --winch-parameter NAME=VALUE   a firmware parameter (winch/config.h) for every winch, after the scenario's
+                         winch_parameters (the coordinator and the emulator must be given the same)
 )";
 
 // argv[*i] when it is one of the options above: 1 taken (with its value; *i advanced), 0 not one of them,
-// -1 its value is missing (`error` says so).
+// -1 its value is missing or bad (`error` says so).
 int TakeScenarioOption(int argc, char** argv, int* i, ScenarioOptions* options, std::string* error);
 
 // Everything both sides build from the options, checked as cdpr_sim checks it.
