@@ -1,5 +1,9 @@
 # cdpr_coordinator and cdpr_robot_emulator as two processes on UDP multicast in a private lo-only namespace
-# (docs/realtime.md): the main trajectory against the lockstep run, and the faults in real time.
+# (docs/realtime.md): the main trajectory against the lockstep run, and the faults in real time. Not in
+# sanitized builds: they run against the wall clock, which the sanitizers' slowdown would make them miss.
+if(CDPR_SANITIZE)
+  return()
+endif()
 set(_realtime_args $<TARGET_FILE:cdpr_coordinator> $<TARGET_FILE:cdpr_robot_emulator> $<TARGET_FILE:cdpr_sim>)
 add_test(NAME realtime_pair_main
   COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/run_in_netns.sh ${CDPR_SYSTEM_PYTHON}
