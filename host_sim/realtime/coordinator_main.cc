@@ -212,14 +212,14 @@ class RunRecord {
 int main(int argc, char** argv) {
   Options o;
   if (const int rc = ParseCommandLine(argc, argv, &o); rc >= 0) return rc;
+  cdpr::realtime::RunPlan plan;
+  std::string error;
+  if (!cdpr::realtime::MakeRunPlan(o.scenario, &plan, &error)) return Usage(error);
   if (const std::string refused = cdpr::sim::RefuseUdpOutsidePrivateNamespace(
           o.scenario.bus, "run it through scripts/realtime_demo.sh, which creates a private namespace");
       !refused.empty()) {
     return Usage(refused);
   }
-  cdpr::realtime::RunPlan plan;
-  std::string error;
-  if (!cdpr::realtime::MakeRunPlan(o.scenario, &plan, &error)) return Usage(error);
   const cdpr::sim::Scenario& s = plan.scenario;
   const int m = plan.robot.cable_count;
   const std::string out = o.out.empty() ? "out/realtime/" + s.name : o.out;

@@ -88,14 +88,14 @@ int main(int argc, char** argv) {
     return Usage("unknown option or missing value: '" + a + "'");
   }
 
+  cdpr::realtime::RunPlan plan;
+  std::string error;
+  if (!cdpr::realtime::MakeRunPlan(options, &plan, &error)) return Usage(error);
   if (const std::string refused = cdpr::sim::RefuseUdpOutsidePrivateNamespace(
           options.bus, "run it through scripts/realtime_demo.sh, which creates a private namespace");
       !refused.empty()) {
     return Usage(refused);
   }
-  cdpr::realtime::RunPlan plan;
-  std::string error;
-  if (!cdpr::realtime::MakeRunPlan(options, &plan, &error)) return Usage(error);
   const cdpr::sim::Scenario& s = plan.scenario;
   const int m = plan.robot.cable_count;
 

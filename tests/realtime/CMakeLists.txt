@@ -18,3 +18,8 @@ add_test(NAME realtime_pair_faults
 set_tests_properties(realtime_pair_main realtime_pair_faults PROPERTIES
   TIMEOUT 120 LABELS "realtime;netns" RUN_SERIAL TRUE
   SKIP_RETURN_CODE 77)  # run_in_netns.sh: no private namespace can be made here
+
+add_test(NAME realtime_programs_refuse_bad_input
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/refusal_test.sh $<TARGET_FILE:cdpr_coordinator>
+          $<TARGET_FILE:cdpr_robot_emulator>)
+set_tests_properties(realtime_programs_refuse_bad_input PROPERTIES TIMEOUT 60 LABELS "realtime")
