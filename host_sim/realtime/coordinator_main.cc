@@ -414,6 +414,17 @@ int main(int argc, char** argv) {
                 in_time.max_mm, in_time.rms_mm(), in_time.stalls, static_cast<long long>(in_time.count),
                 static_cast<long long>(in_time.excluded));
   summary.deadline_misses = figures.deadline_misses;
+  // Its own deadline: a gap between exchanges longer than the winches' setpoint timeout has made them hold
+  // on their own (the fault list then shows it); shorter ones are the stalls of the timing line.
+  const double setpoint_timeout_ms = static_cast<double>(plan.shared_config.setpoint_timeout_s) * 1e3;
+  if (figures.period_max_ms > setpoint_timeout_ms) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the coordinator's longest exchange period, %.1f ms, exceeded the winches' setpoint timeout "
+                  "(%.1f ms): this machine cannot keep the protocol's time",
+                  figures.period_max_ms, setpoint_timeout_ms);
+    summary.warnings.push_back(text);
+  }
   for (const cdpr::coordinator::FaultEvent& f : node.faults()) {
     cdpr::sim::FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;
