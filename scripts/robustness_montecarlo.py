@@ -136,14 +136,22 @@ def run_mode(sim: str, scenario: str, mode: str, seed: int, out_dir: str, timeou
             problems.append("the JSON summary is not an object")
     except json.JSONDecodeError as e:
         problems.append(f"no valid JSON summary ({e.msg} at char {e.pos} of {len(stdout)})")
+    judge_run(result, problems, stderr)
+    return result
+
+
+def judge_run(result: RunResult, problems: list[str] | None = None, stderr: str = "") -> None:
+    """Sets the result's error text from its summary and exit code (and the earlier `problems`): a summary
+    that names an error, or cdpr_sim's exit 2 or one it never gives. The sweep engine (cdpr.sweep montecarlo)
+    judges its in-process runs with it too."""
+    problems = list(problems or [])
     if result.summary is not None and result.summary.get("error"):
         problems.append(str(result.summary["error"]))
-    if proc.returncode == 2 or proc.returncode not in (0, 1, 2, 3):
-        problems.append(f"exit {proc.returncode}")
+    if result.exit_code is not None and (result.exit_code == 2 or result.exit_code not in (0, 1, 2, 3)):
+        problems.append(f"exit {result.exit_code}")
     if problems:
         tail = _last_line(stderr)
         result.error = "; ".join(problems) + (f"; stderr: {tail}" if tail else "")
-    return result
 
 
 def _save_outputs(out_dir: str, stdout: str, stderr: str) -> None:

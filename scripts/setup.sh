@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev
   python3 python3-can python3-msgpack python3-numpy python3-matplotlib python3-canmatrix
   pybind11-dev python3-dev python3-pytest
+  python3-dask python3-distributed python3-pandas  # cdpr.sweep: sweeps on dask.distributed (docs/sweeps.md)
   libopenblas0-pthread  # numpy on OpenBLAS, as a fresh Debian 12 has it (through python3-scipy's dependencies)
   iproute2 util-linux
   qemu-system-x86 busybox-static kmod can-utils  # the SocketCAN VM tests (scripts/vm/run_in_vm.sh)

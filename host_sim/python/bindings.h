@@ -11,5 +11,6 @@ void RegisterCable(pybind11::module_& m);     // firmware/cable: cdpr::cable::Ev
 void RegisterCatenary(pybind11::module_& m);  // host_sim/catenary: SolveForward / SolveInverse<double>
 void RegisterRobot(pybind11::module_& m);     // host_sim/robot + host_sim/statics
 void RegisterTension(pybind11::module_& m);   // host_sim/tension
+void RegisterSim(pybind11::module_& m);       // host_sim/sim: one simulation run, its cdpr_sim --json summary
 
 }  // namespace cdpr::python

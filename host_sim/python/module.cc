@@ -2,7 +2,7 @@
 #include "bindings.h"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "C++ core of the cdpr package; use the cdpr.cable, cdpr.catenary, cdpr.robot, cdpr.tension modules";
+  m.doc() = "C++ core of the cdpr package; use the cdpr.cable, cdpr.catenary, cdpr.robot, cdpr.tension, cdpr.sim modules";
   pybind11::module_ cable = m.def_submodule("cable", "firmware/cable: the closed-form hefty-cable model");
   pybind11::module_ catenary = m.def_submodule("catenary", "host_sim/catenary: the exact elastic catenary");
   pybind11::module_ robot = m.def_submodule("robot", "host_sim/robot and host_sim/statics");
@@ -11,4 +11,6 @@ PYBIND11_MODULE(_core, m) {
   cdpr::python::RegisterCatenary(catenary);
   cdpr::python::RegisterRobot(robot);
   cdpr::python::RegisterTension(tension);
+  pybind11::module_ sim = m.def_submodule("sim", "host_sim/sim: the lockstep simulation in this process");
+  cdpr::python::RegisterSim(sim);
 }

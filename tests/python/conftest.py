@@ -15,6 +15,7 @@ _CLIS = {
     "catenary": ("CDPR_CATENARY_CLI", "host_sim/tools/catenary_cli/catenary"),
     "tension_compare": ("CDPR_TENSION_COMPARE", "host_sim/tension/tension_compare"),
     "model_compare": ("CDPR_MODEL_COMPARE", "host_sim/model_compare/model_compare"),
+    "cdpr_sim": ("CDPR_SIM", "host_sim/sim/cdpr_sim"),
 }
 
 
@@ -30,10 +31,15 @@ def cli_path(name):
 
 
 def run_cli(name, args, stdin=None, expect_rc=0):
+    """The CLI's stdout; expect_rc=None accepts any exit code."""
     p = subprocess.run([cli_path(name)] + [str(a) for a in args], input=stdin, capture_output=True, text=True,
                        timeout=120, check=False)
-    assert p.returncode == expect_rc, f"{name} {args}: exit {p.returncode}\n{p.stdout}\n{p.stderr}"
+    assert expect_rc is None or p.returncode == expect_rc, f"{name} {args}: exit {p.returncode}\n{p.stdout}\n{p.stderr}"
     return p.stdout
+
+
+# A short CoGiRo run for the sweep and override tests: one 0.3 m move, short holds (about 2.5 s simulated).
+SHORT_RUN = {"waypoints_com_m": [[0.0, 0.0, 1.0], [0.3, 0.0, 1.1]], "end_hold_s": 0.2, "start_hold_s": 0.3}
 
 
 @pytest.fixture(scope="session")

@@ -1,0 +1,106 @@
+"""cdpr.sweep: the same frame from a plain loop, a LocalCluster of 2 workers and a scheduler with two workers
+started as separate processes (as on two machines), all on 127.0.0.1; a failing sample keeps its error; an
+unknown override is refused before anything runs."""
+import os
+import re
+import subprocess
+import sys
+import time
+
+import pytest
+
+import cdpr
+import cdpr.sweep
+from conftest import SHORT_RUN
+
+distributed = pytest.importorskip("distributed")
+
+SAMPLES = [{**SHORT_RUN, "seed": s, "mass_kg": m} for s, m in ((1, 400), (2, 500), (3, 550), (4, 600))]
+
+
+@pytest.fixture(scope="module")
+def serial_frame():
+    return cdpr.sweep.run(SAMPLES, scenario="cogiro-trajectory", client="serial")
+
+
+def test_rows_hold_the_parameters_and_the_summary_in_order(serial_frame):
+    frame = serial_frame
+    assert list(frame["seed"]) == [1, 2, 3, 4] and list(frame["mass_kg"]) == [400, 500, 550, 600]
+    assert list(frame["result.mass_kg"]) == [400, 500, 550, 600]  # the summary's own field, kept beside it
+    assert list(frame["error"]) == ["", "", "", ""]
+    one = cdpr.sim.run("cogiro-trajectory", **SAMPLES[2])
+    assert frame.loc[2, "tracking_error_max_mm"] == one["tracking_error_max_mm"]
+    assert frame.loc[2, "dX_end_mm"] == one["dX_end_mm"]
+
+
+def test_local_cluster_of_two_workers_gives_the_serial_frame(serial_frame):
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        frame = cdpr.sweep.run(SAMPLES, scenario="cogiro-trajectory", client=client)
+        assert len(client.scheduler_info()["workers"]) == 2
+    assert cdpr.sweep.comparable(frame).equals(cdpr.sweep.comparable(serial_frame))
+
+
+def _start(args, log):
+    # Its own session: stopped below by its own process group, with whatever it started.
+    return subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                            env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+
+
+def _stop(procs):
+    for p in procs:
+        if p.poll() is None:
+            os.killpg(p.pid, 15)
+    for p in procs:
+        try:
+            p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, 9)
+            p.wait()
+
+
+def test_scheduler_and_two_worker_processes_on_loopback_give_the_serial_frame(serial_frame, tmp_path):
+    scheduler_file = tmp_path / "scheduler.json"
+    log = open(tmp_path / "cluster.log", "w")
+    procs = []
+    try:
+        # --port 0: the scheduler picks a free port on 127.0.0.1 and writes its address to the file.
+        procs.append(_start(["dask-scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                             "--scheduler-file", str(scheduler_file)], log))
+        deadline = time.monotonic() + 60
+        while not scheduler_file.exists() and time.monotonic() < deadline:
+            assert procs[0].poll() is None, (tmp_path / "cluster.log").read_text()
+            time.sleep(0.2)
+        assert scheduler_file.exists(), (tmp_path / "cluster.log").read_text()
+        for _ in range(2):
+            procs.append(_start(["dask-worker", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1",
+                                 "--nthreads", "1", "--no-nanny", "--no-dashboard"], log))
+        with distributed.Client(scheduler_file=str(scheduler_file), timeout=60) as client:
+            client.wait_for_workers(2, timeout=60)
+            workers = client.scheduler_info()["workers"]
+            assert len(workers) == 2 and all(re.match(r"tcp://127\.0\.0\.1:", w) for w in workers)
+            assert client.scheduler.address.startswith("tcp://127.0.0.1:")
+            frame = cdpr.sweep.run(SAMPLES, scenario="cogiro-trajectory", client=client.scheduler.address)
+    finally:
+        _stop(procs)
+        log.close()
+    assert all(p.poll() is not None for p in procs)
+    assert cdpr.sweep.comparable(frame).equals(cdpr.sweep.comparable(serial_frame))
+
+
+def test_failing_sample_comes_back_with_its_error_text():
+    # max_duration_s 1 loads (a valid key and value) but the run refuses the 2.5 s trajectory before it starts.
+    samples = [SAMPLES[0], {**SHORT_RUN, "max_duration_s": 1}, SAMPLES[1]]
+    frame = cdpr.sweep.run(samples, scenario="cogiro-trajectory", client="serial")
+    assert len(frame) == 3
+    assert frame.loc[0, "error"] == "" and frame.loc[2, "error"] == ""
+    assert "max_duration_s" in frame.loc[1, "error"] and "SimError" in frame.loc[1, "error"]
+    assert frame.loc[1, "max_duration_s"] == 1
+
+
+def test_unknown_override_is_refused_before_any_sample_runs(monkeypatch):
+    calls = []
+    monkeypatch.setattr(cdpr.sim._core, "run", lambda *a: calls.append(a) or pytest.fail("a run started"))
+    with pytest.raises(cdpr.CdprError, match=r"sample 1 .*unknown override 'mass_kgg'"):
+        cdpr.sweep.run([SAMPLES[0], {"mass_kgg": 3}], scenario="cogiro-trajectory", client="serial")
+    assert calls == []
