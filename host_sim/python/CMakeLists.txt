@@ -70,7 +70,7 @@ endforeach()
 target_link_libraries(cdpr_python PRIVATE ${cdpr_python_direct_libraries} cdpr_warnings)
 
 set(cdpr_python_sources __init__.py _arrays.py cable.py catenary.py robot.py tension.py sim.py sweep.py
-    _sweep_tasks.py workspace.py)
+    _sweep_tasks.py _sweep_cli.py workspace.py)
 foreach(f IN LISTS cdpr_python_sources)
   configure_file(cdpr/${f} "${cdpr_python_package_dir}/${f}" COPYONLY)
   list(APPEND cdpr_python_installed "${CMAKE_CURRENT_SOURCE_DIR}/cdpr/${f}")

@@ -2,7 +2,8 @@
 #include "bindings.h"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "C++ core of the cdpr package; use the cdpr.cable, cdpr.catenary, cdpr.robot, cdpr.tension, cdpr.sim modules";
+  m.doc() =
+      "C++ core of the cdpr package; use the cdpr.cable, cdpr.catenary, cdpr.robot, cdpr.tension, cdpr.sim modules";
   pybind11::module_ cable = m.def_submodule("cable", "firmware/cable: the closed-form hefty-cable model");
   pybind11::module_ catenary = m.def_submodule("catenary", "host_sim/catenary: the exact elastic catenary");
   pybind11::module_ robot = m.def_submodule("robot", "host_sim/robot and host_sim/statics");

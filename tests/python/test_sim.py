@@ -39,7 +39,7 @@ def test_run_equals_cdpr_sim_json_field_for_field(scenario, tmp_path):
 def test_overrides_equal_the_command_line_options(tmp_path):
     """seed, feedback, platform, mass_kg and the tolerance sample, against the cdpr_sim options that set them
     (mass_kg through a scenario file, which is how cdpr_sim takes it)."""
-    scenario = dict(json.load(open(cdpr.sim.scenario_source("cogiro-trajectory")[1], encoding="utf-8")))
+    scenario, _path = cdpr.sim.scenario_source("cogiro-trajectory")
     scenario.update(SHORT_RUN, mass_kg=450)
     path = tmp_path / "short.json"
     path.write_text(json.dumps(scenario))

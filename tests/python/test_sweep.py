@@ -34,8 +34,10 @@ def test_rows_hold_the_parameters_and_the_summary_in_order(serial_frame):
 
 
 def test_local_cluster_of_two_workers_gives_the_serial_frame(serial_frame):
+    loopback = cdpr.sweep.LOOPBACK_HTTP
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  dashboard_address=loopback, worker_dashboard_address=loopback) as cluster, \
+            distributed.Client(cluster) as client:
         frame = cdpr.sweep.run(SAMPLES, scenario="cogiro-trajectory", client=client)
         assert len(client.scheduler_info()["workers"]) == 2
     assert cdpr.sweep.comparable(frame).equals(cdpr.sweep.comparable(serial_frame))
@@ -65,8 +67,9 @@ def test_scheduler_and_two_worker_processes_on_loopback_give_the_serial_frame(se
     procs = []
     try:
         # --port 0: the scheduler picks a free port on 127.0.0.1 and writes its address to the file.
+        # --no-dashboard still serves HTTP (health, metrics), on every interface unless given an address.
         procs.append(_start(["dask-scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                             "--scheduler-file", str(scheduler_file)], log))
+                             "--dashboard-address", "127.0.0.1:0", "--scheduler-file", str(scheduler_file)], log))
         deadline = time.monotonic() + 60
         while not scheduler_file.exists() and time.monotonic() < deadline:
             assert procs[0].poll() is None, (tmp_path / "cluster.log").read_text()
@@ -74,7 +77,8 @@ def test_scheduler_and_two_worker_processes_on_loopback_give_the_serial_frame(se
         assert scheduler_file.exists(), (tmp_path / "cluster.log").read_text()
         for _ in range(2):
             procs.append(_start(["dask-worker", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1",
-                                 "--nthreads", "1", "--no-nanny", "--no-dashboard"], log))
+                                 "--nthreads", "1", "--no-nanny", "--no-dashboard", "--dashboard-address",
+                                 "127.0.0.1:0"], log))
         with distributed.Client(scheduler_file=str(scheduler_file), timeout=60) as client:
             client.wait_for_workers(2, timeout=60)
             workers = client.scheduler_info()["workers"]

@@ -146,6 +146,9 @@ def run_with_exit_code(scenario="cogiro-trajectory", log=False, **overrides):
     """(cdpr_sim's exit code, the summary dict): 0 completed without faults, 1 faults, 2 the run could not go
     on (its "error"), 3 completed but degraded (its "failures"). Raises SimError when nothing ran."""
     text, source, run_overrides, patched = _prepare(scenario, overrides)
+    error = _core.check_scenario(text, source)  # the loader's refusal before a run is even set up
+    if error:
+        _refuse(error, patched, "")
     log_dir = tempfile.TemporaryDirectory(prefix="cdpr-sim-") if log else None
     try:
         rc, summary_json, error = _core.run(text, source, run_overrides, log_dir.name if log_dir else "")
