@@ -5,6 +5,7 @@ import itertools
 import json
 import math
 import os
+import shlex
 import sys
 import time
 
@@ -185,7 +186,7 @@ def _main_montecarlo(a):
     ev = mc.evaluate(rows, robot)
     mc.write_csv(rows, os.path.join(out, "samples.csv"))
     plots = mc.plot(rows, robot, out)
-    command = "python3 -m cdpr.sweep " + " ".join(a.argv)
+    command = "python3 -m cdpr.sweep " + shlex.join(a.argv)
     mc.write_summary(os.path.join(out, "summary.md"), rows, ev, command, wall_s, plots)
     print(mc.target_table(ev))
     print()
@@ -243,7 +244,7 @@ def _main_workspace(a):
     table = volume_table(frame, axes)
     table.to_csv(os.path.join(out, "volumes.csv"), index=False)
     plots = plot_workspace(frame, axes, out, f"{a.robot}, {mass:g} kg")
-    command = "python3 -m cdpr.sweep " + " ".join(a.argv)
+    command = "python3 -m cdpr.sweep " + shlex.join(a.argv)
     with open(os.path.join(out, "volumes.md"), "w", encoding="utf-8") as f:
         f.write(f"Produced by `{command}` ({len(frame)} poses in {wall_s:.0f} s on {_describe(a)}).\n\n")
         f.write(table.to_markdown(index=False, floatfmt=".4g") if _has_tabulate() else table.to_string(index=False))
