@@ -142,7 +142,7 @@ def _pyplot():
 
 
 def grid_samples(params):
-    """The cartesian product of KEY=V1,V2 / KEY=START:STOP:COUNT parameters, as dicts."""
+    """The cartesian product of KEY=V1,V2 / KEY=START:STOP:COUNT / KEY=JSON-list parameters, as dicts."""
     names, values = [], []
     for text in params:
         key, sep, spec = text.partition("=")
@@ -154,6 +154,8 @@ def grid_samples(params):
                 vals = [float(v) for v in np.linspace(float(start), float(stop), int(count))]
             except ValueError:
                 raise SystemExit(f"cdpr.sweep grid: --param '{text}': START:STOP:COUNT wants numbers") from None
+        elif isinstance(_value(spec), list):  # a JSON list of the values: KEY='[[[0,0,1],[1,0,1]], ...]'
+            vals = _value(spec)
         else:
             vals = [_value(v) for v in spec.split(",")]
         names.append(key)
@@ -204,11 +206,18 @@ def _main_grid(a):
     frame = run(samples, a.scenario, _client_of(a), a.workers)
     wall_s = time.monotonic() - start
     frame.to_csv(os.path.join(out, "samples.csv"), index=False)
-    first = a.param[0].partition("=")[0]
+    names = [c.partition("=")[0] for c in a.param]
+    numeric = [n for n in names if all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                       for v in (s[n] for s in samples))]
+    first = numeric[0] if numeric else None  # the x axis: the first numeric parameter, else the sample index
+    if first is None:
+        frame["sample"] = range(len(frame))
+        first = "sample"
     plt = _pyplot()
     metrics = [m for m in ("tracking_error_max_mm", "dX_end_mm", "nu_max") if m in frame.columns]
     fig, axes = plt.subplots(1, len(metrics), figsize=(4.5 * len(metrics), 3.8), squeeze=False)
-    rest = [c.partition("=")[0] for c in a.param[1:]]
+    rest = [n for n in names if n != first and n in numeric or (n != first and all(
+        isinstance(s[n], str) for s in samples))]  # lines per combination of the others (lists aside)
     groups = frame.groupby(rest, sort=False) if rest else [((), frame)]
     for ax, metric in zip(axes[0], metrics):
         for key, g in groups:
@@ -341,5 +350,12 @@ def parse_args(argv):
 
 def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
-    return {"montecarlo": _main_montecarlo, "grid": _main_grid, "workspace": _main_workspace,
-            "benchmark": _main_benchmark}[a.study](a)
+    try:
+        return _STUDIES[a.study](a)
+    except sim.SimError as e:  # a bad override or scenario: refused before anything ran
+        print(f"python3 -m cdpr.sweep {a.study}: {e}", file=sys.stderr)
+        return 2
+
+
+_STUDIES = {"montecarlo": _main_montecarlo, "grid": _main_grid, "workspace": _main_workspace,
+            "benchmark": _main_benchmark}
