@@ -1,5 +1,5 @@
 // tension_compare: the three tension-distribution methods side by side, per pose, with the check of each.
-//   tension_compare [--robot cogiro|camera_robot] [--mass KG] [--weight-scale S] [--inner variance|literal]
+//   tension_compare [--robot cogiro|cogiro12|camera_robot] [--mass KG] [--weight-scale S] [--inner variance|literal]
 //                   [--position X,Y,Z]... [--line X,Y,Z X,Y,Z COUNT] [--trace N]
 // Without positions: CoGiRo's table1_static_poses_com_m (210 kg); the camera robot's line of papers/001
 // Section 4.1 at 11 points. Per pose: (a) centroid and minimum norm; (b) as the project runs it (the
@@ -138,6 +138,10 @@ int CompareAt(const TensionProblem& problem, const Options& o) {
     (void)DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);  // d.status, which PrintRow prints
     PrintRow("(a) polygon min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n),
              nullptr, false);
+  } else {  // the centroid is limited to m - n <= 2; the minimum-norm point is the QP of bounded_qp.h
+    (void)DistributeLinearized(problem, PolygonObjective::kMinimumNorm, &d);  // d.status, which PrintRow prints
+    PrintRow("(a) QP min-norm", d, CheckDistribution(problem, CableModel::kLinearized, d.horizontal_force_n), nullptr,
+             false);
   }
   (void)DistributeLiuQiu(problem, IterationOptions{}, &d);  // d.status, which PrintRow prints
   PrintRow("(b) Liu & Qiu, project", d, CheckDistribution(problem, CableModel::kCatenary, d.horizontal_force_n),
@@ -172,8 +176,10 @@ int main(int argc, char** argv) {
   const std::string bad = ParseOptions(argc, argv, &o);
   if (!bad.empty()) return Usage(bad);
   const std::string& robot_name = o.robot_name;
-  if (robot_name != "cogiro" && robot_name != "camera_robot") {
-    return Usage("--robot '" + robot_name + "': want cogiro or camera_robot");
+  // cogiro12: CoGiRo with four added cables (m - n = 6), at CoGiRo's poses and mass.
+  const bool cogiro_frame = robot_name == "cogiro" || robot_name == "cogiro12";
+  if (!cogiro_frame && robot_name != "camera_robot") {
+    return Usage("--robot '" + robot_name + "': want cogiro, cogiro12 or camera_robot");
   }
   cdpr::robot::RobotModel robot;
   std::string error;
@@ -182,10 +188,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tension_compare: %s: %s\n", path.c_str(), error.c_str());
     return 1;
   }
-  const double mass_kg = o.mass_kg >= 0 ? o.mass_kg : robot_name == "cogiro" ? 210.0 : robot.platform.mass_kg;
+  const double mass_kg = o.mass_kg >= 0 ? o.mass_kg : cogiro_frame ? 210.0 : robot.platform.mass_kg;
   std::vector<Vector3>& positions = o.positions;
   if (positions.empty()) {
-    if (robot_name == "cogiro") {
+    if (cogiro_frame) {
       if (!ReadPositionList(path, "table1_static_poses_com_m", &positions, &error)) {
         std::fprintf(stderr, "tension_compare: %s\n", error.c_str());
         return 1;
