@@ -11,8 +11,9 @@ target_include_directories(cdpr_coordinator_planner PUBLIC public)
 target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable cdpr_coordinator_trajectory
                       PRIVATE cdpr_tension cdpr_warnings)
 
-cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc trajectory_check_test.cc
-               LIBS cdpr_coordinator_planner)
+cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc setpoint_planner_redundancy_test.cc
+               trajectory_check_test.cc
+               LIBS cdpr_coordinator_planner cdpr_tension)
 
 # The coordinator's CAN node (firmware/protocol codec on a hal::Can).
 add_library(cdpr_coordinator_node STATIC coordinator_node.cc)

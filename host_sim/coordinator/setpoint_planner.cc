@@ -102,7 +102,12 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     problem.required_wrench_n.tail<3>() += inertia * angular_acceleration_rad_per_s2 + w.cross(inertia * w);
   }
   tension::Distribution d;
-  const tension::Status s = tension::DistributeLinearized(problem, tension::PolygonObjective::kCentroid, &d);
+  // The centroid keeps every cable away from both bounds, but it exists only for m - n <= 2 (the polygon);
+  // with more redundant cables the minimum-norm point of the same set is the exact answer the QP gives.
+  const tension::PolygonObjective objective = problem.cable_count - robot_.dof() <= 2
+                                                  ? tension::PolygonObjective::kCentroid
+                                                  : tension::PolygonObjective::kMinimumNorm;
+  const tension::Status s = tension::DistributeLinearized(problem, objective, &d);
   if (s != tension::Status::kOk) {
     if (error != nullptr) *error = std::string("tension distribution: ") + tension::Name(s) + ": " + d.message;
     return false;
