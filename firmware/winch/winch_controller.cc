@@ -90,7 +90,8 @@ void WinchController::Step(const hal::Tick& tick) {
   const bool storage_ok = parameters_.Load(config_, bad_key);
   const bool config_ok =
       storage_ok && bad_key == ParameterKey::kNone && ValidateConfig(config_, bad_key) == ParameterStatus::kOk;
-  // The frame ids need a node id in 1..8: a broken one (set in code, not over the bus) keeps the default's.
+  // The frame ids need a node id in kFirstWinchNode..kLastWinchNode: a broken one (set in code, not over the bus) keeps
+  // the default's.
   if (ValidateParameter(ParameterKey::kNodeId, static_cast<float>(config_.node_id)) == ParameterStatus::kOk) {
     node_id_ = config_.node_id;
   }
