@@ -7,7 +7,7 @@ namespace cdpr::coordinator {
 using protocol::FaultCode;
 using protocol::WinchState;
 
-const char* PhaseName(CoordinatorPhase phase) {
+const char* Name(CoordinatorPhase phase) {
   switch (phase) {
     case CoordinatorPhase::kStarting: return "starting";
     case CoordinatorPhase::kRunning: return "running";

@@ -21,7 +21,7 @@ bool ParseLengthModel(const std::string& text, LengthModel* out) {
   return true;
 }
 
-const char* LengthModelName(LengthModel model) {
+const char* Name(LengthModel model) {
   switch (model) {
     case LengthModel::kMassless: return "massless";
     case LengthModel::kElastic: return "elastic";

@@ -232,7 +232,7 @@ bool RunSample(const cdpr::robot::RobotModel& robot, const Options& o, double w,
   st->sagging_samples += hefty.sagging_count > 0;
   st->sagging_max = std::max(st->sagging_max, hefty.sagging_count);
   if (csv != nullptr) {
-    std::fprintf(csv, ",%s,", cdpr::tension::BranchName(hefty.branch));
+    std::fprintf(csv, ",%s,", cdpr::tension::Name(hefty.branch));
     for (int j = 0; j < hefty.sagging_count; ++j) {
       std::fprintf(csv, "%s%d", j ? " " : "", hefty.sagging_cables[static_cast<std::size_t>(j)] + 1);
     }

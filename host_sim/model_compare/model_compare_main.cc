@@ -57,7 +57,7 @@ struct Row {
 };
 
 void PrintJson(CableModelKind model, const std::vector<Row>& rows) {
-  std::printf("{\"model\":\"%s\",\"mass\":", cdpr::model_compare::ModelName(model));
+  std::printf("{\"model\":\"%s\",\"mass\":", cdpr::model_compare::Name(model));
   if (rows.size() > 1 && rows.front().mass_kg != rows.back().mass_kg) {
     std::printf("[");
     for (std::size_t i = 0; i < rows.size(); ++i) std::printf("%s%.17g", i ? "," : "", rows[i].mass_kg);
@@ -199,7 +199,7 @@ bool SampleTrajectory(const Args& a, std::vector<Vector3>* targets, std::vector<
 }
 
 void PrintTable(CableModelKind model, const std::vector<Row>& rows) {
-  std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s %8s\n", cdpr::model_compare::ModelName(model), "mass",
+  std::printf("model %-8s\n  %7s %-24s %-24s %9s %9s %7s %7s %8s\n", cdpr::model_compare::Name(model), "mass",
               "target (m)", "reached (m)", "dX (cm)", "dL (cm)", "nu_max", "eta_max", "nu_bound");
   for (const Row& row : rows) {
     const auto& r = row.result;
@@ -212,7 +212,7 @@ void PrintTable(CableModelKind model, const std::vector<Row>& rows) {
 void WriteCsvRow(std::FILE* csv, CableModelKind model, double mass_kg, double time_s, const Vector3& target,
                  const cdpr::model_compare::PoseComparison& r) {
   std::fprintf(csv, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-               cdpr::model_compare::ModelName(model), mass_kg, time_s, target.x(), target.y(), target.z(),
+               cdpr::model_compare::Name(model), mass_kg, time_s, target.x(), target.y(), target.z(),
                r.reached_com_m.x(), r.reached_com_m.y(), r.reached_com_m.z(), r.dx_m, r.dl_m, r.nu_max, r.eta_max,
                r.nu_max_lower_bound);
 }
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
         const Vector3& target = targets[k];
         Row row{m, {}};
         if (!cdpr::model_compare::ComparePose(input, target, model, &warm, &row.result, &error)) {
-          std::fprintf(stderr, "model_compare: %s at (%g, %g, %g), %g kg: %s\n", cdpr::model_compare::ModelName(model),
+          std::fprintf(stderr, "model_compare: %s at (%g, %g, %g), %g kg: %s\n", cdpr::model_compare::Name(model),
                        target.x(), target.y(), target.z(), m, error.c_str());
           ++failures;
           continue;

@@ -77,7 +77,7 @@ bool ModelLengths(const robot::RobotModel& robot, const robot::CableGeometries& 
       }
     }
     if (s != cable::Status::kOk) {
-      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + ModelName(model) + ": " + cable::Name(s);
+      *error = std::string("cable ") + std::to_string(i + 1) + ", model " + Name(model) + ": " + cable::Name(s);
       return false;
     }
     r->unstrained_length_m(i) = length;
@@ -89,7 +89,7 @@ bool ModelLengths(const robot::RobotModel& robot, const robot::CableGeometries& 
 
 }  // namespace
 
-const char* ModelName(CableModelKind model) {
+const char* Name(CableModelKind model) {
   switch (model) {
     case CableModelKind::kMassless: return "massless";
     case CableModelKind::kElastic: return "elastic";
@@ -102,7 +102,7 @@ const char* ModelName(CableModelKind model) {
 
 bool ParseModel(const std::string& name, CableModelKind* out) {
   for (CableModelKind m : kAllModels) {
-    if (name == ModelName(m)) {
+    if (name == Name(m)) {
       *out = m;
       return true;
     }

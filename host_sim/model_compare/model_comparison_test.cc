@@ -118,7 +118,7 @@ TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800
         }
         const long double chord_bound = w * drop / (mass * g + w * chords / 2);
         EXPECT_NEAR(r.nu_max_lower_bound, static_cast<double>(chord_bound), 1e-15);
-        EXPECT_GE(r.nu_max, r.nu_max_lower_bound * (1 - 1e-12)) << ModelName(model) << " " << mass;
+        EXPECT_GE(r.nu_max, r.nu_max_lower_bound * (1 - 1e-12)) << Name(model) << " " << mass;
         // The plant at the model's lengths.
         statics::Equilibrium eq;
         ASSERT_EQ(statics::SolveForwardStatics(robot, r.unstrained_length_m, input.body, target, nullptr, &eq, &error),
@@ -132,7 +132,7 @@ TEST(ModelComparison, PlantAndDistributionsRespectTheNuBoundOverTable1At100To800
           weight += w * r.unstrained_length_m(i);
           nu = std::max(nu, static_cast<long double>(w) * eq.geometry[i].span_m / eq.horizontal_force_n(i));
         }
-        EXPECT_GE(nu, w * plant_drop / (mass * g + weight / 2) * (1 - 1e-12L)) << ModelName(model) << " " << mass;
+        EXPECT_GE(nu, w * plant_drop / (mass * g + weight / 2) * (1 - 1e-12L)) << Name(model) << " " << mass;
       }
     }
   }

@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
   }
   cdpr::sim::Summary summary;
   summary.scenario = s.name;
-  summary.model = cdpr::coordinator::LengthModelName(s.model);
+  summary.model = cdpr::coordinator::Name(s.model);
   summary.feedback = o.scenario.feedback.empty() ? (s.feedback == cdpr::winch::FeedbackUse::kPlannedTension ? "planned"
                                                     : s.feedback == cdpr::winch::FeedbackUse::kBlend        ? "blend"
                                                                                                      : "measured")
@@ -362,7 +362,7 @@ int main(int argc, char** argv) {
         if (pct != last_progress && pct % 5 == 0) {
           last_progress = pct;
           std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", s.name.c_str(), traj_t,
-                       plan.motion.trajectory.duration_s(), cdpr::coordinator::PhaseName(node.phase()), e * 1e3);
+                       plan.motion.trajectory.duration_s(), cdpr::coordinator::Name(node.phase()), e * 1e3);
         }
       }
     }

@@ -42,15 +42,6 @@ using robot::Vector3;
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 std::int64_t Ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-const char* FeedbackName(winch::FeedbackUse f) {
-  switch (f) {
-    case winch::FeedbackUse::kPlannedTension: return "planned";
-    case winch::FeedbackUse::kMeasuredTension: return "measured";
-    case winch::FeedbackUse::kBlend: return "blend";
-  }
-  return "unknown";
-}
-
 // Measured-tension feedback puts the tension sensor's noise into every length target, scaled by the
 // model's dL0/dtbx. The winch's length reference follows the target's differences as a velocity, so white
 // noise above a few um per 1 ms sample already keeps it at its acceleration limit (5 m/s^2: CoGiRo's
@@ -230,8 +221,8 @@ class SimulationRun {
 bool SimulationRun::SetUp() {
   sum_ = Summary{};
   sum_.scenario = scenario_.name;
-  sum_.model = coordinator::LengthModelName(scenario_.model);
-  sum_.feedback = FeedbackName(scenario_.feedback);
+  sum_.model = coordinator::Name(scenario_.model);
+  sum_.feedback = winch::Name(scenario_.feedback);
   sum_.bus = options_.bus_uri;
   sum_.mode = options_.make_winch_pool ? "images" : options_.winch_processes ? "processes" : "in-process";
   sum_.platform = scenario_.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
@@ -498,8 +489,13 @@ void SimulationRun::ShowProgress(std::int64_t t_ns, double error_m) {
   if (pct != last_progress_ && pct % 5 == 0) {
     last_progress_ = pct;
     std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario_.name.c_str(),
+<<<<<<< ours
                  static_cast<double>(t_ns) * 1e-9, motion_.trajectory.duration_s(),
-                 coordinator::PhaseName(coordinator_->phase()), error_m * 1e3);
+                 coordinator::Name(coordinator_->phase()), error_m * 1e3);
+=======
+                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(),
+                 coordinator::Name(coordinator_->phase()), error_m * 1e3);
+>>>>>>> theirs
   }
 }
 

@@ -61,7 +61,7 @@ void PrintRow(const char* method, const Distribution& d, const DistributionCheck
     std::printf("  (catenary |F| %8.2e N |M| %8.2e Nm)", catenary->force_residual_n, catenary->moment_residual_n_m);
   }
   if (catenary_method && d.status == Status::kOk) {
-    std::printf("  branch %s, sagging cables:", BranchName(d.branch));
+    std::printf("  branch %s, sagging cables:", Name(d.branch));
     if (d.sagging_count == 0) std::printf(" none");
     for (int i = 0; i < d.sagging_count; ++i) std::printf(" %d", d.sagging_cables[static_cast<std::size_t>(i)] + 1);
   }

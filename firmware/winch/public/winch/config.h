@@ -22,6 +22,15 @@ enum class FeedbackUse : std::uint8_t {
   kBlend = 2,            // planned + feedback_blend (measured - planned), the difference estimated as for 1
 };
 
+constexpr const char* Name(FeedbackUse value) {
+  switch (value) {
+    case FeedbackUse::kPlannedTension: return "planned";
+    case FeedbackUse::kMeasuredTension: return "measured";
+    case FeedbackUse::kBlend: return "blend";
+  }
+  return "unknown";
+}
+
 struct WinchConfig {
   // The integer parameters, typed (each padded to a word: sizeof stays one word per parameter).
   std::uint8_t node_id = 1;                                          // protocol::kFirstWinchNode..kLastWinchNode

@@ -146,6 +146,6 @@ class CoordinatorNode {
   bool operational_requested_ = false;
 };
 
-const char* PhaseName(CoordinatorPhase phase);
+const char* Name(CoordinatorPhase phase);
 
 }  // namespace cdpr::coordinator

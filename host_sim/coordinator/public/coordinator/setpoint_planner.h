@@ -24,7 +24,7 @@ enum class LengthModel {
 
 // "massless", "elastic", "1", "2", "3" (also "order-1" ...); false for anything else.
 bool ParseLengthModel(const std::string& text, LengthModel* out);
-const char* LengthModelName(LengthModel model);
+const char* Name(LengthModel model);
 
 struct CableSetpointPlan {
   double span_m = 0;               // xb

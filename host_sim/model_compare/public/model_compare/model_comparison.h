@@ -32,7 +32,7 @@ inline constexpr CableModelKind kAllModels[] = {CableModelKind::kMassless, Cable
                                                 CableModelKind::kSeriesOrder3};
 
 // "massless", "elastic", "r1", "r2", "r3" (papers/000 Fig. 3 legend: Simplified_R1, Simplified_R2).
-const char* ModelName(CableModelKind model);
+const char* Name(CableModelKind model);
 bool ParseModel(const std::string& name, CableModelKind* out);
 
 struct PoseComparison {

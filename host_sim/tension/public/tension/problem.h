@@ -74,7 +74,7 @@ enum class Branch {
   kSecondary,                  // another equilibrium (returned only when asked for, BranchSearch::kDirect)
 };
 
-constexpr const char* BranchName(Branch b) {
+constexpr const char* Name(Branch b) {
   switch (b) {
     case Branch::kUnchecked: return "unchecked";
     case Branch::kContinuedFromStraightLine: return "main";
