@@ -8,6 +8,7 @@ add_subdirectory(catenary)
 add_subdirectory(cable_dynamics)  # the lumped-mass elastic cable (dynamics), checked against MoorDyn
 add_subdirectory(statics)
 add_subdirectory(sim)
+add_subdirectory(calibration)  # exit points, encoder zeros, EA0 from the robot's own sensors
 add_subdirectory(pil)        # the cross-compiled winch images in the loop (cdpr_sim --winch-image)
 add_subdirectory(tools/catenary_cli)
 add_subdirectory(tools/cable_dynamics)

@@ -208,6 +208,25 @@ Status ParseRobotModel(std::string_view json_text, const std::string& source_nam
     m.base_frame_on_ground = j.at("base_frame_on_ground").get<bool>();
   }
   if (!ReadPlatform(r, j, &m) || !ReadCable(r, j, &m) || !ReadWinch(r, j, &m)) return r.status;
+  // A calibrated robot file's per-cable EA0 (docs/calibration.md): a factor on cable E A0 per cable.
+  if (j.contains("cable_axial_stiffness_factor")) {
+    const Json& f = j.at("cable_axial_stiffness_factor");
+    if (!f.is_array() || f.size() != static_cast<std::size_t>(m.cable_count)) {
+      r.Fail(Status::kSizeMismatch,
+             "'cable_axial_stiffness_factor' must list one factor per cable (" + std::to_string(m.cable_count) + ")");
+      return r.status;
+    }
+    for (int i = 0; i < m.cable_count; ++i) {
+      const Json& v = f[static_cast<std::size_t>(i)];
+      const double factor = v.is_number() ? v.get<double>() : std::nan("");
+      if (!std::isfinite(factor) || !(factor > 0)) {
+        r.Fail(Status::kBadValue, "'cable_axial_stiffness_factor'[" + std::to_string(i) + "] = " + v.dump() +
+                                      " must be a finite number > 0");
+        return r.status;
+      }
+      m.axial_stiffness_factor(i) = factor;
+    }
+  }
   *out = m;
   return Status::kOk;
 }

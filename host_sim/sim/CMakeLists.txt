@@ -7,7 +7,7 @@ target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_static
 find_package(nlohmann_json 3 REQUIRED)
 add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc json_object.cc scenario.cc scenario_robot.cc
             fault_schedule.cc run_metrics.cc csv_log.cc simulation.cc summary.cc feedback_margin.cc
-            tolerance_envelope.cc robust_margin.cc)
+            tolerance_envelope.cc robust_margin.cc plant_errors.cc)
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib
   PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_coordinator_stream cdpr_coordinator_stiffness cdpr_winch
@@ -33,4 +33,5 @@ endif()
 if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS cdpr_sim_plant)
   cdpr_add_gtest(sim_tolerance_envelope_test SOURCES tolerance_envelope_test.cc LIBS cdpr_sim_lib)
+  cdpr_add_gtest(sim_plant_errors_test SOURCES plant_errors_test.cc LIBS cdpr_sim_lib)
 endif()

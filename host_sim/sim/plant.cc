@@ -49,7 +49,7 @@ bool Plant::SolveCables(const robot::Pose& pose, const double* lengths_m, std::a
     return false;
   }
   for (int i = 0; i < config_.robot.cable_count; ++i) {
-    const catenary::CableProperties<double> props{config_.robot.cable.weight_per_length_n_per_m,
+    const catenary::CableProperties<double> props{config_.robot.WeightPerLengthNPerM(i),
                                                   config_.robot.AxialStiffnessN(i)};
     CableTruth& c = (*out)[static_cast<std::size_t>(i)];
     const CableTruth& previous = cables_[static_cast<std::size_t>(i)];

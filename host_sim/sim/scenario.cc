@@ -290,7 +290,8 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "model",
                     "feedback",
                     "platform",
-                    "tolerances"});
+                    "tolerances",
+                    "plant_errors"});
   if (!top.RefuseUnknownKeys(error)) return false;
   if (!top.RefuseNonStrings({"name", "description", "robot", "winch_from_robot", "waypoints_from_robot",
                              "trajectory_csv", "model", "feedback", "platform", "tolerances"},
@@ -317,6 +318,9 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     *flag = b->get<bool>();
   }
   if (!ReadSensors(top, &s, error)) return false;
+  if (const Json* pe = top.Get("plant_errors")) {
+    if (!ParsePlantErrors(pe->dump(), &s.plant_errors, error)) return false;
+  }
   if (!StiffnessCalibration(top, &s, error)) return false;
   if (const Json* sweep = top.Get("mass_sweep_kg")) {
     if (!sweep->is_array()) {

@@ -270,6 +270,7 @@ bool SimulationRun::SetUp() {
   for (int i = 0; i < m_; ++i) {
     plant_robot_.axial_stiffness_factor(i) = scenario_.plant_axial_stiffness_factor[static_cast<std::size_t>(i)];
   }
+  if (!ApplyPlantErrors(scenario_.plant_errors, &plant_robot_, &error_)) return Fail(error_);
   robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
   unplanned_mass_kg_ = scenario_.carried_mass_kg > 0 ? scenario_.carried_mass_kg - scenario_.mass_kg : 0.0;
   return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
@@ -371,6 +372,9 @@ bool SimulationRun::SetUpPlant() {
   config.sensors = scenario_.sensors;
   config.per_winch_sensors = scenario_.per_winch_sensors;
   config.winch_sensors = scenario_.winch_sensors;
+  ApplyEncoderZeroErrors(scenario_.plant_errors, m_,
+                         WinchSensorTruth{scenario_.sensors.tension, scenario_.sensors.slope, 0},
+                         &config.per_winch_sensors, config.winch_sensors.data());
   config.seed = scenario_.seed;
   config.drum.inertia_kg_m2 = robot_.winch.inertia_at_drum_axis_kg_m2;
   config.drum.radius_m = robot_.winch.drum_radius_m;

@@ -105,7 +105,7 @@ Status EvaluateStatics(const robot::RobotModel& robot, const robot::CableVector&
   }
   for (int i = 0; i < robot.cable_count; ++i) {
     const robot::CableGeometry& g = (*geometry)[i];
-    const catenary::CableProperties<double> cable{robot.cable.weight_per_length_n_per_m, robot.AxialStiffnessN(i)};
+    const catenary::CableProperties<double> cable{robot.WeightPerLengthNPerM(i), robot.AxialStiffnessN(i)};
     catenary::CatenarySolution<double>& s = (*cables)[static_cast<std::size_t>(i)];
     catenary::CatenarySolution<double> solved;
     const catenary::Status cs = catenary::SolveForward<double>({g.span_m, g.height_m}, unstrained_length_m(i), cable,

@@ -47,6 +47,9 @@ struct RobotModel {
   // Per cable, its EA0 as a factor on cable.axial_stiffness_n: 1 in every robot file; a simulated plant's
   // truth differs per cable (sim/tolerance_envelope.h). AxialStiffnessN(i) is what the cable has.
   Eigen::Array<double, kMaxCables, 1> axial_stiffness_factor = Eigen::Array<double, kMaxCables, 1>::Ones();
+  // Per cable, its weight per length as a factor on cable.weight_per_length_n_per_m, likewise (1 in every robot
+  // file; a plant's truth, sim/plant_errors.h). WeightPerLengthNPerM(i) is what the cable weighs.
+  Eigen::Array<double, kMaxCables, 1> weight_per_length_factor = Eigen::Array<double, kMaxCables, 1>::Ones();
   WinchSpec winch;
   double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density
   // The plane z = 0 is the floor, which the platform cannot go below: the convention of the robot files (z up
@@ -58,6 +61,7 @@ struct RobotModel {
   Vector3 exit_point(int i) const { return exit_points_m.col(i); }
   Vector3 attachment_point(int i) const { return attachment_points_m.col(i); }
   double AxialStiffnessN(int i) const { return cable.axial_stiffness_n * axial_stiffness_factor(i); }
+  double WeightPerLengthNPerM(int i) const { return cable.weight_per_length_n_per_m * weight_per_length_factor(i); }
 };
 
 // Reads one robot description. On failure `error` names the key or value at fault; `out` is untouched.

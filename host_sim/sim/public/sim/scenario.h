@@ -18,6 +18,7 @@
 #include "coordinator/trajectory.h"
 #include "sim/fault_bus.h"
 #include "sim/plant.h"
+#include "sim/plant_errors.h"
 #include "sim/sensor_model.h"
 #include "winch/config.h"
 
@@ -112,6 +113,9 @@ struct Scenario {
   std::array<double, kMaxWinches> plant_axial_stiffness_factor = UnitFactors();
   bool per_winch_sensors = false;
   std::array<WinchSensorTruth, kMaxWinches> winch_sensors{};
+  // "plant_errors": the plant's exit points, encoder zeros, EA0 and weight per cable where they are not the
+  // robot file's (sim/plant_errors.h); on top of a tolerance sample when there is one.
+  PlantErrors plant_errors;
 };
 
 // Loads a scenario JSON file. false with `error` naming the key or value at fault.

@@ -1,0 +1,25 @@
+// What the weighted Jacobian of a calibration says about its unknowns: the direction the data cannot see, if
+// any (refused), and at the solution the singular values, each cable parameter's sigma and the largest
+// correlations. Private to the calibration module.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "calibration/solver.h"
+
+namespace cdpr::calibration::internal {
+
+// "" when every direction is seen; else why not, naming the unknowns of the unseen direction.
+std::string UnseenDirection(const Eigen::MatrixXd& weighted_jacobian, const std::vector<std::string>& names,
+                            double min_singular_value_ratio);
+
+// Each row's leverage, the diagonal of J (J^T J)^-1 J^T (0 for a zero row).
+Eigen::VectorXd Leverages(const Eigen::MatrixXd& weighted_jacobian);
+
+// columns[i][slot]: cable i's unknown (exit point along basis d, p, z; zero; EA0 factor), -1 when fixed.
+Identifiability Analyse(const Eigen::MatrixXd& weighted_jacobian, const std::vector<std::string>& names,
+                        int cable_unknowns, int cable_count, const int (*columns)[5], const robot::Matrix3& basis);
+
+}  // namespace cdpr::calibration::internal

@@ -1,0 +1,82 @@
+// Self-calibration of a CDPR from its own sensors: per cable the exit point, the encoder's zero and EA0, the
+// platform's poses as nuisance parameters, by Levenberg-Marquardt on the exact elastic catenary
+// (host_sim/catenary). Each held pose gives per cable two residuals, the measured minus the predicted
+// tension and slope at A, each divided by its sensor's noise; the prediction is the catenary of unstrained
+// length (encoder length - zero) between the exit point and the pose's attachment point, with EA0 x factor.
+// The carried mass is not used: the poses are free, so a mass error biases nothing. The same engine fits
+// straight elastic cables (what the literature assumes): one residual per cable, the chord minus the encoder
+// length stretched by the measured tension, (L - e)(1 + T / EA).
+//
+// Before iterating, the pose set is checked: enough measurements for the unknowns, and no direction of the
+// unknowns that the data cannot see (smallest singular value of the column-normalised Jacobian); an
+// ill-posed set is refused with the parameters of its unseen direction. After convergence the largest
+// residual beyond outlier_threshold_sigma is dropped, named, and the fit repeated.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "calibration/gauge.h"
+#include "calibration/measurements.h"
+#include "robot/robot_model.h"
+
+namespace cdpr::calibration {
+
+enum class Status { kOk, kBadInput, kIllPosed, kNotConverged };
+const char* StatusName(Status s);
+
+struct CalibrationOptions {
+  CableModel model = CableModel::kElasticCatenary;
+  int max_iterations = 100;
+  // A residual beyond this many sigmas is a gross outlier: with ~1000 Gaussian residuals, |r| > 5 happens by
+  // chance with probability 6e-4 per fit.
+  double outlier_threshold_sigma = 5.0;
+  int max_outliers = 10;
+  // Refused below this ratio of the smallest to the largest singular value of the column-normalised Jacobian:
+  // two orders above the central differences' relative error (~1e-10), far below any well-posed set (CoGiRo's
+  // observability poses: ~1e-4).
+  double min_singular_value_ratio = 1e-8;
+};
+
+struct Correlation {
+  std::string first, second;
+  double coefficient = 0;
+};
+
+struct Identifiability {
+  std::vector<double> singular_values;  // of the column-normalised weighted Jacobian, largest first
+  double condition_number = 0;
+  // One sigma of each parameter from the noise model ((J^T J)^-1); 0 where the gauge fixes it.
+  std::array<robot::Vector3, robot::kMaxCables> exit_point_sigma_m{};
+  std::array<double, robot::kMaxCables> encoder_zero_sigma_m{};
+  std::array<double, robot::kMaxCables> axial_stiffness_factor_sigma{};
+  std::vector<Correlation> largest_correlations;  // among the cable parameters, largest |coefficient| first
+};
+
+struct Outlier {
+  int pose = 0;          // 1-based
+  int cable = 0;         // 1-based
+  std::string quantity;  // "tension", "slope" or "length"
+  double normalized_residual = 0;
+  std::string Describe() const;
+};
+
+struct CalibrationResult {
+  Status status = Status::kBadInput;
+  std::string message;
+  CalibrationParameters parameters;  // in the gauge frame (gauge.h)
+  std::vector<robot::Pose> poses;
+  Identifiability identifiability;
+  std::vector<Outlier> outliers;
+  int iterations = 0;
+  double chi_square = 0;
+  int degrees_of_freedom = 0;
+};
+
+CalibrationResult Calibrate(const robot::RobotModel& nominal, const std::vector<PoseSamples>& samples,
+                            const SensorNoise& noise, const CalibrationOptions& options = {});
+
+// The robot file a calibration implies: the exit points and each cable's EA0 factor replaced.
+robot::RobotModel CalibratedRobot(const robot::RobotModel& nominal, const CalibrationParameters& p);
+
+}  // namespace cdpr::calibration

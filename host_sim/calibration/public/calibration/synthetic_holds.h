@@ -1,0 +1,63 @@
+// A plant whose truth differs from the robot file, held at poses, and what its sensors read there: the data
+// of a calibration without the whole simulator (tests, the Monte Carlo of docs/calibration.md). At each
+// commanded pose the coordinator's lengths come from the robot file (coordinator::SetpointPlanner, the
+// order-3 model); the platform settles where the truth's exact catenaries balance the carried body
+// (host_sim/statics); the sensors read the truth there plus white Gaussian noise.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "calibration/gauge.h"
+#include "calibration/measurements.h"
+#include "robot/robot_model.h"
+
+namespace cdpr::calibration {
+
+struct PlantTruth {
+  robot::RobotModel robot;  // exit points, EA0 and weight factors of the plant
+  std::array<double, robot::kMaxCables> encoder_zero_m{};
+  robot::MassProperties body;  // what the cables carry
+};
+
+struct Hold {
+  robot::Pose commanded;
+  robot::Pose settled;  // the plant's equilibrium
+  PoseSamples samples;
+};
+
+// false with `error` naming the pose when the planner or the plant's statics fails there.
+bool SimulateHolds(const robot::RobotModel& nominal, const PlantTruth& truth, const std::vector<robot::Pose>& commanded,
+                   const SensorNoise& noise, std::uint64_t seed, std::vector<Hold>* out, std::string* error);
+
+// The observability pose set for CoGiRo-like robots: a grid over the box [lo, hi] of the centre of mass
+// (3 x 3 x 2 positions), each at a tilt that changes from pose to pose (+-tilt about x, y, z in turn), so that
+// every cable's length, direction and tension vary independently of the others'.
+std::vector<robot::Pose> ObservabilityPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
+                                            const robot::Vector3& hi, double tilt_rad);
+
+std::vector<PoseSamples> SamplesOf(const std::vector<Hold>& holds);
+
+// `count` poses uniform in the box of the centre of mass, each tilted by up to tilt_rad about each axis,
+// drawn from `seed`: poses the calibration has not seen.
+std::vector<robot::Pose> HeldOutPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
+                                      const robot::Vector3& hi, double tilt_rad, int count, std::uint64_t seed);
+
+// The truth moved by a rigid motion that keeps the vertical (gauge.h): the same plant in another frame.
+PlantTruth TruthInFrame(const PlantTruth& truth, const GaugeTransform& t);
+
+// What the coordinator plans with and what each winch takes as its encoder's zero error.
+struct CoordinatorModel {
+  robot::RobotModel robot;
+  std::array<double, robot::kMaxCables> encoder_zero_m{};
+};
+
+// The static platform error at each commanded pose: the coordinator plans the lengths with `model`, each
+// winch drives its encoder to the length plus its zero error, and the truth settles; the distance between
+// the commanded and the settled centre of mass. false with `error` naming the pose that fails.
+bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth,
+                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error);
+
+}  // namespace cdpr::calibration

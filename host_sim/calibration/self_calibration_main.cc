@@ -1,0 +1,294 @@
+// self_calibration: one calibration of a robot whose plant truth is drawn from a seed (exit points, encoder
+// zeros, EA0), from its own sensors at the observability poses, solved with the elastic catenary and with
+// straight cables, and verified at held-out poses (docs/calibration.md). The plant is host_sim/statics on the
+// truth and the sensors' white noise, averaged over each hold: the calibration's data without the CAN bus.
+//
+//   self_calibration [--robot cogiro.json] [--seed N] [--json] [--write-robot FILE] [--tension-noise-n S]
+//                    [--slope-noise-rad S] [--hold-samples N] [--exit-sigma-mm S] [--zero-sigma-mm S]
+//                    [--ea-min F] [--ea-max F] [--mass-kg M] [--held-out N]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "calibration/solver.h"
+#include "calibration/synthetic_holds.h"
+#include "sim/plant_errors.h"
+
+namespace {
+
+using cdpr::robot::Vector3;
+namespace cal = cdpr::calibration;
+
+struct Options {
+  std::string robot = "cogiro.json";
+  std::uint64_t seed = 1;
+  bool json = false;
+  std::string write_robot;
+  // The robustness envelope's worst noise (host_sim/data/cogiro_tolerances.json: 10 N, 1 mrad).
+  double tension_noise_n = 10, slope_noise_rad = 1e-3;
+  // One hold: 1 s of feedback at the 250 Hz exchange rate, averaged.
+  double hold_samples = 250;
+  // The error sizes.
+  double exit_sigma_mm = 10, zero_sigma_mm = 5, ea_min = 0.85, ea_max = 1.15;
+  double mass_kg = 500;
+  int held_out = 20;
+};
+
+bool ParseNumber(const char* text, double lo, double hi, double* out) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
+  *out = v;
+  return true;
+}
+
+bool ParseOptions(int argc, char** argv, Options* o) {
+  const std::map<std::string, std::tuple<double*, double, double>> numbers = {
+      {"--tension-noise-n", {&o->tension_noise_n, 1e-6, 1000}},
+      {"--slope-noise-rad", {&o->slope_noise_rad, 1e-9, 0.1}},
+      {"--hold-samples", {&o->hold_samples, 1, 1e6}},
+      {"--exit-sigma-mm", {&o->exit_sigma_mm, 0, 200}},
+      {"--zero-sigma-mm", {&o->zero_sigma_mm, 0, 200}},
+      {"--ea-min", {&o->ea_min, 0.1, 10}},
+      {"--ea-max", {&o->ea_max, 0.1, 10}},
+      {"--mass-kg", {&o->mass_kg, 1, 1e4}}};
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    const bool has_value = a + 1 < argc;
+    if (arg == "--json") {
+      o->json = true;
+    } else if (arg == "--robot" && has_value) {
+      o->robot = argv[++a];
+    } else if (arg == "--write-robot" && has_value) {
+      o->write_robot = argv[++a];
+    } else if (arg == "--seed" && has_value) {
+      double s = 0;
+      if (!ParseNumber(argv[++a], 0, 1e15, &s) || s != std::floor(s)) {
+        std::fprintf(stderr, "self_calibration: --seed '%s' must be an integer >= 0\n", argv[a]);
+        return false;
+      }
+      o->seed = static_cast<std::uint64_t>(s);
+    } else if (arg == "--held-out" && has_value) {
+      double n = 0;
+      if (!ParseNumber(argv[++a], 1, 1000, &n) || n != std::floor(n)) {
+        std::fprintf(stderr, "self_calibration: --held-out '%s' must be an integer in [1, 1000]\n", argv[a]);
+        return false;
+      }
+      o->held_out = static_cast<int>(n);
+    } else if (numbers.count(arg) != 0 && has_value) {
+      const auto& [out, lo, hi] = numbers.at(arg);
+      if (!ParseNumber(argv[++a], lo, hi, out)) {
+        std::fprintf(stderr, "self_calibration: %s '%s' must be a number in [%g, %g]\n", arg.c_str(), argv[a], lo, hi);
+        return false;
+      }
+    } else {
+      std::fprintf(stderr, "self_calibration: unknown option or missing value '%s' (see the file's header)\n",
+                   arg.c_str());
+      return false;
+    }
+  }
+  if (o->ea_min > o->ea_max) {
+    std::fprintf(stderr, "self_calibration: --ea-min %g > --ea-max %g\n", o->ea_min, o->ea_max);
+    return false;
+  }
+  return true;
+}
+
+double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+struct ParameterErrors {
+  double exit_point_max_m = 0, encoder_zero_max_m = 0, axial_stiffness_max = 0;
+};
+
+ParameterErrors Compare(const cal::CalibrationParameters& got, const cal::PlantTruth& truth_in_frame) {
+  ParameterErrors e;
+  for (int i = 0; i < got.cable_count; ++i) {
+    const auto& c = got.cable[static_cast<std::size_t>(i)];
+    e.exit_point_max_m = std::max(e.exit_point_max_m, (c.exit_point_m - truth_in_frame.robot.exit_point(i)).norm());
+    e.encoder_zero_max_m = std::max(
+        e.encoder_zero_max_m, std::fabs(c.encoder_zero_m - truth_in_frame.encoder_zero_m[static_cast<std::size_t>(i)]));
+    e.axial_stiffness_max =
+        std::max(e.axial_stiffness_max,
+                 std::fabs(c.axial_stiffness_factor / truth_in_frame.robot.axial_stiffness_factor(i) - 1));
+  }
+  return e;
+}
+
+cal::CoordinatorModel ModelOf(const cdpr::robot::RobotModel& file, const cal::CalibrationParameters& p) {
+  cal::CoordinatorModel m;
+  m.robot = cal::CalibratedRobot(file, p);
+  for (int i = 0; i < p.cable_count; ++i) {
+    m.encoder_zero_m[static_cast<std::size_t>(i)] = p.cable[static_cast<std::size_t>(i)].encoder_zero_m;
+  }
+  return m;
+}
+
+bool WriteRobot(const std::string& source, const std::string& path, const cal::CalibrationResult& r) {
+  std::ifstream in(source);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (j.is_discarded()) return false;
+  nlohmann::ordered_json points = nlohmann::ordered_json::array(), factors = points, zeros = points;
+  for (int i = 0; i < r.parameters.cable_count; ++i) {
+    const auto& c = r.parameters.cable[static_cast<std::size_t>(i)];
+    points.push_back({c.exit_point_m.x(), c.exit_point_m.y(), c.exit_point_m.z()});
+    factors.push_back(c.axial_stiffness_factor);
+    zeros.push_back(c.encoder_zero_m);
+  }
+  j["exit_points_A"] = points;
+  j["cable_axial_stiffness_factor"] = factors;
+  j["calibration"] = {{"method", "self-calibration, elastic catenary (docs/calibration.md)"},
+                      {"encoder_zero_m", zeros},
+                      {"note", "the encoder zeros are per-winch parameters, sent to the winches"}};
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!ParseOptions(argc, argv, &o)) return 2;
+  cdpr::robot::RobotModel file;
+  std::string error;
+  const std::string robot_path =
+      o.robot.find('/') == std::string::npos ? cdpr::robot::SharedDataPath(o.robot) : o.robot;
+  if (cdpr::robot::LoadRobotModel(robot_path, &file, &error) != cdpr::robot::Status::kOk) {
+    std::fprintf(stderr, "self_calibration: %s\n", error.c_str());
+    return 2;
+  }
+  // The plant's truth.
+  cdpr::sim::PlantErrorSigmas sigmas;
+  sigmas.exit_point_sigma_m = o.exit_sigma_mm * 1e-3;
+  sigmas.encoder_zero_sigma_m = o.zero_sigma_mm * 1e-3;
+  sigmas.axial_stiffness_factor_min = o.ea_min;
+  sigmas.axial_stiffness_factor_max = o.ea_max;
+  const cdpr::sim::PlantErrors errors = cdpr::sim::DrawPlantErrors(sigmas, o.seed);
+  cal::PlantTruth truth;
+  truth.robot = file;
+  if (!cdpr::sim::ApplyPlantErrors(errors, &truth.robot, &error)) {
+    std::fprintf(stderr, "self_calibration: %s\n", error.c_str());
+    return 2;
+  }
+  for (int i = 0; i < file.cable_count; ++i) {
+    truth.encoder_zero_m[static_cast<std::size_t>(i)] = errors.cable[static_cast<std::size_t>(i)].encoder_zero_error_m;
+  }
+  truth.body = file.platform;
+  truth.body.mass_kg = o.mass_kg;
+  // The sensors over one hold: the mean of hold_samples readings; the encoder's quantum (65536 counts a turn).
+  const double quantum_m = 2 * M_PI * file.winch.drum_radius_m / 65536;
+  const double averaging = std::sqrt(o.hold_samples);
+  const cal::SensorNoise noise{o.tension_noise_n / averaging, o.slope_noise_rad / averaging,
+                               quantum_m / std::sqrt(12.0)};
+  // CoGiRo's workspace (the box of cogiro-trajectory's waypoints), 5 degree tilts.
+  const Vector3 lo(-2.5, -1.5, 1.0), hi(2.5, 1.5, 2.5);
+  const std::vector<cdpr::robot::Pose> poses = cal::ObservabilityPoses(file, lo, hi, 5 * M_PI / 180);
+  std::vector<cal::Hold> holds;
+  if (!cal::SimulateHolds(file, truth, poses, noise, o.seed, &holds, &error)) {
+    std::fprintf(stderr, "self_calibration: holds: %s\n", error.c_str());
+    return 1;
+  }
+  const std::vector<cal::PoseSamples> samples = cal::SamplesOf(holds);
+  const cal::CalibrationResult catenary = cal::Calibrate(file, samples, noise);
+  cal::CalibrationOptions straight_options;
+  straight_options.model = cal::CableModel::kStraight;
+  straight_options.max_outliers = 0;  // its misfit is the model's, not the data's
+  const cal::CalibrationResult straight = cal::Calibrate(file, samples, noise, straight_options);
+
+  // Everything in the frame the calibration fixes (gauge.h).
+  cal::CalibrationParameters truth_parameters;
+  truth_parameters.cable_count = file.cable_count;
+  for (int i = 0; i < file.cable_count; ++i)
+    truth_parameters.cable[static_cast<std::size_t>(i)].exit_point_m = truth.robot.exit_point(i);
+  const cal::PlantTruth framed =
+      cal::TruthInFrame(truth, cal::CatenaryGaugeTransform(file, cal::MakeGaugeFrame(file), truth_parameters));
+  const std::vector<cdpr::robot::Pose> held_out =
+      cal::HeldOutPoses(file, lo, hi, 3 * M_PI / 180, o.held_out, o.seed + 1000);
+  std::vector<double> before, after, straight_after, floor;
+  cal::CoordinatorModel file_model{file, {}};
+  cal::CoordinatorModel perfect{framed.robot, framed.encoder_zero_m};
+  bool ok = cal::StaticPositionErrors(file_model, framed, held_out, &before, &error) &&
+            cal::StaticPositionErrors(perfect, framed, held_out, &floor, &error);
+  if (ok && catenary.status == cal::Status::kOk) {
+    ok = cal::StaticPositionErrors(ModelOf(file, catenary.parameters), framed, held_out, &after, &error);
+  }
+  if (ok && straight.status == cal::Status::kOk) {
+    ok = cal::StaticPositionErrors(ModelOf(file, straight.parameters), framed, held_out, &straight_after, &error);
+  }
+  if (!ok) {
+    std::fprintf(stderr, "self_calibration: verification: %s\n", error.c_str());
+    return 1;
+  }
+  const ParameterErrors e = Compare(catenary.parameters, framed);
+  const ParameterErrors es = Compare(straight.parameters, framed);
+  const bool targets = catenary.status == cal::Status::kOk && e.exit_point_max_m <= 1e-3 &&
+                       e.encoder_zero_max_m <= 2e-4 && e.axial_stiffness_max <= 0.01 && Max(after) <= 5e-4;
+  nlohmann::ordered_json j;
+  j["robot"] = file.name;
+  j["seed"] = o.seed;
+  j["poses"] = samples.size();
+  j["held_out_poses"] = held_out.size();
+  j["noise_per_hold"] = {
+      {"tension_n", noise.tension_n}, {"slope_rad", noise.slope_rad}, {"encoder_m", noise.encoder_m}};
+  nlohmann::ordered_json c;
+  c["status"] = cal::StatusName(catenary.status);
+  c["message"] = catenary.message;
+  c["iterations"] = catenary.iterations;
+  c["chi_square_per_dof"] = catenary.degrees_of_freedom > 0 ? catenary.chi_square / catenary.degrees_of_freedom : 0.0;
+  c["condition_number"] = catenary.identifiability.condition_number;
+  double sigma_exit = 0, sigma_zero = 0, sigma_ea = 0;
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    sigma_exit = std::max(sigma_exit, catenary.identifiability.exit_point_sigma_m[k].norm());
+    sigma_zero = std::max(sigma_zero, catenary.identifiability.encoder_zero_sigma_m[k]);
+    sigma_ea = std::max(sigma_ea, catenary.identifiability.axial_stiffness_factor_sigma[k]);
+  }
+  c["exit_point_sigma_max_mm"] = sigma_exit * 1e3;
+  c["encoder_zero_sigma_max_mm"] = sigma_zero * 1e3;
+  c["axial_stiffness_sigma_max"] = sigma_ea;
+  nlohmann::ordered_json corr = nlohmann::ordered_json::array();
+  for (const auto& k : catenary.identifiability.largest_correlations)
+    corr.push_back({k.first, k.second, k.coefficient});
+  c["largest_correlations"] = corr;
+  nlohmann::ordered_json outliers = nlohmann::ordered_json::array();
+  for (const auto& k : catenary.outliers) outliers.push_back(k.Describe());
+  c["outliers"] = outliers;
+  c["exit_point_error_max_mm"] = e.exit_point_max_m * 1e3;
+  c["encoder_zero_error_max_mm"] = e.encoder_zero_max_m * 1e3;
+  c["axial_stiffness_error_max"] = e.axial_stiffness_max;
+  c["verification_dX_max_mm_before"] = Max(before) * 1e3;
+  c["verification_dX_max_mm_after"] = Max(after) * 1e3;
+  c["verification_dX_max_mm_true_parameters"] = Max(floor) * 1e3;
+  c["straight_cable_status"] = cal::StatusName(straight.status);
+  c["straight_cable_exit_point_error_max_mm"] = es.exit_point_max_m * 1e3;
+  c["straight_cable_encoder_zero_error_max_mm"] = es.encoder_zero_max_m * 1e3;
+  c["straight_cable_verification_dX_max_mm"] = Max(straight_after) * 1e3;
+  c["targets_met"] = targets;
+  j["calibration"] = c;
+  if (!o.write_robot.empty() && catenary.status == cal::Status::kOk &&
+      !WriteRobot(robot_path, o.write_robot, catenary)) {
+    std::fprintf(stderr, "self_calibration: cannot write '%s'\n", o.write_robot.c_str());
+    return 1;
+  }
+  if (o.json) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s, seed %llu: %zu poses, catenary fit %s in %d iterations (chi2/dof %.3g, cond %.3g)\n",
+                file.name.c_str(), static_cast<unsigned long long>(o.seed), samples.size(),
+                cal::StatusName(catenary.status), catenary.iterations, c["chi_square_per_dof"].get<double>(),
+                catenary.identifiability.condition_number);
+    std::printf("  exit points %.3f mm, encoder zeros %.3f mm, EA0 %.3f %% (max errors)\n", e.exit_point_max_m * 1e3,
+                e.encoder_zero_max_m * 1e3, e.axial_stiffness_max * 100);
+    std::printf(
+        "  held-out dX max: before %.3f mm, after %.3f mm, straight-cable fit %.3f mm, true parameters %.3f mm\n",
+        Max(before) * 1e3, Max(after) * 1e3, Max(straight_after) * 1e3, Max(floor) * 1e3);
+    for (const auto& k : catenary.outliers) std::printf("  outlier: %s\n", k.Describe().c_str());
+    if (!catenary.message.empty()) std::printf("  %s\n", catenary.message.c_str());
+  }
+  return catenary.status == cal::Status::kOk ? 0 : 1;
+}

@@ -1,0 +1,431 @@
+#include "calibration/solver.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "cable_prediction.h"
+#include "identifiability.h"
+
+namespace cdpr::calibration {
+
+using internal::CableTrial;
+using robot::Vector3;
+
+const char* StatusName(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kBadInput: return "bad input";
+    case Status::kIllPosed: return "ill-posed";
+    case Status::kNotConverged: return "not converged";
+  }
+  return "?";
+}
+
+std::string Outlier::Describe() const {
+  char text[128];
+  std::snprintf(text, sizeof text, "pose %d, cable %d: %s residual %.1f sigma", pose, cable, quantity.c_str(),
+                normalized_residual);
+  return text;
+}
+
+robot::RobotModel CalibratedRobot(const robot::RobotModel& nominal, const CalibrationParameters& p) {
+  robot::RobotModel r = nominal;
+  for (int i = 0; i < p.cable_count; ++i) {
+    const CableCalibration& c = p.cable[static_cast<std::size_t>(i)];
+    r.exit_points_m.col(i) = c.exit_point_m;
+    r.axial_stiffness_factor(i) = nominal.axial_stiffness_factor(i) * c.axial_stiffness_factor;
+  }
+  return r;
+}
+
+namespace {
+
+// Central-difference steps: small enough that the truncation error (step^2 x third derivative) is ~1e-12 of
+// the derivative, large enough that the catenary's rounding (a few ulps of the tension) is too.
+constexpr double kPositionStepM = 1e-6;
+constexpr double kAngleStepRad = 1e-6;
+constexpr double kFactorStep = 1e-6;
+
+struct State {
+  std::array<Vector3, robot::kMaxCables> offset{};  // exit point - the file's, in the gauge basis
+  std::array<double, robot::kMaxCables> zero{};
+  std::array<double, robot::kMaxCables> factor{};
+  std::vector<robot::Pose> poses;
+};
+
+class Fit {
+ public:
+  Fit(const robot::RobotModel& nominal, const std::vector<PoseSamples>& samples, const SensorNoise& noise,
+      const CalibrationOptions& options)
+      : nominal_(nominal),
+        samples_(samples),
+        noise_(noise),
+        options_(options),
+        gauge_(MakeGaugeFrame(nominal)),
+        m_(nominal.cable_count),
+        k_(static_cast<int>(samples.size())),
+        per_cable_(internal::ResidualsPerCable(options.model)),
+        pose_dof_(nominal.dof()),
+        solve_stiffness_(std::isfinite(nominal.cable.axial_stiffness_n)) {
+    for (int i = 0; i < m_; ++i) {
+      for (int a = 0; a < 3; ++a) cable_column_[i][a] = IsFixedByGauge(gauge_, options.model, i, a) ? -1 : Add(i, a);
+      cable_column_[i][3] = Add(i, 3);
+      cable_column_[i][4] = solve_stiffness_ ? Add(i, 4) : -1;
+    }
+    cable_unknowns_ = static_cast<int>(names_.size());
+    for (int k = 0; k < k_; ++k) {
+      for (int a = 0; a < pose_dof_; ++a) {
+        static const char* const kAxis[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+        names_.push_back("pose " + std::to_string(k + 1) + " " + kAxis[a]);
+      }
+    }
+    rows_ = k_ * m_ * per_cable_;
+    active_.assign(static_cast<std::size_t>(rows_), true);
+    sigma_.assign(static_cast<std::size_t>(rows_), 1.0);
+    warm_.assign(static_cast<std::size_t>(k_ * m_), catenary::CatenarySolution<double>{});
+    state_.offset.fill(Vector3::Zero());  // Eigen's default constructor leaves a vector uninitialised
+    state_.factor.fill(1.0);
+    for (const PoseSamples& s : samples) state_.poses.push_back(s.commanded);
+  }
+
+  int unknowns() const { return static_cast<int>(names_.size()); }
+  int cable_unknowns() const { return cable_unknowns_; }
+  int active_rows() const { return static_cast<int>(std::count(active_.begin(), active_.end(), true)); }
+  const std::vector<std::string>& names() const { return names_; }
+  const State& state() const { return state_; }
+  const GaugeFrame& gauge() const { return gauge_; }
+
+  // Each row's sigma at the starting point: the sensor's noise and the encoder's carried through the
+  // prediction's derivative with respect to the unstrained length (equal to minus the encoder zero's).
+  bool SetWeights(std::string* why) {
+    Eigen::MatrixXd j;
+    Eigen::VectorXd r;
+    sigma_.assign(static_cast<std::size_t>(rows_), 1.0);
+    if (!Linearize(state_, &r, &j, why)) return false;
+    for (int k = 0; k < k_; ++k) {
+      for (int i = 0; i < m_; ++i) {
+        for (int q = 0; q < per_cable_; ++q) {
+          const int row = Row(k, i, q);
+          const double sensor = options_.model == CableModel::kStraight
+                                    ? StraightLengthSigma(k, i)
+                                    : (q == 0 ? noise_.tension_n : noise_.slope_rad);
+          const double from_encoder = j(row, cable_column_[i][3]) * noise_.encoder_m;
+          sigma_[static_cast<std::size_t>(row)] = std::hypot(sensor, from_encoder);
+        }
+      }
+    }
+    return true;
+  }
+
+  // The weighted residuals (inactive rows 0) and, when `jacobian` is given, their Jacobian.
+  bool Linearize(const State& s, Eigen::VectorXd* residual, Eigen::MatrixXd* jacobian, std::string* why) {
+    residual->setZero(rows_);
+    if (jacobian != nullptr) jacobian->setZero(rows_, unknowns());
+    for (int k = 0; k < k_; ++k) {
+      for (int i = 0; i < m_; ++i) {
+        const CableTrial trial = Trial(s, k, i);
+        double e[internal::kMaxResidualsPerCable];
+        if (!Predict(trial, k, i, e)) {
+          *why = "pose " + std::to_string(k + 1) + ", cable " + std::to_string(i + 1) + ": no catenary for the trial";
+          return false;
+        }
+        for (int q = 0; q < per_cable_; ++q) (*residual)(Row(k, i, q)) = Weighted(k, i, q, e[q]);
+        if (jacobian == nullptr) continue;
+        for (int a = 0; a < 5; ++a) {
+          if (cable_column_[i][a] >= 0 && !Column(trial, k, i, a, cable_column_[i][a], jacobian, why)) return false;
+        }
+        for (int a = 0; a < pose_dof_; ++a) {
+          if (!Column(trial, k, i, 5 + a, PoseColumn(k, a), jacobian, why)) return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  State Step(const State& s, const Eigen::VectorXd& delta) const {
+    State n = s;
+    for (int i = 0; i < m_; ++i) {
+      for (int a = 0; a < 3; ++a) {
+        if (cable_column_[i][a] >= 0) n.offset[static_cast<std::size_t>(i)](a) += delta(cable_column_[i][a]);
+      }
+      n.zero[static_cast<std::size_t>(i)] += delta(cable_column_[i][3]);
+      if (cable_column_[i][4] >= 0) n.factor[static_cast<std::size_t>(i)] += delta(cable_column_[i][4]);
+    }
+    for (int k = 0; k < k_; ++k) {
+      robot::Pose& p = n.poses[static_cast<std::size_t>(k)];
+      for (int a = 0; a < 3; ++a) p.position_m(a) += delta(PoseColumn(k, a));
+      if (pose_dof_ == 6) {
+        const Vector3 w(delta(PoseColumn(k, 3)), delta(PoseColumn(k, 4)), delta(PoseColumn(k, 5)));
+        if (w.norm() > 0) p.rotation = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * p.rotation;
+      }
+    }
+    return n;
+  }
+
+  // Levenberg-Marquardt with Marquardt's scaling (the diagonal of J^T J). Converged when a step changes the
+  // weighted residuals by less than 1e-9 (sigmas): the parameters are then settled to ~1e-9 of their sigma.
+  Status Solve(int* iterations, std::string* why) {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd j;
+    double lambda = 1e-3;
+    for (int it = 0; it < options_.max_iterations; ++it) {
+      *iterations += 1;
+      if (!Linearize(state_, &r, &j, why)) return Status::kNotConverged;
+      const double cost = r.squaredNorm();
+      const Eigen::MatrixXd normal = j.transpose() * j;
+      const Eigen::VectorXd gradient = j.transpose() * r;
+      const Eigen::VectorXd scale = normal.diagonal().cwiseMax(1e-30);
+      bool accepted = false;
+      while (!accepted) {
+        Eigen::MatrixXd damped = normal;
+        damped.diagonal() += lambda * scale;
+        const Eigen::VectorXd delta = damped.ldlt().solve(-gradient);
+        const State trial = Step(state_, delta);
+        Eigen::VectorXd rt;
+        std::string ignored;
+        const bool ok = Linearize(trial, &rt, nullptr, &ignored) && rt.allFinite();
+        if (ok && rt.squaredNorm() <= cost) {
+          state_ = trial;
+          lambda = std::max(lambda * 0.1, 1e-12);
+          accepted = true;
+          const double change = std::sqrt((j * delta).squaredNorm());
+          if (change < 1e-9) return Status::kOk;
+        } else {
+          lambda *= 10;
+          if (lambda > 1e12) {
+            // No step lowers the cost: at the minimum to rounding when the gradient is ~0 there.
+            if (gradient.norm() <= 1e-9 * std::max(1.0, std::sqrt(cost)) * std::sqrt(scale.maxCoeff())) {
+              return Status::kOk;
+            }
+            *why = "no step lowers the cost " + std::to_string(cost);
+            return Status::kNotConverged;
+          }
+        }
+      }
+    }
+    *why = "not converged in " + std::to_string(options_.max_iterations) + " iterations";
+    return Status::kNotConverged;
+  }
+
+  // The worst active residual beyond the threshold, removed; false when there is none. Residuals are
+  // standardised, r / sqrt(1 - h) with h the row's leverage (the diagonal of J (J^T J)^-1 J^T): a pose's six
+  // unknowns absorb most of an error in one of its tensions (8 tensions, 6 degrees of freedom), so the raw
+  // residual of a gross error is small, its standardised one is not.
+  bool RemoveWorstOutlier(Outlier* out) {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd j;
+    std::string ignored;
+    if (!Linearize(state_, &r, &j, &ignored)) return false;
+    const Eigen::VectorXd leverage = internal::Leverages(j);
+    int worst = -1;
+    double worst_t = 0;
+    for (int row = 0; row < rows_; ++row) {
+      if (!active_[static_cast<std::size_t>(row)]) continue;
+      const double t = r(row) / std::sqrt(std::max(1 - leverage(row), 1e-12));
+      if (worst < 0 || std::fabs(t) > std::fabs(worst_t)) {
+        worst = row;
+        worst_t = t;
+      }
+    }
+    if (worst < 0 || !(std::fabs(worst_t) > options_.outlier_threshold_sigma)) return false;
+    active_[static_cast<std::size_t>(worst)] = false;
+    const int block = worst / per_cable_, q = worst % per_cable_;
+    out->pose = block / m_ + 1;
+    out->cable = block % m_ + 1;
+    out->quantity = options_.model == CableModel::kStraight ? "length" : (q == 0 ? "tension" : "slope");
+    out->normalized_residual = worst_t;
+    return true;
+  }
+
+  CalibrationParameters Parameters() const {
+    CalibrationParameters p;
+    p.cable_count = m_;
+    for (int i = 0; i < m_; ++i) {
+      const std::size_t c = static_cast<std::size_t>(i);
+      p.cable[c].exit_point_m = nominal_.exit_point(i) + gauge_.basis * state_.offset[c];
+      p.cable[c].encoder_zero_m = state_.zero[c];
+      p.cable[c].axial_stiffness_factor = state_.factor[c];
+    }
+    return p;
+  }
+
+  // Per cable unknown index (exit d, p, z, zero, factor), -1 when not solved for.
+  int CableColumn(int cable, int slot) const { return cable_column_[cable][slot]; }
+
+ private:
+  int Add(int cable, int slot) {
+    static const char* const kSlot[] = {"exit point d", "exit point p", "exit point z", "encoder zero", "EA0 factor"};
+    names_.push_back("cable " + std::to_string(cable + 1) + " " + kSlot[slot]);
+    return static_cast<int>(names_.size()) - 1;
+  }
+  int PoseColumn(int k, int axis) const { return cable_unknowns_ + k * pose_dof_ + axis; }
+  int Row(int k, int i, int q) const { return (k * m_ + i) * per_cable_ + q; }
+  double Weighted(int k, int i, int q, double e) const {
+    const int row = Row(k, i, q);
+    return active_[static_cast<std::size_t>(row)] ? e / sigma_[static_cast<std::size_t>(row)] : 0.0;
+  }
+  double StraightLengthSigma(int k, int i) const {
+    const CableSample& c = samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)];
+    const double ea = nominal_.AxialStiffnessN(i);
+    return std::isfinite(ea) ? c.encoder_length_m * noise_.tension_n / ea : 0.0;
+  }
+
+  CableTrial Trial(const State& s, int k, int i) const {
+    const std::size_t c = static_cast<std::size_t>(i);
+    return {nominal_.exit_point(i) + gauge_.basis * s.offset[c], s.zero[c], s.factor[c],
+            s.poses[static_cast<std::size_t>(k)]};
+  }
+
+  bool Predict(const CableTrial& t, int k, int i, double e[internal::kMaxResidualsPerCable]) {
+    return internal::PredictionError(nominal_, options_.model, i, t,
+                                     samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)],
+                                     &warm_[static_cast<std::size_t>(k * m_ + i)], e);
+  }
+
+  // Slot 0-2: exit point along the gauge basis; 3: zero; 4: factor; 5-10: pose x, y, z, rotations.
+  static CableTrial Perturbed(const CableTrial& t, const GaugeFrame& g, int slot, double h) {
+    CableTrial p = t;
+    if (slot < 3) p.exit_point_m += h * g.basis.col(slot);
+    else if (slot == 3) p.encoder_zero_m += h;
+    else if (slot == 4) p.axial_stiffness_factor += h;
+    else if (slot < 8) p.pose.position_m(slot - 5) += h;
+    else p.pose.rotation = Eigen::AngleAxisd(h, Vector3::Unit(slot - 8)).toRotationMatrix() * p.pose.rotation;
+    return p;
+  }
+
+  bool Column(const CableTrial& t, int k, int i, int slot, int column, Eigen::MatrixXd* jacobian, std::string* why) {
+    const double h = slot == 4 ? kFactorStep : slot >= 8 ? kAngleStepRad : kPositionStepM;
+    double plus[internal::kMaxResidualsPerCable], minus[internal::kMaxResidualsPerCable];
+    if (!Predict(Perturbed(t, gauge_, slot, h), k, i, plus) || !Predict(Perturbed(t, gauge_, slot, -h), k, i, minus)) {
+      *why = "pose " + std::to_string(k + 1) + ", cable " + std::to_string(i + 1) + ": no catenary near the trial";
+      return false;
+    }
+    for (int q = 0; q < per_cable_; ++q) {
+      (*jacobian)(Row(k, i, q), column) = Weighted(k, i, q, (plus[q] - minus[q]) / (2 * h));
+    }
+    return true;
+  }
+
+  const robot::RobotModel& nominal_;
+  const std::vector<PoseSamples>& samples_;
+  SensorNoise noise_;
+  CalibrationOptions options_;
+  GaugeFrame gauge_;
+  int m_, k_, per_cable_, pose_dof_;
+  bool solve_stiffness_;
+  int cable_unknowns_ = 0;
+  int rows_ = 0;
+  int cable_column_[robot::kMaxCables][5] = {};
+  std::vector<std::string> names_;
+  std::vector<bool> active_;
+  std::vector<double> sigma_;
+  std::vector<catenary::CatenarySolution<double>> warm_;
+  State state_;
+};
+
+std::string CheckInput(const robot::RobotModel& nominal, const std::vector<PoseSamples>& samples,
+                       const SensorNoise& noise, const CalibrationOptions& options) {
+  if (samples.empty()) return "no poses";
+  const bool catenary = options.model == CableModel::kElasticCatenary;
+  if (catenary && !(noise.tension_n > 0 && noise.slope_rad > 0)) {
+    return "sensor noise tension " + std::to_string(noise.tension_n) + " N, slope " + std::to_string(noise.slope_rad) +
+           " rad: both must be > 0 (they weight the fit)";
+  }
+  if (!catenary && !(noise.encoder_m > 0)) {
+    return "encoder noise " + std::to_string(noise.encoder_m) + " m must be > 0 (it weights the straight fit)";
+  }
+  if (!(noise.encoder_m >= 0) || !std::isfinite(noise.encoder_m)) return "encoder noise must be finite and >= 0";
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const PoseSamples& s = samples[k];
+    const std::string where = "pose " + std::to_string(k + 1);
+    if (s.cable_count != nominal.cable_count) {
+      return where + ": " + std::to_string(s.cable_count) + " cables, the robot has " +
+             std::to_string(nominal.cable_count);
+    }
+    if (!s.commanded.position_m.allFinite() || !s.commanded.rotation.allFinite()) return where + ": pose not finite";
+    for (int i = 0; i < s.cable_count; ++i) {
+      const CableSample& c = s.cable[static_cast<std::size_t>(i)];
+      const std::string cable = where + ", cable " + std::to_string(i + 1) + ": ";
+      if (!(c.encoder_length_m > 0) || !std::isfinite(c.encoder_length_m)) {
+        return cable + "encoder length " + std::to_string(c.encoder_length_m) + " m must be > 0";
+      }
+      if (!(c.tension_n > 0) || !std::isfinite(c.tension_n)) {
+        return cable + "tension " + std::to_string(c.tension_n) + " N must be > 0 (a slack cable tells nothing)";
+      }
+      if (!std::isfinite(c.slope_rad)) return cable + "slope not finite";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+CalibrationResult Calibrate(const robot::RobotModel& nominal, const std::vector<PoseSamples>& samples,
+                            const SensorNoise& noise, const CalibrationOptions& options) {
+  CalibrationResult result;
+  if (std::string bad = CheckInput(nominal, samples, noise, options); !bad.empty()) {
+    result.status = Status::kBadInput;
+    result.message = bad;
+    return result;
+  }
+  Fit fit(nominal, samples, noise, options);
+  const int measurements = fit.active_rows();
+  if (measurements <= fit.unknowns()) {
+    result.status = Status::kIllPosed;
+    result.message = std::to_string(measurements) + " measurements for " + std::to_string(fit.unknowns()) +
+                     " unknowns (" + std::to_string(fit.cable_unknowns()) + " of the cables, " +
+                     std::to_string(fit.unknowns() - fit.cable_unknowns()) + " of " + std::to_string(samples.size()) +
+                     " poses): hold at more poses";
+    return result;
+  }
+  std::string why;
+  if (!fit.SetWeights(&why)) {
+    result.status = Status::kBadInput;
+    result.message = "at the robot file's values: " + why;
+    return result;
+  }
+  // Observability at the start: a direction the poses cannot see is refused before any iteration.
+  {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd j;
+    if (!fit.Linearize(fit.state(), &r, &j, &why)) {
+      result.status = Status::kBadInput;
+      result.message = why;
+      return result;
+    }
+    const std::string unseen = internal::UnseenDirection(j, fit.names(), options.min_singular_value_ratio);
+    if (!unseen.empty()) {
+      result.status = Status::kIllPosed;
+      result.message = unseen;
+      return result;
+    }
+  }
+  Status s = fit.Solve(&result.iterations, &why);
+  Outlier outlier;
+  while (s == Status::kOk && static_cast<int>(result.outliers.size()) < options.max_outliers &&
+         fit.RemoveWorstOutlier(&outlier)) {
+    result.outliers.push_back(outlier);
+    s = fit.Solve(&result.iterations, &why);
+  }
+  result.status = s;
+  result.message = s == Status::kOk ? "" : why;
+  result.parameters = fit.Parameters();
+  result.poses = fit.state().poses;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd j;
+  if (s == Status::kOk && fit.Linearize(fit.state(), &r, &j, &why)) {
+    result.chi_square = r.squaredNorm();
+    result.degrees_of_freedom = fit.active_rows() - fit.unknowns();
+    int columns[robot::kMaxCables][5];
+    for (int i = 0; i < nominal.cable_count; ++i) {
+      for (int slot = 0; slot < 5; ++slot) columns[i][slot] = fit.CableColumn(i, slot);
+    }
+    result.identifiability =
+        internal::Analyse(j, fit.names(), fit.cable_unknowns(), nominal.cable_count, columns, fit.gauge().basis);
+  }
+  return result;
+}
+
+}  // namespace cdpr::calibration

@@ -1,0 +1,200 @@
+#include "calibration/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibration/synthetic_holds.h"
+
+namespace cdpr::calibration {
+namespace {
+
+using robot::Vector3;
+
+robot::RobotModel Cogiro() {
+  robot::RobotModel r;
+  std::string error;
+  EXPECT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &r, &error), robot::Status::kOk) << error;
+  return r;
+}
+
+// The error sizes: exit points ~10 mm per coordinate, encoder zeros ~5 mm, EA0 0.85-1.15, each cable
+// different (fixed values, so the test does not depend on a random draw).
+PlantTruth Truth(const robot::RobotModel& file) {
+  PlantTruth t;
+  t.robot = file;
+  for (int i = 0; i < file.cable_count; ++i) {
+    const double s = i % 2 == 0 ? 1.0 : -1.0;
+    t.robot.exit_points_m.col(i) += Vector3(0.012 * s, -0.008 + 0.002 * i, 0.01 - 0.003 * i);
+    t.encoder_zero_m[static_cast<std::size_t>(i)] = 0.005 * s - 0.001 * i;
+    t.robot.axial_stiffness_factor(i) = 0.85 + 0.04 * i;
+  }
+  t.body = file.platform;
+  t.body.mass_kg = 500;
+  return t;
+}
+
+const SensorNoise kNoise{2.0, 2e-4, 3e-6};  // the plant's default gauge and slope noise; an encoder's quantum
+
+std::vector<robot::Pose> Poses(const robot::RobotModel& r) {
+  return ObservabilityPoses(r, Vector3(-2.5, -1.5, 1.0), Vector3(2.5, 1.5, 2.5), 5 * M_PI / 180);
+}
+
+std::vector<Hold> Holds(const robot::RobotModel& file, const PlantTruth& truth, const SensorNoise& noise,
+                        std::uint64_t seed = 1) {
+  std::vector<Hold> holds;
+  std::string error;
+  EXPECT_TRUE(SimulateHolds(file, truth, Poses(file), noise, seed, &holds, &error)) << error;
+  return holds;
+}
+
+// The truth in the frame the fit reports in (gauge.h).
+CalibrationParameters TruthInGauge(const robot::RobotModel& file, const PlantTruth& truth, GaugeTransform* t) {
+  CalibrationParameters p;
+  p.cable_count = file.cable_count;
+  for (int i = 0; i < file.cable_count; ++i) {
+    auto& c = p.cable[static_cast<std::size_t>(i)];
+    c.exit_point_m = truth.robot.exit_point(i);
+    c.encoder_zero_m = truth.encoder_zero_m[static_cast<std::size_t>(i)];
+    c.axial_stiffness_factor = truth.robot.axial_stiffness_factor(i);
+  }
+  *t = CatenaryGaugeTransform(file, MakeGaugeFrame(file), p);
+  for (int i = 0; i < file.cable_count; ++i) {
+    auto& c = p.cable[static_cast<std::size_t>(i)];
+    c.exit_point_m = t->Apply(c.exit_point_m);
+  }
+  return p;
+}
+
+TEST(Calibration, ExactDataReturnsTheTruth) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = Truth(file);
+  const std::vector<Hold> holds = Holds(file, truth, SensorNoise{0, 0, 0});
+  const CalibrationResult r = Calibrate(file, SamplesOf(holds), kNoise);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  EXPECT_TRUE(r.outliers.empty());
+  GaugeTransform t;
+  const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  for (int i = 0; i < file.cable_count; ++i) {
+    const auto& got = r.parameters.cable[static_cast<std::size_t>(i)];
+    const auto& want = expected.cable[static_cast<std::size_t>(i)];
+    EXPECT_LT((got.exit_point_m - want.exit_point_m).norm(), 1e-6) << "cable " << i + 1;
+    EXPECT_NEAR(got.encoder_zero_m, want.encoder_zero_m, 1e-6) << "cable " << i + 1;
+    EXPECT_NEAR(got.axial_stiffness_factor, want.axial_stiffness_factor, 1e-6) << "cable " << i + 1;
+  }
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    EXPECT_LT((r.poses[k].position_m - t.Apply(holds[k].settled).position_m).norm(), 1e-6) << "pose " << k + 1;
+  }
+}
+
+TEST(Calibration, NoisyDataLiesWithinThePredictedSigmas) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = Truth(file);
+  const CalibrationResult r = Calibrate(file, SamplesOf(Holds(file, truth, kNoise)), kNoise);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  EXPECT_TRUE(r.outliers.empty());
+  GaugeTransform t;
+  const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  double sum_sq = 0;
+  int n = 0;
+  auto check = [&](double error, double sigma, const std::string& what) {
+    if (sigma == 0) {  // fixed by the gauge: the truth is there by construction
+      EXPECT_NEAR(error, 0, 1e-9) << what;
+      return;
+    }
+    EXPECT_LE(std::fabs(error), 3 * sigma) << what << ": error " << error << ", sigma " << sigma;
+    sum_sq += (error / sigma) * (error / sigma);
+    ++n;
+  };
+  const Identifiability& id = r.identifiability;
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    const auto& got = r.parameters.cable[c];
+    const auto& want = expected.cable[c];
+    const std::string cable = "cable " + std::to_string(i + 1);
+    // The sigmas are per world axis; the gauge basis (d, p, z) is rotated about z, so x and y errors are
+    // checked against the sigma of each world axis.
+    for (int a = 0; a < 3; ++a) check(got.exit_point_m(a) - want.exit_point_m(a), id.exit_point_sigma_m[c](a), cable);
+    check(got.encoder_zero_m - want.encoder_zero_m, id.encoder_zero_sigma_m[c], cable + " zero");
+    check(got.axial_stiffness_factor - want.axial_stiffness_factor, id.axial_stiffness_factor_sigma[c], cable + " EA0");
+  }
+  // The sigmas themselves: if they are right, the normalised errors' mean square is chi-square / n, which for
+  // n ~ 37 lies in [0.38, 1.9] with probability 0.999; sigmas too large or too small by 1.6x fail.
+  ASSERT_GT(n, 30);
+  const double mean_square = sum_sq / n;
+  EXPECT_GT(mean_square, 0.38);
+  EXPECT_LT(mean_square, 1.9);
+  EXPECT_FALSE(id.singular_values.empty());
+  EXPECT_EQ(id.largest_correlations.size(), 5u);
+}
+
+TEST(Calibration, ADegeneratePoseSetIsRefusedWithTheReason) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = Truth(file);
+  std::vector<PoseSamples> samples = SamplesOf(Holds(file, truth, SensorNoise{0, 0, 0}));
+  // Every hold at the same pose: as many measurements as ever, but nothing separates the exit points from
+  // the encoder zeros.
+  std::vector<PoseSamples> same(samples.size(), samples[4]);
+  const CalibrationResult r = Calibrate(file, same, kNoise);
+  EXPECT_EQ(r.status, Status::kIllPosed);
+  EXPECT_NE(r.message.find("the poses do not determine the combination cable"), std::string::npos) << r.message;
+  // Two poses: fewer measurements (32) than unknowns (36 of the cables + 12 of the poses).
+  const CalibrationResult few = Calibrate(file, {samples[0], samples[1]}, kNoise);
+  EXPECT_EQ(few.status, Status::kIllPosed);
+  EXPECT_NE(few.message.find("32 measurements for 48 unknowns (36 of the cables, 12 of 2 poses)"), std::string::npos)
+      << few.message;
+}
+
+TEST(Calibration, AGrossOutlierIsDetectedAndNamed) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = Truth(file);
+  std::vector<PoseSamples> samples = SamplesOf(Holds(file, truth, kNoise));
+  samples[6].cable[2].tension_n += 100;  // 50 sigma: a gauge glitch
+  const CalibrationResult r = Calibrate(file, samples, kNoise);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  ASSERT_EQ(r.outliers.size(), 1u);
+  EXPECT_EQ(r.outliers[0].pose, 7);
+  EXPECT_EQ(r.outliers[0].cable, 3);
+  EXPECT_EQ(r.outliers[0].quantity, "tension");
+  EXPECT_NE(r.outliers[0].Describe().find("pose 7, cable 3: tension residual"), std::string::npos);
+  // Without it the fit is a clean one: every exit point within 3 of its predicted sigmas.
+  GaugeTransform t;
+  const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    const Vector3 error = r.parameters.cable[c].exit_point_m - expected.cable[c].exit_point_m;
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_LE(std::fabs(error(a)), 3 * r.identifiability.exit_point_sigma_m[c](a) + 1e-9) << "cable " << i + 1;
+    }
+  }
+}
+
+TEST(Calibration, BadInputIsRefusedNamingTheValue) {
+  const robot::RobotModel file = Cogiro();
+  std::vector<PoseSamples> samples = SamplesOf(Holds(file, Truth(file), SensorNoise{0, 0, 0}));
+  samples[3].cable[5].tension_n = std::nan("");
+  CalibrationResult r = Calibrate(file, samples, kNoise);
+  EXPECT_EQ(r.status, Status::kBadInput);
+  EXPECT_NE(r.message.find("pose 4, cable 6: tension nan N"), std::string::npos) << r.message;
+  r = Calibrate(file, SamplesOf(Holds(file, Truth(file), SensorNoise{0, 0, 0})), SensorNoise{0, 2e-4, 0});
+  EXPECT_EQ(r.status, Status::kBadInput);
+  EXPECT_NE(r.message.find("tension 0.000000 N"), std::string::npos) << r.message;
+  EXPECT_EQ(Calibrate(file, {}, kNoise).message, "no poses");
+}
+
+TEST(Calibration, TheStraightCableFitRunsOnTheSameData) {
+  // Lengths alone, as the literature calibrates: on CoGiRo's 4 mm steel cables at 1-3 kN the sag shortens the
+  // chord by only ~0.04 mm, so straight cables fit exact lengths to that level; what they cannot use is the
+  // slopes and tensions the catenary fit uses.
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = Truth(file);
+  CalibrationOptions straight;
+  straight.model = CableModel::kStraight;
+  straight.max_outliers = 0;
+  const CalibrationResult r = Calibrate(file, SamplesOf(Holds(file, truth, SensorNoise{0, 0, 0})), kNoise, straight);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  EXPECT_GT(r.degrees_of_freedom, 0);
+}
+
+}  // namespace
+}  // namespace cdpr::calibration

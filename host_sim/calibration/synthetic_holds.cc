@@ -1,0 +1,130 @@
+#include "calibration/synthetic_holds.h"
+
+#include "coordinator/setpoint_planner.h"
+#include "sim/random.h"
+#include "statics/forward_statics.h"
+
+namespace cdpr::calibration {
+
+bool SimulateHolds(const robot::RobotModel& nominal, const PlantTruth& truth, const std::vector<robot::Pose>& commanded,
+                   const SensorNoise& noise, std::uint64_t seed, std::vector<Hold>* out, std::string* error) {
+  const coordinator::SetpointPlanner planner(nominal, truth.body, coordinator::LengthModel::kOrder3);
+  const int m = nominal.cable_count;
+  sim::Random random(seed);
+  out->clear();
+  for (std::size_t k = 0; k < commanded.size(); ++k) {
+    const robot::Pose& p = commanded[k];
+    const std::string where = "pose " + std::to_string(k + 1) + ": ";
+    coordinator::PosePlan plan;
+    std::string why;
+    if (!planner.Plan(p.position_m + p.rotation * truth.body.center_of_mass_m, p.rotation, &plan, &why)) {
+      *error = where + "planner: " + why;
+      return false;
+    }
+    robot::CableVector lengths(m);
+    for (int i = 0; i < m; ++i) lengths(i) = plan.cable[static_cast<std::size_t>(i)].unstrained_length_m;
+    statics::Equilibrium eq;
+    if (statics::SolveForwardStatics(truth.robot, lengths, truth.body, p, nullptr, &eq, &why) != statics::Status::kOk) {
+      *error = where + "plant statics: " + why;
+      return false;
+    }
+    Hold h;
+    h.commanded = p;
+    h.settled = eq.pose;
+    h.samples.commanded = p;
+    h.samples.cable_count = m;
+    for (int i = 0; i < m; ++i) {
+      const auto& c = eq.cable[static_cast<std::size_t>(i)];
+      CableSample& s = h.samples.cable[static_cast<std::size_t>(i)];
+      s.encoder_length_m =
+          lengths(i) + truth.encoder_zero_m[static_cast<std::size_t>(i)] + noise.encoder_m * random.Normal();
+      s.tension_n = c.tension_a_n + noise.tension_n * random.Normal();
+      s.slope_rad = std::atan2(c.vertical_force_a_n, c.horizontal_force_n) + noise.slope_rad * random.Normal();
+    }
+    out->push_back(h);
+  }
+  return true;
+}
+
+std::vector<robot::Pose> ObservabilityPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
+                                            const robot::Vector3& hi, double tilt_rad) {
+  std::vector<robot::Pose> poses;
+  int n = 0;
+  for (int iz = 0; iz < 2; ++iz) {
+    for (int iy = 0; iy < 3; ++iy) {
+      for (int ix = 0; ix < 3; ++ix, ++n) {
+        const robot::Vector3 com(lo.x() + 0.5 * ix * (hi.x() - lo.x()), lo.y() + 0.5 * iy * (hi.y() - lo.y()),
+                                 iz == 0 ? lo.z() : hi.z());
+        robot::Vector3 angles = robot::Vector3::Zero();
+        if (!nominal.point_mass) angles(n % 3) = (n / 3) % 2 == 0 ? tilt_rad : -tilt_rad;
+        const robot::Matrix3 r = robot::RotationFromXyzEuler(angles);
+        poses.push_back(robot::PoseFromCenterOfMass(com, r, nominal.platform.center_of_mass_m));
+      }
+    }
+  }
+  return poses;
+}
+
+std::vector<PoseSamples> SamplesOf(const std::vector<Hold>& holds) {
+  std::vector<PoseSamples> s;
+  for (const Hold& h : holds) s.push_back(h.samples);
+  return s;
+}
+
+std::vector<robot::Pose> HeldOutPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
+                                      const robot::Vector3& hi, double tilt_rad, int count, std::uint64_t seed) {
+  sim::Random random(seed);
+  std::vector<robot::Pose> poses;
+  for (int n = 0; n < count; ++n) {
+    robot::Vector3 com, angles = robot::Vector3::Zero();
+    for (int a = 0; a < 3; ++a) com(a) = lo(a) + (hi(a) - lo(a)) * random.Uniform();
+    for (int a = 0; a < 3; ++a) {
+      const double u = 2 * random.Uniform() - 1;
+      if (!nominal.point_mass) angles(a) = tilt_rad * u;
+    }
+    const robot::Matrix3 r = robot::RotationFromXyzEuler(angles);
+    poses.push_back(robot::PoseFromCenterOfMass(com, r, nominal.platform.center_of_mass_m));
+  }
+  return poses;
+}
+
+PlantTruth TruthInFrame(const PlantTruth& truth, const GaugeTransform& t) {
+  PlantTruth moved = truth;
+  for (int i = 0; i < truth.robot.cable_count; ++i)
+    moved.robot.exit_points_m.col(i) = t.Apply(truth.robot.exit_point(i));
+  return moved;
+}
+
+bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth,
+                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error) {
+  const coordinator::SetpointPlanner planner(model.robot, truth.body, coordinator::LengthModel::kOrder3);
+  const int m = model.robot.cable_count;
+  error_m->clear();
+  for (std::size_t k = 0; k < commanded.size(); ++k) {
+    const robot::Pose& p = commanded[k];
+    const robot::Vector3 com = p.position_m + p.rotation * truth.body.center_of_mass_m;
+    const std::string where = "pose " + std::to_string(k + 1) + ": ";
+    coordinator::PosePlan plan;
+    std::string why;
+    if (!planner.Plan(com, p.rotation, &plan, &why)) {
+      *error = where + "planner: " + why;
+      return false;
+    }
+    // The winch drives its encoder reading to (planned L0 + its zero error); the encoder reads the true L0
+    // plus the true zero error.
+    robot::CableVector lengths(m);
+    for (int i = 0; i < m; ++i) {
+      const std::size_t c = static_cast<std::size_t>(i);
+      lengths(i) = plan.cable[c].unstrained_length_m + model.encoder_zero_m[c] - truth.encoder_zero_m[c];
+    }
+    statics::Equilibrium eq;
+    if (statics::SolveForwardStatics(truth.robot, lengths, truth.body, p, nullptr, &eq, &why) != statics::Status::kOk) {
+      *error = where + "plant statics: " + why;
+      return false;
+    }
+    error_m->push_back((eq.pose.position_m + eq.pose.rotation * truth.body.center_of_mass_m - com).norm());
+  }
+  return true;
+}
+
+}  // namespace cdpr::calibration
