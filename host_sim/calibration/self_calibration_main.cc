@@ -5,7 +5,8 @@
 //
 //   self_calibration [--robot cogiro.json] [--seed N] [--json] [--write-robot FILE] [--tension-noise-n S]
 //                    [--slope-noise-rad S] [--hold-samples N] [--exit-sigma-mm S] [--zero-sigma-mm S]
-//                    [--ea-min F] [--ea-max F] [--mass-kg M] [--held-out N]
+//                    [--ea-min F] [--ea-max F] [--mass-kg M] [--held-out N] [--box x0,y0,z0,x1,y1,z1]
+//                    [--grid nx,ny,nz] [--tilt-deg D]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +38,10 @@ struct Options {
   double exit_sigma_mm = 10, zero_sigma_mm = 5, ea_min = 0.85, ea_max = 1.15;
   double mass_kg = 500;
   int held_out = 20;
+  // CoGiRo's workspace (the box of cogiro-trajectory's waypoints), a 3 x 3 x 2 grid, 5 degree tilts.
+  Vector3 lo{-2.5, -1.5, 1.0}, hi{2.5, 1.5, 2.5};
+  Eigen::Vector3i grid{3, 3, 2};
+  double tilt_deg = 5;
 };
 
 bool ParseNumber(const char* text, double lo, double hi, double* out) {
@@ -56,7 +61,8 @@ bool ParseOptions(int argc, char** argv, Options* o) {
       {"--zero-sigma-mm", {&o->zero_sigma_mm, 0, 200}},
       {"--ea-min", {&o->ea_min, 0.1, 10}},
       {"--ea-max", {&o->ea_max, 0.1, 10}},
-      {"--mass-kg", {&o->mass_kg, 1, 1e4}}};
+      {"--mass-kg", {&o->mass_kg, 1, 1e4}},
+      {"--tilt-deg", {&o->tilt_deg, 0, 30}}};
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     const bool has_value = a + 1 < argc;
@@ -73,6 +79,27 @@ bool ParseOptions(int argc, char** argv, Options* o) {
         return false;
       }
       o->seed = static_cast<std::uint64_t>(s);
+    } else if ((arg == "--box" || arg == "--grid") && has_value) {
+      double v[6];
+      const int want = arg == "--box" ? 6 : 3;
+      int got = 0;
+      std::string text = argv[++a];
+      for (std::size_t start = 0; got < 6 && start <= text.size(); ++got) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        if (!ParseNumber(text.substr(start, comma - start).c_str(), arg == "--box" ? -100 : 2, 100, &v[got])) break;
+        start = comma + 1;
+      }
+      if (got != want) {
+        std::fprintf(stderr, "self_calibration: %s '%s' must be %s\n", arg.c_str(), argv[a],
+                     arg == "--box" ? "x0,y0,z0,x1,y1,z1 in m" : "nx,ny,nz, each an integer in [2, 100]");
+        return false;
+      }
+      if (arg == "--box") {
+        o->lo = Vector3(v[0], v[1], v[2]);
+        o->hi = Vector3(v[3], v[4], v[5]);
+      } else {
+        o->grid = Eigen::Vector3i(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]));
+      }
     } else if (arg == "--held-out" && has_value) {
       double n = 0;
       if (!ParseNumber(argv[++a], 1, 1000, &n) || n != std::floor(n)) {
@@ -185,9 +212,8 @@ int main(int argc, char** argv) {
   const double averaging = std::sqrt(o.hold_samples);
   const cal::SensorNoise noise{o.tension_noise_n / averaging, o.slope_noise_rad / averaging,
                                quantum_m / std::sqrt(12.0)};
-  // CoGiRo's workspace (the box of cogiro-trajectory's waypoints), 5 degree tilts.
-  const Vector3 lo(-2.5, -1.5, 1.0), hi(2.5, 1.5, 2.5);
-  const std::vector<cdpr::robot::Pose> poses = cal::ObservabilityPoses(file, lo, hi, 5 * M_PI / 180);
+  const Vector3 lo = o.lo, hi = o.hi;
+  const std::vector<cdpr::robot::Pose> poses = cal::ObservabilityPoses(file, lo, hi, o.tilt_deg * M_PI / 180, o.grid);
   std::vector<cal::Hold> holds;
   if (!cal::SimulateHolds(file, truth, poses, noise, o.seed, &holds, &error)) {
     std::fprintf(stderr, "self_calibration: holds: %s\n", error.c_str());
@@ -287,6 +313,9 @@ int main(int argc, char** argv) {
     std::printf(
         "  held-out dX max: before %.3f mm, after %.3f mm, straight-cable fit %.3f mm, true parameters %.3f mm\n",
         Max(before) * 1e3, Max(after) * 1e3, Max(straight_after) * 1e3, Max(floor) * 1e3);
+    if (straight.status != cal::Status::kOk) {
+      std::printf("  straight-cable fit: %s: %s\n", cal::StatusName(straight.status), straight.message.c_str());
+    }
     for (const auto& k : catenary.outliers) std::printf("  outlier: %s\n", k.Describe().c_str());
     if (!catenary.message.empty()) std::printf("  %s\n", catenary.message.c_str());
   }

@@ -195,10 +195,12 @@ class Fit {
         } else {
           lambda *= 10;
           if (lambda > 1e12) {
-            // No step lowers the cost: at the minimum to rounding when the gradient is ~0 there.
-            if (gradient.norm() <= 1e-9 * std::max(1.0, std::sqrt(cost)) * std::sqrt(scale.maxCoeff())) {
-              return Status::kOk;
-            }
+            // No step lowers the cost: at the minimum to rounding when the Gauss-Newton step would lower it
+            // by a negligible share (the rounding of a sum of ~1000 squares).
+            Eigen::MatrixXd regular = normal;
+            regular.diagonal() += 1e-12 * scale;
+            const double predicted_decrease = -gradient.dot(regular.ldlt().solve(-gradient));
+            if (std::fabs(predicted_decrease) <= 1e-8 * std::max(1.0, cost)) return Status::kOk;
             *why = "no step lowers the cost " + std::to_string(cost);
             return Status::kNotConverged;
           }

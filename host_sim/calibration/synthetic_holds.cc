@@ -1,5 +1,7 @@
 #include "calibration/synthetic_holds.h"
 
+#include <algorithm>
+
 #include "coordinator/setpoint_planner.h"
 #include "sim/random.h"
 #include "statics/forward_statics.h"
@@ -47,14 +49,15 @@ bool SimulateHolds(const robot::RobotModel& nominal, const PlantTruth& truth, co
 }
 
 std::vector<robot::Pose> ObservabilityPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
-                                            const robot::Vector3& hi, double tilt_rad) {
+                                            const robot::Vector3& hi, double tilt_rad, const Eigen::Vector3i& grid) {
   std::vector<robot::Pose> poses;
   int n = 0;
-  for (int iz = 0; iz < 2; ++iz) {
-    for (int iy = 0; iy < 3; ++iy) {
-      for (int ix = 0; ix < 3; ++ix, ++n) {
-        const robot::Vector3 com(lo.x() + 0.5 * ix * (hi.x() - lo.x()), lo.y() + 0.5 * iy * (hi.y() - lo.y()),
-                                 iz == 0 ? lo.z() : hi.z());
+  auto at = [](double a, double b, int i, int count) { return a + (b - a) * i / std::max(1, count - 1); };
+  for (int iz = 0; iz < grid(2); ++iz) {
+    for (int iy = 0; iy < grid(1); ++iy) {
+      for (int ix = 0; ix < grid(0); ++ix, ++n) {
+        const robot::Vector3 com(at(lo.x(), hi.x(), ix, grid(0)), at(lo.y(), hi.y(), iy, grid(1)),
+                                 at(lo.z(), hi.z(), iz, grid(2)));
         robot::Vector3 angles = robot::Vector3::Zero();
         if (!nominal.point_mass) angles(n % 3) = (n / 3) % 2 == 0 ? tilt_rad : -tilt_rad;
         const robot::Matrix3 r = robot::RotationFromXyzEuler(angles);

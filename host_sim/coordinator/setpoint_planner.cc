@@ -107,7 +107,6 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     if (error != nullptr) *error = std::string("tension distribution: ") + tension::Name(s) + ": " + d.message;
     return false;
   }
-  const cable::CableProperties<double> props{robot_.cable.weight_per_length_n_per_m, robot_.cable.axial_stiffness_n};
   PosePlan plan;
   plan.pose = pose;
   plan.cable_count = robot_.cable_count;
@@ -117,6 +116,8 @@ bool SetpointPlanner::Plan(const robot::Vector3& center_of_mass_m, const robot::
     c.span_m = g.span_m;
     c.height_m = g.height_m;
     c.horizontal_force_n = d.horizontal_force_n(i);
+    // Each cable's own EA0 (a calibrated robot file's cable_axial_stiffness_factor; 1 otherwise).
+    const cable::CableProperties<double> props{robot_.cable.weight_per_length_n_per_m, robot_.AxialStiffnessN(i)};
     cable::CableEvaluation<double> e{};
     const cable::Status cs = cable::Evaluate(c.horizontal_force_n, cable::PlaneEndpoint<double>{g.span_m, g.height_m},
                                              props, OrderOf(model_), &e);

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "cable/catenary.h"
 
@@ -83,6 +85,30 @@ TEST(UnstrainedLengthPerForce, IsRefusedWhereTheModelCannotBeEvaluated) {
   double slope = 123.0;
   EXPECT_FALSE(UnstrainedLengthPerForce(m, c, LengthModel::kOrder3, &slope));
   EXPECT_EQ(slope, 123.0);
+}
+
+// A calibrated robot's per-cable EA0 (RobotModel::axial_stiffness_factor) reaches the cable it belongs to: the
+// tension distribution (20) does not involve EA0, so cable 1 plans exactly as on a robot whose every cable
+// has 0.9 EA0, and cable 2 as on the file's.
+TEST(SetpointPlanner, EachCablePlansWithItsOwnAxialStiffness) {
+  robot::RobotModel file;
+  std::string error;
+  ASSERT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &file, &error), robot::Status::kOk) << error;
+  robot::MassProperties body = file.platform;
+  body.mass_kg = 500;
+  robot::RobotModel one = file, all = file;
+  one.axial_stiffness_factor(0) = 0.9;
+  all.cable.axial_stiffness_n *= 0.9;
+  PosePlan p_file, p_one, p_all;
+  const robot::Vector3 com(0.5, -0.3, 1.5);
+  for (auto [robot, plan] :
+       {std::pair<const robot::RobotModel*, PosePlan*>{&file, &p_file}, {&one, &p_one}, {&all, &p_all}}) {
+    ASSERT_TRUE(SetpointPlanner(*robot, body, LengthModel::kOrder3).Plan(com, robot::Matrix3::Identity(), plan, &error))
+        << error;
+  }
+  EXPECT_EQ(p_one.cable[0].unstrained_length_m, p_all.cable[0].unstrained_length_m);
+  EXPECT_EQ(p_one.cable[1].unstrained_length_m, p_file.cable[1].unstrained_length_m);
+  EXPECT_NE(p_one.cable[0].unstrained_length_m, p_file.cable[0].unstrained_length_m);
 }
 
 }  // namespace

@@ -125,5 +125,29 @@ TEST(RobotModel, TheFloorIsTheBaseFramesGroundUnlessTheFileSaysOtherwise) {
   EXPECT_NE(error.find("'base_frame_on_ground' is not true or false"), std::string::npos) << error;
 }
 
+// A calibrated robot file (docs/calibration.md) gives each cable's EA0 factor; a list of the wrong length or a
+// factor that is not positive is refused naming it.
+TEST(RobotModel, ACalibratedFileGivesEachCablesAxialStiffness) {
+  std::ifstream in(SharedDataPath("cogiro.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t brace = text.find('{');
+  ASSERT_NE(brace, std::string::npos);
+  RobotModel m;
+  std::string error;
+  std::string calibrated = text;
+  calibrated.insert(brace + 1, R"("cable_axial_stiffness_factor": [0.9, 1, 1, 1, 1, 1, 1, 1.1], )");
+  ASSERT_EQ(ParseRobotModel(calibrated, "'calibrated'", &m, &error), Status::kOk) << error;
+  EXPECT_DOUBLE_EQ(m.AxialStiffnessN(0), 0.9 * m.cable.axial_stiffness_n);
+  EXPECT_DOUBLE_EQ(m.AxialStiffnessN(7), 1.1 * m.cable.axial_stiffness_n);
+  std::string short_list = text;
+  short_list.insert(brace + 1, R"("cable_axial_stiffness_factor": [1, 1], )");
+  EXPECT_EQ(ParseRobotModel(short_list, "'short'", &m, &error), Status::kSizeMismatch);
+  EXPECT_NE(error.find("one factor per cable (8)"), std::string::npos) << error;
+  std::string zero = text;
+  zero.insert(brace + 1, R"("cable_axial_stiffness_factor": [1, 1, 0, 1, 1, 1, 1, 1], )");
+  EXPECT_EQ(ParseRobotModel(zero, "'zero'", &m, &error), Status::kBadValue);
+  EXPECT_NE(error.find("'cable_axial_stiffness_factor'[2] = 0"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace cdpr::robot

@@ -33,10 +33,11 @@ bool SimulateHolds(const robot::RobotModel& nominal, const PlantTruth& truth, co
                    const SensorNoise& noise, std::uint64_t seed, std::vector<Hold>* out, std::string* error);
 
 // The observability pose set for CoGiRo-like robots: a grid over the box [lo, hi] of the centre of mass
-// (3 x 3 x 2 positions), each at a tilt that changes from pose to pose (+-tilt about x, y, z in turn), so that
-// every cable's length, direction and tension vary independently of the others'.
+// (grid(0) x grid(1) x grid(2) positions, at least 2 per axis), each at a tilt that changes from pose to pose (+-tilt
+// about x, y, z in turn), so that every cable's length, direction and tension vary independently of the others'.
 std::vector<robot::Pose> ObservabilityPoses(const robot::RobotModel& nominal, const robot::Vector3& lo,
-                                            const robot::Vector3& hi, double tilt_rad);
+                                            const robot::Vector3& hi, double tilt_rad,
+                                            const Eigen::Vector3i& grid = Eigen::Vector3i(3, 3, 2));
 
 std::vector<PoseSamples> SamplesOf(const std::vector<Hold>& holds);
 

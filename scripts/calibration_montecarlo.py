@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Monte Carlo of the self-calibration over drawn plant errors (docs/calibration.md): runs
+build/host/host_sim/calibration/self_calibration --json once per seed with the given options and prints,
+per summary field, the median, the 95th percentile and the share of draws within the issue's targets.
+
+  /usr/bin/python3 scripts/calibration_montecarlo.py --draws 50 [-- self_calibration options...]
+"""
+import argparse
+import json
+import pathlib
+import subprocess
+import sys
+
+TOOL = pathlib.Path(__file__).resolve().parent.parent / "build/host/host_sim/calibration/self_calibration"
+TARGETS = {  # the issue's: exit points 1.0 mm, encoder zeros 0.2 mm, EA0 1 %, held-out dX 0.5 mm
+    "exit_point_error_max_mm": 1.0,
+    "encoder_zero_error_max_mm": 0.2,
+    "axial_stiffness_error_max": 0.01,
+    "verification_dX_max_mm_after": 0.5,
+}
+REPORTED = list(TARGETS) + ["verification_dX_max_mm_before", "straight_cable_verification_dX_max_mm"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--draws", type=int, default=50)
+    parser.add_argument("--first-seed", type=int, default=1)
+    parser.add_argument("rest", nargs=argparse.REMAINDER, help="options passed to self_calibration after --")
+    args = parser.parse_args()
+    if args.draws < 1:
+        sys.exit(f"calibration_montecarlo: --draws {args.draws} must be >= 1")
+    if not TOOL.exists():
+        sys.exit(f"calibration_montecarlo: {TOOL} not built (cmake --build build/host --target self_calibration)")
+    extra = [a for a in args.rest if a != "--"]
+    rows = []
+    for seed in range(args.first_seed, args.first_seed + args.draws):
+        run = subprocess.run([str(TOOL), "--seed", str(seed), "--json", *extra], capture_output=True, text=True)
+        if run.returncode not in (0, 1) or not run.stdout.strip():
+            sys.exit(f"calibration_montecarlo: seed {seed}: {run.stderr.strip()}")
+        c = json.loads(run.stdout)["calibration"]
+        rows.append(c)
+    n = len(rows)
+    ok = sum(1 for r in rows if r["status"] == "ok")
+    print(f"{n} draws, {ok} solved")
+    print(f"{'field':45s} {'median':>10s} {'p95':>10s} {'max':>10s} {'within target':>14s}")
+    for field in REPORTED:
+        values = sorted(r[field] for r in rows)
+        median = values[n // 2]
+        p95 = values[min(n - 1, int(0.95 * n))]
+        share = ""
+        if field in TARGETS:
+            share = f"{100.0 * sum(v <= TARGETS[field] for v in values) / n:.0f} %"
+        print(f"{field:45s} {median:10.4g} {p95:10.4g} {values[-1]:10.4g} {share:>14s}")
+    print(f"all four targets in one draw: {100.0 * sum(r['targets_met'] for r in rows) / n:.0f} %")
+
+
+if __name__ == "__main__":
+    main()
