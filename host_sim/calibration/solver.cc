@@ -84,7 +84,7 @@ class Fit {
     rows_ = k_ * m_ * per_cable_;
     active_.assign(static_cast<std::size_t>(rows_), true);
     sigma_.assign(static_cast<std::size_t>(rows_), 1.0);
-    warm_.assign(static_cast<std::size_t>(k_ * m_), catenary::CatenarySolution<double>{});
+    warm_.assign(static_cast<std::size_t>(k_) * static_cast<std::size_t>(m_), catenary::CatenarySolution<double>{});
     state_.offset.fill(Vector3::Zero());  // Eigen's default constructor leaves a vector uninitialised
     state_.factor.fill(1.0);
     for (const PoseSamples& s : samples) state_.poses.push_back(s.commanded);
@@ -281,9 +281,9 @@ class Fit {
   }
 
   bool Predict(const CableTrial& t, int k, int i, double e[internal::kMaxResidualsPerCable]) {
-    return internal::PredictionError(nominal_, options_.model, i, t,
-                                     samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)],
-                                     &warm_[static_cast<std::size_t>(k * m_ + i)], e);
+    return internal::PredictionError(
+        nominal_, options_.model, i, t, samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)],
+        &warm_[static_cast<std::size_t>(k) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(i)], e);
   }
 
   // Slot 0-2: exit point along the gauge basis; 3: zero; 4: factor; 5-10: pose x, y, z, rotations.

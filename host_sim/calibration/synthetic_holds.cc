@@ -70,6 +70,7 @@ std::vector<robot::Pose> ObservabilityPoses(const robot::RobotModel& nominal, co
 
 std::vector<PoseSamples> SamplesOf(const std::vector<Hold>& holds) {
   std::vector<PoseSamples> s;
+  s.reserve(holds.size());
   for (const Hold& h : holds) s.push_back(h.samples);
   return s;
 }
