@@ -9,6 +9,7 @@ add_subdirectory(cable_dynamics)  # the lumped-mass elastic cable (dynamics), ch
 add_subdirectory(statics)
 add_subdirectory(sim)
 add_subdirectory(realtime)  # cdpr_coordinator and cdpr_robot_emulator on the wall clock
+add_subdirectory(calibration)  # exit points, encoder zeros, EA0 from the robot's own sensors
 add_subdirectory(pil)        # the cross-compiled winch images in the loop (cdpr_sim --winch-image)
 add_subdirectory(tools/catenary_cli)
 add_subdirectory(tools/cable_dynamics)

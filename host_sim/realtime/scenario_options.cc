@@ -98,10 +98,7 @@ bool MakeRunPlan(const ScenarioOptions& options, RunPlan* p, std::string* error)
   if (!sim::LoadScenarioRobot(s, &p->robot, error)) return false;
   if (!sim::ApplyWinchParameters(s, &p->shared_config, error)) return false;
   if (!sim::BuildMotion(s, p->robot, &p->motion, error)) return false;
-  p->plant_robot = p->robot;
-  for (int i = 0; i < p->robot.cable_count; ++i) {
-    p->plant_robot.axial_stiffness_factor(i) = s.plant_axial_stiffness_factor[static_cast<std::size_t>(i)];
-  }
+  if (!sim::PlantRobotOf(s, p->robot, &p->plant_robot, error)) return false;
   p->robot.cable.axial_stiffness_n *= s.model_axial_stiffness_factor;
   p->unplanned_mass_kg = s.carried_mass_kg > 0 ? s.carried_mass_kg - s.mass_kg : 0.0;
   if (std::string bad = sim::CheckRunDuration(s, p->motion.trajectory.duration_s()); !bad.empty()) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coordinator/trajectory_check.h"
+#include "sim/plant_errors.h"
 
 namespace cdpr::sim {
 namespace {
@@ -93,6 +94,15 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   return c;
 }
 
+bool PlantRobotOf(const Scenario& s, const robot::RobotModel& robot, robot::RobotModel* plant_robot,
+                  std::string* error) {
+  *plant_robot = robot;
+  for (int i = 0; i < robot.cable_count; ++i) {
+    plant_robot->axial_stiffness_factor(i) = s.plant_axial_stiffness_factor[static_cast<std::size_t>(i)];
+  }
+  return ApplyPlantErrors(s.plant_errors, plant_robot, error);
+}
+
 PlantConfig PlantConfigOf(const Scenario& s, const robot::RobotModel& robot, const robot::RobotModel& plant_robot,
                           double mass_kg) {
   PlantConfig config;
@@ -105,6 +115,9 @@ PlantConfig PlantConfigOf(const Scenario& s, const robot::RobotModel& robot, con
   config.sensors = s.sensors;
   config.per_winch_sensors = s.per_winch_sensors;
   config.winch_sensors = s.winch_sensors;
+  ApplyEncoderZeroErrors(s.plant_errors, plant_robot.cable_count,
+                         WinchSensorTruth{s.sensors.tension, s.sensors.slope, 0}, &config.per_winch_sensors,
+                         config.winch_sensors.data());
   config.seed = s.seed;
   config.drum.inertia_kg_m2 = robot.winch.inertia_at_drum_axis_kg_m2;
   config.drum.radius_m = robot.winch.drum_radius_m;

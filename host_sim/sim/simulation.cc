@@ -231,10 +231,7 @@ bool SimulationRun::SetUp() {
   if (!ApplyWinchParameters(scenario_, &shared_config_, &error_)) return Fail(error_);
   m_ = robot_.cable_count;
   if (!BuildMotion() || !SampleTolerances()) return false;
-  plant_robot_ = robot_;
-  for (int i = 0; i < m_; ++i) {
-    plant_robot_.axial_stiffness_factor(i) = scenario_.plant_axial_stiffness_factor[static_cast<std::size_t>(i)];
-  }
+  if (!PlantRobotOf(scenario_, robot_, &plant_robot_, &error_)) return Fail(error_);
   robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
   unplanned_mass_kg_ = scenario_.carried_mass_kg > 0 ? scenario_.carried_mass_kg - scenario_.mass_kg : 0.0;
   return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
@@ -489,13 +486,8 @@ void SimulationRun::ShowProgress(std::int64_t t_ns, double error_m) {
   if (pct != last_progress_ && pct % 5 == 0) {
     last_progress_ = pct;
     std::fprintf(stderr, "\r[%s] t = %6.2f s / %.1f s  %-9s  |e| = %6.2f mm", scenario_.name.c_str(),
-<<<<<<< ours
                  static_cast<double>(t_ns) * 1e-9, motion_.trajectory.duration_s(),
                  coordinator::Name(coordinator_->phase()), error_m * 1e3);
-=======
-                 static_cast<double>(t_ns) * 1e-9, trajectory_.duration_s(),
-                 coordinator::Name(coordinator_->phase()), error_m * 1e3);
->>>>>>> theirs
   }
 }
 

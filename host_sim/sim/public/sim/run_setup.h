@@ -45,6 +45,11 @@ coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& scenario, int
 winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const Scenario& scenario,
                                    double length_at_zero_count_m);
 
+// The plant's truth for `robot` (the robot file as the coordinator and winches see it): each cable's EA0
+// factor of a tolerance sample, then the scenario's plant_errors. false with `error` naming a bad error.
+bool PlantRobotOf(const Scenario& scenario, const robot::RobotModel& robot, robot::RobotModel* plant_robot,
+                  std::string* error);
+
 // The plant of `scenario`: `plant_robot` is the truth (its cables' stiffness), `robot` what is believed (its
 // platform and drums); `mass_kg` everything the cables carry at the start.
 PlantConfig PlantConfigOf(const Scenario& scenario, const robot::RobotModel& robot,
