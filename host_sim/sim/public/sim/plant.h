@@ -93,8 +93,6 @@ class Plant {
   }
   // Fault injection: the carried mass changes (a load caught by the platform).
   void SetMass(double mass_kg) { config_.body.mass_kg = mass_kg; }
-  // Offset the encoder by `counts` (a wrong homing).
-  void SetEncoderOffset(int i, std::int64_t counts) { encoder_offset_[static_cast<std::size_t>(i)] = counts; }
 
  private:
   bool SolveCables(const robot::Pose& pose, const double* lengths_m, std::array<CableTruth, kMaxWinches>* out,
