@@ -6,7 +6,7 @@ namespace cdpr::calibration {
 
 using robot::Vector3;
 
-const char* CableModelName(CableModel model) {
+const char* Name(CableModel model) {
   return model == CableModel::kElasticCatenary ? "elastic catenary" : "straight";
 }
 

@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   j["noise_per_hold"] = {
       {"tension_n", noise.tension_n}, {"slope_rad", noise.slope_rad}, {"encoder_m", noise.encoder_m}};
   nlohmann::ordered_json c;
-  c["status"] = cal::StatusName(catenary.status);
+  c["status"] = cal::Name(catenary.status);
   c["message"] = catenary.message;
   c["iterations"] = catenary.iterations;
   c["chi_square_per_dof"] = catenary.degrees_of_freedom > 0 ? catenary.chi_square / catenary.degrees_of_freedom : 0.0;
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
   c["verification_dX_max_mm_before"] = Max(before) * 1e3;
   c["verification_dX_max_mm_after"] = Max(after) * 1e3;
   c["verification_dX_max_mm_true_parameters"] = Max(floor) * 1e3;
-  c["straight_cable_status"] = cal::StatusName(straight.status);
+  c["straight_cable_status"] = cal::Name(straight.status);
   c["straight_cable_exit_point_error_max_mm"] = es.exit_point_max_m * 1e3;
   c["straight_cable_encoder_zero_error_max_mm"] = es.encoder_zero_max_m * 1e3;
   c["straight_cable_verification_dX_max_mm"] = Max(straight_after) * 1e3;
@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
   } else {
     std::printf("%s, seed %llu: %zu poses, catenary fit %s in %d iterations (chi2/dof %.3g, cond %.3g)\n",
                 file.name.c_str(), static_cast<unsigned long long>(o.seed), samples.size(),
-                cal::StatusName(catenary.status), catenary.iterations, c["chi_square_per_dof"].get<double>(),
+                cal::Name(catenary.status), catenary.iterations, c["chi_square_per_dof"].get<double>(),
                 catenary.identifiability.condition_number);
     std::printf("  exit points %.3f mm, encoder zeros %.3f mm, EA0 %.3f %% (max errors)\n", e.exit_point_max_m * 1e3,
                 e.encoder_zero_max_m * 1e3, e.axial_stiffness_max * 100);
@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
         "  held-out dX max: before %.3f mm, after %.3f mm, straight-cable fit %.3f mm, true parameters %.3f mm\n",
         Max(before) * 1e3, Max(after) * 1e3, Max(straight_after) * 1e3, Max(floor) * 1e3);
     if (straight.status != cal::Status::kOk) {
-      std::printf("  straight-cable fit: %s: %s\n", cal::StatusName(straight.status), straight.message.c_str());
+      std::printf("  straight-cable fit: %s: %s\n", cal::Name(straight.status), straight.message.c_str());
     }
     for (const auto& k : catenary.outliers) std::printf("  outlier: %s\n", k.Describe().c_str());
     if (!catenary.message.empty()) std::printf("  %s\n", catenary.message.c_str());

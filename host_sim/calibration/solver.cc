@@ -13,7 +13,7 @@ namespace cdpr::calibration {
 using internal::CableTrial;
 using robot::Vector3;
 
-const char* StatusName(Status s) {
+const char* Name(Status s) {
   switch (s) {
     case Status::kOk: return "ok";
     case Status::kBadInput: return "bad input";

@@ -241,7 +241,7 @@ bool QemuLink::Start(const QemuOptions& options, const pil_link::StartMessage& s
   transport_->Arm(options.start_timeout_ns);
   const pil_link::DecodeResult r = endpoint_->Receive();
   if (r != pil_link::DecodeResult::kFrame) {
-    const std::string why = r == pil_link::DecodeResult::kNeedMore ? transport_->why() : pil_link::DecodeResultName(r);
+    const std::string why = r == pil_link::DecodeResult::kNeedMore ? transport_->why() : pil_link::Name(r);
     return Fail("no ready message from the image (" + why + "); is '" + options.image + "' a winch_pil_image?", error);
   }
   const pil_link::FrameView& f = endpoint_->frame();
@@ -276,7 +276,7 @@ bool QemuLink::ReceiveReply(pil_link::TickReplyMessage* reply, std::string* erro
   const pil_link::DecodeResult r = endpoint_->Receive();
   if (r == pil_link::DecodeResult::kNeedMore) return Fail("link: " + transport_->why(), error);
   if (r != pil_link::DecodeResult::kFrame) {
-    return Fail(std::string("link: a bad frame from the image (") + pil_link::DecodeResultName(r) + ")", error);
+    return Fail(std::string("link: a bad frame from the image (") + pil_link::Name(r) + ")", error);
   }
   const pil_link::FrameView& f = endpoint_->frame();
   if (!endpoint_->in_sequence()) {

@@ -49,7 +49,7 @@ std::size_t EncodeFrame(MessageType type, std::uint32_t sequence, const std::uin
   return total;
 }
 
-const char* DecodeResultName(DecodeResult result) {
+const char* Name(DecodeResult result) {
   switch (result) {
     case DecodeResult::kNeedMore: return "need_more";
     case DecodeResult::kFrame: return "frame";

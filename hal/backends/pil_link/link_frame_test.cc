@@ -109,7 +109,7 @@ TEST(LinkFrame, EachBadFrameIsReportedAndTheNextGoodOneFound) {
     for (std::size_t chunk : {std::size_t{1}, kMaxFrameBytes}) {
       const Outcome o = DecodeStream(stream, chunk);
       ASSERT_FALSE(o.results.empty());
-      EXPECT_EQ(o.results.front(), c.expected) << DecodeResultName(o.results.front());
+      EXPECT_EQ(o.results.front(), c.expected) << Name(o.results.front());
       EXPECT_EQ(o.results.back(), DecodeResult::kFrame) << "chunk " << chunk;
       EXPECT_EQ(o.payloads.back(), (std::vector<std::uint8_t>{1, 2, 3, 4}));
     }

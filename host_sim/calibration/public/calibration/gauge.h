@@ -14,7 +14,7 @@
 namespace cdpr::calibration {
 
 enum class CableModel { kElasticCatenary, kStraight };
-const char* CableModelName(CableModel model);
+const char* Name(CableModel model);
 
 struct GaugeFrame {
   int reference_cable = 0;

@@ -23,7 +23,7 @@
 namespace cdpr::calibration {
 
 enum class Status { kOk, kBadInput, kIllPosed, kNotConverged };
-const char* StatusName(Status s);
+const char* Name(Status s);
 
 struct CalibrationOptions {
   CableModel model = CableModel::kElasticCatenary;

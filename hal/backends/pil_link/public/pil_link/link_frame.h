@@ -53,7 +53,7 @@ enum class [[nodiscard]] DecodeResult : std::uint8_t{
     kBadChecksum,   // a complete frame whose CRC does not match
 };
 
-const char* DecodeResultName(DecodeResult result);
+const char* Name(DecodeResult result);
 
 struct FrameView {
   MessageType type = MessageType::kStart;
