@@ -38,6 +38,7 @@ if(CDPR_BUILD_TESTS)
 endif()
 
 include(cmake/cdpr_testing.cmake)
+include(cmake/cdpr_header_check.cmake)  # cdpr_add_header_check(): each public header compiles alone
 include(GNUInstallDirs)  # before the targets: their install include directory
 
 set(CDPR_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/host_sim/data" CACHE PATH

@@ -9,6 +9,10 @@ add_library(cdpr_hal_testing INTERFACE)
 target_include_directories(cdpr_hal_testing INTERFACE testing/public)
 target_link_libraries(cdpr_hal_testing INTERFACE cdpr_hal cdpr_hal_sim)
 
+# Each public header compiles on its own, the interfaces' and the test doubles'.
+cdpr_add_header_check(hal LIBS cdpr_hal)
+cdpr_add_header_check(hal_testing LIBS cdpr_hal_testing DIR ${CMAKE_CURRENT_SOURCE_DIR}/testing/public)
+
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(hal_test
     SOURCES fixed_queue_test.cc testing/fake_can_test.cc testing/manual_clock_test.cc testing/fakes_test.cc

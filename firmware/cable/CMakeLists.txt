@@ -23,3 +23,6 @@ if(NOT CMAKE_CROSSCOMPILING)
     LIBS cdpr_cable cdpr_cable_reference)
   cdpr_add_benchmark(cable_benchmark SOURCES cable_benchmark.cc LIBS cdpr_cable cdpr_cable_literal)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(cable LIBS cdpr_cable)

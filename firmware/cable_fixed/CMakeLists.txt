@@ -12,3 +12,6 @@ if(NOT CMAKE_CROSSCOMPILING)
     SOURCES cable_fixed_accuracy_test.cc
     LIBS cdpr_cable_fixed cdpr_cable_reference)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(cable_fixed LIBS cdpr_cable_fixed)

@@ -5,3 +5,6 @@ target_include_directories(cdpr_fixed_point INTERFACE public)
 if(NOT CMAKE_CROSSCOMPILING)
   cdpr_add_gtest(fixed_point_test SOURCES q_math_test.cc LIBS cdpr_fixed_point)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(fixed_point LIBS cdpr_fixed_point)

@@ -8,8 +8,8 @@ target_link_libraries(cdpr_protocol INTERFACE cdpr_hal)
 set(CDPR_PROTOCOL_DBC "${CMAKE_SOURCE_DIR}/docs/cdpr.dbc" CACHE INTERNAL "The protocol's one DBC file")
 
 if(CMAKE_CROSSCOMPILING)
-  add_library(cdpr_protocol_header_check STATIC header_check.cc)
-  target_link_libraries(cdpr_protocol_header_check PRIVATE cdpr_protocol cdpr_hal_testing cdpr_warnings)
+  add_library(cdpr_protocol_codec_check STATIC codec_check.cc)
+  target_link_libraries(cdpr_protocol_codec_check PRIVATE cdpr_protocol cdpr_warnings)
 else()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   # Regenerates into the build tree and compares with the committed headers.
@@ -33,3 +33,6 @@ else()
   add_executable(protocol_vectors vectors_main.cc)
   target_link_libraries(protocol_vectors PRIVATE cdpr_protocol cdpr_warnings)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(protocol LIBS cdpr_protocol)

@@ -72,3 +72,6 @@ if(CMAKE_CROSSCOMPILING)
                    --max-exchange ${CDPR_WINCH_INSNS_MAX_EXCHANGE} "$<TARGET_FILE:winch_image_test>")
   set_tests_properties(target.winch_insns_per_cycle PROPERTIES TIMEOUT 90 LABELS "qemu;benchmark")
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(winch LIBS cdpr_winch)

@@ -21,3 +21,6 @@ cdpr_add_gtest(cable_dynamics_moordyn_test
   PREFIX cable_dynamics.)
 target_compile_definitions(cable_dynamics_moordyn_test PRIVATE
   CDPR_MOORDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/docs/results/moordyn")
+
+# Each public header compiles on its own.
+cdpr_add_header_check(cable_dynamics LIBS cdpr_cable_dynamics)

@@ -39,3 +39,6 @@ target_link_libraries(cdpr_coordinator_stream
   PUBLIC cdpr_coordinator_planner cdpr_coordinator_trajectory cdpr_coordinator_node cdpr_coordinator_stiffness PRIVATE cdpr_warnings)
 
 cdpr_add_gtest(coordinator_stream_test SOURCES setpoint_stream_test.cc LIBS cdpr_coordinator_stream)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(coordinator LIBS cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_coordinator_stiffness cdpr_coordinator_stream)

@@ -16,3 +16,6 @@ set_tests_properties(model_compare_cli_bad_plant_ea PROPERTIES PASS_REGULAR_EXPR
 
 add_executable(camera_robot_line camera_robot_line_main.cc)
 target_link_libraries(camera_robot_line PRIVATE cdpr_tension cdpr_robot cdpr_catenary cdpr_cable cdpr_warnings)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(model_compare LIBS cdpr_model_compare)

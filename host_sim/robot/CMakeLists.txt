@@ -11,3 +11,6 @@ cdpr_add_gtest(robot_test
   SOURCES robot_model_test.cc inverse_kinematics_test.cc wrench_test.cc
   LIBS cdpr_robot)
 target_compile_definitions(robot_test PRIVATE CDPR_SHARED_DATA_DIR="${CDPR_SHARED_DATA_DIR}")
+
+# Each public header compiles on its own.
+cdpr_add_header_check(robot LIBS cdpr_robot)

@@ -34,3 +34,6 @@ if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS cdpr_sim_plant)
   cdpr_add_gtest(sim_tolerance_envelope_test SOURCES tolerance_envelope_test.cc LIBS cdpr_sim_lib)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(sim LIBS cdpr_sim_lib)

@@ -24,3 +24,6 @@ cdpr_add_benchmark(tension_benchmark SOURCES tension_benchmark.cc LIBS cdpr_tens
 
 add_executable(tension_compare tension_compare_main.cc)
 target_link_libraries(tension_compare PRIVATE cdpr_tension cdpr_tension_positions cdpr_warnings)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(tension LIBS cdpr_tension cdpr_tension_positions)

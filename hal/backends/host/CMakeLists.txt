@@ -9,3 +9,6 @@ cdpr_add_gtest(hal_host_test
   SOURCES python_can_wire_test.cc inproc_bus_test.cc bus_uri_test.cc socketcan_bus_test.cc socketcan_bus_fault_test.cc
           system_clock_test.cc
   LIBS cdpr_hal_host cdpr_hal_testing)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(hal_host LIBS cdpr_hal_host)

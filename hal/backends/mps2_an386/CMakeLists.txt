@@ -24,3 +24,6 @@ target_link_libraries(cdpr_hal_mps2_an386 PUBLIC cdpr_hal cdpr_board_mps2_an386 
 
 # cdpr_add_target_image() for every module's images.
 include(cdpr_target_image.cmake)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(hal_mps2_an386 LIBS cdpr_hal_mps2_an386)

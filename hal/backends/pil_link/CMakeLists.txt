@@ -11,3 +11,6 @@ if(CMAKE_CROSSCOMPILING)
 elseif(CDPR_BUILD_TESTS)
   cdpr_add_gtest(pil_link_test SOURCES link_frame_test.cc pil_board_test.cc LIBS cdpr_pil_link)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(pil_link LIBS cdpr_pil_link)

@@ -4,3 +4,6 @@
 add_library(cdpr_hal_sim INTERFACE)
 target_include_directories(cdpr_hal_sim INTERFACE public)
 target_link_libraries(cdpr_hal_sim INTERFACE cdpr_hal)
+
+# Each public header compiles on its own.
+cdpr_add_header_check(hal_sim LIBS cdpr_hal_sim)
