@@ -12,7 +12,7 @@ cdpr_add_target_image(pil_link_echo_image SOURCES link_echo_image.cc LIBS cdpr_p
 
 # A short image-in-the-loop run against the host-compiled winches, the link's bad input and the clear errors
 # (host_sim/pil/image_in_the_loop_test.py). It needs the host's cdpr_sim: the host preset builds it first in
-# scripts/run_tests.sh; without it the test is skipped with the reason. About 15 s of wall time.
+# scripts/run_tests.sh; without it the test is skipped with the reason.
 if(CDPR_BUILD_TESTS)
   set(CDPR_HOST_CDPR_SIM "${PROJECT_SOURCE_DIR}/build/host/host_sim/sim/cdpr_sim" CACHE FILEPATH
       "The host build's cdpr_sim, for the image-in-the-loop test")
@@ -26,7 +26,7 @@ endif()
 
 # python-can (Debian's /usr/bin/python3 with python3-can, python3-canmatrix) decodes the images' heartbeats and
 # feedback on the UDP bus of a short run, inside a private network namespace (scripts/run_in_netns.sh; 77 =
-# skipped where none can be made). About 8 s.
+# skipped where none can be made).
 if(CDPR_BUILD_TESTS)
   add_test(NAME pil.python_can_images
            COMMAND "${PROJECT_SOURCE_DIR}/scripts/run_in_netns.sh" /usr/bin/python3

@@ -53,7 +53,7 @@ set_tests_properties(sim_can_log_python_can PROPERTIES TIMEOUT 300 LABELS "sim")
 
 # scripts/robustness_montecarlo.py: the acceptance targets at their edges on synthetic summaries, the runs that
 # hang, crash or print no JSON (fake simulators), its refusals of bad arguments; then one real draw through
-# cdpr_sim (4 runs of about 0.5 s), whose row must hold what cdpr_sim itself prints.
+# cdpr_sim (4 short runs), whose row must hold what cdpr_sim itself prints.
 add_test(NAME sim_robustness_montecarlo_logic
   COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness_montecarlo_test.py
           TargetEdgeTest InjectedFaultTest BrokenRunTest ArgumentTest)

@@ -32,7 +32,7 @@ set_tests_properties(vm_can_utils_interop PROPERTIES LABELS vm TIMEOUT 300 SKIP_
 
 # The 8-winch simulation with winch processes over socketcan:vcan0 in the VM: log.csv byte-identical to the
 # in-process run here (same scenario, seed 1), and candump -l's log of it decodes with docs/cdpr.dbc. The
-# short move (4.4 s simulated): under TCG the VM runs it at about 0.1x real time.
+# short move, not the main scenario: the winch processes under TCG are slow (docs/socketcan_vm.md, "Measured").
 add_test(NAME vm_sim_socketcan_matches_in_process
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim_socketcan_test.sh ${CDPR_VM_RUNNER} ${CDPR_VM_CACHE}
           $<TARGET_FILE:cdpr_sim> ${CMAKE_SOURCE_DIR}/tests/sim/scenarios/short-move.json ${CDPR_PROTOCOL_DBC}
