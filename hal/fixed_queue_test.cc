@@ -39,5 +39,20 @@ TEST(FixedQueue, ClearEmpties) {
   EXPECT_FALSE(q.Pop(v));
 }
 
+// A policy that copies only the low byte and keeps the destination's others: an assignment in Push or Pop
+// would show as the high bytes of the source.
+struct LowByteCopy {
+  static void Copy(const int& from, int& to) { to = (from & 0xFF) + (to & ~0xFF); }
+};
+
+TEST(FixedQueue, ValuesGoInAndOutThroughTheCopyPolicy) {
+  FixedQueue<int, 2, LowByteCopy> q;
+  ASSERT_TRUE(q.Push(0x1234));
+  EXPECT_EQ(q[0], 0x34);  // Push copied into a zeroed slot
+  int v = 0x5600;
+  ASSERT_TRUE(q.Pop(v));
+  EXPECT_EQ(v, 0x5634);  // Pop copied 0x34 into an output that keeps its high bytes
+}
+
 }  // namespace
 }  // namespace cdpr::hal
