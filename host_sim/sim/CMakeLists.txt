@@ -35,3 +35,6 @@ if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_tolerance_envelope_test SOURCES tolerance_envelope_test.cc LIBS cdpr_sim_lib)
   cdpr_add_gtest(sim_plant_errors_test SOURCES plant_errors_test.cc LIBS cdpr_sim_lib)
 endif()
+
+# Each public header compiles on its own.
+cdpr_add_header_check(sim LIBS cdpr_sim_lib)
