@@ -13,7 +13,7 @@ target_link_libraries(cdpr_coordinator_planner PUBLIC cdpr_robot cdpr_cable cdpr
 
 cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc setpoint_planner_redundancy_test.cc
                trajectory_check_test.cc
-               LIBS cdpr_coordinator_planner cdpr_tension)
+               LIBS cdpr_coordinator_planner cdpr_tension cdpr_tension_positions)
 
 # The coordinator's CAN node (firmware/protocol codec on a hal::Can).
 add_library(cdpr_coordinator_node STATIC coordinator_node.cc)

@@ -105,6 +105,8 @@ class CoordinatorNode {
   bool streaming() const { return phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered; }
   const std::vector<FaultEvent>& faults() const { return faults_; }
   const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
+  // The L0 commanded for `node` at the newest exchange (what the real-time coordinator logs beside the fed-back one).
+  float commanded_length_m(int node) const { return commanded_now_m_[static_cast<std::size_t>(node - 1)]; }
   double trajectory_time_s(std::int64_t now_ns) const;
   std::int64_t running_since_ns() const { return running_since_ns_; }
   std::int64_t first_fault_ns() const { return faults_.empty() ? -1 : faults_.front().time_ns; }
