@@ -6,9 +6,7 @@ namespace cdpr::calibration {
 
 using robot::Vector3;
 
-const char* Name(CableModel model) {
-  return model == CableModel::kElasticCatenary ? "elastic catenary" : "straight";
-}
+const char* Name(CableModel model) { return model == CableModel::kElasticCatenary ? "elastic catenary" : "straight"; }
 
 namespace {
 

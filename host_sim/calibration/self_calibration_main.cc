@@ -305,9 +305,8 @@ int main(int argc, char** argv) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s, seed %llu: %zu poses, catenary fit %s in %d iterations (chi2/dof %.3g, cond %.3g)\n",
-                file.name.c_str(), static_cast<unsigned long long>(o.seed), samples.size(),
-                cal::Name(catenary.status), catenary.iterations, c["chi_square_per_dof"].get<double>(),
-                catenary.identifiability.condition_number);
+                file.name.c_str(), static_cast<unsigned long long>(o.seed), samples.size(), cal::Name(catenary.status),
+                catenary.iterations, c["chi_square_per_dof"].get<double>(), catenary.identifiability.condition_number);
     std::printf("  exit points %.3f mm, encoder zeros %.3f mm, EA0 %.3f %% (max errors)\n", e.exit_point_max_m * 1e3,
                 e.encoder_zero_max_m * 1e3, e.axial_stiffness_max * 100);
     std::printf(
