@@ -108,3 +108,40 @@ def test_unknown_override_is_refused_before_any_sample_runs(monkeypatch):
     with pytest.raises(cdpr.CdprError, match=r"sample 1 .*unknown override 'mass_kgg'"):
         cdpr.sweep.run([SAMPLES[0], {"mass_kgg": 3}], scenario="cogiro-trajectory", client="serial")
     assert calls == []
+
+
+def _listening_addresses():
+    """(address, port) of every TCP socket in LISTEN in this network namespace (/proc/net/tcp and tcp6)."""
+    found = []
+    for name, width in (("/proc/net/tcp", 8), ("/proc/net/tcp6", 32)):
+        try:
+            lines = open(name).read().splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            fields = line.split()
+            local, state = fields[1], fields[3]
+            if state != "0A":  # TCP_LISTEN
+                continue
+            address, port = local.split(":")
+            assert len(address) == width
+            found.append((address, int(port, 16)))
+    return found
+
+
+def test_the_local_cluster_listens_on_loopback_only():
+    # The network-safety rule: the scheduler, the workers and every HTTP server of theirs (health, metrics,
+    # dashboard) bind 127.0.0.1, never 0.0.0.0 or another interface. Checked on the kernel's socket table, not
+    # on what dask reports, for every port the cluster says it uses.
+    with cdpr.sweep._local_cluster(2) as cluster, distributed.Client(cluster) as client:
+        info = client.scheduler_info()
+        ports = {int(info["address"].rsplit(":", 1)[1])} | {int(p) for p in info.get("services", {}).values()}
+        for address, worker in info["workers"].items():
+            ports.add(int(address.rsplit(":", 1)[1]))
+            ports |= {int(p) for p in worker.get("services", {}).values()}
+        assert len(ports) >= 4, ports  # the scheduler, its HTTP server, and at least the two workers
+        listening = [(a, p) for a, p in _listening_addresses() if p in ports]
+    loopback4 = "0100007F"  # 127.0.0.1 as /proc/net/tcp writes it
+    assert listening, ports
+    assert all(a == loopback4 for a, _ in listening), listening
+    assert {p for _, p in listening} == ports, (ports, listening)
