@@ -16,12 +16,13 @@ cdpr_add_gtest(coordinator_planner_test SOURCES setpoint_planner_test.cc setpoin
                LIBS cdpr_coordinator_planner cdpr_tension cdpr_tension_positions)
 
 # The coordinator's CAN node (firmware/protocol codec on a hal::Can).
-add_library(cdpr_coordinator_node STATIC coordinator_node.cc)
+add_library(cdpr_coordinator_node STATIC coordinator_node.cc rest_check.cc)
 target_include_directories(cdpr_coordinator_node PUBLIC public)
 target_link_libraries(cdpr_coordinator_node PUBLIC cdpr_protocol cdpr_hal PRIVATE cdpr_warnings)
 
 cdpr_add_gtest(coordinator_node_test SOURCES coordinator_node_test.cc LIBS cdpr_coordinator_node cdpr_hal_testing)
 cdpr_add_gtest(coordinator_gauge_noise_test SOURCES gauge_noise_monitor_test.cc LIBS cdpr_coordinator_node)
+cdpr_add_gtest(coordinator_rest_check_test SOURCES rest_check_test.cc LIBS cdpr_coordinator_node)
 cdpr_add_gtest(coordinator_parameter_writer_test SOURCES parameter_writer_test.cc LIBS cdpr_coordinator_node cdpr_hal_testing)
 
 # The coordinator's calibration of EA0 from the winches' measurements at rest (docs/feedback_design.md).

@@ -22,7 +22,11 @@ const char* Name(CoordinatorPhase phase) {
 
 CoordinatorNode::CoordinatorNode(const CoordinatorConfig& config, hal::Can& can, SetpointSource source,
                                  double trajectory_duration_s)
-    : config_(config), can_(can), source_(std::move(source)), trajectory_duration_s_(trajectory_duration_s) {
+    : config_(config),
+      can_(can),
+      source_(std::move(source)),
+      trajectory_duration_s_(trajectory_duration_s),
+      rest_(config.recover_rest) {
   GaugeNoiseConfig noise = config_.gauge_noise;
   noise.exchange_period_s = static_cast<double>(config_.exchange_period_ns) * 1e-9;
   gauge_noise_.fill(GaugeNoiseMonitor(noise));
@@ -78,18 +82,24 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
     }
     if (!all_back) {
       recover_candidate_ns_ = -1;
+      rest_.Reset();
     } else if (recover_candidate_ns_ < 0) {
       recover_candidate_ns_ = now_ns;
-    } else if (now_ns - recover_candidate_ns_ >= config_.recover_settle_ns) {
+    } else if (now_ns - recover_candidate_ns_ >= config_.recover_settle_ns && rest_.at_rest()) {
       for (int i = 0; i < n; ++i) {
         const protocol::WinchFeedback& f = winches_[static_cast<std::size_t>(i)].feedback;
         hold_length_m_[static_cast<std::size_t>(i)] = f.unstrained_length_m;
-        hold_tension_n_[static_cast<std::size_t>(i)] = f.tension_n * std::cos(f.slope_rad);
+        hold_tension_n_[static_cast<std::size_t>(i)] = static_cast<float>(rest_.mean_horizontal_tension_n(i));
         commanded_now_m_[static_cast<std::size_t>(i)] = f.unstrained_length_m;
       }
       SendStateCommand(protocol::StateCommandCode::kEnterOperational, 0);
       phase_ = CoordinatorPhase::kRecovered;
+      rejoined_ns_ = now_ns;
+      rejoin_requested_ns_ = now_ns;
+      rejoin_pending_.fill(true);
     }
+  } else if (phase_ == CoordinatorPhase::kRecovered) {
+    CheckRejoin(now_ns);
   }
 
   if (now_ns >= next_heartbeat_ns_) {
@@ -128,7 +138,12 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
     if (protocol::DecodeAny(frame, m) != hal::Status::kOk) continue;
     if (m.node < 1 || m.node > config_.winch_count) continue;
     WinchView& w = winches_[static_cast<std::size_t>(m.node - 1)];
-    const bool watching = phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered ||
+    // A winch restarted by the recovery may still report the hold it was in (a frame sent before the start
+    // command arrived): its hold is a fault only once it has been operational again (rejoin_pending_).
+    const bool rejoining =
+        phase_ == CoordinatorPhase::kRecovered && rejoin_pending_[static_cast<std::size_t>(m.node - 1)];
+    const bool watching = phase_ == CoordinatorPhase::kRunning ||
+                          (phase_ == CoordinatorPhase::kRecovered && !rejoining) ||
                           (phase_ == CoordinatorPhase::kStarting && operational_requested_);
     switch (m.kind) {
       case protocol::MessageKind::kWinchHeartbeat: {
@@ -137,6 +152,9 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         w.last_heartbeat_ns = now_ns;
         w.state = hb.state;
         w.fault_code = hb.fault_code;
+        w.can_error_state = hb.can_error_state;
+        w.bus_off_count = hb.bus_off_count;
+        if (hb.state == WinchState::kOperational) rejoin_pending_[static_cast<std::size_t>(m.node - 1)] = false;
         if (watching && (hb.state == WinchState::kHold || hb.state == WinchState::kFault)) {
           RaiseFault(now_ns, m.node, FaultCode::kWinchFault, hb.fault_code, NAN);
         }
@@ -148,6 +166,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         w.last_feedback_ns = now_ns;
         ++w.feedback_count;
         w.state = f.state;
+        if (f.state == WinchState::kOperational) rejoin_pending_[static_cast<std::size_t>(m.node - 1)] = false;
         GaugeNoiseMonitor& noise = gauge_noise_[static_cast<std::size_t>(m.node - 1)];
         bool noisy = false;
         if (f.state == WinchState::kOperational) {
@@ -175,6 +194,8 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
           w.fault_code = r.fault_code;
           if (watching || phase_ == CoordinatorPhase::kStarting) {
             RaiseFault(now_ns, m.node, FaultCode::kWinchFault, r.fault_code, r.detail);
+          } else {
+            ExplainFault(m.node, r.fault_code);
           }
         }
         break;
@@ -219,12 +240,39 @@ void CoordinatorNode::RaiseFault(std::int64_t now_ns, int node, FaultCode code, 
   e.winch_code = winch_code;
   e.detail = detail;
   faults_.push_back(e);
-  if (phase_ == CoordinatorPhase::kRunning) stopped_at_ns_ = now_ns;
   phase_ = CoordinatorPhase::kFaulted;
   recover_candidate_ns_ = -1;
   hold_repeats_left_ = config_.hold_repeats;
   SendStateCommand(protocol::StateCommandCode::kHold, 0);  // immediately, not at the next exchange
   --hold_repeats_left_;
+}
+
+void CoordinatorNode::CheckRejoin(std::int64_t now_ns) {
+  // The start command may have been lost: asked again every 25 exchanges (as at the start), and a winch
+  // still not operational after four of them is a fault on its node.
+  const std::int64_t retry_ns = config_.exchange_period_ns * 25;
+  if (now_ns - rejoin_requested_ns_ < retry_ns) return;
+  for (int i = 0; i < config_.winch_count; ++i) {
+    if (!rejoin_pending_[static_cast<std::size_t>(i)]) continue;
+    if (now_ns - rejoined_ns_ >= 4 * retry_ns) {
+      RaiseFault(now_ns, i + 1, FaultCode::kWinchFault, winches_[static_cast<std::size_t>(i)].fault_code, NAN);
+      return;
+    }
+    SendStateCommand(protocol::StateCommandCode::kEnterOperational, 0);
+    rejoin_requested_ns_ = now_ns;
+    return;
+  }
+}
+
+void CoordinatorNode::ExplainFault(int node, FaultCode winch_code) {
+  // A winch that fell silent cannot say why until it is heard again (a CAN controller bus off, a restart):
+  // its late report explains the fault the coordinator raised, which named that node but no winch code.
+  if (faults_.empty() || phase_ != CoordinatorPhase::kFaulted) return;
+  FaultEvent& first = faults_.front();
+  if (first.node == node && first.winch_code == FaultCode::kNone &&
+      (first.code == FaultCode::kFeedbackTimeout || first.code == FaultCode::kWinchHeartbeatLost)) {
+    first.winch_code = winch_code;
+  }
 }
 
 void CoordinatorNode::SendHeartbeat() {
@@ -293,18 +341,14 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
       if (phase_ == CoordinatorPhase::kFaulted) stream = false;
     }
   } else if (phase_ == CoordinatorPhase::kRecovered) {
-    // Hold where the trajectory was stopped: the plan of that instant (the measured lengths alone would leave
-    // the internal forces to drift under measured-tension feedback, see setpoint_planner.h).
-    const double t_stop = static_cast<double>(stopped_at_ns_ - running_since_ns_) * 1e-9;
-    if (source_(t_stop, n, length, tension)) {
-      stream = true;
-    } else {
-      for (int i = 0; i < n; ++i) {
-        length[i] = hold_length_m_[static_cast<std::size_t>(i)];
-        tension[i] = hold_tension_n_[static_cast<std::size_t>(i)];
-      }
-      stream = true;
+    // Hold where every winch stood when it rejoined: its fed-back length and horizontal tension. The plan of
+    // the instant the trajectory stopped is not where the platform is (the silent winch held before the
+    // others, which ran on until the fault was seen), so streaming it would move the platform at the rejoin.
+    for (int i = 0; i < n; ++i) {
+      length[i] = hold_length_m_[static_cast<std::size_t>(i)];
+      tension[i] = hold_tension_n_[static_cast<std::size_t>(i)];
     }
+    stream = true;
   }
   if (stream) {
     for (int i = 0; i < n; ++i) {
@@ -315,6 +359,11 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
       commanded_lead_m_[static_cast<std::size_t>(i)] = length[i];
       if (protocol::Encode(sp, static_cast<std::uint8_t>(i + 1), frame) != hal::Status::kInvalidArgument) Send(frame);
     }
+  }
+  if (phase_ == CoordinatorPhase::kFaulted && config_.recover_after_fault && recover_candidate_ns_ >= 0) {
+    protocol::WinchFeedback feedback[kMaxWinches];
+    for (int i = 0; i < n; ++i) feedback[i] = winches_[static_cast<std::size_t>(i)].feedback;
+    static_cast<void>(rest_.Add(now_ns, feedback, n));
   }
   if ((phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished ||
        phase_ == CoordinatorPhase::kStopped) &&

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "hal/testing/fake_can.h"
 
 namespace cdpr::coordinator {
@@ -20,8 +23,9 @@ struct Bench {
   int source_calls = 0;
   std::unique_ptr<CoordinatorNode> node;
 
-  Bench() {
+  explicit Bench(bool recover_after_fault = false) {
     config.winch_count = 2;
+    config.recover_after_fault = recover_after_fault;
     node = std::make_unique<CoordinatorNode>(
         config, can,
         [this](double t, int n, float* l, float* h) {
@@ -42,11 +46,11 @@ struct Bench {
     ASSERT_EQ(protocol::Encode(hb, node_id, f), hal::Status::kOk);
     ASSERT_TRUE(can.InjectReceive(f));
   }
-  void Feedback(std::uint8_t node_id, WinchState state, float length) {
+  void Feedback(std::uint8_t node_id, WinchState state, float length, float tension_n = 1000.0f) {
     protocol::WinchFeedback fb;
     fb.state = state;
     fb.unstrained_length_m = length;
-    fb.tension_n = 1000.0f;
+    fb.tension_n = tension_n;
     hal::CanFrame f;
     ASSERT_EQ(protocol::Encode(fb, node_id, f), hal::Status::kOk);
     ASSERT_TRUE(can.InjectReceive(f));
@@ -169,6 +173,140 @@ TEST(CoordinatorNode, WinchFaultReportStopsWithTheWinchsCode) {
   EXPECT_EQ(m.as.coordinator_heartbeat.state, protocol::CoordinatorState::kFault);
   EXPECT_EQ(m.as.coordinator_heartbeat.fault_code, FaultCode::kWinchFault);
   EXPECT_EQ(m.as.coordinator_heartbeat.fault_node, 1);
+}
+
+// One millisecond of a held platform: winch 1 at 5.25 m and winch 2 at 6.5 m report `state1`/`state2` (and
+// their heartbeats every 50 ms), then the coordinator steps.
+void HeldTick(Bench& b, std::int64_t t_ms, WinchState state1, WinchState state2, float tension1_n = 1000.0f,
+              float tension2_n = 1000.0f) {
+  if (t_ms % 50 == 0) {
+    b.Heartbeat(1, state1);
+    b.Heartbeat(2, state2);
+  }
+  b.Feedback(1, state1, 5.25f, tension1_n);
+  b.Feedback(2, state2, 6.5f, tension2_n);
+  b.node->Step(t_ms * kMs);
+}
+
+// Winch 2 falls silent (feedback_timeout); both winches then report hold, winch 2 with the bus-off report it
+// could not send. The platform's tensions swing (`swing_n` amplitude at 1.25 Hz, no noise) about 1000 N and
+// 1200 N until `rest_from_ms`, then stay. Returns the time of the rejoin (-1: none by `until_ms`) and the last
+// setpoints sent.
+std::int64_t RecoverAfterSilence(Bench& b, float swing_n, std::int64_t rest_from_ms, std::int64_t until_ms,
+                                 protocol::WinchSetpoint* last) {
+  b.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 60 && b.node->faults().empty(); ++t) {
+    b.Feedback(1, WinchState::kOperational, 5.0f);
+    b.node->Step(t * kMs);
+  }
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
+  protocol::FaultReport r;
+  r.fault_code = FaultCode::kBusOff;
+  r.state = WinchState::kHold;
+  r.active = true;
+  hal::CanFrame f;
+  EXPECT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
+  EXPECT_TRUE(b.can.InjectReceive(f));
+  for (; t <= until_ms && b.node->phase() == CoordinatorPhase::kFaulted; ++t) {
+    b.can.sent().Clear();  // the fake bus's queue holds less than the seconds of Syncs sent meanwhile
+    const float swing = t < rest_from_ms ? swing_n * static_cast<float>(std::sin(2 * M_PI * 1.25e-3 * t)) : 0.0f;
+    HeldTick(b, t, WinchState::kHold, WinchState::kHold, 1000.0f + swing, 1200.0f - swing);
+  }
+  for (std::int64_t k = 0; k < 8; ++k) {
+    b.Feedback(1, WinchState::kOperational, 5.25f);
+    b.Feedback(2, WinchState::kOperational, 6.5f);
+    b.node->Step((t + k) * kMs);
+  }
+  hal::CanFrame sent;
+  while (b.can.sent().Pop(sent)) {
+    protocol::AnyMessage m;
+    if (protocol::DecodeAny(sent, m) == hal::Status::kOk && m.kind == protocol::MessageKind::kWinchSetpoint) {
+      last[m.node - 1] = m.as.winch_setpoint;
+    }
+  }
+  return b.node->rejoined_ns();
+}
+
+TEST(CoordinatorNode, RecoveryWaitsForRestAndHoldsEveryWinchWhereItStands) {
+  Bench b(true);
+  protocol::WinchSetpoint last[2];
+  const std::int64_t rejoined = RecoverAfterSilence(b, 0.0f, 0, 5000, last);
+  ASSERT_GE(rejoined, 0);
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kRecovered);
+  // Both back (holding, heard) from the tick after the fault: then the settle time, and steady_blocks + 1
+  // blocks of steady tensions (the first block has nothing to be compared with), whichever is longer, from
+  // the next exchange on, and the first exchange after the last block closes it.
+  const RestCheckConfig& rest = b.config.recover_rest;
+  const std::int64_t wait = std::max(b.config.recover_settle_ns, (rest.steady_blocks + 1) * rest.block_ns);
+  const std::int64_t back = b.node->faults()[0].time_ns + kMs;
+  EXPECT_GE(rejoined, back + wait);
+  EXPECT_LE(rejoined, back + wait + 3 * b.config.exchange_period_ns);
+  // The setpoints are where each winch stands: its fed-back length and the mean of its horizontal tension,
+  // not the trajectory's plan (5.0 + 0.1 t + i).
+  EXPECT_FLOAT_EQ(last[0].unstrained_length_m, 5.25f);
+  EXPECT_FLOAT_EQ(last[1].unstrained_length_m, 6.5f);
+  EXPECT_FLOAT_EQ(last[0].horizontal_tension_n, 1000.0f);
+  EXPECT_FLOAT_EQ(last[1].horizontal_tension_n, 1200.0f);
+  // The silent winch's late report says why it was silent.
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kFeedbackTimeout);
+  EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kBusOff);
+}
+
+TEST(CoordinatorNode, RecoveryWaitsWhileThePlatformSwings) {
+  // A swing of twice the steady band moves adjacent 250 ms block means by more than the band: no rejoin while
+  // it lasts, and one within the blocks it takes once it stops at 3 s.
+  Bench b(true);
+  protocol::WinchSetpoint last[2];
+  const float swing_n = static_cast<float>(2 * b.config.recover_rest.steady_n);
+  const std::int64_t rejoined = RecoverAfterSilence(b, swing_n, 3000, 5000, last);
+  ASSERT_GE(rejoined, 0);
+  const std::int64_t block = b.config.recover_rest.block_ns;
+  EXPECT_GT(rejoined, 3000 * kMs);
+  EXPECT_LE(rejoined, 3000 * kMs + (b.config.recover_rest.steady_blocks + 2) * block + 4 * kMs);
+  EXPECT_NEAR(last[0].horizontal_tension_n, 1000.0f, 1e-3f);
+}
+
+TEST(CoordinatorNode, AfterTheRejoinAStaleHoldIsNoFaultAndAWinchThatDoesNotStartIsAskedAgainThenNamed) {
+  // Winch 2 silent, then both back in hold; after the rejoin winch 1's stale hold report (sent before the
+  // start command arrived), and winch 2 that never starts (its start command lost, say).
+  Bench c(true);
+  c.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 60 && c.node->faults().empty(); ++t) {
+    c.Feedback(1, WinchState::kOperational, 5.0f);
+    c.node->Step(t * kMs);
+  }
+  for (; c.node->phase() == CoordinatorPhase::kFaulted && t < 5000; ++t) {
+    c.can.sent().Clear();
+    HeldTick(c, t, WinchState::kHold, WinchState::kHold);
+  }
+  ASSERT_EQ(c.node->phase(), CoordinatorPhase::kRecovered);
+  const std::int64_t rejoined = c.node->rejoined_ns();
+  c.Feedback(1, WinchState::kHold, 5.25f);  // sent before it heard the start command
+  c.node->Step(t++ * kMs);
+  EXPECT_EQ(c.node->phase(), CoordinatorPhase::kRecovered);
+  int asked = 0;
+  for (; c.node->phase() == CoordinatorPhase::kRecovered && t < 5000; ++t) {
+    HeldTick(c, t, WinchState::kOperational, WinchState::kHold);
+    hal::CanFrame f;
+    while (c.can.sent().Pop(f)) {
+      protocol::AnyMessage m;
+      if (protocol::DecodeAny(f, m) == hal::Status::kOk && m.kind == protocol::MessageKind::kStateCommand &&
+          m.as.state_command.command == protocol::StateCommandCode::kEnterOperational) {
+        ++asked;
+      }
+    }
+  }
+  // The start command at the rejoin, asked again at 100, 200 and 300 ms after it; named at 400 ms.
+  EXPECT_EQ(asked, 4);
+  ASSERT_EQ(c.node->faults().size(), 2u);
+  EXPECT_EQ(c.node->faults()[1].node, 2);
+  EXPECT_EQ(c.node->faults()[1].code, FaultCode::kWinchFault);
+  const std::int64_t retry = 25 * c.config.exchange_period_ns;
+  EXPECT_GE(c.node->faults()[1].time_ns, rejoined + 4 * retry);
+  EXPECT_LE(c.node->faults()[1].time_ns, rejoined + 4 * retry + kMs);
 }
 
 TEST(CoordinatorNode, SilentCoordinatorSendsNothing) {

@@ -249,6 +249,11 @@ int main(int argc, char** argv) {
   for (const std::string& note : cdpr::realtime::EnterRealtime(o.priority)) {
     std::fprintf(stderr, "cdpr_coordinator: %s\n", note.c_str());
   }
+  if (!cdpr::realtime::SetTimeScale(o.scenario.time_scale)) return Usage("--time-scale: expected 1..100");
+  if (o.scenario.time_scale != 1.0) {
+    std::fprintf(stderr, "cdpr_coordinator: time scale %g: the 4 ms exchange is %g ms of wall time\n",
+                 o.scenario.time_scale, 4.0 * o.scenario.time_scale);
+  }
 
   const cdpr::realtime::PreflightResult pre = cdpr::realtime::RunPreflight(
       bus, expected, cdpr::realtime::PreflightOptions{}, MonotonicNs, cdpr::realtime::SleepUntilNs);

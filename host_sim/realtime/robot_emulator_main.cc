@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
   for (const std::string& note : cdpr::realtime::EnterRealtime(priority)) {
     std::printf("emulator: %s\n", note.c_str());
   }
+  if (!cdpr::realtime::SetTimeScale(options.time_scale)) return Usage("--time-scale: expected 1..100");
+  if (options.time_scale != 1.0) std::printf("emulator: time scale %g\n", options.time_scale);
 
   const std::int64_t dt_ns = static_cast<std::int64_t>(std::llround(1e9 / s.control_rate_hz));
   const double dt_s = static_cast<double>(dt_ns) * 1e-9;

@@ -22,6 +22,17 @@ int TakeScenarioOption(int argc, char** argv, int* i, ScenarioOptions* o, std::s
     o->winch_parameters.emplace_back(v.substr(0, eq), value);
     return 1;
   }
+  if (a == "--time-scale") {
+    const std::string v = *i + 1 < argc ? argv[++*i] : "";
+    char* end = nullptr;
+    const double k = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != 0 || !(k >= 1.0 && k <= 100.0)) {
+      *error = "--time-scale '" + v + "': expected 1..100 (wall seconds per second of the protocol)";
+      return -1;
+    }
+    o->time_scale = k;
+    return 1;
+  }
   std::string* target = a == "--bus"          ? &o->bus
                         : a == "--scenario"   ? &o->scenario
                         : a == "--robot"      ? &o->robot_file

@@ -9,16 +9,33 @@
 
 namespace cdpr::realtime {
 
+namespace {
+
+double time_scale = 1.0;
+
+}  // namespace
+
+bool SetTimeScale(double wall_s_per_s) {
+  if (!(wall_s_per_s >= 1.0 && wall_s_per_s <= 100.0)) return false;
+  time_scale = wall_s_per_s;
+  return true;
+}
+
+double TimeScale() { return time_scale; }
+
 std::int64_t MonotonicNs() {
   timespec ts{};
   ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  const std::int64_t wall_ns = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  return time_scale == 1.0 ? wall_ns : static_cast<std::int64_t>(static_cast<long double>(wall_ns) / time_scale);
 }
 
 void SleepUntilNs(std::int64_t deadline_ns) {
+  const std::int64_t wall_ns =
+      time_scale == 1.0 ? deadline_ns : static_cast<std::int64_t>(static_cast<long double>(deadline_ns) * time_scale);
   timespec ts{};
-  ts.tv_sec = static_cast<time_t>(deadline_ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(deadline_ns % 1'000'000'000);
+  ts.tv_sec = static_cast<time_t>(wall_ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(wall_ns % 1'000'000'000);
   while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
 }

@@ -67,13 +67,15 @@ bool FaultSchedule::Apply(std::int64_t t_ns, WinchPool& pool, coordinator::Coord
   return true;
 }
 
-bool FaultSchedule::RunOver(std::int64_t t_ns, std::int64_t first_fault_ns) const {
+bool FaultSchedule::RunOver(std::int64_t t_ns, std::int64_t first_fault_ns, std::int64_t rejoined_ns) const {
   if (first_fault_ns < 0) return coordinator_stops() && t_ns >= plan_.coordinator_stop_ns + kSecondNs;
   std::int64_t settle = first_fault_ns + kSecondNs;
-  if (plan_.kill_node > 0 && plan_.restart_after_ns >= 0) {
-    settle = std::max(settle, plan_.kill_at_ns + plan_.restart_after_ns + 2 * kSecondNs);
+  std::int64_t back_ns = -1;  // the winch is back on the bus then
+  if (plan_.kill_node > 0 && plan_.restart_after_ns >= 0) back_ns = plan_.kill_at_ns + plan_.restart_after_ns;
+  if (plan_.bus_off_node > 0) back_ns = std::max(back_ns, plan_.bus_off_at_ns + plan_.bus_off_length_ns);
+  if (back_ns >= 0) {
+    settle = std::max(settle, rejoined_ns >= 0 ? rejoined_ns + 2 * kSecondNs : back_ns + 10 * kSecondNs);
   }
-  if (plan_.bus_off_node > 0) settle = std::max(settle, plan_.bus_off_at_ns + plan_.bus_off_length_ns + 2 * kSecondNs);
   if (coordinator_stops()) settle = std::max(settle, plan_.coordinator_stop_ns + kSecondNs);
   return t_ns >= settle;
 }

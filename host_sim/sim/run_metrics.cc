@@ -76,13 +76,8 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
     sum_.motion_after_detection_mm =
         std::fmax(*sum_.motion_after_detection_mm, (reached - detection_com_).norm() * 1e3);
   }
-  if (tick.restart_ns >= 0) {
-    if (!sum_.motion_after_restart_mm) {
-      restart_com_ = reached;
-      sum_.motion_after_restart_mm = 0;
-    }
-    sum_.motion_after_restart_mm = std::fmax(*sum_.motion_after_restart_mm, (reached - restart_com_).norm() * 1e3);
-  }
+  MotionSince(tick.restart_ns, reached, &restart_com_, &sum_.motion_after_restart_mm);
+  MotionSince(tick.rejoined_ns, reached, &rejoin_com_, &sum_.motion_after_rejoin_mm);
   if (tick.restart_ns >= 0 && !sum_.restart_length_jump_mm && tick.pool->alive(tick.restarted_node)) {
     const WinchReport& r = tick.reports[tick.restarted_node - 1];
     if (r.state == static_cast<std::uint8_t>(protocol::WinchState::kOperational)) {
@@ -90,6 +85,16 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
           std::fabs(r.reference_length_m - tick.plant->drum(tick.restarted_node - 1).unstrained_length_m()) * 1e3;
     }
   }
+}
+
+void RunMetrics::MotionSince(std::int64_t since_ns, const Vector3& reached, Vector3* origin,
+                             std::optional<double>* motion_mm) {
+  if (since_ns < 0) return;
+  if (!*motion_mm) {
+    *origin = reached;
+    *motion_mm = 0;
+  }
+  *motion_mm = std::fmax(**motion_mm, (reached - *origin).norm() * 1e3);
 }
 
 void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injected_ns, const Vector3& final_target_m) {

@@ -483,6 +483,7 @@ void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
   tick.first_fault_ns = coordinator_->first_fault_ns();
   tick.restart_ns = faults_.restart_ns();
   tick.restarted_node = faults_.restarted_node();
+  tick.rejoined_ns = coordinator_->rejoined_ns();
   metrics_->Observe(tick);
   const Vector3 reached = plant_.center_of_mass_m();
   const double e = (reached - target.position_m).norm();
@@ -515,7 +516,7 @@ void SimulationRun::Pace(std::int64_t t_ns) {
 bool SimulationRun::Over(std::int64_t t_ns) {
   if (coordinator_->done() && finished_ns_ < 0) finished_ns_ = t_ns;
   if (finished_ns_ >= 0 && t_ns - finished_ns_ >= Ns(0.2)) return true;
-  if (faults_.RunOver(t_ns, coordinator_->first_fault_ns())) return true;
+  if (faults_.RunOver(t_ns, coordinator_->first_fault_ns(), coordinator_->rejoined_ns())) return true;
   if (t_ns >= limit_ns_) {
     sum_.error = "the run did not finish within the trajectory's duration + 10 s";
     return true;
@@ -530,6 +531,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     const WinchReport& r = ledger_.reports[static_cast<std::size_t>(i)];
     sum_.final_winch_states.push_back(pool_->alive(i + 1) ? r.state : -1);
     sum_.final_winch_faults.push_back(protocol::Name(static_cast<protocol::FaultCode>(r.fault)));
+    sum_.bus_off_counts.push_back(coordinator_->winch(i + 1).bus_off_count);
   }
   if (!options_.can_log_path.empty()) FinishCanLog(t_ns);
   pool_->StopAll();

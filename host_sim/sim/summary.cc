@@ -123,6 +123,10 @@ std::string SummaryText(const Summary& s) {
     o << "platform motion after the " << (s.bus_off_node > 0 ? "bus came back" : "restart") << ": "
       << Format("%.4f", *s.motion_after_restart_mm) << " mm\n";
   }
+  if (s.motion_after_rejoin_mm) {
+    o << "platform motion after the coordinator restarted every winch in place: "
+      << Format("%.4f", *s.motion_after_rejoin_mm) << " mm\n";
+  }
   o << "winch states at the end:";
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
     o << " " << i + 1 << "=" << StateName(s.final_winch_states[i]);
@@ -130,6 +134,11 @@ std::string SummaryText(const Summary& s) {
       o << "(" << s.final_winch_faults[i] << ")";
   }
   o << "\n";
+  std::string bus_offs;
+  for (std::size_t i = 0; i < s.bus_off_counts.size(); ++i) {
+    if (s.bus_off_counts[i] > 0) bus_offs += " " + std::to_string(i + 1) + "=" + std::to_string(s.bus_off_counts[i]);
+  }
+  if (!bus_offs.empty()) o << "bus-off counts in the winches' heartbeats:" << bus_offs << "\n";
   o << "wall time: plant " << Format("%.2f", s.plant_s) << " s, coordinator + bus " << Format("%.2f", s.coordinator_s)
     << " s, winches " << Format("%.2f", s.winches_s) << " s\n";
   if (!s.error.empty()) o << "ERROR: " << s.error << "\n";
@@ -217,6 +226,7 @@ std::string SummaryJson(const Summary& s) {
   j["all_hold_latency_s"] = OrNull(s.all_hold_latency_s);
   j["restart_length_jump_mm"] = OrNull(s.restart_length_jump_mm);
   j["motion_after_restart_mm"] = OrNull(s.motion_after_restart_mm);
+  j["motion_after_rejoin_mm"] = OrNull(s.motion_after_rejoin_mm);
   if (s.bus_off_node > 0) {
     j["bus_off"] = {{"node", s.bus_off_node}, {"at_s", s.bus_off_at_s}, {"length_s", s.bus_off_length_s}};
   }
@@ -224,7 +234,8 @@ std::string SummaryJson(const Summary& s) {
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
     states.push_back({{"node", i + 1},
                       {"state", StateName(s.final_winch_states[i])},
-                      {"fault", i < s.final_winch_faults.size() ? s.final_winch_faults[i] : ""}});
+                      {"fault", i < s.final_winch_faults.size() ? s.final_winch_faults[i] : ""},
+                      {"bus_off_count", i < s.bus_off_counts.size() ? s.bus_off_counts[i] : 0}});
   }
   j["final_winch_states"] = states;
   j["time_split_s"] = {{"plant", s.plant_s}, {"coordinator_and_bus", s.coordinator_s}, {"winches", s.winches_s}};

@@ -18,8 +18,10 @@ On the UDP bus (the default) run inside a private lo-only network namespace (scr
             then 'stop' typed at once: the run ends before the end, every winch confirms hold, and the summary
             says why: the stop, or a fault its supervision found first (what the test VM can check: it keeps
             no real time, so there the winches' heartbeats time out first, docs/realtime.md)
+With --time-scale K both programs run K times slower than the wall clock (realtime/wall_clock.h), and every
+wait here is K times longer: the checks are the same, in the protocol's time.
 usage: realtime_pair_test.py COORDINATOR EMULATOR CDPR_SIM MAIN_SCENARIO SHORT_SCENARIO ROBOT_FILE [CASE...]
-                             --out DIR [--bus URI] [--reference LOCKSTEP_SUMMARY_JSON]
+                             --out DIR [--bus URI] [--reference LOCKSTEP_SUMMARY_JSON] [--time-scale K]
 """
 import argparse
 import json
@@ -42,7 +44,23 @@ parser.add_argument("--out", required=True, help="the directory for the runs' lo
 parser.add_argument("--bus", default="udp:239.74.163.2:43113")
 parser.add_argument("--reference", help="cdpr_sim --json's summary of the lockstep run of MAIN_SCENARIO "
                                         "(default: run cdpr_sim here)")
+parser.add_argument("--time-scale", type=float, default=1.0,
+                    help="both programs' --time-scale (1..100, default 1: real time)")
 args = parser.parse_args()
+if not 1.0 <= args.time_scale <= 100.0:
+    parser.error("--time-scale %g: expected 1..100" % args.time_scale)
+SCALE = args.time_scale
+SCALED = ["--time-scale", "%g" % SCALE] if SCALE != 1.0 else []
+
+
+def wall_s(protocol_s):
+    """The wall time of `protocol_s` seconds of the programs' clock."""
+    return protocol_s * SCALE
+
+
+def programs_ns():
+    """The programs' clock (their monotonic_ns): CLOCK_MONOTONIC over the time scale."""
+    return int(time.monotonic_ns() / SCALE)
 coordinator, emulator, cdpr_sim = args.coordinator, args.emulator, args.cdpr_sim
 main_scenario, short_scenario, robot_file, out_dir = args.main_scenario, args.short_scenario, args.robot_file, args.out
 cases = args.cases or ["mismatch", "stop", "kill", "stall", "main"]
@@ -81,7 +99,7 @@ class Emulator:
 
     def __init__(self, scenario, name, options=()):
         self.log = open(os.path.join(out_dir, name + "_emulator.txt"), "w")
-        self.proc = subprocess.Popen([emulator, "--bus", BUS, "--scenario", scenario, *TOLERANT_WINCHES, *options],
+        self.proc = subprocess.Popen([emulator, "--bus", BUS, "--scenario", scenario, *SCALED, *TOLERANT_WINCHES, *options],
                                      stdout=subprocess.PIPE, text=True)
         self.state = {}
         self.changed_ns = {}
@@ -108,7 +126,7 @@ class Emulator:
                 self.lines.append(line)
 
     def _wait(self, condition, timeout_s):
-        end = time.monotonic() + timeout_s
+        end = time.monotonic() + wall_s(timeout_s)
         while time.monotonic() < end:
             with self.lock:
                 if condition():
@@ -140,13 +158,13 @@ class Emulator:
 def start_coordinator(scenario, name, extra=()):
     out = os.path.join(out_dir, name)
     return subprocess.Popen([coordinator, "--bus", BUS, "--scenario", scenario, "--quiet", "--out", out,
-                             "--json", *extra], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                             "--json", *SCALED, *extra], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
 
 
 def finish(proc, timeout_s=60):
     try:
-        out, err = proc.communicate(timeout=timeout_s)
+        out, err = proc.communicate(timeout=wall_s(timeout_s))
     except subprocess.TimeoutExpired:
         proc.kill()
         out, err = proc.communicate()
@@ -245,8 +263,8 @@ def mid_move(name, act, coordinator_options=TOLERANT_COORDINATOR):
     proc = start_coordinator(short_scenario, name, coordinator_options)
     moving = emu.wait_all("operational", 15)
     check(moving, name + ": every winch operational")
-    time.sleep(1.0)
-    acted_ns = time.monotonic_ns()
+    time.sleep(wall_s(1.0))
+    acted_ns = programs_ns()
     act(proc, emu)
     return emu, proc, acted_ns
 
@@ -269,7 +287,7 @@ def case_kill():
 def case_stall():
     def stall(_, e):
         e.proc.send_signal(signal.SIGSTOP)
-        time.sleep(0.05)
+        time.sleep(wall_s(0.05))
         e.proc.send_signal(signal.SIGCONT)
     emu, proc, _ = mid_move("stall", stall, TOLERANT_WINCHES)
     rc, out, _ = finish(proc)
@@ -305,7 +323,7 @@ def case_mismatch():
     json.dump(robot, open(moved, "w"))
     emu = Emulator(short_scenario, "mismatch")
     rc, _, err = finish(start_coordinator(short_scenario, "mismatch", TOLERANT_COORDINATOR + ["--robot", moved]))
-    time.sleep(0.2)
+    time.sleep(wall_s(0.2))
     states, _ = emu.states()
     emu.stop()
     check(rc == 2, "mismatch: the coordinator exits 2 (exit %d)" % rc)

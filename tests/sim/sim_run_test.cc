@@ -171,7 +171,8 @@ TEST(SimFaults, DuplicatedFramesAreIgnored) {
 // Winch `node` fell silent (killed, or its controller bus off): the coordinator's first fault names it
 // (feedback_timeout within its timeout and an exchange), every winch holds within two control periods of that,
 // and after the coordinator's recovery the winch's reference starts at its measured length (1 encoder count is
-// 6.5 um) and every winch is operational again.
+// 6.5 um), every winch is operational again, and the restart in place moves the platform by at most 0.5 mm
+// (the rejoin's bound: it holds every winch where it stands once the platform is at rest).
 void ExpectSilentWinchStoppedAllAndCameBack(const Summary& sum, int node) {
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, node);
@@ -181,6 +182,8 @@ void ExpectSilentWinchStoppedAllAndCameBack(const Summary& sum, int node) {
   ASSERT_TRUE(sum.restart_length_jump_mm.has_value());
   EXPECT_LT(sum.restart_length_jump_mm.value(), 0.01);
   for (int st : sum.final_winch_states) EXPECT_EQ(st, 2);
+  ASSERT_TRUE(sum.motion_after_rejoin_mm.has_value());
+  EXPECT_LE(sum.motion_after_rejoin_mm.value(), 0.5);
 }
 
 TEST(SimFaults, KilledWinchIsReportedAllHoldAndTheRestartResynchronisesWithoutAJump) {
@@ -194,22 +197,29 @@ TEST(SimFaults, KilledWinchIsReportedAllHoldAndTheRestartResynchronisesWithoutAJ
 }
 
 // Winch 3's CAN controller bus off for 0.3 s while the platform moves: it holds in the tick it sees the bus off,
-// the coordinator finds it silent and holds every winch; back on the bus it reports, and the coordinator restarts
-// every winch at its fed-back length: the winch's reference starts at its drum, and the platform does not jump.
-TEST(SimFaults, BusOffWinchHoldsRejoinsAndTheRestartDoesNotJump) {
-  Scenario s = ShortMove();
+// the coordinator finds it silent and holds every winch; back on the bus it reports why (bus_off, its count in
+// the heartbeat), and once the platform is at rest the coordinator restarts every winch where it stands.
+void ExpectBusOffHeldRejoinedAndCounted(Scenario s) {
   s.faults.bus_off_node = 3;
   s.faults.bus_off_at_ns = 1'500'000'000;
   s.faults.bus_off_length_ns = 300'000'000;
   const Summary sum = RunSim(s, 1);
   ExpectSilentWinchStoppedAllAndCameBack(sum, 3);
+  EXPECT_EQ(sum.faults.front().winch_code, "bus_off");
   EXPECT_LE(sum.first_hold_latency_s.value(), kControlS);  // the bus-off winch itself, in the tick it sees it
-  // From the bus's return through the coordinator's restart to the end: the restart of every winch moves the
-  // platform by about 0.5 mm, as it does after a killed winch's restart (docs/simulation.md, --bus-off), so the
-  // bound is that path's, 2 mm (the 0.5 mm target is not met by the restart: the summary reports the figure).
-  ASSERT_TRUE(sum.motion_after_restart_mm.has_value());
-  EXPECT_LT(sum.motion_after_restart_mm.value(), 2.0);
+  const std::vector<int> counts = {0, 0, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(sum.bus_off_counts, counts);
   EXPECT_NE(SummaryText(sum).find("bus off: winch 3's CAN controller from 1.500 s for 0.300 s"), std::string::npos);
+}
+
+TEST(SimFaults, BusOffWinchHoldsRejoinsWithoutAJumpAndIsCounted) { ExpectBusOffHeldRejoinedAndCounted(ShortMove()); }
+
+// The same on the dynamic platform (the main run's plant): braked in motion it swings by ~40 mm, and the
+// rejoin waits for it to stop.
+TEST(SimFaults, BusOffOnTheDynamicPlatformRejoinsOnceAtRestWithoutAJump) {
+  Scenario s = ShortMove();
+  s.platform = PlatformModel::kDynamic;
+  ExpectBusOffHeldRejoinedAndCounted(s);
 }
 
 TEST(SimFaults, StoppedCoordinatorMakesEveryWinchHold) {

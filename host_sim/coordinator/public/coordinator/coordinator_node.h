@@ -16,6 +16,7 @@
 
 #include "coordinator/gauge_noise_monitor.h"
 #include "coordinator/parameter_writer.h"
+#include "coordinator/rest_check.h"
 #include "hal/can.h"
 #include "protocol/frames.h"
 
@@ -40,7 +41,10 @@ struct CoordinatorConfig {
   // Each operational winch's fed-back tension noise (coordinator/gauge_noise_monitor.h): above the limit the
   // run stops with tension_noisy on that node.
   GaugeNoiseConfig gauge_noise;
+  // The recovery restarts the winches once every one has been back for `recover_settle_ns` and the platform
+  // has come to rest (coordinator/rest_check.h); until then they stay in hold.
   std::int64_t recover_settle_ns = 500'000'000;
+  RestCheckConfig recover_rest;
 };
 
 enum class CoordinatorPhase {
@@ -68,6 +72,8 @@ struct WinchView {
   std::int64_t last_feedback_ns = 0;
   protocol::WinchState state = protocol::WinchState::kBoot;
   protocol::FaultCode fault_code = protocol::FaultCode::kNone;
+  protocol::CanErrorState can_error_state = protocol::CanErrorState::kErrorActive;
+  std::uint8_t bus_off_count = 0;  // the winch's own count since its power-up (heartbeat)
   protocol::WinchFeedback feedback{};
   std::uint32_t feedback_count = 0;
 };
@@ -126,6 +132,8 @@ class CoordinatorNode {
   double trajectory_time_s(std::int64_t now_ns) const;
   std::int64_t running_since_ns() const { return running_since_ns_; }
   std::int64_t first_fault_ns() const { return faults_.empty() ? -1 : faults_.front().time_ns; }
+  // When the recovery restarted every winch to hold in place (-1: not yet).
+  std::int64_t rejoined_ns() const { return rejoined_ns_; }
 
  private:
   void Receive(std::int64_t now_ns);
@@ -134,6 +142,10 @@ class CoordinatorNode {
   void CheckGauges(std::int64_t now_ns, double trajectory_time_s);
   void SendHeartbeat();
   void SendStateCommand(protocol::StateCommandCode code, std::uint8_t node);
+  // After the recovery's start command: asks again those winches not yet operational, then names one.
+  void CheckRejoin(std::int64_t now_ns);
+  // A silent winch's late report names the cause of the fault raised on its node (none before).
+  void ExplainFault(int node, protocol::FaultCode winch_code);
   void RaiseFault(std::int64_t now_ns, int node, protocol::FaultCode code, protocol::FaultCode winch_code,
                   float detail);
   bool Send(const hal::CanFrame& frame);
@@ -158,7 +170,10 @@ class CoordinatorNode {
   std::int64_t operational_requested_ns_ = -1;
   std::int64_t running_since_ns_ = -1;
   std::int64_t recover_candidate_ns_ = -1;
-  std::int64_t stopped_at_ns_ = 0;
+  std::int64_t rejoined_ns_ = -1;
+  std::int64_t rejoin_requested_ns_ = -1;
+  std::array<bool, kMaxWinches> rejoin_pending_{};  // restarted by the recovery, not yet operational again
+  RestCheck rest_;
   int hold_repeats_left_ = 0;
   std::uint8_t sync_counter_ = 0;
   std::uint8_t heartbeat_sequence_ = 0;

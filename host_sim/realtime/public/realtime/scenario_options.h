@@ -25,6 +25,7 @@ struct ScenarioOptions {
   std::string scenario = "cogiro-trajectory";
   std::string robot_file, trajectory_csv, feedback, model, platform;
   std::vector<std::pair<std::string, double>> winch_parameters;  // added to the scenario's
+  double time_scale = 1.0;                                       // realtime/wall_clock.h's SetTimeScale
 };
 
 inline constexpr const char* kScenarioOptionsHelp =
@@ -37,6 +38,9 @@ inline constexpr const char* kScenarioOptionsHelp =
   --platform P           quasi-static | dynamic (default: the scenario's)
   --winch-parameter NAME=VALUE   a firmware parameter (winch/config.h) for every winch, after the scenario's
                          winch_parameters (the coordinator and the emulator must be given the same)
+  --time-scale K         run K times slower than the wall clock (1..100, default 1: real time), for a
+                         machine too slow for the 4 ms exchange (the test VM); both programs take the same K,
+                         and every period, timeout and timing figure is in the protocol's time
 )";
 
 // argv[*i] when it is one of the options above: 1 taken (with its value; *i advanced), 0 not one of them,

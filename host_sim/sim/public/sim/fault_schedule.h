@@ -45,8 +45,10 @@ class FaultSchedule {
   std::int64_t restart_ns() const { return restart_ns_; }    // the restart, or the bus back (-1: none yet)
 
   // A faulted run ends 1 s after the first fault the coordinator reported (`first_fault_ns`, -1: none), or
-  // later to see a scheduled restart recover (2 s) or a silent coordinator's winches (1 s) settle.
-  bool RunOver(std::int64_t t_ns, std::int64_t first_fault_ns) const;
+  // later to see a silent coordinator's winches settle (1 s) or a scheduled restart recover: 2 s after the
+  // coordinator restarted every winch (`rejoined_ns`, -1: not yet), which waits for the platform to come to
+  // rest, or 10 s after the restart when it never did.
+  bool RunOver(std::int64_t t_ns, std::int64_t first_fault_ns, std::int64_t rejoined_ns) const;
 
  private:
   void NoteInjection(std::int64_t t_ns);

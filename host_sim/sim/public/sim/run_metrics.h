@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "coordinator/trajectory.h"
@@ -31,6 +32,7 @@ struct TickView {
   std::int64_t first_fault_ns = -1;      // the first fault the coordinator reported (-1: none)
   std::int64_t restart_ns = -1;          // the scheduled restart (or the bus-off's end) happened then (-1: not yet)
   int restarted_node = 0;
+  std::int64_t rejoined_ns = -1;  // the coordinator restarted every winch to hold in place (-1: not yet)
 };
 
 class RunMetrics {
@@ -47,6 +49,9 @@ class RunMetrics {
 
  private:
   void ObserveStop(const TickView& tick, const robot::Vector3& reached);
+  // max |Pc - Pc at the first tick with `since_ns` >= 0| into `motion_mm` (empty until then).
+  static void MotionSince(std::int64_t since_ns, const robot::Vector3& reached, robot::Vector3* origin,
+                          std::optional<double>* motion_mm);
 
   Summary& sum_;
   int cable_count_;
@@ -60,6 +65,7 @@ class RunMetrics {
   robot::Vector3 last_running_com_ = robot::Vector3::Zero();  // Pc at the coordinator's last streaming tick
   robot::Vector3 detection_com_ = robot::Vector3::Zero();
   robot::Vector3 restart_com_ = robot::Vector3::Zero();  // Pc when the restart (or the bus back) happened
+  robot::Vector3 rejoin_com_ = robot::Vector3::Zero();   // Pc when the coordinator restarted every winch
   robot::Vector3 previous_com_;
 };
 

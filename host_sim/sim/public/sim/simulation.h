@@ -94,8 +94,10 @@ struct Summary {
   std::optional<double> speed_at_detection_m_per_s;      // |dPc/dt| of the plant when the fault was reported
   std::vector<int> final_winch_states;                   // protocol::WinchState per node at the end (-1: no process)
   std::vector<std::string> final_winch_faults;           // winch::FaultName per node at the end
+  std::vector<int> bus_off_counts;                       // per node, as its last heartbeat told the coordinator
   std::optional<double> restart_length_jump_mm;          // |reference at restart - measured| of the restarted winch
   std::optional<double> motion_after_restart_mm;         // max |Pc(t) - Pc(restart or bus back)| afterwards
+  std::optional<double> motion_after_rejoin_mm;          // max |Pc(t) - Pc(coordinator's rejoin)| afterwards
   int bus_off_node = 0;                                  // --bus-off's winch (0: none) ...
   double bus_off_at_s = 0, bus_off_length_s = 0;         // ... from, for
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
