@@ -24,6 +24,13 @@ for p in "$coordinator" "$emulator"; do
   expect "--scenario 'no-such-scenario': not a built-in scenario" "$p" --scenario no-such-scenario
   expect "unknown option or missing value: '--frobnicate'" "$p" --frobnicate
   expect "--bus: missing value" "$p" --bus
+  expect "--time-scale '0.99': expected 1..100" "$p" --time-scale 0.99
+  expect "--time-scale '101': expected 1..100" "$p" --time-scale 101
+  expect "--time-scale 'fast': expected 1..100" "$p" --time-scale fast
+  expect "--time-scale '': expected 1..100" "$p" --time-scale
+  # 1 and 100 are taken: the next bad option is the one named.
+  expect "--rt-priority '0': expected 1..99" "$p" --time-scale 1 --rt-priority 0
+  expect "--rt-priority '0': expected 1..99" "$p" --time-scale 100 --rt-priority 0
 done
 expect "--feedback-timeout '0.001': expected 0.008..10 s" "$coordinator" --feedback-timeout 0.001
 expect "--duration '-1': expected (0, 86400] s" "$emulator" --duration -1
