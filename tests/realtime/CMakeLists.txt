@@ -34,3 +34,11 @@ add_test(NAME vm_realtime_pair_socketcan
           $<TARGET_FILE:cdpr_sim> $<TARGET_FILE:cdpr_coordinator> $<TARGET_FILE:cdpr_robot_emulator> ${_short_move}
           ${_cogiro} ${CMAKE_CURRENT_BINARY_DIR}/vm_pair 240 mismatch preflight)
 set_tests_properties(vm_realtime_pair_socketcan PROPERTIES LABELS vm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The main trajectory on socketcan:vcan0 in the VM, at --time-scale 16 (TCG keeps no 4 ms): about 10 minutes, so
+# not in every CI run (label vm_long, `ctest --preset host-vm-long`; docs/realtime.md has its figures).
+add_test(NAME vm_realtime_pair_main_trajectory
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/vm_pair_test.sh ${_vm_runner} ${_vm_cache} ${CDPR_SYSTEM_PYTHON}
+          $<TARGET_FILE:cdpr_sim> $<TARGET_FILE:cdpr_coordinator> $<TARGET_FILE:cdpr_robot_emulator> cogiro-trajectory
+          ${_cogiro} ${CMAKE_CURRENT_BINARY_DIR}/vm_pair_main 1500 main --time-scale 16)
+set_tests_properties(vm_realtime_pair_main_trajectory PROPERTIES LABELS vm_long TIMEOUT 1700 SKIP_RETURN_CODE 77)
