@@ -72,7 +72,7 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
   } else if (phase_ == CoordinatorPhase::kRunning && trajectory_time_s(now_ns) > trajectory_duration_s_) {
     phase_ = CoordinatorPhase::kFinished;
     hold_repeats_left_ = config_.hold_repeats;
-  } else if (phase_ == CoordinatorPhase::kFaulted && config_.recover_after_fault) {
+  } else if (phase_ == CoordinatorPhase::kFaulted && config_.recover_after_fault && rejoined_ns_ < 0) {
     bool all_back = true;
     for (int i = 0; i < n; ++i) {
       const WinchView& w = winches_[static_cast<std::size_t>(i)];
@@ -176,7 +176,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         }
         if (watching && (f.state == WinchState::kHold || f.state == WinchState::kFault)) {
           RaiseFault(now_ns, m.node, FaultCode::kWinchFault, w.fault_code, NAN);
-        } else if (phase_ == CoordinatorPhase::kRunning && noisy) {
+        } else if ((phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered) && noisy) {
           RaiseFault(now_ns, m.node, FaultCode::kTensionNoisy, FaultCode::kNone,
                      static_cast<float>(noise.noise_rms_n()));
         } else if (phase_ == CoordinatorPhase::kRunning &&

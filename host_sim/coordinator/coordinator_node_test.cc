@@ -307,6 +307,13 @@ TEST(CoordinatorNode, AfterTheRejoinAStaleHoldIsNoFaultAndAWinchThatDoesNotStart
   const std::int64_t retry = 25 * c.config.exchange_period_ns;
   EXPECT_GE(c.node->faults()[1].time_ns, rejoined + 4 * retry);
   EXPECT_LE(c.node->faults()[1].time_ns, rejoined + 4 * retry + kMs);
+  // A fault after the rejoin stops for good: both back in hold and at rest for 2 s, no second rejoin.
+  for (const std::int64_t until = t + 2000; t < until; ++t) {
+    c.can.sent().Clear();
+    HeldTick(c, t, WinchState::kHold, WinchState::kHold);
+  }
+  EXPECT_EQ(c.node->phase(), CoordinatorPhase::kFaulted);
+  EXPECT_EQ(c.node->rejoined_ns(), rejoined);
 }
 
 TEST(CoordinatorNode, SilentCoordinatorSendsNothing) {

@@ -42,7 +42,8 @@ struct CoordinatorConfig {
   // run stops with tension_noisy on that node.
   GaugeNoiseConfig gauge_noise;
   // The recovery restarts the winches once every one has been back for `recover_settle_ns` and the platform
-  // has come to rest (coordinator/rest_check.h); until then they stay in hold.
+  // has come to rest (coordinator/rest_check.h); until then they stay in hold. It recovers from one fault: a
+  // fault after the rejoin stops the run for good.
   std::int64_t recover_settle_ns = 500'000'000;
   RestCheckConfig recover_rest;
 };
