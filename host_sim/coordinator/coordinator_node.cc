@@ -265,9 +265,10 @@ void CoordinatorNode::CheckRejoin(std::int64_t now_ns) {
 }
 
 void CoordinatorNode::ExplainFault(int node, FaultCode winch_code) {
-  // A winch that fell silent cannot say why until it is heard again (a CAN controller bus off, a restart):
-  // its late report explains the fault the coordinator raised, which named that node but no winch code.
-  if (faults_.empty() || phase_ != CoordinatorPhase::kFaulted) return;
+  // A winch whose CAN controller went bus off cannot say so until it is back on the bus: its late bus_off
+  // report explains the silence the coordinator raised on that node. Any other report (a restarted winch's
+  // fault, say) is a condition of its own, not the silence's cause.
+  if (faults_.empty() || phase_ != CoordinatorPhase::kFaulted || winch_code != FaultCode::kBusOff) return;
   FaultEvent& first = faults_.front();
   if (first.node == node && first.winch_code == FaultCode::kNone &&
       (first.code == FaultCode::kFeedbackTimeout || first.code == FaultCode::kWinchHeartbeatLost)) {

@@ -254,6 +254,31 @@ TEST(CoordinatorNode, RecoveryWaitsForRestAndHoldsEveryWinchWhereItStands) {
   EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kBusOff);
 }
 
+TEST(CoordinatorNode, OnlyABusOffReportExplainsASilence) {
+  // A restarted winch's own fault after its silence is not why it was silent.
+  Bench b;
+  b.StartRunning();
+  for (std::int64_t t = 3; t < 60 && b.node->faults().empty(); ++t) {
+    b.Feedback(1, WinchState::kOperational, 5.0f);
+    b.node->Step(t * kMs);
+  }
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  protocol::FaultReport r;
+  r.fault_code = FaultCode::kTensionOutOfRange;
+  r.state = WinchState::kHold;
+  r.active = true;
+  hal::CanFrame f;
+  ASSERT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
+  ASSERT_TRUE(b.can.InjectReceive(f));
+  b.node->Step(60 * kMs);
+  EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kNone);
+  r.fault_code = FaultCode::kBusOff;
+  ASSERT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
+  ASSERT_TRUE(b.can.InjectReceive(f));
+  b.node->Step(61 * kMs);
+  EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kBusOff);
+}
+
 TEST(CoordinatorNode, RecoveryWaitsWhileThePlatformSwings) {
   // A swing of twice the steady band moves adjacent 250 ms block means by more than the band: no rejoin while
   // it lasts, and one within the blocks it takes once it stops at 3 s.

@@ -145,7 +145,7 @@ class CoordinatorNode {
   void SendStateCommand(protocol::StateCommandCode code, std::uint8_t node);
   // After the recovery's start command: asks again those winches not yet operational, then names one.
   void CheckRejoin(std::int64_t now_ns);
-  // A silent winch's late report names the cause of the fault raised on its node (none before).
+  // A bus-off winch's late report names the cause of the silence raised on its node.
   void ExplainFault(int node, protocol::FaultCode winch_code);
   void RaiseFault(std::int64_t now_ns, int node, protocol::FaultCode code, protocol::FaultCode winch_code,
                   float detail);
