@@ -239,3 +239,50 @@ TEST(LumpedCable, BadInputNamesTheValue) {
 
 }  // namespace
 }  // namespace cdpr::cable_dynamics
+
+namespace cdpr::cable_dynamics {
+namespace {
+
+// The drum feeds at 0.4 m/s (CoGiRo's winch speed in the main run) while end B moves along the chord so
+// that the cable's stretch stays the same: the tension at A must stay the static one through every split
+// (paying out) and merge (reeling in) of the segment at A. With the feed taken at the step's end, node 0 at
+// rest and a split's node placed by the unstepped length, this tension was off by up to 169 N and stepped by
+// 125 N in one step at a split.
+TEST(LumpedCable, FeedingAtASteadyRateKeepsTheTensionThroughSplitsAndMerges) {
+  CableParameters c = CoGiRoCable();
+  c.internal_damping_n_s = 183.0;  // the plant's Kelvin-Voigt coefficient for CoGiRo (docs/cable_dynamics.md)
+  const Eigen::Vector3d along_chord = kEndB.normalized();
+  for (const double feed_m_per_s : {0.4, -0.4}) {
+    LumpedCable cable = MakeCable(c);
+    const double tension_0 = cable.ForceOnEndA().norm();
+    const double stretch = kEndB.norm() / kLength;  // B moves by the feed stretched as the cable is
+    const int segments_0 = cable.segment_count();
+    double previous = 0.0, largest_step = 0.0, largest_offset = 0.0;
+    for (int k = 1; k <= 3000; ++k) {
+      const double t = k * 1e-3;
+      ASSERT_EQ(cable.SetUnstrainedLength(kLength + feed_m_per_s * t), "");
+      EndState b;
+      b.velocity_m_per_s = feed_m_per_s * stretch * along_chord;
+      b.position_m = kEndB + t * b.velocity_m_per_s;
+      ASSERT_EQ(cable.Step(1e-3, b), "");
+      const double tension = cable.ForceOnEndA().norm();
+      // After the start's transient (B and the drum start at full speed from rest): 0.1 s, 7 periods of the
+      // axial ringing, which the theta step damps by 0.67 per step.
+      if (t > 0.1) {
+        largest_step = std::max(largest_step, std::fabs(tension - previous));
+        largest_offset = std::max(largest_offset, std::fabs(tension - tension_0));
+      }
+      previous = tension;
+    }
+    // 1.2 m of feed on 0.72 m segments: two splits, or two merges.
+    EXPECT_EQ(std::abs(cable.segment_count() - segments_0), 2) << feed_m_per_s;
+    // B's motion keeps the stretch only to first order (the sag changes as the cable grows): 0.15 N measured
+    // over the 1.2 m, bounded by 1 N; a step is bounded by the feedback frame's 0.1 N tension step (0.035 N
+    // measured).
+    EXPECT_LT(largest_offset, 1.0) << feed_m_per_s;
+    EXPECT_LT(largest_step, 0.1) << feed_m_per_s;
+  }
+}
+
+}  // namespace
+}  // namespace cdpr::cable_dynamics

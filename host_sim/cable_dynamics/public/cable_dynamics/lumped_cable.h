@@ -47,12 +47,14 @@ class LumpedCable {
                             const Eigen::Vector3d& end_b_m, double unstrained_length_m, int segment_count,
                             LumpedCable* out);
 
-  // Advances by dt_s to the time where end B is end_b_next (end A stays where it is).
+  // Advances by dt_s to the time where end B is end_b_next (end A stays where it is). The length paid out
+  // since the last step (SetUnstrainedLength) is taken as fed through A at a constant rate over dt_s.
   std::string Step(double dt_s, const EndState& end_b_next);
 
   // The drum pays out (a longer length) or reels in: the cable between A and the first node is the one
   // that changes. A segment beyond 1.5 nominal lengths is split, one below 0.5 merged with its neighbour, so
-  // the mesh stays near its nominal spacing.
+  // the mesh stays near its nominal spacing. Node 0's velocity is the material's at A: the feed rate of the
+  // last step along the first segment (its position stays at A).
   std::string SetUnstrainedLength(double unstrained_length_m);
 
   // The forces the cable exerts on its supports (the end node's weight and drag included; the end node's
@@ -71,8 +73,14 @@ class LumpedCable {
   SegmentLoad segment_load(int segment) const;
 
  private:
-  bool StepOrHalve(const std::vector<double>& masses, double dt_s, const EndState& end_b_next, int depth,
-                   ChainState* state) const;
+  // The first segment's unstrained length at the end of a (sub)step and the drum's feed over it.
+  struct Feed {
+    double first_segment_at_end_m;
+    double over_step_m;
+  };
+  Eigen::Vector3d MaterialVelocityAtA(double feed_rate_m_per_s) const;
+  bool StepOrHalve(const std::vector<double>& masses, double dt_s, const EndState& end_b_next, const Feed& feed,
+                   int depth, ChainState* state) const;
 
   CableParameters cable_;
   double nominal_segment_length_m_ = 0.0;
@@ -80,6 +88,7 @@ class LumpedCable {
   std::vector<double> segment_lengths_m_;
   std::vector<Eigen::Vector3d> positions_m_;
   std::vector<Eigen::Vector3d> velocities_m_per_s_;
+  double paid_out_since_step_m_ = 0.0;  // by SetUnstrainedLength since the last Step
 };
 
 }  // namespace cdpr::cable_dynamics
