@@ -302,8 +302,13 @@ FeedbackLoopParameters LoopParametersOf(const Scenario& scenario, const winch::W
   p.internal_force_filter_hz = coordinator::SetpointStreamConfig{}.internal_force_filter_hz;
   p.internal_force_gain =
       scenario.feedback == winch::FeedbackUse::kPlannedTension ? 0.0 : scenario.internal_force_gain * p.measured_share;
-  p.linear_damping_n_s_per_m = scenario.linear_damping_n_s_per_m;
-  p.angular_damping_n_m_s = scenario.angular_damping_n_m_s;
+  // The damping the plant has. Air drag (PlatformDamping::kAir) is quadratic: its slope at rest is zero, so
+  // the linearised loop gets none; the cables' Kelvin-Voigt and drag on lumped cables are left out, which
+  // makes the margin a lower bound there. Taken as the stand-in's 2000 N s/m, the model rated the main run on
+  // lumped cables damped (0.12) while its platform mode at 10 Hz grew (docs/cable_dynamics.md section 7).
+  const bool air = scenario.PlatformDampingUsed() == PlatformDamping::kAir;
+  p.linear_damping_n_s_per_m = air ? 0.0 : scenario.linear_damping_n_s_per_m;
+  p.angular_damping_n_m_s = air ? 0.0 : scenario.angular_damping_n_m_s;
   p.model = scenario.model;
   return p;
 }

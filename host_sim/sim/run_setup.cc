@@ -125,8 +125,7 @@ PlantConfig PlantConfigOf(const Scenario& s, const robot::RobotModel& robot, con
   config.linear_damping_n_s_per_m = s.linear_damping_n_s_per_m;
   config.angular_damping_n_m_s = s.angular_damping_n_m_s;
   config.cables = s.plant_cables;
-  config.damping = s.platform_damping.value_or(s.plant_cables == PlantCables::kLumped ? PlatformDamping::kAir
-                                                                                      : PlatformDamping::kLinear);
+  config.damping = s.PlatformDampingUsed();
   config.sensors = s.sensors;
   config.per_winch_sensors = s.per_winch_sensors;
   config.winch_sensors = s.winch_sensors;

@@ -99,6 +99,11 @@ struct Scenario {
   // quasi-static cables and air drag (robot file "damping") on lumped ones.
   PlantCables plant_cables = PlantCables::kQuasiStatic;
   std::optional<PlatformDamping> platform_damping;
+  // The damping the plant uses: platform_damping, else the default of the cables.
+  PlatformDamping PlatformDampingUsed() const {
+    return platform_damping.value_or(plant_cables == PlantCables::kLumped ? PlatformDamping::kAir
+                                                                          : PlatformDamping::kLinear);
+  }
   // With the dynamic platform the coordinator plans the tensions for m a + weight (setpoint_planner.h).
   bool plan_inertial_force = true;
   // Run a dynamic platform whose feedback configuration the margin check refuses (sim/feedback_margin.h)
