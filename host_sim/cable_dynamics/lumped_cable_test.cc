@@ -246,7 +246,7 @@ namespace {
 // The drum feeds at 0.4 m/s (CoGiRo's winch speed in the main run) while end B moves along the chord so
 // that the cable's stretch stays the same: the tension at A must stay the static one through every split
 // (paying out) and merge (reeling in) of the segment at A. With the feed taken at the step's end, node 0 at
-// rest and a split's node placed by the unstepped length, this tension was off by up to 169 N and stepped by
+// rest and a split's node placed by the unstepped length, this tension is off by up to 169 N and steps by
 // 125 N in one step at a split.
 TEST(LumpedCable, FeedingAtASteadyRateKeepsTheTensionThroughSplitsAndMerges) {
   CableParameters c = CoGiRoCable();
