@@ -22,12 +22,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "calibration/pose_selection.h"
+#include "calibration/robot_file.h"
 #include "calibration/solver.h"
 #include "calibration/synthetic_holds.h"
 #include "sim/plant_errors.h"
@@ -193,54 +193,6 @@ std::string Format3(double v) {
 
 double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
-struct ParameterErrors {
-  double exit_point_max_m = 0, encoder_zero_max_m = 0, axial_stiffness_max = 0;
-};
-
-ParameterErrors Compare(const cal::CalibrationParameters& got, const cal::PlantTruth& truth_in_frame) {
-  ParameterErrors e;
-  for (int i = 0; i < got.cable_count; ++i) {
-    const auto& c = got.cable[static_cast<std::size_t>(i)];
-    e.exit_point_max_m = std::max(e.exit_point_max_m, (c.exit_point_m - truth_in_frame.robot.exit_point(i)).norm());
-    e.encoder_zero_max_m = std::max(
-        e.encoder_zero_max_m, std::fabs(c.encoder_zero_m - truth_in_frame.encoder_zero_m[static_cast<std::size_t>(i)]));
-    e.axial_stiffness_max =
-        std::max(e.axial_stiffness_max,
-                 std::fabs(c.axial_stiffness_factor / truth_in_frame.robot.axial_stiffness_factor(i) - 1));
-  }
-  return e;
-}
-
-cal::CoordinatorModel ModelOf(const cdpr::robot::RobotModel& file, const cal::CalibrationParameters& p) {
-  cal::CoordinatorModel m;
-  m.robot = cal::CalibratedRobot(file, p);
-  for (int i = 0; i < p.cable_count; ++i) {
-    m.encoder_zero_m[static_cast<std::size_t>(i)] = p.cable[static_cast<std::size_t>(i)].encoder_zero_m;
-  }
-  return m;
-}
-
-bool WriteRobot(const std::string& source, const std::string& path, const cal::CalibrationResult& r) {
-  std::ifstream in(source);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
-  if (j.is_discarded()) return false;
-  nlohmann::ordered_json points = nlohmann::ordered_json::array(), factors = points, zeros = points;
-  for (int i = 0; i < r.parameters.cable_count; ++i) {
-    const auto& c = r.parameters.cable[static_cast<std::size_t>(i)];
-    points.push_back({c.exit_point_m.x(), c.exit_point_m.y(), c.exit_point_m.z()});
-    factors.push_back(c.axial_stiffness_factor);
-    zeros.push_back(c.encoder_zero_m);
-  }
-  j["exit_points_A"] = points;
-  j["cable_axial_stiffness_factor"] = factors;
-  j["calibration"] = {{"method", "self-calibration, elastic catenary (docs/calibration.md)"},
-                      {"encoder_zero_m", zeros},
-                      {"note", "the encoder zeros are per-winch parameters, sent to the winches"}};
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  return static_cast<bool>(out);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -341,17 +293,19 @@ int main(int argc, char** argv) {
   bool ok = cal::StaticPositionErrors(file_model, framed, held_out, &before, &error) &&
             cal::StaticPositionErrors(perfect, framed, held_out, &floor, &error);
   if (ok && catenary.status == cal::Status::kOk) {
-    ok = cal::StaticPositionErrors(ModelOf(file, catenary.parameters), framed, held_out, &after, &error);
+    ok =
+        cal::StaticPositionErrors(cal::CoordinatorModelOf(file, catenary.parameters), framed, held_out, &after, &error);
   }
   if (ok && straight.status == cal::Status::kOk) {
-    ok = cal::StaticPositionErrors(ModelOf(file, straight.parameters), framed, held_out, &straight_after, &error);
+    ok = cal::StaticPositionErrors(cal::CoordinatorModelOf(file, straight.parameters), framed, held_out,
+                                   &straight_after, &error);
   }
   if (!ok) {
     std::fprintf(stderr, "self_calibration: verification: %s\n", error.c_str());
     return 1;
   }
-  const ParameterErrors e = Compare(catenary.parameters, framed);
-  const ParameterErrors es = Compare(straight.parameters, framed);
+  const cal::ParameterErrors e = cal::CompareWithTruth(catenary.parameters, framed);
+  const cal::ParameterErrors es = cal::CompareWithTruth(straight.parameters, framed);
   const bool targets = catenary.status == cal::Status::kOk && e.exit_point_max_m <= 1e-3 &&
                        e.encoder_zero_max_m <= 2e-4 && e.axial_stiffness_max <= 0.01 && Max(after) <= 5e-4;
   nlohmann::ordered_json j;
@@ -422,8 +376,8 @@ int main(int argc, char** argv) {
   c["targets_met"] = targets;
   j["calibration"] = c;
   if (!o.write_robot.empty() && catenary.status == cal::Status::kOk &&
-      !WriteRobot(robot_path, o.write_robot, catenary)) {
-    std::fprintf(stderr, "self_calibration: cannot write '%s'\n", o.write_robot.c_str());
+      !cal::WriteCalibratedRobotFile(robot_path, o.write_robot, catenary.parameters, &error)) {
+    std::fprintf(stderr, "self_calibration: %s\n", error.c_str());
     return 1;
   }
   if (o.json) {

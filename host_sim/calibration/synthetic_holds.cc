@@ -1,7 +1,9 @@
 #include "calibration/synthetic_holds.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "calibration/solver.h"
 #include "coordinator/setpoint_planner.h"
 #include "sim/random.h"
 #include "statics/forward_statics.h"
@@ -124,6 +126,29 @@ PlantTruth TruthInFrame(const PlantTruth& truth, const GaugeTransform& t) {
   for (int i = 0; i < truth.robot.cable_count; ++i)
     moved.robot.exit_points_m.col(i) = t.Apply(truth.robot.exit_point(i));
   return moved;
+}
+
+CoordinatorModel CoordinatorModelOf(const robot::RobotModel& file, const CalibrationParameters& p) {
+  CoordinatorModel m;
+  m.robot = CalibratedRobot(file, p);
+  for (int i = 0; i < p.cable_count; ++i) {
+    m.encoder_zero_m[static_cast<std::size_t>(i)] = p.cable[static_cast<std::size_t>(i)].encoder_zero_m;
+  }
+  return m;
+}
+
+ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTruth& truth_in_frame) {
+  ParameterErrors e;
+  for (int i = 0; i < got.cable_count; ++i) {
+    const auto& c = got.cable[static_cast<std::size_t>(i)];
+    e.exit_point_max_m = std::max(e.exit_point_max_m, (c.exit_point_m - truth_in_frame.robot.exit_point(i)).norm());
+    e.encoder_zero_max_m = std::max(
+        e.encoder_zero_max_m, std::fabs(c.encoder_zero_m - truth_in_frame.encoder_zero_m[static_cast<std::size_t>(i)]));
+    e.axial_stiffness_max =
+        std::max(e.axial_stiffness_max,
+                 std::fabs(c.axial_stiffness_factor / truth_in_frame.robot.axial_stiffness_factor(i) - 1));
+  }
+  return e;
 }
 
 bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth,

@@ -7,10 +7,13 @@ target_link_libraries(cdpr_sim_plant PUBLIC cdpr_robot cdpr_catenary cdpr_cable_
 find_package(nlohmann_json 3 REQUIRED)
 add_library(cdpr_sim_lib STATIC can_log.cc tick_board.cc winch_node.cc winch_pool.cc json_object.cc loopback_guard.cc scenario.cc scenario_robot.cc
             fault_schedule.cc run_setup.cc run_metrics.cc csv_log.cc simulation.cc summary.cc feedback_margin.cc
-            tolerance_envelope.cc robust_margin.cc plant_errors.cc damping_report.cc)
+            tolerance_envelope.cc robust_margin.cc plant_errors.cc damping_report.cc
+            scenario_self_calibration.cc self_calibration_run.cc self_calibration_path.cc
+            self_calibration_report.cc)
 target_include_directories(cdpr_sim_lib PUBLIC public)
 target_link_libraries(cdpr_sim_lib
   PUBLIC cdpr_sim_plant cdpr_coordinator_trajectory cdpr_coordinator_planner cdpr_coordinator_node cdpr_coordinator_stream cdpr_coordinator_stiffness cdpr_winch
+         cdpr_calibration cdpr_calibration_synthetic
          cdpr_hal_host cdpr_hal_sim cdpr_protocol
   PRIVATE nlohmann_json::nlohmann_json cdpr_warnings)
 target_compile_definitions(cdpr_sim_lib PRIVATE CDPR_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

@@ -13,6 +13,7 @@
 
 #include "json_object.h"
 #include "robot/robot_model.h"
+#include "scenario_self_calibration.h"
 
 namespace cdpr::sim {
 
@@ -123,8 +124,10 @@ bool ReadPath(const Object& top, const std::string& path, Scenario* out, std::st
     *error = "scenario: '" + given[0] + "' and '" + given[1] + "' both give the path; give only one";
     return false;
   }
+  // A self-calibration run makes its own path through the poses it chooses (sim/self_calibration_run.h).
+  if (given.empty() && top.Has("self_calibration")) return true;
   if (given.empty()) {
-    *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv')";
+    *error = "scenario: missing 'waypoints_com_m' (or 'waypoints_from_robot', 'trajectory_csv', 'self_calibration')";
     return false;
   }
   if (const Json* w = top.Get("waypoints_com_m")) return Points(*w, "waypoints_com_m", &s.waypoints_com_m, error);
@@ -310,6 +313,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "gauge_cross_check",
                     "sensors",
                     "stiffness_calibration",
+                    "self_calibration",
                     "model",
                     "feedback",
                     "platform",
@@ -349,6 +353,15 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
     if (!ParsePlantErrors(pe->dump(), &s.plant_errors, error)) return false;
   }
   if (!StiffnessCalibration(top, &s, error)) return false;
+  if (const Json* sc = top.Get("self_calibration")) {
+    if (!ReadSelfCalibration(*sc, &s.self_calibration, error)) return false;
+    if (top.Has("waypoints_com_m") || top.Has("waypoints_from_robot") || top.Has("trajectory_csv")) {
+      *error =
+          "scenario: 'self_calibration' makes its own path through the poses it chooses; give no "
+          "'waypoints_com_m', 'waypoints_from_robot' or 'trajectory_csv' with it";
+      return false;
+    }
+  }
   if (const Json* sweep = top.Get("mass_sweep_kg")) {
     if (!sweep->is_array()) {
       *error = "scenario: 'mass_sweep_kg' must be a list of masses";

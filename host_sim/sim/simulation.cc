@@ -29,6 +29,7 @@
 #include "sim/run_metrics.h"
 #include "sim/run_setup.h"
 #include "sim/scenario_robot.h"
+#include "sim/self_calibration_run.h"
 #include "sim/tolerance_envelope.h"
 #include "sim/winch_pool.h"
 #include "winch/feedback_correction.h"
@@ -207,6 +208,7 @@ class SimulationRun {
   std::array<WinchIo, coordinator::kMaxWinches> io_{};
   std::unique_ptr<CsvLog> log_;
   std::unique_ptr<RunMetrics> metrics_;
+  std::unique_ptr<SelfCalibrationRun> self_calibration_;  // scenario "self_calibration"
 
   std::int64_t dt_ns_ = 0;
   double dt_s_ = 0;
@@ -234,6 +236,16 @@ bool SimulationRun::SetUp() {
   if (!LoadScenarioRobot(scenario_, &robot_, &error_)) return Fail(error_);
   if (!ApplyWinchParameters(scenario_, &shared_config_, &error_)) return Fail(error_);
   m_ = robot_.cable_count;
+  if (scenario_.self_calibration.enabled) {
+    // Its poses become the scenario's path; it chooses them on the robot file alone.
+    self_calibration_ = std::make_unique<SelfCalibrationRun>();
+    const std::string& file = scenario_.robot_file;
+    if (!self_calibration_->Prepare(&scenario_, robot_,
+                                    file.find('/') == std::string::npos ? robot::SharedDataPath(file) : file,
+                                    shared_config_, options_.out_dir, &error_)) {
+      return Fail(error_);
+    }
+  }
   if (!BuildMotion() || !SampleTolerances()) return false;
   if (!PlantRobotOf(scenario_, robot_, &plant_robot_, &error_)) return Fail(error_);
   robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
@@ -297,6 +309,11 @@ bool SimulationRun::SetUpPlant() {
   double lengths0[coordinator::kMaxWinches];
   for (int i = 0; i < m_; ++i) lengths0[i] = plan0_.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   if (!plant_.Init(config, plan0_.pose, lengths0, &error_)) return Fail(error_);
+  if (self_calibration_) {
+    double zero_lengths[coordinator::kMaxWinches];
+    for (int i = 0; i < m_; ++i) zero_lengths[i] = plant_.length_at_zero_m(i);
+    self_calibration_->SetTruth(plant_robot_, scenario_, zero_lengths);
+  }
   sum_.damping = DampingUsedOf(plant_, 1.0 / scenario_.control_rate_hz);
   return faults_.ArmSensors(m_, &plant_, &error_) || Fail(error_);
 }
@@ -388,7 +405,8 @@ bool SimulationRun::SetUpWinches() {
 bool SimulationRun::SetUpOutput() {
   dt_ns_ = Ns(1.0 / scenario_.control_rate_hz);
   dt_s_ = static_cast<double>(dt_ns_) * 1e-9;
-  limit_ns_ = Ns(motion_.trajectory.duration_s() + 10.0);
+  limit_ns_ =
+      Ns(motion_.trajectory.duration_s() + 10.0 + (self_calibration_ ? self_calibration_->second_phase_s() : 0.0));
   if (!options_.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options_.out_dir, ec);
@@ -440,7 +458,11 @@ bool SimulationRun::Coordinate(std::int64_t t_ns) {
     }
     stiffness_sent_ = true;
   }
-  coordinator_->Step(t_ns);
+  if (self_calibration_) {
+    if (!self_calibration_->Step(t_ns, *coordinator_, *coordinator_can_, plant_, &error_)) return Fail(error_);
+  } else {
+    coordinator_->Step(t_ns);
+  }
   c2_ = Clock::now();
   return true;
 }
@@ -468,19 +490,23 @@ bool SimulationRun::StepPlant() {
 }
 
 void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
-  const double traj_t = coordinator_->trajectory_time_s(t_ns);
-  const coordinator::TrajectorySample target = motion_.trajectory.Sample(traj_t);
+  // A self-calibration's second coordinator, once it has the bus, streams its own trajectory.
+  const coordinator::CoordinatorNode* second = self_calibration_ ? self_calibration_->second() : nullptr;
+  const coordinator::CoordinatorNode& active = second != nullptr ? *second : *coordinator_;
+  const double traj_t = active.trajectory_time_s(t_ns);
+  const coordinator::TrajectorySample target =
+      (second != nullptr ? self_calibration_->second_trajectory() : motion_.trajectory).Sample(traj_t);
   TickView tick;
   tick.t_ns = t_ns;
-  tick.running = coordinator_->phase() == coordinator::CoordinatorPhase::kRunning;
-  tick.trajectory_started = coordinator_->running_since_ns() >= 0;
+  tick.running = active.phase() == coordinator::CoordinatorPhase::kRunning;
+  tick.trajectory_started = active.running_since_ns() >= 0;
   tick.trajectory_time_s = traj_t;
   tick.target = &target;
   tick.plant = &plant_;
   tick.pool = pool_.get();
   tick.reports = ledger_.reports.data();
   tick.injected_ns = faults_.injected_ns();
-  tick.first_fault_ns = coordinator_->first_fault_ns();
+  tick.first_fault_ns = active.first_fault_ns();
   tick.restart_ns = faults_.restart_ns();
   tick.restarted_node = faults_.restarted_node();
   metrics_->Observe(tick);
@@ -513,7 +539,8 @@ void SimulationRun::Pace(std::int64_t t_ns) {
 
 // The end: trajectory done, or a while after a fault (fault_schedule.h), or the time limit.
 bool SimulationRun::Over(std::int64_t t_ns) {
-  if (coordinator_->done() && finished_ns_ < 0) finished_ns_ = t_ns;
+  const bool calibrated = !self_calibration_ || self_calibration_->done();
+  if (coordinator_->done() && calibrated && finished_ns_ < 0) finished_ns_ = t_ns;
   if (finished_ns_ >= 0 && t_ns - finished_ns_ >= Ns(0.2)) return true;
   if (faults_.RunOver(t_ns, coordinator_->first_fault_ns())) return true;
   if (t_ns >= limit_ns_) {
@@ -537,7 +564,16 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.simulated_s = static_cast<double>(t_ns + dt_ns_) * 1e-9;
   sum_.wall_s = wall;
   sum_.realtime_factor = wall > 0 ? sum_.simulated_s / wall : 0;
-  sum_.completed = coordinator_->done();
+  sum_.completed = coordinator_->done() && (!self_calibration_ || self_calibration_->done());
+  if (self_calibration_) {
+    sum_.self_calibration_json = self_calibration_->ReportJson();
+    sum_.self_calibration_text = self_calibration_->ReportText();
+    if (!self_calibration_->ok()) {
+      sum_.calibration_refused = "self_calibration: " + (self_calibration_->refusal().empty()
+                                                             ? std::string("the run ended before it was verified")
+                                                             : self_calibration_->refusal());
+    }
+  }
   sum_.has_orientation = motion_.trajectory.has_orientation();
   sum_.final_dx_mm = (plant_.center_of_mass_m() - motion_.trajectory.waypoints().back()).norm() * 1e3;
   if (calibration_.solved()) {
@@ -571,7 +607,12 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.nu_max = stream_->nu_max();
   sum_.eta_max = stream_->eta_max();
   SummarizeBus();
-  for (const coordinator::FaultEvent& f : coordinator_->faults()) {
+  std::vector<coordinator::FaultEvent> faults = coordinator_->faults();
+  if (self_calibration_ && self_calibration_->second() != nullptr) {
+    const std::vector<coordinator::FaultEvent>& more = self_calibration_->second()->faults();
+    faults.insert(faults.end(), more.begin(), more.end());
+  }
+  for (const coordinator::FaultEvent& f : faults) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;
     r.node = f.node;

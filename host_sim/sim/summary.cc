@@ -38,6 +38,7 @@ std::string SummaryText(const Summary& s) {
     << Format("%.2f", s.wall_s) << " s (" << Format("%.1f", s.realtime_factor) << "x real time)\n";
   for (const std::string& w : s.warnings) o << "warning: " << w << "\n";
   if (!s.tolerance_sample_json.empty()) o << "plant: tolerance sample " << s.tolerance_sample_json << "\n";
+  o << s.self_calibration_text;
   o << "trajectory " << (s.completed ? "completed" : "NOT completed") << "\n";
   o << "tracking error of Pc: max " << Format("%.3f", s.tracking_max_mm) << " mm, rms "
     << Format("%.3f", s.tracking_rms_mm) << " mm; dX at the end " << Format("%.3f", s.final_dx_mm) << " mm\n";
@@ -188,6 +189,7 @@ std::string SummaryJson(const Summary& s) {
     failures.push_back({{"kind", "calibration_refused"}, {"detail", s.calibration_refused}});
   }
   j["failures"] = failures;
+  if (!s.self_calibration_json.empty()) j["calibration"] = nlohmann::ordered_json::parse(s.self_calibration_json);
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
   nlohmann::ordered_json cables = nlohmann::ordered_json::array();
   for (int i = 0; i < s.cable_count; ++i) {

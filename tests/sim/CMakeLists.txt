@@ -63,3 +63,9 @@ add_test(NAME sim_robustness_montecarlo_one_sample
   COMMAND ${CDPR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/robustness_montecarlo_test.py RealRunTest)
 set_tests_properties(sim_robustness_montecarlo_one_sample PROPERTIES TIMEOUT 300 LABELS "sim;python"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;CDPR_SIM=$<TARGET_FILE:cdpr_sim>")
+
+# The self-calibration run over CAN (docs/calibration.md): the built-in cogiro-self-calibration (about 25 s
+# in-process), the refusal of too few poses, the key's bad values.
+cdpr_add_gtest(sim_self_calibration_test SOURCES self_calibration_run_test.cc LIBS cdpr_sim_lib)
+target_compile_definitions(sim_self_calibration_test PRIVATE
+  CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

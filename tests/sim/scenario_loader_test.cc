@@ -100,6 +100,9 @@ TEST(ScenarioLoader, EveryBuiltInAndTestScenarioLoads) {
       std::string error;
       EXPECT_TRUE(LoadScenario(entry.path().string(), &s, &error)) << entry.path() << ": " << error;
       ++count;
+      // A self-calibration's path is made from the poses it chooses when the run is set up, which checks
+      // that run's duration itself (tests/sim/self_calibration_run_test.cc runs both).
+      if (s.self_calibration.enabled) continue;
       // And each fits in its max_duration_s (the set-up's CheckRunDuration).
       const double sweep_s = s.sweep_step_s * static_cast<double>(s.mass_sweep_kg.size());
       double duration_s = 0;
@@ -114,7 +117,7 @@ TEST(ScenarioLoader, EveryBuiltInAndTestScenarioLoads) {
       EXPECT_EQ(CheckRunDuration(s, duration_s), "") << entry.path();
     }
   }
-  EXPECT_EQ(count, 16);  // 11 built-in, 5 test scenarios
+  EXPECT_EQ(count, 18);  // 12 built-in, 6 test scenarios
 }
 
 TEST(ScenarioLoader, UnknownTopLevelKeysAreRefusedWithTheNearestKnownOne) {

@@ -75,6 +75,17 @@ struct CoordinatorModel {
   std::array<double, robot::kMaxCables> encoder_zero_m{};
 };
 
+// The coordinator's model a calibration implies: the robot file with its exit points and EA0 factors
+// replaced (CalibratedRobot), and its encoder zeros.
+CoordinatorModel CoordinatorModelOf(const robot::RobotModel& file, const CalibrationParameters& p);
+
+// The largest errors of a calibration against the truth in its frame (TruthInFrame): the exit point's
+// distance, the encoder zero's, and the EA0 factor's relative error.
+struct ParameterErrors {
+  double exit_point_max_m = 0, encoder_zero_max_m = 0, axial_stiffness_max = 0;
+};
+ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTruth& truth_in_frame);
+
 // The static platform error at each commanded pose: the coordinator plans the lengths with `model`, each
 // winch drives its encoder to the length plus its zero error, and the truth settles; the distance between
 // the commanded and the settled centre of mass. false with `error` naming the pose that fails.

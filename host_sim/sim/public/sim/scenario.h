@@ -19,6 +19,7 @@
 #include "sim/fault_bus.h"
 #include "sim/plant.h"
 #include "sim/plant_errors.h"
+#include "sim/self_calibration_config.h"
 #include "sim/sensor_model.h"
 #include "winch/config.h"
 
@@ -112,6 +113,10 @@ struct Scenario {
   // feedback the coordinator fits EA0 to the winches' feedback over the start hold and plans with the
   // estimate (coordinator/stiffness_calibration.h). Off by default; the noise defaults to the sensors'.
   coordinator::StiffnessCalibrationConfig stiffness_calibration;
+  // "self_calibration": the run holds at poses chosen for observability, solves for the exit points, encoder
+  // zeros and EA0 from the winches' feedback, writes them to the winches and verifies at held-out poses
+  // (sim/self_calibration_run.h). Its poses are the path: no waypoints or trajectory_csv with it.
+  SelfCalibrationConfig self_calibration;
   double log_period_s = 0.01;
   std::uint64_t seed = 1;
   FaultPlan faults;

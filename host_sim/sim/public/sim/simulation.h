@@ -100,6 +100,9 @@ struct Summary {
   double bus_off_at_s = 0, bus_off_length_s = 0;         // ... from, for
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
   std::vector<std::string> warnings;                     // configurations known to go wrong (found before the run)
+  // The self-calibration run (scenario "self_calibration", sim/self_calibration_run.h): the summary's
+  // "calibration" object as JSON text and its text lines ("" when the scenario has none).
+  std::string self_calibration_json, self_calibration_text;
   std::string tolerance_sample_json;  // the plant's drawn truth (sim/tolerance_envelope.h), "" : the nominal plant
   std::string error;                  // a run that could not go on (plant without equilibrium, bus failure)
 };

@@ -1,0 +1,37 @@
+#include "calibration/robot_file.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace cdpr::calibration {
+
+bool WriteCalibratedRobotFile(const std::string& source_path, const std::string& out_path,
+                              const CalibrationParameters& p, std::string* error) {
+  std::ifstream in(source_path);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    *error = "cannot read the robot file '" + source_path + "' as a JSON object";
+    return false;
+  }
+  nlohmann::ordered_json points = nlohmann::ordered_json::array(), factors = points, zeros = points;
+  for (int i = 0; i < p.cable_count; ++i) {
+    const CableCalibration& c = p.cable[static_cast<std::size_t>(i)];
+    points.push_back({c.exit_point_m.x(), c.exit_point_m.y(), c.exit_point_m.z()});
+    factors.push_back(c.axial_stiffness_factor);
+    zeros.push_back(c.encoder_zero_m);
+  }
+  j["exit_points_A"] = points;
+  j["cable_axial_stiffness_factor"] = factors;
+  j["calibration"] = {{"method", "self-calibration, elastic catenary (docs/calibration.md)"},
+                      {"encoder_zero_m", zeros},
+                      {"note", "the encoder zeros are per-winch parameters, sent to the winches"}};
+  std::ofstream out(out_path);
+  out << j.dump(2) << "\n";
+  if (!out) {
+    *error = "cannot write '" + out_path + "'";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace cdpr::calibration

@@ -1,0 +1,127 @@
+// The self-calibration run over CAN (sim/self_calibration_run.h, scenario cogiro-self-calibration): on the
+// committed seed it meets the issue's targets against the plant's truth, its parameters reach the winches and
+// its corrected robot file loads; too few poses are refused with the solver's reason and exit 3; the
+// scenario key's bad values are refused naming them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robot/robot_model.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "sim_test_support.h"
+
+namespace cdpr::sim {
+namespace {
+
+using nlohmann::json;
+
+json RunAndSummarize(const Scenario& s, const std::string& out_dir, int expected_rc, Summary* sum) {
+  RunOptions o;
+  o.bus_uri = "inproc:self-calibration";
+  o.out_dir = out_dir;
+  EXPECT_EQ(RunSimulation(s, o, sum), expected_rc) << SummaryText(*sum) << sum->error;
+  return json::parse(SummaryJson(*sum));
+}
+
+TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinches) {
+  const std::string out = testing::TempDir() + "/self_calibration_run";
+  std::filesystem::remove_all(out);
+  Summary sum;
+  const json j = RunAndSummarize(test_support::LoadBuiltInScenarioOrFail("cogiro-self-calibration"), out, 0, &sum);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_TRUE(j.at("faults").empty());
+  const json& c = j.at("calibration");
+  ASSERT_EQ(c.at("status"), "ok") << c.dump(1);
+  EXPECT_EQ(c.at("poses"), 60);
+  EXPECT_EQ(c.at("holds_used"), 60);
+  EXPECT_EQ(c.at("held_out_poses"), 20);
+  // 3.5 s of each 4 s hold at the 250 Hz exchange: 875 feedback frames from every winch.
+  EXPECT_GE(c.at("feedback_samples_per_hold_min"), 870);
+  // The noise model of the fit is the run's: chi-square per degree of freedom within +-0.2 of 1, which for
+  // the ~550 degrees of freedom is +-3.3 of its standard deviations sqrt(2 / 550).
+  EXPECT_NEAR(c.at("chi_square_per_dof").get<double>(), 1.0, 0.2);
+  // The issue's targets, the largest error over the 8 cables against the plant's truth. The predicted
+  // largest sigmas (0.26 mm, 0.077 mm, 0.03 %) leave the targets 3.8, 2.6 and 36 sigmas away.
+  EXPECT_LE(c.at("exit_point_error_max_mm").get<double>(), 1.0);
+  EXPECT_LE(c.at("encoder_zero_error_max_mm").get<double>(), 0.2);
+  EXPECT_LE(c.at("axial_stiffness_error_max").get<double>(), 0.01);
+  EXPECT_LE(c.at("verification_dX_max_mm_after").get<double>(), 0.5);
+  // The plant's errors were there to find: before calibration the held-out poses are centimetres off.
+  EXPECT_GE(c.at("verification_dX_max_mm_before").get<double>(), 5.0);
+  // The straight-cable fit on the same data, beside it: it sees no slopes, so it is worse.
+  EXPECT_EQ(c.at("straight_cable_status"), "ok");
+  EXPECT_GT(c.at("straight_cable_verification_dX_max_mm").get<double>(),
+            c.at("verification_dX_max_mm_after").get<double>());
+
+  // Each winch answered both writes with the value asked now in force (a float on the bus).
+  EXPECT_EQ(c.at("parameters_written"), 16);
+  EXPECT_TRUE(c.at("write_refusals").empty());
+  ASSERT_EQ(c.at("winch_parameters").size(), 8u);
+  // The corrected robot file: the format of host_sim/data, its EA0 the one each winch took.
+  robot::RobotModel calibrated;
+  std::string error;
+  ASSERT_EQ(robot::LoadRobotModel(out + "/calibrated_robot.json", &calibrated, &error), robot::Status::kOk) << error;
+  ASSERT_EQ(calibrated.cable_count, 8);
+  for (const json& w : c.at("winch_parameters")) {
+    const int i = w.at("node").get<int>() - 1;
+    for (const char* key : {"length_at_zero_count_m", "axial_stiffness_n"}) {
+      EXPECT_EQ(w.at(key).at("in_force"), w.at(key).at("asked")) << "winch " << i + 1 << " " << key;
+    }
+    const double ea_n = w.at("axial_stiffness_n").at("in_force").get<double>();
+    EXPECT_NEAR(ea_n, calibrated.AxialStiffnessN(i), 1e-6 * ea_n) << "winch " << i + 1;  // float's 6e-8, rounded
+  }
+}
+
+TEST(SelfCalibrationRun, TooFewPosesAreRefusedWithTheSolversReasonAndNothingIsWritten) {
+  Summary sum;
+  const json j = RunAndSummarize(test_support::LoadScenarioOrFail(std::string(CDPR_SIM_TEST_SCENARIO_DIR) +
+                                                                  "/self-calibration-too-few-poses.json"),
+                                 "", 3, &sum);
+  const json& c = j.at("calibration");
+  EXPECT_EQ(c.at("status"), "refused");
+  EXPECT_EQ(c.at("solver_status"), "ill-posed");
+  EXPECT_NE(c.at("message").get<std::string>().find("32 measurements for 64 unknowns"), std::string::npos)
+      << c.at("message");
+  EXPECT_NE(c.at("message").get<std::string>().find("hold at more poses"), std::string::npos);
+  EXPECT_EQ(c.at("parameters_written"), 0);
+  EXPECT_TRUE(c.at("exit_point_error_max_mm").is_null());
+  EXPECT_TRUE(c.at("verification_dX_max_mm_after").is_null());
+  EXPECT_NE(sum.calibration_refused.find("self_calibration: ill-posed"), std::string::npos) << sum.calibration_refused;
+}
+
+std::string Refusal(const std::string& self_calibration) {
+  const std::string text =
+      R"({"robot": "cogiro.json", "feedback": "planned", "self_calibration": )" + self_calibration + "}";
+  Scenario s;
+  std::string error;
+  EXPECT_FALSE(ParseScenario(text, "t.json", &s, &error)) << self_calibration;
+  return error;
+}
+
+TEST(SelfCalibrationRun, BadValuesOfTheKeyAreRefusedNamingThem) {
+  EXPECT_EQ(Refusal(R"({"hold_s": 2, "settle_s": 2})"),
+            "scenario: self_calibration: settle_s = 2 s must be shorter than hold_s = 2 s (no part of the hold would "
+            "be averaged)");
+  EXPECT_NE(Refusal(R"({"candidate_grid": [9, 7]})").find("'candidate_grid' must be 3 whole numbers in [2, 100]"),
+            std::string::npos);
+  EXPECT_NE(Refusal(R"({"candidate_box_m": [1, 0, 0, 0, 1, 1]})").find("needs x0 < x1"), std::string::npos);
+  EXPECT_NE(Refusal(R"({"poses": 2.5})").find("'poses' = 2.5 must be a whole number"), std::string::npos);
+  EXPECT_NE(Refusal(R"({"poses": 0})").find("'poses' = 0 is outside [1, 10000]"), std::string::npos);
+  EXPECT_NE(Refusal(R"({"hold_ss": 4})").find("unknown key 'hold_ss' (did you mean 'hold_s'?)"), std::string::npos);
+  // Its poses are the path.
+  Scenario s;
+  std::string error;
+  EXPECT_FALSE(ParseScenario(R"({"waypoints_com_m": [[0, 0, 1]], "self_calibration": {}})", "t.json", &s, &error));
+  EXPECT_NE(error.find("give no 'waypoints_com_m'"), std::string::npos) << error;
+  EXPECT_TRUE(ParseScenario(R"({"self_calibration": {}})", "t.json", &s, &error)) << error;
+  EXPECT_TRUE(s.self_calibration.enabled);
+  EXPECT_EQ(s.self_calibration.poses, 60);
+}
+
+}  // namespace
+}  // namespace cdpr::sim
