@@ -15,6 +15,11 @@ std::int64_t Ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e
 }  // namespace
 
 bool BuildMotion(const Scenario& s, const robot::RobotModel& robot, Motion* out, std::string* error) {
+  if (s.self_calibration.enabled && s.poses.empty()) {
+    *error = "scenario '" + s.name + "': 'self_calibration' runs in cdpr_sim, which chooses its poses when the run " +
+             "is set up; this program has no path for it";
+    return false;
+  }
   out->end_hold_s = s.end_hold_s;
   out->masses = {s.mass_kg, s.mass_sweep_kg, s.start_hold_s, s.sweep_step_s};
   if (!s.mass_sweep_kg.empty()) out->end_hold_s += s.sweep_step_s * static_cast<double>(s.mass_sweep_kg.size());

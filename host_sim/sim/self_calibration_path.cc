@@ -20,6 +20,8 @@ constexpr double kQuinticPeakAcceleration = 5.7735;
 // The share of the profile's acceleration limit a move plans for: the splines through its rows overshoot
 // the quintic's peak by ~1 % (the whole-trajectory check measures them).
 constexpr double kProfileShare = 0.9;
+// Points checked along a move (the quintic's path is the straight line and the angles' interpolation).
+constexpr int kMoveChecks = 10;
 
 void AppendRows(std::vector<coordinator::PoseSample>* rows, const robot::Pose& from, const robot::Pose& to,
                 double duration_s, bool hold) {
@@ -37,6 +39,28 @@ void AppendRows(std::vector<coordinator::PoseSample>* rows, const robot::Pose& f
     r.line = static_cast<int>(rows->size()) + 1;
     rows->push_back(r);
   }
+}
+
+bool Holdable(const robot::Pose& from, const robot::Pose& to, const coordinator::SetpointPlanner& planner) {
+  const robot::Vector3 a0 = robot::XyzEulerFromRotation(from.rotation), a1 = robot::XyzEulerFromRotation(to.rotation);
+  const robot::Vector3& c = planner.body().center_of_mass_m;
+  for (int k = 1; k < kMoveChecks; ++k) {
+    const double s = static_cast<double>(k) / kMoveChecks;
+    const robot::Matrix3 r = robot::RotationFromXyzEuler(a0 + s * (a1 - a0));
+    const robot::Vector3 p = from.position_m + s * (to.position_m - from.position_m);
+    coordinator::PosePlan plan;
+    if (!planner.Plan(p + r * c, r, &plan, nullptr)) return false;
+  }
+  return true;
+}
+
+void AppendMove(std::vector<coordinator::PoseSample>* rows, const robot::Pose& from, const robot::Pose& to,
+                const SelfCalibrationConfig& c, const coordinator::ProfileLimits& limits) {
+  const double d = (to.position_m - from.position_m).norm();
+  const double move_s =
+      std::max({1.0, d / c.speed_m_per_s,
+                std::sqrt(kQuinticPeakAcceleration * d / (kProfileShare * limits.acceleration_max_m_per_s2))});
+  AppendRows(rows, from, to, move_s, false);
 }
 
 }  // namespace
@@ -63,16 +87,18 @@ std::vector<robot::Pose> NearestNeighbourTour(const std::vector<robot::Pose>& po
 
 std::vector<coordinator::PoseSample> PathThrough(const robot::Pose& start, double start_hold_s,
                                                  std::vector<CalibrationHold>* holds, const SelfCalibrationConfig& c,
-                                                 const coordinator::ProfileLimits& limits) {
+                                                 const coordinator::ProfileLimits& limits,
+                                                 const coordinator::SetpointPlanner& planner, const robot::Pose& via) {
   std::vector<coordinator::PoseSample> rows;
   AppendRows(&rows, start, start, start_hold_s, true);
   robot::Pose at = start;
   for (CalibrationHold& h : *holds) {
-    const double d = (h.commanded.position_m - at.position_m).norm();
-    const double move_s =
-        std::max({1.0, d / c.speed_m_per_s,
-                  std::sqrt(kQuinticPeakAcceleration * d / (kProfileShare * limits.acceleration_max_m_per_s2))});
-    AppendRows(&rows, at, h.commanded, move_s, false);
+    // Two poses at the workspace's edge may have an infeasible one between them: then by way of `via`.
+    if (!Holdable(at, h.commanded, planner) && Holdable(at, via, planner) && Holdable(via, h.commanded, planner)) {
+      AppendMove(&rows, at, via, c, limits);
+      at = via;
+    }
+    AppendMove(&rows, at, h.commanded, c, limits);
     // The trajectory plays the rows from their first time on: its time is the rows' time minus the first's.
     const double arrived_s = rows.back().time_s - rows.front().time_s;
     AppendRows(&rows, h.commanded, h.commanded, c.hold_s, true);

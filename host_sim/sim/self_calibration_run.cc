@@ -73,11 +73,19 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
                         config_.held_out, config_.held_out_seed));
   held_out_before_ = HoldsAt(held_out);
   held_out_after_ = held_out_before_;
+  // The moves keep the design's margin too (the plant's errors move the tensions in motion as at a hold), and
+  // go by way of the held-out box's centre, level, where a straight one cannot.
+  robot::RobotModel narrowed = file;
+  narrowed.cable.tension_min_n += config_.tension_margin_n;
+  narrowed.cable.tension_max_n -= config_.tension_margin_n;
+  const coordinator::SetpointPlanner planner(narrowed, body_, coordinator::LengthModel::kOrder3);
+  const robot::Pose via = robot::PoseFromCenterOfMass(0.5 * (config_.held_out_box_lo + config_.held_out_box_hi),
+                                                      robot::Matrix3::Identity(), body_.center_of_mass_m);
   // First coordinator: the calibration holds, then the held-out ones; its own start hold is the first row's.
   std::vector<coordinator::PoseSample> rows =
-      PathThrough(holds_.front().commanded, 1.0, &holds_, config_, scenario->limits);
+      PathThrough(holds_.front().commanded, 1.0, &holds_, config_, scenario->limits, planner, via);
   std::vector<coordinator::PoseSample> before =
-      PathThrough(holds_.back().commanded, 0.0, &held_out_before_, config_, scenario->limits);
+      PathThrough(holds_.back().commanded, 0.0, &held_out_before_, config_, scenario->limits, planner, via);
   const double offset_s = rows.back().time_s - before.front().time_s;
   for (CalibrationHold& h : held_out_before_) {
     h.average_from_s += offset_s;
@@ -92,7 +100,7 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
   scenario->trajectory_csv = "(the self-calibration's poses)";
   scenario->start_hold_s = 0;
   // Second coordinator: from where the first stops, after a start hold in which the winches come back.
-  second_rows_ = PathThrough(held_out.back(), 1.0, &held_out_after_, config_, scenario->limits);
+  second_rows_ = PathThrough(held_out.back(), 1.0, &held_out_after_, config_, scenario->limits, planner, via);
   // The plant's gauges (a truth like plant_errors): each its own offsets, on the scenario's noise.
   Random random(StreamSeed(config_.offset_seed, 0, 77));
   if (config_.tension_offset_max_n > 0 || config_.slope_offset_max_rad > 0) {

@@ -73,6 +73,7 @@ for target, files in {"robot_model_loader": ["host_sim/data/cogiro.json", "host_
                                           "host_sim/sim/scenarios/cogiro-payload-sweep.json",
                                           "host_sim/sim/scenarios/feedback-ea0-minus-10.json",
                                           "host_sim/sim/scenarios/camera-robot-dynamic.json",
+                                          "host_sim/sim/scenarios/cogiro-self-calibration.json",
                                           "tests/sim/scenarios/short-move.json"]}.items():
     for f in files:
         os.makedirs(os.path.join(here, "corpus", target), exist_ok=True)

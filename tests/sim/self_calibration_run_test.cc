@@ -43,10 +43,12 @@ TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinc
   // 3.5 s of each 4 s hold at the 250 Hz exchange: 875 feedback frames from every winch.
   EXPECT_GE(c.at("feedback_samples_per_hold_min"), 870);
   // The noise model of the fit is the run's: chi-square per degree of freedom within +-0.2 of 1, which for
-  // the ~550 degrees of freedom is +-3.3 of its standard deviations sqrt(2 / 550).
+  // its 548 degrees of freedom (960 residuals, 412 unknowns) is +-3.3 of its standard deviations sqrt(2 / 548).
   EXPECT_NEAR(c.at("chi_square_per_dof").get<double>(), 1.0, 0.2);
   // The targets, the largest error over the 8 cables against the plant's truth. The predicted
-  // largest sigmas (0.26 mm, 0.077 mm, 0.03 %) leave the targets 3.8, 2.6 and 36 sigmas away.
+  // largest sigmas (0.30 mm, 0.11 mm, 0.031 %) put the targets 3.3, 1.8 and 32 sigmas away (seed 1's errors:
+  // 0.35 mm, 0.14 mm, 0.030 %); the held-out error's floor is the order-3 model's (0.02 mm with the true
+  // parameters, docs/calibration.md).
   EXPECT_LE(c.at("exit_point_error_max_mm").get<double>(), 1.0);
   EXPECT_LE(c.at("encoder_zero_error_max_mm").get<double>(), 0.2);
   EXPECT_LE(c.at("axial_stiffness_error_max").get<double>(), 0.01);

@@ -20,6 +20,7 @@
 #include "calibration/synthetic_holds.h"
 #include "coordinator/coordinator_node.h"
 #include "coordinator/pose_csv.h"
+#include "coordinator/setpoint_planner.h"
 #include "coordinator/setpoint_stream.h"
 #include "coordinator/trajectory.h"
 #include "hal/can.h"
@@ -42,10 +43,12 @@ struct CalibrationHold {
 
 // The path of a coordinator through `holds` from the pose `start` (held first for start_hold_s): quintic moves
 // at the mean speed and within the acceleration of `limits`, each pose held for hold_s, as pose rows the
-// trajectory's splines follow (coordinator/pose_csv.h); each hold's averaging window is set.
+// trajectory's splines follow (coordinator/pose_csv.h); each hold's averaging window is set. A move that
+// `planner` cannot hold at every tenth of its way goes by way of `via` when both halves can be held.
 std::vector<coordinator::PoseSample> PathThrough(const robot::Pose& start, double start_hold_s,
                                                  std::vector<CalibrationHold>* holds, const SelfCalibrationConfig& c,
-                                                 const coordinator::ProfileLimits& limits);
+                                                 const coordinator::ProfileLimits& limits,
+                                                 const coordinator::SetpointPlanner& planner, const robot::Pose& via);
 
 // `poses` reordered as a nearest-neighbour tour from the first one (the moves between holds are the run's
 // dead time).
