@@ -327,26 +327,27 @@ bool SelfCalibrationRun::Step(std::int64_t t_ns, coordinator::CoordinatorNode& f
         next(Phase::kWritingZeros);
       } else if (in_phase_ns > Ns(3.0)) {
         Refuse("the winches did not all go pre-operational within 3 s");
-      } else if (in_phase_ns % Ns(0.5) == 0) {
+      } else if (in_phase_ns >= commands_sent_ * Ns(0.5)) {
         // Pre-operational takes every parameter (winch_controller.cc); asked again while not every winch is.
         protocol::StateCommand c;
         c.command = protocol::StateCommandCode::kEnterPreOperational;
         c.target_node = 0;
-        c.sequence = static_cast<std::uint8_t>(in_phase_ns / Ns(0.5));
+        c.sequence = static_cast<std::uint8_t>(commands_sent_++);
         hal::CanFrame frame;
         if (protocol::Encode(c, frame) == hal::Status::kOk) (void)can.Send(frame);
       }
       break;
     }
-    case Phase::kWritingZeros:
+    case Phase::kWritingZeros: {
       if (!AllAnswered(first, 0, "length_at_zero_count_m")) break;
+      const robot::RobotModel calibrated = cal::CalibratedRobot(file_, catenary_.parameters);
       for (int i = 0; i < m_; ++i) {
-        const robot::RobotModel calibrated = cal::CalibratedRobot(file_, catenary_.parameters);
         first.RequestParameterWrite(i + 1, protocol::ParameterKey::kCableAxialStiffnessN,
                                     static_cast<float>(calibrated.AxialStiffnessN(i)));
       }
       next(Phase::kWritingStiffness);
       break;
+    }
     case Phase::kWritingStiffness:
       if (!AllAnswered(first, 1, "axial_stiffness_n")) break;
       if (!write_refusals_.empty()) {

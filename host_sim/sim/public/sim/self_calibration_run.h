@@ -123,6 +123,7 @@ class SelfCalibrationRun {
 
   Phase phase_ = Phase::kCollecting;
   std::int64_t phase_since_ns_ = 0;
+  int commands_sent_ = 0;  // StateCommands to pre-operational
   std::string refusal_;
   std::vector<std::string> skipped_holds_, write_refusals_;
   int samples_per_hold_min_ = 0;
