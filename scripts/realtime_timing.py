@@ -5,8 +5,11 @@ figure as the range over the runs, with the load the machine had. Measure on an 
 
     scripts/realtime_timing.py [--runs N] [--scenario S] [--build DIR] [--no-build]
 
-Builds cdpr_coordinator, cdpr_robot_emulator and cdpr_sim in the build directory (default build/host, the
-host preset's) unless --no-build. Each run's logs and figures in BUILD/realtime_timing/run<i>/. Exit 0 when
+Beside each run, realtime_period_baseline runs the coordinator's 4 ms loop with nothing in it (the same
+scheduling and clock): its deadline misses in the same run are the machine's own.
+
+Builds cdpr_coordinator, cdpr_robot_emulator, cdpr_sim and realtime_period_baseline in the build directory
+(default build/host, the host preset's) unless --no-build. Each run's logs and figures in BUILD/realtime_timing/run<i>/. Exit 0 when
 every run passed realtime_pair_test.py's checks, 1 otherwise (the table is printed either way), 77 when no
 private network namespace can be made here.
 """
@@ -27,14 +30,15 @@ args = parser.parse_args()
 if args.runs < 1:
     parser.error("--runs %d: expected at least 1" % args.runs)
 
-targets = ["cdpr_coordinator", "cdpr_robot_emulator", "cdpr_sim"]
+targets = ["cdpr_coordinator", "cdpr_robot_emulator", "cdpr_sim", "realtime_period_baseline"]
 if not args.no_build:
     subprocess.run(["cmake", "--build", args.build, "--target", *targets, "--", "-j2"], check=True,
                    stdout=subprocess.DEVNULL)
 binaries = [os.path.join(args.build, "host_sim", "realtime", "cdpr_coordinator"),
             os.path.join(args.build, "host_sim", "realtime", "cdpr_robot_emulator"),
             os.path.join(args.build, "host_sim", "sim", "cdpr_sim")]
-for b in binaries:
+baseline_binary = os.path.join(args.build, "host_sim", "realtime", "realtime_period_baseline")
+for b in binaries + [baseline_binary]:
     if not os.access(b, os.X_OK):
         sys.exit("realtime_timing: no %s (build it, or drop --no-build)" % b)
 
@@ -46,7 +50,11 @@ for i in range(args.runs):
                os.path.join(root, "tests", "realtime", "realtime_pair_test.py"), *binaries, args.scenario,
                os.path.join(root, "tests", "sim", "scenarios", "short-move.json"),
                os.path.join(root, "host_sim", "data", "cogiro.json"), "main", "--out", out]
+    # Longer than the pair's run (its lockstep reference, the preflight, the trajectory and the stop).
+    baseline = subprocess.Popen([baseline_binary, "--duration", "60"], stdout=subprocess.PIPE,
+                                stderr=subprocess.DEVNULL, text=True)
     result = subprocess.run(command, capture_output=True, text=True)
+    baseline_out, _ = baseline.communicate()
     if result.returncode == 77:
         sys.stdout.write(result.stdout + result.stderr)
         sys.exit(77)
@@ -56,6 +64,13 @@ for i in range(args.runs):
         sys.exit("realtime_timing: run %d left no %s" % (i + 1, path))
     with open(path) as f:
         runs.append(json.load(f))
+    try:
+        runs[-1]["baseline"] = json.loads(baseline_out)
+    except ValueError:
+        sys.exit("realtime_timing: run %d: realtime_period_baseline printed no figures (%r)" % (i + 1, baseline_out))
+    print("run %d: deadline misses: the coordinator %d, the empty loop beside it %d (its longest period %.1f ms)" %
+          (i + 1, runs[-1]["timing"]["deadline_misses"], runs[-1]["baseline"]["deadline_misses"],
+           runs[-1]["baseline"]["period_max_ms"]), file=sys.stderr)
     passed = passed and result.returncode == 0
     print("run %d of %d: %s, load average %.1f" % (i + 1, args.runs, "passed" if result.returncode == 0 else
                                                    "FAILED (see %s)" % out, os.getloadavg()[0]), file=sys.stderr)
@@ -99,6 +114,10 @@ rows = [
      "within 0.5 ms of 4 ms: %d of %d runs" % (p99_ok, n)),
     ("exchange period max", timing("period_max_ms", "%.1f") + " ms", ""),
     ("deadline misses", timing("deadline_misses", "%d"), "0: %d of %d runs" % (miss_free, n)),
+    ("the empty 4 ms loop beside it (realtime_period_baseline): deadline misses",
+     spread([r["baseline"]["deadline_misses"] for r in runs], "%d"),
+     "the machine's own: 0 in %d of %d runs" % (sum(r["baseline"]["deadline_misses"] == 0 for r in runs), n)),
+    ("the same loop's period max", spread([r["baseline"]["period_max_ms"] for r in runs], "%.1f") + " ms", ""),
     ("late frames", timing("late_frames", "%d"), ""),
     ("longest work of one exchange", timing("work_max_ms", "%.2f") + " ms", ""),
     ("stalls (a gap over 8 ms)", spread([r["stalls"] for r in runs], "%d"), ""),

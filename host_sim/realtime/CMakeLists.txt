@@ -10,6 +10,10 @@ target_link_libraries(cdpr_coordinator PRIVATE cdpr_realtime cdpr_warnings)
 add_executable(cdpr_robot_emulator robot_emulator_main.cc)
 target_link_libraries(cdpr_robot_emulator PRIVATE cdpr_realtime cdpr_warnings)
 
+# The coordinator's loop with nothing in it: the machine's own deadline misses, beside a run's.
+add_executable(realtime_period_baseline period_baseline_main.cc)
+target_link_libraries(realtime_period_baseline PRIVATE cdpr_realtime cdpr_warnings)
+
 if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(realtime_unit_test SOURCES exchange_timing_test.cc preflight_test.cc platform_estimate_test.cc
                  LIBS cdpr_realtime cdpr_hal_testing)
