@@ -30,7 +30,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   CDPR_FUZZ_REQUIRE(PositiveFinite(scenario.mass_kg));
-  CDPR_FUZZ_REQUIRE(!scenario.waypoints_com_m.empty());
+  if (scenario.self_calibration.enabled) {
+    // The run makes its path from the poses it chooses: no waypoints nor trajectory file with it.
+    CDPR_FUZZ_REQUIRE(scenario.waypoints_com_m.empty() && scenario.trajectory_csv.empty());
+  } else {
+    CDPR_FUZZ_REQUIRE(!scenario.waypoints_com_m.empty());
+  }
   for (const auto& p : scenario.waypoints_com_m) CDPR_FUZZ_REQUIRE(p.allFinite());
   CDPR_FUZZ_REQUIRE(PositiveFinite(scenario.limits.velocity_max_m_per_s) &&
                     PositiveFinite(scenario.limits.acceleration_max_m_per_s2));
