@@ -55,6 +55,16 @@ struct Bench {
     ASSERT_EQ(protocol::Encode(fb, node_id, f), hal::Status::kOk);
     ASSERT_TRUE(can.InjectReceive(f));
   }
+  // Winch `node_id`'s active fault report with `code`, holding.
+  void ActiveFaultReport(std::uint8_t node_id, FaultCode code) {
+    protocol::FaultReport r;
+    r.fault_code = code;
+    r.state = WinchState::kHold;
+    r.active = true;
+    hal::CanFrame f;
+    ASSERT_EQ(protocol::Encode(r, node_id, f), hal::Status::kOk);
+    ASSERT_TRUE(can.InjectReceive(f));
+  }
   // Sent frames of one kind since the last call.
   int CountSent(protocol::MessageKind kind, protocol::AnyMessage* last = nullptr) {
     int n = 0;
@@ -201,13 +211,7 @@ std::int64_t RecoverAfterSilence(Bench& b, float swing_n, std::int64_t rest_from
     b.node->Step(t * kMs);
   }
   EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
-  protocol::FaultReport r;
-  r.fault_code = FaultCode::kBusOff;
-  r.state = WinchState::kHold;
-  r.active = true;
-  hal::CanFrame f;
-  EXPECT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
-  EXPECT_TRUE(b.can.InjectReceive(f));
+  b.ActiveFaultReport(2, FaultCode::kBusOff);
   for (; t <= until_ms && b.node->phase() == CoordinatorPhase::kFaulted; ++t) {
     b.can.sent().Clear();  // the fake bus's queue holds less than the seconds of Syncs sent meanwhile
     const float swing = t < rest_from_ms ? swing_n * static_cast<float>(std::sin(2 * M_PI * 1.25e-3 * t)) : 0.0f;
@@ -263,18 +267,10 @@ TEST(CoordinatorNode, OnlyABusOffReportExplainsASilence) {
     b.node->Step(t * kMs);
   }
   ASSERT_EQ(b.node->faults().size(), 1u);
-  protocol::FaultReport r;
-  r.fault_code = FaultCode::kTensionOutOfRange;
-  r.state = WinchState::kHold;
-  r.active = true;
-  hal::CanFrame f;
-  ASSERT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
-  ASSERT_TRUE(b.can.InjectReceive(f));
+  b.ActiveFaultReport(2, FaultCode::kTensionOutOfRange);
   b.node->Step(60 * kMs);
   EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kNone);
-  r.fault_code = FaultCode::kBusOff;
-  ASSERT_EQ(protocol::Encode(r, 2, f), hal::Status::kOk);
-  ASSERT_TRUE(b.can.InjectReceive(f));
+  b.ActiveFaultReport(2, FaultCode::kBusOff);
   b.node->Step(61 * kMs);
   EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kBusOff);
 }
