@@ -11,16 +11,22 @@ if(CDPR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# cdpr_add_gtest(<name> SOURCES <files...> LIBS <targets...> [PREFIX <text>]): one GoogleTest executable,
-# its cases discovered into CTest (named PREFIX + Suite.Case, so that `ctest -R PREFIX` selects a module).
+# cdpr_add_gtest(<name> SOURCES <files...> LIBS <targets...> [PREFIX <text>] [COST <seconds>]): one GoogleTest
+# executable, its cases discovered into CTest (named PREFIX + Suite.Case, so that `ctest -R PREFIX` selects a
+# module). COST, about a case's longest time, makes a clean clone's first ctest start those cases first (later
+# runs use CTest's measured costs): a minutes-long case started last would run alone at the end of a -j2 run.
 function(cdpr_add_gtest name)
   if(NOT CDPR_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX;COST" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cdpr_warnings GTest::gtest GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}" PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}" PROPERTIES LABELS "${ARG_LABELS}"
+    COST ${ARG_COST})
 endfunction()
 
 # cdpr_add_benchmark(<name> SOURCES <files...> LIBS <targets...>): a Google Benchmark executable (not a test).

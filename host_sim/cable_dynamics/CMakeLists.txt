@@ -18,7 +18,8 @@ cdpr_add_gtest(cable_dynamics_test
 cdpr_add_gtest(cable_dynamics_moordyn_test
   SOURCES moordyn_compare_test.cc
   LIBS cdpr_cable_dynamics cdpr_catenary
-  PREFIX cable_dynamics.)
+  PREFIX cable_dynamics.
+  COST 40)
 target_compile_definitions(cable_dynamics_moordyn_test PRIVATE
   CDPR_MOORDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/docs/results/moordyn")
 
