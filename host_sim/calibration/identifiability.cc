@@ -58,7 +58,8 @@ Eigen::VectorXd Leverages(const Eigen::MatrixXd& j) {
 }
 
 Identifiability Analyse(const Eigen::MatrixXd& j, const std::vector<std::string>& names, int cable_unknowns,
-                        int cable_count, const int (*columns)[kCableSlots], const robot::Matrix3& basis) {
+                        int cable_count, const int (*columns)[kCableSlots], const robot::Matrix3& basis,
+                        int mass_column) {
   Identifiability id;
   id.exit_point_sigma_m.fill(robot::Vector3::Zero());
   const Eigen::VectorXd norms = ColumnNorms(j).cwiseMax(1e-300);
@@ -86,7 +87,9 @@ Identifiability Analyse(const Eigen::MatrixXd& j, const std::vector<std::string>
     id.axial_stiffness_factor_sigma[c] = sigma(4);
     id.tension_offset_sigma_n[c] = sigma(5);
     id.slope_offset_sigma_rad[c] = sigma(6);
+    id.tension_gain_sigma[c] = sigma(7);
   }
+  if (mass_column >= 0) id.carried_mass_factor_sigma = std::sqrt(covariance(mass_column, mass_column));
   std::vector<Correlation> all;
   for (int a = 0; a < cable_unknowns; ++a) {
     for (int b = a + 1; b < cable_unknowns; ++b) {

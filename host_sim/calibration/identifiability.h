@@ -19,12 +19,13 @@ std::string UnseenDirection(const Eigen::MatrixXd& weighted_jacobian, const std:
 Eigen::VectorXd Leverages(const Eigen::MatrixXd& weighted_jacobian);
 
 // The unknowns of one cable: its exit point along the gauge basis d, p, z; its encoder zero; its EA0 factor;
-// its tension gauge's and slope sensor's offsets.
-inline constexpr int kCableSlots = 7;
+// its tension gauge's and slope sensor's offsets; its tension gauge's gain error.
+inline constexpr int kCableSlots = 8;
 
 // columns[i][slot]: cable i's unknown of `slot`, -1 when fixed or not solved for.
+// mass_column: the carried mass factor's unknown, -1 when not solved for.
 Identifiability Analyse(const Eigen::MatrixXd& weighted_jacobian, const std::vector<std::string>& names,
                         int cable_unknowns, int cable_count, const int (*columns)[kCableSlots],
-                        const robot::Matrix3& basis);
+                        const robot::Matrix3& basis, int mass_column);
 
 }  // namespace cdpr::calibration::internal

@@ -8,7 +8,7 @@
 //                    [--ea-min F] [--ea-max F] [--mass-kg M] [--held-out N] [--box x0,y0,z0,x1,y1,z1]
 //                    [--grid nx,ny,nz] [--tilt-deg D] [--internal-force-levels-n a,b,...]
 //                    [--tension-offset-n MAX] [--tension-gain-error MAX] [--slope-offset-rad MAX]
-//                    [--solve-sensor-offsets] [--select K] [--held-out-box x0,y0,z0,x1,y1,z1]
+//                    [--solve-sensor-offsets] [--solve-gauge-gains] [--select K] [--held-out-box x0,y0,z0,x1,y1,z1]
 //                    [--axial-stiffness-n EA0] [--fixed-axial-stiffness]
 // --axial-stiffness-n gives a robot file without EA0 (the camera robot's inextensible cables) one, as a
 // scenario's "axial_stiffness_n" does; --fixed-axial-stiffness leaves EA0 out of the unknowns.
@@ -17,7 +17,9 @@
 // without it, the grid itself (tilts alternating) is held. The held-out poses lie in --held-out-box (default:
 // --box), which must be inside the workspace.
 // The three bias options draw each gauge's offset, gain error and slope offset uniform in [-MAX, MAX] (the
-// robustness envelope's: 30 N, 0.01, 0.002 rad); --solve-sensor-offsets makes the offsets unknowns.
+// robustness envelope's: 30 N, 0.01, 0.002 rad); --solve-sensor-offsets makes the offsets unknowns,
+// --solve-gauge-gains the gains (with the platform's statics at every hold and the carried mass, given by
+// --mass-kg, as a factor to find).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +65,7 @@ struct Options {
   // The gauges' systematic errors, none by default.
   double tension_offset_n = 0, tension_gain_error = 0, slope_offset_rad = 0;
   bool solve_sensor_offsets = false;
+  bool solve_gauge_gains = false;
   bool fixed_axial_stiffness = false;
   int select = 0;  // > 0: that many poses chosen from the candidates
 };
@@ -99,6 +102,8 @@ bool ParseOptions(int argc, char** argv, Options* o) {
       o->fixed_axial_stiffness = true;
     } else if (arg == "--solve-sensor-offsets") {
       o->solve_sensor_offsets = true;
+    } else if (arg == "--solve-gauge-gains") {
+      o->solve_gauge_gains = true;
     } else if (arg == "--internal-force-levels-n" && has_value) {
       o->internal_force_levels_n.clear();
       const std::string text = argv[++a];
@@ -245,6 +250,10 @@ int main(int argc, char** argv) {
   cal::CalibrationOptions catenary_options;
   catenary_options.solve_sensor_offsets = o.solve_sensor_offsets;
   catenary_options.solve_axial_stiffness = !o.fixed_axial_stiffness;
+  catenary_options.solve_gauge_gains = o.solve_gauge_gains;
+  // What the fit is told the cables carry: the planned mass (the plant's here; the fit solves its factor).
+  catenary_options.carried_body = file.platform;
+  catenary_options.carried_body.mass_kg = o.mass_kg;
   std::vector<cdpr::robot::Pose> poses;
   std::size_t candidates = 0;
   if (o.select > 0) {
@@ -327,7 +336,7 @@ int main(int argc, char** argv) {
   c["chi_square_per_dof"] = catenary.degrees_of_freedom > 0 ? catenary.chi_square / catenary.degrees_of_freedom : 0.0;
   c["condition_number"] = catenary.identifiability.condition_number;
   double sigma_exit = 0, sigma_zero = 0, sigma_ea = 0, sigma_offset = 0, sigma_slope_offset = 0;
-  double offset_error = 0, slope_offset_error = 0;
+  double offset_error = 0, slope_offset_error = 0, sigma_gain = 0, gain_error = 0;
   for (int i = 0; i < file.cable_count; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     sigma_exit = std::max(sigma_exit, catenary.identifiability.exit_point_sigma_m[k].norm());
@@ -335,6 +344,11 @@ int main(int argc, char** argv) {
     sigma_ea = std::max(sigma_ea, catenary.identifiability.axial_stiffness_factor_sigma[k]);
     sigma_offset = std::max(sigma_offset, catenary.identifiability.tension_offset_sigma_n[k]);
     sigma_slope_offset = std::max(sigma_slope_offset, catenary.identifiability.slope_offset_sigma_rad[k]);
+    sigma_gain = std::max(sigma_gain, catenary.identifiability.tension_gain_sigma[k]);
+    if (o.solve_gauge_gains) {
+      gain_error = std::max(gain_error, std::fabs(catenary.parameters.cable[k].tension_gain_error -
+                                                  truth.sensor_bias[k].tension_gain_error));
+    }
     if (o.solve_sensor_offsets) {
       const auto& got = catenary.parameters.cable[k];
       offset_error = std::max(offset_error, std::fabs(got.tension_offset_n - truth.sensor_bias[k].tension_offset_n));
@@ -350,6 +364,12 @@ int main(int argc, char** argv) {
     c["slope_offset_sigma_max_mrad"] = sigma_slope_offset * 1e3;
     c["tension_offset_error_max_n"] = offset_error;
     c["slope_offset_error_max_mrad"] = slope_offset_error * 1e3;
+  }
+  if (o.solve_gauge_gains) {
+    c["tension_gain_sigma_max"] = sigma_gain;
+    c["tension_gain_error_max"] = gain_error;
+    c["carried_mass_factor"] = catenary.carried_mass_factor;
+    c["carried_mass_factor_sigma"] = catenary.identifiability.carried_mass_factor_sigma;
   }
   nlohmann::ordered_json corr = nlohmann::ordered_json::array();
   for (const auto& k : catenary.identifiability.largest_correlations)
@@ -393,6 +413,11 @@ int main(int argc, char** argv) {
     if (o.solve_sensor_offsets) {
       std::printf("  sensor offsets: tension %.2f N (sigma %.2f), slope %.4f mrad (sigma %.4f) (max errors)\n",
                   offset_error, sigma_offset, slope_offset_error * 1e3, sigma_slope_offset * 1e3);
+    }
+    if (o.solve_gauge_gains) {
+      std::printf("  gauge gains: %.4f %% (sigma %.4f %%) (max error); carried mass factor %.5f (sigma %.5f)\n",
+                  gain_error * 100, sigma_gain * 100, catenary.carried_mass_factor,
+                  catenary.identifiability.carried_mass_factor_sigma);
     }
     std::printf("  held-out dX max: before %.3f mm, after %.3f mm, straight-cable fit %s mm, true parameters %.3f mm\n",
                 Max(before) * 1e3, Max(after) * 1e3,

@@ -55,6 +55,8 @@ struct State {
   std::array<double, robot::kMaxCables> factor{};
   std::array<double, robot::kMaxCables> tension_offset{};  // N
   std::array<double, robot::kMaxCables> slope_offset{};    // rad
+  std::array<double, robot::kMaxCables> gain{};            // the gauge's gain error
+  double mass_factor = 1;                                  // on CalibrationOptions::carried_body's mass
   std::vector<robot::Pose> poses;
 };
 
@@ -72,13 +74,20 @@ class Fit {
         per_cable_(internal::ResidualsPerCable(options.model)),
         pose_dof_(nominal.dof()),
         solve_stiffness_(options.solve_axial_stiffness && std::isfinite(nominal.cable.axial_stiffness_n)),
-        solve_offsets_(options.solve_sensor_offsets && options.model == CableModel::kElasticCatenary) {
+        solve_offsets_(options.solve_sensor_offsets && options.model == CableModel::kElasticCatenary),
+        solve_gains_(options.solve_gauge_gains && options.model == CableModel::kElasticCatenary) {
     for (int i = 0; i < m_; ++i) {
       for (int a = 0; a < 3; ++a) cable_column_[i][a] = IsFixedByGauge(gauge_, options.model, i, a) ? -1 : Add(i, a);
       cable_column_[i][3] = Add(i, 3);
       cable_column_[i][4] = solve_stiffness_ ? Add(i, 4) : -1;
-      for (int slot = 5; slot < kCableSlots; ++slot) cable_column_[i][slot] = solve_offsets_ ? Add(i, slot) : -1;
+      for (int slot = 5; slot < 7; ++slot) cable_column_[i][slot] = solve_offsets_ ? Add(i, slot) : -1;
+      cable_column_[i][7] = solve_gains_ ? Add(i, 7) : -1;
     }
+    if (solve_gains_) {
+      names_.push_back("carried mass factor");
+      mass_column_ = static_cast<int>(names_.size()) - 1;
+    }
+    // The unknowns every pose shares (the cables', the mass's), before each pose's own.
     cable_unknowns_ = static_cast<int>(names_.size());
     for (int k = 0; k < k_; ++k) {
       for (int a = 0; a < pose_dof_; ++a) {
@@ -86,7 +95,9 @@ class Fit {
         names_.push_back("pose " + std::to_string(k + 1) + " " + kAxis[a]);
       }
     }
-    rows_ = k_ * m_ * per_cable_;
+    sensor_rows_ = k_ * m_ * per_cable_;
+    statics_per_pose_ = solve_gains_ ? pose_dof_ : 0;
+    rows_ = sensor_rows_ + k_ * statics_per_pose_;
     active_.assign(static_cast<std::size_t>(rows_), true);
     sigma_.assign(static_cast<std::size_t>(rows_), 1.0);
     warm_.assign(static_cast<std::size_t>(k_) * static_cast<std::size_t>(m_), catenary::CatenarySolution<double>{});
@@ -97,6 +108,7 @@ class Fit {
 
   int unknowns() const { return static_cast<int>(names_.size()); }
   int cable_unknowns() const { return cable_unknowns_; }
+  int mass_column() const { return mass_column_; }
   int active_rows() const { return static_cast<int>(std::count(active_.begin(), active_.end(), true)); }
   const std::vector<std::string>& names() const { return names_; }
   const State& state() const { return state_; }
@@ -120,6 +132,10 @@ class Fit {
           sigma_[static_cast<std::size_t>(row)] = std::hypot(sensor, from_encoder);
         }
       }
+      for (int a = 0; a < statics_per_pose_; ++a) {
+        sigma_[static_cast<std::size_t>(StaticsRow(k, a))] =
+            a < 3 ? options_.statics_force_sigma_n : options_.statics_moment_sigma_n_m;
+      }
     }
     return true;
   }
@@ -129,13 +145,20 @@ class Fit {
     residual->setZero(rows_);
     if (jacobian != nullptr) jacobian->setZero(rows_, unknowns());
     for (int k = 0; k < k_; ++k) {
+      // The platform's statics: gravity's wrench plus every cable's.
+      internal::PlatformWrench statics = Gravity(s, k, s.mass_factor);
       for (int i = 0; i < m_; ++i) {
         const CableTrial trial = Trial(s, k, i);
         double e[internal::kMaxResidualsPerCable];
-        if (!Predict(trial, k, i, e)) {
+        internal::PlatformWrench w;
+        if (!Predict(trial, k, i, e, solve_gains_ ? &w : nullptr)) {
           *why = "pose " + std::to_string(k + 1) + ", cable " + std::to_string(i + 1) + ": no catenary for the trial";
           return false;
         }
+        statics.force_n += w.force_n;
+        statics.moment_n_m += w.moment_n_m;
+        // The catenary's tension at A, before the perturbed predictions below replace the warm start.
+        const double tension_a_n = WarmStart(k, i).tension_a_n;
         if (solve_offsets_) {
           // The sensors read the truth plus their offsets: the prediction of the reading carries them.
           e[0] += s.tension_offset[static_cast<std::size_t>(i)];
@@ -150,8 +173,28 @@ class Fit {
         for (int q = 0; solve_offsets_ && q < per_cable_; ++q) {
           (*jacobian)(Row(k, i, q), cable_column_[i][5 + q]) = Weighted(k, i, q, 1.0);
         }
+        // A gain enters its own tension row only, with derivative the tension.
+        if (solve_gains_) (*jacobian)(Row(k, i, 0), cable_column_[i][7]) = Weighted(k, i, 0, tension_a_n);
         for (int a = 0; a < pose_dof_; ++a) {
           if (!Column(trial, k, i, 5 + a, PoseColumn(k, a), jacobian, why)) return false;
+        }
+      }
+      if (statics_per_pose_ == 0) continue;
+      for (int a = 0; a < statics_per_pose_; ++a) (*residual)(StaticsRow(k, a)) = WeightedStatics(k, a, statics);
+      if (jacobian == nullptr) continue;
+      // Gravity's wrench is linear in the mass and turns with the platform (its moment about P).
+      const internal::PlatformWrench per_factor = Gravity(s, k, 1.0);
+      for (int a = 0; a < statics_per_pose_; ++a) {
+        (*jacobian)(StaticsRow(k, a), mass_column_) = WeightedStatics(k, a, per_factor);
+      }
+      for (int a = 3; a < pose_dof_; ++a) {
+        State plus = s, minus = s;
+        Rotate(&plus.poses[static_cast<std::size_t>(k)], a - 3, kAngleStepRad);
+        Rotate(&minus.poses[static_cast<std::size_t>(k)], a - 3, -kAngleStepRad);
+        const internal::PlatformWrench gp = Gravity(plus, k, s.mass_factor), gm = Gravity(minus, k, s.mass_factor);
+        for (int b = 0; b < statics_per_pose_; ++b) {
+          (*jacobian)(StaticsRow(k, b), PoseColumn(k, a)) +=
+              (WeightedStatics(k, b, gp) - WeightedStatics(k, b, gm)) / (2 * kAngleStepRad);
         }
       }
     }
@@ -170,7 +213,9 @@ class Fit {
         n.tension_offset[static_cast<std::size_t>(i)] += delta(cable_column_[i][5]);
         n.slope_offset[static_cast<std::size_t>(i)] += delta(cable_column_[i][6]);
       }
+      if (solve_gains_) n.gain[static_cast<std::size_t>(i)] += delta(cable_column_[i][7]);
     }
+    if (solve_gains_) n.mass_factor += delta(mass_column_);
     for (int k = 0; k < k_; ++k) {
       robot::Pose& p = n.poses[static_cast<std::size_t>(k)];
       for (int a = 0; a < 3; ++a) p.position_m(a) += delta(PoseColumn(k, a));
@@ -241,7 +286,7 @@ class Fit {
     const Eigen::VectorXd leverage = internal::Leverages(j);
     int worst = -1;
     double worst_t = 0;
-    for (int row = 0; row < rows_; ++row) {
+    for (int row = 0; row < sensor_rows_; ++row) {  // the statics are not measurements to reject
       if (!active_[static_cast<std::size_t>(row)]) continue;
       const double t = r(row) / std::sqrt(std::max(1 - leverage(row), 1e-12));
       if (worst < 0 || std::fabs(t) > std::fabs(worst_t)) {
@@ -269,6 +314,7 @@ class Fit {
       p.cable[c].axial_stiffness_factor = state_.factor[c];
       p.cable[c].tension_offset_n = state_.tension_offset[c];
       p.cable[c].slope_offset_rad = state_.slope_offset[c];
+      p.cable[c].tension_gain_error = state_.gain[c];
     }
     return p;
   }
@@ -279,12 +325,32 @@ class Fit {
  private:
   int Add(int cable, int slot) {
     static const char* const kSlot[] = {"exit point d", "exit point p",   "exit point z", "encoder zero",
-                                        "EA0 factor",   "tension offset", "slope offset"};
+                                        "EA0 factor",   "tension offset", "slope offset", "tension gain"};
     names_.push_back("cable " + std::to_string(cable + 1) + " " + kSlot[slot]);
     return static_cast<int>(names_.size()) - 1;
   }
   int PoseColumn(int k, int axis) const { return cable_unknowns_ + k * pose_dof_ + axis; }
   int Row(int k, int i, int q) const { return (k * m_ + i) * per_cable_ + q; }
+  int StaticsRow(int k, int axis) const { return sensor_rows_ + k * statics_per_pose_ + axis; }
+  double WeightedStatics(int k, int axis, const internal::PlatformWrench& w) const {
+    const double v = axis < 3 ? w.force_n(axis) : w.moment_n_m(axis - 3);
+    return v / sigma_[static_cast<std::size_t>(StaticsRow(k, axis))];
+  }
+  // Gravity's wrench on the carried body at pose k (about P), its mass `mass_factor` x the given body's.
+  internal::PlatformWrench Gravity(const State& s, int k, double mass_factor) const {
+    internal::PlatformWrench g;
+    if (!solve_gains_) return g;
+    const robot::Pose& p = s.poses[static_cast<std::size_t>(k)];
+    g.force_n = Vector3(0, 0, -mass_factor * options_.carried_body.mass_kg * nominal_.gravity_m_per_s2);
+    g.moment_n_m = (p.rotation * options_.carried_body.center_of_mass_m).cross(g.force_n);
+    return g;
+  }
+  static void Rotate(robot::Pose* p, int axis, double angle_rad) {
+    p->rotation = Eigen::AngleAxisd(angle_rad, Vector3::Unit(axis)).toRotationMatrix() * p->rotation;
+  }
+  catenary::CatenarySolution<double>& WarmStart(int k, int i) {
+    return warm_[static_cast<std::size_t>(k) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(i)];
+  }
   double Weighted(int k, int i, int q, double e) const {
     const int row = Row(k, i, q);
     return active_[static_cast<std::size_t>(row)] ? e / sigma_[static_cast<std::size_t>(row)] : 0.0;
@@ -297,14 +363,15 @@ class Fit {
 
   CableTrial Trial(const State& s, int k, int i) const {
     const std::size_t c = static_cast<std::size_t>(i);
-    return {nominal_.exit_point(i) + gauge_.basis * s.offset[c], s.zero[c], s.factor[c],
+    return {nominal_.exit_point(i) + gauge_.basis * s.offset[c], s.zero[c], s.factor[c], s.gain[c],
             s.poses[static_cast<std::size_t>(k)]};
   }
 
-  bool Predict(const CableTrial& t, int k, int i, double e[internal::kMaxResidualsPerCable]) {
-    return internal::PredictionError(
-        nominal_, options_.model, i, t, samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)],
-        &warm_[static_cast<std::size_t>(k) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(i)], e);
+  bool Predict(const CableTrial& t, int k, int i, double e[internal::kMaxResidualsPerCable],
+               internal::PlatformWrench* on_platform = nullptr) {
+    return internal::PredictionError(nominal_, options_.model, i, t,
+                                     samples_[static_cast<std::size_t>(k)].cable[static_cast<std::size_t>(i)],
+                                     &WarmStart(k, i), e, on_platform);
   }
 
   // The unknowns a catenary depends on, numbered for the finite differences (the offsets are not among them):
@@ -322,12 +389,20 @@ class Fit {
   bool Column(const CableTrial& t, int k, int i, int slot, int column, Eigen::MatrixXd* jacobian, std::string* why) {
     const double h = slot == 4 ? kFactorStep : slot >= 8 ? kAngleStepRad : kPositionStepM;
     double plus[internal::kMaxResidualsPerCable], minus[internal::kMaxResidualsPerCable];
-    if (!Predict(Perturbed(t, gauge_, slot, h), k, i, plus) || !Predict(Perturbed(t, gauge_, slot, -h), k, i, minus)) {
+    internal::PlatformWrench wp, wm;
+    internal::PlatformWrench* const want_p = solve_gains_ ? &wp : nullptr;
+    internal::PlatformWrench* const want_m = solve_gains_ ? &wm : nullptr;
+    if (!Predict(Perturbed(t, gauge_, slot, h), k, i, plus, want_p) ||
+        !Predict(Perturbed(t, gauge_, slot, -h), k, i, minus, want_m)) {
       *why = "pose " + std::to_string(k + 1) + ", cable " + std::to_string(i + 1) + ": no catenary near the trial";
       return false;
     }
     for (int q = 0; q < per_cable_; ++q) {
       (*jacobian)(Row(k, i, q), column) = Weighted(k, i, q, (plus[q] - minus[q]) / (2 * h));
+    }
+    // Every cable's wrench enters its pose's statics: a pose's column sums them.
+    for (int a = 0; a < statics_per_pose_; ++a) {
+      (*jacobian)(StaticsRow(k, a), column) += (WeightedStatics(k, a, wp) - WeightedStatics(k, a, wm)) / (2 * h);
     }
     return true;
   }
@@ -340,7 +415,10 @@ class Fit {
   int m_, k_, per_cable_, pose_dof_;
   bool solve_stiffness_;
   bool solve_offsets_;
+  bool solve_gains_;
+  int mass_column_ = -1;
   int cable_unknowns_ = 0;
+  int sensor_rows_ = 0, statics_per_pose_ = 0;
   int rows_ = 0;
   int cable_column_[robot::kMaxCables][kCableSlots] = {};
   std::vector<std::string> names_;
@@ -362,6 +440,17 @@ std::string CheckInput(const robot::RobotModel& nominal, const std::vector<PoseS
     return "encoder noise " + std::to_string(noise.encoder_m) + " m must be > 0 (it weights the straight fit)";
   }
   if (!(noise.encoder_m >= 0) || !std::isfinite(noise.encoder_m)) return "encoder noise must be finite and >= 0";
+  if (catenary && options.solve_gauge_gains) {
+    const double mass = options.carried_body.mass_kg;
+    if (!(mass > 0) || !std::isfinite(mass)) {
+      return "carried mass " + std::to_string(mass) + " kg must be > 0 to solve for the gauges' gains (the statics)";
+    }
+    if (!(options.statics_force_sigma_n > 0) || !(options.statics_moment_sigma_n_m > 0) ||
+        !std::isfinite(options.statics_force_sigma_n) || !std::isfinite(options.statics_moment_sigma_n_m)) {
+      return "statics sigmas " + std::to_string(options.statics_force_sigma_n) + " N, " +
+             std::to_string(options.statics_moment_sigma_n_m) + " N m: both must be finite and > 0";
+    }
+  }
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const PoseSamples& s = samples[k];
     const std::string where = "pose " + std::to_string(k + 1);
@@ -458,6 +547,7 @@ CalibrationResult Calibrate(const robot::RobotModel& nominal, const std::vector<
   result.status = s;
   result.message = s == Status::kOk ? "" : why;
   result.parameters = fit.Parameters();
+  result.carried_mass_factor = fit.state().mass_factor;
   result.poses = fit.state().poses;
   Eigen::VectorXd r;
   Eigen::MatrixXd j;
@@ -468,8 +558,8 @@ CalibrationResult Calibrate(const robot::RobotModel& nominal, const std::vector<
     for (int i = 0; i < nominal.cable_count; ++i) {
       for (int slot = 0; slot < kCableSlots; ++slot) columns[i][slot] = fit.CableColumn(i, slot);
     }
-    result.identifiability =
-        internal::Analyse(j, fit.names(), fit.cable_unknowns(), nominal.cable_count, columns, fit.gauge().basis);
+    result.identifiability = internal::Analyse(j, fit.names(), fit.cable_unknowns(), nominal.cable_count, columns,
+                                               fit.gauge().basis, fit.mass_column());
   }
   return result;
 }

@@ -68,6 +68,18 @@ CalibrationParameters TruthInGauge(const robot::RobotModel& file, const PlantTru
   return p;
 }
 
+// Every cable's exit point, encoder zero and EA0 factor in `r` within 1e-6 (m, m, relative) of the truth in
+// the gauge frame: what exact data must return.
+void ExpectTheTruthsCables(const CalibrationResult& r, const CalibrationParameters& expected, int cable_count) {
+  for (int i = 0; i < cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    const auto& got = r.parameters.cable[c];
+    EXPECT_LT((got.exit_point_m - expected.cable[c].exit_point_m).norm(), 1e-6) << "cable " << i + 1;
+    EXPECT_NEAR(got.encoder_zero_m, expected.cable[c].encoder_zero_m, 1e-6) << "cable " << i + 1;
+    EXPECT_NEAR(got.axial_stiffness_factor, expected.cable[c].axial_stiffness_factor, 1e-6) << "cable " << i + 1;
+  }
+}
+
 TEST(Calibration, ExactDataReturnsTheTruth) {
   const robot::RobotModel file = Cogiro();
   const PlantTruth truth = Truth(file);
@@ -77,13 +89,7 @@ TEST(Calibration, ExactDataReturnsTheTruth) {
   EXPECT_TRUE(r.outliers.empty());
   GaugeTransform t;
   const CalibrationParameters expected = TruthInGauge(file, truth, &t);
-  for (int i = 0; i < file.cable_count; ++i) {
-    const auto& got = r.parameters.cable[static_cast<std::size_t>(i)];
-    const auto& want = expected.cable[static_cast<std::size_t>(i)];
-    EXPECT_LT((got.exit_point_m - want.exit_point_m).norm(), 1e-6) << "cable " << i + 1;
-    EXPECT_NEAR(got.encoder_zero_m, want.encoder_zero_m, 1e-6) << "cable " << i + 1;
-    EXPECT_NEAR(got.axial_stiffness_factor, want.axial_stiffness_factor, 1e-6) << "cable " << i + 1;
-  }
+  ExpectTheTruthsCables(r, expected, file.cable_count);
   for (std::size_t k = 0; k < holds.size(); ++k) {
     EXPECT_LT((r.poses[k].position_m - t.Apply(holds[k].settled).position_m).norm(), 1e-6) << "pose " << k + 1;
   }
@@ -213,12 +219,10 @@ TEST(Calibration, SensorOffsetsAreSolvedWithTheRest) {
   ASSERT_EQ(r.status, Status::kOk) << r.message;
   GaugeTransform t;
   const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  ExpectTheTruthsCables(r, expected, file.cable_count);
   for (int i = 0; i < file.cable_count; ++i) {
     const std::size_t c = static_cast<std::size_t>(i);
     const auto& got = r.parameters.cable[c];
-    EXPECT_LT((got.exit_point_m - expected.cable[c].exit_point_m).norm(), 1e-6) << "cable " << i + 1;
-    EXPECT_NEAR(got.encoder_zero_m, expected.cable[c].encoder_zero_m, 1e-6) << "cable " << i + 1;
-    EXPECT_NEAR(got.axial_stiffness_factor, expected.cable[c].axial_stiffness_factor, 1e-6) << "cable " << i + 1;
     // Converged when a step moves the residuals by < 1e-9 sigma (2 N, 0.2 mrad): the offsets settle to ~1e-9 N
     // and ~1e-13 rad (measured 2e-9 N, 1.4e-14 rad); the bounds leave three orders for the platform's libm.
     EXPECT_NEAR(got.tension_offset_n, truth.sensor_bias[c].tension_offset_n, 1e-6) << "cable " << i + 1;
@@ -229,6 +233,101 @@ TEST(Calibration, SensorOffsetsAreSolvedWithTheRest) {
   const CalibrationResult blind = Calibrate(file, samples, kNoise);
   ASSERT_FALSE(blind.outliers.empty());
   EXPECT_GT(std::fabs(blind.outliers[0].normalized_residual), 5);
+}
+
+// The envelope's gauge gains (+-1 %) and offsets, different per cable, and a carried mass 4 % above the
+// one the fit is given: what the platform's statics are for.
+PlantTruth TruthWithGains(const robot::RobotModel& file) {
+  PlantTruth truth = Truth(file);
+  for (int i = 0; i < file.cable_count; ++i) {
+    SensorBias& b = truth.sensor_bias[static_cast<std::size_t>(i)];
+    b.tension_gain_error = (i % 2 == 0 ? 0.01 : -0.01) * (1 - 0.1 * i);
+    b.tension_offset_n = 30.0 - 7.5 * i;
+    b.slope_offset_rad = (i % 2 == 0 ? 2e-3 : -1.5e-3) + 1e-4 * i;
+  }
+  truth.body.mass_kg = 520;
+  return truth;
+}
+
+CalibrationOptions GainOptions(const robot::RobotModel& file) {
+  CalibrationOptions options;
+  options.solve_sensor_offsets = true;
+  options.solve_gauge_gains = true;
+  options.carried_body = file.platform;
+  options.carried_body.mass_kg = 500;
+  return options;
+}
+
+TEST(Calibration, GaugeGainsAreSolvedWithThePlatformsStatics) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = TruthWithGains(file);
+  const std::vector<PoseSamples> samples = SamplesOf(Holds(file, truth, SensorNoise{0, 0, 0}));
+  const CalibrationResult r = Calibrate(file, samples, kNoise, GainOptions(file));
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  EXPECT_TRUE(r.outliers.empty());
+  GaugeTransform t;
+  const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  ExpectTheTruthsCables(r, expected, file.cable_count);
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    const auto& got = r.parameters.cable[c];
+    EXPECT_NEAR(got.tension_gain_error, truth.sensor_bias[c].tension_gain_error, 1e-6) << "cable " << i + 1;
+    EXPECT_NEAR(got.tension_offset_n, truth.sensor_bias[c].tension_offset_n, 1e-6) << "cable " << i + 1;
+    EXPECT_GT(r.identifiability.tension_gain_sigma[c], 0);
+  }
+  EXPECT_NEAR(r.carried_mass_factor, 520.0 / 500.0, 1e-6);
+  EXPECT_GT(r.identifiability.carried_mass_factor_sigma, 0);
+  // Without the gains and the statics the same data puts each gain into its cable's EA0 (the fit's EA0 is
+  // EA0 x (1 + gain)): a bias of about the gain, here up to 1 %.
+  CalibrationOptions blind = GainOptions(file);
+  blind.solve_gauge_gains = false;
+  const CalibrationResult b = Calibrate(file, samples, kNoise, blind);
+  ASSERT_EQ(b.status, Status::kOk) << b.message;
+  double worst = 0;
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    worst = std::max(
+        worst, std::fabs(b.parameters.cable[c].axial_stiffness_factor / expected.cable[c].axial_stiffness_factor - 1));
+  }
+  EXPECT_GT(worst, 0.005);
+}
+
+TEST(Calibration, NoisyGainsLieWithinThePredictedSigmas) {
+  const robot::RobotModel file = Cogiro();
+  const PlantTruth truth = TruthWithGains(file);
+  const CalibrationResult r = Calibrate(file, SamplesOf(Holds(file, truth, kNoise, 3)), kNoise, GainOptions(file));
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  GaugeTransform t;
+  const CalibrationParameters expected = TruthInGauge(file, truth, &t);
+  const Identifiability& id = r.identifiability;
+  for (int i = 0; i < file.cable_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    const auto& got = r.parameters.cable[c];
+    const std::string cable = "cable " + std::to_string(i + 1);
+    EXPECT_LE(std::fabs(got.tension_gain_error - truth.sensor_bias[c].tension_gain_error), 3 * id.tension_gain_sigma[c])
+        << cable;
+    EXPECT_LE(std::fabs(got.axial_stiffness_factor - expected.cable[c].axial_stiffness_factor),
+              3 * id.axial_stiffness_factor_sigma[c])
+        << cable;
+    EXPECT_LE(std::fabs(got.encoder_zero_m - expected.cable[c].encoder_zero_m), 3 * id.encoder_zero_sigma_m[c])
+        << cable;
+  }
+  EXPECT_LE(std::fabs(r.carried_mass_factor - 520.0 / 500.0), 3 * id.carried_mass_factor_sigma);
+}
+
+TEST(Calibration, GainsWithoutACarriedMassAreRefusedNamingIt) {
+  const robot::RobotModel file = Cogiro();
+  const std::vector<PoseSamples> samples = SamplesOf(Holds(file, Truth(file), SensorNoise{0, 0, 0}));
+  CalibrationOptions options = GainOptions(file);
+  options.carried_body.mass_kg = 0;
+  CalibrationResult r = Calibrate(file, samples, kNoise, options);
+  EXPECT_EQ(r.status, Status::kBadInput);
+  EXPECT_NE(r.message.find("carried mass 0.000000 kg"), std::string::npos) << r.message;
+  options = GainOptions(file);
+  options.statics_moment_sigma_n_m = 0;
+  r = Calibrate(file, samples, kNoise, options);
+  EXPECT_EQ(r.status, Status::kBadInput);
+  EXPECT_NE(r.message.find("statics sigmas 0.100000 N, 0.000000 N m"), std::string::npos) << r.message;
 }
 
 TEST(Calibration, TheHoldsInformationPredictsTheFitsSigmas) {

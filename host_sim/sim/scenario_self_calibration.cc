@@ -48,14 +48,17 @@ bool ReadGaugeOffsets(const Object& o, SelfCalibrationConfig* c, std::string* er
     *error = std::string(kPrefix) + "'plant_gauge_offsets' must be an object";
     return false;
   }
-  const Object go(*g, std::string(kPrefix) + "plant_gauge_offsets: ", {"seed", "tension_max_n", "slope_max_rad"});
+  const Object go(*g, std::string(kPrefix) + "plant_gauge_offsets: ",
+                  {"seed", "tension_max_n", "slope_max_rad", "tension_gain_max"});
   double seed = static_cast<double>(c->offset_seed);
   if (!go.RefuseUnknownKeys(error) ||
       !Numbers(go,
                {{"seed", &seed, 0, 1e15, false},
                 // The envelope's are 30 N and 2 mrad; a gauge offset beyond 1 kN or 0.1 rad is a broken gauge.
                 {"tension_max_n", &c->tension_offset_max_n, 0, 1000, false},
-                {"slope_max_rad", &c->slope_offset_max_rad, 0, 0.1, false}},
+                {"slope_max_rad", &c->slope_offset_max_rad, 0, 0.1, false},
+                // The envelope's is 1 %; beyond 50 % a gauge measures something else.
+                {"tension_gain_max", &c->tension_gain_max, 0, 0.5, false}},
                error)) {
     return false;
   }
@@ -77,7 +80,7 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
   const Object o(j, kPrefix,
                  {"poses", "candidate_box_m", "candidate_grid", "candidate_tilt_deg", "tension_margin_n", "hold_s",
                   "settle_s", "speed_m_per_s", "held_out", "held_out_box_m", "held_out_tilt_deg", "held_out_seed",
-                  "solve_sensor_offsets", "max_iterations", "plant_gauge_offsets"});
+                  "solve_sensor_offsets", "solve_gauge_gains", "max_iterations", "plant_gauge_offsets"});
   if (!o.RefuseUnknownKeys(error)) return false;
   SelfCalibrationConfig c;
   double poses = c.poses, held_out = c.held_out, seed = static_cast<double>(c.held_out_seed);
@@ -118,12 +121,15 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
              " s must be shorter than hold_s = " + Format(c.hold_s) + " s (no part of the hold would be averaged)";
     return false;
   }
-  if (const Json* b = o.Get("solve_sensor_offsets")) {
-    if (!b->is_boolean()) {
-      *error = std::string(kPrefix) + "'solve_sensor_offsets' must be true or false";
-      return false;
+  for (auto [name, flag] : {std::pair<const char*, bool*>{"solve_sensor_offsets", &c.solve_sensor_offsets},
+                            {"solve_gauge_gains", &c.solve_gauge_gains}}) {
+    if (const Json* b = o.Get(name)) {
+      if (!b->is_boolean()) {
+        *error = std::string(kPrefix) + "'" + name + "' must be true or false, not " + b->dump().substr(0, 60);
+        return false;
+      }
+      *flag = b->get<bool>();
     }
-    c.solve_sensor_offsets = b->get<bool>();
   }
   c.poses = static_cast<int>(poses);
   c.held_out = static_cast<int>(held_out);

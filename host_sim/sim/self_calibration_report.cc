@@ -17,7 +17,7 @@ double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_el
 Json MaxOrNull(const std::vector<double>& v, double scale) { return v.empty() ? Json(nullptr) : Json(Max(v) * scale); }
 
 struct Sigmas {
-  double exit_point_m = 0, encoder_zero_m = 0, axial_stiffness = 0;
+  double exit_point_m = 0, encoder_zero_m = 0, axial_stiffness = 0, tension_gain = 0;
 };
 
 Sigmas LargestSigmas(const cal::Identifiability& id, int m) {
@@ -27,6 +27,7 @@ Sigmas LargestSigmas(const cal::Identifiability& id, int m) {
     s.exit_point_m = std::max(s.exit_point_m, id.exit_point_sigma_m[k].norm());
     s.encoder_zero_m = std::max(s.encoder_zero_m, id.encoder_zero_sigma_m[k]);
     s.axial_stiffness = std::max(s.axial_stiffness, id.axial_stiffness_factor_sigma[k]);
+    s.tension_gain = std::max(s.tension_gain, id.tension_gain_sigma[k]);
   }
   return s;
 }
@@ -40,11 +41,22 @@ std::string Mm(const std::vector<double>& v) {
 
 }  // namespace
 
+double SelfCalibrationRun::GainErrorMax() const {
+  double e = 0;
+  for (int i = 0; config_.solve_gauge_gains && i < m_; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    e = std::max(
+        e, std::fabs(catenary_.parameters.cable[k].tension_gain_error - truth_.sensor_bias[k].tension_gain_error));
+  }
+  return e;
+}
+
 std::string SelfCalibrationRun::ReportJson() const {
   const bool solved = catenary_.status == cal::Status::kOk;
   const bool straight_ok = straight_.status == cal::Status::kOk;
   const Sigmas sigma = LargestSigmas(catenary_.identifiability, m_);
   double offset_error_n = 0, slope_offset_error_rad = 0;
+  const double gain_error = GainErrorMax();
   for (int i = 0; solved && config_.solve_sensor_offsets && i < m_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     offset_error_n = std::max(offset_error_n, std::fabs(catenary_.parameters.cable[k].tension_offset_n -
@@ -80,6 +92,12 @@ std::string SelfCalibrationRun::ReportJson() const {
   if (config_.solve_sensor_offsets) {
     j["tension_offset_error_max_n"] = solved_or_null(offset_error_n);
     j["slope_offset_error_max_mrad"] = solved_or_null(slope_offset_error_rad * 1e3);
+  }
+  if (config_.solve_gauge_gains) {
+    j["tension_gain_sigma_max"] = solved_or_null(sigma.tension_gain);
+    j["tension_gain_error_max"] = solved_or_null(gain_error);
+    j["carried_mass_factor"] = solved_or_null(catenary_.carried_mass_factor);
+    j["carried_mass_factor_sigma"] = solved_or_null(catenary_.identifiability.carried_mass_factor_sigma);
   }
   Json outliers = Json::array();
   for (const cal::Outlier& o : catenary_.outliers) outliers.push_back(o.Describe());
@@ -129,6 +147,15 @@ std::string SelfCalibrationRun::ReportText() const {
                   errors_.exit_point_max_m * 1e3, errors_.encoder_zero_max_m * 1e3, errors_.axial_stiffness_max * 100,
                   sigma.exit_point_m * 1e3, sigma.encoder_zero_m * 1e3, sigma.axial_stiffness * 100);
     o << line;
+    if (config_.solve_gauge_gains) {
+      const double gain_error = GainErrorMax();
+      std::snprintf(line, sizeof line,
+                    "  gauge gains from the platform's statics: %.3f %% (max error; predicted sigma %.3f %%); "
+                    "carried mass factor %.5f (sigma %.5f)\n",
+                    gain_error * 100, sigma.tension_gain * 100, catenary_.carried_mass_factor,
+                    catenary_.identifiability.carried_mass_factor_sigma);
+      o << line;
+    }
   }
   o << "  static error at " << held_out_before_.size() << " held-out poses: before " << Mm(before_m_) << ", after "
     << Mm(after_m_) << " (forward statics: " << Mm(after_statics_m_) << "); straight-cable fit "

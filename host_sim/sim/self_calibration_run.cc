@@ -28,10 +28,13 @@ cal::SensorNoise HoldNoise(const Scenario& s, const robot::RobotModel& file, int
                           std::hypot(quantum_m, 1e-5) / std::sqrt(12.0)};
 }
 
-cal::CalibrationOptions SolverOptions(const SelfCalibrationConfig& c) {
+// `body`: what the coordinator plans with (the solver finds its mass's factor when it solves the gains).
+cal::CalibrationOptions SolverOptions(const SelfCalibrationConfig& c, const robot::MassProperties& body) {
   cal::CalibrationOptions o;
   o.max_iterations = c.max_iterations;
   o.solve_sensor_offsets = c.solve_sensor_offsets;
+  o.solve_gauge_gains = c.solve_gauge_gains;
+  o.carried_body = body;
   return o;
 }
 
@@ -62,8 +65,8 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
                                config_.candidate_tilt_deg * M_PI / 180, config_.tension_margin_n});
   feasible_candidates_ = candidates.size();
   cal::PoseSelection selection;
-  if (!cal::SelectPoses(file, body_, candidates, config_.poses, design_noise_, SolverOptions(config_), &selection,
-                        error)) {
+  if (!cal::SelectPoses(file, body_, candidates, config_.poses, design_noise_, SolverOptions(config_, body_),
+                        &selection, error)) {
     *error = "self_calibration: choosing " + std::to_string(config_.poses) + " poses: " + *error;
     return false;
   }
@@ -103,7 +106,7 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
   second_rows_ = PathThrough(held_out.back(), 1.0, &held_out_after_, config_, scenario->limits, planner, via);
   // The plant's gauges (a truth like plant_errors): each its own offsets, on the scenario's noise.
   Random random(StreamSeed(config_.offset_seed, 0, 77));
-  if (config_.tension_offset_max_n > 0 || config_.slope_offset_max_rad > 0) {
+  if (config_.tension_offset_max_n > 0 || config_.slope_offset_max_rad > 0 || config_.tension_gain_max > 0) {
     scenario->per_winch_sensors = true;
     for (int i = 0; i < m_; ++i) {
       WinchSensorTruth& w = scenario->winch_sensors[static_cast<std::size_t>(i)];
@@ -111,6 +114,11 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
       w.slope = scenario->sensors.slope;
       w.tension.offset = config_.tension_offset_max_n * (2 * random.Uniform() - 1);
       w.slope.offset = config_.slope_offset_max_rad * (2 * random.Uniform() - 1);
+    }
+    // After every offset, so that a seed's offsets do not depend on whether the gains are drawn.
+    for (int i = 0; i < m_; ++i) {
+      scenario->winch_sensors[static_cast<std::size_t>(i)].tension.gain_error =
+          config_.tension_gain_max * (2 * random.Uniform() - 1);
     }
   }
   scenario_ = *scenario;
@@ -138,6 +146,7 @@ void SelfCalibrationRun::SetTruth(const robot::RobotModel& plant_robot, const Sc
     if (scenario.per_winch_sensors) {
       truth_.sensor_bias[k].tension_offset_n = scenario.winch_sensors[k].tension.offset;
       truth_.sensor_bias[k].slope_offset_rad = scenario.winch_sensors[k].slope.offset;
+      truth_.sensor_bias[k].tension_gain_error = scenario.winch_sensors[k].tension.gain_error;
     }
     length_at_zero_m_[k] = length_at_zero_m[i];
     exits.cable[k].exit_point_m = plant_robot.exit_point(i);
@@ -218,10 +227,11 @@ void SelfCalibrationRun::Solve() {
         samples_per_hold_min_ == 0 ? h.feedback_samples : std::min(samples_per_hold_min_, h.feedback_samples);
   }
   noise_ = HoldNoise(scenario_, file_, samples_per_hold_min_);
-  catenary_ = cal::Calibrate(file_, samples, noise_, SolverOptions(config_));
-  cal::CalibrationOptions straight = SolverOptions(config_);
+  catenary_ = cal::Calibrate(file_, samples, noise_, SolverOptions(config_, body_));
+  cal::CalibrationOptions straight = SolverOptions(config_, body_);
   straight.model = cal::CableModel::kStraight;
   straight.solve_sensor_offsets = false;
+  straight.solve_gauge_gains = false;
   straight.max_outliers = 0;  // its misfit is the model's, not the data's
   straight_ = cal::Calibrate(file_, samples, noise_, straight);
   before_m_ = StaticErrors(held_out_before_);

@@ -34,13 +34,15 @@ struct SensorNoise {
 // Per cable, what the calibration finds: its exit point, its encoder's zero error (the same sense as the
 // plant's: > 0 reads more cable than there is) and its EA0 as a factor on the robot file's; when the fit
 // solves for them (CalibrationOptions::solve_sensor_offsets), its tension gauge's and slope sensor's offsets
-// (the reading minus the truth).
+// (the reading minus the truth); when it solves for the gains (CalibrationOptions::solve_gauge_gains), its
+// tension gauge's gain error (the gauge reads (1 + gain error) x the tension).
 struct CableCalibration {
   robot::Vector3 exit_point_m = robot::Vector3::Zero();
   double encoder_zero_m = 0;
   double axial_stiffness_factor = 1;
   double tension_offset_n = 0;
   double slope_offset_rad = 0;
+  double tension_gain_error = 0;
 };
 
 struct CalibrationParameters {

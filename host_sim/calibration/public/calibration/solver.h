@@ -3,7 +3,11 @@
 // (host_sim/catenary). Each held pose gives per cable two residuals, the measured minus the predicted
 // tension and slope at A, each divided by its sensor's noise; the prediction is the catenary of unstrained
 // length (encoder length - zero) between the exit point and the pose's attachment point, with EA0 x factor.
-// The carried mass is not used: the poses are free, so a mass error biases nothing. The same engine fits
+// By default the carried mass is not used: the poses are free, so a mass error biases nothing. With the
+// gauges' gains as unknowns (CalibrationOptions::solve_gauge_gains) each pose also gives the platform's
+// statics, the predicted catenaries' wrench plus gravity's, which must vanish at rest: they fix each
+// tension's scale, which the gauges alone cannot (a gain and EA0 change the tensions alike); the carried
+// mass is then an unknown too (a factor on the given body's), so its error still biases nothing. The same engine fits
 // straight elastic cables (what the literature assumes): one residual per cable, the chord minus the encoder
 // length stretched by the measured tension, (L - e)(1 + T / EA).
 //
@@ -42,6 +46,15 @@ struct CalibrationOptions {
   // change the tensions alike and only the slopes' sag (~16 urad per % of gain on CoGiRo) tells them apart; the fit
   // reports EA0 x (1 + gain error).
   bool solve_sensor_offsets = false;
+  // Per cable, the tension gauge's gain error as an unknown, with the platform's statics at every pose (6
+  // residuals, 3 for a point mass) and the carried mass's factor as one more unknown (the elastic-catenary
+  // fit only). The statics hold to the plant's rest: their sigmas are the residual wrench a hold's mean
+  // leaves (its platform still swinging, the quasi-static cables' error), far below what the tensions'
+  // noise puts through them (~8 x 0.6 N per 1 s hold).
+  bool solve_gauge_gains = false;
+  robot::MassProperties carried_body;  // what the cables carry at the holds (solve_gauge_gains): mass > 0
+  double statics_force_sigma_n = 0.1;
+  double statics_moment_sigma_n_m = 0.1;
   // EA0's factor per cable as an unknown (robots with a finite EA0). Off where EA0 is an assumption the data
   // cannot test (the camera robot: 0.3 mm of stretch on 100 m at 300 N with EA0 = 1e8 N).
   bool solve_axial_stiffness = true;
@@ -61,6 +74,8 @@ struct Identifiability {
   std::array<double, robot::kMaxCables> axial_stiffness_factor_sigma{};
   std::array<double, robot::kMaxCables> tension_offset_sigma_n{};  // 0 when not solved for
   std::array<double, robot::kMaxCables> slope_offset_sigma_rad{};
+  std::array<double, robot::kMaxCables> tension_gain_sigma{};  // 0 when not solved for
+  double carried_mass_factor_sigma = 0;                        // 0 when not solved for
   std::vector<Correlation> largest_correlations;  // among the cable parameters, largest |coefficient| first
 };
 
@@ -76,6 +91,7 @@ struct CalibrationResult {
   Status status = Status::kBadInput;
   std::string message;
   CalibrationParameters parameters;  // in the gauge frame (gauge.h)
+  double carried_mass_factor = 1;    // the carried mass over CalibrationOptions::carried_body's (gains solved)
   std::vector<robot::Pose> poses;
   Identifiability identifiability;
   std::vector<Outlier> outliers;

@@ -28,10 +28,13 @@ struct SelfCalibrationConfig {
   double held_out_tilt_deg = 3;
   std::uint64_t held_out_seed = 1001;
   bool solve_sensor_offsets = true;
+  // The gauges' gains as unknowns, with the platform's statics at every hold (calibration/solver.h).
+  bool solve_gauge_gains = false;
   int max_iterations = 100;
   // The plant's gauges: each tension gauge's offset uniform in +-tension_offset_max_n, each slope sensor's in
-  // +-slope_offset_max_rad, drawn from offset_seed (the robustness envelope's: 30 N, 2 mrad).
-  double tension_offset_max_n = 0, slope_offset_max_rad = 0;
+  // +-slope_offset_max_rad, each tension gauge's gain error in +-tension_gain_max, drawn from offset_seed
+  // (the robustness envelope's: 30 N, 2 mrad, 0.01).
+  double tension_offset_max_n = 0, slope_offset_max_rad = 0, tension_gain_max = 0;
   std::uint64_t offset_seed = 1;
 };
 
