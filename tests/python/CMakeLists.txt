@@ -20,4 +20,4 @@ add_test(NAME python_sweep
          COMMAND ${CDPR_PYTHON3} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python_sweep PROPERTIES LABELS "python" TIMEOUT 300 ENVIRONMENT
-  "${cdpr_python_test_environment}")
+  "${cdpr_python_test_environment};CDPR_SELF_CALIBRATION=$<TARGET_FILE:self_calibration>")

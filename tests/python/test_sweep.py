@@ -1,6 +1,8 @@
 """cdpr.sweep: the same frame from a plain loop, a LocalCluster of 2 workers and a scheduler with two workers
 started as separate processes (as on two machines), all on 127.0.0.1; a failing sample keeps its error; an
-unknown override is refused before anything runs."""
+unknown override is refused before anything runs; the self-calibration study's draws are the tool's own runs, and
+a draw the tool refuses keeps its reason and fails the study."""
+import json
 import os
 import re
 import subprocess
@@ -145,3 +147,38 @@ def test_the_local_cluster_listens_on_loopback_only():
     assert listening, ports
     assert all(a == loopback4 for a, _ in listening), listening
     assert {p for _, p in listening} == ports, (ports, listening)
+
+
+def _sweep_calibration(tmp_path, *args):
+    return subprocess.run([sys.executable, "-m", "cdpr.sweep", "calibration", "--out", str(tmp_path), *args],
+                          capture_output=True, text=True, timeout=240,
+                          env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}, check=False)
+
+
+def test_calibration_draws_on_two_workers_are_the_tools_own(tmp_path):
+    # Each draw on the cluster is one run of the tool: its fields are those of the tool run by hand.
+    tool = os.environ["CDPR_SELF_CALIBRATION"]
+    run = _sweep_calibration(tmp_path, "--draws", "3", "--first-seed", "4", "--workers", "2", "--tool", tool,
+                             "--", "--held-out", "5")
+    assert run.returncode == 0, run.stdout + run.stderr
+    import pandas  # noqa: PLC0415 - the sweep's own dependency
+    frame = pandas.read_csv(tmp_path / "draws.csv", keep_default_na=False, float_precision="round_trip")
+    assert list(frame["seed"]) == [4, 5, 6]
+    for k, seed in enumerate((4, 5, 6)):
+        by_hand = subprocess.run([tool, "--seed", str(seed), "--json", "--held-out", "5"], capture_output=True,
+                                 text=True, check=True)
+        want = json.loads(by_hand.stdout)["calibration"]
+        assert frame.loc[k, "status"] == want["status"] == "ok"
+        assert frame.loc[k, "error"] == ""
+        for field in ("exit_point_error_max_mm", "encoder_zero_error_max_mm", "axial_stiffness_error_max",
+                      "verification_dX_max_mm_after"):
+            assert float(frame.loc[k, field]) == want[field], (seed, field)  # CSV keeps a double's 17 digits
+    assert "3 draws, 3 solved" in (tmp_path / "summary.md").read_text()
+
+
+def test_a_calibration_draw_the_tool_refuses_keeps_its_reason_and_fails_the_sweep(tmp_path):
+    run = _sweep_calibration(tmp_path, "--draws", "2", "--serial", "--tool", os.environ["CDPR_SELF_CALIBRATION"],
+                             "--", "--hold-samples", "0")
+    assert run.returncode == 1, run.stdout + run.stderr
+    assert run.stdout.count("--hold-samples '0' must be a number in [1, 1e+06]") == 2, run.stdout
+    assert "2 with an error" in run.stdout

@@ -1,4 +1,4 @@
-"""The studies of cdpr.sweep and its command line (python3 -m cdpr.sweep montecarlo|grid|workspace|benchmark,
+"""The studies of cdpr.sweep and its command line (python3 -m cdpr.sweep montecarlo|calibration|grid|workspace|benchmark,
 docs/sweeps.md): each maps its items over the cluster with cdpr.sweep's engine, then writes CSV and PNG."""
 import argparse
 import itertools
@@ -47,6 +47,24 @@ def montecarlo(seeds, robot_key, client=None, n_workers=None, scripts_dir=None):
     rows = map_ordered(_sweep_tasks.montecarlo_row, [(s, robot_key, scripts) for s in seeds], client, n_workers,
                        label="montecarlo", error_row=error_row)
     return rows, mc, robot
+
+
+def calibration(seeds, tool, extra, client=None, n_workers=None, scripts_dir=None):
+    """The self-calibration Monte Carlo of scripts/calibration_montecarlo.py, one tool process per draw on the
+    cluster: (rows in the seeds' order, the module)."""
+    scripts = _scripts_dir(scripts_dir)
+    mc = _sweep_tasks._calibration_module(scripts)
+    tool = str(tool or mc.TOOL)
+    if not os.path.exists(tool):
+        raise SystemExit(f"cdpr.sweep calibration: --tool {tool}: not found (cmake --build build/host --target "
+                         "self_calibration)")
+
+    def error_row(item, text):
+        return {"seed": item[0], "status": "error", "error": text}
+
+    rows = map_ordered(_sweep_tasks.calibration_row, [(s, tool, list(extra), scripts) for s in seeds], client,
+                       n_workers, label="calibration", error_row=error_row)
+    return rows, mc
 
 
 def workspace_points(robot_name, grid, margin):
@@ -198,6 +216,29 @@ def _main_montecarlo(a):
     return 0 if ev.passed else 1
 
 
+def _main_calibration(a):
+    seeds = list(range(a.first_seed, a.first_seed + a.draws))
+    out = a.out or os.path.join("out", "sweeps", "calibration")
+    os.makedirs(out, exist_ok=True)
+    extra = [x for x in a.rest if x != "--"]
+    start = time.monotonic()
+    rows, mc = calibration(seeds, a.tool, extra, _client_of(a), a.workers, a.scripts)
+    wall_s = time.monotonic() - start
+    pd.DataFrame(rows).to_csv(os.path.join(out, "draws.csv"), index=False)
+    errors = [f"seed {r['seed']}: {r['error']}" for r in rows if r.get("error")]
+    ran = [r for r in rows if not r.get("error")]
+    lines = mc.summary_lines(ran) if ran else []
+    command = "python3 -m cdpr.sweep " + shlex.join(a.argv)
+    with open(os.path.join(out, "summary.md"), "w", encoding="utf-8") as f:
+        f.write(f"Produced by `{command}` ({len(rows)} draws in {wall_s:.0f} s on {_describe(a)}).\n\n```\n")
+        f.write("\n".join(lines + errors) + "\n```\n")
+    print("\n".join(lines + errors))
+    unsolved = sum(1 for r in ran if r["status"] != "ok")
+    print(f"\n{len(rows)} draws in {wall_s:.0f} s on {_describe(a)}, {len(errors)} with an error, {unsolved} not "
+          f"solved; {out}/draws.csv, {out}/summary.md")
+    return 0 if not errors and unsolved == 0 else 1
+
+
 def _main_grid(a):
     samples = grid_samples(a.param)
     out = a.out or os.path.join("out", "sweeps", "grid")
@@ -313,7 +354,7 @@ def parse_args(argv):
     p = argparse.ArgumentParser(prog="python3 -m cdpr.sweep", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="study", required=True)
     parsers = {}
-    for name in ("montecarlo", "grid", "workspace", "benchmark"):
+    for name in ("montecarlo", "calibration", "grid", "workspace", "benchmark"):
         q = sub.add_parser(name)
         q.add_argument("--out")
         if name != "benchmark":
@@ -326,6 +367,13 @@ def parse_args(argv):
     parsers["montecarlo"].add_argument("--samples", type=int, required=True)
     parsers["montecarlo"].add_argument("--first-seed", type=int, default=1)
     parsers["montecarlo"].add_argument("--scripts", help="the checkout's scripts/ (default: this build's)")
+    parsers["calibration"].add_argument("--draws", type=int, required=True)
+    parsers["calibration"].add_argument("--first-seed", type=int, default=1)
+    parsers["calibration"].add_argument("--tool", help="the self_calibration executable (default: this checkout's "
+                                        "build/host one)")
+    parsers["calibration"].add_argument("--scripts", help="the checkout's scripts/ (default: this build's)")
+    parsers["calibration"].add_argument("rest", nargs=argparse.REMAINDER,
+                                        help="-- then self_calibration's options (docs/calibration.md)")
     parsers["grid"].add_argument("--scenario", default="cogiro-trajectory")
     parsers["grid"].add_argument("--param", action="append", required=True)
     parsers["workspace"].add_argument("--robot", required=True, help="cogiro | camera_robot | a robot JSON file")
@@ -342,7 +390,7 @@ def parse_args(argv):
     a.argv = list(argv)
     if a.study == "benchmark":
         a.serial, a.scheduler, a.workers = False, None, None
-    for key in ("samples", "workers"):
+    for key in ("samples", "workers", "draws"):
         if getattr(a, key, None) is not None and getattr(a, key) < 1:
             p.error(f"--{key} {getattr(a, key)}: want >= 1")
     return a
@@ -357,5 +405,5 @@ def main(argv=None):
         return 2
 
 
-_STUDIES = {"montecarlo": _main_montecarlo, "grid": _main_grid, "workspace": _main_workspace,
+_STUDIES = {"montecarlo": _main_montecarlo, "calibration": _main_calibration, "grid": _main_grid, "workspace": _main_workspace,
             "benchmark": _main_benchmark}

@@ -57,6 +57,25 @@ def _montecarlo_module(scripts_dir):
     return robustness_montecarlo
 
 
+def _calibration_module(scripts_dir):
+    if scripts_dir not in sys.path:
+        sys.path.insert(0, scripts_dir)
+    import calibration_montecarlo  # noqa: PLC0415 - from the checkout, found at run time
+    return calibration_montecarlo
+
+
+def calibration_row(seed, tool, extra, scripts_dir):
+    """One self-calibration draw as scripts/calibration_montecarlo.py makes it (the tool's "calibration"
+    object), with its seed and error ("" when it ran)."""
+    try:
+        row = _calibration_module(scripts_dir).draw(tool, seed, extra)
+    except Exception as e:  # noqa: BLE001 - the draw's row keeps the reason
+        return {"seed": seed, "status": "error", "error": error_text(e)}
+    flat = {}
+    _flatten("", row, flat)
+    return {"seed": seed, **flat, "error": ""}
+
+
 def montecarlo_row(seed, robot_key, scripts_dir):
     """One tolerance draw in both feedback modes, in this process, as robustness_montecarlo.make_row makes it
     from cdpr_sim runs (same columns, same targets)."""
