@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""The self-calibration run (cdpr_sim --scenario cogiro-self-calibration) on other draws of the plant's truth:
-the built-in scenario with plant_errors' seed and its gauge offsets' seed both set to N, for each N asked; one
-row per seed and the count within the issue's targets (docs/calibration.md, "The run in the simulator").
+"""The self-calibration run (cdpr_sim --scenario cogiro-self-calibration) on other draws of the plant's truth
+and the sensors' noise: the built-in scenario with plant_errors' seed and its gauge offsets' seed set to N and
+the run's noise seed (cdpr_sim --seed) too, for each N asked; one row per seed and the count within the issue's
+targets (docs/calibration.md, "The run in the simulator"). Without the noise seed every draw would share one
+noise realisation, and the fit's noise-driven errors would repeat from draw to draw.
 
   /usr/bin/python3 scripts/self_calibration_seeds.py [--cdpr-sim PATH] [--tension-margin-n N] [--hold-s S] 1 2 3
 
@@ -38,7 +40,8 @@ def run(cdpr_sim, seed, margin_n, hold_s, work):
     path = os.path.join(work, "seed-%d.json" % seed)
     with open(path, "w") as f:
         json.dump(s, f)
-    out = subprocess.run([cdpr_sim, "--scenario", path, "--json", "--quiet", "--out", os.path.join(work, str(seed))],
+    out = subprocess.run([cdpr_sim, "--scenario", path, "--seed", str(seed), "--json", "--quiet", "--out",
+                          os.path.join(work, str(seed))],
                          capture_output=True, text=True, check=False)
     try:
         return out.returncode, json.loads(out.stdout)

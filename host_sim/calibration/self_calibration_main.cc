@@ -9,7 +9,7 @@
 //                    [--grid nx,ny,nz] [--tilt-deg D] [--internal-force-levels-n a,b,...]
 //                    [--tension-offset-n MAX] [--tension-gain-error MAX] [--slope-offset-rad MAX]
 //                    [--solve-sensor-offsets] [--solve-gauge-gains] [--select K] [--held-out-box x0,y0,z0,x1,y1,z1]
-//                    [--axial-stiffness-n EA0] [--fixed-axial-stiffness]
+//                    [--axial-stiffness-n EA0] [--fixed-axial-stiffness] [--design-for-static-error]
 // --axial-stiffness-n gives a robot file without EA0 (the camera robot's inextensible cables) one, as a
 // scenario's "axial_stiffness_n" does; --fixed-axial-stiffness leaves EA0 out of the unknowns.
 // --select K holds at K poses chosen from the candidates of --box, --grid and --tilt-deg (each position level
@@ -66,6 +66,7 @@ struct Options {
   double tension_offset_n = 0, tension_gain_error = 0, slope_offset_rad = 0;
   bool solve_sensor_offsets = false;
   bool solve_gauge_gains = false;
+  bool design_for_static_error = false;  // --select's design adds the static error over the held-out box
   bool fixed_axial_stiffness = false;
   int select = 0;  // > 0: that many poses chosen from the candidates
 };
@@ -104,6 +105,8 @@ bool ParseOptions(int argc, char** argv, Options* o) {
       o->solve_sensor_offsets = true;
     } else if (arg == "--solve-gauge-gains") {
       o->solve_gauge_gains = true;
+    } else if (arg == "--design-for-static-error") {
+      o->design_for_static_error = true;
     } else if (arg == "--internal-force-levels-n" && has_value) {
       o->internal_force_levels_n.clear();
       const std::string text = argv[++a];
@@ -264,7 +267,14 @@ int main(int argc, char** argv) {
         cal::FeasibleCandidates(file, planned, {lo, hi, o.grid, o.tilt_deg * M_PI / 180});
     candidates = feasible.size();
     cal::PoseSelection selection;
-    if (!cal::SelectPoses(file, planned, feasible, o.select, noise, catenary_options, &selection, &error)) {
+    cal::StaticErrorDesign static_error;
+    if (o.design_for_static_error) {
+      // Where the robot will work: a level 3 x 3 x 2 grid over the held-out box (never the held-out poses).
+      static_error.working_poses = cal::ObservabilityPoses(file, o.held_out_box_given ? o.held_out_lo : lo,
+                                                           o.held_out_box_given ? o.held_out_hi : hi, 0.0);
+    }
+    if (!cal::SelectPoses(file, planned, feasible, o.select, noise, catenary_options, &selection, &error,
+                          static_error)) {
       std::fprintf(stderr, "self_calibration: pose selection: %s\n", error.c_str());
       return 1;
     }

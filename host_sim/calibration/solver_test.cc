@@ -402,5 +402,54 @@ TEST(Calibration, ChosenPosesSeeTheZerosBetterThanTheGrid) {
   EXPECT_LT(worst_zero_sigma(chosen.poses), 0.3 * worst_zero_sigma(Poses(file)));
 }
 
+TEST(Calibration, TheStaticErrorDesignLeavesLessStaticErrorWhereTheRobotWorks) {
+  // The simulator run's situation: candidates within bounds narrowed by 500 N, the envelope's gains solved.
+  const robot::RobotModel file = Cogiro();
+  robot::MassProperties body = file.platform;
+  body.mass_kg = 500;
+  const CandidateGrid grid{Vector3(-6, -4.5, 0.5), Vector3(6, 4.5, 4.5), Eigen::Vector3i(5, 4, 3), 5 * M_PI / 180, 500};
+  const std::vector<robot::Pose> candidates = FeasibleCandidates(file, body, grid);
+  const Vector3 lo(-3.5, -2.5, 0.8), hi(3.5, 2.5, 3.0);
+  StaticErrorDesign design;
+  design.working_poses = ObservabilityPoses(file, lo, hi, 0.0);
+  const SensorNoise noise{0.34, 3.4e-5, 3e-6};  // 10 N and 1 mrad averaged over 875 samples, as the run's
+  const CalibrationOptions options = GainOptions(file);
+  PoseSelection plain, for_static;
+  std::string error;
+  ASSERT_TRUE(SelectPoses(file, body, candidates, 30, noise, options, &plain, &error)) << error;
+  ASSERT_TRUE(SelectPoses(file, body, candidates, 30, noise, options, &for_static, &error, design)) << error;
+  // Each set calibrated on the same kind of draws (the gains' truth, noise seeds 1-6); the static error at 20
+  // held-out poses of the box (not the design's grid), by the forward statics on the truth.
+  PlantTruth truth = TruthWithGains(file);
+  truth.body = body;
+  GaugeTransform t;
+  TruthInGauge(file, truth, &t);
+  const PlantTruth framed = TruthInFrame(truth, t);
+  const std::vector<robot::Pose> held_out = HeldOutPoses(file, lo, hi, 3 * M_PI / 180, 20, 1001);
+  auto mean_square_mm2 = [&](const std::vector<robot::Pose>& poses) {
+    double sum = 0;
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      std::vector<Hold> holds;
+      std::string why;
+      EXPECT_TRUE(SimulateHolds(file, truth, poses, noise, seed, &holds, &why)) << why;
+      const CalibrationResult r = Calibrate(file, SamplesOf(holds), noise, options);
+      EXPECT_EQ(r.status, Status::kOk) << r.message;
+      std::vector<double> e;
+      EXPECT_TRUE(StaticPositionErrors(CoordinatorModelOf(file, r.parameters), framed, held_out, &e, &why)) << why;
+      for (double v : e) {
+        sum += v * v * 1e6;
+        ++n;
+      }
+    }
+    return sum / n;
+  };
+  // Measured: 0.40 mm^2 against 1.44 mm^2 (0.28 of it), deterministic for these seeds; the bound 0.7 leaves room
+  // for rounding elsewhere to tip a greedy choice or two.
+  const double plain_mm2 = mean_square_mm2(plain.poses), for_static_mm2 = mean_square_mm2(for_static.poses);
+  EXPECT_LT(for_static_mm2, 0.7 * plain_mm2)
+      << "mean square static error " << for_static_mm2 << " mm^2 against " << plain_mm2 << " mm^2";
+}
+
 }  // namespace
 }  // namespace cdpr::calibration

@@ -152,10 +152,12 @@ ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTr
 }
 
 bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth,
-                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error) {
+                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error,
+                          std::vector<robot::Vector3>* error_vectors_m) {
   const coordinator::SetpointPlanner planner(model.robot, truth.body, coordinator::LengthModel::kOrder3);
   const int m = model.robot.cable_count;
   error_m->clear();
+  if (error_vectors_m != nullptr) error_vectors_m->clear();
   for (std::size_t k = 0; k < commanded.size(); ++k) {
     const robot::Pose& p = commanded[k];
     const robot::Vector3 com = p.position_m + p.rotation * truth.body.center_of_mass_m;
@@ -178,7 +180,9 @@ bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth
       *error = where + "plant statics: " + why;
       return false;
     }
-    error_m->push_back((eq.pose.position_m + eq.pose.rotation * truth.body.center_of_mass_m - com).norm());
+    const robot::Vector3 e = eq.pose.position_m + eq.pose.rotation * truth.body.center_of_mass_m - com;
+    error_m->push_back(e.norm());
+    if (error_vectors_m != nullptr) error_vectors_m->push_back(e);
   }
   return true;
 }

@@ -77,10 +77,11 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
     *error = "scenario: 'self_calibration' must be an object";
     return false;
   }
-  const Object o(j, kPrefix,
-                 {"poses", "candidate_box_m", "candidate_grid", "candidate_tilt_deg", "tension_margin_n", "hold_s",
-                  "settle_s", "speed_m_per_s", "held_out", "held_out_box_m", "held_out_tilt_deg", "held_out_seed",
-                  "solve_sensor_offsets", "solve_gauge_gains", "max_iterations", "plant_gauge_offsets"});
+  const Object o(
+      j, kPrefix,
+      {"poses", "candidate_box_m", "candidate_grid", "candidate_tilt_deg", "tension_margin_n", "hold_s", "settle_s",
+       "speed_m_per_s", "held_out", "held_out_box_m", "held_out_tilt_deg", "held_out_seed", "solve_sensor_offsets",
+       "solve_gauge_gains", "design_for_static_error", "max_iterations", "plant_gauge_offsets"});
   if (!o.RefuseUnknownKeys(error)) return false;
   SelfCalibrationConfig c;
   double poses = c.poses, held_out = c.held_out, seed = static_cast<double>(c.held_out_seed);
@@ -122,7 +123,8 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
     return false;
   }
   for (auto [name, flag] : {std::pair<const char*, bool*>{"solve_sensor_offsets", &c.solve_sensor_offsets},
-                            {"solve_gauge_gains", &c.solve_gauge_gains}}) {
+                            {"solve_gauge_gains", &c.solve_gauge_gains},
+                            {"design_for_static_error", &c.design_for_static_error}}) {
     if (const Json* b = o.Get(name)) {
       if (!b->is_boolean()) {
         *error = std::string(kPrefix) + "'" + name + "' must be true or false, not " + b->dump().substr(0, 60);

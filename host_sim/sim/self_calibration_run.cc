@@ -65,8 +65,12 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
                                config_.candidate_tilt_deg * M_PI / 180, config_.tension_margin_n});
   feasible_candidates_ = candidates.size();
   cal::PoseSelection selection;
+  cal::StaticErrorDesign static_error;
+  if (config_.design_for_static_error) {
+    static_error.working_poses = cal::ObservabilityPoses(file, config_.held_out_box_lo, config_.held_out_box_hi, 0.0);
+  }
   if (!cal::SelectPoses(file, body_, candidates, config_.poses, design_noise_, SolverOptions(config_, body_),
-                        &selection, error)) {
+                        &selection, error, static_error)) {
     *error = "self_calibration: choosing " + std::to_string(config_.poses) + " poses: " + *error;
     return false;
   }

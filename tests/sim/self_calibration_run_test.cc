@@ -47,16 +47,16 @@ TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinc
   // standard deviations sqrt(2 / 899).
   EXPECT_NEAR(c.at("chi_square_per_dof").get<double>(), 1.0, 0.2);
   // The issue's targets, the largest error over the 8 cables against the plant's truth. The predicted
-  // largest sigmas (0.20 mm, 0.079 mm, 0.098 %) put the targets 4.9, 2.5 and 10 sigmas away (seed 1's errors:
-  // 0.30 mm, 0.17 mm, 0.027 %); the held-out error's floor is the order-3 model's (0.02 mm with the true
-  // parameters, docs/calibration.md).
+  // largest sigmas (0.21 mm, 0.080 mm, 0.088 %) put the targets 4.8, 2.5 and 11 sigmas away (seed 1's errors:
+  // 0.40 mm, 0.12 mm, 0.10 %; held-out dX 0.17 mm); the held-out error's floor is the order-3 model's (0.02 mm
+  // with the true parameters, docs/calibration.md).
   EXPECT_LE(c.at("exit_point_error_max_mm").get<double>(), 1.0);
   EXPECT_LE(c.at("encoder_zero_error_max_mm").get<double>(), 0.2);
   EXPECT_LE(c.at("axial_stiffness_error_max").get<double>(), 0.01);
   EXPECT_LE(c.at("verification_dX_max_mm_after").get<double>(), 0.5);
   // The gauges' gains (+-1 % in the plant) found from the platform's statics, within 3 of their largest
-  // predicted sigma (seed 1: 0.013 % against 0.095 %); the mass the run carries is the one planned, and the
-  // fit, which solves its factor, finds it within 3 sigmas (0.99995, sigma 0.00094).
+  // predicted sigma (seed 1: 0.083 % against 0.085 %); the mass the run carries is the one planned, and the
+  // fit, which solves its factor, finds it within 3 sigmas (1.00074, sigma 0.00084).
   EXPECT_LE(c.at("tension_gain_error_max").get<double>(), 3 * c.at("tension_gain_sigma_max").get<double>());
   EXPECT_NEAR(c.at("carried_mass_factor").get<double>(), 1.0, 3 * c.at("carried_mass_factor_sigma").get<double>());
   // The plant's errors were there to find: before calibration the held-out poses are centimetres off.
@@ -121,6 +121,8 @@ TEST(SelfCalibrationRun, BadValuesOfTheKeyAreRefusedNamingThem) {
   EXPECT_NE(Refusal(R"({"poses": 2.5})").find("'poses' = 2.5 must be a whole number"), std::string::npos);
   EXPECT_NE(Refusal(R"({"poses": 0})").find("'poses' = 0 is outside [1, 10000]"), std::string::npos);
   EXPECT_NE(Refusal(R"({"hold_ss": 4})").find("unknown key 'hold_ss' (did you mean 'hold_s'?)"), std::string::npos);
+  EXPECT_EQ(Refusal(R"({"design_for_static_error": "yes"})"),
+            "scenario: self_calibration: 'design_for_static_error' must be true or false, not \"yes\"");
   EXPECT_EQ(Refusal(R"({"solve_gauge_gains": 1})"),
             "scenario: self_calibration: 'solve_gauge_gains' must be true or false, not 1");
   EXPECT_NE(Refusal(R"({"plant_gauge_offsets": {"tension_gain_max": 0.6}})")

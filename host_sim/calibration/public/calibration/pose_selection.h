@@ -36,11 +36,24 @@ struct PoseSelection {
   double predicted_cost = 0;       // the design's cost (above) of the chosen set
 };
 
+// The static error's share of the design's cost: at `working_poses` (where the calibrated robot will work, never
+// the held-out poses themselves), the centre of mass's static error that each cable unknown's error makes when
+// the coordinator plans with it, S_j = d(error at pose j) / d(unknown) by central differences (the plant the robot
+// file, planned feedback, synthetic_holds.h's StaticPositionErrors). The design then adds trace(W Cov) /
+// static_error_scale_m^2 to its cost, W = mean over the poses of S_j^T S_j: the predicted mean square static
+// error over the working poses, against a scale (0.25 mm: half the held-out target). The sensor offsets, gains and
+// the mass move no plan and get no weight.
+struct StaticErrorDesign {
+  std::vector<robot::Pose> working_poses;  // empty: no static-error term
+  double static_error_scale_m = 0.25e-3;
+};
+
 // `count` poses out of `candidates` (each at most once), their holds predicted on the robot file (the plant =
 // the file, no noise) and weighted by `noise`. false with `error` when fewer candidates than `count` can be
-// evaluated.
+// evaluated, or when the static error's sensitivities cannot be computed at a working pose (naming it).
 bool SelectPoses(const robot::RobotModel& nominal, const robot::MassProperties& body,
                  const std::vector<robot::Pose>& candidates, int count, const SensorNoise& noise,
-                 const CalibrationOptions& options, PoseSelection* out, std::string* error);
+                 const CalibrationOptions& options, PoseSelection* out, std::string* error,
+                 const StaticErrorDesign& static_error = {});
 
 }  // namespace cdpr::calibration

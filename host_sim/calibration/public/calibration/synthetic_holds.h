@@ -88,8 +88,10 @@ ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTr
 
 // The static platform error at each commanded pose: the coordinator plans the lengths with `model`, each
 // winch drives its encoder to the length plus its zero error, and the truth settles; the distance between
-// the commanded and the settled centre of mass. false with `error` naming the pose that fails.
+// the commanded and the settled centre of mass (`error_vectors_m`, optional: settled minus commanded). false with
+// `error` naming the pose that fails.
 bool StaticPositionErrors(const CoordinatorModel& model, const PlantTruth& truth,
-                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error);
+                          const std::vector<robot::Pose>& commanded, std::vector<double>* error_m, std::string* error,
+                          std::vector<robot::Vector3>* error_vectors_m = nullptr);
 
 }  // namespace cdpr::calibration

@@ -30,6 +30,9 @@ struct SelfCalibrationConfig {
   bool solve_sensor_offsets = true;
   // The gauges' gains as unknowns, with the platform's statics at every hold (calibration/solver.h).
   bool solve_gauge_gains = false;
+  // The pose design also weighs the static error it predicts over a level 3 x 3 x 2 grid of the held-out box
+  // (calibration/pose_selection.h, StaticErrorDesign).
+  bool design_for_static_error = false;
   int max_iterations = 100;
   // The plant's gauges: each tension gauge's offset uniform in +-tension_offset_max_n, each slope sensor's in
   // +-slope_offset_max_rad, each tension gauge's gain error in +-tension_gain_max, drawn from offset_seed
