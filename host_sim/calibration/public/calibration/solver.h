@@ -42,9 +42,9 @@ struct CalibrationOptions {
   // observability poses: ~1e-4).
   double min_singular_value_ratio = 1e-8;
   // Per cable, the tension gauge's offset and the slope sensor's offset as unknowns too (the elastic-catenary
-  // fit only). A gauge's gain error is not one: the tension scales with EA0, so a gain and the EA0 factor
-  // change the tensions alike and only the slopes' sag (~16 urad per % of gain on CoGiRo) tells them apart; the fit
-  // reports EA0 x (1 + gain error).
+  // fit only). A gauge's gain error is not one of them: the tension scales with EA0, so a gain and the EA0
+  // factor change the tensions alike and only the slopes' sag (~16 urad per % of gain on CoGiRo) tells them
+  // apart; without solve_gauge_gains the fit reports EA0 x (1 + gain error).
   bool solve_sensor_offsets = false;
   // Per cable, the tension gauge's gain error as an unknown, with the platform's statics at every pose (6
   // residuals, 3 for a point mass) and the carried mass's factor as one more unknown (the elastic-catenary
