@@ -346,7 +346,7 @@ int main(int argc, char** argv) {
   c["chi_square_per_dof"] = catenary.degrees_of_freedom > 0 ? catenary.chi_square / catenary.degrees_of_freedom : 0.0;
   c["condition_number"] = catenary.identifiability.condition_number;
   double sigma_exit = 0, sigma_zero = 0, sigma_ea = 0, sigma_offset = 0, sigma_slope_offset = 0;
-  double offset_error = 0, slope_offset_error = 0, sigma_gain = 0, gain_error = 0;
+  double sigma_gain = 0;
   for (int i = 0; i < file.cable_count; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     sigma_exit = std::max(sigma_exit, catenary.identifiability.exit_point_sigma_m[k].norm());
@@ -355,16 +355,6 @@ int main(int argc, char** argv) {
     sigma_offset = std::max(sigma_offset, catenary.identifiability.tension_offset_sigma_n[k]);
     sigma_slope_offset = std::max(sigma_slope_offset, catenary.identifiability.slope_offset_sigma_rad[k]);
     sigma_gain = std::max(sigma_gain, catenary.identifiability.tension_gain_sigma[k]);
-    if (o.solve_gauge_gains) {
-      gain_error = std::max(gain_error, std::fabs(catenary.parameters.cable[k].tension_gain_error -
-                                                  truth.sensor_bias[k].tension_gain_error));
-    }
-    if (o.solve_sensor_offsets) {
-      const auto& got = catenary.parameters.cable[k];
-      offset_error = std::max(offset_error, std::fabs(got.tension_offset_n - truth.sensor_bias[k].tension_offset_n));
-      slope_offset_error =
-          std::max(slope_offset_error, std::fabs(got.slope_offset_rad - truth.sensor_bias[k].slope_offset_rad));
-    }
   }
   c["exit_point_sigma_max_mm"] = sigma_exit * 1e3;
   c["encoder_zero_sigma_max_mm"] = sigma_zero * 1e3;
@@ -372,12 +362,12 @@ int main(int argc, char** argv) {
   if (o.solve_sensor_offsets) {
     c["tension_offset_sigma_max_n"] = sigma_offset;
     c["slope_offset_sigma_max_mrad"] = sigma_slope_offset * 1e3;
-    c["tension_offset_error_max_n"] = offset_error;
-    c["slope_offset_error_max_mrad"] = slope_offset_error * 1e3;
+    c["tension_offset_error_max_n"] = e.tension_offset_max_n;
+    c["slope_offset_error_max_mrad"] = e.slope_offset_max_rad * 1e3;
   }
   if (o.solve_gauge_gains) {
     c["tension_gain_sigma_max"] = sigma_gain;
-    c["tension_gain_error_max"] = gain_error;
+    c["tension_gain_error_max"] = e.tension_gain_max;
     c["carried_mass_factor"] = catenary.carried_mass_factor;
     c["carried_mass_factor_sigma"] = catenary.identifiability.carried_mass_factor_sigma;
   }
@@ -422,11 +412,11 @@ int main(int argc, char** argv) {
                 sigma_zero * 1e3, sigma_ea * 100);
     if (o.solve_sensor_offsets) {
       std::printf("  sensor offsets: tension %.2f N (sigma %.2f), slope %.4f mrad (sigma %.4f) (max errors)\n",
-                  offset_error, sigma_offset, slope_offset_error * 1e3, sigma_slope_offset * 1e3);
+                  e.tension_offset_max_n, sigma_offset, e.slope_offset_max_rad * 1e3, sigma_slope_offset * 1e3);
     }
     if (o.solve_gauge_gains) {
       std::printf("  gauge gains: %.4f %% (sigma %.4f %%) (max error); carried mass factor %.5f (sigma %.5f)\n",
-                  gain_error * 100, sigma_gain * 100, catenary.carried_mass_factor,
+                  e.tension_gain_max * 100, sigma_gain * 100, catenary.carried_mass_factor,
                   catenary.identifiability.carried_mass_factor_sigma);
     }
     std::printf("  held-out dX max: before %.3f mm, after %.3f mm, straight-cable fit %s mm, true parameters %.3f mm\n",

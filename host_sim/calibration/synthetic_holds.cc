@@ -147,6 +147,10 @@ ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTr
     e.axial_stiffness_max =
         std::max(e.axial_stiffness_max,
                  std::fabs(c.axial_stiffness_factor / truth_in_frame.robot.axial_stiffness_factor(i) - 1));
+    const SensorBias& b = truth_in_frame.sensor_bias[static_cast<std::size_t>(i)];
+    e.tension_offset_max_n = std::max(e.tension_offset_max_n, std::fabs(c.tension_offset_n - b.tension_offset_n));
+    e.slope_offset_max_rad = std::max(e.slope_offset_max_rad, std::fabs(c.slope_offset_rad - b.slope_offset_rad));
+    e.tension_gain_max = std::max(e.tension_gain_max, std::fabs(c.tension_gain_error - b.tension_gain_error));
   }
   return e;
 }

@@ -41,29 +41,10 @@ std::string Mm(const std::vector<double>& v) {
 
 }  // namespace
 
-double SelfCalibrationRun::GainErrorMax() const {
-  double e = 0;
-  for (int i = 0; config_.solve_gauge_gains && i < m_; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    e = std::max(
-        e, std::fabs(catenary_.parameters.cable[k].tension_gain_error - truth_.sensor_bias[k].tension_gain_error));
-  }
-  return e;
-}
-
 std::string SelfCalibrationRun::ReportJson() const {
   const bool solved = catenary_.status == cal::Status::kOk;
   const bool straight_ok = straight_.status == cal::Status::kOk;
   const Sigmas sigma = LargestSigmas(catenary_.identifiability, m_);
-  double offset_error_n = 0, slope_offset_error_rad = 0;
-  const double gain_error = GainErrorMax();
-  for (int i = 0; solved && config_.solve_sensor_offsets && i < m_; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    offset_error_n = std::max(offset_error_n, std::fabs(catenary_.parameters.cable[k].tension_offset_n -
-                                                        truth_.sensor_bias[k].tension_offset_n));
-    slope_offset_error_rad = std::max(slope_offset_error_rad, std::fabs(catenary_.parameters.cable[k].slope_offset_rad -
-                                                                        truth_.sensor_bias[k].slope_offset_rad));
-  }
   auto solved_or_null = [&](double v) { return solved ? Json(v) : Json(); };
   nlohmann::ordered_json j;
   j["status"] = ok() ? "ok" : refusal_.empty() ? "not finished" : "refused";
@@ -90,12 +71,12 @@ std::string SelfCalibrationRun::ReportJson() const {
   j["encoder_zero_error_max_mm"] = solved_or_null(errors_.encoder_zero_max_m * 1e3);
   j["axial_stiffness_error_max"] = solved_or_null(errors_.axial_stiffness_max);
   if (config_.solve_sensor_offsets) {
-    j["tension_offset_error_max_n"] = solved_or_null(offset_error_n);
-    j["slope_offset_error_max_mrad"] = solved_or_null(slope_offset_error_rad * 1e3);
+    j["tension_offset_error_max_n"] = solved_or_null(errors_.tension_offset_max_n);
+    j["slope_offset_error_max_mrad"] = solved_or_null(errors_.slope_offset_max_rad * 1e3);
   }
   if (config_.solve_gauge_gains) {
     j["tension_gain_sigma_max"] = solved_or_null(sigma.tension_gain);
-    j["tension_gain_error_max"] = solved_or_null(gain_error);
+    j["tension_gain_error_max"] = solved_or_null(errors_.tension_gain_max);
     j["carried_mass_factor"] = solved_or_null(catenary_.carried_mass_factor);
     j["carried_mass_factor_sigma"] = solved_or_null(catenary_.identifiability.carried_mass_factor_sigma);
   }
@@ -148,11 +129,10 @@ std::string SelfCalibrationRun::ReportText() const {
                   sigma.exit_point_m * 1e3, sigma.encoder_zero_m * 1e3, sigma.axial_stiffness * 100);
     o << line;
     if (config_.solve_gauge_gains) {
-      const double gain_error = GainErrorMax();
       std::snprintf(line, sizeof line,
                     "  gauge gains from the platform's statics: %.3f %% (max error; predicted sigma %.3f %%); "
                     "carried mass factor %.5f (sigma %.5f)\n",
-                    gain_error * 100, sigma.tension_gain * 100, catenary_.carried_mass_factor,
+                    errors_.tension_gain_max * 100, sigma.tension_gain * 100, catenary_.carried_mass_factor,
                     catenary_.identifiability.carried_mass_factor_sigma);
       o << line;
     }

@@ -81,8 +81,11 @@ CoordinatorModel CoordinatorModelOf(const robot::RobotModel& file, const Calibra
 
 // The largest errors of a calibration against the truth in its frame (TruthInFrame): the exit point's
 // distance, the encoder zero's, and the EA0 factor's relative error.
+// The largest error of each kind over the cables. The sensor-bias errors count every gauge whether or not the
+// fit solved for it (an unsolved bias is then its whole truth).
 struct ParameterErrors {
   double exit_point_max_m = 0, encoder_zero_max_m = 0, axial_stiffness_max = 0;
+  double tension_offset_max_n = 0, slope_offset_max_rad = 0, tension_gain_max = 0;
 };
 ParameterErrors CompareWithTruth(const CalibrationParameters& got, const PlantTruth& truth_in_frame);
 

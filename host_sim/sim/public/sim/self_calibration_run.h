@@ -85,9 +85,6 @@ class SelfCalibrationRun {
   std::string ReportText() const;
 
  private:
-  // The largest error of the solved gauge gains against the plant's (0 when they are not solved).
-  double GainErrorMax() const;
-
   enum class Phase {
     kCollecting,
     kAwaitHold,
