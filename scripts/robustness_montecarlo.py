@@ -3,7 +3,7 @@
 the same draw, planned feedback, evaluated against the acceptance targets.
 
 usage: /usr/bin/python3 scripts/robustness_montecarlo.py --robot cogiro|camera --samples N [--first-seed S]
-           [--jobs J] [--out DIR] [--sim PATH] [--timeout S] [--no-plots]
+           [--jobs J] [--out DIR] [--sim PATH] [--timeout S] [--calibrate] [--no-plots]
 
   --robot       cogiro: CoGiRo's main trajectory with a 5 s end hold for dX at rest (feedback-main), N = 200;
                 camera: the camera robot on the dynamic platform (camera-robot-dynamic), target N = 100
@@ -14,6 +14,11 @@ usage: /usr/bin/python3 scripts/robustness_montecarlo.py --robot cogiro|camera -
                 runs/seed-<s>/<mode>/ (each run's log.csv, summary.json = cdpr_sim --json, stderr.txt)
   --sim PATH    the cdpr_sim to run (default: build/host/host_sim/sim/cdpr_sim of this checkout)
   --timeout S   wall-clock limit of one run (default 120 s): a hung run is a failure with its command
+  --calibrate   each draw first self-calibrates (the robot's calibration scenario, cogiro-tolerance-calibration:
+                the same --tolerance-sample, its events left out), and both runs then use the calibrated robot
+                file as the coordinator's and the winches' model (cdpr_sim --model-robot): each cable's EA0,
+                each drum's encoder zero and the exit points, as the calibration found them. The calibration's
+                own run has --timeout x 10. A draw whose calibration fails or is refused fails every target.
   --no-plots    no PNGs (matplotlib is then not needed)
 
 Exit codes: 0 every target passes; 1 a target fails (a degraded run, cdpr_sim's exit 3, fails its own target,
@@ -66,10 +71,12 @@ class Robot:
     dx_share_mm: float | None  # ... and within this bound in at least dx_share of them
     dx_share: float
     tracking_factor: float  # measured tracking max <= factor x planned's, every sample
+    calibration_scenario: str | None = None  # the self-calibration that --calibrate runs first (None: none)
 
 
 ROBOTS: dict[str, Robot] = {
-    "cogiro": Robot("cogiro", "CoGiRo", "feedback-main", 200, True, 1.0, 0.5, 0.95, 1.0),
+    "cogiro": Robot("cogiro", "CoGiRo", "feedback-main", 200, True, 1.0, 0.5, 0.95, 1.0,
+                    "cogiro-tolerance-calibration"),
     "camera": Robot("camera", "camera robot", "camera-robot-dynamic", 100, False, 1.0, None, 0.0, 1.1),
 }
 
@@ -78,10 +85,15 @@ ROBOTS: dict[str, Robot] = {
 # Running
 
 
-def sim_command(sim: str, scenario: str, mode: str, seed: int, out_dir: str | None = None) -> list[str]:
-    """The cdpr_sim command of one run. Without out_dir it is the command a person reruns the sample with
-    (in-process bus, the default, and the progress line and text summary to read)."""
-    cmd = [sim, "--scenario", scenario, "--feedback", mode, "--tolerance-sample", str(seed), "--seed", str(seed)]
+def sim_command(sim: str, scenario: str, mode: str | None, seed: int, out_dir: str | None = None,
+                model_robot: str | None = None) -> list[str]:
+    """The cdpr_sim command of one run (mode None: the scenario's feedback, as a calibration runs). Without
+    out_dir it is the command a person reruns the sample with (in-process bus, the default, and the progress
+    line and text summary to read)."""
+    cmd = [sim, "--scenario", scenario] + (["--feedback", mode] if mode else [])
+    cmd += ["--tolerance-sample", str(seed), "--seed", str(seed)]
+    if model_robot is not None:
+        cmd += ["--model-robot", model_robot]
     if out_dir is not None:
         cmd += ["--bus", "inproc:", "--quiet", "--json", "--out", out_dir]
     return cmd
@@ -99,11 +111,12 @@ class RunResult:
     wall_s: float = 0.0
 
 
-def run_mode(sim: str, scenario: str, mode: str, seed: int, out_dir: str, timeout_s: float) -> RunResult:
+def run_mode(sim: str, scenario: str, mode: str | None, seed: int, out_dir: str, timeout_s: float,
+             model_robot: str | None = None) -> RunResult:
     """Runs one mode of one draw and never raises: what went wrong goes into the result's error text, since a
     lost run would make the Monte Carlo's counts lie."""
     os.makedirs(out_dir, exist_ok=True)
-    cmd = sim_command(sim, scenario, mode, seed, out_dir)
+    cmd = sim_command(sim, scenario, mode, seed, out_dir, model_robot)
     result = RunResult(command=cmd)
     start = time.monotonic()
     try:
@@ -166,25 +179,55 @@ def _last_line(text: str) -> str:
     return lines[-1] if lines else ""
 
 
+CALIBRATION_TIMEOUT_FACTOR = 10.0  # a calibration holds at 60 poses: 800 s simulated, about 30 x a main run
+
+
+def calibration_error(result: RunResult, robot_file: str) -> str:
+    """Why a draw's calibration cannot be the model of its runs ("" when it can): the run's own error, a
+    status other than ok, or no calibrated robot file where the run says it wrote it."""
+    if result.error:
+        return f"calibration: {result.error}"
+    c = (result.summary or {}).get("calibration") or {}
+    if c.get("status") != "ok":
+        return f"calibration {c.get('status', 'missing from the summary')}: {c.get('message', '')}".rstrip(": ")
+    if not os.path.isfile(robot_file):
+        return f"calibration: no calibrated robot file at {robot_file}"
+    return ""
+
+
 def run_sample(seed: int, robot: Robot, sim: str, out_root: str, timeout_s: float = DEFAULT_TIMEOUT_S,
-               rerun_sim: str | None = None) -> dict[str, Any]:
-    """Runs one draw with both feedback modes and returns its row (make_row). rerun_sim is how the rerun
-    command names the simulator (the checkout-relative path when it is the default one)."""
+               rerun_sim: str | None = None, calibrate: bool = False) -> dict[str, Any]:
+    """Runs one draw with both feedback modes and returns its row (make_row); with `calibrate`, after the
+    draw's self-calibration, on its calibrated robot file. rerun_sim is how the rerun command names the
+    simulator (the checkout-relative path when it is the default one)."""
     results = {}
+    model_robot = None
+    if calibrate:
+        out_dir = os.path.join(out_root, "runs", f"seed-{seed}", "calibration")
+        model_robot = os.path.join(out_dir, "calibrated_robot.json")
+        results["calibration"] = run_mode(sim, str(robot.calibration_scenario), None, seed, out_dir,
+                                          timeout_s * CALIBRATION_TIMEOUT_FACTOR)
+        why = calibration_error(results["calibration"], model_robot)
+        if why:
+            for mode in MODES:
+                results[mode] = RunResult(command=sim_command(sim, robot.scenario, mode, seed, None, model_robot),
+                                          error=f"not run: {why}")
+            return make_row(seed, robot, results, rerun_sim or sim, model_robot)
     for mode in MODES:
         out_dir = os.path.join(out_root, "runs", f"seed-{seed}", mode)
-        results[mode] = run_mode(sim, robot.scenario, mode, seed, out_dir, timeout_s)
-    return make_row(seed, robot, results, rerun_sim or sim)
+        results[mode] = run_mode(sim, robot.scenario, mode, seed, out_dir, timeout_s, model_robot)
+    return make_row(seed, robot, results, rerun_sim or sim, model_robot)
 
 
 def run_samples(seeds: Sequence[int], robot: Robot, sim: str, out_root: str, jobs: int,
                 timeout_s: float = DEFAULT_TIMEOUT_S, rerun_sim: str | None = None,
-                progress: bool = True) -> list[dict[str, Any]]:
+                progress: bool = True, calibrate: bool = False) -> list[dict[str, Any]]:
     """The draws in parallel (each run is its own cdpr_sim process; the threads only wait for them), rows in
     seed order. A Python error in one sample becomes that sample's error row, not a lost sample."""
     rows: dict[int, dict[str, Any]] = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(run_sample, s, robot, sim, out_root, timeout_s, rerun_sim): s for s in seeds}
+        futures = {pool.submit(run_sample, s, robot, sim, out_root, timeout_s, rerun_sim, calibrate): s
+                   for s in seeds}
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             seed = futures[future]
             try:
@@ -277,14 +320,41 @@ def brief_faults(faults: Sequence[dict[str, Any]]) -> str:
     return f"{len(faults)} faults ({counts}), the first {format_faults(faults[:1])}"
 
 
-def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: str) -> dict[str, Any]:
-    """One sample's row from its two runs: the draw (from the measured run, else the planned one; the two
-    must agree since they are the same draw), then per mode the outcome. The faults stay a list in memory
-    (the evaluation reads them) and become text in the CSV."""
+CALIBRATION_FIELDS = ("status", "exit_point_error_max_mm", "encoder_zero_error_max_mm", "axial_stiffness_error_max",
+                      "tension_offset_error_max_n", "tension_gain_error_max", "verification_dX_max_mm_after")
+
+
+def rerun_command(rerun_sim: str, robot: Robot, mode: str, seed: int, calibrated: bool) -> str:
+    """The shell command that reruns one mode of a sample: after its calibration when it had one (whose
+    corrected robot file lands in cdpr_sim's default output folder, out/sim/<scenario>)."""
+    if not calibrated:
+        return " ".join(sim_command(rerun_sim, robot.scenario, mode, seed))
+    scenario = str(robot.calibration_scenario)
+    model = f"out/sim/{scenario}/calibrated_robot.json"
+    return (" ".join(sim_command(rerun_sim, scenario, None, seed)) + " && " +
+            " ".join(sim_command(rerun_sim, robot.scenario, mode, seed, None, model)))
+
+
+def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: str,
+             model_robot: str | None = None) -> dict[str, Any]:
+    """One sample's row from its two runs (and its calibration's, when there was one; `model_robot` is then
+    the robot file the runs used): the draw (from the measured run, else the planned one; the two must agree
+    since they are the same draw), then per mode the outcome. The faults stay a list in memory (the
+    evaluation reads them) and become text in the CSV."""
+    calibration = results.get("calibration")
+    results = {m: r for m, r in results.items() if m in MODES}
     draws = {m: r.summary.get("tolerance_sample") for m, r in results.items() if r.summary}
     draw = draws.get("measured") or draws.get("planned")
     row: dict[str, Any] = {"seed": seed, "robot": robot.key, "scenario": robot.scenario}
     row.update(flatten_sample(draw))
+    if calibration is not None:
+        c = (calibration.summary or {}).get("calibration") or {}
+        for key in CALIBRATION_FIELDS:
+            row[f"calibration_{key}"] = c.get(key)
+        row["calibration_error"] = calibration_error(calibration, model_robot or "")
+        row["calibration_wall_s"] = round(calibration.wall_s, 3)
+        row["calibration_command"] = " ".join(calibration.command)
+        row["model_robot"] = model_robot
     mismatch = ""
     if draws.get("measured") and draws.get("planned") and draws["measured"] != draws["planned"]:
         mismatch = "the measured and planned runs drew different samples"
@@ -310,7 +380,7 @@ def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: 
         row[f"{mode}_error"] = error
         row[f"{mode}_wall_s"] = round(r.wall_s, 3)
         row[f"{mode}_command"] = " ".join(r.command)
-        row[f"{mode}_rerun"] = " ".join(sim_command(rerun_sim, robot.scenario, mode, seed))
+        row[f"{mode}_rerun"] = rerun_command(rerun_sim, robot, mode, seed, calibration is not None)
     return row
 
 
@@ -573,6 +643,16 @@ def distributions(rows: Sequence[dict[str, Any]]) -> str:
                 by_code[code] = by_code.get(code, 0) + 1
         codes_text = ", ".join(f"{c}: {k}" for c, k in sorted(by_code.items(), key=lambda x: -x[1])) or "none"
         lines.append(f"| {mode} | {done}/{len(rows)} | {exits} | {errors} | {codes_text} |")
+    calibrated = [r for r in rows if "calibration_error" in r]
+    if calibrated:
+        ok = sum(1 for r in calibrated if not r["calibration_error"])
+        lines += ["", f"Self-calibration before the runs (--calibrate): {ok}/{len(calibrated)} usable "
+                      "(status ok, a calibrated robot file), against the draw's truth:", "",
+                  "| calibration | n | min | p50 | p95 | max |", "|---|---|---|---|---|---|"]
+        for key in CALIBRATION_FIELDS[1:]:
+            vals = [r[f"calibration_{key}"] for r in calibrated if r.get(f"calibration_{key}") is not None]
+            cells = [f"{percentile(vals, q):.4g}" for q in (0, 50, 95, 100)] if vals else ["-"] * 4
+            lines.append(f"| {key} | {len(vals)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -700,9 +780,13 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     p.add_argument("--sim")
     p.add_argument("--timeout", default=str(DEFAULT_TIMEOUT_S))
     p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--calibrate", action="store_true")
     a = p.parse_args(argv)
     if a.robot not in ROBOTS:
         raise ArgumentError(f"--robot '{a.robot}': expected one of {', '.join(ROBOTS)}")
+    if a.calibrate and ROBOTS[a.robot].calibration_scenario is None:
+        raise ArgumentError(f"--calibrate with --robot {a.robot}: the {ROBOTS[a.robot].title} has no calibration "
+                            f"scenario")
     a.samples = _whole(a.samples, "--samples", 1)
     a.first_seed = _whole(a.first_seed, "--first-seed", 0)
     a.jobs = _whole(a.jobs, "--jobs", 1)
@@ -751,7 +835,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     os.makedirs(a.out, exist_ok=True)
     start = time.monotonic()
     seeds = list(range(a.first_seed, a.first_seed + a.samples))
-    rows = run_samples(seeds, robot, a.sim, a.out, a.jobs, a.timeout, a.rerun_sim)
+    rows = run_samples(seeds, robot, a.sim, a.out, a.jobs, a.timeout, a.rerun_sim, calibrate=a.calibrate)
     wall_s = time.monotonic() - start
     ev = evaluate(rows, robot)
     write_csv(rows, os.path.join(a.out, "samples.csv"))

@@ -239,6 +239,39 @@ Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string
   return Status::kOk;
 }
 
+namespace {
+
+// A calibrated file's "calibration" object (calibration/robot_file.h writes it): its method and note are prose;
+// encoder_zero_m lists each drum's zero error, bounded by kEncoderZeroMaxM (a metre of encoder error is no
+// calibration but a wrong file).
+bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
+  constexpr double kEncoderZeroMaxM = 1.0;
+  if (!c.is_object()) return r.Fail(Status::kBadValue, "'calibration' is not an object");
+  for (const auto& item : c.items()) {
+    if (item.key() != "method" && item.key() != "note" && item.key() != "encoder_zero_m") {
+      return r.Fail(Status::kBadValue, "unknown key 'calibration." + item.key() + "'");
+    }
+  }
+  if (!c.contains("encoder_zero_m")) return true;
+  const Json& z = c.at("encoder_zero_m");
+  if (!z.is_array() || z.size() != static_cast<std::size_t>(m->cable_count)) {
+    return r.Fail(Status::kSizeMismatch, "'calibration.encoder_zero_m' must list one length per cable (" +
+                                             std::to_string(m->cable_count) + ")");
+  }
+  for (int i = 0; i < m->cable_count; ++i) {
+    const Json& v = z[static_cast<std::size_t>(i)];
+    const double zero = v.is_number() ? v.get<double>() : std::nan("");
+    if (!std::isfinite(zero) || std::fabs(zero) > kEncoderZeroMaxM) {
+      return r.Fail(Status::kBadValue, "'calibration.encoder_zero_m'[" + std::to_string(i) + "] = " + v.dump() +
+                                           " m must be a finite length within +-1 m");
+    }
+    m->encoder_zero_m(i) = zero;
+  }
+  return true;
+}
+
+}  // namespace
+
 Status ParseRobotModel(std::string_view json_text, const std::string& source_name, RobotModel* out,
                        std::string* error) {
   Json j = Json::parse(json_text, nullptr, /*allow_exceptions=*/false);
@@ -291,6 +324,7 @@ Status ParseRobotModel(std::string_view json_text, const std::string& source_nam
       m.axial_stiffness_factor(i) = factor;
     }
   }
+  if (j.contains("calibration") && !ReadCalibration(r, j.at("calibration"), &m)) return r.status;
   *out = m;
   return Status::kOk;
 }

@@ -149,6 +149,38 @@ TEST(RobotModel, ACalibratedFileGivesEachCablesAxialStiffness) {
   EXPECT_NE(error.find("'cable_axial_stiffness_factor'[2] = 0"), std::string::npos) << error;
 }
 
+// A calibrated file's encoder zeros (calibration/robot_file.h writes them): read per cable, 0 without them; a
+// list of the wrong length, a value past +-1 m (the edge itself taken) and an unknown key refused naming them.
+TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZero) {
+  std::ifstream in(SharedDataPath("cogiro.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t brace = text.find('{');
+  ASSERT_NE(brace, std::string::npos);
+  auto with = [&](const std::string& calibration) {
+    std::string t = text;
+    t.insert(brace + 1, R"("calibration": )" + calibration + ", ");
+    return t;
+  };
+  RobotModel m;
+  std::string error;
+  ASSERT_EQ(ParseRobotModel(text, "'plain'", &m, &error), Status::kOk) << error;
+  EXPECT_EQ(m.encoder_zero_m(3), 0.0);
+  ASSERT_EQ(ParseRobotModel(with(R"({"method": "m", "note": "n", "encoder_zero_m": [0.001, 0, 0, -1, 0, 0, 0, 1]})"),
+                            "'calibrated'", &m, &error),
+            Status::kOk)
+      << error;
+  EXPECT_EQ(m.encoder_zero_m(0), 0.001);
+  EXPECT_EQ(m.encoder_zero_m(3), -1.0);
+  EXPECT_EQ(m.encoder_zero_m(7), 1.0);
+  EXPECT_EQ(ParseRobotModel(with(R"({"encoder_zero_m": [0, 0]})"), "'short'", &m, &error), Status::kSizeMismatch);
+  EXPECT_NE(error.find("one length per cable (8)"), std::string::npos) << error;
+  EXPECT_EQ(ParseRobotModel(with(R"({"encoder_zero_m": [0, 0, 0, 0, 0, 1.0001, 0, 0]})"), "'far'", &m, &error),
+            Status::kBadValue);
+  EXPECT_NE(error.find("'calibration.encoder_zero_m'[5] = 1.0001"), std::string::npos) << error;
+  EXPECT_EQ(ParseRobotModel(with(R"({"encoder_zeros": []})"), "'key'", &m, &error), Status::kBadValue);
+  EXPECT_NE(error.find("unknown key 'calibration.encoder_zeros'"), std::string::npos) << error;
+}
+
 // The optional "damping" object: the files' values, the defaults without it, and bad keys and values refused
 // at their edges, each named.
 TEST(RobotModel, DampingKeysAreReadWithDefaultsAndBadOnesRefused) {

@@ -53,6 +53,9 @@ constexpr const char* kHelpAfterBus =
   --tolerance-sample N   the plant is sample N (0..2^64-1) of the robot's tolerance envelope: each cable's
                          EA0, the carried mass, each sensor's errors, a winch restart, a failing gauge
                          (docs/robustness.md); the coordinator and the winches keep the nominal values
+  --model-robot FILE     the robot file the coordinator and the winches use (say a self-calibration's
+                         calibrated_robot.json: exit points, each cable's EA0, each drum's encoder zero); the
+                         plant stays the scenario's robot and its truth
   --tolerances FILE      the envelope to draw from (default: the scenario's "tolerances", else
                          <robot>_tolerances.json beside the robot file)
   --max-duration S       refuse a run longer than S s of simulated time (default: the scenario's
@@ -241,7 +244,7 @@ struct CommandLine {
   bool json = false, realtime = false, quiet = false, no_calibration = false, has_seed = false;
   double rate = 0, control_rate = 0, max_duration = 0;
   std::uint64_t seed = 0;
-  std::string tolerances, plant_cables, platform_damping;
+  std::string tolerances, plant_cables, platform_damping, model_robot;
   std::optional<std::uint64_t> tolerance_seed;
   cdpr::sim::FaultPlan faults;
   cdpr::pil::ImagePoolOptions image_pool;
@@ -325,6 +328,8 @@ int ParseCommandLine(int argc, char** argv, CommandLine* c) {
       c->tolerance_seed = t;
     } else if (a == "--tolerances") {
       c->tolerances = v;
+    } else if (a == "--model-robot") {
+      c->model_robot = v;
     } else if (a == "--max-duration") {
       if (!ParseDouble(v, &c->max_duration) || !(c->max_duration > 0) || c->max_duration > 86400) {
         return Usage("--max-duration '" + v + "': expected a simulated time in (0, 86400] s");
@@ -377,6 +382,7 @@ bool ScenarioOf(const CommandLine& c, Scenario* out) {
   if (c.control_rate > 0) scenario.control_rate_hz = c.control_rate;
   if (c.has_seed) scenario.seed = c.seed;
   if (!c.tolerances.empty()) scenario.tolerances_file = c.tolerances;
+  if (!c.model_robot.empty()) scenario.model_robot_file = c.model_robot;
   if (c.tolerance_seed) scenario.tolerance_seed = c.tolerance_seed;
   if (c.max_duration > 0) scenario.max_duration_s = c.max_duration;
   if (c.no_calibration) scenario.stiffness_calibration.duration_s = 0;

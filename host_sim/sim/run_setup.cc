@@ -97,9 +97,11 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   c.exit_point_z_m = static_cast<float>(robot.exit_point(i).z());
   c.drum_radius_m = static_cast<float>(robot.winch.drum_radius_m);
   c.encoder_counts_per_turn = static_cast<float>(s.sensors.encoder_counts_per_turn);
-  c.length_at_zero_count_m = static_cast<float>(length_at_zero_count_m);
+  // The drum reads encoder_zero_m more than the cable has (a calibrated model's), so its length at zero count is
+  // that much less: what a self-calibration writes to the winch.
+  c.length_at_zero_count_m = static_cast<float>(length_at_zero_count_m - robot.encoder_zero_m(i));
   c.weight_per_length_n_per_m = static_cast<float>(robot.cable.weight_per_length_n_per_m);
-  c.axial_stiffness_n = static_cast<float>(robot.cable.axial_stiffness_n);
+  c.axial_stiffness_n = static_cast<float>(robot.AxialStiffnessN(i));
   c.tension_min_n = static_cast<float>(robot.cable.tension_min_n);
   c.tension_max_n = static_cast<float>(robot.cable.tension_max_n);
   switch (s.model) {

@@ -288,6 +288,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "description",
                     "robot",
                     "winch_from_robot",
+                    "model_robot",
                     "axial_stiffness_n",
                     "winch_parameters",
                     "mass_kg",
@@ -320,11 +321,12 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "plant_cables",
                     "platform_damping",
                     "tolerances",
+                    "tolerance_events",
                     "plant_errors"});
   if (!top.RefuseUnknownKeys(error)) return false;
   if (!top.RefuseNonStrings(
-          {"name", "description", "robot", "winch_from_robot", "waypoints_from_robot", "trajectory_csv", "model",
-           "feedback", "platform", "plant_cables", "platform_damping", "tolerances"},
+          {"name", "description", "robot", "winch_from_robot", "model_robot", "waypoints_from_robot", "trajectory_csv",
+           "model", "feedback", "platform", "plant_cables", "platform_damping", "tolerances"},
           error)) {
     return false;
   }
@@ -333,13 +335,15 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
   if (const Json* d = top.Get("description")) (void)d->get<std::string>();
   if (const Json* r = top.Get("robot")) s.robot_file = r->get<std::string>();
   if (const Json* w = top.Get("winch_from_robot")) s.winch_robot_file = w->get<std::string>();
+  if (const Json* m = top.Get("model_robot")) s.model_robot_file = m->get<std::string>();
   if (const Json* t = top.Get("tolerances")) s.tolerances_file = t->get<std::string>();
   if (!ReadWinchParameters(top, &s, error)) return false;
   if (!ReadNumbers(top, &s, error)) return false;
   if (!ReadPath(top, path, &s, error)) return false;
   for (auto [key, flag] : {std::pair<const char*, bool*>{"plan_inertial_force", &s.plan_inertial_force},
                            std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback},
-                           std::pair<const char*, bool*>{"gauge_cross_check", &s.gauge_cross_check}}) {
+                           std::pair<const char*, bool*>{"gauge_cross_check", &s.gauge_cross_check},
+                           std::pair<const char*, bool*>{"tolerance_events", &s.tolerance_events}}) {
     const Json* b = top.Get(key);
     if (b == nullptr) continue;
     if (!b->is_boolean()) {
@@ -390,6 +394,23 @@ std::string CalibrationRefusal(const Scenario& s) {
   if (s.feedback != winch::FeedbackUse::kPlannedTension || !(s.stiffness_calibration.duration_s > 0)) return "";
   return "'stiffness_calibration' needs measured or blend feedback: planned feedback uses no sensor, so it would "
          "calibrate nothing";
+}
+
+std::string ModelRobotRefusal(const Scenario& s, const robot::RobotModel& model) {
+  if (s.model_robot_file.empty()) return "";
+  if (s.self_calibration.enabled) {
+    return "model_robot '" + s.model_robot_file +
+           "' with self_calibration: a self-calibration starts from the robot file it corrects and compares "
+           "with the truth built on it; give that file as 'robot'";
+  }
+  bool per_cable = false;
+  for (int i = 0; i < model.cable_count; ++i) per_cable = per_cable || model.axial_stiffness_factor(i) != 1.0;
+  if (per_cable && s.stiffness_calibration.duration_s > 0) {
+    return "model_robot '" + s.model_robot_file +
+           "' gives each cable its own EA0, which 'stiffness_calibration' (one EA0 for every cable) would "
+           "overwrite: run it without (--no-stiffness-calibration)";
+  }
+  return "";
 }
 
 std::string CheckRunDuration(const Scenario& s, double duration_s) {

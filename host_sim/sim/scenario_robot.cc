@@ -11,11 +11,9 @@ std::string RobotPath(const std::string& file) {
   return file.find('/') == std::string::npos ? robot::SharedDataPath(file) : file;
 }
 
-}  // namespace
-
-bool LoadScenarioRobot(const Scenario& scenario, robot::RobotModel* out, std::string* error) {
+bool LoadRobotFor(const Scenario& scenario, const std::string& file, robot::RobotModel* out, std::string* error) {
   robot::RobotModel robot;
-  if (robot::LoadRobotModel(RobotPath(scenario.robot_file), &robot, error) != robot::Status::kOk) return false;
+  if (robot::LoadRobotModel(RobotPath(file), &robot, error) != robot::Status::kOk) return false;
   if (scenario.axial_stiffness_n > 0) robot.cable.axial_stiffness_n = scenario.axial_stiffness_n;
   if (!scenario.winch_robot_file.empty()) {
     robot::RobotModel donor;
@@ -47,6 +45,34 @@ bool LoadScenarioRobot(const Scenario& scenario, robot::RobotModel* out, std::st
     return false;
   }
   *out = robot;
+  return true;
+}
+
+}  // namespace
+
+bool LoadScenarioRobot(const Scenario& scenario, robot::RobotModel* out, std::string* error) {
+  return LoadRobotFor(scenario, scenario.robot_file, out, error);
+}
+
+bool LoadModelRobot(const Scenario& scenario, const robot::RobotModel& file_robot, robot::RobotModel* out,
+                    std::string* error) {
+  if (scenario.model_robot_file.empty()) {
+    *out = file_robot;
+    return true;
+  }
+  robot::RobotModel model;
+  if (!LoadRobotFor(scenario, scenario.model_robot_file, &model, error)) {
+    *error = "model_robot: " + *error;
+    return false;
+  }
+  if (model.cable_count != file_robot.cable_count || model.point_mass != file_robot.point_mass) {
+    *error = "model_robot '" + scenario.model_robot_file + "' has " + std::to_string(model.cable_count) + " cables" +
+             (model.point_mass ? " on a point mass" : "") + ", the robot '" + scenario.robot_file + "' " +
+             std::to_string(file_robot.cable_count) + (file_robot.point_mass ? " on a point mass" : "") +
+             ": a model must be of the robot it drives";
+    return false;
+  }
+  *out = model;
   return true;
 }
 

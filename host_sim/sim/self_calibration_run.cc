@@ -141,6 +141,7 @@ void SelfCalibrationRun::SetTruth(const robot::RobotModel& plant_robot, const Sc
                                   const double* length_at_zero_m) {
   truth_.robot = plant_robot;
   truth_.body = body_;
+  if (scenario.carried_mass_kg > 0) truth_.body.mass_kg = scenario.carried_mass_kg;  // say a tolerance sample's
   cal::CalibrationParameters exits;
   exits.cable_count = m_;
   for (int i = 0; i < m_; ++i) {
@@ -291,9 +292,10 @@ bool SelfCalibrationRun::AllAnswered(const coordinator::CoordinatorNode& node, i
 bool SelfCalibrationRun::StartSecondCoordinator(hal::Can& can, std::string* error) {
   const robot::RobotModel calibrated = cal::CalibratedRobot(file_, catenary_.parameters);
   if (!second_trajectory_.BuildFromPoses(second_rows_, body_.center_of_mass_m, 0.0, 0.5, error)) return false;
-  second_stream_ = std::make_unique<coordinator::SetpointStream>(calibrated, second_trajectory_,
-                                                                 coordinator::MassSchedule{scenario_.mass_kg, {}, 0, 1},
-                                                                 StreamConfigOf(scenario_, shared_));
+  // With the platform's statics the fit found the carried mass too: the verification plans with it.
+  const double mass_kg = scenario_.mass_kg * (config_.solve_gauge_gains ? catenary_.carried_mass_factor : 1.0);
+  second_stream_ = std::make_unique<coordinator::SetpointStream>(
+      calibrated, second_trajectory_, coordinator::MassSchedule{mass_kg, {}, 0, 1}, StreamConfigOf(scenario_, shared_));
   second_ = std::make_unique<coordinator::CoordinatorNode>(CoordinatorConfigOf(scenario_, m_), can,
                                                            second_stream_->AsSource(), second_trajectory_.duration_s());
   second_stream_->AttachFeedback(second_.get());

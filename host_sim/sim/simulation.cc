@@ -185,6 +185,7 @@ class SimulationRun {
   std::string error_;
   int m_ = 0;
   robot::RobotModel robot_;           // what the coordinator and the winches believe (a wrong EA0 if said)
+  robot::RobotModel file_robot_;      // the scenario's robot file, on which the truth is built
   robot::RobotModel plant_robot_;     // the truth
   winch::WinchConfig shared_config_;  // the scenario's parameters for every winch
   double unplanned_mass_kg_ = 0;
@@ -233,7 +234,10 @@ bool SimulationRun::SetUp() {
   sum_.mode = options_.make_winch_pool ? "images" : options_.winch_processes ? "processes" : "in-process";
   sum_.platform = scenario_.platform == PlatformModel::kQuasiStatic ? "quasi-static" : "dynamic";
   sum_.mass_kg = scenario_.mass_kg;
-  if (!LoadScenarioRobot(scenario_, &robot_, &error_)) return Fail(error_);
+  if (!LoadScenarioRobot(scenario_, &file_robot_, &error_)) return Fail(error_);
+  if (!LoadModelRobot(scenario_, file_robot_, &robot_, &error_)) return Fail(error_);
+  if (std::string bad = ModelRobotRefusal(scenario_, robot_); !bad.empty()) return Fail(bad);
+  sum_.model_robot = scenario_.model_robot_file;
   if (!ApplyWinchParameters(scenario_, &shared_config_, &error_)) return Fail(error_);
   m_ = robot_.cable_count;
   if (scenario_.self_calibration.enabled) {
@@ -247,7 +251,7 @@ bool SimulationRun::SetUp() {
     }
   }
   if (!BuildMotion() || !SampleTolerances()) return false;
-  if (!PlantRobotOf(scenario_, robot_, &plant_robot_, &error_)) return Fail(error_);
+  if (!PlantRobotOf(scenario_, file_robot_, &plant_robot_, &error_)) return Fail(error_);
   robot_.cable.axial_stiffness_n *= scenario_.model_axial_stiffness_factor;
   unplanned_mass_kg_ = scenario_.carried_mass_kg > 0 ? scenario_.carried_mass_kg - scenario_.mass_kg : 0.0;
   return SetUpMotion() && SetUpPlant() && SetUpCoordinator() && SetUpWinches() && SetUpOutput();
@@ -305,7 +309,8 @@ bool SimulationRun::SetUpCalibration() {
 
 // The plant starts at rest where the first plan puts it.
 bool SimulationRun::SetUpPlant() {
-  const PlantConfig config = PlantConfigOf(scenario_, robot_, plant_robot_, motion_.masses.At(0) + unplanned_mass_kg_);
+  const PlantConfig config =
+      PlantConfigOf(scenario_, file_robot_, plant_robot_, motion_.masses.At(0) + unplanned_mass_kg_);
   double lengths0[coordinator::kMaxWinches];
   for (int i = 0; i < m_; ++i) lengths0[i] = plan0_.cable[static_cast<std::size_t>(i)].unstrained_length_m;
   if (!plant_.Init(config, plan0_.pose, lengths0, &error_)) return Fail(error_);

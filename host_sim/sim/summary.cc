@@ -33,6 +33,7 @@ std::string SummaryText(const Summary& s) {
   std::ostringstream o;
   o << "scenario " << s.scenario << " (" << s.mass_kg << " kg, model " << s.model << ", feedback " << s.feedback
     << ", platform " << s.platform << ")\n";
+  if (!s.model_robot.empty()) o << "model: robot file " << s.model_robot << " (the plant: the scenario's robot)\n";
   o << DampingText(s.damping) << "\n";
   o << "bus " << s.bus << ", winches " << s.mode << ": " << Format("%.2f", s.simulated_s) << " s simulated in "
     << Format("%.2f", s.wall_s) << " s (" << Format("%.1f", s.realtime_factor) << "x real time)\n";
@@ -153,6 +154,7 @@ std::string SummaryJson(const Summary& s) {
   j["model"] = s.model;
   j["feedback"] = s.feedback;
   j["platform"] = s.platform;
+  j["model_robot"] = s.model_robot.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.model_robot);
   j["plant_cables"] = s.damping.plant_cables;
   nlohmann::ordered_json damping = {{"platform", s.damping.platform.empty()
                                                      ? nlohmann::ordered_json(nullptr)

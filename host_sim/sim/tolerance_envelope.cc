@@ -277,7 +277,7 @@ bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, 
              " kg and the sample's mass_factor would both set the carried mass";
     return false;
   }
-  if (sample.restart_node > 0 && s.faults.kill_node > 0) {
+  if (s.tolerance_events && sample.restart_node > 0 && s.faults.kill_node > 0) {
     *error = where + "its restart of winch " + std::to_string(sample.restart_node) + " and the killed winch " +
              std::to_string(s.faults.kill_node) + " (--kill-winch) cannot be injected together";
     return false;
@@ -302,6 +302,7 @@ bool ApplyToleranceSample(const ToleranceSample& sample, double motion_start_s, 
     return static_cast<std::int64_t>(std::llround(std::round(t_s * 1e9 / period_ns) * period_ns));
   };
   const auto at = [&](double fraction) { return on_tick(motion_start_s + fraction * (motion_end_s - motion_start_s)); };
+  if (!s.tolerance_events) return true;  // the truth without its restart and gauge failure
   if (sample.restart_node > 0) {
     s.faults.kill_node = sample.restart_node;
     s.faults.kill_at_ns = at(sample.restart_at_fraction);
@@ -340,11 +341,19 @@ std::string ToleranceSampleJson(const ToleranceSample& sample, const Scenario& a
                       {"sensor_delay_s", static_cast<double>(t.tension.delay_ns) * 1e-9}});
   }
   j["cables"] = cables;
-  j["restart"] = sample.restart_node == 0 ? Json(nullptr)
-                                          : Json{{"node", sample.restart_node},
-                                                 {"at_s", static_cast<double>(applied.faults.kill_at_ns) * 1e-9},
-                                                 {"down_s", sample.restart_down_s}};
+  // Its events as drawn and whether the run injected them (scenario "tolerance_events").
+  j["events_injected"] = applied.tolerance_events;
+  j["restart"] =
+      sample.restart_node == 0
+          ? Json(nullptr)
+          : Json{{"node", sample.restart_node},
+                 {"at_s", applied.tolerance_events ? Json(static_cast<double>(applied.faults.kill_at_ns) * 1e-9)
+                                                   : Json(nullptr)},
+                 {"down_s", sample.restart_down_s}};
   Json gauge = nullptr;
+  if (sample.gauge_failure_node > 0 && !applied.tolerance_events) {
+    gauge = Json{{"node", sample.gauge_failure_node}, {"kind", KindName(sample.gauge_failure_kind)}};
+  }
   for (const SensorFault& f : applied.faults.sensors) {
     if (sample.gauge_failure_node == 0 || f.node != sample.gauge_failure_node) continue;
     gauge = Json{{"node", f.node},

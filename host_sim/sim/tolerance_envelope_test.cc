@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "robot/robot_model.h"
@@ -144,7 +145,8 @@ TEST(ToleranceSample, AKeyTheFileLeavesOutKeepsTheNominalValueAndOtherDrawsDoNot
   EXPECT_EQ(a.gauge_failure_node, 0);
 }
 
-TEST(ToleranceSample, ApplyingItSetsThePlantsTruthAndItsEventsOnControlTicks) {
+// A sample with both events: winch 4 restarts half-way, gauge 2 drifts from a quarter of the motion.
+ToleranceSample EventfulSample() {
   ToleranceSample s;
   s.seed = 3;
   s.cable_count = 8;
@@ -157,6 +159,11 @@ TEST(ToleranceSample, ApplyingItSetsThePlantsTruthAndItsEventsOnControlTicks) {
   s.gauge_failure_kind = SensorFailure::kDrifting;
   s.gauge_failure_at_fraction = 0.25;
   s.gauge_drift_n_per_s = -4;
+  return s;
+}
+
+TEST(ToleranceSample, ApplyingItSetsThePlantsTruthAndItsEventsOnControlTicks) {
+  const ToleranceSample s = EventfulSample();
   Scenario scenario;
   scenario.mass_kg = 500;
   std::string error;
@@ -173,6 +180,30 @@ TEST(ToleranceSample, ApplyingItSetsThePlantsTruthAndItsEventsOnControlTicks) {
   EXPECT_EQ(scenario.faults.sensors[0].failure.kind, SensorFailure::kDrifting);
   EXPECT_EQ(scenario.faults.sensors[0].failure.from_ns, 3'500'000'000);
   EXPECT_EQ(scenario.faults.sensors[0].failure.drift_per_s, -4.0);
+}
+
+// "tolerance_events": false takes the sample's truth without its restart and gauge failure (a scenario's own
+// kill is then no conflict), and its JSON says the events were drawn but not injected.
+TEST(ToleranceSample, WithoutItsEventsTheTruthIsAppliedAndTheEventsAreOnlyReported) {
+  const ToleranceSample s = EventfulSample();
+  Scenario scenario;
+  scenario.mass_kg = 500;
+  scenario.tolerance_events = false;
+  scenario.faults.kill_node = 3;
+  scenario.faults.kill_at_ns = 2'000'000'000;
+  std::string error;
+  ASSERT_TRUE(ApplyToleranceSample(s, 1.0, 11.0, &scenario, &error)) << error;
+  EXPECT_NEAR(scenario.carried_mass_kg, 550.0, 1e-12);
+  EXPECT_EQ(scenario.plant_axial_stiffness_factor[5], 1.2);
+  EXPECT_EQ(scenario.faults.kill_node, 3);  // the scenario's own, untouched
+  EXPECT_EQ(scenario.faults.kill_at_ns, 2'000'000'000);
+  EXPECT_TRUE(scenario.faults.sensors.empty());
+  const auto j = nlohmann::json::parse(ToleranceSampleJson(s, scenario));
+  EXPECT_EQ(j.at("events_injected"), false);
+  EXPECT_EQ(j.at("restart").at("node"), 4);
+  EXPECT_TRUE(j.at("restart").at("at_s").is_null());
+  EXPECT_EQ(j.at("gauge_failure").at("kind"), "drift");
+  EXPECT_FALSE(j.at("gauge_failure").contains("at_s"));
 }
 
 TEST(ToleranceSample, WhatTheScenarioAlreadyInjectsIsNotOverwritten) {

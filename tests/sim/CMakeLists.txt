@@ -5,9 +5,10 @@ cdpr_add_gtest(sim_lockstep_test SOURCES lockstep_can_test.cc LIBS cdpr_sim_lib 
 cdpr_add_gtest(sim_fault_bus_test SOURCES fault_bus_test.cc LIBS cdpr_sim_lib cdpr_hal_testing)
 
 cdpr_add_gtest(sim_run_test SOURCES sim_run_test.cc pose_trajectory_run_test.cc camera_robot_test.cc camera_robot_dynamic_test.cc dynamic_platform_test.cc
-               stiffness_calibration_run_test.cc rest_motion_test.cc lumped_plant_run_test.cc
+               stiffness_calibration_run_test.cc rest_motion_test.cc lumped_plant_run_test.cc model_robot_run_test.cc
                LIBS cdpr_sim_lib)
-target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+target_compile_definitions(sim_run_test PRIVATE CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+                                                CDPR_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The loader's and the run set-up's refusals: nothing runs, so a test of their own that takes seconds.
 cdpr_add_gtest(sim_scenario_loader_test SOURCES scenario_loader_test.cc scenario_refusal_test.cc LIBS cdpr_sim_lib)
 target_compile_definitions(sim_scenario_loader_test PRIVATE

@@ -223,6 +223,56 @@ class BrokenRunTest(unittest.TestCase):
         self.assertFalse(target(ev, "all complete").passed)
 
 
+class CalibrateTest(unittest.TestCase):
+    """--calibrate: the draw's calibration runs first; a refused one (or one without its corrected robot file)
+    fails the draw without running it, a good one's robot file is the model of both runs."""
+
+    def run_one(self, calibration_json, writes_file):
+        good = json.dumps(summary())
+        write = 'printf "{}" > "$out/calibrated_robot.json"' if writes_file else ":"
+        body = ('out=""; scenario=""; prev=""\n'
+                'for a in "$@"; do [ "$prev" = --out ] && out=$a; [ "$prev" = --scenario ] && scenario=$a; '
+                'prev=$a; done\n'
+                'echo "$@" >> "$out/../../args.txt"\n'
+                f'if [ "$scenario" = cogiro-tolerance-calibration ]; then {write}; cat <<\'EOF\'\n'
+                f'{json.dumps(summary() | {"calibration": calibration_json})}\nEOF\nexit 0; fi\n'
+                f"cat <<'EOF'\n{good}\nEOF\nexit 0")
+        with tempfile.TemporaryDirectory() as d:
+            sim = fake_sim(d, body)
+            row = mc.run_sample(5, COGIRO, sim, d, 30.0, calibrate=True)
+            calls = open(os.path.join(d, "runs", "args.txt")).read().splitlines() \
+                if os.path.exists(os.path.join(d, "runs", "args.txt")) else []
+            return row, calls, mc.evaluate([row], COGIRO), d
+
+    def test_a_refused_calibration_fails_the_draw_and_runs_nothing_after_it(self):
+        row, calls, ev, _ = self.run_one({"status": "refused", "message": "32 measurements for 64 unknowns"}, False)
+        self.assertEqual(len(calls), 1)
+        self.assertIn("--scenario cogiro-tolerance-calibration --tolerance-sample 5 --seed 5", calls[0])
+        self.assertEqual(row["calibration_error"], "calibration refused: 32 measurements for 64 unknowns")
+        self.assertIn("not run: calibration refused", row["measured_error"])
+        self.assertFalse(target(ev, "all complete").passed)
+
+    def test_a_calibration_without_its_robot_file_fails_the_draw(self):
+        row, calls, ev, _ = self.run_one({"status": "ok"}, False)
+        self.assertEqual(len(calls), 1)
+        self.assertIn("no calibrated robot file", row["calibration_error"])
+        self.assertFalse(ev.passed)
+
+    def test_a_good_calibration_is_the_model_of_both_runs(self):
+        row, calls, ev, d = self.run_one({"status": "ok", "encoder_zero_error_max_mm": 0.1}, True)
+        self.assertEqual(row["calibration_error"], "")
+        self.assertEqual(row["calibration_encoder_zero_error_max_mm"], 0.1)
+        model = os.path.join(d, "runs", "seed-5", "calibration", "calibrated_robot.json")
+        self.assertEqual(len(calls), 3)
+        for mode, call in zip(("measured", "planned"), calls[1:]):
+            self.assertIn(f"--scenario feedback-main --feedback {mode} --tolerance-sample 5 --seed 5 "
+                          f"--model-robot {model}", call)
+        self.assertTrue(ev.passed)
+        self.assertIn("cogiro-tolerance-calibration --tolerance-sample 5 --seed 5 && ", row["measured_rerun"])
+        self.assertIn("--model-robot out/sim/cogiro-tolerance-calibration/calibrated_robot.json",
+                      row["measured_rerun"])
+
+
 class ArgumentTest(unittest.TestCase):
     def main(self, *argv):
         err = io.StringIO()
@@ -240,7 +290,9 @@ class ArgumentTest(unittest.TestCase):
                             ((["--robot", "cogiro", "--samples", "1", "--timeout", "0"]), "--timeout"),
                             ((["--robot", "cogiro", "--samples", "1", "--sim", "/nonexistent/cdpr_sim"]),
                              "/nonexistent/cdpr_sim"),
-                            ((["--samples", "1"]), "--robot")):
+                            ((["--samples", "1"]), "--robot"),
+                            ((["--robot", "camera", "--samples", "1", "--calibrate"]),
+                             "--calibrate with --robot camera: the camera robot has no calibration scenario")):
             extra = [] if "--sim" in argv else ["--sim", sim]
             code, err = self.main(*argv, *extra, "--no-plots")
             self.assertEqual(code, 2, argv)

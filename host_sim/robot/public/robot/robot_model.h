@@ -65,6 +65,10 @@ struct RobotModel {
   // Per cable, its weight per length as a factor on cable.weight_per_length_n_per_m, likewise (1 in every robot
   // file; a plant's truth, sim/plant_errors.h). WeightPerLengthNPerM(i) is what the cable weighs.
   Eigen::Array<double, kMaxCables, 1> weight_per_length_factor = Eigen::Array<double, kMaxCables, 1>::Ones();
+  // Per cable, how much more than the cable's unstrained length its encoder reads at zero counts: 0 in every
+  // robot file; a calibrated file's "calibration": {"encoder_zero_m": [...]} (docs/calibration.md). A winch
+  // configured from the model takes its length at zero count that much shorter.
+  Eigen::Array<double, kMaxCables, 1> encoder_zero_m = Eigen::Array<double, kMaxCables, 1>::Zero();
   WinchSpec winch;
   DampingSpec damping;
   double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density

@@ -65,6 +65,10 @@ struct Scenario {
   // Data the robot file lacks, stated by the scenario (the camera robot: inextensible cables, no winch).
   double axial_stiffness_n = 0;  // > 0: the cables' EA0 used by the firmware and the plant instead
   std::string winch_robot_file;  // non-empty: drum data from this robot file's "winch"
+  // "model_robot": the robot file the coordinator and the winches use, say one a self-calibration wrote (its
+  // exit points, each cable's EA0, each drum's encoder zero); the plant stays `robot_file` and its truth.
+  // Empty: both use `robot_file`.
+  std::string model_robot_file;
   // Firmware parameters (winch/config.h field names = protocol ParameterKey names) set for every winch.
   std::vector<std::pair<std::string, double>> winch_parameters;
   double mass_kg = 500;  // platform + payload, at the platform's CAD centre of mass
@@ -129,6 +133,9 @@ struct Scenario {
   // file, if any), and the sample of it that is the plant's truth (cdpr_sim --tolerance-sample; empty: none).
   std::string tolerances_file;
   std::optional<std::uint64_t> tolerance_seed;
+  // "tolerance_events": false keeps a sample's restart and gauge failure out of the run (its truth stays),
+  // for a run that measures the machine rather than rides it out, such as a self-calibration.
+  bool tolerance_events = true;
   // The plant's truth where it is not the robot file's and `sensors` (ApplyToleranceSample sets them).
   std::array<double, kMaxWinches> plant_axial_stiffness_factor = UnitFactors();
   bool per_winch_sensors = false;
@@ -148,6 +155,9 @@ std::string DidYouMean(std::string_view key, const std::vector<std::string_view>
 // "" when the scenario's feedback can use its stiffness_calibration; else why not (planned feedback uses no
 // sensor). The loader checks it, and the simulation again after a command line's overrides.
 std::string CalibrationRefusal(const Scenario& s);
+// "" when the scenario's model_robot (loaded as `model`) can drive its run; else why not: with a
+// self-calibration, or each cable's own EA0 beside stiffness_calibration's one.
+std::string ModelRobotRefusal(const Scenario& s, const robot::RobotModel& model);
 // "" when the scenario's plant_cables fit its platform; else why not. Checked by the loader and again after a
 // command line's overrides.
 std::string PlantCablesRefusal(const Scenario& s);

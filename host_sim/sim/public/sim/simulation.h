@@ -42,6 +42,7 @@ inline constexpr double kRestAfterMoveS = 3.0;
 
 struct Summary {
   std::string scenario, model, feedback, bus, mode, platform;
+  std::string model_robot;  // the coordinator's and the winches' robot file when it is not the plant's ("": it is)
   double mass_kg = 0;
   DampingUsed damping;  // the plant's cables and what damped the platform
   double simulated_s = 0, wall_s = 0, realtime_factor = 0;

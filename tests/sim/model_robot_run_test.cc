@@ -1,0 +1,114 @@
+// A model robot file (scenario "model_robot", cdpr_sim --model-robot): the coordinator and the winches run on
+// it while the plant stays the scenario's robot and its truth. With the truth's own EA0 per cable and encoder
+// zeros as the model, the rest error they made is gone; the set-up refuses what a model cannot drive.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robot/robot_model.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "sim/tolerance_envelope.h"
+#include "sim_test_support.h"
+
+namespace cdpr::sim {
+namespace {
+
+constexpr std::uint64_t kSample = 3;  // EA0 factors 0.75-1.29 over the cables, zeros -0.9..+1.8 mm
+
+Scenario EnvelopeRun() {
+  Scenario s = test_support::LoadBuiltInScenarioOrFail("feedback-main");
+  s.tolerances_file = std::string(CDPR_SIM_TEST_DATA_DIR) + "/ea0-and-zeros-tolerances.json";
+  s.tolerance_seed = kSample;
+  s.stiffness_calibration.duration_s = 0;  // one EA0 for all cables: the model gives each its own
+  return s;
+}
+
+// cogiro.json with `factors` and `zeros` as a self-calibration writes them (calibration/robot_file.h).
+std::string WriteModel(const std::string& name, const std::array<double, kMaxWinches>& factors,
+                       const std::array<double, kMaxWinches>& zeros, int cables) {
+  std::ifstream in(robot::SharedDataPath("cogiro.json"));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+  nlohmann::ordered_json f = nlohmann::ordered_json::array(), z = f;
+  for (int i = 0; i < cables; ++i) {
+    f.push_back(factors[static_cast<std::size_t>(i)]);
+    z.push_back(zeros[static_cast<std::size_t>(i)]);
+  }
+  j["cable_axial_stiffness_factor"] = f;
+  j["calibration"] = {{"method", "the plant's truth"}, {"encoder_zero_m", z}};
+  std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << j.dump(1);
+  return path;
+}
+
+TEST(ModelRobot, TheTruthsStiffnessAndZerosAsTheModelTakeOutTheRestErrorTheyMade) {
+  Scenario s = EnvelopeRun();
+  ToleranceEnvelope envelope;
+  std::string error;
+  ASSERT_TRUE(LoadToleranceEnvelope(s.tolerances_file, &envelope, &error)) << error;
+  const ToleranceSample truth = DrawToleranceSample(envelope, s.sensors, 8, kSample);
+  std::array<double, kMaxWinches> zeros{};
+  for (std::size_t k = 0; k < 8; ++k) zeros[k] = truth.sensors[k].encoder_zero_error_m;
+
+  const Summary nominal = test_support::RunInProcess(s, "inproc:model-robot-nominal", 0);
+  ASSERT_TRUE(nominal.final_dx_mm > 0) << SummaryText(nominal);
+  // The stretch error of the wrong EA0s: T L / EA0 (1 - 1 / f), several mm on 10-15 m cables at 1-3 kN.
+  EXPECT_GT(nominal.final_dx_mm, 5.0) << SummaryText(nominal);
+
+  s.model_robot_file = WriteModel("model-truth.json", truth.axial_stiffness_factor, zeros, 8);
+  const Summary modelled = test_support::RunInProcess(s, "inproc:model-robot-truth", 0);
+  EXPECT_EQ(modelled.model_robot, s.model_robot_file);
+  // Nothing else is off and nothing is noisy: what stays is the loop's own residual at rest (0.02 mm). A zero
+  // taken with the wrong sign would leave twice the zeros' millimetres.
+  EXPECT_LT(modelled.final_dx_mm, 0.1) << SummaryText(modelled);
+
+  // Each half alone leaves its own part: the zeros' millimetres, or the EA0s'.
+  std::array<double, kMaxWinches> ones{};
+  ones.fill(1.0);
+  s.model_robot_file = WriteModel("model-zeros.json", ones, zeros, 8);
+  const Summary zeros_only = test_support::RunInProcess(s, "inproc:model-robot-zeros", 0);
+  EXPECT_GT(zeros_only.final_dx_mm, 2.0) << SummaryText(zeros_only);
+}
+
+TEST(ModelRobot, WhatAModelCannotDriveIsRefusedNamingIt) {
+  Scenario s = EnvelopeRun();
+  std::array<double, kMaxWinches> ones{}, zeros{};
+  ones.fill(1.0);
+  std::array<double, kMaxWinches> spread = ones;
+  spread[2] = 1.1;
+  RunOptions o;
+  o.bus_uri = "inproc:model-robot-refusal";
+  Summary sum;
+
+  s.model_robot_file = WriteModel("model-spread.json", spread, zeros, 8);
+  s.stiffness_calibration.duration_s = 2;
+  EXPECT_EQ(RunSimulation(s, o, &sum), 2);
+  EXPECT_NE(sum.error.find("gives each cable its own EA0, which 'stiffness_calibration'"), std::string::npos)
+      << sum.error;
+  // One EA0 for all (every factor 1): stiffness_calibration may fit it.
+  s.model_robot_file = WriteModel("model-ones.json", ones, zeros, 8);
+  robot::RobotModel model;
+  std::string error;
+  ASSERT_EQ(robot::LoadRobotModel(s.model_robot_file, &model, &error), robot::Status::kOk) << error;
+  EXPECT_EQ(ModelRobotRefusal(s, model), "");
+  model.axial_stiffness_factor(7) = 1.0001;
+  EXPECT_NE(ModelRobotRefusal(s, model), "");
+
+  s.stiffness_calibration.duration_s = 0;
+  s.model_robot_file = "/nonexistent/model.json";
+  EXPECT_EQ(RunSimulation(s, o, &sum), 2);
+  EXPECT_EQ(sum.error.rfind("model_robot: ", 0), 0u) << sum.error;
+  EXPECT_NE(sum.error.find("/nonexistent/model.json"), std::string::npos) << sum.error;
+
+  Scenario calibration = test_support::LoadBuiltInScenarioOrFail("cogiro-tolerance-calibration");
+  calibration.model_robot_file = WriteModel("model-ones.json", ones, zeros, 8);
+  EXPECT_EQ(RunSimulation(calibration, o, &sum), 2);
+  EXPECT_NE(sum.error.find("with self_calibration: a self-calibration starts from the robot file it corrects"),
+            std::string::npos)
+      << sum.error;
+}
+
+}  // namespace
+}  // namespace cdpr::sim
