@@ -33,8 +33,8 @@ constexpr const char* kHelp = R"(usage: cdpr_sim [options]
   --scenario NAME|FILE   cogiro-trajectory (default), cogiro-table1, cogiro-payload-sweep, camera-robot,
                          camera-robot-dynamic, cogiro-orientation, the feedback comparison's feedback-main,
                          feedback-payload-450|550, feedback-ea0-minus-10|plus-10 (scripts/feedback_compare.sh),
-                         cogiro-self-calibration (docs/calibration.md), or a JSON file (waypoints, or
-                         trajectory_csv: your own poses)
+                         cogiro-self-calibration and cogiro-tolerance-calibration (docs/calibration.md), or a
+                         JSON file (waypoints, or trajectory_csv: your own poses)
   --model M              massless | elastic | 1 | 2 | 3 (default: the scenario's, 3)
   --feedback F           planned | measured | blend (default: the scenario's, measured)
 )";

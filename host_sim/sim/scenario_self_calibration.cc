@@ -77,11 +77,11 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
     *error = "scenario: 'self_calibration' must be an object";
     return false;
   }
-  const Object o(
-      j, kPrefix,
-      {"poses", "candidate_box_m", "candidate_grid", "candidate_tilt_deg", "tension_margin_n", "hold_s", "settle_s",
-       "speed_m_per_s", "held_out", "held_out_box_m", "held_out_tilt_deg", "held_out_seed", "solve_sensor_offsets",
-       "solve_gauge_gains", "design_for_static_error", "max_iterations", "plant_gauge_offsets"});
+  const Object o(j, kPrefix,
+                 {"poses", "candidate_box_m", "candidate_grid", "candidate_tilt_deg", "tension_margin_n",
+                  "candidate_mass_factor_max", "hold_s", "settle_s", "speed_m_per_s", "held_out", "held_out_box_m",
+                  "held_out_tilt_deg", "held_out_seed", "solve_sensor_offsets", "solve_gauge_gains",
+                  "design_for_static_error", "max_iterations", "plant_gauge_offsets"});
   if (!o.RefuseUnknownKeys(error)) return false;
   SelfCalibrationConfig c;
   double poses = c.poses, held_out = c.held_out, seed = static_cast<double>(c.held_out_seed);
@@ -94,6 +94,7 @@ bool ReadSelfCalibration(const Json& j, SelfCalibrationConfig* out, std::string*
                 {"poses", &poses, 1, 10000, false},
                 {"candidate_tilt_deg", &c.candidate_tilt_deg, 0, 30, false},
                 {"tension_margin_n", &c.tension_margin_n, 0, 1e5, false},
+                {"candidate_mass_factor_max", &c.candidate_mass_factor_max, 1, 2, false},
                 {"hold_s", &c.hold_s, 0, big, true},
                 {"settle_s", &c.settle_s, 0, big, false},
                 // Above the winches' 2 m/s drum speed no CDPR moves between calibration poses.

@@ -59,10 +59,21 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
   // The design sees the robot file and the planned mass only, never the plant.
   const int samples = static_cast<int>(std::floor((config_.hold_s - config_.settle_s) * scenario->exchange_rate_hz));
   design_noise_ = HoldNoise(*scenario, file, samples);
-  const std::vector<robot::Pose> candidates =
-      cal::FeasibleCandidates(file, body_,
-                              {config_.candidate_box_lo, config_.candidate_box_hi, config_.candidate_grid,
-                               config_.candidate_tilt_deg * M_PI / 180, config_.tension_margin_n});
+  const cal::CandidateGrid grid{config_.candidate_box_lo, config_.candidate_box_hi, config_.candidate_grid,
+                                config_.candidate_tilt_deg * M_PI / 180, config_.tension_margin_n};
+  robot::MassProperties heaviest = body_;
+  heaviest.mass_kg *= config_.candidate_mass_factor_max;
+  std::vector<robot::Pose> candidates = cal::FeasibleCandidates(file, body_, grid);
+  if (config_.candidate_mass_factor_max > 1) {
+    // Those the heaviest carried mass can hold too (the same grid: equal poses are equal to the bit).
+    const std::vector<robot::Pose> heavy = cal::FeasibleCandidates(file, heaviest, grid);
+    const auto not_held_when_heavy = [&](const robot::Pose& p) {
+      return std::none_of(heavy.begin(), heavy.end(), [&](const robot::Pose& h) {
+        return h.position_m == p.position_m && h.rotation == p.rotation;
+      });
+    };
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(), not_held_when_heavy), candidates.end());
+  }
   feasible_candidates_ = candidates.size();
   cal::PoseSelection selection;
   cal::StaticErrorDesign static_error;
@@ -85,7 +96,7 @@ bool SelfCalibrationRun::Prepare(Scenario* scenario, const robot::RobotModel& fi
   robot::RobotModel narrowed = file;
   narrowed.cable.tension_min_n += config_.tension_margin_n;
   narrowed.cable.tension_max_n -= config_.tension_margin_n;
-  const coordinator::SetpointPlanner planner(narrowed, body_, coordinator::LengthModel::kOrder3);
+  const coordinator::SetpointPlanner planner(narrowed, heaviest, coordinator::LengthModel::kOrder3);
   const robot::Pose via = robot::PoseFromCenterOfMass(0.5 * (config_.held_out_box_lo + config_.held_out_box_hi),
                                                       robot::Matrix3::Identity(), body_.center_of_mass_m);
   // First coordinator: the calibration holds, then the held-out ones; its own start hold is the first row's.

@@ -2,14 +2,18 @@
 // committed seed it meets the issue's targets against the plant's truth, its parameters reach the winches and
 // its corrected robot file loads; too few poses are refused with the solver's reason and exit 3; the
 // scenario key's bad values are refused naming them.
+#include "sim/self_calibration_run.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "calibration/pose_selection.h"
 #include "robot/robot_model.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -111,6 +115,41 @@ std::string Refusal(const std::string& self_calibration) {
   return error;
 }
 
+// candidate_mass_factor_max: a candidate is kept only where the heaviest carried mass plans within the narrowed
+// bounds too (the plan's tensions scale with a mass the run does not know yet), so fewer remain and every hold
+// chosen is one the heavy platform can hold.
+TEST(SelfCalibrationRun, TheHeaviestCarriedMassNarrowsTheCandidatesToThoseItCanHold) {
+  Scenario s = test_support::LoadBuiltInScenarioOrFail("cogiro-tolerance-calibration");
+  s.self_calibration.poses = 20;
+  s.self_calibration.design_for_static_error = false;
+  robot::RobotModel file;
+  std::string error;
+  ASSERT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &file, &error), robot::Status::kOk) << error;
+  auto prepared = [&](double factor, SelfCalibrationRun* run) {
+    Scenario copy = s;
+    copy.self_calibration.candidate_mass_factor_max = factor;
+    EXPECT_TRUE(run->Prepare(&copy, file, robot::SharedDataPath("cogiro.json"), winch::WinchConfig{}, "", &error))
+        << error;
+  };
+  SelfCalibrationRun planned, heavy;
+  prepared(1.0, &planned);
+  prepared(1.2, &heavy);
+  EXPECT_LT(heavy.feasible_candidates(), planned.feasible_candidates());
+  robot::MassProperties heaviest = file.platform;
+  heaviest.mass_kg = 1.2 * s.mass_kg;
+  const auto& c = s.self_calibration;
+  const std::vector<robot::Pose> holdable =
+      calibration::FeasibleCandidates(file, heaviest,
+                                      {c.candidate_box_lo, c.candidate_box_hi, c.candidate_grid,
+                                       c.candidate_tilt_deg * M_PI / 180, c.tension_margin_n});
+  ASSERT_EQ(heavy.holds().size(), 20u);
+  for (const CalibrationHold& h : heavy.holds()) {
+    EXPECT_TRUE(std::any_of(holdable.begin(), holdable.end(), [&](const robot::Pose& p) {
+      return p.position_m == h.commanded.position_m && p.rotation == h.commanded.rotation;
+    })) << h.commanded.position_m.transpose();
+  }
+}
+
 TEST(SelfCalibrationRun, BadValuesOfTheKeyAreRefusedNamingThem) {
   EXPECT_EQ(Refusal(R"({"hold_s": 2, "settle_s": 2})"),
             "scenario: self_calibration: settle_s = 2 s must be shorter than hold_s = 2 s (no part of the hold would "
@@ -128,9 +167,21 @@ TEST(SelfCalibrationRun, BadValuesOfTheKeyAreRefusedNamingThem) {
   EXPECT_NE(Refusal(R"({"plant_gauge_offsets": {"tension_gain_max": 0.6}})")
                 .find("plant_gauge_offsets: 'tension_gain_max' = 0.6 is outside [0, 0.5]"),
             std::string::npos);
+  EXPECT_NE(
+      Refusal(R"({"candidate_mass_factor_max": 0.999})").find("'candidate_mass_factor_max' = 0.999 is outside [1, 2]"),
+      std::string::npos);
+  EXPECT_NE(
+      Refusal(R"({"candidate_mass_factor_max": 2.001})").find("'candidate_mass_factor_max' = 2.001 is outside [1, 2]"),
+      std::string::npos);
   // Its poses are the path.
   Scenario s;
   std::string error;
+  for (const double edge : {1.0, 2.0}) {
+    EXPECT_TRUE(ParseScenario(R"({"self_calibration": {"candidate_mass_factor_max": )" + std::to_string(edge) + "}}",
+                              "t.json", &s, &error))
+        << error;
+    EXPECT_EQ(s.self_calibration.candidate_mass_factor_max, edge);
+  }
   EXPECT_FALSE(ParseScenario(R"({"waypoints_com_m": [[0, 0, 1]], "self_calibration": {}})", "t.json", &s, &error));
   EXPECT_NE(error.find("give no 'waypoints_com_m'"), std::string::npos) << error;
   EXPECT_TRUE(ParseScenario(R"({"self_calibration": {}})", "t.json", &s, &error)) << error;

@@ -20,6 +20,10 @@ struct SelfCalibrationConfig {
   Eigen::Vector3i candidate_grid{9, 7, 6};
   double candidate_tilt_deg = 5;
   double tension_margin_n = 200;
+  // The heaviest the carried mass may be against mass_kg (a payload known to +-20 %: 1.2): every candidate and
+  // every move between holds must keep within the narrowed bounds with it too, since the plan's tensions
+  // scale with a mass the run does not know yet. 1: the planned mass only.
+  double candidate_mass_factor_max = 1;
   double hold_s = 4;           // at each pose, the settling part included
   double settle_s = 0.5;       // discarded at the start of each hold
   double speed_m_per_s = 0.5;  // the mean speed of a move between two poses (its peak: 1.875 times it)

@@ -66,6 +66,9 @@ class SelfCalibrationRun {
   void SetTruth(const robot::RobotModel& plant_robot, const Scenario& scenario, const double* length_at_zero_m);
   // The simulated time after the first coordinator's trajectory: the writes and the second coordinator's.
   double second_phase_s() const;
+  // What Prepare chose from: the candidates within the narrowed bounds (at the heaviest mass too), and the holds.
+  std::size_t feasible_candidates() const { return feasible_candidates_; }
+  const std::vector<CalibrationHold>& holds() const { return holds_; }
 
   // One tick at `t_ns` in place of the coordinator's Step: steps the coordinator that has the bus (`first`
   // until the writes are answered, then the second), collects what the holds need, and advances the run.
