@@ -102,6 +102,17 @@ TEST(ModelRobot, WhatAModelCannotDriveIsRefusedNamingIt) {
   EXPECT_EQ(sum.error.rfind("model_robot: ", 0), 0u) << sum.error;
   EXPECT_NE(sum.error.find("/nonexistent/model.json"), std::string::npos) << sum.error;
 
+  // A model of another robot: the camera robot's 4 cables on a point mass (given the EA0 and drum it lacks).
+  Scenario other = EnvelopeRun();
+  other.axial_stiffness_n = 1e8;
+  other.winch_robot_file = "cogiro.json";
+  other.model_robot_file = "camera_robot.json";
+  EXPECT_EQ(RunSimulation(other, o, &sum), 2);
+  EXPECT_NE(sum.error.find("model_robot 'camera_robot.json' has 4 cables on a point mass, the robot 'cogiro.json' 8: "
+                           "a model must be of the robot it drives"),
+            std::string::npos)
+      << sum.error;
+
   Scenario calibration = test_support::LoadBuiltInScenarioOrFail("cogiro-tolerance-calibration");
   calibration.model_robot_file = WriteModel("model-ones.json", ones, zeros, 8);
   EXPECT_EQ(RunSimulation(calibration, o, &sum), 2);
