@@ -241,11 +241,31 @@ Status LoadRobotModel(const std::string& json_path, RobotModel* out, std::string
 
 namespace {
 
+// A calibrated file's lists with one number per cable (`name` in messages, `unit` after a value): each must
+// pass `accepted`, whose rule `requirement` states. false with the list or the first value refused named.
+template <typename Accepted>
+bool ReadPerCable(Reader& r, const Json& list, const std::string& name, const char* what, const char* unit,
+                  Accepted accepted, const char* requirement, Eigen::Array<double, kMaxCables, 1>* out, int count) {
+  if (!list.is_array() || list.size() != static_cast<std::size_t>(count)) {
+    return r.Fail(Status::kSizeMismatch,
+                  name + " must list one " + what + " per cable (" + std::to_string(count) + ")");
+  }
+  for (int i = 0; i < count; ++i) {
+    const Json& v = list[static_cast<std::size_t>(i)];
+    const double x = v.is_number() ? v.get<double>() : std::nan("");
+    if (!std::isfinite(x) || !accepted(x)) {
+      return r.Fail(Status::kBadValue,
+                    name + "[" + std::to_string(i) + "] = " + v.dump() + unit + " must be " + requirement);
+    }
+    (*out)(i) = x;
+  }
+  return true;
+}
+
 // A calibrated file's "calibration" object (calibration/robot_file.h writes it): its method and note are prose;
-// encoder_zero_m lists each drum's zero error, bounded by kEncoderZeroMaxM (a metre of encoder error is no
-// calibration but a wrong file).
+// encoder_zero_m lists each drum's zero error, within 1 m (a metre of encoder error is no calibration but a
+// wrong file).
 bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
-  constexpr double kEncoderZeroMaxM = 1.0;
   if (!c.is_object()) return r.Fail(Status::kBadValue, "'calibration' is not an object");
   for (const auto& item : c.items()) {
     if (item.key() != "method" && item.key() != "note" && item.key() != "encoder_zero_m") {
@@ -253,21 +273,10 @@ bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
     }
   }
   if (!c.contains("encoder_zero_m")) return true;
-  const Json& z = c.at("encoder_zero_m");
-  if (!z.is_array() || z.size() != static_cast<std::size_t>(m->cable_count)) {
-    return r.Fail(Status::kSizeMismatch, "'calibration.encoder_zero_m' must list one length per cable (" +
-                                             std::to_string(m->cable_count) + ")");
-  }
-  for (int i = 0; i < m->cable_count; ++i) {
-    const Json& v = z[static_cast<std::size_t>(i)];
-    const double zero = v.is_number() ? v.get<double>() : std::nan("");
-    if (!std::isfinite(zero) || std::fabs(zero) > kEncoderZeroMaxM) {
-      return r.Fail(Status::kBadValue, "'calibration.encoder_zero_m'[" + std::to_string(i) + "] = " + v.dump() +
-                                           " m must be a finite length within +-1 m");
-    }
-    m->encoder_zero_m(i) = zero;
-  }
-  return true;
+  return ReadPerCable(
+      r, c.at("encoder_zero_m"), "'calibration.encoder_zero_m'", "length", " m",
+      [](double zero) { return std::fabs(zero) <= 1.0; }, "a finite length within +-1 m", &m->encoder_zero_m,
+      m->cable_count);
 }
 
 }  // namespace
@@ -306,23 +315,11 @@ Status ParseRobotModel(std::string_view json_text, const std::string& source_nam
     return r.status;
   }
   // A calibrated robot file's per-cable EA0 (docs/calibration.md): a factor on cable E A0 per cable.
-  if (j.contains("cable_axial_stiffness_factor")) {
-    const Json& f = j.at("cable_axial_stiffness_factor");
-    if (!f.is_array() || f.size() != static_cast<std::size_t>(m.cable_count)) {
-      r.Fail(Status::kSizeMismatch,
-             "'cable_axial_stiffness_factor' must list one factor per cable (" + std::to_string(m.cable_count) + ")");
-      return r.status;
-    }
-    for (int i = 0; i < m.cable_count; ++i) {
-      const Json& v = f[static_cast<std::size_t>(i)];
-      const double factor = v.is_number() ? v.get<double>() : std::nan("");
-      if (!std::isfinite(factor) || !(factor > 0)) {
-        r.Fail(Status::kBadValue, "'cable_axial_stiffness_factor'[" + std::to_string(i) + "] = " + v.dump() +
-                                      " must be a finite number > 0");
-        return r.status;
-      }
-      m.axial_stiffness_factor(i) = factor;
-    }
+  if (j.contains("cable_axial_stiffness_factor") &&
+      !ReadPerCable(
+          r, j.at("cable_axial_stiffness_factor"), "'cable_axial_stiffness_factor'", "factor", "",
+          [](double factor) { return factor > 0; }, "a finite number > 0", &m.axial_stiffness_factor, m.cable_count)) {
+    return r.status;
   }
   if (j.contains("calibration") && !ReadCalibration(r, j.at("calibration"), &m)) return r.status;
   *out = m;
