@@ -207,7 +207,8 @@ def run_sample(seed: int, robot: Robot, sim: str, out_root: str, timeout_s: floa
         model_robot = os.path.join(out_dir, "calibrated_robot.json")
         results["calibration"] = run_mode(sim, str(robot.calibration_scenario), None, seed, out_dir,
                                           timeout_s * CALIBRATION_TIMEOUT_FACTOR)
-        why = calibration_error(results["calibration"], model_robot)
+        # Its error is then why it cannot be the model (make_row reports it), "" when it can.
+        why = results["calibration"].error = calibration_error(results["calibration"], model_robot)
         if why:
             for mode in MODES:
                 results[mode] = RunResult(command=sim_command(sim, robot.scenario, mode, seed, None, model_robot),
@@ -351,7 +352,7 @@ def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: 
         c = (calibration.summary or {}).get("calibration") or {}
         for key in CALIBRATION_FIELDS:
             row[f"calibration_{key}"] = c.get(key)
-        row["calibration_error"] = calibration_error(calibration, model_robot or "")
+        row["calibration_error"] = calibration.error
         row["calibration_wall_s"] = round(calibration.wall_s, 3)
         row["calibration_command"] = " ".join(calibration.command)
         row["model_robot"] = model_robot
