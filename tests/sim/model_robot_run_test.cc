@@ -3,10 +3,10 @@
 // zeros as the model, the rest error they made is gone; the set-up refuses what a model cannot drive.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <array>
 #include <string>
 
+#include "calibration/robot_file.h"
 #include "robot/robot_model.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -26,20 +26,23 @@ Scenario EnvelopeRun() {
   return s;
 }
 
-// cogiro.json with `factors` and `zeros` as a self-calibration writes them (calibration/robot_file.h).
+// cogiro.json with `factors` and `zeros` (its own exit points), written as a self-calibration writes its
+// corrected file (calibration/robot_file.h).
 std::string WriteModel(const std::string& name, const std::array<double, kMaxWinches>& factors,
                        const std::array<double, kMaxWinches>& zeros, int cables) {
-  std::ifstream in(robot::SharedDataPath("cogiro.json"));
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
-  nlohmann::ordered_json f = nlohmann::ordered_json::array(), z = f;
+  robot::RobotModel file;
+  std::string error;
+  EXPECT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &file, &error), robot::Status::kOk) << error;
+  calibration::CalibrationParameters p;
+  p.cable_count = cables;
   for (int i = 0; i < cables; ++i) {
-    f.push_back(factors[static_cast<std::size_t>(i)]);
-    z.push_back(zeros[static_cast<std::size_t>(i)]);
+    const std::size_t k = static_cast<std::size_t>(i);
+    p.cable[k].exit_point_m = file.exit_point(i);
+    p.cable[k].axial_stiffness_factor = factors[k];
+    p.cable[k].encoder_zero_m = zeros[k];
   }
-  j["cable_axial_stiffness_factor"] = f;
-  j["calibration"] = {{"method", "the plant's truth"}, {"encoder_zero_m", z}};
-  std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << j.dump(1);
+  const std::string path = ::testing::TempDir() + name;
+  EXPECT_TRUE(calibration::WriteCalibratedRobotFile(robot::SharedDataPath("cogiro.json"), path, p, &error)) << error;
   return path;
 }
 
