@@ -41,7 +41,7 @@ std::string WriteModel(const std::string& name, const std::array<double, kMaxWin
     p.cable[k].axial_stiffness_factor = factors[k];
     p.cable[k].encoder_zero_m = zeros[k];
   }
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   EXPECT_TRUE(calibration::WriteCalibratedRobotFile(robot::SharedDataPath("cogiro.json"), path, p, &error)) << error;
   return path;
 }
