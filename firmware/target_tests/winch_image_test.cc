@@ -253,6 +253,23 @@ void PrintResults() {
   board::PutString("\n");
 }
 
+// SysTick counts every 40 instructions, so one Step() is measured to a multiple of 40; with the counter at the
+// same phase at every Step() that rounding would not average out (a cycle 8 instructions longer could read 40
+// more in every cycle). A delay of 3 (k + 1) instructions ahead of cycle k's measurement, k = cycle mod 41,
+// moves the phase across all 40 values (3 and 40 coprime) in every class of cycles (41 and the exchange
+// period 4 coprime), so the means are the true means to about one instruction; a single cycle's count, and
+// so each max, still reads up to 39 high.
+void ShiftCounterPhase(int cycle) {
+  std::uint32_t iterations = static_cast<std::uint32_t>(cycle % 41) + 1;
+  asm volatile(
+      "1: subs %0, %0, #1\n"
+      "   nop\n"
+      "   bne 1b\n"
+      : "+r"(iterations)
+      :
+      : "cc");
+}
+
 int Run() {
   const float dt_s = static_cast<float>(g_controller.control_period_ns()) * 1e-9f;
   g_plant.SetCounts(static_cast<std::int64_t>(10.0f / g_meters_per_count));
@@ -270,6 +287,7 @@ int Run() {
     g_slope.Set(kSlope, g_tick.NowNs());
     const int frames_in = Coordinator(cycle, sync_counter, heartbeat_sequence);
 
+    ShiftCounterPhase(cycle);
     const std::uint32_t interrupts_before = board::SysTickControlTick::Interrupts();
     const std::uint32_t counter_before = board::SysTickControlTick::CounterNow();
     g_controller.Step(tick);

@@ -110,8 +110,11 @@ TEST_F(SensorFrontEndTest, SlopeIsTakenAtBothEdgesAndRefusedOneFloatOutside) {
   ExpectFault(Read(4 * kMs), FaultCode::kSlopeOutOfRange);
   slope_.Set(std::numeric_limits<float>::quiet_NaN());
   ExpectFault(Read(5 * kMs), FaultCode::kSlopeNotFinite);
+  // Below the range and not finite: named not finite, as a NaN.
+  slope_.Set(-std::numeric_limits<float>::infinity());
+  ExpectFault(Read(6 * kMs), FaultCode::kSlopeNotFinite);
   slope_.SetResult(hal::Status::kDataLoss);
-  ExpectFault(Read(6 * kMs), FaultCode::kSlopeSensorFault);
+  ExpectFault(Read(7 * kMs), FaultCode::kSlopeSensorFault);
 }
 
 TEST_F(SensorFrontEndTest, TheFirstFaultOfACycleIsTheOneReported) {

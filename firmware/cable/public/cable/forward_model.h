@@ -47,14 +47,16 @@ Status EstimateCableEnd(T tension_a_n, T tan_slope_a, T unstrained_length_m, con
                         CableEndEstimate<T>* out) {
   using M = ScalarMath<T>;
   if (out == nullptr) return Status::kNullOutput;
-  if (!AllFinite(tension_a_n, unstrained_length_m, cable.weight_per_length_n_per_m, cable.axial_stiffness_n)) {
+  if (!AllFiniteFast(tension_a_n, unstrained_length_m, cable.weight_per_length_n_per_m, cable.axial_stiffness_n)) {
     return Status::kNotFinite;
   }
   if (__builtin_isnan(tan_slope_a)) return Status::kNotFinite;
   if (!M::IsFinite(tan_slope_a)) return Status::kSlopeNotBelowVertical;
   if (!(tension_a_n > T(0))) return Status::kTensionNotPositive;
   if (!(unstrained_length_m > T(0))) return Status::kLengthNotPositive;
-  if (Status s = ValidateCable(cable); s != Status::kOk) return s;
+  // ValidateCable's statuses without its finiteness check, done above.
+  if (!(cable.weight_per_length_n_per_m > T(0))) return Status::kWeightNotPositive;
+  if (!(cable.axial_stiffness_n > T(0))) return Status::kStiffnessNotPositive;
 
   const T b = tan_slope_a;
   const T qb = M::Sqrt(T(1) + b * b);
@@ -84,7 +86,7 @@ Status EstimateCableEnd(T tension_a_n, T tan_slope_a, T unstrained_length_m, con
   e.horizontal_force_n = tbx;
   e.vertical_force_b_n = a * tbx;
   e.tension_b_n = qa * tbx;
-  if (!AllFinite(span, height, e.vertical_force_b_n, e.tension_b_n)) return Status::kOverflow;
+  if (!AllFiniteFast(span, height, e.vertical_force_b_n, e.tension_b_n)) return Status::kOverflow;
   *out = e;
   return Status::kOk;
 }

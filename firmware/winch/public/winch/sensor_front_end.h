@@ -122,15 +122,14 @@ class SensorFrontEnd {
     const hal::Status status = sensor.Read(reading);
     const float x = reading.*field;
     if (status == hal::Status::kOk) {
-      if (!hal::IsFinite(x)) {
-        valid = false;
-        Note(fault, codes.not_finite, x);
-      } else if (x < lo || x > hi) {
-        valid = false;
-        Note(fault, codes.out_of_range, x);
-      } else {
+      // One test on the cycle's path: a NaN fails both comparisons, an infinity one of them (lo and hi are
+      // the validated configuration's, finite); only a rejected reading asks which it was.
+      if (x >= lo && x <= hi) {
         value = x;
         last_ns = now_ns;
+      } else {
+        valid = false;
+        Note(fault, hal::IsFinite(x) ? codes.out_of_range : codes.not_finite, x);
       }
     } else if (status == hal::Status::kUnavailable) {
       valid = valid && last_ns != 0;
