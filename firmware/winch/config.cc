@@ -23,6 +23,10 @@ constexpr ParameterSpec kTable[] = {
     {K::kEncoderCountsPerTurn, &WinchConfig::encoder_counts_per_turn, 1.0f, 16777216.0f, true},
     {K::kDrumInertiaKgM2, &WinchConfig::drum_inertia_kg_m2, 0.0f, 1000.0f, false},
     {K::kLengthAtZeroCountM, &WinchConfig::length_at_zero_count_m, -1000.0f, 1000.0f, false},
+    // A gain error of -1 would divide by zero; +-0.5 is a gauge off by half, far past any calibration.
+    {K::kTensionOffsetN, &WinchConfig::tension_offset_n, -1e6f, 1e6f, false},
+    {K::kTensionGainError, &WinchConfig::tension_gain_error, -0.5f, 0.5f, false},
+    {K::kSlopeOffsetRad, &WinchConfig::slope_offset_rad, -0.5f, 0.5f, false},
     {K::kCableWeightPerLengthNPerM, &WinchConfig::weight_per_length_n_per_m, 1e-4f, 1000.0f, false},
     {K::kCableAxialStiffnessN, &WinchConfig::axial_stiffness_n, 1.0f, 1e10f, false},
     {K::kModelOrder, nullptr, 1.0f, 3.0f, true},

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 namespace cdpr::winch {
 namespace {
@@ -85,6 +86,28 @@ TEST(WinchConfigTest, EstimatorParametersAreCheckedAtTheirEdges) {
   EXPECT_EQ(c.feedback_bandwidth_hz, WinchConfig{}.feedback_bandwidth_hz);  // unchanged
   EXPECT_EQ(SetParameter(c, K::kFeedbackBandwidthHz, 0.1f), ParameterStatus::kOk);
   EXPECT_EQ(c.feedback_bandwidth_hz, 0.1f);
+}
+
+// The gauges' calibration: a gain error within +-0.5 (-1 would divide by zero), a slope offset within +-0.5
+// rad, a tension offset within +-1e6 N; each at its edge and the next float beyond.
+TEST(WinchConfigTest, GaugeCalibrationIsCheckedAtItsEdges) {
+  using K = ParameterKey;
+  for (const auto& [key, edge] : {std::pair{K::kTensionGainError, 0.5f}, std::pair{K::kSlopeOffsetRad, 0.5f},
+                                  std::pair{K::kTensionOffsetN, 1e6f}}) {
+    EXPECT_EQ(ValidateParameter(key, edge), ParameterStatus::kOk) << protocol::Name(key);
+    EXPECT_EQ(ValidateParameter(key, -edge), ParameterStatus::kOk) << protocol::Name(key);
+    EXPECT_EQ(ValidateParameter(key, std::nextafter(edge, 2 * edge)), ParameterStatus::kOutOfRange)
+        << protocol::Name(key);
+    EXPECT_EQ(ValidateParameter(key, std::nextafter(-edge, -2 * edge)), ParameterStatus::kOutOfRange)
+        << protocol::Name(key);
+    EXPECT_EQ(ValidateParameter(key, std::nanf("")), ParameterStatus::kNotFinite) << protocol::Name(key);
+  }
+  WinchConfig c;
+  EXPECT_EQ(c.tension_offset_n, 0.0f);  // uncalibrated: the readings as they are
+  EXPECT_EQ(c.tension_gain_error, 0.0f);
+  EXPECT_EQ(c.slope_offset_rad, 0.0f);
+  EXPECT_EQ(SetParameter(c, K::kTensionOffsetN, -12.5f), ParameterStatus::kOk);
+  EXPECT_EQ(c.tension_offset_n, -12.5f);
 }
 
 TEST(WinchConfigTest, SetParameterLeavesTheConfigUnchangedOnRejection) {

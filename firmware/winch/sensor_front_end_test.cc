@@ -31,7 +31,7 @@ class SensorFrontEndTest : public ::testing::Test {
     slope_.Set(-0.3f);
   }
   SensorFault Read(std::int64_t now_ns, bool relied_on = false) {
-    return front_end_.Read(now_ns, relied_on, config_, record_);
+    return front_end_.Read(CableSensors{encoder_, tension_, slope_}, now_ns, relied_on, config_, record_);
   }
   void ExpectFault(const SensorFault& fault, FaultCode code) {
     EXPECT_EQ(fault.code, code) << protocol::Name(fault.code);
@@ -42,7 +42,7 @@ class SensorFrontEndTest : public ::testing::Test {
   hal::testing::FakeDrumEncoder encoder_;
   hal::testing::FakeTensionSensor tension_;
   hal::testing::FakeSlopeSensor slope_;
-  SensorFrontEnd front_end_{encoder_, tension_, slope_};
+  SensorFrontEnd front_end_;
   CycleRecord record_;
 };
 
@@ -72,6 +72,32 @@ TEST_F(SensorFrontEndTest, TensionIsTakenAtBothEdgesOfTheSensorRange) {
   ASSERT_EQ(Read(2 * kMs).code, FaultCode::kNone);
   EXPECT_EQ(record_.tension_n, config_.tension_sensor_max_n);
   EXPECT_TRUE(record_.measurements_valid);
+}
+
+// The gauges' calibration takes each reading back to what the cable has: T = (reading - offset) / (1 + gain
+// error), slope = reading - offset; the sensor's range stays on the reading itself (the largest reading is
+// taken, one float above it refused, whatever the calibration makes of it); a reading kept while no new one
+// arrives is calibrated alike.
+TEST_F(SensorFrontEndTest, TheGaugesCalibrationGivesTheCablesTensionAndSlope) {
+  config_.tension_offset_n = 25.0f;
+  config_.tension_gain_error = 0.01f;
+  config_.slope_offset_rad = 0.002f;
+  front_end_.Configure(config_, kTimeoutNs);
+  tension_.Set(1035.0f);  // a 1000 N cable on a gauge 1 % high and 25 N off
+  slope_.Set(-0.298f);
+  ASSERT_EQ(Read(kMs).code, FaultCode::kNone);
+  // By hand: (1035 - 25) / 1.01 = 1000 N; float rounding of the three steps, a few ulps of 1000 N (6e-5 each).
+  EXPECT_NEAR(record_.tension_n, 1000.0f, 3e-4f);
+  EXPECT_NEAR(record_.slope_rad, -0.3f, 1e-7f);
+  tension_.SetResult(hal::Status::kUnavailable);  // nothing new: the kept reading, calibrated
+  ASSERT_EQ(Read(2 * kMs).code, FaultCode::kNone);
+  EXPECT_NEAR(record_.tension_n, 1000.0f, 3e-4f);
+  tension_.SetResult(hal::Status::kOk);
+  tension_.Set(config_.tension_sensor_max_n);
+  ASSERT_EQ(Read(3 * kMs).code, FaultCode::kNone);
+  EXPECT_NEAR(record_.tension_n, (10000.0 - 25.0) / 1.01, 3e-3);
+  tension_.Set(std::nextafter(config_.tension_sensor_max_n, 2.0f * config_.tension_sensor_max_n));
+  ExpectFault(Read(4 * kMs), FaultCode::kTensionOutOfRange);
 }
 
 TEST_F(SensorFrontEndTest, TensionOneFloatOutsideTheSensorRangeIsRefusedNamingTheValue) {
@@ -128,9 +154,10 @@ TEST_F(SensorFrontEndTest, TheFirstFaultOfACycleIsTheOneReported) {
 
 TEST_F(SensorFrontEndTest, NoSampleYetIsInvalidWithoutAFault) {
   hal::testing::FakeTensionSensor silent;
-  SensorFrontEnd front_end{encoder_, silent, slope_};
+  SensorFrontEnd front_end;
   front_end.Configure(config_, kTimeoutNs);
-  const SensorFault fault = front_end.Read(kMs, /*relied_on=*/false, config_, record_);
+  const SensorFault fault =
+      front_end.Read(CableSensors{encoder_, silent, slope_}, kMs, /*relied_on=*/false, config_, record_);
   EXPECT_EQ(fault.code, FaultCode::kNone);
   EXPECT_FALSE(record_.measurements_valid);
 }

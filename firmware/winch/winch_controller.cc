@@ -38,11 +38,7 @@ cable::CableProperties<float> CableOf(const WinchConfig& c) {
 }  // namespace
 
 WinchController::WinchController(const WinchHal& hal, const WinchConfig& defaults)
-    : hal_(hal),
-      config_(defaults),
-      node_id_(defaults.node_id),
-      sensors_(hal.encoder, hal.tension, hal.slope),
-      parameters_(hal.storage) {
+    : hal_(hal), config_(defaults), node_id_(defaults.node_id), parameters_(hal.storage) {
   ApplyTiming();
 }
 
@@ -140,7 +136,8 @@ void WinchController::Step(const hal::Tick& tick) {
 
 void WinchController::Measure(std::int64_t now_ns) {
   const bool relied_on = status_.state == WinchState::kOperational || status_.state == WinchState::kHold;
-  const SensorFault fault = sensors_.Read(now_ns, relied_on, config_, record_);
+  const SensorFault fault =
+      sensors_.Read(CableSensors{hal_.encoder, hal_.tension, hal_.slope}, now_ns, relied_on, config_, record_);
   if (fault.code != FaultCode::kNone) Raise(fault.code, fault.detail);
   SensorFrontEnd::EstimateCable(model_.cable, record_);
 }

@@ -14,17 +14,25 @@ bool WriteCalibratedRobotFile(const std::string& source_path, const std::string&
     return false;
   }
   nlohmann::ordered_json points = nlohmann::ordered_json::array(), factors = points, zeros = points;
+  nlohmann::ordered_json offsets = points, gains = points, slopes = points;
   for (int i = 0; i < p.cable_count; ++i) {
     const CableCalibration& c = p.cable[static_cast<std::size_t>(i)];
     points.push_back({c.exit_point_m.x(), c.exit_point_m.y(), c.exit_point_m.z()});
     factors.push_back(c.axial_stiffness_factor);
     zeros.push_back(c.encoder_zero_m);
+    offsets.push_back(c.tension_offset_n);
+    gains.push_back(c.tension_gain_error);
+    slopes.push_back(c.slope_offset_rad);
   }
   j["exit_points_A"] = points;
   j["cable_axial_stiffness_factor"] = factors;
+  // The gauges' calibration as the fit has it (0 for what it did not solve: the readings then stand).
   j["calibration"] = {{"method", "self-calibration, elastic catenary (docs/calibration.md)"},
                       {"encoder_zero_m", zeros},
-                      {"note", "the encoder zeros are per-winch parameters, sent to the winches"}};
+                      {"tension_offset_n", offsets},
+                      {"tension_gain_error", gains},
+                      {"slope_offset_rad", slopes},
+                      {"note", "per-winch parameters: the encoder zeros and the gauges' calibration"}};
   std::ofstream out(out_path);
   out << j.dump(2) << "\n";
   if (!out) {

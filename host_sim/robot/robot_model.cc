@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -263,20 +264,39 @@ bool ReadPerCable(Reader& r, const Json& list, const std::string& name, const ch
 }
 
 // A calibrated file's "calibration" object (calibration/robot_file.h writes it): its method and note are prose;
-// encoder_zero_m lists each drum's zero error, within 1 m (a metre of encoder error is no calibration but a
-// wrong file).
+// each list has one value per cable, each bounded where a winch can take it (winch/config.cc: a gain error
+// within +-0.5, a slope offset within +-0.5 rad) or where a value is no calibration but a wrong file (a metre
+// of encoder zero, 1e6 N of gauge offset).
 bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
+  struct PerCable {
+    const char* key;
+    const char* what;
+    double bound;
+    const char* unit;
+    const char* requirement;
+    Eigen::Array<double, kMaxCables, 1>* out;
+  };
+  const PerCable lists[] = {
+      {"encoder_zero_m", "length", 1.0, " m", "a finite length within +-1 m", &m->encoder_zero_m},
+      {"tension_offset_n", "force", 1e6, " N", "a finite force within +-1e6 N", &m->tension_offset_n},
+      {"tension_gain_error", "gain error", 0.5, "", "a finite gain error within +-0.5", &m->tension_gain_error},
+      {"slope_offset_rad", "angle", 0.5, " rad", "a finite angle within +-0.5 rad", &m->slope_offset_rad}};
   if (!c.is_object()) return r.Fail(Status::kBadValue, "'calibration' is not an object");
   for (const auto& item : c.items()) {
-    if (item.key() != "method" && item.key() != "note" && item.key() != "encoder_zero_m") {
-      return r.Fail(Status::kBadValue, "unknown key 'calibration." + item.key() + "'");
+    bool known = item.key() == "method" || item.key() == "note";
+    for (const PerCable& l : lists) known = known || item.key() == l.key;
+    if (!known) return r.Fail(Status::kBadValue, "unknown key 'calibration." + item.key() + "'");
+  }
+  for (const PerCable& l : lists) {
+    if (!c.contains(l.key)) continue;
+    const double bound = l.bound;
+    if (!ReadPerCable(
+            r, c.at(l.key), std::string("'calibration.") + l.key + "'", l.what, l.unit,
+            [bound](double x) { return std::fabs(x) <= bound; }, l.requirement, l.out, m->cable_count)) {
+      return false;
     }
   }
-  if (!c.contains("encoder_zero_m")) return true;
-  return ReadPerCable(
-      r, c.at("encoder_zero_m"), "'calibration.encoder_zero_m'", "length", " m",
-      [](double zero) { return std::fabs(zero) <= 1.0; }, "a finite length within +-1 m", &m->encoder_zero_m,
-      m->cable_count);
+  return true;
 }
 
 }  // namespace

@@ -149,9 +149,10 @@ TEST(RobotModel, ACalibratedFileGivesEachCablesAxialStiffness) {
   EXPECT_NE(error.find("'cable_axial_stiffness_factor'[2] = 0"), std::string::npos) << error;
 }
 
-// A calibrated file's encoder zeros (calibration/robot_file.h writes them): read per cable, 0 without them; a
-// list of the wrong length, a value past +-1 m (the edge itself taken) and an unknown key refused naming them.
-TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZero) {
+// A calibrated file's encoder zeros and gauge calibrations (calibration/robot_file.h writes them): read per
+// cable, 0 without them; a list of the wrong length, a value past its bound (the edges themselves taken) and an
+// unknown key refused naming them.
+TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZeroAndEachGaugesCalibration) {
   std::ifstream in(SharedDataPath("cogiro.json"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t brace = text.find('{');
@@ -176,7 +177,22 @@ TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZero) {
   EXPECT_NE(error.find("one length per cable (8)"), std::string::npos) << error;
   EXPECT_EQ(ParseRobotModel(with(R"({"encoder_zero_m": [0, 0, 0, 0, 0, 1.0001, 0, 0]})"), "'far'", &m, &error),
             Status::kBadValue);
-  EXPECT_NE(error.find("'calibration.encoder_zero_m'[5] = 1.0001"), std::string::npos) << error;
+  EXPECT_NE(error.find("'calibration.encoder_zero_m'[5] = 1.0001 m must be a finite length within +-1 m"),
+            std::string::npos)
+      << error;
+  ASSERT_EQ(ParseRobotModel(with(R"({"tension_offset_n": [1, 2, 3, 4, 5, 6, 7, -8], "tension_gain_error": [0.5, 0, 0, 0,
+                                    0, 0, 0, -0.5], "slope_offset_rad": [0, 0, 0.002, 0, 0, 0, 0, 0]})"),
+                            "'gauges'", &m, &error),
+            Status::kOk)
+      << error;
+  EXPECT_EQ(m.tension_offset_n(7), -8.0);
+  EXPECT_EQ(m.tension_gain_error(0), 0.5);
+  EXPECT_EQ(m.slope_offset_rad(2), 0.002);
+  EXPECT_EQ(ParseRobotModel(with(R"({"tension_gain_error": [0, 0, 0, 0.5001, 0, 0, 0, 0]})"), "'gain'", &m, &error),
+            Status::kBadValue);
+  EXPECT_NE(error.find("'calibration.tension_gain_error'[3] = 0.5001 must be a finite gain error within +-0.5"),
+            std::string::npos)
+      << error;
   EXPECT_EQ(ParseRobotModel(with(R"({"encoder_zeros": []})"), "'key'", &m, &error), Status::kBadValue);
   EXPECT_NE(error.find("unknown key 'calibration.encoder_zeros'"), std::string::npos) << error;
 }

@@ -100,6 +100,9 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   // The drum reads encoder_zero_m more than the cable has (a calibrated model's), so its length at zero count is
   // that much less: what a self-calibration writes to the winch.
   c.length_at_zero_count_m = static_cast<float>(length_at_zero_count_m - robot.encoder_zero_m(i));
+  c.tension_offset_n = static_cast<float>(robot.tension_offset_n(i));
+  c.tension_gain_error = static_cast<float>(robot.tension_gain_error(i));
+  c.slope_offset_rad = static_cast<float>(robot.slope_offset_rad(i));
   c.weight_per_length_n_per_m = static_cast<float>(robot.cable.weight_per_length_n_per_m);
   c.axial_stiffness_n = static_cast<float>(robot.AxialStiffnessN(i));
   c.tension_min_n = static_cast<float>(robot.cable.tension_min_n);

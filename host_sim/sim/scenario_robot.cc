@@ -94,8 +94,12 @@ bool ApplyWinchParameters(const Scenario& scenario, winch::WinchConfig* config, 
     }
     if (spec->key == protocol::ParameterKey::kNodeId || spec->key == protocol::ParameterKey::kExitPointXM ||
         spec->key == protocol::ParameterKey::kExitPointYM || spec->key == protocol::ParameterKey::kExitPointZM ||
-        spec->key == protocol::ParameterKey::kLengthAtZeroCountM) {
-      *error = "scenario: winch_parameters '" + name + "' differs per winch; the simulator sets it from the robot";
+        spec->key == protocol::ParameterKey::kLengthAtZeroCountM ||
+        spec->key == protocol::ParameterKey::kTensionOffsetN ||
+        spec->key == protocol::ParameterKey::kTensionGainError ||
+        spec->key == protocol::ParameterKey::kSlopeOffsetRad) {
+      *error = "scenario: winch_parameters '" + name +
+               "' differs per winch; the simulator sets it from the robot (a model_robot's calibration)";
       return false;
     }
     const float v = static_cast<float>(value);

@@ -28,22 +28,32 @@ Scenario EnvelopeRun() {
 
 // cogiro.json with `factors` and `zeros` (its own exit points), written as a self-calibration writes its
 // corrected file (calibration/robot_file.h).
-std::string WriteModel(const std::string& name, const std::array<double, kMaxWinches>& factors,
-                       const std::array<double, kMaxWinches>& zeros, int cables) {
+// The robot file's own values as a calibration (its exit points, EA0 factors 1, zeros 0, gauges as they read).
+calibration::CalibrationParameters FileAsCalibration(int cables) {
   robot::RobotModel file;
   std::string error;
   EXPECT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &file, &error), robot::Status::kOk) << error;
   calibration::CalibrationParameters p;
   p.cable_count = cables;
-  for (int i = 0; i < cables; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    p.cable[k].exit_point_m = file.exit_point(i);
+  for (int i = 0; i < cables; ++i) p.cable[static_cast<std::size_t>(i)].exit_point_m = file.exit_point(i);
+  return p;
+}
+
+std::string WriteModel(const std::string& name, const calibration::CalibrationParameters& p) {
+  std::string path = ::testing::TempDir() + name;
+  std::string error;
+  EXPECT_TRUE(calibration::WriteCalibratedRobotFile(robot::SharedDataPath("cogiro.json"), path, p, &error)) << error;
+  return path;
+}
+
+std::string WriteModel(const std::string& name, const std::array<double, kMaxWinches>& factors,
+                       const std::array<double, kMaxWinches>& zeros, int cables) {
+  calibration::CalibrationParameters p = FileAsCalibration(cables);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(cables); ++k) {
     p.cable[k].axial_stiffness_factor = factors[k];
     p.cable[k].encoder_zero_m = zeros[k];
   }
-  std::string path = ::testing::TempDir() + name;
-  EXPECT_TRUE(calibration::WriteCalibratedRobotFile(robot::SharedDataPath("cogiro.json"), path, p, &error)) << error;
-  return path;
+  return WriteModel(name, p);
 }
 
 TEST(ModelRobot, TheTruthsStiffnessAndZerosAsTheModelTakeOutTheRestErrorTheyMade) {
@@ -73,6 +83,31 @@ TEST(ModelRobot, TheTruthsStiffnessAndZerosAsTheModelTakeOutTheRestErrorTheyMade
   s.model_robot_file = WriteModel("model-zeros.json", ones, zeros, 8);
   const Summary zeros_only = test_support::RunInProcess(s, "inproc:model-robot-zeros", 0);
   EXPECT_GT(zeros_only.final_dx_mm, 2.0) << SummaryText(zeros_only);
+}
+
+// The gauges' offsets and gains alone (the robot file's EA0 and zeros): measured feedback drives each gauge's
+// reading to the plan, so the cable carries the gauge's error (0.4 mm at rest on sample 3); with the truth's
+// calibration in the model each winch takes its readings back (winch/sensor_front_end.h) and it is gone.
+TEST(ModelRobot, TheTruthsGaugeCalibrationAsTheModelTakesOutTheRestErrorOfTheGauges) {
+  Scenario s = EnvelopeRun();
+  s.tolerances_file = std::string(CDPR_SIM_TEST_DATA_DIR) + "/gauge-tolerances.json";
+  ToleranceEnvelope envelope;
+  std::string error;
+  ASSERT_TRUE(LoadToleranceEnvelope(s.tolerances_file, &envelope, &error)) << error;
+  const ToleranceSample truth = DrawToleranceSample(envelope, s.sensors, 8, kSample);
+  const Summary nominal = test_support::RunInProcess(s, "inproc:model-robot-gauges-nominal", 0);
+  EXPECT_GT(nominal.final_dx_mm, 0.2) << SummaryText(nominal);
+
+  calibration::CalibrationParameters p = FileAsCalibration(8);
+  for (std::size_t k = 0; k < 8; ++k) {
+    p.cable[k].tension_offset_n = truth.sensors[k].tension.offset;
+    p.cable[k].tension_gain_error = truth.sensors[k].tension.gain_error;
+    p.cable[k].slope_offset_rad = truth.sensors[k].slope.offset;
+  }
+  s.model_robot_file = WriteModel("model-gauges.json", p);
+  const Summary modelled = test_support::RunInProcess(s, "inproc:model-robot-gauges", 0);
+  // What stays is the loop's own residual at rest, noise-free (0.012 mm).
+  EXPECT_LT(modelled.final_dx_mm, 0.05) << SummaryText(modelled);
 }
 
 TEST(ModelRobot, WhatAModelCannotDriveIsRefusedNamingIt) {

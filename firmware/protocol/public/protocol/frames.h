@@ -332,6 +332,9 @@ enum class ParameterKey : std::uint16_t {
   kEncoderCountsPerTurn = 33,
   kDrumInertiaKgM2 = 34,
   kLengthAtZeroCountM = 35,
+  kTensionOffsetN = 36,
+  kTensionGainError = 37,
+  kSlopeOffsetRad = 38,
   kCableWeightPerLengthNPerM = 48,
   kCableAxialStiffnessN = 49,
   kModelOrder = 50,
@@ -371,6 +374,9 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kEncoderCountsPerTurn:
     case ParameterKey::kDrumInertiaKgM2:
     case ParameterKey::kLengthAtZeroCountM:
+    case ParameterKey::kTensionOffsetN:
+    case ParameterKey::kTensionGainError:
+    case ParameterKey::kSlopeOffsetRad:
     case ParameterKey::kCableWeightPerLengthNPerM:
     case ParameterKey::kCableAxialStiffnessN:
     case ParameterKey::kModelOrder:
@@ -413,6 +419,9 @@ constexpr const char* Name(ParameterKey value) {
     case ParameterKey::kEncoderCountsPerTurn: return "encoder_counts_per_turn";
     case ParameterKey::kDrumInertiaKgM2: return "drum_inertia_kg_m2";
     case ParameterKey::kLengthAtZeroCountM: return "length_at_zero_count_m";
+    case ParameterKey::kTensionOffsetN: return "tension_offset_n";
+    case ParameterKey::kTensionGainError: return "tension_gain_error";
+    case ParameterKey::kSlopeOffsetRad: return "slope_offset_rad";
     case ParameterKey::kCableWeightPerLengthNPerM: return "cable_weight_per_length_n_per_m";
     case ParameterKey::kCableAxialStiffnessN: return "cable_axial_stiffness_n";
     case ParameterKey::kModelOrder: return "model_order";

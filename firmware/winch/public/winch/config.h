@@ -47,6 +47,12 @@ struct WinchConfig {
   float encoder_counts_per_turn = 65536.0f;
   float drum_inertia_kg_m2 = 0.27f;     // stored for torque-mode ports; the velocity loop does not use it
   float length_at_zero_count_m = 0.0f;  // L0 between A and B when the encoder reads 0 (set at homing)
+  // The gauges' calibration (a self-calibration's, docs/calibration.md): the tension gauge reads
+  // (1 + tension_gain_error) T + tension_offset_n, the slope sensor the slope + slope_offset_rad; the winch
+  // takes each reading back to T and the slope before it uses it. 0: the readings are taken as they are.
+  float tension_offset_n = 0.0f;
+  float tension_gain_error = 0.0f;
+  float slope_offset_rad = 0.0f;
   // Cable (papers/000 Section VI values for CoGiRo).
   float weight_per_length_n_per_m = 0.62784f;  // w
   float axial_stiffness_n = 287178.5f;         // EA0 = 35 GPa * 8.2051e-6 m^2

@@ -34,35 +34,47 @@ struct SensorFault {
   float detail = 0.0f;
 };
 
+// The three sensors a front end reads (the controller's HAL; the front end keeps no reference of its own).
+struct CableSensors {
+  hal::DrumEncoder& encoder;
+  hal::TensionSensor& tension;
+  hal::SlopeSensor& slope;
+};
+
 class SensorFrontEnd {
  public:
-  SensorFrontEnd(hal::DrumEncoder& encoder, hal::TensionSensor& tension, hal::SlopeSensor& slope)
-      : encoder_(encoder), tension_(tension), slope_(slope) {}
-
   // Out of the cycle, when the configuration changes.
   void Configure(const WinchConfig& c, std::int64_t sensor_timeout_ns) {
     meters_per_count_ = 6.28318530718f * c.drum_radius_m / c.encoder_counts_per_turn;
+    // The gauges' calibration (winch/config.h): T = reading / (1 + g) - offset / (1 + g), one multiply-add a
+    // reading (|g| <= 0.5, config.cc); the slope = reading - its offset.
+    tension_scale_ = 1.0f / (1.0f + c.tension_gain_error);
+    tension_bias_ = -c.tension_offset_n * tension_scale_;
+    slope_bias_ = -c.slope_offset_rad;
     sensor_timeout_ns_ = sensor_timeout_ns;
   }
 
   // Reads the three sensors into `record` (measured length, tension, slope, measurements_valid). `relied_on`:
   // the winch holds or moves the cable, so a sensor that stopped delivering for sensor_timeout_s is a fault.
-  SensorFault Read(std::int64_t now_ns, bool relied_on, const WinchConfig& config, CycleRecord& record) {
+  SensorFault Read(const CableSensors& sensors, std::int64_t now_ns, bool relied_on, const WinchConfig& config,
+                   CycleRecord& record) {
     SensorFault fault;
     bool valid = true;
     hal::EncoderReading encoder{};
-    if (encoder_.Read(encoder) == hal::Status::kOk) {
+    if (sensors.encoder.Read(encoder) == hal::Status::kOk) {
       record.measured_length_m = config.length_at_zero_count_m + ToFloat(encoder.counts) * meters_per_count_;
     } else {
       valid = false;
       Note(fault, FaultCode::kEncoderFault, kNoDetail);
     }
 
-    const hal::Status ts = ReadInRange(tension_, &hal::TensionReading::tension_n, 0.0f, config.tension_sensor_max_n,
-                                       kTensionCodes, now_ns, last_tension_ns_, record.tension_n, valid, fault);
-    const hal::Status ss =
-        ReadInRange(slope_, &hal::SlopeReading::slope_rad, config.slope_min_rad, config.slope_max_rad, kSlopeCodes,
-                    now_ns, last_slope_ns_, record.slope_rad, valid, fault);
+    // The ranges are the sensors' own, on their readings; the calibration then gives the cable's T and slope.
+    const hal::Status ts = ReadInRange(sensors.tension, readings_.tension, &hal::TensionReading::tension_n, 0.0f,
+                                       config.tension_sensor_max_n, kTensionCodes, tension_scale_, tension_bias_,
+                                       now_ns, last_tension_ns_, record.tension_n, valid, fault);
+    const hal::Status ss = ReadInRange(sensors.slope, readings_.slope, &hal::SlopeReading::slope_rad,
+                                       config.slope_min_rad, config.slope_max_rad, kSlopeCodes, 1.0f, slope_bias_,
+                                       now_ns, last_slope_ns_, record.slope_rad, valid, fault);
 
     // A sample read this cycle is fresh: only a cycle without one can find it stale.
     if ((ts != hal::Status::kOk || ss != hal::Status::kOk) && relied_on) {
@@ -112,20 +124,20 @@ class SensorFrontEnd {
   static constexpr FaultCodes kSlopeCodes{FaultCode::kSlopeNotFinite, FaultCode::kSlopeOutOfRange,
                                           FaultCode::kSlopeSensorFault};
 
-  // One sensor's newest sample: finite and in [lo, hi] it becomes `value` and fresh at now_ns. Nothing new
-  // (kUnavailable) keeps the previous one, valid once there was one; a broken reading or sensor is a fault.
+  // One sensor's newest sample: finite and in [lo, hi] it becomes `value` = scale x sample + bias, fresh at
+  // now_ns. Nothing new (kUnavailable) keeps the previous value, valid once there was one; a broken reading or
+  // sensor is a fault.
   template <typename Sensor, typename Reading>
-  static hal::Status ReadInRange(Sensor& sensor, float Reading::*field, float lo, float hi, const FaultCodes& codes,
-                                 std::int64_t now_ns, std::int64_t& last_ns, float& value, bool& valid,
-                                 SensorFault& fault) {
-    Reading reading{};
+  static hal::Status ReadInRange(Sensor& sensor, Reading& reading, float Reading::*field, float lo, float hi,
+                                 const FaultCodes& codes, float scale, float bias, std::int64_t now_ns,
+                                 std::int64_t& last_ns, float& value, bool& valid, SensorFault& fault) {
     const hal::Status status = sensor.Read(reading);
     const float x = reading.*field;
     if (status == hal::Status::kOk) {
       // One test on the cycle's path: a NaN fails both comparisons, an infinity one of them (lo and hi are
       // the validated configuration's, finite); only a rejected reading asks which it was.
       if (x >= lo && x <= hi) {
-        value = x;
+        value = scale * x + bias;
         last_ns = now_ns;
       } else {
         valid = false;
@@ -144,13 +156,17 @@ class SensorFrontEnd {
     if (fault.code == FaultCode::kNone) fault = SensorFault{code, detail};
   }
 
-  hal::DrumEncoder& encoder_;
-  hal::TensionSensor& tension_;
-  hal::SlopeSensor& slope_;
   float meters_per_count_ = 0.0f;
+  float tension_scale_ = 1.0f, tension_bias_ = 0.0f, slope_bias_ = 0.0f;
   std::int64_t sensor_timeout_ns_ = 0;
   std::int64_t last_tension_ns_ = 0;
   std::int64_t last_slope_ns_ = 0;
+  // Where the gauges' drivers write this cycle's samples (Read: kOk writes the newest); kept, not cleared each
+  // cycle, which would cost the cycle stores for values no path reads before a driver's kOk.
+  struct Readings {
+    hal::TensionReading tension;
+    hal::SlopeReading slope;
+  } readings_;
 };
 
 }  // namespace cdpr::winch

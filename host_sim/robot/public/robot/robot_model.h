@@ -69,6 +69,12 @@ struct RobotModel {
   // robot file; a calibrated file's "calibration": {"encoder_zero_m": [...]} (docs/calibration.md). A winch
   // configured from the model takes its length at zero count that much shorter.
   Eigen::Array<double, kMaxCables, 1> encoder_zero_m = Eigen::Array<double, kMaxCables, 1>::Zero();
+  // Per cable, its gauges' calibration likewise ("calibration": "tension_offset_n", "tension_gain_error",
+  // "slope_offset_rad"): the tension gauge reads (1 + gain error) T + offset, the slope sensor the slope +
+  // offset. A winch configured from the model takes its readings back by them (winch/config.h).
+  Eigen::Array<double, kMaxCables, 1> tension_offset_n = Eigen::Array<double, kMaxCables, 1>::Zero();
+  Eigen::Array<double, kMaxCables, 1> tension_gain_error = Eigen::Array<double, kMaxCables, 1>::Zero();
+  Eigen::Array<double, kMaxCables, 1> slope_offset_rad = Eigen::Array<double, kMaxCables, 1>::Zero();
   WinchSpec winch;
   DampingSpec damping;
   double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density
