@@ -6,7 +6,7 @@
 namespace cdpr::calibration {
 
 bool WriteCalibratedRobotFile(const std::string& source_path, const std::string& out_path,
-                              const CalibrationParameters& p, std::string* error) {
+                              const CalibrationParameters& p, std::string* error, const Identifiability* sigmas) {
   std::ifstream in(source_path);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
@@ -33,6 +33,21 @@ bool WriteCalibratedRobotFile(const std::string& source_path, const std::string&
                       {"tension_gain_error", gains},
                       {"slope_offset_rad", slopes},
                       {"note", "per-winch parameters: the encoder zeros and the gauges' calibration"}};
+  if (sigmas != nullptr) {
+    // Only what the fit solved for: a quantity it did not solve has sigma 0 on every cable.
+    const auto put = [&](const char* key, const std::array<double, robot::kMaxCables>& sigma) {
+      nlohmann::ordered_json list = nlohmann::ordered_json::array();
+      bool solved = false;
+      for (int i = 0; i < p.cable_count; ++i) {
+        list.push_back(sigma[static_cast<std::size_t>(i)]);
+        solved = solved || sigma[static_cast<std::size_t>(i)] > 0;
+      }
+      if (solved) j["calibration"][key] = list;
+    };
+    put("tension_offset_sigma_n", sigmas->tension_offset_sigma_n);
+    put("tension_gain_sigma", sigmas->tension_gain_sigma);
+    put("slope_offset_sigma_rad", sigmas->slope_offset_sigma_rad);
+  }
   std::ofstream out(out_path);
   out << j.dump(2) << "\n";
   if (!out) {

@@ -396,7 +396,8 @@ int main(int argc, char** argv) {
   c["targets_met"] = targets;
   j["calibration"] = c;
   if (!o.write_robot.empty() && catenary.status == cal::Status::kOk &&
-      !cal::WriteCalibratedRobotFile(robot_path, o.write_robot, catenary.parameters, &error)) {
+      !cal::WriteCalibratedRobotFile(robot_path, o.write_robot, catenary.parameters, &error,
+                                     &catenary.identifiability)) {
     std::fprintf(stderr, "self_calibration: %s\n", error.c_str());
     return 1;
   }

@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
     }
   }
   cdpr::coordinator::GaugeResidualMonitor gauge_residual(
-      cdpr::sim::GaugeResidualConfigOf(s, envelope ? &*envelope : nullptr));
+      cdpr::sim::GaugeResidualConfigOf(s, envelope ? &*envelope : nullptr, plan.robot));
   if (s.feedback != cdpr::winch::FeedbackUse::kPlannedTension && s.gauge_cross_check) {
     plan.stream->AttachGaugeResidual(&gauge_residual);
     node.AttachGaugeCheck(plan.stream->AsGaugeCheck());

@@ -271,16 +271,22 @@ bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
   struct PerCable {
     const char* key;
     const char* what;
+    bool signed_value;  // within +-bound, else (a sigma) in 0..bound
     double bound;
     const char* unit;
     const char* requirement;
     Eigen::Array<double, kMaxCables, 1>* out;
   };
   const PerCable lists[] = {
-      {"encoder_zero_m", "length", 1.0, " m", "a finite length within +-1 m", &m->encoder_zero_m},
-      {"tension_offset_n", "force", 1e6, " N", "a finite force within +-1e6 N", &m->tension_offset_n},
-      {"tension_gain_error", "gain error", 0.5, "", "a finite gain error within +-0.5", &m->tension_gain_error},
-      {"slope_offset_rad", "angle", 0.5, " rad", "a finite angle within +-0.5 rad", &m->slope_offset_rad}};
+      {"encoder_zero_m", "length", true, 1.0, " m", "a finite length within +-1 m", &m->encoder_zero_m},
+      {"tension_offset_n", "force", true, 1e6, " N", "a finite force within +-1e6 N", &m->tension_offset_n},
+      {"tension_gain_error", "gain error", true, 0.5, "", "a finite gain error within +-0.5", &m->tension_gain_error},
+      {"slope_offset_rad", "angle", true, 0.5, " rad", "a finite angle within +-0.5 rad", &m->slope_offset_rad},
+      // The sigmas: bounded like the values they are of, and not negative.
+      {"tension_offset_sigma_n", "force", false, 1e6, " N", "a finite force in 0..1e6 N", &m->tension_offset_sigma_n},
+      {"tension_gain_sigma", "gain error", false, 0.5, "", "a finite gain error in 0..0.5", &m->tension_gain_sigma},
+      {"slope_offset_sigma_rad", "angle", false, 0.5, " rad", "a finite angle in 0..0.5 rad",
+       &m->slope_offset_sigma_rad}};
   if (!c.is_object()) return r.Fail(Status::kBadValue, "'calibration' is not an object");
   for (const auto& item : c.items()) {
     bool known = item.key() == "method" || item.key() == "note";
@@ -290,9 +296,10 @@ bool ReadCalibration(Reader& r, const Json& c, RobotModel* m) {
   for (const PerCable& l : lists) {
     if (!c.contains(l.key)) continue;
     const double bound = l.bound;
+    const double lowest = l.signed_value ? -bound : 0.0;
     if (!ReadPerCable(
             r, c.at(l.key), std::string("'calibration.") + l.key + "'", l.what, l.unit,
-            [bound](double x) { return std::fabs(x) <= bound; }, l.requirement, l.out, m->cable_count)) {
+            [bound, lowest](double x) { return x >= lowest && x <= bound; }, l.requirement, l.out, m->cable_count)) {
       return false;
     }
   }

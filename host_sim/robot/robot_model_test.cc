@@ -197,6 +197,48 @@ TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZeroAndEachGaugesCalibratio
   EXPECT_NE(error.find("unknown key 'calibration.encoder_zeros'"), std::string::npos) << error;
 }
 
+// The calibration's sigmas of the gauge quantities: -1 (not stated) without them; read per cable, 0 and the
+// bound themselves taken; a negative sigma and one past its bound refused naming it.
+TEST(RobotModel, ACalibratedFileMayStateHowWellItKnowsEachGauge) {
+  std::ifstream in(SharedDataPath("cogiro.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t brace = text.find('{');
+  ASSERT_NE(brace, std::string::npos);
+  auto with = [&](const std::string& calibration) {
+    std::string t = text;
+    t.insert(brace + 1, R"("calibration": )" + calibration + ", ");
+    return t;
+  };
+  RobotModel m;
+  std::string error;
+  ASSERT_EQ(ParseRobotModel(text, "'plain'", &m, &error), Status::kOk) << error;
+  EXPECT_EQ(m.tension_offset_sigma_n(0), -1.0);
+  EXPECT_EQ(m.tension_gain_sigma(7), -1.0);
+  EXPECT_EQ(m.slope_offset_sigma_rad(4), -1.0);
+  ASSERT_EQ(ParseRobotModel(with(R"({"tension_offset_sigma_n": [0.1, 0, 0, 0, 0, 0, 0, 1e6], "tension_gain_sigma":
+                                    [0.001, 0, 0, 0, 0, 0, 0, 0.5], "slope_offset_sigma_rad": [0, 0, 0, 0, 0, 0, 0,
+                                    2e-5]})"),
+                            "'sigmas'", &m, &error),
+            Status::kOk)
+      << error;
+  EXPECT_EQ(m.tension_offset_sigma_n(0), 0.1);
+  EXPECT_EQ(m.tension_offset_sigma_n(7), 1e6);
+  EXPECT_EQ(m.tension_gain_sigma(7), 0.5);
+  EXPECT_EQ(m.slope_offset_sigma_rad(1), 0.0);
+  EXPECT_EQ(m.slope_offset_sigma_rad(7), 2e-5);
+  EXPECT_EQ(
+      ParseRobotModel(with(R"({"tension_offset_sigma_n": [0, 0, -0.001, 0, 0, 0, 0, 0]})"), "'negative'", &m, &error),
+      Status::kBadValue);
+  EXPECT_NE(error.find("'calibration.tension_offset_sigma_n'[2] = -0.001 N must be a finite force in 0..1e6 N"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(ParseRobotModel(with(R"({"tension_gain_sigma": [0, 0, 0, 0, 0, 0.5001, 0, 0]})"), "'far'", &m, &error),
+            Status::kBadValue);
+  EXPECT_NE(error.find("'calibration.tension_gain_sigma'[5] = 0.5001 must be a finite gain error in 0..0.5"),
+            std::string::npos)
+      << error;
+}
+
 // The optional "damping" object: the files' values, the defaults without it, and bad keys and values refused
 // at their edges, each named.
 TEST(RobotModel, DampingKeysAreReadWithDefaultsAndBadOnesRefused) {

@@ -74,7 +74,8 @@ coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_
   return cc;
 }
 
-coordinator::GaugeResidualConfig GaugeResidualConfigOf(const Scenario& s, const ToleranceEnvelope* envelope) {
+coordinator::GaugeResidualConfig GaugeResidualConfigOf(const Scenario& s, const ToleranceEnvelope* envelope,
+                                                       const robot::RobotModel& model) {
   coordinator::GaugeResidualConfig c;
   c.exchange_period_s = 1.0 / s.exchange_rate_hz;
   if (envelope != nullptr) {
@@ -83,6 +84,15 @@ coordinator::GaugeResidualConfig GaugeResidualConfigOf(const Scenario& s, const 
     c.tolerated_gain = widest(envelope->tension_gain_error);
     c.tolerated_slope_offset_rad = widest(envelope->slope_offset_rad);
   }
+  const auto calibrated = [&](const Eigen::Array<double, robot::kMaxCables, 1>& sigma, double* tolerated) {
+    const auto stated = sigma.head(model.cable_count);
+    if (model.cable_count > 0 && (stated >= 0).all()) {
+      *tolerated = std::fmin(*tolerated, kCalibratedGaugeSigmas * stated.maxCoeff());
+    }
+  };
+  calibrated(model.tension_offset_sigma_n, &c.tolerated_offset_n);
+  calibrated(model.tension_gain_sigma, &c.tolerated_gain);
+  calibrated(model.slope_offset_sigma_rad, &c.tolerated_slope_offset_rad);
   return c;
 }
 

@@ -17,7 +17,8 @@ double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_el
 Json MaxOrNull(const std::vector<double>& v, double scale) { return v.empty() ? Json(nullptr) : Json(Max(v) * scale); }
 
 struct Sigmas {
-  double exit_point_m = 0, encoder_zero_m = 0, axial_stiffness = 0, tension_gain = 0;
+  double exit_point_m = 0, encoder_zero_m = 0, axial_stiffness = 0, tension_gain = 0, tension_offset_n = 0,
+         slope_offset_rad = 0;
 };
 
 Sigmas LargestSigmas(const cal::Identifiability& id, int m) {
@@ -28,6 +29,8 @@ Sigmas LargestSigmas(const cal::Identifiability& id, int m) {
     s.encoder_zero_m = std::max(s.encoder_zero_m, id.encoder_zero_sigma_m[k]);
     s.axial_stiffness = std::max(s.axial_stiffness, id.axial_stiffness_factor_sigma[k]);
     s.tension_gain = std::max(s.tension_gain, id.tension_gain_sigma[k]);
+    s.tension_offset_n = std::max(s.tension_offset_n, id.tension_offset_sigma_n[k]);
+    s.slope_offset_rad = std::max(s.slope_offset_rad, id.slope_offset_sigma_rad[k]);
   }
   return s;
 }
@@ -71,7 +74,9 @@ std::string SelfCalibrationRun::ReportJson() const {
   j["encoder_zero_error_max_mm"] = solved_or_null(errors_.encoder_zero_max_m * 1e3);
   j["axial_stiffness_error_max"] = solved_or_null(errors_.axial_stiffness_max);
   if (config_.solve_sensor_offsets) {
+    j["tension_offset_sigma_max_n"] = solved_or_null(sigma.tension_offset_n);
     j["tension_offset_error_max_n"] = solved_or_null(errors_.tension_offset_max_n);
+    j["slope_offset_sigma_max_mrad"] = solved_or_null(sigma.slope_offset_rad * 1e3);
     j["slope_offset_error_max_mrad"] = solved_or_null(errors_.slope_offset_max_rad * 1e3);
   }
   if (config_.solve_gauge_gains) {

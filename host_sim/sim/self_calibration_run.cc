@@ -272,7 +272,7 @@ void SelfCalibrationRun::Solve() {
   }
   if (!out_dir_.empty()) {
     const std::string path = out_dir_ + "/calibrated_robot.json";
-    if (cal::WriteCalibratedRobotFile(robot_path_, path, catenary_.parameters, &why)) {
+    if (cal::WriteCalibratedRobotFile(robot_path_, path, catenary_.parameters, &why, &catenary_.identifiability)) {
       robot_file_written_ = path;
     } else {
       Refuse("corrected robot file: " + why);

@@ -343,7 +343,7 @@ bool SimulationRun::SetUpCoordinator() {
   // The gauges are cross-checked where a loop uses them (with planned feedback none does).
   if (scenario_.feedback != winch::FeedbackUse::kPlannedTension && scenario_.gauge_cross_check) {
     gauge_residual_ = std::make_unique<coordinator::GaugeResidualMonitor>(
-        GaugeResidualConfigOf(scenario_, envelope_ ? &*envelope_ : nullptr));
+        GaugeResidualConfigOf(scenario_, envelope_ ? &*envelope_ : nullptr, robot_));
     stream_->AttachGaugeResidual(gauge_residual_.get());
     coordinator_->AttachGaugeCheck(stream_->AsGaugeCheck());
   }

@@ -8,6 +8,7 @@
 
 #include "calibration/robot_file.h"
 #include "robot/robot_model.h"
+#include "sim/run_setup.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/tolerance_envelope.h"
@@ -108,6 +109,46 @@ TEST(ModelRobot, TheTruthsGaugeCalibrationAsTheModelTakesOutTheRestErrorOfTheGau
   const Summary modelled = test_support::RunInProcess(s, "inproc:model-robot-gauges", 0);
   // What stays is the loop's own residual at rest, noise-free (0.012 mm).
   EXPECT_LT(modelled.final_dx_mm, 0.05) << SummaryText(modelled);
+}
+
+// A calibration's sigmas go into its file for what the fit solved (here the offsets and gains, not the slopes:
+// sigma 0 on every cable), and the gauges' cross-check then tolerates 5 sigma of the largest instead of the
+// envelope's widest error where that is less: the offsets' 5 x 0.2 N, not 30 N; the gains' envelope 1 %, less
+// than 5 x 0.3 %; the slopes' envelope, not stated. Without a model's sigmas, the envelope's.
+TEST(ModelRobot, TheGaugesCrossCheckToleratesWhatTheCalibrationLeaves) {
+  calibration::CalibrationParameters p = FileAsCalibration(8);
+  calibration::Identifiability sigmas;
+  for (std::size_t k = 0; k < 8; ++k) {
+    sigmas.tension_offset_sigma_n[k] = 0.1 + 0.0125 * static_cast<double>(k);  // largest 0.1875 N, cable 8
+    sigmas.tension_gain_sigma[k] = k == 2 ? 0.003 : 0.001;
+  }
+  const std::string path = ::testing::TempDir() + "model-sigmas.json";
+  std::string error;
+  ASSERT_TRUE(calibration::WriteCalibratedRobotFile(robot::SharedDataPath("cogiro.json"), path, p, &error, &sigmas))
+      << error;
+  robot::RobotModel model;
+  ASSERT_EQ(robot::LoadRobotModel(path, &model, &error), robot::Status::kOk) << error;
+  EXPECT_EQ(model.tension_offset_sigma_n(7), 0.1875);
+  EXPECT_EQ(model.tension_gain_sigma(2), 0.003);
+  EXPECT_EQ(model.slope_offset_sigma_rad(0), -1.0);  // not solved: not written, not stated
+
+  const Scenario s = EnvelopeRun();
+  ToleranceEnvelope envelope;
+  ASSERT_TRUE(LoadToleranceEnvelope(robot::SharedDataPath("cogiro_tolerances.json"), &envelope, &error)) << error;
+  const coordinator::GaugeResidualConfig calibrated = GaugeResidualConfigOf(s, &envelope, model);
+  EXPECT_DOUBLE_EQ(calibrated.tolerated_offset_n, kCalibratedGaugeSigmas * 0.1875);
+  EXPECT_DOUBLE_EQ(calibrated.tolerated_gain, 0.01);
+  EXPECT_DOUBLE_EQ(calibrated.tolerated_slope_offset_rad, 0.002);
+  // At the edge: 5 sigma just under the envelope's 1 % is taken.
+  model.tension_gain_sigma(2) = 0.00199;
+  EXPECT_DOUBLE_EQ(GaugeResidualConfigOf(s, &envelope, model).tolerated_gain, kCalibratedGaugeSigmas * 0.00199);
+
+  robot::RobotModel file;
+  ASSERT_EQ(robot::LoadRobotModel(robot::SharedDataPath("cogiro.json"), &file, &error), robot::Status::kOk) << error;
+  const coordinator::GaugeResidualConfig nominal = GaugeResidualConfigOf(s, &envelope, file);
+  EXPECT_DOUBLE_EQ(nominal.tolerated_offset_n, 30.0);
+  EXPECT_DOUBLE_EQ(nominal.tolerated_gain, 0.01);
+  EXPECT_DOUBLE_EQ(nominal.tolerated_slope_offset_rad, 0.002);
 }
 
 TEST(ModelRobot, WhatAModelCannotDriveIsRefusedNamingIt) {

@@ -75,6 +75,11 @@ struct RobotModel {
   Eigen::Array<double, kMaxCables, 1> tension_offset_n = Eigen::Array<double, kMaxCables, 1>::Zero();
   Eigen::Array<double, kMaxCables, 1> tension_gain_error = Eigen::Array<double, kMaxCables, 1>::Zero();
   Eigen::Array<double, kMaxCables, 1> slope_offset_rad = Eigen::Array<double, kMaxCables, 1>::Zero();
+  // One sigma of each, where a calibrated file states them ("tension_offset_sigma_n", "tension_gain_sigma",
+  // "slope_offset_sigma_rad"): how well the calibration knows them. -1 on every cable: not stated.
+  Eigen::Array<double, kMaxCables, 1> tension_offset_sigma_n = Eigen::Array<double, kMaxCables, 1>::Constant(-1);
+  Eigen::Array<double, kMaxCables, 1> tension_gain_sigma = Eigen::Array<double, kMaxCables, 1>::Constant(-1);
+  Eigen::Array<double, kMaxCables, 1> slope_offset_sigma_rad = Eigen::Array<double, kMaxCables, 1>::Constant(-1);
   WinchSpec winch;
   DampingSpec damping;
   double gravity_m_per_s2 = 0;  // "gravity" key, else weight_per_length / linear_density

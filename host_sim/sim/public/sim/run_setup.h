@@ -42,8 +42,13 @@ bool CheckMotion(const Scenario& scenario, const Motion& motion, const winch::Wi
 // The coordinator's CAN node for `winch_count` winches at the scenario's exchange rate.
 coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& scenario, int winch_count);
 // The gauges' cross-check for the tolerances a machine has (`envelope`, the robot's; nullptr: the
-// defaults of coordinator/gauge_residual_monitor.h), at the scenario's exchange rate.
-coordinator::GaugeResidualConfig GaugeResidualConfigOf(const Scenario& scenario, const ToleranceEnvelope* envelope);
+// defaults of coordinator/gauge_residual_monitor.h), at the scenario's exchange rate. Where the coordinator's
+// `model` is a calibrated file that states how well it knows a gauge quantity (its sigmas), what is left of
+// that quantity's error is kCalibratedGaugeSigmas x its largest sigma, and the check tolerates that instead
+// when it is less.
+inline constexpr double kCalibratedGaugeSigmas = 5.0;
+coordinator::GaugeResidualConfig GaugeResidualConfigOf(const Scenario& scenario, const ToleranceEnvelope* envelope,
+                                                       const robot::RobotModel& model);
 
 // Winch `i` (0-based, node i + 1) of the robot: its exit point, cable, drum and the scenario's model and rates,
 // before the scenario's `winch_parameters` (ApplyWinchParameters). `length_at_zero_count_m`: the drum's.
