@@ -102,9 +102,12 @@ std::string SelfCalibrationRun::ReportJson() const {
     const auto& asked = asked_[static_cast<std::size_t>(i)];
     const auto& in_force = in_force_[static_cast<std::size_t>(i)];
     auto value = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
-    winches.push_back({{"node", i + 1},
-                       {"length_at_zero_count_m", {{"asked", asked[0]}, {"in_force", value(in_force[0])}}},
-                       {"axial_stiffness_n", {{"asked", asked[1]}, {"in_force", value(in_force[1])}}}});
+    Json w = {{"node", i + 1}};
+    for (int k = 0; k < write_count_; ++k) {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      w[protocol::Name(writes_[kk])] = {{"asked", asked[kk]}, {"in_force", value(in_force[kk])}};
+    }
+    winches.push_back(w);
   }
   j["winch_parameters"] = winches;
   j["write_refusals"] = write_refusals_;

@@ -281,6 +281,27 @@ void SelfCalibrationRun::Solve() {
 }
 
 // Every winch's pending write answered (or given up): each one not taken is named.
+void SelfCalibrationRun::RequestWrites(coordinator::CoordinatorNode& node, int key_index) {
+  const protocol::ParameterKey key = writes_[static_cast<std::size_t>(key_index)];
+  const robot::RobotModel calibrated = cal::CalibratedRobot(file_, catenary_.parameters);
+  for (int i = 0; i < m_; ++i) {
+    const cal::CableCalibration& c = catenary_.parameters.cable[static_cast<std::size_t>(i)];
+    double value = 0;
+    switch (key) {
+      // The encoder's zero: the winch reads length_at_zero + counts, which is e_i more than there is.
+      case protocol::ParameterKey::kLengthAtZeroCountM:
+        value = length_at_zero_m_[static_cast<std::size_t>(i)] - c.encoder_zero_m;
+        break;
+      case protocol::ParameterKey::kCableAxialStiffnessN: value = calibrated.AxialStiffnessN(i); break;
+      case protocol::ParameterKey::kTensionOffsetN: value = c.tension_offset_n; break;
+      case protocol::ParameterKey::kSlopeOffsetRad: value = c.slope_offset_rad; break;
+      case protocol::ParameterKey::kTensionGainError: value = c.tension_gain_error; break;
+      default: break;
+    }
+    node.RequestParameterWrite(i + 1, key, static_cast<float>(value));
+  }
+}
+
 bool SelfCalibrationRun::AllAnswered(const coordinator::CoordinatorNode& node, int key_index, const char* what) {
   for (int i = 0; i < m_; ++i) {
     if (node.parameter_write(i + 1).pending) return false;
@@ -345,13 +366,19 @@ bool SelfCalibrationRun::Step(std::int64_t t_ns, coordinator::CoordinatorNode& f
       bool all = true;
       for (int i = 0; i < m_; ++i) all = all && first.winch(i + 1).state == WinchState::kPreOperational;
       if (all) {
-        // The encoder's zero: the winch reads length_at_zero + counts, which is e_i more than there is.
-        for (int i = 0; i < m_; ++i) {
-          const double zero = length_at_zero_m_[static_cast<std::size_t>(i)] -
-                              catenary_.parameters.cable[static_cast<std::size_t>(i)].encoder_zero_m;
-          first.RequestParameterWrite(i + 1, protocol::ParameterKey::kLengthAtZeroCountM, static_cast<float>(zero));
+        write_count_ = 0;
+        writes_[static_cast<std::size_t>(write_count_++)] = protocol::ParameterKey::kLengthAtZeroCountM;
+        writes_[static_cast<std::size_t>(write_count_++)] = protocol::ParameterKey::kCableAxialStiffnessN;
+        if (config_.solve_sensor_offsets) {
+          writes_[static_cast<std::size_t>(write_count_++)] = protocol::ParameterKey::kTensionOffsetN;
+          writes_[static_cast<std::size_t>(write_count_++)] = protocol::ParameterKey::kSlopeOffsetRad;
         }
-        next(Phase::kWritingZeros);
+        if (config_.solve_gauge_gains) {
+          writes_[static_cast<std::size_t>(write_count_++)] = protocol::ParameterKey::kTensionGainError;
+        }
+        write_index_ = 0;
+        RequestWrites(first, write_index_);
+        next(Phase::kWriting);
       } else if (in_phase_ns > Ns(3.0)) {
         Refuse("the winches did not all go pre-operational within 3 s");
       } else if (in_phase_ns >= commands_sent_ * Ns(0.5)) {
@@ -365,18 +392,12 @@ bool SelfCalibrationRun::Step(std::int64_t t_ns, coordinator::CoordinatorNode& f
       }
       break;
     }
-    case Phase::kWritingZeros: {
-      if (!AllAnswered(first, 0, "length_at_zero_count_m")) break;
-      const robot::RobotModel calibrated = cal::CalibratedRobot(file_, catenary_.parameters);
-      for (int i = 0; i < m_; ++i) {
-        first.RequestParameterWrite(i + 1, protocol::ParameterKey::kCableAxialStiffnessN,
-                                    static_cast<float>(calibrated.AxialStiffnessN(i)));
+    case Phase::kWriting:
+      if (!AllAnswered(first, write_index_, protocol::Name(writes_[static_cast<std::size_t>(write_index_)]))) break;
+      if (++write_index_ < write_count_) {
+        RequestWrites(first, write_index_);
+        break;
       }
-      next(Phase::kWritingStiffness);
-      break;
-    }
-    case Phase::kWritingStiffness:
-      if (!AllAnswered(first, 1, "axial_stiffness_n")) break;
       if (!write_refusals_.empty()) {
         Refuse("parameter writes refused: " + write_refusals_.front());
         break;

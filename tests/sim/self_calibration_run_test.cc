@@ -70,8 +70,9 @@ TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinc
   EXPECT_GT(c.at("straight_cable_verification_dX_max_mm").get<double>(),
             c.at("verification_dX_max_mm_after").get<double>());
 
-  // Each winch answered both writes with the value asked now in force (a float on the bus).
-  EXPECT_EQ(c.at("parameters_written"), 16);
+  // Each winch answered every write with the value asked now in force (a float on the bus): its length at zero
+  // count, its EA0 and, the scenario solving the gauges' offsets and gains, its gauges' calibration.
+  EXPECT_EQ(c.at("parameters_written"), 40);
   EXPECT_TRUE(c.at("write_refusals").empty());
   ASSERT_EQ(c.at("winch_parameters").size(), 8u);
   // The corrected robot file: the format of host_sim/data, its EA0 the one each winch took.
@@ -81,10 +82,15 @@ TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinc
   ASSERT_EQ(calibrated.cable_count, 8);
   for (const json& w : c.at("winch_parameters")) {
     const int i = w.at("node").get<int>() - 1;
-    for (const char* key : {"length_at_zero_count_m", "axial_stiffness_n"}) {
+    for (const char* key : {"length_at_zero_count_m", "cable_axial_stiffness_n", "tension_offset_n", "slope_offset_rad",
+                            "tension_gain_error"}) {
       EXPECT_EQ(w.at(key).at("in_force"), w.at(key).at("asked")) << "winch " << i + 1 << " " << key;
     }
-    const double ea_n = w.at("axial_stiffness_n").at("in_force").get<double>();
+    // The gauges' calibration the winch took is the corrected file's (as floats on the bus).
+    EXPECT_NEAR(w.at("tension_offset_n").at("in_force").get<double>(), calibrated.tension_offset_n(i), 1e-5);
+    EXPECT_NEAR(w.at("tension_gain_error").at("in_force").get<double>(), calibrated.tension_gain_error(i), 1e-8);
+    EXPECT_NEAR(w.at("slope_offset_rad").at("in_force").get<double>(), calibrated.slope_offset_rad(i), 1e-9);
+    const double ea_n = w.at("cable_axial_stiffness_n").at("in_force").get<double>();
     EXPECT_NEAR(ea_n, calibrated.AxialStiffnessN(i), 1e-6 * ea_n) << "winch " << i + 1;  // float's 6e-8, rounded
   }
 }

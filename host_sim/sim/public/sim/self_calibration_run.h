@@ -24,6 +24,7 @@
 #include "coordinator/setpoint_stream.h"
 #include "coordinator/trajectory.h"
 #include "hal/can.h"
+#include "protocol/frames.h"
 #include "robot/robot_model.h"
 #include "sim/plant.h"
 #include "sim/scenario.h"
@@ -92,8 +93,7 @@ class SelfCalibrationRun {
     kCollecting,
     kAwaitHold,
     kPreOperational,
-    kWritingZeros,
-    kWritingStiffness,
+    kWriting,  // one key to every winch at a time (writes_), then the next
     kVerifying,
     kDone,
     kRefused
@@ -104,6 +104,8 @@ class SelfCalibrationRun {
   bool StartSecondCoordinator(hal::Can& can, std::string* error);
   void Refuse(const std::string& why);
   bool AllAnswered(const coordinator::CoordinatorNode& node, int key_index, const char* what);
+  // Write writes_[key_index] to every winch.
+  void RequestWrites(coordinator::CoordinatorNode& node, int key_index);
   std::vector<double> StaticErrors(const std::vector<CalibrationHold>& holds) const;
 
   SelfCalibrationConfig config_;
@@ -136,9 +138,13 @@ class SelfCalibrationRun {
   std::vector<double> before_m_, after_m_, straight_after_m_;
   std::vector<double> after_statics_m_;  // the catenary fit's verification by the forward statics, beside the run's
   int writes_ok_ = 0;
-  // Per winch and key (length_at_zero_count_m, axial_stiffness_n): what was asked and what the winch answered
-  // is in force (NaN: no answer).
-  std::array<std::array<double, 2>, robot::kMaxCables> asked_{}, in_force_{};
+  // What the calibration writes, in order: each winch's length at zero count and EA0, and its gauges'
+  // calibration where the fit solved it (the offsets, the gains). Per winch and key: what was asked and what
+  // the winch answered is in force (NaN: no answer).
+  static constexpr int kMaxWrites = 5;
+  std::array<protocol::ParameterKey, kMaxWrites> writes_{};
+  int write_count_ = 0, write_index_ = 0;
+  std::array<std::array<double, kMaxWrites>, robot::kMaxCables> asked_{}, in_force_{};
 
   coordinator::Trajectory second_trajectory_;
   std::unique_ptr<coordinator::SetpointStream> second_stream_;
