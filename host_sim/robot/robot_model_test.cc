@@ -149,19 +149,23 @@ TEST(RobotModel, ACalibratedFileGivesEachCablesAxialStiffness) {
   EXPECT_NE(error.find("'cable_axial_stiffness_factor'[2] = 0"), std::string::npos) << error;
 }
 
+// cogiro.json as text, and the same with a "calibration" object (`calibration`, JSON) as its first key.
+std::string CogiroText() {
+  std::ifstream in(SharedDataPath("cogiro.json"));
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string WithCalibration(std::string text, const std::string& calibration) {
+  text.insert(text.find('{') + 1, R"("calibration": )" + calibration + ", ");
+  return text;
+}
+
 // A calibrated file's encoder zeros and gauge calibrations (calibration/robot_file.h writes them): read per
 // cable, 0 without them; a list of the wrong length, a value past its bound (the edges themselves taken) and an
 // unknown key refused naming them.
 TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZeroAndEachGaugesCalibration) {
-  std::ifstream in(SharedDataPath("cogiro.json"));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t brace = text.find('{');
-  ASSERT_NE(brace, std::string::npos);
-  auto with = [&](const std::string& calibration) {
-    std::string t = text;
-    t.insert(brace + 1, R"("calibration": )" + calibration + ", ");
-    return t;
-  };
+  const std::string text = CogiroText();
+  auto with = [&](const std::string& calibration) { return WithCalibration(text, calibration); };
   RobotModel m;
   std::string error;
   ASSERT_EQ(ParseRobotModel(text, "'plain'", &m, &error), Status::kOk) << error;
@@ -200,15 +204,8 @@ TEST(RobotModel, ACalibratedFileGivesEachDrumsEncoderZeroAndEachGaugesCalibratio
 // The calibration's sigmas of the gauge quantities: -1 (not stated) without them; read per cable, 0 and the
 // bound themselves taken; a negative sigma and one past its bound refused naming it.
 TEST(RobotModel, ACalibratedFileMayStateHowWellItKnowsEachGauge) {
-  std::ifstream in(SharedDataPath("cogiro.json"));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t brace = text.find('{');
-  ASSERT_NE(brace, std::string::npos);
-  auto with = [&](const std::string& calibration) {
-    std::string t = text;
-    t.insert(brace + 1, R"("calibration": )" + calibration + ", ");
-    return t;
-  };
+  const std::string text = CogiroText();
+  auto with = [&](const std::string& calibration) { return WithCalibration(text, calibration); };
   RobotModel m;
   std::string error;
   ASSERT_EQ(ParseRobotModel(text, "'plain'", &m, &error), Status::kOk) << error;
