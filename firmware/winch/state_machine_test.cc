@@ -73,12 +73,15 @@ TEST(WinchStateTable, DocumentationShowsTheFirmwaresTable) {
 TEST(WinchStateTable, CommandsMapToTheirEventsAndUnknownOnesToNone) {
   StateEvent e = StateEvent::kFault;
   EXPECT_FALSE(EventOf(StateCommandCode::kNone, e));
-  EXPECT_FALSE(EventOf(static_cast<StateCommandCode>(6), e));
+  EXPECT_FALSE(EventOf(static_cast<StateCommandCode>(7), e));
   ASSERT_TRUE(EventOf(StateCommandCode::kEnterOperational, e));
   EXPECT_EQ(e, StateEvent::kEnterOperational);
   ASSERT_TRUE(EventOf(StateCommandCode::kEnterPreOperational, e));
   EXPECT_EQ(e, StateEvent::kEnterPreOperational);
   ASSERT_TRUE(EventOf(StateCommandCode::kHold, e));
+  EXPECT_EQ(e, StateEvent::kHold);
+  e = StateEvent::kFault;
+  ASSERT_TRUE(EventOf(StateCommandCode::kSettleAndHold, e));  // the same transition, after a settle
   EXPECT_EQ(e, StateEvent::kHold);
   ASSERT_TRUE(EventOf(StateCommandCode::kResetFault, e));
   EXPECT_EQ(e, StateEvent::kResetFault);

@@ -22,6 +22,13 @@ constexpr float kNoDetail = __builtin_nanf("");
 // Error allowed in the feedback-tension correction from dL0/dtbx: a tenth of the protocol's length step,
 // and below the float rounding of the difference of two lengths of tens of metres it replaces.
 constexpr float kCorrectionToleranceM = 1e-6f;
+// A settle_and_hold settles first (BeginSettle) where that moves the drum at most 2 mm, stopping distance
+// included: 5 sigma of the drum's jitter at rest with the tolerance envelope's 10 N RMS gauge noise (0.34 mm
+// RMS, docs/feedback_design.md). Farther, the low-passed target is not a rest position (the drum is moving,
+// or the estimate lags a change), and the drum brakes where it is.
+constexpr float kSettleMoveMaxM = 2e-3f;
+// The settle lasts until the position loop's error is e^-5 (0.7 %) of the move.
+constexpr float kSettleTimeConstants = 5.0f;
 
 // The heartbeat's can_error_state is the HAL's state by value (kStopped is never tracked).
 static_assert(
@@ -61,7 +68,7 @@ WinchController::WinchController(const WinchHal& hal, const WinchConfig& default
 [[gnu::noinline]] void WinchController::ApplyModel() {
   model_.cable = CableOf(config_);
   model_.order = config_.model_order;
-  model_.feedback_use = config_.feedback_use;
+  model_.feedback_use = loop_.settling ? FeedbackUse::kPlannedTension : config_.feedback_use;
 }
 
 void WinchController::Step(const hal::Tick& tick) {
@@ -216,7 +223,12 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
       }
       break;
     case WinchState::kHold:
-      EnterHold(event, FaultCode::kNone, kNoDetail);
+      // settle_and_hold brakes once the drum has settled (a repeated one leaves the settle as it is); hold
+      // brakes at once, settling or not.
+      if (code != StateCommandCode::kSettleAndHold ||
+          !(loop_.settling || (status_.state == WinchState::kOperational && BeginSettle(now_ns)))) {
+        EnterHold(event, FaultCode::kNone, kNoDetail);
+      }
       applied = true;
       break;
     case WinchState::kBoot:
@@ -248,7 +260,8 @@ bool WinchController::ResetFault() {
 }
 
 void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns) {
-  if (status_.state != WinchState::kOperational) {
+  // Settling, the target is the hold's: a setpoint must not move it, nor put off the brake.
+  if (status_.state != WinchState::kOperational || loop_.settling) {
     ++counters_.setpoints_ignored;
     return;
   }
@@ -343,7 +356,12 @@ void WinchController::Supervise(std::int64_t now_ns) {
   if (now_ns > link_.heartbeat_deadline_ns) {
     Raise(FaultCode::kCoordinatorHeartbeatLost, Seconds(now_ns - link_.last_heartbeat_ns));
   } else if (now_ns > link_.setpoint_deadline_ns) {
-    Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - link_.last_setpoint_ns));
+    // A settle's deadline is its end (BeginSettle); the hold it put off is applied.
+    if (loop_.settling) {
+      EnterHold(StateEvent::kHold, FaultCode::kNone, kNoDetail);
+    } else {
+      Raise(FaultCode::kSetpointTimeout, Seconds(now_ns - link_.last_setpoint_ns));
+    }
   } else if (record_.measurements_valid && record_.tension_n < config_.tension_min_n) {
     Raise(FaultCode::kSlackCable, record_.tension_n);
   } else if (record_.measurements_valid && record_.tension_n > config_.tension_max_n) {
@@ -625,6 +643,46 @@ void WinchController::EnterHold(StateEvent event, FaultCode code, float detail) 
   if (refused != StopCommand::kNone) LatchDriveFault(refused);
 }
 
+// The coordinator's settle_and_hold (its trajectory's end, at rest) does not brake at the instantaneous
+// target: under feedback that carries the direct share of this cycle's gauge noise (d e,
+// feedback_correction.h), and the drum would be braked at one noise sample. It first moves the drum to the low-passed
+// target of the setpoint in force, the estimator's error whole,
+//   L0 = L0_sp + L0(planned + w e_hat, B^) - L0(planned, B^),   w e_hat = used (w d + w (1 - d)) / (w (1 - d)),
+// the length the loop settles to at rest without the noise, and brakes once the reference has reached it and
+// the position loop has closed on it. Moving, the drum stops at the setpoint in force: a creeping drum (its
+// stopping distance within kSettleMoveMaxM) stops there under control. The settle's end is the setpoint
+// deadline, so the cycle pays for none of it: planned feedback with the target frozen as the setpoint,
+// setpoints ignored, and every check of the operational state in force (a fault or a plain hold command brakes
+// at once, as always). False, and the hold brakes at once: planned feedback or no filtered share, the model refusing,
+// or a move above kSettleMoveMaxM.
+[[gnu::noinline, gnu::cold]] bool WinchController::BeginSettle(std::int64_t now_ns) {
+  const EstimatorGains& gains = model_.estimator;
+  if (model_.feedback_use == FeedbackUse::kPlannedTension || !(gains.filtered > 0.0f)) return false;
+  CableSetpoint setpoint{0.0f, 0.0f};
+  bool stale = false;
+  if (!loop_.interpolator.Sample(now_ns + timing_.control_period_ns, setpoint, stale)) return false;
+  const float planned_n = setpoint.planned_horizontal_force_n;
+  const float whole_n = loop_.estimator_state.used_n * ((gains.direct + gains.filtered) / gains.filtered);
+  float change_m = 0.0f;
+  if (Correction(planned_n, planned_n + whole_n, change_m) != cable::Status::kOk) return false;
+  const float target_m = Clamp(setpoint.unstrained_length_m + change_m, config_.length_min_m, config_.length_max_m);
+  const float a = config_.acceleration_limit_m_per_s2;
+  const float speed = std::fabs(loop_.reference.velocity_m_per_s());
+  const float move_m = std::fabs(target_m - loop_.reference.length_m()) + speed * speed / (2.0f * a);
+  if (!(move_m <= kSettleMoveMaxM)) return false;
+  // The reference stops (|v| / a), covers the move at the acceleration limit (2 sqrt(move / a)), and the
+  // position loop closes on it (kSettleTimeConstants / gain).
+  const float settle_s = speed / a + 2.0f * std::sqrt(move_m / a) + kSettleTimeConstants / config_.position_gain_per_s;
+  const std::int64_t end_ns = now_ns + static_cast<std::int64_t>(settle_s * 1e9f);
+  loop_.interpolator.Reset();
+  loop_.interpolator.Push(CableSetpoint{target_m, planned_n}, end_ns, now_ns);  // held, not stale, to the end
+  loop_.previous_target_valid = false;  // no feedforward speed from the step to the frozen target
+  loop_.settling = true;
+  model_.feedback_use = FeedbackUse::kPlannedTension;
+  link_.setpoint_deadline_ns = end_ns;
+  return true;
+}
+
 // Every fault code that comes here is of the fault class; in fault already, the state stays and the new
 // cause is the one reported (a reset refused for the configuration).
 void WinchController::EnterFault(FaultCode code, float detail) {
@@ -640,6 +698,10 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 // the brake, then for a fault the power stage. Every command is tried even after a refusal: a drive that
 // will not brake may still switch off.
 [[gnu::noinline]] StopCommand WinchController::StopDrum(bool disable) {
+  if (loop_.settling) {
+    loop_.settling = false;
+    model_.feedback_use = config_.feedback_use;
+  }
   StopCommand refused = StopCommand::kNone;
   const Status vs = hal_.drum.CommandVelocity(0.0f);
   if (vs != Status::kOk && vs != Status::kFailedPrecondition) refused = StopCommand::kZeroSpeed;

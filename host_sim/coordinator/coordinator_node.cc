@@ -32,9 +32,64 @@ CoordinatorNode::CoordinatorNode(const CoordinatorConfig& config, hal::Can& can,
   gauge_noise_.fill(GaugeNoiseMonitor(noise));
 }
 
+namespace {
+
+// The resumed clock's distance from the stop after `elapsed_s` of a ramp of `ramp_s`: the speed is the
+// smoothstep 3 u^2 - 2 u^3 of u = elapsed / ramp, its integral ramp (u^3 - u^4 / 2), then full speed.
+double ResumedElapsed(double elapsed_s, double ramp_s) {
+  if (elapsed_s >= ramp_s) return ramp_s / 2.0 + (elapsed_s - ramp_s);
+  const double u = elapsed_s / ramp_s;
+  return ramp_s * (u * u * u - u * u * u * u / 2.0);
+}
+
+double SmoothStep(double u) { return u <= 0.0 ? 0.0 : u >= 1.0 ? 1.0 : u * u * (3.0 - 2.0 * u); }
+
+}  // namespace
+
+// Unwarped while the run has had no fault to resume from; stopped at the fault while the recovery waits;
+// the resumed clock after it.
 double CoordinatorNode::trajectory_time_s(std::int64_t now_ns) const {
   if (running_since_ns_ < 0 || now_ns < running_since_ns_) return 0.0;
+  if (resumed_ns_ >= 0 && now_ns >= resumed_ns_) {
+    return stopped_at_s_ + ResumedElapsed(static_cast<double>(now_ns - resumed_ns_) * 1e-9, config_.resume_ramp_s);
+  }
+  if (stopped_at_s_ >= 0.0) return stopped_at_s_;
   return static_cast<double>(now_ns - running_since_ns_) * 1e-9;
+}
+
+double CoordinatorNode::ResumeOffsetWeight(std::int64_t now_ns) const {
+  if (resumed_ns_ < 0) return 0.0;
+  return 1.0 - SmoothStep(static_cast<double>(now_ns - resumed_ns_) * 1e-9 / config_.resume_ramp_s);
+}
+
+bool CoordinatorNode::PlanAt(double t_s, std::int64_t now_ns, float* length, float* tension) const {
+  if (!source_(t_s, config_.winch_count, length, tension)) return false;
+  const double w = ResumeOffsetWeight(now_ns);
+  if (w <= 0.0) return true;
+  for (int i = 0; i < config_.winch_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    length[i] = static_cast<float>(length[i] + w * resume_length_offset_m_[c]);
+    tension[i] = static_cast<float>(tension[i] + w * resume_tension_offset_n_[c]);
+  }
+  return true;
+}
+
+// The plan at the stop, against where each winch stands and what it carries (the rejoin's hold): that offset
+// fades out while the clock ramps up. A plan that cannot be evaluated there stops the run (node 0).
+void CoordinatorNode::Resume(std::int64_t now_ns) {
+  float length[kMaxWinches] = {};
+  float tension[kMaxWinches] = {};
+  if (!source_(stopped_at_s_, config_.winch_count, length, tension)) {
+    RaiseFault(now_ns, 0, FaultCode::kSetpointOutOfRange, FaultCode::kNone, static_cast<float>(stopped_at_s_));
+    return;
+  }
+  for (int i = 0; i < config_.winch_count; ++i) {
+    const std::size_t c = static_cast<std::size_t>(i);
+    resume_length_offset_m_[c] = hold_length_m_[c] - length[i];
+    resume_tension_offset_n_[c] = hold_tension_n_[c] - tension[i];
+  }
+  resumed_ns_ = now_ns;
+  phase_ = CoordinatorPhase::kRunning;
 }
 
 bool CoordinatorNode::Send(const hal::CanFrame& frame) { return can_.Send(frame) == hal::Status::kOk; }
@@ -100,6 +155,9 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
     }
   } else if (phase_ == CoordinatorPhase::kRecovered) {
     CheckRejoin(now_ns);
+    bool all_rejoined = phase_ == CoordinatorPhase::kRecovered && config_.resume_ramp_s > 0.0 && stopped_at_s_ >= 0.0;
+    for (int i = 0; i < n && all_rejoined; ++i) all_rejoined = !rejoin_pending_[static_cast<std::size_t>(i)];
+    if (all_rejoined) Resume(now_ns);
   }
 
   if (now_ns >= next_heartbeat_ns_) {
@@ -240,6 +298,11 @@ void CoordinatorNode::RaiseFault(std::int64_t now_ns, int node, FaultCode code, 
   e.winch_code = winch_code;
   e.detail = detail;
   faults_.push_back(e);
+  // The trajectory's clock stops at the first fault of a run that may resume (it recovers from one only).
+  if (config_.recover_after_fault && config_.resume_ramp_s > 0.0 && stopped_at_s_ < 0.0 && rejoined_ns_ < 0 &&
+      running_since_ns_ >= 0) {
+    stopped_at_s_ = trajectory_time_s(now_ns);
+  }
   phase_ = CoordinatorPhase::kFaulted;
   recover_candidate_ns_ = -1;
   hold_repeats_left_ = config_.hold_repeats;
@@ -307,6 +370,9 @@ void CoordinatorNode::SendStateCommand(protocol::StateCommandCode code, std::uin
 
 void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s) {
   if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning) return;
+  // The check's statics are the plan's; while a resume ramps up, the platform is neither there nor moving as
+  // planned (the winches' offsets fade, the clock accelerates).
+  if (resumed_ns_ >= 0 && static_cast<double>(now_ns - resumed_ns_) * 1e-9 < config_.resume_ramp_s) return;
   for (int i = 0; i < config_.winch_count; ++i) {
     const WinchView& w = winches_[static_cast<std::size_t>(i)];
     if (w.feedback_count == 0 || w.feedback.state != WinchState::kOperational) return;
@@ -331,9 +397,11 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
   if (phase_ == CoordinatorPhase::kStarting || phase_ == CoordinatorPhase::kRunning) {
     const double lead_s = static_cast<double>(config_.setpoint_lead_ns) * 1e-9;
     const double t_now = trajectory_time_s(now_ns);
-    const double t_lead = phase_ == CoordinatorPhase::kRunning ? t_now + lead_s : 0.0;
+    const std::int64_t lead_ns = now_ns + config_.setpoint_lead_ns;
+    double t_lead = phase_ == CoordinatorPhase::kRunning ? t_now + lead_s : 0.0;
+    if (resumed_ns_ >= 0) t_lead = trajectory_time_s(lead_ns);  // the resumed clock runs slower in its ramp
     float now_length[kMaxWinches] = {};
-    if (!source_(t_now, n, now_length, tension) || !source_(t_lead, n, length, tension)) {
+    if (!PlanAt(t_now, now_ns, now_length, tension) || !PlanAt(t_lead, lead_ns, length, tension)) {
       RaiseFault(now_ns, 0, FaultCode::kSetpointOutOfRange, FaultCode::kNone, static_cast<float>(t_lead));
     } else {
       for (int i = 0; i < n; ++i) commanded_now_m_[static_cast<std::size_t>(i)] = now_length[i];
@@ -369,7 +437,10 @@ void CoordinatorNode::Exchange(std::int64_t now_ns) {
   if ((phase_ == CoordinatorPhase::kFaulted || phase_ == CoordinatorPhase::kFinished ||
        phase_ == CoordinatorPhase::kStopped) &&
       hold_repeats_left_ > 0) {
-    SendStateCommand(protocol::StateCommandCode::kHold, 0);
+    // At a trajectory's end long at rest each winch brakes once its drum has settled on the low-passed
+    // target (not on its gauge's last noise). A fault or the operator's stop brakes at once.
+    const bool settle = phase_ == CoordinatorPhase::kFinished && config_.settle_at_end;
+    SendStateCommand(settle ? protocol::StateCommandCode::kSettleAndHold : protocol::StateCommandCode::kHold, 0);
     --hold_repeats_left_;
   }
   ++sync_counter_;

@@ -23,9 +23,12 @@ struct Bench {
   int source_calls = 0;
   std::unique_ptr<CoordinatorNode> node;
 
-  explicit Bench(bool recover_after_fault = false) {
+  explicit Bench(bool recover_after_fault = false, double resume_ramp_s = CoordinatorConfig{}.resume_ramp_s,
+                 bool settle_at_end = false) {
     config.winch_count = 2;
     config.recover_after_fault = recover_after_fault;
+    config.resume_ramp_s = resume_ramp_s;
+    config.settle_at_end = settle_at_end;
     node = std::make_unique<CoordinatorNode>(
         config, can,
         [this](double t, int n, float* l, float* h) {
@@ -77,6 +80,17 @@ struct Bench {
       }
     }
     return n;
+  }
+  // One millisecond of winches that follow: each operational, feeding back the length commanded for now
+  // (heartbeats every 50 ms), then the coordinator steps.
+  void FollowingTick(std::int64_t t_ms) {
+    Feedback(1, WinchState::kOperational, node->commanded_length_m(1));
+    Feedback(2, WinchState::kOperational, node->commanded_length_m(2));
+    if (t_ms % 50 == 0) {
+      Heartbeat(1, WinchState::kOperational);
+      Heartbeat(2, WinchState::kOperational);
+    }
+    node->Step(t_ms * kMs);
   }
   void StartRunning() {
     node->Step(0);
@@ -132,6 +146,33 @@ TEST(CoordinatorNode, StreamsSyncAndOneSetpointPerWinchEveryExchange) {
   EXPECT_EQ(syncs, 2);
   EXPECT_EQ(setpoints, 4);
 }
+
+// The trajectory's end (1 s of plan): with settle_at_end, settle_and_hold to every winch on hold_repeats
+// exchanges (each brakes once its drum has settled), else hold; then no more; no fault.
+void ExpectTheEndsCommand(bool settle_at_end) {
+  Bench b(false, CoordinatorConfig{}.resume_ramp_s, settle_at_end);
+  b.StartRunning();
+  std::int64_t t = 3;
+  int settle_and_holds = 0, holds = 0;
+  for (; t < 1400; ++t) {
+    b.FollowingTick(t);
+    hal::CanFrame f;
+    while (b.can.sent().Pop(f)) {
+      protocol::AnyMessage m;
+      if (protocol::DecodeAny(f, m) != hal::Status::kOk || m.kind != protocol::MessageKind::kStateCommand) continue;
+      settle_and_holds += m.as.state_command.command == protocol::StateCommandCode::kSettleAndHold;
+      holds += m.as.state_command.command == protocol::StateCommandCode::kHold;
+      EXPECT_EQ(m.as.state_command.target_node, 0);
+    }
+  }
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFinished);
+  EXPECT_EQ(settle_and_holds, settle_at_end ? b.config.hold_repeats : 0);
+  EXPECT_EQ(holds, settle_at_end ? 0 : b.config.hold_repeats);
+  EXPECT_TRUE(b.node->faults().empty());
+}
+
+TEST(CoordinatorNode, TheEndOfATrajectoryAtRestSettlesAndHoldsEveryWinch) { ExpectTheEndsCommand(true); }
+TEST(CoordinatorNode, TheEndOfATrajectoryNotLongAtRestHoldsEveryWinch) { ExpectTheEndsCommand(false); }
 
 TEST(CoordinatorNode, LostWinchIsNamedAndEveryWinchIsToldToHold) {
   Bench b;
@@ -233,7 +274,7 @@ std::int64_t RecoverAfterSilence(Bench& b, float swing_n, std::int64_t rest_from
 }
 
 TEST(CoordinatorNode, RecoveryWaitsForRestAndHoldsEveryWinchWhereItStands) {
-  Bench b(true);
+  Bench b(true, 0.0);  // no resume: the winches hold where they stand
   protocol::WinchSetpoint last[2];
   const std::int64_t rejoined = RecoverAfterSilence(b, 0.0f, 0, 5000, last);
   ASSERT_GE(rejoined, 0);
@@ -256,6 +297,60 @@ TEST(CoordinatorNode, RecoveryWaitsForRestAndHoldsEveryWinchWhereItStands) {
   ASSERT_EQ(b.node->faults().size(), 1u);
   EXPECT_EQ(b.node->faults()[0].code, FaultCode::kFeedbackTimeout);
   EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kBusOff);
+}
+
+// The resume after the rejoin, against its definition (coordinator_node.h): the trajectory's clock stands at
+// the fault's instant t_f until every winch is operational again at t_r, then runs at the smoothstep speed
+// 3 u^2 - 2 u^3 (u = (t - t_r) / ramp), i.e. t_f + ramp (u^3 - u^4 / 2), and at full speed after the ramp;
+// each setpoint is the plan there (5.0 + 0.1 t + i) plus (1 - smoothstep(u)) of (where the winch stood - the
+// plan at t_f), u taken at the setpoint's own instant (the send time + the 8 ms lead).
+TEST(CoordinatorNode, AResumeRampsTheClockUpFromTheStopAndFadesEachWinchsOffset) {
+  constexpr double kRamp = 0.4;
+  Bench b(true, kRamp);
+  protocol::WinchSetpoint unused[2];
+  const std::int64_t rejoined = RecoverAfterSilence(b, 0.0f, 0, 5000, unused);
+  ASSERT_GE(rejoined, 0);
+  ASSERT_EQ(b.node->phase(), CoordinatorPhase::kRunning);
+  const std::int64_t resumed = b.node->resumed_ns();
+  ASSERT_GE(resumed, rejoined);
+  const double stopped_s = static_cast<double>(b.node->faults()[0].time_ns - b.node->running_since_ns()) * 1e-9;
+  EXPECT_DOUBLE_EQ(b.node->trajectory_time_s(resumed), stopped_s);
+  const auto clock = [&](std::int64_t t_ns) {
+    const double x = static_cast<double>(t_ns - resumed) * 1e-9;
+    const double u = x / kRamp;
+    return x >= kRamp ? stopped_s + kRamp / 2 + (x - kRamp) : stopped_s + kRamp * (u * u * u - u * u * u * u / 2);
+  };
+  for (const double x : {0.1, 0.2, 0.3, 0.4, 0.5}) {
+    const std::int64_t t = resumed + static_cast<std::int64_t>(x * 1e9);
+    EXPECT_NEAR(b.node->trajectory_time_s(t), clock(t), 1e-12) << x;
+  }
+  // The setpoints of every exchange until the trajectory's end (1 s of plan).
+  std::int64_t t_ms = resumed / kMs + 1;
+  int checked = 0;
+  for (; b.node->phase() == CoordinatorPhase::kRunning && t_ms < 5000; ++t_ms) {
+    b.FollowingTick(t_ms);
+    hal::CanFrame f;
+    while (b.can.sent().Pop(f)) {
+      protocol::AnyMessage m;
+      if (protocol::DecodeAny(f, m) != hal::Status::kOk || m.kind != protocol::MessageKind::kWinchSetpoint) continue;
+      const std::int64_t at = t_ms * kMs + b.config.setpoint_lead_ns;
+      const double u = std::min(1.0, static_cast<double>(at - resumed) * 1e-9 / kRamp);
+      const double fade = 1.0 - u * u * (3.0 - 2.0 * u);
+      const int i = m.node - 1;
+      const double held = i == 0 ? 5.25 : 6.5;
+      const double planned = 5.0 + 0.1 * clock(at) + i;
+      const double planned_at_stop = 5.0 + 0.1 * stopped_s + i;
+      // The wire's length step is 1e-5 m (docs/protocol.md): half of it, plus the float sums'.
+      EXPECT_NEAR(m.as.winch_setpoint.unstrained_length_m, planned + fade * (held - planned_at_stop), 6e-6)
+          << t_ms << " ms, node " << m.node;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // The plan's 1 s end, reached 1 s - t_f + ramp / 2 after the resume (the ramp's lag).
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFinished);
+  EXPECT_NEAR(static_cast<double>(t_ms * kMs - resumed) * 1e-9, 1.0 - stopped_s + kRamp / 2, 5e-3);
+  ASSERT_EQ(b.node->faults().size(), 1u);
 }
 
 TEST(CoordinatorNode, OnlyABusOffReportExplainsASilence) {

@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  cdpr::coordinator::CoordinatorConfig cc = cdpr::sim::CoordinatorConfigOf(s, m);
+  cdpr::coordinator::CoordinatorConfig cc = cdpr::sim::CoordinatorConfigOf(s, m, plan.shared_config);
   if (o.feedback_timeout_s > 0) cc.feedback_timeout_ns = std::llround(o.feedback_timeout_s * 1e9);
   cdpr::coordinator::CoordinatorNode node(cc, bus, plan.stream->AsSource(), plan.motion.trajectory.duration_s());
   plan.stream->AttachFeedback(&node);
@@ -425,7 +425,8 @@ int main(int argc, char** argv) {
     timing.Exchange(wake, done, due);
     // A wake-up later than a whole period: the missed exchanges are not sent late in a burst.
     while (due <= done) due += period_ns;
-    if (ended && (node.all_holding() || phase == CoordinatorPhase::kFinished) && t - end_since >= 200'000'000) break;
+    // 0.2 s after the end, once every drum braked (a hold at rest settles first, about 0.1 s).
+    if (ended && node.all_holding() && t - end_since >= 200'000'000) break;
     if (ended && t - end_since >= kConfirmTimeoutNs) break;
     if (static_cast<double>(t) * 1e-9 > limit_s) {
       summary.error = "the run did not finish within the trajectory's duration + 10 s";

@@ -67,7 +67,10 @@ bool FaultSchedule::Apply(std::int64_t t_ns, WinchPool& pool, coordinator::Coord
   return true;
 }
 
-bool FaultSchedule::RunOver(std::int64_t t_ns, std::int64_t first_fault_ns, std::int64_t rejoined_ns) const {
+bool FaultSchedule::RunOver(std::int64_t t_ns, const Stops& stops) const {
+  if (stops.resumed_ns >= 0) return stops.last_fault_ns > stops.resumed_ns && t_ns >= stops.last_fault_ns + kSecondNs;
+  const std::int64_t first_fault_ns = stops.first_fault_ns;
+  const std::int64_t rejoined_ns = stops.rejoined_ns;
   if (first_fault_ns < 0) return coordinator_stops() && t_ns >= plan_.coordinator_stop_ns + kSecondNs;
   std::int64_t settle = first_fault_ns + kSecondNs;
   std::int64_t back_ns = -1;  // the winch is back on the bus then
@@ -78,6 +81,12 @@ bool FaultSchedule::RunOver(std::int64_t t_ns, std::int64_t first_fault_ns, std:
   }
   if (coordinator_stops()) settle = std::max(settle, plan_.coordinator_stop_ns + kSecondNs);
   return t_ns >= settle;
+}
+
+std::int64_t FaultSchedule::recovery_allowance_ns(double resume_ramp_s) const {
+  if (!recover_after_fault()) return 0;
+  const std::int64_t down_ns = plan_.kill_node > 0 ? plan_.restart_after_ns : plan_.bus_off_length_ns;
+  return down_ns + 10 * kSecondNs + static_cast<std::int64_t>(resume_ramp_s / 2.0 * 1e9);
 }
 
 void FaultSchedule::NoteInjection(std::int64_t t_ns) {

@@ -67,7 +67,16 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
     if (stopped > 0 && !sum_.first_hold_latency_s) sum_.first_hold_latency_s = since;
     if (live > 0 && stopped == live) sum_.all_hold_latency_s = since;
   }
-  if (tick.first_fault_ns >= 0) {
+  // The motions after a stop are the stop's, until the trajectory resumes.
+  const bool resumed = tick.resumed_ns >= 0 && tick.t_ns >= tick.resumed_ns;
+  if (resumed) {
+    if (!sum_.resumed_at_s) sum_.resumed_at_s = static_cast<double>(tick.resumed_ns) * 1e-9;
+    if (tick.running) {
+      const double e = (reached - tick.target->position_m).norm() * 1e3;
+      sum_.tracking_after_resume_max_mm = std::fmax(sum_.tracking_after_resume_max_mm.value_or(0.0), e);
+    }
+  }
+  if (tick.first_fault_ns >= 0 && !resumed) {
     if (!sum_.motion_after_detection_mm) {
       detection_com_ = reached;
       sum_.motion_after_detection_mm = 0;
@@ -76,8 +85,10 @@ void RunMetrics::ObserveStop(const TickView& tick, const Vector3& reached) {
     sum_.motion_after_detection_mm =
         std::fmax(*sum_.motion_after_detection_mm, (reached - detection_com_).norm() * 1e3);
   }
-  MotionSince(tick.restart_ns, reached, &restart_com_, &sum_.motion_after_restart_mm);
-  MotionSince(tick.rejoined_ns, reached, &rejoin_com_, &sum_.motion_after_rejoin_mm);
+  if (!resumed) {
+    MotionSince(tick.restart_ns, reached, &restart_com_, &sum_.motion_after_restart_mm);
+    MotionSince(tick.rejoined_ns, reached, &rejoin_com_, &sum_.motion_after_rejoin_mm);
+  }
   if (tick.restart_ns >= 0 && !sum_.restart_length_jump_mm && tick.pool->alive(tick.restarted_node)) {
     const WinchReport& r = tick.reports[tick.restarted_node - 1];
     if (r.state == static_cast<std::uint8_t>(protocol::WinchState::kOperational)) {

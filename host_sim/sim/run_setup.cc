@@ -63,8 +63,12 @@ bool CheckMotion(const Scenario& s, const Motion& motion, const winch::WinchConf
   return true;
 }
 
-coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_count) {
+coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_count,
+                                                   const winch::WinchConfig& shared) {
   coordinator::CoordinatorConfig cc;
+  const double time_constant_s = 1.0 / (2.0 * M_PI * static_cast<double>(shared.feedback_bandwidth_hz));
+  cc.settle_at_end =
+      s.feedback != winch::FeedbackUse::kPlannedTension && s.end_hold_s >= kSettleRestTimeConstants * time_constant_s;
   cc.winch_count = winch_count;
   cc.exchange_period_ns = Ns(1.0 / s.exchange_rate_hz);
   cc.setpoint_lead_ns = 2 * cc.exchange_period_ns;

@@ -328,8 +328,10 @@ bool SelfCalibrationRun::StartSecondCoordinator(hal::Can& can, std::string* erro
   const double mass_kg = scenario_.mass_kg * (config_.solve_gauge_gains ? catenary_.carried_mass_factor : 1.0);
   second_stream_ = std::make_unique<coordinator::SetpointStream>(
       calibrated, second_trajectory_, coordinator::MassSchedule{mass_kg, {}, 0, 1}, StreamConfigOf(scenario_, shared_));
-  second_ = std::make_unique<coordinator::CoordinatorNode>(CoordinatorConfigOf(scenario_, m_), can,
-                                                           second_stream_->AsSource(), second_trajectory_.duration_s());
+  coordinator::CoordinatorConfig cc = CoordinatorConfigOf(scenario_, m_, shared_);
+  cc.settle_at_end = false;  // its path ends 0.5 s after its last pose: the drums brake where they are
+  second_ = std::make_unique<coordinator::CoordinatorNode>(cc, can, second_stream_->AsSource(),
+                                                           second_trajectory_.duration_s());
   second_stream_->AttachFeedback(second_.get());
   return true;
 }

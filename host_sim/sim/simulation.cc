@@ -215,6 +215,7 @@ class SimulationRun {
   double dt_s_ = 0;
   std::int64_t limit_ns_ = 0;
   std::int64_t finished_ns_ = -1;
+  std::int64_t braked_ns_ = -1;  // every winch in hold or fault after the finish (a hold at rest settles first)
   int last_progress_ = -1;
   std::uint64_t realtime_misses_ = 0;
   Clock::time_point wall_start_;
@@ -334,7 +335,7 @@ bool SimulationRun::SetUpCoordinator() {
   if (!options_.can_log_path.empty() && !tap_->Open(options_.can_log_path, "can0", &error_)) return Fail(error_);
   coordinator_can_ =
       std::make_unique<FaultyCan>(*tap_, coordinator_clock_, faults_.BusFaultsOf(0), StreamSeed(scenario_.seed, 0, 3));
-  coordinator::CoordinatorConfig cc = CoordinatorConfigOf(scenario_, m_);
+  coordinator::CoordinatorConfig cc = CoordinatorConfigOf(scenario_, m_, shared_config_);
   cc.recover_after_fault = faults_.recover_after_fault();
   if (!CheckFeedback()) return false;
   coordinator_ = std::make_unique<coordinator::CoordinatorNode>(cc, *coordinator_can_, stream_->AsSource(),
@@ -411,7 +412,8 @@ bool SimulationRun::SetUpOutput() {
   dt_ns_ = Ns(1.0 / scenario_.control_rate_hz);
   dt_s_ = static_cast<double>(dt_ns_) * 1e-9;
   limit_ns_ =
-      Ns(motion_.trajectory.duration_s() + 10.0 + (self_calibration_ ? self_calibration_->second_phase_s() : 0.0));
+      Ns(motion_.trajectory.duration_s() + 10.0 + (self_calibration_ ? self_calibration_->second_phase_s() : 0.0)) +
+      faults_.recovery_allowance_ns(coordinator::CoordinatorConfig{}.resume_ramp_s);
   if (!options_.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options_.out_dir, ec);
@@ -515,6 +517,7 @@ void SimulationRun::Observe(std::int64_t k, std::int64_t t_ns) {
   tick.restart_ns = faults_.restart_ns();
   tick.restarted_node = faults_.restarted_node();
   tick.rejoined_ns = coordinator_->rejoined_ns();
+  tick.resumed_ns = coordinator_->resumed_ns();
   metrics_->Observe(tick);
   const Vector3 reached = plant_.center_of_mass_m();
   const double e = (reached - target.position_m).norm();
@@ -547,10 +550,18 @@ void SimulationRun::Pace(std::int64_t t_ns) {
 bool SimulationRun::Over(std::int64_t t_ns) {
   const bool calibrated = !self_calibration_ || self_calibration_->done();
   if (coordinator_->done() && calibrated && finished_ns_ < 0) finished_ns_ = t_ns;
-  if (finished_ns_ >= 0 && t_ns - finished_ns_ >= Ns(0.2)) return true;
-  if (faults_.RunOver(t_ns, coordinator_->first_fault_ns(), coordinator_->rejoined_ns())) return true;
+  // The run ends 0.2 s after every drum braked; a winch that never says so (dead) ends it 1 s after the finish.
+  if (finished_ns_ >= 0 && braked_ns_ < 0 && (coordinator_->all_holding() || t_ns - finished_ns_ >= Ns(1.0))) {
+    braked_ns_ = t_ns;
+  }
+  if (braked_ns_ >= 0 && t_ns - braked_ns_ >= Ns(0.2)) return true;
+  const FaultSchedule::Stops stops{coordinator_->first_fault_ns(), coordinator_->last_fault_ns(),
+                                   coordinator_->rejoined_ns(), coordinator_->resumed_ns()};
+  if (faults_.RunOver(t_ns, stops)) return true;
   if (t_ns >= limit_ns_) {
-    sum_.error = "the run did not finish within the trajectory's duration + 10 s";
+    sum_.error =
+        "the run did not finish within the trajectory's duration + 10 s (and a scheduled recovery's "
+        "allowance: the time down + 10 s + half the resume ramp)";
     return true;
   }
   return false;
@@ -572,6 +583,9 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.wall_s = wall;
   sum_.realtime_factor = wall > 0 ? sum_.simulated_s / wall : 0;
   sum_.completed = coordinator_->done() && (!self_calibration_ || self_calibration_->done());
+  if (sum_.completed && braked_ns_ >= 0 && coordinator_->all_holding()) {
+    sum_.hold_settle_s = static_cast<double>(braked_ns_ - finished_ns_) * 1e-9;
+  }
   if (self_calibration_) {
     sum_.self_calibration_json = self_calibration_->ReportJson();
     sum_.self_calibration_text = self_calibration_->ReportText();

@@ -58,7 +58,8 @@ std::string SummaryText(const Summary& s) {
       << (s.residual_motion_under_feedback_mm
               ? Format("%.3f", *s.residual_motion_under_feedback_mm) + " mm"
               : "not measured (no rest of at least " + rest + " after the last move before the hold)")
-      << ", motion after it " << Format("%.3f", *s.motion_after_hold_mm) << " mm\n";
+      << ", motion after it " << Format("%.3f", *s.motion_after_hold_mm) << " mm"
+      << (s.hold_settle_s ? ", every drum braked " + Format("%.3f", *s.hold_settle_s) + " s after it" : "") << "\n";
   }
   if (s.feedback_damping_ratio) {
     o << "feedback margin: least damping ratio " << Format("%.4f", *s.feedback_damping_ratio)
@@ -127,7 +128,11 @@ std::string SummaryText(const Summary& s) {
   }
   if (s.motion_after_rejoin_mm) {
     o << "platform motion after the coordinator restarted every winch in place: "
-      << Format("%.4f", *s.motion_after_rejoin_mm) << " mm\n";
+      << Format("%.4f", *s.motion_after_rejoin_mm) << " mm" << (s.resumed_at_s ? " (until the resume)" : "") << "\n";
+  }
+  if (s.resumed_at_s) {
+    o << "trajectory resumed at " << Format("%.3f", *s.resumed_at_s)
+      << " s; max tracking error since: " << Format("%.3f", s.tracking_after_resume_max_mm.value_or(0.0)) << " mm\n";
   }
   o << "winch states at the end:";
   for (std::size_t i = 0; i < s.final_winch_states.size(); ++i) {
@@ -176,6 +181,7 @@ std::string SummaryJson(const Summary& s) {
   j["residual_motion_under_feedback_mm"] = OrNull(s.residual_motion_under_feedback_mm);
   j["motion_after_hold_mm"] = OrNull(s.motion_after_hold_mm);
   j["dX_at_hold_mm"] = OrNull(s.dx_at_hold_mm);
+  j["hold_settle_s"] = OrNull(s.hold_settle_s);
   j["feedback_damping_ratio"] = OrNull(s.feedback_damping_ratio);
   j["robust_feedback_damping_ratio"] = OrNull(s.robust_feedback_damping_ratio);
   j["robust_feedback_corner"] = s.robust_feedback_corner.empty() ? nlohmann::ordered_json(nullptr)
@@ -231,6 +237,8 @@ std::string SummaryJson(const Summary& s) {
   j["restart_length_jump_mm"] = OrNull(s.restart_length_jump_mm);
   j["motion_after_restart_mm"] = OrNull(s.motion_after_restart_mm);
   j["motion_after_rejoin_mm"] = OrNull(s.motion_after_rejoin_mm);
+  j["resumed_at_s"] = OrNull(s.resumed_at_s);
+  j["tracking_after_resume_max_mm"] = OrNull(s.tracking_after_resume_max_mm);
   if (s.bus_off_node > 0) {
     j["bus_off"] = {{"node", s.bus_off_node}, {"at_s", s.bus_off_at_s}, {"length_s", s.bus_off_length_s}};
   }

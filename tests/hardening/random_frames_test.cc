@@ -13,7 +13,8 @@
 //     that was in range was accepted since operation began; outside operational the brake is on (and in
 //     pre-operational and fault the drive is off);
 //  3. every frame the winch had to reject is counted: undecodable frames (frames_undecodable), refused
-//     state commands (commands_rejected), setpoints while not operational (setpoints_ignored), setpoints in
+//     state commands (commands_rejected), setpoints while not operational or settling a settle_and_hold
+//     (setpoints_ignored), setpoints in
 //     operation (accepted, duplicated, or out of range -> hold setpoint_out_of_range: exactly one of them),
 //     parameter requests (one response each; parameter_writes_rejected counts the non-ok ones). The
 //     acceptance filter lets through exactly the five (id, standard) pairs of the winch.
@@ -206,7 +207,9 @@ bool CommandAllowed(std::uint8_t code, WinchState s, bool heartbeat_live, bool m
   switch (code) {
     case 1: return (s == WinchState::kPreOperational || s == WinchState::kHold) && heartbeat_live && measurements_valid;
     case 2: return s == WinchState::kOperational || s == WinchState::kHold;
-    case 3: return s == WinchState::kOperational;
+    case 3:  // hold
+    case 6:  // settle_and_hold: hold, once the drum has settled
+      return s == WinchState::kOperational;
     case 4: {  // in fault, and the whole configuration validates (writes in fault are checked one at a time)
       ParameterKey bad = ParameterKey::kNone;
       return s == WinchState::kFault && ValidateConfig(config, bad) == ParameterStatus::kOk;
@@ -244,6 +247,7 @@ class RandomFrames : public ::testing::Test {
     WinchCounters counters;
     std::uint16_t out_of_range = 0;
     std::uint8_t node = 0;
+    bool settling = false;  // a settle_and_hold under way: setpoints are ignored
   };
   // What the checks derive from the cycle's frame and the controller just after it.
   struct Seen {
@@ -269,6 +273,7 @@ class RandomFrames : public ::testing::Test {
     b.counters = controller_.counters();
     b.out_of_range = controller_.fault_counters().count(FaultCode::kSetpointOutOfRange);
     b.node = controller_.node_id();
+    b.settling = controller_.settling();
     return b;
   }
 
@@ -343,7 +348,7 @@ class RandomFrames : public ::testing::Test {
     const float tension = static_cast<float>((seen.word >> 24) & 0x1FFFF) / 10.0f;
     const bool in_range = length >= b.config.length_min_m && length <= b.config.length_max_m && tension > 0.0f &&
                           tension <= b.config.tension_max_n;
-    if (seen.at_receive != WinchState::kOperational) {
+    if (seen.at_receive != WinchState::kOperational || b.settling) {
       ++expected_ignored_setpoints_;
       return;
     }
@@ -413,6 +418,7 @@ class RandomFrames : public ::testing::Test {
   void OneCycle() {
     plant_.Advance(kPeriodNs, controller_.config());
     const Before b = Capture();
+    settling_cycles_ += b.settling;
     Seen seen;
     ASSERT_NO_FATAL_FAILURE(InjectFrame(b, seen));
     controller_.Step();
@@ -466,6 +472,7 @@ class RandomFrames : public ::testing::Test {
   std::int64_t last_heartbeat_ns_ = 0;
   bool valid_setpoint_since_start_ = false;
   std::uint64_t visits_[5] = {};
+  std::uint64_t settling_cycles_ = 0;  // cycles begun with a settle_and_hold under way
 };
 
 TEST_F(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEveryRejectedFrame) {
@@ -485,6 +492,7 @@ TEST_F(RandomFrames, WinchStaysInLegalStatesMovesOnlyOnValidSetpointsAndCountsEv
   EXPECT_GT(accepted_setpoints_, 1000u);
   EXPECT_GT(expected_rejected_commands_, 1000u);
   EXPECT_GT(expected_undecodable_, 10000u);
+  EXPECT_GT(settling_cycles_, 1000u) << settling_cycles_;
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ struct LogRow {
   double time_s = 0;
   std::array<double, 3> reached_m{};
   bool all_operational = false;
+  bool any_operational = false;
 };
 
 // The CSV log (sim/csv_log.h): time, target xyz, reached xyz, error, bus load, then per winch
@@ -61,7 +62,9 @@ std::vector<LogRow> ReadLog(const std::string& path, int winches) {
     r.reached_m = {v[4], v[5], v[6]};
     r.all_operational = true;
     for (int i = 0; i < winches; ++i) {
-      r.all_operational = r.all_operational && v[9 + 5 * static_cast<std::size_t>(i) + 4] == 2.0;
+      const bool operational = v[9 + 5 * static_cast<std::size_t>(i) + 4] == 2.0;
+      r.all_operational = r.all_operational && operational;
+      r.any_operational = r.any_operational || operational;
     }
     rows.push_back(r);
   }
@@ -73,12 +76,12 @@ double DistanceMm(const std::array<double, 3>& a, const std::array<double, 3>& b
 }
 
 TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
-  // From the log of every tick, independently of the run's metrics: Pc at the last tick before any winch
-  // reports hold. The hold reaches the winches within an exchange period (4 ms) of the coordinator's last
-  // streaming tick, in which the platform, at rest, moves less than 3 um; the log rounds Pc to 1 um.
-  // The model's EA0 10 % low (and no calibration) leaves the platform 16 mm off its target, so the hold's
-  // position is not the target's; the estimator at 0.3 Hz settles faster, so the brake's jump (0.25 mm)
-  // exceeds the settling in the window (0.07 mm) and a window running past the hold would show.
+  // From the log of every tick, independently of the run's metrics: each drum brakes at the end of its own
+  // settle, the last one after the last tick with a winch operational; the coordinator's hold (settle_and_hold) came
+  // hold_settle_s before the coordinator saw them all braked, and the run ends 0.2 s after that. At rest the platform
+  // moves less than 3 um in the 4 ms by which the coordinator sees a brake late; the log rounds Pc to 1 um. The model's
+  // EA0 10 % low (and no calibration) leaves the platform 16 mm off its target, so the hold's position is not the
+  // target's; the estimator at 0.3 Hz settles faster.
   Scenario s = ShortMoveThenFiveSecondsAtRest();
   s.model_axial_stiffness_factor = 0.9;
   s.winch_parameters.emplace_back("feedback_bandwidth_hz", 0.3);
@@ -86,7 +89,7 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   // the limit): the hold's figures are what this test is about.
   s.tolerances_file = kNoTolerances;
   // The direct share 0.5 and a null-space gain of 0.1 pass more of the gauges' noise into the drums than the
-  // defaults (docs/robustness.md), so the brake's jump stands out of the window's settling.
+  // defaults (docs/robustness.md): the settle has noise to take out.
   s.winch_parameters.emplace_back("feedback_direct_share", 0.5);
   s.internal_force_gain = 0.1;
   s.log_period_s = 0.001;
@@ -94,13 +97,21 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   const Summary sum = RunAtRest(s, dir);
   const std::vector<LogRow> rows = ReadLog(dir + "/log.csv", sum.cable_count);
   ASSERT_GT(rows.size(), 100u);
-  std::size_t hold = rows.size() - 1;  // the last row with every winch operational (they start pre-operational)
-  while (hold > 0 && !rows[hold].all_operational) --hold;
-  ASSERT_TRUE(rows[hold].all_operational);
-  ASSERT_LT(hold + 1, rows.size()) << "no winch reported hold";
+  std::size_t braked = rows.size() - 1;  // the last row with a winch operational (they start pre-operational)
+  while (braked > 0 && !rows[braked].any_operational) --braked;
+  ASSERT_TRUE(rows[braked].any_operational);
+  ASSERT_LT(braked + 1, rows.size()) << "no winch reported hold";
+  // The run goes on 0.2 s after the coordinator saw every drum braked (one exchange, 4 ms, at most after).
+  EXPECT_NEAR(rows.back().time_s - rows[braked].time_s, 0.2, 0.006);
+  // The settle: at least the position loop's 5 time constants (5 / 50 per s), at most the stop from rest for
+  // the largest move (2 sqrt(2 mm / 5 m/s^2) = 0.040 s) on top, and the 4 ms by which the coordinator sees it.
+  ASSERT_TRUE(sum.hold_settle_s.has_value());
+  EXPECT_GE(sum.hold_settle_s.value(), 0.1);
+  EXPECT_LE(sum.hold_settle_s.value(), 0.1 + 0.040 + 0.004);
+  const double hold_s = rows.back().time_s - 0.2 - sum.hold_settle_s.value();
+  std::size_t hold = braked;
+  while (hold > 0 && rows[hold].time_s > hold_s + 5e-4) --hold;
   const LogRow& at_hold = rows[hold];
-  // The run goes on 0.2 s after the coordinator finished.
-  EXPECT_NEAR(rows.back().time_s - at_hold.time_s, 0.2, 0.01);
   const std::array<double, 3> last_waypoint{s.waypoints_com_m.back().x(), s.waypoints_com_m.back().y(),
                                             s.waypoints_com_m.back().z()};
   EXPECT_NEAR(sum.motion_after_hold_mm.value(), DistanceMm(rows.back().reached_m, at_hold.reached_m), 0.005);
@@ -115,7 +126,6 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   }
   EXPECT_NEAR(sum.residual_motion_under_feedback_mm.value(), before_hold, 0.005);
   EXPECT_GT(before_hold, 0.01);  // the settling tail is in the window, not a vanishing figure
-  EXPECT_GT(sum.motion_after_hold_mm.value(), before_hold + 0.05);
   EXPECT_GT(sum.dx_at_hold_mm.value(), 5.0);
   EXPECT_GT(std::fabs(sum.final_dx_mm - sum.dx_at_hold_mm.value()), 0.02);
   // With the rest, the figures are numbers in the JSON and the text.
@@ -127,28 +137,24 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
   EXPECT_EQ(SummaryText(sum).find("not measured"), std::string::npos) << SummaryText(sum);
 }
 
-TEST(RestMotion, TheSensorNoiseMovesThePlatformMostlyWhenTheDrumsBrake) {
-  // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-24: under feedback the platform
+TEST(RestMotion, TheSettleKeepsTheSensorNoiseOutOfTheBrake) {
+  // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-25: under feedback the platform
   // settles by 0.097 mm in the window with the noise and 0.109 mm without (the noise's share there is what
-  // the coordinator's null-space term, low-passed at 2 Hz, lets through); after the hold it moves 0.045 mm with
-  // the noise, 0.005 mm without, and 0.005 mm with the direct share 0 (the noise enters the drums through the
-  // direct part).
+  // the coordinator's null-space term, low-passed at 2 Hz, lets through). After the hold it moved 0.045 mm
+  // with the noise when the drums braked at once on their last targets (the direct share's noise in them),
+  // 0.005 mm without the noise; settled on the low-passed target first (settle_and_hold), 0.008 mm with it.
   const Scenario noisy = ShortMoveThenFiveSecondsAtRest();
   Scenario noiseless = noisy;
   noiseless.sensors.tension.noise_stddev = 0;
   noiseless.sensors.slope.noise_stddev = 0;
-  Scenario no_direct = noisy;
-  no_direct.winch_parameters.emplace_back("feedback_direct_share", 0.0);
   const Summary with_noise = RunAtRest(noisy);
   const Summary without_noise = RunAtRest(noiseless);
-  const Summary filtered_only = RunAtRest(no_direct);
   // 0.02 mm: twice the measured 0.012, a fifth of the settling itself.
   EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm.value(),
               without_noise.residual_motion_under_feedback_mm.value(), 0.02);
-  // 0.03 mm: two thirds of the measured jump; 0.015 mm: three times the jump without the noise's path.
-  EXPECT_GT(with_noise.motion_after_hold_mm.value(), 0.03);
+  // 0.015 mm: three times the motion without noise, a third of the jump braking on the noise gave.
+  EXPECT_LT(with_noise.motion_after_hold_mm.value(), 0.015);
   EXPECT_LT(without_noise.motion_after_hold_mm.value(), 0.015);
-  EXPECT_LT(filtered_only.motion_after_hold_mm.value(), 0.015);
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(SimRun, FiguresARunDidNotReachAreNullWithTheReason) {
   for (const char* key :
        {"residual_motion_mm", "residual_motion_under_feedback_mm", "motion_after_detection_mm", "injected_at_s",
         "detection_latency_s", "speed_at_detection_m_per_s", "restart_length_jump_mm", "motion_after_restart_mm",
-        "feedback_damping_ratio", "calibration_refused"}) {
+        "resumed_at_s", "tracking_after_resume_max_mm", "feedback_damping_ratio", "calibration_refused"}) {
     EXPECT_TRUE(j.at(key).is_null()) << key << " = " << j.at(key);
   }
   EXPECT_TRUE(j.at("dX_at_hold_mm").is_number());
@@ -171,8 +171,9 @@ TEST(SimFaults, DuplicatedFramesAreIgnored) {
 // Winch `node` fell silent (killed, or its controller bus off): the coordinator's first fault names it
 // (feedback_timeout within its timeout and an exchange), every winch holds within two control periods of that,
 // and after the coordinator's recovery the winch's reference starts at its measured length (1 encoder count is
-// 6.5 um), every winch is operational again, and the restart in place moves the platform by at most 0.5 mm
-// (the rejoin's bound: it holds every winch where it stands once the platform is at rest).
+// 6.5 um), the restart in place moves the platform by at most 0.5 mm until the trajectory resumes (the rejoin's
+// bound: it holds every winch where it stands once the platform is at rest), and the resumed trajectory runs
+// to its end: completed, no second fault, every winch holding at the end.
 void ExpectSilentWinchStoppedAllAndCameBack(const Summary& sum, int node) {
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, node);
@@ -181,9 +182,13 @@ void ExpectSilentWinchStoppedAllAndCameBack(const Summary& sum, int node) {
   EXPECT_LE(sum.all_hold_latency_s.value(), sum.detection_latency_s.value() + 2 * kControlS);
   ASSERT_TRUE(sum.restart_length_jump_mm.has_value());
   EXPECT_LT(sum.restart_length_jump_mm.value(), 0.01);
-  for (int st : sum.final_winch_states) EXPECT_EQ(st, 2);
   ASSERT_TRUE(sum.motion_after_rejoin_mm.has_value());
   EXPECT_LE(sum.motion_after_rejoin_mm.value(), 0.5);
+  ASSERT_TRUE(sum.resumed_at_s.has_value());
+  EXPECT_TRUE(sum.completed);
+  EXPECT_EQ(sum.faults.size(), 1u);
+  for (int st : sum.final_winch_states) EXPECT_EQ(st, 3);
+  ASSERT_TRUE(sum.tracking_after_resume_max_mm.has_value());
 }
 
 TEST(SimFaults, KilledWinchIsReportedAllHoldAndTheRestartResynchronisesWithoutAJump) {

@@ -82,6 +82,7 @@ enum class StateCommandCode : std::uint8_t {
   kHold = 3,
   kResetFault = 4,
   kResetNode = 5,
+  kSettleAndHold = 6,
 };
 
 constexpr bool IsKnown(StateCommandCode value) {
@@ -92,6 +93,7 @@ constexpr bool IsKnown(StateCommandCode value) {
     case StateCommandCode::kHold:
     case StateCommandCode::kResetFault:
     case StateCommandCode::kResetNode:
+    case StateCommandCode::kSettleAndHold:
       return true;
   }
   return false;
@@ -105,6 +107,7 @@ constexpr const char* Name(StateCommandCode value) {
     case StateCommandCode::kHold: return "hold";
     case StateCommandCode::kResetFault: return "reset_fault";
     case StateCommandCode::kResetNode: return "reset_node";
+    case StateCommandCode::kSettleAndHold: return "settle_and_hold";
   }
   return "unknown";
 }

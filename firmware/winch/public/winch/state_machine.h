@@ -73,7 +73,10 @@ constexpr bool EventOf(StateCommandCode code, StateEvent& event) {
     case StateCommandCode::kNone: return false;
     case StateCommandCode::kEnterOperational: event = StateEvent::kEnterOperational; return true;
     case StateCommandCode::kEnterPreOperational: event = StateEvent::kEnterPreOperational; return true;
-    case StateCommandCode::kHold: event = StateEvent::kHold; return true;
+    // settle_and_hold is the same transition; the controller settles the drum before its entry action
+    // (BeginSettle).
+    case StateCommandCode::kHold:
+    case StateCommandCode::kSettleAndHold: event = StateEvent::kHold; return true;
     case StateCommandCode::kResetFault: event = StateEvent::kResetFault; return true;
     case StateCommandCode::kResetNode: event = StateEvent::kResetNode; return true;
   }

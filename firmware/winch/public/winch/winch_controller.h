@@ -88,6 +88,8 @@ class WinchController {
   WinchState state() const { return status_.state; }
   FaultCode fault() const { return status_.fault; }  // kNone unless in hold or fault because of one
   bool drive_fault_latched() const { return status_.drive_fault_latched; }
+  // Operational, a settle_and_hold waiting for the drum to reach the low-passed target (BeginSettle).
+  bool settling() const { return loop_.settling; }
   const WinchConfig& config() const { return config_; }
   // The EA0 the cable model runs with: config().axial_stiffness_n, except between a write while
   // operational and the exchange cycle that takes it.
@@ -137,6 +139,8 @@ class WinchController {
   void EnterBoot();
   void EnterOperational(std::int64_t now_ns);
   void EnterHold(StateEvent event, FaultCode code, float detail);
+  // settle_and_hold: settle to the low-passed target before the brake (false: brake at once).
+  [[nodiscard]] bool BeginSettle(std::int64_t now_ns);
   void EnterFault(FaultCode code, float detail);
   // Hold or fault by the code's class, unless the winch already stopped for as much.
   void Raise(FaultCode code, float detail);
@@ -199,6 +203,7 @@ class WinchController {
     float previous_target_length_m = 0.0f;
     bool previous_target_valid = false;
     bool stiffness_change_pending = false;  // config_'s EA0 written while operational, for the loop to take
+    bool settling = false;                  // a hold put off until the drum is at the low-passed target
   };
   // What the winch sends: the frame buffers, the heartbeat schedule, the sequences, the warnings since the
   // last feedback.

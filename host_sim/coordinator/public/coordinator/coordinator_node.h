@@ -46,6 +46,16 @@ struct CoordinatorConfig {
   // fault after the rejoin stops the run for good.
   std::int64_t recover_settle_ns = 500'000'000;
   RestCheckConfig recover_rest;
+  // Once every winch is operational again after the recovery, the trajectory resumes from the instant it
+  // stopped at: its clock ramps from standstill to full speed over `resume_ramp_s` (a smoothstep of the
+  // speed, so the plan's acceleration there is reached without a step), and each winch's offset from the plan
+  // at that instant (where it stands, the tension it carries) fades out over the same time. 0: no resume,
+  // every winch holds where it stands until the run is stopped.
+  double resume_ramp_s = 4.0;
+  // The trajectory's end is at rest long enough for the winches' estimators to have converged: the end's
+  // command is settle_and_hold (each drum settles on its low-passed target, then brakes). false: hold, the
+  // drums brake where they are.
+  bool settle_at_end = false;
 };
 
 enum class CoordinatorPhase {
@@ -53,7 +63,7 @@ enum class CoordinatorPhase {
   kRunning,    // streaming the trajectory
   kFinished,   // trajectory done, winches told to hold
   kFaulted,    // stopped by a fault; winches told to hold
-  kRecovered,  // after a fault, every winch back in operation holding where it stopped
+  kRecovered,  // after a fault, every winch back in operation holding where it stopped (then kRunning: resumed)
   kSilent,     // stopped on purpose (fault injection: the coordinator process is gone)
   kStopped,    // stopped by its operator (RequestStop); winches told to hold
 };
@@ -135,6 +145,9 @@ class CoordinatorNode {
   std::int64_t first_fault_ns() const { return faults_.empty() ? -1 : faults_.front().time_ns; }
   // When the recovery restarted every winch to hold in place (-1: not yet).
   std::int64_t rejoined_ns() const { return rejoined_ns_; }
+  // When the trajectory resumed after the recovery (-1: not yet, or not configured), and the newest fault.
+  std::int64_t resumed_ns() const { return resumed_ns_; }
+  std::int64_t last_fault_ns() const { return faults_.empty() ? -1 : faults_.back().time_ns; }
 
  private:
   void Receive(std::int64_t now_ns);
@@ -145,6 +158,13 @@ class CoordinatorNode {
   void SendStateCommand(protocol::StateCommandCode code, std::uint8_t node);
   // After the recovery's start command: asks again those winches not yet operational, then names one.
   void CheckRejoin(std::int64_t now_ns);
+  // Every winch operational again after the recovery: the trajectory resumes where it stopped.
+  void Resume(std::int64_t now_ns);
+  // The share of each winch's offset at the resume still commanded at `now_ns` (1 at the resume, 0 once the
+  // ramp is over or without a resume).
+  double ResumeOffsetWeight(std::int64_t now_ns) const;
+  // The plan at trajectory time `t_s` plus the fading offset of the resume at `now_ns`.
+  bool PlanAt(double t_s, std::int64_t now_ns, float* length, float* tension) const;
   // A bus-off winch's late report names the cause of the silence raised on its node.
   void ExplainFault(int node, protocol::FaultCode winch_code);
   void RaiseFault(std::int64_t now_ns, int node, protocol::FaultCode code, protocol::FaultCode winch_code,
@@ -164,6 +184,10 @@ class CoordinatorNode {
   std::array<float, kMaxWinches> commanded_lead_m_{};  // last sent (for t + lead)
   std::array<float, kMaxWinches> hold_length_m_{};     // recovery: where each winch stopped
   std::array<float, kMaxWinches> hold_tension_n_{};
+  std::array<float, kMaxWinches> resume_length_offset_m_{};  // held - planned, at the resume
+  std::array<float, kMaxWinches> resume_tension_offset_n_{};
+  double stopped_at_s_ = -1.0;  // the trajectory time of the fault the recovery resumes from
+  std::int64_t resumed_ns_ = -1;
   std::vector<FaultEvent> faults_;
   std::int64_t next_exchange_ns_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;

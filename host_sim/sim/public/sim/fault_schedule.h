@@ -44,11 +44,21 @@ class FaultSchedule {
   std::int64_t injected_ns() const { return injected_ns_; }  // the first injected fault (-1: none yet)
   std::int64_t restart_ns() const { return restart_ns_; }    // the restart, or the bus back (-1: none yet)
 
-  // A faulted run ends 1 s after the first fault the coordinator reported (`first_fault_ns`, -1: none), or
-  // later to see a silent coordinator's winches settle (1 s) or a scheduled restart recover: 2 s after the
-  // coordinator restarted every winch (`rejoined_ns`, -1: not yet), which waits for the platform to come to
-  // rest, or 10 s after the restart when it never did.
-  bool RunOver(std::int64_t t_ns, std::int64_t first_fault_ns, std::int64_t rejoined_ns) const;
+  // The coordinator's stops as RunOver reads them (-1: none yet).
+  struct Stops {
+    std::int64_t first_fault_ns = -1;
+    std::int64_t last_fault_ns = -1;
+    std::int64_t rejoined_ns = -1;  // the recovery restarted every winch in place
+    std::int64_t resumed_ns = -1;   // ... and the trajectory resumed
+  };
+  // A faulted run ends 1 s after the first fault the coordinator reported, or later to see a silent
+  // coordinator's winches settle (1 s) or a scheduled restart recover: 2 s after the coordinator restarted
+  // every winch, which waits for the platform to come to rest, or 10 s after the restart when it never did.
+  // Once the trajectory resumed, its own end ends the run, or 1 s after a fault after the resume.
+  bool RunOver(std::int64_t t_ns, const Stops& stops) const;
+  // What a recovery may add to the run's length: the time the winch is down, 10 s to come to rest and
+  // rejoin, and the resumed clock's lag (half its ramp). 0 without a scheduled recovery.
+  std::int64_t recovery_allowance_ns(double resume_ramp_s) const;
 
  private:
   void NoteInjection(std::int64_t t_ns);

@@ -33,6 +33,7 @@ struct TickView {
   std::int64_t restart_ns = -1;          // the scheduled restart (or the bus-off's end) happened then (-1: not yet)
   int restarted_node = 0;
   std::int64_t rejoined_ns = -1;  // the coordinator restarted every winch to hold in place (-1: not yet)
+  std::int64_t resumed_ns = -1;   // ... and resumed the trajectory (-1: not yet)
 };
 
 class RunMetrics {

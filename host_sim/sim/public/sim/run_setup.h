@@ -39,8 +39,14 @@ bool CheckMotion(const Scenario& scenario, const Motion& motion, const winch::Wi
                  const coordinator::SetpointStreamConfig& stream_config, coordinator::SetpointStream& stream,
                  coordinator::PosePlan* plan0, std::string* error);
 
-// The coordinator's CAN node for `winch_count` winches at the scenario's exchange rate.
-coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& scenario, int winch_count);
+// The coordinator's CAN node for `winch_count` winches at the scenario's exchange rate. The trajectory ends
+// with settle_and_hold where the winches use the gauges and its end hold lasts kSettleRestTimeConstants of
+// their estimator's time constant (1 / (2 pi feedback_bandwidth_hz) of `shared`): then the low-passed
+// target each drum settles on is where the loop has converged (e^-4 of a step left). A shorter end hold ends
+// on hold, the drums braking where they are: settling on a target that still lags would move the platform.
+inline constexpr double kSettleRestTimeConstants = 4.0;
+coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& scenario, int winch_count,
+                                                   const winch::WinchConfig& shared);
 // The gauges' cross-check for the tolerances a machine has (`envelope`, the robot's; nullptr: the
 // defaults of coordinator/gauge_residual_monitor.h), at the scenario's exchange rate. Where the coordinator's
 // `model` is a calibrated file that states how well it knows a gauge quantity (its sigmas), what is left of

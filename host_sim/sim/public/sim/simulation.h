@@ -56,12 +56,13 @@ struct Summary {
   // the estimator's settling.
   std::optional<double> residual_motion_mm;
   // The same window cut at the coordinator's hold (its last streaming tick), about Pc then: the platform under
-  // feedback alone. Then how far it moved after the hold (the drums brake at their instantaneous lengths, the
-  // sensor noise the correction passed included) and dX at the hold (empty: not completed; the first also when
-  // the coordinator held before kRestAfterMoveS of rest).
+  // feedback alone. Then how far it moved after the hold (the drums settle on their low-passed targets and
+  // brake: settle_and_hold) and dX at the hold (empty: not completed; the first also when the coordinator held
+  // before kRestAfterMoveS of rest), and how long after the hold every drum had braked (empty: never).
   std::optional<double> residual_motion_under_feedback_mm;
   std::optional<double> motion_after_hold_mm;
   std::optional<double> dx_at_hold_mm;
+  std::optional<double> hold_settle_s;
   std::optional<double> feedback_damping_ratio;  // the margin check's least damping ratio (empty: not computed)
   // The same over the robot's tolerance envelope (sim/robust_margin.h; empty: no envelope) and its worst corner.
   std::optional<double> robust_feedback_damping_ratio;
@@ -87,18 +88,21 @@ struct Summary {
   std::uint64_t deadline_misses = 0;
   std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
-  std::optional<double> injected_at_s;                   // the first injected fault (empty: none)
-  std::optional<double> detection_latency_s;             // first fault reported - injected (empty: not detected)
-  std::optional<double> motion_after_detection_mm;       // max |Pc(t) - Pc(detection)| afterwards (empty: no fault)
-  std::optional<double> first_hold_latency_s;            // injected -> the first winch in hold or fault
-  std::optional<double> all_hold_latency_s;              // injected -> every live winch in hold or fault
-  std::optional<double> speed_at_detection_m_per_s;      // |dPc/dt| of the plant when the fault was reported
-  std::vector<int> final_winch_states;                   // protocol::WinchState per node at the end (-1: no process)
-  std::vector<std::string> final_winch_faults;           // winch::FaultName per node at the end
-  std::vector<int> bus_off_counts;                       // per node, as its last heartbeat told the coordinator
-  std::optional<double> restart_length_jump_mm;          // |reference at restart - measured| of the restarted winch
-  std::optional<double> motion_after_restart_mm;         // max |Pc(t) - Pc(restart or bus back)| afterwards
-  std::optional<double> motion_after_rejoin_mm;          // max |Pc(t) - Pc(coordinator's rejoin)| afterwards
+  std::optional<double> injected_at_s;               // the first injected fault (empty: none)
+  std::optional<double> detection_latency_s;         // first fault reported - injected (empty: not detected)
+  std::optional<double> motion_after_detection_mm;   // max |Pc(t) - Pc(detection)| afterwards (empty: no fault)
+  std::optional<double> first_hold_latency_s;        // injected -> the first winch in hold or fault
+  std::optional<double> all_hold_latency_s;          // injected -> every live winch in hold or fault
+  std::optional<double> speed_at_detection_m_per_s;  // |dPc/dt| of the plant when the fault was reported
+  std::vector<int> final_winch_states;               // protocol::WinchState per node at the end (-1: no process)
+  std::vector<std::string> final_winch_faults;       // winch::FaultName per node at the end
+  std::vector<int> bus_off_counts;                   // per node, as its last heartbeat told the coordinator
+  std::optional<double> restart_length_jump_mm;      // |reference at restart - measured| of the restarted winch
+  std::optional<double> motion_after_restart_mm;     // max |Pc(t) - Pc(restart or bus back)| afterwards
+  std::optional<double> motion_after_rejoin_mm;      // max |Pc(t) - Pc(coordinator's rejoin)| afterwards
+  // The motions after the detection, the restart and the rejoin are taken until the trajectory resumes:
+  std::optional<double> resumed_at_s;                    // when it did (the coordinator's recovery; none: never)
+  std::optional<double> tracking_after_resume_max_mm;    // max |Pc - target| from then on, while running
   int bus_off_node = 0;                                  // --bus-off's winch (0: none) ...
   double bus_off_at_s = 0, bus_off_length_s = 0;         // ... from, for
   double plant_s = 0, coordinator_s = 0, winches_s = 0;  // where the wall time went
