@@ -36,6 +36,7 @@ endif()
 if(CDPR_BUILD_TESTS)
   cdpr_add_gtest(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS cdpr_sim_plant)
   cdpr_add_gtest(sim_tolerance_envelope_test SOURCES tolerance_envelope_test.cc LIBS cdpr_sim_lib)
+  cdpr_add_gtest(sim_fault_schedule_test SOURCES fault_schedule_test.cc LIBS cdpr_sim_lib)
   cdpr_add_gtest(sim_plant_errors_test SOURCES plant_errors_test.cc LIBS cdpr_sim_lib)
 endif()
 
