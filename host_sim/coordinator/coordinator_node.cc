@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "coordinator/smooth_step.h"
+
 namespace cdpr::coordinator {
 
 using protocol::FaultCode;
@@ -41,8 +43,6 @@ double ResumedElapsed(double elapsed_s, double ramp_s) {
   const double u = elapsed_s / ramp_s;
   return ramp_s * (u * u * u - u * u * u * u / 2.0);
 }
-
-double SmoothStep(double u) { return u <= 0.0 ? 0.0 : u >= 1.0 ? 1.0 : u * u * (3.0 - 2.0 * u); }
 
 }  // namespace
 

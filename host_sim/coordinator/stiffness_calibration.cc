@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coordinator/smooth_step.h"
+
 namespace cdpr::coordinator {
 
 std::string CheckStiffnessCalibrationConfig(const StiffnessCalibrationConfig& c) {
@@ -50,8 +52,7 @@ void StiffnessCalibration::Step(double t_s, const double* tension_n, const doubl
 
 double StiffnessCalibration::CorrectedShare(double t_s) const {
   if (!accepted()) return 0;
-  const double u = std::fmin(1.0, std::fmax(0.0, (t_s - solved_at_s_) / config_.ramp_s));
-  return u * u * (3 - 2 * u);
+  return SmoothStep((t_s - solved_at_s_) / config_.ramp_s);
 }
 
 }  // namespace cdpr::coordinator
