@@ -140,9 +140,9 @@ TEST(RestMotion, TheHoldFiguresAreThePlatformsPositionWhenTheWinchesStopped) {
 TEST(RestMotion, TheSettleKeepsTheSensorNoiseOutOfTheBrake) {
   // Seed 1, the scenario's default noise (2 N, 0.2 mrad). Measured 2026-12-25: under feedback the platform
   // settles by 0.097 mm in the window with the noise and 0.109 mm without (the noise's share there is what
-  // the coordinator's null-space term, low-passed at 2 Hz, lets through). After the hold it moved 0.045 mm
-  // with the noise when the drums braked at once on their last targets (the direct share's noise in them),
-  // 0.005 mm without the noise; settled on the low-passed target first (settle_and_hold), 0.008 mm with it.
+  // the coordinator's null-space term, low-passed at 2 Hz, lets through). After the hold (settle_and_hold: the
+  // drums settle on their low-passed targets, so the direct share's noise is not braked in) it moves 0.008 mm
+  // with the noise and 0.009 mm without.
   const Scenario noisy = ShortMoveThenFiveSecondsAtRest();
   Scenario noiseless = noisy;
   noiseless.sensors.tension.noise_stddev = 0;
@@ -152,7 +152,7 @@ TEST(RestMotion, TheSettleKeepsTheSensorNoiseOutOfTheBrake) {
   // 0.02 mm: twice the measured 0.012, a fifth of the settling itself.
   EXPECT_NEAR(with_noise.residual_motion_under_feedback_mm.value(),
               without_noise.residual_motion_under_feedback_mm.value(), 0.02);
-  // 0.015 mm: three times the motion without noise, a third of the jump braking on the noise gave.
+  // 0.015 mm: the measured 0.008-0.009 mm with a margin of 0.006 mm for other seeds' noise.
   EXPECT_LT(with_noise.motion_after_hold_mm.value(), 0.015);
   EXPECT_LT(without_noise.motion_after_hold_mm.value(), 0.015);
 }
