@@ -376,7 +376,10 @@ def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: 
         row[f"{mode}_injected_at_s"] = s.get("injected_at_s")
         row[f"{mode}_fault_count"] = len(faults)
         row[f"{mode}_faults"] = faults
+        row[f"{mode}_gauge_fallbacks"] = list(s.get("gauge_fallbacks") or [])
         row[f"{mode}_failures"] = "; ".join(str(x) for x in s.get("failures") or [])
+        row[f"{mode}_degraded_only_by_fallbacks"] = bool(s.get("failures")) and all(
+            x.get("kind") == "gauge_fallback" for x in s.get("failures") or [])
         row[f"{mode}_warnings"] = "; ".join(str(x) for x in s.get("warnings") or [])
         row[f"{mode}_error"] = error
         row[f"{mode}_wall_s"] = round(r.wall_s, 3)
@@ -443,12 +446,14 @@ def _is_slack(f: dict[str, Any]) -> bool:
 def injected_faults(row: dict[str, Any], mode: str = "measured") -> tuple[list[dict], list[dict], dict[str, str]]:
     """Splits a run's faults into the injected ones and the others, and says whether each injected event was
     detected. Injected: the coordinator's feedback_timeout of a restarted winch, and any fault the failing
-    gauge's winch raises, both from the event's time on. A slack cable is never counted as injected: a
-    failing gauge is to be handled (planned tension for that cable, or hold) without the cable going slack."""
+    gauge's winch raises or the coordinator's fallback of that gauge to planned tension, all from the event's
+    time on. A slack cable is never counted as injected: a failing gauge is to be handled (planned tension for
+    that cable, or hold) without the cable going slack. A fallback of any other gauge is among the others."""
     restart_node, restart_at = row.get("restart_node"), row.get("restart_at_s")
     gauge_node, gauge_at = row.get("gauge_failure_node"), row.get("gauge_failure_at_s")
     injected, others = [], []
     first: dict[str, float] = {}
+    how: dict[str, str] = {}
     for f in row.get(f"{mode}_faults") or []:
         t = f.get("time_s")
         node = f.get("node")
@@ -462,12 +467,21 @@ def injected_faults(row: dict[str, Any], mode: str = "measured") -> tuple[list[d
             first.setdefault("gauge", t)
         else:
             others.append(f)
+    for f in row.get(f"{mode}_gauge_fallbacks") or []:
+        t, node = f.get("time_s"), f.get("node")
+        if gauge_node and node == gauge_node and t is not None and t >= gauge_at:
+            injected.append(f)
+            if t < first.get("gauge", float("inf")):
+                first["gauge"] = t
+                how["gauge"] = f" ({f.get('code')}; the cable fell back to planned tension)"
+        else:
+            others.append({**f, "code": f"gauge_fallback/{f.get('code')}"})
     end = row.get(f"{mode}_simulated_s")
     detection: dict[str, str] = {}
 
-    def verdict(key: str, what: str, at: float, how: str, unapplied: bool) -> str:
+    def verdict(key: str, what: str, at: float, default_how: str, unapplied: bool) -> str:
         if key in first:
-            return f"{what}: detected{how} after {1e3 * (first[key] - at):.0f} ms"
+            return f"{what}: detected{how.get(key, default_how)} after {1e3 * (first[key] - at):.0f} ms"
         if end is not None and at > end:
             return f"{what}: {NOT_REACHED} (the run ended at {end:.3f} s)"
         return f"{what}: {NOT_DETECTED}" + (" (the simulator recorded no injection)" if unapplied else "")
@@ -515,7 +529,11 @@ def evaluate(rows: Sequence[dict[str, Any]], robot: Robot) -> Evaluation:
             faults = row.get("measured_faults") or []
             fail(row, f"measured run did not complete (exit {_text(row.get('measured_exit_code')) or 'none'}"
                       f"{'; ' + brief_faults(faults) if faults and not robot.strict_faults else ''})")
-        if row.get("measured_exit_code") == 3:
+        # Degraded as designed: a failing gauge that was injected, named and fallen back to planned tension
+        # (its fallback counted with the injected events below); any other degradation fails.
+        designed = bool(row.get("measured_degraded_only_by_fallbacks")) and not any(
+            str(f.get("code", "")).startswith("gauge_fallback/") for f in injected_faults(row)[1])
+        if row.get("measured_exit_code") == 3 and not designed:
             fail(row, f"measured run degraded (exit 3): {row.get('measured_failures') or 'calibration refused'}")
         else:
             degraded_free += 1
@@ -573,7 +591,8 @@ def evaluate(rows: Sequence[dict[str, Any]], robot: Robot) -> Evaluation:
         targets.append(target("no fault except those injected (measured)", fault_free, n))
         targets.append(target("each injected event detected (measured; of those the run reached)",
                               detected, events))
-    targets.append(target("no degraded run (measured, cdpr_sim exit 3)", degraded_free, n))
+    targets.append(target("no degraded run (measured, cdpr_sim exit 3) but an injected gauge's fallback",
+                          degraded_free, n))
     if robot.dx_share_mm is not None:
         targets.append(target(f"dX at rest <= {robot.dx_share_mm:g} mm in >= {100 * robot.dx_share:g} %",
                               dx_share, n, passed=dx_share * 100 >= round(robot.dx_share * 100) * n))

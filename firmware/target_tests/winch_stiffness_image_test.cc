@@ -1,13 +1,15 @@
-// The cable's EA0 written while the winch runs, on the Cortex-M4F under QEMU: the coordinator script starts
-// the winch, holds the length with a plan 15 % below the measured tbx (so the feedback correction is some
-// millimetres), writes a 13 % lower EA0 once the estimator has settled, commits while operational (refused),
+// The writes the coordinator makes while the winch runs, on the Cortex-M4F under QEMU: the calibrated EA0,
+// then the fallback to planned tension (feedback_use 0). The coordinator script starts the winch, holds the
+// length with a plan 15 % below the measured tbx (so the feedback correction is some millimetres), writes a
+// 13 % lower EA0 once the estimator has settled, then the fallback, commits while operational (refused),
 // holds, and commits again. A drum model turns at the commanded speed (1 ms speed-loop lag).
-// Passes (exit 0) when the write is answered ok with the value, the loop takes it within an exchange period,
-// the target does not step (the cycle that takes it commands what the old EA0 would have, within the
-// float rounding; no later step above the estimator's alpha of the change), the correction settles at the
-// new EA0's (the ratio of the two corrections is the ratio of the stiffnesses: the cable is taut, nu 0.005),
-// the commit is refused while operational and taken in hold, and storage holds the value after a power
-// cycle. It prints the figures and the instructions of the cycle that takes the write.
+// Passes (exit 0) when each write is answered ok with its value and the loop takes it within an exchange
+// period without a step in the target (the cycle that takes it commands what the loop would have, within the
+// float rounding; no later step above the estimator's alpha of the change); when the correction settles at
+// the new EA0's (the ratio of the two corrections is the ratio of the stiffnesses: the cable is taut, nu
+// 0.005), then after the fallback fades to the plan (1e-4 of it left after 250 exchanges: (1 - alpha)^250 =
+// 5e-6); when the commit is refused while operational and taken in hold; and when storage holds both values
+// after a power cycle. It prints the figures and the instructions of the cycles that take the writes.
 #include <cmath>
 #include <cstdint>
 
@@ -37,6 +39,7 @@ constexpr int kStartCycle = 10;
 constexpr int kMotionStart = 12;
 constexpr int kWriteCycle = 2501;  // between two Syncs: taken at the next one
 constexpr int kWindowEnd = kWriteCycle + 400;
+constexpr int kFallbackCycle = 4001;  // 375 exchanges after the EA0: settled (e^-19 of its change left)
 constexpr int kOperationalCommitCycle = 5001;
 constexpr int kHoldCycle = 5010;
 constexpr int kCommitCycle = 5020;
@@ -58,6 +61,13 @@ winch::WinchController g_controller{g_rig.Hal(), g_config};
 struct Results {
   ParameterStatus write_status = ParameterStatus::kBadCommand;
   float write_value = 0.0f;
+  ParameterStatus fallback_status = ParameterStatus::kBadCommand;
+  float fallback_value = -1.0f;
+  int fallback_taken_cycle = -1;
+  std::uint32_t fallback_insns = 0;
+  float fallback_step_m = 1.0f;
+  float fallback_largest_step_m = 0.0f;
+  float correction_faded_m = 1.0f;
   ParameterStatus operational_commit = ParameterStatus::kOk;
   ParameterStatus hold_commit = ParameterStatus::kBadCommand;
   int taken_cycle = -1;
@@ -72,10 +82,10 @@ Results g_results;
 
 void Send(const hal::CanFrame& frame) { g_rig.can.Inject(frame); }
 
-void SendParameter(ParameterCommand command, float value) {
+void SendParameter(ParameterCommand command, float value, ParameterKey key = ParameterKey::kCableAxialStiffnessN) {
   protocol::ParameterRequest request;
   request.command = command;
-  request.key = command == ParameterCommand::kWrite ? ParameterKey::kCableAxialStiffnessN : ParameterKey::kNone;
+  request.key = command == ParameterCommand::kWrite ? key : ParameterKey::kNone;
   request.value = value;
   hal::CanFrame frame;
   if (protocol::Encode(request, kNode, frame) == hal::Status::kOk) Send(frame);
@@ -101,6 +111,7 @@ void Coordinator(int cycle, std::uint8_t& sync_counter, std::uint8_t& heartbeat_
   if (cycle == kStartCycle) SendCommand(StateCommandCode::kEnterOperational);
   if (cycle == kHoldCycle) SendCommand(StateCommandCode::kHold);
   if (cycle == kWriteCycle) SendParameter(ParameterCommand::kWrite, kCalibratedStiffnessN);
+  if (cycle == kFallbackCycle) SendParameter(ParameterCommand::kWrite, 0.0f, ParameterKey::kFeedbackUse);
   if (cycle == kOperationalCommitCycle || cycle == kCommitCycle) SendParameter(ParameterCommand::kCommit, 0.0f);
   if (cycle >= kMotionStart && (cycle - kMotionStart) % 4 == 0) {
     protocol::Sync sync;
@@ -123,7 +134,10 @@ void TakeResponses(int cycle) {
       continue;
     }
     const protocol::ParameterResponse& r = m.as.parameter_response;
-    if (r.command == ParameterCommand::kWrite) {
+    if (r.command == ParameterCommand::kWrite && r.key == ParameterKey::kFeedbackUse) {
+      g_results.fallback_status = r.status;
+      g_results.fallback_value = r.value;
+    } else if (r.command == ParameterCommand::kWrite) {
       g_results.write_status = r.status;
       g_results.write_value = r.value;
     } else if (cycle == kOperationalCommitCycle) {
@@ -150,7 +164,16 @@ void Observe(int cycle, float previous_target, std::uint32_t insns) {
     g_results.taken_insns = insns;
     g_results.taken_step_m = step;
   }
-  if (cycle == kHoldCycle - 1) g_results.correction_after_m = Correction();
+  if (cycle == kFallbackCycle - 1) g_results.correction_after_m = Correction();
+  if (cycle >= kFallbackCycle && cycle < kHoldCycle && step > g_results.fallback_largest_step_m) {
+    g_results.fallback_largest_step_m = step;
+  }
+  if (g_results.fallback_taken_cycle < 0 && g_controller.feedback_weight_in_force() == 0.0f) {
+    g_results.fallback_taken_cycle = cycle;
+    g_results.fallback_insns = insns;
+    g_results.fallback_step_m = step;
+  }
+  if (cycle == kHoldCycle - 1) g_results.correction_faded_m = Correction();
   if (cycle > kMotionStart + 40 && cycle < kHoldCycle && g_controller.state() != WinchState::kOperational) {
     g_results.left_operational = true;
   }
@@ -171,12 +194,24 @@ void PrintResults() {
   PutMicrometres(g_results.correction_before_m);
   board::PutString(" after=");
   PutMicrometres(g_results.correction_after_m);
+  board::PutString("\nwinch_stiffness_image: fallback=");
+  board::PutString(protocol::Name(g_results.fallback_status));
+  board::PutString(" taken_after_cycles=");
+  board::PutSigned(g_results.fallback_taken_cycle - kFallbackCycle);
+  board::PutString(" taken_step_um=");
+  PutMicrometres(g_results.fallback_step_m);
+  board::PutString(" largest_step_um=");
+  PutMicrometres(g_results.fallback_largest_step_m);
+  board::PutString(" correction_um at_hold=");
+  PutMicrometres(g_results.correction_faded_m);
   board::PutString("\nwinch_stiffness_image: commit operational=");
   board::PutString(protocol::Name(g_results.operational_commit));
   board::PutString(" hold=");
   board::PutString(protocol::Name(g_results.hold_commit));
   board::PutString("\nea0_write_cycle_insns=");
   board::PutUnsigned(g_results.taken_insns);
+  board::PutString(" fallback_cycle_insns=");
+  board::PutUnsigned(g_results.fallback_insns);
   board::PutString(" (resolution 40)\n");
 }
 
@@ -198,6 +233,16 @@ int Verdict() {
   if (g_rig.storage.Read(static_cast<std::uint16_t>(ParameterKey::kCableAxialStiffnessN), stored) != hal::Status::kOk ||
       stored != kCalibratedStiffnessN) {
     return 9;
+  }
+  if (g_results.fallback_status != ParameterStatus::kOk || g_results.fallback_value != 0.0f) return 12;
+  if (g_results.fallback_taken_cycle < kFallbackCycle || g_results.fallback_taken_cycle > kFallbackCycle + 4) return 13;
+  if (g_results.fallback_step_m > kRoundingM) return 14;
+  const float correction = std::fabs(g_results.correction_after_m);
+  if (g_results.fallback_largest_step_m > alpha * correction + kRoundingM) return 15;
+  if (std::fabs(g_results.correction_faded_m) > 1e-4f * correction + kRoundingM) return 16;
+  if (g_rig.storage.Read(static_cast<std::uint16_t>(ParameterKey::kFeedbackUse), stored) != hal::Status::kOk ||
+      stored != 0.0f) {
+    return 17;
   }
   return 0;
 }

@@ -198,6 +198,19 @@ class Bench : public ::testing::Test {
     ASSERT_EQ(controller_->counters().setpoints_accepted, accepted + 1);
   }
   void Inject(const hal::CanFrame& frame) { ASSERT_TRUE(plant_.can.InjectReceive(frame)); }
+  // A parameter write taken in one cycle: its answer's status (sent_.last_parameter_response has the rest).
+  protocol::ParameterStatus WriteParameter(protocol::ParameterKey key, float value) {
+    const int before = sent_.parameter_responses;
+    Inject(ParameterFrame(node_, protocol::ParameterCommand::kWrite, key, value));
+    Cycle();
+    EXPECT_EQ(sent_.parameter_responses, before + 1);
+    return sent_.last_parameter_response.status;
+  }
+  // The feedback correction the last cycle commanded: its target less the setpoint's length.
+  double Correction() const {
+    const CycleRecord& r = controller_->last_cycle();
+    return double(r.target_length_m) - double(r.setpoint_length_m);
+  }
   // A coordinator stream's frame: lost while the winch's controller takes no part in the bus (bus off).
   void Deliver(const hal::CanFrame& frame) {
     if (plant_.can.TakesPart()) Inject(frame);

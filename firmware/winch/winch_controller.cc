@@ -29,6 +29,9 @@ constexpr float kCorrectionToleranceM = 1e-6f;
 constexpr float kSettleMoveMaxM = 2e-3f;
 // The settle lasts until the position loop's error is e^-5 (0.7 %) of the move.
 constexpr float kSettleTimeConstants = 5.0f;
+// ControlLoop::written_change's bits.
+constexpr std::uint8_t kStiffnessWritten = 1;
+constexpr std::uint8_t kFallbackWritten = 2;
 
 // The heartbeat's can_error_state is the HAL's state by value (kStopped is never tracked).
 static_assert(
@@ -295,8 +298,8 @@ void WinchController::HandleSetpoint(const protocol::WinchSetpoint& setpoint, st
 
 void WinchController::HandleParameterRequest(const protocol::ParameterRequest& request) {
   bool changed = false;
-  const protocol::ParameterResponse response = parameters_.Handle(request, AccessFor(request.key), config_, changed);
-  if (changed) TakeWrittenParameter();
+  const protocol::ParameterResponse response = parameters_.Handle(request, AccessFor(request), config_, changed);
+  if (changed) TakeWrittenParameter(request.key);
   if (response.status != ParameterStatus::kOk) ++counters_.parameter_writes_rejected;
   if (protocol::Encode(response, node_id_, out_.tx_frame) != Status::kInvalidArgument) Send(out_.tx_frame);
 }
@@ -304,9 +307,12 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
 // Pre-operational and fault take every key. A winch in fault (drive off, brake on) is repaired one field at
 // a time: whatever stopped it, a bad stored configuration, or a written range that the cable's own readings
 // fall outside of (those fault again in the first cycle after a reset, before any frame is taken). Hold
-// and operational take only the cable's EA0, which the coordinator calibrates during a run. Commits where
+// and operational take only the cable's EA0, which the coordinator calibrates during a run, and
+// feedback_use set to planned tension, the coordinator's fallback for a gauge it distrusts. Commits where
 // the drum is stopped.
-[[gnu::noinline, gnu::cold]] ParameterAccess WinchController::AccessFor(ParameterKey key) const {
+[[gnu::noinline, gnu::cold]] ParameterAccess WinchController::AccessFor(
+    const protocol::ParameterRequest& request) const {
+  const ParameterKey key = request.key;
   ParameterAccess access;
   access.repairing = status_.state == WinchState::kFault;
   access.commit = status_.state == WinchState::kPreOperational || status_.state == WinchState::kFault ||
@@ -315,6 +321,8 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
     access.write = ParameterStatus::kOk;
   } else if (key == ParameterKey::kCableAxialStiffnessN) {
     access.write = StiffnessWriteAccess();
+  } else if (key == ParameterKey::kFeedbackUse) {
+    access.write = FeedbackUseWriteAccess(request.value);
   }
   return access;
 }
@@ -332,12 +340,23 @@ ParameterStatus WinchController::StiffnessWriteAccess() const {
   return model_valid ? ParameterStatus::kOk : ParameterStatus::kModelInvalid;
 }
 
+// Hold and operational: only towards planned tension, which needs no gauge (the drum follows the plan; the
+// winch's own tension checks stay in force). Back to the gauge only where the drum is stopped: the estimator
+// then starts again from the plan at the next start.
+ParameterStatus WinchController::FeedbackUseWriteAccess(float value) const {
+  if (status_.state != WinchState::kOperational && status_.state != WinchState::kHold) {
+    return ParameterStatus::kWrongState;
+  }
+  return value == static_cast<float>(FeedbackUse::kPlannedTension) ? ParameterStatus::kOk
+                                                                   : ParameterStatus::kWrongState;
+}
+
 // Stopped (pre-operational, fault), a write re-derives every cycle constant, as at boot. In hold, and with
 // planned feedback (the target is the setpoint: EA0 enters no commanded length), the cable model at once.
 // With the correction in force the control loop takes it at its next exchange cycle.
-[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenParameter() {
+[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenParameter(ParameterKey key) {
   if (status_.state == WinchState::kOperational && model_.feedback_use != FeedbackUse::kPlannedTension) {
-    loop_.stiffness_change_pending = true;
+    loop_.written_change |= key == ParameterKey::kFeedbackUse ? kFallbackWritten : kStiffnessWritten;
   } else if (status_.state == WinchState::kOperational || status_.state == WinchState::kHold) {
     ApplyModel();
   } else {
@@ -404,9 +423,9 @@ void WinchController::Supervise(std::int64_t now_ns) {
 void WinchController::Control(std::int64_t now_ns) {
   if (status_.state != WinchState::kOperational) {
     loop_.previous_target_valid = false;
-    // Stopped before the loop took a written EA0: no length is commanded, so at once.
-    if (loop_.stiffness_change_pending) {
-      loop_.stiffness_change_pending = false;
+    // Stopped before the loop took a written EA0 or fallback: no length is commanded, so at once.
+    if (loop_.written_change != 0) {
+      loop_.written_change = 0;
       ApplyModel();
     }
     return;
@@ -441,7 +460,7 @@ bool WinchController::CorrectedTarget(const CableSetpoint& setpoint, float& targ
     const float error = measured - planned;
     if (link_.feedback_due) {
       loop_.estimator_state = UpdateEstimator(error, model_.estimator, loop_.estimator_state);
-      if (loop_.stiffness_change_pending) TakeWrittenStiffness(planned, error);
+      if (loop_.written_change != 0) TakeWrittenChange(planned, error);
     }
     used = UsedHorizontalForce(planned, error, model_.estimator, loop_.estimator_state);
     cable::LengthChange<float> change{0.0f, 0.0f};
@@ -512,8 +531,14 @@ void WinchController::CommandDrum(float target_m) {
 // the new EA0 equal to the one with the old. From there the loop runs with the new EA0 and reaches its
 // correction at the estimator's own rate, as it does after a start (docs/winch_firmware.md, "Parameters").
 // Where either model fails the new one is taken as it is: the cycle's own model check then holds the winch.
-[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenStiffness(float planned_n, float error_n) {
-  loop_.stiffness_change_pending = false;
+[[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenChange(float planned_n, float error_n) {
+  const std::uint8_t written = loop_.written_change;
+  loop_.written_change = 0;
+  if (written & kStiffnessWritten) TakeWrittenStiffness(planned_n, error_n);
+  if (written & kFallbackWritten) TakeFallback(error_n);
+}
+
+void WinchController::TakeWrittenStiffness(float planned_n, float error_n) {
   const float used_n = UsedHorizontalForce(planned_n, error_n, model_.estimator, loop_.estimator_state);
   float before_m = 0.0f;
   const bool have_before = Correction(planned_n, used_n, before_m) == cable::Status::kOk;
@@ -525,6 +550,20 @@ void WinchController::CommandDrum(float target_m) {
   loop_.estimator_state.filtered_n += shift_n;
   loop_.estimator_state.second_n += shift_n;
   loop_.estimator_state.used_n += shift_n;
+}
+
+// A fallback to planned tension taken while the correction is in force: the gauge is no longer used, and the
+// correction already made fades out instead of stepping. This cycle's direct share w d e joins the
+// estimator's state, so the tbx used is the same as before it; from here the estimator takes no error
+// (w = 0) and its state decays towards the plan at its own rate, e^(-omega t): what is left after 5 / omega
+// (4 s at 0.2 Hz) is under 1 % of the correction. The loop keeps evaluating the (vanishing) correction until
+// the drum next stops; the next start runs with planned feedback (ApplyModel from config_).
+void WinchController::TakeFallback(float error_n) {
+  const float direct_n = model_.estimator.direct * error_n;
+  loop_.estimator_state.filtered_n += direct_n;
+  loop_.estimator_state.second_n += direct_n;
+  loop_.estimator_state.used_n += direct_n;
+  model_.estimator = MakeEstimatorGains(0.0f, 0.0f, model_.estimator.alpha, model_.estimator.damping);
 }
 
 // The tbx at which the model in force gives the correction `correction_m`, from `used_n`. The correction is
@@ -698,7 +737,8 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 // the brake, then for a fault the power stage. Every command is tried even after a refusal: a drive that
 // will not brake may still switch off.
 [[gnu::noinline]] StopCommand WinchController::StopDrum(bool disable) {
-  if (loop_.settling) {
+  // A settle's planned feedback, or a fallback's fading correction: stopped, the configuration's feedback.
+  if (loop_.settling || model_.feedback_use != config_.feedback_use) {
     loop_.settling = false;
     model_.feedback_use = config_.feedback_use;
   }

@@ -38,13 +38,7 @@ class WinchStiffnessWriteTest : public testing::Bench {
   // The plan carries 155 N less tbx than the sensors say: a correction of about -5.4 mm, which EA0 scales.
   WinchStiffnessWriteTest() { setpoint_tbx_n_ = 800.0f; }
 
-  ParameterStatus Write(float stiffness_n) {
-    const int before = sent_.parameter_responses;
-    Inject(ParameterFrame(node_, ParameterCommand::kWrite, ParameterKey::kCableAxialStiffnessN, stiffness_n));
-    Cycle();
-    EXPECT_EQ(sent_.parameter_responses, before + 1);
-    return sent_.last_parameter_response.status;
-  }
+  ParameterStatus Write(float stiffness_n) { return WriteParameter(ParameterKey::kCableAxialStiffnessN, stiffness_n); }
   ParameterStatus Commit() {
     Inject(ParameterFrame(node_, ParameterCommand::kCommit, ParameterKey::kNone, 0.0f));
     Cycle();
@@ -52,10 +46,6 @@ class WinchStiffnessWriteTest : public testing::Bench {
   }
   void CyclesToTheNextSync() {
     while (cycle_ % 4 != 0) Cycle();
-  }
-  double Correction() const {
-    const CycleRecord& r = controller_->last_cycle();
-    return double(r.target_length_m) - double(r.setpoint_length_m);
   }
   // L0(tbx used, B) - L0(tbx planned, B) for a cable of `stiffness_n`, B where that cable ends with the
   // sensors' readings and the encoder's length; settled, the tbx used is the measured one (blend: that

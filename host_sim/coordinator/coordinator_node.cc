@@ -9,6 +9,12 @@ namespace cdpr::coordinator {
 using protocol::FaultCode;
 using protocol::WinchState;
 
+namespace {
+// feedback_use's value for planned tension (docs/winch_firmware.md, "Feedback use": the firmware's
+// FeedbackUse::kPlannedTension).
+constexpr float kPlannedTensionFeedback = 0.0f;
+}  // namespace
+
 const char* Name(CoordinatorPhase phase) {
   switch (phase) {
     case CoordinatorPhase::kStarting: return "starting";
@@ -104,6 +110,7 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
   if (phase_ == CoordinatorPhase::kSilent) return;
   CheckTimeouts(now_ns);
   parameters_.Send(now_ns, can_);
+  fallback_writes_.Send(now_ns, can_);
 
   const int n = config_.winch_count;
   if (phase_ == CoordinatorPhase::kStarting) {
@@ -147,6 +154,12 @@ void CoordinatorNode::Step(std::int64_t now_ns) {
         hold_tension_n_[static_cast<std::size_t>(i)] = static_cast<float>(rest_.mean_horizontal_tension_n(i));
         commanded_now_m_[static_cast<std::size_t>(i)] = f.unstrained_length_m;
       }
+      // A restarted winch has forgotten a fallback (written, not committed): written again, answered before
+      // the start command is, as the frames go out in this order.
+      for (const GaugeFallback& f : fallbacks_) {
+        fallback_writes_.Request(f.node, protocol::ParameterKey::kFeedbackUse, kPlannedTensionFeedback);
+      }
+      fallback_writes_.Send(now_ns, can_);
       SendStateCommand(protocol::StateCommandCode::kEnterOperational, 0);
       phase_ = CoordinatorPhase::kRecovered;
       rejoined_ns_ = now_ns;
@@ -227,7 +240,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         if (f.state == WinchState::kOperational) rejoin_pending_[static_cast<std::size_t>(m.node - 1)] = false;
         GaugeNoiseMonitor& noise = gauge_noise_[static_cast<std::size_t>(m.node - 1)];
         bool noisy = false;
-        if (f.state == WinchState::kOperational) {
+        if (f.state == WinchState::kOperational && !distrusted_[static_cast<std::size_t>(m.node - 1)]) {
           noisy = noise.Update(f.tension_n);
         } else {
           noise.Reset();  // only an operational winch's readings are one series (a restarted winch: a new one)
@@ -235,8 +248,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         if (watching && (f.state == WinchState::kHold || f.state == WinchState::kFault)) {
           RaiseFault(now_ns, m.node, FaultCode::kWinchFault, w.fault_code, NAN);
         } else if ((phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered) && noisy) {
-          RaiseFault(now_ns, m.node, FaultCode::kTensionNoisy, FaultCode::kNone,
-                     static_cast<float>(noise.noise_rms_n()));
+          NameGauge(now_ns, m.node, FaultCode::kTensionNoisy, static_cast<float>(noise.noise_rms_n()));
         } else if (phase_ == CoordinatorPhase::kRunning &&
                    std::fabs(f.unstrained_length_m - commanded_now_m_[static_cast<std::size_t>(m.node - 1)]) >
                        config_.tracking_error_max_m) {
@@ -245,7 +257,10 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         }
         break;
       }
-      case protocol::MessageKind::kParameterResponse: parameters_.OnResponse(m.node, m.as.parameter_response); break;
+      case protocol::MessageKind::kParameterResponse:
+        parameters_.OnResponse(m.node, m.as.parameter_response);
+        fallback_writes_.OnResponse(m.node, m.as.parameter_response);
+        break;
       case protocol::MessageKind::kFaultReport: {
         const protocol::FaultReport& r = m.as.fault_report;
         if (r.active) {
@@ -369,7 +384,7 @@ void CoordinatorNode::SendStateCommand(protocol::StateCommandCode code, std::uin
 }
 
 void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s) {
-  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning) return;
+  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || !fallbacks_.empty()) return;
   // The check's statics are the plan's; while a resume ramps up, the platform is neither there nor moving as
   // planned (the winches' offsets fade, the clock accelerates).
   if (resumed_ns_ >= 0 && static_cast<double>(now_ns - resumed_ns_) * 1e-9 < config_.resume_ramp_s) return;
@@ -379,13 +394,45 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
   }
   const GaugeCheckResult r = gauge_check_(trajectory_time_s, winches_.data(), config_.winch_count);
   if (r.node >= 1 && r.node <= config_.winch_count) {
-    RaiseFault(now_ns, r.node, FaultCode::kTensionInconsistent, FaultCode::kNone, r.error_n);
+    NameGauge(now_ns, r.node, FaultCode::kTensionInconsistent, r.error_n);
   } else if (r.node == GaugeCheckResult::kNoSingleGauge) {
     RaiseFault(now_ns, 0, FaultCode::kTensionInconsistent, FaultCode::kNone, r.error_n);
   }
 }
 
+void CoordinatorNode::NameGauge(std::int64_t now_ns, int node, FaultCode code, float detail) {
+  const std::size_t c = static_cast<std::size_t>(node - 1);
+  if (!config_.fall_back_on_named_gauge) {
+    RaiseFault(now_ns, node, code, FaultCode::kNone, detail);
+    return;
+  }
+  if (distrusted_[c]) return;
+  distrusted_[c] = true;
+  GaugeFallback f;
+  f.time_ns = now_ns;
+  f.node = node;
+  f.code = code;
+  f.detail = detail;
+  fallbacks_.push_back(f);
+  fallback_writes_.Request(node, protocol::ParameterKey::kFeedbackUse, kPlannedTensionFeedback);
+  fallback_writes_.Send(now_ns, can_);  // at once: the gauge feeds the winch's loop until it is taken
+}
+
+void CoordinatorNode::ServeFallbacks(std::int64_t now_ns) {
+  for (GaugeFallback& f : fallbacks_) {
+    const ParameterWrite& w = fallback_writes_.write(f.node);
+    if (w.pending) continue;
+    if (w.answered && w.status == protocol::ParameterStatus::kOk) {
+      if (f.in_force_ns < 0) f.in_force_ns = now_ns;
+    } else {
+      RaiseFault(now_ns, f.node, f.code, FaultCode::kNone, f.detail);
+      return;
+    }
+  }
+}
+
 void CoordinatorNode::Exchange(std::int64_t now_ns) {
+  ServeFallbacks(now_ns);
   protocol::Sync sync;
   sync.counter = sync_counter_;
   hal::CanFrame frame;

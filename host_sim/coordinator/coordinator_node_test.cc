@@ -24,8 +24,9 @@ struct Bench {
   std::unique_ptr<CoordinatorNode> node;
 
   explicit Bench(bool recover_after_fault = false, double resume_ramp_s = CoordinatorConfig{}.resume_ramp_s,
-                 bool settle_at_end = false) {
+                 bool settle_at_end = false, bool fall_back_on_named_gauge = false) {
     config.winch_count = 2;
+    config.fall_back_on_named_gauge = fall_back_on_named_gauge;
     config.recover_after_fault = recover_after_fault;
     config.resume_ramp_s = resume_ramp_s;
     config.settle_at_end = settle_at_end;
@@ -468,6 +469,181 @@ TEST(CoordinatorNode, StopHoldsEveryWinchWithoutAFaultAndWaitsForTheirHold) {
   EXPECT_TRUE(b.node->all_holding());
   EXPECT_TRUE(b.node->faults().empty());
   EXPECT_EQ(b.node->phase(), CoordinatorPhase::kStopped);
+}
+
+}  // namespace
+}  // namespace cdpr::coordinator
+
+namespace cdpr::coordinator {
+namespace {
+
+// --- A named gauge: the fallback to planned tension, or the stop -------------------------------------------
+
+// Two following winches whose cross-check names winch 2's gauge from `name_from_ms` on (150 N off).
+struct NamedGaugeBench : Bench {
+  explicit NamedGaugeBench(bool fall_back) : Bench(false, CoordinatorConfig{}.resume_ramp_s, false, fall_back) {
+    node->AttachGaugeCheck([this](double, const WinchView*, int) {
+      ++checks;
+      return named ? GaugeCheckResult{2, 150.0f} : GaugeCheckResult{};
+    });
+  }
+  // Ticks until the first parameter request is sent (at most `until_ms`), which it returns.
+  bool RunUntilARequest(std::int64_t& t_ms, std::int64_t until_ms, protocol::ParameterRequest* request) {
+    for (; t_ms < until_ms; ++t_ms) {
+      FollowingTick(t_ms);
+      protocol::AnyMessage m;
+      if (CountSent(protocol::MessageKind::kParameterRequest, &m) > 0) {
+        *request = m.as.parameter_request;
+        return true;
+      }
+    }
+    return false;
+  }
+  // Running, the gauge named at once: the fallback's first request.
+  void StartNamed(std::int64_t& t_ms, protocol::ParameterRequest* request) {
+    StartRunning();
+    t_ms = 3;
+    named = true;
+    ASSERT_TRUE(RunUntilARequest(t_ms, 20, request));
+  }
+  void Answer(std::uint8_t node_id, const protocol::ParameterRequest& request, protocol::ParameterStatus status) {
+    protocol::ParameterResponse r;
+    r.command = request.command;
+    r.sequence = request.sequence;
+    r.key = request.key;
+    r.status = status;
+    r.value = status == protocol::ParameterStatus::kOk ? request.value : NAN;
+    hal::CanFrame f;
+    ASSERT_EQ(protocol::Encode(r, node_id, f), hal::Status::kOk);
+    ASSERT_TRUE(can.InjectReceive(f));
+  }
+  bool named = false;
+  int checks = 0;
+};
+
+TEST(CoordinatorNamedGauge, FallsBackToPlannedTensionOnItsWinchAndTheRunGoesOn) {
+  NamedGaugeBench b(/*fall_back=*/true);
+  b.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 100; ++t) b.FollowingTick(t);
+  EXPECT_EQ(b.CountSent(protocol::MessageKind::kParameterRequest), 0);
+  b.named = true;
+  protocol::ParameterRequest request;
+  ASSERT_TRUE(b.RunUntilARequest(t, 110, &request));
+  // Named at the exchange that checked: the write goes out at once, to that winch only.
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  const GaugeFallback& f = b.node->gauge_fallbacks().front();
+  EXPECT_EQ(f.node, 2);
+  EXPECT_EQ(f.code, FaultCode::kTensionInconsistent);
+  EXPECT_EQ(f.detail, 150.0f);
+  EXPECT_EQ(f.time_ns, t * kMs);
+  EXPECT_EQ(f.in_force_ns, -1);
+  EXPECT_EQ(request.command, protocol::ParameterCommand::kWrite);
+  EXPECT_EQ(request.key, protocol::ParameterKey::kFeedbackUse);
+  EXPECT_EQ(request.value, 0.0f) << "planned tension";
+  EXPECT_TRUE(b.node->gauge_distrusted(2));
+  EXPECT_FALSE(b.node->gauge_distrusted(1));
+  EXPECT_TRUE(b.node->faults().empty());
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kRunning);
+  // The winch answers ok: in force at the next exchange, and the run streams on to its end.
+  b.Answer(2, request, protocol::ParameterStatus::kOk);
+  const std::int64_t answered_ns = (t + 1) * kMs;  // read in the next step
+  const int checks_at_the_naming = b.checks;
+  for (++t; t < 1200; ++t) b.FollowingTick(t);
+  EXPECT_GE(b.node->gauge_fallbacks().front().in_force_ns, answered_ns);
+  EXPECT_LE(b.node->gauge_fallbacks().front().in_force_ns, answered_ns + b.config.exchange_period_ns);
+  EXPECT_EQ(b.checks, checks_at_the_naming) << "the cross-check needs every gauge: off after a fallback";
+  EXPECT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  EXPECT_TRUE(b.node->faults().empty());
+  EXPECT_TRUE(b.node->done());
+}
+
+TEST(CoordinatorNamedGauge, ARefusedFallbackStopsTheRunWithTheNamedFault) {
+  NamedGaugeBench b(/*fall_back=*/true);
+  std::int64_t t = 0;
+  protocol::ParameterRequest request;
+  b.StartNamed(t, &request);
+  b.Answer(2, request, protocol::ParameterStatus::kWrongState);
+  const std::int64_t answered_ms = t;
+  for (++t; t < 30 && b.node->faults().empty(); ++t) b.FollowingTick(t);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].node, 2);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kTensionInconsistent);
+  EXPECT_EQ(b.node->faults()[0].detail, 150.0f);
+  // Seen at the first exchange after the answer.
+  EXPECT_LE(b.node->faults()[0].time_ns, answered_ms * kMs + b.config.exchange_period_ns);
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
+}
+
+TEST(CoordinatorNamedGauge, AnUnansweredFallbackIsSentThreeTimesThenStopsTheRun) {
+  NamedGaugeBench b(/*fall_back=*/true);
+  std::int64_t t = 0;
+  protocol::ParameterRequest request;
+  b.StartNamed(t, &request);
+  const std::int64_t first_ms = t;
+  int sends = 1;
+  for (++t; t < 400 && b.node->faults().empty(); ++t) {
+    b.FollowingTick(t);
+    sends += b.CountSent(protocol::MessageKind::kParameterRequest);
+  }
+  EXPECT_EQ(sends, ParameterWriter<2>::kMaxSends);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kTensionInconsistent);
+  // Given up kResendAfterNs after the last send, seen at the next exchange.
+  const std::int64_t given_up_ns = first_ms * kMs + ParameterWriter<2>::kMaxSends * ParameterWriter<2>::kResendAfterNs;
+  EXPECT_GE(b.node->faults()[0].time_ns, given_up_ns);
+  EXPECT_LE(b.node->faults()[0].time_ns, given_up_ns + b.config.exchange_period_ns + kMs);
+}
+
+TEST(CoordinatorNamedGauge, WithoutTheFallbackStopsTheRunAtOnce) {
+  NamedGaugeBench b(/*fall_back=*/false);
+  b.StartRunning();
+  std::int64_t t = 3;
+  b.named = true;
+  for (; t < 20 && b.node->faults().empty(); ++t) b.FollowingTick(t);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].node, 2);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kTensionInconsistent);
+  EXPECT_TRUE(b.node->gauge_fallbacks().empty());
+  EXPECT_EQ(b.CountSent(protocol::MessageKind::kParameterRequest), 0);
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
+}
+
+TEST(CoordinatorNamedGauge, ANoisyGaugeFallsBackAndIsNoLongerWatched) {
+  NamedGaugeBench b(/*fall_back=*/true);
+  b.StartRunning();
+  // Winch 1's tension alternates +-100 N: second differences of 400 N, an estimate of 163 N RMS against the
+  // 16 N limit, named once a full window (63 differences, 65 readings) is in.
+  std::int64_t t = 3;
+  protocol::ParameterRequest request{};
+  bool requested = false;
+  for (int k = 0; t < 1200; ++t, ++k) {
+    b.Feedback(1, WinchState::kOperational, b.node->commanded_length_m(1), k % 2 == 0 ? 1100.0f : 900.0f);
+    b.Feedback(2, WinchState::kOperational, b.node->commanded_length_m(2));
+    if (t % 50 == 0) {
+      b.Heartbeat(1, WinchState::kOperational);
+      b.Heartbeat(2, WinchState::kOperational);
+    }
+    b.node->Step(t * kMs);
+    protocol::AnyMessage m;
+    if (!requested && b.CountSent(protocol::MessageKind::kParameterRequest, &m) > 0) {
+      requested = true;
+      request = m.as.parameter_request;
+      EXPECT_EQ(k + 1, 65) << "feedback frames when named";
+      b.Answer(1, request, protocol::ParameterStatus::kOk);
+    }
+  }
+  ASSERT_TRUE(requested);
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  EXPECT_EQ(b.node->gauge_fallbacks().front().node, 1);
+  EXPECT_EQ(b.node->gauge_fallbacks().front().code, FaultCode::kTensionNoisy);
+  // The estimate then: the exponential mean (alpha = T / window = 0.016) of 63 equal squares from 0.
+  const double alpha = 0.004 / 0.25;
+  const double expected_rms = 400.0 / std::sqrt(6.0) * std::sqrt(1.0 - std::pow(1.0 - alpha, 63));
+  EXPECT_NEAR(b.node->gauge_fallbacks().front().detail, expected_rms, 1e-3 * expected_rms);
+  EXPECT_GE(b.node->gauge_fallbacks().front().in_force_ns, 0);
+  EXPECT_TRUE(b.node->faults().empty()) << "the noisy gauge, distrusted, raises nothing more";
+  EXPECT_TRUE(b.node->done());
 }
 
 }  // namespace

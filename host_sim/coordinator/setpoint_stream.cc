@@ -37,8 +37,9 @@ void SetpointStream::SampleCalibration(double t_s, int winch_count) {
   bool fresh = true;
   for (int i = 0; i < winch_count; ++i) {
     const WinchView& v = node_->winch(i + 1);
+    // A distrusted gauge (coordinator_node.h's fallback) gives no sample.
     fresh = fresh && v.feedback_count != calibration_seen_[static_cast<std::size_t>(i)] &&
-            v.feedback.state == protocol::WinchState::kOperational;
+            v.feedback.state == protocol::WinchState::kOperational && !node_->gauge_distrusted(i + 1);
     tension[i] = static_cast<double>(v.feedback.tension_n);
     slope[i] = static_cast<double>(v.feedback.slope_rad);
     length[i] = static_cast<double>(v.feedback.unstrained_length_m);
@@ -100,7 +101,11 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
     for (int i = 0; i < winch_count; ++i) {
       const protocol::WinchFeedback& f = node_->winch(i + 1).feedback;
       const double planned = plan.cable[static_cast<std::size_t>(i)].horizontal_force_n;
-      const double error = static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad)) - planned;
+      // A distrusted gauge's cable is taken at its plan: its filtered error fades out at the filter's rate.
+      const double error =
+          node_->gauge_distrusted(i + 1)
+              ? 0.0
+              : static_cast<double>(f.tension_n) * std::cos(static_cast<double>(f.slope_rad)) - planned;
       double& filtered = filtered_error_n_[static_cast<std::size_t>(i)];
       filtered += alpha * (error - filtered);
       measured[i] = planned + filtered;

@@ -129,9 +129,13 @@ void RunMetrics::Finish(const Plant& plant, bool completed, std::int64_t injecte
     sum_.dx_at_hold_mm = (last_running_com_ - final_target_m).norm() * 1e3;
   }
   if (injected_ns >= 0) sum_.injected_at_s = static_cast<double>(injected_ns) * 1e-9;
-  if (injected_ns >= 0 && !sum_.faults.empty()) {
-    sum_.detection_latency_s = sum_.faults.front().time_s - *sum_.injected_at_s;
+  // Detected: the first fault, or the first gauge named and fallen back, whichever came first.
+  std::optional<double> detected_s;
+  if (!sum_.faults.empty()) detected_s = sum_.faults.front().time_s;
+  if (!sum_.gauge_fallbacks.empty() && (!detected_s || sum_.gauge_fallbacks.front().time_s < *detected_s)) {
+    detected_s = sum_.gauge_fallbacks.front().time_s;
   }
+  if (injected_ns >= 0 && detected_s) sum_.detection_latency_s = *detected_s - *sum_.injected_at_s;
 }
 
 }  // namespace cdpr::sim

@@ -75,6 +75,7 @@ coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_
   // The noise check guards the loop that uses the gauges; with planned feedback nothing does (and an undamped
   // plant's ringing cable modes, the camera robot's 18 Hz, would read as noise).
   if (s.feedback == winch::FeedbackUse::kPlannedTension) cc.gauge_noise.noise_limit_n = 0;
+  cc.fall_back_on_named_gauge = s.gauge_fallback && s.feedback != winch::FeedbackUse::kPlannedTension;
   return cc;
 }
 

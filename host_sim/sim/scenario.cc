@@ -312,6 +312,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
                     "plan_inertial_force",
                     "allow_unstable_feedback",
                     "gauge_cross_check",
+                    "gauge_fallback",
                     "sensors",
                     "stiffness_calibration",
                     "self_calibration",
@@ -343,6 +344,7 @@ bool ReadScenario(std::string_view text, const std::string& path, Scenario* out,
   for (auto [key, flag] : {std::pair<const char*, bool*>{"plan_inertial_force", &s.plan_inertial_force},
                            std::pair<const char*, bool*>{"allow_unstable_feedback", &s.allow_unstable_feedback},
                            std::pair<const char*, bool*>{"gauge_cross_check", &s.gauge_cross_check},
+                           std::pair<const char*, bool*>{"gauge_fallback", &s.gauge_fallback},
                            std::pair<const char*, bool*>{"tolerance_events", &s.tolerance_events}}) {
     const Json* b = top.Get(key);
     if (b == nullptr) continue;

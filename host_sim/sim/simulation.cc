@@ -633,6 +633,15 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     const std::vector<coordinator::FaultEvent>& more = self_calibration_->second()->faults();
     faults.insert(faults.end(), more.begin(), more.end());
   }
+  for (const coordinator::GaugeFallback& f : coordinator_->gauge_fallbacks()) {
+    GaugeFallbackRecord r;
+    r.time_s = static_cast<double>(f.time_ns) * 1e-9;
+    r.node = f.node;
+    r.code = protocol::Name(f.code);
+    r.detail = static_cast<double>(f.detail);
+    if (f.in_force_ns >= 0) r.in_force_s = static_cast<double>(f.in_force_ns) * 1e-9;
+    sum_.gauge_fallbacks.push_back(r);
+  }
   for (const coordinator::FaultEvent& f : faults) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;
@@ -652,7 +661,9 @@ int SimulationRun::Finish(std::int64_t t_ns) {
   sum_.winches_s = Seconds(winch_time_);
   if (!sum_.error.empty()) return 2;
   if (!sum_.faults.empty() || faults_.coordinator_stops() || !sum_.completed) return 1;
-  return sum_.calibration_refused.empty() && sum_.stiffness_write_refusals.empty() ? 0 : 3;
+  const bool degraded =
+      !sum_.calibration_refused.empty() || !sum_.stiffness_write_refusals.empty() || !sum_.gauge_fallbacks.empty();
+  return degraded ? 3 : 0;
 }
 
 // The winches' frames of the last tick are on the bus but not yet read by the coordinator: log them too.

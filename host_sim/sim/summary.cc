@@ -105,6 +105,13 @@ std::string SummaryText(const Summary& s) {
       o << "\n";
     }
   }
+  for (const GaugeFallbackRecord& f : s.gauge_fallbacks) {
+    o << "DEGRADED: t = " << Format("%.3f", f.time_s) << " s: node " << f.node << "'s gauge named (" << f.code << ", "
+      << Format("%.1f", f.detail) << " N); "
+      << (f.in_force_s ? "on planned tension from " + Format("%.3f", *f.in_force_s) + " s"
+                       : std::string("the fallback was not taken"))
+      << "\n";
+  }
   if (s.injected_at_s) {
     o << "injected fault at " << Format("%.3f", *s.injected_at_s) << " s; detected after "
       << Seconds(s.detection_latency_s, "not detected") << "; platform motion after detection "
@@ -205,6 +212,9 @@ std::string SummaryJson(const Summary& s) {
   if (!s.calibration_refused.empty()) {
     failures.push_back({{"kind", "calibration_refused"}, {"detail", s.calibration_refused}});
   }
+  for (const GaugeFallbackRecord& f : s.gauge_fallbacks) {
+    failures.push_back({{"kind", "gauge_fallback"}, {"detail", "winch " + std::to_string(f.node) + ": " + f.code}});
+  }
   j["failures"] = failures;
   if (!s.self_calibration_json.empty()) j["calibration"] = nlohmann::ordered_json::parse(s.self_calibration_json);
   j["tension_bounds_n"] = {s.tension_bound_min_n, s.tension_bound_max_n};
@@ -228,6 +238,15 @@ std::string SummaryJson(const Summary& s) {
     faults.push_back({{"time_s", f.time_s}, {"node", f.node}, {"code", f.code}, {"winch_code", f.winch_code}});
   }
   j["faults"] = faults;
+  nlohmann::ordered_json fallbacks = nlohmann::ordered_json::array();
+  for (const GaugeFallbackRecord& f : s.gauge_fallbacks) {
+    fallbacks.push_back({{"time_s", f.time_s},
+                         {"node", f.node},
+                         {"code", f.code},
+                         {"detail", f.detail},
+                         {"in_force_s", OrNull(f.in_force_s)}});
+  }
+  j["gauge_fallbacks"] = fallbacks;
   j["injected_at_s"] = OrNull(s.injected_at_s);
   j["detection_latency_s"] = OrNull(s.detection_latency_s);
   j["motion_after_detection_mm"] = OrNull(s.motion_after_detection_mm);

@@ -31,11 +31,15 @@ def draw(restart=None, gauge=None):
                         "encoder_zero_m": 0.0, "sensor_delay_s": 0.0} for _ in range(8)]}
 
 
-def summary(tracking=10.0, dx=0.1, completed=True, faults=(), ts=None, simulated_s=40.0, injected_at_s=None):
+def summary(tracking=10.0, dx=0.1, completed=True, faults=(), ts=None, simulated_s=40.0, injected_at_s=None,
+            gauge_fallbacks=(), failures=None):
+    if failures is None:  # as cdpr_sim lists them: every fallback degrades the run
+        failures = [{"kind": "gauge_fallback", "detail": f"winch {f['node']}: {f['code']}"} for f in gauge_fallbacks]
     return {"completed": completed, "tracking_error_max_mm": tracking, "dX_end_mm": dx, "dX_at_hold_mm": dx,
             "tensions": [{"cable": k, "min_n": 400.0 + k, "max_n": 3000.0} for k in range(1, 9)],
-            "faults": list(faults), "failures": [], "warnings": [], "error": "", "simulated_s": simulated_s,
-            "injected_at_s": injected_at_s, "tolerance_sample": ts or draw()}
+            "faults": list(faults), "gauge_fallbacks": list(gauge_fallbacks), "failures": failures,
+            "warnings": [], "error": "", "simulated_s": simulated_s, "injected_at_s": injected_at_s,
+            "tolerance_sample": ts or draw()}
 
 
 def row(seed, robot=COGIRO, measured=None, planned=None, measured_exit=0, planned_exit=0, measured_error=""):
@@ -134,9 +138,38 @@ class InjectedFaultTest(unittest.TestCase):
     restart = {"node": 3, "at_s": 10.0, "down_s": 2.0}
     gauge = {"node": 5, "kind": "stuck", "at_s": 12.0, "noisy_n": 30.0, "drift_n_per_s": 1.0}
 
-    def run_faults(self, faults, ts, **kw):
-        r = row(1, measured=summary(faults=faults, ts=ts, injected_at_s=10.0, **kw), planned=summary(ts=ts))
+    def run_faults(self, faults, ts, measured_exit=0, **kw):
+        r = row(1, measured=summary(faults=faults, ts=ts, injected_at_s=10.0, **kw), planned=summary(ts=ts),
+                measured_exit=measured_exit)
         return mc.evaluate([r], COGIRO)
+
+    def fallback(self, node=5, time_s=12.055):
+        return {"time_s": time_s, "node": node, "code": "tension_noisy", "detail": 40.0, "in_force_s": time_s + 0.004}
+
+    def test_the_failing_gauges_fallback_is_its_designed_handling(self):
+        ev = self.run_faults([], draw(gauge=self.gauge), measured_exit=3, gauge_fallbacks=[self.fallback()])
+        self.assertTrue(ev.passed, mc.target_table(ev))
+        self.assertEqual(target(ev, "each injected event detected").count, "1/1")
+        self.assertEqual(target(ev, "no degraded run").count, "1/1")
+        self.assertIn("detected (tension_noisy; the cable fell back to planned tension) after 55 ms",
+                      "\n".join(ev.injected))
+
+    def test_a_fallback_of_another_gauge_or_before_the_failure_fails(self):
+        for wrong in (self.fallback(node=4), self.fallback(time_s=11.9)):
+            ev = self.run_faults([], draw(gauge=self.gauge), measured_exit=3, gauge_fallbacks=[wrong])
+            self.assertFalse(target(ev, "no fault except").passed, wrong)
+            self.assertFalse(target(ev, "no degraded run").passed, wrong)
+            self.assertFalse(target(ev, "each injected event detected").passed, wrong)
+            self.assertFalse(ev.passed)
+
+    def test_a_run_degraded_by_anything_else_as_well_fails(self):
+        refused = [{"kind": "calibration_refused", "detail": "no estimate"},
+                   {"kind": "gauge_fallback", "detail": "winch 5: tension_noisy"}]
+        ev = self.run_faults([], draw(gauge=self.gauge), measured_exit=3, gauge_fallbacks=[self.fallback()],
+                             failures=refused)
+        self.assertEqual(target(ev, "each injected event detected").count, "1/1")
+        self.assertFalse(target(ev, "no degraded run").passed)
+        self.assertFalse(ev.passed)
 
     def test_restart_timeout_of_the_restarted_node_is_injected_and_detected(self):
         ev = self.run_faults([{"time_s": 10.028, "node": 3, "code": "feedback_timeout", "winch_code": ""}],

@@ -280,10 +280,10 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
   ExpectMotionAfterDetectionBounded(sum);
 }
 
-TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedByTheCoordinatorOnceBeyondItsLimitAndEveryWinchHolds) {
-  // A drift looks like a load to the winch: only the statics of all eight tensions show it. 200 N/s on
-  // gauge 3 from 1 s is named once the low-passed estimate (1 s lag) passes its limit, which is what the
-  // tolerances allow it at these poses (150 to 230 N: the worst case of every gauge's tolerated errors).
+// A drift looks like a load to the winch: only the statics of all eight tensions show it. 200 N/s on gauge 3
+// from 1 s is named once the low-passed estimate (1 s lag) passes its limit, which is what the tolerances allow
+// it at these poses (150 to 230 N: the worst case of every gauge's tolerated errors).
+Scenario DriftingGauge3() {
   Scenario s = ShortMove();
   SensorFault f;
   f.node = 3;
@@ -292,13 +292,47 @@ TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedByTheCoordinatorOnceBeyondItsLimit
   f.failure.from_ns = 1'000'000'000;
   f.failure.drift_per_s = 200.0;
   s.faults.sensors.push_back(f);
+  return s;
+}
+
+// limit / rate + the filter's lag: (150 .. 230 N) / 200 N/s + 1 s, and one exchange.
+void ExpectNamedWhenBeyondItsLimit(const Summary& sum) {
+  ASSERT_TRUE(sum.detection_latency_s.has_value());
+  EXPECT_GE(*sum.detection_latency_s, 150.0 / 200 + 1.0 - 0.1);
+  EXPECT_LE(*sum.detection_latency_s, 230.0 / 200 + 1.0 + 0.1);
+}
+
+TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedAndItsWinchFallsBackToPlannedTensionTheRunDegraded) {
+  const Summary sum = RunSim(DriftingGauge3(), 3);
+  EXPECT_TRUE(sum.completed);
+  EXPECT_TRUE(sum.faults.empty());
+  ASSERT_EQ(sum.gauge_fallbacks.size(), 1u);
+  const GaugeFallbackRecord& f = sum.gauge_fallbacks.front();
+  EXPECT_EQ(f.node, 3);
+  EXPECT_EQ(f.code, "tension_inconsistent");
+  ExpectNamedWhenBeyondItsLimit(sum);
+  // The write goes out at once and the winch answers in its next cycle: in force by the next exchange.
+  ASSERT_TRUE(f.in_force_s.has_value());
+  EXPECT_GE(*f.in_force_s, f.time_s);
+  EXPECT_LE(*f.in_force_s, f.time_s + kExchangeS + 1e-9);
+  // The plant's cables stay within the robot's bounds while the gauge's drift (380 N by the naming) is in the
+  // correction and while it fades, and every drum ends braked by the trajectory's end.
+  for (int i = 0; i < sum.cable_count; ++i) {
+    EXPECT_GE(sum.tension_min_n[static_cast<std::size_t>(i)], sum.tension_bound_min_n) << "cable " << i + 1;
+    EXPECT_LE(sum.tension_max_n[static_cast<std::size_t>(i)], sum.tension_bound_max_n) << "cable " << i + 1;
+  }
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(sum.final_winch_states[i], 3) << "winch " << i + 1 << " holds";
+}
+
+TEST(SimGaugeCrossCheck, WithoutTheFallbackADriftingGaugeStopsTheRunAndEveryWinchHolds) {
+  Scenario s = DriftingGauge3();
+  s.gauge_fallback = false;
   const Summary sum = RunSim(s, 1);
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, 3);
   EXPECT_EQ(sum.faults.front().code, "tension_inconsistent");
-  // limit / rate + the filter's lag: (150 .. 230 N) / 200 N/s + 1 s, and one exchange.
-  EXPECT_GE(sum.detection_latency_s.value(), 150.0 / 200 + 1.0 - 0.1);
-  EXPECT_LE(sum.detection_latency_s.value(), 230.0 / 200 + 1.0 + 0.1);
+  EXPECT_TRUE(sum.gauge_fallbacks.empty());
+  ExpectNamedWhenBeyondItsLimit(sum);
   ExpectEveryWinchStopped(sum);
   // Without the drift the same run completes: nothing is named on a machine within its tolerances.
   EXPECT_TRUE(RunSim(ShortMove(), 0).completed);

@@ -94,6 +94,12 @@ class WinchController {
   // The EA0 the cable model runs with: config().axial_stiffness_n, except between a write while
   // operational and the exchange cycle that takes it.
   float axial_stiffness_in_force_n() const { return model_.cable.axial_stiffness_n; }
+  // The share of the measured tension error the correction takes (feedback_correction.h's w d + w (1 - d)):
+  // 0 once a fallback to planned tension is in force, and with planned feedback.
+  float feedback_weight_in_force() const {
+    return model_.feedback_use == FeedbackUse::kPlannedTension ? 0.0f
+                                                               : model_.estimator.direct + model_.estimator.filtered;
+  }
   const CycleRecord& last_cycle() const { return record_; }
   const WinchCounters& counters() const { return counters_; }
   const FaultCounters& fault_counters() const { return fault_counters_; }
@@ -114,10 +120,14 @@ class WinchController {
   [[nodiscard]] bool ResetFault();
   void HandleSetpoint(const protocol::WinchSetpoint& setpoint, std::int64_t now_ns);
   void HandleParameterRequest(const protocol::ParameterRequest& request);
-  [[nodiscard]] ParameterAccess AccessFor(ParameterKey key) const;
+  [[nodiscard]] ParameterAccess AccessFor(const protocol::ParameterRequest& request) const;
   [[nodiscard]] ParameterStatus StiffnessWriteAccess() const;
-  void TakeWrittenParameter();
+  [[nodiscard]] ParameterStatus FeedbackUseWriteAccess(float value) const;
+  void TakeWrittenParameter(ParameterKey key);
+  // In the exchange cycle after a write while operational: the EA0, then the fallback, each without a step.
+  void TakeWrittenChange(float planned_n, float error_n);
   void TakeWrittenStiffness(float planned_n, float error_n);
+  void TakeFallback(float error_n);
   [[nodiscard]] bool MatchingForce(float planned_n, float correction_m, float& used_n) const;
   [[nodiscard]] cable::Status Correction(float planned_n, float used_n, float& change_m) const;
   void Supervise(std::int64_t now_ns);
@@ -202,8 +212,10 @@ class WinchController {
     EstimatorState estimator_state;  // reset on entering operational
     float previous_target_length_m = 0.0f;
     bool previous_target_valid = false;
-    bool stiffness_change_pending = false;  // config_'s EA0 written while operational, for the loop to take
-    bool settling = false;                  // a hold put off until the drum is at the low-passed target
+    // Written while operational, for the loop to take at its next exchange cycle (one test there for both):
+    // kStiffnessWritten (config_'s EA0), kFallbackWritten (feedback_use planned).
+    std::uint8_t written_change = 0;
+    bool settling = false;  // a hold put off until the drum is at the low-passed target
   };
   // What the winch sends: the frame buffers, the heartbeat schedule, the sequences, the warnings since the
   // last feedback.

@@ -41,6 +41,12 @@ struct CoordinatorConfig {
   // Each operational winch's fed-back tension noise (coordinator/gauge_noise_monitor.h): above the limit the
   // run stops with tension_noisy on that node.
   GaugeNoiseConfig gauge_noise;
+  // A gauge the noise check or the cross-check names (tension_noisy, tension_inconsistent on one node): true,
+  // its winch is written feedback_use = planned tension and the run goes on without that gauge, degraded
+  // (gauge_fallbacks()); false, or where the winch refuses the write or does not answer it, the run stops
+  // with that fault. From the first fallback on, the cross-check is off (it needs every gauge) and the
+  // noise check leaves the distrusted gauges out.
+  bool fall_back_on_named_gauge = false;
   // The recovery restarts the winches once every one has been back for `recover_settle_ns` and the platform
   // has come to rest (coordinator/rest_check.h); until then they stay in hold. It recovers from one fault: a
   // fault after the rejoin stops the run for good.
@@ -74,6 +80,15 @@ struct FaultEvent {
   protocol::FaultCode code = protocol::FaultCode::kNone;        // what the coordinator concluded
   protocol::FaultCode winch_code = protocol::FaultCode::kNone;  // what the winch reported, if it did
   float detail = 0.0f;
+};
+
+// A gauge the coordinator stopped trusting, and its winch's fallback to planned tension.
+struct GaugeFallback {
+  std::int64_t time_ns = 0;  // named
+  int node = 0;
+  protocol::FaultCode code = protocol::FaultCode::kNone;  // why: tension_noisy or tension_inconsistent
+  float detail = 0.0f;                                    // the fault's detail: the noise RMS, the estimated error
+  std::int64_t in_force_ns = -1;                          // the winch answered the write ok (-1: not yet)
 };
 
 // What a winch last told the coordinator.
@@ -137,6 +152,9 @@ class CoordinatorNode {
   // Streaming setpoints (running, or holding in place after a recovery).
   bool streaming() const { return phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered; }
   const std::vector<FaultEvent>& faults() const { return faults_; }
+  const std::vector<GaugeFallback>& gauge_fallbacks() const { return fallbacks_; }
+  // The gauge of `node` is no longer used: named and fallen back (or falling back) to planned tension.
+  bool gauge_distrusted(int node) const { return distrusted_[static_cast<std::size_t>(node - 1)]; }
   const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
   // The L0 commanded for `node` at the newest exchange (what the real-time coordinator logs beside the fed-back one).
   float commanded_length_m(int node) const { return commanded_now_m_[static_cast<std::size_t>(node - 1)]; }
@@ -154,6 +172,10 @@ class CoordinatorNode {
   void CheckTimeouts(std::int64_t now_ns);
   void Exchange(std::int64_t now_ns);
   void CheckGauges(std::int64_t now_ns, double trajectory_time_s);
+  // A gauge named by the noise check or the cross-check: the fallback, or the fault.
+  void NameGauge(std::int64_t now_ns, int node, protocol::FaultCode code, float detail);
+  // Sends each fallback's write until its winch answers it; a refusal or no answer raises the fault.
+  void ServeFallbacks(std::int64_t now_ns);
   void SendHeartbeat();
   void SendStateCommand(protocol::StateCommandCode code, std::uint8_t node);
   // After the recovery's start command: asks again those winches not yet operational, then names one.
@@ -179,6 +201,9 @@ class CoordinatorNode {
   std::array<WinchView, kMaxWinches> winches_{};
   std::array<GaugeNoiseMonitor, kMaxWinches> gauge_noise_{};
   ParameterWriter<kMaxWinches> parameters_;
+  ParameterWriter<kMaxWinches> fallback_writes_;  // apart: a fallback never replaces another write
+  std::vector<GaugeFallback> fallbacks_;
+  std::array<bool, kMaxWinches> distrusted_{};
   GaugeCheck gauge_check_;
   std::array<float, kMaxWinches> commanded_now_m_{};   // target of the current instant
   std::array<float, kMaxWinches> commanded_lead_m_{};  // last sent (for t + lead)

@@ -117,6 +117,9 @@ struct Scenario {
   // The gauges cross-checked through the platform's statics (coordinator/gauge_residual_monitor.h) where
   // measured tensions are used; false: not.
   bool gauge_cross_check = true;
+  // A gauge the coordinator names (noisy, or inconsistent with the others) falls back to planned tension on
+  // its winch and the run goes on, degraded (cdpr_sim's exit 3); false: the run stops in hold on it.
+  bool gauge_fallback = true;
   PlantSensorSpecs sensors;
   // "stiffness_calibration": {"duration_s", "ramp_s", and the estimator's parameters}: with blend or measured
   // feedback the coordinator fits EA0 to the winches' feedback over the start hold and plans with the

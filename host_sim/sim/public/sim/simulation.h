@@ -37,6 +37,15 @@ struct FaultRecord {
   double detail = 0;
 };
 
+// A gauge the coordinator named and its winch's fallback to planned tension (coordinator_node.h).
+struct GaugeFallbackRecord {
+  double time_s = 0;  // named
+  int node = 0;
+  std::string code;                  // why: tension_noisy or tension_inconsistent
+  double detail = 0;                 // the noise RMS or the estimated error (N)
+  std::optional<double> in_force_s;  // the winch took it (empty: it never answered; the run then faulted)
+};
+
 // The rest after the last move from which the residual motion is measured.
 inline constexpr double kRestAfterMoveS = 3.0;
 
@@ -88,8 +97,9 @@ struct Summary {
   std::uint64_t deadline_misses = 0;
   std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
+  std::vector<GaugeFallbackRecord> gauge_fallbacks;  // a run with any is degraded (RunSimulation's 3)
   std::optional<double> injected_at_s;               // the first injected fault (empty: none)
-  std::optional<double> detection_latency_s;         // first fault reported - injected (empty: not detected)
+  std::optional<double> detection_latency_s;         // first fault or gauge fallback - injected (empty: not detected)
   std::optional<double> motion_after_detection_mm;   // max |Pc(t) - Pc(detection)| afterwards (empty: no fault)
   std::optional<double> first_hold_latency_s;        // injected -> the first winch in hold or fault
   std::optional<double> all_hold_latency_s;          // injected -> every live winch in hold or fault
@@ -115,7 +125,8 @@ struct Summary {
 };
 
 // 0: completed without faults; 1: faults (the summary says which); 2: the run could not be set up or went
-// wrong (error says why); 3: completed without faults but degraded (calibration_refused says why).
+// wrong (error says why); 3: completed without faults but degraded (calibration_refused,
+// stiffness_write_refusals or gauge_fallbacks say why).
 int RunSimulation(const Scenario& scenario, const RunOptions& options, Summary* summary);
 
 std::string SummaryText(const Summary& s);
