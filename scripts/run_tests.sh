@@ -54,7 +54,7 @@ else
   ctest --preset host-asan 2>&1 | tee "$ctest_log"
 fi
 /usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host-asan
-step "format: the C++ sources as .clang-format says (scripts/check_format.sh, ~10 s)"
+step "format: the C++ sources as .clang-format says (scripts/check_format.sh, ~2 s)"
 ./scripts/check_format.sh
 step "static analysis: clang-tidy and cppcheck over the project's code"
 ./scripts/static_analysis.sh build/host

@@ -44,14 +44,22 @@ echo "== clang-tidy on ${#product[@]} product files (every check) and ${#tests[@
 # Header filter: this checkout, whatever its path.
 header_filter="^$(pwd)/(firmware|hal|host_sim|tests)/"
 log="$build/clang-tidy.log"
-tidy() {
-  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --header-filter="$header_filter" \
-      --extra-arg-before=-idirafter/usr/lib/gcc/x86_64-linux-gnu/12/include "$@"
+# One file per clang-tidy, all in one pool of $jobs: a test file's checks are .clang-tidy's with
+# clang-analyzer-* removed. Product files first, the largest first within each list (the analyzer's time grows
+# with a file's code), so the pool does not end on one long file while the other slot idles.
+tidy_one() {
+  local kind=$1 file=$2
+  local checks=()
+  [ "$kind" = test ] && checks=('--checks=-clang-analyzer-*')
+  clang-tidy -p "$build" --quiet --header-filter="$header_filter" \
+      --extra-arg-before=-idirafter/usr/lib/gcc/x86_64-linux-gnu/12/include "${checks[@]}" "$file"
 }
+export -f tidy_one
+export build header_filter
+by_size() { [ $# -eq 0 ] || ls -S "$@"; }
 : >"$log"
-# One xargs pool per list; the test list's checks are .clang-tidy's with clang-analyzer-* removed.
-{ [ ${#product[@]} -eq 0 ] || printf '%s\n' "${product[@]}" | tidy; } >>"$log" 2>&1 || true
-{ [ ${#tests[@]} -eq 0 ] || printf '%s\n' "${tests[@]}" | tidy '--checks=-clang-analyzer-*'; } >>"$log" 2>&1 || true
+{ by_size "${product[@]}" | sed 's/^/product /'; by_size "${tests[@]}" | sed 's/^/test /'; } |
+  xargs -P "$jobs" -L 1 bash -c 'tidy_one "$1" "$2"' _ >>"$log" 2>&1 || true
 # A finding counts when it is located in project code, or has no location (a file clang-tidy could not
 # compile). Findings located in system headers (Eigen) are shown but not counted; .clang-tidy says why.
 project_findings=$(grep -E "^($(pwd)/(firmware|hal|host_sim|tests)/[^:]+:[0-9]+:[0-9]+: |error: )" "$log" |
@@ -71,7 +79,7 @@ echo "clang-tidy: no findings"
 # The one suppression: the controller reads a cable::CableEvaluation only when Evaluate returned kOk, which
 # writes every member; it is deliberately not zeroed every cycle (docs/reliability.md).
 echo "== cppcheck"
-cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
+cppcheck --quiet -j "$jobs" --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
   --std=c++17 --language=c++ --library=googletest \
   -I firmware/cable/public -I firmware/cable_fixed/public -I firmware/fixed_point/public -I hal/public \
   --suppress=missingIncludeSystem --suppress=unmatchedSuppression \

@@ -67,7 +67,8 @@ constexpr const char* kMoreHelp =
                          protocol's 7.5 exchanges; a machine whose scheduler stalls longer needs more)
   --quiet                no progress line
 exit codes: 0 completed without faults; 1 faults, or stopped before the end (the summary says which);
-  2 bad arguments, a refused trajectory or bus, a winch missing or a parameter mismatch before motion
+  2 bad arguments, a refused trajectory or bus, a winch missing or a parameter mismatch before motion;
+  3 completed without faults but degraded: a gauge the coordinator named fell back to planned tension
 )";
 
 int Usage(const std::string& message) {
@@ -485,6 +486,7 @@ int main(int argc, char** argv) {
     r.detail = static_cast<double>(f.detail);
     summary.faults.push_back(r);
   }
+  summary.gauge_fallbacks = cdpr::sim::GaugeFallbackRecordsOf(node);
   for (int i = 0; i < m; ++i) {
     const cdpr::coordinator::WinchView& w = node.winch(i + 1);
     summary.final_winch_states.push_back(w.heard ? static_cast<int>(w.state) : -1);
@@ -526,5 +528,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cdpr_coordinator: %s\n", summary.error.c_str());
     return 1;
   }
-  return summary.completed && summary.faults.empty() ? 0 : 1;
+  if (!summary.completed || !summary.faults.empty()) return 1;
+  return summary.gauge_fallbacks.empty() ? 0 : 3;
 }

@@ -163,4 +163,18 @@ PlantConfig PlantConfigOf(const Scenario& s, const robot::RobotModel& robot, con
   return config;
 }
 
+std::vector<GaugeFallbackRecord> GaugeFallbackRecordsOf(const coordinator::CoordinatorNode& node) {
+  std::vector<GaugeFallbackRecord> records;
+  for (const coordinator::GaugeFallback& f : node.gauge_fallbacks()) {
+    GaugeFallbackRecord r;
+    r.time_s = static_cast<double>(f.time_ns) * 1e-9;
+    r.node = f.node;
+    r.code = protocol::Name(f.code);
+    r.detail = static_cast<double>(f.detail);
+    if (f.in_force_ns >= 0) r.in_force_s = static_cast<double>(f.in_force_ns) * 1e-9;
+    records.push_back(r);
+  }
+  return records;
+}
+
 }  // namespace cdpr::sim

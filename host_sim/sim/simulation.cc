@@ -633,15 +633,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     const std::vector<coordinator::FaultEvent>& more = self_calibration_->second()->faults();
     faults.insert(faults.end(), more.begin(), more.end());
   }
-  for (const coordinator::GaugeFallback& f : coordinator_->gauge_fallbacks()) {
-    GaugeFallbackRecord r;
-    r.time_s = static_cast<double>(f.time_ns) * 1e-9;
-    r.node = f.node;
-    r.code = protocol::Name(f.code);
-    r.detail = static_cast<double>(f.detail);
-    if (f.in_force_ns >= 0) r.in_force_s = static_cast<double>(f.in_force_ns) * 1e-9;
-    sum_.gauge_fallbacks.push_back(r);
-  }
+  sum_.gauge_fallbacks = GaugeFallbackRecordsOf(*coordinator_);
   for (const coordinator::FaultEvent& f : faults) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "coordinator/coordinator_node.h"
 #include "coordinator/gauge_residual_monitor.h"
@@ -15,6 +16,7 @@
 #include "robot/robot_model.h"
 #include "sim/plant.h"
 #include "sim/scenario.h"
+#include "sim/simulation.h"
 #include "sim/tolerance_envelope.h"
 #include "winch/config.h"
 
@@ -28,6 +30,9 @@ struct Motion {
 };
 
 bool BuildMotion(const Scenario& scenario, const robot::RobotModel& robot, Motion* out, std::string* error);
+
+// The coordinator's gauge fallbacks as the summary records them (a run with any is degraded).
+std::vector<GaugeFallbackRecord> GaugeFallbackRecordsOf(const coordinator::CoordinatorNode& node);
 
 // The setpoint stream the coordinator runs for `scenario` with the winches' shared configuration.
 coordinator::SetpointStreamConfig StreamConfigOf(const Scenario& scenario, const winch::WinchConfig& shared);
