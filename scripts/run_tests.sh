@@ -43,16 +43,17 @@ step "firmware budgets: largest frame, static stack bound, .data + .bss of every
 ./tests/hardening/firmware_budgets.sh build/cortex-m4f
 step "fuzz: bounded libFuzzer runs (clang, ASan + UBSan)"
 cmake --workflow --preset fuzz
-step "host-asan: the whole host suite under AddressSanitizer + UndefinedBehaviorSanitizer"
-# CDPR_ASAN_EXCLUDE=<ctest regex> leaves tests out of this step (say the simulator's end-to-end runs, about
-# 430 s of test time under ASan, when iterating locally); CI runs all of them.
+step "host-asan: the host suite under AddressSanitizer + UndefinedBehaviorSanitizer (one accuracy run left out)"
+# One test is left out here (it runs in the host step): the 60-pose self-calibration on the committed seed,
+# an accuracy figure whose 219 s under the sanitizers were half this step's test time; its code path (an
+# accepted calibration, written to every winch, the second run) runs here in
+# SelfCalibrationRun.AShortCalibrationIsAcceptedAndEveryWinchTakesIt. CDPR_ASAN_EXCLUDE=<ctest regex> leaves
+# more out when iterating locally.
+asan_exclude='^SelfCalibrationRun\.CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinches$'
+if [ -n "${CDPR_ASAN_EXCLUDE:-}" ]; then asan_exclude="$asan_exclude|$CDPR_ASAN_EXCLUDE"; fi
 cmake --preset host-asan
 cmake --build --preset host-asan
-if [ -n "${CDPR_ASAN_EXCLUDE:-}" ]; then
-  ctest --preset host-asan -E "$CDPR_ASAN_EXCLUDE" 2>&1 | tee "$ctest_log"
-else
-  ctest --preset host-asan 2>&1 | tee "$ctest_log"
-fi
+ctest --preset host-asan -E "$asan_exclude" 2>&1 | tee "$ctest_log"
 /usr/bin/python3 scripts/skip_reasons.py "$ctest_log" build/host-asan
 step "format: the C++ sources as .clang-format says (scripts/check_format.sh, ~2 s)"
 ./scripts/check_format.sh

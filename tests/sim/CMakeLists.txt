@@ -66,7 +66,8 @@ set_tests_properties(sim_robustness_montecarlo_one_sample PROPERTIES TIMEOUT 300
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;CDPR_SIM=$<TARGET_FILE:cdpr_sim>")
 
 # The self-calibration run over CAN (docs/calibration.md): the built-in cogiro-self-calibration (about 25 s
-# in-process, 190 s under the sanitizers), the refusal of too few poses, the key's bad values.
+# in-process, 219 s under the sanitizers, which run the short one in its place: scripts/run_tests.sh), the
+# short 12-pose one, the refusal of too few poses, the key's bad values.
 cdpr_add_gtest(sim_self_calibration_test SOURCES self_calibration_run_test.cc LIBS cdpr_sim_lib COST 200)
 target_compile_definitions(sim_self_calibration_test PRIVATE
   CDPR_SIM_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

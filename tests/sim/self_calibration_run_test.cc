@@ -1,7 +1,7 @@
 // The self-calibration run over CAN (sim/self_calibration_run.h, scenario cogiro-self-calibration): on the
 // committed seed it meets the targets against the plant's truth, its parameters reach the winches and
-// its corrected robot file loads; too few poses are refused with the solver's reason and exit 3; the
-// scenario key's bad values are refused naming them.
+// its corrected robot file loads; a short run takes the same path; too few poses are refused with the solver's
+// reason and exit 3; the scenario key's bad values are refused naming them.
 #include "sim/self_calibration_run.h"
 
 #include <gtest/gtest.h>
@@ -32,18 +32,51 @@ json RunAndSummarize(const Scenario& s, const std::string& out_dir, int expected
   return json::parse(SummaryJson(*sum));
 }
 
-TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinches) {
-  const std::string out = testing::TempDir() + "/self_calibration_run";
+// A run of `s` into a fresh `out`, completed without faults, its calibration accepted from `poses` holds and
+// verified at `held_out` poses: the summary's calibration object.
+json RunAccepted(const Scenario& s, const std::string& out, int poses, int held_out) {
   std::filesystem::remove_all(out);
   Summary sum;
-  const json j = RunAndSummarize(test_support::LoadBuiltInScenarioOrFail("cogiro-self-calibration"), out, 0, &sum);
+  const json j = RunAndSummarize(s, out, 0, &sum);
   EXPECT_TRUE(sum.completed);
   EXPECT_TRUE(j.at("faults").empty());
   const json& c = j.at("calibration");
-  ASSERT_EQ(c.at("status"), "ok") << c.dump(1);
-  EXPECT_EQ(c.at("poses"), 60);
-  EXPECT_EQ(c.at("holds_used"), 60);
-  EXPECT_EQ(c.at("held_out_poses"), 20);
+  EXPECT_EQ(c.at("status"), "ok") << c.dump(1);
+  EXPECT_EQ(c.at("poses"), poses);
+  EXPECT_EQ(c.at("holds_used"), poses);
+  EXPECT_EQ(c.at("held_out_poses"), held_out);
+  return c;
+}
+
+// Each winch answered every write with the value asked now in force (a float on the bus): its length at zero
+// count, its EA0 and, the scenario solving the gauges' offsets and gains, its gauges' calibration; the
+// corrected robot file in `out` (the format of host_sim/data) holds what each winch took.
+void ExpectEveryWinchTookTheCalibration(const json& c, const std::string& out) {
+  EXPECT_EQ(c.at("parameters_written"), 40);
+  EXPECT_TRUE(c.at("write_refusals").empty());
+  ASSERT_EQ(c.at("winch_parameters").size(), 8u);
+  robot::RobotModel calibrated;
+  std::string error;
+  ASSERT_EQ(robot::LoadRobotModel(out + "/calibrated_robot.json", &calibrated, &error), robot::Status::kOk) << error;
+  ASSERT_EQ(calibrated.cable_count, 8);
+  for (const json& w : c.at("winch_parameters")) {
+    const int i = w.at("node").get<int>() - 1;
+    for (const char* key : {"length_at_zero_count_m", "cable_axial_stiffness_n", "tension_offset_n", "slope_offset_rad",
+                            "tension_gain_error"}) {
+      EXPECT_EQ(w.at(key).at("in_force"), w.at(key).at("asked")) << "winch " << i + 1 << " " << key;
+    }
+    EXPECT_NEAR(w.at("tension_offset_n").at("in_force").get<double>(), calibrated.tension_offset_n(i), 1e-5);
+    EXPECT_NEAR(w.at("tension_gain_error").at("in_force").get<double>(), calibrated.tension_gain_error(i), 1e-8);
+    EXPECT_NEAR(w.at("slope_offset_rad").at("in_force").get<double>(), calibrated.slope_offset_rad(i), 1e-9);
+    const double ea_n = w.at("cable_axial_stiffness_n").at("in_force").get<double>();
+    EXPECT_NEAR(ea_n, calibrated.AxialStiffnessN(i), 1e-6 * ea_n) << "winch " << i + 1;  // float's 6e-8, rounded
+  }
+}
+
+TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinches) {
+  const std::string out = testing::TempDir() + "/self_calibration_run";
+  const json c = RunAccepted(test_support::LoadBuiltInScenarioOrFail("cogiro-self-calibration"), out, 60, 20);
+  ASSERT_EQ(c.at("status"), "ok");
   // 3.5 s of each 4 s hold at the 250 Hz exchange: 875 feedback frames from every winch.
   EXPECT_GE(c.at("feedback_samples_per_hold_min"), 870);
   // The noise model of the fit is the run's: chi-square per degree of freedom within +-0.2 of 1, which for
@@ -70,29 +103,18 @@ TEST(SelfCalibrationRun, CogiroMeetsTheTargetsOnTheCommittedSeedAndWritesTheWinc
   EXPECT_GT(c.at("straight_cable_verification_dX_max_mm").get<double>(),
             c.at("verification_dX_max_mm_after").get<double>());
 
-  // Each winch answered every write with the value asked now in force (a float on the bus): its length at zero
-  // count, its EA0 and, the scenario solving the gauges' offsets and gains, its gauges' calibration.
-  EXPECT_EQ(c.at("parameters_written"), 40);
-  EXPECT_TRUE(c.at("write_refusals").empty());
-  ASSERT_EQ(c.at("winch_parameters").size(), 8u);
-  // The corrected robot file: the format of host_sim/data, its EA0 the one each winch took.
-  robot::RobotModel calibrated;
-  std::string error;
-  ASSERT_EQ(robot::LoadRobotModel(out + "/calibrated_robot.json", &calibrated, &error), robot::Status::kOk) << error;
-  ASSERT_EQ(calibrated.cable_count, 8);
-  for (const json& w : c.at("winch_parameters")) {
-    const int i = w.at("node").get<int>() - 1;
-    for (const char* key : {"length_at_zero_count_m", "cable_axial_stiffness_n", "tension_offset_n", "slope_offset_rad",
-                            "tension_gain_error"}) {
-      EXPECT_EQ(w.at(key).at("in_force"), w.at(key).at("asked")) << "winch " << i + 1 << " " << key;
-    }
-    // The gauges' calibration the winch took is the corrected file's (as floats on the bus).
-    EXPECT_NEAR(w.at("tension_offset_n").at("in_force").get<double>(), calibrated.tension_offset_n(i), 1e-5);
-    EXPECT_NEAR(w.at("tension_gain_error").at("in_force").get<double>(), calibrated.tension_gain_error(i), 1e-8);
-    EXPECT_NEAR(w.at("slope_offset_rad").at("in_force").get<double>(), calibrated.slope_offset_rad(i), 1e-9);
-    const double ea_n = w.at("cable_axial_stiffness_n").at("in_force").get<double>();
-    EXPECT_NEAR(ea_n, calibrated.AxialStiffnessN(i), 1e-6 * ea_n) << "winch " << i + 1;  // float's 6e-8, rounded
-  }
+  ExpectEveryWinchTookTheCalibration(c, out);
+}
+
+// The same path at a twentieth of the cost (tests/sim/scenarios/self-calibration-short.json): accepted, written,
+// the second coordinator run to its end. The sanitizer step runs this one instead of the 60-pose run above.
+TEST(SelfCalibrationRun, AShortCalibrationIsAcceptedAndEveryWinchTakesIt) {
+  const std::string out = testing::TempDir() + "/self_calibration_short";
+  const json c = RunAccepted(
+      test_support::LoadScenarioOrFail(std::string(CDPR_SIM_TEST_SCENARIO_DIR) + "/self-calibration-short.json"), out,
+      12, 2);
+  ASSERT_EQ(c.at("status"), "ok");
+  ExpectEveryWinchTookTheCalibration(c, out);
 }
 
 TEST(SelfCalibrationRun, TooFewPosesAreRefusedWithTheSolversReasonAndNothingIsWritten) {
