@@ -117,7 +117,7 @@ TEST(ScenarioLoader, EveryBuiltInAndTestScenarioLoads) {
       EXPECT_EQ(CheckRunDuration(s, duration_s), "") << entry.path();
     }
   }
-  EXPECT_EQ(count, 19);  // 13 built-in, 6 test scenarios
+  EXPECT_EQ(count, 20);  // 13 built-in, 7 test scenarios
 }
 
 TEST(ScenarioLoader, UnknownTopLevelKeysAreRefusedWithTheNearestKnownOne) {
