@@ -240,7 +240,7 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         if (f.state == WinchState::kOperational) rejoin_pending_[static_cast<std::size_t>(m.node - 1)] = false;
         GaugeNoiseMonitor& noise = gauge_noise_[static_cast<std::size_t>(m.node - 1)];
         bool noisy = false;
-        if (f.state == WinchState::kOperational && !distrusted_[static_cast<std::size_t>(m.node - 1)]) {
+        if (f.state == WinchState::kOperational && !gauge_distrusted(m.node)) {
           noisy = noise.Update(f.tension_n);
         } else {
           noise.Reset();  // only an operational winch's readings are one series (a restarted winch: a new one)
@@ -401,13 +401,11 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
 }
 
 void CoordinatorNode::NameGauge(std::int64_t now_ns, int node, FaultCode code, float detail) {
-  const std::size_t c = static_cast<std::size_t>(node - 1);
   if (!config_.fall_back_on_named_gauge) {
     RaiseFault(now_ns, node, code, FaultCode::kNone, detail);
     return;
   }
-  if (distrusted_[c]) return;
-  distrusted_[c] = true;
+  if (gauge_distrusted(node)) return;
   GaugeFallback f;
   f.time_ns = now_ns;
   f.node = node;

@@ -154,7 +154,12 @@ class CoordinatorNode {
   const std::vector<FaultEvent>& faults() const { return faults_; }
   const std::vector<GaugeFallback>& gauge_fallbacks() const { return fallbacks_; }
   // The gauge of `node` is no longer used: named and fallen back (or falling back) to planned tension.
-  bool gauge_distrusted(int node) const { return distrusted_[static_cast<std::size_t>(node - 1)]; }
+  bool gauge_distrusted(int node) const {
+    for (const GaugeFallback& f : fallbacks_) {
+      if (f.node == node) return true;
+    }
+    return false;
+  }
   const WinchView& winch(int node) const { return winches_[static_cast<std::size_t>(node - 1)]; }
   // The L0 commanded for `node` at the newest exchange (what the real-time coordinator logs beside the fed-back one).
   float commanded_length_m(int node) const { return commanded_now_m_[static_cast<std::size_t>(node - 1)]; }
@@ -202,8 +207,7 @@ class CoordinatorNode {
   std::array<GaugeNoiseMonitor, kMaxWinches> gauge_noise_{};
   ParameterWriter<kMaxWinches> parameters_;
   ParameterWriter<kMaxWinches> fallback_writes_;  // apart: a fallback never replaces another write
-  std::vector<GaugeFallback> fallbacks_;
-  std::array<bool, kMaxWinches> distrusted_{};
+  std::vector<GaugeFallback> fallbacks_;          // at most one per node
   GaugeCheck gauge_check_;
   std::array<float, kMaxWinches> commanded_now_m_{};   // target of the current instant
   std::array<float, kMaxWinches> commanded_lead_m_{};  // last sent (for t + lead)
