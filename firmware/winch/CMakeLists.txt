@@ -22,6 +22,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       winch_controller_edges_test.cc
       winch_controller_test.cc
       winch_fallback_write_test.cc
+      winch_gauge_loss_test.cc
       winch_hold_settle_test.cc
       winch_stiffness_write_test.cc
       winch_stop_latch_test.cc

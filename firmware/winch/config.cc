@@ -49,6 +49,7 @@ constexpr ParameterSpec kTable[] = {
     {K::kFeedbackBandwidthHz, &WinchConfig::feedback_bandwidth_hz, 0.001f, 1000.0f, false},
     {K::kFeedbackDirectShare, &WinchConfig::feedback_direct_share, 0.0f, 1.0f, false},
     {K::kFeedbackDampingGain, &WinchConfig::feedback_damping_gain, 0.0f, 10.0f, false},
+    {K::kGaugeLossFallback, &WinchConfig::gauge_loss_fallback, 0.0f, 1.0f, true},
     {K::kNuLimit, &WinchConfig::nu_limit, 1e-6f, 50.0f, false},
     {K::kEtaLimit, &WinchConfig::eta_limit, 1e-6f, 1.0f, false},
 };

@@ -30,8 +30,8 @@ class SensorFrontEndTest : public ::testing::Test {
     tension_.Set(1000.0f);
     slope_.Set(-0.3f);
   }
-  SensorFault Read(std::int64_t now_ns, bool relied_on = false) {
-    return front_end_.Read(CableSensors{encoder_, tension_, slope_}, now_ns, relied_on, config_, record_);
+  SensorFault Read(std::int64_t now_ns, bool relied_on = false, bool tension_lost = false) {
+    return front_end_.Read(CableSensors{encoder_, tension_, slope_}, now_ns, relied_on, tension_lost, config_, record_);
   }
   void ExpectFault(const SensorFault& fault, FaultCode code) {
     EXPECT_EQ(fault.code, code) << protocol::Name(fault.code);
@@ -156,8 +156,8 @@ TEST_F(SensorFrontEndTest, NoSampleYetIsInvalidWithoutAFault) {
   hal::testing::FakeTensionSensor silent;
   SensorFrontEnd front_end;
   front_end.Configure(config_, kTimeoutNs);
-  const SensorFault fault =
-      front_end.Read(CableSensors{encoder_, silent, slope_}, kMs, /*relied_on=*/false, config_, record_);
+  const SensorFault fault = front_end.Read(CableSensors{encoder_, silent, slope_}, kMs, /*relied_on=*/false,
+                                           /*tension_lost=*/false, config_, record_);
   EXPECT_EQ(fault.code, FaultCode::kNone);
   EXPECT_FALSE(record_.measurements_valid);
 }
@@ -173,6 +173,15 @@ TEST_F(SensorFrontEndTest, ASensorWithNothingNewGoesStaleOnlyPastItsTimeoutWhile
   const SensorFault fault = Read(kMs + kTimeoutNs + 1, true);
   ExpectFault(fault, FaultCode::kTensionSensorStale);
   EXPECT_FLOAT_EQ(fault.detail, 5.000001e-3f);  // the age in s: 5 ms + 1 ns
+}
+
+TEST_F(SensorFrontEndTest, ALostGaugesSilenceIsInvalidWithoutAFaultAndTheSlopesIsStillNamed) {
+  ASSERT_EQ(Read(kMs, true).code, FaultCode::kNone);
+  tension_.SetResult(hal::Status::kUnavailable);
+  EXPECT_EQ(Read(kMs + kTimeoutNs + 1, true, true).code, FaultCode::kNone);
+  EXPECT_FALSE(record_.measurements_valid);
+  slope_.SetResult(hal::Status::kUnavailable);  // its last sample at kMs + kTimeoutNs + 1
+  ExpectFault(Read(kMs + 2 * kTimeoutNs + 2, true, true), FaultCode::kSlopeSensorStale);
 }
 
 TEST_F(SensorFrontEndTest, ASlopeSensorWithNothingNewGoesStaleToo) {

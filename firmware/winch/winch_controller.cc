@@ -100,6 +100,7 @@ void WinchController::Step(const hal::Tick& tick) {
 }
 
 [[gnu::noinline]] void WinchController::Boot(std::int64_t now_ns) {
+  status_.tension_gauge_lost = false;
   ParameterKey bad_key = ParameterKey::kNone;
   const bool storage_ok = parameters_.Load(config_, bad_key);
   const bool config_ok =
@@ -146,8 +147,8 @@ void WinchController::Step(const hal::Tick& tick) {
 
 void WinchController::Measure(std::int64_t now_ns) {
   const bool relied_on = status_.state == WinchState::kOperational || status_.state == WinchState::kHold;
-  const SensorFault fault =
-      sensors_.Read(CableSensors{hal_.encoder, hal_.tension, hal_.slope}, now_ns, relied_on, config_, record_);
+  const SensorFault fault = sensors_.Read(CableSensors{hal_.encoder, hal_.tension, hal_.slope}, now_ns, relied_on,
+                                          status_.tension_gauge_lost, config_, record_);
   if (fault.code != FaultCode::kNone) Raise(fault.code, fault.detail);
   SensorFrontEnd::EstimateCable(model_.cable, record_);
 }
@@ -211,9 +212,10 @@ void WinchController::HandleStateCommand(const protocol::StateCommand& command) 
   bool applied = false;
   switch (to) {
     case WinchState::kOperational:
-      // Starting needs this cycle's measurements (to resynchronise to), a live coordinator, and the bus.
-      if (record_.measurements_valid && bus_.state != hal::CanBusState::kBusOff && link_.last_heartbeat_ns != 0 &&
-          now_ns - link_.last_heartbeat_ns <= timing_.heartbeat_timeout_ns) {
+      // Starting needs this cycle's measurements (to resynchronise to), a live coordinator, and the bus. With
+      // the gauge lost they are invalid for its silence alone: any other sensor's fault has stopped the winch.
+      if ((record_.measurements_valid || status_.tension_gauge_lost) && bus_.state != hal::CanBusState::kBusOff &&
+          link_.last_heartbeat_ns != 0 && now_ns - link_.last_heartbeat_ns <= timing_.heartbeat_timeout_ns) {
         EnterOperational(now_ns);
         applied = true;
       }
@@ -336,6 +338,8 @@ void WinchController::HandleParameterRequest(const protocol::ParameterRequest& r
 ParameterStatus WinchController::StiffnessWriteAccess() const {
   if (status_.state == WinchState::kHold) return ParameterStatus::kOk;
   if (status_.state != WinchState::kOperational) return ParameterStatus::kWrongState;
+  // Without its gauge the winch is on planned tension: the EA0 enters no commanded length.
+  if (status_.tension_gauge_lost) return ParameterStatus::kOk;
   const bool model_valid = record_.measurements_valid && record_.estimate_valid && ModelValidSinceFeedback();
   return model_valid ? ParameterStatus::kOk : ParameterStatus::kModelInvalid;
 }
@@ -387,8 +391,9 @@ void WinchController::Supervise(std::int64_t now_ns) {
     Raise(FaultCode::kOverTension, record_.tension_n);
   } else if (record_.measurements_valid && !record_.estimate_valid) {
     Raise(FaultCode::kInvalidModelInput, static_cast<float>(static_cast<int>(record_.model_status)));
-  } else if (record_.measurements_valid &&
-             (record_.measured_length_m < config_.length_min_m || record_.measured_length_m > config_.length_max_m)) {
+  } else if (record_.measured_length_m < config_.length_min_m || record_.measured_length_m > config_.length_max_m) {
+    // Operational, the length is this cycle's reading (a failed encoder read faulted the winch in Measure),
+    // also while a lost gauge leaves the measurements invalid.
     Raise(FaultCode::kEncoderFault, record_.measured_length_m);
   }
 }
@@ -766,6 +771,7 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 }
 
 [[gnu::noinline, gnu::cold]] void WinchController::Raise(FaultCode code, float detail) {
+  if (code == FaultCode::kTensionSensorStale && GoOnWithoutGauge(detail)) return;
   // No transition (a hold fault when already stopped, anything in fault): the first cause stays reported.
   const StateEvent event = EventOf(code);
   const WinchState to = NextState(status_.state, event);
@@ -774,6 +780,23 @@ void WinchController::EnterFault(FaultCode code, float detail) {
   } else if (to == WinchState::kFault) {
     EnterFault(code, detail);
   }
+}
+
+// A tension gauge that stopped delivering, where the configuration says to go on (gauge_loss_fallback 1):
+// operational or in hold, the winch takes planned tension as the coordinator's written fallback does (config_
+// at once; with the correction in force, at the next exchange cycle without a step), reports
+// tension_gauge_lost once (detail: how long the gauge has been silent), and from then on a silent gauge is no
+// fault until the node restarts. Its slack and over-tension checks have no reading to check: the coordinator
+// that set the key watches that cable's tension through the statics.
+bool WinchController::GoOnWithoutGauge(float stale_s) {
+  if (config_.gauge_loss_fallback == 0.0f) return false;
+  if (status_.state != WinchState::kOperational && status_.state != WinchState::kHold) return false;
+  status_.tension_gauge_lost = true;
+  config_.feedback_use = FeedbackUse::kPlannedTension;
+  TakeWrittenParameter(ParameterKey::kFeedbackUse);
+  fault_counters_.Count(FaultCode::kTensionGaugeLost);
+  ReportFault(FaultCode::kTensionGaugeLost, true, stale_s);
+  return true;
 }
 
 void WinchController::ReportFault(FaultCode code, bool active, float detail) {

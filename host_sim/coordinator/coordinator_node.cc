@@ -263,7 +263,11 @@ void CoordinatorNode::Receive(std::int64_t now_ns) {
         break;
       case protocol::MessageKind::kFaultReport: {
         const protocol::FaultReport& r = m.as.fault_report;
-        if (r.active) {
+        if (r.active && r.fault_code == FaultCode::kTensionGaugeLost &&
+            (phase_ == CoordinatorPhase::kRunning || phase_ == CoordinatorPhase::kRecovered)) {
+          // The winch went on with planned tension by itself; the write confirms it (and a refusal stops).
+          NameGauge(now_ns, m.node, FaultCode::kTensionGaugeLost, r.detail);
+        } else if (r.active) {
           w.fault_code = r.fault_code;
           if (watching || phase_ == CoordinatorPhase::kStarting) {
             RaiseFault(now_ns, m.node, FaultCode::kWinchFault, r.fault_code, r.detail);
@@ -384,7 +388,12 @@ void CoordinatorNode::SendStateCommand(protocol::StateCommandCode code, std::uin
 }
 
 void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s) {
-  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || !fallbacks_.empty()) return;
+  // After a fallback the check names nothing (it needs every gauge); a lost gauge's cable is still watched.
+  int lost_node = 0;
+  for (const GaugeFallback& f : fallbacks_) {
+    if (f.code == FaultCode::kTensionGaugeLost) lost_node = f.node;
+  }
+  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || (!fallbacks_.empty() && lost_node == 0)) return;
   // The check's statics are the plan's; while a resume ramps up, the platform is neither there nor moving as
   // planned (the winches' offsets fade, the clock accelerates).
   if (resumed_ns_ >= 0 && static_cast<double>(now_ns - resumed_ns_) * 1e-9 < config_.resume_ramp_s) return;
@@ -392,11 +401,33 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
     const WinchView& w = winches_[static_cast<std::size_t>(i)];
     if (w.feedback_count == 0 || w.feedback.state != WinchState::kOperational) return;
   }
-  const GaugeCheckResult r = gauge_check_(trajectory_time_s, winches_.data(), config_.winch_count);
-  if (r.node >= 1 && r.node <= config_.winch_count) {
+  const GaugeCheckResult r = gauge_check_(trajectory_time_s, winches_.data(), config_.winch_count, lost_node);
+  if (lost_node != 0) {
+    WatchLostGauge(now_ns, lost_node, r.lost_tension_n, r.lost_tension_bound_n);
+  } else if (r.node >= 1 && r.node <= config_.winch_count) {
     NameGauge(now_ns, r.node, FaultCode::kTensionInconsistent, r.error_n);
   } else if (r.node == GaugeCheckResult::kNoSingleGauge) {
     RaiseFault(now_ns, 0, FaultCode::kTensionInconsistent, FaultCode::kNone, r.error_n);
+  }
+}
+
+// The lost gauge's cable possibly outside the winch's tension range (the estimate and its bound): what its own
+// slack and over-tension checks would have stopped it for, had they a reading.
+void CoordinatorNode::WatchLostGauge(std::int64_t now_ns, int node, float tension_n, float bound_n) {
+  if (std::isnan(tension_n)) return;
+  for (GaugeFallback& f : fallbacks_) {
+    if (f.node != node) continue;
+    f.statics_tension_min_n =
+        std::isnan(f.statics_tension_min_n) ? tension_n : std::fmin(f.statics_tension_min_n, tension_n);
+    f.statics_tension_max_n =
+        std::isnan(f.statics_tension_max_n) ? tension_n : std::fmax(f.statics_tension_max_n, tension_n);
+    f.statics_tension_bound_n =
+        std::isnan(f.statics_tension_bound_n) ? bound_n : std::fmax(f.statics_tension_bound_n, bound_n);
+  }
+  if (tension_n - bound_n < config_.lost_gauge_tension_min_n) {
+    RaiseFault(now_ns, node, FaultCode::kSlackCable, FaultCode::kTensionGaugeLost, tension_n);
+  } else if (tension_n + bound_n > config_.lost_gauge_tension_max_n) {
+    RaiseFault(now_ns, node, FaultCode::kOverTension, FaultCode::kTensionGaugeLost, tension_n);
   }
 }
 

@@ -59,12 +59,14 @@ struct Bench {
     ASSERT_EQ(protocol::Encode(fb, node_id, f), hal::Status::kOk);
     ASSERT_TRUE(can.InjectReceive(f));
   }
-  // Winch `node_id`'s active fault report with `code`, holding.
-  void ActiveFaultReport(std::uint8_t node_id, FaultCode code) {
+  // Winch `node_id`'s active fault report with `code`, in `state` (holding unless said).
+  void ActiveFaultReport(std::uint8_t node_id, FaultCode code, WinchState state = WinchState::kHold,
+                         float detail = 0.0f) {
     protocol::FaultReport r;
     r.fault_code = code;
-    r.state = WinchState::kHold;
+    r.state = state;
     r.active = true;
+    r.detail = detail;
     hal::CanFrame f;
     ASSERT_EQ(protocol::Encode(r, node_id, f), hal::Status::kOk);
     ASSERT_TRUE(can.InjectReceive(f));
@@ -204,14 +206,7 @@ TEST(CoordinatorNode, LostWinchIsNamedAndEveryWinchIsToldToHold) {
 TEST(CoordinatorNode, WinchFaultReportStopsWithTheWinchsCode) {
   Bench b;
   b.StartRunning();
-  protocol::FaultReport r;
-  r.fault_code = FaultCode::kOverTension;
-  r.state = WinchState::kHold;
-  r.active = true;
-  r.detail = 5123.0f;
-  hal::CanFrame f;
-  ASSERT_EQ(protocol::Encode(r, 1, f), hal::Status::kOk);
-  ASSERT_TRUE(b.can.InjectReceive(f));
+  b.ActiveFaultReport(1, FaultCode::kOverTension, WinchState::kHold, 5123.0f);
   b.node->Step(3 * kMs);
   ASSERT_EQ(b.node->faults().size(), 1u);
   EXPECT_EQ(b.node->faults()[0].node, 1);
@@ -482,7 +477,7 @@ namespace {
 // Two following winches whose cross-check names winch 2's gauge from `name_from_ms` on (150 N off).
 struct NamedGaugeBench : Bench {
   explicit NamedGaugeBench(bool fall_back) : Bench(false, CoordinatorConfig{}.resume_ramp_s, false, fall_back) {
-    node->AttachGaugeCheck([this](double, const WinchView*, int) {
+    node->AttachGaugeCheck([this](double, const WinchView*, int, int) {
       ++checks;
       return named ? GaugeCheckResult{2, 150.0f} : GaugeCheckResult{};
     });
@@ -644,6 +639,120 @@ TEST(CoordinatorNamedGauge, ANoisyGaugeFallsBackAndIsNoLongerWatched) {
   EXPECT_GE(b.node->gauge_fallbacks().front().in_force_ns, 0);
   EXPECT_TRUE(b.node->faults().empty()) << "the noisy gauge, distrusted, raises nothing more";
   EXPECT_TRUE(b.node->done());
+}
+
+// --- A lost gauge: the winch goes on with planned tension, the coordinator watches its cable --------------
+
+// Two following winches; winch 2 reports its gauge lost. The check's estimate of that cable's tension is
+// `statics_n` (what it is asked for is recorded); its limits are [100, 5000] N.
+struct LostGaugeBench : NamedGaugeBench {
+  explicit LostGaugeBench(bool fall_back) : NamedGaugeBench(fall_back) {
+    node->AttachGaugeCheck([this](double, const WinchView*, int, int lost_node) {
+      asked_for = lost_node;
+      GaugeCheckResult r;
+      if (lost_node != 0) r.lost_tension_n = statics_n;
+      return r;
+    });
+  }
+  static CoordinatorConfig Limits(CoordinatorConfig c) {
+    c.lost_gauge_tension_min_n = 100;
+    c.lost_gauge_tension_max_n = 5000;
+    return c;
+  }
+  void ReportLost(std::uint8_t node_id) {
+    ActiveFaultReport(node_id, FaultCode::kTensionGaugeLost, WinchState::kOperational, 0.006f);
+  }
+  // A following tick whose fallback write, if one went out, the winch answers ok.
+  void AnsweringTick(std::int64_t t_ms) {
+    FollowingTick(t_ms);
+    protocol::AnyMessage m;
+    if (CountSent(protocol::MessageKind::kParameterRequest, &m) > 0) {
+      Answer(m.node, m.as.parameter_request, protocol::ParameterStatus::kOk);
+    }
+  }
+  float statics_n = 1500.0f;
+  int asked_for = -1;
+};
+
+TEST(CoordinatorLostGauge, TheReportIsAFallbackConfirmedByAWriteAndTheRunGoesOn) {
+  LostGaugeBench b(/*fall_back=*/true);
+  b.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 100; ++t) b.FollowingTick(t);
+  EXPECT_EQ(b.asked_for, 0) << "no gauge lost: a plain cross-check";
+  b.ReportLost(2);
+  b.FollowingTick(t);
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  const GaugeFallback& f = b.node->gauge_fallbacks().front();
+  EXPECT_EQ(f.node, 2);
+  EXPECT_EQ(f.code, FaultCode::kTensionGaugeLost);
+  EXPECT_EQ(f.detail, 0.006f);
+  EXPECT_EQ(f.time_ns, t * kMs);
+  protocol::AnyMessage m;
+  ASSERT_EQ(b.CountSent(protocol::MessageKind::kParameterRequest, &m), 1);
+  EXPECT_EQ(m.as.parameter_request.key, protocol::ParameterKey::kFeedbackUse);
+  EXPECT_EQ(m.as.parameter_request.value, 0.0f);
+  EXPECT_TRUE(b.node->gauge_distrusted(2));
+  b.Answer(2, m.as.parameter_request, protocol::ParameterStatus::kOk);
+  for (++t; t < 1200; ++t) b.FollowingTick(t);
+  EXPECT_GE(b.node->gauge_fallbacks().front().in_force_ns, 0);
+  EXPECT_EQ(b.asked_for, 2) << "the cross-check now estimates the lost gauge's cable";
+  EXPECT_EQ(b.node->gauge_fallbacks().front().statics_tension_min_n, 1500.0f);
+  EXPECT_EQ(b.node->gauge_fallbacks().front().statics_tension_max_n, 1500.0f);
+  EXPECT_TRUE(b.node->faults().empty()) << "within the default limits [0, inf)";
+}
+
+// The statics' tension of the lost gauge's cable, less or plus its 50 N bound, against the winch's range
+// [100, 5000] N, at its edges.
+TEST(CoordinatorLostGauge, ItsCablePossiblyOutsideTheTensionRangeStopsTheRunOnThatNode) {
+  struct Case {
+    float statics_n;
+    FaultCode expected;
+  };
+  for (const Case c : {Case{150.0f, FaultCode::kNone}, Case{149.9f, FaultCode::kSlackCable},
+                       Case{4950.0f, FaultCode::kNone}, Case{4950.1f, FaultCode::kOverTension}}) {
+    LostGaugeBench b(/*fall_back=*/true);
+    b.config = LostGaugeBench::Limits(b.config);
+    b.node = std::make_unique<CoordinatorNode>(
+        b.config, b.can,
+        [](double, int n, float* l, float* h) {
+          for (int i = 0; i < n; ++i) l[i] = 5.0f + static_cast<float>(i), h[i] = 1000.0f;
+          return true;
+        },
+        10.0);
+    b.node->AttachGaugeCheck([&b](double, const WinchView*, int, int lost_node) {
+      GaugeCheckResult r;
+      if (lost_node != 0) r.lost_tension_n = b.statics_n, r.lost_tension_bound_n = 50.0f;
+      return r;
+    });
+    b.statics_n = c.statics_n;
+    b.StartRunning();
+    std::int64_t t = 3;
+    b.ReportLost(2);
+    for (; t < 200 && b.node->faults().empty(); ++t) b.AnsweringTick(t);
+    if (c.expected == FaultCode::kNone) {
+      EXPECT_TRUE(b.node->faults().empty()) << c.statics_n;
+      continue;
+    }
+    ASSERT_EQ(b.node->faults().size(), 1u) << c.statics_n;
+    EXPECT_EQ(b.node->faults()[0].node, 2);
+    EXPECT_EQ(b.node->faults()[0].code, c.expected);
+    EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kTensionGaugeLost);
+    EXPECT_EQ(b.node->faults()[0].detail, c.statics_n);
+    EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
+  }
+}
+
+TEST(CoordinatorLostGauge, WithoutTheFallbackTheReportStopsTheRun) {
+  LostGaugeBench b(/*fall_back=*/false);
+  b.StartRunning();
+  b.ReportLost(2);
+  for (std::int64_t t = 3; t < 20 && b.node->faults().empty(); ++t) b.FollowingTick(t);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].node, 2);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kTensionGaugeLost);
+  EXPECT_TRUE(b.node->gauge_fallbacks().empty());
+  EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
 }
 
 }  // namespace

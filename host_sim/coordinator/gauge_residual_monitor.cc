@@ -112,6 +112,10 @@ bool GaugeResidualMonitor::Update(const robot::RobotModel& robot, const robot::P
   }
   double best_fit = INFINITY;
   for (int i = 0; i < m; ++i) {
+    best.error_by_cable_n[i] = NAN;
+    best.limit_by_cable_n[i] = NAN;
+  }
+  for (int i = 0; i < m; ++i) {
     const int k = 1 + nuisances;
     Columns a(n, k);
     a.col(0) = s.col(i);
@@ -125,13 +129,15 @@ bool GaugeResidualMonitor::Update(const robot::RobotModel& robot, const robot::P
     const Coefficients x = estimator * filtered_;
     const Wrench misfit = filtered_ - a * x;
     const double fit = misfit.dot(Wrench(sst.solve(misfit)));
-    if (fit >= best_fit) continue;
-    best_fit = fit;
     double limit = config_.margin_n;
     for (int j = 0; j < m; ++j) {
       limit += std::fabs(estimator.row(0).dot(s.col(j))) * tolerated_n[j] +
                std::fabs(estimator.row(0).dot(slope_signature.col(j))) * config_.tolerated_slope_offset_rad;
     }
+    best.error_by_cable_n[i] = x(0);
+    best.limit_by_cable_n[i] = limit;
+    if (fit >= best_fit) continue;
+    best_fit = fit;
     best.suspect_cable = i;
     best.error_n = x(0);
     best.limit_n = limit;
@@ -139,11 +145,10 @@ bool GaugeResidualMonitor::Update(const robot::RobotModel& robot, const robot::P
   if (best.suspect_cable < 0) return false;
   best.misfit_n = std::sqrt(std::fmax(best_fit, 0.0));
   best.tolerated_misfit_n = tolerated_misfit_n;
-  const long settle = static_cast<long>(std::ceil(config_.time_constant_s / dt));
   const bool one_gauge = best.misfit_n <= tolerated_misfit_n;
-  if (updates_ > settle && one_gauge && std::fabs(best.error_n) > best.limit_n) {
+  if (settled() && one_gauge && std::fabs(best.error_n) > best.limit_n) {
     best.inconsistent = true;
-  } else if (updates_ > settle && !one_gauge && best.unexplained_n > tolerated_misfit_n) {
+  } else if (settled() && !one_gauge && best.unexplained_n > tolerated_misfit_n) {
     best.inconsistent = true;  // no single gauge: named as none
     best.suspect_cable = -1;
   }

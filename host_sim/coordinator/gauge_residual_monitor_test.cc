@@ -68,6 +68,25 @@ TEST(GaugeResidualMonitor, PerfectGaugesLeaveNoErrorWhateverTheCarriedMass) {
   }
 }
 
+// A gauge that stopped delivering sends its last reading; every cable's hypothesis is fitted, so each
+// cable's tension comes back from the others through the statics: exactly, whatever its frozen reading and the
+// carried mass (a nuisance), and with every cable's estimate, not only the best fit's.
+TEST(GaugeResidualMonitor, EachCablesTensionComesBackFromTheOthersWhenItsGaugeIsFrozen) {
+  const Truth t = MakeTruth({0.5, -0.3, 1.5}, 500);
+  for (int cable = 0; cable < t.robot.cable_count; ++cable) {
+    GaugeReading readings[robot::kMaxCables];
+    std::copy(t.readings, t.readings + t.robot.cable_count, readings);
+    readings[cable].tension_n = 0.7 * t.readings[cable].tension_n;  // frozen at a tension it had earlier
+    GaugeResidualMonitor monitor;
+    robot::MassProperties planned = t.body;
+    planned.mass_kg = 560;
+    const GaugeResidualVerdict v = Hold(monitor, t, readings, planned, 2.0);
+    ASSERT_TRUE(monitor.settled());
+    EXPECT_NEAR(readings[cable].tension_n - v.error_by_cable_n[cable], t.readings[cable].tension_n, 1e-6) << cable;
+    EXPECT_GT(v.limit_by_cable_n[cable], GaugeResidualConfig{}.margin_n) << cable;
+  }
+}
+
 TEST(GaugeResidualMonitor, AnOffsetGaugeIsNamedWithItsErrorAndOnlyBeyondItsLimit) {
   const Truth t = MakeTruth({-1.0, 0.8, 2.0}, 500);
   for (int cable = 0; cable < t.robot.cable_count; ++cable) {

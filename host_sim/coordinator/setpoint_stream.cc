@@ -124,7 +124,7 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
   return true;
 }
 
-GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winches, int count) {
+GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winches, int count, int lost_node) {
   if (residual_ == nullptr || count != robot_.cable_count) return {};
   // More than three 4 ms exchanges since the last check: the filter holds readings of another moment.
   if (residual_checked_at_s_ < 0 || t_s - residual_checked_at_s_ > 0.0125 || t_s < residual_checked_at_s_) {
@@ -146,13 +146,25 @@ GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winche
               target.angular_acceleration_rad_per_s2};
   }
   GaugeResidualVerdict v;
-  if (!residual_->Update(robot_, pose, body, motion, readings, &v) || !v.inconsistent) return {};
+  const bool updated = residual_->Update(robot_, pose, body, motion, readings, &v);
+  if (lost_node >= 1 && lost_node <= count) {
+    GaugeCheckResult lost;
+    // The filter's first time constant holds too few readings to tell (as for naming a gauge).
+    if (updated && residual_->settled()) {
+      lost.lost_tension_n = static_cast<float>(readings[lost_node - 1].tension_n - v.error_by_cable_n[lost_node - 1]);
+      lost.lost_tension_bound_n = static_cast<float>(v.limit_by_cable_n[lost_node - 1] - residual_->margin_n());
+    }
+    return lost;
+  }
+  if (!updated || !v.inconsistent) return {};
   if (v.suspect_cable < 0) return {GaugeCheckResult::kNoSingleGauge, static_cast<float>(v.unexplained_n)};
   return {v.suspect_cable + 1, static_cast<float>(v.error_n)};
 }
 
 GaugeCheck SetpointStream::AsGaugeCheck() {
-  return [this](double t_s, const WinchView* winches, int count) { return CheckGauges(t_s, winches, count); };
+  return [this](double t_s, const WinchView* winches, int count, int lost_node) {
+    return CheckGauges(t_s, winches, count, lost_node);
+  };
 }
 
 SetpointSource SetpointStream::AsSource() {

@@ -76,6 +76,9 @@ coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_
   // plant's ringing cable modes, the camera robot's 18 Hz, would read as noise).
   if (s.feedback == winch::FeedbackUse::kPlannedTension) cc.gauge_noise.noise_limit_n = 0;
   cc.fall_back_on_named_gauge = s.gauge_fallback && s.feedback != winch::FeedbackUse::kPlannedTension;
+  // A lost gauge's cable is held to its winch's own tension range, from the statics.
+  cc.lost_gauge_tension_min_n = static_cast<double>(shared.tension_min_n);
+  cc.lost_gauge_tension_max_n = static_cast<double>(shared.tension_max_n);
   return cc;
 }
 
@@ -128,6 +131,8 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
     default: c.model_order = cable::SeriesOrder::kThirdOrder; break;
   }
   c.feedback_use = s.feedback;
+  // The coordinator that falls back on a named gauge also watches a lost one's cable (CoordinatorConfig).
+  c.gauge_loss_fallback = s.gauge_fallback && s.feedback != winch::FeedbackUse::kPlannedTension ? 1.0f : 0.0f;
   return c;
 }
 
@@ -172,6 +177,11 @@ std::vector<GaugeFallbackRecord> GaugeFallbackRecordsOf(const coordinator::Coord
     r.code = protocol::Name(f.code);
     r.detail = static_cast<double>(f.detail);
     if (f.in_force_ns >= 0) r.in_force_s = static_cast<double>(f.in_force_ns) * 1e-9;
+    if (!std::isnan(f.statics_tension_min_n)) {
+      r.statics_tension_min_n = static_cast<double>(f.statics_tension_min_n);
+      r.statics_tension_max_n = static_cast<double>(f.statics_tension_max_n);
+      r.statics_tension_bound_n = static_cast<double>(f.statics_tension_bound_n);
+    }
     records.push_back(r);
   }
   return records;

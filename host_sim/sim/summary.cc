@@ -106,11 +106,18 @@ std::string SummaryText(const Summary& s) {
     }
   }
   for (const GaugeFallbackRecord& f : s.gauge_fallbacks) {
-    o << "DEGRADED: t = " << Format("%.3f", f.time_s) << " s: node " << f.node << "'s gauge named (" << f.code << ", "
-      << Format("%.1f", f.detail) << " N); "
+    const bool lost = f.code == "tension_gauge_lost";
+    o << "DEGRADED: t = " << Format("%.3f", f.time_s) << " s: node " << f.node << "'s gauge "
+      << (lost ? "lost (silent for " + Format("%.3f", f.detail) + " s)"
+               : "named (" + f.code + ", " + Format("%.1f", f.detail) + " N)")
+      << "; "
       << (f.in_force_s ? "on planned tension from " + Format("%.3f", *f.in_force_s) + " s"
-                       : std::string("the fallback was not taken"))
-      << "\n";
+                       : std::string("the fallback was not taken"));
+    if (f.statics_tension_min_n) {
+      o << "; its tension from the statics " << Format("%.0f", *f.statics_tension_min_n) << " to "
+        << Format("%.0f", *f.statics_tension_max_n) << " N (+-" << Format("%.0f", *f.statics_tension_bound_n) << " N)";
+    }
+    o << "\n";
   }
   if (s.injected_at_s) {
     o << "injected fault at " << Format("%.3f", *s.injected_at_s) << " s; detected after "
@@ -244,7 +251,10 @@ std::string SummaryJson(const Summary& s) {
                          {"node", f.node},
                          {"code", f.code},
                          {"detail", f.detail},
-                         {"in_force_s", OrNull(f.in_force_s)}});
+                         {"in_force_s", OrNull(f.in_force_s)},
+                         {"statics_tension_min_n", OrNull(f.statics_tension_min_n)},
+                         {"statics_tension_max_n", OrNull(f.statics_tension_max_n)},
+                         {"statics_tension_bound_n", OrNull(f.statics_tension_bound_n)}});
   }
   j["gauge_fallbacks"] = fallbacks;
   j["injected_at_s"] = OrNull(s.injected_at_s);

@@ -262,6 +262,7 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
   f.failure.from_ns = 1'500'000'000;
   f.failure.noisy_stddev = c.noisy_stddev;
   s.faults.sensors.push_back(f);
+  s.gauge_fallback = false;  // a stuck gauge is then its winch's fault (with it: SimGaugeLoss below)
   const Summary sum = RunSim(s, 1);
   ASSERT_FALSE(sum.faults.empty());
   EXPECT_EQ(sum.faults.front().node, 2);
@@ -283,16 +284,27 @@ TEST_P(SimSensorFaults, AreReportedWithTheNodeAndEveryWinchHolds) {
 // A drift looks like a load to the winch: only the statics of all eight tensions show it. 200 N/s on gauge 3
 // from 1 s is named once the low-passed estimate (1 s lag) passes its limit, which is what the tolerances allow
 // it at these poses (150 to 230 N: the worst case of every gauge's tolerated errors).
-Scenario DriftingGauge3() {
+Scenario ShortMoveWithGauge3(SensorFailure kind, std::int64_t from_ns, double drift_per_s = 0) {
   Scenario s = ShortMove();
   SensorFault f;
   f.node = 3;
   f.channel = SensorFault::Channel::kTension;
-  f.failure.kind = SensorFailure::kDrifting;
-  f.failure.from_ns = 1'000'000'000;
-  f.failure.drift_per_s = 200.0;
+  f.failure.kind = kind;
+  f.failure.from_ns = from_ns;
+  f.failure.drift_per_s = drift_per_s;
   s.faults.sensors.push_back(f);
   return s;
+}
+
+Scenario DriftingGauge3() { return ShortMoveWithGauge3(SensorFailure::kDrifting, 1'000'000'000, 200.0); }
+
+// The plant's cables within the robot's bounds over the run, and every drum braked at its end.
+void ExpectWithinBoundsAndHolding(const Summary& sum) {
+  for (int i = 0; i < sum.cable_count; ++i) {
+    EXPECT_GE(sum.tension_min_n[static_cast<std::size_t>(i)], sum.tension_bound_min_n) << "cable " << i + 1;
+    EXPECT_LE(sum.tension_max_n[static_cast<std::size_t>(i)], sum.tension_bound_max_n) << "cable " << i + 1;
+  }
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(sum.final_winch_states[i], 3) << "winch " << i + 1 << " holds";
 }
 
 // limit / rate + the filter's lag: (150 .. 230 N) / 200 N/s + 1 s, and one exchange.
@@ -302,14 +314,21 @@ void ExpectNamedWhenBeyondItsLimit(const Summary& sum) {
   EXPECT_LE(*sum.detection_latency_s, 230.0 / 200 + 1.0 + 0.1);
 }
 
-TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedAndItsWinchFallsBackToPlannedTensionTheRunDegraded) {
-  const Summary sum = RunSim(DriftingGauge3(), 3);
+// A run that completes degraded, without a fault, by one fallback on gauge 3 with `code`; that fallback.
+GaugeFallbackRecord TheOneFallbackOnGauge3(const Summary& sum, const std::string& code) {
   EXPECT_TRUE(sum.completed);
   EXPECT_TRUE(sum.faults.empty());
-  ASSERT_EQ(sum.gauge_fallbacks.size(), 1u);
+  EXPECT_EQ(sum.gauge_fallbacks.size(), 1u);
+  if (sum.gauge_fallbacks.empty()) return {};
   const GaugeFallbackRecord& f = sum.gauge_fallbacks.front();
   EXPECT_EQ(f.node, 3);
-  EXPECT_EQ(f.code, "tension_inconsistent");
+  EXPECT_EQ(f.code, code);
+  return f;
+}
+
+TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedAndItsWinchFallsBackToPlannedTensionTheRunDegraded) {
+  const Summary sum = RunSim(DriftingGauge3(), 3);
+  const GaugeFallbackRecord f = TheOneFallbackOnGauge3(sum, "tension_inconsistent");
   ExpectNamedWhenBeyondItsLimit(sum);
   // The write goes out at once and the winch answers in its next cycle: in force by the next exchange.
   ASSERT_TRUE(f.in_force_s.has_value());
@@ -317,11 +336,7 @@ TEST(SimGaugeCrossCheck, ADriftingGaugeIsNamedAndItsWinchFallsBackToPlannedTensi
   EXPECT_LE(*f.in_force_s, f.time_s + kExchangeS + 1e-9);
   // The plant's cables stay within the robot's bounds while the gauge's drift (380 N by the naming) is in the
   // correction and while it fades, and every drum ends braked by the trajectory's end.
-  for (int i = 0; i < sum.cable_count; ++i) {
-    EXPECT_GE(sum.tension_min_n[static_cast<std::size_t>(i)], sum.tension_bound_min_n) << "cable " << i + 1;
-    EXPECT_LE(sum.tension_max_n[static_cast<std::size_t>(i)], sum.tension_bound_max_n) << "cable " << i + 1;
-  }
-  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(sum.final_winch_states[i], 3) << "winch " << i + 1 << " holds";
+  ExpectWithinBoundsAndHolding(sum);
 }
 
 TEST(SimGaugeCrossCheck, WithoutTheFallbackADriftingGaugeStopsTheRunAndEveryWinchHolds) {
@@ -336,6 +351,26 @@ TEST(SimGaugeCrossCheck, WithoutTheFallbackADriftingGaugeStopsTheRunAndEveryWinc
   ExpectEveryWinchStopped(sum);
   // Without the drift the same run completes: nothing is named on a machine within its tolerances.
   EXPECT_TRUE(RunSim(ShortMove(), 0).completed);
+}
+
+// A stuck gauge with the fallback: its winch reports it lost at the sensor timeout and goes on with planned
+// tension; the coordinator confirms it and watches that cable's tension through the statics; the run completes,
+// degraded. The statics' tension of cable 3 over the run after the loss against the plant's over the whole run
+// (the same but for the 0.8 s at rest before it): within 20 N at both ends. What bounds it: this plant has no
+// gauge errors, so the estimate is off by the model's statics (the planned pose and motion in place of the
+// platform's) and the 1 s filter's lag on a tension that changes by 62 N over the move; measured 9 N.
+TEST(SimGaugeLoss, AStuckGaugeGoesOnPlannedTensionItsCableWatchedFromTheStaticsAndTheRunCompletesDegraded) {
+  const Summary sum = RunSim(ShortMoveWithGauge3(SensorFailure::kStuck, 800'000'000), 3);
+  const GaugeFallbackRecord g = TheOneFallbackOnGauge3(sum, "tension_gauge_lost");
+  EXPECT_NEAR(g.time_s, 0.8 + kSensorTimeoutS + kControlS, kControlS + 1e-9);
+  ASSERT_TRUE(sum.detection_latency_s.has_value());
+  EXPECT_LE(*sum.detection_latency_s, kSensorTimeoutS + 2 * kControlS);
+  ASSERT_TRUE(g.in_force_s.has_value());
+  EXPECT_LE(*g.in_force_s, g.time_s + kExchangeS + 1e-9);
+  ASSERT_TRUE(g.statics_tension_min_n.has_value());
+  EXPECT_NEAR(*g.statics_tension_min_n, sum.tension_min_n[2], 20.0);
+  EXPECT_NEAR(*g.statics_tension_max_n, sum.tension_max_n[2], 20.0);
+  ExpectWithinBoundsAndHolding(sum);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -136,6 +136,7 @@ enum class FaultCode : std::uint8_t {
   kFollowingError = 20,
   kTensionSensorStale = 21,
   kSlopeSensorStale = 22,
+  kTensionGaugeLost = 23,
   kWinchFault = 32,
   kWinchHeartbeatLost = 33,
   kFeedbackTimeout = 34,
@@ -170,6 +171,7 @@ constexpr bool IsKnown(FaultCode value) {
     case FaultCode::kFollowingError:
     case FaultCode::kTensionSensorStale:
     case FaultCode::kSlopeSensorStale:
+    case FaultCode::kTensionGaugeLost:
     case FaultCode::kWinchFault:
     case FaultCode::kWinchHeartbeatLost:
     case FaultCode::kFeedbackTimeout:
@@ -207,6 +209,7 @@ constexpr const char* Name(FaultCode value) {
     case FaultCode::kFollowingError: return "following_error";
     case FaultCode::kTensionSensorStale: return "tension_sensor_stale";
     case FaultCode::kSlopeSensorStale: return "slope_sensor_stale";
+    case FaultCode::kTensionGaugeLost: return "tension_gauge_lost";
     case FaultCode::kWinchFault: return "winch_fault";
     case FaultCode::kWinchHeartbeatLost: return "winch_heartbeat_lost";
     case FaultCode::kFeedbackTimeout: return "feedback_timeout";
@@ -362,6 +365,7 @@ enum class ParameterKey : std::uint16_t {
   kFeedbackBandwidthHz = 80,
   kFeedbackDirectShare = 81,
   kFeedbackDampingGain = 82,
+  kGaugeLossFallback = 83,
 };
 
 constexpr bool IsKnown(ParameterKey value) {
@@ -404,6 +408,7 @@ constexpr bool IsKnown(ParameterKey value) {
     case ParameterKey::kFeedbackBandwidthHz:
     case ParameterKey::kFeedbackDirectShare:
     case ParameterKey::kFeedbackDampingGain:
+    case ParameterKey::kGaugeLossFallback:
       return true;
   }
   return false;
@@ -449,6 +454,7 @@ constexpr const char* Name(ParameterKey value) {
     case ParameterKey::kFeedbackBandwidthHz: return "feedback_bandwidth_hz";
     case ParameterKey::kFeedbackDirectShare: return "feedback_direct_share";
     case ParameterKey::kFeedbackDampingGain: return "feedback_damping_gain";
+    case ParameterKey::kGaugeLossFallback: return "gauge_loss_fallback";
   }
   return "unknown";
 }

@@ -84,6 +84,12 @@ struct WinchConfig {
   // plain low-pass; above 1 its lag at the platform's modes turns into damping (the camera robot, which has no
   // drag to absorb the low-pass's integral action).
   float feedback_damping_gain = 0.0f;
+  // What a tension gauge that stops delivering (sensor_timeout_s) does while operational. 0: a fault (drive
+  // off), the winch alone cannot know whether anyone watches the cable's tension. 1: the winch goes on with
+  // planned tension (the fallback of feedback_use 0), reports tension_gauge_lost and keeps the length loop;
+  // its slack and over-tension checks are then blind, so only a coordinator that supervises that cable's
+  // tension through the statics sets it.
+  float gauge_loss_fallback = 0.0f;
   float nu_limit = 0.1f;    // model_valid false above (papers/000 asks nu << 1)
   float eta_limit = 0.01f;  // and above this eta (eta << 1)
 };

@@ -56,8 +56,10 @@ class SensorFrontEnd {
 
   // Reads the three sensors into `record` (measured length, tension, slope, measurements_valid). `relied_on`:
   // the winch holds or moves the cable, so a sensor that stopped delivering for sensor_timeout_s is a fault.
-  SensorFault Read(const CableSensors& sensors, std::int64_t now_ns, bool relied_on, const WinchConfig& config,
-                   CycleRecord& record) {
+  // `tension_lost`: the winch goes on without its tension gauge (gauge_loss_fallback), so the gauge's silence
+  // is no fault; the measurements stay invalid while it lasts, and the other sensors' faults are named.
+  SensorFault Read(const CableSensors& sensors, std::int64_t now_ns, bool relied_on, bool tension_lost,
+                   const WinchConfig& config, CycleRecord& record) {
     SensorFault fault;
     bool valid = true;
     hal::EncoderReading encoder{};
@@ -80,7 +82,7 @@ class SensorFrontEnd {
     if ((ts != hal::Status::kOk || ss != hal::Status::kOk) && relied_on) {
       if (now_ns - last_tension_ns_ > sensor_timeout_ns_) {
         valid = false;
-        Note(fault, FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
+        if (!tension_lost) Note(fault, FaultCode::kTensionSensorStale, Seconds(now_ns - last_tension_ns_));
       }
       if (now_ns - last_slope_ns_ > sensor_timeout_ns_) {
         valid = false;

@@ -88,6 +88,8 @@ class WinchController {
   WinchState state() const { return status_.state; }
   FaultCode fault() const { return status_.fault; }  // kNone unless in hold or fault because of one
   bool drive_fault_latched() const { return status_.drive_fault_latched; }
+  // The tension gauge stopped delivering and the winch went on with planned tension (gauge_loss_fallback).
+  bool tension_gauge_lost() const { return status_.tension_gauge_lost; }
   // Operational, a settle_and_hold waiting for the drum to reach the low-passed target (BeginSettle).
   bool settling() const { return loop_.settling; }
   const WinchConfig& config() const { return config_; }
@@ -128,6 +130,7 @@ class WinchController {
   void TakeWrittenChange(float planned_n, float error_n);
   void TakeWrittenStiffness(float planned_n, float error_n);
   void TakeFallback(float error_n);
+  [[nodiscard]] bool GoOnWithoutGauge(float stale_s);
   [[nodiscard]] bool MatchingForce(float planned_n, float correction_m, float& used_n) const;
   [[nodiscard]] cable::Status Correction(float planned_n, float used_n, float& change_m) const;
   void Supervise(std::int64_t now_ns);
@@ -182,6 +185,7 @@ class WinchController {
     WinchState state = WinchState::kBoot;
     FaultCode fault = FaultCode::kNone;
     bool drive_fault_latched = false;  // a stop command was refused: fault until the node restarts
+    bool tension_gauge_lost = false;   // gone on without the gauge (gauge_loss_fallback) until the node restarts
     protocol::StateCommandCode requested_command = protocol::StateCommandCode::kNone;  // by this cycle's frames
   };
   // What the coordinator last said and when: the exchange instant, the deadlines of its setpoints and

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -47,6 +48,14 @@ struct CoordinatorConfig {
   // with that fault. From the first fallback on, the cross-check is off (it needs every gauge) and the
   // noise check leaves the distrusted gauges out.
   bool fall_back_on_named_gauge = false;
+  // A winch whose gauge stopped delivering reports tension_gauge_lost and goes on with planned tension (its
+  // gauge_loss_fallback, set where fall_back_on_named_gauge is). Its own slack and over-tension checks are
+  // then blind: the coordinator takes that cable's tension from the statics (the gauge cross-check's
+  // estimate, GaugeCheckResult::lost_tension_n) and stops the run with slack_cable or over_tension on that
+  // node once the estimate's bound no longer keeps it inside [min, max]. Without fall_back_on_named_gauge the
+  // report stops the run.
+  double lost_gauge_tension_min_n = 0.0;
+  double lost_gauge_tension_max_n = INFINITY;
   // The recovery restarts the winches once every one has been back for `recover_settle_ns` and the platform
   // has come to rest (coordinator/rest_check.h); until then they stay in hold. It recovers from one fault: a
   // fault after the rejoin stops the run for good.
@@ -86,9 +95,14 @@ struct FaultEvent {
 struct GaugeFallback {
   std::int64_t time_ns = 0;  // named
   int node = 0;
-  protocol::FaultCode code = protocol::FaultCode::kNone;  // why: tension_noisy or tension_inconsistent
-  float detail = 0.0f;                                    // the fault's detail: the noise RMS, the estimated error
-  std::int64_t in_force_ns = -1;                          // the winch answered the write ok (-1: not yet)
+  protocol::FaultCode code =
+      protocol::FaultCode::kNone;  // why: tension_noisy, tension_inconsistent, tension_gauge_lost
+  float detail = 0.0f;             // the fault's detail: the noise RMS, the estimated error
+  std::int64_t in_force_ns = -1;   // the winch answered the write ok (-1: not yet)
+  // tension_gauge_lost: the range of the cable's tension from the statics while the run went on (NaN: none).
+  float statics_tension_min_n = NAN;
+  float statics_tension_max_n = NAN;
+  float statics_tension_bound_n = NAN;  // the largest bound the estimates came with
 };
 
 // What a winch last told the coordinator.
@@ -108,12 +122,18 @@ struct WinchView {
 // while running with every winch operational: the winch it names (1-based; 0: all consistent) and that
 // gauge's estimated error, or kNoSingleGauge (the statics do not close, no single gauge explains it; the
 // error is then the unexplained residual).
+// With `lost_node` (1-based; 0: none) the gauge of that winch no longer delivers: its cable's tension from the
+// statics (the other gauges, its slope, the plan's motion and mass) is lost_tension_n (NaN: not computed),
+// within lost_tension_bound_n of the truth on a machine within its tolerances, and no gauge is named.
 struct GaugeCheckResult {
   static constexpr int kNoSingleGauge = -1;
   int node = 0;
   float error_n = 0.0f;
+  float lost_tension_n = NAN;
+  float lost_tension_bound_n = 0.0f;
 };
-using GaugeCheck = std::function<GaugeCheckResult(double trajectory_time_s, const WinchView* winches, int count)>;
+using GaugeCheck =
+    std::function<GaugeCheckResult(double trajectory_time_s, const WinchView* winches, int count, int lost_node)>;
 
 // Per-winch target at a trajectory time: (L0, planned tbx). false when the trajectory cannot be planned
 // there (the coordinator then stops, fault on node 0).
@@ -177,7 +197,9 @@ class CoordinatorNode {
   void CheckTimeouts(std::int64_t now_ns);
   void Exchange(std::int64_t now_ns);
   void CheckGauges(std::int64_t now_ns, double trajectory_time_s);
-  // A gauge named by the noise check or the cross-check: the fallback, or the fault.
+  void WatchLostGauge(std::int64_t now_ns, int node, float tension_n, float bound_n);
+  // A gauge named by the noise check or the cross-check, or reported lost by its winch: the fallback, or the
+  // fault.
   void NameGauge(std::int64_t now_ns, int node, protocol::FaultCode code, float detail);
   // Sends each fallback's write until its winch answers it; a refusal or no answer raises the fault.
   void ServeFallbacks(std::int64_t now_ns);

@@ -28,6 +28,8 @@
 // beyond them is, as soon as its error exceeds that limit.
 #pragma once
 
+#include <cmath>
+
 #include "robot/inverse_kinematics.h"
 #include "robot/robot_model.h"
 #include "robot/types.h"
@@ -82,6 +84,12 @@ struct GaugeResidualVerdict {
   double misfit_n = 0;
   double tolerated_misfit_n = 0;
   double unexplained_n = 0;  // what the nuisances alone leave unexplained (N, the same norm)
+  // Every cable's hypothesis, not only the suspect's: its gauge's estimated reading error and that
+  // estimate's limit (NaN where the hypothesis cannot be fitted). For a gauge that no longer delivers (its
+  // winch sends its last reading), reading - error_by_cable_n is its cable's tension from the statics,
+  // within limit_by_cable_n - margin_n of the truth on a machine within its tolerances.
+  double error_by_cable_n[robot::kMaxCables] = {};
+  double limit_by_cable_n[robot::kMaxCables] = {};
 };
 
 class GaugeResidualMonitor {
@@ -103,6 +111,11 @@ class GaugeResidualMonitor {
   }
 
   const robot::Wrench& filtered_residual() const { return filtered_; }
+  double margin_n() const { return config_.margin_n; }
+  // A full time constant of readings since the start (or a Reset): what a verdict needs to name a gauge.
+  bool settled() const {
+    return updates_ > static_cast<long>(std::ceil(config_.time_constant_s / config_.exchange_period_s));
+  }
 
  private:
   GaugeResidualConfig config_;

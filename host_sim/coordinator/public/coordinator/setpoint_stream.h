@@ -85,7 +85,7 @@ class SetpointStream {
   using PlannerCache = std::map<double, std::unique_ptr<SetpointPlanner>>;
   const SetpointPlanner& PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s);
   void SampleCalibration(double t_s, int winch_count);
-  GaugeCheckResult CheckGauges(double t_s, const WinchView* winches, int count);
+  GaugeCheckResult CheckGauges(double t_s, const WinchView* winches, int count, int lost_node);
   // `plan` planned by the configured model, or by the calibration's corrected one as it fades in.
   bool Plan(double t_s, int winch_count, const TrajectorySample& target, PosePlan* plan,
             const robot::RobotModel** model);

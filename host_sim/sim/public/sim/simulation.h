@@ -41,9 +41,12 @@ struct FaultRecord {
 struct GaugeFallbackRecord {
   double time_s = 0;  // named
   int node = 0;
-  std::string code;                  // why: tension_noisy or tension_inconsistent
-  double detail = 0;                 // the noise RMS or the estimated error (N)
+  std::string code;                  // why: tension_noisy, tension_inconsistent or tension_gauge_lost
+  double detail = 0;                 // the noise RMS or the estimated error (N); how long the lost gauge was silent (s)
   std::optional<double> in_force_s;  // the winch took it (empty: it never answered; the run then faulted)
+  // A lost gauge's cable: the range of its tension from the statics while the run went on (empty: none).
+  std::optional<double> statics_tension_min_n, statics_tension_max_n;
+  std::optional<double> statics_tension_bound_n;  // the largest bound those estimates came with
 };
 
 // The rest after the last move from which the residual motion is measured.
