@@ -372,6 +372,8 @@ def make_row(seed: int, robot: Robot, results: dict[str, RunResult], rerun_sim: 
         row[f"{mode}_dX_at_hold_mm"] = s.get("dX_at_hold_mm")
         row[f"{mode}_tension_min_n"] = low
         row[f"{mode}_tension_min_cable"] = low_cable
+        bounds = s.get("tension_bounds_n") or [None]
+        row[f"{mode}_tension_bound_min_n"] = bounds[0]
         row[f"{mode}_simulated_s"] = s.get("simulated_s")
         row[f"{mode}_injected_at_s"] = s.get("injected_at_s")
         row[f"{mode}_fault_count"] = len(faults)
@@ -572,8 +574,14 @@ def evaluate(rows: Sequence[dict[str, Any]], robot: Robot) -> Evaluation:
                 else:
                     detected += 1
         if robot.strict_faults:
+            # Slack is a slack fault, or the plant's cable below the robot's lower bound without one (where no
+            # winch could check it: a dead winch's own cable, a lost gauge's).
+            low, bound = row.get("measured_tension_min_n"), row.get("measured_tension_bound_min_n")
             if any(_is_slack(f) for f in row.get("measured_faults") or []):
                 fail(row, "slack: " + brief_faults([f for f in row["measured_faults"] if _is_slack(f)]))
+            elif low is not None and bound is not None and low < bound:
+                fail(row, f"slack: cable {row.get('measured_tension_min_cable')} at {low:.1f} N, below its "
+                          f"{bound:g} N bound, without a slack fault")
             elif not err:
                 slack_free += 1
             non_slack = [f for f in others if not _is_slack(f)]

@@ -202,6 +202,17 @@ class InjectedFaultTest(unittest.TestCase):
         self.assertFalse(target(ev, "no slack").passed)
         self.assertFalse(target(ev, "each injected event detected").passed)
 
+    def test_a_cable_below_its_bound_is_slack_without_a_fault_at_the_edge(self):
+        def run(low_n):
+            s = summary(faults=[])
+            s["tension_bounds_n"] = [100.0, 5000.0]
+            s["tensions"][1]["min_n"] = low_n
+            return mc.evaluate([row(1, measured=s)], COGIRO)
+        self.assertTrue(target(run(100.0), "no slack").passed)
+        ev = run(99.9)
+        self.assertFalse(target(ev, "no slack").passed)
+        self.assertIn("slack: cable 2 at 99.9 N, below its 100 N bound", "\n".join(ev.failed[1]))
+
     def test_an_event_after_the_run_ended_is_not_counted(self):
         ev = self.run_faults([], draw(gauge=self.gauge), simulated_s=5.0)
         self.assertEqual(target(ev, "each injected event detected").count, "0/0")
