@@ -23,6 +23,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       winch_controller_test.cc
       winch_fallback_write_test.cc
       winch_gauge_loss_test.cc
+      winch_estimator_priming_test.cc
       winch_hold_settle_test.cc
       winch_stiffness_write_test.cc
       winch_stop_latch_test.cc

@@ -32,6 +32,10 @@ constexpr float kSettleTimeConstants = 5.0f;
 // ControlLoop::written_change's bits.
 constexpr std::uint8_t kStiffnessWritten = 1;
 constexpr std::uint8_t kFallbackWritten = 2;
+constexpr std::uint8_t kPriming = 4;
+// A start's first exchanges whose mean tension error primes a damped estimator (Prime): the mean of 25 has a
+// fifth of one reading's noise, and 0.1 s is short against the platform's 2-3 s swing.
+constexpr std::uint8_t kPrimingExchanges = 25;
 
 // The heartbeat's can_error_state is the HAL's state by value (kStopped is never tracked).
 static_assert(
@@ -538,9 +542,32 @@ void WinchController::CommandDrum(float target_m) {
 // Where either model fails the new one is taken as it is: the cycle's own model check then holds the winch.
 [[gnu::noinline, gnu::cold]] void WinchController::TakeWrittenChange(float planned_n, float error_n) {
   const std::uint8_t written = loop_.written_change;
-  loop_.written_change = 0;
+  loop_.written_change = written & kPriming;
+  if (written & kPriming) Prime(error_n);
   if (written & kStiffnessWritten) TakeWrittenStiffness(planned_n, error_n);
   if (written & kFallbackWritten) TakeFallback(error_n);
+}
+
+// With feedback_damping_gain g > 1 the estimator's step response 1 - e^-s (1 + g s) first goes the wrong way
+// (to 1 - g e^(1/g - 1) at s = 1 - 1/g: -1.6 for g = 6), so an error present at the start (a carried mass
+// off its plan, which puts the platform off its target before the first move) is first made worse. The
+// start's first kPrimingExchanges exchanges instead only average the error, the correction held at the plan;
+// then the state is set to what that mean would have left after a long wait with the output still 0: x = w
+// (1 - d) e, x2 = (g - 1) / g x. From there the output rises without a step and without a dip,
+// e (1 - (1 - alpha)^k) after k exchanges, and the estimator goes on as always. g <= 1 has no dip and is
+// not primed.
+void WinchController::Prime(float error_n) {
+  const float k = static_cast<float>(++loop_.primed_exchanges);
+  loop_.priming_mean_n += (error_n - loop_.priming_mean_n) / k;
+  EstimatorState primed;
+  if (loop_.primed_exchanges >= kPrimingExchanges) {
+    const EstimatorGains& gains = model_.estimator;
+    primed.filtered_n = gains.filtered * loop_.priming_mean_n;
+    primed.second_n = primed.filtered_n * ((gains.damping - 1.0f) / gains.damping);
+    primed.used_n = 0.0f;
+    loop_.written_change &= static_cast<std::uint8_t>(~kPriming);
+  }
+  loop_.estimator_state = primed;
 }
 
 void WinchController::TakeWrittenStiffness(float planned_n, float error_n) {
@@ -670,6 +697,11 @@ void WinchController::EnterOperational(std::int64_t now_ns) {
   link_.setpoint_sequence.Reset();
   loop_.previous_target_valid = false;
   loop_.estimator_state = EstimatorState{};  // the correction starts from the plan and ramps in at the estimator's rate
+  loop_.primed_exchanges = 0;
+  loop_.priming_mean_n = 0.0f;
+  if (model_.estimator.damping > 1.0f && model_.feedback_use != FeedbackUse::kPlannedTension) {
+    loop_.written_change |= kPriming;  // taken by the exchange cycles' pending-change test, out of the cycle
+  }
   link_.last_setpoint_ns = now_ns;
   link_.setpoint_deadline_ns = now_ns + timing_.setpoint_timeout_ns;
   Transition(StateEvent::kEnterOperational);

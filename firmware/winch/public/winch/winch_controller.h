@@ -130,6 +130,8 @@ class WinchController {
   void TakeWrittenChange(float planned_n, float error_n);
   void TakeWrittenStiffness(float planned_n, float error_n);
   void TakeFallback(float error_n);
+  // A damped estimator's start (g > 1): the first exchanges' mean error, then the state that rises to it.
+  void Prime(float error_n);
   [[nodiscard]] bool GoOnWithoutGauge(float stale_s);
   [[nodiscard]] bool MatchingForce(float planned_n, float correction_m, float& used_n) const;
   [[nodiscard]] cable::Status Correction(float planned_n, float used_n, float& change_m) const;
@@ -215,10 +217,13 @@ class WinchController {
     LengthReference reference;
     EstimatorState estimator_state;  // reset on entering operational
     float previous_target_length_m = 0.0f;
+    float priming_mean_n = 0.0f;  // kPriming: the mean tension error of its exchanges so far
     bool previous_target_valid = false;
-    // Written while operational, for the loop to take at its next exchange cycle (one test there for both):
-    // kStiffnessWritten (config_'s EA0), kFallbackWritten (feedback_use planned).
+    // Written while operational, for the loop to take at its next exchange cycle (one test there for all):
+    // kStiffnessWritten (config_'s EA0), kFallbackWritten (feedback_use planned), kPriming (a damped
+    // estimator's start, over its first exchanges: primed_exchanges of them so far).
     std::uint8_t written_change = 0;
+    std::uint8_t primed_exchanges = 0;
     bool settling = false;  // a hold put off until the drum is at the low-passed target
   };
   // What the winch sends: the frame buffers, the heartbeat schedule, the sequences, the warnings since the
