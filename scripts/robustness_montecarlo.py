@@ -19,6 +19,10 @@ usage: /usr/bin/python3 scripts/robustness_montecarlo.py --robot cogiro|camera -
                 file as the coordinator's and the winches' model (cdpr_sim --model-robot): each cable's EA0,
                 each drum's encoder zero and the exit points, as the calibration found them. The calibration's
                 own run has --timeout x 10. A draw whose calibration fails or is refused fails every target.
+  --reuse-calibrations  with --calibrate: a draw whose calibration is already in DIR (runs/seed-<s>/calibration/,
+                its summary.json and calibrated_robot.json, as an earlier run of the same command left them) is
+                not calibrated again; its calibration is taken from those files (what it does not depend on may
+                change: the runs themselves are made again). A draw without them is calibrated.
   --no-plots    no PNGs (matplotlib is then not needed)
 
 Exit codes: 0 every target passes; 1 a target fails (a degraded run, cdpr_sim's exit 3, fails its own target,
@@ -195,8 +199,26 @@ def calibration_error(result: RunResult, robot_file: str) -> str:
     return ""
 
 
+def earlier_calibration(sim: str, robot: Robot, seed: int, out_dir: str) -> RunResult | None:
+    """The calibration an earlier run left in out_dir (its summary.json and stderr.txt), or None when there is
+    none to take: no summary, or one that is not a JSON object."""
+    path = os.path.join(out_dir, "summary.json")
+    if not os.path.isfile(path):
+        return None
+    try:
+        with open(path) as f:
+            summary = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if not isinstance(summary, dict):
+        return None
+    return RunResult(command=sim_command(sim, str(robot.calibration_scenario), None, seed, out_dir), exit_code=0,
+                     summary=summary)
+
+
 def run_sample(seed: int, robot: Robot, sim: str, out_root: str, timeout_s: float = DEFAULT_TIMEOUT_S,
-               rerun_sim: str | None = None, calibrate: bool = False) -> dict[str, Any]:
+               rerun_sim: str | None = None, calibrate: bool = False,
+               reuse_calibrations: bool = False) -> dict[str, Any]:
     """Runs one draw with both feedback modes and returns its row (make_row); with `calibrate`, after the
     draw's self-calibration, on its calibrated robot file. rerun_sim is how the rerun command names the
     simulator (the checkout-relative path when it is the default one)."""
@@ -205,8 +227,9 @@ def run_sample(seed: int, robot: Robot, sim: str, out_root: str, timeout_s: floa
     if calibrate:
         out_dir = os.path.join(out_root, "runs", f"seed-{seed}", "calibration")
         model_robot = os.path.join(out_dir, "calibrated_robot.json")
-        results["calibration"] = run_mode(sim, str(robot.calibration_scenario), None, seed, out_dir,
-                                          timeout_s * CALIBRATION_TIMEOUT_FACTOR)
+        earlier = earlier_calibration(sim, robot, seed, out_dir) if reuse_calibrations else None
+        results["calibration"] = earlier or run_mode(sim, str(robot.calibration_scenario), None, seed, out_dir,
+                                                     timeout_s * CALIBRATION_TIMEOUT_FACTOR)
         # Its error is then why it cannot be the model (make_row reports it), "" when it can.
         why = results["calibration"].error = calibration_error(results["calibration"], model_robot)
         if why:
@@ -222,12 +245,14 @@ def run_sample(seed: int, robot: Robot, sim: str, out_root: str, timeout_s: floa
 
 def run_samples(seeds: Sequence[int], robot: Robot, sim: str, out_root: str, jobs: int,
                 timeout_s: float = DEFAULT_TIMEOUT_S, rerun_sim: str | None = None,
-                progress: bool = True, calibrate: bool = False) -> list[dict[str, Any]]:
+                progress: bool = True, calibrate: bool = False,
+                reuse_calibrations: bool = False) -> list[dict[str, Any]]:
     """The draws in parallel (each run is its own cdpr_sim process; the threads only wait for them), rows in
     seed order. A Python error in one sample becomes that sample's error row, not a lost sample."""
     rows: dict[int, dict[str, Any]] = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(run_sample, s, robot, sim, out_root, timeout_s, rerun_sim, calibrate): s
+        futures = {pool.submit(run_sample, s, robot, sim, out_root, timeout_s, rerun_sim, calibrate,
+                               reuse_calibrations): s
                    for s in seeds}
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             seed = futures[future]
@@ -809,7 +834,10 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     p.add_argument("--timeout", default=str(DEFAULT_TIMEOUT_S))
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--calibrate", action="store_true")
+    p.add_argument("--reuse-calibrations", action="store_true")
     a = p.parse_args(argv)
+    if a.reuse_calibrations and not a.calibrate:
+        raise ArgumentError("--reuse-calibrations without --calibrate: there is no calibration to reuse")
     if a.robot not in ROBOTS:
         raise ArgumentError(f"--robot '{a.robot}': expected one of {', '.join(ROBOTS)}")
     if a.calibrate and ROBOTS[a.robot].calibration_scenario is None:
@@ -863,7 +891,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     os.makedirs(a.out, exist_ok=True)
     start = time.monotonic()
     seeds = list(range(a.first_seed, a.first_seed + a.samples))
-    rows = run_samples(seeds, robot, a.sim, a.out, a.jobs, a.timeout, a.rerun_sim, calibrate=a.calibrate)
+    rows = run_samples(seeds, robot, a.sim, a.out, a.jobs, a.timeout, a.rerun_sim, calibrate=a.calibrate,
+                       reuse_calibrations=a.reuse_calibrations)
     wall_s = time.monotonic() - start
     ev = evaluate(rows, robot)
     write_csv(rows, os.path.join(a.out, "samples.csv"))

@@ -388,12 +388,10 @@ void CoordinatorNode::SendStateCommand(protocol::StateCommandCode code, std::uin
 }
 
 void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s) {
-  // After a fallback the check names nothing (it needs every gauge); a lost gauge's cable is still watched.
-  int lost_node = 0;
-  for (const GaugeFallback& f : fallbacks_) {
-    if (f.code == FaultCode::kTensionGaugeLost) lost_node = f.node;
-  }
-  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || (!fallbacks_.empty() && lost_node == 0)) return;
+  // After a fallback the check names nothing (it needs every gauge): with one gauge distrusted it estimates
+  // that cable's tension from the others (and the stream the carried mass); with two, nothing.
+  const int distrusted_node = fallbacks_.size() == 1 ? fallbacks_.front().node : 0;
+  if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || (!fallbacks_.empty() && distrusted_node == 0)) return;
   // The check's statics are the plan's; while a resume ramps up, the platform is neither there nor moving as
   // planned (the winches' offsets fade, the clock accelerates).
   if (resumed_ns_ >= 0 && static_cast<double>(now_ns - resumed_ns_) * 1e-9 < config_.resume_ramp_s) return;
@@ -401,9 +399,9 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
     const WinchView& w = winches_[static_cast<std::size_t>(i)];
     if (w.feedback_count == 0 || w.feedback.state != WinchState::kOperational) return;
   }
-  const GaugeCheckResult r = gauge_check_(trajectory_time_s, winches_.data(), config_.winch_count, lost_node);
-  if (lost_node != 0) {
-    WatchLostGauge(now_ns, lost_node, r.lost_tension_n, r.lost_tension_bound_n);
+  const GaugeCheckResult r = gauge_check_(trajectory_time_s, winches_.data(), config_.winch_count, distrusted_node);
+  if (distrusted_node != 0) {
+    WatchDistrustedGauge(now_ns, fallbacks_.front(), r.statics_tension_n, r.statics_tension_bound_n);
   } else if (r.node >= 1 && r.node <= config_.winch_count) {
     NameGauge(now_ns, r.node, FaultCode::kTensionInconsistent, r.error_n);
   } else if (r.node == GaugeCheckResult::kNoSingleGauge) {
@@ -411,19 +409,20 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
   }
 }
 
-// The lost gauge's cable possibly outside the winch's tension range (the estimate and its bound): what its own
-// slack and over-tension checks would have stopped it for, had they a reading.
-void CoordinatorNode::WatchLostGauge(std::int64_t now_ns, int node, float tension_n, float bound_n) {
+// The distrusted gauge's cable from the statics, its range kept for the summary. A lost gauge's cable possibly
+// outside the winch's tension range (the estimate and its bound) stops the run: what its own slack and
+// over-tension checks would have stopped it for, had they a reading. A noisy or drifting gauge's winch still
+// checks its own reading.
+void CoordinatorNode::WatchDistrustedGauge(std::int64_t now_ns, GaugeFallback& f, float tension_n, float bound_n) {
   if (std::isnan(tension_n)) return;
-  for (GaugeFallback& f : fallbacks_) {
-    if (f.node != node) continue;
-    f.statics_tension_min_n =
-        std::isnan(f.statics_tension_min_n) ? tension_n : std::fmin(f.statics_tension_min_n, tension_n);
-    f.statics_tension_max_n =
-        std::isnan(f.statics_tension_max_n) ? tension_n : std::fmax(f.statics_tension_max_n, tension_n);
-    f.statics_tension_bound_n =
-        std::isnan(f.statics_tension_bound_n) ? bound_n : std::fmax(f.statics_tension_bound_n, bound_n);
-  }
+  f.statics_tension_min_n =
+      std::isnan(f.statics_tension_min_n) ? tension_n : std::fmin(f.statics_tension_min_n, tension_n);
+  f.statics_tension_max_n =
+      std::isnan(f.statics_tension_max_n) ? tension_n : std::fmax(f.statics_tension_max_n, tension_n);
+  f.statics_tension_bound_n =
+      std::isnan(f.statics_tension_bound_n) ? bound_n : std::fmax(f.statics_tension_bound_n, bound_n);
+  if (f.code != FaultCode::kTensionGaugeLost) return;
+  const int node = f.node;
   if (tension_n - bound_n < config_.lost_gauge_tension_min_n) {
     RaiseFault(now_ns, node, FaultCode::kSlackCable, FaultCode::kTensionGaugeLost, tension_n);
   } else if (tension_n + bound_n > config_.lost_gauge_tension_max_n) {

@@ -474,11 +474,12 @@ namespace {
 
 // --- A named gauge: the fallback to planned tension, or the stop -------------------------------------------
 
-// Two following winches whose cross-check names winch 2's gauge from `name_from_ms` on (150 N off).
+// Two following winches whose cross-check names winch 2's gauge once `named` (150 N off).
 struct NamedGaugeBench : Bench {
   explicit NamedGaugeBench(bool fall_back) : Bench(false, CoordinatorConfig{}.resume_ramp_s, false, fall_back) {
-    node->AttachGaugeCheck([this](double, const WinchView*, int, int) {
+    node->AttachGaugeCheck([this](double, const WinchView*, int, int distrusted_node) {
       ++checks;
+      asked_about = distrusted_node;
       return named ? GaugeCheckResult{2, 150.0f} : GaugeCheckResult{};
     });
   }
@@ -514,6 +515,7 @@ struct NamedGaugeBench : Bench {
   }
   bool named = false;
   int checks = 0;
+  int asked_about = -1;  // the distrusted node the last check was told of
 };
 
 TEST(CoordinatorNamedGauge, FallsBackToPlannedTensionOnItsWinchAndTheRunGoesOn) {
@@ -547,7 +549,10 @@ TEST(CoordinatorNamedGauge, FallsBackToPlannedTensionOnItsWinchAndTheRunGoesOn) 
   for (++t; t < 1200; ++t) b.FollowingTick(t);
   EXPECT_GE(b.node->gauge_fallbacks().front().in_force_ns, answered_ns);
   EXPECT_LE(b.node->gauge_fallbacks().front().in_force_ns, answered_ns + b.config.exchange_period_ns);
-  EXPECT_EQ(b.checks, checks_at_the_naming) << "the cross-check needs every gauge: off after a fallback";
+  // The cross-check needs every gauge: after the fallback it only estimates that cable (told which), and what
+  // it still reports names nothing.
+  EXPECT_GT(b.checks, checks_at_the_naming);
+  EXPECT_EQ(b.asked_about, 2);
   EXPECT_EQ(b.node->gauge_fallbacks().size(), 1u);
   EXPECT_TRUE(b.node->faults().empty());
   EXPECT_TRUE(b.node->done());
@@ -647,10 +652,10 @@ TEST(CoordinatorNamedGauge, ANoisyGaugeFallsBackAndIsNoLongerWatched) {
 // `statics_n` (what it is asked for is recorded); its limits are [100, 5000] N.
 struct LostGaugeBench : NamedGaugeBench {
   explicit LostGaugeBench(bool fall_back) : NamedGaugeBench(fall_back) {
-    node->AttachGaugeCheck([this](double, const WinchView*, int, int lost_node) {
-      asked_for = lost_node;
+    node->AttachGaugeCheck([this](double, const WinchView*, int, int distrusted_node) {
+      asked_for = distrusted_node;
       GaugeCheckResult r;
-      if (lost_node != 0) r.lost_tension_n = statics_n;
+      if (distrusted_node != 0) r.statics_tension_n = statics_n;
       return r;
     });
   }
@@ -720,9 +725,9 @@ TEST(CoordinatorLostGauge, ItsCablePossiblyOutsideTheTensionRangeStopsTheRunOnTh
           return true;
         },
         10.0);
-    b.node->AttachGaugeCheck([&b](double, const WinchView*, int, int lost_node) {
+    b.node->AttachGaugeCheck([&b](double, const WinchView*, int, int distrusted_node) {
       GaugeCheckResult r;
-      if (lost_node != 0) r.lost_tension_n = b.statics_n, r.lost_tension_bound_n = 50.0f;
+      if (distrusted_node != 0) r.statics_tension_n = b.statics_n, r.statics_tension_bound_n = 50.0f;
       return r;
     });
     b.statics_n = c.statics_n;

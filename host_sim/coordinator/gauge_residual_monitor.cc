@@ -114,6 +114,8 @@ bool GaugeResidualMonitor::Update(const robot::RobotModel& robot, const robot::P
   for (int i = 0; i < m; ++i) {
     best.error_by_cable_n[i] = NAN;
     best.limit_by_cable_n[i] = NAN;
+    best.carried_mass_by_cable_kg[i] = NAN;
+    best.carried_mass_bound_by_cable_kg[i] = NAN;
   }
   for (int i = 0; i < m; ++i) {
     const int k = 1 + nuisances;
@@ -130,12 +132,19 @@ bool GaugeResidualMonitor::Update(const robot::RobotModel& robot, const robot::P
     const Wrench misfit = filtered_ - a * x;
     const double fit = misfit.dot(Wrench(sst.solve(misfit)));
     double limit = config_.margin_n;
+    double mass_bound_kg = 0;
     for (int j = 0; j < m; ++j) {
       limit += std::fabs(estimator.row(0).dot(s.col(j))) * tolerated_n[j] +
                std::fabs(estimator.row(0).dot(slope_signature.col(j))) * config_.tolerated_slope_offset_rad;
+      mass_bound_kg += std::fabs(estimator.row(1).dot(s.col(j))) * tolerated_n[j] +
+                       std::fabs(estimator.row(1).dot(slope_signature.col(j))) * config_.tolerated_slope_offset_rad;
     }
     best.error_by_cable_n[i] = x(0);
     best.limit_by_cable_n[i] = limit;
+    // The residual holds (planned - carried mass) times the mass column, the first nuisance.
+    best.carried_mass_by_cable_kg[i] = body.mass_kg - x(1);
+    best.carried_mass_bound_by_cable_kg[i] = mass_bound_kg;
+    best.redundancy_by_cable[i] = n - k;
     if (fit >= best_fit) continue;
     best_fit = fit;
     best.suspect_cable = i;

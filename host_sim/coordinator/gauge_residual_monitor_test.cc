@@ -70,7 +70,7 @@ TEST(GaugeResidualMonitor, PerfectGaugesLeaveNoErrorWhateverTheCarriedMass) {
 
 // A gauge that stopped delivering sends its last reading; every cable's hypothesis is fitted, so each
 // cable's tension comes back from the others through the statics: exactly, whatever its frozen reading and the
-// carried mass (a nuisance), and with every cable's estimate, not only the best fit's.
+// carried mass (a nuisance, which comes back too), and with every cable's estimate, not only the best fit's.
 TEST(GaugeResidualMonitor, EachCablesTensionComesBackFromTheOthersWhenItsGaugeIsFrozen) {
   const Truth t = MakeTruth({0.5, -0.3, 1.5}, 500);
   for (int cable = 0; cable < t.robot.cable_count; ++cable) {
@@ -83,6 +83,7 @@ TEST(GaugeResidualMonitor, EachCablesTensionComesBackFromTheOthersWhenItsGaugeIs
     const GaugeResidualVerdict v = Hold(monitor, t, readings, planned, 2.0);
     ASSERT_TRUE(monitor.settled());
     EXPECT_NEAR(readings[cable].tension_n - v.error_by_cable_n[cable], t.readings[cable].tension_n, 1e-6) << cable;
+    EXPECT_NEAR(v.carried_mass_by_cable_kg[cable], 500.0, 1e-6) << "planned 560 kg, carried 500 kg: " << cable;
     EXPECT_GT(v.limit_by_cable_n[cable], GaugeResidualConfig{}.margin_n) << cable;
   }
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "coordinator/smooth_step.h"
+
 namespace cdpr::coordinator {
 
 using robot::Vector3;
@@ -85,11 +87,43 @@ bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& t
   return true;
 }
 
+bool SetpointStream::FadeToFallbackMass(double t_s, const TrajectorySample& target, const robot::RobotModel& model,
+                                        int winch_count, PosePlan* plan) {
+  if (fallback_mass_from_s_ < 0) return true;
+  const double share = SmoothStep((t_s - fallback_mass_from_s_) / config_.fallback_mass_fade_s);
+  if (share <= 0) return true;
+  std::unique_ptr<SetpointPlanner>& p = fallback_mass_planners_[fallback_mass_kg_];
+  if (!p) {
+    robot::MassProperties body = model.platform;
+    body.mass_kg = fallback_mass_kg_;
+    p = std::make_unique<SetpointPlanner>(model, body, config_.model);
+  }
+  const bool inertia = config_.plan_inertial_force;
+  PosePlan weighed;
+  if (!p->Plan(target.position_m, target.rotation, &weighed, &plan_error_,
+               inertia ? target.acceleration_m_per_s2 : Vector3::Zero(),
+               inertia ? target.angular_velocity_rad_per_s : Vector3::Zero(),
+               inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero())) {
+    return false;
+  }
+  // L0 and tbx both: the winches on the gauge correct to the new tbx, the fallen-back one follows the L0.
+  for (int i = 0; i < winch_count; ++i) {
+    CableSetpointPlan& c = plan->cable[static_cast<std::size_t>(i)];
+    const CableSetpointPlan& w = weighed.cable[static_cast<std::size_t>(i)];
+    c.unstrained_length_m += share * (w.unstrained_length_m - c.unstrained_length_m);
+    c.horizontal_force_n += share * (w.horizontal_force_n - c.horizontal_force_n);
+  }
+  return true;
+}
+
 bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_length_m, float* horizontal_tension_n) {
   if (calibration_ != nullptr && node_ != nullptr && node_->streaming()) SampleCalibration(t_s, winch_count);
   PosePlan plan;
   const robot::RobotModel* model = &robot_;
-  if (!Plan(t_s, winch_count, trajectory_.Sample(t_s), &plan, &model)) return false;
+  const TrajectorySample target = trajectory_.Sample(t_s);
+  if (!Plan(t_s, winch_count, target, &plan, &model) || !FadeToFallbackMass(t_s, target, *model, winch_count, &plan)) {
+    return false;
+  }
   double correction[kMaxWinches] = {};
   if (config_.regulate_internal_forces && node_ != nullptr && node_->streaming()) {
     // Backward Euler on each error, started at the first error seen (no step into the correction).
@@ -124,7 +158,7 @@ bool SetpointStream::Setpoints(double t_s, int winch_count, float* unstrained_le
   return true;
 }
 
-GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winches, int count, int lost_node) {
+GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winches, int count, int distrusted_node) {
   if (residual_ == nullptr || count != robot_.cable_count) return {};
   // More than three 4 ms exchanges since the last check: the filter holds readings of another moment.
   if (residual_checked_at_s_ < 0 || t_s - residual_checked_at_s_ > 0.0125 || t_s < residual_checked_at_s_) {
@@ -147,12 +181,27 @@ GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winche
   }
   GaugeResidualVerdict v;
   const bool updated = residual_->Update(robot_, pose, body, motion, readings, &v);
-  if (lost_node >= 1 && lost_node <= count) {
+  if (distrusted_node >= 1 && distrusted_node <= count) {
     GaugeCheckResult lost;
     // The filter's first time constant holds too few readings to tell (as for naming a gauge).
+    const double mass_kg = v.carried_mass_by_cable_kg[distrusted_node - 1];
+    // Only a mass the statics over-determine and tell from the plan's: off it by more than the gauges'
+    // tolerated errors can make.
+    const int k = distrusted_node - 1;
+    const bool told_apart =
+        v.redundancy_by_cable[k] > 0 && std::fabs(mass_kg - body.mass_kg) > v.carried_mass_bound_by_cable_kg[k];
+    const bool time_to_settle =
+        t_s + config_.fallback_mass_fade_s + config_.fallback_mass_settle_s <= trajectory_.duration_s();
+    if (updated && residual_->settled() && fallback_mass_from_s_ < 0 && config_.fallback_mass_fade_s > 0 &&
+        time_to_settle && told_apart && std::isfinite(mass_kg) && mass_kg > 0) {
+      fallback_mass_kg_ = mass_kg;
+      fallback_mass_from_s_ = t_s;
+    }
     if (updated && residual_->settled()) {
-      lost.lost_tension_n = static_cast<float>(readings[lost_node - 1].tension_n - v.error_by_cable_n[lost_node - 1]);
-      lost.lost_tension_bound_n = static_cast<float>(v.limit_by_cable_n[lost_node - 1] - residual_->margin_n());
+      lost.statics_tension_n =
+          static_cast<float>(readings[distrusted_node - 1].tension_n - v.error_by_cable_n[distrusted_node - 1]);
+      lost.statics_tension_bound_n =
+          static_cast<float>(v.limit_by_cable_n[distrusted_node - 1] - residual_->margin_n());
     }
     return lost;
   }
@@ -162,8 +211,8 @@ GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winche
 }
 
 GaugeCheck SetpointStream::AsGaugeCheck() {
-  return [this](double t_s, const WinchView* winches, int count, int lost_node) {
-    return CheckGauges(t_s, winches, count, lost_node);
+  return [this](double t_s, const WinchView* winches, int count, int distrusted_node) {
+    return CheckGauges(t_s, winches, count, distrusted_node);
   };
 }
 

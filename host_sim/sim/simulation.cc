@@ -634,6 +634,7 @@ int SimulationRun::Finish(std::int64_t t_ns) {
     faults.insert(faults.end(), more.begin(), more.end());
   }
   sum_.gauge_fallbacks = GaugeFallbackRecordsOf(*coordinator_);
+  if (std::isfinite(stream_->fallback_mass_kg())) sum_.fallback_mass_kg = stream_->fallback_mass_kg();
   for (const coordinator::FaultEvent& f : faults) {
     FaultRecord r;
     r.time_s = static_cast<double>(f.time_ns) * 1e-9;

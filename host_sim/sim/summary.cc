@@ -119,6 +119,10 @@ std::string SummaryText(const Summary& s) {
     }
     o << "\n";
   }
+  if (s.fallback_mass_kg) {
+    o << "DEGRADED: the plan's carried mass faded to " << Format("%.1f", *s.fallback_mass_kg)
+      << " kg, the other gauges' statics\n";
+  }
   if (s.injected_at_s) {
     o << "injected fault at " << Format("%.3f", *s.injected_at_s) << " s; detected after "
       << Seconds(s.detection_latency_s, "not detected") << "; platform motion after detection "
@@ -257,6 +261,7 @@ std::string SummaryJson(const Summary& s) {
                          {"statics_tension_bound_n", OrNull(f.statics_tension_bound_n)}});
   }
   j["gauge_fallbacks"] = fallbacks;
+  j["fallback_mass_kg"] = OrNull(s.fallback_mass_kg);
   j["injected_at_s"] = OrNull(s.injected_at_s);
   j["detection_latency_s"] = OrNull(s.detection_latency_s);
   j["motion_after_detection_mm"] = OrNull(s.motion_after_detection_mm);

@@ -271,7 +271,7 @@ class CalibrateTest(unittest.TestCase):
     """--calibrate: the draw's calibration runs first; a refused one (or one without its corrected robot file)
     fails the draw without running it, a good one's robot file is the model of both runs."""
 
-    def run_one(self, calibration_json, writes_file):
+    def run_one(self, calibration_json, writes_file, reuse=False, earlier=None):
         good = json.dumps(summary())
         write = 'printf "{}" > "$out/calibrated_robot.json"' if writes_file else ":"
         body = ('out=""; scenario=""; prev=""\n'
@@ -283,7 +283,14 @@ class CalibrateTest(unittest.TestCase):
                 f"cat <<'EOF'\n{good}\nEOF\nexit 0")
         with tempfile.TemporaryDirectory() as d:
             sim = fake_sim(d, body)
-            row = mc.run_sample(5, COGIRO, sim, d, 30.0, calibrate=True)
+            if earlier is not None:  # what an earlier run left: its summary and its robot file
+                folder = os.path.join(d, "runs", "seed-5", "calibration")
+                os.makedirs(folder)
+                with open(os.path.join(folder, "summary.json"), "w") as f:
+                    f.write(earlier)
+                with open(os.path.join(folder, "calibrated_robot.json"), "w") as f:
+                    f.write("{}")
+            row = mc.run_sample(5, COGIRO, sim, d, 30.0, calibrate=True, reuse_calibrations=reuse)
             calls = open(os.path.join(d, "runs", "args.txt")).read().splitlines() \
                 if os.path.exists(os.path.join(d, "runs", "args.txt")) else []
             return row, calls, mc.evaluate([row], COGIRO), d
@@ -317,6 +324,23 @@ class CalibrateTest(unittest.TestCase):
                       row["measured_rerun"])
 
 
+    def test_reused_an_earlier_calibration_is_not_run_again_and_is_the_model(self):
+        earlier = json.dumps(summary() | {"calibration": {"status": "ok", "encoder_zero_error_max_mm": 0.2}})
+        row, calls, ev, _ = self.run_one({"status": "ok", "encoder_zero_error_max_mm": 0.1}, True, reuse=True,
+                                         earlier=earlier)
+        self.assertEqual(len(calls), 2, calls)
+        self.assertTrue(all("cogiro-tolerance-calibration" not in c for c in calls))
+        self.assertEqual(row["calibration_encoder_zero_error_max_mm"], 0.2)
+        self.assertTrue(ev.passed)
+
+    def test_reuse_without_an_earlier_calibration_or_with_a_broken_one_calibrates(self):
+        for earlier in (None, "not json", "[1, 2]"):
+            row, calls, _, _ = self.run_one({"status": "ok", "encoder_zero_error_max_mm": 0.1}, True, reuse=True,
+                                            earlier=earlier)
+            self.assertEqual(len(calls), 3, earlier)
+            self.assertEqual(row["calibration_encoder_zero_error_max_mm"], 0.1, earlier)
+
+
 class ArgumentTest(unittest.TestCase):
     def main(self, *argv):
         err = io.StringIO()
@@ -335,6 +359,8 @@ class ArgumentTest(unittest.TestCase):
                             ((["--robot", "cogiro", "--samples", "1", "--sim", "/nonexistent/cdpr_sim"]),
                              "/nonexistent/cdpr_sim"),
                             ((["--samples", "1"]), "--robot"),
+                            ((["--robot", "cogiro", "--samples", "1", "--reuse-calibrations"]),
+                             "--reuse-calibrations without --calibrate"),
                             ((["--robot", "camera", "--samples", "1", "--calibrate"]),
                              "--calibrate with --robot camera: the camera robot has no calibration scenario")):
             extra = [] if "--sim" in argv else ["--sim", sim]

@@ -11,6 +11,7 @@
 
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim_test_support.h"
 
 namespace cdpr::sim {
 namespace {
@@ -370,6 +371,27 @@ TEST(SimGaugeLoss, AStuckGaugeGoesOnPlannedTensionItsCableWatchedFromTheStaticsA
   ASSERT_TRUE(g.statics_tension_min_n.has_value());
   EXPECT_NEAR(*g.statics_tension_min_n, sum.tension_min_n[2], 20.0);
   EXPECT_NEAR(*g.statics_tension_max_n, sum.tension_max_n[2], 20.0);
+  ExpectWithinBoundsAndHolding(sum);
+}
+
+// The platform carries 450 kg, the coordinator plans 500 kg (feedback-payload-450), and gauge 3 sticks at 10 s:
+// its cable then carries the plan's tension, the plan's mass off by 50 kg. The other seven gauges' statics give
+// the carried mass, and the plan fades to it: 450.0 kg within 0.5 kg (what bounds it: the 2 N gauges through the
+// check's 1 s mean, well under 0.1 kg, and its model's statics at the planned pose and motion), and dX at rest
+// within 0.1 mm. Without it (the plan's 500 kg) the same run ends 2.09 mm off: the stuck cable's stretch.
+TEST(SimGaugeLoss, AFallenBackCableIsPlannedForTheCarriedMassTheOtherGaugesGive) {
+  Scenario s = test_support::LoadBuiltInScenarioOrFail("feedback-payload-450");
+  SensorFault f;
+  f.node = 3;
+  f.channel = SensorFault::Channel::kTension;
+  f.failure.kind = SensorFailure::kStuck;
+  f.failure.from_ns = 10'000'000'000;
+  s.faults.sensors.push_back(f);
+  const Summary sum = RunSim(s, 3);
+  TheOneFallbackOnGauge3(sum, "tension_gauge_lost");
+  ASSERT_TRUE(sum.fallback_mass_kg.has_value());
+  EXPECT_NEAR(*sum.fallback_mass_kg, 450.0, 0.5);
+  EXPECT_LE(sum.final_dx_mm, 0.1);
   ExpectWithinBoundsAndHolding(sum);
 }
 

@@ -45,13 +45,14 @@ struct CoordinatorConfig {
   // A gauge the noise check or the cross-check names (tension_noisy, tension_inconsistent on one node): true,
   // its winch is written feedback_use = planned tension and the run goes on without that gauge, degraded
   // (gauge_fallbacks()); false, or where the winch refuses the write or does not answer it, the run stops
-  // with that fault. From the first fallback on, the cross-check is off (it needs every gauge) and the
-  // noise check leaves the distrusted gauges out.
+  // with that fault. From the first fallback on, the cross-check names nothing (it needs every gauge;
+  // with one gauge distrusted it estimates that cable's tension) and the noise check leaves the distrusted
+  // gauges out.
   bool fall_back_on_named_gauge = false;
   // A winch whose gauge stopped delivering reports tension_gauge_lost and goes on with planned tension (its
   // gauge_loss_fallback, set where fall_back_on_named_gauge is). Its own slack and over-tension checks are
   // then blind: the coordinator takes that cable's tension from the statics (the gauge cross-check's
-  // estimate, GaugeCheckResult::lost_tension_n) and stops the run with slack_cable or over_tension on that
+  // estimate, GaugeCheckResult::statics_tension_n) and stops the run with slack_cable or over_tension on that
   // node once the estimate's bound no longer keeps it inside [min, max]. Without fall_back_on_named_gauge the
   // report stops the run.
   double lost_gauge_tension_min_n = 0.0;
@@ -99,7 +100,8 @@ struct GaugeFallback {
       protocol::FaultCode::kNone;  // why: tension_noisy, tension_inconsistent, tension_gauge_lost
   float detail = 0.0f;             // the fault's detail: the noise RMS, the estimated error
   std::int64_t in_force_ns = -1;   // the winch answered the write ok (-1: not yet)
-  // tension_gauge_lost: the range of the cable's tension from the statics while the run went on (NaN: none).
+  // The only distrusted gauge: the range of its cable's tension from the statics while the run went on (NaN:
+  // none; two distrusted gauges leave the statics without an estimate).
   float statics_tension_min_n = NAN;
   float statics_tension_max_n = NAN;
   float statics_tension_bound_n = NAN;  // the largest bound the estimates came with
@@ -122,18 +124,19 @@ struct WinchView {
 // while running with every winch operational: the winch it names (1-based; 0: all consistent) and that
 // gauge's estimated error, or kNoSingleGauge (the statics do not close, no single gauge explains it; the
 // error is then the unexplained residual).
-// With `lost_node` (1-based; 0: none) the gauge of that winch no longer delivers: its cable's tension from the
-// statics (the other gauges, its slope, the plan's motion and mass) is lost_tension_n (NaN: not computed),
-// within lost_tension_bound_n of the truth on a machine within its tolerances, and no gauge is named.
+// With `distrusted_node` (1-based; 0: none) the gauge of that winch is no longer used (fallen back; a lost one's
+// winch sends its last reading): its cable's tension from the statics (the other gauges, its slope, the plan's
+// motion and mass) is statics_tension_n (NaN: not computed), within statics_tension_bound_n of the truth on a
+// machine within its tolerances, and no gauge is named.
 struct GaugeCheckResult {
   static constexpr int kNoSingleGauge = -1;
   int node = 0;
   float error_n = 0.0f;
-  float lost_tension_n = NAN;
-  float lost_tension_bound_n = 0.0f;
+  float statics_tension_n = NAN;
+  float statics_tension_bound_n = 0.0f;
 };
 using GaugeCheck =
-    std::function<GaugeCheckResult(double trajectory_time_s, const WinchView* winches, int count, int lost_node)>;
+    std::function<GaugeCheckResult(double trajectory_time_s, const WinchView* winches, int count, int distrusted_node)>;
 
 // Per-winch target at a trajectory time: (L0, planned tbx). false when the trajectory cannot be planned
 // there (the coordinator then stops, fault on node 0).
@@ -197,7 +200,7 @@ class CoordinatorNode {
   void CheckTimeouts(std::int64_t now_ns);
   void Exchange(std::int64_t now_ns);
   void CheckGauges(std::int64_t now_ns, double trajectory_time_s);
-  void WatchLostGauge(std::int64_t now_ns, int node, float tension_n, float bound_n);
+  void WatchDistrustedGauge(std::int64_t now_ns, GaugeFallback& f, float tension_n, float bound_n);
   // A gauge named by the noise check or the cross-check, or reported lost by its winch: the fallback, or the
   // fault.
   void NameGauge(std::int64_t now_ns, int node, protocol::FaultCode code, float detail);

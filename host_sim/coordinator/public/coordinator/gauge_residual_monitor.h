@@ -90,6 +90,14 @@ struct GaugeResidualVerdict {
   // within limit_by_cable_n - margin_n of the truth on a machine within its tolerances.
   double error_by_cable_n[robot::kMaxCables] = {};
   double limit_by_cable_n[robot::kMaxCables] = {};
+  // The carried mass each hypothesis implies (the planned body's less its fitted excess; NaN where the
+  // hypothesis cannot be fitted): with gauge i distrusted, the others' estimate of what the platform carries.
+  double carried_mass_by_cable_kg[robot::kMaxCables] = {};
+  // What the tolerated errors of all gauges at once can make that mass (kg; the limit's sum for the mass row).
+  double carried_mass_bound_by_cable_kg[robot::kMaxCables] = {};
+  // How many of the wrench's components that hypothesis leaves over (the DOF less its fitted columns): 0, and
+  // it explains any residual exactly, so nothing it fits is checked (the camera robot's 3 DOF in motion).
+  int redundancy_by_cable[robot::kMaxCables] = {};
 };
 
 class GaugeResidualMonitor {

@@ -44,6 +44,17 @@ struct SetpointStreamConfig {
   // null-space correction, so that the sensors' noise does not reach every winch's length target through it
   // at the exchange rate; well above the winches' estimator bandwidth (0.2 Hz), whose drift it regulates.
   double internal_force_filter_hz = 2.0;
+  // Once one gauge is distrusted (fallen back to planned tension), its cable carries the plan's tension, and
+  // the plan's carried mass may be off by the payload's tolerance, which then shows as that cable's stretch.
+  // The first settled estimate of the carried mass from the other gauges' statics (the cross-check's fit for
+  // that gauge) that they over-determine and that differs from the plan's by more than the gauges' tolerated
+  // errors could make it replaces the plan's, faded in over `fallback_mass_fade_s` (smoothstep) from that
+  // exchange on.
+  // 0: the plan's mass stays. Not where the trajectory ends before the fade and `fallback_mass_settle_s` more
+  // have passed (the winches' estimators settling on the new tbx: 3 time constants at their 0.2 Hz), which
+  // would leave the hold on a platform still moving to it.
+  double fallback_mass_fade_s = 2.0;
+  double fallback_mass_settle_s = 2.4;
 };
 
 class SetpointStream {
@@ -77,6 +88,9 @@ class SetpointStream {
   // Setpoints() as the CoordinatorNode's source; the stream must outlive the node.
   SetpointSource AsSource();
 
+  // The carried mass the plan has faded to after a fallback (config_.fallback_mass_fade_s; NaN: none).
+  double fallback_mass_kg() const { return fallback_mass_from_s_ < 0 ? NAN : fallback_mass_kg_; }
+
   double nu_max() const { return nu_max_; }
   double eta_max() const { return eta_max_; }
   const std::string& plan_error() const { return plan_error_; }
@@ -85,7 +99,10 @@ class SetpointStream {
   using PlannerCache = std::map<double, std::unique_ptr<SetpointPlanner>>;
   const SetpointPlanner& PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s);
   void SampleCalibration(double t_s, int winch_count);
-  GaugeCheckResult CheckGauges(double t_s, const WinchView* winches, int count, int lost_node);
+  GaugeCheckResult CheckGauges(double t_s, const WinchView* winches, int count, int distrusted_node);
+  // `plan` faded towards the plan for the carried mass the statics gave after a fallback.
+  bool FadeToFallbackMass(double t_s, const TrajectorySample& target, const robot::RobotModel& model, int winch_count,
+                          PosePlan* plan);
   // `plan` planned by the configured model, or by the calibration's corrected one as it fades in.
   bool Plan(double t_s, int winch_count, const TrajectorySample& target, PosePlan* plan,
             const robot::RobotModel** model);
@@ -99,6 +116,11 @@ class SetpointStream {
   StiffnessCalibration* calibration_ = nullptr;
   GaugeResidualMonitor* residual_ = nullptr;
   double residual_checked_at_s_ = -1;  // < 0: never
+  // The carried mass from the statics after a fallback (config_.fallback_mass_fade_s), from when it fades in
+  // (< 0: not yet), and its planners.
+  double fallback_mass_kg_ = 0;
+  double fallback_mass_from_s_ = -1;
+  PlannerCache fallback_mass_planners_;
   robot::Pose held_pose_;
   std::array<std::uint32_t, kMaxWinches> calibration_seen_{};
   std::array<double, kMaxWinches> filtered_error_n_{};  // the null-space term's low-passed tbx errors

@@ -101,6 +101,8 @@ struct Summary {
   std::uint64_t can_log_frames = 0;  // lines written to RunOptions::can_log_path
   std::vector<FaultRecord> faults;
   std::vector<GaugeFallbackRecord> gauge_fallbacks;  // a run with any is degraded (RunSimulation's 3)
+  // After a fallback, the carried mass from the other gauges' statics that the plan faded to (empty: none).
+  std::optional<double> fallback_mass_kg;
   std::optional<double> injected_at_s;               // the first injected fault (empty: none)
   std::optional<double> detection_latency_s;         // first fault or gauge fallback - injected (empty: not detected)
   std::optional<double> motion_after_detection_mm;   // max |Pc(t) - Pc(detection)| afterwards (empty: no fault)
