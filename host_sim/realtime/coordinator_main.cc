@@ -487,6 +487,7 @@ int main(int argc, char** argv) {
     summary.faults.push_back(r);
   }
   summary.gauge_fallbacks = cdpr::sim::GaugeFallbackRecordsOf(node);
+  if (std::isfinite(plan.stream->fallback_mass_kg())) summary.fallback_mass_kg = plan.stream->fallback_mass_kg();
   for (int i = 0; i < m; ++i) {
     const cdpr::coordinator::WinchView& w = node.winch(i + 1);
     summary.final_winch_states.push_back(w.heard ? static_cast<int>(w.state) : -1);
