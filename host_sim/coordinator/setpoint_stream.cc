@@ -23,7 +23,10 @@ SetpointStream::SetpointStream(const robot::RobotModel& robot, const Trajectory&
 const SetpointPlanner& SetpointStream::PlannerAt(double t_s) { return PlannerIn(planners_, robot_, t_s); }
 
 const SetpointPlanner& SetpointStream::PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s) {
-  const double mass = masses_.At(t_s);
+  return PlannerFor(cache, model, masses_.At(t_s));
+}
+
+const SetpointPlanner& SetpointStream::PlannerFor(PlannerCache& cache, const robot::RobotModel& model, double mass) {
   std::unique_ptr<SetpointPlanner>& p = cache[mass];
   if (!p) {
     robot::MassProperties body = model.platform;
@@ -54,29 +57,26 @@ void SetpointStream::SampleCalibration(double t_s, int winch_count) {
   calibration_->Step(t_s, fresh ? tension : nullptr, slope, length, held_pose_);
 }
 
+bool SetpointStream::PlanPose(const SetpointPlanner& planner, const TrajectorySample& target, PosePlan* plan) {
+  const bool inertia = config_.plan_inertial_force;
+  return planner.Plan(target.position_m, target.rotation, plan, &plan_error_,
+                      inertia ? target.acceleration_m_per_s2 : Vector3::Zero(),
+                      inertia ? target.angular_velocity_rad_per_s : Vector3::Zero(),
+                      inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero());
+}
+
 bool SetpointStream::Plan(double t_s, int winch_count, const TrajectorySample& target, PosePlan* plan,
                           const robot::RobotModel** model) {
-  const bool inertia = config_.plan_inertial_force;
-  const Vector3 acceleration = inertia ? target.acceleration_m_per_s2 : Vector3::Zero();
-  const Vector3 angular_velocity = inertia ? target.angular_velocity_rad_per_s : Vector3::Zero();
-  const Vector3 angular_acceleration = inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero();
   double corrected_share = 0.0;
   *model = &robot_;
   if (calibration_ != nullptr) {
     corrected_share = calibration_->CorrectedShare(t_s);
     if (corrected_share > 0) *model = &calibration_->corrected_model();
   }
-  if (corrected_share < 1 && !PlannerAt(t_s).Plan(target.position_m, target.rotation, plan, &plan_error_, acceleration,
-                                                  angular_velocity, angular_acceleration)) {
-    return false;
-  }
+  if (corrected_share < 1 && !PlanPose(PlannerAt(t_s), target, plan)) return false;
   if (corrected_share == 0) return true;
   PosePlan corrected;
-  if (!PlannerIn(corrected_planners_, **model, t_s)
-           .Plan(target.position_m, target.rotation, &corrected, &plan_error_, acceleration, angular_velocity,
-                 angular_acceleration)) {
-    return false;
-  }
+  if (!PlanPose(PlannerIn(corrected_planners_, **model, t_s), target, &corrected)) return false;
   // A step of several mm in every L0 target would jolt the platform: fade from the old lengths.
   for (int i = 0; corrected_share < 1 && i < winch_count; ++i) {
     double& l0 = corrected.cable[static_cast<std::size_t>(i)].unstrained_length_m;
@@ -92,20 +92,8 @@ bool SetpointStream::FadeToFallbackMass(double t_s, const TrajectorySample& targ
   if (fallback_mass_from_s_ < 0) return true;
   const double share = SmoothStep((t_s - fallback_mass_from_s_) / config_.fallback_mass_fade_s);
   if (share <= 0) return true;
-  std::unique_ptr<SetpointPlanner>& p = fallback_mass_planners_[fallback_mass_kg_];
-  if (!p) {
-    robot::MassProperties body = model.platform;
-    body.mass_kg = fallback_mass_kg_;
-    p = std::make_unique<SetpointPlanner>(model, body, config_.model);
-  }
-  const bool inertia = config_.plan_inertial_force;
   PosePlan weighed;
-  if (!p->Plan(target.position_m, target.rotation, &weighed, &plan_error_,
-               inertia ? target.acceleration_m_per_s2 : Vector3::Zero(),
-               inertia ? target.angular_velocity_rad_per_s : Vector3::Zero(),
-               inertia ? target.angular_acceleration_rad_per_s2 : Vector3::Zero())) {
-    return false;
-  }
+  if (!PlanPose(PlannerFor(fallback_mass_planners_, model, fallback_mass_kg_), target, &weighed)) return false;
   // L0 and tbx both: the winches on the gauge correct to the new tbx, the fallen-back one follows the L0.
   for (int i = 0; i < winch_count; ++i) {
     CableSetpointPlan& c = plan->cable[static_cast<std::size_t>(i)];
@@ -184,30 +172,30 @@ GaugeCheckResult SetpointStream::CheckGauges(double t_s, const WinchView* winche
   if (distrusted_node >= 1 && distrusted_node <= count) {
     GaugeCheckResult lost;
     // The filter's first time constant holds too few readings to tell (as for naming a gauge).
-    const double mass_kg = v.carried_mass_by_cable_kg[distrusted_node - 1];
-    // Only a mass the statics over-determine and tell from the plan's: off it by more than the gauges'
-    // tolerated errors can make.
+    if (!updated || !residual_->settled()) return lost;
     const int k = distrusted_node - 1;
-    const bool told_apart =
-        v.redundancy_by_cable[k] > 0 && std::fabs(mass_kg - body.mass_kg) > v.carried_mass_bound_by_cable_kg[k];
-    const bool time_to_settle =
-        t_s + config_.fallback_mass_fade_s + config_.fallback_mass_settle_s <= trajectory_.duration_s();
-    if (updated && residual_->settled() && fallback_mass_from_s_ < 0 && config_.fallback_mass_fade_s > 0 &&
-        time_to_settle && told_apart && std::isfinite(mass_kg) && mass_kg > 0) {
-      fallback_mass_kg_ = mass_kg;
-      fallback_mass_from_s_ = t_s;
-    }
-    if (updated && residual_->settled()) {
-      lost.statics_tension_n =
-          static_cast<float>(readings[distrusted_node - 1].tension_n - v.error_by_cable_n[distrusted_node - 1]);
-      lost.statics_tension_bound_n =
-          static_cast<float>(v.limit_by_cable_n[distrusted_node - 1] - residual_->margin_n());
-    }
+    lost.statics_tension_n = static_cast<float>(readings[k].tension_n - v.error_by_cable_n[k]);
+    lost.statics_tension_bound_n = static_cast<float>(v.limit_by_cable_n[k] - residual_->margin_n());
+    TakeFallbackMass(t_s, v, k, body.mass_kg);
     return lost;
   }
   if (!updated || !v.inconsistent) return {};
   if (v.suspect_cable < 0) return {GaugeCheckResult::kNoSingleGauge, static_cast<float>(v.unexplained_n)};
   return {v.suspect_cable + 1, static_cast<float>(v.error_n)};
+}
+
+// Once: a mass the statics over-determine and tell from the plan's (off it by more than the gauges' tolerated
+// errors can make), with time left to fade to it and settle before the trajectory ends.
+void SetpointStream::TakeFallbackMass(double t_s, const GaugeResidualVerdict& v, int cable, double planned_kg) {
+  if (fallback_mass_from_s_ >= 0 || !(config_.fallback_mass_fade_s > 0)) return;
+  const double mass_kg = v.carried_mass_by_cable_kg[cable];
+  const bool told_apart =
+      v.redundancy_by_cable[cable] > 0 && std::fabs(mass_kg - planned_kg) > v.carried_mass_bound_by_cable_kg[cable];
+  const bool time_to_settle =
+      t_s + config_.fallback_mass_fade_s + config_.fallback_mass_settle_s <= trajectory_.duration_s();
+  if (!told_apart || !time_to_settle || !std::isfinite(mass_kg) || !(mass_kg > 0)) return;
+  fallback_mass_kg_ = mass_kg;
+  fallback_mass_from_s_ = t_s;
 }
 
 GaugeCheck SetpointStream::AsGaugeCheck() {

@@ -98,6 +98,10 @@ class SetpointStream {
  private:
   using PlannerCache = std::map<double, std::unique_ptr<SetpointPlanner>>;
   const SetpointPlanner& PlannerIn(PlannerCache& cache, const robot::RobotModel& model, double t_s);
+  const SetpointPlanner& PlannerFor(PlannerCache& cache, const robot::RobotModel& model, double mass_kg);
+  // The target's pose planned by `planner`, with the planned motion's inertia where the stream plans it.
+  bool PlanPose(const SetpointPlanner& planner, const TrajectorySample& target, PosePlan* plan);
+  void TakeFallbackMass(double t_s, const GaugeResidualVerdict& v, int cable, double planned_kg);
   void SampleCalibration(double t_s, int winch_count);
   GaugeCheckResult CheckGauges(double t_s, const WinchView* winches, int count, int distrusted_node);
   // `plan` faded towards the plan for the carried mass the statics gave after a fallback.
