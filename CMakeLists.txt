@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CDPR_BUILD_TESTS "Build the tests" ON)
 option(CDPR_BUILD_BENCHMARKS "Build the benchmarks (host only)" ON)
-option(CDPR_FUZZ "Configure for the libFuzzer targets (clang)" OFF)
+option(CDPR_FUZZ "Also build the libFuzzer targets, with coverage instrumentation everywhere (clang, CDPR_SANITIZE)" OFF)
 option(CDPR_SANITIZE "Build host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Project code is warning-clean; third-party headers (Eigen, gtest) come in as SYSTEM.
@@ -31,6 +31,18 @@ add_compile_options(-ffp-contract=off)
 if(CDPR_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The libFuzzer targets (tests/fuzz) in a sanitized clang build: every library also carries the fuzzers'
+# coverage instrumentation, so that the same objects serve the sanitized suite and guide the fuzzers (the
+# sanitizer runtime's default coverage callbacks do nothing in the test executables).
+if(CDPR_FUZZ AND NOT CMAKE_CROSSCOMPILING)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CDPR_SANITIZE)
+    message(FATAL_ERROR "CDPR_FUZZ needs clang and CDPR_SANITIZE=ON (the host-asan preset); the compiler is "
+                        "${CMAKE_CXX_COMPILER_ID}, CDPR_SANITIZE=${CDPR_SANITIZE}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 if(CDPR_BUILD_TESTS)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The long fuzz runs: each libFuzzer target of the `fuzz` preset for FUZZ_RUNS executions (default 10 million),
-# from its checked-in corpus, new inputs into build/fuzz/long/<target>/corpus (the checked-in corpus is not
-# written). A target stops early at its first finding (saved as build/fuzz/long/<target>/crash-* etc.) or at
-# FUZZ_MAX_SECONDS (default: no limit). Prints one line per target and writes it to build/fuzz/long/summary.txt.
+# The long fuzz runs: each libFuzzer target (the `fuzz` build preset) for FUZZ_RUNS executions (default 10
+# million), from its checked-in corpus, new inputs into build/host-asan/fuzz-long/<target>/corpus (the checked-in
+# corpus is not written). A target stops early at its first finding (saved as
+# build/host-asan/fuzz-long/<target>/crash-* etc.) or at FUZZ_MAX_SECONDS (default: no limit). Prints one line
+# per target and writes it to build/host-asan/fuzz-long/summary.txt.
 #   scripts/fuzz_long.sh [target...]        (default: every target of the fuzz build preset)
 #   FUZZ_RUNS=10000000 FUZZ_MAX_SECONDS=0 FUZZ_JOBS=1 FUZZ_WORKERS=1
 # FUZZ_JOBS > 1 runs that many targets at once (the machine has 2 cores shared with everything else).
@@ -18,8 +19,8 @@ runs=${FUZZ_RUNS:-10000000}
 max_seconds=${FUZZ_MAX_SECONDS:-0}
 jobs=${FUZZ_JOBS:-1}
 workers=${FUZZ_WORKERS:-1}
-build=build/fuzz
-out="$build/long"
+build=build/host-asan  # the fuzz targets are built in the sanitizer build (CDPR_FUZZ)
+out="$build/fuzz-long"
 
 if [ $# -gt 0 ]; then
   targets=("$@")
@@ -31,7 +32,7 @@ for b in json.load(open("CMakePresets.json"))["buildPresets"]:
         print("\n".join(b["targets"]))')
 fi
 
-cmake --preset fuzz >/dev/null
+cmake --preset host-asan >/dev/null
 cmake --build --preset fuzz -j2 >/dev/null
 mkdir -p "$out"
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the host suite (unit, accuracy, protocol, bus tests in a private network
 # namespace, simulator), the SocketCAN tests in a Linux VM, the Cortex-M4F images and the Cortex-M3
-# fixed-point ones under QEMU; then the hardening checks of docs/reliability.md: bounded fuzz runs, the
-# firmware's stack and RAM budgets, the host suite under ASan + UBSan, and static analysis (clang-tidy,
-# cppcheck). Exits non-zero on any failure. Each step prints its wall time.
+# fixed-point ones under QEMU; then the hardening checks of docs/reliability.md: the firmware's stack and RAM
+# budgets, the host suite and bounded fuzz runs under ASan + UBSan (one clang build), and static analysis
+# (clang-tidy, cppcheck). Exits non-zero on any failure. Each step prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -41,9 +41,9 @@ step "cortex-m3: fixed-point cable images under qemu-system-arm -M mps2-an385"
 cmake --workflow --preset cortex-m3
 step "firmware budgets: largest frame, static stack bound, .data + .bss of every image"
 ./tests/hardening/firmware_budgets.sh build/cortex-m4f
-step "fuzz: bounded libFuzzer runs (clang, ASan + UBSan)"
-cmake --workflow --preset fuzz
-step "host-asan: the host suite under AddressSanitizer + UndefinedBehaviorSanitizer (one accuracy run left out)"
+step "host-asan: the host suite and the bounded libFuzzer runs under AddressSanitizer + UndefinedBehaviorSanitizer (clang; one accuracy run left out)"
+# One build serves both: every library is compiled by clang with ASan + UBSan and the fuzzers' coverage
+# instrumentation (CMakeLists.txt, CDPR_FUZZ); the fuzz_* tests run each target for 10 s from its corpus.
 # One test is left out here (it runs in the host step): the 60-pose self-calibration on the committed seed,
 # an accuracy figure whose 219 s under the sanitizers were half this step's test time; its code path (an
 # accepted calibration, written to every winch, the second run) runs here in

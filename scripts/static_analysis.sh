@@ -3,9 +3,12 @@
 # project's own sources, using a host build's compile_commands.json. Any finding in project code fails.
 # Usage: scripts/static_analysis.sh [build-dir]     (default build/host; configure it first)
 # Both tools cover all of it: libraries, firmware, tools, tests and benchmarks. The product code gets every check
-# of .clang-tidy; the tests and benchmarks every check but clang-analyzer-* (path-sensitive, 60 % of a gtest
-# source's time; the suite's own paths are executed under ASan + UBSan instead). STATIC_ANALYSIS_TESTS=0 leaves
-# the test and benchmark sources out of clang-tidy when iterating locally.
+# of .clang-tidy. The tests and benchmarks get the checks below that find a test which does not test what it
+# says (a moved-from or dangling value read, an integer division, a stray semicolon, a comparison of a value
+# with itself, a float loop counter, ...): the suite's own paths are executed under ASan + UBSan, and the rest
+# of .clang-tidy (clang-analyzer-*, performance-*) cost 60 % of a gtest source's time for findings a test does
+# not have. STATIC_ANALYSIS_TESTS=0 leaves the test and benchmark sources out of clang-tidy when iterating
+# locally.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/host}
@@ -13,7 +16,7 @@ build=${1:-build/host}
 jobs=${STATIC_ANALYSIS_JOBS:-2}
 
 # Project translation units of this build that still exist (a stale database may name removed files).
-# tests/fuzz is built by clang only (fuzz preset) and is not in a host database.
+# tests/fuzz is built in the clang sanitizer build only (CDPR_FUZZ) and is not in a host database.
 export STATIC_ANALYSIS_TESTS=${STATIC_ANALYSIS_TESTS:-1}
 mapfile -t sources < <(/usr/bin/python3 - "$build/compile_commands.json" "$(pwd)" <<'PY'
 import json, os, sys
@@ -40,22 +43,28 @@ for entry in "${sources[@]}"; do
   esac
 done
 echo "== clang-tidy on ${#product[@]} product files (every check) and ${#tests[@]} test and benchmark files" \
-     "(every check but clang-analyzer-*), $jobs at a time"
+     "(the tests' checks), $jobs at a time"
 # Header filter: this checkout, whatever its path.
 header_filter="^$(pwd)/(firmware|hal|host_sim|tests)/"
 log="$build/clang-tidy.log"
-# One file per clang-tidy, all in one pool of $jobs: a test file's checks are .clang-tidy's with
-# clang-analyzer-* removed. Product files first, the largest first within each list (the analyzer's time grows
-# with a file's code), so the pool does not end on one long file while the other slot idles.
+# One file per clang-tidy, all in one pool of $jobs, a test file with $test_checks. Product files first, the
+# largest first within each list (the analyzer's time grows with a file's code), so the pool does not end on one
+# long file while the other slot idles.
+test_checks=-*,bugprone-use-after-move,bugprone-dangling-handle,bugprone-infinite-loop,bugprone-integer-division
+test_checks+=,bugprone-suspicious-semicolon,bugprone-suspicious-missing-comma,bugprone-swapped-arguments
+test_checks+=,bugprone-sizeof-expression,bugprone-misplaced-widening-cast,bugprone-incorrect-roundings
+test_checks+=,bugprone-too-small-loop-variable,bugprone-signed-char-misuse,bugprone-unused-return-value
+test_checks+=,bugprone-undefined-memory-manipulation,bugprone-string-constructor,misc-redundant-expression
+test_checks+=,cert-flp30-c,cert-err34-c
 tidy_one() {
   local kind=$1 file=$2
   local checks=()
-  [ "$kind" = test ] && checks=('--checks=-clang-analyzer-*')
+  [ "$kind" = test ] && checks=("--checks=$test_checks")
   clang-tidy -p "$build" --quiet --header-filter="$header_filter" \
       --extra-arg-before=-idirafter/usr/lib/gcc/x86_64-linux-gnu/12/include "${checks[@]}" "$file"
 }
 export -f tidy_one
-export build header_filter
+export build header_filter test_checks
 by_size() { [ $# -eq 0 ] || ls -S "$@"; }
 : >"$log"
 { by_size "${product[@]}" | sed 's/^/product /'; by_size "${tests[@]}" | sed 's/^/test /'; } |

@@ -69,7 +69,7 @@ struct Options {
 
 // "" or the message naming the bad argument.
 std::string ParseOptions(int argc, char** argv, Options* o) {
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 1; i < argc; i += 2) {  // each option and its value
     const std::string arg = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
     double x = 0;
@@ -89,7 +89,6 @@ std::string ParseOptions(int argc, char** argv, Options* o) {
     } else {
       return "bad argument '" + arg + (v ? std::string(" ") + v : std::string()) + "'";
     }
-    ++i;
   }
   return "";
 }

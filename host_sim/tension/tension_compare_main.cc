@@ -79,8 +79,10 @@ struct Options {
 
 // "" or the message naming the bad argument.
 std::string ParseOptions(int argc, char** argv, Options* o) {
-  for (int i = 1; i < argc; ++i) {
+  int i = 1;
+  while (i < argc) {
     const std::string arg = argv[i];
+    int values = 1;  // the option's values that follow it
     const auto value = [&](int ahead) -> std::string { return i + ahead < argc ? argv[i + ahead] : ""; };
     if (arg == "--robot") {
       o->robot_name = value(1);
@@ -117,11 +119,11 @@ std::string ParseOptions(int argc, char** argv, Options* o) {
         return "--line count '" + value(3) + "': want 2..10000";
       }
       for (int k = 0; k < static_cast<int>(count); ++k) o->positions.push_back(a + (b - a) * k / (count - 1));
-      i += 2;
+      values = 3;
     } else {
       return "unknown argument '" + arg + "'";
     }
-    ++i;  // the option's value
+    i += 1 + values;
   }
   return "";
 }

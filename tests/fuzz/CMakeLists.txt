@@ -1,8 +1,9 @@
-# libFuzzer targets (clang only): configure with the `fuzz` preset, which also compiles every library with
-# ASan + UBSan and the fuzzer's coverage instrumentation (CMakePresets.json), so that a library's own code is
-# both checked and explored. Bounded runs are CTest tests of that preset; scripts/fuzz_long.sh does the long
-# runs. docs/reliability.md lists the properties each target checks.
-if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+# libFuzzer targets, built with CDPR_FUZZ (the host-asan preset: clang, every library with ASan + UBSan and the
+# fuzzer's coverage instrumentation, see CMakeLists.txt), so that a library's own code is both checked and
+# explored. Bounded runs are CTest tests fuzz_* of that build (run with its suite, or alone with
+# `cmake --workflow --preset fuzz`); scripts/fuzz_long.sh does the long runs. docs/reliability.md lists the
+# properties each target checks.
+if(NOT CDPR_FUZZ)
   return()
 endif()
 
