@@ -29,6 +29,9 @@ constexpr float kCorrectionToleranceM = 1e-6f;
 constexpr float kSettleMoveMaxM = 2e-3f;
 // The settle lasts until the position loop's error is e^-5 (0.7 %) of the move.
 constexpr float kSettleTimeConstants = 5.0f;
+// A settle is the hold's last fraction of a second (0.24 s with the default gains: 5 m/s^2, 50 /s); one that
+// the configured acceleration limit and position gain would make longer than this brakes at once.
+constexpr float kSettleMaxS = 2.0f;
 // ControlLoop::written_change's bits.
 constexpr std::uint8_t kStiffnessWritten = 1;
 constexpr std::uint8_t kFallbackWritten = 2;
@@ -730,7 +733,7 @@ void WinchController::EnterHold(StateEvent event, FaultCode code, float detail) 
 // deadline, so the cycle pays for none of it: planned feedback with the target frozen as the setpoint,
 // setpoints ignored, and every check of the operational state in force (a fault or a plain hold command brakes
 // at once, as always). False, and the hold brakes at once: planned feedback or no filtered share, the model refusing,
-// or a move above kSettleMoveMaxM.
+// a move above kSettleMoveMaxM, or a settle longer than kSettleMaxS.
 [[gnu::noinline, gnu::cold]] bool WinchController::BeginSettle(std::int64_t now_ns) {
   const EstimatorGains& gains = model_.estimator;
   if (model_.feedback_use == FeedbackUse::kPlannedTension || !(gains.filtered > 0.0f)) return false;
@@ -749,6 +752,7 @@ void WinchController::EnterHold(StateEvent event, FaultCode code, float detail) 
   // The reference stops (|v| / a), covers the move at the acceleration limit (2 sqrt(move / a)), and the
   // position loop closes on it (kSettleTimeConstants / gain).
   const float settle_s = speed / a + 2.0f * std::sqrt(move_m / a) + kSettleTimeConstants / config_.position_gain_per_s;
+  if (!(settle_s <= kSettleMaxS)) return false;  // also an infinite one (a zero gain): end_ns stays in range
   const std::int64_t end_ns = now_ns + static_cast<std::int64_t>(settle_s * 1e9f);
   loop_.interpolator.Reset();
   loop_.interpolator.Push(CableSetpoint{target_m, planned_n}, end_ns, now_ns);  // held, not stale, to the end

@@ -207,5 +207,21 @@ TEST_F(WinchHoldSettleTest, AMoveUpToTwoMillimetresSettlesAndBeyondBrakesAtOnce)
   }
 }
 
+// The settle's length, kSettleMaxS = 2 s, at its edges: at rest (no move to speak of, at 50 m/s^2) it is
+// kSettleTimeConstants / position_gain = 5 / gain, so a gain of 2.51 /s settles (1.992 s) and 2.49 /s (2.008
+// s) brakes at once; a zero gain, an endless settle, brakes at once too.
+TEST_F(WinchHoldSettleTest, ASettleLongerThanTwoSecondsBrakesAtOnce) {
+  config_.acceleration_limit_m_per_s2 = 50.0f;
+  for (const float gain_per_s : {2.51f, 2.49f, 0.0f}) {
+    SCOPED_TRACE(gain_per_s);
+    config_.position_gain_per_s = gain_per_s;
+    SetUpAtRest();
+    const bool settles = gain_per_s > 2.5f;
+    Command(StateCommandCode::kSettleAndHold);
+    EXPECT_EQ(controller_->settling(), settles);
+    EXPECT_EQ(plant_.drum.GetStatus().brake_engaged, !settles);
+  }
+}
+
 }  // namespace
 }  // namespace cdpr::winch
