@@ -392,6 +392,7 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
   // that cable's tension from the others (and the stream the carried mass); with two, nothing.
   const int distrusted_node = fallbacks_.size() == 1 ? fallbacks_.front().node : 0;
   if (!gauge_check_ || phase_ != CoordinatorPhase::kRunning || (!fallbacks_.empty() && distrusted_node == 0)) return;
+  if (distrusted_node == 0 && !config_.cross_check_names_gauges) return;
   // The check's statics are the plan's; while a resume ramps up, the platform is neither there nor moving as
   // planned (the winches' offsets fade, the clock accelerates).
   if (resumed_ns_ >= 0 && static_cast<double>(now_ns - resumed_ns_) * 1e-9 < config_.resume_ramp_s) return;

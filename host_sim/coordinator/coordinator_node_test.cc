@@ -649,7 +649,7 @@ TEST(CoordinatorNamedGauge, ANoisyGaugeFallsBackAndIsNoLongerWatched) {
 // --- A lost gauge: the winch goes on with planned tension, the coordinator watches its cable --------------
 
 // Two following winches; winch 2 reports its gauge lost. The check's estimate of that cable's tension is
-// `statics_n` (what it is asked for is recorded); its limits are [100, 5000] N.
+// `statics_n` (what it is asked for is recorded).
 struct LostGaugeBench : NamedGaugeBench {
   explicit LostGaugeBench(bool fall_back) : NamedGaugeBench(fall_back) {
     node->AttachGaugeCheck([this](double, const WinchView*, int, int distrusted_node) {
@@ -659,10 +659,18 @@ struct LostGaugeBench : NamedGaugeBench {
       return r;
     });
   }
-  static CoordinatorConfig Limits(CoordinatorConfig c) {
-    c.lost_gauge_tension_min_n = 100;
-    c.lost_gauge_tension_max_n = 5000;
-    return c;
+  // A new node on `config` with the limits [100, 5000] N, holding still for a 10 s trajectory (its gauge check
+  // is to be attached).
+  void RebuildWithLimits() {
+    config.lost_gauge_tension_min_n = 100;
+    config.lost_gauge_tension_max_n = 5000;
+    node = std::make_unique<CoordinatorNode>(
+        config, can,
+        [](double, int n, float* l, float* h) {
+          for (int i = 0; i < n; ++i) l[i] = 5.0f + static_cast<float>(i), h[i] = 1000.0f;
+          return true;
+        },
+        10.0);
   }
   void ReportLost(std::uint8_t node_id) {
     ActiveFaultReport(node_id, FaultCode::kTensionGaugeLost, WinchState::kOperational, 0.006f);
@@ -717,14 +725,7 @@ TEST(CoordinatorLostGauge, ItsCablePossiblyOutsideTheTensionRangeStopsTheRunOnTh
   for (const Case c : {Case{150.0f, FaultCode::kNone}, Case{149.9f, FaultCode::kSlackCable},
                        Case{4950.0f, FaultCode::kNone}, Case{4950.1f, FaultCode::kOverTension}}) {
     LostGaugeBench b(/*fall_back=*/true);
-    b.config = LostGaugeBench::Limits(b.config);
-    b.node = std::make_unique<CoordinatorNode>(
-        b.config, b.can,
-        [](double, int n, float* l, float* h) {
-          for (int i = 0; i < n; ++i) l[i] = 5.0f + static_cast<float>(i), h[i] = 1000.0f;
-          return true;
-        },
-        10.0);
+    b.RebuildWithLimits();
     b.node->AttachGaugeCheck([&b](double, const WinchView*, int, int distrusted_node) {
       GaugeCheckResult r;
       if (distrusted_node != 0) r.statics_tension_n = b.statics_n, r.statics_tension_bound_n = 50.0f;
@@ -746,6 +747,39 @@ TEST(CoordinatorLostGauge, ItsCablePossiblyOutsideTheTensionRangeStopsTheRunOnTh
     EXPECT_EQ(b.node->faults()[0].detail, c.statics_n);
     EXPECT_EQ(b.node->phase(), CoordinatorPhase::kFaulted);
   }
+}
+
+// Where no loop uses the gauges (planned feedback) the cross-check is not run to name one, even one it would
+// name; a lost gauge's cable is still watched from the statics.
+TEST(CoordinatorLostGauge, WhereTheCrossCheckNamesNoGaugeItStillWatchesALostOnesCable) {
+  LostGaugeBench b(/*fall_back=*/true);
+  b.config.cross_check_names_gauges = false;
+  b.RebuildWithLimits();
+  int checks = 0;
+  b.node->AttachGaugeCheck([&](double, const WinchView*, int, int distrusted_node) {
+    ++checks;
+    b.asked_for = distrusted_node;
+    GaugeCheckResult r{2, 150.0f};  // names winch 2 when asked to name
+    if (distrusted_node != 0) r = GaugeCheckResult{}, r.statics_tension_n = b.statics_n;
+    return r;
+  });
+  b.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 100; ++t) b.AnsweringTick(t);
+  EXPECT_EQ(checks, 0);
+  EXPECT_TRUE(b.node->gauge_fallbacks().empty());
+  EXPECT_TRUE(b.node->faults().empty());
+  b.ReportLost(1);
+  b.statics_n = 99.0f;  // below the 100 N minimum
+  for (; t < 200 && b.node->faults().empty(); ++t) b.AnsweringTick(t);
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  EXPECT_EQ(b.node->gauge_fallbacks().front().node, 1);
+  EXPECT_GT(checks, 0);
+  EXPECT_EQ(b.asked_for, 1);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].node, 1);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kSlackCable);
+  EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kTensionGaugeLost);
 }
 
 TEST(CoordinatorLostGauge, WithoutTheFallbackTheReportStopsTheRun) {

@@ -75,7 +75,10 @@ coordinator::CoordinatorConfig CoordinatorConfigOf(const Scenario& s, int winch_
   // The noise check guards the loop that uses the gauges; with planned feedback nothing does (and an undamped
   // plant's ringing cable modes, the camera robot's 18 Hz, would read as noise).
   if (s.feedback == winch::FeedbackUse::kPlannedTension) cc.gauge_noise.noise_limit_n = 0;
-  cc.fall_back_on_named_gauge = s.gauge_fallback && s.feedback != winch::FeedbackUse::kPlannedTension;
+  // With planned feedback no loop uses the gauges: the cross-check names none, but a lost gauge's winch goes on
+  // as with measured feedback, its cable watched from the statics.
+  cc.fall_back_on_named_gauge = s.gauge_fallback;
+  cc.cross_check_names_gauges = s.feedback != winch::FeedbackUse::kPlannedTension;
   // A lost gauge's cable is held to its winch's own tension range, from the statics.
   cc.lost_gauge_tension_min_n = static_cast<double>(shared.tension_min_n);
   cc.lost_gauge_tension_max_n = static_cast<double>(shared.tension_max_n);
@@ -132,7 +135,7 @@ winch::WinchConfig MakeWinchConfig(const robot::RobotModel& robot, int i, const 
   }
   c.feedback_use = s.feedback;
   // The coordinator that falls back on a named gauge also watches a lost one's cable (CoordinatorConfig).
-  c.gauge_loss_fallback = s.gauge_fallback && s.feedback != winch::FeedbackUse::kPlannedTension ? 1.0f : 0.0f;
+  c.gauge_loss_fallback = s.gauge_fallback ? 1.0f : 0.0f;
   return c;
 }
 

@@ -341,8 +341,9 @@ bool SimulationRun::SetUpCoordinator() {
   coordinator_ = std::make_unique<coordinator::CoordinatorNode>(cc, *coordinator_can_, stream_->AsSource(),
                                                                 motion_.trajectory.duration_s());
   stream_->AttachFeedback(coordinator_.get());
-  // The gauges are cross-checked where a loop uses them (with planned feedback none does).
-  if (scenario_.feedback != winch::FeedbackUse::kPlannedTension && scenario_.gauge_cross_check) {
+  // The gauges are cross-checked where a loop uses them; with planned feedback the check only estimates a lost
+  // gauge's cable (CoordinatorConfig::cross_check_names_gauges).
+  if (scenario_.gauge_cross_check) {
     gauge_residual_ = std::make_unique<coordinator::GaugeResidualMonitor>(
         GaugeResidualConfigOf(scenario_, envelope_ ? &*envelope_ : nullptr, robot_));
     stream_->AttachGaugeResidual(gauge_residual_.get());

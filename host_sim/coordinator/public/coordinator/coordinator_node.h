@@ -49,6 +49,9 @@ struct CoordinatorConfig {
   // with one gauge distrusted it estimates that cable's tension) and the noise check leaves the distrusted
   // gauges out.
   bool fall_back_on_named_gauge = false;
+  // False where no loop uses the gauges (planned feedback): the cross-check then names none and only estimates
+  // a lost gauge's cable (below).
+  bool cross_check_names_gauges = true;
   // A winch whose gauge stopped delivering reports tension_gauge_lost and goes on with planned tension (its
   // gauge_loss_fallback, set where fall_back_on_named_gauge is). Its own slack and over-tension checks are
   // then blind: the coordinator takes that cable's tension from the statics (the gauge cross-check's
