@@ -184,6 +184,28 @@ TEST_F(SensorFrontEndTest, ALostGaugesSilenceIsInvalidWithoutAFaultAndTheSlopesI
   ExpectFault(Read(kMs + 2 * kTimeoutNs + 2, true, true), FaultCode::kSlopeSensorStale);
 }
 
+// A lost gauge's readings that are no number and its driver's errors are no faults and never valid; a finite
+// reading out of its range is still the fault, one in it is used; the slope's fault of the same cycle is named.
+TEST_F(SensorFrontEndTest, ALostGaugesNaNAndErrorsAreNoFaultsItsFiniteReadingsAreCheckedAsEver) {
+  for (const float reading_n : {NAN, INFINITY, -INFINITY}) {
+    tension_.Set(reading_n);
+    EXPECT_EQ(Read(kMs, true, true).code, FaultCode::kNone) << reading_n;
+    EXPECT_FALSE(record_.measurements_valid) << reading_n;
+  }
+  tension_.SetResult(hal::Status::kInternal);
+  EXPECT_EQ(Read(kMs, true, true).code, FaultCode::kNone);
+  EXPECT_FALSE(record_.measurements_valid);
+  tension_.SetResult(hal::Status::kOk);
+  tension_.Set(-0.01f);
+  ExpectFault(Read(kMs, true, true), FaultCode::kTensionOutOfRange);
+  tension_.Set(1000.0f);
+  EXPECT_EQ(Read(kMs, true, true).code, FaultCode::kNone);
+  EXPECT_TRUE(record_.measurements_valid);
+  tension_.Set(NAN);
+  slope_.Set(config_.slope_max_rad + 0.1f);
+  ExpectFault(Read(kMs, true, true), FaultCode::kSlopeOutOfRange);
+}
+
 TEST_F(SensorFrontEndTest, ASlopeSensorWithNothingNewGoesStaleToo) {
   ASSERT_EQ(Read(kMs, true).code, FaultCode::kNone);
   slope_.SetResult(hal::Status::kUnavailable);

@@ -807,7 +807,9 @@ void WinchController::EnterFault(FaultCode code, float detail) {
 }
 
 [[gnu::noinline, gnu::cold]] void WinchController::Raise(FaultCode code, float detail) {
-  if (code == FaultCode::kTensionSensorStale && GoOnWithoutGauge(detail)) return;
+  if (IsTensionGaugeFault(code) && GoOnWithoutGauge(code == FaultCode::kTensionSensorStale ? detail : kNoDetail)) {
+    return;
+  }
   // No transition (a hold fault when already stopped, anything in fault): the first cause stays reported.
   const StateEvent event = EventOf(code);
   const WinchState to = NextState(status_.state, event);
@@ -818,12 +820,15 @@ void WinchController::EnterFault(FaultCode code, float detail) {
   }
 }
 
-// A tension gauge that stopped delivering, where the configuration says to go on (gauge_loss_fallback 1):
+// A tension gauge that stopped delivering readings (silent past sensor_timeout_s, a reading not finite, a
+// sensor error: IsTensionGaugeFault), where the configuration says to go on (gauge_loss_fallback 1):
 // operational or in hold, the winch takes planned tension as the coordinator's written fallback does (config_
 // at once; with the correction in force, at the next exchange cycle without a step), reports
-// tension_gauge_lost once (detail: how long the gauge has been silent), and from then on a silent gauge is no
-// fault until the node restarts. Its slack and over-tension checks have no reading to check: the coordinator
-// that set the key watches that cable's tension through the statics.
+// tension_gauge_lost once (detail: the silence's age in s; NaN for a reading not finite or a sensor error), and
+// from then on those are no faults until the node restarts (SensorFrontEnd::Read): the measurements are
+// invalid while they last, and the slack and over-tension checks have no reading to check: the coordinator
+// that set the key watches that cable's tension through the statics. A reading in range is used again; a
+// finite one out of its range is still the fault.
 bool WinchController::GoOnWithoutGauge(float stale_s) {
   if (config_.gauge_loss_fallback == 0.0f) return false;
   if (status_.state != WinchState::kOperational && status_.state != WinchState::kHold) return false;

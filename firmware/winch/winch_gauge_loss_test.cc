@@ -1,5 +1,6 @@
-// A tension gauge that stops delivering (stuck converter, dead bus to the gauge) while the winch runs, with
-// gauge_loss_fallback 1: the winch goes on with planned tension instead of faulting. Exactly at the sensor
+// A tension gauge that stops delivering readings (stuck converter, dead bus to the gauge, readings that are no
+// number, a driver's error) while the winch runs, with gauge_loss_fallback 1: the winch goes on with planned
+// tension instead of faulting. Exactly at the sensor
 // timeout it reports tension_gauge_lost once and stays operational; the correction in force fades out from
 // the next exchange cycle without a step (as the coordinator's written fallback does); a hold and the next
 // start keep planned tension; the gauge coming back changes nothing until the node restarts. With the key 0
@@ -41,6 +42,38 @@ class WinchGaugeLossTest : public testing::Bench, public ::testing::WithParamInt
     const std::int64_t last_sample = Now();
     plant_.tension.SetResult(hal::Status::kUnavailable);
     return last_sample;
+  }
+  // Operational, the gauge reads `reading_n` from the next cycle on: in that cycle the winch raises `code` (a
+  // fault or a hold), and the gauge is not lost.
+  void ExpectAFaultFrom(float reading_n, FaultCode code) {
+    BootToOperational();
+    Cycles(100);
+    plant_.tension.Set(reading_n);
+    Cycle();
+    EXPECT_EQ(controller_->fault(), code) << protocol::Name(controller_->fault());
+    EXPECT_FALSE(controller_->tension_gauge_lost());
+    EXPECT_EQ(GaugeLostReports(), 0);
+  }
+  // Operational, the gauge reads `reading_n` with `status` from the next cycle on: lost in that cycle, reported
+  // once with a NaN detail (the silence's age is for a silent gauge), and the winch goes on with no tension
+  // fault counted.
+  void ExpectALossFrom(float reading_n, hal::Status status) {
+    BootToOperational();
+    Cycles(100);
+    plant_.tension.Set(reading_n);
+    plant_.tension.SetResult(status);
+    Cycle();
+    EXPECT_TRUE(controller_->tension_gauge_lost());
+    ASSERT_EQ(GaugeLostReports(), 1);
+    EXPECT_TRUE(std::isnan(sent_.FaultReports().back().detail)) << "no silence to tell";
+    Cycles(100);
+    EXPECT_EQ(controller_->state(), WinchState::kOperational);
+    EXPECT_EQ(controller_->fault(), FaultCode::kNone);
+    EXPECT_EQ(GaugeLostReports(), 1) << "an invalid reading every cycle is reported once";
+    for (const FaultCode code :
+         {FaultCode::kTensionOutOfRange, FaultCode::kTensionNotFinite, FaultCode::kTensionSensorFault}) {
+      EXPECT_EQ(controller_->fault_counters().count(code), 0) << static_cast<int>(code);
+    }
   }
 };
 
@@ -180,6 +213,54 @@ TEST_P(WinchGaugeLossTest, TheDrumOutsideItsLengthRangeIsStillAFault) {
   EXPECT_EQ(controller_->fault(), FaultCode::kEncoderFault);
 }
 
+// A gauge that delivers a reading that is no number, or an error, is as lost as a silent one: the loss is
+// reported in that cycle and the winch goes on.
+TEST_P(WinchGaugeLossTest, AReadingNotFiniteIsALoss) { ExpectALossFrom(INFINITY, hal::Status::kOk); }
+TEST_P(WinchGaugeLossTest, ANaNReadingIsALoss) { ExpectALossFrom(NAN, hal::Status::kOk); }
+TEST_P(WinchGaugeLossTest, ASensorErrorIsALoss) { ExpectALossFrom(1000.0f, hal::Status::kInternal); }
+
+// A finite reading out of the gauge's range is still the fault it is without the key: below 0 it may be a
+// slack cable read with the gauge's offset, above the range an overload. At the range's edges: 0 N and
+// tension_sensor_max_n are in it (the winch's own slack and over-tension holds), just outside is the fault.
+TEST_P(WinchGaugeLossTest, AReadingJustBelowItsRangeIsStillAFault) {
+  ExpectAFaultFrom(-0.01f, FaultCode::kTensionOutOfRange);
+}
+TEST_P(WinchGaugeLossTest, AReadingAtTheBottomOfItsRangeIsASlackCable) {
+  ExpectAFaultFrom(0.0f, FaultCode::kSlackCable);
+}
+TEST_P(WinchGaugeLossTest, AReadingJustAboveItsRangeIsStillAFault) {
+  ExpectAFaultFrom(config_.tension_sensor_max_n * (1.0f + 1e-6f), FaultCode::kTensionOutOfRange);
+}
+TEST_P(WinchGaugeLossTest, AReadingAtTheTopOfItsRangeIsAnOverTension) {
+  ExpectAFaultFrom(config_.tension_sensor_max_n, FaultCode::kOverTension);
+}
+
+// After the loss a reading in its range is used again: one below tension_min_n is the slack cable it says.
+TEST_P(WinchGaugeLossTest, AfterTheLossAReadingThatComesBackIsCheckedAgain) {
+  BootToOperational();
+  StopTheGauge();
+  Cycles(10);
+  ASSERT_TRUE(controller_->tension_gauge_lost());
+  plant_.tension.SetResult(hal::Status::kOk);
+  plant_.tension.Set(config_.tension_min_n - 1.0f);
+  Cycle();
+  EXPECT_EQ(controller_->state(), WinchState::kHold);
+  EXPECT_EQ(controller_->fault(), FaultCode::kSlackCable);
+}
+
+// A lost gauge reading no number every cycle hides no other sensor's fault.
+TEST_P(WinchGaugeLossTest, TheSlopeOutOfItsRangeIsStillAFaultBesideALostGaugesBadReadings) {
+  BootToOperational();
+  plant_.tension.Set(NAN);
+  Cycle();
+  ASSERT_TRUE(controller_->tension_gauge_lost());
+  Cycle();
+  plant_.slope.Set(config_.slope_max_rad + 0.1f);
+  Cycle();
+  EXPECT_EQ(controller_->state(), WinchState::kFault);
+  EXPECT_EQ(controller_->fault(), FaultCode::kSlopeOutOfRange);
+}
+
 class WinchGaugeLossOffTest : public testing::Bench {};
 
 TEST_F(WinchGaugeLossOffTest, ZeroKeepsTheStaleGaugeAFault) {
@@ -189,6 +270,15 @@ TEST_F(WinchGaugeLossOffTest, ZeroKeepsTheStaleGaugeAFault) {
   Cycles(10);
   EXPECT_EQ(controller_->state(), WinchState::kFault);
   EXPECT_EQ(controller_->fault(), FaultCode::kTensionSensorStale);
+  EXPECT_FALSE(controller_->tension_gauge_lost());
+}
+
+TEST_F(WinchGaugeLossOffTest, ZeroKeepsAReadingOutOfRangeAFault) {
+  BootToOperational();
+  plant_.tension.Set(-0.5f);
+  Cycle();
+  EXPECT_EQ(controller_->state(), WinchState::kFault);
+  EXPECT_EQ(controller_->fault(), FaultCode::kTensionOutOfRange);
   EXPECT_FALSE(controller_->tension_gauge_lost());
 }
 

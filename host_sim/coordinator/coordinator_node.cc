@@ -413,7 +413,7 @@ void CoordinatorNode::CheckGauges(std::int64_t now_ns, double trajectory_time_s)
 // The distrusted gauge's cable from the statics, its range kept for the summary. A lost gauge's cable possibly
 // outside the winch's tension range (the estimate and its bound) stops the run: what its own slack and
 // over-tension checks would have stopped it for, had they a reading. A noisy or drifting gauge's winch still
-// checks its own reading.
+// checks its own reading, until it reports the gauge lost.
 void CoordinatorNode::WatchDistrustedGauge(std::int64_t now_ns, GaugeFallback& f, float tension_n, float bound_n) {
   if (std::isnan(tension_n)) return;
   f.statics_tension_min_n =
@@ -422,7 +422,7 @@ void CoordinatorNode::WatchDistrustedGauge(std::int64_t now_ns, GaugeFallback& f
       std::isnan(f.statics_tension_max_n) ? tension_n : std::fmax(f.statics_tension_max_n, tension_n);
   f.statics_tension_bound_n =
       std::isnan(f.statics_tension_bound_n) ? bound_n : std::fmax(f.statics_tension_bound_n, bound_n);
-  if (f.code != FaultCode::kTensionGaugeLost) return;
+  if (!f.gauge_lost) return;
   const int node = f.node;
   if (tension_n - bound_n < config_.lost_gauge_tension_min_n) {
     RaiseFault(now_ns, node, FaultCode::kSlackCable, FaultCode::kTensionGaugeLost, tension_n);
@@ -436,12 +436,18 @@ void CoordinatorNode::NameGauge(std::int64_t now_ns, int node, FaultCode code, f
     RaiseFault(now_ns, node, code, FaultCode::kNone, detail);
     return;
   }
-  if (gauge_distrusted(node)) return;
+  const bool lost = code == FaultCode::kTensionGaugeLost;
+  for (GaugeFallback& distrusted : fallbacks_) {
+    if (distrusted.node != node) continue;
+    distrusted.gauge_lost = distrusted.gauge_lost || lost;  // a named gauge its winch then loses
+    return;
+  }
   GaugeFallback f;
   f.time_ns = now_ns;
   f.node = node;
   f.code = code;
   f.detail = detail;
+  f.gauge_lost = lost;
   fallbacks_.push_back(f);
   fallback_writes_.Request(node, protocol::ParameterKey::kFeedbackUse, kPlannedTensionFeedback);
   fallback_writes_.Send(now_ns, can_);  // at once: the gauge feeds the winch's loop until it is taken

@@ -782,6 +782,33 @@ TEST(CoordinatorLostGauge, WhereTheCrossCheckNamesNoGaugeItStillWatchesALostOnes
   EXPECT_EQ(b.node->faults()[0].winch_code, FaultCode::kTensionGaugeLost);
 }
 
+// A gauge the cross-check named, whose winch then reports it lost (a noisy gauge's reading out of its range):
+// one fallback, and from the report on its cable is held to the range through the statics.
+TEST(CoordinatorLostGauge, ANamedGaugeItsWinchThenLosesHasItsCableWatched) {
+  LostGaugeBench b(/*fall_back=*/true);
+  b.RebuildWithLimits();
+  b.node->AttachGaugeCheck([&b](double, const WinchView*, int, int distrusted_node) {
+    GaugeCheckResult r{2, 150.0f};  // names winch 2
+    if (distrusted_node != 0) r = GaugeCheckResult{}, r.statics_tension_n = b.statics_n;
+    return r;
+  });
+  b.statics_n = 99.0f;  // below the 100 N minimum
+  b.StartRunning();
+  std::int64_t t = 3;
+  for (; t < 100; ++t) b.AnsweringTick(t);
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  EXPECT_EQ(b.node->gauge_fallbacks().front().code, FaultCode::kTensionInconsistent);
+  EXPECT_FALSE(b.node->gauge_fallbacks().front().gauge_lost);
+  EXPECT_TRUE(b.node->faults().empty()) << "its winch still checks its own reading";
+  b.ReportLost(2);
+  for (; t < 200 && b.node->faults().empty(); ++t) b.AnsweringTick(t);
+  ASSERT_EQ(b.node->gauge_fallbacks().size(), 1u);
+  EXPECT_TRUE(b.node->gauge_fallbacks().front().gauge_lost);
+  ASSERT_EQ(b.node->faults().size(), 1u);
+  EXPECT_EQ(b.node->faults()[0].node, 2);
+  EXPECT_EQ(b.node->faults()[0].code, FaultCode::kSlackCable);
+}
+
 TEST(CoordinatorLostGauge, WithoutTheFallbackTheReportStopsTheRun) {
   LostGaugeBench b(/*fall_back=*/false);
   b.StartRunning();

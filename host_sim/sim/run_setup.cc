@@ -179,6 +179,7 @@ std::vector<GaugeFallbackRecord> GaugeFallbackRecordsOf(const coordinator::Coord
     r.node = f.node;
     r.code = protocol::Name(f.code);
     r.detail = static_cast<double>(f.detail);
+    r.gauge_lost = f.gauge_lost;
     if (f.in_force_ns >= 0) r.in_force_s = static_cast<double>(f.in_force_ns) * 1e-9;
     if (!std::isnan(f.statics_tension_min_n)) {
       r.statics_tension_min_n = static_cast<double>(f.statics_tension_min_n);

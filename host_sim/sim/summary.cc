@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -107,10 +108,11 @@ std::string SummaryText(const Summary& s) {
   }
   for (const GaugeFallbackRecord& f : s.gauge_fallbacks) {
     const bool lost = f.code == "tension_gauge_lost";
-    o << "DEGRADED: t = " << Format("%.3f", f.time_s) << " s: node " << f.node << "'s gauge "
-      << (lost ? "lost (silent for " + Format("%.3f", f.detail) + " s)"
-               : "named (" + f.code + ", " + Format("%.1f", f.detail) + " N)")
-      << "; "
+    const std::string why = !lost                  ? "named (" + f.code + ", " + Format("%.1f", f.detail) + " N)"
+                            : std::isnan(f.detail) ? std::string("lost (an invalid reading or a sensor error)")
+                                                   : "lost (silent for " + Format("%.3f", f.detail) + " s)";
+    o << "DEGRADED: t = " << Format("%.3f", f.time_s) << " s: node " << f.node << "'s gauge " << why
+      << (!lost && f.gauge_lost ? ", then lost by its winch" : "") << "; "
       << (f.in_force_s ? "on planned tension from " + Format("%.3f", *f.in_force_s) + " s"
                        : std::string("the fallback was not taken"));
     if (f.statics_tension_min_n) {
@@ -254,7 +256,8 @@ std::string SummaryJson(const Summary& s) {
     fallbacks.push_back({{"time_s", f.time_s},
                          {"node", f.node},
                          {"code", f.code},
-                         {"detail", f.detail},
+                         {"detail", OrNull(std::isnan(f.detail) ? std::optional<double>() : f.detail)},
+                         {"gauge_lost", f.gauge_lost},
                          {"in_force_s", OrNull(f.in_force_s)},
                          {"statics_tension_min_n", OrNull(f.statics_tension_min_n)},
                          {"statics_tension_max_n", OrNull(f.statics_tension_max_n)},

@@ -374,6 +374,20 @@ TEST(SimGaugeLoss, AStuckGaugeGoesOnPlannedTensionItsCableWatchedFromTheStaticsA
   ExpectWithinBoundsAndHolding(sum);
 }
 
+// A gauge that reads no number, or whose driver reports an error, is lost at its first such sample (one tick
+// to see it), with no silence to tell: the detail is empty. The run completes degraded as for a stuck one.
+TEST(SimGaugeLoss, AGaugeReadingNoNumberOrReportingAnErrorIsLostAtOnce) {
+  for (const SensorFailure kind : {SensorFailure::kNotANumber, SensorFailure::kReportsFault}) {
+    SCOPED_TRACE(static_cast<int>(kind));
+    const Summary sum = RunSim(ShortMoveWithGauge3(kind, 800'000'000), 3);
+    const GaugeFallbackRecord g = TheOneFallbackOnGauge3(sum, "tension_gauge_lost");
+    EXPECT_NEAR(g.time_s, 0.8 + kControlS, kControlS + 1e-9);
+    EXPECT_TRUE(g.gauge_lost);
+    EXPECT_TRUE(std::isnan(g.detail));
+    ExpectWithinBoundsAndHolding(sum);
+  }
+}
+
 // The platform carries 450 kg, the coordinator plans 500 kg (feedback-payload-450), and gauge 3 sticks at 10 s:
 // its cable then carries the plan's tension, the plan's mass off by 50 kg. The other seven gauges' statics give
 // the carried mass, and the plan fades to it: 450.0 kg within 0.5 kg (what bounds it: the 2 N gauges through the

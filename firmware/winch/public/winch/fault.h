@@ -20,6 +20,15 @@ constexpr bool IsHoldFault(FaultCode code) {
          code == FaultCode::kBusOff;
 }
 
+// The tension gauge stopped delivering readings (silent, not finite, its driver's error): what
+// gauge_loss_fallback lets the winch go on without. A finite reading out of the gauge's range is not among
+// them: below 0 it may be a slack cable read with the gauge's offset, above the range an overload, and the
+// winch alone cannot tell either from a broken gauge.
+constexpr bool IsTensionGaugeFault(FaultCode code) {
+  return code == FaultCode::kTensionSensorStale || code == FaultCode::kTensionNotFinite ||
+         code == FaultCode::kTensionSensorFault;
+}
+
 // Saturating per-code counters since boot.
 class FaultCounters {
  public:

@@ -56,9 +56,12 @@ class SensorFrontEnd {
 
   // Reads the three sensors into `record` (measured length, tension, slope, measurements_valid). `relied_on`:
   // the winch holds or moves the cable, so a sensor that stopped delivering for sensor_timeout_s is a fault.
-  // `tension_lost`: the winch goes on without its tension gauge (gauge_loss_fallback), so the gauge's silence
-  // is no fault; the measurements stay invalid while it lasts, and the other sensors' faults are named.
-  SensorFault Read(const CableSensors& sensors, std::int64_t now_ns, bool relied_on, bool tension_lost,
+  // `tension_lost`: the winch goes on without its tension gauge (gauge_loss_fallback), so the gauge's silence,
+  // a reading of it that is no number and its driver's error are no faults (the measurements stay invalid
+  // while they last), and the other sensors' faults are named. A finite reading out of its range is still
+  // the fault (IsTensionGaugeFault says why); one in its range is used. Taken by reference: only those paths
+  // read it.
+  SensorFault Read(const CableSensors& sensors, std::int64_t now_ns, bool relied_on, const bool& tension_lost,
                    const WinchConfig& config, CycleRecord& record) {
     SensorFault fault;
     bool valid = true;
@@ -73,10 +76,10 @@ class SensorFrontEnd {
     // The ranges are the sensors' own, on their readings; the calibration then gives the cable's T and slope.
     const hal::Status ts = ReadInRange(sensors.tension, readings_.tension, &hal::TensionReading::tension_n, 0.0f,
                                        config.tension_sensor_max_n, kTensionCodes, tension_scale_, tension_bias_,
-                                       now_ns, last_tension_ns_, record.tension_n, valid, fault);
+                                       now_ns, last_tension_ns_, record.tension_n, valid, tension_lost, fault);
     const hal::Status ss = ReadInRange(sensors.slope, readings_.slope, &hal::SlopeReading::slope_rad,
                                        config.slope_min_rad, config.slope_max_rad, kSlopeCodes, 1.0f, slope_bias_,
-                                       now_ns, last_slope_ns_, record.slope_rad, valid, fault);
+                                       now_ns, last_slope_ns_, record.slope_rad, valid, kNeverLost, fault);
 
     // A sample read this cycle is fresh: only a cycle without one can find it stale.
     if ((ts != hal::Status::kOk || ss != hal::Status::kOk) && relied_on) {
@@ -118,6 +121,7 @@ class SensorFrontEnd {
 
  private:
   static constexpr float kNoDetail = __builtin_nanf("");
+  static constexpr bool kNeverLost = false;  // the slope sensor: the winch never goes on without it
   struct FaultCodes {
     FaultCode not_finite, out_of_range, sensor_fault;
   };
@@ -128,11 +132,13 @@ class SensorFrontEnd {
 
   // One sensor's newest sample: finite and in [lo, hi] it becomes `value` = scale x sample + bias, fresh at
   // now_ns. Nothing new (kUnavailable) keeps the previous value, valid once there was one; a broken reading or
-  // sensor is a fault.
+  // sensor is a fault, but for a reading that is no number or the driver's error where the winch goes on
+  // without the sensor (`lost`, read on those paths only).
   template <typename Sensor, typename Reading>
   static hal::Status ReadInRange(Sensor& sensor, Reading& reading, float Reading::*field, float lo, float hi,
                                  const FaultCodes& codes, float scale, float bias, std::int64_t now_ns,
-                                 std::int64_t& last_ns, float& value, bool& valid, SensorFault& fault) {
+                                 std::int64_t& last_ns, float& value, bool& valid, const bool& lost,
+                                 SensorFault& fault) {
     const hal::Status status = sensor.Read(reading);
     const float x = reading.*field;
     if (status == hal::Status::kOk) {
@@ -143,13 +149,17 @@ class SensorFrontEnd {
         last_ns = now_ns;
       } else {
         valid = false;
-        Note(fault, hal::IsFinite(x) ? codes.out_of_range : codes.not_finite, x);
+        if (hal::IsFinite(x)) {
+          Note(fault, codes.out_of_range, x);
+        } else if (!lost) {
+          Note(fault, codes.not_finite, x);
+        }
       }
     } else if (status == hal::Status::kUnavailable) {
       valid = valid && last_ns != 0;
     } else {
       valid = false;
-      Note(fault, codes.sensor_fault, kNoDetail);
+      if (!lost) Note(fault, codes.sensor_fault, kNoDetail);
     }
     return status;
   }

@@ -103,6 +103,9 @@ struct GaugeFallback {
       protocol::FaultCode::kNone;  // why: tension_noisy, tension_inconsistent, tension_gauge_lost
   float detail = 0.0f;             // the fault's detail: the noise RMS, the estimated error
   std::int64_t in_force_ns = -1;   // the winch answered the write ok (-1: not yet)
+  // The winch reports its gauge lost (tension_gauge_lost, first or after the fallback): it no longer checks
+  // its own tension, and the statics' estimate is held to its range.
+  bool gauge_lost = false;
   // The only distrusted gauge: the range of its cable's tension from the statics while the run went on (NaN:
   // none; two distrusted gauges leave the statics without an estimate).
   float statics_tension_min_n = NAN;

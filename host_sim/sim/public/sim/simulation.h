@@ -41,8 +41,11 @@ struct FaultRecord {
 struct GaugeFallbackRecord {
   double time_s = 0;  // named
   int node = 0;
-  std::string code;                  // why: tension_noisy, tension_inconsistent or tension_gauge_lost
-  double detail = 0;                 // the noise RMS or the estimated error (N); how long the lost gauge was silent (s)
+  std::string code;  // why: tension_noisy, tension_inconsistent or tension_gauge_lost
+  // The noise RMS or the estimated error (N); how long the lost gauge was silent (s), NaN where it gave an
+  // invalid reading or a sensor error instead.
+  double detail = 0;
+  bool gauge_lost = false;           // its winch reported the gauge lost (first, or after it was named)
   std::optional<double> in_force_s;  // the winch took it (empty: it never answered; the run then faulted)
   // A lost gauge's cable: the range of its tension from the statics while the run went on (empty: none).
   std::optional<double> statics_tension_min_n, statics_tension_max_n;
