@@ -43,6 +43,12 @@ class WinchGaugeLossTest : public testing::Bench, public ::testing::WithParamInt
     plant_.tension.SetResult(hal::Status::kUnavailable);
     return last_sample;
   }
+  // Stops the gauge and runs until the winch has gone on without it (the 5 ms timeout and a few cycles).
+  void LoseTheGauge() {
+    StopTheGauge();
+    Cycles(10);
+    ASSERT_TRUE(controller_->tension_gauge_lost());
+  }
   // Operational, the gauge reads `reading_n` from the next cycle on: in that cycle the winch raises `code` (a
   // fault or a hold), and the gauge is not lost.
   void ExpectAFaultFrom(float reading_n, FaultCode code) {
@@ -138,9 +144,7 @@ TEST_P(WinchGaugeLossTest, TheCorrectionFadesFromTheNextExchangeWithoutAStep) {
 TEST_P(WinchGaugeLossTest, AHoldAndTheNextStartKeepPlannedTensionAndTheGaugeComingBackChangesNothing) {
   BootToOperational();
   Cycles(kSettleCycles);
-  StopTheGauge();
-  Cycles(10);
-  ASSERT_TRUE(controller_->tension_gauge_lost());
+  LoseTheGauge();
   Command(StateCommandCode::kSettleAndHold);
   EXPECT_EQ(controller_->state(), WinchState::kHold) << "no gauge to settle on: brakes at once";
   Cycles(200);
@@ -174,9 +178,7 @@ TEST_P(WinchGaugeLossTest, InHoldItIsTakenAtOnce) {
 // until feedback_use is written back where the drum is stopped.
 TEST_P(WinchGaugeLossTest, AResetNodeForgetsTheLossAndPlannedTensionStays) {
   BootToOperational();
-  StopTheGauge();
-  Cycles(10);
-  ASSERT_TRUE(controller_->tension_gauge_lost());
+  LoseTheGauge();
   Command(StateCommandCode::kHold);
   plant_.tension.SetResult(hal::Status::kOk);  // the gauge repaired
   Command(StateCommandCode::kResetNode);
@@ -193,9 +195,7 @@ TEST_P(WinchGaugeLossTest, AResetNodeForgetsTheLossAndPlannedTensionStays) {
 
 TEST_P(WinchGaugeLossTest, TheSlopeSensorFallingSilentAfterItIsStillAFault) {
   BootToOperational();
-  StopTheGauge();
-  Cycles(10);
-  ASSERT_TRUE(controller_->tension_gauge_lost());
+  LoseTheGauge();
   plant_.slope.SetResult(hal::Status::kUnavailable);
   Cycles(10);
   EXPECT_EQ(controller_->state(), WinchState::kFault);
@@ -204,9 +204,7 @@ TEST_P(WinchGaugeLossTest, TheSlopeSensorFallingSilentAfterItIsStillAFault) {
 
 TEST_P(WinchGaugeLossTest, TheDrumOutsideItsLengthRangeIsStillAFault) {
   BootToOperational();
-  StopTheGauge();
-  Cycles(10);
-  ASSERT_TRUE(controller_->tension_gauge_lost());
+  LoseTheGauge();
   plant_.SetLength(config_.length_max_m + 0.01, config_);
   Cycle();
   EXPECT_EQ(controller_->state(), WinchState::kFault);
@@ -238,9 +236,7 @@ TEST_P(WinchGaugeLossTest, AReadingAtTheTopOfItsRangeIsAnOverTension) {
 // After the loss a reading in its range is used again: one below tension_min_n is the slack cable it says.
 TEST_P(WinchGaugeLossTest, AfterTheLossAReadingThatComesBackIsCheckedAgain) {
   BootToOperational();
-  StopTheGauge();
-  Cycles(10);
-  ASSERT_TRUE(controller_->tension_gauge_lost());
+  LoseTheGauge();
   plant_.tension.SetResult(hal::Status::kOk);
   plant_.tension.Set(config_.tension_min_n - 1.0f);
   Cycle();
